@@ -1,0 +1,150 @@
+//! A complete, typed case: everything a run needs, in the units of the
+//! numerics (angles in radians, lengths in element lengths).
+
+use crate::error::{Checker, InvalidParameters};
+use crate::hamming::CorrectorOptions;
+use crate::motion::Motion;
+use crate::section::Section;
+use crate::structure::State;
+use crate::uvlm::{AeroParameters, CoreModel, VortexKernel};
+
+/// One simulation case.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Case {
+    /// Structural groups.
+    pub section: Section,
+    /// Reduced velocity `V = U / (b w_alpha)`.
+    pub reduced_velocity: f64,
+    /// Preset angle of attack `alpha0`, radians.
+    pub preset_angle: f64,
+    /// Vortex-lattice discretisation.
+    pub aero: AeroParameters,
+    /// Initial state (free motion only).
+    pub initial: State,
+    /// What drives the plate.
+    pub motion: Motion,
+    /// Number of time steps.
+    pub steps: usize,
+    /// Corrector iteration settings.
+    pub corrector: CorrectorOptions,
+    /// A run stops as diverged when `|alpha|` exceeds this, radians.
+    pub max_pitch: f64,
+}
+
+impl Case {
+    /// The paper's Table 1 case at `V = 2.0`, `alpha0 = 0`, released from a
+    /// 0.5 degree pitch, 20 elements, `dtau = 1`, Lamb-Oseen core of radius
+    /// 0.05 elements, shed at 0.25 of the edge's last step, 3000 steps.
+    pub fn table1() -> Self {
+        Self {
+            section: Section::TABLE1,
+            reduced_velocity: 2.0,
+            preset_angle: 0.0,
+            aero: AeroParameters {
+                elements: 20,
+                time_step: 1.0,
+                core: VortexKernel {
+                    model: CoreModel::LambOseen,
+                    radius: 0.05,
+                },
+                shed_fraction: 0.25,
+            },
+            initial: State {
+                alpha: 0.5f64.to_radians(),
+                ..State::default()
+            },
+            motion: Motion::Free,
+            steps: 3000,
+            corrector: CorrectorOptions::default(),
+            max_pitch: 60f64.to_radians(),
+        }
+    }
+
+    /// Semichord `b` in element lengths (`Nel / 2`).
+    pub fn semichord(&self) -> f64 {
+        0.5 * self.aero.elements as f64
+    }
+
+    /// Pitch natural frequency `w_alpha` in units of `U / l`: `2 / (Nel V)`.
+    pub fn pitch_frequency(&self) -> f64 {
+        1.0 / (self.semichord() * self.reduced_velocity)
+    }
+
+    /// Checks every parameter, reporting all problems at once. Angles are
+    /// reported in degrees, as the case file has them.
+    pub fn validate(&self) -> Result<(), InvalidParameters> {
+        let mut c = Checker::default();
+        c.extend(self.section.validate());
+        c.greater("flow.reduced_velocity", self.reduced_velocity, 0.0);
+        let deg = self.preset_angle.to_degrees();
+        c.require(
+            deg.is_finite() && deg.abs() < 90.0,
+            "flow.preset_angle_deg",
+            deg,
+            "must satisfy |preset_angle_deg| < 90",
+        );
+        c.require(
+            (2..=2000).contains(&self.aero.elements),
+            "aero.elements",
+            self.aero.elements,
+            "must be an integer from 2 to 2000",
+        );
+        c.greater("aero.time_step", self.aero.time_step, 0.0);
+        c.at_least("aero.core_radius", self.aero.core.radius, 0.0);
+        let f = self.aero.shed_fraction;
+        c.require(
+            f.is_finite() && f > 0.0 && f <= 1.0,
+            "aero.shed_fraction",
+            f,
+            "must satisfy 0 < shed_fraction <= 1",
+        );
+        c.finite("initial.plunge", self.initial.h);
+        c.finite("initial.pitch_deg", self.initial.alpha.to_degrees());
+        c.finite("initial.plunge_rate", self.initial.h_dot);
+        c.finite("initial.pitch_rate", self.initial.alpha_dot.to_degrees());
+        c.require(
+            self.steps >= 1,
+            "run.steps",
+            self.steps,
+            "must be a positive integer",
+        );
+        c.greater("run.corrector_tolerance", self.corrector.tolerance, 0.0);
+        c.require(
+            self.corrector.max_iterations >= 1,
+            "run.max_corrector_iterations",
+            self.corrector.max_iterations,
+            "must be a positive integer",
+        );
+        let mp = self.max_pitch.to_degrees();
+        c.require(
+            mp.is_finite() && mp > 0.0 && mp <= 180.0,
+            "run.max_pitch_deg",
+            mp,
+            "must satisfy 0 < max_pitch_deg <= 180",
+        );
+        match self.motion {
+            Motion::HarmonicPitch {
+                amplitude,
+                reduced_frequency,
+            } => {
+                c.finite("motion.pitch_amplitude_deg", amplitude.to_degrees());
+                c.greater("motion.reduced_frequency", reduced_frequency, 0.0);
+            }
+            Motion::HarmonicPlunge {
+                amplitude,
+                reduced_frequency,
+            } => {
+                c.finite("motion.plunge_amplitude", amplitude);
+                c.greater("motion.reduced_frequency", reduced_frequency, 0.0);
+            }
+            Motion::Free | Motion::Fixed => {}
+        }
+        c.finish()
+    }
+}
+
+impl Default for Case {
+    fn default() -> Self {
+        Self::table1()
+    }
+}

@@ -1,0 +1,121 @@
+//! Time histories of a run, column by column.
+
+/// One row of the history: the state and loads after a step.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct StepRecord {
+    /// Step number (0 is the initial state).
+    pub step: usize,
+    /// Nondimensional time `tau`, in units of `l / U`.
+    pub time: f64,
+    /// Plunge, element lengths, positive up.
+    pub h: f64,
+    /// Pitch from the preset angle, radians, nose-up.
+    pub alpha: f64,
+    /// Plunge rate.
+    pub h_dot: f64,
+    /// Pitch rate, radians per unit time.
+    pub alpha_dot: f64,
+    /// Normal-force coefficient.
+    pub cn: f64,
+    /// Moment coefficient about the elastic axis, nose-up positive.
+    pub cm: f64,
+    /// Lift coefficient `cn cos(theta)`.
+    pub cl: f64,
+    /// Corrector iterations of this step (0 for prescribed motion).
+    pub iterations: usize,
+    /// Whether the corrector converged (always true for prescribed motion).
+    pub converged: bool,
+    /// Bound circulation plus wake circulation after the step (Kelvin: 0).
+    pub total_circulation: f64,
+}
+
+/// The history of a run in structure-of-arrays form.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct History {
+    /// Step numbers.
+    pub step: Vec<usize>,
+    /// Times.
+    pub time: Vec<f64>,
+    /// Plunge.
+    pub h: Vec<f64>,
+    /// Pitch.
+    pub alpha: Vec<f64>,
+    /// Plunge rate.
+    pub h_dot: Vec<f64>,
+    /// Pitch rate.
+    pub alpha_dot: Vec<f64>,
+    /// Normal force.
+    pub cn: Vec<f64>,
+    /// Moment.
+    pub cm: Vec<f64>,
+    /// Lift.
+    pub cl: Vec<f64>,
+    /// Corrector iterations.
+    pub iterations: Vec<usize>,
+    /// Corrector convergence flags.
+    pub converged: Vec<bool>,
+    /// Kelvin residual (bound + wake circulation).
+    pub total_circulation: Vec<f64>,
+}
+
+/// Mean and half peak-to-peak amplitude of a signal.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MeanAmplitude {
+    /// Mean.
+    pub mean: f64,
+    /// Half of (max - min).
+    pub amplitude: f64,
+}
+
+/// Mean and half peak-to-peak amplitude of `x`.
+pub fn mean_amplitude(x: &[f64]) -> MeanAmplitude {
+    if x.is_empty() {
+        return MeanAmplitude {
+            mean: f64::NAN,
+            amplitude: f64::NAN,
+        };
+    }
+    let mean = x.iter().sum::<f64>() / x.len() as f64;
+    let (lo, hi) = x
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+            (a.min(v), b.max(v))
+        });
+    MeanAmplitude {
+        mean,
+        amplitude: 0.5 * (hi - lo),
+    }
+}
+
+impl History {
+    /// Appends a row.
+    pub fn push(&mut self, r: &StepRecord) {
+        self.step.push(r.step);
+        self.time.push(r.time);
+        self.h.push(r.h);
+        self.alpha.push(r.alpha);
+        self.h_dot.push(r.h_dot);
+        self.alpha_dot.push(r.alpha_dot);
+        self.cn.push(r.cn);
+        self.cm.push(r.cm);
+        self.cl.push(r.cl);
+        self.iterations.push(r.iterations);
+        self.converged.push(r.converged);
+        self.total_circulation.push(r.total_circulation);
+    }
+
+    /// Number of rows.
+    pub fn len(&self) -> usize {
+        self.step.len()
+    }
+
+    /// Whether there is no row.
+    pub fn is_empty(&self) -> bool {
+        self.step.is_empty()
+    }
+
+    /// Index of the first row of the last quarter of the run.
+    pub fn last_quarter_start(&self) -> usize {
+        self.len() - self.len() / 4
+    }
+}

@@ -1,0 +1,44 @@
+//! # aeroflutter
+//!
+//! Aeroelasticity of a rigid airfoil that pitches and plunges on springs, in
+//! an inviscid flow computed by a 2D nonlinear free-wake unsteady
+//! vortex-lattice method, marched in time by Hamming's fourth-order
+//! predictor-corrector (Bichiou, Nuhait, Abdelkefi & Hajj, 2014).
+//!
+//! Units are those of the method: lengths in bound elements `l = c / Nel`,
+//! time in `l / U`, velocities in `U`; angles in radians.
+//!
+//! ```
+//! use aeroflutter::{Case, Simulation};
+//! let mut case = Case::table1();
+//! case.steps = 50;
+//! let mut sim = Simulation::new(case).unwrap();
+//! for _ in 0..50 {
+//!     sim.step().unwrap();
+//! }
+//! assert!(sim.current().total_circulation.abs() < 1e-12);
+//! ```
+//!
+//! Modules: [`section`] and [`structure`] (equations (4)-(5)), [`uvlm`] (the
+//! aerodynamics), [`hamming`] (the integrator), [`motion`], [`simulation`]
+//! (the driver), [`history`], [`theory`] (closed-form oracles: Theodorsen,
+//! Wagner).
+
+pub mod case;
+pub mod error;
+pub mod hamming;
+pub mod history;
+pub mod motion;
+pub mod section;
+pub mod simulation;
+pub mod structure;
+pub mod theory;
+pub mod uvlm;
+
+pub use case::Case;
+pub use error::{InvalidParameter, InvalidParameters, SimulationError};
+pub use history::{History, StepRecord};
+pub use motion::Motion;
+pub use section::Section;
+pub use simulation::Simulation;
+pub use structure::State;

@@ -1,0 +1,73 @@
+//! What drives the plate: the aeroelastic response, or a prescribed motion
+//! (aerodynamics only, for validation and for loads of a given motion).
+
+use crate::uvlm::Pose;
+
+/// How the plate moves.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Motion {
+    /// Free aeroelastic response of the spring-mounted section.
+    Free,
+    /// Held at the preset angle from rest (the sudden start: Wagner's problem).
+    Fixed,
+    /// `alpha = amplitude sin(omega tau)` about the elastic axis.
+    HarmonicPitch {
+        /// Pitch amplitude, radians.
+        amplitude: f64,
+        /// Reduced frequency `k = omega b / U`.
+        reduced_frequency: f64,
+    },
+    /// `h = amplitude sin(omega tau)` (positive up).
+    HarmonicPlunge {
+        /// Plunge amplitude, element lengths.
+        amplitude: f64,
+        /// Reduced frequency `k = omega b / U`.
+        reduced_frequency: f64,
+    },
+}
+
+impl Motion {
+    /// Whether the motion is computed from the structural equations.
+    pub fn is_free(&self) -> bool {
+        matches!(self, Motion::Free)
+    }
+
+    /// The prescribed pose at nondimensional time `tau` for a plate of
+    /// `elements` elements at preset angle `preset_angle` (radians), or
+    /// `None` for the free response.
+    pub fn pose(&self, tau: f64, elements: usize, preset_angle: f64) -> Option<Pose> {
+        // omega in units of U / l: omega b / U = k, and b = Nel / 2 elements.
+        let omega = |k: f64| 2.0 * k / elements as f64;
+        match *self {
+            Motion::Free => None,
+            Motion::Fixed => Some(Pose {
+                theta: preset_angle,
+                ..Pose::default()
+            }),
+            Motion::HarmonicPitch {
+                amplitude,
+                reduced_frequency,
+            } => {
+                let w = omega(reduced_frequency);
+                Some(Pose {
+                    h: 0.0,
+                    theta: preset_angle + amplitude * (w * tau).sin(),
+                    h_dot: 0.0,
+                    alpha_dot: amplitude * w * (w * tau).cos(),
+                })
+            }
+            Motion::HarmonicPlunge {
+                amplitude,
+                reduced_frequency,
+            } => {
+                let w = omega(reduced_frequency);
+                Some(Pose {
+                    h: amplitude * (w * tau).sin(),
+                    theta: preset_angle,
+                    h_dot: amplitude * w * (w * tau).cos(),
+                    alpha_dot: 0.0,
+                })
+            }
+        }
+    }
+}

@@ -1,0 +1,235 @@
+//! The driver: the caller calls [`Simulation::step`] and records what it
+//! needs; the simulation owns no loop and writes nothing.
+//!
+//! A step of the free response (model.md section 5): Hamming's
+//! predictor-corrector advances `(h, alpha, h_dot, alpha_dot)`, each
+//! evaluation solving the circulations and loads of its trial state with
+//! the wake as it stands; the accepted state's vortex is then shed and the
+//! wake convected. The flow starts from rest at `tau = 0`, so the initial
+//! loads are zero and the first step carries the impulsive start.
+
+use crate::case::Case;
+use crate::error::{InvalidParameters, SimulationError};
+use crate::hamming::{Hamming, OdeSystem};
+use crate::history::StepRecord;
+use crate::structure::{State, Structure};
+use crate::uvlm::{Aerodynamics, Pose, Wake};
+
+/// A running simulation of one case.
+#[derive(Debug, Clone)]
+pub struct Simulation {
+    case: Case,
+    aero: Aerodynamics,
+    structure: Structure,
+    integrator: Option<Hamming<4>>,
+    current: StepRecord,
+    unconverged_steps: usize,
+}
+
+/// The aeroelastic right-hand side seen by the integrator.
+struct Aeroelastic<'a> {
+    aero: &'a mut Aerodynamics,
+    structure: &'a Structure,
+    step: usize,
+}
+
+fn pose_of(state: &State, preset_angle: f64) -> Pose {
+    Pose {
+        h: state.h,
+        theta: preset_angle + state.alpha,
+        h_dot: state.h_dot,
+        alpha_dot: state.alpha_dot,
+    }
+}
+
+const STATE_NAMES: [&str; 4] = ["h", "alpha", "h_dot", "alpha_dot"];
+
+impl OdeSystem<4> for Aeroelastic<'_> {
+    type Error = SimulationError;
+
+    fn derivative(&mut self, t: f64, y: &[f64; 4]) -> Result<[f64; 4], SimulationError> {
+        if let Some(k) = y.iter().position(|v| !v.is_finite()) {
+            return Err(SimulationError::Diverged {
+                step: self.step,
+                time: t,
+                quantity: STATE_NAMES[k],
+                value: y[k],
+                reason: "non-finite trial state in the corrector".into(),
+            });
+        }
+        let state = State::from_array(*y);
+        let loads = self
+            .aero
+            .evaluate(&pose_of(&state, self.structure.preset_angle));
+        let (hdd, add) = self.structure.accelerations(&state, loads.cn, loads.cm);
+        Ok([y[2], y[3], hdd, add])
+    }
+}
+
+impl Simulation {
+    /// Sets up a case, validating it first.
+    pub fn new(case: Case) -> Result<Self, InvalidParameters> {
+        case.validate()?;
+        let structure = Structure {
+            section: case.section,
+            reduced_velocity: case.reduced_velocity,
+            preset_angle: case.preset_angle,
+            elements: case.aero.elements,
+        };
+        let dt = case.aero.time_step;
+        let (pose, state, integrator) =
+            match case.motion.pose(0.0, case.aero.elements, case.preset_angle) {
+                Some(pose) => (pose, state_of(&pose, case.preset_angle), None),
+                None => {
+                    let s = case.initial;
+                    // The fluid is at rest at tau = 0: no circulation, no loads.
+                    let (hdd, add) = structure.accelerations(&s, 0.0, 0.0);
+                    let f0 = [s.h_dot, s.alpha_dot, hdd, add];
+                    let h = Hamming::new(0.0, s.to_array(), f0, dt, case.corrector);
+                    (pose_of(&s, case.preset_angle), s, Some(h))
+                }
+            };
+        let aero = Aerodynamics::new(case.aero, case.section.elastic_axis, pose);
+        let current = StepRecord {
+            step: 0,
+            time: 0.0,
+            h: state.h,
+            alpha: state.alpha,
+            h_dot: state.h_dot,
+            alpha_dot: state.alpha_dot,
+            converged: true,
+            ..StepRecord::default()
+        };
+        Ok(Self {
+            case,
+            aero,
+            structure,
+            integrator,
+            current,
+            unconverged_steps: 0,
+        })
+    }
+
+    /// The case being run.
+    pub fn case(&self) -> &Case {
+        &self.case
+    }
+
+    /// The latest record (step 0 before the first step).
+    pub fn current(&self) -> &StepRecord {
+        &self.current
+    }
+
+    /// The wake as of the latest step.
+    pub fn wake(&self) -> &Wake {
+        self.aero.wake()
+    }
+
+    /// The aerodynamic model (plate, wake, bound circulation).
+    pub fn aerodynamics(&self) -> &Aerodynamics {
+        &self.aero
+    }
+
+    /// Steps whose corrector did not meet its tolerance so far.
+    pub fn unconverged_steps(&self) -> usize {
+        self.unconverged_steps
+    }
+
+    /// Advances one time step and returns its record.
+    pub fn step(&mut self) -> Result<StepRecord, SimulationError> {
+        let n = self.current.step + 1;
+        let dt = self.case.aero.time_step;
+        let t = n as f64 * dt;
+        let preset = self.case.preset_angle;
+        let (state, iterations, converged) = match &mut self.integrator {
+            None => {
+                let pose = self
+                    .case
+                    .motion
+                    .pose(t, self.case.aero.elements, preset)
+                    .expect("prescribed motion has a pose");
+                self.aero.evaluate(&pose);
+                (state_of(&pose, preset), 0, true)
+            }
+            Some(integrator) => {
+                let mut sys = Aeroelastic {
+                    aero: &mut self.aero,
+                    structure: &self.structure,
+                    step: n,
+                };
+                let report = integrator.step(&mut sys)?;
+                (
+                    State::from_array(*integrator.state()),
+                    report.iterations,
+                    report.converged,
+                )
+            }
+        };
+        let loads = self.aero.last_loads();
+        self.aero.commit();
+        if !converged {
+            self.unconverged_steps += 1;
+        }
+        let record = StepRecord {
+            step: n,
+            time: t,
+            h: state.h,
+            alpha: state.alpha,
+            h_dot: state.h_dot,
+            alpha_dot: state.alpha_dot,
+            cn: loads.cn,
+            cm: loads.cm,
+            cl: loads.cl,
+            iterations,
+            converged,
+            total_circulation: self.aero.total_circulation(),
+        };
+        self.check(&record)?;
+        self.current = record;
+        Ok(record)
+    }
+
+    fn check(&self, r: &StepRecord) -> Result<(), SimulationError> {
+        let values = [
+            ("h", r.h),
+            ("alpha", r.alpha),
+            ("h_dot", r.h_dot),
+            ("alpha_dot", r.alpha_dot),
+            ("cn", r.cn),
+            ("cm", r.cm),
+        ];
+        for (quantity, value) in values {
+            if !value.is_finite() {
+                return Err(SimulationError::Diverged {
+                    step: r.step,
+                    time: r.time,
+                    quantity,
+                    value,
+                    reason: "not finite".into(),
+                });
+            }
+        }
+        if r.alpha.abs() > self.case.max_pitch {
+            return Err(SimulationError::Diverged {
+                step: r.step,
+                time: r.time,
+                quantity: "alpha",
+                value: r.alpha,
+                reason: format!(
+                    "|alpha| exceeds run.max_pitch_deg = {} degrees",
+                    self.case.max_pitch.to_degrees()
+                ),
+            });
+        }
+        Ok(())
+    }
+}
+
+fn state_of(pose: &Pose, preset_angle: f64) -> State {
+    State {
+        h: pose.h,
+        alpha: pose.theta - preset_angle,
+        h_dot: pose.h_dot,
+        alpha_dot: pose.alpha_dot,
+    }
+}

@@ -1,0 +1,70 @@
+//! Loads by the unsteady Bernoulli equation for lumped vortices
+//! (model.md section 4):
+//!
+//! ```text
+//! dp_j = (q_j . t) G_j / dl + d/dtau sum_{k<=j} G_k,      dl = 1
+//! Cn = sum dp_j / (Nel/2),   Cm = sum dp_j (x_ea - x_j) / (Nel^2/2),   Cl = Cn cos(theta)
+//! ```
+//!
+//! `q_j` is the flow relative to the plate at bound vortex `j` (freestream
+//! plus wake-induced minus body velocity); the bound vortices induce no
+//! tangential velocity on a flat plate. The time derivative is the backward
+//! difference over one step. A lumped-vortex plate has no leading-edge
+//! suction, so the force is normal to the plate: `Cl = Cn cos(theta)` and the
+//! drag is `Cn sin(theta)`.
+
+/// Aerodynamic load coefficients.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Loads {
+    /// Normal force `Cn = N / (rho U^2 b)`, positive along the plate normal.
+    pub cn: f64,
+    /// Moment about the elastic axis `Cm = M / (2 rho U^2 b^2)`, nose-up positive.
+    pub cm: f64,
+    /// Lift `Cl = Cn cos(theta)` (no leading-edge suction).
+    pub cl: f64,
+}
+
+/// Load coefficients from the pressure jumps `dp_j` of a plate of `Nel`
+/// elements with its elastic axis at body abscissa `x_ea`.
+pub fn coefficients(dp: &[f64], vortex_x: &[f64], elastic_axis_x: f64, theta: f64) -> Loads {
+    let n = dp.len() as f64;
+    let force: f64 = dp.iter().sum();
+    let moment: f64 = dp
+        .iter()
+        .zip(vortex_x)
+        .map(|(p, x)| p * (elastic_axis_x - x))
+        .sum();
+    let cn = force / (0.5 * n);
+    Loads {
+        cn,
+        cm: moment / (0.5 * n * n),
+        cl: cn * theta.cos(),
+    }
+}
+
+/// Pressure jumps `dp_j` from the tangential relative flow `qt_j`, the
+/// bound circulations now and one step ago, and the step `dt`.
+pub fn pressure_jumps(qt: &[f64], gamma: &[f64], previous: &[f64], dt: f64, dp: &mut [f64]) {
+    let mut running = 0.0;
+    let mut running_prev = 0.0;
+    for j in 0..dp.len() {
+        running += gamma[j];
+        running_prev += previous[j];
+        dp[j] = qt[j] * gamma[j] + (running - running_prev) / dt;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_single_loaded_element_at_the_quarter_chord_gives_the_expected_moment() {
+        // Unit pressure jump on element 0 of 4, elastic axis at mid-chord:
+        // force 1, arm 2 - 0.25.
+        let x = [0.25, 1.25, 2.25, 3.25];
+        let l = coefficients(&[1.0, 0.0, 0.0, 0.0], &x, 2.0, 0.0);
+        assert!((l.cn - 0.5).abs() < 1e-15);
+        assert!((l.cm - 1.75 / 8.0).abs() < 1e-15);
+    }
+}

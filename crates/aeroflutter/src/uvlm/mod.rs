@@ -1,0 +1,267 @@
+//! The aerodynamics: a 2D nonlinear unsteady vortex-lattice method with a
+//! free wake (model.md section 4).
+//!
+//! One time level has two phases, following the predictor-corrector:
+//! [`Aerodynamics::evaluate`] solves the circulations and loads for a trial
+//! pose with the wake as it stands (it may be called many times per step),
+//! and [`Aerodynamics::commit`] accepts the last evaluated pose: the new
+//! vortex joins the wake, and every wake vortex is convected by the local
+//! velocity (freestream + bound + wake) over one step, explicitly (Euler).
+//!
+//! The vortex core applies to every interaction that involves a wake vortex
+//! (wake on wake, wake on the plate's control points and bound vortices,
+//! bound vortices on the wake); the bound-on-control-point influences of the
+//! lumped-vortex plate are singular, as the method intends.
+
+pub mod kernel;
+pub mod loads;
+pub mod plate;
+pub mod solve;
+pub mod wake;
+
+pub use kernel::{CoreModel, Sources, VortexKernel};
+pub use loads::Loads;
+pub use plate::{Plate, Pose};
+pub use solve::CirculationSolver;
+pub use wake::Wake;
+
+/// Parameters of the vortex-lattice discretisation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AeroParameters {
+    /// Number of bound elements `Nel` along the chord.
+    pub elements: usize,
+    /// Time step `dtau`, in units of `l / U`.
+    pub time_step: f64,
+    /// Vortex core applied to interactions with wake vortices.
+    pub core: VortexKernel,
+    /// Where the new vortex is shed: this fraction of the trailing edge's
+    /// last displacement relative to the fluid, behind the edge.
+    pub shed_fraction: f64,
+}
+
+/// The solution for one trial pose.
+#[derive(Debug, Clone, Default)]
+struct Trial {
+    pose: Pose,
+    gamma: Vec<f64>,
+    shed_x: f64,
+    shed_y: f64,
+    shed_gamma: f64,
+    loads: Loads,
+}
+
+/// The flow about the plate: bound vortices, free wake, and the solver.
+#[derive(Debug, Clone)]
+pub struct Aerodynamics {
+    params: AeroParameters,
+    plate: Plate,
+    solver: CirculationSolver,
+    wake: Wake,
+    /// Bound circulations at the last accepted step.
+    gamma: Vec<f64>,
+    /// Trailing edge at the last accepted step.
+    trailing_edge: (f64, f64),
+    /// Pose at the last accepted step.
+    pose: Pose,
+    trial: Trial,
+    evaluated: bool,
+    // Scratch buffers, reused every evaluation.
+    tx: Vec<f64>,
+    ty: Vec<f64>,
+    tu: Vec<f64>,
+    tv: Vec<f64>,
+    rhs: Vec<f64>,
+    column: Vec<f64>,
+    qt: Vec<f64>,
+    dp: Vec<f64>,
+    wu: Vec<f64>,
+    wv: Vec<f64>,
+    bx: Vec<f64>,
+    by: Vec<f64>,
+}
+
+impl Aerodynamics {
+    /// A plate at rest in a fluid at rest, about to start at `pose`, with
+    /// its elastic axis at `elastic_axis` semichords aft of mid-chord.
+    pub fn new(params: AeroParameters, elastic_axis: f64, pose: Pose) -> Self {
+        let n = params.elements;
+        let plate = Plate::new(n, elastic_axis);
+        let trailing_edge = plate.trailing_edge(&pose);
+        Self {
+            params,
+            solver: CirculationSolver::new(n),
+            plate,
+            wake: Wake::default(),
+            gamma: vec![0.0; n],
+            trailing_edge,
+            pose,
+            trial: Trial::default(),
+            evaluated: false,
+            tx: vec![0.0; 2 * n],
+            ty: vec![0.0; 2 * n],
+            tu: vec![0.0; 2 * n],
+            tv: vec![0.0; 2 * n],
+            rhs: vec![0.0; n],
+            column: vec![0.0; n],
+            qt: vec![0.0; n],
+            dp: vec![0.0; n],
+            wu: Vec::new(),
+            wv: Vec::new(),
+            bx: vec![0.0; n],
+            by: vec![0.0; n],
+        }
+    }
+
+    /// The discretisation parameters.
+    pub fn parameters(&self) -> &AeroParameters {
+        &self.params
+    }
+
+    /// The plate.
+    pub fn plate(&self) -> &Plate {
+        &self.plate
+    }
+
+    /// The wake as of the last accepted step.
+    pub fn wake(&self) -> &Wake {
+        &self.wake
+    }
+
+    /// Bound circulations of the last accepted step.
+    pub fn bound_circulation(&self) -> &[f64] {
+        &self.gamma
+    }
+
+    /// The last accepted pose.
+    pub fn pose(&self) -> &Pose {
+        &self.pose
+    }
+
+    /// Bound plus wake circulation (zero by Kelvin's theorem).
+    pub fn total_circulation(&self) -> f64 {
+        self.gamma.iter().sum::<f64>() + self.wake.total_circulation()
+    }
+
+    /// Solves the circulations for a trial `pose` one step after the last
+    /// accepted one, with the current wake, and returns the loads.
+    pub fn evaluate(&mut self, pose: &Pose) -> Loads {
+        let n = self.params.elements;
+        let dt = self.params.time_step;
+        let kernel = self.params.core;
+        let plate = &self.plate;
+        // Targets: control points (0..n) then bound vortices (n..2n).
+        for j in 0..n {
+            let (x, y) = plate.position(pose, plate.control_x[j]);
+            self.tx[j] = x;
+            self.ty[j] = y;
+            let (x, y) = plate.position(pose, plate.vortex_x[j]);
+            self.tx[n + j] = x;
+            self.ty[n + j] = y;
+        }
+        self.tu.fill(0.0);
+        self.tv.fill(0.0);
+        kernel.add_velocities(
+            &self.tx,
+            &self.ty,
+            self.wake.sources(),
+            &mut self.tu,
+            &mut self.tv,
+        );
+        // The new vortex, on the trailing edge's path relative to the fluid.
+        let (xe, ye) = plate.trailing_edge(pose);
+        let f = self.params.shed_fraction;
+        let shed_x = xe + f * (dt - (xe - self.trailing_edge.0));
+        let shed_y = ye + f * (0.0 - (ye - self.trailing_edge.1));
+        let (nx, ny) = Plate::normal(pose);
+        let (tx, ty) = Plate::tangent(pose);
+        for i in 0..n {
+            let (bx, by) = plate.velocity(pose, plate.control_x[i]);
+            let (u, v) = (1.0 + self.tu[i] - bx, self.tv[i] - by);
+            self.rhs[i] = -(u * nx + v * ny);
+            let (cu, cv) = kernel.unit_velocity(self.tx[i], self.ty[i], shed_x, shed_y);
+            self.column[i] = cu * nx + cv * ny;
+        }
+        let kelvin = -self.wake.total_circulation();
+        let mut gamma = std::mem::take(&mut self.trial.gamma);
+        gamma.resize(n, 0.0);
+        let shed_gamma = self
+            .solver
+            .solve(&self.rhs, &self.column, kelvin, &mut gamma);
+        for j in 0..n {
+            let (bx, by) = plate.velocity(pose, plate.vortex_x[j]);
+            let (cu, cv) = kernel.unit_velocity(self.tx[n + j], self.ty[n + j], shed_x, shed_y);
+            let u = 1.0 + self.tu[n + j] + shed_gamma * cu - bx;
+            let v = self.tv[n + j] + shed_gamma * cv - by;
+            self.qt[j] = u * tx + v * ty;
+        }
+        loads::pressure_jumps(&self.qt, &gamma, &self.gamma, dt, &mut self.dp);
+        let loads =
+            loads::coefficients(&self.dp, &plate.vortex_x, plate.elastic_axis_x, pose.theta);
+        self.trial = Trial {
+            pose: *pose,
+            gamma,
+            shed_x,
+            shed_y,
+            shed_gamma,
+            loads,
+        };
+        self.evaluated = true;
+        loads
+    }
+
+    /// Accepts the last evaluated pose: sheds its trailing-edge vortex into
+    /// the wake and convects the wake over one step.
+    ///
+    /// # Panics
+    /// If no pose was evaluated since the last commit.
+    pub fn commit(&mut self) {
+        assert!(self.evaluated, "commit() without evaluate()");
+        self.evaluated = false;
+        let n = self.params.elements;
+        let dt = self.params.time_step;
+        let kernel = self.params.core;
+        let trial = &self.trial;
+        self.wake.push(trial.shed_x, trial.shed_y, trial.shed_gamma);
+        let m = self.wake.len();
+        self.wu.clear();
+        self.wu.resize(m, 1.0);
+        self.wv.clear();
+        self.wv.resize(m, 0.0);
+        for j in 0..n {
+            let (x, y) = self.plate.position(&trial.pose, self.plate.vortex_x[j]);
+            self.bx[j] = x;
+            self.by[j] = y;
+        }
+        let bound = Sources {
+            x: &self.bx,
+            y: &self.by,
+            gamma: &trial.gamma,
+        };
+        kernel.add_velocities(
+            &self.wake.x,
+            &self.wake.y,
+            bound,
+            &mut self.wu,
+            &mut self.wv,
+        );
+        kernel.add_velocities(
+            &self.wake.x,
+            &self.wake.y,
+            self.wake.sources(),
+            &mut self.wu,
+            &mut self.wv,
+        );
+        for k in 0..m {
+            self.wake.x[k] += self.wu[k] * dt;
+            self.wake.y[k] += self.wv[k] * dt;
+        }
+        self.gamma.copy_from_slice(&trial.gamma);
+        self.trailing_edge = self.plate.trailing_edge(&trial.pose);
+        self.pose = trial.pose;
+    }
+
+    /// The loads of the last evaluation.
+    pub fn last_loads(&self) -> Loads {
+        self.trial.loads
+    }
+}

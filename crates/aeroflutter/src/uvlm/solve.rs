@@ -1,0 +1,145 @@
+//! The circulation system: no penetration at the control points plus
+//! Kelvin's theorem.
+//!
+//! Unknowns: the `Nel` bound circulations `G` and the newly shed vortex
+//! `Gw`. Equations, with `A` the bound-on-control-point influence matrix
+//! (constant in the body frame: `A_ij = -1 / (2 pi (x_i - x_j))` for control
+//! point `x_i` and bound vortex `x_j` on the plate line) and `b` the new
+//! vortex's influence column (changes with every trial pose):
+//!
+//! ```text
+//!   A G + b Gw = r          (no penetration)
+//!   1.G +   Gw = K          (Kelvin: K = -sum of the older wake)
+//! ```
+//!
+//! `A` is inverted once; each solve is then two dot products and one
+//! matrix-vector product, `O(Nel^2)`, by block elimination:
+//! `Gw = (K - w.r) / (1 - w.b)` with `w = 1^T A^{-1}`, then `G = A^{-1}(r - b Gw)`.
+
+use std::f64::consts::PI;
+
+/// Pre-factorised bound-vortex system of a plate of `Nel` elements.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CirculationSolver {
+    n: usize,
+    /// `A^{-1}`, row-major.
+    inverse: Vec<f64>,
+    /// `w = 1^T A^{-1}`.
+    column_sums: Vec<f64>,
+}
+
+impl CirculationSolver {
+    /// Builds and inverts the influence matrix of `elements` lumped-vortex
+    /// elements of unit length (bound vortex at `j + 1/4`, control point at
+    /// `j + 3/4`).
+    pub fn new(elements: usize) -> Self {
+        let n = elements;
+        let mut a = vec![0.0; n * n];
+        for i in 0..n {
+            for j in 0..n {
+                let d = (i as f64 + 0.75) - (j as f64 + 0.25);
+                a[i * n + j] = -1.0 / (2.0 * PI * d);
+            }
+        }
+        let inverse = invert(n, a);
+        let column_sums = (0..n)
+            .map(|j| (0..n).map(|i| inverse[i * n + j]).sum())
+            .collect();
+        Self {
+            n,
+            inverse,
+            column_sums,
+        }
+    }
+
+    /// The influence matrix entry `A_ij` (for tests and diagnostics).
+    pub fn influence(i: usize, j: usize) -> f64 {
+        -1.0 / (2.0 * PI * ((i as f64 + 0.75) - (j as f64 + 0.25)))
+    }
+
+    /// Solves for the bound circulations (written into `gamma`) and returns
+    /// the new wake vortex's circulation. `rhs` is the normal velocity to
+    /// cancel at each control point, `column` the new vortex's unit normal
+    /// influence there, `kelvin` the total the two must sum to.
+    pub fn solve(&self, rhs: &[f64], column: &[f64], kelvin: f64, gamma: &mut [f64]) -> f64 {
+        let n = self.n;
+        let wr: f64 = self.column_sums.iter().zip(rhs).map(|(w, r)| w * r).sum();
+        let wb: f64 = self
+            .column_sums
+            .iter()
+            .zip(column)
+            .map(|(w, b)| w * b)
+            .sum();
+        let shed = (kelvin - wr) / (1.0 - wb);
+        for (i, g) in gamma.iter_mut().enumerate().take(n) {
+            let row = &self.inverse[i * n..(i + 1) * n];
+            *g = row
+                .iter()
+                .zip(rhs.iter().zip(column))
+                .map(|(a, (r, b))| a * (r - b * shed))
+                .sum();
+        }
+        shed
+    }
+}
+
+/// Gauss-Jordan inversion with partial pivoting of a dense `n x n` matrix.
+/// The lumped-vortex matrix is well conditioned (diagonally dominant in
+/// structure), so this is accurate to round-off for the sizes used here.
+fn invert(n: usize, mut a: Vec<f64>) -> Vec<f64> {
+    let mut inv = vec![0.0; n * n];
+    for i in 0..n {
+        inv[i * n + i] = 1.0;
+    }
+    for col in 0..n {
+        let pivot = (col..n)
+            .max_by(|&p, &q| a[p * n + col].abs().total_cmp(&a[q * n + col].abs()))
+            .unwrap_or(col);
+        if pivot != col {
+            for k in 0..n {
+                a.swap(col * n + k, pivot * n + k);
+                inv.swap(col * n + k, pivot * n + k);
+            }
+        }
+        let p = a[col * n + col];
+        for k in 0..n {
+            a[col * n + k] /= p;
+            inv[col * n + k] /= p;
+        }
+        for row in 0..n {
+            if row != col {
+                let f = a[row * n + col];
+                if f != 0.0 {
+                    for k in 0..n {
+                        a[row * n + k] -= f * a[col * n + k];
+                        inv[row * n + k] -= f * inv[col * n + k];
+                    }
+                }
+            }
+        }
+    }
+    inv
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn solution_satisfies_both_equations() {
+        let n = 13;
+        let s = CirculationSolver::new(n);
+        let rhs: Vec<f64> = (0..n).map(|i| 0.1 + 0.01 * i as f64).collect();
+        let col: Vec<f64> = (0..n).map(|i| 0.02 / (1.0 + (n - i) as f64)).collect();
+        let mut g = vec![0.0; n];
+        let shed = s.solve(&rhs, &col, 0.3, &mut g);
+        for i in 0..n {
+            let lhs: f64 = (0..n)
+                .map(|j| CirculationSolver::influence(i, j) * g[j])
+                .sum::<f64>()
+                + col[i] * shed;
+            assert!((lhs - rhs[i]).abs() < 1e-13, "row {i}: {lhs} vs {}", rhs[i]);
+        }
+        assert!((g.iter().sum::<f64>() + shed - 0.3).abs() < 1e-13);
+    }
+}

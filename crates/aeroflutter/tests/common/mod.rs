@@ -1,0 +1,71 @@
+//! Helpers shared by the validation tests.
+#![allow(dead_code, clippy::needless_range_loop)]
+
+use aeroflutter::{Case, History, Motion, Simulation};
+
+/// Runs a case to its end and returns the history (initial row included).
+pub fn run(case: Case) -> History {
+    let steps = case.steps;
+    let mut sim = Simulation::new(case).expect("valid case");
+    let mut h = History::default();
+    h.push(sim.current());
+    for _ in 0..steps {
+        let r = sim.step().expect("run completes");
+        h.push(&r);
+    }
+    h
+}
+
+/// A prescribed-motion case of `elements` elements at preset angle `deg`.
+pub fn prescribed(motion: Motion, elements: usize, deg: f64, steps: usize) -> Case {
+    let mut c = Case::table1();
+    c.motion = motion;
+    c.aero.elements = elements;
+    c.preset_angle = deg.to_radians();
+    c.steps = steps;
+    c
+}
+
+/// Least-squares fit of `c0 + c1 t + a sin(w t) + b cos(w t)`; returns `(a, b)`.
+pub fn fit_harmonic(t: &[f64], y: &[f64], w: f64) -> (f64, f64) {
+    let basis = |ti: f64| [1.0, ti, (w * ti).sin(), (w * ti).cos()];
+    let mut m = [[0.0f64; 4]; 4];
+    let mut r = [0.0f64; 4];
+    for (&ti, &yi) in t.iter().zip(y) {
+        let b = basis(ti);
+        for i in 0..4 {
+            r[i] += b[i] * yi;
+            for j in 0..4 {
+                m[i][j] += b[i] * b[j];
+            }
+        }
+    }
+    // Gaussian elimination (the 4x4 normal equations are well posed here).
+    for c in 0..4 {
+        let p = (c..4)
+            .max_by(|&a, &b| m[a][c].abs().total_cmp(&m[b][c].abs()))
+            .unwrap();
+        m.swap(c, p);
+        r.swap(c, p);
+        for row in 0..4 {
+            if row != c {
+                let f = m[row][c] / m[c][c];
+                for k in 0..4 {
+                    m[row][k] -= f * m[c][k];
+                }
+                r[row] -= f * r[c];
+            }
+        }
+    }
+    (r[2] / m[2][2], r[3] / m[3][3])
+}
+
+/// Half peak-to-peak of `x[range]` about its mean.
+pub fn amplitude(x: &[f64]) -> f64 {
+    let (lo, hi) = x
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+            (a.min(v), b.max(v))
+        });
+    0.5 * (hi - lo)
+}
