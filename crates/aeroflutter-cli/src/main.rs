@@ -1,1 +1,44 @@
-fn main() {}
+//! `aeroflutter`: the command line of the aeroflutter solver.
+
+mod commands;
+mod config;
+mod output;
+mod plot;
+
+use clap::{Parser, Subcommand};
+use commands::CommandError;
+use std::process::ExitCode;
+
+/// Aeroelasticity of rigid pitch-plunge airfoils in a free-wake unsteady
+/// vortex-lattice flow. Without a case file every subcommand runs the
+/// paper's Table 1 case.
+#[derive(Debug, Parser)]
+#[command(name = "aeroflutter", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Time-domain simulation of one case: history, wake, summary, figures.
+    Simulate(commands::simulate::Args),
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match &cli.command {
+        Command::Simulate(args) => commands::simulate::run(args),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(CommandError::Input(e)) => {
+            eprint!("error: {e}");
+            ExitCode::from(2)
+        }
+        Err(CommandError::Runtime(e)) => {
+            eprintln!("error: {e:#}");
+            ExitCode::from(1)
+        }
+    }
+}

@@ -130,6 +130,13 @@ impl Simulation {
         &self.aero
     }
 
+    /// Replaces the wake (a restart from a saved wake, or a benchmark with
+    /// a wake of chosen size). Kelvin's theorem then holds only if the new
+    /// wake's circulation is minus the bound circulation.
+    pub fn replace_wake(&mut self, wake: Wake) {
+        self.aero.replace_wake(wake);
+    }
+
     /// Steps whose corrector did not meet its tolerance so far.
     pub fn unconverged_steps(&self) -> usize {
         self.unconverged_steps
@@ -217,7 +224,7 @@ impl Simulation {
                 value: r.alpha,
                 reason: format!(
                     "|alpha| exceeds run.max_pitch_deg = {} degrees",
-                    self.case.max_pitch.to_degrees()
+                    (self.case.max_pitch.to_degrees() * 1e9).round() / 1e9
                 ),
             });
         }

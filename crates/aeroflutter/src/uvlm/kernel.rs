@@ -11,11 +11,12 @@
 //!   core, equal to 1/r to machine precision beyond `6 delta`;
 //! - [`CoreModel::Singular`]: `w = 1 / r^2` (coincident points contribute 0).
 //!
-//! The sums are evaluated with a vectorisation-friendly loop (eight
-//! independent lanes, fixed summation order), compiled twice: once for the
-//! baseline target and once with AVX2/AVX-512 enabled, chosen at run time.
-//! Both paths perform the same IEEE operations in the same order, so results
-//! are bit-identical whichever runs. For the Lamb-Oseen core the vectorised
+//! The sums are evaluated in eight independent lanes with a fixed
+//! summation order: with AVX-512 or AVX intrinsics where the processor has
+//! them (detected at run time, so the default build is fast), or with a
+//! portable scalar version of the same lanes elsewhere. Every path performs
+//! the same IEEE operations in the same order (no fused multiply-add), so
+//! results are bit-identical whichever runs. For the Lamb-Oseen core the vectorised
 //! pass skips pairs closer than the cut-off and a scalar pass adds them.
 
 use rayon::prelude::*;
@@ -167,66 +168,228 @@ fn far_sum(x: f64, y: f64, s: Sources<'_>, d2: f64, cut2: f64) -> (f64, f64, f64
     {
         if std::arch::is_x86_feature_detected!("avx512f") {
             // SAFETY: the CPU supports AVX-512F, checked just above.
-            return unsafe { far_sum_avx512(x, y, s, d2, cut2) };
+            return unsafe { simd::far_sum_avx512(x, y, s, d2, cut2) };
         }
-        if std::arch::is_x86_feature_detected!("avx2") {
-            // SAFETY: the CPU supports AVX2, checked just above.
-            return unsafe { far_sum_avx2(x, y, s, d2, cut2) };
+        if std::arch::is_x86_feature_detected!("avx") {
+            // SAFETY: the CPU supports AVX, checked just above.
+            return unsafe { simd::far_sum_avx(x, y, s, d2, cut2) };
         }
     }
-    far_sum_lanes(x, y, s, d2, cut2)
+    far_sum_portable(x, y, s, d2, cut2)
 }
 
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx512f")]
-unsafe fn far_sum_avx512(x: f64, y: f64, s: Sources<'_>, d2: f64, cut2: f64) -> (f64, f64, f64) {
-    far_sum_lanes(x, y, s, d2, cut2)
-}
+/// Lane accumulators of the vectorised pass.
+type Lanes = [f64; LANES];
 
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-unsafe fn far_sum_avx2(x: f64, y: f64, s: Sources<'_>, d2: f64, cut2: f64) -> (f64, f64, f64) {
-    far_sum_lanes(x, y, s, d2, cut2)
-}
-
-/// Portable body of the vectorised pass, inlined into each dispatch target.
+/// One pair of the vectorised pass, added into lane accumulators. Every
+/// path (portable, AVX, AVX-512) performs exactly these IEEE operations in
+/// this order, so all give the same bits.
 #[inline(always)]
-fn far_sum_lanes(x: f64, y: f64, s: Sources<'_>, d2: f64, cut2: f64) -> (f64, f64, f64) {
-    let n = s.x.len().min(s.y.len()).min(s.gamma.len());
-    let (xs, ys, gs) = (&s.x[..n], &s.y[..n], &s.gamma[..n]);
-    let mut au = [0.0f64; LANES];
-    let mut av = [0.0f64; LANES];
-    let mut an = [0.0f64; LANES];
+#[allow(clippy::too_many_arguments)]
+fn pair(
+    x: f64,
+    y: f64,
+    sx: f64,
+    sy: f64,
+    g: f64,
+    d2: f64,
+    cut2: f64,
+    acc: (&mut f64, &mut f64, &mut f64),
+) {
+    let dx = x - sx;
+    let dy = y - sy;
+    let r2 = dx * dx + dy * dy;
+    // Computed unconditionally (a coincident pair gives inf or NaN,
+    // discarded by the select) as the vector paths do.
+    let q = g / (r2 + d2);
+    let far = r2 > cut2;
+    let w = if far { q } else { 0.0 };
+    *acc.2 += if !far & (r2 > 0.0) { 1.0 } else { 0.0 };
+    *acc.0 += dy * w;
+    *acc.1 -= dx * w;
+}
+
+/// Adds the sources from `from` on (the remainder after full vectors) to
+/// the lanes and sums the lanes in a fixed order.
+#[inline(always)]
+fn finish(
+    x: f64,
+    y: f64,
+    s: Sources<'_>,
+    from: usize,
+    d2: f64,
+    cut2: f64,
+    mut acc: (Lanes, Lanes, Lanes),
+) -> (f64, f64, f64) {
+    let n = s.x.len();
+    for k in from..n {
+        let lane = (k - from) % LANES;
+        pair(
+            x,
+            y,
+            s.x[k],
+            s.y[k],
+            s.gamma[k],
+            d2,
+            cut2,
+            (&mut acc.0[lane], &mut acc.1[lane], &mut acc.2[lane]),
+        );
+    }
+    let total = |a: Lanes| ((a[0] + a[4]) + (a[1] + a[5])) + ((a[2] + a[6]) + (a[3] + a[7]));
+    (total(acc.0), total(acc.1), total(acc.2))
+}
+
+/// Length of the sources, checked consistent.
+fn source_len(s: &Sources<'_>) -> usize {
+    assert!(
+        s.x.len() == s.y.len() && s.x.len() == s.gamma.len(),
+        "sources of unequal lengths"
+    );
+    s.x.len()
+}
+
+/// Portable version of the vectorised pass (eight scalar lanes).
+fn far_sum_portable(x: f64, y: f64, s: Sources<'_>, d2: f64, cut2: f64) -> (f64, f64, f64) {
+    let n = source_len(&s);
     let body = n - n % LANES;
-    for ((cx, cy), cg) in xs[..body]
-        .chunks_exact(LANES)
-        .zip(ys[..body].chunks_exact(LANES))
-        .zip(gs[..body].chunks_exact(LANES))
-    {
+    let mut acc = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
+    for base in (0..body).step_by(LANES) {
         for k in 0..LANES {
-            let dx = x - cx[k];
-            let dy = y - cy[k];
-            let r2 = dx * dx + dy * dy;
-            let far = r2 > cut2;
-            let w = if far { cg[k] / (r2 + d2) } else { 0.0 };
-            an[k] += if !far && r2 > 0.0 { 1.0 } else { 0.0 };
-            au[k] += dy * w;
-            av[k] -= dx * w;
+            let i = base + k;
+            pair(
+                x,
+                y,
+                s.x[i],
+                s.y[i],
+                s.gamma[i],
+                d2,
+                cut2,
+                (&mut acc.0[k], &mut acc.1[k], &mut acc.2[k]),
+            );
         }
     }
-    for k in body..n {
-        let lane = k - body;
-        let dx = x - xs[k];
-        let dy = y - ys[k];
-        let r2 = dx * dx + dy * dy;
-        let far = r2 > cut2;
-        let w = if far { gs[k] / (r2 + d2) } else { 0.0 };
-        an[lane] += if !far && r2 > 0.0 { 1.0 } else { 0.0 };
-        au[lane] += dy * w;
-        av[lane] -= dx * w;
+    finish(x, y, s, body, d2, cut2, acc)
+}
+
+#[cfg(target_arch = "x86_64")]
+mod simd {
+    //! Explicit AVX and AVX-512 versions of the vectorised pass.
+    use super::{LANES, Lanes, Sources, finish, source_len};
+    use std::arch::x86_64::*;
+
+    /// AVX-512F: one register holds the eight lanes.
+    #[target_feature(enable = "avx512f")]
+    pub(super) unsafe fn far_sum_avx512(
+        x: f64,
+        y: f64,
+        s: Sources<'_>,
+        d2: f64,
+        cut2: f64,
+    ) -> (f64, f64, f64) {
+        let n = source_len(&s);
+        let body = n - n % LANES;
+        let (vx, vy) = (_mm512_set1_pd(x), _mm512_set1_pd(y));
+        let (vd2, vcut) = (_mm512_set1_pd(d2), _mm512_set1_pd(cut2));
+        let zero = _mm512_setzero_pd();
+        let one = _mm512_set1_pd(1.0);
+        let (mut au, mut av, mut an) = (zero, zero, zero);
+        let mut i = 0;
+        while i < body {
+            // SAFETY: i + 8 <= body <= n for all three source arrays.
+            let (sx, sy, sg) = unsafe {
+                (
+                    _mm512_loadu_pd(s.x.as_ptr().add(i)),
+                    _mm512_loadu_pd(s.y.as_ptr().add(i)),
+                    _mm512_loadu_pd(s.gamma.as_ptr().add(i)),
+                )
+            };
+            let dx = _mm512_sub_pd(vx, sx);
+            let dy = _mm512_sub_pd(vy, sy);
+            let r2 = _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy));
+            let q = _mm512_div_pd(sg, _mm512_add_pd(r2, vd2));
+            let far = _mm512_cmp_pd_mask::<_CMP_GT_OQ>(r2, vcut);
+            let positive = _mm512_cmp_pd_mask::<_CMP_GT_OQ>(r2, zero);
+            let w = _mm512_maskz_mov_pd(far, q);
+            an = _mm512_mask_add_pd(an, !far & positive, an, one);
+            au = _mm512_add_pd(au, _mm512_mul_pd(dy, w));
+            av = _mm512_sub_pd(av, _mm512_mul_pd(dx, w));
+            i += LANES;
+        }
+        let mut acc: (Lanes, Lanes, Lanes) = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
+        // SAFETY: each destination holds eight f64.
+        unsafe {
+            _mm512_storeu_pd(acc.0.as_mut_ptr(), au);
+            _mm512_storeu_pd(acc.1.as_mut_ptr(), av);
+            _mm512_storeu_pd(acc.2.as_mut_ptr(), an);
+        }
+        finish(x, y, s, body, d2, cut2, acc)
     }
-    let total = |a: [f64; LANES]| ((a[0] + a[4]) + (a[1] + a[5])) + ((a[2] + a[6]) + (a[3] + a[7]));
-    (total(au), total(av), total(an))
+
+    /// AVX: two registers of four lanes each.
+    #[target_feature(enable = "avx")]
+    pub(super) unsafe fn far_sum_avx(
+        x: f64,
+        y: f64,
+        s: Sources<'_>,
+        d2: f64,
+        cut2: f64,
+    ) -> (f64, f64, f64) {
+        let n = source_len(&s);
+        let body = n - n % LANES;
+        let (vx, vy) = (_mm256_set1_pd(x), _mm256_set1_pd(y));
+        let (vd2, vcut) = (_mm256_set1_pd(d2), _mm256_set1_pd(cut2));
+        let zero = _mm256_setzero_pd();
+        let one = _mm256_set1_pd(1.0);
+        let mut au = [zero; 2];
+        let mut av = [zero; 2];
+        let mut an = [zero; 2];
+        let mut i = 0;
+        while i < body {
+            for h in 0..2 {
+                let j = i + 4 * h;
+                // SAFETY: j + 4 <= body <= n for all three source arrays.
+                let (sx, sy, sg) = unsafe {
+                    (
+                        _mm256_loadu_pd(s.x.as_ptr().add(j)),
+                        _mm256_loadu_pd(s.y.as_ptr().add(j)),
+                        _mm256_loadu_pd(s.gamma.as_ptr().add(j)),
+                    )
+                };
+                let dx = _mm256_sub_pd(vx, sx);
+                let dy = _mm256_sub_pd(vy, sy);
+                let r2 = _mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy));
+                let q = _mm256_div_pd(sg, _mm256_add_pd(r2, vd2));
+                let far = _mm256_cmp_pd::<_CMP_GT_OQ>(r2, vcut);
+                let positive = _mm256_cmp_pd::<_CMP_GT_OQ>(r2, zero);
+                let w = _mm256_and_pd(far, q);
+                an[h] = _mm256_add_pd(an[h], _mm256_and_pd(_mm256_andnot_pd(far, positive), one));
+                au[h] = _mm256_add_pd(au[h], _mm256_mul_pd(dy, w));
+                av[h] = _mm256_sub_pd(av[h], _mm256_mul_pd(dx, w));
+            }
+            i += LANES;
+        }
+        let mut acc: (Lanes, Lanes, Lanes) = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
+        for h in 0..2 {
+            // SAFETY: each destination half holds four f64.
+            unsafe {
+                _mm256_storeu_pd(acc.0.as_mut_ptr().add(4 * h), au[h]);
+                _mm256_storeu_pd(acc.1.as_mut_ptr().add(4 * h), av[h]);
+                _mm256_storeu_pd(acc.2.as_mut_ptr().add(4 * h), an[h]);
+            }
+        }
+        finish(x, y, s, body, d2, cut2, acc)
+    }
+}
+
+#[cfg(test)]
+pub(crate) fn far_sum_reference(
+    x: f64,
+    y: f64,
+    s: Sources<'_>,
+    d2: f64,
+    cut2: f64,
+) -> (f64, f64, f64) {
+    far_sum_portable(x, y, s, d2, cut2)
 }
 
 /// The plain scalar loop, one pair at a time: the reference for tests and
@@ -287,6 +450,31 @@ mod tests {
                 let scale = us.abs().max(vs.abs());
                 assert!((u - us).abs() <= 1e-12 * scale, "{model:?} u {u} {us}");
                 assert!((v - vs).abs() <= 1e-12 * scale, "{model:?} v {v} {vs}");
+            }
+        }
+    }
+
+    #[test]
+    fn dispatched_simd_path_is_bit_identical_to_the_portable_lanes() {
+        for n in [0, 1, 7, 8, 9, 63, 1000] {
+            let (x, y, g) = cloud(n, 11);
+            let s = Sources {
+                x: &x,
+                y: &y,
+                gamma: &g,
+            };
+            for (d2, cut2) in [(0.0, 0.0), (0.0025, 0.0), (0.0, 0.09)] {
+                for (tx, ty) in [
+                    (0.3, 0.1),
+                    (5.0, 0.2),
+                    (x.first().copied().unwrap_or(0.0), 0.0),
+                ] {
+                    let a = far_sum(tx, ty, s, d2, cut2);
+                    let b = far_sum_reference(tx, ty, s, d2, cut2);
+                    assert_eq!(a.0.to_bits(), b.0.to_bits());
+                    assert_eq!(a.1.to_bits(), b.1.to_bits());
+                    assert_eq!(a.2.to_bits(), b.2.to_bits());
+                }
             }
         }
     }

@@ -127,6 +127,11 @@ impl Aerodynamics {
         &self.wake
     }
 
+    /// Replaces the wake (see [`crate::Simulation::replace_wake`]).
+    pub fn replace_wake(&mut self, wake: Wake) {
+        self.wake = wake;
+    }
+
     /// Bound circulations of the last accepted step.
     pub fn bound_circulation(&self) -> &[f64] {
         &self.gamma

@@ -1,0 +1,539 @@
+//! Case files: TOML with `--set section.key=value` overrides, checked key
+//! by key (unknown keys, wrong types) and then range-validated by the
+//! numerics, every problem reported at once.
+
+use aeroflutter::hamming::CorrectorOptions;
+use aeroflutter::structure::State;
+use aeroflutter::uvlm::{AeroParameters, CoreModel, VortexKernel};
+use aeroflutter::{Case, Motion, Section};
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+
+/// A case file as written by the user: nondimensional units of the paper,
+/// angles in degrees. Every key has a default (the paper's Table 1 case).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct CaseFile {
+    pub section: SectionKeys,
+    pub flow: FlowKeys,
+    pub aero: AeroKeys,
+    pub initial: InitialKeys,
+    pub run: RunKeys,
+    pub motion: MotionKeys,
+    pub output: OutputKeys,
+}
+
+/// `[section]`: the structural groups.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct SectionKeys {
+    pub mass_ratio: f64,
+    pub frequency_ratio: f64,
+    pub radius_of_gyration: f64,
+    pub elastic_axis: f64,
+    pub cg_offset: f64,
+}
+
+/// `[flow]`: the flight condition.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct FlowKeys {
+    pub reduced_velocity: f64,
+    pub preset_angle_deg: f64,
+}
+
+/// `[aero]`: the vortex-lattice discretisation.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct AeroKeys {
+    pub elements: i64,
+    pub time_step: f64,
+    pub core_model: String,
+    pub core_radius: f64,
+    pub shed_fraction: f64,
+}
+
+/// `[initial]`: the initial state of the free response.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct InitialKeys {
+    pub plunge: f64,
+    pub pitch_deg: f64,
+    pub plunge_rate: f64,
+    pub pitch_rate: f64,
+}
+
+/// `[run]`: length of the run and integrator settings.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct RunKeys {
+    pub steps: i64,
+    pub corrector_tolerance: f64,
+    pub max_corrector_iterations: i64,
+    pub max_pitch_deg: f64,
+}
+
+/// `[motion]`: what drives the plate.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct MotionKeys {
+    pub kind: String,
+    pub pitch_amplitude_deg: f64,
+    pub plunge_amplitude: f64,
+    pub reduced_frequency: f64,
+}
+
+/// `[output]`: what is written besides the defaults.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct OutputKeys {
+    pub wake_every: i64,
+}
+
+impl Default for CaseFile {
+    fn default() -> Self {
+        let c = Case::table1();
+        Self {
+            section: SectionKeys {
+                mass_ratio: c.section.mass_ratio,
+                frequency_ratio: c.section.frequency_ratio,
+                radius_of_gyration: c.section.radius_of_gyration,
+                elastic_axis: c.section.elastic_axis,
+                cg_offset: c.section.cg_offset,
+            },
+            flow: FlowKeys {
+                reduced_velocity: c.reduced_velocity,
+                preset_angle_deg: c.preset_angle.to_degrees(),
+            },
+            aero: AeroKeys {
+                elements: c.aero.elements as i64,
+                time_step: c.aero.time_step,
+                core_model: core_name(c.aero.core.model).into(),
+                core_radius: c.aero.core.radius,
+                shed_fraction: c.aero.shed_fraction,
+            },
+            initial: InitialKeys {
+                plunge: c.initial.h,
+                pitch_deg: round_deg(c.initial.alpha),
+                plunge_rate: c.initial.h_dot,
+                pitch_rate: round_deg(c.initial.alpha_dot),
+            },
+            run: RunKeys {
+                steps: c.steps as i64,
+                corrector_tolerance: c.corrector.tolerance,
+                max_corrector_iterations: c.corrector.max_iterations as i64,
+                max_pitch_deg: round_deg(c.max_pitch),
+            },
+            motion: MotionKeys {
+                kind: "free".into(),
+                pitch_amplitude_deg: 1.0,
+                plunge_amplitude: 1.0,
+                reduced_frequency: 0.2,
+            },
+            output: OutputKeys { wake_every: 0 },
+        }
+    }
+}
+
+macro_rules! impl_default_from_case_file {
+    ($($t:ident => $field:ident),*) => {
+        $(impl Default for $t {
+            fn default() -> Self {
+                CaseFile::default().$field
+            }
+        })*
+    };
+}
+impl_default_from_case_file!(
+    SectionKeys => section, FlowKeys => flow, AeroKeys => aero, InitialKeys => initial,
+    RunKeys => run, MotionKeys => motion, OutputKeys => output
+);
+
+fn round_deg(rad: f64) -> f64 {
+    (rad.to_degrees() * 1e12).round() / 1e12
+}
+
+const CORE_MODELS: [(&str, CoreModel); 3] = [
+    ("lamb_oseen", CoreModel::LambOseen),
+    ("algebraic", CoreModel::Algebraic),
+    ("singular", CoreModel::Singular),
+];
+
+const MOTION_KINDS: [&str; 4] = ["free", "fixed", "harmonic_pitch", "harmonic_plunge"];
+
+fn core_name(model: CoreModel) -> &'static str {
+    CORE_MODELS
+        .iter()
+        .find(|(_, m)| *m == model)
+        .map(|(n, _)| *n)
+        .unwrap_or("lamb_oseen")
+}
+
+/// A resolved case: the file's keys with defaults filled in, and the
+/// numerics' typed case built from them.
+#[derive(Debug, Clone)]
+pub struct Resolved {
+    /// Every key, defaults filled in (echoed as `case.resolved.toml`).
+    pub file: CaseFile,
+    /// The case in the numerics' units.
+    pub case: Case,
+}
+
+/// Bad input: every problem found, one per line, each naming its key.
+#[derive(Debug, Clone, PartialEq)]
+pub struct InputError(pub Vec<String>);
+
+impl std::fmt::Display for InputError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        writeln!(f, "invalid input:")?;
+        for p in &self.0 {
+            writeln!(f, "  - {p}")?;
+        }
+        Ok(())
+    }
+}
+
+impl std::error::Error for InputError {}
+
+impl From<String> for InputError {
+    fn from(s: String) -> Self {
+        InputError(vec![s])
+    }
+}
+
+/// Reads an optional case file, applies `--set` overrides and validates.
+pub fn load(path: Option<&Path>, sets: &[String]) -> Result<Resolved, InputError> {
+    let mut table = match path {
+        None => toml::Table::new(),
+        Some(p) => {
+            let text = std::fs::read_to_string(p)
+                .map_err(|e| format!("cannot read case file {}: {e}", p.display()))?;
+            text.parse::<toml::Table>()
+                .map_err(|e| format!("case file {} is not valid TOML: {e}", p.display()))?
+        }
+    };
+    let mut problems = Vec::new();
+    for s in sets {
+        if let Err(e) = apply_override(&mut table, s) {
+            problems.push(e);
+        }
+    }
+    // Keys that fail the schema check are reported and dropped, so that
+    // the range checks of the rest are reported in the same message.
+    for (section, key) in check_schema(&table, &mut problems) {
+        match key {
+            None => {
+                table.remove(&section);
+            }
+            Some(k) => {
+                if let Some(t) = table.get_mut(&section).and_then(|v| v.as_table_mut()) {
+                    t.remove(&k);
+                }
+            }
+        }
+    }
+    let file = CaseFile::deserialize(toml::Value::Table(table));
+    let file = match file {
+        Ok(f) => f,
+        Err(e) => {
+            problems.push(format!("case file: {e}"));
+            return Err(InputError(problems));
+        }
+    };
+    match to_case(&file) {
+        Ok(case) if problems.is_empty() => Ok(Resolved { file, case }),
+        Ok(_) => Err(InputError(problems)),
+        Err(InputError(more)) => {
+            problems.extend(more);
+            Err(InputError(problems))
+        }
+    }
+}
+
+/// `section.key=value`: the value is read as a TOML value (`2.1`, `true`,
+/// `"fixed"`), or else taken as a bare string (`fixed`).
+fn apply_override(table: &mut toml::Table, spec: &str) -> Result<(), String> {
+    let (key, raw) = spec
+        .split_once('=')
+        .ok_or_else(|| format!("--set {spec}: expected section.key=value"))?;
+    let key = key.trim();
+    let raw = raw.trim();
+    let (section, name) = key
+        .split_once('.')
+        .filter(|(s, n)| !s.is_empty() && !n.is_empty() && !n.contains('.'))
+        .ok_or_else(|| {
+            format!("--set {spec}: the key must be section.key, e.g. flow.reduced_velocity")
+        })?;
+    let value = format!("v = {raw}")
+        .parse::<toml::Table>()
+        .ok()
+        .and_then(|mut t| t.remove("v"))
+        .unwrap_or_else(|| toml::Value::String(raw.to_string()));
+    let entry = table
+        .entry(section.to_string())
+        .or_insert_with(|| toml::Value::Table(toml::Table::new()));
+    match entry {
+        toml::Value::Table(t) => {
+            t.insert(name.to_string(), value);
+            Ok(())
+        }
+        _ => Err(format!("--set {spec}: `{section}` is not a section")),
+    }
+}
+
+/// Unknown sections and keys (with the nearest valid key) and wrong value
+/// types, checked against the defaults. Returns the offending
+/// `(section, key)` paths (`key = None` for a whole section).
+fn check_schema(table: &toml::Table, problems: &mut Vec<String>) -> Vec<(String, Option<String>)> {
+    let mut bad = Vec::new();
+    let defaults = toml::Table::try_from(CaseFile::default()).expect("defaults serialise");
+    let all_keys: Vec<String> = defaults
+        .iter()
+        .flat_map(|(s, v)| {
+            v.as_table()
+                .into_iter()
+                .flat_map(move |t| t.keys().map(move |k| format!("{s}.{k}")))
+        })
+        .collect();
+    for (section, value) in table {
+        let Some(known) = defaults.get(section).and_then(|v| v.as_table()) else {
+            problems.push(format!(
+                "unknown section `[{section}]`; the sections are {}",
+                defaults
+                    .keys()
+                    .map(|k| format!("[{k}]"))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ));
+            bad.push((section.clone(), None));
+            continue;
+        };
+        let Some(keys) = value.as_table() else {
+            problems.push(format!(
+                "`{section}` must be a section ([{section}]) of keys"
+            ));
+            bad.push((section.clone(), None));
+            continue;
+        };
+        for (key, v) in keys {
+            let path = format!("{section}.{key}");
+            match known.get(key) {
+                None => {
+                    problems.push(format!(
+                        "unknown key `{path}`; did you mean `{}`?",
+                        nearest(&path, &all_keys)
+                    ));
+                    bad.push((section.clone(), Some(key.clone())));
+                }
+                Some(default) => {
+                    if let Some(expected) = type_mismatch(default, v) {
+                        problems.push(format!("{path} = {v}: expected {expected}"));
+                        bad.push((section.clone(), Some(key.clone())));
+                    }
+                }
+            }
+        }
+    }
+    bad
+}
+
+fn type_mismatch(default: &toml::Value, v: &toml::Value) -> Option<&'static str> {
+    use toml::Value as V;
+    match (default, v) {
+        (V::Float(_), V::Float(_) | V::Integer(_)) => None,
+        (V::Float(_), _) => Some("a number"),
+        (V::Integer(_), V::Integer(_)) => None,
+        (V::Integer(_), _) => Some("an integer"),
+        (V::String(_), V::String(_)) => None,
+        (V::String(_), _) => Some("a string"),
+        (V::Boolean(_), V::Boolean(_)) => None,
+        (V::Boolean(_), _) => Some("true or false"),
+        _ => None,
+    }
+}
+
+/// The candidate closest to `key` in edit distance.
+fn nearest<'a>(key: &str, candidates: &'a [String]) -> &'a str {
+    candidates
+        .iter()
+        .min_by_key(|c| {
+            // Compare the key name alone too, for a key under the wrong section.
+            let name = key.rsplit('.').next().unwrap_or(key);
+            let cname = c.rsplit('.').next().unwrap_or(c);
+            levenshtein(key, c).min(levenshtein(name, cname) + 1)
+        })
+        .map(|s| s.as_str())
+        .unwrap_or("")
+}
+
+fn levenshtein(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut prev = row[0];
+        row[0] = i + 1;
+        for (j, cb) in b.iter().enumerate() {
+            let cur = row[j + 1];
+            row[j + 1] = (prev + usize::from(ca != *cb)).min(row[j] + 1).min(cur + 1);
+            prev = cur;
+        }
+    }
+    row[b.len()]
+}
+
+/// Converts the file's keys to the numerics' case and validates it.
+pub fn to_case(f: &CaseFile) -> Result<Case, InputError> {
+    let mut problems = Vec::new();
+    let count = |key: &str, v: i64, problems: &mut Vec<String>| -> usize {
+        if v < 0 {
+            problems.push(format!("{key} = {v}: must be a positive integer"));
+            0
+        } else {
+            v as usize
+        }
+    };
+    let elements = count("aero.elements", f.aero.elements, &mut problems);
+    let steps = count("run.steps", f.run.steps, &mut problems);
+    let max_iterations = count(
+        "run.max_corrector_iterations",
+        f.run.max_corrector_iterations,
+        &mut problems,
+    );
+    count("output.wake_every", f.output.wake_every, &mut problems);
+    let model = match CORE_MODELS.iter().find(|(n, _)| *n == f.aero.core_model) {
+        Some((_, m)) => *m,
+        None => {
+            problems.push(format!(
+                "aero.core_model = \"{}\": must be one of {}",
+                f.aero.core_model,
+                CORE_MODELS.map(|(n, _)| format!("\"{n}\"")).join(", ")
+            ));
+            CoreModel::LambOseen
+        }
+    };
+    let m = &f.motion;
+    let motion = match m.kind.as_str() {
+        "free" => Motion::Free,
+        "fixed" => Motion::Fixed,
+        "harmonic_pitch" => Motion::HarmonicPitch {
+            amplitude: m.pitch_amplitude_deg.to_radians(),
+            reduced_frequency: m.reduced_frequency,
+        },
+        "harmonic_plunge" => Motion::HarmonicPlunge {
+            amplitude: m.plunge_amplitude,
+            reduced_frequency: m.reduced_frequency,
+        },
+        other => {
+            problems.push(format!(
+                "motion.kind = \"{other}\": must be one of {}",
+                MOTION_KINDS.map(|k| format!("\"{k}\"")).join(", ")
+            ));
+            Motion::Free
+        }
+    };
+    let case = Case {
+        section: Section {
+            mass_ratio: f.section.mass_ratio,
+            frequency_ratio: f.section.frequency_ratio,
+            radius_of_gyration: f.section.radius_of_gyration,
+            elastic_axis: f.section.elastic_axis,
+            cg_offset: f.section.cg_offset,
+        },
+        reduced_velocity: f.flow.reduced_velocity,
+        preset_angle: f.flow.preset_angle_deg.to_radians(),
+        aero: AeroParameters {
+            elements,
+            time_step: f.aero.time_step,
+            core: VortexKernel {
+                model,
+                radius: f.aero.core_radius,
+            },
+            shed_fraction: f.aero.shed_fraction,
+        },
+        initial: State {
+            h: f.initial.plunge,
+            alpha: f.initial.pitch_deg.to_radians(),
+            h_dot: f.initial.plunge_rate,
+            alpha_dot: f.initial.pitch_rate.to_radians(),
+        },
+        motion,
+        steps,
+        corrector: CorrectorOptions {
+            tolerance: f.run.corrector_tolerance,
+            max_iterations,
+        },
+        max_pitch: f.run.max_pitch_deg.to_radians(),
+    };
+    if let Err(e) = case.validate() {
+        // Keys already reported as negative counts are not repeated.
+        for p in e.0 {
+            if !problems.iter().any(|q| q.starts_with(p.key)) {
+                problems.push(p.to_string());
+            }
+        }
+    }
+    if problems.is_empty() {
+        Ok(case)
+    } else {
+        Err(InputError(problems))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_table1_and_round_trip() {
+        let r = load(None, &[]).unwrap();
+        assert_eq!(r.case, Case::table1());
+        let text = toml::to_string(&r.file).unwrap();
+        let back: CaseFile = toml::from_str(&text).unwrap();
+        assert_eq!(back, r.file);
+    }
+
+    #[test]
+    fn overrides_and_errors_name_their_keys() {
+        let r = load(
+            None,
+            &[
+                "flow.reduced_velocity=2.1".into(),
+                "motion.kind=fixed".into(),
+            ],
+        )
+        .unwrap();
+        assert_eq!(r.case.reduced_velocity, 2.1);
+        assert_eq!(r.case.motion, Motion::Fixed);
+        let e = load(
+            None,
+            &[
+                "section.mass_ratoi=3".into(),
+                "aero.elements=abc".into(),
+                "section.radius_of_gyration=0.1".into(),
+            ],
+        )
+        .unwrap_err();
+        let text = e.to_string();
+        assert!(text.contains("did you mean `section.mass_ratio`"), "{text}");
+        assert!(text.contains("aero.elements"), "{text}");
+        // Range problems are reported beside schema problems.
+        assert!(text.contains("section.radius_of_gyration"), "{text}");
+        let e = load(
+            None,
+            &[
+                "section.radius_of_gyration=0.1".into(),
+                "aero.elements=0".into(),
+            ],
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(
+            e.contains("section.radius_of_gyration") && e.contains("singular"),
+            "{e}"
+        );
+        assert!(
+            e.contains("aero.elements = 0: must be an integer from 2"),
+            "{e}"
+        );
+    }
+}

@@ -1,0 +1,164 @@
+//! Writers for files that Python and MATLAB open directly (csv, npz, json,
+//! toml). Every file is written under a temporary name in its directory
+//! and renamed into place, so a final name never holds a partial file.
+
+use anyhow::{Context, Result};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+/// Writes `bytes` to `path` atomically (temporary file, flush, rename).
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
+    let dir = path.parent().unwrap_or_else(|| Path::new("."));
+    let name = path
+        .file_name()
+        .and_then(|n| n.to_str())
+        .context("output path has no file name")?;
+    let tmp: PathBuf = dir.join(format!(".{name}.{}.tmp", std::process::id()));
+    let result = (|| -> Result<()> {
+        let mut f = std::fs::File::create(&tmp)?;
+        f.write_all(bytes)?;
+        f.sync_all()?;
+        std::fs::rename(&tmp, path)?;
+        Ok(())
+    })();
+    if result.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+    }
+    result.with_context(|| format!("cannot write {}", path.display()))
+}
+
+/// One named column of a table.
+pub enum Column<'a> {
+    /// Floating-point values.
+    Float(&'a [f64]),
+    /// Integer values.
+    Int(Vec<i64>),
+}
+
+impl Column<'_> {
+    fn len(&self) -> usize {
+        match self {
+            Column::Float(v) => v.len(),
+            Column::Int(v) => v.len(),
+        }
+    }
+}
+
+/// A CSV table with a header row; floats in shortest round-trip form.
+pub fn csv(columns: &[(&str, Column<'_>)]) -> Vec<u8> {
+    let mut out = String::new();
+    let names: Vec<&str> = columns.iter().map(|(n, _)| *n).collect();
+    out.push_str(&names.join(","));
+    out.push('\n');
+    let rows = columns.iter().map(|(_, c)| c.len()).min().unwrap_or(0);
+    for i in 0..rows {
+        for (k, (_, c)) in columns.iter().enumerate() {
+            if k > 0 {
+                out.push(',');
+            }
+            match c {
+                Column::Float(v) => out.push_str(&format!("{:?}", v[i])),
+                Column::Int(v) => out.push_str(&v[i].to_string()),
+            }
+        }
+        out.push('\n');
+    }
+    out.into_bytes()
+}
+
+/// A NumPy `.npy` array of little-endian f64 (`<f8`) or i64 (`<i8`) values
+/// with the given shape (C order).
+fn npy(shape: &[usize], data: NpyData<'_>) -> Vec<u8> {
+    let (descr, bytes): (&str, Vec<u8>) = match data {
+        NpyData::F64(v) => ("<f8", v.iter().flat_map(|x| x.to_le_bytes()).collect()),
+        NpyData::I64(v) => ("<i8", v.iter().flat_map(|x| x.to_le_bytes()).collect()),
+    };
+    let shape_text = match shape {
+        [n] => format!("({n},)"),
+        _ => format!(
+            "({})",
+            shape
+                .iter()
+                .map(|s| s.to_string())
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
+    };
+    let mut header =
+        format!("{{'descr': '{descr}', 'fortran_order': False, 'shape': {shape_text}, }}");
+    // Magic (6) + version (2) + header length (2) + header, padded to 64 bytes.
+    let unpadded = 10 + header.len() + 1;
+    header.push_str(&" ".repeat((64 - unpadded % 64) % 64));
+    header.push('\n');
+    let mut out = Vec::with_capacity(10 + header.len() + bytes.len());
+    out.extend_from_slice(b"\x93NUMPY\x01\x00");
+    out.extend_from_slice(&(header.len() as u16).to_le_bytes());
+    out.extend_from_slice(header.as_bytes());
+    out.extend_from_slice(&bytes);
+    out
+}
+
+/// Data of one npz member.
+pub enum NpyData<'a> {
+    /// f64 values.
+    F64(&'a [f64]),
+    /// i64 values.
+    I64(&'a [i64]),
+}
+
+/// A NumPy `.npz` archive (uncompressed zip of `.npy` members), as
+/// `numpy.load` and MATLAB's npy readers open it.
+pub fn npz(members: &[(&str, Vec<usize>, NpyData<'_>)]) -> Result<Vec<u8>> {
+    let mut buf = std::io::Cursor::new(Vec::new());
+    {
+        let mut zip = zip::ZipWriter::new(&mut buf);
+        let opts = zip::write::SimpleFileOptions::default()
+            .compression_method(zip::CompressionMethod::Stored)
+            .large_file(false);
+        for (name, shape, data) in members {
+            let data = match data {
+                NpyData::F64(v) => NpyData::F64(v),
+                NpyData::I64(v) => NpyData::I64(v),
+            };
+            zip.start_file(format!("{name}.npy"), opts)?;
+            zip.write_all(&npy(shape, data))?;
+        }
+        zip.finish()?;
+    }
+    Ok(buf.into_inner())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn npy_header_is_aligned_and_parsable() {
+        let a = npy(&[3], NpyData::F64(&[1.0, 2.0, 3.5]));
+        assert_eq!(&a[..6], b"\x93NUMPY");
+        let hlen = u16::from_le_bytes([a[8], a[9]]) as usize;
+        assert_eq!((10 + hlen) % 64, 0);
+        let header = std::str::from_utf8(&a[10..10 + hlen]).unwrap();
+        assert!(header.contains("'shape': (3,)") && header.ends_with('\n'));
+        assert_eq!(a.len(), 10 + hlen + 24);
+        assert_eq!(
+            f64::from_le_bytes(a[10 + hlen + 16..].try_into().unwrap()),
+            3.5
+        );
+    }
+
+    #[test]
+    fn csv_round_trips_floats() {
+        let x = [0.1, 1e-17, -3.0];
+        let text = String::from_utf8(csv(&[
+            ("step", Column::Int(vec![0, 1, 2])),
+            ("x", Column::Float(&x)),
+        ]))
+        .unwrap();
+        let lines: Vec<&str> = text.lines().collect();
+        assert_eq!(lines[0], "step,x");
+        assert_eq!(lines[2], "1,1e-17");
+        let back: f64 = lines[1].split(',').nth(1).unwrap().parse().unwrap();
+        assert_eq!(back, 0.1);
+    }
+}

@@ -1,0 +1,211 @@
+//! Figures (PNG) drawn with plotters and the bundled DejaVu Sans font, so
+//! no system font library is needed. Each figure is drawn to a temporary
+//! file and renamed into place.
+
+use anyhow::{Context, Result, anyhow};
+use plotters::prelude::*;
+use std::path::Path;
+use std::sync::Once;
+
+static FONT: &[u8] = include_bytes!("../assets/DejaVuSans.ttf");
+static REGISTER: Once = Once::new();
+
+fn register_font() {
+    REGISTER.call_once(|| {
+        // The font is bundled and valid; a failure would only lose labels.
+        let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, FONT);
+    });
+}
+
+/// Draws with `draw` into a PNG at `path`, atomically.
+fn render(
+    path: &Path,
+    size: (u32, u32),
+    draw: impl FnOnce(DrawingArea<BitMapBackend<'_>, plotters::coord::Shift>) -> Result<()>,
+) -> Result<()> {
+    register_font();
+    let dir = path.parent().unwrap_or_else(|| Path::new("."));
+    let stem = path
+        .file_stem()
+        .and_then(|s| s.to_str())
+        .unwrap_or("figure");
+    let tmp = dir.join(format!(".{stem}.{}.tmp.png", std::process::id()));
+    let result = (|| -> Result<()> {
+        {
+            let root = BitMapBackend::new(&tmp, size).into_drawing_area();
+            root.fill(&WHITE).map_err(|e| anyhow!("{e}"))?;
+            draw(root.clone())?;
+            root.present().map_err(|e| anyhow!("{e}"))?;
+        }
+        std::fs::rename(&tmp, path)?;
+        Ok(())
+    })();
+    if result.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+    }
+    result.with_context(|| format!("cannot draw {}", path.display()))
+}
+
+fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
+    let (lo, hi) = values
+        .filter(|v| v.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+            (a.min(v), b.max(v))
+        });
+    if !lo.is_finite() {
+        return (-1.0, 1.0);
+    }
+    let pad = if hi > lo {
+        0.05 * (hi - lo)
+    } else {
+        lo.abs().max(1e-12) * 0.1
+    };
+    (lo - pad, hi + pad)
+}
+
+/// A stack of time series sharing the abscissa: `(label, values)` panels.
+pub fn time_series(
+    path: &Path,
+    title: &str,
+    time: &[f64],
+    x_label: &str,
+    panels: &[(&str, &[f64])],
+) -> Result<()> {
+    let height = 220 * panels.len() as u32 + 60;
+    render(path, (1100, height), |root| {
+        let (top, body) = root.split_vertically(50);
+        top.titled(title, ("sans-serif", 24))
+            .map_err(|e| anyhow!("{e}"))?;
+        let (t0, t1) = (
+            time.first().copied().unwrap_or(0.0),
+            time.last().copied().unwrap_or(1.0),
+        );
+        let t1 = if t1 > t0 { t1 } else { t0 + 1.0 };
+        for (area, (label, values)) in body.split_evenly((panels.len(), 1)).iter().zip(panels) {
+            // The impulsive start puts a one-step spike into the loads; the
+            // axis range ignores the first 1 % of the run so that the
+            // response stays readable (the spike is clipped, not hidden in
+            // the data files).
+            let skip = (values.len() / 100).min(values.len().saturating_sub(1));
+            let (lo, hi) = range(values[skip..].iter().copied());
+            let mut chart = ChartBuilder::on(area)
+                .margin(8)
+                .x_label_area_size(40)
+                .y_label_area_size(90)
+                .build_cartesian_2d(t0..t1, lo..hi)
+                .map_err(|e| anyhow!("{e}"))?;
+            chart
+                .configure_mesh()
+                .x_desc(x_label)
+                .y_desc(*label)
+                .light_line_style(RGBColor(238, 238, 238))
+                .label_style(("sans-serif", 14))
+                .axis_desc_style(("sans-serif", 16))
+                .draw()
+                .map_err(|e| anyhow!("{e}"))?;
+            chart
+                .draw_series(LineSeries::new(
+                    time.iter().copied().zip(values.iter().copied()),
+                    BLUE.stroke_width(1),
+                ))
+                .map_err(|e| anyhow!("{e}"))?;
+        }
+        Ok(())
+    })
+}
+
+/// Point vortices coloured by the sign of their circulation (red positive,
+/// blue negative), with the plate drawn in black; coordinates in chords.
+pub struct WakeFigure<'a> {
+    /// Vortex abscissae, chords.
+    pub x: &'a [f64],
+    /// Vortex ordinates, chords.
+    pub y: &'a [f64],
+    /// Circulations.
+    pub gamma: &'a [f64],
+    /// Plate leading and trailing edge, chords.
+    pub plate: [(f64, f64); 2],
+    /// Title.
+    pub title: String,
+}
+
+/// The whole wake (top) and the near wake, the first `near` chords behind
+/// the leading edge (bottom).
+pub fn wake(path: &Path, fig: &WakeFigure<'_>, near: f64) -> Result<()> {
+    render(path, (1200, 900), |root| {
+        let (top, body) = root.split_vertically(50);
+        top.titled(&fig.title, ("sans-serif", 24))
+            .map_err(|e| anyhow!("{e}"))?;
+        let (full, zoom) = body.split_vertically(420);
+        let x_all = fig
+            .x
+            .iter()
+            .copied()
+            .chain([fig.plate[0].0, fig.plate[1].0]);
+        let y_all = fig
+            .y
+            .iter()
+            .copied()
+            .chain([fig.plate[0].1, fig.plate[1].1]);
+        let xr = range(x_all);
+        let yr = range(y_all);
+        let near_idx: Vec<usize> = (0..fig.x.len()).filter(|&i| fig.x[i] <= near).collect();
+        let yr_near = range(
+            near_idx
+                .iter()
+                .map(|&i| fig.y[i])
+                .chain([fig.plate[0].1, fig.plate[1].1]),
+        );
+        let xr_near = (fig.plate[0].0.min(fig.plate[1].0) - 0.2, near);
+        for (area, (xr, yr), label) in [
+            (&full, (xr, yr), "whole wake"),
+            (&zoom, (xr_near, yr_near), "near wake"),
+        ] {
+            let mut chart = ChartBuilder::on(area)
+                .margin(10)
+                .caption(label, ("sans-serif", 16))
+                .x_label_area_size(40)
+                .y_label_area_size(80)
+                .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)
+                .map_err(|e| anyhow!("{e}"))?;
+            chart
+                .configure_mesh()
+                .x_desc("x / c (downstream)")
+                .y_desc("y / c")
+                .light_line_style(RGBColor(238, 238, 238))
+                .label_style(("sans-serif", 14))
+                .axis_desc_style(("sans-serif", 16))
+                .draw()
+                .map_err(|e| anyhow!("{e}"))?;
+            let inside = |i: &usize| fig.x[*i] >= xr.0 && fig.x[*i] <= xr.1;
+            for (positive, colour, name) in [
+                (true, RED, "clockwise (+) circulation"),
+                (false, BLUE, "counter-clockwise (-)"),
+            ] {
+                chart
+                    .draw_series(
+                        (0..fig.x.len())
+                            .filter(inside)
+                            .filter(|&i| (fig.gamma[i] > 0.0) == positive)
+                            .map(|i| Circle::new((fig.x[i], fig.y[i]), 2, colour.filled())),
+                    )
+                    .map_err(|e| anyhow!("{e}"))?
+                    .label(name)
+                    .legend(move |(x, y)| Circle::new((x, y), 4, colour.filled()));
+            }
+            chart
+                .draw_series(LineSeries::new(fig.plate, BLACK.stroke_width(3)))
+                .map_err(|e| anyhow!("{e}"))?
+                .label("plate")
+                .legend(|(x, y)| PathElement::new([(x - 8, y), (x + 8, y)], BLACK.stroke_width(3)));
+            chart
+                .configure_series_labels()
+                .background_style(WHITE.mix(0.8))
+                .border_style(BLACK)
+                .label_font(("sans-serif", 14))
+                .draw()
+                .map_err(|e| anyhow!("{e}"))?;
+        }
+        Ok(())
+    })
+}

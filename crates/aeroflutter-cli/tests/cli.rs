@@ -1,0 +1,206 @@
+//! The `aeroflutter` binary as a user meets it: outputs, bad input,
+//! divergence.
+
+use assert_cmd::Command;
+use std::path::Path;
+
+fn aeroflutter() -> Command {
+    Command::cargo_bin("aeroflutter").expect("binary built")
+}
+
+fn stderr_of(out: &std::process::Output) -> String {
+    String::from_utf8_lossy(&out.stderr).into_owned()
+}
+
+#[test]
+fn simulate_writes_every_output() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("run");
+    aeroflutter()
+        .args([
+            "simulate",
+            "--quiet",
+            "--set",
+            "run.steps=120",
+            "--set",
+            "output.wake_every=40",
+            "--out",
+        ])
+        .arg(&out)
+        .assert()
+        .success();
+    for f in [
+        "history.csv",
+        "history.npz",
+        "wake.csv",
+        "wake.npz",
+        "summary.json",
+        "case.resolved.toml",
+        "history.png",
+        "wake.png",
+    ] {
+        let p = out.join(f);
+        assert!(
+            p.metadata().map(|m| m.len() > 0).unwrap_or(false),
+            "{f} missing or empty"
+        );
+    }
+    let csv = std::fs::read_to_string(out.join("history.csv")).unwrap();
+    let mut lines = csv.lines();
+    assert!(
+        lines
+            .next()
+            .unwrap()
+            .starts_with("step,time,h,alpha,h_dot,alpha_dot,cn,cm,cl,iterations")
+    );
+    assert_eq!(lines.count(), 121);
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(summary["status"], "completed");
+    for k in ["h", "alpha", "cl", "cm"] {
+        assert!(
+            summary["mean"][k].is_number() && summary["amplitude"][k].is_number(),
+            "{k}"
+        );
+    }
+    assert!(summary["max_corrector_iterations"].as_u64().unwrap() >= 1);
+    assert!(summary["steps_per_second"].as_f64().unwrap() > 0.0);
+    // The resolved case runs again as a case file and reproduces the run.
+    let out2 = dir.path().join("again");
+    aeroflutter()
+        .arg("simulate")
+        .arg(out.join("case.resolved.toml"))
+        .args(["--quiet", "--out"])
+        .arg(&out2)
+        .assert()
+        .success();
+    let a = std::fs::read_to_string(out.join("history.csv")).unwrap();
+    let b = std::fs::read_to_string(out2.join("history.csv")).unwrap();
+    assert_eq!(a, b, "same case, same bits");
+}
+
+fn assert_bad_input(args: &[&str], case_text: Option<&str>, expect: &[&str]) {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out");
+    let mut cmd = aeroflutter();
+    cmd.arg("simulate");
+    if let Some(text) = case_text {
+        let p = dir.path().join("case.toml");
+        std::fs::write(&p, text).unwrap();
+        cmd.arg(p);
+    }
+    let output = cmd.args(args).arg("--out").arg(&out).output().unwrap();
+    let err = stderr_of(&output);
+    assert_eq!(
+        output.status.code(),
+        Some(2),
+        "exit code for {args:?}: {err}"
+    );
+    for e in expect {
+        assert!(err.contains(e), "message for {args:?} lacks `{e}`: {err}");
+    }
+    assert!(!err.contains("panicked"), "{err}");
+    assert!(
+        !Path::new(&out).exists(),
+        "no output may be written on bad input"
+    );
+}
+
+#[test]
+fn bad_input_is_rejected_with_the_key_and_its_range() {
+    assert_bad_input(
+        &["--set", "section.mass_ratio=-1"],
+        None,
+        &["section.mass_ratio", "> 0"],
+    );
+    assert_bad_input(
+        &["--set", "aero.elements=0"],
+        None,
+        &["aero.elements", "from 2 to 2000"],
+    );
+    assert_bad_input(
+        &["--set", "section.radius_of_gyration=0.2"],
+        None,
+        &["section.radius_of_gyration", "cg_offset", "singular"],
+    );
+    assert_bad_input(
+        &[],
+        Some("[section]\nmass_ratoi = 3\n"),
+        &["section.mass_ratoi", "did you mean `section.mass_ratio`"],
+    );
+    assert_bad_input(
+        &["--set", "flow.reduced_velocity=fast"],
+        None,
+        &["flow.reduced_velocity", "expected a number"],
+    );
+    assert_bad_input(
+        &[],
+        Some("[flow\nreduced_velocity = 2\n"),
+        &["not valid TOML"],
+    );
+    assert_bad_input(
+        &["--set", "motion.kind=wobble"],
+        None,
+        &["motion.kind", "harmonic_pitch"],
+    );
+    // Several problems are reported together.
+    assert_bad_input(
+        &[
+            "--set",
+            "aero.time_step=0",
+            "--set",
+            "aero.shed_fraction=2",
+            "--set",
+            "flow.preset_angle_deg=95",
+        ],
+        None,
+        &[
+            "aero.time_step",
+            "aero.shed_fraction",
+            "flow.preset_angle_deg",
+        ],
+    );
+}
+
+#[test]
+fn a_diverging_run_stops_names_the_step_and_keeps_its_history() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out");
+    let output = aeroflutter()
+        .args([
+            "simulate",
+            "--quiet",
+            "--set",
+            "flow.reduced_velocity=3.0",
+            "--set",
+            "run.max_pitch_deg=3",
+            "--set",
+            "run.steps=3000",
+            "--set",
+            "aero.elements=8",
+            "--out",
+        ])
+        .arg(&out)
+        .output()
+        .unwrap();
+    let err = stderr_of(&output);
+    assert_eq!(output.status.code(), Some(1), "{err}");
+    assert!(
+        err.contains("diverged at step") && err.contains("alpha"),
+        "{err}"
+    );
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(summary["status"], "diverged");
+    let done = summary["steps_completed"].as_u64().unwrap();
+    assert!(done > 10 && done < 3000, "{done}");
+    let rows = std::fs::read_to_string(out.join("history.csv"))
+        .unwrap()
+        .lines()
+        .count();
+    assert_eq!(
+        rows as u64,
+        done + 2,
+        "header, initial row and every completed step"
+    );
+}
