@@ -2,6 +2,7 @@
 //! by key (unknown keys, wrong types) and then range-validated by the
 //! numerics, every problem reported at once.
 
+use aeroflutter::analysis::flutter::FlutterOptions;
 use aeroflutter::hamming::CorrectorOptions;
 use aeroflutter::structure::State;
 use aeroflutter::uvlm::{AeroParameters, CoreModel, VortexKernel};
@@ -21,6 +22,19 @@ pub struct CaseFile {
     pub run: RunKeys,
     pub motion: MotionKeys,
     pub output: OutputKeys,
+    pub flutter: FlutterKeys,
+}
+
+/// `[flutter]`: damping identification and the flutter search.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct FlutterKeys {
+    pub tolerance: f64,
+    pub cycles: f64,
+    pub skip_cycles: f64,
+    pub hold_semichords: f64,
+    pub speed_min: f64,
+    pub speed_max: f64,
 }
 
 /// `[section]`: the structural groups.
@@ -61,6 +75,8 @@ pub struct InitialKeys {
     pub pitch_deg: f64,
     pub plunge_rate: f64,
     pub pitch_rate: f64,
+    pub about_equilibrium: bool,
+    pub hold_steps: i64,
 }
 
 /// `[run]`: length of the run and integrator settings.
@@ -117,6 +133,8 @@ impl Default for CaseFile {
                 pitch_deg: round_deg(c.initial.alpha),
                 plunge_rate: c.initial.h_dot,
                 pitch_rate: round_deg(c.initial.alpha_dot),
+                about_equilibrium: c.about_equilibrium,
+                hold_steps: c.hold_steps as i64,
             },
             run: RunKeys {
                 steps: c.steps as i64,
@@ -131,6 +149,17 @@ impl Default for CaseFile {
                 reduced_frequency: 0.2,
             },
             output: OutputKeys { wake_every: 0 },
+            flutter: {
+                let f = FlutterOptions::default();
+                FlutterKeys {
+                    tolerance: f.tolerance,
+                    cycles: f.cycles,
+                    skip_cycles: f.skip_cycles,
+                    hold_semichords: f.hold_semichords,
+                    speed_min: 0.0,
+                    speed_max: 0.0,
+                }
+            },
         }
     }
 }
@@ -146,8 +175,61 @@ macro_rules! impl_default_from_case_file {
 }
 impl_default_from_case_file!(
     SectionKeys => section, FlowKeys => flow, AeroKeys => aero, InitialKeys => initial,
-    RunKeys => run, MotionKeys => motion, OutputKeys => output
+    RunKeys => run, MotionKeys => motion, OutputKeys => output, FlutterKeys => flutter
 );
+
+/// The flutter-search settings of `[flutter]`, validated.
+pub fn flutter_options(f: &CaseFile) -> Result<FlutterOptions, InputError> {
+    let k = &f.flutter;
+    let mut problems = Vec::new();
+    let mut positive = |key: &str, v: f64| {
+        if !(v.is_finite() && v > 0.0) {
+            problems.push(format!("{key} = {v}: must be a finite number > 0"));
+        }
+    };
+    positive("flutter.tolerance", k.tolerance);
+    positive("flutter.cycles", k.cycles);
+    if !(k.skip_cycles.is_finite() && k.skip_cycles >= 0.0) {
+        problems.push(format!(
+            "flutter.skip_cycles = {}: must be a finite number >= 0",
+            k.skip_cycles
+        ));
+    }
+    if !(k.hold_semichords.is_finite() && k.hold_semichords >= 0.0) {
+        problems.push(format!(
+            "flutter.hold_semichords = {}: must be a finite number >= 0",
+            k.hold_semichords
+        ));
+    }
+    if k.cycles.is_finite() && k.cycles < 3.0 {
+        problems.push(format!(
+            "flutter.cycles = {}: must be at least 3 for the identification",
+            k.cycles
+        ));
+    }
+    let bracket = match (k.speed_min, k.speed_max) {
+        (lo, hi) if lo == 0.0 && hi == 0.0 => None,
+        (lo, hi) if lo.is_finite() && hi.is_finite() && 0.0 < lo && lo < hi => Some((lo, hi)),
+        (lo, hi) => {
+            problems.push(format!(
+                "flutter.speed_min = {lo}, flutter.speed_max = {hi}: need 0 < speed_min < speed_max \
+                 (or both 0 for a bracket about the Theodorsen flutter speed)"
+            ));
+            None
+        }
+    };
+    if !problems.is_empty() {
+        return Err(InputError(problems));
+    }
+    Ok(FlutterOptions {
+        tolerance: k.tolerance,
+        cycles: k.cycles,
+        skip_cycles: k.skip_cycles,
+        hold_semichords: k.hold_semichords,
+        bracket,
+        ..FlutterOptions::default()
+    })
+}
 
 fn round_deg(rad: f64) -> f64 {
     (rad.to_degrees() * 1e12).round() / 1e12
@@ -400,6 +482,7 @@ pub fn to_case(f: &CaseFile) -> Result<Case, InputError> {
         &mut problems,
     );
     count("output.wake_every", f.output.wake_every, &mut problems);
+    let hold_steps = count("initial.hold_steps", f.initial.hold_steps, &mut problems);
     let model = match CORE_MODELS.iter().find(|(n, _)| *n == f.aero.core_model) {
         Some((_, m)) => *m,
         None => {
@@ -456,6 +539,8 @@ pub fn to_case(f: &CaseFile) -> Result<Case, InputError> {
             h_dot: f.initial.plunge_rate,
             alpha_dot: f.initial.pitch_rate.to_radians(),
         },
+        about_equilibrium: f.initial.about_equilibrium,
+        hold_steps,
         motion,
         steps,
         corrector: CorrectorOptions {

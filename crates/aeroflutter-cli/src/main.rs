@@ -23,12 +23,21 @@ struct Cli {
 enum Command {
     /// Time-domain simulation of one case: history, wake, summary, figures.
     Simulate(commands::simulate::Args),
+    /// Flutter speed against preset angle (UVLM, bisection on the damping).
+    Flutter(commands::flutter::Args),
+    /// Coupled damping and frequency against reduced velocity (UVLM).
+    Damping(commands::damping::Args),
+    /// Classical flutter of the section by Theodorsen's theory (V-g, p-k).
+    Theodorsen(commands::theodorsen::Args),
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match &cli.command {
         Command::Simulate(args) => commands::simulate::run(args),
+        Command::Flutter(args) => commands::flutter::run(args),
+        Command::Damping(args) => commands::damping::run(args),
+        Command::Theodorsen(args) => commands::theodorsen::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -209,3 +209,109 @@ pub fn wake(path: &Path, fig: &WakeFigure<'_>, near: f64) -> Result<()> {
         Ok(())
     })
 }
+
+/// One curve of a [`Panel`].
+pub struct Series {
+    /// Legend label.
+    pub label: String,
+    /// Points `(x, y)`; non-finite ones are skipped.
+    pub points: Vec<(f64, f64)>,
+    /// Dashed line without markers (references) instead of a line with markers.
+    pub dashed: bool,
+}
+
+/// A chart: axis labels and curves.
+pub struct Panel {
+    /// Abscissa label, with unit.
+    pub x_label: String,
+    /// Ordinate label, with unit.
+    pub y_label: String,
+    /// The curves.
+    pub series: Vec<Series>,
+}
+
+const PALETTE: [RGBColor; 8] = [
+    RGBColor(31, 119, 180),
+    RGBColor(255, 127, 14),
+    RGBColor(44, 160, 44),
+    RGBColor(214, 39, 40),
+    RGBColor(148, 103, 189),
+    RGBColor(140, 86, 75),
+    RGBColor(227, 119, 194),
+    RGBColor(23, 190, 207),
+];
+
+/// Panels stacked vertically, each with its curves and a legend.
+pub fn curves(path: &Path, title: &str, panels: &[Panel]) -> Result<()> {
+    let height = 380 * panels.len() as u32 + 60;
+    render(path, (1000, height), |root| {
+        let (top, body) = root.split_vertically(50);
+        top.titled(title, ("sans-serif", 22))
+            .map_err(|e| anyhow!("{e}"))?;
+        for (area, panel) in body.split_evenly((panels.len(), 1)).iter().zip(panels) {
+            let finite = |p: &&(f64, f64)| p.0.is_finite() && p.1.is_finite();
+            let xs = range(
+                panel
+                    .series
+                    .iter()
+                    .flat_map(|s| s.points.iter().filter(finite).map(|p| p.0)),
+            );
+            let ys = range(
+                panel
+                    .series
+                    .iter()
+                    .flat_map(|s| s.points.iter().filter(finite).map(|p| p.1)),
+            );
+            let mut chart = ChartBuilder::on(area)
+                .margin(12)
+                .x_label_area_size(45)
+                .y_label_area_size(90)
+                .build_cartesian_2d(xs.0..xs.1, ys.0..ys.1)
+                .map_err(|e| anyhow!("{e}"))?;
+            chart
+                .configure_mesh()
+                .x_desc(panel.x_label.as_str())
+                .y_desc(panel.y_label.as_str())
+                .light_line_style(RGBColor(238, 238, 238))
+                .label_style(("sans-serif", 14))
+                .axis_desc_style(("sans-serif", 16))
+                .draw()
+                .map_err(|e| anyhow!("{e}"))?;
+            for (i, s) in panel.series.iter().enumerate() {
+                let colour = if s.dashed {
+                    BLACK
+                } else {
+                    PALETTE[i % PALETTE.len()]
+                };
+                let pts: Vec<(f64, f64)> = s.points.iter().filter(finite).copied().collect();
+                if s.dashed {
+                    chart
+                        .draw_series(DashedLineSeries::new(pts, 8, 5, colour.stroke_width(2)))
+                        .map_err(|e| anyhow!("{e}"))?
+                        .label(s.label.as_str())
+                        .legend(move |(x, y)| {
+                            PathElement::new([(x - 10, y), (x + 10, y)], colour.stroke_width(2))
+                        });
+                } else {
+                    chart
+                        .draw_series(LineSeries::new(pts.clone(), colour.stroke_width(2)))
+                        .map_err(|e| anyhow!("{e}"))?
+                        .label(s.label.as_str())
+                        .legend(move |(x, y)| Circle::new((x, y), 4, colour.filled()));
+                    chart
+                        .draw_series(pts.into_iter().map(|p| Circle::new(p, 4, colour.filled())))
+                        .map_err(|e| anyhow!("{e}"))?;
+                }
+            }
+            chart
+                .configure_series_labels()
+                .background_style(WHITE.mix(0.85))
+                .border_style(BLACK)
+                .label_font(("sans-serif", 14))
+                .position(SeriesLabelPosition::UpperLeft)
+                .draw()
+                .map_err(|e| anyhow!("{e}"))?;
+        }
+        Ok(())
+    })
+}

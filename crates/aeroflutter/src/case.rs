@@ -19,8 +19,17 @@ pub struct Case {
     pub preset_angle: f64,
     /// Vortex-lattice discretisation.
     pub aero: AeroParameters,
-    /// Initial state (free motion only).
+    /// Initial state (free motion only). With `about_equilibrium`, `h` and
+    /// `alpha` are offsets from the static equilibrium.
     pub initial: State,
+    /// Take the initial displacements as offsets from the static
+    /// equilibrium at the preset angle (free motion only).
+    pub about_equilibrium: bool,
+    /// Hold the plate at its static position (the equilibrium with
+    /// `about_equilibrium`, else `h = alpha = 0`) for this many steps while
+    /// the starting vortex washes downstream, then release it with the
+    /// initial state (free motion only).
+    pub hold_steps: usize,
     /// What drives the plate.
     pub motion: Motion,
     /// Number of time steps.
@@ -53,6 +62,8 @@ impl Case {
                 alpha: 0.5f64.to_radians(),
                 ..State::default()
             },
+            about_equilibrium: false,
+            hold_steps: 0,
             motion: Motion::Free,
             steps: 3000,
             corrector: CorrectorOptions::default(),

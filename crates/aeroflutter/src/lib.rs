@@ -24,6 +24,7 @@
 //! (the driver), [`history`], [`theory`] (closed-form oracles: Theodorsen,
 //! Wagner).
 
+pub mod analysis;
 pub mod case;
 pub mod error;
 pub mod hamming;

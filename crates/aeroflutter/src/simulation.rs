@@ -8,8 +8,9 @@
 //! wake convected. The flow starts from rest at `tau = 0`, so the initial
 //! loads are zero and the first step carries the impulsive start.
 
+use crate::analysis::equilibrium::static_equilibrium;
 use crate::case::Case;
-use crate::error::{InvalidParameters, SimulationError};
+use crate::error::{InvalidParameter, InvalidParameters, SimulationError};
 use crate::hamming::{Hamming, OdeSystem};
 use crate::history::StepRecord;
 use crate::structure::{State, Structure};
@@ -21,9 +22,25 @@ pub struct Simulation {
     case: Case,
     aero: Aerodynamics,
     structure: Structure,
-    integrator: Option<Hamming<4>>,
+    driver: Driver,
     current: StepRecord,
     unconverged_steps: usize,
+    release_step: usize,
+}
+
+/// What moves the plate.
+#[derive(Debug, Clone)]
+enum Driver {
+    /// A prescribed motion.
+    Prescribed,
+    /// Held at `pose` until step `until`, then released with `release`.
+    Holding {
+        until: usize,
+        pose: Pose,
+        release: State,
+    },
+    /// The free response.
+    Free(Box<Hamming<4>>),
 }
 
 /// The aeroelastic right-hand side seen by the integrator.
@@ -76,19 +93,59 @@ impl Simulation {
             preset_angle: case.preset_angle,
             elements: case.aero.elements,
         };
-        let dt = case.aero.time_step;
-        let (pose, state, integrator) =
-            match case.motion.pose(0.0, case.aero.elements, case.preset_angle) {
-                Some(pose) => (pose, state_of(&pose, case.preset_angle), None),
-                None => {
-                    let s = case.initial;
+        let prescribed = case.motion.pose(0.0, case.aero.elements, case.preset_angle);
+        let (pose, state, driver) = match prescribed {
+            Some(pose) => (pose, state_of(&pose, case.preset_angle), Driver::Prescribed),
+            None => {
+                let (h0, a0) = if case.about_equilibrium {
+                    static_equilibrium(
+                        &case.section,
+                        case.reduced_velocity,
+                        case.preset_angle,
+                        case.aero.elements,
+                    )
+                    .ok_or_else(|| {
+                        InvalidParameters(vec![InvalidParameter {
+                            key: "initial.about_equilibrium",
+                            value: "true".into(),
+                            requirement: "the section has no static equilibrium at this speed \
+                                          and preset angle (static divergence)"
+                                .into(),
+                        }])
+                    })?
+                } else {
+                    (0.0, 0.0)
+                };
+                let release = State {
+                    h: h0 + case.initial.h,
+                    alpha: a0 + case.initial.alpha,
+                    ..case.initial
+                };
+                if case.hold_steps > 0 {
+                    let held = State {
+                        h: h0,
+                        alpha: a0,
+                        h_dot: 0.0,
+                        alpha_dot: 0.0,
+                    };
+                    let pose = pose_of(&held, case.preset_angle);
+                    let driver = Driver::Holding {
+                        until: case.hold_steps,
+                        pose,
+                        release,
+                    };
+                    (pose, held, driver)
+                } else {
                     // The fluid is at rest at tau = 0: no circulation, no loads.
-                    let (hdd, add) = structure.accelerations(&s, 0.0, 0.0);
-                    let f0 = [s.h_dot, s.alpha_dot, hdd, add];
-                    let h = Hamming::new(0.0, s.to_array(), f0, dt, case.corrector);
-                    (pose_of(&s, case.preset_angle), s, Some(h))
+                    let integrator = start_integrator(&structure, &case, 0.0, release, 0.0, 0.0);
+                    (
+                        pose_of(&release, case.preset_angle),
+                        release,
+                        Driver::Free(Box::new(integrator)),
+                    )
                 }
-            };
+            }
+        };
         let aero = Aerodynamics::new(case.aero, case.section.elastic_axis, pose);
         let current = StepRecord {
             step: 0,
@@ -104,7 +161,11 @@ impl Simulation {
             case,
             aero,
             structure,
-            integrator,
+            release_step: match driver {
+                Driver::Holding { until, .. } => until,
+                _ => 0,
+            },
+            driver,
             current,
             unconverged_steps: 0,
         })
@@ -148,8 +209,8 @@ impl Simulation {
         let dt = self.case.aero.time_step;
         let t = n as f64 * dt;
         let preset = self.case.preset_angle;
-        let (state, iterations, converged) = match &mut self.integrator {
-            None => {
+        let (state, iterations, converged) = match &mut self.driver {
+            Driver::Prescribed => {
                 let pose = self
                     .case
                     .motion
@@ -158,7 +219,12 @@ impl Simulation {
                 self.aero.evaluate(&pose);
                 (state_of(&pose, preset), 0, true)
             }
-            Some(integrator) => {
+            Driver::Holding { pose, .. } => {
+                let pose = *pose;
+                self.aero.evaluate(&pose);
+                (state_of(&pose, preset), 0, true)
+            }
+            Driver::Free(integrator) => {
                 let mut sys = Aeroelastic {
                     aero: &mut self.aero,
                     structure: &self.structure,
@@ -193,7 +259,21 @@ impl Simulation {
         };
         self.check(&record)?;
         self.current = record;
+        // Release after the last held step: the integrator starts from the
+        // release state with the loads of that step.
+        if let Driver::Holding { until, release, .. } = self.driver
+            && n >= until
+        {
+            let integrator =
+                start_integrator(&self.structure, &self.case, t, release, loads.cn, loads.cm);
+            self.driver = Driver::Free(Box::new(integrator));
+        }
         Ok(record)
+    }
+
+    /// The step after which the plate is released (0 without a hold).
+    pub fn release_step(&self) -> usize {
+        self.release_step
     }
 
     fn check(&self, r: &StepRecord) -> Result<(), SimulationError> {
@@ -230,6 +310,20 @@ impl Simulation {
         }
         Ok(())
     }
+}
+
+/// A Hamming integrator starting at `(t0, state)` with the loads `(cn, cm)`.
+fn start_integrator(
+    structure: &Structure,
+    case: &Case,
+    t0: f64,
+    s: State,
+    cn: f64,
+    cm: f64,
+) -> Hamming<4> {
+    let (hdd, add) = structure.accelerations(&s, cn, cm);
+    let f0 = [s.h_dot, s.alpha_dot, hdd, add];
+    Hamming::new(t0, s.to_array(), f0, case.aero.time_step, case.corrector)
 }
 
 fn state_of(pose: &Pose, preset_angle: f64) -> State {

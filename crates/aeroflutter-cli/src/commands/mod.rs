@@ -1,6 +1,10 @@
 //! One module per subcommand, and what they share.
 
+pub mod damping;
+pub mod flutter;
+pub mod lists;
 pub mod simulate;
+pub mod theodorsen;
 
 use crate::config::InputError;
 use std::path::PathBuf;
@@ -53,6 +57,23 @@ pub fn progress(len: u64, quiet: bool, what: &str) -> indicatif::ProgressBar {
     let bar = indicatif::ProgressBar::new(len);
     let style = indicatif::ProgressStyle::with_template(&format!(
         "{what} [{{bar:40}}] {{pos}}/{{len}} steps, {{per_sec}}, eta {{eta}}"
+    ))
+    .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar())
+    .progress_chars("=> ");
+    bar.set_style(style);
+    bar
+}
+
+/// A progress bar counting `unit` (runs, searches) with a message, hidden
+/// like [`progress`].
+pub fn progress_counter(len: u64, quiet: bool, what: &str, unit: &str) -> indicatif::ProgressBar {
+    use std::io::IsTerminal;
+    if quiet || !std::io::stderr().is_terminal() {
+        return indicatif::ProgressBar::hidden();
+    }
+    let bar = indicatif::ProgressBar::new(len);
+    let style = indicatif::ProgressStyle::with_template(&format!(
+        "{what} [{{bar:30}}] {{pos}}/~{{len}} {unit}, {{elapsed}} {{msg}}"
     ))
     .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar())
     .progress_chars("=> ");

@@ -3,6 +3,7 @@
 //! function `C(k)`, the loads of harmonic motion, and Wagner's function.
 
 pub mod bessel;
+pub mod flutter;
 pub mod theodorsen;
 pub mod wagner;
 

@@ -1,0 +1,256 @@
+//! `aeroflutter flutter`: the flutter speed against the preset angle (the
+//! paper's Fig. 5), with an optional convergence study in the elements.
+
+use super::{CommandError, CommonArgs, progress_counter};
+use crate::config;
+use crate::output::{self, Column};
+use crate::plot::{self, Panel, Series};
+use aeroflutter::analysis::flutter::{FlutterResult, flutter_search, richardson};
+use aeroflutter::theory::flutter::vg_flutter;
+use anyhow::Context;
+use rayon::prelude::*;
+use serde_json::json;
+
+/// Arguments of `flutter`.
+#[derive(Debug, Clone, clap::Args)]
+pub struct Args {
+    #[command(flatten)]
+    pub common: CommonArgs,
+    /// Preset angles in degrees, e.g. `0,2,4` (default: the case's).
+    #[arg(long = "preset-angles")]
+    pub preset_angles: Option<String>,
+    /// Repeat each search at 2x the elements (and 4x with `--levels 3`)
+    /// and report a Richardson-extrapolated flutter speed.
+    #[arg(long)]
+    pub convergence: bool,
+    /// Refinement levels of `--convergence`: 2 (N, 2N) or 3 (N, 2N, 4N).
+    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u8).range(2..=3))]
+    pub levels: u8,
+}
+
+fn point_json(r: &FlutterResult) -> serde_json::Value {
+    json!({
+        "preset_angle_deg": r.preset_angle.to_degrees(),
+        "flutter_speed": r.flutter_speed,
+        "flutter_frequency": r.flutter_frequency,
+        "bracket": [r.bracket.0, r.bracket.1],
+        "evaluations": r.points.len(),
+        "points": r.points.iter().map(|p| json!({
+            "reduced_velocity": p.reduced_velocity, "damping": p.damping, "frequency": p.frequency,
+            "log_decrement_damping": p.log_decrement_damping, "residual": p.residual,
+            "cycles": p.cycles, "steps": p.steps, "hold_steps": p.hold_steps,
+        })).collect::<Vec<_>>(),
+    })
+}
+
+/// Runs the searches (parallel across preset angles and levels) and writes
+/// `flutter.json`, `flutter.csv` and `flutter.png`.
+pub fn run(args: &Args) -> Result<(), CommandError> {
+    let resolved = config::load(args.common.case.as_deref(), &args.common.set)?;
+    let options = config::flutter_options(&resolved.file)?;
+    let angles = match &args.preset_angles {
+        Some(t) => {
+            super::lists::parse_list("--preset-angles", t).map_err(config::InputError::from)?
+        }
+        None => vec![resolved.file.flow.preset_angle_deg],
+    };
+    let levels: Vec<usize> = if args.convergence {
+        (0..args.levels as usize).collect()
+    } else {
+        vec![0]
+    };
+    let base = resolved.case.clone();
+    let mut jobs = Vec::new();
+    for &a in &angles {
+        for &l in &levels {
+            let mut c = base.clone();
+            c.preset_angle = a.to_radians();
+            c.aero.elements = base.aero.elements << l;
+            c.validate().map_err(|e| {
+                config::InputError(
+                    e.0.iter()
+                        .map(|p| format!("--preset-angles/--convergence: {p}"))
+                        .collect(),
+                )
+            })?;
+            jobs.push((a, l, c));
+        }
+    }
+    let out = &args.common.out;
+    std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
+    let bar = progress_counter(
+        (jobs.len() * 7) as u64,
+        args.common.quiet,
+        "flutter",
+        "damping runs",
+    );
+    let started = std::time::Instant::now();
+    let results: Vec<(f64, usize, Result<FlutterResult, String>)> = jobs
+        .par_iter()
+        .map(|(a, l, c)| {
+            let r = flutter_search(c, &options, &|p| {
+                bar.inc(1);
+                bar.set_message(format!(
+                    "preset {a} deg, V = {:.4}: zeta = {:+.5}",
+                    p.reduced_velocity, p.damping
+                ));
+            })
+            .map_err(|e| e.to_string());
+            (*a, *l, r)
+        })
+        .collect();
+    bar.finish_and_clear();
+    let wall = started.elapsed().as_secs_f64();
+    let classical = vg_flutter(&base.section);
+    let mut failures = Vec::new();
+    let mut base_results: Vec<&FlutterResult> = Vec::new();
+    let mut convergence = Vec::new();
+    for &a in &angles {
+        let found: Vec<(usize, &FlutterResult)> = results
+            .iter()
+            .filter(|(ra, _, _)| *ra == a)
+            .filter_map(|(_, l, r)| match r {
+                Ok(r) => Some((*l, r)),
+                Err(_) => None,
+            })
+            .collect();
+        for (ra, l, r) in &results {
+            if *ra == a
+                && let Err(e) = r
+            {
+                failures.push(format!(
+                    "preset {a} deg, {} elements: {e}",
+                    base.aero.elements << l
+                ));
+            }
+        }
+        if let Some((_, r)) = found.iter().find(|(l, _)| *l == 0) {
+            base_results.push(r);
+        }
+        if args.convergence && found.len() == levels.len() {
+            let speeds: Vec<f64> = found.iter().map(|(_, r)| r.flutter_speed).collect();
+            let (extrapolated, error, order) = richardson(&speeds).expect("two or three levels");
+            convergence.push(json!({
+                "preset_angle_deg": a,
+                "elements": levels.iter().map(|l| base.aero.elements << l).collect::<Vec<_>>(),
+                "flutter_speed": speeds,
+                "extrapolated_flutter_speed": extrapolated,
+                "error_estimate": error,
+                "order": order,
+            }));
+        }
+    }
+    let doc = json!({
+        "results": base_results.iter().map(|r| point_json(r)).collect::<Vec<_>>(),
+        "refined": results.iter().filter(|(_, l, _)| *l > 0).filter_map(|(_, l, r)| r.as_ref().ok().map(|r| {
+            let mut v = point_json(r);
+            v["elements"] = json!(base.aero.elements << l);
+            v
+        })).collect::<Vec<_>>(),
+        "convergence": convergence,
+        "theodorsen": classical.map(|c| json!({"flutter_speed": c.reduced_velocity, "reduced_frequency": c.reduced_frequency, "flutter_frequency": c.frequency})),
+        "elements": base.aero.elements,
+        "time_step": base.aero.time_step,
+        "tolerance": options.tolerance,
+        "failures": failures,
+        "wall_time_s": wall,
+        "inputs": resolved.file,
+        "units": {"flutter_speed": "U / (b w_alpha)", "flutter_frequency": "w / w_alpha", "damping": "damping ratio zeta"},
+    });
+    output::write_atomic(
+        &out.join("flutter.json"),
+        serde_json::to_string_pretty(&doc)
+            .context("json")?
+            .as_bytes(),
+    )?;
+    let col =
+        |f: &dyn Fn(&FlutterResult) -> f64| base_results.iter().map(|r| f(r)).collect::<Vec<f64>>();
+    let (ca, cv, cw, clo, chi) = (
+        col(&|r| r.preset_angle.to_degrees()),
+        col(&|r| r.flutter_speed),
+        col(&|r| r.flutter_frequency),
+        col(&|r| r.bracket.0),
+        col(&|r| r.bracket.1),
+    );
+    let csv = output::csv(&[
+        ("preset_angle_deg", Column::Float(&ca)),
+        ("flutter_speed", Column::Float(&cv)),
+        ("flutter_frequency", Column::Float(&cw)),
+        ("bracket_low", Column::Float(&clo)),
+        ("bracket_high", Column::Float(&chi)),
+        (
+            "evaluations",
+            Column::Int(base_results.iter().map(|r| r.points.len() as i64).collect()),
+        ),
+    ]);
+    output::write_atomic(&out.join("flutter.csv"), &csv)?;
+    let mut series = vec![Series {
+        label: format!("UVLM, {} elements", base.aero.elements),
+        points: ca.iter().copied().zip(cv.iter().copied()).collect(),
+        dashed: false,
+    }];
+    if let Some(c) = classical {
+        let (lo, hi) = ca
+            .iter()
+            .fold((0.0f64, 0.0f64), |(a, b), &x| (a.min(x), b.max(x)));
+        let (lo, hi) = if hi > lo {
+            (lo, hi)
+        } else {
+            (lo - 1.0, hi + 1.0)
+        };
+        series.push(Series {
+            label: format!("Theodorsen (V-g), preset 0: {:.4}", c.reduced_velocity),
+            points: vec![(lo, c.reduced_velocity), (hi, c.reduced_velocity)],
+            dashed: true,
+        });
+    }
+    plot::curves(
+        &out.join("flutter.png"),
+        "Flutter speed against preset angle of attack",
+        &[Panel {
+            x_label: "preset angle alpha0 [deg]".into(),
+            y_label: "flutter speed V_F = U / (b w_alpha)".into(),
+            series,
+        }],
+    )?;
+    if !args.common.quiet {
+        println!("flutter: {} searches in {wall:.1} s", results.len());
+        for r in &base_results {
+            println!(
+                "  preset {:>6.2} deg: V_F = {:.5} (bracket {:.5}-{:.5}), w/w_alpha = {:.4}, {} runs",
+                r.preset_angle.to_degrees(),
+                r.flutter_speed,
+                r.bracket.0,
+                r.bracket.1,
+                r.flutter_frequency,
+                r.points.len()
+            );
+        }
+        for c in &convergence {
+            println!(
+                "  convergence at {} deg: elements {} -> V_F {} -> extrapolated {:.5} +- {:.1e} (order {})",
+                c["preset_angle_deg"],
+                c["elements"],
+                c["flutter_speed"],
+                c["extrapolated_flutter_speed"].as_f64().unwrap_or(f64::NAN),
+                c["error_estimate"].as_f64().unwrap_or(f64::NAN),
+                c["order"]
+            );
+        }
+        if let Some(c) = classical {
+            println!(
+                "  Theodorsen V-g (preset 0): V_F = {:.5}, w/w_alpha = {:.4}",
+                c.reduced_velocity, c.frequency
+            );
+        }
+        println!("  outputs in {}", out.display());
+    }
+    if !failures.is_empty() {
+        return Err(CommandError::Runtime(anyhow::anyhow!(
+            "{} searches failed: {}",
+            failures.len(),
+            failures.join("; ")
+        )));
+    }
+    Ok(())
+}

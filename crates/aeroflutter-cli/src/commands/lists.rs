@@ -1,0 +1,63 @@
+//! Parsing of value lists on the command line.
+
+/// `"0,2,4"` into numbers; `flag` names the option in errors.
+pub fn parse_list(flag: &str, text: &str) -> Result<Vec<f64>, String> {
+    let values: Result<Vec<f64>, _> = text.split(',').map(|t| t.trim().parse::<f64>()).collect();
+    match values {
+        Ok(v) if !v.is_empty() && v.iter().all(|x| x.is_finite()) => Ok(v),
+        _ => Err(format!(
+            "{flag} {text}: expected comma-separated numbers, e.g. 0,2,4"
+        )),
+    }
+}
+
+/// `"start:stop:step"` (stop included when it falls on the grid) or a
+/// comma-separated list.
+pub fn parse_range(flag: &str, text: &str) -> Result<Vec<f64>, String> {
+    let parts: Vec<&str> = text.split(':').collect();
+    if parts.len() == 1 {
+        return parse_list(flag, text);
+    }
+    let bad = || {
+        format!(
+            "{flag} {text}: expected start:stop:step with step > 0 and stop >= start, e.g. 1.9:2.3:0.02"
+        )
+    };
+    let [a, b, h] = parts.as_slice() else {
+        return Err(bad());
+    };
+    let (a, b, h): (f64, f64, f64) = match (a.trim().parse(), b.trim().parse(), h.trim().parse()) {
+        (Ok(a), Ok(b), Ok(h)) => (a, b, h),
+        _ => return Err(bad()),
+    };
+    if !(a.is_finite() && b.is_finite() && h.is_finite() && h > 0.0 && b >= a) {
+        return Err(bad());
+    }
+    let n = ((b - a) / h + 1e-9).floor() as usize;
+    if n > 10_000 {
+        return Err(format!("{flag} {text}: more than 10000 values"));
+    }
+    Ok((0..=n)
+        .map(|i| ((a + i as f64 * h) * 1e12).round() / 1e12)
+        .collect())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ranges_and_lists() {
+        assert_eq!(
+            parse_range("--speeds", "1.9:2.0:0.05").unwrap(),
+            vec![1.9, 1.95, 2.0]
+        );
+        assert_eq!(parse_range("--speeds", "2.1").unwrap(), vec![2.1]);
+        assert_eq!(
+            parse_list("--preset-angles", "0, -2,4").unwrap(),
+            vec![0.0, -2.0, 4.0]
+        );
+        assert!(parse_range("--speeds", "2:1:0.1").is_err());
+        assert!(parse_list("--preset-angles", "a").is_err());
+    }
+}

@@ -1,0 +1,149 @@
+//! The analysis subcommands as a user meets them: `theodorsen`, `damping`,
+//! `flutter` (coarse settings: these check the interface; the numbers are
+//! validated in the library's tests).
+
+use assert_cmd::Command;
+
+fn aeroflutter() -> Command {
+    Command::cargo_bin("aeroflutter").expect("binary built")
+}
+
+fn read_json(path: &std::path::Path) -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+}
+
+#[test]
+fn theodorsen_json_gives_the_classical_flutter_point() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = aeroflutter()
+        .args(["theodorsen", "--json", "--out"])
+        .arg(dir.path())
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert!(
+        (v["flutter_speed"].as_f64().unwrap() - 2.0907).abs() < 5e-4,
+        "{v}"
+    );
+    assert!(
+        (v["reduced_frequency"].as_f64().unwrap() - 0.388).abs() < 5e-4,
+        "{v}"
+    );
+    assert!(
+        (v["flutter_frequency"].as_f64().unwrap() - 0.812).abs() < 5e-4,
+        "{v}"
+    );
+    assert!(dir.path().join("theodorsen.png").exists());
+}
+
+#[test]
+fn damping_sweep_writes_json_csv_and_figure() {
+    let dir = tempfile::tempdir().unwrap();
+    aeroflutter()
+        .args([
+            "damping",
+            "--quiet",
+            "--speeds",
+            "1.9:2.3:0.4",
+            "--preset-angles",
+            "0,3",
+            "--set",
+            "aero.elements=8",
+        ])
+        .args(["--set", "flutter.cycles=5", "--out"])
+        .arg(dir.path())
+        .assert()
+        .success();
+    let doc = read_json(&dir.path().join("damping.json"));
+    let rows = doc["results"].as_array().unwrap();
+    assert_eq!(rows.len(), 4);
+    // Below flutter the mode decays, above it grows.
+    for r in rows {
+        let v = r["reduced_velocity"].as_f64().unwrap();
+        let z = r["damping"].as_f64().unwrap();
+        assert!(if v < 2.0 { z > 0.0 } else { z < 0.0 }, "{r}");
+        assert!(r["frequency"].as_f64().unwrap() > 0.5);
+    }
+    let csv = std::fs::read_to_string(dir.path().join("damping.csv")).unwrap();
+    assert!(csv.starts_with("preset_angle_deg,reduced_velocity,damping,frequency"));
+    assert!(dir.path().join("damping.png").exists());
+}
+
+#[test]
+fn flutter_search_writes_its_points_and_bracket() {
+    let dir = tempfile::tempdir().unwrap();
+    aeroflutter()
+        .args([
+            "flutter",
+            "--quiet",
+            "--preset-angles",
+            "0,-3,3",
+            "--set",
+            "aero.elements=8",
+        ])
+        .args([
+            "--set",
+            "flutter.tolerance=0.005",
+            "--set",
+            "flutter.cycles=6",
+            "--out",
+        ])
+        .arg(dir.path())
+        .assert()
+        .success();
+    let doc = read_json(&dir.path().join("flutter.json"));
+    let res = doc["results"].as_array().unwrap();
+    assert_eq!(res.len(), 3);
+    for r in res {
+        let v = r["flutter_speed"].as_f64().unwrap();
+        let b = r["bracket"].as_array().unwrap();
+        let (lo, hi) = (b[0].as_f64().unwrap(), b[1].as_f64().unwrap());
+        assert!(lo <= v && v <= hi && hi - lo <= 0.005 + 1e-12, "{r}");
+        assert!((1.9..2.3).contains(&v), "{r}");
+        assert!(!r["points"].as_array().unwrap().is_empty());
+        for p in r["points"].as_array().unwrap() {
+            for k in ["reduced_velocity", "damping", "frequency"] {
+                assert!(p[k].is_number(), "{p}");
+            }
+        }
+    }
+    // Mirror symmetry of +3 and -3 degrees.
+    let v = |i: usize| res[i]["flutter_speed"].as_f64().unwrap();
+    assert!((v(1) - v(2)).abs() < 1e-12, "{} vs {}", v(1), v(2));
+    let csv = std::fs::read_to_string(dir.path().join("flutter.csv")).unwrap();
+    assert!(
+        csv.starts_with(
+            "preset_angle_deg,flutter_speed,flutter_frequency,bracket_low,bracket_high"
+        )
+    );
+    assert!(dir.path().join("flutter.png").exists());
+}
+
+#[test]
+fn analysis_options_are_validated() {
+    let dir = tempfile::tempdir().unwrap();
+    for (args, key) in [
+        (vec!["damping", "--speeds", "2:1:0.1"], "--speeds"),
+        (vec!["flutter", "--preset-angles", "0,x"], "--preset-angles"),
+        (
+            vec!["flutter", "--set", "flutter.tolerance=0"],
+            "flutter.tolerance",
+        ),
+        (
+            vec!["flutter", "--preset-angles", "95"],
+            "flow.preset_angle_deg",
+        ),
+    ] {
+        let out = aeroflutter()
+            .args(&args)
+            .arg("--out")
+            .arg(dir.path().join("x"))
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains(key), "{args:?}: {err}");
+        assert!(!dir.path().join("x").exists());
+    }
+}

@@ -1,0 +1,88 @@
+//! The static equilibrium of the section at a preset angle, with the
+//! steady loads of a flat plate (`Cn = 2 pi sin(theta)`, centre of pressure
+//! at the quarter chord), which the lumped-vortex plate reproduces exactly.
+//!
+//! From equations (1)-(2) at rest, in the units of model.md section 1:
+//! `alpha = V^2 (1 + 2a) sin(theta) / (r_a^2 mu)` and
+//! `h = Nel V^2 sin(theta) cos(theta) / (wbar^2 mu)`, `theta = alpha0 + alpha`.
+
+use crate::section::Section;
+
+/// The static position `(h, alpha)` (element lengths, radians), or `None`
+/// when no equilibrium is found (static divergence, or `wbar = 0` with a
+/// load).
+pub fn static_equilibrium(
+    section: &Section,
+    reduced_velocity: f64,
+    preset_angle: f64,
+    elements: usize,
+) -> Option<(f64, f64)> {
+    let v2 = reduced_velocity * reduced_velocity;
+    let ra2 = section.radius_of_gyration * section.radius_of_gyration;
+    let gain = v2 * (1.0 + 2.0 * section.elastic_axis) / (ra2 * section.mass_ratio);
+    // Newton on f(alpha) = alpha - gain sin(alpha0 + alpha).
+    let mut alpha = 0.0;
+    for _ in 0..100 {
+        let f = alpha - gain * (preset_angle + alpha).sin();
+        let df = 1.0 - gain * (preset_angle + alpha).cos();
+        if df.abs() < 1e-12 {
+            return None;
+        }
+        let step = f / df;
+        alpha -= step;
+        if step.abs() < 1e-15 {
+            break;
+        }
+    }
+    let theta = preset_angle + alpha;
+    if !(alpha.is_finite() && (alpha - gain * theta.sin()).abs() < 1e-12 && theta.abs() < 1.5) {
+        return None;
+    }
+    let w2 = section.frequency_ratio * section.frequency_ratio;
+    let load = elements as f64 * v2 * theta.sin() * theta.cos() / section.mass_ratio;
+    let h = if load == 0.0 {
+        0.0
+    } else if w2 > 0.0 {
+        load / w2
+    } else {
+        return None;
+    };
+    Some((h, alpha))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::structure::{State, Structure};
+
+    /// At the equilibrium, equations (4)-(5) with the steady loads give zero
+    /// accelerations.
+    #[test]
+    fn equilibrium_balances_equations_4_and_5() {
+        let s = Section::TABLE1;
+        let (v, a0, n) = (2.05, 5f64.to_radians(), 20);
+        let (h, alpha) = static_equilibrium(&s, v, a0, n).unwrap();
+        assert!(alpha > 0.0 && h > 0.0);
+        let theta = a0 + alpha;
+        let cn = 2.0 * std::f64::consts::PI * theta.sin();
+        let cm = cn * (1.0 + 2.0 * s.elastic_axis) / 4.0;
+        let st = Structure {
+            section: s,
+            reduced_velocity: v,
+            preset_angle: a0,
+            elements: n,
+        };
+        let (hdd, add) = st.accelerations(
+            &State {
+                h,
+                alpha,
+                h_dot: 0.0,
+                alpha_dot: 0.0,
+            },
+            cn,
+            cm,
+        );
+        assert!(hdd.abs() < 1e-15 && add.abs() < 1e-15, "{hdd} {add}");
+        assert_eq!(static_equilibrium(&s, v, 0.0, n), Some((0.0, 0.0)));
+    }
+}

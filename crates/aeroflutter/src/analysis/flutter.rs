@@ -1,0 +1,386 @@
+//! The coupled damping and frequency of the free response, and the flutter
+//! speed as the zero of the damping, found by Brent's method.
+//!
+//! A damping evaluation at speed `V` (model.md section 6):
+//! 1. the plate is held at the static equilibrium of its preset angle for
+//!    `hold_semichords` semichords of travel (none at zero preset angle,
+//!    where the equilibrium carries no load), so that the starting vortex
+//!    washes downstream; then it is released with the case's initial
+//!    perturbation (`initial.pitch_deg`, ...) about that equilibrium, its
+//!    sign mirrored for negative preset angles (so that `+alpha0` and
+//!    `-alpha0` are exact mirror images);
+//! 2. the run lasts `skip_cycles + cycles` periods of the expected mode
+//!    (the previous identification's frequency, else 0.8 w_alpha);
+//! 3. the first `skip_cycles` periods after release are skipped (the
+//!    transient of the release), and the pitch `alpha` over the rest is
+//!    identified by the matrix pencil ([`super::identify`]); if the
+//!    identified frequency is off the guess by more than 20 %, the run is
+//!    repeated once with the identified frequency.
+
+use super::identify::{IdentifyError, IdentifyOptions, identify};
+use crate::case::Case;
+use crate::error::{InvalidParameters, SimulationError};
+use crate::motion::Motion;
+use crate::simulation::Simulation;
+use std::f64::consts::PI;
+
+/// Settings of damping evaluations and of the flutter search.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FlutterOptions {
+    /// Search tolerance: the final bracket on `V_F` is at most this wide.
+    pub tolerance: f64,
+    /// Periods of the mode used by the identification.
+    pub cycles: f64,
+    /// Periods skipped after release.
+    pub skip_cycles: f64,
+    /// Travel, in semichords, during which the plate is held at its static
+    /// equilibrium before release (preset angles other than 0 only).
+    pub hold_semichords: f64,
+    /// Initial bracket `(V_lo, V_hi)`; widened outwards until `zeta` changes
+    /// sign. `None`: 0.97 and 1.03 times the Theodorsen flutter speed.
+    pub bracket: Option<(f64, f64)>,
+    /// Most damping evaluations in one search.
+    pub max_evaluations: usize,
+    /// Identification settings.
+    pub identify: IdentifyOptions,
+}
+
+impl Default for FlutterOptions {
+    fn default() -> Self {
+        Self {
+            tolerance: 1e-4,
+            cycles: 10.0,
+            skip_cycles: 2.0,
+            hold_semichords: 40.0,
+            bracket: None,
+            max_evaluations: 40,
+            identify: IdentifyOptions::default(),
+        }
+    }
+}
+
+/// The identified damping at one speed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DampingPoint {
+    /// Reduced velocity `V`.
+    pub reduced_velocity: f64,
+    /// Damping ratio `zeta` of the dominant mode (< 0: growing).
+    pub damping: f64,
+    /// Its undamped natural frequency over `w_alpha`.
+    pub frequency: f64,
+    /// Log-decrement cross-check of `zeta`, when available.
+    pub log_decrement_damping: Option<f64>,
+    /// Relative RMS residual of the fit.
+    pub residual: f64,
+    /// Periods of the mode in the identification window.
+    pub cycles: f64,
+    /// Time steps simulated (hold included).
+    pub steps: usize,
+    /// Steps the plate was held before release.
+    pub hold_steps: usize,
+}
+
+/// A flutter search at one preset angle.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FlutterResult {
+    /// Preset angle, radians.
+    pub preset_angle: f64,
+    /// Flutter speed `V_F` (zero of the damping, interpolated in the bracket).
+    pub flutter_speed: f64,
+    /// Frequency at flutter over `w_alpha`.
+    pub flutter_frequency: f64,
+    /// Final bracket: `zeta(lo) > 0 >= zeta(hi)` (or the reverse ordering
+    /// of signs if the section stabilises with speed).
+    pub bracket: (f64, f64),
+    /// Every evaluation, in the order made.
+    pub points: Vec<DampingPoint>,
+}
+
+/// Why a damping evaluation or a search failed.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum FlutterError {
+    /// The case is invalid.
+    #[error(transparent)]
+    Input(#[from] InvalidParameters),
+    /// A run diverged before enough cycles were simulated.
+    #[error("at V = {speed}: {source}")]
+    Simulation {
+        /// Reduced velocity of the run.
+        speed: f64,
+        /// What happened.
+        source: SimulationError,
+    },
+    /// The response could not be identified.
+    #[error("at V = {speed}: {source}")]
+    Identification {
+        /// Reduced velocity of the run.
+        speed: f64,
+        /// What happened.
+        source: IdentifyError,
+    },
+    /// No sign change of the damping was found.
+    #[error("no flutter found: the damping does not change sign between V = {lo} and V = {hi}")]
+    NoBracket {
+        /// Lowest speed tried.
+        lo: f64,
+        /// Highest speed tried.
+        hi: f64,
+    },
+}
+
+/// The damping of the free response of `case` (its section, preset angle,
+/// discretisation and initial perturbation) at reduced velocity `speed`.
+/// `frequency_guess` is the expected frequency over `w_alpha`.
+pub fn damping_at(
+    case: &Case,
+    speed: f64,
+    frequency_guess: f64,
+    options: &FlutterOptions,
+) -> Result<DampingPoint, FlutterError> {
+    let first = damping_run(case, speed, frequency_guess, options)?;
+    if (first.frequency / frequency_guess - 1.0).abs() > 0.2 {
+        return damping_run(case, speed, first.frequency, options);
+    }
+    Ok(first)
+}
+
+fn damping_run(
+    case: &Case,
+    speed: f64,
+    frequency_guess: f64,
+    options: &FlutterOptions,
+) -> Result<DampingPoint, FlutterError> {
+    let mut c = case.clone();
+    c.reduced_velocity = speed;
+    c.motion = Motion::Free;
+    c.about_equilibrium = true;
+    // The perturbation is mirrored with the preset angle, so that +alpha0
+    // and -alpha0 are exact mirror images of each other.
+    if c.preset_angle < 0.0 {
+        c.initial.h = -c.initial.h;
+        c.initial.alpha = -c.initial.alpha;
+        c.initial.h_dot = -c.initial.h_dot;
+        c.initial.alpha_dot = -c.initial.alpha_dot;
+    }
+    let dt = c.aero.time_step;
+    let b = c.semichord();
+    c.hold_steps = if c.preset_angle == 0.0 {
+        0
+    } else {
+        (options.hold_semichords * b / dt).round() as usize
+    };
+    let w_alpha = c.pitch_frequency();
+    let period_steps = 2.0 * PI / (frequency_guess * w_alpha) / dt;
+    let skip = (options.skip_cycles * period_steps).ceil() as usize;
+    let free_steps = ((options.skip_cycles + options.cycles) * period_steps).ceil() as usize;
+    c.steps = c.hold_steps + free_steps;
+    let hold = c.hold_steps;
+    let mut sim = Simulation::new(c.clone())?;
+    let mut alpha = Vec::with_capacity(free_steps);
+    let mut failure = None;
+    for _ in 0..c.steps {
+        match sim.step() {
+            Ok(r) => {
+                if r.step > hold + skip {
+                    alpha.push(r.alpha);
+                }
+            }
+            Err(e) => {
+                failure = Some(e);
+                break;
+            }
+        }
+    }
+    if let Some(e) = failure {
+        // A run that outgrew its bound is still usable if three periods
+        // were recorded.
+        if (alpha.len() as f64) < 3.0 * period_steps {
+            return Err(FlutterError::Simulation { speed, source: e });
+        }
+    }
+    let id = identify(&alpha, dt, &options.identify)
+        .map_err(|e| FlutterError::Identification { speed, source: e })?;
+    Ok(DampingPoint {
+        reduced_velocity: speed,
+        damping: id.dominant.damping,
+        frequency: id.dominant.frequency / w_alpha,
+        log_decrement_damping: id.log_decrement_damping,
+        residual: id.residual,
+        cycles: id.cycles,
+        steps: c.steps,
+        hold_steps: hold,
+    })
+}
+
+/// The flutter speed of `case` at its preset angle: the damping is
+/// bracketed (the bracket widened outwards by its width until the damping
+/// changes sign) and its zero found by Brent's method to
+/// `options.tolerance`. `report` is called after every evaluation.
+pub fn flutter_search(
+    case: &Case,
+    options: &FlutterOptions,
+    report: &(dyn Fn(&DampingPoint) + Sync),
+) -> Result<FlutterResult, FlutterError> {
+    case.validate()?;
+    let classical = crate::theory::flutter::vg_flutter(&case.section);
+    let default_bracket = match classical {
+        Some(f) => (0.97 * f.reduced_velocity, 1.03 * f.reduced_velocity),
+        None => (0.5, 5.0),
+    };
+    let (mut lo, mut hi) = options.bracket.unwrap_or(default_bracket);
+    let mut guess = classical.map(|f| f.frequency).unwrap_or(0.8);
+    let mut points: Vec<DampingPoint> = Vec::new();
+    let eval =
+        |v: f64, guess: &mut f64, points: &mut Vec<DampingPoint>| -> Result<f64, FlutterError> {
+            let p = damping_at(case, v, *guess, options)?;
+            *guess = p.frequency;
+            report(&p);
+            points.push(p);
+            Ok(p.damping)
+        };
+    let mut zlo = eval(lo, &mut guess, &mut points)?;
+    let mut zhi = eval(hi, &mut guess, &mut points)?;
+    let mut widen = 0;
+    while zlo.signum() == zhi.signum() {
+        widen += 1;
+        if widen > 8 || points.len() >= options.max_evaluations {
+            return Err(FlutterError::NoBracket { lo, hi });
+        }
+        let w = hi - lo;
+        if zlo < 0.0 {
+            // Both unstable: look lower.
+            hi = lo;
+            zhi = zlo;
+            lo = (lo - w).max(1e-3);
+            zlo = eval(lo, &mut guess, &mut points)?;
+        } else {
+            lo = hi;
+            zlo = zhi;
+            hi += w;
+            zhi = eval(hi, &mut guess, &mut points)?;
+        }
+    }
+    // Brent's method on zeta(V) in [lo, hi].
+    let tol = options.tolerance;
+    let (mut a, mut fa, mut b, mut fb) = (lo, zlo, hi, zhi);
+    let (mut c, mut fc) = (a, fa);
+    let mut d = b - a;
+    let mut e = d;
+    while points.len() < options.max_evaluations {
+        if fb.signum() == fc.signum() {
+            c = a;
+            fc = fa;
+            d = b - a;
+            e = d;
+        }
+        if fc.abs() < fb.abs() {
+            a = b;
+            b = c;
+            c = a;
+            fa = fb;
+            fb = fc;
+            fc = fa;
+        }
+        let tol1 = 2.0 * f64::EPSILON * b.abs() + 0.5 * tol;
+        let xm = 0.5 * (c - b);
+        if xm.abs() <= tol1 || fb == 0.0 {
+            break;
+        }
+        if e.abs() >= tol1 && fa.abs() > fb.abs() {
+            let s = fb / fa;
+            let (mut p, mut q);
+            if a == c {
+                p = 2.0 * xm * s;
+                q = 1.0 - s;
+            } else {
+                let qq = fa / fc;
+                let r = fb / fc;
+                p = s * (2.0 * xm * qq * (qq - r) - (b - a) * (r - 1.0));
+                q = (qq - 1.0) * (r - 1.0) * (s - 1.0);
+            }
+            if p > 0.0 {
+                q = -q;
+            }
+            p = p.abs();
+            if 2.0 * p < (3.0 * xm * q - (tol1 * q).abs()).min((e * q).abs()) {
+                e = d;
+                d = p / q;
+            } else {
+                d = xm;
+                e = d;
+            }
+        } else {
+            d = xm;
+            e = d;
+        }
+        a = b;
+        fa = fb;
+        b += if d.abs() > tol1 {
+            d
+        } else {
+            tol1 * xm.signum()
+        };
+        fb = eval(b, &mut guess, &mut points)?;
+    }
+    // The zero by linear interpolation in the final bracket [b, c].
+    let (pb, pc) = (find(&points, b), find(&points, c));
+    let t = if fb != fc { fb / (fb - fc) } else { 0.5 };
+    let speed = b + t * (c - b);
+    let frequency = pb.frequency + t * (pc.frequency - pb.frequency);
+    Ok(FlutterResult {
+        preset_angle: case.preset_angle,
+        flutter_speed: speed,
+        flutter_frequency: frequency,
+        bracket: (b.min(c), b.max(c)),
+        points,
+    })
+}
+
+fn find(points: &[DampingPoint], v: f64) -> DampingPoint {
+    *points
+        .iter()
+        .rev()
+        .find(|p| p.reduced_velocity == v)
+        .expect("every bracket end was evaluated")
+}
+
+/// Richardson extrapolation of values computed at element counts
+/// `n, 2n (, 4n)`: with three levels the observed order
+/// `p = log2((v1 - v0) / (v2 - v1))` is used (clamped to [0.5, 4]); with two,
+/// first order is assumed (the conservative choice). Returns the
+/// extrapolated value, its error estimate (the size of the correction) and
+/// the order used.
+pub fn richardson(values: &[f64]) -> Option<(f64, f64, f64)> {
+    match values {
+        [v0, v1] => {
+            let corr = v1 - v0;
+            Some((v1 + corr, corr.abs(), 1.0))
+        }
+        [v0, v1, v2] => {
+            let (d1, d2) = (v1 - v0, v2 - v1);
+            let p = if d1 != 0.0 && d2 != 0.0 && d1.signum() == d2.signum() {
+                (d1 / d2).log2().clamp(0.5, 4.0)
+            } else {
+                1.0
+            };
+            let corr = d2 / (2f64.powf(p) - 1.0);
+            Some((v2 + corr, corr.abs(), p))
+        }
+        _ => None,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn richardson_recovers_a_power_law() {
+        let f = |n: f64| 2.0 + 0.3 / (n * n);
+        let (v, err, p) = richardson(&[f(10.0), f(20.0), f(40.0)]).unwrap();
+        assert!((v - 2.0).abs() < 1e-12 && (p - 2.0).abs() < 1e-9 && err > 0.0);
+        let (v, err, _) = richardson(&[2.1, 2.05]).unwrap();
+        assert!((v - 2.0).abs() < 1e-12 && (err - 0.05).abs() < 1e-12);
+    }
+}

@@ -1,0 +1,317 @@
+//! Classical flutter of the typical section with Theodorsen's unsteady
+//! aerodynamics: the V-g method and the p-k method.
+//!
+//! Equations (plunge `xi = h / b` positive **down** here, as in Theodorsen's
+//! papers; pitch nose-up; nondimensional time `s = U t / b`):
+//!
+//! ```text
+//! [1   x_a ] q'' + [wbar^2/V^2      0    ] q + (k^2/mu) [ L_xi   L_a ] q = 0,   q = (xi, alpha)
+//! [x_a r_a^2]      [   0        r_a^2/V^2]              [-M_xi  -M_a ]
+//! ```
+//!
+//! where `L = pi rho b^3 w^2 (L_xi xi + L_a alpha)` and
+//! `M = pi rho b^4 w^2 (M_xi xi + M_a alpha)` are Theodorsen's lift and
+//! moment about the elastic axis for harmonic motion at reduced frequency
+//! `k = w b / U`. The V-g method adds structural damping `K (1 + i g)` and
+//! solves for `Z = (w_alpha / w)^2 (1 + i g)` at each `k`; flutter is the
+//! lowest speed at which a branch's `g` crosses zero upwards. The p-k method
+//! solves for `p = (b/U) lambda` at each speed, iterating `k = Im p`.
+
+use super::theodorsen::theodorsen;
+use crate::section::Section;
+use num_complex::Complex64;
+
+/// A flutter point: speed, reduced frequency and frequency.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FlutterPoint {
+    /// Flutter speed `V_F = U / (b w_alpha)`.
+    pub reduced_velocity: f64,
+    /// Reduced frequency `k = w b / U` at flutter.
+    pub reduced_frequency: f64,
+    /// Flutter frequency over the pitch natural frequency, `w / w_alpha`.
+    pub frequency: f64,
+}
+
+/// Theodorsen's harmonic lift and moment coefficients
+/// `[[L_xi, L_a], [M_xi, M_a]]` at reduced frequency `k` for an elastic axis
+/// `a` semichords aft of mid-chord (lift up, plunge down, moment nose-up).
+pub fn aerodynamic_coefficients(k: f64, a: f64) -> [[Complex64; 2]; 2] {
+    let c = theodorsen(k);
+    let i = Complex64::i();
+    let l_xi = -1.0 + 2.0 * i * c / k;
+    let l_a = a + i / k + 2.0 * c / (k * k) + 2.0 * i * c * (0.5 - a) / k;
+    let m_xi = -a + (a + 0.5) * 2.0 * i * c / k;
+    let m_a = (0.125 + a * a) - i * (0.5 - a) / k
+        + (a + 0.5) * (2.0 * c / (k * k) + 2.0 * i * c * (0.5 - a) / k);
+    [[l_xi, l_a], [m_xi, m_a]]
+}
+
+/// One root of the V-g problem at a reduced frequency.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct VgRoot {
+    /// `V = U / (b w_alpha)` at which this harmonic motion occurs.
+    pub reduced_velocity: f64,
+    /// Structural damping `g` needed for neutral oscillation (> 0: unstable).
+    pub damping: f64,
+    /// `w / w_alpha`.
+    pub frequency: f64,
+}
+
+/// The two roots of the V-g determinant at reduced frequency `k`
+/// (`None` for a root with non-positive `Re Z`).
+pub fn vg_roots(section: &Section, k: f64) -> [Option<VgRoot>; 2] {
+    let Section {
+        mass_ratio: mu,
+        frequency_ratio: wbar,
+        radius_of_gyration: ra,
+        elastic_axis: a,
+        cg_offset: xa,
+    } = *section;
+    let [[l_xi, l_a], [m_xi, m_a]] = aerodynamic_coefficients(k, a);
+    let (b1, b2) = (mu * wbar * wbar, mu * ra * ra);
+    let a11 = -mu + l_xi;
+    let a12 = -mu * xa + l_a;
+    let a21 = -mu * xa - m_xi;
+    let a22 = -mu * ra * ra - m_a;
+    // det(A + Z B) = b1 b2 Z^2 + (a11 b2 + a22 b1) Z + (a11 a22 - a12 a21)
+    let qa = Complex64::new(b1 * b2, 0.0);
+    let qb = a11 * b2 + a22 * b1;
+    let qc = a11 * a22 - a12 * a21;
+    let disc = (qb * qb - 4.0 * qa * qc).sqrt();
+    let roots = [(-qb + disc) / (2.0 * qa), (-qb - disc) / (2.0 * qa)];
+    roots.map(|z| {
+        (z.re > 0.0).then(|| VgRoot {
+            reduced_velocity: 1.0 / (k * z.re.sqrt()),
+            damping: z.im / z.re,
+            frequency: 1.0 / z.re.sqrt(),
+        })
+    })
+}
+
+/// Flutter by the V-g method: scans `k` downwards from 3 (speed upwards),
+/// follows both branches, and refines the first upward zero crossing of `g`
+/// by bisection in `k` to `1e-12`. `None` if no branch crosses for
+/// `k >= 0.01`.
+pub fn vg_flutter(section: &Section) -> Option<FlutterPoint> {
+    let ks: Vec<f64> = (0..=3000)
+        .map(|i| 3.0 * (0.01f64 / 3.0).powf(i as f64 / 3000.0))
+        .collect();
+    let mut prev: Option<[VgRoot; 2]> = None;
+    let mut best: Option<FlutterPoint> = None;
+    let mut prev_k = ks[0];
+    for &k in &ks {
+        let r = vg_roots(section, k);
+        let (Some(r0), Some(r1)) = (r[0], r[1]) else {
+            prev = None;
+            continue;
+        };
+        let mut cur = [r0, r1];
+        if let Some(p) = prev {
+            // Keep branch identity by continuity in frequency.
+            let same = (cur[0].frequency - p[0].frequency).abs()
+                + (cur[1].frequency - p[1].frequency).abs();
+            let swapped = (cur[1].frequency - p[0].frequency).abs()
+                + (cur[0].frequency - p[1].frequency).abs();
+            if swapped < same {
+                cur.swap(0, 1);
+            }
+            for b in 0..2 {
+                if p[b].damping < 0.0 && cur[b].damping >= 0.0 {
+                    let point = refine_vg(section, prev_k, k, p[b].frequency);
+                    if best.is_none_or(|f| point.reduced_velocity < f.reduced_velocity) {
+                        best = Some(point);
+                    }
+                }
+            }
+            if best.is_some() {
+                return best;
+            }
+        }
+        prev = Some(cur);
+        prev_k = k;
+    }
+    best
+}
+
+/// Bisection in `k` on the branch nearest in frequency to `frequency`.
+fn refine_vg(section: &Section, k_hi: f64, k_lo: f64, frequency: f64) -> FlutterPoint {
+    let branch = |k: f64, f: f64| -> Option<VgRoot> {
+        vg_roots(section, k)
+            .into_iter()
+            .flatten()
+            .min_by(|a, b| (a.frequency - f).abs().total_cmp(&(b.frequency - f).abs()))
+    };
+    let (mut hi, mut lo) = (k_hi, k_lo); // g < 0 at hi (lower speed), g >= 0 at lo
+    let mut f = frequency;
+    for _ in 0..200 {
+        let mid = 0.5 * (hi + lo);
+        if (hi - lo).abs() < 1e-13 {
+            break;
+        }
+        match branch(mid, f) {
+            Some(r) => {
+                f = r.frequency;
+                if r.damping < 0.0 {
+                    hi = mid;
+                } else {
+                    lo = mid;
+                }
+            }
+            None => lo = mid,
+        }
+    }
+    let k = 0.5 * (hi + lo);
+    let r = branch(k, f).expect("root at the crossing");
+    FlutterPoint {
+        reduced_velocity: r.reduced_velocity,
+        reduced_frequency: k,
+        frequency: r.frequency,
+    }
+}
+
+/// One aeroelastic mode from the p-k method at a speed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PkMode {
+    /// Damping ratio `zeta = -Re p / |p|` (< 0: unstable).
+    pub damping: f64,
+    /// `w / w_alpha = V Im p`.
+    pub frequency: f64,
+    /// Converged reduced frequency `k = Im p`.
+    pub reduced_frequency: f64,
+}
+
+/// The p-k method at reduced velocity `v`: for each of the two modes,
+/// starting from the uncoupled natural frequencies, iterate
+/// `k <- Im p(k)` to `1e-12`. Modes are returned in increasing frequency.
+pub fn pk_modes(section: &Section, v: f64) -> [PkMode; 2] {
+    let starts = [section.frequency_ratio.max(1e-3) / v, 1.0 / v];
+    let mut modes = starts.map(|k0| {
+        let mut k = k0;
+        let mut p = Complex64::new(0.0, k);
+        for _ in 0..500 {
+            p = pk_root(section, v, k, k);
+            let next = p.im.abs().max(1e-6);
+            if (next - k).abs() < 1e-12 {
+                k = next;
+                break;
+            }
+            k = next;
+        }
+        PkMode {
+            damping: -p.re / p.norm(),
+            frequency: v * p.im,
+            reduced_frequency: k,
+        }
+    });
+    modes.sort_by(|a, b| a.frequency.total_cmp(&b.frequency));
+    modes
+}
+
+/// The root `p` (upper half plane) of the p-k determinant with the
+/// aerodynamics frozen at `k`, nearest to `i k_target`.
+fn pk_root(section: &Section, v: f64, k: f64, k_target: f64) -> Complex64 {
+    let Section {
+        mass_ratio: mu,
+        frequency_ratio: wbar,
+        radius_of_gyration: ra,
+        elastic_axis: a,
+        cg_offset: xa,
+    } = *section;
+    let [[l_xi, l_a], [m_xi, m_a]] = aerodynamic_coefficients(k, a);
+    let s = k * k / mu;
+    let (q11, q12, q21, q22) = (s * l_xi, s * l_a, -s * m_xi, -s * m_a);
+    let k11 = wbar * wbar / (v * v) + q11;
+    let k22 = ra * ra / (v * v) + q22;
+    // det = P^2 (r^2 - x^2) + P (k11 r^2 + k22 - x (q12 + q21)) + (k11 k22 - q12 q21), P = p^2
+    let qa = Complex64::new(ra * ra - xa * xa, 0.0);
+    let qb = k11 * ra * ra + k22 - xa * (q12 + q21);
+    let qc = k11 * k22 - q12 * q21;
+    let disc = (qb * qb - 4.0 * qa * qc).sqrt();
+    let target = Complex64::new(0.0, k_target);
+    [(-qb + disc) / (2.0 * qa), (-qb - disc) / (2.0 * qa)]
+        .into_iter()
+        .flat_map(|pp| {
+            let r = pp.sqrt();
+            [r, -r]
+        })
+        .filter(|p| p.im > 0.0)
+        .min_by(|x, y| (x - target).norm().total_cmp(&(y - target).norm()))
+        .unwrap_or(target)
+}
+
+/// Flutter by the p-k method: the lowest speed in `(0.05, 20)` at which a
+/// mode's damping crosses zero, found on a grid of 0.01 and refined by
+/// bisection to `1e-10`.
+pub fn pk_flutter(section: &Section) -> Option<FlutterPoint> {
+    let unstable =
+        |v: f64| -> Option<PkMode> { pk_modes(section, v).into_iter().find(|m| m.damping < 0.0) };
+    let mut lo = 0.05;
+    let mut v = lo;
+    while v < 20.0 {
+        v += 0.01;
+        if unstable(v).is_some() {
+            let mut hi = v;
+            while hi - lo > 1e-10 {
+                let mid = 0.5 * (lo + hi);
+                if unstable(mid).is_some() {
+                    hi = mid;
+                } else {
+                    lo = mid;
+                }
+            }
+            let m = unstable(hi)?;
+            return Some(FlutterPoint {
+                reduced_velocity: hi,
+                reduced_frequency: m.reduced_frequency,
+                frequency: m.frequency,
+            });
+        }
+        lo = v;
+    }
+    None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// model.md section 7: the classical V-g analysis of Table 1 gives
+    /// V_F = 2.0907 at k = 0.388, flutter frequency 0.812 w_alpha.
+    #[test]
+    fn table1_flutter_by_vg_and_pk() {
+        let s = Section::TABLE1;
+        let vg = vg_flutter(&s).expect("flutter");
+        eprintln!("V-g: {vg:?}");
+        assert!((vg.reduced_velocity - 2.0907).abs() < 5e-4, "{vg:?}");
+        assert!((vg.reduced_frequency - 0.388).abs() < 5e-4, "{vg:?}");
+        assert!((vg.frequency - 0.812).abs() < 5e-4, "{vg:?}");
+        let pk = pk_flutter(&s).expect("flutter");
+        eprintln!("p-k: {pk:?}");
+        // At neutral stability the p-k method solves the same equation.
+        assert!(
+            (pk.reduced_velocity - vg.reduced_velocity).abs() < 1e-6,
+            "{pk:?}"
+        );
+        assert!((pk.frequency - vg.frequency).abs() < 1e-5, "{pk:?}");
+    }
+
+    #[test]
+    fn without_air_the_modes_are_the_structural_ones() {
+        // A very heavy section: the p-k frequencies tend to the coupled
+        // in-vacuo frequencies of the 2x2 structural problem.
+        let mut s = Section::TABLE1;
+        s.mass_ratio = 1e9;
+        let m = pk_modes(&s, 1.0);
+        let (x, r2, w2) = (0.2f64, 0.25f64, 0.36f64);
+        // det(K - w^2 M) = 0 with M = [[1, x], [x, r2]], K = diag(w2, r2)
+        let (qa, qb, qc) = (r2 - x * x, -(w2 * r2 + r2), w2 * r2);
+        let d = (qb * qb - 4.0 * qa * qc).sqrt();
+        let lo = ((-qb - d) / (2.0 * qa)).sqrt();
+        let hi = ((-qb + d) / (2.0 * qa)).sqrt();
+        assert!(
+            (m[0].frequency - lo).abs() < 1e-6 && (m[1].frequency - hi).abs() < 1e-6,
+            "{m:?}"
+        );
+        assert!(m[0].damping.abs() < 1e-6 && m[1].damping.abs() < 1e-6);
+    }
+}
