@@ -228,6 +228,8 @@ pub struct Panel {
     pub y_label: String,
     /// The curves.
     pub series: Vec<Series>,
+    /// Legend in the upper right corner instead of the upper left.
+    pub legend_right: bool,
 }
 
 const PALETTE: [RGBColor; 8] = [
@@ -298,9 +300,14 @@ pub fn curves(path: &Path, title: &str, panels: &[Panel]) -> Result<()> {
                         .map_err(|e| anyhow!("{e}"))?
                         .label(s.label.as_str())
                         .legend(move |(x, y)| Circle::new((x, y), 4, colour.filled()));
-                    chart
-                        .draw_series(pts.into_iter().map(|p| Circle::new(p, 4, colour.filled())))
-                        .map_err(|e| anyhow!("{e}"))?;
+                    // Markers only where points are few enough to be told apart.
+                    if pts.len() <= 80 {
+                        chart
+                            .draw_series(
+                                pts.into_iter().map(|p| Circle::new(p, 4, colour.filled())),
+                            )
+                            .map_err(|e| anyhow!("{e}"))?;
+                    }
                 }
             }
             chart
@@ -308,7 +315,11 @@ pub fn curves(path: &Path, title: &str, panels: &[Panel]) -> Result<()> {
                 .background_style(WHITE.mix(0.85))
                 .border_style(BLACK)
                 .label_font(("sans-serif", 14))
-                .position(SeriesLabelPosition::UpperLeft)
+                .position(if panel.legend_right {
+                    SeriesLabelPosition::UpperRight
+                } else {
+                    SeriesLabelPosition::UpperLeft
+                })
                 .draw()
                 .map_err(|e| anyhow!("{e}"))?;
         }

@@ -165,11 +165,13 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
                 x_label: "reduced velocity V = U / (b w_alpha)".into(),
                 y_label: "damping ratio zeta".into(),
                 series: zeta,
+                legend_right: true,
             },
             Panel {
                 x_label: "reduced velocity V = U / (b w_alpha)".into(),
                 y_label: "frequency w / w_alpha".into(),
                 series: series(&|p| p.frequency),
+                legend_right: true,
             },
         ],
     )?;

@@ -211,6 +211,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             x_label: "preset angle alpha0 [deg]".into(),
             y_label: "flutter speed V_F = U / (b w_alpha)".into(),
             series,
+            legend_right: false,
         }],
     )?;
     if !args.common.quiet {

@@ -48,35 +48,34 @@ impl From<anyhow::Error> for CommandError {
 }
 
 /// A progress bar on stderr, hidden with `--quiet` or when stderr is not a
-/// terminal.
-pub fn progress(len: u64, quiet: bool, what: &str) -> indicatif::ProgressBar {
+/// terminal; `template` is an indicatif template.
+fn bar(len: u64, quiet: bool, template: &str) -> indicatif::ProgressBar {
     use std::io::IsTerminal;
     if quiet || !std::io::stderr().is_terminal() {
         return indicatif::ProgressBar::hidden();
     }
     let bar = indicatif::ProgressBar::new(len);
-    let style = indicatif::ProgressStyle::with_template(&format!(
-        "{what} [{{bar:40}}] {{pos}}/{{len}} steps, {{per_sec}}, eta {{eta}}"
-    ))
-    .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar())
-    .progress_chars("=> ");
+    let style = indicatif::ProgressStyle::with_template(template)
+        .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar())
+        .progress_chars("=> ");
     bar.set_style(style);
     bar
 }
 
-/// A progress bar counting `unit` (runs, searches) with a message, hidden
-/// like [`progress`].
+/// Progress of a run in time steps.
+pub fn progress(len: u64, quiet: bool, what: &str) -> indicatif::ProgressBar {
+    bar(
+        len,
+        quiet,
+        &format!("{what} [{{bar:40}}] {{pos}}/{{len}} steps, {{per_sec}}, eta {{eta}}"),
+    )
+}
+
+/// Progress counting `unit` (runs, searches), with a message.
 pub fn progress_counter(len: u64, quiet: bool, what: &str, unit: &str) -> indicatif::ProgressBar {
-    use std::io::IsTerminal;
-    if quiet || !std::io::stderr().is_terminal() {
-        return indicatif::ProgressBar::hidden();
-    }
-    let bar = indicatif::ProgressBar::new(len);
-    let style = indicatif::ProgressStyle::with_template(&format!(
-        "{what} [{{bar:30}}] {{pos}}/~{{len}} {unit}, {{elapsed}} {{msg}}"
-    ))
-    .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar())
-    .progress_chars("=> ");
-    bar.set_style(style);
-    bar
+    bar(
+        len,
+        quiet,
+        &format!("{what} [{{bar:30}}] {{pos}}/~{{len}} {unit}, {{elapsed}} {{msg}}"),
+    )
 }

@@ -5,7 +5,7 @@ use super::{CommandError, CommonArgs};
 use crate::config;
 use crate::output;
 use crate::plot::{self, Panel, Series};
-use aeroflutter::theory::flutter::{pk_flutter, pk_modes, vg_flutter};
+use aeroflutter::theory::flutter::{pk_flutter, pk_track, vg_flutter};
 use anyhow::Context;
 use serde_json::json;
 
@@ -40,7 +40,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     // p-k curves up to 1.5 times the flutter speed.
     let v_max = vg.map(|p| 1.5 * p.reduced_velocity).unwrap_or(5.0);
     let speeds: Vec<f64> = (1..=300).map(|i| v_max * i as f64 / 300.0).collect();
-    let modes: Vec<_> = speeds.iter().map(|&v| pk_modes(&section, v)).collect();
+    let modes = pk_track(&section, &speeds);
     let curve = |m: usize, damping: bool| -> Vec<(f64, f64)> {
         speeds
             .iter()
@@ -80,7 +80,11 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
                 label: format!(
                     "mode {} ({})",
                     m + 1,
-                    if m == 0 { "plunge-like" } else { "pitch-like" }
+                    if m == 0 {
+                        "plunge at low speed"
+                    } else {
+                        "pitch at low speed"
+                    }
                 ),
                 points: curve(m, damping),
                 dashed: false,
@@ -107,11 +111,13 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
                 x_label: "reduced velocity V = U / (b w_alpha)".into(),
                 y_label: "damping ratio zeta".into(),
                 series: damping_series,
+                legend_right: false,
             },
             Panel {
                 x_label: "reduced velocity V = U / (b w_alpha)".into(),
                 y_label: "frequency w / w_alpha".into(),
                 series: mode_series(false),
+                legend_right: false,
             },
         ],
     )?;

@@ -46,6 +46,19 @@ pub fn aerodynamic_coefficients(k: f64, a: f64) -> [[Complex64; 2]; 2] {
     [[l_xi, l_a], [m_xi, m_a]]
 }
 
+/// `(mu, wbar, r_a, x_a)` of the section and its Theodorsen coefficients at `k`.
+type GroupsAndAero = (f64, f64, f64, f64, [[Complex64; 2]; 2]);
+
+fn groups_and_aero(section: &Section, k: f64) -> GroupsAndAero {
+    (
+        section.mass_ratio,
+        section.frequency_ratio,
+        section.radius_of_gyration,
+        section.cg_offset,
+        aerodynamic_coefficients(k, section.elastic_axis),
+    )
+}
+
 /// One root of the V-g problem at a reduced frequency.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct VgRoot {
@@ -60,14 +73,7 @@ pub struct VgRoot {
 /// The two roots of the V-g determinant at reduced frequency `k`
 /// (`None` for a root with non-positive `Re Z`).
 pub fn vg_roots(section: &Section, k: f64) -> [Option<VgRoot>; 2] {
-    let Section {
-        mass_ratio: mu,
-        frequency_ratio: wbar,
-        radius_of_gyration: ra,
-        elastic_axis: a,
-        cg_offset: xa,
-    } = *section;
-    let [[l_xi, l_a], [m_xi, m_a]] = aerodynamic_coefficients(k, a);
+    let (mu, wbar, ra, xa, [[l_xi, l_a], [m_xi, m_a]]) = groups_and_aero(section, k);
     let (b1, b2) = (mu * wbar * wbar, mu * ra * ra);
     let a11 = -mu + l_xi;
     let a12 = -mu * xa + l_a;
@@ -184,40 +190,61 @@ pub struct PkMode {
 /// starting from the uncoupled natural frequencies, iterate
 /// `k <- Im p(k)` to `1e-12`. Modes are returned in increasing frequency.
 pub fn pk_modes(section: &Section, v: f64) -> [PkMode; 2] {
-    let starts = [section.frequency_ratio.max(1e-3) / v, 1.0 / v];
-    let mut modes = starts.map(|k0| {
-        let mut k = k0;
-        let mut p = Complex64::new(0.0, k);
-        for _ in 0..500 {
-            p = pk_root(section, v, k, k);
-            let next = p.im.abs().max(1e-6);
-            if (next - k).abs() < 1e-12 {
-                k = next;
-                break;
-            }
-            k = next;
-        }
-        PkMode {
-            damping: -p.re / p.norm(),
-            frequency: v * p.im,
-            reduced_frequency: k,
-        }
-    });
+    let starts = [section.frequency_ratio.max(1e-3) / v, 1.0 / v].map(|k| Complex64::new(0.0, k));
+    let mut modes = starts.map(|p0| pk_iterate(section, v, p0).0);
     modes.sort_by(|a, b| a.frequency.total_cmp(&b.frequency));
     modes
 }
 
+/// The p-k modes along increasing speeds, each mode continued from its
+/// root at the previous speed (so that branches are followed through
+/// close approaches). `speeds` must increase.
+pub fn pk_track(section: &Section, speeds: &[f64]) -> Vec<[PkMode; 2]> {
+    let mut out = Vec::with_capacity(speeds.len());
+    let mut previous: Option<([Complex64; 2], f64)> = None;
+    for &v in speeds {
+        // A root p = (b/U) lambda scales like 1/V at fixed lambda, so the
+        // previous roots are rescaled to the new speed.
+        let guesses = match previous {
+            Some((r, v_prev)) => r.map(|p| p * (v_prev / v)),
+            None => {
+                [section.frequency_ratio.max(1e-3) / v, 1.0 / v].map(|k| Complex64::new(0.0, k))
+            }
+        };
+        let solved = guesses.map(|g| pk_iterate(section, v, g));
+        out.push(solved.map(|(m, _)| m));
+        previous = Some((solved.map(|(_, p)| p), v));
+    }
+    out
+}
+
+/// Iterates one p-k mode from the root estimate `p0`: the aerodynamics are
+/// frozen at `k = Im p`, the determinant's root nearest to the current
+/// estimate is taken, until `k` changes by less than `1e-12`.
+fn pk_iterate(section: &Section, v: f64, p0: Complex64) -> (PkMode, Complex64) {
+    let mut p = p0;
+    let mut k = p0.im.abs().max(1e-6);
+    for _ in 0..500 {
+        p = pk_root(section, v, k, p);
+        let next = p.im.abs().max(1e-6);
+        let done = (next - k).abs() < 1e-12;
+        k = next;
+        if done {
+            break;
+        }
+    }
+    let mode = PkMode {
+        damping: -p.re / p.norm(),
+        frequency: v * p.im,
+        reduced_frequency: k,
+    };
+    (mode, p)
+}
+
 /// The root `p` (upper half plane) of the p-k determinant with the
-/// aerodynamics frozen at `k`, nearest to `i k_target`.
-fn pk_root(section: &Section, v: f64, k: f64, k_target: f64) -> Complex64 {
-    let Section {
-        mass_ratio: mu,
-        frequency_ratio: wbar,
-        radius_of_gyration: ra,
-        elastic_axis: a,
-        cg_offset: xa,
-    } = *section;
-    let [[l_xi, l_a], [m_xi, m_a]] = aerodynamic_coefficients(k, a);
+/// aerodynamics frozen at `k`, nearest to `target`.
+fn pk_root(section: &Section, v: f64, k: f64, target: Complex64) -> Complex64 {
+    let (mu, wbar, ra, xa, [[l_xi, l_a], [m_xi, m_a]]) = groups_and_aero(section, k);
     let s = k * k / mu;
     let (q11, q12, q21, q22) = (s * l_xi, s * l_a, -s * m_xi, -s * m_a);
     let k11 = wbar * wbar / (v * v) + q11;
@@ -227,7 +254,6 @@ fn pk_root(section: &Section, v: f64, k: f64, k_target: f64) -> Complex64 {
     let qb = k11 * ra * ra + k22 - xa * (q12 + q21);
     let qc = k11 * k22 - q12 * q21;
     let disc = (qb * qb - 4.0 * qa * qc).sqrt();
-    let target = Complex64::new(0.0, k_target);
     [(-qb + disc) / (2.0 * qa), (-qb - disc) / (2.0 * qa)]
         .into_iter()
         .flat_map(|pp| {
