@@ -3,6 +3,7 @@
 //! numerics, every problem reported at once.
 
 use aeroflutter::analysis::flutter::FlutterOptions;
+use aeroflutter::analysis::lco::SettleOptions;
 use aeroflutter::hamming::CorrectorOptions;
 use aeroflutter::structure::State;
 use aeroflutter::uvlm::{AeroParameters, CoreModel, VortexKernel};
@@ -23,6 +24,19 @@ pub struct CaseFile {
     pub motion: MotionKeys,
     pub output: OutputKeys,
     pub flutter: FlutterKeys,
+    pub lco: LcoKeys,
+}
+
+/// `[lco]`: steady-state detection of limit cycles (`lco`, `bifurcation`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct LcoKeys {
+    pub tolerance: f64,
+    pub settle_cycles: i64,
+    pub min_cycles: i64,
+    pub max_cycles: i64,
+    pub measure_cycles: i64,
+    pub rest_amplitude_deg: f64,
 }
 
 /// `[flutter]`: damping identification and the flutter search.
@@ -65,6 +79,7 @@ pub struct AeroKeys {
     pub core_model: String,
     pub core_radius: f64,
     pub shed_fraction: f64,
+    pub wake_length: f64,
 }
 
 /// `[initial]`: the initial state of the free response.
@@ -127,6 +142,7 @@ impl Default for CaseFile {
                 core_model: core_name(c.aero.core.model).into(),
                 core_radius: c.aero.core.radius,
                 shed_fraction: c.aero.shed_fraction,
+                wake_length: c.aero.wake_length,
             },
             initial: InitialKeys {
                 plunge: c.initial.h,
@@ -149,6 +165,17 @@ impl Default for CaseFile {
                 reduced_frequency: 0.2,
             },
             output: OutputKeys { wake_every: 0 },
+            lco: {
+                let l = SettleOptions::default();
+                LcoKeys {
+                    tolerance: l.tolerance,
+                    settle_cycles: l.settle_cycles as i64,
+                    min_cycles: l.min_cycles as i64,
+                    max_cycles: l.max_cycles as i64,
+                    measure_cycles: l.measure_cycles as i64,
+                    rest_amplitude_deg: round_deg(l.rest_amplitude),
+                }
+            },
             flutter: {
                 let f = FlutterOptions::default();
                 FlutterKeys {
@@ -175,8 +202,52 @@ macro_rules! impl_default_from_case_file {
 }
 impl_default_from_case_file!(
     SectionKeys => section, FlowKeys => flow, AeroKeys => aero, InitialKeys => initial,
-    RunKeys => run, MotionKeys => motion, OutputKeys => output, FlutterKeys => flutter
+    RunKeys => run, MotionKeys => motion, OutputKeys => output, FlutterKeys => flutter, LcoKeys => lco
 );
+
+/// The steady-state detection settings of `[lco]`, validated.
+pub fn settle_options(f: &CaseFile) -> Result<SettleOptions, InputError> {
+    let k = &f.lco;
+    let mut problems = Vec::new();
+    if !(k.tolerance.is_finite() && k.tolerance > 0.0) {
+        problems.push(format!(
+            "lco.tolerance = {}: must be a finite number > 0",
+            k.tolerance
+        ));
+    }
+    if !(k.rest_amplitude_deg.is_finite() && k.rest_amplitude_deg >= 0.0) {
+        problems.push(format!(
+            "lco.rest_amplitude_deg = {}: must be a finite number >= 0",
+            k.rest_amplitude_deg
+        ));
+    }
+    let mut count = |key: &str, v: i64, min: i64| -> usize {
+        if v < min {
+            problems.push(format!("{key} = {v}: must be an integer >= {min}"));
+        }
+        v.max(0) as usize
+    };
+    let settle_cycles = count("lco.settle_cycles", k.settle_cycles, 1);
+    let min_cycles = count("lco.min_cycles", k.min_cycles, 1);
+    let max_cycles = count("lco.max_cycles", k.max_cycles, 2);
+    let measure_cycles = count("lco.measure_cycles", k.measure_cycles, 1);
+    if max_cycles < min_cycles {
+        problems.push(format!(
+            "lco.max_cycles = {max_cycles}: must be >= lco.min_cycles = {min_cycles}"
+        ));
+    }
+    if !problems.is_empty() {
+        return Err(InputError(problems));
+    }
+    Ok(SettleOptions {
+        tolerance: k.tolerance,
+        settle_cycles,
+        rest_amplitude: k.rest_amplitude_deg.to_radians(),
+        min_cycles,
+        max_cycles,
+        measure_cycles,
+    })
+}
 
 /// The flutter-search settings of `[flutter]`, validated.
 pub fn flutter_options(f: &CaseFile) -> Result<FlutterOptions, InputError> {
@@ -532,6 +603,7 @@ pub fn to_case(f: &CaseFile) -> Result<Case, InputError> {
                 radius: f.aero.core_radius,
             },
             shed_fraction: f.aero.shed_fraction,
+            wake_length: f.aero.wake_length,
         },
         initial: State {
             h: f.initial.plunge,

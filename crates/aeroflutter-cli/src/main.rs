@@ -29,6 +29,10 @@ enum Command {
     Damping(commands::damping::Args),
     /// Classical flutter of the section by Theodorsen's theory (V-g, p-k).
     Theodorsen(commands::theodorsen::Args),
+    /// One limit cycle in detail: measures, phase portraits, spectra, wake.
+    Lco(commands::lco::Args),
+    /// Limit-cycle measures along the speed (continuation up and down).
+    Bifurcation(commands::bifurcation::Args),
 }
 
 fn main() -> ExitCode {
@@ -38,6 +42,8 @@ fn main() -> ExitCode {
         Command::Flutter(args) => commands::flutter::run(args),
         Command::Damping(args) => commands::damping::run(args),
         Command::Theodorsen(args) => commands::theodorsen::run(args),
+        Command::Lco(args) => commands::lco::run(args),
+        Command::Bifurcation(args) => commands::bifurcation::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -129,6 +129,73 @@ pub struct WakeFigure<'a> {
     pub title: String,
 }
 
+/// Draws one wake panel: vortices inside `xr` coloured by sign, the plate,
+/// a legend.
+fn wake_panel(
+    area: &DrawingArea<BitMapBackend<'_>, plotters::coord::Shift>,
+    fig: &WakeFigure<'_>,
+    xr: (f64, f64),
+    yr: (f64, f64),
+    caption: &str,
+) -> Result<()> {
+    let mut chart = ChartBuilder::on(area)
+        .margin(10)
+        .caption(caption, ("sans-serif", 16))
+        .x_label_area_size(40)
+        .y_label_area_size(80)
+        .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)
+        .map_err(|e| anyhow!("{e}"))?;
+    chart
+        .configure_mesh()
+        .x_desc("x / c (downstream)")
+        .y_desc("y / c")
+        .light_line_style(RGBColor(238, 238, 238))
+        .label_style(("sans-serif", 14))
+        .axis_desc_style(("sans-serif", 16))
+        .draw()
+        .map_err(|e| anyhow!("{e}"))?;
+    let inside = |i: &usize| fig.x[*i] >= xr.0 && fig.x[*i] <= xr.1;
+    for (positive, colour, name) in [
+        (true, RED, "clockwise (+) circulation"),
+        (false, BLUE, "counter-clockwise (-)"),
+    ] {
+        chart
+            .draw_series(
+                (0..fig.x.len())
+                    .filter(inside)
+                    .filter(|&i| (fig.gamma[i] > 0.0) == positive)
+                    .map(|i| Circle::new((fig.x[i], fig.y[i]), 2, colour.filled())),
+            )
+            .map_err(|e| anyhow!("{e}"))?
+            .label(name)
+            .legend(move |(x, y)| Circle::new((x, y), 4, colour.filled()));
+    }
+    chart
+        .draw_series(LineSeries::new(fig.plate, BLACK.stroke_width(3)))
+        .map_err(|e| anyhow!("{e}"))?
+        .label("plate")
+        .legend(|(x, y)| PathElement::new([(x - 8, y), (x + 8, y)], BLACK.stroke_width(3)));
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .label_font(("sans-serif", 14))
+        .draw()
+        .map_err(|e| anyhow!("{e}"))?;
+    Ok(())
+}
+
+/// The axis ranges of the near wake (up to `near` chords downstream).
+fn near_ranges(fig: &WakeFigure<'_>, near: f64) -> ((f64, f64), (f64, f64)) {
+    let yr = range(
+        (0..fig.x.len())
+            .filter(|&i| fig.x[i] <= near)
+            .map(|i| fig.y[i])
+            .chain([fig.plate[0].1, fig.plate[1].1]),
+    );
+    ((fig.plate[0].0.min(fig.plate[1].0) - 0.2, near), yr)
+}
+
 /// The whole wake (top) and the near wake, the first `near` chords behind
 /// the leading edge (bottom).
 pub fn wake(path: &Path, fig: &WakeFigure<'_>, near: f64) -> Result<()> {
@@ -137,77 +204,81 @@ pub fn wake(path: &Path, fig: &WakeFigure<'_>, near: f64) -> Result<()> {
         top.titled(&fig.title, ("sans-serif", 24))
             .map_err(|e| anyhow!("{e}"))?;
         let (full, zoom) = body.split_vertically(420);
-        let x_all = fig
-            .x
-            .iter()
-            .copied()
-            .chain([fig.plate[0].0, fig.plate[1].0]);
-        let y_all = fig
-            .y
-            .iter()
-            .copied()
-            .chain([fig.plate[0].1, fig.plate[1].1]);
-        let xr = range(x_all);
-        let yr = range(y_all);
-        let near_idx: Vec<usize> = (0..fig.x.len()).filter(|&i| fig.x[i] <= near).collect();
-        let yr_near = range(
-            near_idx
+        let xr = range(
+            fig.x
                 .iter()
-                .map(|&i| fig.y[i])
+                .copied()
+                .chain([fig.plate[0].0, fig.plate[1].0]),
+        );
+        let yr = range(
+            fig.y
+                .iter()
+                .copied()
                 .chain([fig.plate[0].1, fig.plate[1].1]),
         );
-        let xr_near = (fig.plate[0].0.min(fig.plate[1].0) - 0.2, near);
-        for (area, (xr, yr), label) in [
-            (&full, (xr, yr), "whole wake"),
-            (&zoom, (xr_near, yr_near), "near wake"),
-        ] {
-            let mut chart = ChartBuilder::on(area)
-                .margin(10)
-                .caption(label, ("sans-serif", 16))
-                .x_label_area_size(40)
-                .y_label_area_size(80)
-                .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)
-                .map_err(|e| anyhow!("{e}"))?;
-            chart
-                .configure_mesh()
-                .x_desc("x / c (downstream)")
-                .y_desc("y / c")
-                .light_line_style(RGBColor(238, 238, 238))
-                .label_style(("sans-serif", 14))
-                .axis_desc_style(("sans-serif", 16))
-                .draw()
-                .map_err(|e| anyhow!("{e}"))?;
-            let inside = |i: &usize| fig.x[*i] >= xr.0 && fig.x[*i] <= xr.1;
-            for (positive, colour, name) in [
-                (true, RED, "clockwise (+) circulation"),
-                (false, BLUE, "counter-clockwise (-)"),
-            ] {
-                chart
-                    .draw_series(
-                        (0..fig.x.len())
-                            .filter(inside)
-                            .filter(|&i| (fig.gamma[i] > 0.0) == positive)
-                            .map(|i| Circle::new((fig.x[i], fig.y[i]), 2, colour.filled())),
-                    )
-                    .map_err(|e| anyhow!("{e}"))?
-                    .label(name)
-                    .legend(move |(x, y)| Circle::new((x, y), 4, colour.filled()));
-            }
-            chart
-                .draw_series(LineSeries::new(fig.plate, BLACK.stroke_width(3)))
-                .map_err(|e| anyhow!("{e}"))?
-                .label("plate")
-                .legend(|(x, y)| PathElement::new([(x - 8, y), (x + 8, y)], BLACK.stroke_width(3)));
-            chart
-                .configure_series_labels()
-                .background_style(WHITE.mix(0.8))
-                .border_style(BLACK)
-                .label_font(("sans-serif", 14))
-                .draw()
-                .map_err(|e| anyhow!("{e}"))?;
+        wake_panel(&full, fig, xr, yr, "whole wake")?;
+        let (xn, yn) = near_ranges(fig, near);
+        wake_panel(&zoom, fig, xn, yn, "near wake")
+    })
+}
+
+/// Near-wake snapshots (each with its own title as caption), stacked, on
+/// common axes.
+pub fn wake_snapshots(
+    path: &Path,
+    title: &str,
+    frames: &[WakeFigure<'_>],
+    near: f64,
+) -> Result<()> {
+    let h = 300 * frames.len() as u32 + 50;
+    let yr = common_y(frames, near);
+    render(path, (1100, h), |root| {
+        let (top, body) = root.split_vertically(50);
+        top.titled(title, ("sans-serif", 22))
+            .map_err(|e| anyhow!("{e}"))?;
+        for (area, f) in body.split_evenly((frames.len(), 1)).iter().zip(frames) {
+            let (xn, _) = near_ranges(f, near);
+            wake_panel(area, f, xn, yr, &f.title)?;
         }
         Ok(())
     })
+}
+
+fn common_y(frames: &[WakeFigure<'_>], near: f64) -> (f64, f64) {
+    frames
+        .iter()
+        .map(|f| near_ranges(f, near).1)
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), (lo, hi)| {
+            (a.min(lo), b.max(hi))
+        })
+}
+
+/// An animated GIF of near-wake frames on common axes, `delay_ms` apart,
+/// written atomically.
+pub fn wake_gif(path: &Path, frames: &[WakeFigure<'_>], near: f64, delay_ms: u32) -> Result<()> {
+    register_font();
+    let dir = path.parent().unwrap_or_else(|| Path::new("."));
+    let tmp = dir.join(format!(".wake.{}.tmp.gif", std::process::id()));
+    let yr = common_y(frames, near);
+    let result = (|| -> Result<()> {
+        {
+            let root = BitMapBackend::gif(&tmp, (900, 420), delay_ms)
+                .map_err(|e| anyhow!("{e}"))?
+                .into_drawing_area();
+            for f in frames {
+                root.fill(&WHITE).map_err(|e| anyhow!("{e}"))?;
+                let (xn, _) = near_ranges(f, near);
+                wake_panel(&root, f, xn, yr, &f.title)?;
+                root.present().map_err(|e| anyhow!("{e}"))?;
+            }
+        }
+        std::fs::rename(&tmp, path)?;
+        Ok(())
+    })();
+    if result.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+    }
+    result.with_context(|| format!("cannot draw {}", path.display()))
 }
 
 /// One curve of a [`Panel`].

@@ -147,3 +147,104 @@ fn analysis_options_are_validated() {
         assert!(!dir.path().join("x").exists());
     }
 }
+
+#[test]
+fn lco_writes_measures_figures_and_animation() {
+    let dir = tempfile::tempdir().unwrap();
+    aeroflutter()
+        .args([
+            "lco",
+            "--quiet",
+            "--set",
+            "aero.elements=8",
+            "--set",
+            "flow.reduced_velocity=2.25",
+            "--set",
+            "flow.preset_angle_deg=4",
+        ])
+        .arg("--out")
+        .arg(dir.path())
+        .assert()
+        .success();
+    let doc = read_json(&dir.path().join("lco.json"));
+    assert_eq!(doc["settled"], true, "{doc}");
+    assert!(doc["frequency"].as_f64().unwrap() > 0.5);
+    for k in ["h", "alpha", "cl", "cm"] {
+        for m in ["amplitude", "mean", "rms"] {
+            assert!(doc[m][k].is_number(), "{m}.{k}");
+        }
+    }
+    assert!(doc["amplitude"]["alpha"].as_f64().unwrap() > 0.05);
+    assert!(!doc["spectral_peaks"].as_array().unwrap().is_empty());
+    for f in [
+        "lco.csv",
+        "lco_time.png",
+        "lco_phase.png",
+        "lco_spectrum.png",
+        "wake_cycle.png",
+        "wake.gif",
+    ] {
+        let p = dir.path().join(f);
+        assert!(p.metadata().map(|m| m.len() > 0).unwrap_or(false), "{f}");
+    }
+    let gif = std::fs::read(dir.path().join("wake.gif")).unwrap();
+    assert_eq!(&gif[..3], b"GIF");
+}
+
+#[test]
+fn bifurcation_sweep_finds_a_supercritical_hopf() {
+    let dir = tempfile::tempdir().unwrap();
+    aeroflutter()
+        .args([
+            "bifurcation",
+            "--quiet",
+            "--speeds",
+            "2.0:2.3:0.05",
+            "--preset-angles",
+            "0",
+            "--set",
+            "aero.elements=8",
+        ])
+        .args(["--set", "lco.max_cycles=120", "--out"])
+        .arg(dir.path())
+        .assert()
+        .success();
+    let doc = read_json(&dir.path().join("bifurcation.json"));
+    let rows = doc["results"].as_array().unwrap();
+    assert_eq!(rows.len(), 14, "7 speeds, up and down");
+    assert_eq!(
+        doc["hopf"][0]["character"], "supercritical",
+        "{}",
+        doc["hopf"]
+    );
+    let onset = doc["hopf"][0]["onset_equation_20"].as_f64().unwrap();
+    let search = doc["hopf"][0]["flutter_speed_search"].as_f64().unwrap();
+    assert!(
+        (onset - search).abs() < 0.02,
+        "eq. 20 {onset} vs search {search}"
+    );
+    // Amplitude grows with speed above the onset on the up branch.
+    let up: Vec<(f64, f64)> = rows
+        .iter()
+        .filter(|r| r["direction"] == "up" && r["settled"] == true && r["at_rest"] == false)
+        .map(|r| {
+            (
+                r["reduced_velocity"].as_f64().unwrap(),
+                r["measures"]["alpha"]["amplitude"].as_f64().unwrap(),
+            )
+        })
+        .collect();
+    assert!(
+        up.len() >= 3 && up.windows(2).all(|w| w[1].1 > w[0].1),
+        "{up:?}"
+    );
+    for f in [
+        "bifurcation.csv",
+        "bifurcation_amplitude.png",
+        "bifurcation_static.png",
+        "bifurcation_rms.png",
+        "amplitude_vs_preset_angle.png",
+    ] {
+        assert!(dir.path().join(f).exists(), "{f}");
+    }
+}

@@ -57,6 +57,7 @@ impl Case {
                     radius: 0.05,
                 },
                 shed_fraction: 0.25,
+                wake_length: 0.0,
             },
             initial: State {
                 alpha: 0.5f64.to_radians(),
@@ -102,6 +103,7 @@ impl Case {
         );
         c.greater("aero.time_step", self.aero.time_step, 0.0);
         c.at_least("aero.core_radius", self.aero.core.radius, 0.0);
+        c.at_least("aero.wake_length", self.aero.wake_length, 0.0);
         let f = self.aero.shed_fraction;
         c.require(
             f.is_finite() && f > 0.0 && f <= 1.0,

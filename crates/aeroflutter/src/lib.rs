@@ -33,6 +33,7 @@ pub mod motion;
 pub mod section;
 pub mod simulation;
 pub mod structure;
+pub mod sweep;
 pub mod theory;
 pub mod uvlm;
 

@@ -271,6 +271,54 @@ impl Simulation {
         Ok(record)
     }
 
+    /// Changes the reduced velocity in the middle of a run (continuation
+    /// along V): the integrator restarts from the current state, with the
+    /// loads of the last step, through its start-up steps. Free motion only
+    /// (a held plate takes the new speed at release).
+    pub fn set_reduced_velocity(&mut self, reduced_velocity: f64) -> Result<(), InvalidParameters> {
+        let mut c = self.case.clone();
+        c.reduced_velocity = reduced_velocity;
+        c.validate()?;
+        self.case = c;
+        self.structure.reduced_velocity = reduced_velocity;
+        self.restart(State {
+            h: self.current.h,
+            alpha: self.current.alpha,
+            h_dot: self.current.h_dot,
+            alpha_dot: self.current.alpha_dot,
+        });
+        Ok(())
+    }
+
+    /// Adds `(dh, dalpha)` to the current displacements (a kick, e.g. to
+    /// leave an equilibrium during a continuation) and restarts the
+    /// integrator there. Free motion only.
+    pub fn perturb(&mut self, dh: f64, dalpha: f64) {
+        let s = State {
+            h: self.current.h + dh,
+            alpha: self.current.alpha + dalpha,
+            h_dot: self.current.h_dot,
+            alpha_dot: self.current.alpha_dot,
+        };
+        self.current.h = s.h;
+        self.current.alpha = s.alpha;
+        self.restart(s);
+    }
+
+    fn restart(&mut self, s: State) {
+        if let Driver::Free(_) = self.driver {
+            let integrator = start_integrator(
+                &self.structure,
+                &self.case,
+                self.current.time,
+                s,
+                self.current.cn,
+                self.current.cm,
+            );
+            self.driver = Driver::Free(Box::new(integrator));
+        }
+    }
+
     /// The step after which the plate is released (0 without a hold).
     pub fn release_step(&self) -> usize {
         self.release_step

@@ -1,7 +1,9 @@
 //! One module per subcommand, and what they share.
 
+pub mod bifurcation;
 pub mod damping;
 pub mod flutter;
+pub mod lco;
 pub mod lists;
 pub mod simulate;
 pub mod theodorsen;
@@ -78,4 +80,67 @@ pub fn progress_counter(len: u64, quiet: bool, what: &str, unit: &str) -> indica
         quiet,
         &format!("{what} [{{bar:30}}] {{pos}}/~{{len}} {unit}, {{elapsed}} {{msg}}"),
     )
+}
+
+/// An owned snapshot of the wake and the plate, in chords.
+pub struct WakeSnapshot {
+    /// Abscissae, chords.
+    pub x: Vec<f64>,
+    /// Ordinates, chords.
+    pub y: Vec<f64>,
+    /// Circulations.
+    pub gamma: Vec<f64>,
+    /// Leading and trailing edge, chords.
+    pub plate: [(f64, f64); 2],
+    /// Caption.
+    pub title: String,
+}
+
+impl WakeSnapshot {
+    /// The current wake of `sim`.
+    pub fn of(sim: &aeroflutter::Simulation, title: String) -> Self {
+        let chord = sim.case().aero.elements as f64;
+        let w = sim.wake();
+        let aero = sim.aerodynamics();
+        let (le, te) = (
+            aero.plate().position(aero.pose(), 0.0),
+            aero.plate().trailing_edge(aero.pose()),
+        );
+        Self {
+            x: w.x.iter().map(|v| v / chord).collect(),
+            y: w.y.iter().map(|v| v / chord).collect(),
+            gamma: w.gamma.clone(),
+            plate: [(le.0 / chord, le.1 / chord), (te.0 / chord, te.1 / chord)],
+            title,
+        }
+    }
+
+    /// The snapshot as a figure.
+    pub fn figure(&self) -> crate::plot::WakeFigure<'_> {
+        crate::plot::WakeFigure {
+            x: &self.x,
+            y: &self.y,
+            gamma: &self.gamma,
+            plate: self.plate,
+            title: self.title.clone(),
+        }
+    }
+}
+
+/// The far-wake truncation used by long runs: the `--wake-length` flag,
+/// else the case's `aero.wake_length`, else `default` chords.
+pub fn long_run_wake_length(
+    flag: Option<f64>,
+    case_value: f64,
+    default: f64,
+) -> Result<f64, crate::config::InputError> {
+    match flag {
+        Some(v) if v.is_finite() && v >= 0.0 => Ok(v),
+        Some(v) => Err(format!(
+            "--wake-length {v}: must be a finite number >= 0 (chords; 0 keeps every vortex)"
+        )
+        .into()),
+        None if case_value > 0.0 => Ok(case_value),
+        None => Ok(default),
+    }
 }

@@ -1,6 +1,10 @@
 //! Analyses that turn histories into numbers: damping and frequency
-//! identification, the static equilibrium, and the flutter search.
+//! identification, the static equilibrium, the flutter search, limit
+//! cycles, spectra and the character of the Hopf bifurcation.
 
 pub mod equilibrium;
 pub mod flutter;
+pub mod hopf;
 pub mod identify;
+pub mod lco;
+pub mod spectrum;

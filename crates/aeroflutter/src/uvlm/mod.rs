@@ -37,6 +37,10 @@ pub struct AeroParameters {
     /// Where the new vortex is shed: this fraction of the trailing edge's
     /// last displacement relative to the fluid, behind the edge.
     pub shed_fraction: f64,
+    /// Far-wake truncation: vortices farther than this many **chords**
+    /// downstream of the trailing edge are dropped after each step (their
+    /// circulation still counts in Kelvin's theorem). 0 keeps every vortex.
+    pub wake_length: f64,
 }
 
 /// The solution for one trial pose.
@@ -63,6 +67,8 @@ pub struct Aerodynamics {
     trailing_edge: (f64, f64),
     /// Pose at the last accepted step.
     pose: Pose,
+    /// Circulation of the vortices dropped by the far-wake truncation.
+    removed_circulation: f64,
     trial: Trial,
     evaluated: bool,
     // Scratch buffers, reused every evaluation.
@@ -95,6 +101,7 @@ impl Aerodynamics {
             gamma: vec![0.0; n],
             trailing_edge,
             pose,
+            removed_circulation: 0.0,
             trial: Trial::default(),
             evaluated: false,
             tx: vec![0.0; 2 * n],
@@ -142,9 +149,15 @@ impl Aerodynamics {
         &self.pose
     }
 
-    /// Bound plus wake circulation (zero by Kelvin's theorem).
+    /// Bound plus wake circulation, including the vortices dropped by the
+    /// far-wake truncation (zero by Kelvin's theorem).
     pub fn total_circulation(&self) -> f64 {
-        self.gamma.iter().sum::<f64>() + self.wake.total_circulation()
+        self.gamma.iter().sum::<f64>() + self.wake.total_circulation() + self.removed_circulation
+    }
+
+    /// Circulation of the vortices dropped by the far-wake truncation.
+    pub fn removed_circulation(&self) -> f64 {
+        self.removed_circulation
     }
 
     /// Solves the circulations for a trial `pose` one step after the last
@@ -186,7 +199,7 @@ impl Aerodynamics {
             let (cu, cv) = kernel.unit_velocity(self.tx[i], self.ty[i], shed_x, shed_y);
             self.column[i] = cu * nx + cv * ny;
         }
-        let kelvin = -self.wake.total_circulation();
+        let kelvin = -(self.wake.total_circulation() + self.removed_circulation);
         let mut gamma = std::mem::take(&mut self.trial.gamma);
         gamma.resize(n, 0.0);
         let shed_gamma = self
@@ -263,6 +276,10 @@ impl Aerodynamics {
         self.gamma.copy_from_slice(&trial.gamma);
         self.trailing_edge = self.plate.trailing_edge(&trial.pose);
         self.pose = trial.pose;
+        if self.params.wake_length > 0.0 {
+            let limit = self.trailing_edge.0 + self.params.wake_length * n as f64;
+            self.removed_circulation += self.wake.drop_beyond(limit);
+        }
     }
 
     /// The loads of the last evaluation.

@@ -46,6 +46,30 @@ impl Wake {
         self.gamma.iter().sum()
     }
 
+    /// Removes every vortex with `x > limit` (order kept) and returns their
+    /// total circulation.
+    pub fn drop_beyond(&mut self, limit: f64) -> f64 {
+        if !self.x.iter().any(|&x| x > limit) {
+            return 0.0;
+        }
+        let mut removed = 0.0;
+        let mut k = 0;
+        for i in 0..self.x.len() {
+            if self.x[i] > limit {
+                removed += self.gamma[i];
+            } else {
+                self.x[k] = self.x[i];
+                self.y[k] = self.y[i];
+                self.gamma[k] = self.gamma[i];
+                k += 1;
+            }
+        }
+        self.x.truncate(k);
+        self.y.truncate(k);
+        self.gamma.truncate(k);
+        removed
+    }
+
     /// The vortices as kernel sources.
     pub fn sources(&self) -> Sources<'_> {
         Sources {

@@ -1,0 +1,385 @@
+//! `aeroflutter bifurcation`: limit-cycle measures along the speed, by
+//! continuation up and down, for several preset angles (the paper's Figs.
+//! 9-12), and the character of the Hopf bifurcation.
+
+use super::{CommandError, CommonArgs, long_run_wake_length, progress_counter};
+use crate::config;
+use crate::output::{self, Column};
+use crate::plot::{self, Panel, Series};
+use aeroflutter::analysis::flutter::{FlutterOptions, flutter_search};
+use aeroflutter::analysis::hopf::{HopfCharacter, classify, onset_from_branch};
+use aeroflutter::analysis::lco::BranchPoint;
+use aeroflutter::sweep::{BifurcationPlan, Direction, run_branch};
+use anyhow::Context;
+use rayon::prelude::*;
+use serde_json::json;
+
+/// Sweep directions.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Directions {
+    /// Increasing speed.
+    Up,
+    /// Decreasing speed.
+    Down,
+    /// Both (reveals hysteresis).
+    Both,
+}
+
+/// Arguments of `bifurcation`.
+#[derive(Debug, Clone, clap::Args)]
+pub struct Args {
+    #[command(flatten)]
+    pub common: CommonArgs,
+    /// Reduced velocities, `start:stop:step` or a list.
+    #[arg(long, default_value = "2.0:2.25:0.01")]
+    pub speeds: String,
+    /// Preset angles in degrees.
+    #[arg(long = "preset-angles", default_value = "0,2,4,6")]
+    pub preset_angles: String,
+    /// Continuation direction.
+    #[arg(long, value_enum, default_value_t = Directions::Both)]
+    pub direction: Directions,
+    /// Far-wake truncation in chords (0 keeps every vortex); default: the
+    /// case's `aero.wake_length`, or 60 chords if that is 0.
+    #[arg(long = "wake-length", value_name = "CHORDS")]
+    pub wake_length: Option<f64>,
+    /// Travel (semichords) at the static equilibrium before each branch starts.
+    #[arg(long = "hold-semichords", default_value_t = 40.0)]
+    pub hold_semichords: f64,
+    /// Skip the flutter search (to 1e-3) set beside the Hopf estimate.
+    #[arg(long = "no-flutter")]
+    pub no_flutter: bool,
+}
+
+const MAIN: [(usize, &str, &str); 4] = [
+    (0, "h", "h [element lengths]"),
+    (1, "alpha", "alpha [rad]"),
+    (4, "cl", "cl"),
+    (5, "cm", "cm"),
+];
+
+/// Runs every branch in parallel and writes `bifurcation.json`,
+/// `bifurcation.csv` and the figures.
+pub fn run(args: &Args) -> Result<(), CommandError> {
+    let resolved = config::load(args.common.case.as_deref(), &args.common.set)?;
+    let settle = config::settle_options(&resolved.file)?;
+    let speeds =
+        super::lists::parse_range("--speeds", &args.speeds).map_err(config::InputError::from)?;
+    if let Some(v) = speeds.iter().find(|v| **v <= 0.0) {
+        return Err(config::InputError::from(format!(
+            "--speeds: reduced velocity {v} must be > 0"
+        ))
+        .into());
+    }
+    let angles = super::lists::parse_list("--preset-angles", &args.preset_angles)
+        .map_err(config::InputError::from)?;
+    let mut base = resolved.case.clone();
+    base.aero.wake_length = long_run_wake_length(args.wake_length, base.aero.wake_length, 60.0)?;
+    for a in &angles {
+        let mut c = base.clone();
+        c.preset_angle = a.to_radians();
+        c.validate().map_err(|e| {
+            config::InputError(
+                e.0.iter()
+                    .map(|p| format!("--preset-angles: {p}"))
+                    .collect(),
+            )
+        })?;
+    }
+    let directions: Vec<Direction> = match args.direction {
+        Directions::Up => vec![Direction::Up],
+        Directions::Down => vec![Direction::Down],
+        Directions::Both => vec![Direction::Up, Direction::Down],
+    };
+    let plan = BifurcationPlan::new(
+        base.clone(),
+        &angles,
+        &speeds,
+        &directions,
+        settle,
+        args.hold_semichords,
+    );
+    let out = &args.common.out;
+    std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
+    let total = plan.branches.len() * speeds.len();
+    let bar = progress_counter(total as u64, args.common.quiet, "bifurcation", "points");
+    let started = std::time::Instant::now();
+    let flutter_options = FlutterOptions {
+        tolerance: 1e-3,
+        ..config::flutter_options(&resolved.file)?
+    };
+    // Branches and (optionally) one flutter search per angle, all in parallel.
+    let (branches, flutter): (Vec<_>, Vec<_>) = rayon::join(
+        || {
+            (0..plan.branches.len())
+                .into_par_iter()
+                .map(|i| {
+                    let r = run_branch(&plan, i, &mut |p| {
+                        bar.inc(1);
+                        bar.set_message(format!(
+                            "V = {:.3}: alpha amplitude {:.3e}",
+                            p.parameter, p.cycle.measures[1].amplitude
+                        ));
+                    });
+                    (i, r.map_err(|e| e.to_string()))
+                })
+                .collect::<Vec<_>>()
+        },
+        || {
+            if args.no_flutter {
+                return Vec::new();
+            }
+            angles
+                .par_iter()
+                .map(|&a| {
+                    let mut c = resolved.case.clone();
+                    c.preset_angle = a.to_radians();
+                    (
+                        a,
+                        flutter_search(&c, &flutter_options, &|_| {})
+                            .ok()
+                            .map(|r| r.flutter_speed),
+                    )
+                })
+                .collect::<Vec<_>>()
+        },
+    );
+    let (branches, flutter) = (branches, flutter);
+    bar.finish_and_clear();
+    let wall = started.elapsed().as_secs_f64();
+    let w_alpha = base.pitch_frequency();
+
+    let mut failures = Vec::new();
+    let mut rows: Vec<(f64, Direction, BranchPoint)> = Vec::new();
+    for (i, r) in &branches {
+        let b = &plan.branches[*i];
+        match r {
+            Ok(points) => rows.extend(
+                points
+                    .iter()
+                    .map(|p| (b.preset_angle.to_degrees(), b.direction, p.clone())),
+            ),
+            Err(e) => failures.push(format!(
+                "preset {} deg, {:?}: {e}",
+                b.preset_angle.to_degrees(),
+                b.direction
+            )),
+        }
+    }
+    let amp = |p: &BranchPoint| {
+        if p.cycle.at_rest {
+            0.0
+        } else {
+            p.cycle.measures[1].amplitude
+        }
+    };
+    let rest = settle.rest_amplitude.max(1e-5);
+    let mut hopf = Vec::new();
+    for &a in &angles {
+        let branch = |d: Direction| -> Vec<(f64, f64)> {
+            rows.iter()
+                .filter(|r| r.0 == a && r.1 == d && r.2.cycle.settled)
+                .map(|r| (r.2.parameter, amp(&r.2)))
+                .collect()
+        };
+        let (up, down) = (branch(Direction::Up), branch(Direction::Down));
+        let character = classify(&up, &down, rest);
+        let onset = onset_from_branch(if up.is_empty() { &down } else { &up }, rest);
+        let vf = flutter
+            .iter()
+            .find(|(fa, _)| *fa == a)
+            .and_then(|(_, v)| *v);
+        hopf.push(json!({
+            "preset_angle_deg": a,
+            "character": match character { HopfCharacter::Supercritical => "supercritical", HopfCharacter::Subcritical => "subcritical", HopfCharacter::Undetermined => "undetermined" },
+            "onset_equation_20": onset,
+            "flutter_speed_search": vf,
+        }));
+    }
+    let point_json = |(a, d, p): &(f64, Direction, BranchPoint)| {
+        let c = &p.cycle;
+        let mut m = serde_json::Map::new();
+        for (i, name, _) in MAIN {
+            m.insert(name.into(), json!({"amplitude": c.measures[i].amplitude, "mean": c.measures[i].mean, "rms": c.measures[i].rms, "peaks_per_period": c.measures[i].peaks_per_period}));
+        }
+        json!({
+            "preset_angle_deg": a, "direction": format!("{d:?}").to_lowercase(), "reduced_velocity": p.parameter,
+            "settled": c.settled, "at_rest": c.at_rest, "steps": c.steps, "frequency": c.frequency / w_alpha,
+            "measures": m,
+        })
+    };
+    let doc = json!({
+        "results": rows.iter().map(point_json).collect::<Vec<_>>(),
+        "hopf": hopf,
+        "failures": failures,
+        "wake_length_chords": base.aero.wake_length,
+        "wall_time_s": wall,
+        "inputs": resolved.file,
+        "units": {"frequency": "w / w_alpha", "h": "element lengths", "alpha": "radians"},
+    });
+    output::write_atomic(
+        &out.join("bifurcation.json"),
+        serde_json::to_string_pretty(&doc)
+            .context("json")?
+            .as_bytes(),
+    )?;
+    // CSV: one row per point.
+    let f = |g: &dyn Fn(&(f64, Direction, BranchPoint)) -> f64| {
+        rows.iter().map(g).collect::<Vec<f64>>()
+    };
+    let mut cols: Vec<(String, Vec<f64>)> = vec![
+        ("preset_angle_deg".into(), f(&|r| r.0)),
+        ("reduced_velocity".into(), f(&|r| r.2.parameter)),
+        ("frequency".into(), f(&|r| r.2.cycle.frequency / w_alpha)),
+    ];
+    for (i, name, _) in MAIN {
+        cols.push((
+            format!("{name}_amplitude"),
+            f(&|r| r.2.cycle.measures[i].amplitude),
+        ));
+        cols.push((format!("{name}_mean"), f(&|r| r.2.cycle.measures[i].mean)));
+        cols.push((format!("{name}_rms"), f(&|r| r.2.cycle.measures[i].rms)));
+    }
+    let dir: Vec<i64> = rows
+        .iter()
+        .map(|r| i64::from(r.1 == Direction::Up))
+        .collect();
+    let settled: Vec<i64> = rows.iter().map(|r| i64::from(r.2.cycle.settled)).collect();
+    let mut table: Vec<(&str, Column<'_>)> = vec![
+        ("direction_up", Column::Int(dir)),
+        ("settled", Column::Int(settled)),
+    ];
+    for (n, c) in &cols {
+        table.push((n.as_str(), Column::Float(c)));
+    }
+    output::write_atomic(&out.join("bifurcation.csv"), &output::csv(&table))?;
+    // Figures: amplitude, static position and RMS against V (Figs. 9, 11, 12),
+    // amplitude against preset angle (Fig. 10).
+    let against_speed =
+        |measure: &dyn Fn(&BranchPoint, usize) -> f64, i: usize, label: &str| -> Panel {
+            let mut series = Vec::new();
+            for &a in &angles {
+                for &d in &directions {
+                    let mut pts: Vec<(f64, f64)> = rows
+                        .iter()
+                        .filter(|r| r.0 == a && r.1 == d)
+                        .map(|r| (r.2.parameter, measure(&r.2, i)))
+                        .collect();
+                    pts.sort_by(|p, q| p.0.total_cmp(&q.0));
+                    series.push(Series {
+                        label: format!(
+                            "{a} deg, {}",
+                            if d == Direction::Up { "up" } else { "down" }
+                        ),
+                        points: pts,
+                        dashed: false,
+                    });
+                }
+            }
+            Panel {
+                x_label: "reduced velocity V".into(),
+                y_label: label.into(),
+                series,
+                legend_right: false,
+            }
+        };
+    let title = |what: &str| {
+        format!(
+            "{what}, {} elements, wake {} chords",
+            base.aero.elements, base.aero.wake_length
+        )
+    };
+    let dynamic = |p: &BranchPoint, i: usize| {
+        if p.cycle.at_rest {
+            0.0
+        } else {
+            p.cycle.measures[i].amplitude
+        }
+    };
+    let stat = |p: &BranchPoint, i: usize| p.cycle.measures[i].mean;
+    let rms = |p: &BranchPoint, i: usize| p.cycle.measures[i].rms;
+    for (file, what, m) in [
+        (
+            "bifurcation_amplitude.png",
+            "Dynamic amplitudes (half peak-to-peak)",
+            &dynamic as &dyn Fn(&BranchPoint, usize) -> f64,
+        ),
+        ("bifurcation_static.png", "Static positions (means)", &stat),
+        ("bifurcation_rms.png", "RMS values", &rms),
+    ] {
+        let panels: Vec<Panel> = MAIN
+            .iter()
+            .map(|&(i, name, label)| {
+                against_speed(
+                    m,
+                    i,
+                    &format!(
+                        "{label}: {} of {name}",
+                        what.split(' ').next().unwrap_or("")
+                    ),
+                )
+            })
+            .collect();
+        plot::curves(&out.join(file), &title(what), &panels)?;
+    }
+    let vs_angle: Vec<Panel> = MAIN
+        .iter()
+        .map(|&(i, name, label)| {
+            let mut series = Vec::new();
+            let shown: Vec<f64> = speeds
+                .iter()
+                .copied()
+                .step_by((speeds.len() / 6).max(1))
+                .collect();
+            for &v in &shown {
+                let mut pts: Vec<(f64, f64)> = rows
+                    .iter()
+                    .filter(|r| r.1 == directions[0] && (r.2.parameter - v).abs() < 1e-9)
+                    .map(|r| (r.0, dynamic(&r.2, i)))
+                    .collect();
+                pts.sort_by(|p, q| p.0.total_cmp(&q.0));
+                series.push(Series {
+                    label: format!("V = {v}"),
+                    points: pts,
+                    dashed: false,
+                });
+            }
+            Panel {
+                x_label: "preset angle [deg]".into(),
+                y_label: format!("{label}: amplitude of {name}"),
+                series,
+                legend_right: true,
+            }
+        })
+        .collect();
+    plot::curves(
+        &out.join("amplitude_vs_preset_angle.png"),
+        &title("Dynamic amplitudes against preset angle"),
+        &vs_angle,
+    )?;
+    if !args.common.quiet {
+        println!(
+            "bifurcation: {} points on {} branches in {wall:.1} s",
+            rows.len(),
+            plan.branches.len()
+        );
+        for h in &hopf {
+            println!(
+                "  preset {:>5} deg: {}, eq. (20) onset {}, flutter search {}",
+                h["preset_angle_deg"],
+                h["character"],
+                h["onset_equation_20"],
+                h["flutter_speed_search"]
+            );
+        }
+        println!("  outputs in {}", out.display());
+    }
+    if !failures.is_empty() {
+        return Err(CommandError::Runtime(anyhow::anyhow!(
+            "{} branches failed: {}",
+            failures.len(),
+            failures.join("; ")
+        )));
+    }
+    Ok(())
+}

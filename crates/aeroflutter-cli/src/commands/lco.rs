@@ -1,0 +1,261 @@
+//! `aeroflutter lco`: one limit cycle in detail: measures, time series,
+//! phase portraits, spectra, the wake over one cycle and an animation.
+
+use super::{CommandError, CommonArgs, WakeSnapshot, long_run_wake_length};
+use crate::config;
+use crate::output::{self, Column};
+use crate::plot::{self, Panel, Series};
+use aeroflutter::analysis::lco::{LimitCycleSystem, QUANTITIES};
+use aeroflutter::sweep::limit_cycle;
+use anyhow::Context;
+use serde_json::json;
+
+/// Arguments of `lco`.
+#[derive(Debug, Clone, clap::Args)]
+pub struct Args {
+    #[command(flatten)]
+    pub common: CommonArgs,
+    /// Far-wake truncation in chords (0 keeps every vortex); default: the
+    /// case's `aero.wake_length`, or 60 chords if that is 0.
+    #[arg(long = "wake-length", value_name = "CHORDS")]
+    pub wake_length: Option<f64>,
+    /// Travel (semichords) at the static equilibrium before release.
+    #[arg(long = "hold-semichords", default_value_t = 40.0)]
+    pub hold_semichords: f64,
+}
+
+/// Indices of h, alpha, cl, cm in the observation vector.
+const MAIN: [(usize, &str); 4] = [(0, "h"), (1, "alpha"), (4, "cl"), (5, "cm")];
+
+/// Runs the case to its limit cycle and writes `lco.json`, `lco.csv`,
+/// `lco_time.png`, `lco_phase.png`, `lco_spectrum.png`, `wake_cycle.png`
+/// and `wake.gif`.
+pub fn run(args: &Args) -> Result<(), CommandError> {
+    let resolved = config::load(args.common.case.as_deref(), &args.common.set)?;
+    let settle = config::settle_options(&resolved.file)?;
+    let mut case = resolved.case.clone();
+    case.aero.wake_length = long_run_wake_length(args.wake_length, case.aero.wake_length, 60.0)?;
+    if !(args.hold_semichords.is_finite() && args.hold_semichords >= 0.0) {
+        return Err(config::InputError::from(format!(
+            "--hold-semichords {}: must be >= 0",
+            args.hold_semichords
+        ))
+        .into());
+    }
+    let out = &args.common.out;
+    std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
+    let started = std::time::Instant::now();
+    let spinner = super::progress_counter(1, args.common.quiet, "lco", "runs");
+    spinner.set_message(format!(
+        "V = {}, preset {} deg",
+        case.reduced_velocity,
+        case.preset_angle.to_degrees()
+    ));
+    spinner.enable_steady_tick(std::time::Duration::from_millis(500));
+    let (cycle, mut system) = limit_cycle(&case, &settle, args.hold_semichords)
+        .map_err(|e| CommandError::Runtime(e.into()))?;
+    spinner.finish_and_clear();
+    let w_alpha = case.pitch_frequency();
+    let frequency = cycle.frequency / w_alpha;
+    // One more pair of cycles for the wake: four snapshots over one, and
+    // animation frames over two.
+    let period_steps = if cycle.frequency > 0.0 {
+        (2.0 * std::f64::consts::PI / cycle.frequency / case.aero.time_step).round() as usize
+    } else {
+        (2.0 * std::f64::consts::PI / (0.8 * w_alpha) / case.aero.time_step).round() as usize
+    };
+    let frames_wanted = 48usize;
+    let frame_every = (2 * period_steps / frames_wanted).max(1);
+    let mut snapshots = Vec::new();
+    let mut frames = Vec::new();
+    for k in 0..2 * period_steps {
+        let o = system
+            .advance()
+            .map_err(|e| CommandError::Runtime(e.into()))?;
+        let caption = |phase: f64| {
+            format!(
+                "tau = {:.0}, phase {:.2} of a cycle, alpha = {:.4} rad",
+                o.time, phase, o.values[1]
+            )
+        };
+        if k < period_steps && k % (period_steps / 4).max(1) == 0 && snapshots.len() < 4 {
+            snapshots.push(WakeSnapshot::of(
+                &system.simulation,
+                caption(k as f64 / period_steps as f64),
+            ));
+        }
+        if k % frame_every == 0 {
+            frames.push(WakeSnapshot::of(
+                &system.simulation,
+                caption((k % period_steps) as f64 / period_steps as f64),
+            ));
+        }
+    }
+    let q =
+        |i: usize, f: &dyn Fn(&aeroflutter::analysis::lco::Measures) -> f64| f(&cycle.measures[i]);
+    let obj = |f: &dyn Fn(&aeroflutter::analysis::lco::Measures) -> f64| {
+        let mut m = serde_json::Map::new();
+        for (i, name) in MAIN {
+            m.insert(name.into(), json!(q(i, f)));
+        }
+        serde_json::Value::Object(m)
+    };
+    let peaks: Vec<_> = MAIN
+        .iter()
+        .flat_map(|&(i, name)| {
+            cycle.spectral_peaks[i].iter().map(move |p| {
+                json!({"quantity": name, "frequency": p.frequency / w_alpha, "amplitude": p.amplitude})
+            })
+        })
+        .collect();
+    let doc = json!({
+        "settled": cycle.settled,
+        "at_rest": cycle.at_rest,
+        "frequency": frequency,
+        "amplitude": obj(&|m| m.amplitude),
+        "mean": obj(&|m| m.mean),
+        "rms": obj(&|m| m.rms),
+        "peaks_per_period": obj(&|m| m.peaks_per_period),
+        "spectral_peaks": peaks,
+        "steps": cycle.steps,
+        "cycles": cycle.cycles,
+        "last_change": cycle.last_change,
+        "wake_length_chords": case.aero.wake_length,
+        "wall_time_s": started.elapsed().as_secs_f64(),
+        "inputs": resolved.file,
+        "units": {"frequency": "w / w_alpha", "h": "element lengths", "alpha": "radians", "spectral_peaks.frequency": "w / w_alpha"},
+    });
+    output::write_atomic(
+        &out.join("lco.json"),
+        serde_json::to_string_pretty(&doc)
+            .context("json")?
+            .as_bytes(),
+    )?;
+    let win = &cycle.window;
+    let t: Vec<f64> = win.iter().map(|o| o.time).collect();
+    let col = |i: usize| win.iter().map(|o| o.values[i]).collect::<Vec<f64>>();
+    let cols: Vec<Vec<f64>> = (0..6).map(col).collect();
+    let mut table = vec![("time", Column::Float(&t))];
+    for (i, name) in QUANTITIES.iter().enumerate() {
+        table.push((name, Column::Float(&cols[i])));
+    }
+    output::write_atomic(&out.join("lco.csv"), &output::csv(&table))?;
+    let title = format!(
+        "V = {}, preset angle {} deg, {} elements: {}",
+        case.reduced_velocity,
+        case.preset_angle.to_degrees(),
+        case.aero.elements,
+        if cycle.at_rest {
+            "at rest".to_string()
+        } else if cycle.settled {
+            format!("limit cycle, w = {frequency:.4} w_alpha")
+        } else {
+            "not settled".to_string()
+        }
+    );
+    plot::time_series(
+        &out.join("lco_time.png"),
+        &title,
+        &t,
+        "time tau [l/U]",
+        &[
+            ("h [element lengths]", &cols[0]),
+            ("alpha [rad]", &cols[1]),
+            ("cl", &cols[4]),
+            ("cm", &cols[5]),
+        ],
+    )?;
+    let portrait = |x: usize, y: usize, xl: &str, yl: &str| Panel {
+        x_label: xl.into(),
+        y_label: yl.into(),
+        series: vec![Series {
+            label: format!("{} against {}", QUANTITIES[y], QUANTITIES[x]),
+            points: cols[x]
+                .iter()
+                .copied()
+                .zip(cols[y].iter().copied())
+                .collect(),
+            dashed: false,
+        }],
+        legend_right: true,
+    };
+    plot::curves(
+        &out.join("lco_phase.png"),
+        &format!("Phase portraits; {title}"),
+        &[
+            portrait(1, 3, "alpha [rad]", "alpha_dot [rad per l/U]"),
+            portrait(0, 2, "h [element lengths]", "h_dot [l per l/U]"),
+            portrait(1, 4, "alpha [rad]", "cl"),
+            portrait(1, 5, "alpha [rad]", "cm"),
+        ],
+    )?;
+    let spectrum_panel = |i: usize, name: &str| {
+        let (f, a) =
+            aeroflutter::analysis::spectrum::amplitude_spectrum(&cols[i], case.aero.time_step);
+        Panel {
+            x_label: "frequency w / w_alpha".into(),
+            y_label: format!("amplitude of {name}"),
+            series: vec![Series {
+                label: format!(
+                    "{name}, peaks at {}",
+                    cycle.spectral_peaks[i]
+                        .iter()
+                        .take(3)
+                        .map(|p| format!("{:.3}", p.frequency / w_alpha))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ),
+                points: f
+                    .iter()
+                    .zip(&a)
+                    .map(|(f, a)| (f / w_alpha, *a))
+                    .filter(|p| p.0 <= 5.0)
+                    .collect(),
+                dashed: false,
+            }],
+            legend_right: true,
+        }
+    };
+    plot::curves(
+        &out.join("lco_spectrum.png"),
+        &format!("Spectra; {title}"),
+        &[
+            spectrum_panel(0, "h"),
+            spectrum_panel(1, "alpha"),
+            spectrum_panel(4, "cl"),
+            spectrum_panel(5, "cm"),
+        ],
+    )?;
+    let figs: Vec<_> = snapshots.iter().map(|s| s.figure()).collect();
+    plot::wake_snapshots(
+        &out.join("wake_cycle.png"),
+        &format!("Wake over one cycle; {title}"),
+        &figs,
+        10.0,
+    )?;
+    let gif: Vec<_> = frames.iter().map(|s| s.figure()).collect();
+    plot::wake_gif(&out.join("wake.gif"), &gif, 10.0, 120)?;
+    if !args.common.quiet {
+        println!(
+            "lco: {} after {} steps ({:.1} s); frequency {frequency:.4} w_alpha",
+            if cycle.at_rest {
+                "at rest"
+            } else if cycle.settled {
+                "settled"
+            } else {
+                "NOT settled (step cap reached)"
+            },
+            cycle.steps,
+            started.elapsed().as_secs_f64()
+        );
+        for (i, name) in MAIN {
+            let m = cycle.measures[i];
+            println!(
+                "  {name:>5}: amplitude {:.5e}  mean {:.5e}  rms {:.5e}  peaks/period {:.2}",
+                m.amplitude, m.mean, m.rms, m.peaks_per_period
+            );
+        }
+        println!("  outputs in {}", out.display());
+    }
+    Ok(())
+}

@@ -1,0 +1,479 @@
+//! Limit cycles: running a system until its oscillation settles, the
+//! measures of the settled cycles, and continuation along the speed.
+//!
+//! The analysis works on any [`LimitCycleSystem`] (the UVLM simulation, or
+//! a normal form in the tests), so the same code is checked on oscillators
+//! with known answers.
+//!
+//! Cycles are delimited by upward crossings of the pitch through its mean
+//! over the recent periods; a cycle's amplitude is half its peak-to-peak.
+//! The response is **settled** when `settle_cycles` consecutive cycle
+//! amplitudes each change by less than `tolerance` (relative), or **at
+//! rest** when the pitch amplitude over the last period is below
+//! `rest_amplitude`, or when it decays exponentially (a constant ratio per
+//! cycle, within 0.02, below `1 - 10 tolerance`, over `settle_cycles`
+//! cycles) after having decayed tenfold: the attractor is then the
+//! equilibrium, reached only asymptotically.
+
+use super::spectrum::{Peak, amplitude_spectrum, peaks};
+
+/// Names of the observed quantities, in [`Observation::values`] order.
+pub const QUANTITIES: [&str; 6] = ["h", "alpha", "h_dot", "alpha_dot", "cl", "cm"];
+
+/// One sample of the observed quantities.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Observation {
+    /// Time.
+    pub time: f64,
+    /// `h, alpha, h_dot, alpha_dot, cl, cm`.
+    pub values: [f64; 6],
+}
+
+/// A system whose limit cycles are analysed.
+pub trait LimitCycleSystem {
+    /// Error of a step.
+    type Error: std::fmt::Display;
+    /// Time step.
+    fn time_step(&self) -> f64;
+    /// Sets the sweep parameter (the reduced velocity).
+    fn set_parameter(&mut self, value: f64) -> Result<(), Self::Error>;
+    /// Advances one step.
+    fn advance(&mut self) -> Result<Observation, Self::Error>;
+    /// A small kick away from an equilibrium (for continuation from rest).
+    fn kick(&mut self);
+    /// A first guess of the oscillation period, in time units.
+    fn period_guess(&self) -> f64;
+}
+
+/// Settings of the steady-state detection.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SettleOptions {
+    /// Relative change of the cycle amplitude per cycle below which a cycle
+    /// counts as settled.
+    pub tolerance: f64,
+    /// Consecutive settled cycles required.
+    pub settle_cycles: usize,
+    /// Pitch amplitude (radians) below which the response is at rest.
+    pub rest_amplitude: f64,
+    /// Fewest cycles run before a verdict.
+    pub min_cycles: usize,
+    /// Most cycles run (the step cap, in periods of the first guess).
+    pub max_cycles: usize,
+    /// Cycles over which the measures are taken.
+    pub measure_cycles: usize,
+}
+
+impl Default for SettleOptions {
+    fn default() -> Self {
+        Self {
+            tolerance: 1e-3,
+            settle_cycles: 5,
+            rest_amplitude: 1e-6,
+            min_cycles: 8,
+            max_cycles: 150,
+            measure_cycles: 8,
+        }
+    }
+}
+
+/// Mean, dynamic amplitude and RMS of one quantity (extremes refined by a
+/// parabola through the extreme samples).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Measures {
+    /// Static position: the mean.
+    pub mean: f64,
+    /// Dynamic amplitude: half of (max - min).
+    pub amplitude: f64,
+    /// Root mean square (about zero).
+    pub rms: f64,
+    /// Local maxima per period of the dominant frequency (1 for a simple
+    /// cycle, more for several frequencies or strong harmonics).
+    pub peaks_per_period: f64,
+}
+
+/// A settled (or capped) response.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LimitCycle {
+    /// The cycle amplitude settled.
+    pub settled: bool,
+    /// The response decayed to the equilibrium.
+    pub at_rest: bool,
+    /// Steps run.
+    pub steps: usize,
+    /// Cycles detected.
+    pub cycles: usize,
+    /// Relative change of the amplitude over the last cycle.
+    pub last_change: f64,
+    /// Dominant angular frequency of the pitch (spectral peak), rad per time unit.
+    pub frequency: f64,
+    /// Measures of `h, alpha, h_dot, alpha_dot, cl, cm` over the last cycles.
+    pub measures: [Measures; 6],
+    /// Spectral peaks of each quantity over the measure window.
+    pub spectral_peaks: [Vec<Peak>; 6],
+    /// The samples of the measure window.
+    pub window: Vec<Observation>,
+}
+
+/// Upward crossings of `x` through `level`, as fractional indices.
+fn upward_crossings(x: &[f64], level: f64) -> Vec<f64> {
+    let mut out = Vec::new();
+    for i in 1..x.len() {
+        let (a, b) = (x[i - 1] - level, x[i] - level);
+        if a < 0.0 && b >= 0.0 {
+            out.push((i - 1) as f64 + a / (a - b));
+        }
+    }
+    out
+}
+
+/// Largest and smallest value of `x`, each refined by a parabola through
+/// the extreme sample and its neighbours (so that the sampling phase does
+/// not bias the amplitude of a smooth signal).
+pub fn refined_extremes(x: &[f64]) -> (f64, f64) {
+    if x.is_empty() {
+        return (f64::NAN, f64::NAN);
+    }
+    let refine = |i: usize| -> f64 {
+        if i == 0 || i + 1 >= x.len() {
+            return x[i];
+        }
+        let (a, b, c) = (x[i - 1], x[i], x[i + 1]);
+        let den = a - 2.0 * b + c;
+        if den == 0.0 {
+            return b;
+        }
+        let off = (0.5 * (a - c) / den).clamp(-1.0, 1.0);
+        b - 0.25 * (a - c) * off
+    };
+    let imax = (0..x.len())
+        .max_by(|&i, &j| x[i].total_cmp(&x[j]))
+        .unwrap_or(0);
+    let imin = (0..x.len())
+        .min_by(|&i, &j| x[i].total_cmp(&x[j]))
+        .unwrap_or(0);
+    (refine(imin), refine(imax))
+}
+
+/// Half peak-to-peak of each cycle between consecutive upward crossings.
+pub fn cycle_amplitudes(x: &[f64]) -> Vec<f64> {
+    if x.is_empty() {
+        return Vec::new();
+    }
+    let mean = x.iter().sum::<f64>() / x.len() as f64;
+    let c = upward_crossings(x, mean);
+    c.windows(2)
+        .map(|w| {
+            let (i0, i1) = (
+                w[0].ceil() as usize,
+                (w[1].floor() as usize).min(x.len() - 1),
+            );
+            // One sample of margin each side, for the parabolic refinement.
+            let seg = &x[i0.saturating_sub(1)..=(i1.max(i0) + 1).min(x.len() - 1)];
+            let (lo, hi) = refined_extremes(seg);
+            0.5 * (hi - lo)
+        })
+        .collect()
+}
+
+/// Measures of `x` over whole samples, with the dominant period in samples.
+pub fn measures(x: &[f64], period_samples: f64) -> Measures {
+    let n = x.len().max(1) as f64;
+    let mean = x.iter().sum::<f64>() / n;
+    let (lo, hi) = refined_extremes(x);
+    let rms = (x.iter().map(|v| v * v).sum::<f64>() / n).sqrt();
+    let amplitude = 0.5 * (hi - lo);
+    // Local maxima that stand out of round-off.
+    let floor = 1e-9 * (amplitude + mean.abs());
+    let maxima = (1..x.len().saturating_sub(1))
+        .filter(|&i| x[i] > x[i - 1] && x[i] >= x[i + 1] && x[i] - mean > floor)
+        .count();
+    let periods = if period_samples > 0.0 {
+        n / period_samples
+    } else {
+        0.0
+    };
+    Measures {
+        mean,
+        amplitude,
+        rms,
+        peaks_per_period: if periods > 0.0 {
+            maxima as f64 / periods
+        } else {
+            0.0
+        },
+    }
+}
+
+/// Runs `system` until its response settles or comes to rest (or the cap).
+pub fn settle<S: LimitCycleSystem>(
+    system: &mut S,
+    options: &SettleOptions,
+) -> Result<LimitCycle, S::Error> {
+    let dt = system.time_step();
+    let guess_steps = (system.period_guess() / dt).max(4.0);
+    let max_steps = (options.max_cycles as f64 * guess_steps).ceil() as usize;
+    let min_steps = (options.min_cycles as f64 * guess_steps).ceil() as usize;
+    let check_every = guess_steps.ceil() as usize;
+    let mut record: Vec<Observation> = Vec::with_capacity(min_steps * 2);
+    let mut settled = false;
+    let mut at_rest = false;
+    let mut last_change = f64::NAN;
+    let mut cycles = 0;
+    let mut steps = 0;
+    let mut largest = 0.0f64;
+    while steps < max_steps {
+        record.push(system.advance()?);
+        steps += 1;
+        if steps < min_steps || steps % check_every != 0 {
+            continue;
+        }
+        let alpha: Vec<f64> = record.iter().map(|o| o.values[1]).collect();
+        // At rest: the last period's pitch amplitude is below the floor.
+        let tail = &alpha[alpha.len().saturating_sub(check_every)..];
+        let m = measures(tail, 0.0);
+        if m.amplitude < options.rest_amplitude {
+            at_rest = true;
+            settled = true;
+            break;
+        }
+        // Only the recent part matters for the cycle amplitudes.
+        let recent = &alpha[alpha
+            .len()
+            .saturating_sub(check_every * (options.settle_cycles + 3))..];
+        let amps = cycle_amplitudes(recent);
+        cycles = upward_crossings(&alpha, alpha.iter().sum::<f64>() / alpha.len() as f64).len();
+        if amps.len() > options.settle_cycles {
+            let tail = &amps[amps.len() - options.settle_cycles - 1..];
+            let changes: Vec<f64> = tail
+                .windows(2)
+                .map(|w| (w[1] - w[0]).abs() / w[1].abs().max(1e-300))
+                .collect();
+            last_change = *changes.last().unwrap_or(&f64::NAN);
+            if changes.iter().all(|&c| c < options.tolerance) {
+                settled = true;
+                break;
+            }
+            // Decaying to rest: a constant ratio below one per cycle (an
+            // exponential decay, unlike the approach to a smaller cycle,
+            // whose ratio tends to one), after a decay by 10x at least.
+            let ratios: Vec<f64> = tail.windows(2).map(|w| w[1] / w[0]).collect();
+            let (rlo, rhi) = ratios
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &r| {
+                    (a.min(r), b.max(r))
+                });
+            largest = largest.max(amps.iter().fold(0.0f64, |m, &a| m.max(a)));
+            if rhi < 1.0 - 10.0 * options.tolerance
+                && rhi - rlo < 0.02
+                && tail[tail.len() - 1] < 0.1 * largest
+            {
+                at_rest = true;
+                settled = true;
+                break;
+            }
+        }
+    }
+    // The measure window: the last `measure_cycles` periods.
+    let alpha: Vec<f64> = record.iter().map(|o| o.values[1]).collect();
+    let probe = &alpha[alpha
+        .len()
+        .saturating_sub((check_every * options.measure_cycles * 2).max(8))..];
+    let (f, a) = amplitude_spectrum(probe, dt);
+    let dominant = peaks(&f, &a, 0.0, 1)
+        .first()
+        .map(|p| p.frequency)
+        .unwrap_or(0.0);
+    let period_samples = if dominant > 0.0 {
+        2.0 * std::f64::consts::PI / dominant / dt
+    } else {
+        guess_steps
+    };
+    let window_len =
+        ((options.measure_cycles as f64 * period_samples).round() as usize).clamp(4, record.len());
+    let window = record[record.len() - window_len..].to_vec();
+    let mut ms = [Measures::default(); 6];
+    let mut sp: [Vec<Peak>; 6] = Default::default();
+    for q in 0..6 {
+        let x: Vec<f64> = window.iter().map(|o| o.values[q]).collect();
+        ms[q] = measures(&x, period_samples);
+        let (f, a) = amplitude_spectrum(&x, dt);
+        sp[q] = peaks(&f, &a, 0.01, 8);
+    }
+    Ok(LimitCycle {
+        settled,
+        at_rest,
+        steps,
+        cycles,
+        last_change,
+        frequency: dominant,
+        measures: ms,
+        spectral_peaks: sp,
+        window,
+    })
+}
+
+/// One point of a continuation.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BranchPoint {
+    /// The parameter (reduced velocity).
+    pub parameter: f64,
+    /// The settled response there.
+    pub cycle: LimitCycle,
+}
+
+/// Continuation along `parameters` (in the order given): each point starts
+/// from the state the previous one settled on; a response at rest is
+/// kicked before the next point. The first point is kicked too if
+/// `kick_first`. `report` is called after every point.
+pub fn continuation<S: LimitCycleSystem>(
+    system: &mut S,
+    parameters: &[f64],
+    options: &SettleOptions,
+    kick_first: bool,
+    report: &mut dyn FnMut(&BranchPoint),
+) -> Result<Vec<BranchPoint>, S::Error> {
+    let mut out: Vec<BranchPoint> = Vec::with_capacity(parameters.len());
+    for (i, &p) in parameters.iter().enumerate() {
+        system.set_parameter(p)?;
+        let rest = out.last().map(|b| b.cycle.at_rest).unwrap_or(kick_first);
+        if (i == 0 && kick_first) || (i > 0 && rest) {
+            system.kick();
+        }
+        let cycle = settle(system, options)?;
+        let point = BranchPoint {
+            parameter: p,
+            cycle,
+        };
+        report(&point);
+        out.push(point);
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+pub(crate) mod tests {
+    use super::*;
+    use std::convert::Infallible;
+
+    /// Hopf normal forms `r' = r (mu + c r^2 - r^4)` (c = -1: supercritical,
+    /// c = +1 (and the quintic): subcritical), `theta' = 1`, with
+    /// `mu = parameter - 2`, integrated by RK4. Observed: `h = x, alpha = y`.
+    pub struct NormalForm {
+        pub mu: f64,
+        pub cubic: f64,
+        pub quintic: f64,
+        pub state: [f64; 2],
+        pub t: f64,
+        pub dt: f64,
+    }
+
+    impl NormalForm {
+        pub fn supercritical() -> Self {
+            Self {
+                mu: 0.0,
+                cubic: -1.0,
+                quintic: 0.0,
+                state: [0.0, 0.0],
+                t: 0.0,
+                dt: 0.05,
+            }
+        }
+        pub fn subcritical() -> Self {
+            Self {
+                mu: 0.0,
+                cubic: 1.0,
+                quintic: -1.0,
+                state: [0.0, 0.0],
+                t: 0.0,
+                dt: 0.05,
+            }
+        }
+        fn f(&self, s: [f64; 2]) -> [f64; 2] {
+            let r2 = s[0] * s[0] + s[1] * s[1];
+            let g = self.mu + self.cubic * r2 + self.quintic * r2 * r2;
+            [g * s[0] - s[1], s[0] + g * s[1]]
+        }
+    }
+
+    impl LimitCycleSystem for NormalForm {
+        type Error = Infallible;
+        fn time_step(&self) -> f64 {
+            self.dt
+        }
+        fn set_parameter(&mut self, value: f64) -> Result<(), Infallible> {
+            self.mu = value - 2.0;
+            Ok(())
+        }
+        fn advance(&mut self) -> Result<Observation, Infallible> {
+            let h = self.dt;
+            let s = self.state;
+            let k1 = self.f(s);
+            let k2 = self.f([s[0] + 0.5 * h * k1[0], s[1] + 0.5 * h * k1[1]]);
+            let k3 = self.f([s[0] + 0.5 * h * k2[0], s[1] + 0.5 * h * k2[1]]);
+            let k4 = self.f([s[0] + h * k3[0], s[1] + h * k3[1]]);
+            for i in 0..2 {
+                self.state[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+            }
+            self.t += h;
+            let [x, y] = self.state;
+            let d = self.f(self.state);
+            Ok(Observation {
+                time: self.t,
+                values: [x, y, d[0], d[1], x, y],
+            })
+        }
+        fn kick(&mut self) {
+            self.state[1] += 0.01;
+        }
+        fn period_guess(&self) -> f64 {
+            2.0 * std::f64::consts::PI
+        }
+    }
+
+    #[test]
+    fn settled_amplitude_of_the_supercritical_normal_form_is_sqrt_mu() {
+        let mut nf = NormalForm::supercritical();
+        nf.state = [0.01, 0.0];
+        nf.set_parameter(2.09).unwrap();
+        let opts = SettleOptions {
+            tolerance: 1e-5,
+            ..SettleOptions::default()
+        };
+        let c = settle(&mut nf, &opts).unwrap();
+        assert!(
+            c.settled && !c.at_rest,
+            "{:?}",
+            (c.settled, c.last_change, c.steps)
+        );
+        let a = 0.09f64.sqrt();
+        for q in [0, 1] {
+            assert!(
+                (c.measures[q].amplitude / a - 1.0).abs() < 1e-4,
+                "{:?}",
+                c.measures[q]
+            );
+            assert!(c.measures[q].mean.abs() < 1e-3 * a);
+            assert!((c.measures[q].rms / (a / 2f64.sqrt()) - 1.0).abs() < 1e-3);
+            assert!((c.measures[q].peaks_per_period - 1.0).abs() < 0.2);
+        }
+        assert!((c.frequency - 1.0).abs() < 2e-3, "{}", c.frequency);
+        // Below the bifurcation it comes to rest.
+        nf.set_parameter(1.95).unwrap();
+        let c = settle(&mut nf, &SettleOptions::default()).unwrap();
+        assert!(c.at_rest);
+    }
+
+    #[test]
+    fn a_run_that_has_not_settled_says_so() {
+        let mut nf = NormalForm::supercritical();
+        nf.state = [1e-3, 0.0];
+        nf.set_parameter(2.002).unwrap(); // growth time 1/mu = 500: far beyond the cap
+        let opts = SettleOptions {
+            max_cycles: 10,
+            ..SettleOptions::default()
+        };
+        let c = settle(&mut nf, &opts).unwrap();
+        assert!(!c.settled && !c.at_rest);
+        assert!(c.last_change > opts.tolerance);
+    }
+}

@@ -1,0 +1,91 @@
+//! Amplitude spectra of sampled signals (Hann window, zero-padded FFT) and
+//! their peaks.
+
+use rustfft::FftPlanner;
+use rustfft::num_complex::Complex64;
+
+/// A spectral peak.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Peak {
+    /// Frequency, radians per unit of the sample time.
+    pub frequency: f64,
+    /// Amplitude of the sinusoid it stands for (window-corrected).
+    pub amplitude: f64,
+}
+
+/// One-sided amplitude spectrum of `x` (mean removed) sampled every `dt`:
+/// `(frequencies in rad per unit time, amplitudes)`, scaled so that a
+/// sinusoid of amplitude `A` shows a peak of about `A`.
+pub fn amplitude_spectrum(x: &[f64], dt: f64) -> (Vec<f64>, Vec<f64>) {
+    let n = x.len();
+    if n < 4 {
+        return (Vec::new(), Vec::new());
+    }
+    let mean = x.iter().sum::<f64>() / n as f64;
+    let w: Vec<f64> = (0..n)
+        .map(|i| 0.5 - 0.5 * (2.0 * std::f64::consts::PI * i as f64 / (n - 1) as f64).cos())
+        .collect();
+    let wsum: f64 = w.iter().sum();
+    let m = (4 * n).next_power_of_two();
+    let mut buf: Vec<Complex64> = (0..m)
+        .map(|i| {
+            if i < n {
+                Complex64::new((x[i] - mean) * w[i], 0.0)
+            } else {
+                Complex64::new(0.0, 0.0)
+            }
+        })
+        .collect();
+    FftPlanner::new().plan_fft_forward(m).process(&mut buf);
+    let half = m / 2 + 1;
+    let df = 2.0 * std::f64::consts::PI / (m as f64 * dt);
+    let freqs = (0..half).map(|k| k as f64 * df).collect();
+    let amps = buf[..half].iter().map(|c| 2.0 * c.norm() / wsum).collect();
+    (freqs, amps)
+}
+
+/// Local maxima of the spectrum above `relative` times its largest value,
+/// refined by parabolic interpolation, largest first, at most `most`.
+pub fn peaks(freqs: &[f64], amps: &[f64], relative: f64, most: usize) -> Vec<Peak> {
+    let top = amps.iter().skip(1).fold(0.0f64, |m, &a| m.max(a));
+    let mut out = Vec::new();
+    for k in 2..amps.len().saturating_sub(1) {
+        let (a, b, c) = (amps[k - 1], amps[k], amps[k + 1]);
+        if b > a && b >= c && b >= relative * top {
+            let den = a - 2.0 * b + c;
+            let off = if den != 0.0 { 0.5 * (a - c) / den } else { 0.0 };
+            let df = freqs[1] - freqs[0];
+            out.push(Peak {
+                frequency: freqs[k] + off * df,
+                amplitude: b - 0.25 * (a - c) * off,
+            });
+        }
+    }
+    out.sort_by(|p, q| q.amplitude.total_cmp(&p.amplitude));
+    out.truncate(most);
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn two_sinusoids_give_two_peaks_at_their_frequencies_and_amplitudes() {
+        let (w1, w2) = (0.05, 0.13);
+        let x: Vec<f64> = (0..4000)
+            .map(|i| 1.0 + 0.8 * (w1 * i as f64).sin() + 0.2 * (w2 * i as f64 + 1.0).cos())
+            .collect();
+        let (f, a) = amplitude_spectrum(&x, 1.0);
+        let p = peaks(&f, &a, 0.05, 5);
+        assert!(p.len() >= 2, "{p:?}");
+        assert!(
+            (p[0].frequency / w1 - 1.0).abs() < 2e-3 && (p[0].amplitude - 0.8).abs() < 0.02,
+            "{p:?}"
+        );
+        assert!(
+            (p[1].frequency / w2 - 1.0).abs() < 2e-3 && (p[1].amplitude - 0.2).abs() < 0.01,
+            "{p:?}"
+        );
+    }
+}
