@@ -102,6 +102,8 @@ pub struct RunKeys {
     pub corrector_tolerance: f64,
     pub max_corrector_iterations: i64,
     pub max_pitch_deg: f64,
+    pub on_corrector_failure: String,
+    pub memory_budget_mb: f64,
 }
 
 /// `[motion]`: what drives the plate.
@@ -157,6 +159,8 @@ impl Default for CaseFile {
                 corrector_tolerance: c.corrector.tolerance,
                 max_corrector_iterations: c.corrector.max_iterations as i64,
                 max_pitch_deg: round_deg(c.max_pitch),
+                on_corrector_failure: "warn".into(),
+                memory_budget_mb: 4096.0,
             },
             motion: MotionKeys {
                 kind: "free".into(),
@@ -356,14 +360,23 @@ impl From<String> for InputError {
 
 /// Reads an optional case file, applies `--set` overrides and validates.
 pub fn load(path: Option<&Path>, sets: &[String]) -> Result<Resolved, InputError> {
-    let mut table = match path {
-        None => toml::Table::new(),
+    match path {
+        None => load_text(None, sets),
         Some(p) => {
             let text = std::fs::read_to_string(p)
                 .map_err(|e| format!("cannot read case file {}: {e}", p.display()))?;
-            text.parse::<toml::Table>()
-                .map_err(|e| format!("case file {} is not valid TOML: {e}", p.display()))?
+            load_text(Some((&text, &p.display().to_string())), sets)
         }
+    }
+}
+
+/// [`load`] from the text of a case file (and the name to report it by).
+pub fn load_text(text: Option<(&str, &str)>, sets: &[String]) -> Result<Resolved, InputError> {
+    let mut table = match text {
+        None => toml::Table::new(),
+        Some((text, name)) => text
+            .parse::<toml::Table>()
+            .map_err(|e| format!("case file {name} is not valid TOML: {e}"))?,
     };
     let mut problems = Vec::new();
     for s in sets {
@@ -565,6 +578,22 @@ pub fn to_case(f: &CaseFile) -> Result<Case, InputError> {
             CoreModel::LambOseen
         }
     };
+    let fail_on_unconverged = match f.run.on_corrector_failure.as_str() {
+        "warn" => false,
+        "fail" => true,
+        other => {
+            problems.push(format!(
+                "run.on_corrector_failure = \"{other}\": must be \"warn\" or \"fail\""
+            ));
+            false
+        }
+    };
+    if !(f.run.memory_budget_mb.is_finite() && f.run.memory_budget_mb > 0.0) {
+        problems.push(format!(
+            "run.memory_budget_mb = {}: must be a finite number > 0",
+            f.run.memory_budget_mb
+        ));
+    }
     let m = &f.motion;
     let motion = match m.kind.as_str() {
         "free" => Motion::Free,
@@ -620,6 +649,7 @@ pub fn to_case(f: &CaseFile) -> Result<Case, InputError> {
             max_iterations,
         },
         max_pitch: f.run.max_pitch_deg.to_radians(),
+        fail_on_unconverged,
     };
     if let Err(e) = case.validate() {
         // Keys already reported as negative counts are not repeated.
@@ -639,6 +669,73 @@ pub fn to_case(f: &CaseFile) -> Result<Case, InputError> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use proptest::prelude::*;
+
+    fn value() -> impl Strategy<Value = String> {
+        prop_oneof![
+            any::<f64>().prop_map(|v| format!("{v:?}")),
+            any::<i64>().prop_map(|v| v.to_string()),
+            (-1e3f64..1e3).prop_map(|v| v.to_string()),
+            (0i64..5000).prop_map(|v| v.to_string()),
+            any::<bool>().prop_map(|v| v.to_string()),
+            "[a-z_]{0,12}".prop_map(|v| format!("\"{v}\"")),
+            Just("[1, 2]".to_string()),
+            Just("{ a = 1 }".to_string()),
+            Just("nan".to_string()),
+            Just("inf".to_string()),
+            Just("-inf".to_string()),
+            Just("1e400".to_string()),
+            "\\PC{0,8}",
+        ]
+    }
+
+    fn key() -> impl Strategy<Value = String> {
+        let known = toml::Table::try_from(CaseFile::default()).unwrap();
+        let keys: Vec<String> = known
+            .iter()
+            .flat_map(|(_, v)| v.as_table().unwrap().keys().cloned().collect::<Vec<_>>())
+            .collect();
+        prop_oneof![
+            4 => proptest::sample::select(keys),
+            1 => "[a-z_]{1,20}",
+        ]
+    }
+
+    fn section() -> impl Strategy<Value = String> {
+        prop_oneof![
+            6 => proptest::sample::select(vec!["section", "flow", "aero", "initial", "run", "motion", "output", "flutter", "lco"])
+                .prop_map(|s| s.to_string()),
+            1 => "[a-z]{1,8}",
+        ]
+    }
+
+    fn line() -> impl Strategy<Value = String> {
+        prop_oneof![
+            1 => section().prop_map(|s| format!("[{s}]")),
+            5 => (key(), value()).prop_map(|(k, v)| format!("{k} = {v}")),
+            1 => "\\PC{0,30}",
+        ]
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 100_000, failure_persistence: None, ..ProptestConfig::default() })]
+        /// The parser and validator never panic, whatever the case file and
+        /// the overrides; every rejection names at least one problem.
+        #[test]
+        fn parser_and_validator_never_panic(
+            lines in proptest::collection::vec(line(), 0..12),
+            sets in proptest::collection::vec((section(), key(), value()).prop_map(|(s, k, v)| format!("{s}.{k}={v}")), 0..3),
+            junk_set in proptest::option::of("\\PC{0,20}"),
+        ) {
+            let text = lines.join("\n");
+            let mut sets = sets;
+            sets.extend(junk_set);
+            match load_text(Some((&text, "fuzz.toml")), &sets) {
+                Ok(r) => prop_assert!(r.case.validate().is_ok()),
+                Err(InputError(problems)) => prop_assert!(!problems.is_empty()),
+            }
+        }
+    }
 
     #[test]
     fn defaults_are_table1_and_round_trip() {

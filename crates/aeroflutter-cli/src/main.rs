@@ -1,5 +1,6 @@
 //! `aeroflutter`: the command line of the aeroflutter solver.
 
+mod cache;
 mod commands;
 mod config;
 mod output;
@@ -54,6 +55,10 @@ fn main() -> ExitCode {
         Err(CommandError::Runtime(e)) => {
             eprintln!("error: {e:#}");
             ExitCode::from(1)
+        }
+        Err(CommandError::Interrupted(message)) => {
+            eprintln!("{message}");
+            ExitCode::from(130)
         }
     }
 }

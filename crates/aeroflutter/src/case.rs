@@ -38,6 +38,9 @@ pub struct Case {
     pub corrector: CorrectorOptions,
     /// A run stops as diverged when `|alpha|` exceeds this, radians.
     pub max_pitch: f64,
+    /// A step whose corrector does not converge stops the run (`true`) or is
+    /// counted and reported (`false`).
+    pub fail_on_unconverged: bool,
 }
 
 impl Case {
@@ -69,6 +72,7 @@ impl Case {
             steps: 3000,
             corrector: CorrectorOptions::default(),
             max_pitch: 60f64.to_radians(),
+            fail_on_unconverged: false,
         }
     }
 

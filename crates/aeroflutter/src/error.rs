@@ -120,4 +120,16 @@ pub enum SimulationError {
         /// What was violated.
         reason: String,
     },
+    /// The corrector did not converge and the policy is to fail.
+    #[error(
+        "the corrector did not converge at step {step} (time {time}) within {iterations} iterations (run.on_corrector_failure = \"fail\")"
+    )]
+    CorrectorFailed {
+        /// Step.
+        step: usize,
+        /// Time.
+        time: f64,
+        /// Iterations performed.
+        iterations: usize,
+    },
 }

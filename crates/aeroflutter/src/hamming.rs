@@ -74,6 +74,29 @@ pub struct Hamming<const N: usize> {
     last_pc: Option<([f64; N], [f64; N])>,
 }
 
+/// Everything a [`Hamming`] integrator needs to continue, in plain vectors
+/// (for checkpoints).
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct HammingState {
+    /// Step size.
+    pub dt: f64,
+    /// Corrector tolerance.
+    pub tolerance: f64,
+    /// Corrector cap.
+    pub max_iterations: usize,
+    /// Current time.
+    pub t: f64,
+    /// Steps taken.
+    pub steps: usize,
+    /// `y[n], y[n-1], y[n-2], y[n-3]`.
+    pub y: Vec<Vec<f64>>,
+    /// `f[n], f[n-1], f[n-2]`.
+    pub f: Vec<Vec<f64>>,
+    /// Predictor and corrector of the last Hamming step.
+    pub last_pc: Option<(Vec<f64>, Vec<f64>)>,
+}
+
 fn axpy<const N: usize>(terms: &[(f64, &[f64; N])]) -> [f64; N] {
     let mut out = [0.0; N];
     for (c, v) in terms {
@@ -141,6 +164,43 @@ impl<const N: usize> Hamming<N> {
     /// Step size.
     pub fn step_size(&self) -> f64 {
         self.dt
+    }
+
+    /// The integrator's full state.
+    pub fn save(&self) -> HammingState {
+        HammingState {
+            dt: self.dt,
+            tolerance: self.options.tolerance,
+            max_iterations: self.options.max_iterations,
+            t: self.t,
+            steps: self.steps,
+            y: self.y.iter().map(|v| v.to_vec()).collect(),
+            f: self.f.iter().map(|v| v.to_vec()).collect(),
+            last_pc: self.last_pc.map(|(p, c)| (p.to_vec(), c.to_vec())),
+        }
+    }
+
+    /// An integrator from a saved state (`None` if the dimensions differ).
+    pub fn load(s: &HammingState) -> Option<Self> {
+        let arr = |v: &Vec<f64>| -> Option<[f64; N]> { v.as_slice().try_into().ok() };
+        let y: Vec<[f64; N]> = s.y.iter().map(arr).collect::<Option<_>>()?;
+        let f: Vec<[f64; N]> = s.f.iter().map(arr).collect::<Option<_>>()?;
+        let last_pc = match &s.last_pc {
+            Some((p, c)) => Some((arr(p)?, arr(c)?)),
+            None => None,
+        };
+        Some(Self {
+            dt: s.dt,
+            options: CorrectorOptions {
+                tolerance: s.tolerance,
+                max_iterations: s.max_iterations,
+            },
+            t: s.t,
+            steps: s.steps,
+            y: y.try_into().ok()?,
+            f: f.try_into().ok()?,
+            last_pc,
+        })
     }
 
     /// Advances one step of size `dt`.

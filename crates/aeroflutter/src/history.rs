@@ -1,6 +1,7 @@
 //! Time histories of a run, column by column.
 
 /// One row of the history: the state and loads after a step.
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct StepRecord {
     /// Step number (0 is the initial state).
@@ -30,6 +31,7 @@ pub struct StepRecord {
 }
 
 /// The history of a run in structure-of-arrays form.
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct History {
     /// Step numbers.
@@ -114,8 +116,28 @@ impl History {
         self.step.is_empty()
     }
 
-    /// Index of the first row of the last quarter of the run.
+    /// Index of the first row of the last quarter of the run (the last row
+    /// for a history of fewer than four rows; 0 when empty).
     pub fn last_quarter_start(&self) -> usize {
-        self.len() - self.len() / 4
+        (self.len() - self.len() / 4).min(self.len().saturating_sub(1))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn last_quarter_is_inside_the_history() {
+        let mut h = History::default();
+        assert_eq!(h.last_quarter_start(), 0);
+        for n in 1..10 {
+            h.push(&StepRecord {
+                step: n,
+                ..StepRecord::default()
+            });
+            assert!(h.last_quarter_start() < h.len());
+        }
+        assert_eq!(h.last_quarter_start(), 7);
     }
 }

@@ -11,10 +11,10 @@
 use crate::analysis::equilibrium::static_equilibrium;
 use crate::case::Case;
 use crate::error::{InvalidParameter, InvalidParameters, SimulationError};
-use crate::hamming::{Hamming, OdeSystem};
+use crate::hamming::{Hamming, HammingState, OdeSystem};
 use crate::history::StepRecord;
 use crate::structure::{State, Structure};
-use crate::uvlm::{Aerodynamics, Pose, Wake};
+use crate::uvlm::{AeroState, Aerodynamics, Pose, Wake};
 
 /// A running simulation of one case.
 #[derive(Debug, Clone)]
@@ -26,6 +26,28 @@ pub struct Simulation {
     current: StepRecord,
     unconverged_steps: usize,
     release_step: usize,
+}
+
+/// Everything a [`Simulation`] needs to continue exactly where it was
+/// (with the same case): a checkpoint.
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Checkpoint {
+    /// The latest record.
+    pub current: StepRecord,
+    /// Unconverged steps so far.
+    pub unconverged_steps: usize,
+    /// Release step.
+    pub release_step: usize,
+    /// Reduced velocity in force (it may change during a continuation).
+    pub reduced_velocity: f64,
+    /// The flow.
+    pub aero: AeroState,
+    /// The driver: `None` for prescribed motion; `Some((until, pose,
+    /// release))` while held; the integrator state once free.
+    pub holding: Option<(usize, Pose, State)>,
+    /// The integrator, for the free response.
+    pub integrator: Option<HammingState>,
 }
 
 /// What moves the plate.
@@ -242,6 +264,13 @@ impl Simulation {
         self.aero.commit();
         if !converged {
             self.unconverged_steps += 1;
+            if self.case.fail_on_unconverged {
+                return Err(SimulationError::CorrectorFailed {
+                    step: n,
+                    time: t,
+                    iterations,
+                });
+            }
         }
         let record = StepRecord {
             step: n,
@@ -317,6 +346,63 @@ impl Simulation {
             );
             self.driver = Driver::Free(Box::new(integrator));
         }
+    }
+
+    /// A checkpoint of the run.
+    pub fn checkpoint(&self) -> Checkpoint {
+        Checkpoint {
+            current: self.current,
+            unconverged_steps: self.unconverged_steps,
+            release_step: self.release_step,
+            reduced_velocity: self.case.reduced_velocity,
+            aero: self.aero.save(),
+            holding: match self.driver {
+                Driver::Holding {
+                    until,
+                    pose,
+                    release,
+                } => Some((until, pose, release)),
+                _ => None,
+            },
+            integrator: match &self.driver {
+                Driver::Free(h) => Some(h.save()),
+                _ => None,
+            },
+        }
+    }
+
+    /// Continues `case` from a checkpoint taken of a run of the same case.
+    pub fn resume(case: Case, checkpoint: &Checkpoint) -> Result<Self, InvalidParameters> {
+        let mut sim = Simulation::new(case)?;
+        let bad = |why: &str| {
+            InvalidParameters(vec![InvalidParameter {
+                key: "checkpoint",
+                value: "checkpoint.json".into(),
+                requirement: format!("does not fit the case: {why}"),
+            }])
+        };
+        if !sim.aero.load(&checkpoint.aero) {
+            return Err(bad("a different number of elements"));
+        }
+        sim.driver = match (&sim.driver, checkpoint.holding, &checkpoint.integrator) {
+            (Driver::Prescribed, None, None) => Driver::Prescribed,
+            (Driver::Prescribed, _, _) => return Err(bad("prescribed motion expected")),
+            (_, Some((until, pose, release)), None) => Driver::Holding {
+                until,
+                pose,
+                release,
+            },
+            (_, None, Some(h)) => Driver::Free(Box::new(
+                Hamming::load(h).ok_or_else(|| bad("integrator state"))?,
+            )),
+            _ => return Err(bad("inconsistent driver state")),
+        };
+        sim.current = checkpoint.current;
+        sim.unconverged_steps = checkpoint.unconverged_steps;
+        sim.release_step = checkpoint.release_step;
+        sim.case.reduced_velocity = checkpoint.reduced_velocity;
+        sim.structure.reduced_velocity = checkpoint.reduced_velocity;
+        Ok(sim)
     }
 
     /// The step after which the plate is released (0 without a hold).

@@ -7,6 +7,7 @@ use crate::section::Section;
 /// State of the section: plunge `h` (element lengths, positive up), pitch
 /// `alpha` (radians, nose-up, measured from the preset angle) and their
 /// rates per unit nondimensional time.
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct State {
     /// Plunge `h`, in element lengths, positive up.

@@ -52,10 +52,10 @@ pub struct Args {
 }
 
 const MAIN: [(usize, &str, &str); 4] = [
-    (0, "h", "h [element lengths]"),
-    (1, "alpha", "alpha [rad]"),
-    (4, "cl", "cl"),
-    (5, "cm", "cm"),
+    (0, "h", " [element lengths]"),
+    (1, "alpha", " [rad]"),
+    (4, "cl", ""),
+    (5, "cm", ""),
 ];
 
 /// Runs every branch in parallel and writes `bifurcation.json`,
@@ -114,6 +114,22 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             (0..plan.branches.len())
                 .into_par_iter()
                 .map(|i| {
+                    let b = &plan.branches[i];
+                    let key = crate::cache::key(&(
+                        &resolved.file,
+                        base.aero.wake_length,
+                        args.hold_semichords,
+                        b.preset_angle,
+                        format!("{:?}", b.direction),
+                        &b.speeds,
+                        "branch",
+                    ));
+                    if let Some(points) =
+                        crate::cache::load::<Vec<BranchPoint>>(out, "branch", &key)
+                    {
+                        bar.inc(points.len() as u64);
+                        return (i, Ok(points));
+                    }
                     let r = run_branch(&plan, i, &mut |p| {
                         bar.inc(1);
                         bar.set_message(format!(
@@ -121,6 +137,18 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
                             p.parameter, p.cycle.measures[1].amplitude
                         ));
                     });
+                    if let Ok(points) = &r {
+                        // The measure windows are not needed to redraw the figures.
+                        let light: Vec<BranchPoint> = points
+                            .iter()
+                            .map(|p| {
+                                let mut p = p.clone();
+                                p.cycle.window.clear();
+                                p
+                            })
+                            .collect();
+                        crate::cache::store(out, "branch", &key, &light);
+                    }
                     (i, r.map_err(|e| e.to_string()))
                 })
                 .collect::<Vec<_>>()
@@ -157,11 +185,11 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             Ok(points) => rows.extend(
                 points
                     .iter()
-                    .map(|p| (b.preset_angle.to_degrees(), b.direction, p.clone())),
+                    .map(|p| (super::degrees(b.preset_angle), b.direction, p.clone())),
             ),
             Err(e) => failures.push(format!(
                 "preset {} deg, {:?}: {e}",
-                b.preset_angle.to_degrees(),
+                super::degrees(b.preset_angle),
                 b.direction
             )),
         }
@@ -298,27 +326,24 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     };
     let stat = |p: &BranchPoint, i: usize| p.cycle.measures[i].mean;
     let rms = |p: &BranchPoint, i: usize| p.cycle.measures[i].rms;
-    for (file, what, m) in [
+    for (file, what, short, m) in [
         (
             "bifurcation_amplitude.png",
             "Dynamic amplitudes (half peak-to-peak)",
+            "amplitude",
             &dynamic as &dyn Fn(&BranchPoint, usize) -> f64,
         ),
-        ("bifurcation_static.png", "Static positions (means)", &stat),
-        ("bifurcation_rms.png", "RMS values", &rms),
+        (
+            "bifurcation_static.png",
+            "Static positions (means)",
+            "mean",
+            &stat,
+        ),
+        ("bifurcation_rms.png", "RMS values", "RMS", &rms),
     ] {
         let panels: Vec<Panel> = MAIN
             .iter()
-            .map(|&(i, name, label)| {
-                against_speed(
-                    m,
-                    i,
-                    &format!(
-                        "{label}: {} of {name}",
-                        what.split(' ').next().unwrap_or("")
-                    ),
-                )
-            })
+            .map(|&(i, name, unit)| against_speed(m, i, &format!("{short} of {name}{unit}")))
             .collect();
         plot::curves(&out.join(file), &title(what), &panels)?;
     }
@@ -346,7 +371,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             }
             Panel {
                 x_label: "preset angle [deg]".into(),
-                y_label: format!("{label}: amplitude of {name}"),
+                y_label: format!("amplitude of {name}{label}"),
                 series,
                 legend_right: true,
             }

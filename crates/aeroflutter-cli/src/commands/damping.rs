@@ -68,9 +68,19 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     let results: Vec<(f64, Result<DampingPoint, String>)> = jobs
         .par_iter()
         .map(|&(a, v)| {
-            let mut c = resolved.case.clone();
-            c.preset_angle = a.to_radians();
-            let r = damping_at(&c, v, guess, &options).map_err(|e| e.to_string());
+            let key = crate::cache::key(&(&resolved.file, a, v, "damping"));
+            let r = match crate::cache::load::<DampingPoint>(out, "damping", &key) {
+                Some(p) => Ok(p),
+                None => {
+                    let mut c = resolved.case.clone();
+                    c.preset_angle = a.to_radians();
+                    let r = damping_at(&c, v, guess, &options).map_err(|e| e.to_string());
+                    if let Ok(p) = &r {
+                        crate::cache::store(out, "damping", &key, p);
+                    }
+                    r
+                }
+            };
             bar.inc(1);
             (a, r)
         })

@@ -30,7 +30,7 @@ pub struct Args {
 
 fn point_json(r: &FlutterResult) -> serde_json::Value {
     json!({
-        "preset_angle_deg": r.preset_angle.to_degrees(),
+        "preset_angle_deg": super::degrees(r.preset_angle),
         "flutter_speed": r.flutter_speed,
         "flutter_frequency": r.flutter_frequency,
         "bracket": [r.bracket.0, r.bracket.1],
@@ -88,6 +88,11 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     let results: Vec<(f64, usize, Result<FlutterResult, String>)> = jobs
         .par_iter()
         .map(|(a, l, c)| {
+            let key = crate::cache::key(&(&resolved.file, a, l, "flutter"));
+            if let Some(r) = crate::cache::load::<FlutterResult>(out, "flutter", &key) {
+                bar.inc(r.points.len() as u64);
+                return (*a, *l, Ok(r));
+            }
             let r = flutter_search(c, &options, &|p| {
                 bar.inc(1);
                 bar.set_message(format!(
@@ -96,6 +101,9 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
                 ));
             })
             .map_err(|e| e.to_string());
+            if let Ok(r) = &r {
+                crate::cache::store(out, "flutter", &key, r);
+            }
             (*a, *l, r)
         })
         .collect();
@@ -166,7 +174,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     let col =
         |f: &dyn Fn(&FlutterResult) -> f64| base_results.iter().map(|r| f(r)).collect::<Vec<f64>>();
     let (ca, cv, cw, clo, chi) = (
-        col(&|r| r.preset_angle.to_degrees()),
+        col(&|r| super::degrees(r.preset_angle)),
         col(&|r| r.flutter_speed),
         col(&|r| r.flutter_frequency),
         col(&|r| r.bracket.0),
@@ -219,7 +227,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         for r in &base_results {
             println!(
                 "  preset {:>6.2} deg: V_F = {:.5} (bracket {:.5}-{:.5}), w/w_alpha = {:.4}, {} runs",
-                r.preset_angle.to_degrees(),
+                super::degrees(r.preset_angle),
                 r.flutter_speed,
                 r.bracket.0,
                 r.bracket.1,

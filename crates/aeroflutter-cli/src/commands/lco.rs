@@ -49,7 +49,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     spinner.set_message(format!(
         "V = {}, preset {} deg",
         case.reduced_velocity,
-        case.preset_angle.to_degrees()
+        super::degrees(case.preset_angle)
     ));
     spinner.enable_steady_tick(std::time::Duration::from_millis(500));
     let (cycle, mut system) = limit_cycle(&case, &settle, args.hold_semichords)
@@ -143,7 +143,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     let title = format!(
         "V = {}, preset angle {} deg, {} elements: {}",
         case.reduced_velocity,
-        case.preset_angle.to_degrees(),
+        super::degrees(case.preset_angle),
         case.aero.elements,
         if cycle.at_rest {
             "at rest".to_string()

@@ -35,6 +35,8 @@ pub enum CommandError {
     Input(InputError),
     /// Something failed while running or writing.
     Runtime(anyhow::Error),
+    /// SIGINT or SIGTERM: what was computed is written, marked incomplete.
+    Interrupted(String),
 }
 
 impl From<InputError> for CommandError {
@@ -142,5 +144,24 @@ pub fn long_run_wake_length(
         .into()),
         None if case_value > 0.0 => Ok(case_value),
         None => Ok(default),
+    }
+}
+
+/// Radians to degrees, rounded to 1e-9 degrees so that angles given in
+/// degrees come back exactly (`6.0`, not `6.000000000000001`).
+pub fn degrees(rad: f64) -> f64 {
+    (rad.to_degrees() * 1e9).round() / 1e9
+}
+
+#[cfg(test)]
+mod tests {
+    /// Regression: angles given in degrees must compare equal after a
+    /// round trip through radians (6 degrees came back as 6.000000000000001
+    /// and fell out of the bifurcation figures).
+    #[test]
+    fn degrees_round_trip_exactly() {
+        for d in [0.0, 2.0, 4.58, 6.0, -5.0, 12.0, 89.9] {
+            assert_eq!(super::degrees(f64::to_radians(d)), d);
+        }
     }
 }

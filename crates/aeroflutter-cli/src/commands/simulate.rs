@@ -5,9 +5,11 @@ use crate::config;
 use crate::output::{self, Column, NpyData};
 use crate::plot;
 use aeroflutter::history::mean_amplitude;
+use aeroflutter::simulation::Checkpoint;
 use aeroflutter::{History, Simulation, SimulationError};
 use anyhow::Context;
 use serde_json::json;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
 /// Arguments of `simulate`.
@@ -15,9 +17,23 @@ use std::time::Instant;
 pub struct Args {
     #[command(flatten)]
     pub common: CommonArgs,
+    /// Write the full state to `DIR/checkpoint.json` every K steps (and on
+    /// an interruption), atomically.
+    #[arg(long = "checkpoint-every", value_name = "K")]
+    pub checkpoint_every: Option<usize>,
+    /// Continue the run checkpointed in DIR (its `case.resolved.toml` and
+    /// `checkpoint.json`); the outputs go to DIR. The result is bit for bit
+    /// that of an uninterrupted run.
+    #[arg(long, value_name = "DIR", conflicts_with_all = ["case", "set"])]
+    pub resume: Option<std::path::PathBuf>,
+    /// Stop after this step, as if interrupted, leaving a checkpoint to
+    /// resume from (to split a long run into chunks); exit code 0.
+    #[arg(long = "stop-after", value_name = "STEP")]
+    pub stop_after: Option<usize>,
 }
 
 /// A snapshot of the wake.
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 struct Snapshot {
     step: usize,
     time: f64,
@@ -26,25 +42,140 @@ struct Snapshot {
     gamma: Vec<f64>,
 }
 
+/// The checkpoint file: the simulation's state, the history and the wake
+/// snapshots so far.
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
+struct CheckpointFile {
+    version: u32,
+    checkpoint: Checkpoint,
+    history: History,
+    snapshots: Vec<Snapshot>,
+}
+
+const CHECKPOINT: &str = "checkpoint.json";
+
+static INTERRUPTED: AtomicBool = AtomicBool::new(false);
+
+/// SIGINT, SIGTERM (and SIGHUP) set a flag that the time loop reads.
+fn install_interrupt_handler() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        // If a handler cannot be installed, Ctrl-C simply kills the run;
+        // the outputs written so far are still whole (atomic writes).
+        let _ = ctrlc::set_handler(|| INTERRUPTED.store(true, Ordering::SeqCst));
+    });
+}
+
+/// Estimated peak memory of a run, in MB: the wake (positions,
+/// circulations and velocity buffers, 40 B a vortex), the history (12
+/// columns) and the wake snapshots.
+fn memory_estimate_mb(case: &aeroflutter::Case, wake_every: usize) -> f64 {
+    let steps = case.steps as f64;
+    let per_step = if case.aero.wake_length > 0.0 {
+        (case.aero.wake_length * case.aero.elements as f64 / case.aero.time_step).min(steps)
+    } else {
+        steps
+    };
+    let wake = per_step * 40.0;
+    let history = steps * 12.0 * 8.0 * 2.0;
+    let snapshots = if wake_every > 0 {
+        (steps / wake_every as f64) * 0.5 * per_step * 24.0 * 2.0
+    } else {
+        0.0
+    };
+    (wake + history + snapshots) / 1e6
+}
+
 /// Runs the case and writes its outputs.
 pub fn run(args: &Args) -> Result<(), CommandError> {
     let common = &args.common;
-    let resolved = config::load(common.case.as_deref(), &common.set)?;
+    let (resolved, out) = match &args.resume {
+        Some(dir) => (
+            config::load(Some(&dir.join("case.resolved.toml")), &[])?,
+            dir.clone(),
+        ),
+        None => (
+            config::load(common.case.as_deref(), &common.set)?,
+            common.out.clone(),
+        ),
+    };
     let case = resolved.case.clone();
     let wake_every = resolved.file.output.wake_every as usize;
-    let mut sim = Simulation::new(case.clone())
-        .map_err(|e| config::InputError(e.0.iter().map(|p| p.to_string()).collect()))?;
-    let out = &common.out;
-    std::fs::create_dir_all(out)
+    let estimate = memory_estimate_mb(&case, wake_every);
+    if estimate > resolved.file.run.memory_budget_mb {
+        return Err(config::InputError::from(format!(
+            "run.memory_budget_mb = {}: this run needs about {estimate:.0} MB (run.steps = {}, output.wake_every = {wake_every}); \
+             raise the budget, shorten the run, set aero.wake_length or snapshot less often",
+            resolved.file.run.memory_budget_mb, case.steps
+        ))
+        .into());
+    }
+    if args.checkpoint_every == Some(0) {
+        return Err(config::InputError::from(
+            "--checkpoint-every 0: must be a positive number of steps".to_string(),
+        )
+        .into());
+    }
+    let invalid = |e: aeroflutter::InvalidParameters| {
+        config::InputError(e.0.iter().map(|p| p.to_string()).collect())
+    };
+    let (mut sim, mut history, mut snapshots) = match &args.resume {
+        Some(dir) => {
+            let path = dir.join(CHECKPOINT);
+            let text = std::fs::read_to_string(&path).map_err(|e| {
+                config::InputError::from(format!("--resume: cannot read {}: {e}", path.display()))
+            })?;
+            let file: CheckpointFile = serde_json::from_str(&text).map_err(|e| {
+                config::InputError::from(format!(
+                    "--resume: {} is not a checkpoint: {e}",
+                    path.display()
+                ))
+            })?;
+            let sim = Simulation::resume(case.clone(), &file.checkpoint).map_err(invalid)?;
+            (sim, file.history, file.snapshots)
+        }
+        None => {
+            let sim = Simulation::new(case.clone()).map_err(invalid)?;
+            let mut h = History::default();
+            h.push(sim.current());
+            (sim, h, Vec::new())
+        }
+    };
+    std::fs::create_dir_all(&out)
         .with_context(|| format!("cannot create the output directory {}", out.display()))?;
+    let out = &out;
+    let resolved_text = toml::to_string(&resolved.file).context("case.resolved.toml")?;
+    output::write_atomic(&out.join("case.resolved.toml"), resolved_text.as_bytes())?;
+    install_interrupt_handler();
 
-    let mut history = History::default();
-    history.push(sim.current());
-    let mut snapshots = Vec::new();
+    let first = sim.current().step;
     let bar = progress(case.steps as u64, common.quiet, "simulate");
+    bar.set_position(first as u64);
     let started = Instant::now();
     let mut failure: Option<SimulationError> = None;
-    for _ in 0..case.steps {
+    let mut stop: Option<&str> = None;
+    let save =
+        |sim: &Simulation, history: &History, snapshots: &Vec<Snapshot>| -> anyhow::Result<()> {
+            let file = CheckpointFile {
+                version: 1,
+                checkpoint: sim.checkpoint(),
+                history: history.clone(),
+                snapshots: snapshots.clone(),
+            };
+            output::write_atomic(
+                &out.join(CHECKPOINT),
+                serde_json::to_string(&file)?.as_bytes(),
+            )
+        };
+    while sim.current().step < case.steps {
+        if INTERRUPTED.load(Ordering::SeqCst) {
+            stop = Some("interrupted");
+            break;
+        }
+        if args.stop_after.is_some_and(|s| sim.current().step >= s) {
+            stop = Some("stopped");
+            break;
+        }
         match sim.step() {
             Ok(r) => {
                 history.push(&r);
@@ -58,6 +189,9 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
                         gamma: w.gamma.clone(),
                     });
                 }
+                if args.checkpoint_every.is_some_and(|k| r.step % k == 0) {
+                    save(&sim, &history, &snapshots)?;
+                }
                 bar.inc(1);
             }
             Err(e) => {
@@ -66,16 +200,20 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             }
         }
     }
+    if stop.is_some() {
+        save(&sim, &history, &snapshots)?;
+    }
     bar.finish_and_clear();
     let wall = started.elapsed().as_secs_f64();
     let steps_done = history.len() - 1;
+    let _ = first;
 
     write_history(out, &history)?;
     write_wake(out, &sim, &snapshots)?;
-    let status = if failure.is_some() {
-        "diverged"
-    } else {
-        "completed"
+    let status = match (&failure, stop) {
+        (Some(_), _) => "diverged",
+        (None, Some(s)) => s,
+        (None, None) => "completed",
     };
     let q = history.last_quarter_start();
     let stats = |x: &[f64]| mean_amplitude(&x[q..]);
@@ -88,6 +226,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     let last = *sim.current();
     let summary = json!({
         "status": status,
+        "complete": status == "completed",
         "message": failure.as_ref().map(|e| e.to_string()),
         "inputs": resolved.file,
         "steps_completed": steps_done,
@@ -114,8 +253,6 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     });
     let text = serde_json::to_string_pretty(&summary).context("summary.json")?;
     output::write_atomic(&out.join("summary.json"), text.as_bytes())?;
-    let resolved_text = toml::to_string(&resolved.file).context("case.resolved.toml")?;
-    output::write_atomic(&out.join("case.resolved.toml"), resolved_text.as_bytes())?;
     draw(out, &case, &history, &sim)?;
 
     if let Some(e) = failure {
@@ -123,6 +260,22 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             "{e}; the history up to step {steps_done} is in {}",
             out.display()
         )));
+    }
+    if stop == Some("interrupted") {
+        return Err(CommandError::Interrupted(format!(
+            "interrupted at step {steps_done} of {}: the outputs in {} are marked incomplete; \
+             continue with `aeroflutter simulate --resume {}`",
+            case.steps,
+            out.display(),
+            out.display()
+        )));
+    }
+    if stop == Some("stopped") && !common.quiet {
+        println!(
+            "simulate: stopped after step {steps_done} of {} as asked; continue with `aeroflutter simulate --resume {}`",
+            case.steps,
+            out.display()
+        );
     }
     if !common.quiet {
         println!(
@@ -228,7 +381,7 @@ fn draw(
     h: &History,
     sim: &Simulation,
 ) -> anyhow::Result<()> {
-    let deg = case.preset_angle.to_degrees();
+    let deg = super::degrees(case.preset_angle);
     let title = format!(
         "V = {}, preset angle {} deg, {} elements, dtau = {}",
         case.reduced_velocity, deg, case.aero.elements, case.aero.time_step

@@ -60,6 +60,7 @@ impl Default for FlutterOptions {
 }
 
 /// The identified damping at one speed.
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DampingPoint {
     /// Reduced velocity `V`.
@@ -81,6 +82,7 @@ pub struct DampingPoint {
 }
 
 /// A flutter search at one preset angle.
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[derive(Debug, Clone, PartialEq)]
 pub struct FlutterResult {
     /// Preset angle, radians.

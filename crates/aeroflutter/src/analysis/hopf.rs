@@ -27,11 +27,12 @@ pub enum HopfCharacter {
 /// - Hysteresis (at some V the down sweep oscillates with at least a tenth
 ///   of its largest amplitude while the up sweep is at rest) means
 ///   subcritical.
-/// - Otherwise, on the up sweep (or the down sweep alone), the first
-///   oscillating points must start small: the first amplitude squared is
-///   compared with the linear trend of `a^2` through the next two; a jump
-///   (the first amplitude above half the fourth, or a negative slope) means
-///   subcritical, a continuous start supercritical.
+/// - Otherwise the first three oscillating points of the up sweep (or of
+///   the down sweep alone) are fitted with `a^2 = c (V - V0)`: a
+///   supercritical cycle grows from zero, so `c > 0` and the extrapolated
+///   onset `V0` is not below the last speed found at rest (to half a grid
+///   step); a cycle that would already have existed where the system rested
+///   appeared by a jump: subcritical.
 pub fn classify(up: &[(f64, f64)], down: &[(f64, f64)], rest: f64) -> HopfCharacter {
     let down_max = down.iter().fold(0.0f64, |m, p| m.max(p.1));
     for &(v, a_up) in up {
@@ -42,27 +43,50 @@ pub fn classify(up: &[(f64, f64)], down: &[(f64, f64)], rest: f64) -> HopfCharac
             return HopfCharacter::Subcritical;
         }
     }
-    let branch: Vec<(f64, f64)> = {
-        let mut b: Vec<(f64, f64)> = if up.is_empty() {
-            down.to_vec()
-        } else {
-            up.to_vec()
-        };
-        b.sort_by(|p, q| p.0.total_cmp(&q.0));
-        b
+    let mut branch: Vec<(f64, f64)> = if up.is_empty() {
+        down.to_vec()
+    } else {
+        up.to_vec()
     };
+    branch.sort_by(|p, q| p.0.total_cmp(&q.0));
     let Some(first) = branch.iter().position(|&(_, a)| a > rest) else {
         return HopfCharacter::Undetermined;
     };
-    if first == 0 || branch.len() < first + 4 {
+    let resting: Vec<f64> = branch[..first]
+        .iter()
+        .filter(|p| p.1 <= rest)
+        .map(|p| p.0)
+        .collect();
+    let Some(&last_rest) = resting.last() else {
+        return HopfCharacter::Undetermined;
+    };
+    let osc: Vec<(f64, f64)> = branch[first..]
+        .iter()
+        .copied()
+        .filter(|p| p.1 > rest)
+        .take(3)
+        .collect();
+    if osc.len() < 3 {
         return HopfCharacter::Undetermined;
     }
-    let a: Vec<f64> = branch[first..first + 4].iter().map(|p| p.1).collect();
-    let slope = (a[2] * a[2] - a[1] * a[1]) / (branch[first + 2].0 - branch[first + 1].0);
-    if slope <= 0.0 || a[0] > 0.5 * a[3] {
-        HopfCharacter::Subcritical
-    } else {
+    // Least squares of a^2 against V.
+    let n = osc.len() as f64;
+    let (mv, ma) = osc
+        .iter()
+        .fold((0.0, 0.0), |(x, y), p| (x + p.0 / n, y + p.1 * p.1 / n));
+    let (sxy, sxx) = osc.iter().fold((0.0, 0.0), |(a, b), p| {
+        (
+            a + (p.0 - mv) * (p.1 * p.1 - ma),
+            b + (p.0 - mv) * (p.0 - mv),
+        )
+    });
+    let c = sxy / sxx;
+    let onset = mv - ma / c;
+    let step = osc[0].0 - last_rest;
+    if c > 0.0 && onset >= last_rest - 0.5 * step {
         HopfCharacter::Supercritical
+    } else {
+        HopfCharacter::Subcritical
     }
 }
 

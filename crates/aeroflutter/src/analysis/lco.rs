@@ -21,6 +21,7 @@ use super::spectrum::{Peak, amplitude_spectrum, peaks};
 pub const QUANTITIES: [&str; 6] = ["h", "alpha", "h_dot", "alpha_dot", "cl", "cm"];
 
 /// One sample of the observed quantities.
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Observation {
     /// Time.
@@ -78,6 +79,7 @@ impl Default for SettleOptions {
 
 /// Mean, dynamic amplitude and RMS of one quantity (extremes refined by a
 /// parabola through the extreme samples).
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Measures {
     /// Static position: the mean.
@@ -92,6 +94,7 @@ pub struct Measures {
 }
 
 /// A settled (or capped) response.
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[derive(Debug, Clone, PartialEq)]
 pub struct LimitCycle {
     /// The cycle amplitude settled.
@@ -313,6 +316,7 @@ pub fn settle<S: LimitCycleSystem>(
 }
 
 /// One point of a continuation.
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[derive(Debug, Clone, PartialEq)]
 pub struct BranchPoint {
     /// The parameter (reduced velocity).

@@ -5,6 +5,7 @@ use rustfft::FftPlanner;
 use rustfft::num_complex::Complex64;
 
 /// A spectral peak.
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Peak {
     /// Frequency, radians per unit of the sample time.

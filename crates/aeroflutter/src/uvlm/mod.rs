@@ -43,6 +43,22 @@ pub struct AeroParameters {
     pub wake_length: f64,
 }
 
+/// The flow state that persists between steps (for checkpoints).
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct AeroState {
+    /// The wake.
+    pub wake: Wake,
+    /// Bound circulations of the last accepted step.
+    pub bound_circulation: Vec<f64>,
+    /// Trailing edge at the last accepted step.
+    pub trailing_edge: (f64, f64),
+    /// Last accepted pose.
+    pub pose: Pose,
+    /// Circulation dropped by the far-wake truncation.
+    pub removed_circulation: f64,
+}
+
 /// The solution for one trial pose.
 #[derive(Debug, Clone, Default)]
 struct Trial {
@@ -132,6 +148,31 @@ impl Aerodynamics {
     /// The wake as of the last accepted step.
     pub fn wake(&self) -> &Wake {
         &self.wake
+    }
+
+    /// The state that persists between steps.
+    pub fn save(&self) -> AeroState {
+        AeroState {
+            wake: self.wake.clone(),
+            bound_circulation: self.gamma.clone(),
+            trailing_edge: self.trailing_edge,
+            pose: self.pose,
+            removed_circulation: self.removed_circulation,
+        }
+    }
+
+    /// Restores a saved state (`false` if it does not fit this plate).
+    pub fn load(&mut self, s: &AeroState) -> bool {
+        if s.bound_circulation.len() != self.params.elements {
+            return false;
+        }
+        self.wake = s.wake.clone();
+        self.gamma = s.bound_circulation.clone();
+        self.trailing_edge = s.trailing_edge;
+        self.pose = s.pose;
+        self.removed_circulation = s.removed_circulation;
+        self.evaluated = false;
+        true
     }
 
     /// Replaces the wake (see [`crate::Simulation::replace_wake`]).

@@ -5,6 +5,7 @@
 //! stays at ground abscissa `X = x_ea`; the freestream `(1, 0)` flows past.
 
 /// Position and velocity of the plate at one instant.
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Pose {
     /// Plunge of the elastic axis `h`, element lengths, positive up.

@@ -4,6 +4,7 @@ use super::kernel::Sources;
 
 /// Wake vortices: positions (element lengths, ground frame) and
 /// circulations (clockwise positive), oldest first.
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Wake {
     /// Abscissae.
