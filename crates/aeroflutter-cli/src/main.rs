@@ -5,6 +5,7 @@ mod commands;
 mod config;
 mod output;
 mod plot;
+mod report;
 
 use clap::{Parser, Subcommand};
 use commands::CommandError;
@@ -15,13 +16,13 @@ use std::process::ExitCode;
 /// paper's Table 1 case.
 #[derive(Debug, Parser)]
 #[command(name = "aeroflutter", version, about, long_about = None)]
-struct Cli {
+pub(crate) struct Cli {
     #[command(subcommand)]
-    command: Command,
+    pub(crate) command: Command,
 }
 
 #[derive(Debug, Subcommand)]
-enum Command {
+pub(crate) enum Command {
     /// Time-domain simulation of one case: history, wake, summary, figures.
     Simulate(commands::simulate::Args),
     /// Flutter speed against preset angle (UVLM, bisection on the damping).
@@ -34,18 +35,27 @@ enum Command {
     Lco(commands::lco::Args),
     /// Limit-cycle measures along the speed (continuation up and down).
     Bifurcation(commands::bifurcation::Args),
+    /// The paper's whole study, with a report setting its claims beside ours.
+    Reproduce(commands::reproduce::Args),
 }
 
-fn main() -> ExitCode {
-    let cli = Cli::parse();
-    let result = match &cli.command {
+/// Runs a parsed subcommand.
+pub(crate) fn dispatch(command: &Command) -> Result<(), CommandError> {
+    match command {
         Command::Simulate(args) => commands::simulate::run(args),
         Command::Flutter(args) => commands::flutter::run(args),
         Command::Damping(args) => commands::damping::run(args),
         Command::Theodorsen(args) => commands::theodorsen::run(args),
         Command::Lco(args) => commands::lco::run(args),
         Command::Bifurcation(args) => commands::bifurcation::run(args),
-    };
+        Command::Reproduce(args) => commands::reproduce::run(args),
+    }
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = dispatch(&cli.command);
+
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(CommandError::Input(e)) => {

@@ -5,6 +5,7 @@ pub mod damping;
 pub mod flutter;
 pub mod lco;
 pub mod lists;
+pub mod reproduce;
 pub mod simulate;
 pub mod theodorsen;
 

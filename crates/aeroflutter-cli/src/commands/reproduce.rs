@@ -1,0 +1,452 @@
+//! `aeroflutter reproduce`: the paper's study in one command, with a report
+//! that sets each claim beside our result.
+//!
+//! Every stage runs one of the other subcommands in-process on a case file
+//! from `paper/` (compiled into the binary and copied to `DIR/paper/`), into
+//! its own folder of `DIR`; a stage whose inputs are unchanged since a
+//! finished run is skipped, and the sweeps reuse their finished cases.
+
+use super::{CommandError, CommonArgs};
+use crate::config::InputError;
+use crate::output;
+use anyhow::Context;
+use serde_json::Value;
+use std::path::{Path, PathBuf};
+
+/// The case files of the reproduction, one per figure.
+const PAPER: [(&str, &str); 8] = [
+    (
+        "fig04_time_histories.toml",
+        include_str!("../../../../paper/fig04_time_histories.toml"),
+    ),
+    (
+        "fig05_flutter.toml",
+        include_str!("../../../../paper/fig05_flutter.toml"),
+    ),
+    (
+        "fig06_twist.toml",
+        include_str!("../../../../paper/fig06_twist.toml"),
+    ),
+    (
+        "fig07_damping.toml",
+        include_str!("../../../../paper/fig07_damping.toml"),
+    ),
+    (
+        "fig08_wake.toml",
+        include_str!("../../../../paper/fig08_wake.toml"),
+    ),
+    (
+        "fig09_12_bifurcation.toml",
+        include_str!("../../../../paper/fig09_12_bifurcation.toml"),
+    ),
+    (
+        "fig13_lco.toml",
+        include_str!("../../../../paper/fig13_lco.toml"),
+    ),
+    (
+        "fig14_lco.toml",
+        include_str!("../../../../paper/fig14_lco.toml"),
+    ),
+];
+
+/// Arguments of `reproduce`.
+#[derive(Debug, Clone, clap::Args)]
+pub struct Args {
+    #[command(flatten)]
+    pub common: CommonArgs,
+    /// Coarse settings (8 elements, fewer speeds and angles): a check that
+    /// everything runs, in about a minute; labelled as such in the report.
+    #[arg(long)]
+    pub quick: bool,
+}
+
+/// One stage: a subcommand and its arguments.
+struct Stage {
+    name: &'static str,
+    figure: &'static str,
+    command: &'static str,
+    case: &'static str,
+    args: Vec<String>,
+}
+
+fn s(v: &[&str]) -> Vec<String> {
+    v.iter().map(|x| x.to_string()).collect()
+}
+
+fn stages(quick: bool) -> Vec<Stage> {
+    let q = |quick_args: &[&str], full: &[&str]| if quick { s(quick_args) } else { s(full) };
+    let el = if quick {
+        vec!["--set", "aero.elements=8"]
+    } else {
+        vec![]
+    };
+    let with = |extra: &[&str]| -> Vec<String> {
+        let mut v = s(&el);
+        v.extend(s(extra));
+        v
+    };
+    let short = if quick {
+        vec!["--set", "run.steps=1200"]
+    } else {
+        vec![]
+    };
+    let with_short = |extra: &[&str]| -> Vec<String> {
+        let mut v = with(extra);
+        v.extend(s(&short));
+        v
+    };
+    vec![
+        Stage {
+            name: "theodorsen",
+            figure: "classical flutter",
+            command: "theodorsen",
+            case: "fig05_flutter.toml",
+            args: vec![],
+        },
+        Stage {
+            name: "fig04_v2.08",
+            figure: "Fig. 4",
+            command: "simulate",
+            case: "fig04_time_histories.toml",
+            args: with_short(&["--set", "flow.reduced_velocity=2.08"]),
+        },
+        Stage {
+            name: "fig04_v2.10",
+            figure: "Fig. 4",
+            command: "simulate",
+            case: "fig04_time_histories.toml",
+            args: with_short(&["--set", "flow.reduced_velocity=2.10"]),
+        },
+        Stage {
+            name: "fig05",
+            figure: "Fig. 5",
+            command: "flutter",
+            case: "fig05_flutter.toml",
+            args: {
+                let mut v = with(&[]);
+                v.extend(q(
+                    &[
+                        "--preset-angles",
+                        "0,6,12",
+                        "--set",
+                        "flutter.tolerance=5e-3",
+                        "--set",
+                        "flutter.cycles=6",
+                    ],
+                    &["--preset-angles", "0,2,4,6,8,10,12"],
+                ));
+                v
+            },
+        },
+        Stage {
+            name: "fig06_0",
+            figure: "Fig. 6",
+            command: "simulate",
+            case: "fig06_twist.toml",
+            args: with_short(&["--set", "flow.reduced_velocity=2.05"]),
+        },
+        Stage {
+            name: "fig06_p5",
+            figure: "Fig. 6",
+            command: "simulate",
+            case: "fig06_twist.toml",
+            args: with_short(&[
+                "--set",
+                "flow.reduced_velocity=2.05",
+                "--set",
+                "flow.preset_angle_deg=5",
+            ]),
+        },
+        Stage {
+            name: "fig06_m5",
+            figure: "Fig. 6",
+            command: "simulate",
+            case: "fig06_twist.toml",
+            args: with_short(&[
+                "--set",
+                "flow.reduced_velocity=2.05",
+                "--set",
+                "flow.preset_angle_deg=-5",
+                "--set",
+                "initial.pitch_deg=-0.5",
+            ]),
+        },
+        Stage {
+            name: "fig07",
+            figure: "Fig. 7",
+            command: "damping",
+            case: "fig07_damping.toml",
+            args: {
+                let mut v = with(&["--preset-angles", "0,4,8"]);
+                v.extend(q(
+                    &["--speeds", "1.9:2.3:0.1", "--set", "flutter.cycles=6"],
+                    &["--speeds", "1.9:2.3:0.02"],
+                ));
+                v
+            },
+        },
+        Stage {
+            name: "fig08_p5",
+            figure: "Fig. 8",
+            command: "simulate",
+            case: "fig08_wake.toml",
+            args: with(&[
+                "--set",
+                "flow.reduced_velocity=2.22",
+                "--set",
+                "flow.preset_angle_deg=5",
+            ]),
+        },
+        Stage {
+            name: "fig08_0",
+            figure: "Fig. 8",
+            command: "simulate",
+            case: "fig08_wake.toml",
+            args: with(&["--set", "flow.reduced_velocity=2.22"]),
+        },
+        Stage {
+            name: "fig08_m5",
+            figure: "Fig. 8",
+            command: "simulate",
+            case: "fig08_wake.toml",
+            args: with(&[
+                "--set",
+                "flow.reduced_velocity=2.22",
+                "--set",
+                "flow.preset_angle_deg=-5",
+                "--set",
+                "initial.pitch_deg=-0.5",
+            ]),
+        },
+        Stage {
+            name: "fig09_12",
+            figure: "Figs. 9-12",
+            command: "bifurcation",
+            case: "fig09_12_bifurcation.toml",
+            args: {
+                let mut v = with(&[]);
+                v.extend(q(
+                    &[
+                        "--speeds",
+                        "2.0:2.25:0.05",
+                        "--preset-angles",
+                        "0,4",
+                        "--set",
+                        "lco.max_cycles=80",
+                    ],
+                    &[],
+                ));
+                v
+            },
+        },
+        Stage {
+            name: "fig13",
+            figure: "Fig. 13",
+            command: "lco",
+            case: "fig13_lco.toml",
+            args: with(&[]),
+        },
+        Stage {
+            name: "fig14",
+            figure: "Fig. 14",
+            command: "lco",
+            case: "fig14_lco.toml",
+            args: with(&[]),
+        },
+        Stage {
+            name: "convergence_elements",
+            figure: "convergence",
+            command: "flutter",
+            case: "fig05_flutter.toml",
+            args: q(
+                &[
+                    "--set",
+                    "aero.elements=8",
+                    "--convergence",
+                    "--set",
+                    "flutter.tolerance=5e-3",
+                    "--set",
+                    "flutter.cycles=6",
+                ],
+                &["--convergence", "--set", "flutter.tolerance=1e-4"],
+            ),
+        },
+        Stage {
+            name: "convergence_core",
+            figure: "convergence",
+            command: "flutter",
+            case: "fig05_flutter.toml",
+            args: {
+                let mut v = with(&["--set", "aero.core_radius=0.1"]);
+                v.extend(q(
+                    &[
+                        "--set",
+                        "flutter.tolerance=5e-3",
+                        "--set",
+                        "flutter.cycles=6",
+                    ],
+                    &["--set", "flutter.tolerance=1e-4"],
+                ));
+                v
+            },
+        },
+        Stage {
+            name: "convergence_time_step",
+            figure: "convergence",
+            command: "flutter",
+            case: "fig05_flutter.toml",
+            args: {
+                let mut v = with(&["--set", "aero.time_step=0.5"]);
+                v.extend(q(
+                    &[
+                        "--set",
+                        "flutter.tolerance=5e-3",
+                        "--set",
+                        "flutter.cycles=6",
+                    ],
+                    &["--set", "flutter.tolerance=1e-4"],
+                ));
+                v
+            },
+        },
+    ]
+}
+
+/// Runs a subcommand in-process, quietly, by parsing its argument list.
+fn run_stage(
+    command: &str,
+    case: &Path,
+    args: &[String],
+    extra_sets: &[String],
+    out: &Path,
+) -> Result<(), CommandError> {
+    use clap::Parser;
+    let mut argv: Vec<String> = vec![
+        "aeroflutter".into(),
+        command.into(),
+        case.display().to_string(),
+    ];
+    argv.extend(args.iter().cloned());
+    for s in extra_sets {
+        argv.push("--set".into());
+        argv.push(s.clone());
+    }
+    argv.extend(["--quiet".into(), "--out".into(), out.display().to_string()]);
+    let cli = crate::Cli::try_parse_from(&argv)
+        .map_err(|e| InputError::from(format!("reproduce: {e}")))?;
+    crate::dispatch(&cli.command)
+}
+
+fn read(dir: &Path, file: &str) -> Value {
+    std::fs::read_to_string(dir.join(file))
+        .ok()
+        .and_then(|t| serde_json::from_str(&t).ok())
+        .unwrap_or(Value::Null)
+}
+
+/// Runs the study and writes the report.
+pub fn run(args: &Args) -> Result<(), CommandError> {
+    let out = &args.common.out;
+    // A case file given to `reproduce` overrides the paper's cases key by key.
+    let mut extra: Vec<String> = Vec::new();
+    if let Some(p) = &args.common.case {
+        let text = std::fs::read_to_string(p)
+            .map_err(|e| InputError::from(format!("cannot read case file {}: {e}", p.display())))?;
+        let table: toml::Table = text.parse().map_err(|e| {
+            InputError::from(format!("case file {} is not valid TOML: {e}", p.display()))
+        })?;
+        for (section, keys) in &table {
+            let Some(keys) = keys.as_table() else {
+                return Err(InputError::from(format!(
+                    "`{section}` must be a section ([{section}]) of keys"
+                ))
+                .into());
+            };
+            for (k, v) in keys {
+                extra.push(format!("{section}.{k}={v}"));
+            }
+        }
+    }
+    extra.extend(args.common.set.iter().cloned());
+    // Validate the overrides once, against the default case.
+    crate::config::load(None, &extra)?;
+    std::fs::create_dir_all(out.join("paper"))
+        .with_context(|| format!("cannot create {}", out.display()))?;
+    for (name, text) in PAPER {
+        output::write_atomic(&out.join("paper").join(name), text.as_bytes())?;
+    }
+    let plan = stages(args.quick);
+    let bar = super::progress_counter(plan.len() as u64, args.common.quiet, "reproduce", "stages");
+    bar.enable_steady_tick(std::time::Duration::from_millis(500));
+    let started = std::time::Instant::now();
+    let mut failures = Vec::new();
+    let mut timings = Vec::new();
+    for st in &plan {
+        bar.set_message(format!("{} ({})", st.figure, st.name));
+        let dir = out.join(st.name);
+        let key = crate::cache::key(&(
+            st.command,
+            st.case,
+            &st.args,
+            &extra,
+            env!("CARGO_PKG_VERSION"),
+        ));
+        let marker = dir.join(".done");
+        let t = std::time::Instant::now();
+        if std::fs::read_to_string(&marker).ok().as_deref() == Some(key.as_str()) {
+            timings.push((st.name, 0.0, true));
+            bar.inc(1);
+            continue;
+        }
+        match run_stage(
+            st.command,
+            &out.join("paper").join(st.case),
+            &st.args,
+            &extra,
+            &dir,
+        ) {
+            Ok(()) => {
+                let _ = output::write_atomic(&marker, key.as_bytes());
+            }
+            Err(CommandError::Input(e)) => return Err(CommandError::Input(e)),
+            Err(CommandError::Interrupted(m)) => return Err(CommandError::Interrupted(m)),
+            Err(CommandError::Runtime(e)) => failures.push(format!("{}: {e:#}", st.name)),
+        }
+        timings.push((st.name, t.elapsed().as_secs_f64(), false));
+        bar.inc(1);
+    }
+    bar.finish_and_clear();
+    let wall = started.elapsed().as_secs_f64();
+    let report = crate::report::Report::gather(out, args.quick, wall, &timings, &failures);
+    output::write_atomic(&out.join("report.md"), report.markdown().as_bytes())?;
+    output::write_atomic(&out.join("report.html"), report.html(out).as_bytes())?;
+    if !args.common.quiet {
+        println!(
+            "reproduce: {} stages in {wall:.0} s{}",
+            plan.len(),
+            if args.quick { " (quick settings)" } else { "" }
+        );
+        for row in &report.claims {
+            println!("  [{}] {}: {}", row.verdict, row.claim, row.ours);
+        }
+        println!("  report: {}", out.join("report.html").display());
+    }
+    if !failures.is_empty() {
+        return Err(CommandError::Runtime(anyhow::anyhow!(
+            "{} stages failed: {}",
+            failures.len(),
+            failures.join("; ")
+        )));
+    }
+    Ok(())
+}
+
+/// The folder of a stage.
+pub fn stage_dir(out: &Path, name: &str) -> PathBuf {
+    out.join(name)
+}
+
+/// JSON of a stage's output file (Null if missing).
+pub fn stage_json(out: &Path, name: &str, file: &str) -> Value {
+    read(&stage_dir(out, name), file)
+}

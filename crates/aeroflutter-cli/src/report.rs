@@ -1,0 +1,690 @@
+//! The reproduction report: the paper's claims (model.md section 7) beside
+//! our results, the convergence evidence, the Theodorsen comparison, the
+//! figures and links to every data file; as Markdown and as self-contained
+//! HTML (figures embedded).
+
+use crate::commands::reproduce::stage_json;
+use serde_json::Value;
+use std::path::Path;
+
+/// One row of the claims table.
+pub struct Claim {
+    /// What the paper says.
+    pub claim: String,
+    /// What we find.
+    pub ours: String,
+    /// `yes`, `no` or `n/a`.
+    pub verdict: &'static str,
+}
+
+/// The gathered report.
+pub struct Report {
+    quick: bool,
+    wall: f64,
+    timings: Vec<(String, f64, bool)>,
+    failures: Vec<String>,
+    /// The claims table.
+    pub claims: Vec<Claim>,
+    headline: Vec<(String, String)>,
+    convergence: Vec<(String, String)>,
+}
+
+fn f(v: &Value) -> f64 {
+    v.as_f64().unwrap_or(f64::NAN)
+}
+
+fn verdict(ok: Option<bool>) -> &'static str {
+    match ok {
+        Some(true) => "yes",
+        Some(false) => "no",
+        None => "n/a",
+    }
+}
+
+/// Figures of the report: (caption, path relative to the output folder).
+const FIGURES: [(&str, &str); 17] = [
+    (
+        "Fig. 5: flutter speed against preset angle",
+        "fig05/flutter.png",
+    ),
+    (
+        "Classical (Theodorsen p-k) damping and frequency",
+        "theodorsen/theodorsen.png",
+    ),
+    (
+        "Fig. 4: free response at V = 2.08",
+        "fig04_v2.08/history.png",
+    ),
+    (
+        "Fig. 4: free response at V = 2.10",
+        "fig04_v2.10/history.png",
+    ),
+    (
+        "Fig. 6: time series at V = 2.05, preset 0",
+        "fig06_0/history.png",
+    ),
+    (
+        "Fig. 6: time series at V = 2.05, preset +5 deg",
+        "fig06_p5/history.png",
+    ),
+    (
+        "Fig. 6: time series at V = 2.05, preset -5 deg",
+        "fig06_m5/history.png",
+    ),
+    (
+        "Fig. 7: damping and frequency against V",
+        "fig07/damping.png",
+    ),
+    (
+        "Fig. 8: wake at V = 2.22, preset +5 deg",
+        "fig08_p5/wake.png",
+    ),
+    ("Fig. 8: wake at V = 2.22, preset 0", "fig08_0/wake.png"),
+    (
+        "Fig. 8: wake at V = 2.22, preset -5 deg",
+        "fig08_m5/wake.png",
+    ),
+    (
+        "Fig. 9: dynamic amplitudes against V",
+        "fig09_12/bifurcation_amplitude.png",
+    ),
+    (
+        "Fig. 10: dynamic amplitudes against preset angle",
+        "fig09_12/amplitude_vs_preset_angle.png",
+    ),
+    (
+        "Fig. 11: static positions against V",
+        "fig09_12/bifurcation_static.png",
+    ),
+    (
+        "Fig. 12: RMS values against V",
+        "fig09_12/bifurcation_rms.png",
+    ),
+    (
+        "Fig. 13: limit cycle at V = 2.21, 4 deg (phase portraits)",
+        "fig13/lco_phase.png",
+    ),
+    (
+        "Fig. 14: response at V = 2.90, 4 deg (spectra)",
+        "fig14/lco_spectrum.png",
+    ),
+];
+
+fn history_column(out: &Path, stage: &str, column: &str) -> Vec<f64> {
+    let Ok(text) = std::fs::read_to_string(out.join(stage).join("history.csv")) else {
+        return Vec::new();
+    };
+    let mut lines = text.lines();
+    let Some(idx) = lines
+        .next()
+        .and_then(|h| h.split(',').position(|c| c == column))
+    else {
+        return Vec::new();
+    };
+    lines
+        .filter_map(|l| l.split(',').nth(idx)?.parse().ok())
+        .collect()
+}
+
+fn half_range(x: &[f64]) -> f64 {
+    let (lo, hi) = x
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+            (a.min(v), b.max(v))
+        });
+    0.5 * (hi - lo)
+}
+
+impl Report {
+    /// Reads the stages' outputs and decides each claim.
+    pub fn gather(
+        out: &Path,
+        quick: bool,
+        wall: f64,
+        timings: &[(&str, f64, bool)],
+        failures: &[String],
+    ) -> Self {
+        let theo = stage_json(out, "theodorsen", "theodorsen.json");
+        let fl = stage_json(out, "fig05", "flutter.json");
+        let results: Vec<(f64, f64)> = fl["results"]
+            .as_array()
+            .map(|a| {
+                a.iter()
+                    .map(|r| (f(&r["preset_angle_deg"]), f(&r["flutter_speed"])))
+                    .collect()
+            })
+            .unwrap_or_default();
+        let vf = |deg: f64| {
+            results
+                .iter()
+                .find(|r| (r.0 - deg).abs() < 1e-9)
+                .map(|r| r.1)
+        };
+        let (tv, tk, tw) = (
+            f(&theo["vg"]["flutter_speed"]),
+            f(&theo["vg"]["reduced_frequency"]),
+            f(&theo["vg"]["flutter_frequency"]),
+        );
+        let mut claims = Vec::new();
+        let v0 = vf(0.0);
+        claims.push(Claim {
+            claim: "alpha0 = 0: V_F between 2.08 and 2.10".into(),
+            ours: v0
+                .map(|v| format!("V_F = {v:.4}"))
+                .unwrap_or("not computed".into()),
+            verdict: verdict(v0.map(|v| (2.08..=2.10).contains(&v))),
+        });
+        claims.push(Claim {
+            claim: "classical V-g analysis: V_F = 2.0907, k = 0.388, w_F = 0.812 w_alpha; the UVLM at alpha0 = 0 agrees".into(),
+            ours: format!(
+                "Theodorsen V-g: V_F = {tv:.4}, k = {tk:.4}, w_F = {tw:.4}; UVLM differs by {}",
+                v0.map(|v| format!("{:+.2} %", 100.0 * (v / tv - 1.0))).unwrap_or("n/a".into())
+            ),
+            verdict: verdict(v0.map(|v| (tv - 2.0907).abs() < 5e-4 && (v / tv - 1.0).abs() < 0.005)),
+        });
+        let monotone = results.len() >= 2 && results.windows(2).all(|w| w[1].1 >= w[0].1 - 1e-9);
+        claims.push(Claim {
+            claim: "V_F grows with alpha0".into(),
+            ours: results
+                .iter()
+                .map(|(a, v)| format!("{a} deg: {v:.4}"))
+                .collect::<Vec<_>>()
+                .join(", "),
+            verdict: verdict((results.len() >= 2).then_some(monotone)),
+        });
+        let rise = |a: f64, b: f64| match (vf(a), vf(b)) {
+            (Some(x), Some(y)) => Some(100.0 * (y / x - 1.0)),
+            _ => None,
+        };
+        let (r06, r612) = (rise(0.0, 6.0), rise(6.0, 12.0));
+        claims.push(Claim {
+            claim: "slow rise of V_F from 0 to 6 deg".into(),
+            ours: r06
+                .map(|r| format!("{r:+.1} % from 0 to 6 deg"))
+                .unwrap_or("n/a".into()),
+            verdict: verdict(match (r06, r612) {
+                (Some(a), Some(b)) => Some(a < 0.5 * b),
+                _ => None,
+            }),
+        });
+        claims.push(Claim {
+            claim: "about +7 % from 6 to 12 deg".into(),
+            ours: r612
+                .map(|r| format!("{r:+.1} % from 6 to 12 deg"))
+                .unwrap_or("n/a".into()),
+            verdict: verdict(r612.map(|r| (5.0..=9.0).contains(&r))),
+        });
+        // Mirror symmetry from Fig. 6.
+        let mut worst: Option<f64> = None;
+        for col in ["h", "alpha", "cn", "cm"] {
+            let (p, m) = (
+                history_column(out, "fig06_p5", col),
+                history_column(out, "fig06_m5", col),
+            );
+            if !p.is_empty() && p.len() == m.len() {
+                let w = p
+                    .iter()
+                    .zip(&m)
+                    .fold(0.0f64, |w, (a, b)| w.max((a + b).abs()));
+                worst = Some(worst.unwrap_or(0.0).max(w));
+            }
+        }
+        claims.push(Claim {
+            claim: "positive and negative alpha0 give mirror-image results".into(),
+            ours: worst
+                .map(|w| format!("max |x(+5 deg) + x(-5 deg)| over h, alpha, cn, cm = {w:.1e}"))
+                .unwrap_or("n/a".into()),
+            verdict: verdict(worst.map(|w| w < 1e-10)),
+        });
+        // Fig. 4: decay at 2.08, growth at 2.10.
+        let growth = |stage: &str| {
+            let a = history_column(out, stage, "alpha");
+            (a.len() > 8).then(|| {
+                let q = a.len() / 4;
+                half_range(&a[3 * q..]) / half_range(&a[2 * q..3 * q])
+            })
+        };
+        let (g08, g10) = (growth("fig04_v2.08"), growth("fig04_v2.10"));
+        claims.push(Claim {
+            claim: "alpha0 = 0: the response decays at V = 2.08 and grows at V = 2.10 (Fig. 4)"
+                .into(),
+            ours: format!(
+                "pitch amplitude ratio, last to third quarter: {} at 2.08, {} at 2.10",
+                g08.map(|g| format!("{g:.3}")).unwrap_or("n/a".into()),
+                g10.map(|g| format!("{g:.3}")).unwrap_or("n/a".into())
+            ),
+            verdict: verdict(match (g08, g10, v0) {
+                (Some(a), Some(b), _) => Some(a < 1.0 && b > 1.0),
+                _ => None,
+            }),
+        });
+        // Bifurcations.
+        let bif = stage_json(out, "fig09_12", "bifurcation.json");
+        let hopf = bif["hopf"].as_array().cloned().unwrap_or_default();
+        let all_super = !hopf.is_empty() && hopf.iter().all(|h| h["character"] == "supercritical");
+        claims.push(Claim {
+            claim: "the Hopf bifurcation is supercritical for every alpha0".into(),
+            ours: hopf
+                .iter()
+                .map(|h| {
+                    format!(
+                        "{} deg: {} (eq. 20 onset {:.4}, search {:.4})",
+                        h["preset_angle_deg"],
+                        h["character"].as_str().unwrap_or("?"),
+                        f(&h["onset_equation_20"]),
+                        f(&h["flutter_speed_search"])
+                    )
+                })
+                .collect::<Vec<_>>()
+                .join("; "),
+            verdict: verdict((!hopf.is_empty()).then_some(all_super)),
+        });
+        let rows = bif["results"].as_array().cloned().unwrap_or_default();
+        let oscillating =
+            |r: &Value| r["settled"] == true && r["at_rest"] == false && r["direction"] == "up";
+        let angles: Vec<f64> = {
+            let mut a: Vec<f64> = rows.iter().map(|r| f(&r["preset_angle_deg"])).collect();
+            a.sort_by(f64::total_cmp);
+            a.dedup();
+            a
+        };
+        let amp = |r: &Value| f(&r["measures"]["alpha"]["amplitude"]);
+        let grows_with_v = angles.iter().all(|&a| {
+            let mut pts: Vec<(f64, f64)> = rows
+                .iter()
+                .filter(|r| oscillating(r) && f(&r["preset_angle_deg"]) == a)
+                .map(|r| (f(&r["reduced_velocity"]), amp(r)))
+                .collect();
+            pts.sort_by(|p, q| p.0.total_cmp(&q.0));
+            pts.windows(2).all(|w| w[1].1 > w[0].1)
+        });
+        claims.push(Claim {
+            claim: "LCO amplitudes (h, alpha, Cl, Cm) grow with V".into(),
+            ours: format!(
+                "pitch amplitude increases with V on every settled up branch: {grows_with_v}"
+            ),
+            verdict: verdict((!rows.is_empty()).then_some(grows_with_v)),
+        });
+        let mut shrink_checks = 0;
+        let mut shrink_ok = true;
+        let speeds: Vec<f64> = {
+            let mut v: Vec<f64> = rows.iter().map(|r| f(&r["reduced_velocity"])).collect();
+            v.sort_by(f64::total_cmp);
+            v.dedup();
+            v
+        };
+        for &v in &speeds {
+            let at: Vec<(f64, f64)> = angles
+                .iter()
+                .filter_map(|&a| {
+                    rows.iter()
+                        .find(|r| {
+                            oscillating(r)
+                                && f(&r["preset_angle_deg"]) == a
+                                && (f(&r["reduced_velocity"]) - v).abs() < 1e-9
+                        })
+                        .map(|r| (a, amp(r)))
+                })
+                .collect();
+            if at.len() == angles.len() && at.len() >= 2 {
+                shrink_checks += 1;
+                shrink_ok &= at.windows(2).all(|w| w[1].1 < w[0].1);
+            }
+        }
+        claims.push(Claim {
+            claim: "LCO amplitudes shrink as alpha0 grows".into(),
+            ours: format!(
+                "checked at {shrink_checks} speeds where every angle oscillates: {}",
+                if shrink_ok {
+                    "amplitude falls with alpha0 at each"
+                } else {
+                    "not at every speed"
+                }
+            ),
+            verdict: verdict((shrink_checks > 0).then_some(shrink_ok)),
+        });
+        // Static positions: grow with alpha0 (at the lowest speed) and with V (at rest).
+        let mean_alpha = |r: &Value| f(&r["measures"]["alpha"]["mean"]);
+        let low = speeds.first().copied().unwrap_or(f64::NAN);
+        let at_low: Vec<f64> = angles
+            .iter()
+            .filter_map(|&a| {
+                rows.iter()
+                    .find(|r| {
+                        r["direction"] == "up"
+                            && f(&r["preset_angle_deg"]) == a
+                            && f(&r["reduced_velocity"]) == low
+                    })
+                    .map(mean_alpha)
+            })
+            .collect();
+        let grows_alpha0 = at_low.len() >= 2 && at_low.windows(2).all(|w| w[1] > w[0]);
+        let top = angles.last().copied().unwrap_or(0.0);
+        let mut rest_means: Vec<(f64, f64)> = rows
+            .iter()
+            .filter(|r| {
+                r["direction"] == "up" && f(&r["preset_angle_deg"]) == top && r["at_rest"] == true
+            })
+            .map(|r| (f(&r["reduced_velocity"]), mean_alpha(r)))
+            .collect();
+        rest_means.sort_by(|p, q| p.0.total_cmp(&q.0));
+        let grows_v = rest_means.len() >= 2 && rest_means.windows(2).all(|w| w[1].1 > w[0].1);
+        claims.push(Claim {
+            claim: "static positions grow with V and alpha0".into(),
+            ours: format!(
+                "mean pitch at V = {low}: {}; at {top} deg below flutter it grows with V: {grows_v}",
+                at_low.iter().map(|m| format!("{m:.2e}")).collect::<Vec<_>>().join(", ")
+            ),
+            verdict: verdict((!rows.is_empty() && top != 0.0).then_some(grows_alpha0 && grows_v)),
+        });
+        let mut all_means: Vec<(f64, f64)> = rows
+            .iter()
+            .filter(|r| {
+                r["direction"] == "up" && f(&r["preset_angle_deg"]) == top && r["settled"] == true
+            })
+            .map(|r| (f(&r["reduced_velocity"]), mean_alpha(r)))
+            .collect();
+        all_means.sort_by(|p, q| p.0.total_cmp(&q.0));
+        let peak_v = all_means
+            .iter()
+            .fold((f64::NAN, f64::NEG_INFINITY), |b, p| {
+                if p.1 > b.1 { *p } else { b }
+            })
+            .0;
+        let vf_top = hopf
+            .iter()
+            .find(|h| f(&h["preset_angle_deg"]) == top)
+            .map(|h| f(&h["flutter_speed_search"]))
+            .filter(|v| v.is_finite())
+            .or_else(|| vf(top));
+        claims.push(Claim {
+            claim: "static positions peak at V_F".into(),
+            ours: format!(
+                "at {top} deg the mean pitch peaks at V = {peak_v:.3} (V_F = {})",
+                vf_top.map(|v| format!("{v:.3}")).unwrap_or("n/a".into())
+            ),
+            verdict: verdict(
+                vf_top
+                    .filter(|_| peak_v.is_finite())
+                    .map(|v| (peak_v - v).abs() <= 0.03),
+            ),
+        });
+        // LCOs in detail.
+        let harmonic = |lco: &Value, quantity: &str| -> Option<bool> {
+            let w = f(&lco["frequency"]);
+            let peaks = lco["spectral_peaks"].as_array()?;
+            let strongest = peaks
+                .iter()
+                .filter(|p| p["quantity"] == quantity)
+                .map(|p| f(&p["amplitude"]))
+                .fold(0.0, f64::max);
+            Some(
+                peaks
+                    .iter()
+                    .filter(|p| p["quantity"] == quantity && f(&p["amplitude"]) > 0.05 * strongest)
+                    .all(|p| {
+                        let r = f(&p["frequency"]) / w;
+                        (r - r.round()).abs() < 0.05
+                    }),
+            )
+        };
+        let l13 = stage_json(out, "fig13", "lco.json");
+        let one = l13["settled"] == true
+            && l13["at_rest"] == false
+            && harmonic(&l13, "alpha") == Some(true);
+        claims.push(Claim {
+            claim: "alpha0 = 4 deg, V = 2.21: periodic one-frequency limit cycle".into(),
+            ours: format!(
+                "settled {}, w = {:.4} w_alpha, pitch amplitude {:.3} rad, spectral peaks at multiples of w only: {}",
+                l13["settled"], f(&l13["frequency"]), f(&l13["amplitude"]["alpha"]), harmonic(&l13, "alpha").map(|b| b.to_string()).unwrap_or("n/a".into())
+            ),
+            verdict: verdict((!l13.is_null()).then_some(one)),
+        });
+        let l14 = stage_json(out, "fig14", "lco.json");
+        let two = harmonic(&l14, "cm").map(|h| !h);
+        claims.push(Claim {
+            claim: "alpha0 = 4 deg, V = 2.90: a two-frequency response (secondary Hopf), clearest in Cm".into(),
+            ours: format!(
+                "w = {:.4} w_alpha, pitch amplitude {:.3} rad; Cm peaks: {}",
+                f(&l14["frequency"]),
+                f(&l14["amplitude"]["alpha"]),
+                l14["spectral_peaks"].as_array().map(|p| p.iter().filter(|p| p["quantity"] == "cm").take(4).map(|p| format!("{:.3}", f(&p["frequency"]))).collect::<Vec<_>>().join(", ")).unwrap_or_default()
+            ),
+            verdict: verdict(two),
+        });
+        let headline = vec![
+            (
+                "Theodorsen V-g flutter speed".to_string(),
+                format!("{tv:.4} (k = {tk:.4}, w_F = {tw:.4} w_alpha)"),
+            ),
+            (
+                "UVLM flutter speed at alpha0 = 0".to_string(),
+                v0.map(|v| format!("{v:.4}")).unwrap_or("n/a".into()),
+            ),
+            (
+                "UVLM flutter speed at alpha0 = 6 deg".to_string(),
+                vf(6.0).map(|v| format!("{v:.4}")).unwrap_or("n/a".into()),
+            ),
+            (
+                "UVLM flutter speed at alpha0 = 12 deg".to_string(),
+                vf(12.0).map(|v| format!("{v:.4}")).unwrap_or("n/a".into()),
+            ),
+        ];
+        let mut convergence = Vec::new();
+        let ce = stage_json(out, "convergence_elements", "flutter.json");
+        if let Some(c) = ce["convergence"].as_array().and_then(|a| a.first()) {
+            convergence.push((
+                "elements".to_string(),
+                format!(
+                    "{} elements: V_F = {}; Richardson {:.5} +- {:.1e} (order {:.2})",
+                    c["elements"],
+                    c["flutter_speed"]
+                        .as_array()
+                        .map(|a| a
+                            .iter()
+                            .map(|v| format!("{:.5}", f(v)))
+                            .collect::<Vec<_>>()
+                            .join(", "))
+                        .unwrap_or_default(),
+                    f(&c["extrapolated_flutter_speed"]),
+                    f(&c["error_estimate"]),
+                    f(&c["order"])
+                ),
+            ));
+        }
+        for (name, label) in [
+            ("convergence_core", "core radius 0.1 (default 0.05)"),
+            ("convergence_time_step", "time step 0.5 (default 1)"),
+        ] {
+            let d = stage_json(out, name, "flutter.json");
+            if let Some(r) = d["results"].as_array().and_then(|a| a.first()) {
+                let v = f(&r["flutter_speed"]);
+                convergence.push((
+                    label.to_string(),
+                    format!(
+                        "V_F = {v:.5} ({})",
+                        v0.map(|b| format!("{:+.3} % from the default", 100.0 * (v / b - 1.0)))
+                            .unwrap_or_default()
+                    ),
+                ));
+            }
+        }
+        Self {
+            quick,
+            wall,
+            timings: timings
+                .iter()
+                .map(|(n, t, c)| (n.to_string(), *t, *c))
+                .collect(),
+            failures: failures.to_vec(),
+            claims,
+            headline,
+            convergence,
+        }
+    }
+
+    /// The report in Markdown.
+    pub fn markdown(&self) -> String {
+        let mut m = String::new();
+        m.push_str("# aeroflutter: reproduction of Bichiou, Nuhait, Abdelkefi & Hajj (2014)\n\n");
+        if self.quick {
+            m.push_str("**QUICK RUN: coarse settings (8 elements, few speeds and angles). The numbers below check that the study runs; they are not converged results.**\n\n");
+        }
+        m.push_str(&format!(
+            "Wall time {:.0} s. Section: the paper's Table 1. Case files: `paper/`.\n\n",
+            self.wall
+        ));
+        m.push_str("## Headline numbers\n\n| quantity | value |\n|---|---|\n");
+        for (k, v) in &self.headline {
+            m.push_str(&format!("| {k} | {v} |\n"));
+        }
+        m.push_str("\n## Claims of the paper beside our results\n\n| claim of the paper | our result | agrees? |\n|---|---|---|\n");
+        for c in &self.claims {
+            m.push_str(&format!(
+                "| {} | {} | {} |\n",
+                c.claim,
+                c.ours.replace('|', "/"),
+                c.verdict
+            ));
+        }
+        m.push_str("\n## Convergence of the flutter speed at alpha0 = 0\n\n| refinement | result |\n|---|---|\n");
+        for (k, v) in &self.convergence {
+            m.push_str(&format!("| {k} | {v} |\n"));
+        }
+        m.push_str("\n## Figures\n\n");
+        for (caption, path) in FIGURES {
+            m.push_str(&format!("### {caption}\n\n![{caption}]({path})\n\n"));
+        }
+        m.push_str("## Data files\n\n");
+        for (name, t, cached) in &self.timings {
+            m.push_str(&format!(
+                "- `{name}/` ({}): ",
+                if *cached {
+                    "reused".to_string()
+                } else {
+                    format!("{t:.1} s")
+                }
+            ));
+            m.push_str(&format!("[{name}]({name}/)\n"));
+        }
+        if !self.failures.is_empty() {
+            m.push_str("\n## Failures\n\n");
+            for f in &self.failures {
+                m.push_str(&format!("- {f}\n"));
+            }
+        }
+        m
+    }
+
+    /// The report as one self-contained HTML page (figures embedded).
+    pub fn html(&self, out: &Path) -> String {
+        let esc = |s: &str| {
+            s.replace('&', "&amp;")
+                .replace('<', "&lt;")
+                .replace('>', "&gt;")
+        };
+        let mut h = String::from(
+            "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>aeroflutter reproduction</title><style>body{font-family:sans-serif;max-width:1100px;margin:2em auto;padding:0 1em}table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #bbb;padding:4px 8px;vertical-align:top}th{background:#eee}.yes{background:#d9f2d9}.no{background:#f8d7d7}.na{background:#eee}img{max-width:100%;border:1px solid #ddd}.quick{background:#fff3cd;padding:1em;border:1px solid #e0c36a}</style></head><body>",
+        );
+        h.push_str(
+            "<h1>aeroflutter: reproduction of Bichiou, Nuhait, Abdelkefi &amp; Hajj (2014)</h1>",
+        );
+        if self.quick {
+            h.push_str("<p class=\"quick\"><b>QUICK RUN</b>: coarse settings (8 elements, few speeds and angles). The numbers check that the study runs; they are not converged results.</p>");
+        }
+        h.push_str(&format!("<p>Wall time {:.0} s. Section: the paper's Table 1. Case files: <code>paper/</code>.</p>", self.wall));
+        h.push_str("<h2>Headline numbers</h2><table><tr><th>quantity</th><th>value</th></tr>");
+        for (k, v) in &self.headline {
+            h.push_str(&format!("<tr><td>{}</td><td>{}</td></tr>", esc(k), esc(v)));
+        }
+        h.push_str("</table><h2>Claims of the paper beside our results</h2><table><tr><th>claim of the paper</th><th>our result</th><th>agrees?</th></tr>");
+        for c in &self.claims {
+            let class = match c.verdict {
+                "yes" => "yes",
+                "no" => "no",
+                _ => "na",
+            };
+            h.push_str(&format!(
+                "<tr><td>{}</td><td>{}</td><td class=\"{class}\">{}</td></tr>",
+                esc(&c.claim),
+                esc(&c.ours),
+                c.verdict
+            ));
+        }
+        h.push_str("</table><h2>Convergence of the flutter speed at alpha0 = 0</h2><table><tr><th>refinement</th><th>result</th></tr>");
+        for (k, v) in &self.convergence {
+            h.push_str(&format!("<tr><td>{}</td><td>{}</td></tr>", esc(k), esc(v)));
+        }
+        h.push_str("</table><h2>Figures</h2>");
+        for (caption, path) in FIGURES {
+            h.push_str(&format!("<h3>{}</h3>", esc(caption)));
+            match std::fs::read(out.join(path)) {
+                Ok(bytes) => h.push_str(&format!(
+                    "<img alt=\"{}\" src=\"data:image/png;base64,{}\">",
+                    esc(caption),
+                    base64(&bytes)
+                )),
+                Err(_) => h.push_str("<p>(figure missing)</p>"),
+            }
+        }
+        h.push_str("<h2>Data files</h2><ul>");
+        for (name, _, _) in &self.timings {
+            let mut files: Vec<String> = std::fs::read_dir(out.join(name))
+                .map(|d| {
+                    d.filter_map(|e| e.ok())
+                        .map(|e| e.file_name().to_string_lossy().into_owned())
+                        .filter(|n| {
+                            n.ends_with(".csv") || n.ends_with(".npz") || n.ends_with(".json")
+                        })
+                        .collect()
+                })
+                .unwrap_or_default();
+            files.sort();
+            h.push_str(&format!(
+                "<li><b>{}</b>: {}</li>",
+                esc(name),
+                files
+                    .iter()
+                    .map(|f| format!("<a href=\"{name}/{f}\">{f}</a>"))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ));
+        }
+        h.push_str("</ul></body></html>\n");
+        h
+    }
+}
+
+/// Standard base64 (RFC 4648) of `bytes`.
+fn base64(bytes: &[u8]) -> String {
+    const T: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    let mut s = String::with_capacity(bytes.len().div_ceil(3) * 4);
+    for c in bytes.chunks(3) {
+        let b = [c[0], *c.get(1).unwrap_or(&0), *c.get(2).unwrap_or(&0)];
+        let n = (u32::from(b[0]) << 16) | (u32::from(b[1]) << 8) | u32::from(b[2]);
+        for i in 0..4 {
+            if i <= c.len() {
+                s.push(T[(n >> (18 - 6 * i)) as usize & 63] as char);
+            } else {
+                s.push('=');
+            }
+        }
+    }
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn base64_matches_rfc4648_vectors() {
+        for (i, o) in [
+            ("", ""),
+            ("f", "Zg=="),
+            ("fo", "Zm8="),
+            ("foo", "Zm9v"),
+            ("foobar", "Zm9vYmFy"),
+        ] {
+            assert_eq!(super::base64(i.as_bytes()), o);
+        }
+    }
+}

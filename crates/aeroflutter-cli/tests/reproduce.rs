@@ -1,0 +1,93 @@
+//! `aeroflutter reproduce --quick`: every figure and every claim row of the
+//! report exist, and the headline numbers are finite and in range.
+
+use assert_cmd::Command;
+
+#[test]
+fn quick_reproduction_writes_every_figure_and_claim() {
+    let dir = tempfile::tempdir().unwrap();
+    let t = std::time::Instant::now();
+    Command::cargo_bin("aeroflutter")
+        .unwrap()
+        .args(["reproduce", "--quick", "--quiet", "--out"])
+        .arg(dir.path())
+        .assert()
+        .success();
+    eprintln!("reproduce --quick: {:.1} s", t.elapsed().as_secs_f64());
+    let md = std::fs::read_to_string(dir.path().join("report.md")).unwrap();
+    assert!(md.contains("QUICK RUN"), "quick runs are labelled");
+    // Every claim of model.md section 7 has a row with a verdict.
+    for claim in [
+        "alpha0 = 0: V_F between 2.08 and 2.10",
+        "classical V-g analysis",
+        "V_F grows with alpha0",
+        "slow rise of V_F from 0 to 6 deg",
+        "about +7 % from 6 to 12 deg",
+        "mirror-image results",
+        "Hopf bifurcation is supercritical",
+        "LCO amplitudes (h, alpha, Cl, Cm) grow with V",
+        "LCO amplitudes shrink as alpha0 grows",
+        "static positions grow with V and alpha0",
+        "static positions peak at V_F",
+        "V = 2.21: periodic one-frequency limit cycle",
+        "V = 2.90: a two-frequency response",
+        "decays at V = 2.08 and grows at V = 2.10",
+    ] {
+        let row = md
+            .lines()
+            .find(|l| l.starts_with('|') && l.contains(claim))
+            .unwrap_or_else(|| panic!("no row for {claim}"));
+        assert!(
+            row.ends_with("| yes |") || row.ends_with("| no |") || row.ends_with("| n/a |"),
+            "{row}"
+        );
+    }
+    // Every figure the report shows exists and is embedded in the HTML.
+    let html = std::fs::read_to_string(dir.path().join("report.html")).unwrap();
+    let figures: Vec<&str> = md
+        .lines()
+        .filter_map(|l| l.strip_prefix("!["))
+        .filter_map(|l| l.split("](").nth(1))
+        .map(|l| l.trim_end_matches(')'))
+        .collect();
+    assert_eq!(figures.len(), 17);
+    for f in &figures {
+        let bytes = std::fs::read(dir.path().join(f)).unwrap_or_else(|_| panic!("{f} missing"));
+        assert_eq!(&bytes[1..4], b"PNG", "{f}");
+    }
+    assert_eq!(html.matches("data:image/png;base64,").count(), 17);
+    // Headline numbers.
+    let theo: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(dir.path().join("theodorsen/theodorsen.json")).unwrap(),
+    )
+    .unwrap();
+    assert!((theo["vg"]["flutter_speed"].as_f64().unwrap() - 2.0907).abs() < 5e-4);
+    let fl: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(dir.path().join("fig05/flutter.json")).unwrap(),
+    )
+    .unwrap();
+    for r in fl["results"].as_array().unwrap() {
+        let v = r["flutter_speed"].as_f64().unwrap();
+        assert!(v.is_finite() && (1.9..2.8).contains(&v), "{r}");
+    }
+    // Data files are linked.
+    assert!(
+        html.contains("fig05/flutter.csv")
+            && html.contains("fig09_12/bifurcation.csv")
+            && html.contains("fig04_v2.08/history.npz")
+    );
+    // A rerun reuses every finished stage.
+    let t = std::time::Instant::now();
+    Command::cargo_bin("aeroflutter")
+        .unwrap()
+        .args(["reproduce", "--quick", "--quiet", "--out"])
+        .arg(dir.path())
+        .assert()
+        .success();
+    assert!(
+        std::fs::read_to_string(dir.path().join("report.md"))
+            .unwrap()
+            .contains("(reused)")
+    );
+    eprintln!("rerun: {:.1} s", t.elapsed().as_secs_f64());
+}
