@@ -206,7 +206,6 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     bar.finish_and_clear();
     let wall = started.elapsed().as_secs_f64();
     let steps_done = history.len() - 1;
-    let _ = first;
 
     write_history(out, &history)?;
     write_wake(out, &sim, &snapshots)?;
@@ -239,7 +238,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         "mean": {"h": sh.mean, "alpha": sa.mean, "cl": sl.mean, "cm": sm.mean},
         "amplitude": {"h": sh.amplitude, "alpha": sa.amplitude, "cl": sl.amplitude, "cm": sm.amplitude},
         "wall_time_s": wall,
-        "steps_per_second": if wall > 0.0 { steps_done as f64 / wall } else { 0.0 },
+        "steps_per_second": if wall > 0.0 { (steps_done - first) as f64 / wall } else { 0.0 },
         "max_corrector_iterations": history.iterations.iter().copied().max().unwrap_or(0),
         "unconverged_steps": sim.unconverged_steps(),
         "wake_vortices": sim.wake().len(),
@@ -280,7 +279,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     if !common.quiet {
         println!(
             "simulate: {steps_done} steps in {wall:.1} s ({:.0} steps/s), {} wake vortices",
-            steps_done as f64 / wall.max(1e-9),
+            (steps_done - first) as f64 / wall.max(1e-9),
             sim.wake().len()
         );
         println!(
