@@ -63,29 +63,12 @@ const MAIN: [(usize, &str, &str); 4] = [
 pub fn run(args: &Args) -> Result<(), CommandError> {
     let resolved = config::load(args.common.case.as_deref(), &args.common.set)?;
     let settle = config::settle_options(&resolved.file)?;
-    let speeds =
-        super::lists::parse_range("--speeds", &args.speeds).map_err(config::InputError::from)?;
-    if let Some(v) = speeds.iter().find(|v| **v <= 0.0) {
-        return Err(config::InputError::from(format!(
-            "--speeds: reduced velocity {v} must be > 0"
-        ))
-        .into());
-    }
+    let speeds = super::lists::parse_speeds(&args.speeds)?;
     let angles = super::lists::parse_list("--preset-angles", &args.preset_angles)
         .map_err(config::InputError::from)?;
     let mut base = resolved.case.clone();
     base.aero.wake_length = long_run_wake_length(args.wake_length, base.aero.wake_length, 60.0)?;
-    for a in &angles {
-        let mut c = base.clone();
-        c.preset_angle = a.to_radians();
-        c.validate().map_err(|e| {
-            config::InputError(
-                e.0.iter()
-                    .map(|p| format!("--preset-angles: {p}"))
-                    .collect(),
-            )
-        })?;
-    }
+    super::lists::check_angles(&base, &angles, "--preset-angles")?;
     let directions: Vec<Direction> = match args.direction {
         Directions::Up => vec![Direction::Up],
         Directions::Down => vec![Direction::Down],

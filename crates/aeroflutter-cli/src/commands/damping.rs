@@ -29,31 +29,14 @@ pub struct Args {
 pub fn run(args: &Args) -> Result<(), CommandError> {
     let resolved = config::load(args.common.case.as_deref(), &args.common.set)?;
     let options = config::flutter_options(&resolved.file)?;
-    let speeds =
-        super::lists::parse_range("--speeds", &args.speeds).map_err(config::InputError::from)?;
-    if let Some(v) = speeds.iter().find(|v| **v <= 0.0) {
-        return Err(config::InputError::from(format!(
-            "--speeds: reduced velocity {v} must be > 0"
-        ))
-        .into());
-    }
+    let speeds = super::lists::parse_speeds(&args.speeds)?;
     let angles = match &args.preset_angles {
         Some(t) => {
             super::lists::parse_list("--preset-angles", t).map_err(config::InputError::from)?
         }
         None => vec![resolved.file.flow.preset_angle_deg],
     };
-    for a in &angles {
-        let mut c = resolved.case.clone();
-        c.preset_angle = a.to_radians();
-        c.validate().map_err(|e| {
-            config::InputError(
-                e.0.iter()
-                    .map(|p| format!("--preset-angles: {p}"))
-                    .collect(),
-            )
-        })?;
-    }
+    super::lists::check_angles(&resolved.case, &angles, "--preset-angles")?;
     let out = &args.common.out;
     std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
     let guess = vg_flutter(&resolved.case.section)

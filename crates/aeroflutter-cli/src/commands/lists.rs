@@ -42,6 +42,31 @@ pub fn parse_range(flag: &str, text: &str) -> Result<Vec<f64>, String> {
         .collect())
 }
 
+/// `--speeds`: a range or list of reduced velocities, each > 0.
+pub fn parse_speeds(text: &str) -> Result<Vec<f64>, crate::config::InputError> {
+    let speeds = parse_range("--speeds", text)?;
+    match speeds.iter().find(|v| **v <= 0.0) {
+        Some(v) => Err(format!("--speeds: reduced velocity {v} must be > 0").into()),
+        None => Ok(speeds),
+    }
+}
+
+/// Checks `case` at each preset angle (degrees), naming `flag` in errors.
+pub fn check_angles(
+    case: &aeroflutter::Case,
+    angles: &[f64],
+    flag: &str,
+) -> Result<(), crate::config::InputError> {
+    for a in angles {
+        let mut c = case.clone();
+        c.preset_angle = a.to_radians();
+        c.validate().map_err(|e| {
+            crate::config::InputError(e.0.iter().map(|p| format!("{flag}: {p}")).collect())
+        })?;
+    }
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
