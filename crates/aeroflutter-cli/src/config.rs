@@ -6,7 +6,7 @@ use aeroflutter::analysis::flutter::FlutterOptions;
 use aeroflutter::analysis::lco::SettleOptions;
 use aeroflutter::hamming::CorrectorOptions;
 use aeroflutter::structure::State;
-use aeroflutter::uvlm::{AeroParameters, CoreModel, VortexKernel};
+use aeroflutter::uvlm::{AeroParameters, CoreModel, VortexKernel, WakeMethod};
 use aeroflutter::{Case, Motion, Section};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
@@ -80,6 +80,8 @@ pub struct AeroKeys {
     pub core_radius: f64,
     pub shed_fraction: f64,
     pub wake_length: f64,
+    pub wake_method: String,
+    pub fmm_order: i64,
 }
 
 /// `[initial]`: the initial state of the free response.
@@ -145,6 +147,8 @@ impl Default for CaseFile {
                 core_radius: c.aero.core.radius,
                 shed_fraction: c.aero.shed_fraction,
                 wake_length: c.aero.wake_length,
+                wake_method: "auto".into(),
+                fmm_order: c.aero.fmm_order as i64,
             },
             initial: InitialKeys {
                 plunge: c.initial.h,
@@ -567,6 +571,18 @@ pub fn to_case(f: &CaseFile) -> Result<Case, InputError> {
     );
     count("output.wake_every", f.output.wake_every, &mut problems);
     let hold_steps = count("initial.hold_steps", f.initial.hold_steps, &mut problems);
+    let fmm_order = count("aero.fmm_order", f.aero.fmm_order, &mut problems);
+    let wake_method = match f.aero.wake_method.as_str() {
+        "auto" => WakeMethod::Auto,
+        "direct" => WakeMethod::Direct,
+        "fmm" => WakeMethod::Fmm,
+        other => {
+            problems.push(format!(
+                "aero.wake_method = \"{other}\": must be one of \"auto\", \"direct\", \"fmm\""
+            ));
+            WakeMethod::Auto
+        }
+    };
     let model = match CORE_MODELS.iter().find(|(n, _)| *n == f.aero.core_model) {
         Some((_, m)) => *m,
         None => {
@@ -633,6 +649,8 @@ pub fn to_case(f: &CaseFile) -> Result<Case, InputError> {
             },
             shed_fraction: f.aero.shed_fraction,
             wake_length: f.aero.wake_length,
+            wake_method,
+            fmm_order,
         },
         initial: State {
             h: f.initial.plunge,

@@ -6,7 +6,7 @@ use crate::hamming::CorrectorOptions;
 use crate::motion::Motion;
 use crate::section::Section;
 use crate::structure::State;
-use crate::uvlm::{AeroParameters, CoreModel, VortexKernel};
+use crate::uvlm::{AeroParameters, CoreModel, VortexKernel, WakeMethod};
 
 /// One simulation case.
 #[derive(Debug, Clone, PartialEq)]
@@ -61,6 +61,8 @@ impl Case {
                 },
                 shed_fraction: 0.25,
                 wake_length: 0.0,
+                wake_method: WakeMethod::Auto,
+                fmm_order: 24,
             },
             initial: State {
                 alpha: 0.5f64.to_radians(),
@@ -108,6 +110,12 @@ impl Case {
         c.greater("aero.time_step", self.aero.time_step, 0.0);
         c.at_least("aero.core_radius", self.aero.core.radius, 0.0);
         c.at_least("aero.wake_length", self.aero.wake_length, 0.0);
+        c.require(
+            (4..=60).contains(&self.aero.fmm_order),
+            "aero.fmm_order",
+            self.aero.fmm_order,
+            "must be an integer from 4 to 60",
+        );
         let f = self.aero.shed_fraction;
         c.require(
             f.is_finite() && f > 0.0 && f <= 1.0,

@@ -13,6 +13,7 @@
 //! bound vortices on the wake); the bound-on-control-point influences of the
 //! lumped-vortex plate are singular, as the method intends.
 
+pub mod fmm;
 pub mod kernel;
 pub mod loads;
 pub mod plate;
@@ -24,6 +25,23 @@ pub use loads::Loads;
 pub use plate::{Plate, Pose};
 pub use solve::CirculationSolver;
 pub use wake::Wake;
+
+/// How the wake's self-induction is summed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub enum WakeMethod {
+    /// Direct summation below [`FMM_CROSSOVER`] vortices, the FMM above
+    /// (direct always with the algebraic core, whose far field is not 1/r).
+    Auto,
+    /// Direct summation (vectorised, parallel).
+    Direct,
+    /// The fast multipole method ([`fmm`]).
+    Fmm,
+}
+
+/// Wake size from which `Auto` uses the FMM (measured crossover with the
+/// direct kernel on 2 threads: `cargo bench -p aeroflutter --bench fmm`).
+pub const FMM_CROSSOVER: usize = 6_000;
 
 /// Parameters of the vortex-lattice discretisation.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -41,6 +59,10 @@ pub struct AeroParameters {
     /// downstream of the trailing edge are dropped after each step (their
     /// circulation still counts in Kelvin's theorem). 0 keeps every vortex.
     pub wake_length: f64,
+    /// Summation of the wake's self-induction.
+    pub wake_method: WakeMethod,
+    /// Expansion order of the FMM (relative precision about `3^-order`).
+    pub fmm_order: usize,
 }
 
 /// The flow state that persists between steps (for checkpoints).
@@ -303,13 +325,34 @@ impl Aerodynamics {
             &mut self.wu,
             &mut self.wv,
         );
-        kernel.add_velocities(
-            &self.wake.x,
-            &self.wake.y,
-            self.wake.sources(),
-            &mut self.wu,
-            &mut self.wv,
-        );
+        let use_fmm = match self.params.wake_method {
+            WakeMethod::Direct => false,
+            WakeMethod::Fmm => true,
+            WakeMethod::Auto => m >= FMM_CROSSOVER && kernel.model != CoreModel::Algebraic,
+        };
+        if use_fmm {
+            let options = fmm::FmmOptions {
+                order: self.params.fmm_order,
+                ..fmm::FmmOptions::default()
+            };
+            fmm::self_velocities(
+                &kernel,
+                &self.wake.x,
+                &self.wake.y,
+                &self.wake.gamma,
+                &mut self.wu,
+                &mut self.wv,
+                &options,
+            );
+        } else {
+            kernel.add_velocities(
+                &self.wake.x,
+                &self.wake.y,
+                self.wake.sources(),
+                &mut self.wu,
+                &mut self.wv,
+            );
+        }
         for k in 0..m {
             self.wake.x[k] += self.wu[k] * dt;
             self.wake.y[k] += self.wv[k] * dt;

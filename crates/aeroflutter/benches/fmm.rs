@@ -1,0 +1,96 @@
+//! The fast multipole method against direct summation, in one run: time
+//! and largest error (over the largest velocity) of the wake's
+//! self-induction at N = 1e3 to 1e5, for three expansion orders, on a
+//! wake-like sheet with a rolled-up end (one thread each).
+//!
+//! Run with `cargo bench -p aeroflutter --bench fmm`.
+
+use aeroflutter::uvlm::fmm::{FmmOptions, self_velocities};
+use aeroflutter::uvlm::{CoreModel, Sources, VortexKernel};
+use std::time::Instant;
+
+fn wake(n: usize) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+    let (mut x, mut y, mut g) = (Vec::new(), Vec::new(), Vec::new());
+    for i in 0..n {
+        let k = i as f64;
+        if i % 10 == 0 {
+            // a rolled-up vortex every so often
+            let t = (i / 10) as f64 * 0.7;
+            x.push(20.0 + 0.5 * k + 0.3 * t.cos());
+            y.push(2.0 * (0.05 * k).sin() + 0.3 * t.sin());
+        } else {
+            x.push(20.0 + 0.5 * k);
+            y.push(2.0 * (0.05 * k).sin());
+        }
+        g.push(1e-3 * (0.05 * k).cos());
+    }
+    (x, y, g)
+}
+
+fn main() {
+    let kernel = VortexKernel {
+        model: CoreModel::LambOseen,
+        radius: 0.05,
+    };
+    println!("# FMM against direct summation (1 thread)");
+    println!("| N | direct (s) | order | FMM (s) | speed-up | max error / max velocity |");
+    println!("|---|---|---|---|---|---|");
+    let mut fmm_times = std::collections::BTreeMap::new();
+    for n in [1_000usize, 4_000, 10_000, 30_000, 100_000] {
+        let (x, y, g) = wake(n);
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(1)
+            .build()
+            .unwrap();
+        let (ud, vd, td) = pool.install(|| {
+            let (mut ud, mut vd) = (vec![0.0; n], vec![0.0; n]);
+            let t = Instant::now();
+            kernel.add_velocities(
+                &x,
+                &y,
+                Sources {
+                    x: &x,
+                    y: &y,
+                    gamma: &g,
+                },
+                &mut ud,
+                &mut vd,
+            );
+            (ud, vd, t.elapsed().as_secs_f64())
+        });
+        let scale = ud
+            .iter()
+            .zip(&vd)
+            .fold(0.0f64, |m, (a, b)| m.max(a.hypot(*b)));
+        for order in [10usize, 20, 32] {
+            let (mut u, mut v) = (vec![0.0; n], vec![0.0; n]);
+            let t = Instant::now();
+            self_velocities(
+                &kernel,
+                &x,
+                &y,
+                &g,
+                &mut u,
+                &mut v,
+                &FmmOptions {
+                    order,
+                    ..FmmOptions::default()
+                },
+            );
+            let tf = t.elapsed().as_secs_f64();
+            let err = (0..n).fold(0.0f64, |m, i| m.max((u[i] - ud[i]).hypot(v[i] - vd[i]))) / scale;
+            fmm_times.insert((order, n), tf);
+            println!(
+                "| {n} | {td:.4} | {order} | {tf:.4} | {:.2} | {err:.1e} |",
+                td / tf
+            );
+        }
+    }
+    for order in [10usize, 20, 32] {
+        let r = fmm_times[&(order, 100_000)] / fmm_times[&(order, 10_000)];
+        println!(
+            "order {order}: t(1e5) / t(1e4) = {r:.2} (slope {:.2})",
+            r.log10()
+        );
+    }
+}
