@@ -26,6 +26,7 @@
 
 use super::kernel::{CoreModel, GAUSSIAN_CUTOFF, Sources, VortexKernel};
 use num_complex::Complex64;
+use rayon::prelude::*;
 
 /// Settings of the multipole evaluation.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -226,115 +227,179 @@ pub fn self_velocities(
     };
     let xs: Vec<f64> = tree.z.iter().map(|z| z.re).collect();
     let ys: Vec<f64> = tree.z.iter().map(|z| z.im).collect();
-    let mut local = vec![vec![Complex64::new(0.0, 0.0); p]; nn];
-    let mut direct = vec![(0.0f64, 0.0f64); n];
-    let radius = |k: usize| tree.nodes[k].half * std::f64::consts::SQRT_2;
-    // Dual-tree traversal.
-    let mut stack = vec![(0usize, 0usize)];
-    while let Some((t, s)) = stack.pop() {
-        let (nt, ns) = (&tree.nodes[t], &tree.nodes[s]);
-        if nt.end == nt.start || ns.end == ns.start {
-            continue;
-        }
-        let dist = (nt.c - ns.c).norm();
-        let (rt, rs) = (radius(t), radius(s));
-        if t != s && dist * options.theta > rt + rs && dist - rt - rs > cut {
-            // M2L: b_l = (1/D) sum_k a_k C(k+l, k) (-1)^l (r_s/D)^k (r_t/D)^l, scaled by r_t^l.
-            let dvec = nt.c - ns.c;
-            let inv = Complex64::new(1.0, 0.0) / dvec;
-            let (as_, at) = (inv * ns.half, inv * nt.half);
-            let mut sp = vec![Complex64::new(1.0, 0.0); p];
-            let mut tp = vec![Complex64::new(1.0, 0.0); p];
-            for i in 1..p {
-                sp[i] = sp[i - 1] * as_;
-                tp[i] = tp[i - 1] * (-at);
-            }
-            let a: Vec<Complex64> = (0..p).map(|k| multi[s][k] * sp[k]).collect();
-            for l in 0..p {
-                let mut sum = Complex64::new(0.0, 0.0);
-                for (k, ak) in a.iter().enumerate() {
-                    sum += ak * binom[k + l][k];
-                }
-                local[t][l] += sum * tp[l] * inv;
-            }
-            continue;
-        }
-        match (nt.children, ns.children) {
-            (None, None) => {
-                // The source leaf is a contiguous run of the tree-ordered
-                // arrays: the vectorised kernel sums it (a coincident
-                // point, the target itself, contributes nothing).
-                let src = Sources {
-                    x: &xs[ns.start..ns.end],
-                    y: &ys[ns.start..ns.end],
-                    gamma: &tree.q[ns.start..ns.end],
-                };
-                for i in nt.start..nt.end {
-                    let (du, dv) = kernel.velocity_at(xs[i], ys[i], src);
-                    direct[i].0 += du;
-                    direct[i].1 += dv;
-                }
-            }
-            (Some(kt), Some(ks)) => {
-                if nt.half >= ns.half {
-                    for c in kt {
-                        stack.push((c, s));
-                    }
-                } else {
-                    for c in ks {
-                        stack.push((t, c));
-                    }
-                }
-            }
-            (Some(kt), None) => {
-                for c in kt {
-                    stack.push((c, s));
-                }
-            }
-            (None, Some(ks)) => {
-                for c in ks {
-                    stack.push((t, c));
-                }
-            }
+    // Independent tasks: subtrees that partition the points. Each runs the
+    // dual traversal of its own subtree against the whole tree and its own
+    // downward pass, writing only its points: the result does not depend on
+    // the number of threads.
+    let chunk = (n / 64).max(options.leaf_size.max(1));
+    let mut tasks = Vec::new();
+    let mut stack = vec![0usize];
+    while let Some(k) = stack.pop() {
+        let node = &tree.nodes[k];
+        match node.children {
+            Some(kids) if node.end - node.start > chunk => stack.extend(kids),
+            _ => tasks.push(k),
         }
     }
-    // Downward pass: L2L parents to children (parents come first), L2P at leaves.
-    for k in 0..nn {
-        let node = tree.nodes[k].clone();
-        if let Some(kids) = node.children {
-            for c in kids {
-                let child = &tree.nodes[c];
-                let e = (child.c - node.c) / node.half;
-                let ratio = child.half / node.half;
-                // b1_m = sum_{l>=m} b_l C(l, m) e^(l-m) ratio^m
-                let mut ep = vec![Complex64::new(1.0, 0.0); p];
-                for i in 1..p {
-                    ep[i] = ep[i - 1] * e;
-                }
-                let mut rp = 1.0;
-                for m in 0..p {
-                    let mut sum = Complex64::new(0.0, 0.0);
-                    for l in m..p {
-                        sum += local[k][l] * ep[l - m] * binom[l][m];
-                    }
-                    local[c][m] += sum * rp;
-                    rp *= ratio;
-                }
-            }
+    tasks.sort_unstable();
+    let ctx = Context {
+        tree: &tree,
+        multi: &multi,
+        binom: &binom,
+        kernel,
+        xs: &xs,
+        ys: &ys,
+        p,
+        cut,
+        theta: options.theta,
+    };
+    let parts: Vec<(usize, Vec<(f64, f64)>)> =
+        if n * p > 200_000 && rayon::current_num_threads() > 1 {
+            tasks.par_iter().map(|&t| ctx.subtree(t)).collect()
         } else {
-            for j in node.start..node.end {
-                let w = (tree.z[j] - node.c) / node.half;
-                let mut f = Complex64::new(0.0, 0.0);
-                for l in (0..p).rev() {
-                    f = f * w + local[k][l];
-                }
-                // u - i v = (i / 2 pi) f
-                let uv = Complex64::i() * f / (2.0 * std::f64::consts::PI);
-                let orig = tree.order_idx[j];
-                u[orig] += uv.re + direct[j].0;
-                v[orig] += -uv.im + direct[j].1;
+            tasks.iter().map(|&t| ctx.subtree(t)).collect()
+        };
+    for (start, vel) in parts {
+        for (k, (du, dv)) in vel.into_iter().enumerate() {
+            let orig = tree.order_idx[start + k];
+            u[orig] += du;
+            v[orig] += dv;
+        }
+    }
+}
+
+/// What the per-subtree evaluation reads.
+struct Context<'a> {
+    tree: &'a Tree,
+    multi: &'a [Vec<Complex64>],
+    binom: &'a [Vec<f64>],
+    kernel: &'a VortexKernel,
+    xs: &'a [f64],
+    ys: &'a [f64],
+    p: usize,
+    cut: f64,
+    theta: f64,
+}
+
+impl Context<'_> {
+    /// Velocities at the points of the subtree `root` (in tree order, from
+    /// its first point), from every source of the tree.
+    fn subtree(&self, root: usize) -> (usize, Vec<(f64, f64)>) {
+        let (tree, p) = (self.tree, self.p);
+        let top = &tree.nodes[root];
+        let (start, end) = (top.start, top.end);
+        // The subtree's nodes, parents before children (creation order).
+        let mut members = Vec::new();
+        let mut st = vec![root];
+        while let Some(k) = st.pop() {
+            members.push(k);
+            if let Some(kids) = tree.nodes[k].children {
+                st.extend(kids);
             }
         }
+        members.sort_unstable();
+        let slot: std::collections::HashMap<usize, usize> =
+            members.iter().enumerate().map(|(i, &k)| (k, i)).collect();
+        let mut local = vec![vec![Complex64::new(0.0, 0.0); p]; members.len()];
+        let mut vel = vec![(0.0f64, 0.0f64); end - start];
+        let radius = |k: usize| tree.nodes[k].half * std::f64::consts::SQRT_2;
+        let mut stack = vec![(root, 0usize)];
+        while let Some((t, s)) = stack.pop() {
+            let (nt, ns) = (&tree.nodes[t], &tree.nodes[s]);
+            if nt.end == nt.start || ns.end == ns.start {
+                continue;
+            }
+            let dist = (nt.c - ns.c).norm();
+            let (rt, rs) = (radius(t), radius(s));
+            if t != s && dist * self.theta > rt + rs && dist - rt - rs > self.cut {
+                // M2L: b_l = (1/D) sum_k a_k C(k+l, k) (-1)^l (r_s/D)^k (r_t/D)^l, scaled by r_t^l.
+                let inv = Complex64::new(1.0, 0.0) / (nt.c - ns.c);
+                let (as_, at) = (inv * ns.half, inv * nt.half);
+                let mut a = vec![Complex64::new(0.0, 0.0); p];
+                let mut sp = Complex64::new(1.0, 0.0);
+                for k in 0..p {
+                    a[k] = self.multi[s][k] * sp;
+                    sp *= as_;
+                }
+                let b = &mut local[slot[&t]];
+                let mut tp = inv;
+                for l in 0..p {
+                    let mut sum = Complex64::new(0.0, 0.0);
+                    for (k, ak) in a.iter().enumerate() {
+                        sum += ak * self.binom[k + l][k];
+                    }
+                    b[l] += sum * tp;
+                    tp *= -at;
+                }
+                continue;
+            }
+            match (nt.children, ns.children) {
+                (None, None) => {
+                    // The source leaf is a contiguous run of the tree-ordered
+                    // arrays: the vectorised kernel sums it (a coincident
+                    // point, the target itself, contributes nothing).
+                    let src = Sources {
+                        x: &self.xs[ns.start..ns.end],
+                        y: &self.ys[ns.start..ns.end],
+                        gamma: &tree.q[ns.start..ns.end],
+                    };
+                    for i in nt.start..nt.end {
+                        let (du, dv) = self.kernel.velocity_at(self.xs[i], self.ys[i], src);
+                        vel[i - start].0 += du;
+                        vel[i - start].1 += dv;
+                    }
+                }
+                (Some(kt), Some(ks)) => {
+                    if nt.half >= ns.half {
+                        stack.extend(kt.map(|c| (c, s)));
+                    } else {
+                        stack.extend(ks.map(|c| (t, c)));
+                    }
+                }
+                (Some(kt), None) => stack.extend(kt.map(|c| (c, s))),
+                (None, Some(ks)) => stack.extend(ks.map(|c| (t, c))),
+            }
+        }
+        // Downward pass within the subtree: L2L to children, L2P at leaves.
+        for (mi, &k) in members.iter().enumerate() {
+            let node = &tree.nodes[k];
+            if let Some(kids) = node.children {
+                let parent = local[mi].clone();
+                for c in kids {
+                    let child = &tree.nodes[c];
+                    let e = (child.c - node.c) / node.half;
+                    let ratio = child.half / node.half;
+                    // b1_m = sum_{l>=m} b_l C(l, m) e^(l-m) ratio^m
+                    let mut ep = vec![Complex64::new(1.0, 0.0); p];
+                    for i in 1..p {
+                        ep[i] = ep[i - 1] * e;
+                    }
+                    let b = &mut local[slot[&c]];
+                    let mut rp = 1.0;
+                    for m in 0..p {
+                        let mut sum = Complex64::new(0.0, 0.0);
+                        for l in m..p {
+                            sum += parent[l] * ep[l - m] * self.binom[l][m];
+                        }
+                        b[m] += sum * rp;
+                        rp *= ratio;
+                    }
+                }
+            } else {
+                for j in node.start..node.end {
+                    let w = (tree.z[j] - node.c) / node.half;
+                    let mut f = Complex64::new(0.0, 0.0);
+                    for l in (0..p).rev() {
+                        f = f * w + local[mi][l];
+                    }
+                    // u - i v = (i / 2 pi) f
+                    let uv = Complex64::i() * f / (2.0 * std::f64::consts::PI);
+                    vel[j - start].0 += uv.re;
+                    vel[j - start].1 -= uv.im;
+                }
+            }
+        }
+        (start, vel)
     }
 }
 
@@ -417,6 +482,37 @@ mod tests {
         }
         out.push(("thin sheet", x, y, g));
         out
+    }
+
+    #[test]
+    fn fmm_gives_the_same_bits_on_one_and_two_threads() {
+        let kernel = VortexKernel {
+            model: CoreModel::LambOseen,
+            radius: 0.05,
+        };
+        let (_, x, y, g) = distributions().swap_remove(1);
+        let run = |threads: usize| {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            pool.install(|| {
+                let (mut u, mut v) = (vec![0.0; x.len()], vec![0.0; x.len()]);
+                self_velocities(&kernel, &x, &y, &g, &mut u, &mut v, &FmmOptions::default());
+                (u, v)
+            })
+        };
+        let (a, b) = (run(1), run(2));
+        assert!(
+            a.0.iter()
+                .zip(&b.0)
+                .all(|(p, q)| p.to_bits() == q.to_bits())
+        );
+        assert!(
+            a.1.iter()
+                .zip(&b.1)
+                .all(|(p, q)| p.to_bits() == q.to_bits())
+        );
     }
 
     #[test]
