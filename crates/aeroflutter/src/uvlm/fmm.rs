@@ -33,7 +33,7 @@ use rayon::prelude::*;
 pub struct FmmOptions {
     /// Terms of the expansions (precision: about `3^-order` relative).
     pub order: usize,
-    /// Most points in a leaf box.
+    /// Most points in a leaf box (128 measured best for 1e4 to 1e5 points).
     pub leaf_size: usize,
     /// Separation parameter of the acceptance criterion.
     pub theta: f64,
@@ -43,7 +43,7 @@ impl Default for FmmOptions {
     fn default() -> Self {
         Self {
             order: 24,
-            leaf_size: 48,
+            leaf_size: 128,
             theta: 0.5,
         }
     }
