@@ -6,25 +6,33 @@ use anyhow::{Context, Result};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
-/// Writes `bytes` to `path` atomically (temporary file, flush, rename).
-pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
+/// Produces the file `path` atomically: `make` writes a temporary file in
+/// the same directory (named `.NAME.PID.tmp.EXT`, so that writers that go
+/// by the extension still recognise it), which is renamed into place on
+/// success and removed on failure.
+pub fn write_via_temp(path: &Path, make: impl FnOnce(&Path) -> Result<()>) -> Result<()> {
     let dir = path.parent().unwrap_or_else(|| Path::new("."));
     let name = path
         .file_name()
         .and_then(|n| n.to_str())
         .context("output path has no file name")?;
-    let tmp: PathBuf = dir.join(format!(".{name}.{}.tmp", std::process::id()));
-    let result = (|| -> Result<()> {
-        let mut f = std::fs::File::create(&tmp)?;
-        f.write_all(bytes)?;
-        f.sync_all()?;
-        std::fs::rename(&tmp, path)?;
-        Ok(())
-    })();
+    let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("tmp");
+    let tmp: PathBuf = dir.join(format!(".{name}.{}.tmp.{ext}", std::process::id()));
+    let result = make(&tmp).and_then(|()| Ok(std::fs::rename(&tmp, path)?));
     if result.is_err() {
         let _ = std::fs::remove_file(&tmp);
     }
     result.with_context(|| format!("cannot write {}", path.display()))
+}
+
+/// Writes `bytes` to `path` atomically (temporary file, flush, rename).
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
+    write_via_temp(path, |tmp| {
+        let mut f = std::fs::File::create(tmp)?;
+        f.write_all(bytes)?;
+        f.sync_all()?;
+        Ok(())
+    })
 }
 
 /// One named column of a table.

@@ -2,7 +2,7 @@
 //! no system font library is needed. Each figure is drawn to a temporary
 //! file and renamed into place.
 
-use anyhow::{Context, Result, anyhow};
+use anyhow::{Result, anyhow};
 use plotters::prelude::*;
 use std::path::Path;
 use std::sync::Once;
@@ -24,26 +24,13 @@ fn render(
     draw: impl FnOnce(DrawingArea<BitMapBackend<'_>, plotters::coord::Shift>) -> Result<()>,
 ) -> Result<()> {
     register_font();
-    let dir = path.parent().unwrap_or_else(|| Path::new("."));
-    let stem = path
-        .file_stem()
-        .and_then(|s| s.to_str())
-        .unwrap_or("figure");
-    let tmp = dir.join(format!(".{stem}.{}.tmp.png", std::process::id()));
-    let result = (|| -> Result<()> {
-        {
-            let root = BitMapBackend::new(&tmp, size).into_drawing_area();
-            root.fill(&WHITE).map_err(|e| anyhow!("{e}"))?;
-            draw(root.clone())?;
-            root.present().map_err(|e| anyhow!("{e}"))?;
-        }
-        std::fs::rename(&tmp, path)?;
+    crate::output::write_via_temp(path, |tmp| {
+        let root = BitMapBackend::new(tmp, size).into_drawing_area();
+        root.fill(&WHITE).map_err(|e| anyhow!("{e}"))?;
+        draw(root.clone())?;
+        root.present().map_err(|e| anyhow!("{e}"))?;
         Ok(())
-    })();
-    if result.is_err() {
-        let _ = std::fs::remove_file(&tmp);
-    }
-    result.with_context(|| format!("cannot draw {}", path.display()))
+    })
 }
 
 fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
@@ -257,28 +244,19 @@ fn common_y(frames: &[WakeFigure<'_>], near: f64) -> (f64, f64) {
 /// written atomically.
 pub fn wake_gif(path: &Path, frames: &[WakeFigure<'_>], near: f64, delay_ms: u32) -> Result<()> {
     register_font();
-    let dir = path.parent().unwrap_or_else(|| Path::new("."));
-    let tmp = dir.join(format!(".wake.{}.tmp.gif", std::process::id()));
     let yr = common_y(frames, near);
-    let result = (|| -> Result<()> {
-        {
-            let root = BitMapBackend::gif(&tmp, (900, 420), delay_ms)
-                .map_err(|e| anyhow!("{e}"))?
-                .into_drawing_area();
-            for f in frames {
-                root.fill(&WHITE).map_err(|e| anyhow!("{e}"))?;
-                let (xn, _) = near_ranges(f, near);
-                wake_panel(&root, f, xn, yr, &f.title)?;
-                root.present().map_err(|e| anyhow!("{e}"))?;
-            }
+    crate::output::write_via_temp(path, |tmp| {
+        let root = BitMapBackend::gif(tmp, (900, 420), delay_ms)
+            .map_err(|e| anyhow!("{e}"))?
+            .into_drawing_area();
+        for f in frames {
+            root.fill(&WHITE).map_err(|e| anyhow!("{e}"))?;
+            let (xn, _) = near_ranges(f, near);
+            wake_panel(&root, f, xn, yr, &f.title)?;
+            root.present().map_err(|e| anyhow!("{e}"))?;
         }
-        std::fs::rename(&tmp, path)?;
         Ok(())
-    })();
-    if result.is_err() {
-        let _ = std::fs::remove_file(&tmp);
-    }
-    result.with_context(|| format!("cannot draw {}", path.display()))
+    })
 }
 
 /// One curve of a [`Panel`].
