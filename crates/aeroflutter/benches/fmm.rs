@@ -3,7 +3,9 @@
 //! self-induction at N = 1e3 to 1e5, for three expansion orders, on a
 //! wake-like sheet with a rolled-up end (one thread each).
 //!
-//! Run with `cargo bench -p aeroflutter --bench fmm`.
+//! Run with `cargo bench -p aeroflutter --bench fmm`; `FMM_LEAF=n` and
+//! `FMM_THETA=x` override the leaf size and the separation parameter,
+//! `FMM_ORDERS=10,20,32` the orders, `FMM_SIZES=1000,...` the sizes.
 
 use aeroflutter::uvlm::fmm::{FmmOptions, self_velocities};
 use aeroflutter::uvlm::{CoreModel, Sources, VortexKernel};
@@ -35,8 +37,23 @@ fn main() {
     println!("# FMM against direct summation (1 thread)");
     println!("| N | direct (s) | order | FMM (s) | speed-up | max error / max velocity |");
     println!("|---|---|---|---|---|---|");
+    let env_list = |name: &str, default: &[usize]| -> Vec<usize> {
+        std::env::var(name)
+            .ok()
+            .map(|s| s.split(',').filter_map(|t| t.trim().parse().ok()).collect())
+            .unwrap_or_else(|| default.to_vec())
+    };
+    let defaults = FmmOptions::default();
+    let leaf_size = env_list("FMM_LEAF", &[defaults.leaf_size])[0];
+    let theta = std::env::var("FMM_THETA")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(defaults.theta);
+    let orders = env_list("FMM_ORDERS", &[10, 20, 32]);
+    let sizes = env_list("FMM_SIZES", &[1_000, 4_000, 10_000, 30_000, 100_000]);
+    println!("(leaves of {leaf_size} points, theta = {theta})");
     let mut fmm_times = std::collections::BTreeMap::new();
-    for n in [1_000usize, 4_000, 10_000, 30_000, 100_000] {
+    for &n in &sizes {
         let (x, y, g) = wake(n);
         let pool = rayon::ThreadPoolBuilder::new()
             .num_threads(1)
@@ -62,7 +79,7 @@ fn main() {
             .iter()
             .zip(&vd)
             .fold(0.0f64, |m, (a, b)| m.max(a.hypot(*b)));
-        for order in [10usize, 20, 32] {
+        for &order in &orders {
             let (mut u, mut v) = (vec![0.0; n], vec![0.0; n]);
             let t = Instant::now();
             self_velocities(
@@ -74,7 +91,8 @@ fn main() {
                 &mut v,
                 &FmmOptions {
                     order,
-                    ..FmmOptions::default()
+                    leaf_size,
+                    theta,
                 },
             );
             let tf = t.elapsed().as_secs_f64();
@@ -86,8 +104,14 @@ fn main() {
             );
         }
     }
-    for order in [10usize, 20, 32] {
-        let r = fmm_times[&(order, 100_000)] / fmm_times[&(order, 10_000)];
+    for &order in &orders {
+        let (Some(a), Some(b)) = (
+            fmm_times.get(&(order, 10_000)),
+            fmm_times.get(&(order, 100_000)),
+        ) else {
+            continue;
+        };
+        let r = b / a;
         println!(
             "order {order}: t(1e5) / t(1e4) = {r:.2} (slope {:.2})",
             r.log10()

@@ -1,12 +1,13 @@
-//! Benchmarks of the direct wake: kernel throughput (vectorised against the
-//! plain scalar loop, in the same run) and whole time steps of the free
-//! response at 1000, 4000 and 8000 wake vortices with 20 elements, on 1 and
-//! 2 threads.
+//! Benchmarks of the wake, in one run: direct-kernel throughput (the plain
+//! scalar loop, per-target vectorised sums and the symmetric kernel, on 1
+//! and 2 threads) and the time of a whole free-response step (20 elements)
+//! against the wake size, direct and FMM, with log-log slopes and the
+//! crossover.
 //!
 //! Run with `cargo bench -p aeroflutter --bench step`.
 
 use aeroflutter::uvlm::kernel::velocity_at_scalar;
-use aeroflutter::uvlm::{Sources, VortexKernel, Wake};
+use aeroflutter::uvlm::{CoreModel, Sources, VortexKernel, Wake, WakeMethod};
 use aeroflutter::{Case, Simulation};
 use std::hint::black_box;
 use std::time::Instant;
@@ -36,94 +37,172 @@ fn best(repeats: usize, mut f: impl FnMut()) -> f64 {
         .fold(f64::INFINITY, f64::min)
 }
 
+fn on_threads<T: Send>(threads: usize, f: impl FnOnce() -> T + Send) -> T {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap()
+        .install(f)
+}
+
+fn lamb_oseen() -> VortexKernel {
+    VortexKernel {
+        model: CoreModel::LambOseen,
+        radius: 0.05,
+    }
+}
+
+/// Seconds for the whole self-induction of `w` (N^2 ordered pairs) by
+/// per-target sums (`add_velocities`) and by the symmetric kernel.
+fn self_induction_times(kernel: &VortexKernel, w: &Wake, repeats: usize) -> (f64, f64) {
+    let n = w.len();
+    let (mut u, mut v) = (vec![0.0; n], vec![0.0; n]);
+    let per_target = best(repeats, || {
+        kernel.add_velocities(&w.x, &w.y, w.sources(), &mut u, &mut v);
+        black_box(&u);
+    });
+    let symmetric = best(repeats, || {
+        kernel.add_self_velocities(&w.x, &w.y, &w.gamma, &mut u, &mut v);
+        black_box(&u);
+    });
+    (per_target, symmetric)
+}
+
 fn kernel_throughput() {
-    println!("## Kernel: wake self-induction, pairs per second (one thread)");
-    println!("| N | core | vectorised | scalar loop | ratio |");
-    println!("|---|---|---|---|---|");
+    println!("## Direct kernel: wake self-induction, ordered pairs (N^2) per second");
+    println!(
+        "| N | core | scalar loop, 1 thread | vectorised, 1 thread | symmetric, 1 thread | symmetric, 2 threads | vectorised / scalar | symmetric / scalar | second core |"
+    );
+    println!("|---|---|---|---|---|---|---|---|---|");
     for n in [1000usize, 4000, 16000] {
         let w = synthetic_wake(n);
         let s = w.sources();
         for kernel in [
+            lamb_oseen(),
             VortexKernel {
-                model: aeroflutter::uvlm::CoreModel::LambOseen,
-                radius: 0.05,
-            },
-            VortexKernel {
-                model: aeroflutter::uvlm::CoreModel::Algebraic,
+                model: CoreModel::Algebraic,
                 radius: 0.05,
             },
         ] {
-            let targets = n.min(4000);
-            let pairs = (targets * n) as f64;
-            let tv = best(3, || {
-                let mut acc = 0.0;
-                for i in 0..targets {
-                    let (u, v) = kernel.velocity_at(w.x[i], w.y[i], s);
-                    acc += u + v;
-                }
-                black_box(acc);
-            });
-            let ts = best(3, || {
+            // The scalar loop on a subset of targets (it is slow).
+            let targets = n.min(2000);
+            let ts = best(2, || {
                 let mut acc = 0.0;
                 for i in 0..targets {
                     let (u, v) = velocity_at_scalar(&kernel, w.x[i], w.y[i], Sources { ..s });
                     acc += u + v;
                 }
                 black_box(acc);
-            });
+            }) * (n as f64 / targets as f64);
+            let repeats = if n > 4000 { 2 } else { 5 };
+            let (tv, t1) = on_threads(1, || self_induction_times(&kernel, &w, repeats));
+            let (_, t2) = on_threads(2, || self_induction_times(&kernel, &w, repeats));
+            let pairs = (n * n) as f64;
             println!(
-                "| {n} | {:?} | {:.3e} | {:.3e} | {:.2} |",
+                "| {n} | {:?} | {:.3e} | {:.3e} | {:.3e} | {:.3e} | {:.2} | {:.2} | {:.2} |",
                 kernel.model,
-                pairs / tv,
                 pairs / ts,
-                ts / tv
+                pairs / tv,
+                pairs / t1,
+                pairs / t2,
+                ts / tv,
+                ts / t1,
+                t1 / t2
             );
         }
     }
 }
 
-fn steps_per_second() {
+/// Seconds per free-response step (Table 1, 20 elements) with a wake of
+/// `n` vortices summed by `method`, on `threads` threads.
+fn step_time(n: usize, method: WakeMethod, threads: usize) -> f64 {
+    on_threads(threads, || {
+        let mut case = Case::table1();
+        case.steps = 1_000_000;
+        case.aero.wake_method = method;
+        let mut sim = Simulation::new(case).unwrap();
+        for _ in 0..8 {
+            sim.step().unwrap();
+        }
+        sim.replace_wake(synthetic_wake(n));
+        // A few steps to warm up, then the best of three short runs.
+        let steps = (2_000_000 / n).clamp(2, 40);
+        for _ in 0..2 {
+            black_box(sim.step().unwrap());
+        }
+        best(3, || {
+            for _ in 0..steps {
+                black_box(sim.step().unwrap());
+            }
+        }) / steps as f64
+    })
+}
+
+fn step_times() {
     println!();
-    println!("## Free-response steps per second (Table 1, 20 elements, direct wake)");
-    println!("| wake vortices | 1 thread | 2 threads | speed-up |");
-    println!("|---|---|---|---|");
-    for n in [1000usize, 4000, 8000] {
-        let mut rates = Vec::new();
-        for threads in [1usize, 2] {
-            let pool = rayon::ThreadPoolBuilder::new()
-                .num_threads(threads)
-                .build()
-                .unwrap();
-            let rate = pool.install(|| {
-                let mut case = Case::table1();
-                case.steps = 1_000_000;
-                let mut sim = Simulation::new(case).unwrap();
-                for _ in 0..8 {
-                    sim.step().unwrap();
-                }
-                sim.replace_wake(synthetic_wake(n));
-                let steps = 20;
-                let t = best(1, || {
-                    for _ in 0..steps {
-                        black_box(sim.step().unwrap());
-                    }
-                });
-                steps as f64 / t
-            });
-            rates.push(rate);
+    println!(
+        "## Time per free-response step (Table 1, 20 elements, Lamb-Oseen core, FMM order 24)"
+    );
+    println!(
+        "| wake vortices | direct, 1 thread (ms) | direct, 2 threads (ms) | FMM, 1 thread (ms) | FMM, 2 threads (ms) | direct / FMM (2 threads) |"
+    );
+    println!("|---|---|---|---|---|---|");
+    let mut fmm2 = Vec::new();
+    let mut direct2 = Vec::new();
+    for n in [
+        250usize, 500, 1000, 2000, 4000, 10_000, 16_000, 32_000, 100_000,
+    ] {
+        let direct = (n <= 32000).then(|| {
+            (
+                step_time(n, WakeMethod::Direct, 1),
+                step_time(n, WakeMethod::Direct, 2),
+            )
+        });
+        let (f1, f2) = (
+            step_time(n, WakeMethod::Fmm, 1),
+            step_time(n, WakeMethod::Fmm, 2),
+        );
+        fmm2.push((n, f2));
+        let cell = |t: Option<f64>| t.map_or("-".to_string(), |t| format!("{:.3}", 1e3 * t));
+        if let Some((_, d2)) = direct {
+            direct2.push((n, d2));
         }
         println!(
-            "| {n} | {:.1} | {:.1} | {:.2} |",
-            rates[0],
-            rates[1],
-            rates[1] / rates[0]
+            "| {n} | {} | {} | {:.3} | {:.3} | {} |",
+            cell(direct.map(|d| d.0)),
+            cell(direct.map(|d| d.1)),
+            1e3 * f1,
+            1e3 * f2,
+            direct.map_or("-".to_string(), |d| format!("{:.2}", d.1 / f2))
         );
     }
+    let slope =
+        |a: (usize, f64), b: (usize, f64)| (b.1 / a.1).ln() / (b.0 as f64 / a.0 as f64).ln();
+    let at = |v: &[(usize, f64)], n: usize| v.iter().copied().find(|p| p.0 == n).unwrap();
+    println!();
+    println!(
+        "log-log slopes (2 threads): direct 4000 -> 32000: {:.2}; FMM 1000 -> 10000: {:.2}, 10000 -> 100000: {:.2}",
+        slope(at(&direct2, 4000), at(&direct2, 32000)),
+        slope(at(&fmm2, 1000), at(&fmm2, 10_000)),
+        slope(at(&fmm2, 10_000), at(&fmm2, 100_000)),
+    );
+    let (t10, t100) = (at(&fmm2, 10_000), at(&fmm2, 100_000));
+    println!(
+        "FMM step t(1e5) / t(1e4) = {:.2} (slope {:.2})",
+        t100.1 / t10.1,
+        slope(t10, t100)
+    );
+    let cross = direct2
+        .iter()
+        .zip(&fmm2)
+        .find(|(d, f)| f.1 < d.1)
+        .map(|(d, _)| d.0);
+    println!("smallest wake measured with the FMM step faster than direct (2 threads): {cross:?}");
 }
 
 fn main() {
     // `cargo bench` passes `--bench`; any other argument filters nothing here.
-    println!("# aeroflutter direct-wake benchmark");
+    println!("# aeroflutter wake benchmark (one run)");
     kernel_throughput();
-    steps_per_second();
+    step_times();
 }

@@ -157,6 +157,347 @@ impl VortexKernel {
             u.iter_mut().zip(v.iter_mut()).enumerate().for_each(one);
         }
     }
+
+    /// Adds to `(u, v)` the velocity the vortices `(x, y, g)` induce at
+    /// their own positions (each excluding itself), by direct summation
+    /// with each pair computed once: the pair's weight serves both
+    /// vortices. Vectorised along each row `j > i`; parallel over a fixed
+    /// partition of the rows, so the result does not depend on the number
+    /// of threads.
+    pub fn add_self_velocities(
+        &self,
+        x: &[f64],
+        y: &[f64],
+        g: &[f64],
+        u: &mut [f64],
+        v: &mut [f64],
+    ) {
+        let n = x.len();
+        assert!(y.len() == n && g.len() == n && u.len() == n && v.len() == n);
+        if n == 0 {
+            return;
+        }
+        let (d2, cut2) = self.far_parameters();
+        let blocks = if n >= SELF_PARALLEL_MIN {
+            SELF_BLOCKS
+        } else {
+            1
+        };
+        // Row ranges of equal work (row i has n - 1 - i pairs).
+        let total = (n * (n - 1) / 2) as f64;
+        let mut bounds = vec![0usize];
+        for b in 1..blocks {
+            let left = total * (1.0 - b as f64 / blocks as f64);
+            // rows from r on hold (n - r)(n - r - 1)/2 pairs
+            let r = n as f64 - 0.5 - (2.0 * left + 0.25).sqrt();
+            bounds.push((r.max(0.0) as usize).clamp(*bounds.last().unwrap(), n));
+        }
+        bounds.push(n);
+        let run = |b: usize| -> (Vec<f64>, Vec<f64>) {
+            let (from, to) = (bounds[b], bounds[b + 1]);
+            let (mut bu, mut bv) = (vec![0.0; n - from], vec![0.0; n - from]);
+            let rows = Sources {
+                x: &x[from..],
+                y: &y[from..],
+                gamma: &g[from..],
+            };
+            for i in 0..to - from {
+                let near = self_row(i, rows, d2, cut2, &mut bu, &mut bv);
+                if near > 0.0 {
+                    self.self_row_near(i, rows, cut2, &mut bu, &mut bv);
+                }
+            }
+            (bu, bv)
+        };
+        let parts: Vec<(Vec<f64>, Vec<f64>)> = if blocks > 1 && rayon::current_num_threads() > 1 {
+            (0..blocks).into_par_iter().map(run).collect()
+        } else {
+            (0..blocks).map(run).collect()
+        };
+        let (mut su, mut sv) = (vec![0.0; n], vec![0.0; n]);
+        for (b, (bu, bv)) in parts.iter().enumerate() {
+            let from = bounds[b];
+            for k in 0..bu.len() {
+                su[from + k] += bu[k];
+                sv[from + k] += bv[k];
+            }
+        }
+        for i in 0..n {
+            u[i] += su[i] / (2.0 * PI);
+            v[i] += sv[i] / (2.0 * PI);
+        }
+    }
+
+    /// The pairs `(i, j > i)` of a row closer than the cut-off (Lamb-Oseen
+    /// core), both ways, unscaled.
+    #[allow(clippy::too_many_arguments)]
+    fn self_row_near(&self, i: usize, s: Sources<'_>, cut2: f64, u: &mut [f64], v: &mut [f64]) {
+        let (x, y, g) = (s.x, s.y, s.gamma);
+        for j in i + 1..x.len() {
+            let (dx, dy) = (x[i] - x[j], y[i] - y[j]);
+            let r2 = dx * dx + dy * dy;
+            if r2 > 0.0 && r2 <= cut2 {
+                let w = self.weight(r2);
+                u[i] += g[j] * w * dy;
+                v[i] -= g[j] * w * dx;
+                u[j] -= g[i] * w * dy;
+                v[j] += g[i] * w * dx;
+            }
+        }
+    }
+
+    /// Adds to `(u, v)` the velocity induced at many targets `(tx, ty)` by
+    /// a few `sources` (the bound vortices or a new vortex on the wake):
+    /// vectorised over targets, each target summing the sources in order.
+    /// Parallel over targets when the work is large; deterministic.
+    pub fn add_velocities_over_targets(
+        &self,
+        tx: &[f64],
+        ty: &[f64],
+        sources: Sources<'_>,
+        u: &mut [f64],
+        v: &mut [f64],
+    ) {
+        assert!(tx.len() == ty.len() && tx.len() == u.len() && u.len() == v.len());
+        source_len(&sources);
+        let block = |(b, (ub, vb)): (usize, (&mut [f64], &mut [f64]))| {
+            let from = b * TARGET_BLOCK;
+            let to = from + ub.len();
+            self.add_over_targets_serial(&tx[from..to], &ty[from..to], sources, ub, vb);
+        };
+        if tx.len() * sources.x.len() >= PARALLEL_MIN_PAIRS / 4
+            && tx.len() > TARGET_BLOCK
+            && rayon::current_num_threads() > 1
+        {
+            u.par_chunks_mut(TARGET_BLOCK)
+                .zip(v.par_chunks_mut(TARGET_BLOCK))
+                .enumerate()
+                .for_each(block);
+        } else {
+            u.chunks_mut(TARGET_BLOCK)
+                .zip(v.chunks_mut(TARGET_BLOCK))
+                .enumerate()
+                .for_each(block);
+        }
+    }
+
+    /// [`VortexKernel::add_velocities_over_targets`] on one thread: eight
+    /// targets at a time (the last group padded with copies of its last
+    /// target), so every target gets the same operations.
+    pub(crate) fn add_over_targets_serial(
+        &self,
+        tx: &[f64],
+        ty: &[f64],
+        sources: Sources<'_>,
+        u: &mut [f64],
+        v: &mut [f64],
+    ) {
+        let (d2, cut2) = self.far_parameters();
+        let n = tx.len();
+        let mut i = 0;
+        while i < n {
+            let take = LANES.min(n - i);
+            let (mut bx, mut by) = ([tx[i + take - 1]; LANES], [ty[i + take - 1]; LANES]);
+            bx[..take].copy_from_slice(&tx[i..i + take]);
+            by[..take].copy_from_slice(&ty[i..i + take]);
+            let acc = far_sum_over_targets(&bx, &by, sources, d2, cut2);
+            for l in 0..take {
+                self.finish_target(
+                    bx[l],
+                    by[l],
+                    sources,
+                    cut2,
+                    (acc.0[l], acc.1[l], acc.2[l]),
+                    (&mut u[i + l], &mut v[i + l]),
+                );
+            }
+            i += take;
+        }
+    }
+
+    /// Adds one target's far sum `acc` (with its near pairs, if it counted
+    /// any) to `(u, v)`, scaled by `1 / 2 pi`.
+    fn finish_target(
+        &self,
+        x: f64,
+        y: f64,
+        sources: Sources<'_>,
+        cut2: f64,
+        acc: (f64, f64, f64),
+        out: (&mut f64, &mut f64),
+    ) {
+        let (mut su, mut sv) = (acc.0, acc.1);
+        if acc.2 > 0.0 {
+            let (du, dv) = self.near_sum(x, y, sources, cut2);
+            su += du;
+            sv += dv;
+        }
+        *out.0 += su / (2.0 * PI);
+        *out.1 += sv / (2.0 * PI);
+    }
+}
+
+/// Wakes from which the symmetric self-induction runs in blocks.
+const SELF_PARALLEL_MIN: usize = 2048;
+
+/// Row blocks of the symmetric self-induction (fixed, so that the bits do
+/// not depend on the thread count).
+const SELF_BLOCKS: usize = 4;
+
+/// One row of the symmetric self-induction: the pairs `(i, j)` for every
+/// `j > i`, the target's sum in eight lanes (added to `u[i]`, `v[i]`) and
+/// each source's share added to `u[j]`, `v[j]` (all unscaled); returns
+/// the number of pairs left to the near pass.
+#[allow(clippy::too_many_arguments)]
+fn self_row(i: usize, s: Sources<'_>, d2: f64, cut2: f64, u: &mut [f64], v: &mut [f64]) -> f64 {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::arch::is_x86_feature_detected!("avx512f") {
+            // SAFETY: the CPU supports AVX-512F, checked just above.
+            return unsafe { simd::self_row_avx512(i, s, d2, cut2, u, v) };
+        }
+    }
+    self_row_portable(i, s, d2, cut2, u, v)
+}
+
+/// One symmetric pair: the weight `1 / (r^2 + d2)` (zero within the
+/// cut-off), the source's share into the target's lane accumulators and
+/// the target's share into the source's velocity. Every path performs
+/// exactly these operations in this order.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn self_pair(
+    (xi, yi, gi): (f64, f64, f64),
+    (xj, yj, gj): (f64, f64, f64),
+    d2: f64,
+    cut2: f64,
+    acc: (&mut f64, &mut f64, &mut f64),
+    out: (&mut f64, &mut f64),
+) {
+    let dx = xi - xj;
+    let dy = yi - yj;
+    let r2 = dx * dx + dy * dy;
+    let q = 1.0 / (r2 + d2);
+    let far = r2 > cut2;
+    let w = if far { q } else { 0.0 };
+    *acc.2 += if !far & (r2 > 0.0) { 1.0 } else { 0.0 };
+    let wi = gj * w;
+    *acc.0 += dy * wi;
+    *acc.1 -= dx * wi;
+    let wj = gi * w;
+    *out.0 -= dy * wj;
+    *out.1 += dx * wj;
+}
+
+/// The row's tail after the full vectors, and the lane totals into `u[i]`, `v[i]`.
+#[allow(clippy::too_many_arguments)]
+fn self_row_finish(
+    i: usize,
+    from: usize,
+    s: Sources<'_>,
+    (d2, cut2): (f64, f64),
+    (u, v): (&mut [f64], &mut [f64]),
+    mut acc: (Lanes, Lanes, Lanes),
+) -> f64 {
+    let (x, y, g) = (s.x, s.y, s.gamma);
+    let me = (x[i], y[i], g[i]);
+    for j in from..x.len() {
+        let lane = (j - i - 1) % LANES;
+        let (uj, vj) = (&mut u[j], &mut v[j]);
+        self_pair(
+            me,
+            (x[j], y[j], g[j]),
+            d2,
+            cut2,
+            (&mut acc.0[lane], &mut acc.1[lane], &mut acc.2[lane]),
+            (uj, vj),
+        );
+    }
+    let total = |a: Lanes| ((a[0] + a[4]) + (a[1] + a[5])) + ((a[2] + a[6]) + (a[3] + a[7]));
+    u[i] += total(acc.0);
+    v[i] += total(acc.1);
+    total(acc.2)
+}
+
+/// Portable version of [`self_row`] (eight scalar lanes).
+#[allow(clippy::too_many_arguments)]
+fn self_row_portable(
+    i: usize,
+    s: Sources<'_>,
+    d2: f64,
+    cut2: f64,
+    u: &mut [f64],
+    v: &mut [f64],
+) -> f64 {
+    let (x, y, g) = (s.x, s.y, s.gamma);
+    let n = x.len();
+    let start = i + 1;
+    let body = start + (n - start) / LANES * LANES;
+    let me = (x[i], y[i], g[i]);
+    let mut acc = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
+    for base in (start..body).step_by(LANES) {
+        for l in 0..LANES {
+            let j = base + l;
+            let (uj, vj) = (&mut u[j], &mut v[j]);
+            self_pair(
+                me,
+                (x[j], y[j], g[j]),
+                d2,
+                cut2,
+                (&mut acc.0[l], &mut acc.1[l], &mut acc.2[l]),
+                (uj, vj),
+            );
+        }
+    }
+    self_row_finish(i, body, s, (d2, cut2), (u, v), acc)
+}
+
+/// Targets per parallel task of [`VortexKernel::add_velocities_over_targets`].
+const TARGET_BLOCK: usize = 1024;
+
+/// Eight targets against all sources, one lane per target: the far sums
+/// and near-pair counts, the sources taken in order.
+fn far_sum_over_targets(
+    tx: &[f64],
+    ty: &[f64],
+    s: Sources<'_>,
+    d2: f64,
+    cut2: f64,
+) -> (Lanes, Lanes, Lanes) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::arch::is_x86_feature_detected!("avx512f") {
+            // SAFETY: the CPU supports AVX-512F, checked just above.
+            return unsafe { simd::far_sum_over_targets_avx512(tx, ty, s, d2, cut2) };
+        }
+    }
+    far_sum_over_targets_portable(tx, ty, s, d2, cut2)
+}
+
+/// Portable version: the same operations, lane by lane.
+fn far_sum_over_targets_portable(
+    tx: &[f64],
+    ty: &[f64],
+    s: Sources<'_>,
+    d2: f64,
+    cut2: f64,
+) -> (Lanes, Lanes, Lanes) {
+    let mut acc = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
+    for j in 0..s.x.len() {
+        for l in 0..LANES {
+            pair(
+                tx[l],
+                ty[l],
+                s.x[j],
+                s.y[j],
+                s.gamma[j],
+                d2,
+                cut2,
+                (&mut acc.0[l], &mut acc.1[l], &mut acc.2[l]),
+            );
+        }
+    }
+    acc
 }
 
 const LANES: usize = 8;
@@ -274,8 +615,32 @@ fn far_sum_portable(x: f64, y: f64, s: Sources<'_>, d2: f64, cut2: f64) -> (f64,
 #[cfg(target_arch = "x86_64")]
 mod simd {
     //! Explicit AVX and AVX-512 versions of the vectorised pass.
-    use super::{LANES, Lanes, Sources, finish, source_len};
+    use super::{LANES, Lanes, Sources, finish, self_row_finish, source_len};
     use std::arch::x86_64::*;
+
+    /// One vector of pairs: the operations of `super::pair`, lane-wise.
+    #[target_feature(enable = "avx512f")]
+    #[inline]
+    fn pair512(
+        t: (__m512d, __m512d),
+        s: (__m512d, __m512d, __m512d),
+        (vd2, vcut): (__m512d, __m512d),
+        (au, av, an): (&mut __m512d, &mut __m512d, &mut __m512d),
+    ) {
+        {
+            let zero = _mm512_setzero_pd();
+            let dx = _mm512_sub_pd(t.0, s.0);
+            let dy = _mm512_sub_pd(t.1, s.1);
+            let r2 = _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy));
+            let q = _mm512_div_pd(s.2, _mm512_add_pd(r2, vd2));
+            let far = _mm512_cmp_pd_mask::<_CMP_GT_OQ>(r2, vcut);
+            let positive = _mm512_cmp_pd_mask::<_CMP_GT_OQ>(r2, zero);
+            let w = _mm512_maskz_mov_pd(far, q);
+            *an = _mm512_mask_add_pd(*an, !far & positive, *an, _mm512_set1_pd(1.0));
+            *au = _mm512_add_pd(*au, _mm512_mul_pd(dy, w));
+            *av = _mm512_sub_pd(*av, _mm512_mul_pd(dx, w));
+        }
+    }
 
     /// AVX-512F: one register holds the eight lanes.
     #[target_feature(enable = "avx512f")]
@@ -291,7 +656,6 @@ mod simd {
         let (vx, vy) = (_mm512_set1_pd(x), _mm512_set1_pd(y));
         let (vd2, vcut) = (_mm512_set1_pd(d2), _mm512_set1_pd(cut2));
         let zero = _mm512_setzero_pd();
-        let one = _mm512_set1_pd(1.0);
         let (mut au, mut av, mut an) = (zero, zero, zero);
         let mut i = 0;
         while i < body {
@@ -303,16 +667,12 @@ mod simd {
                     _mm512_loadu_pd(s.gamma.as_ptr().add(i)),
                 )
             };
-            let dx = _mm512_sub_pd(vx, sx);
-            let dy = _mm512_sub_pd(vy, sy);
-            let r2 = _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy));
-            let q = _mm512_div_pd(sg, _mm512_add_pd(r2, vd2));
-            let far = _mm512_cmp_pd_mask::<_CMP_GT_OQ>(r2, vcut);
-            let positive = _mm512_cmp_pd_mask::<_CMP_GT_OQ>(r2, zero);
-            let w = _mm512_maskz_mov_pd(far, q);
-            an = _mm512_mask_add_pd(an, !far & positive, an, one);
-            au = _mm512_add_pd(au, _mm512_mul_pd(dy, w));
-            av = _mm512_sub_pd(av, _mm512_mul_pd(dx, w));
+            pair512(
+                (vx, vy),
+                (sx, sy, sg),
+                (vd2, vcut),
+                (&mut au, &mut av, &mut an),
+            );
             i += LANES;
         }
         let mut acc: (Lanes, Lanes, Lanes) = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
@@ -323,6 +683,113 @@ mod simd {
             _mm512_storeu_pd(acc.2.as_mut_ptr(), an);
         }
         finish(x, y, s, body, d2, cut2, acc)
+    }
+
+    /// AVX-512F version of `far_sum_over_targets`: one register of eight targets.
+    #[target_feature(enable = "avx512f")]
+    pub(super) unsafe fn far_sum_over_targets_avx512(
+        tx: &[f64],
+        ty: &[f64],
+        s: Sources<'_>,
+        d2: f64,
+        cut2: f64,
+    ) -> (Lanes, Lanes, Lanes) {
+        assert!(tx.len() >= LANES && ty.len() >= LANES);
+        let n = source_len(&s);
+        // SAFETY: both target slices hold at least eight f64.
+        let (vx, vy) = unsafe { (_mm512_loadu_pd(tx.as_ptr()), _mm512_loadu_pd(ty.as_ptr())) };
+        let (vd2, vcut) = (_mm512_set1_pd(d2), _mm512_set1_pd(cut2));
+        let zero = _mm512_setzero_pd();
+        let (mut au, mut av, mut an) = (zero, zero, zero);
+        for j in 0..n {
+            let (sx, sy, sg) = (
+                _mm512_set1_pd(s.x[j]),
+                _mm512_set1_pd(s.y[j]),
+                _mm512_set1_pd(s.gamma[j]),
+            );
+            pair512(
+                (vx, vy),
+                (sx, sy, sg),
+                (vd2, vcut),
+                (&mut au, &mut av, &mut an),
+            );
+        }
+        let mut acc: (Lanes, Lanes, Lanes) = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
+        // SAFETY: each destination holds eight f64.
+        unsafe {
+            _mm512_storeu_pd(acc.0.as_mut_ptr(), au);
+            _mm512_storeu_pd(acc.1.as_mut_ptr(), av);
+            _mm512_storeu_pd(acc.2.as_mut_ptr(), an);
+        }
+        acc
+    }
+
+    /// AVX-512F version of `self_row`.
+    #[target_feature(enable = "avx512f")]
+    #[allow(clippy::too_many_arguments)]
+    pub(super) unsafe fn self_row_avx512(
+        i: usize,
+        s: Sources<'_>,
+        d2: f64,
+        cut2: f64,
+        u: &mut [f64],
+        v: &mut [f64],
+    ) -> f64 {
+        let (x, y, g) = (s.x, s.y, s.gamma);
+        let n = x.len();
+        assert!(y.len() == n && g.len() == n && u.len() == n && v.len() == n && i < n);
+        let start = i + 1;
+        let body = start + (n - start) / LANES * LANES;
+        let (vx, vy, vg) = (
+            _mm512_set1_pd(x[i]),
+            _mm512_set1_pd(y[i]),
+            _mm512_set1_pd(g[i]),
+        );
+        let (vd2, vcut) = (_mm512_set1_pd(d2), _mm512_set1_pd(cut2));
+        let zero = _mm512_setzero_pd();
+        let one = _mm512_set1_pd(1.0);
+        let (mut au, mut av, mut an) = (zero, zero, zero);
+        let mut j = start;
+        while j < body {
+            // SAFETY: j + 8 <= body <= n for all five arrays.
+            unsafe {
+                let (xj, yj, gj) = (
+                    _mm512_loadu_pd(x.as_ptr().add(j)),
+                    _mm512_loadu_pd(y.as_ptr().add(j)),
+                    _mm512_loadu_pd(g.as_ptr().add(j)),
+                );
+                let dx = _mm512_sub_pd(vx, xj);
+                let dy = _mm512_sub_pd(vy, yj);
+                let r2 = _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy));
+                let q = _mm512_div_pd(one, _mm512_add_pd(r2, vd2));
+                let far = _mm512_cmp_pd_mask::<_CMP_GT_OQ>(r2, vcut);
+                let positive = _mm512_cmp_pd_mask::<_CMP_GT_OQ>(r2, zero);
+                let w = _mm512_maskz_mov_pd(far, q);
+                an = _mm512_mask_add_pd(an, !far & positive, an, one);
+                let wi = _mm512_mul_pd(gj, w);
+                au = _mm512_add_pd(au, _mm512_mul_pd(dy, wi));
+                av = _mm512_sub_pd(av, _mm512_mul_pd(dx, wi));
+                let wj = _mm512_mul_pd(vg, w);
+                let (pu, pv) = (u.as_mut_ptr().add(j), v.as_mut_ptr().add(j));
+                _mm512_storeu_pd(
+                    pu,
+                    _mm512_sub_pd(_mm512_loadu_pd(pu), _mm512_mul_pd(dy, wj)),
+                );
+                _mm512_storeu_pd(
+                    pv,
+                    _mm512_add_pd(_mm512_loadu_pd(pv), _mm512_mul_pd(dx, wj)),
+                );
+            }
+            j += LANES;
+        }
+        let mut acc: (Lanes, Lanes, Lanes) = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
+        // SAFETY: each destination holds eight f64.
+        unsafe {
+            _mm512_storeu_pd(acc.0.as_mut_ptr(), au);
+            _mm512_storeu_pd(acc.1.as_mut_ptr(), av);
+            _mm512_storeu_pd(acc.2.as_mut_ptr(), an);
+        }
+        self_row_finish(i, body, s, (d2, cut2), (u, v), acc)
     }
 
     /// AVX: two registers of four lanes each.
@@ -404,6 +871,12 @@ pub fn velocity_at_scalar(kernel: &VortexKernel, x: f64, y: f64, s: Sources<'_>)
     (u, v)
 }
 
+/// Whether two slices hold the same bits (for tests of determinism).
+#[cfg(test)]
+pub(crate) fn same_bits(a: &[f64], b: &[f64]) -> bool {
+    a.len() == b.len() && a.iter().zip(b).all(|(p, q)| p.to_bits() == q.to_bits())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -448,8 +921,8 @@ mod tests {
                 let (u, v) = k.velocity_at(x[i], y[i], s);
                 let (us, vs) = velocity_at_scalar(&k, x[i], y[i], s);
                 let scale = us.abs().max(vs.abs());
-                assert!((u - us).abs() <= 1e-12 * scale, "{model:?} u {u} {us}");
-                assert!((v - vs).abs() <= 1e-12 * scale, "{model:?} v {v} {vs}");
+                assert!((u - us).abs() <= 1e-14 * scale, "{model:?} u {u} {us}");
+                assert!((v - vs).abs() <= 1e-14 * scale, "{model:?} v {v} {vs}");
             }
         }
     }
@@ -475,6 +948,137 @@ mod tests {
                     assert_eq!(a.1.to_bits(), b.1.to_bits());
                     assert_eq!(a.2.to_bits(), b.2.to_bits());
                 }
+            }
+        }
+    }
+
+    /// Largest error of `(u, v)` against the plain scalar loop over all
+    /// sources, relative to the largest speed, and relative to each
+    /// target's sum of the moduli of its terms (the sum's condition).
+    fn against_scalar(
+        k: &VortexKernel,
+        x: &[f64],
+        y: &[f64],
+        g: &[f64],
+        u: &[f64],
+        v: &[f64],
+    ) -> (f64, f64) {
+        let s = Sources { x, y, gamma: g };
+        let (mut worst, mut worst_terms, mut scale) = (0.0f64, 0.0f64, 0.0f64);
+        for i in 0..x.len() {
+            let (us, vs) = velocity_at_scalar(k, x[i], y[i], s);
+            let terms: f64 = (0..x.len())
+                .map(|j| {
+                    let (a, b) = k.unit_velocity(x[i], y[i], x[j], y[j]);
+                    (g[j] * a).abs() + (g[j] * b).abs()
+                })
+                .sum();
+            let e = (u[i] - us).abs().max((v[i] - vs).abs());
+            worst = worst.max(e);
+            worst_terms = worst_terms.max(e / terms);
+            scale = scale.max(us.abs()).max(vs.abs());
+        }
+        (worst / scale, worst_terms)
+    }
+
+    #[test]
+    fn symmetric_self_induction_matches_the_scalar_loop() {
+        // Spread out (mostly far pairs) and packed (many pairs inside the
+        // Lamb-Oseen cut-off) clouds, sizes around the lane width.
+        for (n, spread) in [(1037usize, 1.0), (9, 1.0), (300, 0.02), (2500, 0.3)] {
+            let (mut x, mut y, g) = cloud(n, 5);
+            for k in 0..n {
+                x[k] *= spread;
+                y[k] *= spread;
+            }
+            for model in [
+                CoreModel::Singular,
+                CoreModel::Algebraic,
+                CoreModel::LambOseen,
+            ] {
+                let k = VortexKernel {
+                    model,
+                    radius: 0.05,
+                };
+                let (mut u, mut v) = (vec![0.0; n], vec![0.0; n]);
+                k.add_self_velocities(&x, &y, &g, &mut u, &mut v);
+                let (rel, cond) = against_scalar(&k, &x, &y, &g, &u, &v);
+                eprintln!(
+                    "symmetric kernel, {n} vortices x{spread}, {model:?}: {rel:.1e} of the largest speed, {cond:.1e} of the terms' moduli"
+                );
+                assert!(
+                    rel <= 1e-14 && cond <= 1e-14,
+                    "{model:?} {n}: {rel:e} {cond:e}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn symmetric_self_induction_has_the_same_bits_on_every_path_and_thread_count() {
+        let (x, y, g) = cloud(3001, 9);
+        let k = VortexKernel {
+            model: CoreModel::LambOseen,
+            radius: 0.05,
+        };
+        let run = |threads: usize| {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            pool.install(|| {
+                let (mut u, mut v) = (vec![0.0; x.len()], vec![0.0; x.len()]);
+                k.add_self_velocities(&x, &y, &g, &mut u, &mut v);
+                (u, v)
+            })
+        };
+        let (a, b) = (run(1), run(2));
+        assert!(same_bits(&a.0, &b.0) && same_bits(&a.1, &b.1));
+        // The dispatched row against the portable lanes, row by row.
+        let (d2, cut2) = k.far_parameters();
+        for i in [0usize, 1, 7, 8, 100, 2990, 3000] {
+            let (mut u1, mut v1) = (vec![0.0; x.len()], vec![0.0; x.len()]);
+            let (mut u2, mut v2) = (vec![0.0; x.len()], vec![0.0; x.len()]);
+            let s = Sources {
+                x: &x,
+                y: &y,
+                gamma: &g,
+            };
+            let c1 = self_row(i, s, d2, cut2, &mut u1, &mut v1);
+            let c2 = self_row_portable(i, s, d2, cut2, &mut u2, &mut v2);
+            assert_eq!(c1.to_bits(), c2.to_bits());
+            assert!(same_bits(&u1, &u2) && same_bits(&v1, &v2));
+        }
+    }
+
+    #[test]
+    fn over_targets_kernel_matches_the_scalar_loop_and_its_portable_lanes() {
+        let (x, y, g) = cloud(203, 13);
+        let (tx, ty, _) = cloud(1030, 17);
+        let s = Sources {
+            x: &x[..20],
+            y: &y[..20],
+            gamma: &g[..20],
+        };
+        let k = VortexKernel {
+            model: CoreModel::LambOseen,
+            radius: 0.05,
+        };
+        let (mut u, mut v) = (vec![0.0; tx.len()], vec![0.0; tx.len()]);
+        k.add_velocities_over_targets(&tx, &ty, s, &mut u, &mut v);
+        for i in 0..tx.len() {
+            let (us, vs) = velocity_at_scalar(&k, tx[i], ty[i], s);
+            let scale = us.abs().max(vs.abs());
+            assert!((u[i] - us).abs() <= 1e-14 * scale && (v[i] - vs).abs() <= 1e-14 * scale);
+        }
+        let (d2, cut2) = k.far_parameters();
+        for i in (0..1000).step_by(8) {
+            let a = far_sum_over_targets(&tx[i..i + 8], &ty[i..i + 8], s, d2, cut2);
+            let b = far_sum_over_targets_portable(&tx[i..i + 8], &ty[i..i + 8], s, d2, cut2);
+            for l in 0..8 {
+                assert_eq!(a.0[l].to_bits(), b.0[l].to_bits());
+                assert_eq!(a.1[l].to_bits(), b.1[l].to_bits());
+                assert_eq!(a.2[l].to_bits(), b.2[l].to_bits());
             }
         }
     }

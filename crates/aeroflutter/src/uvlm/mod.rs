@@ -40,8 +40,10 @@ pub enum WakeMethod {
 }
 
 /// Wake size from which `Auto` uses the FMM (measured crossover with the
-/// direct kernel on 2 threads: `cargo bench -p aeroflutter --bench fmm`).
-pub const FMM_CROSSOVER: usize = 6_000;
+/// direct kernel, whole free-response steps on 2 threads: at 500 wake
+/// vortices direct summation is faster, at 1000 the FMM (order 24) is;
+/// `cargo bench -p aeroflutter --bench step`).
+pub const FMM_CROSSOVER: usize = 1_000;
 
 /// Parameters of the vortex-lattice discretisation.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -109,6 +111,9 @@ pub struct Aerodynamics {
     removed_circulation: f64,
     trial: Trial,
     evaluated: bool,
+    /// Multipole tree of the wake as it stands (built when the wake method
+    /// calls for it; derived data, rebuilt from the wake after a restore).
+    tree: Option<fmm::WakeTree>,
     // Scratch buffers, reused every evaluation.
     tx: Vec<f64>,
     ty: Vec<f64>,
@@ -142,6 +147,7 @@ impl Aerodynamics {
             removed_circulation: 0.0,
             trial: Trial::default(),
             evaluated: false,
+            tree: None,
             tx: vec![0.0; 2 * n],
             ty: vec![0.0; 2 * n],
             tu: vec![0.0; 2 * n],
@@ -194,12 +200,42 @@ impl Aerodynamics {
         self.pose = s.pose;
         self.removed_circulation = s.removed_circulation;
         self.evaluated = false;
+        self.tree = None;
         true
     }
 
     /// Replaces the wake (see [`crate::Simulation::replace_wake`]).
     pub fn replace_wake(&mut self, wake: Wake) {
         self.wake = wake;
+        self.tree = None;
+    }
+
+    /// Whether a wake of `m` vortices is summed by the multipole method.
+    fn use_fmm(&self, m: usize) -> bool {
+        m > 0
+            && match self.params.wake_method {
+                WakeMethod::Direct => false,
+                WakeMethod::Fmm => true,
+                WakeMethod::Auto => {
+                    m >= FMM_CROSSOVER && self.params.core.model != CoreModel::Algebraic
+                }
+            }
+    }
+
+    /// Builds the multipole tree of the current wake if the wake method
+    /// calls for one and it is not built yet.
+    fn ensure_tree(&mut self) {
+        if self.tree.is_none() && self.use_fmm(self.wake.len()) {
+            let options = fmm::FmmOptions {
+                order: self.params.fmm_order,
+                ..fmm::FmmOptions::default()
+            };
+            self.tree = Some(fmm::WakeTree::new(
+                &self.params.core,
+                self.wake.sources(),
+                &options,
+            ));
+        }
     }
 
     /// Bound circulations of the last accepted step.
@@ -229,8 +265,9 @@ impl Aerodynamics {
         let n = self.params.elements;
         let dt = self.params.time_step;
         let kernel = self.params.core;
-        let plate = &self.plate;
         // Targets: control points (0..n) then bound vortices (n..2n).
+        self.ensure_tree();
+        let plate = &self.plate;
         for j in 0..n {
             let (x, y) = plate.position(pose, plate.control_x[j]);
             self.tx[j] = x;
@@ -241,13 +278,16 @@ impl Aerodynamics {
         }
         self.tu.fill(0.0);
         self.tv.fill(0.0);
-        kernel.add_velocities(
-            &self.tx,
-            &self.ty,
-            self.wake.sources(),
-            &mut self.tu,
-            &mut self.tv,
-        );
+        match &self.tree {
+            Some(tree) => tree.add_velocities(&self.tx, &self.ty, &mut self.tu, &mut self.tv),
+            None => kernel.add_velocities(
+                &self.tx,
+                &self.ty,
+                self.wake.sources(),
+                &mut self.tu,
+                &mut self.tv,
+            ),
+        }
         // The new vortex, on the trailing edge's path relative to the fluid.
         let (xe, ye) = plate.trailing_edge(pose);
         let f = self.params.shed_fraction;
@@ -301,7 +341,11 @@ impl Aerodynamics {
         let n = self.params.elements;
         let dt = self.params.time_step;
         let kernel = self.params.core;
+        // The tree (if any) holds the wake before the new vortex joins it.
+        self.ensure_tree();
+        let tree = self.tree.take();
         let trial = &self.trial;
+        let old = self.wake.len();
         self.wake.push(trial.shed_x, trial.shed_y, trial.shed_gamma);
         let m = self.wake.len();
         self.wu.clear();
@@ -318,40 +362,45 @@ impl Aerodynamics {
             y: &self.by,
             gamma: &trial.gamma,
         };
-        kernel.add_velocities(
+        kernel.add_velocities_over_targets(
             &self.wake.x,
             &self.wake.y,
             bound,
             &mut self.wu,
             &mut self.wv,
         );
-        let use_fmm = match self.params.wake_method {
-            WakeMethod::Direct => false,
-            WakeMethod::Fmm => true,
-            WakeMethod::Auto => m >= FMM_CROSSOVER && kernel.model != CoreModel::Algebraic,
-        };
-        if use_fmm {
-            let options = fmm::FmmOptions {
-                order: self.params.fmm_order,
-                ..fmm::FmmOptions::default()
-            };
-            fmm::self_velocities(
-                &kernel,
+        match tree {
+            Some(tree) => {
+                // Old vortices on themselves by the multipole method, the
+                // new vortex on them directly, and they on it by the tree.
+                let (wx, wy) = (&self.wake.x, &self.wake.y);
+                tree.add_self_velocities(&mut self.wu[..old], &mut self.wv[..old]);
+                let new = Sources {
+                    x: &wx[old..],
+                    y: &wy[old..],
+                    gamma: &self.wake.gamma[old..],
+                };
+                kernel.add_velocities_over_targets(
+                    &wx[..old],
+                    &wy[..old],
+                    new,
+                    &mut self.wu[..old],
+                    &mut self.wv[..old],
+                );
+                tree.add_velocities(
+                    &wx[old..],
+                    &wy[old..],
+                    &mut self.wu[old..],
+                    &mut self.wv[old..],
+                );
+            }
+            None => kernel.add_self_velocities(
                 &self.wake.x,
                 &self.wake.y,
                 &self.wake.gamma,
                 &mut self.wu,
                 &mut self.wv,
-                &options,
-            );
-        } else {
-            kernel.add_velocities(
-                &self.wake.x,
-                &self.wake.y,
-                self.wake.sources(),
-                &mut self.wu,
-                &mut self.wv,
-            );
+            ),
         }
         for k in 0..m {
             self.wake.x[k] += self.wu[k] * dt;

@@ -1,0 +1,557 @@
+//! Scaled multipole and local expansions of `f(z) = sum_j G_j / (z - z_j)`
+//! and their translations (Greengard-Rokhlin, complex form).
+//!
+//! A node of centre `c` and radius `r` (every source within `r` of `c`)
+//! stores `a_k = sum_j G_j ((z_j - c) / r)^k`, so that far from it
+//! `f(z) = sum_k a_k r^k / (z - c)^(k+1)`; a local expansion about a target
+//! node of centre `c_t` and radius `r_t` stores `b_l` with
+//! `f(z) = sum_l b_l ((z - c_t) / r_t)^l`. Scaling by the radii keeps every
+//! power that is formed below one in modulus.
+//!
+//! The multipole-to-local translation, the inner loop of the method, is a
+//! fixed real Hankel matrix `C(k + l, k)` applied to a scaled complex
+//! vector; that product runs with AVX-512 or AVX where the processor has
+//! them (detected at run time), with the same operations in the same order
+//! as the portable loop, so every path gives the same bits.
+
+// Index loops over expansion coefficients read more clearly here.
+#![allow(clippy::needless_range_loop)]
+
+use num_complex::Complex64;
+
+/// Calls `name(args)` through a copy compiled for AVX-512F when the
+/// processor has it (the same operations, vectorised), else directly.
+macro_rules! dispatch {
+    ($name:ident($($arg:expr),* $(,)?)) => {{
+        #[cfg(target_arch = "x86_64")]
+        {
+            #[target_feature(enable = "avx512f")]
+            #[allow(clippy::too_many_arguments)]
+            unsafe fn fast(ct: &[f64], p: usize, ar: &[f64], ai: &[f64], pr: &[f64], pi: &[f64], br: &mut [f64], bi: &mut [f64]) {
+                $name(ct, p, ar, ai, pr, pi, br, bi)
+            }
+            if std::arch::is_x86_feature_detected!("avx512f") {
+                // SAFETY: the CPU supports AVX-512F, checked just above.
+                unsafe { fast($($arg),*) }
+            } else {
+                $name($($arg),*)
+            }
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        {
+            $name($($arg),*)
+        }
+    }};
+}
+
+/// Binomial tables for expansions of `p` terms.
+#[derive(Debug, Clone)]
+pub(super) struct Tables {
+    /// Number of terms.
+    pub p: usize,
+    /// `C(n, k)` at `n * p + k`, for `n, k < p`.
+    binom: Vec<f64>,
+    /// `C(n, k)` at `k * p + n` (transposed).
+    binom_t: Vec<f64>,
+    /// `C(k + l, k)` at `k * p + l`, for `k, l < p`.
+    hankel: Vec<f64>,
+}
+
+impl Tables {
+    /// Tables for `p` terms.
+    pub fn new(p: usize) -> Self {
+        let n = 2 * p;
+        let mut pascal = vec![vec![0.0f64; n]; n];
+        for i in 0..n {
+            pascal[i][0] = 1.0;
+            for k in 1..=i {
+                pascal[i][k] = pascal[i - 1][k - 1] + if k < i { pascal[i - 1][k] } else { 0.0 };
+            }
+        }
+        let mut binom = vec![0.0; p * p];
+        let mut binom_t = vec![0.0; p * p];
+        let mut hankel = vec![0.0; p * p];
+        for a in 0..p {
+            for b in 0..p {
+                binom[a * p + b] = pascal[a][b];
+                binom_t[b * p + a] = pascal[a][b];
+                hankel[a * p + b] = pascal[a + b][a];
+            }
+        }
+        Self {
+            p,
+            binom,
+            binom_t,
+            hankel,
+        }
+    }
+}
+
+/// Work arrays of the multipole-to-local translation.
+#[derive(Debug, Clone)]
+pub(super) struct Scratch {
+    ar: Vec<f64>,
+    ai: Vec<f64>,
+    br: Vec<f64>,
+    bi: Vec<f64>,
+    pr: Vec<f64>,
+    pi: Vec<f64>,
+}
+
+impl Scratch {
+    /// Work arrays for `p` terms.
+    pub fn new(p: usize) -> Self {
+        Self {
+            ar: vec![0.0; p],
+            ai: vec![0.0; p],
+            br: vec![0.0; p],
+            bi: vec![0.0; p],
+            pr: vec![0.0; p],
+            pi: vec![0.0; p],
+        }
+    }
+}
+
+/// Largest number of terms.
+pub(super) const MAX_ORDER: usize = 64;
+
+/// Points per group of the vectorised particle loops.
+const LANES: usize = 8;
+
+/// Particle to multipole: adds the sources `(x, y, g)` to the expansion
+/// `a` (at most [`MAX_ORDER`] terms) of centre `c` and radius `r`.
+pub(super) fn p2m(x: &[f64], y: &[f64], g: &[f64], c: Complex64, r: f64, a: &mut [Complex64]) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::arch::is_x86_feature_detected!("avx512f") {
+            // SAFETY: the CPU supports AVX-512F, checked just above.
+            return unsafe { p2m_avx512(x, y, g, c, r, a) };
+        }
+    }
+    p2m_body(x, y, g, c, r, a)
+}
+
+/// Eight points at a time, one lane each (the last group padded with
+/// zero circulations); lane sums added in a fixed order.
+#[inline(always)]
+fn p2m_body(x: &[f64], y: &[f64], g: &[f64], c: Complex64, r: f64, a: &mut [Complex64]) {
+    let p = a.len();
+    assert!(p <= MAX_ORDER && y.len() == x.len() && g.len() == x.len());
+    let mut accr = [[0.0f64; LANES]; MAX_ORDER];
+    let mut acci = [[0.0f64; LANES]; MAX_ORDER];
+    for base in (0..x.len()).step_by(LANES) {
+        let (mut wr, mut wi) = ([0.0; LANES], [0.0; LANES]);
+        let (mut pr, mut pi) = ([0.0; LANES], [0.0; LANES]);
+        for l in 0..LANES.min(x.len() - base) {
+            let j = base + l;
+            wr[l] = (x[j] - c.re) / r;
+            wi[l] = (y[j] - c.im) / r;
+            pr[l] = g[j];
+        }
+        for k in 0..p {
+            for l in 0..LANES {
+                accr[k][l] += pr[l];
+                acci[k][l] += pi[l];
+            }
+            for l in 0..LANES {
+                let (sr, si) = (pr[l], pi[l]);
+                pr[l] = sr * wr[l] - si * wi[l];
+                pi[l] = sr * wi[l] + si * wr[l];
+            }
+        }
+    }
+    for k in 0..p {
+        a[k] += Complex64::new(lane_sum(&accr[k]), lane_sum(&acci[k]));
+    }
+}
+
+fn lane_sum(a: &[f64; LANES]) -> f64 {
+    ((a[0] + a[4]) + (a[1] + a[5])) + ((a[2] + a[6]) + (a[3] + a[7]))
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+unsafe fn p2m_avx512(x: &[f64], y: &[f64], g: &[f64], c: Complex64, r: f64, a: &mut [Complex64]) {
+    p2m_body(x, y, g, c, r, a)
+}
+
+/// Multipole to multipole: adds the child expansion `child` (radius
+/// `ratio` times the parent's, centre `d` parent radii from the parent's)
+/// to the parent's `parent`:
+/// `a0_k += sum_{m <= k} C(k, m) a1_m ratio^m d^(k - m)`.
+pub(super) fn m2m(
+    t: &Tables,
+    s: &mut Scratch,
+    child: &[Complex64],
+    ratio: f64,
+    d: Complex64,
+    parent: &mut [Complex64],
+) {
+    let p = t.p;
+    powers(d, &mut s.pr, &mut s.pi);
+    let mut rp = 1.0;
+    for m in 0..p {
+        s.ar[m] = child[m].re * rp;
+        s.ai[m] = child[m].im * rp;
+        rp *= ratio;
+    }
+    dispatch!(m2m_sum(
+        &t.binom_t, p, &s.ar, &s.ai, &s.pr, &s.pi, &mut s.br, &mut s.bi
+    ));
+    for k in 0..p {
+        parent[k] += Complex64::new(s.br[k], s.bi[k]);
+    }
+}
+
+/// `w^0 .. w^(p-1)` into `(re, im)`.
+fn powers(w: Complex64, re: &mut [f64], im: &mut [f64]) {
+    let mut pw = Complex64::new(1.0, 0.0);
+    for i in 0..re.len() {
+        re[i] = pw.re;
+        im[i] = pw.im;
+        pw *= w;
+    }
+}
+
+/// `b_k = sum_{m <= k} C(k, m) a_m d^(k - m)`, vectorised over `k`.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn m2m_sum(
+    ct: &[f64],
+    p: usize,
+    ar: &[f64],
+    ai: &[f64],
+    pr: &[f64],
+    pi: &[f64],
+    br: &mut [f64],
+    bi: &mut [f64],
+) {
+    let (br, bi) = (&mut br[..p], &mut bi[..p]);
+    br.fill(0.0);
+    bi.fill(0.0);
+    for m in 0..p {
+        let (xr, xi) = (ar[m], ai[m]);
+        let c = &ct[m * p + m..(m + 1) * p];
+        let (wr, wi) = (&pr[..p - m], &pi[..p - m]);
+        axpy(c, (xr, xi), (wr, wi), (&mut br[m..], &mut bi[m..]));
+    }
+}
+
+/// Multipole to local: adds to the local expansion `b` (radius `rt`) the
+/// field of the multipole `a` (radius `rs`), where `inv = 1 / (c_t - c_s)`:
+/// `b_l += inv (-rt inv)^l sum_k C(k + l, k) a_k (rs inv)^k`.
+pub(super) fn m2l(
+    t: &Tables,
+    s: &mut Scratch,
+    a: &[Complex64],
+    inv: Complex64,
+    rs: f64,
+    rt: f64,
+    b: &mut [Complex64],
+) {
+    let p = t.p;
+    let step = inv * rs;
+    let mut pw = Complex64::new(1.0, 0.0);
+    for k in 0..p {
+        let v = a[k] * pw;
+        s.ar[k] = v.re;
+        s.ai[k] = v.im;
+        pw *= step;
+    }
+    hankel(&t.hankel, p, &s.ar, &s.ai, &mut s.br, &mut s.bi);
+    let step = -(inv * rt);
+    let mut pw = inv;
+    for l in 0..p {
+        b[l] += Complex64::new(s.br[l], s.bi[l]) * pw;
+        pw *= step;
+    }
+}
+
+/// Local to local: adds the parent expansion `parent` shifted to a child
+/// of radius `ratio` times the parent's, centred `e` parent radii from it:
+/// `b1_m += ratio^m sum_{l >= m} b_l C(l, m) e^(l - m)`.
+pub(super) fn l2l(
+    t: &Tables,
+    s: &mut Scratch,
+    parent: &[Complex64],
+    ratio: f64,
+    e: Complex64,
+    child: &mut [Complex64],
+) {
+    let p = t.p;
+    // Reversed powers: pr[p - 1 - j] = e^j.
+    powers(e, &mut s.pr, &mut s.pi);
+    s.pr.reverse();
+    s.pi.reverse();
+    for l in 0..p {
+        s.ar[l] = parent[l].re;
+        s.ai[l] = parent[l].im;
+    }
+    dispatch!(l2l_sum(
+        &t.binom, p, &s.ar, &s.ai, &s.pr, &s.pi, &mut s.br, &mut s.bi
+    ));
+    let mut rp = 1.0;
+    for m in 0..p {
+        child[m] += Complex64::new(s.br[m], s.bi[m]) * rp;
+        rp *= ratio;
+    }
+}
+
+/// `o_j += c_j x w_j` for a complex `x` and complex vectors `w`, `o`
+/// (split into real and imaginary parts), over the length of `c`.
+#[inline(always)]
+fn axpy(c: &[f64], x: (f64, f64), w: (&[f64], &[f64]), o: (&mut [f64], &mut [f64])) {
+    let n = c.len();
+    let (wr, wi, or, oi) = (&w.0[..n], &w.1[..n], &mut o.0[..n], &mut o.1[..n]);
+    for j in 0..n {
+        let tr = x.0 * wr[j] - x.1 * wi[j];
+        let ti = x.0 * wi[j] + x.1 * wr[j];
+        or[j] += c[j] * tr;
+        oi[j] += c[j] * ti;
+    }
+}
+
+/// `b_m = sum_{l >= m} C(l, m) a_l e^(l - m)` with reversed powers of `e`,
+/// vectorised over `m`.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn l2l_sum(
+    c: &[f64],
+    p: usize,
+    ar: &[f64],
+    ai: &[f64],
+    pr: &[f64],
+    pi: &[f64],
+    br: &mut [f64],
+    bi: &mut [f64],
+) {
+    let (br, bi) = (&mut br[..p], &mut bi[..p]);
+    br.fill(0.0);
+    bi.fill(0.0);
+    for l in 0..p {
+        let (xr, xi) = (ar[l], ai[l]);
+        let row = &c[l * p..l * p + l + 1];
+        let (wr, wi) = (&pr[p - 1 - l..p], &pi[p - 1 - l..p]);
+        axpy(row, (xr, xi), (wr, wi), (&mut br[..=l], &mut bi[..=l]));
+    }
+}
+
+/// Local to particle: adds to `(u, v)` the velocity of the local
+/// expansion `b` (centre `c`, radius `r`) at the points `(x, y)`.
+pub(super) fn l2p(
+    b: &[Complex64],
+    x: &[f64],
+    y: &[f64],
+    c: Complex64,
+    r: f64,
+    u: &mut [f64],
+    v: &mut [f64],
+) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::arch::is_x86_feature_detected!("avx512f") {
+            // SAFETY: the CPU supports AVX-512F, checked just above.
+            return unsafe { l2p_avx512(b, x, y, c, r, u, v) };
+        }
+    }
+    l2p_body(b, x, y, c, r, u, v)
+}
+
+/// `sum_l b_l w^l` by Horner's rule at eight points at a time.
+#[inline(always)]
+fn l2p_body(
+    b: &[Complex64],
+    x: &[f64],
+    y: &[f64],
+    c: Complex64,
+    r: f64,
+    u: &mut [f64],
+    v: &mut [f64],
+) {
+    let n = x.len();
+    assert!(y.len() == n && u.len() == n && v.len() == n);
+    for base in (0..n).step_by(LANES) {
+        let take = LANES.min(n - base);
+        let (mut wr, mut wi) = ([0.0; LANES], [0.0; LANES]);
+        for l in 0..take {
+            wr[l] = (x[base + l] - c.re) / r;
+            wi[l] = (y[base + l] - c.im) / r;
+        }
+        let (mut fr, mut fi) = ([0.0; LANES], [0.0; LANES]);
+        for k in (0..b.len()).rev() {
+            for l in 0..LANES {
+                let (sr, si) = (fr[l], fi[l]);
+                fr[l] = sr * wr[l] - si * wi[l] + b[k].re;
+                fi[l] = sr * wi[l] + si * wr[l] + b[k].im;
+            }
+        }
+        for l in 0..take {
+            let (du, dv) = super::velocity(Complex64::new(fr[l], fi[l]));
+            u[base + l] += du;
+            v[base + l] += dv;
+        }
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+unsafe fn l2p_avx512(
+    b: &[Complex64],
+    x: &[f64],
+    y: &[f64],
+    c: Complex64,
+    r: f64,
+    u: &mut [f64],
+    v: &mut [f64],
+) {
+    l2p_body(b, x, y, c, r, u, v)
+}
+
+/// Multipole to particle: `inv sum_k a_k (r inv)^k` with `inv = 1 / (z - c)`.
+pub(super) fn m2p(a: &[Complex64], r: f64, inv: Complex64) -> Complex64 {
+    let t = inv * r;
+    let mut f = Complex64::new(0.0, 0.0);
+    for k in (0..a.len()).rev() {
+        f = f * t + a[k];
+    }
+    f * inv
+}
+
+/// `(br, bi) = H (ar, ai)` with `H[k][l] = h[k * p + l]` (symmetric), each
+/// output summed over `k` in increasing order.
+fn hankel(h: &[f64], p: usize, ar: &[f64], ai: &[f64], br: &mut [f64], bi: &mut [f64]) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::arch::is_x86_feature_detected!("avx512f") {
+            // SAFETY: the CPU supports AVX-512F, checked just above.
+            return unsafe { hankel_avx512(h, p, ar, ai, br, bi) };
+        }
+        if std::arch::is_x86_feature_detected!("avx") {
+            // SAFETY: the CPU supports AVX, checked just above.
+            return unsafe { hankel_avx(h, p, ar, ai, br, bi) };
+        }
+    }
+    hankel_body(h, p, ar, ai, br, bi)
+}
+
+/// The product as plain loops: the compiler vectorises the inner loop over
+/// `l` for whichever instruction set the caller enables, without
+/// reassociating anything.
+#[inline(always)]
+fn hankel_body(h: &[f64], p: usize, ar: &[f64], ai: &[f64], br: &mut [f64], bi: &mut [f64]) {
+    let (br, bi) = (&mut br[..p], &mut bi[..p]);
+    br.fill(0.0);
+    bi.fill(0.0);
+    for k in 0..p {
+        let row = &h[k * p..(k + 1) * p];
+        let (xr, xi) = (ar[k], ai[k]);
+        for l in 0..p {
+            br[l] += row[l] * xr;
+            bi[l] += row[l] * xi;
+        }
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+unsafe fn hankel_avx512(
+    h: &[f64],
+    p: usize,
+    ar: &[f64],
+    ai: &[f64],
+    br: &mut [f64],
+    bi: &mut [f64],
+) {
+    hankel_body(h, p, ar, ai, br, bi)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx")]
+unsafe fn hankel_avx(h: &[f64], p: usize, ar: &[f64], ai: &[f64], br: &mut [f64], bi: &mut [f64]) {
+    hankel_body(h, p, ar, ai, br, bi)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn direct(z: Complex64, src: &[(Complex64, f64)]) -> Complex64 {
+        src.iter().map(|&(zj, g)| g / (z - zj)).sum()
+    }
+
+    fn sources(c: Complex64, r: f64) -> Vec<(Complex64, f64)> {
+        (0..7)
+            .map(|j| {
+                let t = j as f64;
+                let w = Complex64::from_polar(0.9 * r * (0.3 + 0.1 * t), 1.7 * t);
+                (c + w, 0.5 - 0.13 * t)
+            })
+            .collect()
+    }
+
+    fn multipole(src: &[(Complex64, f64)], c: Complex64, r: f64, p: usize) -> Vec<Complex64> {
+        let mut a = vec![Complex64::new(0.0, 0.0); p];
+        let x: Vec<f64> = src.iter().map(|s| s.0.re).collect();
+        let y: Vec<f64> = src.iter().map(|s| s.0.im).collect();
+        let g: Vec<f64> = src.iter().map(|s| s.1).collect();
+        p2m(&x, &y, &g, c, r, &mut a);
+        a
+    }
+
+    /// Every translation against the direct sum, at a separation where
+    /// 30 terms reach rounding.
+    #[test]
+    fn translations_reproduce_the_direct_field() {
+        let p = 30;
+        let t = Tables::new(p);
+        let mut s = Scratch::new(p);
+        let (cs, rs) = (Complex64::new(0.3, -0.2), 1.0);
+        let src = sources(cs, rs);
+        let a = multipole(&src, cs, rs, p);
+        let z = Complex64::new(9.0, 4.0);
+        let exact = direct(z, &src);
+        let rel = |f: Complex64| (f - exact).norm() / exact.norm();
+        assert!(rel(m2p(&a, rs, 1.0 / (z - cs))) < 1e-13);
+        // M2M to a parent twice as large.
+        let (cp, rp) = (Complex64::new(1.0, 0.4), 2.2);
+        let mut parent = vec![Complex64::new(0.0, 0.0); p];
+        m2m(&t, &mut s, &a, rs / rp, (cs - cp) / rp, &mut parent);
+        assert!(rel(m2p(&parent, rp, 1.0 / (z - cp))) < 1e-13);
+        // M2L to a box about z, then L2L to a smaller box, then L2P.
+        let (ct, rt) = (Complex64::new(8.5, 3.6), 1.0);
+        let mut b = vec![Complex64::new(0.0, 0.0); p];
+        m2l(&t, &mut s, &a, 1.0 / (ct - cs), rs, rt, &mut b);
+        let local = |b: &[Complex64], c: Complex64, r: f64| {
+            let (mut u, mut v) = ([0.0], [0.0]);
+            l2p(b, &[z.re], &[z.im], c, r, &mut u, &mut v);
+            // back from the velocity to f: u - i v = (i / 2 pi) f
+            Complex64::new(u[0], -v[0]) * 2.0 * std::f64::consts::PI / Complex64::i()
+        };
+        assert!(rel(local(&b, ct, rt)) < 1e-13);
+        let (cc, rc) = (Complex64::new(8.8, 3.8), 0.5);
+        let mut bc = vec![Complex64::new(0.0, 0.0); p];
+        l2l(&t, &mut s, &b, rc / rt, (cc - ct) / rt, &mut bc);
+        assert!(rel(local(&bc, cc, rc)) < 1e-13);
+    }
+
+    #[test]
+    fn dispatched_hankel_product_is_bit_identical_to_the_plain_loop() {
+        for p in [4, 9, 24, 33] {
+            let t = Tables::new(p);
+            let ar: Vec<f64> = (0..p)
+                .map(|k| (0.37 * k as f64).sin() * 0.8f64.powi(k as i32))
+                .collect();
+            let ai: Vec<f64> = (0..p)
+                .map(|k| (0.11 * k as f64).cos() * 0.7f64.powi(k as i32))
+                .collect();
+            let (mut b1, mut c1) = (vec![0.0; p], vec![0.0; p]);
+            let (mut b2, mut c2) = (vec![0.0; p], vec![0.0; p]);
+            hankel(&t.hankel, p, &ar, &ai, &mut b1, &mut c1);
+            hankel_body(&t.hankel, p, &ar, &ai, &mut b2, &mut c2);
+            for l in 0..p {
+                assert_eq!(b1[l].to_bits(), b2[l].to_bits());
+                assert_eq!(c1[l].to_bits(), c2[l].to_bits());
+            }
+        }
+    }
+}

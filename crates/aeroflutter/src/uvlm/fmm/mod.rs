@@ -1,0 +1,525 @@
+//! A 2D fast multipole method for point vortices: the velocity the wake
+//! induces on itself and at other points (the plate), by dual-tree
+//! traversal of an adaptive tree ([`tree`]) with scaled multipole and
+//! local expansions ([`expansions`], Greengard-Rokhlin in complex form).
+//!
+//! With `z = x + i y`, vortices of circulation `G_j` (clockwise positive)
+//! induce `u - i v = (i / 2 pi) sum_j G_j / (z - z_j)`.
+//!
+//! Two nodes interact through their expansions when the distance of their
+//! centres exceeds `(r_t + r_s) / theta` (`r` the largest distance of a
+//! node's points from its centre) **and** every pair of their points is
+//! farther apart than the kernel's cut-off (6 core radii for the
+//! Lamb-Oseen core): there the Gaussian core equals 1/r to machine
+//! precision, so the far field is exact and the error is only the
+//! truncation at `order` terms, at most about `theta^order` (measured
+//! errors are far smaller). Closer nodes interact directly with the cored
+//! kernel. With the algebraic core the far field is that of singular
+//! vortices, which differs from the cored one by about `(delta / r)^2`.
+
+mod expansions;
+mod tree;
+
+use super::kernel::{CoreModel, GAUSSIAN_CUTOFF, Sources, VortexKernel};
+use expansions::{MAX_ORDER, Scratch, Tables, l2l, l2p, m2l, m2m, m2p, p2m};
+use num_complex::Complex64;
+use rayon::prelude::*;
+use std::f64::consts::PI;
+use tree::{Node, Tree};
+
+/// Settings of the multipole evaluation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FmmOptions {
+    /// Terms of the expansions, 2 to 64 (relative precision about
+    /// `3^-order` or better; 24 gives about 1e-11 on wakes).
+    pub order: usize,
+    /// Most points in a leaf.
+    pub leaf_size: usize,
+    /// Separation parameter of the acceptance criterion (below 1).
+    pub theta: f64,
+}
+
+impl Default for FmmOptions {
+    fn default() -> Self {
+        Self {
+            order: 24,
+            leaf_size: 64,
+            theta: 0.5,
+        }
+    }
+}
+
+const ZERO: Complex64 = Complex64::new(0.0, 0.0);
+
+/// The multipole tree of a set of vortices, built once and evaluated at
+/// the vortices themselves ([`WakeTree::add_self_velocities`]) and at any
+/// other points ([`WakeTree::add_velocities`]).
+#[derive(Debug, Clone)]
+pub struct WakeTree {
+    tree: Tree,
+    /// Subtrees that partition the points: the units of parallel work.
+    tasks: Vec<usize>,
+    /// Multipole expansions, `p` per node.
+    multi: Vec<Complex64>,
+    tables: Tables,
+    kernel: VortexKernel,
+    theta: f64,
+    /// Pairs closer than this interact directly.
+    cut: f64,
+}
+
+impl WakeTree {
+    /// The tree of `sources` (at least one vortex), with its multipole
+    /// expansions (upward pass).
+    pub fn new(kernel: &VortexKernel, sources: Sources<'_>, options: &FmmOptions) -> Self {
+        let p = options.order.clamp(2, MAX_ORDER);
+        let tree = tree::build(sources.x, sources.y, sources.gamma, options.leaf_size);
+        let tables = Tables::new(p);
+        let nn = tree.nodes.len();
+        let tasks = partition_tasks(&tree);
+        let mut multi = vec![ZERO; nn * p];
+        // Upward pass: each task's subtree (a contiguous run of nodes) in
+        // parallel, then the nodes above them.
+        {
+            let mut slices = Vec::with_capacity(tasks.len());
+            let mut rest: &mut [Complex64] = &mut multi;
+            let mut at = 0;
+            for &t in &tasks {
+                let (_, tail) = rest.split_at_mut((t - at) * p);
+                let (mine, tail) = tail.split_at_mut((tree.nodes[t].last - t) * p);
+                slices.push((t, mine));
+                rest = tail;
+                at = tree.nodes[t].last;
+            }
+            let run = |(t, slice): &mut (usize, &mut [Complex64])| {
+                let mut scratch = Scratch::new(p);
+                for k in (*t..tree.nodes[*t].last).rev() {
+                    upward_node(&tree, &tables, &mut scratch, k, *t, slice);
+                }
+            };
+            if x_len(&tree) >= 2048 && rayon::current_num_threads() > 1 {
+                slices.par_iter_mut().for_each(run);
+            } else {
+                slices.iter_mut().for_each(run);
+            }
+        }
+        let mut in_task = vec![false; nn];
+        for &t in &tasks {
+            in_task[t..tree.nodes[t].last].fill(true);
+        }
+        let mut scratch = Scratch::new(p);
+        for k in (0..nn).rev().filter(|&k| !in_task[k]) {
+            upward_node(&tree, &tables, &mut scratch, k, 0, &mut multi);
+        }
+        let cut = match kernel.model {
+            CoreModel::LambOseen => GAUSSIAN_CUTOFF * kernel.radius,
+            _ => 0.0,
+        };
+        Self {
+            tree,
+            tasks,
+            multi,
+            tables,
+            kernel: *kernel,
+            theta: options.theta,
+            cut,
+        }
+    }
+
+    /// Number of vortices.
+    pub fn len(&self) -> usize {
+        self.tree.x.len()
+    }
+
+    /// Always false: a tree holds at least one vortex.
+    pub fn is_empty(&self) -> bool {
+        false
+    }
+
+    fn multipole(&self, k: usize) -> &[Complex64] {
+        let p = self.tables.p;
+        &self.multi[k * p..(k + 1) * p]
+    }
+
+    fn leaf_sources(&self, node: &Node) -> Sources<'_> {
+        let r = node.start..node.end;
+        Sources {
+            x: &self.tree.x[r.clone()],
+            y: &self.tree.y[r.clone()],
+            gamma: &self.tree.g[r],
+        }
+    }
+
+    /// Whether nodes (or a point, radius 0) at distance `dist` with radii
+    /// `rt`, `rs` are far enough apart for the expansions.
+    fn separated(&self, dist: f64, rt: f64, rs: f64) -> bool {
+        dist * self.theta > rt + rs && dist - rt - rs > self.cut
+    }
+
+    /// Adds to `(u, v)` the velocity the vortices induce at their own
+    /// positions (each excluding itself); `u`, `v` in the order of the
+    /// sources the tree was built from. Independent of the thread count
+    /// to the last bit.
+    pub fn add_self_velocities(&self, u: &mut [f64], v: &mut [f64]) {
+        let n = self.len();
+        assert!(u.len() == n && v.len() == n);
+        // Each task runs the dual traversal of its own subtree against the
+        // whole tree and its own downward pass, writing only its points.
+        let tasks = &self.tasks;
+        let parts: Vec<(usize, Vec<f64>, Vec<f64>)> =
+            if n >= 2048 && rayon::current_num_threads() > 1 {
+                tasks.par_iter().map(|&t| self.subtree(t)).collect()
+            } else {
+                tasks.iter().map(|&t| self.subtree(t)).collect()
+            };
+        for (start, du, dv) in parts {
+            for (k, (a, b)) in du.into_iter().zip(dv).enumerate() {
+                let orig = self.tree.order[start + k];
+                u[orig] += a;
+                v[orig] += b;
+            }
+        }
+    }
+
+    /// Velocities at the points of the subtree `root` (tree order, from its
+    /// first point), from every source of the tree.
+    fn subtree(&self, root: usize) -> (usize, Vec<f64>, Vec<f64>) {
+        let p = self.tables.p;
+        let nodes = &self.tree.nodes;
+        let top = &nodes[root];
+        let (start, count) = (top.start, top.len());
+        let mut local = vec![ZERO; (top.last - root) * p];
+        let (mut su, mut sv) = (vec![0.0; count], vec![0.0; count]);
+        let mut scratch = Scratch::new(p);
+        let mut stack = vec![(root, 0usize)];
+        while let Some((t, s)) = stack.pop() {
+            let (nt, ns) = (&nodes[t], &nodes[s]);
+            let d = centre(nt) - centre(ns);
+            if t != s && self.separated(d.norm(), nt.radius, ns.radius) {
+                let off = (t - root) * p;
+                m2l(
+                    &self.tables,
+                    &mut scratch,
+                    self.multipole(s),
+                    1.0 / d,
+                    ns.radius,
+                    nt.radius,
+                    &mut local[off..off + p],
+                );
+                continue;
+            }
+            match (nt.is_leaf(), ns.is_leaf()) {
+                (true, true) => {
+                    // A coincident point, the target itself, contributes nothing.
+                    let r = nt.start..nt.end;
+                    let o = nt.start - start..nt.end - start;
+                    self.kernel.add_over_targets_serial(
+                        &self.tree.x[r.clone()],
+                        &self.tree.y[r],
+                        self.leaf_sources(ns),
+                        &mut su[o.clone()],
+                        &mut sv[o],
+                    );
+                }
+                (false, false) if nt.radius >= ns.radius => {
+                    stack.extend(nt.children().iter().map(|&c| (c, s)));
+                }
+                (false, _) if ns.is_leaf() => {
+                    stack.extend(nt.children().iter().map(|&c| (c, s)));
+                }
+                _ => stack.extend(ns.children().iter().map(|&c| (t, c))),
+            }
+        }
+        // Downward pass, parents before children (preorder).
+        let mut parent = vec![ZERO; p];
+        for k in root..top.last {
+            let node = &nodes[k];
+            let off = (k - root) * p;
+            if node.is_leaf() {
+                let r = node.start..node.end;
+                let o = node.start - start..node.end - start;
+                l2p(
+                    &local[off..off + p],
+                    &self.tree.x[r.clone()],
+                    &self.tree.y[r],
+                    centre(node),
+                    node.radius,
+                    &mut su[o.clone()],
+                    &mut sv[o],
+                );
+            } else {
+                parent.copy_from_slice(&local[off..off + p]);
+                for &c in node.children() {
+                    let child = &nodes[c];
+                    let co = (c - root) * p;
+                    l2l(
+                        &self.tables,
+                        &mut scratch,
+                        &parent,
+                        child.radius / node.radius,
+                        (centre(child) - centre(node)) / node.radius,
+                        &mut local[co..co + p],
+                    );
+                }
+            }
+        }
+        (start, su, sv)
+    }
+
+    /// Adds to `(u, v)` the velocity the vortices induce at the points
+    /// `(tx, ty)` (a vortex coincident with a point contributes nothing).
+    pub fn add_velocities(&self, tx: &[f64], ty: &[f64], u: &mut [f64], v: &mut [f64]) {
+        assert!(tx.len() == ty.len() && tx.len() == u.len() && u.len() == v.len());
+        let one = |(i, (ui, vi)): (usize, (&mut f64, &mut f64))| {
+            let (du, dv) = self.velocity_at(tx[i], ty[i]);
+            *ui += du;
+            *vi += dv;
+        };
+        if tx.len() >= 512 && rayon::current_num_threads() > 1 {
+            u.par_iter_mut()
+                .zip(v.par_iter_mut())
+                .enumerate()
+                .with_min_len(64)
+                .for_each(one);
+        } else {
+            u.iter_mut().zip(v.iter_mut()).enumerate().for_each(one);
+        }
+    }
+
+    /// Velocity at one point: expansions of the separated nodes, direct
+    /// sums over the leaves nearby.
+    fn velocity_at(&self, x: f64, y: f64) -> (f64, f64) {
+        let z = Complex64::new(x, y);
+        let (mut u, mut v) = (0.0, 0.0);
+        let mut far = ZERO;
+        let mut stack = vec![0usize];
+        while let Some(s) = stack.pop() {
+            let ns = &self.tree.nodes[s];
+            let d = z - centre(ns);
+            if self.separated(d.norm(), 0.0, ns.radius) {
+                far += m2p(self.multipole(s), ns.radius, 1.0 / d);
+            } else if ns.is_leaf() {
+                let (du, dv) = self.kernel.velocity_at(x, y, self.leaf_sources(ns));
+                u += du;
+                v += dv;
+            } else {
+                stack.extend(ns.children());
+            }
+        }
+        let (du, dv) = velocity(far);
+        (u + du, v + dv)
+    }
+}
+
+/// Subtrees that partition the points, of at most `max(n / 64, 256)`
+/// points each (or leaves), in node order.
+fn partition_tasks(tree: &Tree) -> Vec<usize> {
+    let chunk = (x_len(tree) / 64).max(256);
+    let mut tasks = Vec::new();
+    let mut stack = vec![0usize];
+    while let Some(k) = stack.pop() {
+        let node = &tree.nodes[k];
+        if node.len() > chunk && !node.is_leaf() {
+            stack.extend(node.children());
+        } else {
+            tasks.push(k);
+        }
+    }
+    tasks.sort_unstable();
+    tasks
+}
+
+fn x_len(tree: &Tree) -> usize {
+    tree.x.len()
+}
+
+/// The multipole of node `k` into `slice`, which holds the expansions of
+/// nodes `base..` (its children's among them, already computed).
+fn upward_node(
+    tree: &Tree,
+    tables: &Tables,
+    scratch: &mut Scratch,
+    k: usize,
+    base: usize,
+    slice: &mut [Complex64],
+) {
+    let p = tables.p;
+    let node = &tree.nodes[k];
+    let (head, rest) = slice.split_at_mut((k + 1 - base) * p);
+    let a = &mut head[(k - base) * p..];
+    if node.is_leaf() {
+        let r = node.start..node.end;
+        p2m(
+            &tree.x[r.clone()],
+            &tree.y[r.clone()],
+            &tree.g[r],
+            centre(node),
+            node.radius,
+            a,
+        );
+    } else {
+        for &c in node.children() {
+            let child = &tree.nodes[c];
+            let off = (c - k - 1) * p;
+            m2m(
+                tables,
+                scratch,
+                &rest[off..off + p],
+                child.radius / node.radius,
+                (centre(child) - centre(node)) / node.radius,
+                a,
+            );
+        }
+    }
+}
+
+fn centre(node: &Node) -> Complex64 {
+    Complex64::new(node.cx, node.cy)
+}
+
+/// `(u, v)` from `f = sum G / (z - z_j)`: `u - i v = (i / 2 pi) f`.
+pub(super) fn velocity(f: Complex64) -> (f64, f64) {
+    let uv = Complex64::i() * f / (2.0 * PI);
+    (uv.re, -uv.im)
+}
+
+/// Adds to `(u, v)` the velocity that the vortices `(x, y, gamma)` induce
+/// at their own positions (each excluding itself), by the FMM.
+pub fn self_velocities(
+    kernel: &VortexKernel,
+    x: &[f64],
+    y: &[f64],
+    gamma: &[f64],
+    u: &mut [f64],
+    v: &mut [f64],
+    options: &FmmOptions,
+) {
+    if x.is_empty() {
+        return;
+    }
+    WakeTree::new(kernel, Sources { x, y, gamma }, options).add_self_velocities(u, v);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::kernel::same_bits;
+    use super::*;
+
+    fn rng(seed: u64) -> impl FnMut() -> f64 {
+        let mut s = seed;
+        move || {
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (s >> 11) as f64 / (1u64 << 53) as f64
+        }
+    }
+
+    /// Largest error over the largest direct velocity.
+    fn error(x: &[f64], y: &[f64], g: &[f64], kernel: &VortexKernel, order: usize) -> f64 {
+        let n = x.len();
+        let (mut u, mut v) = (vec![0.0; n], vec![0.0; n]);
+        self_velocities(
+            kernel,
+            x,
+            y,
+            g,
+            &mut u,
+            &mut v,
+            &FmmOptions {
+                order,
+                ..FmmOptions::default()
+            },
+        );
+        let (mut ud, mut vd) = (vec![0.0; n], vec![0.0; n]);
+        kernel.add_velocities(x, y, Sources { x, y, gamma: g }, &mut ud, &mut vd);
+        let scale = ud
+            .iter()
+            .zip(&vd)
+            .fold(0.0f64, |m, (a, b)| m.max(a.hypot(*b)));
+        (0..n).fold(0.0f64, |m, i| m.max((u[i] - ud[i]).hypot(v[i] - vd[i]))) / scale
+    }
+
+    /// A named point set: `(name, x, y, gamma)`.
+    type Cloud = (&'static str, Vec<f64>, Vec<f64>, Vec<f64>);
+
+    fn distributions() -> Vec<Cloud> {
+        let mut r = rng(3);
+        let n = 3000;
+        let mut out = Vec::new();
+        let (mut x, mut y, mut g) = (vec![], vec![], vec![]);
+        for _ in 0..n {
+            x.push(100.0 * r());
+            y.push(100.0 * r());
+            g.push(r() - 0.5);
+        }
+        out.push(("uniform", x, y, g));
+        let (mut x, mut y, mut g) = (vec![], vec![], vec![]);
+        for i in 0..n {
+            let c = (i % 5) as f64 * 40.0;
+            let rad = 2.0 * r().powi(3);
+            let th = std::f64::consts::TAU * r();
+            x.push(c + rad * th.cos());
+            y.push(0.3 * c + rad * th.sin());
+            g.push(r() - 0.5);
+        }
+        out.push(("clustered", x, y, g));
+        let (mut x, mut y, mut g) = (vec![], vec![], vec![]);
+        for i in 0..n {
+            let t = i as f64 / n as f64 * 40.0;
+            x.push(50.0 + t * (t).cos());
+            y.push(t * (t).sin());
+            g.push(0.01);
+        }
+        out.push(("rolled-up spiral", x, y, g));
+        let (mut x, mut y, mut g) = (vec![], vec![], vec![]);
+        for i in 0..n {
+            x.push(i as f64);
+            y.push(3.0 * (0.02 * i as f64).sin());
+            g.push(1e-3 * (0.02 * i as f64).cos());
+        }
+        out.push(("thin sheet", x, y, g));
+        out
+    }
+
+    #[test]
+    fn fmm_gives_the_same_bits_on_one_and_two_threads() {
+        let kernel = VortexKernel {
+            model: CoreModel::LambOseen,
+            radius: 0.05,
+        };
+        let (_, x, y, g) = distributions().swap_remove(1);
+        let run = |threads: usize| {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            pool.install(|| {
+                let (mut u, mut v) = (vec![0.0; x.len()], vec![0.0; x.len()]);
+                self_velocities(&kernel, &x, &y, &g, &mut u, &mut v, &FmmOptions::default());
+                (u, v)
+            })
+        };
+        let (a, b) = (run(1), run(2));
+        assert!(same_bits(&a.0, &b.0) && same_bits(&a.1, &b.1));
+    }
+
+    #[test]
+    fn fmm_matches_direct_summation_to_the_requested_precision() {
+        let kernel = VortexKernel {
+            model: CoreModel::LambOseen,
+            radius: 0.05,
+        };
+        for (name, x, y, g) in distributions() {
+            let e10 = error(&x, &y, &g, &kernel, 10);
+            let e20 = error(&x, &y, &g, &kernel, 20);
+            let e32 = error(&x, &y, &g, &kernel, 32);
+            eprintln!(
+                "{name}: max error / max velocity at order 10: {e10:.1e}, 20: {e20:.1e}, 32: {e32:.1e}"
+            );
+            assert!(e10 < 1e-4, "{name} order 10: {e10:e}");
+            assert!(e20 < 1e-8, "{name} order 20: {e20:e}");
+            assert!(e32 < 1e-10, "{name} order 32: {e32:e}");
+        }
+    }
+}

@@ -1,0 +1,233 @@
+//! The adaptive tree of the multipole method: every node holds a
+//! contiguous run of the (reordered) points and is shrunk to their
+//! bounding box; it splits at the box's centre into quadrants, or into
+//! halves along the long side when the box is more than twice as long as
+//! it is wide (a thin wake sheet then gives a binary tree along its
+//! length rather than half-empty quadrants). Nodes are stored in preorder,
+//! so a subtree is the contiguous range `k..last`.
+
+/// One node of the tree.
+#[derive(Debug, Clone)]
+pub(super) struct Node {
+    /// Centre of the expansions: the middle of the points' bounding box.
+    pub cx: f64,
+    /// Centre, ordinate.
+    pub cy: f64,
+    /// Largest distance of a point from the centre (positive).
+    pub radius: f64,
+    /// First point (tree order).
+    pub start: usize,
+    /// One past the last point.
+    pub end: usize,
+    children: [usize; 4],
+    n_children: usize,
+    /// One past the last node of the subtree (preorder).
+    pub last: usize,
+}
+
+impl Node {
+    /// Child nodes (none for a leaf).
+    pub fn children(&self) -> &[usize] {
+        &self.children[..self.n_children]
+    }
+
+    /// Whether the node has no children.
+    pub fn is_leaf(&self) -> bool {
+        self.n_children == 0
+    }
+
+    /// Number of points.
+    pub fn len(&self) -> usize {
+        self.end - self.start
+    }
+}
+
+/// The tree and the points in tree order.
+#[derive(Debug, Clone)]
+pub(super) struct Tree {
+    /// Nodes in preorder; node 0 is the root.
+    pub nodes: Vec<Node>,
+    /// Original index of the point at each tree position.
+    pub order: Vec<usize>,
+    /// Abscissae in tree order.
+    pub x: Vec<f64>,
+    /// Ordinates in tree order.
+    pub y: Vec<f64>,
+    /// Circulations in tree order.
+    pub g: Vec<f64>,
+}
+
+/// Bounding box `(lo_x, hi_x, lo_y, hi_y)`.
+type Bbox = (f64, f64, f64, f64);
+
+const EMPTY: Bbox = (
+    f64::INFINITY,
+    f64::NEG_INFINITY,
+    f64::INFINITY,
+    f64::NEG_INFINITY,
+);
+
+fn grow(b: &mut Bbox, x: f64, y: f64) {
+    b.0 = b.0.min(x);
+    b.1 = b.1.max(x);
+    b.2 = b.2.min(y);
+    b.3 = b.3.max(y);
+}
+
+/// Builds the tree on copies of the points, reordered in place.
+struct Builder {
+    x: Vec<f64>,
+    y: Vec<f64>,
+    g: Vec<f64>,
+    idx: Vec<usize>,
+    nodes: Vec<Node>,
+    leaf: usize,
+    tiny: f64,
+}
+
+impl Builder {
+    fn swap(&mut self, i: usize, j: usize) {
+        self.x.swap(i, j);
+        self.y.swap(i, j);
+        self.g.swap(i, j);
+        self.idx.swap(i, j);
+    }
+
+    /// Moves the points of `start..end` below `at` (in x, or in y) to the
+    /// front; returns the split and the two parts' bounding boxes.
+    fn split(&mut self, start: usize, end: usize, in_x: bool, at: f64) -> (usize, Bbox, Bbox) {
+        let (mut lo, mut hi) = (EMPTY, EMPTY);
+        let mut first = start;
+        for i in start..end {
+            let (x, y) = (self.x[i], self.y[i]);
+            if (if in_x { x } else { y }) < at {
+                grow(&mut lo, x, y);
+                self.swap(first, i);
+                first += 1;
+            } else {
+                grow(&mut hi, x, y);
+            }
+        }
+        (first, lo, hi)
+    }
+
+    fn node(&mut self, start: usize, end: usize, b: Bbox, depth: usize) -> usize {
+        let (cx, cy) = (0.5 * (b.0 + b.1), 0.5 * (b.2 + b.3));
+        let (wx, wy) = (b.1 - b.0, b.3 - b.2);
+        let k = self.nodes.len();
+        self.nodes.push(Node {
+            cx,
+            cy,
+            // Half the diagonal of the bounding box bounds every point's distance.
+            radius: (0.5 * wx.hypot(wy)).max(self.tiny),
+            start,
+            end,
+            children: [0; 4],
+            n_children: 0,
+            last: 0,
+        });
+        if end - start > self.leaf && wx.max(wy) > self.tiny && depth < 200 {
+            let (split_x, split_y) = (wx > 0.5 * wy, wy > 0.5 * wx);
+            let mut halves = [(start, end, b), (end, end, EMPTY)];
+            if split_x {
+                let (mid, lo, hi) = self.split(start, end, true, cx);
+                halves = [(start, mid, lo), (mid, end, hi)];
+            }
+            let mut parts = Vec::with_capacity(4);
+            for (a, e, hb) in halves {
+                if split_y && e > a {
+                    let (mid, lo, hi) = self.split(a, e, false, cy);
+                    parts.extend([(a, mid, lo), (mid, e, hi)]);
+                } else {
+                    parts.push((a, e, hb));
+                }
+            }
+            for (a, e, pb) in parts {
+                if e > a {
+                    let child = self.node(a, e, pb, depth + 1);
+                    let n = &mut self.nodes[k];
+                    n.children[n.n_children] = child;
+                    n.n_children += 1;
+                }
+            }
+        }
+        self.nodes[k].last = self.nodes.len();
+        k
+    }
+}
+
+/// Builds the tree of the points `(x, y)` with circulations `g`, leaves of
+/// at most `leaf` points (more only where points coincide).
+pub(super) fn build(x: &[f64], y: &[f64], g: &[f64], leaf: usize) -> Tree {
+    let n = x.len();
+    assert!(n > 0 && y.len() == n && g.len() == n);
+    let mut root = EMPTY;
+    for i in 0..n {
+        grow(&mut root, x[i], y[i]);
+    }
+    let mut b = Builder {
+        x: x.to_vec(),
+        y: y.to_vec(),
+        g: g.to_vec(),
+        idx: (0..n).collect(),
+        nodes: Vec::new(),
+        leaf: leaf.max(1),
+        tiny: 1e-12 * (root.1 - root.0).max(root.3 - root.2) + f64::MIN_POSITIVE,
+    };
+    b.node(0, n, root, 0);
+    Tree {
+        nodes: b.nodes,
+        order: b.idx,
+        x: b.x,
+        y: b.y,
+        g: b.g,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn nodes_partition_their_points_and_bound_them() {
+        let n = 2000;
+        let x: Vec<f64> = (0..n)
+            .map(|i| (i as f64 * 0.37).sin() * 50.0 + i as f64)
+            .collect();
+        let y: Vec<f64> = (0..n).map(|i| (i as f64 * 0.05).cos()).collect();
+        let g = vec![1.0; n];
+        let t = build(&x, &y, &g, 16);
+        let mut seen = t.order.clone();
+        seen.sort_unstable();
+        assert!(seen.iter().enumerate().all(|(i, &j)| i == j));
+        for (k, node) in t.nodes.iter().enumerate() {
+            assert!(node.last > k && node.last <= t.nodes.len());
+            for j in node.start..node.end {
+                let d = (t.x[j] - node.cx).hypot(t.y[j] - node.cy);
+                assert!(d <= node.radius * (1.0 + 1e-12));
+            }
+            if node.is_leaf() {
+                assert!(node.len() <= 16);
+                assert_eq!(node.last, k + 1);
+            } else {
+                let mut at = node.start;
+                let mut next = k + 1;
+                for &c in node.children() {
+                    assert_eq!(c, next);
+                    assert_eq!(t.nodes[c].start, at);
+                    at = t.nodes[c].end;
+                    next = t.nodes[c].last;
+                }
+                assert_eq!(at, node.end);
+                assert_eq!(next, node.last);
+            }
+        }
+    }
+
+    #[test]
+    fn coincident_points_make_one_leaf() {
+        let t = build(&[1.0; 50], &[2.0; 50], &[1.0; 50], 8);
+        assert_eq!(t.nodes.len(), 1);
+        assert!(t.nodes[0].radius > 0.0);
+    }
+}
