@@ -1,4 +1,5 @@
-//! The fast multipole method against direct summation, in one run: time
+//! The fast multipole method against direct summation (the symmetric
+//! kernel, each pair once), in one run: time
 //! and largest error (over the largest velocity) of the wake's
 //! self-induction at N = 1e3 to 1e5, for three expansion orders, on a
 //! wake-like sheet with a rolled-up end (one thread each).
@@ -8,7 +9,7 @@
 //! `FMM_ORDERS=10,20,32` the orders, `FMM_SIZES=1000,...` the sizes.
 
 use aeroflutter::uvlm::fmm::{FmmOptions, self_velocities};
-use aeroflutter::uvlm::{CoreModel, Sources, VortexKernel};
+use aeroflutter::uvlm::{CoreModel, VortexKernel};
 use std::time::Instant;
 
 fn wake(n: usize) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
@@ -62,17 +63,7 @@ fn main() {
         let (ud, vd, td) = pool.install(|| {
             let (mut ud, mut vd) = (vec![0.0; n], vec![0.0; n]);
             let t = Instant::now();
-            kernel.add_velocities(
-                &x,
-                &y,
-                Sources {
-                    x: &x,
-                    y: &y,
-                    gamma: &g,
-                },
-                &mut ud,
-                &mut vd,
-            );
+            kernel.add_self_velocities(&x, &y, &g, &mut ud, &mut vd);
             (ud, vd, t.elapsed().as_secs_f64())
         });
         let scale = ud
@@ -80,22 +71,24 @@ fn main() {
             .zip(&vd)
             .fold(0.0f64, |m, (a, b)| m.max(a.hypot(*b)));
         for &order in &orders {
+            let options = FmmOptions {
+                order,
+                leaf_size,
+                theta,
+            };
+            // Best of three, on one thread like the direct sum.
             let (mut u, mut v) = (vec![0.0; n], vec![0.0; n]);
-            let t = Instant::now();
-            self_velocities(
-                &kernel,
-                &x,
-                &y,
-                &g,
-                &mut u,
-                &mut v,
-                &FmmOptions {
-                    order,
-                    leaf_size,
-                    theta,
-                },
-            );
-            let tf = t.elapsed().as_secs_f64();
+            let mut tf = f64::INFINITY;
+            for _ in 0..3 {
+                u.fill(0.0);
+                v.fill(0.0);
+                let t = pool.install(|| {
+                    let t = Instant::now();
+                    self_velocities(&kernel, &x, &y, &g, &mut u, &mut v, &options);
+                    t.elapsed().as_secs_f64()
+                });
+                tf = tf.min(t);
+            }
             let err = (0..n).fold(0.0f64, |m, i| m.max((u[i] - ud[i]).hypot(v[i] - vd[i]))) / scale;
             fmm_times.insert((order, n), tf);
             println!(

@@ -51,6 +51,13 @@ impl Default for FmmOptions {
 
 const ZERO: Complex64 = Complex64::new(0.0, 0.0);
 
+/// At a single point (the plate's) a node's expansion is used only from
+/// `1 / POINT_STRICTNESS` times the distance the pair test asks for: its
+/// error, `(r_s / d)^order`, then matches what node pairs reach in
+/// practice (measured: 5e-14 instead of 4e-10 at order 24), and the few
+/// points evaluated this way make the stricter test cheap.
+const POINT_STRICTNESS: f64 = 0.7;
+
 /// The multipole tree of a set of vortices, built once and evaluated at
 /// the vortices themselves ([`WakeTree::add_self_velocities`]) and at any
 /// other points ([`WakeTree::add_velocities`]).
@@ -296,7 +303,7 @@ impl WakeTree {
         while let Some(s) = stack.pop() {
             let ns = &self.tree.nodes[s];
             let d = z - centre(ns);
-            if self.separated(d.norm(), 0.0, ns.radius) {
+            if self.separated(POINT_STRICTNESS * d.norm(), 0.0, ns.radius) {
                 far += m2p(self.multipole(s), ns.radius, 1.0 / d);
             } else if ns.is_leaf() {
                 let (du, dv) = self.kernel.velocity_at(x, y, self.leaf_sources(ns));
@@ -520,6 +527,74 @@ mod tests {
             assert!(e10 < 1e-4, "{name} order 10: {e10:e}");
             assert!(e20 < 1e-8, "{name} order 20: {e20:e}");
             assert!(e32 < 1e-10, "{name} order 32: {e32:e}");
+        }
+    }
+
+    /// The tree evaluated at other points (a plate of 40 points just
+    /// ahead of the sheet, points inside the cloud, and far away) against
+    /// direct summation.
+    #[test]
+    fn tree_velocities_at_other_points_match_direct_summation() {
+        let kernel = VortexKernel {
+            model: CoreModel::LambOseen,
+            radius: 0.05,
+        };
+        let mut r = rng(21);
+        for (name, x, y, g) in distributions() {
+            let (mut tx, mut ty) = (Vec::new(), Vec::new());
+            for j in 0..40 {
+                tx.push(x[0] - 25.0 + 0.5 * j as f64);
+                ty.push(y[0] + 0.1 * (j as f64).sin());
+            }
+            for _ in 0..200 {
+                let k = (r() * x.len() as f64) as usize % x.len();
+                tx.push(x[k] + 0.3 * (r() - 0.5));
+                ty.push(y[k] + 0.3 * (r() - 0.5));
+            }
+            tx.push(1e4);
+            ty.push(-3e3);
+            let n = tx.len();
+            let (mut ud, mut vd) = (vec![0.0; n], vec![0.0; n]);
+            kernel.add_velocities(
+                &tx,
+                &ty,
+                Sources {
+                    x: &x,
+                    y: &y,
+                    gamma: &g,
+                },
+                &mut ud,
+                &mut vd,
+            );
+            let scale = ud
+                .iter()
+                .zip(&vd)
+                .fold(0.0f64, |m, (a, b)| m.max(a.hypot(*b)));
+            for order in [12usize, 24, 32] {
+                let tree = WakeTree::new(
+                    &kernel,
+                    Sources {
+                        x: &x,
+                        y: &y,
+                        gamma: &g,
+                    },
+                    &FmmOptions {
+                        order,
+                        ..FmmOptions::default()
+                    },
+                );
+                let (mut u, mut v) = (vec![0.0; n], vec![0.0; n]);
+                tree.add_velocities(&tx, &ty, &mut u, &mut v);
+                let err =
+                    (0..n).fold(0.0f64, |m, i| m.max((u[i] - ud[i]).hypot(v[i] - vd[i]))) / scale;
+                eprintln!("{name}: other points, order {order}: {err:.1e}");
+                let tol = match order {
+                    12 => 1e-6,
+                    24 => 1e-12,
+                    _ => 1e-14,
+                };
+                assert!(err < tol, "{name} order {order}: {err:e}");
+            }
         }
     }
 }

@@ -74,38 +74,36 @@ fn grow(b: &mut Bbox, x: f64, y: f64) {
     b.3 = b.3.max(y);
 }
 
-/// Builds the tree on copies of the points, reordered in place.
+/// A point and its original index, moved as one while partitioning.
+#[derive(Clone, Copy)]
+struct Point {
+    x: f64,
+    y: f64,
+    index: usize,
+}
+
+/// Builds the tree on a copy of the points, reordered in place.
 struct Builder {
-    x: Vec<f64>,
-    y: Vec<f64>,
-    g: Vec<f64>,
-    idx: Vec<usize>,
+    pts: Vec<Point>,
     nodes: Vec<Node>,
     leaf: usize,
     tiny: f64,
 }
 
 impl Builder {
-    fn swap(&mut self, i: usize, j: usize) {
-        self.x.swap(i, j);
-        self.y.swap(i, j);
-        self.g.swap(i, j);
-        self.idx.swap(i, j);
-    }
-
     /// Moves the points of `start..end` below `at` (in x, or in y) to the
     /// front; returns the split and the two parts' bounding boxes.
     fn split(&mut self, start: usize, end: usize, in_x: bool, at: f64) -> (usize, Bbox, Bbox) {
         let (mut lo, mut hi) = (EMPTY, EMPTY);
         let mut first = start;
         for i in start..end {
-            let (x, y) = (self.x[i], self.y[i]);
-            if (if in_x { x } else { y }) < at {
-                grow(&mut lo, x, y);
-                self.swap(first, i);
+            let q = self.pts[i];
+            if (if in_x { q.x } else { q.y }) < at {
+                grow(&mut lo, q.x, q.y);
+                self.pts.swap(first, i);
                 first += 1;
             } else {
-                grow(&mut hi, x, y);
+                grow(&mut hi, q.x, q.y);
             }
         }
         (first, lo, hi)
@@ -166,10 +164,13 @@ pub(super) fn build(x: &[f64], y: &[f64], g: &[f64], leaf: usize) -> Tree {
         grow(&mut root, x[i], y[i]);
     }
     let mut b = Builder {
-        x: x.to_vec(),
-        y: y.to_vec(),
-        g: g.to_vec(),
-        idx: (0..n).collect(),
+        pts: (0..n)
+            .map(|i| Point {
+                x: x[i],
+                y: y[i],
+                index: i,
+            })
+            .collect(),
         nodes: Vec::new(),
         leaf: leaf.max(1),
         tiny: 1e-12 * (root.1 - root.0).max(root.3 - root.2) + f64::MIN_POSITIVE,
@@ -177,10 +178,10 @@ pub(super) fn build(x: &[f64], y: &[f64], g: &[f64], leaf: usize) -> Tree {
     b.node(0, n, root, 0);
     Tree {
         nodes: b.nodes,
-        order: b.idx,
-        x: b.x,
-        y: b.y,
-        g: b.g,
+        order: b.pts.iter().map(|q| q.index).collect(),
+        x: b.pts.iter().map(|q| q.x).collect(),
+        y: b.pts.iter().map(|q| q.y).collect(),
+        g: b.pts.iter().map(|q| g[q.index]).collect(),
     }
 }
 
