@@ -4,7 +4,8 @@
 //! against the wake size, direct and FMM, with log-log slopes and the
 //! crossover.
 //!
-//! Run with `cargo bench -p aeroflutter --bench step`.
+//! Run with `cargo bench -p aeroflutter --bench step` (`STEP_BENCH=kernel`
+//! or `STEP_BENCH=steps` for one part).
 
 use aeroflutter::uvlm::kernel::velocity_at_scalar;
 use aeroflutter::uvlm::{CoreModel, Sources, VortexKernel, Wake, WakeMethod};
@@ -12,16 +13,21 @@ use aeroflutter::{Case, Simulation};
 use std::hint::black_box;
 use std::time::Instant;
 
-/// A wake-like sheet of `n` vortices behind a 20-element plate, oldest first.
+/// A wake-like sheet of `n` vortices behind a 20-element plate, oldest
+/// first: one vortex per unit step, a wave of amplitude 2 elements, and a
+/// rolled-up vortex every tenth (the same local structure at every `n`, so
+/// that times against `n` measure the method and not the geometry).
 fn synthetic_wake(n: usize) -> Wake {
     let mut w = Wake::with_capacity(n + 64);
     for i in 0..n {
         let k = (n - 1 - i) as f64; // distance behind the edge, in steps
-        w.push(
-            20.25 + k,
-            2.0 * (0.05 * k).sin() * (1.0 + 0.002 * k),
-            1e-3 * (0.05 * k).cos(),
-        );
+        let (mut x, mut y) = (20.25 + k, 2.0 * (0.05 * k).sin());
+        if i % 10 == 0 {
+            let t = 0.07 * i as f64;
+            x += 0.3 * t.cos();
+            y += 0.3 * t.sin();
+        }
+        w.push(x, y, 1e-3 * (0.05 * k).cos());
     }
     w
 }
@@ -94,7 +100,7 @@ fn kernel_throughput() {
                 }
                 black_box(acc);
             }) * (n as f64 / targets as f64);
-            let repeats = if n > 4000 { 2 } else { 5 };
+            let repeats = if n > 4000 { 3 } else { 10 };
             let (tv, t1) = on_threads(1, || self_induction_times(&kernel, &w, repeats));
             let (_, t2) = on_threads(2, || self_induction_times(&kernel, &w, repeats));
             let pairs = (n * n) as f64;
@@ -201,8 +207,13 @@ fn step_times() {
 }
 
 fn main() {
-    // `cargo bench` passes `--bench`; any other argument filters nothing here.
+    // `STEP_BENCH=kernel` or `=steps` runs one part only.
+    let part = std::env::var("STEP_BENCH").unwrap_or_default();
     println!("# aeroflutter wake benchmark (one run)");
-    kernel_throughput();
-    step_times();
+    if part != "steps" {
+        kernel_throughput();
+    }
+    if part != "kernel" {
+        step_times();
+    }
 }

@@ -4,6 +4,7 @@ mod common;
 
 use aeroflutter::analysis::lco::SettleOptions;
 use aeroflutter::sweep::limit_cycle;
+use aeroflutter::uvlm::WakeMethod;
 use aeroflutter::{Case, Simulation};
 
 fn lco(elements: usize) -> aeroflutter::analysis::lco::LimitCycle {
@@ -64,36 +65,44 @@ fn table1_at_4_degrees_and_v_2_21_settles_on_a_limit_cycle() {
 }
 
 /// Preset angles +5 and -5 degrees (perturbations mirrored) give mirror
-/// images of the wake: same x, opposite y and circulation.
+/// images of the wake: same x, opposite y and circulation, to the last bit,
+/// with direct summation and with the multipole method (whose tree of a
+/// mirrored wake is the mirrored tree).
 #[test]
 fn wakes_of_plus_and_minus_5_degrees_are_mirror_images() {
-    let mut plus = Case::table1();
-    plus.aero.elements = 10;
-    plus.reduced_velocity = 2.22;
-    plus.preset_angle = 5f64.to_radians();
-    plus.about_equilibrium = true;
-    plus.hold_steps = 100;
-    plus.steps = 700;
-    let mut minus = plus.clone();
-    minus.preset_angle = -plus.preset_angle;
-    minus.initial.alpha = -plus.initial.alpha;
-    let run = |c: Case| {
-        let mut s = Simulation::new(c).unwrap();
-        for _ in 0..700 {
-            s.step().unwrap();
+    for method in [WakeMethod::Direct, WakeMethod::Fmm] {
+        let mut plus = Case::table1();
+        plus.aero.elements = 10;
+        plus.aero.wake_method = method;
+        plus.reduced_velocity = 2.22;
+        plus.preset_angle = 5f64.to_radians();
+        plus.about_equilibrium = true;
+        plus.hold_steps = 100;
+        plus.steps = 700;
+        let mut minus = plus.clone();
+        minus.preset_angle = -plus.preset_angle;
+        minus.initial.alpha = -plus.initial.alpha;
+        let run = |c: Case| {
+            let mut s = Simulation::new(c).unwrap();
+            for _ in 0..700 {
+                s.step().unwrap();
+            }
+            s.wake().clone()
+        };
+        let (p, m) = (run(plus), run(minus));
+        assert_eq!(p.len(), m.len());
+        let mut worst: f64 = 0.0;
+        for i in 0..p.len() {
+            worst = worst
+                .max((p.x[i] - m.x[i]).abs())
+                .max((p.y[i] + m.y[i]).abs())
+                .max((p.gamma[i] + m.gamma[i]).abs());
         }
-        s.wake().clone()
-    };
-    let (p, m) = (run(plus), run(minus));
-    assert_eq!(p.len(), m.len());
-    let mut worst: f64 = 0.0;
-    for i in 0..p.len() {
-        worst = worst
-            .max((p.x[i] - m.x[i]).abs())
-            .max((p.y[i] + m.y[i]).abs())
-            .max((p.gamma[i] + m.gamma[i]).abs());
+        eprintln!(
+            "{method:?}: wake mirror defect {worst:e} over {} vortices",
+            p.len()
+        );
+        assert_eq!(worst, 0.0, "{method:?}");
+        assert!(p.y.iter().any(|y| y.abs() > 0.5), "the wake is not trivial");
     }
-    eprintln!("wake mirror defect: {worst:e} over {} vortices", p.len());
-    assert!(worst < 1e-10);
-    assert!(p.y.iter().any(|y| y.abs() > 0.5), "the wake is not trivial");
 }

@@ -597,4 +597,37 @@ mod tests {
             }
         }
     }
+
+    /// The mirror image of a wake (`y -> -y`, circulations negated) gets
+    /// mirrored velocities to the last bit, on itself and at mirrored points.
+    #[test]
+    fn mirror_images_give_mirrored_velocities_exactly() {
+        let kernel = VortexKernel {
+            model: CoreModel::LambOseen,
+            radius: 0.05,
+        };
+        for (name, x, y, g) in distributions() {
+            let (ym, gm): (Vec<f64>, Vec<f64>) = y.iter().zip(&g).map(|(a, b)| (-a, -b)).unzip();
+            let (tx, ty): (Vec<f64>, Vec<f64>) = (0..40)
+                .map(|j| (x[0] - 20.0 + 0.5 * j as f64, 0.2 + y[0]))
+                .unzip();
+            let tym: Vec<f64> = ty.iter().map(|a| -a).collect();
+            let options = FmmOptions::default();
+            let run = |y: &[f64], g: &[f64], ty: &[f64]| {
+                let tree = WakeTree::new(&kernel, Sources { x: &x, y, gamma: g }, &options);
+                let (mut u, mut v) = (vec![0.0; x.len()], vec![0.0; x.len()]);
+                tree.add_self_velocities(&mut u, &mut v);
+                let (mut pu, mut pv) = (vec![0.0; tx.len()], vec![0.0; tx.len()]);
+                tree.add_velocities(&tx, ty, &mut pu, &mut pv);
+                (u, v, pu, pv)
+            };
+            let (a, b) = (run(&y, &g, &ty), run(&ym, &gm, &tym));
+            let neg = |v: &[f64]| v.iter().map(|a| -a).collect::<Vec<f64>>();
+            assert!(same_bits(&a.0, &b.0) && same_bits(&a.2, &b.2), "{name}: u");
+            assert!(
+                same_bits(&a.1, &neg(&b.1)) && same_bits(&a.3, &neg(&b.3)),
+                "{name}: v"
+            );
+        }
+    }
 }

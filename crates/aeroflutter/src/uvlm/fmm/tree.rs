@@ -4,7 +4,9 @@
 //! halves along the long side when the box is more than twice as long as
 //! it is wide (a thin wake sheet then gives a binary tree along its
 //! length rather than half-empty quadrants). Nodes are stored in preorder,
-//! so a subtree is the contiguous range `k..last`.
+//! so a subtree is the contiguous range `k..last`. Within a node the points
+//! keep their original order, and the tree of a mirror image (`y -> -y`,
+//! circulations negated) is the mirror image of the tree.
 
 /// One node of the tree.
 #[derive(Debug, Clone)]
@@ -74,17 +76,20 @@ fn grow(b: &mut Bbox, x: f64, y: f64) {
     b.3 = b.3.max(y);
 }
 
-/// A point and its original index, moved as one while partitioning.
+/// A point, its circulation and its original index, moved as one while
+/// partitioning.
 #[derive(Clone, Copy)]
 struct Point {
     x: f64,
     y: f64,
+    g: f64,
     index: usize,
 }
 
 /// Builds the tree on a copy of the points, reordered in place.
 struct Builder {
     pts: Vec<Point>,
+    scratch: Vec<Point>,
     nodes: Vec<Node>,
     leaf: usize,
     tiny: f64,
@@ -92,21 +97,31 @@ struct Builder {
 
 impl Builder {
     /// Moves the points of `start..end` below `at` (in x, or in y) to the
-    /// front; returns the split and the two parts' bounding boxes.
+    /// front, keeping the order within each part (stable); returns the
+    /// split and the two parts' bounding boxes.
     fn split(&mut self, start: usize, end: usize, in_x: bool, at: f64) -> (usize, Bbox, Bbox) {
         let (mut lo, mut hi) = (EMPTY, EMPTY);
+        self.scratch.clear();
         let mut first = start;
         for i in start..end {
             let q = self.pts[i];
             if (if in_x { q.x } else { q.y }) < at {
                 grow(&mut lo, q.x, q.y);
-                self.pts.swap(first, i);
+                self.pts[first] = q;
                 first += 1;
             } else {
                 grow(&mut hi, q.x, q.y);
+                self.scratch.push(q);
             }
         }
+        self.pts[first..end].copy_from_slice(&self.scratch);
         (first, lo, hi)
+    }
+
+    /// `sum g (y - cy)` over `a..b`, in order: unchanged by the mirror
+    /// image `y -> -y, g -> -g`, to the last bit.
+    fn vertical_moment(&self, a: usize, b: usize, cy: f64) -> f64 {
+        self.pts[a..b].iter().map(|q| q.g * (q.y - cy)).sum()
     }
 
     fn node(&mut self, start: usize, end: usize, b: Bbox, depth: usize) -> usize {
@@ -135,7 +150,16 @@ impl Builder {
             for (a, e, hb) in halves {
                 if split_y && e > a {
                     let (mid, lo, hi) = self.split(a, e, false, cy);
-                    parts.extend([(a, mid, lo), (mid, e, hi)]);
+                    // Order the two by a key the mirror image keeps, so that
+                    // mirrored wakes give mirrored trees and the same
+                    // sums in the same order (exact mirror symmetry).
+                    if self.vertical_moment(mid, e, cy) < self.vertical_moment(a, mid, cy) {
+                        self.pts[a..e].rotate_left(mid - a);
+                        let top = a + (e - mid);
+                        parts.extend([(a, top, hi), (top, e, lo)]);
+                    } else {
+                        parts.extend([(a, mid, lo), (mid, e, hi)]);
+                    }
                 } else {
                     parts.push((a, e, hb));
                 }
@@ -168,9 +192,11 @@ pub(super) fn build(x: &[f64], y: &[f64], g: &[f64], leaf: usize) -> Tree {
             .map(|i| Point {
                 x: x[i],
                 y: y[i],
+                g: g[i],
                 index: i,
             })
             .collect(),
+        scratch: Vec::with_capacity(n),
         nodes: Vec::new(),
         leaf: leaf.max(1),
         tiny: 1e-12 * (root.1 - root.0).max(root.3 - root.2) + f64::MIN_POSITIVE,
@@ -181,7 +207,7 @@ pub(super) fn build(x: &[f64], y: &[f64], g: &[f64], leaf: usize) -> Tree {
         order: b.pts.iter().map(|q| q.index).collect(),
         x: b.pts.iter().map(|q| q.x).collect(),
         y: b.pts.iter().map(|q| q.y).collect(),
-        g: b.pts.iter().map(|q| g[q.index]).collect(),
+        g: b.pts.iter().map(|q| q.g).collect(),
     }
 }
 
