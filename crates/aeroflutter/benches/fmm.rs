@@ -6,7 +6,8 @@
 //!
 //! Run with `cargo bench -p aeroflutter --bench fmm`; `FMM_LEAF=n` and
 //! `FMM_THETA=x` override the leaf size and the separation parameter,
-//! `FMM_ORDERS=10,20,32` the orders, `FMM_SIZES=1000,...` the sizes.
+//! `FMM_ORDERS=10,20,32` the orders, `FMM_SIZES=1000,...` the sizes, and
+//! `FMM_CLOUD=uniform` replaces the wake by a compact random cloud.
 
 use aeroflutter::uvlm::fmm::{FmmOptions, self_velocities};
 use aeroflutter::uvlm::{CoreModel, VortexKernel};
@@ -30,12 +31,34 @@ fn wake(n: usize) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
     (x, y, g)
 }
 
+/// `n` vortices uniformly at random in a square of side `sqrt(n)` (one per
+/// unit area), circulations uniform in (-1e-3, 1e-3): the compact cloud
+/// of `FMM_CLOUD=uniform`.
+fn uniform(n: usize) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+    let mut s = 12345u64;
+    let mut next = || {
+        s = s
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (s >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let side = (n as f64).sqrt();
+    let (mut x, mut y, mut g) = (Vec::new(), Vec::new(), Vec::new());
+    for _ in 0..n {
+        x.push(side * next());
+        y.push(side * next());
+        g.push(2e-3 * (next() - 0.5));
+    }
+    (x, y, g)
+}
+
 fn main() {
+    let cloud = std::env::var("FMM_CLOUD").unwrap_or_else(|_| "sheet".into());
     let kernel = VortexKernel {
         model: CoreModel::LambOseen,
         radius: 0.05,
     };
-    println!("# FMM against direct summation (1 thread)");
+    println!("# FMM against direct summation (1 thread), {cloud} cloud");
     println!("| N | direct (s) | order | FMM (s) | speed-up | max error / max velocity |");
     println!("|---|---|---|---|---|---|");
     let env_list = |name: &str, default: &[usize]| -> Vec<usize> {
@@ -55,7 +78,11 @@ fn main() {
     println!("(leaves of {leaf_size} points, theta = {theta})");
     let mut fmm_times = std::collections::BTreeMap::new();
     for &n in &sizes {
-        let (x, y, g) = wake(n);
+        let (x, y, g) = if cloud == "uniform" {
+            uniform(n)
+        } else {
+            wake(n)
+        };
         let pool = rayon::ThreadPoolBuilder::new()
             .num_threads(1)
             .build()
