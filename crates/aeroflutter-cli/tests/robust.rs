@@ -58,47 +58,54 @@ fn assert_whole_files(dir: &Path) {
     }
 }
 
+/// With direct summation and with the multipole method (whose tree is
+/// rebuilt from the restored wake).
 #[test]
 fn resumed_run_is_bit_identical_to_an_uninterrupted_one() {
-    let dir = tempfile::tempdir().unwrap();
-    let (a, b) = (dir.path().join("a"), dir.path().join("b"));
-    let base = [
-        "simulate",
-        "--quiet",
-        "--set",
-        "run.steps=300",
-        "--set",
-        "output.wake_every=40",
-        "--set",
-        "aero.elements=12",
-    ];
-    aeroflutter()
-        .args(base)
-        .arg("--out")
-        .arg(&a)
-        .assert()
-        .success();
-    aeroflutter()
-        .args(base)
-        .args(["--checkpoint-every", "50", "--stop-after", "170", "--out"])
-        .arg(&b)
-        .assert()
-        .success();
-    assert_eq!(json(&b.join("summary.json"))["status"], "stopped");
-    assert_eq!(json(&b.join("summary.json"))["complete"], false);
-    aeroflutter()
-        .args(["simulate", "--quiet", "--resume"])
-        .arg(&b)
-        .assert()
-        .success();
-    for f in ["history.csv", "history.npz", "wake.csv", "wake.npz"] {
-        assert_eq!(
-            std::fs::read(a.join(f)).unwrap(),
-            std::fs::read(b.join(f)).unwrap(),
-            "{f} differs after resume"
-        );
+    for method in ["direct", "fmm"] {
+        let dir = tempfile::tempdir().unwrap();
+        let (a, b) = (dir.path().join("a"), dir.path().join("b"));
+        let wake_method = format!("aero.wake_method={method}");
+        let base = [
+            "simulate",
+            "--quiet",
+            "--set",
+            "run.steps=300",
+            "--set",
+            "output.wake_every=40",
+            "--set",
+            "aero.elements=12",
+            "--set",
+            &wake_method,
+        ];
+        aeroflutter()
+            .args(base)
+            .arg("--out")
+            .arg(&a)
+            .assert()
+            .success();
+        aeroflutter()
+            .args(base)
+            .args(["--checkpoint-every", "50", "--stop-after", "170", "--out"])
+            .arg(&b)
+            .assert()
+            .success();
+        assert_eq!(json(&b.join("summary.json"))["status"], "stopped");
+        assert_eq!(json(&b.join("summary.json"))["complete"], false);
+        aeroflutter()
+            .args(["simulate", "--quiet", "--resume"])
+            .arg(&b)
+            .assert()
+            .success();
+        for f in ["history.csv", "history.npz", "wake.csv", "wake.npz"] {
+            assert_eq!(
+                std::fs::read(a.join(f)).unwrap(),
+                std::fs::read(b.join(f)).unwrap(),
+                "{method}: {f} differs after resume"
+            );
+        }
+        assert_eq!(json(&b.join("summary.json"))["status"], "completed");
     }
-    assert_eq!(json(&b.join("summary.json"))["status"], "completed");
 }
 
 fn spawn_long_run(out: &Path) -> std::process::Child {
