@@ -1,7 +1,7 @@
 //! A 2D fast multipole method for point vortices: the velocity the wake
 //! induces on itself and at other points (the plate), by dual-tree
-//! traversal of an adaptive tree ([`tree`]) with scaled multipole and
-//! local expansions ([`expansions`], Greengard-Rokhlin in complex form).
+//! traversal of an adaptive tree (`tree.rs`) with scaled multipole and
+//! local expansions (`expansions.rs`, Greengard-Rokhlin in complex form).
 //!
 //! With `z = x + i y`, vortices of circulation `G_j` (clockwise positive)
 //! induce `u - i v = (i / 2 pi) sum_j G_j / (z - z_j)`.
