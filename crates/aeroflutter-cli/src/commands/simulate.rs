@@ -67,8 +67,9 @@ fn install_interrupt_handler() {
 }
 
 /// Estimated peak memory of a run, in MB: the wake (positions,
-/// circulations and velocity buffers, 40 B a vortex), the history (12
-/// columns) and the wake snapshots.
+/// circulations and velocity buffers, 40 B a vortex, and the multipole
+/// tree with its expansions and work arrays, about 120 B a vortex at the
+/// default order), the history (12 columns) and the wake snapshots.
 fn memory_estimate_mb(case: &aeroflutter::Case, wake_every: usize) -> f64 {
     let steps = case.steps as f64;
     let per_step = if case.aero.wake_length > 0.0 {
@@ -76,7 +77,7 @@ fn memory_estimate_mb(case: &aeroflutter::Case, wake_every: usize) -> f64 {
     } else {
         steps
     };
-    let wake = per_step * 40.0;
+    let wake = per_step * (40.0 + 120.0);
     let history = steps * 12.0 * 8.0 * 2.0;
     let snapshots = if wake_every > 0 {
         (steps / wake_every as f64) * 0.5 * per_step * 24.0 * 2.0
