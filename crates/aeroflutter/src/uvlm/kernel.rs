@@ -342,7 +342,7 @@ const SELF_PARALLEL_MIN: usize = 2048;
 
 /// Row blocks of the symmetric self-induction (fixed, so that the bits do
 /// not depend on the thread count).
-const SELF_BLOCKS: usize = 4;
+const SELF_BLOCKS: usize = 8;
 
 /// One row of the symmetric self-induction: the pairs `(i, j)` for every
 /// `j > i`, the target's sum in eight lanes (added to `u[i]`, `v[i]`) and
