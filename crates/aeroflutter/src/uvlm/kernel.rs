@@ -140,22 +140,10 @@ impl VortexKernel {
         u: &mut [f64],
         v: &mut [f64],
     ) {
-        assert!(tx.len() == ty.len() && tx.len() == u.len() && u.len() == v.len());
-        let work = tx.len() * sources.x.len();
-        let one = |(i, (ui, vi)): (usize, (&mut f64, &mut f64))| {
-            let (du, dv) = self.velocity_at(tx[i], ty[i], sources);
-            *ui += du;
-            *vi += dv;
-        };
-        if work >= PARALLEL_MIN_PAIRS && rayon::current_num_threads() > 1 {
-            u.par_iter_mut()
-                .zip(v.par_iter_mut())
-                .enumerate()
-                .with_min_len(16)
-                .for_each(one);
-        } else {
-            u.iter_mut().zip(v.iter_mut()).enumerate().for_each(one);
-        }
+        let parallel = tx.len() * sources.x.len() >= PARALLEL_MIN_PAIRS;
+        add_per_target(tx, ty, u, v, parallel, 16, |x, y| {
+            self.velocity_at(x, y, sources)
+        });
     }
 
     /// Adds to `(u, v)` the velocity the vortices `(x, y, g)` induce at
@@ -413,10 +401,9 @@ fn self_row_finish(
             (uj, vj),
         );
     }
-    let total = |a: Lanes| ((a[0] + a[4]) + (a[1] + a[5])) + ((a[2] + a[6]) + (a[3] + a[7]));
-    u[i] += total(acc.0);
-    v[i] += total(acc.1);
-    total(acc.2)
+    u[i] += lane_total(&acc.0);
+    v[i] += lane_total(&acc.1);
+    lane_total(&acc.2)
 }
 
 /// Portable version of [`self_row`] (eight scalar lanes).
@@ -500,7 +487,8 @@ fn far_sum_over_targets_portable(
     acc
 }
 
-const LANES: usize = 8;
+/// Lanes of the vectorised loops (one AVX-512 register of f64).
+pub(crate) const LANES: usize = 8;
 
 /// The vectorised pass: `sum g (dy, -dx) / (r^2 + d2)` over pairs with
 /// `r^2 > cut2`, and the count of pairs with `0 < r^2 <= cut2`.
@@ -520,7 +508,42 @@ fn far_sum(x: f64, y: f64, s: Sources<'_>, d2: f64, cut2: f64) -> (f64, f64, f64
 }
 
 /// Lane accumulators of the vectorised pass.
-type Lanes = [f64; LANES];
+pub(crate) type Lanes = [f64; LANES];
+
+/// The sum of eight lanes, in the fixed order every path uses.
+pub(crate) fn lane_total(a: &Lanes) -> f64 {
+    ((a[0] + a[4]) + (a[1] + a[5])) + ((a[2] + a[6]) + (a[3] + a[7]))
+}
+
+/// Adds `f(tx[i], ty[i])` to `(u[i], v[i])` for every target, in parallel
+/// (chunks of at least `min_len` targets) when `parallel` and there is more
+/// than one thread. Each target is independent, so the bits do not depend
+/// on the thread count.
+pub(crate) fn add_per_target(
+    tx: &[f64],
+    ty: &[f64],
+    u: &mut [f64],
+    v: &mut [f64],
+    parallel: bool,
+    min_len: usize,
+    f: impl Fn(f64, f64) -> (f64, f64) + Sync,
+) {
+    assert!(tx.len() == ty.len() && tx.len() == u.len() && u.len() == v.len());
+    let one = |(i, (ui, vi)): (usize, (&mut f64, &mut f64))| {
+        let (du, dv) = f(tx[i], ty[i]);
+        *ui += du;
+        *vi += dv;
+    };
+    if parallel && rayon::current_num_threads() > 1 {
+        u.par_iter_mut()
+            .zip(v.par_iter_mut())
+            .enumerate()
+            .with_min_len(min_len)
+            .for_each(one);
+    } else {
+        u.iter_mut().zip(v.iter_mut()).enumerate().for_each(one);
+    }
+}
 
 /// One pair of the vectorised pass, added into lane accumulators. Every
 /// path (portable, AVX, AVX-512) performs exactly these IEEE operations in
@@ -576,8 +599,7 @@ fn finish(
             (&mut acc.0[lane], &mut acc.1[lane], &mut acc.2[lane]),
         );
     }
-    let total = |a: Lanes| ((a[0] + a[4]) + (a[1] + a[5])) + ((a[2] + a[6]) + (a[3] + a[7]));
-    (total(acc.0), total(acc.1), total(acc.2))
+    (lane_total(&acc.0), lane_total(&acc.1), lane_total(&acc.2))
 }
 
 /// Length of the sources, checked consistent.

@@ -17,6 +17,7 @@
 // Index loops over expansion coefficients read more clearly here.
 #![allow(clippy::needless_range_loop)]
 
+use super::super::kernel::{LANES, lane_total};
 use num_complex::Complex64;
 
 /// Calls `name(args)` through a copy compiled for AVX-512F when the
@@ -115,9 +116,6 @@ impl Scratch {
 /// Largest number of terms.
 pub(super) const MAX_ORDER: usize = 64;
 
-/// Points per group of the vectorised particle loops.
-const LANES: usize = 8;
-
 /// Particle to multipole: adds the sources `(x, y, g)` to the expansion
 /// `a` (at most [`MAX_ORDER`] terms) of centre `c` and radius `r`.
 pub(super) fn p2m(x: &[f64], y: &[f64], g: &[f64], c: Complex64, r: f64, a: &mut [Complex64]) {
@@ -161,12 +159,8 @@ fn p2m_body(x: &[f64], y: &[f64], g: &[f64], c: Complex64, r: f64, a: &mut [Comp
         }
     }
     for k in 0..p {
-        a[k] += Complex64::new(lane_sum(&accr[k]), lane_sum(&acci[k]));
+        a[k] += Complex64::new(lane_total(&accr[k]), lane_total(&acci[k]));
     }
-}
-
-fn lane_sum(a: &[f64; LANES]) -> f64 {
-    ((a[0] + a[4]) + (a[1] + a[5])) + ((a[2] + a[6]) + (a[3] + a[7]))
 }
 
 #[cfg(target_arch = "x86_64")]

@@ -20,7 +20,7 @@
 mod expansions;
 mod tree;
 
-use super::kernel::{CoreModel, GAUSSIAN_CUTOFF, Sources, VortexKernel};
+use super::kernel::{CoreModel, GAUSSIAN_CUTOFF, Sources, VortexKernel, add_per_target};
 use expansions::{MAX_ORDER, Scratch, Tables, l2l, l2p, m2l, m2m, m2p, p2m};
 use num_complex::Complex64;
 use rayon::prelude::*;
@@ -104,7 +104,7 @@ impl WakeTree {
                     upward_node(&tree, &tables, &mut scratch, k, *t, slice);
                 }
             };
-            if x_len(&tree) >= 2048 && rayon::current_num_threads() > 1 {
+            if tree.x.len() >= 2048 && rayon::current_num_threads() > 1 {
                 slices.par_iter_mut().for_each(run);
             } else {
                 slices.iter_mut().for_each(run);
@@ -276,21 +276,9 @@ impl WakeTree {
     /// Adds to `(u, v)` the velocity the vortices induce at the points
     /// `(tx, ty)` (a vortex coincident with a point contributes nothing).
     pub fn add_velocities(&self, tx: &[f64], ty: &[f64], u: &mut [f64], v: &mut [f64]) {
-        assert!(tx.len() == ty.len() && tx.len() == u.len() && u.len() == v.len());
-        let one = |(i, (ui, vi)): (usize, (&mut f64, &mut f64))| {
-            let (du, dv) = self.velocity_at(tx[i], ty[i]);
-            *ui += du;
-            *vi += dv;
-        };
-        if tx.len() >= 512 && rayon::current_num_threads() > 1 {
-            u.par_iter_mut()
-                .zip(v.par_iter_mut())
-                .enumerate()
-                .with_min_len(64)
-                .for_each(one);
-        } else {
-            u.iter_mut().zip(v.iter_mut()).enumerate().for_each(one);
-        }
+        add_per_target(tx, ty, u, v, tx.len() >= 512, 64, |x, y| {
+            self.velocity_at(x, y)
+        });
     }
 
     /// Velocity at one point: expansions of the separated nodes, direct
@@ -321,7 +309,7 @@ impl WakeTree {
 /// Subtrees that partition the points, of at most `max(n / 64, 256)`
 /// points each (or leaves), in node order.
 fn partition_tasks(tree: &Tree) -> Vec<usize> {
-    let chunk = (x_len(tree) / 64).max(256);
+    let chunk = (tree.x.len() / 64).max(256);
     let mut tasks = Vec::new();
     let mut stack = vec![0usize];
     while let Some(k) = stack.pop() {
@@ -334,10 +322,6 @@ fn partition_tasks(tree: &Tree) -> Vec<usize> {
     }
     tasks.sort_unstable();
     tasks
-}
-
-fn x_len(tree: &Tree) -> usize {
-    tree.x.len()
 }
 
 /// The multipole of node `k` into `slice`, which holds the expansions of
