@@ -29,6 +29,7 @@ pub mod case;
 pub mod error;
 pub mod hamming;
 pub mod history;
+pub mod linear;
 pub mod motion;
 pub mod section;
 pub mod simulation;

@@ -57,6 +57,30 @@ impl CirculationSolver {
         -1.0 / (2.0 * PI * ((i as f64 + 0.75) - (j as f64 + 0.25)))
     }
 
+    /// `A^{-1} v`: the bound circulations that cancel the normal velocity
+    /// `v` at the control points with no shed vortex (a steady solution).
+    pub fn apply_inverse(&self, v: &[f64]) -> Vec<f64> {
+        let n = self.n;
+        (0..n)
+            .map(|i| {
+                self.inverse[i * n..(i + 1) * n]
+                    .iter()
+                    .zip(v)
+                    .map(|(a, x)| a * x)
+                    .sum()
+            })
+            .collect()
+    }
+
+    /// `u^T A^{-1}`: the row vector that maps a right-hand side to the
+    /// functional `u . G` of the circulations it produces.
+    pub fn functional(&self, u: &[f64]) -> Vec<f64> {
+        let n = self.n;
+        (0..n)
+            .map(|j| (0..n).map(|i| u[i] * self.inverse[i * n + j]).sum())
+            .collect()
+    }
+
     /// Solves for the bound circulations (written into `gamma`) and returns
     /// the new wake vortex's circulation. `rhs` is the normal velocity to
     /// cancel at each control point, `column` the new vortex's unit normal

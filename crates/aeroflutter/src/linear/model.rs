@@ -1,0 +1,748 @@
+//! The linearised discrete model: one time step of `simulate` (Hamming's
+//! predictor-corrector with the corrector converged, the vortex-lattice
+//! solve at each evaluation, the shedding rule and the loads), linearised
+//! about the steady state of [`super::reference`].
+//!
+//! Because the reference wake carries no circulation, perturbations of the
+//! wake's positions enter the velocities only at second order: to first
+//! order the perturbation wake is a shift register of shed circulations
+//! `gamma_k` (`k` steps old) sitting at the reference tracer positions
+//! `Z_k`. Their influence on a step enters only through six weighted sums
+//! of the velocities they induce on the plate (the functionals `phi`
+//! below), so the state of one step is small whatever the element count:
+//!
+//! * the integrator's back values `y[n..n-3]` and `f[n..n-2]` (28 numbers),
+//! * three sums of the bound circulations of the last step, which is all
+//!   the next step needs of them (Kelvin's theorem and the `dG/dtau` term of
+//!   the loads): `sum G_j`, `sum (Nel - j) G_j`, `sum c_j G_j`, with
+//!   `c_j = sum_{i >= j} (x_ea - x_i)`.
+//!
+//! One step is then `q' = A q + B phi`, shed circulation `c . q + d . phi`,
+//! with `phi = sum_k gamma_k phi_k`.
+
+use super::reference::{self, SteadyState};
+use crate::case::Case;
+use crate::structure::Structure;
+use crate::uvlm::{CirculationSolver, Plate, VortexKernel};
+
+/// Size of the small state `q` of one step.
+pub const STATE: usize = 31;
+/// Number of wake functionals `phi`.
+pub const FUNCTIONALS: usize = 6;
+
+/// Which preset-angle-dependent terms of the linearisation are kept (all
+/// by default). Switching one off shows its share of how the flutter speed
+/// depends on the preset angle.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Terms {
+    /// The `cos(theta)`, `sin(theta)` factors of equations (4)-(5) at the
+    /// equilibrium angle (off: taken at `theta = 0`).
+    pub structural_trig: bool,
+    /// The load perturbations proportional to the steady circulation
+    /// (`G0_j dq_j`, the steady vorticity in the perturbed tangential flow).
+    pub steady_circulation_loads: bool,
+    /// The plate's inclination relative to the wake path (off: the wake
+    /// leaves along the extended chord line, as at zero incidence).
+    pub wake_inclination: bool,
+    /// The `cos(theta)`, `sin(theta)` factors of the plate's kinematics in
+    /// the flow (normal wash of plunge and pitch, the tangential flow).
+    pub aero_trig: bool,
+    /// The static offsets: linearise about the equilibrium twist
+    /// `alpha0 + alpha_s` and plunge `h_s` (off: about `alpha0`, `h = 0`).
+    pub static_offsets: bool,
+}
+
+impl Terms {
+    /// Every term kept: the linearisation of the model.
+    pub const ALL: Terms = Terms {
+        structural_trig: true,
+        steady_circulation_loads: true,
+        wake_inclination: true,
+        aero_trig: true,
+        static_offsets: true,
+    };
+}
+
+impl Default for Terms {
+    fn default() -> Self {
+        Self::ALL
+    }
+}
+
+/// Settings of the linear model.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct LinearOptions {
+    /// Length of the explicit perturbation wake, chords behind the
+    /// trailing edge (`linear.wake_length`).
+    pub wake_length: f64,
+    /// Add the far wake beyond `wake_length` in closed form (a straight
+    /// wake convected with the freestream; `linear.far_wake`).
+    pub far_wake: bool,
+    /// Terms kept in the linearisation.
+    pub terms: Terms,
+}
+
+impl Default for LinearOptions {
+    fn default() -> Self {
+        Self {
+            wake_length: 20.0,
+            far_wake: true,
+            terms: Terms::ALL,
+        }
+    }
+}
+
+/// Why a linear model could not be built.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum LinearError {
+    /// The section has no static equilibrium at this speed.
+    #[error(
+        "no static equilibrium at V = {speed} and preset angle {preset_angle_deg} deg \
+         (static divergence, or no plunge stiffness under a load)"
+    )]
+    NoEquilibrium {
+        /// Reduced velocity.
+        speed: f64,
+        /// Preset angle, degrees.
+        preset_angle_deg: f64,
+    },
+}
+
+/// A target point of the far-wake sum: position and the direction of the
+/// velocity component wanted there, as `i (ex + i ey) / (2 pi)`.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct FarTarget {
+    pub z: num_complex::Complex64,
+    pub direction: num_complex::Complex64,
+    /// Its weight in each functional.
+    pub weights: [f64; FUNCTIONALS],
+}
+
+/// The linearised model at one speed.
+#[derive(Debug, Clone)]
+pub struct LinearModel {
+    /// Number of elements.
+    pub elements: usize,
+    /// Time step `dtau`.
+    pub time_step: f64,
+    /// Reduced velocity.
+    pub reduced_velocity: f64,
+    /// Pitch natural frequency in units of `U / l`.
+    pub pitch_frequency: f64,
+    /// The reference state.
+    pub steady: SteadyState,
+    /// Tracer positions `Z_k` of the explicit wake, newest first.
+    pub wake_x: Vec<f64>,
+    /// Ordinates of the tracers.
+    pub wake_y: Vec<f64>,
+    /// `phi_k`: the functionals of a unit vortex at `Z_k`.
+    pub(crate) phi: Vec<[f64; FUNCTIONALS]>,
+    /// Far-wake targets (empty without the far-wake correction).
+    pub(crate) far: Vec<FarTarget>,
+    /// Where the far wake starts (the last tracer) and its spacing.
+    pub(crate) far_start: num_complex::Complex64,
+    // Scalars of the linear evaluation.
+    coef: Coefficients,
+    /// Structural Jacobian rows of `h''` and `alpha''` with respect to
+    /// `(h, alpha, h_dot, alpha_dot, Cn, Cm)`.
+    jac: [[f64; 6]; 2],
+}
+
+/// The scalars that one linear evaluation needs (see [`LinearModel::evaluate`]).
+#[derive(Debug, Clone, Copy, Default)]
+struct Coefficients {
+    n: f64,
+    ct: f64,
+    st: f64,
+    // w = 1^T A^{-1}: sums over 1, the arms d, and the shed column b.
+    w: [f64; 3],
+    // v2 = (Nel - j)^T A^{-1}, v3 = c^T A^{-1}, vm = arm^T A^{-1}: [sum, .d, .b].
+    v2: [f64; 3],
+    v3: [f64; 3],
+    vm: [f64; 3],
+    // Steady-circulation sums: sum G0, G0 . S, sum arm G0, (arm G0) . S.
+    g0: [f64; 4],
+}
+
+/// Output of one linear evaluation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Evaluation {
+    /// Derivative of the state `(h, alpha, h_dot, alpha_dot)`.
+    pub derivative: [f64; 4],
+    /// The three circulation sums of this evaluation.
+    pub sums: [f64; 3],
+    /// Shed circulation.
+    pub shed: f64,
+    /// Load perturbations `(Cn, Cm)`.
+    pub loads: [f64; 2],
+}
+
+impl LinearModel {
+    /// The linear model of `case` (section, preset angle, discretisation;
+    /// its `reduced_velocity` is replaced by `speed`).
+    pub fn new(case: &Case, speed: f64, options: &LinearOptions) -> Result<Self, LinearError> {
+        let n = case.aero.elements;
+        let dt = case.aero.time_step;
+        let terms = options.terms;
+        let section = case.section;
+        let plate = Plate::new(n, section.elastic_axis);
+        let solver = CirculationSolver::new(n);
+        let factors = reference::steady_load_factors(&solver, &plate);
+        let (h, alpha) = reference::equilibrium(&section, speed, case.preset_angle, n, factors)
+            .ok_or(LinearError::NoEquilibrium {
+                speed,
+                preset_angle_deg: case.preset_angle.to_degrees(),
+            })?;
+        let steady_true = SteadyState::at(&solver, &plate, h, alpha, case.preset_angle);
+        // Without the static offsets the model is linearised about the
+        // preset angle itself (not an equilibrium; a what-if).
+        let steady = if terms.static_offsets {
+            steady_true
+        } else {
+            SteadyState::at(&solver, &plate, 0.0, 0.0, case.preset_angle)
+        };
+        let theta = steady.pose.theta;
+        let kernel: VortexKernel = case.aero.core;
+        let nf = n as f64;
+        let limit = options.wake_length.max(0.0) * nf;
+        let max = ((limit / dt).ceil() as usize + 8).max(1);
+        let (wake_x, wake_y) = if terms.wake_inclination {
+            reference::tracer_wake(
+                &steady,
+                &plate,
+                &kernel,
+                case.aero.shed_fraction,
+                dt,
+                limit,
+                max,
+            )
+        } else {
+            // Along the extended chord line, one step apart.
+            let (xe, ye) = plate.trailing_edge(&steady.pose);
+            let (tx, ty) = Plate::tangent(&steady.pose);
+            let mut xs = Vec::new();
+            let mut ys = Vec::new();
+            for k in 1..=max {
+                let s = (case.aero.shed_fraction + k as f64) * dt;
+                if s > limit {
+                    break;
+                }
+                xs.push(xe + s * tx);
+                ys.push(ye + s * ty);
+            }
+            (xs, ys)
+        };
+        let pose = steady.pose;
+        let (nx, ny) = crate::uvlm::Plate::normal(&pose);
+        let (tx, ty) = crate::uvlm::Plate::tangent(&pose);
+        let cps: Vec<(f64, f64)> = plate
+            .control_x
+            .iter()
+            .map(|&x| plate.position(&pose, x))
+            .collect();
+        let bvs: Vec<(f64, f64)> = plate
+            .vortex_x
+            .iter()
+            .map(|&x| plate.position(&pose, x))
+            .collect();
+        let (xe, ye) = plate.trailing_edge(&pose);
+        let (sx, sy) = if terms.wake_inclination {
+            (xe + case.aero.shed_fraction * dt, ye)
+        } else {
+            (
+                xe + case.aero.shed_fraction * dt * tx,
+                ye + case.aero.shed_fraction * dt * ty,
+            )
+        };
+        // The new vortex's unit normal wash at the control points and its
+        // unit tangential flow at the bound vortices.
+        let b: Vec<f64> = cps
+            .iter()
+            .map(|&(x, y)| {
+                let (u, v) = kernel.unit_velocity(x, y, sx, sy);
+                u * nx + v * ny
+            })
+            .collect();
+        let s_col: Vec<f64> = bvs
+            .iter()
+            .map(|&(x, y)| {
+                let (u, v) = kernel.unit_velocity(x, y, sx, sy);
+                u * tx + v * ty
+            })
+            .collect();
+        let arm: Vec<f64> = plate
+            .vortex_x
+            .iter()
+            .map(|x| plate.elastic_axis_x - x)
+            .collect();
+        let d: Vec<f64> = plate
+            .control_x
+            .iter()
+            .map(|x| x - plate.elastic_axis_x)
+            .collect();
+        let weights2: Vec<f64> = (0..n).map(|j| (n - j) as f64).collect();
+        let mut cum = vec![0.0; n];
+        let mut acc = 0.0;
+        for j in (0..n).rev() {
+            acc += arm[j];
+            cum[j] = acc;
+        }
+        let w = solver.functional(&vec![1.0; n]);
+        let v2 = solver.functional(&weights2);
+        let v3 = solver.functional(&cum);
+        let vm = solver.functional(&arm);
+        let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
+        let triple = |v: &[f64]| [v.iter().sum::<f64>(), dot(v, &d), dot(v, &b)];
+        let g0 = if terms.steady_circulation_loads {
+            steady.bound_circulation.clone()
+        } else {
+            vec![0.0; n]
+        };
+        let arm_g0: Vec<f64> = arm.iter().zip(&g0).map(|(a, g)| a * g).collect();
+        let (ct, st) = if terms.aero_trig {
+            (theta.cos(), theta.sin())
+        } else {
+            (1.0, 0.0)
+        };
+        let coef = Coefficients {
+            n: nf,
+            ct,
+            st,
+            w: triple(&w),
+            v2: triple(&v2),
+            v3: triple(&v3),
+            vm: triple(&vm),
+            g0: [
+                g0.iter().sum(),
+                dot(&g0, &s_col),
+                arm_g0.iter().sum(),
+                dot(&arm_g0, &s_col),
+            ],
+        };
+        // Each wake vortex's functionals.
+        let wn_weights = [&w, &v2, &v3, &vm];
+        let wt_weights = [&g0, &arm_g0];
+        let functionals_of = |zx: f64, zy: f64| -> [f64; FUNCTIONALS] {
+            let mut out = [0.0; FUNCTIONALS];
+            for (i, &(x, y)) in cps.iter().enumerate() {
+                let (u, v) = kernel.unit_velocity(x, y, zx, zy);
+                let wn = u * nx + v * ny;
+                for (m, wv) in wn_weights.iter().enumerate() {
+                    out[m] += wv[i] * wn;
+                }
+            }
+            for (j, &(x, y)) in bvs.iter().enumerate() {
+                let (u, v) = kernel.unit_velocity(x, y, zx, zy);
+                let wt = u * tx + v * ty;
+                for (m, wv) in wt_weights.iter().enumerate() {
+                    out[4 + m] += wv[j] * wt;
+                }
+            }
+            out
+        };
+        let phi: Vec<[f64; FUNCTIONALS]> = wake_x
+            .iter()
+            .zip(&wake_y)
+            .map(|(&x, &y)| functionals_of(x, y))
+            .collect();
+        let far_start = match (wake_x.last(), wake_y.last()) {
+            (Some(&x), Some(&y)) => num_complex::Complex64::new(x, y),
+            _ => num_complex::Complex64::new(sx, sy),
+        };
+        let far = if options.far_wake {
+            let c = |ex: f64, ey: f64| {
+                num_complex::Complex64::new(0.0, 1.0) * num_complex::Complex64::new(ex, ey)
+                    / (2.0 * std::f64::consts::PI)
+            };
+            let mut t = Vec::with_capacity(2 * n);
+            for (i, &(x, y)) in cps.iter().enumerate() {
+                let mut weights = [0.0; FUNCTIONALS];
+                for (m, wv) in wn_weights.iter().enumerate() {
+                    weights[m] = wv[i];
+                }
+                t.push(FarTarget {
+                    z: num_complex::Complex64::new(x, y),
+                    direction: c(nx, ny),
+                    weights,
+                });
+            }
+            for (j, &(x, y)) in bvs.iter().enumerate() {
+                let mut weights = [0.0; FUNCTIONALS];
+                for (m, wv) in wt_weights.iter().enumerate() {
+                    weights[4 + m] = wv[j];
+                }
+                t.push(FarTarget {
+                    z: num_complex::Complex64::new(x, y),
+                    direction: c(tx, ty),
+                    weights,
+                });
+            }
+            t
+        } else {
+            Vec::new()
+        };
+        let structure = Structure {
+            section,
+            reduced_velocity: speed,
+            preset_angle: case.preset_angle,
+            elements: n,
+        };
+        let jac = structural_jacobian(&structure, &steady, terms.structural_trig);
+        let w_alpha = 2.0 / (nf * speed);
+        Ok(Self {
+            elements: n,
+            time_step: dt,
+            reduced_velocity: speed,
+            pitch_frequency: w_alpha,
+            steady,
+            wake_x,
+            wake_y,
+            phi,
+            far,
+            far_start,
+            coef,
+            jac,
+        })
+    }
+
+    /// The number of explicit wake vortices.
+    pub fn wake_len(&self) -> usize {
+        self.phi.len()
+    }
+
+    /// The wake functionals of a unit vortex `k + 1` steps old.
+    pub fn functionals(&self, k: usize) -> [f64; FUNCTIONALS] {
+        self.phi[k]
+    }
+
+    /// One linear evaluation at the trial perturbation `x = (h, alpha,
+    /// h_dot, alpha_dot)`, with the circulation sums `g` of the last step
+    /// and the wake functionals `phi`.
+    ///
+    /// With `d_i` the arm of control point `i` from the elastic axis:
+    ///
+    /// ```text
+    /// normal wash to cancel   r_i  = -cos(theta) alpha + cos(theta) h_dot - d_i alpha_dot - wn_i
+    /// Kelvin                  sum G + G_w = g_1
+    /// tangential flow         dq_j = -sin(theta) alpha + sin(theta) h_dot + wt_j + G_w S_j
+    /// pressure jump           cos(theta) G_j + G0_j dq_j + d/dtau sum_{k <= j} G_k
+    /// ```
+    pub fn evaluate(&self, x: &[f64; 4], g: &[f64; 3], phi: &[f64; FUNCTIONALS]) -> Evaluation {
+        let c = &self.coef;
+        let [_, alpha, h_dot, alpha_dot] = *x;
+        let base = -c.ct * alpha + c.ct * h_dot;
+        // v . r for a functional v with [sum v, v . d, v . b].
+        let vr = |v: &[f64; 3], wake: f64| base * v[0] - alpha_dot * v[1] - wake;
+        let wr = vr(&c.w, phi[0]);
+        let shed = (g[0] - wr) / (1.0 - c.w[2]);
+        let sum_g = g[0] - shed;
+        let s2 = vr(&c.v2, phi[1]) - shed * c.v2[2];
+        let s3 = vr(&c.v3, phi[2]) - shed * c.v3[2];
+        let sm = vr(&c.vm, phi[3]) - shed * c.vm[2];
+        let dq = -c.st * alpha + c.st * h_dot;
+        let g0_dq = c.g0[0] * dq + phi[4] + shed * c.g0[1];
+        let arm_g0_dq = c.g0[2] * dq + phi[5] + shed * c.g0[3];
+        let dt = self.time_step;
+        let force = c.ct * sum_g + g0_dq + (s2 - g[1]) / dt;
+        let moment = c.ct * sm + arm_g0_dq + (s3 - g[2]) / dt;
+        let cn = force / (0.5 * c.n);
+        let cm = moment / (0.5 * c.n * c.n);
+        let acc = |row: &[f64; 6]| {
+            row[0] * x[0]
+                + row[1] * x[1]
+                + row[2] * x[2]
+                + row[3] * x[3]
+                + row[4] * cn
+                + row[5] * cm
+        };
+        Evaluation {
+            derivative: [h_dot, alpha_dot, acc(&self.jac[0]), acc(&self.jac[1])],
+            sums: [sum_g, s2, s3],
+            shed,
+            loads: [cn, cm],
+        }
+    }
+
+    /// The structural part of the derivative with zero load perturbation
+    /// (the first derivative of a release from the steady state).
+    pub fn free_derivative(&self, x: &[f64; 4]) -> [f64; 4] {
+        let acc = |row: &[f64; 6]| row[0] * x[0] + row[1] * x[1] + row[2] * x[2] + row[3] * x[3];
+        [x[2], x[3], acc(&self.jac[0]), acc(&self.jac[1])]
+    }
+
+    /// One step of the linearised scheme in start-up phase `phase` (0:
+    /// Euler / trapezoid, 1: AB2 / AM2, 2: AB3 / AM3, 3 and more: Hamming),
+    /// from the small state `q` with the wake functionals `phi`. Returns the
+    /// new state and the evaluation at the accepted state (its shed
+    /// circulation and loads).
+    pub fn step(
+        &self,
+        phase: usize,
+        q: &[f64; STATE],
+        phi: &[f64; FUNCTIONALS],
+    ) -> ([f64; STATE], Evaluation) {
+        let dt = self.time_step;
+        let part = |k: usize| -> [f64; 4] { [q[4 * k], q[4 * k + 1], q[4 * k + 2], q[4 * k + 3]] };
+        let (y0, y1, y2, y3) = (part(0), part(1), part(2), part(3));
+        let (f0, f1, f2) = (part(4), part(5), part(6));
+        let g = [q[28], q[29], q[30]];
+        let comb = |terms: &[(f64, &[f64; 4])]| {
+            let mut out = [0.0; 4];
+            for (c, v) in terms {
+                for k in 0..4 {
+                    out[k] += c * v[k];
+                }
+            }
+            out
+        };
+        let (fixed, weight) = match phase {
+            0 | 1 => (comb(&[(1.0, &y0), (0.5 * dt, &f0)]), 0.5 * dt),
+            2 => {
+                let h = dt / 12.0;
+                (comb(&[(1.0, &y0), (8.0 * h, &f0), (-h, &f1)]), 5.0 * h)
+            }
+            _ => (
+                comb(&[
+                    (9.0 / 8.0, &y0),
+                    (-1.0 / 8.0, &y2),
+                    (6.0 * dt / 8.0, &f0),
+                    (-3.0 * dt / 8.0, &f1),
+                ]),
+                3.0 * dt / 8.0,
+            ),
+        };
+        // The converged corrector: c = fixed + weight F(c), F affine in c.
+        let f_zero = self.evaluate(&[0.0; 4], &g, phi).derivative;
+        let mut jx = [[0.0; 4]; 4];
+        for (k, col) in (0..4).map(|k| {
+            let mut e = [0.0; 4];
+            e[k] = 1.0;
+            (
+                k,
+                self.evaluate(&e, &[0.0; 3], &[0.0; FUNCTIONALS]).derivative,
+            )
+        }) {
+            for i in 0..4 {
+                jx[i][k] = col[i];
+            }
+        }
+        let mut m = [[0.0; 4]; 4];
+        let mut rhs = [0.0; 4];
+        for i in 0..4 {
+            for k in 0..4 {
+                m[i][k] = if i == k { 1.0 } else { 0.0 } - weight * jx[i][k];
+            }
+            rhs[i] = fixed[i] + weight * f_zero[i];
+        }
+        let c = solve4(m, rhs);
+        let accepted = if phase >= 3 {
+            let q4 = 4.0 * dt / 3.0;
+            let p = comb(&[(1.0, &y3), (2.0 * q4, &f0), (-q4, &f1), (2.0 * q4, &f2)]);
+            comb(&[(112.0 / 121.0, &c), (9.0 / 121.0, &p)])
+        } else {
+            c
+        };
+        let e = self.evaluate(&accepted, &g, phi);
+        let mut out = [0.0; STATE];
+        for (k, v) in [accepted, y0, y1, y2, e.derivative, f0, f1]
+            .iter()
+            .enumerate()
+        {
+            out[4 * k..4 * k + 4].copy_from_slice(v);
+        }
+        out[28..31].copy_from_slice(&e.sums);
+        (out, e)
+    }
+
+    /// The Hamming step as matrices: `q' = A q + B phi` and shed
+    /// circulation `c . q + d . phi` (`A` row-major `STATE x STATE`, `B`
+    /// row-major `STATE x FUNCTIONALS`).
+    pub fn step_matrices(&self) -> StepMatrices {
+        let mut a = vec![0.0; STATE * STATE];
+        let mut b = vec![0.0; STATE * FUNCTIONALS];
+        let mut c = [0.0; STATE];
+        let mut d = [0.0; FUNCTIONALS];
+        for j in 0..STATE {
+            let mut q = [0.0; STATE];
+            q[j] = 1.0;
+            let (out, e) = self.step(3, &q, &[0.0; FUNCTIONALS]);
+            for i in 0..STATE {
+                a[i * STATE + j] = out[i];
+            }
+            c[j] = e.shed;
+        }
+        for j in 0..FUNCTIONALS {
+            let mut phi = [0.0; FUNCTIONALS];
+            phi[j] = 1.0;
+            let (out, e) = self.step(3, &[0.0; STATE], &phi);
+            for i in 0..STATE {
+                b[i * FUNCTIONALS + j] = out[i];
+            }
+            d[j] = e.shed;
+        }
+        StepMatrices { a, b, c, d }
+    }
+}
+
+/// One Hamming step of the linear model as matrices (see
+/// [`LinearModel::step_matrices`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct StepMatrices {
+    /// `STATE x STATE`, row-major.
+    pub a: Vec<f64>,
+    /// `STATE x FUNCTIONALS`, row-major.
+    pub b: Vec<f64>,
+    /// Shed circulation from the state.
+    pub c: [f64; STATE],
+    /// Shed circulation from the wake functionals.
+    pub d: [f64; FUNCTIONALS],
+}
+
+/// Solves a 4x4 system by Gaussian elimination with partial pivoting.
+fn solve4(mut m: [[f64; 4]; 4], mut r: [f64; 4]) -> [f64; 4] {
+    for col in 0..4 {
+        let p = (col..4)
+            .max_by(|&a, &b| m[a][col].abs().total_cmp(&m[b][col].abs()))
+            .unwrap_or(col);
+        m.swap(col, p);
+        r.swap(col, p);
+        for row in col + 1..4 {
+            let f = m[row][col] / m[col][col];
+            for k in col..4 {
+                m[row][k] -= f * m[col][k];
+            }
+            r[row] -= f * r[col];
+        }
+    }
+    let mut x = [0.0; 4];
+    for i in (0..4).rev() {
+        let s: f64 = (i + 1..4).map(|k| m[i][k] * x[k]).sum();
+        x[i] = (r[i] - s) / m[i][i];
+    }
+    x
+}
+
+/// Rows of `h''` and `alpha''` of equations (4)-(5) differentiated with
+/// respect to `(h, alpha, h_dot, alpha_dot, Cn, Cm)` at the steady state
+/// (zero rates). With `trig = false` the factors `cos(theta)`, `sin(theta)`
+/// are taken at `theta = 0`.
+fn structural_jacobian(s: &Structure, steady: &SteadyState, trig: bool) -> [[f64; 6]; 2] {
+    let sec = s.section;
+    let (mu, wbar, ra, xa) = (
+        sec.mass_ratio,
+        sec.frequency_ratio,
+        sec.radius_of_gyration,
+        sec.cg_offset,
+    );
+    let a = 2.0 / s.elements as f64;
+    let v2 = s.reduced_velocity * s.reduced_velocity;
+    let pimu = std::f64::consts::PI * mu;
+    let (h, alpha, cn, cm) = (steady.pose.h, steady.alpha, steady.cn, steady.cm);
+    let (sin, cos) = if trig {
+        steady.pose.theta.sin_cos()
+    } else {
+        (0.0, 1.0)
+    };
+    let ra2 = ra * ra;
+    let w2 = wbar * wbar;
+    let d = ra2 - xa * xa * cos * cos;
+    let d_theta = 2.0 * xa * xa * cos * sin;
+    let num_h = -a * a * ra2 * w2 * h / v2 - a * xa * ra2 * cos * alpha / v2
+        + a * ra2 * cn * cos / pimu
+        + 2.0 * a * xa * cm * cos / pimu;
+    let num_a = -a * a * a * xa * w2 * cos * h / v2 - a * a * ra2 * alpha / v2
+        + a * a * xa * cn * cos * cos / pimu
+        + 2.0 * a * a * cm / pimu;
+    let nh = [
+        -a * a * ra2 * w2 / v2,
+        -a * xa * ra2 * (cos - sin * alpha) / v2
+            - a * ra2 * cn * sin / pimu
+            - 2.0 * a * xa * cm * sin / pimu,
+        0.0,
+        0.0,
+        a * ra2 * cos / pimu,
+        2.0 * a * xa * cos / pimu,
+    ];
+    let na = [
+        -a * a * a * xa * w2 * cos / v2,
+        a * a * a * xa * w2 * sin * h / v2
+            - a * a * ra2 / v2
+            - 2.0 * a * a * xa * cn * cos * sin / pimu,
+        0.0,
+        0.0,
+        a * a * xa * cos * cos / pimu,
+        2.0 * a * a / pimu,
+    ];
+    let mut rows = [[0.0; 6]; 2];
+    for k in 0..6 {
+        let dd = if k == 1 { d_theta } else { 0.0 };
+        rows[0][k] = (nh[k] * d - num_h * dd) / (d * d);
+        rows[1][k] = (na[k] * d - num_a * dd) / (d * d);
+    }
+    rows
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::State;
+
+    /// The analytic Jacobian of equations (4)-(5) against central
+    /// differences of the nonlinear accelerations.
+    #[test]
+    fn structural_jacobian_matches_finite_differences() {
+        let mut case = Case::table1();
+        case.preset_angle = 10f64.to_radians();
+        let m = LinearModel::new(&case, 2.3, &LinearOptions::default()).unwrap();
+        let st = Structure {
+            section: case.section,
+            reduced_velocity: 2.3,
+            preset_angle: case.preset_angle,
+            elements: case.aero.elements,
+        };
+        let base = [
+            m.steady.pose.h,
+            m.steady.alpha,
+            0.0,
+            0.0,
+            m.steady.cn,
+            m.steady.cm,
+        ];
+        let acc = |v: &[f64; 6]| {
+            st.accelerations(
+                &State {
+                    h: v[0],
+                    alpha: v[1],
+                    h_dot: v[2],
+                    alpha_dot: v[3],
+                },
+                v[4],
+                v[5],
+            )
+        };
+        let (h0, a0) = acc(&base);
+        assert!(h0.abs() < 1e-14 && a0.abs() < 1e-14);
+        for k in 0..6 {
+            let e = 1e-6;
+            let (mut p, mut q) = (base, base);
+            p[k] += e;
+            q[k] -= e;
+            let (hp, ap) = acc(&p);
+            let (hq, aq) = acc(&q);
+            let (dh, da) = ((hp - hq) / (2.0 * e), (ap - aq) / (2.0 * e));
+            assert!(
+                (dh - m.jac[0][k]).abs() < 1e-8 * (1.0 + dh.abs()),
+                "{k}: {dh} {}",
+                m.jac[0][k]
+            );
+            assert!(
+                (da - m.jac[1][k]).abs() < 1e-8 * (1.0 + da.abs()),
+                "{k}: {da} {}",
+                m.jac[1][k]
+            );
+        }
+    }
+}

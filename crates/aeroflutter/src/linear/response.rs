@@ -1,0 +1,126 @@
+//! Time responses of the linear model, and a nonlinear simulation started
+//! in the same steady state (to compare the two).
+
+use super::model::{FUNCTIONALS, LinearModel, STATE};
+use crate::case::Case;
+use crate::error::InvalidParameters;
+use crate::hamming::HammingState;
+use crate::history::StepRecord;
+use crate::simulation::{Checkpoint, Simulation};
+use crate::uvlm::{AeroState, Plate, Wake};
+
+/// One step of a linear response: perturbations from the steady state.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LinearRecord {
+    /// Plunge perturbation, element lengths.
+    pub h: f64,
+    /// Pitch perturbation, radians.
+    pub alpha: f64,
+    /// Normal-force perturbation.
+    pub cn: f64,
+    /// Moment perturbation.
+    pub cm: f64,
+    /// Circulation shed at this step.
+    pub shed: f64,
+}
+
+/// The response of the linear model released from the steady state with
+/// the perturbation `x0 = (h, alpha, h_dot, alpha_dot)`, over `steps`
+/// steps, marched with the same start-up steps as the nonlinear integrator.
+/// Vortices older than the model's explicit wake are dropped.
+pub fn linear_response(model: &LinearModel, x0: [f64; 4], steps: usize) -> Vec<LinearRecord> {
+    let f0 = model.free_derivative(&x0);
+    let mut q = [0.0; STATE];
+    for k in 0..4 {
+        q[4 * k..4 * k + 4].copy_from_slice(&x0);
+    }
+    for k in 4..7 {
+        q[4 * k..4 * k + 4].copy_from_slice(&f0);
+    }
+    let m = model.wake_len();
+    let mut shed: Vec<f64> = Vec::with_capacity(steps);
+    let mut out = Vec::with_capacity(steps);
+    for n in 0..steps {
+        // Wake functionals: vortex shed i steps before this one is i + 1 old.
+        let mut phi = [0.0; FUNCTIONALS];
+        for (age, g) in shed.iter().rev().enumerate().take(m) {
+            let p = model.functionals(age);
+            for k in 0..FUNCTIONALS {
+                phi[k] += g * p[k];
+            }
+        }
+        let (next, e) = model.step(n, &q, &phi);
+        q = next;
+        shed.push(e.shed);
+        out.push(LinearRecord {
+            h: q[0],
+            alpha: q[1],
+            cn: e.loads[0],
+            cm: e.loads[1],
+            shed: e.shed,
+        });
+    }
+    out
+}
+
+/// A nonlinear [`Simulation`] of `case` that starts in the discrete steady
+/// state of `model` (the plate at rest at its equilibrium, the steady
+/// bound circulation, the starting vortex taken to infinity), released
+/// with the perturbation `x0 = (h, alpha, h_dot, alpha_dot)` from it. Its
+/// unperturbed run (`x0 = 0`) stays at rest, so its response to a small
+/// `x0` is what the linear model predicts, up to second order.
+pub fn steady_start(
+    case: &Case,
+    model: &LinearModel,
+    x0: [f64; 4],
+) -> Result<Simulation, InvalidParameters> {
+    let mut c = case.clone();
+    c.reduced_velocity = model.reduced_velocity;
+    c.about_equilibrium = false;
+    c.hold_steps = 0;
+    c.motion = crate::Motion::Free;
+    let st = &model.steady;
+    let plate = Plate::new(c.aero.elements, c.section.elastic_axis);
+    let y0 = [st.pose.h + x0[0], st.alpha + x0[1], x0[2], x0[3]];
+    let fl = model.free_derivative(&x0);
+    let f0 = vec![y0[2], y0[3], fl[2], fl[3]];
+    let integrator = HammingState {
+        dt: c.aero.time_step,
+        tolerance: c.corrector.tolerance,
+        max_iterations: c.corrector.max_iterations,
+        t: 0.0,
+        steps: 0,
+        y: vec![y0.to_vec(); 4],
+        f: vec![f0; 3],
+        last_pc: None,
+    };
+    let total: f64 = st.bound_circulation.iter().sum();
+    let checkpoint = Checkpoint {
+        current: StepRecord {
+            step: 0,
+            time: 0.0,
+            h: y0[0],
+            alpha: y0[1],
+            h_dot: y0[2],
+            alpha_dot: y0[3],
+            cn: st.cn,
+            cm: st.cm,
+            cl: st.cn * st.pose.theta.cos(),
+            converged: true,
+            ..StepRecord::default()
+        },
+        unconverged_steps: 0,
+        release_step: 0,
+        reduced_velocity: model.reduced_velocity,
+        aero: AeroState {
+            wake: Wake::default(),
+            bound_circulation: st.bound_circulation.clone(),
+            trailing_edge: plate.trailing_edge(&st.pose),
+            pose: st.pose,
+            removed_circulation: -total,
+        },
+        holding: None,
+        integrator: Some(integrator),
+    };
+    Simulation::resume(c, &checkpoint)
+}

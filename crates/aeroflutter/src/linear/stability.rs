@@ -1,0 +1,439 @@
+//! Stability of the linearised model along the speed: the structural
+//! branches tracked across `V`, the flutter speed where the least-damped
+//! branch crosses `|lambda| = 1`, and its error bar from a refinement in
+//! the element count.
+
+use super::eigen::Characteristic;
+use super::model::{LinearError, LinearModel, LinearOptions};
+use crate::analysis::flutter::richardson;
+use crate::case::Case;
+use num_complex::Complex64;
+
+/// One eigenvalue of a structural branch at one speed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct EigenPoint {
+    /// Reduced velocity `V`.
+    pub reduced_velocity: f64,
+    /// Branch index: 0 starts as the lower-frequency (plunge) mode.
+    pub branch: usize,
+    /// Damping ratio `zeta = -Re s / |s|` (< 0: growing).
+    pub damping: f64,
+    /// Frequency `Im s / w_alpha`.
+    pub frequency: f64,
+    /// Continuous-time eigenvalue `s / w_alpha = ln(lambda) / (w_alpha dtau)`.
+    pub eigenvalue: (f64, f64),
+    /// Eigenvalue `lambda` of the discrete map (growth per time step).
+    pub discrete_eigenvalue: (f64, f64),
+}
+
+impl EigenPoint {
+    fn new(speed: f64, branch: usize, sigma: Complex64, lambda: Complex64) -> Self {
+        Self {
+            reduced_velocity: speed,
+            branch,
+            damping: -sigma.re / sigma.norm(),
+            frequency: sigma.im,
+            eigenvalue: (sigma.re, sigma.im),
+            discrete_eigenvalue: (lambda.re, lambda.im),
+        }
+    }
+
+    fn sigma(&self) -> Complex64 {
+        Complex64::new(self.eigenvalue.0, self.eigenvalue.1)
+    }
+}
+
+/// The mode shape at flutter.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct ModeShape {
+    /// `|h / b| / |alpha|`: plunge amplitude in semichords per radian of pitch.
+    pub plunge_over_pitch: f64,
+    /// Phase of the plunge (positive up) relative to the pitch, radians.
+    pub phase: f64,
+    /// The same phase in degrees.
+    pub phase_deg: f64,
+}
+
+/// The flutter point of the linear model.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct EigenFlutter {
+    /// Flutter speed `V_F` (`|lambda| = 1`, to 1e-10 in `V`).
+    pub flutter_speed: f64,
+    /// Frequency at flutter over `w_alpha`.
+    pub flutter_frequency: f64,
+    /// The branch that crosses.
+    pub branch: usize,
+    /// Mode shape at flutter.
+    pub mode: ModeShape,
+    /// Static pitch `alpha_s` at the flutter speed, radians.
+    pub static_pitch: f64,
+}
+
+/// Why a stability analysis failed.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum StabilityError {
+    /// The linear model could not be built.
+    #[error(transparent)]
+    Model(#[from] LinearError),
+    /// A branch was lost.
+    #[error("the eigenvalue of branch {branch} was lost at V = {speed} (no root near the guess)")]
+    Lost {
+        /// Branch index.
+        branch: usize,
+        /// Reduced velocity.
+        speed: f64,
+    },
+    /// No crossing of the unit circle in the range searched.
+    #[error("no flutter between V = {lo} and V = {hi}: every structural branch stays damped")]
+    NoFlutter {
+        /// Lowest speed.
+        lo: f64,
+        /// Highest speed.
+        hi: f64,
+    },
+}
+
+/// First guesses of the two structural branches: the coupled natural
+/// frequencies of the section in vacuo (`det(K - w^2 M) = 0` with
+/// `M = [[1, x_a], [x_a, r_a^2]]`, `K = diag(wbar^2, r_a^2)`, in `w_alpha`),
+/// lightly damped.
+fn vacuum_guesses(case: &Case) -> [Complex64; 2] {
+    let s = &case.section;
+    let (x, r2, w2) = (
+        s.cg_offset,
+        s.radius_of_gyration.powi(2),
+        s.frequency_ratio.powi(2),
+    );
+    let (qa, qb, qc) = (r2 - x * x, -(w2 * r2 + r2), w2 * r2);
+    let d = (qb * qb - 4.0 * qa * qc).max(0.0).sqrt();
+    let lo = ((-qb - d) / (2.0 * qa)).max(1e-6).sqrt();
+    let hi = ((-qb + d) / (2.0 * qa)).max(1e-6).sqrt();
+    [lo, hi].map(|w| Complex64::new(-0.02 * w, w))
+}
+
+/// The roots of both structural branches at `v`, from guesses.
+fn roots_at(
+    case: &Case,
+    v: f64,
+    options: &LinearOptions,
+    guesses: [Complex64; 2],
+) -> Result<[EigenPoint; 2], StabilityError> {
+    let mut c = case.clone();
+    c.reduced_velocity = v;
+    let model = LinearModel::new(&c, v, options)?;
+    let ch = Characteristic::new(&model);
+    let mut out = [EigenPoint::new(v, 0, guesses[0], ch.lambda(guesses[0])); 2];
+    let mut found: Vec<Complex64> = Vec::new();
+    for (b, g) in guesses.iter().enumerate() {
+        // The second branch's root is sought with the first one deflated.
+        let s = ch
+            .root_excluding(*g, &found)
+            .filter(|s| (s - g).norm() < 0.5 * g.norm().max(0.05))
+            .ok_or(StabilityError::Lost {
+                branch: b,
+                speed: v,
+            })?;
+        found.push(s);
+        out[b] = EigenPoint::new(v, b, s, ch.lambda(s));
+    }
+    Ok(out)
+}
+
+/// Both structural branches at every speed of `speeds` (increasing), each
+/// continued from its roots at the previous speeds (linear extrapolation),
+/// the first from the coupled natural frequencies in vacuo. A step whose roots jump is
+/// retried in halves.
+pub fn track_branches(
+    case: &Case,
+    speeds: &[f64],
+    options: &LinearOptions,
+) -> Result<Vec<[EigenPoint; 2]>, StabilityError> {
+    let mut out: Vec<[EigenPoint; 2]> = Vec::with_capacity(speeds.len());
+    for &v in speeds {
+        let point = continue_to(case, &out, v, options, 0)?;
+        out.push(point);
+    }
+    Ok(out)
+}
+
+fn extrapolate(history: &[[EigenPoint; 2]], v: f64) -> Option<[Complex64; 2]> {
+    match history {
+        [] => None,
+        [p] => Some([p[0].sigma(), p[1].sigma()]),
+        [.., p, q] => {
+            let t = (v - q[0].reduced_velocity) / (q[0].reduced_velocity - p[0].reduced_velocity);
+            Some([0, 1].map(|b| q[b].sigma() + (q[b].sigma() - p[b].sigma()) * t))
+        }
+    }
+}
+
+fn continue_to(
+    case: &Case,
+    history: &[[EigenPoint; 2]],
+    v: f64,
+    options: &LinearOptions,
+    depth: usize,
+) -> Result<[EigenPoint; 2], StabilityError> {
+    let guesses = extrapolate(history, v).unwrap_or_else(|| vacuum_guesses(case));
+    let attempt = roots_at(case, v, options, guesses);
+    let ok = match &attempt {
+        Ok(p) => (p[0].sigma() - p[1].sigma()).norm() > 1e-6,
+        Err(_) => false,
+    };
+    if ok || depth >= 6 || history.is_empty() {
+        return attempt;
+    }
+    // Halve the step: continue to the midpoint first.
+    let last = history[history.len() - 1][0].reduced_velocity;
+    let mid = 0.5 * (last + v);
+    let p = continue_to(case, history, mid, options, depth + 1)?;
+    let mut h = history.to_vec();
+    h.push(p);
+    continue_to(case, &h, v, options, depth + 1)
+}
+
+/// The flutter point between two tracked speeds `lo` and `hi` where
+/// branch `b` changes from damped to growing: regula falsi (Illinois) on
+/// `Re s(V)`, each root continued from the nearer end, to `1e-10` in `V`.
+fn refine(
+    case: &Case,
+    options: &LinearOptions,
+    b: usize,
+    lo: EigenPoint,
+    hi: EigenPoint,
+) -> Result<EigenFlutter, StabilityError> {
+    let (mut a, mut fa, mut sa) = (lo.reduced_velocity, lo.eigenvalue.0, lo.sigma());
+    let (mut c, mut fc, mut sc) = (hi.reduced_velocity, hi.eigenvalue.0, hi.sigma());
+    let mut side = 0;
+    let mut best = (a, sa);
+    for _ in 0..100 {
+        let v = (a * fc - c * fa) / (fc - fa);
+        let t = (v - a) / (c - a);
+        let guess = sa + (sc - sa) * t;
+        let mut cc = case.clone();
+        cc.reduced_velocity = v;
+        let model = LinearModel::new(&cc, v, options)?;
+        let ch = Characteristic::new(&model);
+        let s = ch.root(guess).ok_or(StabilityError::Lost {
+            branch: b,
+            speed: v,
+        })?;
+        best = (v, s);
+        if (c - a).abs() < 1e-10 || s.re == 0.0 {
+            break;
+        }
+        if s.re.signum() == fa.signum() {
+            a = v;
+            fa = s.re;
+            sa = s;
+            if side == -1 {
+                fc *= 0.5;
+            }
+            side = -1;
+        } else {
+            c = v;
+            fc = s.re;
+            sc = s;
+            if side == 1 {
+                fa *= 0.5;
+            }
+            side = 1;
+        }
+        if (c - a).abs() < 1e-10 {
+            break;
+        }
+    }
+    let (v, s) = best;
+    flutter_point(case, options, b, v, s)
+}
+
+fn flutter_point(
+    case: &Case,
+    options: &LinearOptions,
+    b: usize,
+    v: f64,
+    s: Complex64,
+) -> Result<EigenFlutter, StabilityError> {
+    let mut cc = case.clone();
+    cc.reduced_velocity = v;
+    let model = LinearModel::new(&cc, v, options)?;
+    let ch = Characteristic::new(&model);
+    let (h, alpha) = ch.mode(s);
+    let r = h / alpha / (0.5 * case.aero.elements as f64);
+    Ok(EigenFlutter {
+        flutter_speed: v,
+        flutter_frequency: s.im,
+        branch: b,
+        mode: ModeShape {
+            plunge_over_pitch: r.norm(),
+            phase: r.arg(),
+            phase_deg: r.arg().to_degrees(),
+        },
+        static_pitch: model.steady.alpha,
+    })
+}
+
+/// The first flutter crossing along tracked branches `points` (one entry
+/// per speed), refined; `None` if no branch crosses.
+pub fn flutter_in(
+    case: &Case,
+    options: &LinearOptions,
+    points: &[[EigenPoint; 2]],
+) -> Result<Option<EigenFlutter>, StabilityError> {
+    for w in points.windows(2) {
+        for b in 0..2 {
+            if w[0][b].damping >= 0.0 && w[1][b].damping < 0.0 {
+                return refine(case, options, b, w[0][b], w[1][b]).map(Some);
+            }
+        }
+    }
+    Ok(None)
+}
+
+/// The eigen flutter speed of `case` at its preset angle: both branches
+/// are tracked upward from `start` (default half the Theodorsen flutter
+/// speed) in steps of a twentieth of it, until one crosses, up to `max`
+/// times the start.
+pub fn eigen_flutter(case: &Case, options: &LinearOptions) -> Result<EigenFlutter, StabilityError> {
+    let reference = crate::theory::flutter::vg_flutter(&case.section)
+        .map(|f| f.reduced_velocity)
+        .unwrap_or(2.0);
+    let start = 0.5 * reference;
+    let step = 0.05 * reference;
+    let mut points: Vec<[EigenPoint; 2]> = Vec::new();
+    let mut v = start;
+    while v <= 8.0 * reference {
+        let p = continue_to(case, &points, v, options, 0)?;
+        points.push(p);
+        if let Some(f) = flutter_in(case, options, &points[points.len().saturating_sub(2)..])? {
+            return Ok(f);
+        }
+        v += step;
+    }
+    Err(StabilityError::NoFlutter {
+        lo: start,
+        hi: v - step,
+    })
+}
+
+/// The flutter point of `case` with a different element count, from a
+/// nearby flutter point `near` (a secant on `Re s(V)`, roots continued).
+pub fn flutter_from(
+    case: &Case,
+    options: &LinearOptions,
+    near: &EigenFlutter,
+) -> Result<EigenFlutter, StabilityError> {
+    let b = near.branch;
+    let eval = |v: f64, guess: Complex64| -> Result<Complex64, StabilityError> {
+        let mut cc = case.clone();
+        cc.reduced_velocity = v;
+        let model = LinearModel::new(&cc, v, options)?;
+        let ch = Characteristic::new(&model);
+        ch.root(guess).ok_or(StabilityError::Lost {
+            branch: b,
+            speed: v,
+        })
+    };
+    let g = Complex64::new(0.0, near.flutter_frequency);
+    let mut v0 = near.flutter_speed;
+    let mut s0 = eval(v0, g)?;
+    let mut v1 = v0 * (1.0 + 0.01 * if s0.re < 0.0 { -1.0 } else { 1.0 });
+    let mut s1 = eval(v1, s0)?;
+    for _ in 0..60 {
+        if s1.re == s0.re {
+            break;
+        }
+        let v2 = v1 - s1.re * (v1 - v0) / (s1.re - s0.re);
+        let guess = s1 + (s1 - s0) * ((v2 - v1) / (v1 - v0));
+        let s2 = eval(v2, guess)?;
+        v0 = v1;
+        s0 = s1;
+        v1 = v2;
+        s1 = s2;
+        if (v1 - v0).abs() < 1e-10 {
+            break;
+        }
+    }
+    flutter_point(case, options, b, v1, s1)
+}
+
+/// An eigen flutter speed with its discretisation error estimate.
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct ErrorBar {
+    /// The flutter point at the case's element count.
+    pub flutter: EigenFlutter,
+    /// `(elements, flutter speed)` at each refinement level.
+    pub levels: Vec<(usize, f64)>,
+    /// Richardson-extrapolated flutter speed.
+    pub extrapolated_flutter_speed: f64,
+    /// Estimated relative error of `flutter.flutter_speed`:
+    /// `|V_F(Nel) - V_extrapolated| / V_extrapolated`.
+    pub estimated_error: f64,
+    /// Observed order of convergence in the element count (1 assumed with
+    /// two levels).
+    pub observed_order: f64,
+    /// Whether `estimated_error <= tolerance`.
+    pub converged: bool,
+    /// Elements needed for `estimated_error <= tolerance` at the observed
+    /// order (the case's count when converged).
+    pub elements_needed: usize,
+}
+
+/// The eigen flutter speed at `Nel`, `2 Nel` (and `4 Nel` with
+/// `levels = 3`), Richardson-extrapolated with the observed order.
+/// `tolerance` is the relative error above which the result is flagged
+/// unconverged. The time step scales with the element length (the same
+/// `aero.time_step` in element units), as in the paper's scheme.
+pub fn error_bar(
+    case: &Case,
+    options: &LinearOptions,
+    levels: usize,
+    tolerance: f64,
+) -> Result<ErrorBar, StabilityError> {
+    let base = eigen_flutter(case, options)?;
+    error_bar_from(case, options, levels, tolerance, base)
+}
+
+/// [`error_bar`] from the flutter point `base` already found at the case's
+/// element count.
+pub fn error_bar_from(
+    case: &Case,
+    options: &LinearOptions,
+    levels: usize,
+    tolerance: f64,
+    base: EigenFlutter,
+) -> Result<ErrorBar, StabilityError> {
+    let n = case.aero.elements;
+    let mut values = vec![(n, base.flutter_speed)];
+    let mut near = base;
+    for level in 1..levels.max(2) {
+        let mut c = case.clone();
+        c.aero.elements = n << level;
+        let f = flutter_from(&c, options, &near)?;
+        values.push((c.aero.elements, f.flutter_speed));
+        near = f;
+    }
+    let speeds: Vec<f64> = values.iter().map(|v| v.1).collect();
+    let (extrapolated, _, order) = richardson(&speeds).unwrap_or((base.flutter_speed, 0.0, 1.0));
+    let estimated_error = ((base.flutter_speed - extrapolated) / extrapolated).abs();
+    let converged = estimated_error <= tolerance;
+    let elements_needed = if converged {
+        n
+    } else {
+        (n as f64 * (estimated_error / tolerance).powf(1.0 / order)).ceil() as usize
+    };
+    Ok(ErrorBar {
+        flutter: base,
+        levels: values,
+        extrapolated_flutter_speed: extrapolated,
+        estimated_error,
+        observed_order: order,
+        converged,
+        elements_needed,
+    })
+}

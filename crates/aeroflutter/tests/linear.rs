@@ -1,0 +1,240 @@
+//! The linearised UVLM against independent results: the nonlinear model it
+//! linearises (second-order agreement for small perturbations), the full
+//! state-space eigenvalues of a short wake, Theodorsen's flutter speed in
+//! the limit of fine discretisation, and mirror symmetry in the preset angle.
+
+use aeroflutter::Case;
+use aeroflutter::linear::eigen::Characteristic;
+use aeroflutter::linear::model::{FUNCTIONALS, STATE};
+use aeroflutter::linear::response::{linear_response, steady_start};
+use aeroflutter::linear::{LinearModel, LinearOptions, eigen_flutter, error_bar};
+use num_complex::Complex64;
+
+/// Largest difference over the run between the nonlinear response to a
+/// pitch perturbation `eps` (less the unperturbed run, which stays at the
+/// steady state) and the linear model's, over the largest linear response.
+fn linearisation_error(case: &Case, speed: f64, eps: f64, steps: usize) -> (f64, f64) {
+    let options = LinearOptions {
+        wake_length: steps as f64 / case.aero.elements as f64 + 2.0,
+        far_wake: false,
+        ..LinearOptions::default()
+    };
+    let model = LinearModel::new(case, speed, &options).unwrap();
+    assert!(
+        model.wake_len() >= steps,
+        "the explicit wake must hold every shed vortex"
+    );
+    let x0 = [0.0, eps, 0.0, 0.0];
+    let lin = linear_response(&model, x0, steps);
+    let mut rest = steady_start(case, &model, [0.0; 4]).unwrap();
+    let mut sim = steady_start(case, &model, x0).unwrap();
+    let (mut worst, mut size) = (0.0f64, 0.0f64);
+    for l in &lin {
+        let r0 = rest.step().unwrap();
+        let r = sim.step().unwrap();
+        // The unperturbed run stays at the steady state.
+        assert!(
+            (r0.alpha - model.steady.alpha).abs() < 1e-13,
+            "{}",
+            r0.alpha
+        );
+        let d = [r.h - r0.h, r.alpha - r0.alpha, r.cn - r0.cn, r.cm - r0.cm];
+        let e = [
+            (d[0] - l.h) / case.semichord(),
+            d[1] - l.alpha,
+            (d[2] - l.cn) / 20.0,
+            (d[3] - l.cm) / 5.0,
+        ];
+        worst = e.iter().fold(worst, |w, v| w.max(v.abs()));
+        size = size.max(l.alpha.abs()).max(l.h.abs() / case.semichord());
+    }
+    (worst, size)
+}
+
+/// The issue's consistency test: a 1e-4 rad perturbation, preset angles 0
+/// and 8 deg, a few hundred steps. The difference from the nonlinear model
+/// must be second order in the perturbation: quartered when it is halved
+/// (at zero preset angle, by symmetry, third order: divided by eight).
+#[test]
+fn linear_model_matches_the_nonlinear_model_to_second_order() {
+    for (deg, speed) in [(0.0, 2.05), (8.0, 2.2)] {
+        let mut case = Case::table1();
+        case.preset_angle = f64::to_radians(deg);
+        case.aero.elements = 10;
+        case.corrector.tolerance = 1e-14;
+        case.corrector.max_iterations = 60;
+        let steps = 300;
+        let (e1, s1) = linearisation_error(&case, speed, 2e-4, steps);
+        let (e2, s2) = linearisation_error(&case, speed, 1e-4, steps);
+        let ratio = e1 / e2;
+        eprintln!(
+            "preset {deg} deg: relative error {:.2e} (eps 2e-4), {:.2e} (eps 1e-4), ratio {ratio:.3}",
+            e1 / s1,
+            e2 / s2
+        );
+        // Second order at 8 deg; at 0 deg the mirror symmetry removes the
+        // even-order terms, so the difference is third order there.
+        let expected = if deg == 0.0 { 7.0..9.0 } else { 3.5..4.5 };
+        assert!(expected.contains(&ratio), "order: ratio {ratio}");
+        assert!(e2 / s2 < 1e-3, "relative error {}", e2 / s2);
+    }
+}
+
+/// The determinant's roots are eigenvalues of the full state-space matrix
+/// (shift register included) of a short, truncated wake.
+#[test]
+fn determinant_roots_are_eigenvalues_of_the_full_map() {
+    let mut case = Case::table1();
+    case.aero.elements = 8;
+    case.preset_angle = 6f64.to_radians();
+    let options = LinearOptions {
+        wake_length: 6.0,
+        far_wake: false,
+        ..LinearOptions::default()
+    };
+    let model = LinearModel::new(&case, 2.0, &options).unwrap();
+    let m = model.wake_len();
+    let dim = STATE + m;
+    let sm = model.step_matrices();
+    // Full map: q' = A q + B sum_k phi_k g_k; g'_1 = c q + d . sum; g'_{k+1} = g_k.
+    let mut full = faer::Mat::<f64>::zeros(dim, dim);
+    for i in 0..STATE {
+        for j in 0..STATE {
+            full[(i, j)] = sm.a[i * STATE + j];
+        }
+        for k in 0..m {
+            let p = model.functionals(k);
+            full[(i, STATE + k)] = (0..FUNCTIONALS)
+                .map(|f| sm.b[i * FUNCTIONALS + f] * p[f])
+                .sum();
+        }
+    }
+    for j in 0..STATE {
+        full[(STATE, j)] = sm.c[j];
+    }
+    for k in 0..m {
+        let p = model.functionals(k);
+        full[(STATE, STATE + k)] = (0..FUNCTIONALS).map(|f| sm.d[f] * p[f]).sum();
+        if k + 1 < m {
+            full[(STATE + k + 1, STATE + k)] = 1.0;
+        }
+    }
+    let eig = full.eigenvalues().expect("eigenvalues");
+    let ch = Characteristic::new(&model);
+    let mut found = Vec::new();
+    for guess in [Complex64::new(-0.05, 0.7), Complex64::new(-0.05, 1.2)] {
+        let s = ch.root_excluding(guess, &found).expect("root");
+        found.push(s);
+        let lambda = ch.lambda(s);
+        let nearest = eig
+            .iter()
+            .map(|e| (Complex64::new(e.re, e.im) - lambda).norm())
+            .fold(f64::INFINITY, f64::min);
+        eprintln!(
+            "sigma {s:.6}: lambda {lambda:.10}, nearest eigenvalue of the full map {nearest:.1e}"
+        );
+        assert!(nearest < 1e-9, "{nearest}");
+    }
+}
+
+/// The far-wake correction: the flutter speed no longer depends on where
+/// the explicit wake ends (5 to 40 chords), while the bare truncation
+/// moves it by up to 1 %.
+#[test]
+fn far_wake_correction_removes_the_truncation_error() {
+    let case = Case::table1();
+    let vf = |len: f64, far: bool| {
+        let o = LinearOptions {
+            wake_length: len,
+            far_wake: far,
+            ..LinearOptions::default()
+        };
+        eigen_flutter(&case, &o).unwrap().flutter_speed
+    };
+    let reference = vf(40.0, true);
+    for len in [5.0, 10.0, 20.0] {
+        let v = vf(len, true);
+        eprintln!(
+            "wake {len} chords: V_F {v:.8} (40 chords {reference:.8}), bare truncation {:.6}",
+            vf(len, false)
+        );
+        let tol = if len >= 20.0 { 1e-7 } else { 1e-3 };
+        assert!(((v - reference) / reference).abs() < tol, "{len}: {v}");
+    }
+    let bare = vf(5.0, false);
+    assert!(
+        ((bare - reference) / reference).abs() > 1e-3,
+        "truncation should matter: {bare}"
+    );
+}
+
+/// The eigen flutter speed converges to Theodorsen's, and the estimated
+/// error at 20 elements is within a factor 2 of the true one, for sections
+/// of several frequency ratios (reduced frequency at flutter 0.2 to 1.0).
+#[test]
+fn error_bars_against_theodorsen_for_several_frequency_ratios() {
+    for wbar in [0.2, 0.6, 1.0, 1.2] {
+        let mut case = Case::table1();
+        case.section.frequency_ratio = wbar;
+        let theodorsen = aeroflutter::theory::flutter::vg_flutter(&case.section)
+            .unwrap()
+            .reduced_velocity;
+        let e = error_bar(&case, &LinearOptions::default(), 3, 0.01).unwrap();
+        let true_error = ((e.flutter.flutter_speed - theodorsen) / theodorsen).abs();
+        let extrapolation = (e.extrapolated_flutter_speed - theodorsen) / theodorsen;
+        eprintln!(
+            "wbar {wbar}: V_F {:.5} {:?}, extrapolated {:.5} ({:+.3} % of Theodorsen {theodorsen:.5}), \
+             estimated error {:.4} vs true {true_error:.4}, order {:.2}",
+            e.flutter.flutter_speed,
+            e.levels,
+            e.extrapolated_flutter_speed,
+            100.0 * extrapolation,
+            e.estimated_error,
+            e.observed_order
+        );
+        assert!(extrapolation.abs() < 5e-3, "{wbar}: {extrapolation}");
+        let r = e.estimated_error / true_error;
+        assert!((0.5..=2.0).contains(&r), "{wbar}: estimate/true = {r}");
+    }
+}
+
+/// Away from the paper's section: other mass ratios and elastic axes, the
+/// extrapolated eigen flutter speed against Theodorsen's.
+#[test]
+fn other_mass_ratios_and_elastic_axes() {
+    for (mu, a, ra) in [(50.0, -0.4, 0.5), (10.0, -0.2, 0.5), (20.0, -0.5, 0.6)] {
+        let mut case = Case::table1();
+        case.section.mass_ratio = mu;
+        case.section.elastic_axis = a;
+        case.section.radius_of_gyration = ra;
+        let theodorsen = aeroflutter::theory::flutter::vg_flutter(&case.section)
+            .unwrap()
+            .reduced_velocity;
+        let e = error_bar(&case, &LinearOptions::default(), 3, 0.01).unwrap();
+        let off = (e.extrapolated_flutter_speed - theodorsen) / theodorsen;
+        eprintln!(
+            "mu {mu}, a {a}, r_a {ra}: {:?} -> {:.5} vs Theodorsen {theodorsen:.5} ({:+.3} %)",
+            e.levels,
+            e.extrapolated_flutter_speed,
+            100.0 * off
+        );
+        assert!(off.abs() < 5e-3, "{off}");
+    }
+}
+
+/// +alpha0 and -alpha0 give the same flutter speed and frequency.
+#[test]
+fn mirror_symmetry_in_the_preset_angle() {
+    let mut case = Case::table1();
+    case.preset_angle = 8f64.to_radians();
+    let up = eigen_flutter(&case, &LinearOptions::default()).unwrap();
+    case.preset_angle = -case.preset_angle;
+    let down = eigen_flutter(&case, &LinearOptions::default()).unwrap();
+    eprintln!(
+        "+8 deg {:.10}, -8 deg {:.10}",
+        up.flutter_speed, down.flutter_speed
+    );
+    assert!((up.flutter_speed - down.flutter_speed).abs() < 1e-9);
+    assert!((up.flutter_frequency - down.flutter_frequency).abs() < 1e-9);
+    assert!((up.static_pitch + down.static_pitch).abs() < 1e-12);
+}
