@@ -25,6 +25,18 @@ pub struct CaseFile {
     pub output: OutputKeys,
     pub flutter: FlutterKeys,
     pub lco: LcoKeys,
+    pub linear: LinearKeys,
+}
+
+/// `[linear]`: the linearised model (`stability`, `flutter --method eigen`,
+/// the error bars).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct LinearKeys {
+    /// Explicit perturbation wake, chords behind the trailing edge.
+    pub wake_length: f64,
+    /// The far wake beyond it in closed form.
+    pub far_wake: bool,
 }
 
 /// `[lco]`: steady-state detection of limit cycles (`lco`, `bifurcation`).
@@ -49,6 +61,8 @@ pub struct FlutterKeys {
     pub hold_semichords: f64,
     pub speed_min: f64,
     pub speed_max: f64,
+    pub error_tolerance: f64,
+    pub start: String,
 }
 
 /// `[section]`: the structural groups.
@@ -193,6 +207,15 @@ impl Default for CaseFile {
                     hold_semichords: f.hold_semichords,
                     speed_min: 0.0,
                     speed_max: 0.0,
+                    error_tolerance: 0.01,
+                    start: "steady".into(),
+                }
+            },
+            linear: {
+                let l = aeroflutter::linear::LinearOptions::default();
+                LinearKeys {
+                    wake_length: l.wake_length,
+                    far_wake: l.far_wake,
                 }
             },
         }
@@ -210,7 +233,8 @@ macro_rules! impl_default_from_case_file {
 }
 impl_default_from_case_file!(
     SectionKeys => section, FlowKeys => flow, AeroKeys => aero, InitialKeys => initial,
-    RunKeys => run, MotionKeys => motion, OutputKeys => output, FlutterKeys => flutter, LcoKeys => lco
+    RunKeys => run, MotionKeys => motion, OutputKeys => output, FlutterKeys => flutter, LcoKeys => lco,
+    LinearKeys => linear
 );
 
 /// The steady-state detection settings of `[lco]`, validated.
@@ -297,10 +321,22 @@ pub fn flutter_options(f: &CaseFile) -> Result<FlutterOptions, InputError> {
             None
         }
     };
+    let start = match k.start.as_str() {
+        "steady" => aeroflutter::analysis::flutter::Start::Steady,
+        "hold" => aeroflutter::analysis::flutter::Start::Hold,
+        other => {
+            problems.push(format!(
+                "flutter.start = \"{other}\": must be \"steady\" (start in the discrete steady \
+                 state) or \"hold\" (hold for flutter.hold_semichords, then release)"
+            ));
+            aeroflutter::analysis::flutter::Start::Steady
+        }
+    };
     if !problems.is_empty() {
         return Err(InputError(problems));
     }
     Ok(FlutterOptions {
+        start,
         tolerance: k.tolerance,
         cycles: k.cycles,
         skip_cycles: k.skip_cycles,
@@ -308,6 +344,38 @@ pub fn flutter_options(f: &CaseFile) -> Result<FlutterOptions, InputError> {
         bracket,
         ..FlutterOptions::default()
     })
+}
+
+/// The linear model's settings of `[linear]` and the error tolerance of
+/// `[flutter]`, validated.
+pub fn linear_options(
+    f: &CaseFile,
+) -> Result<(aeroflutter::linear::LinearOptions, f64), InputError> {
+    let mut problems = Vec::new();
+    let l = &f.linear;
+    if !(l.wake_length.is_finite() && (0.5..=10_000.0).contains(&l.wake_length)) {
+        problems.push(format!(
+            "linear.wake_length = {}: must be a number of chords from 0.5 to 10000",
+            l.wake_length
+        ));
+    }
+    let t = f.flutter.error_tolerance;
+    if !(t.is_finite() && t > 0.0 && t < 1.0) {
+        problems.push(format!(
+            "flutter.error_tolerance = {t}: must be a relative error with 0 < error_tolerance < 1"
+        ));
+    }
+    if !problems.is_empty() {
+        return Err(InputError(problems));
+    }
+    Ok((
+        aeroflutter::linear::LinearOptions {
+            wake_length: l.wake_length,
+            far_wake: l.far_wake,
+            ..Default::default()
+        },
+        t,
+    ))
 }
 
 fn round_deg(rad: f64) -> f64 {

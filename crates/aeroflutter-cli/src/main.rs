@@ -25,8 +25,10 @@ pub(crate) struct Cli {
 pub(crate) enum Command {
     /// Time-domain simulation of one case: history, wake, summary, figures.
     Simulate(commands::simulate::Args),
-    /// Flutter speed against preset angle (UVLM, bisection on the damping).
+    /// Flutter speed against preset angle (time-domain damping and/or eigenvalues).
     Flutter(commands::flutter::Args),
+    /// Eigenvalues of the linearised UVLM along V: branches, flutter speed, error bar.
+    Stability(commands::stability::Args),
     /// Coupled damping and frequency against reduced velocity (UVLM).
     Damping(commands::damping::Args),
     /// Classical flutter of the section by Theodorsen's theory (V-g, p-k).
@@ -44,6 +46,7 @@ pub(crate) fn dispatch(command: &Command) -> Result<(), CommandError> {
     match command {
         Command::Simulate(args) => commands::simulate::run(args),
         Command::Flutter(args) => commands::flutter::run(args),
+        Command::Stability(args) => commands::stability::run(args),
         Command::Damping(args) => commands::damping::run(args),
         Command::Theodorsen(args) => commands::theodorsen::run(args),
         Command::Lco(args) => commands::lco::run(args),

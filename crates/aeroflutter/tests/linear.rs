@@ -26,8 +26,10 @@ fn linearisation_error(case: &Case, speed: f64, eps: f64, steps: usize) -> (f64,
     );
     let x0 = [0.0, eps, 0.0, 0.0];
     let lin = linear_response(&model, x0, steps);
-    let mut rest = steady_start(case, &model, [0.0; 4]).unwrap();
-    let mut sim = steady_start(case, &model, x0).unwrap();
+    let mut at_speed = case.clone();
+    at_speed.reduced_velocity = speed;
+    let mut rest = steady_start(&at_speed, [0.0; 4]).unwrap();
+    let mut sim = steady_start(&at_speed, x0).unwrap();
     let (mut worst, mut size) = (0.0f64, 0.0f64);
     for l in &lin {
         let r0 = rest.step().unwrap();
@@ -237,4 +239,56 @@ fn mirror_symmetry_in_the_preset_angle() {
     assert!((up.flutter_speed - down.flutter_speed).abs() < 1e-9);
     assert!((up.flutter_frequency - down.flutter_frequency).abs() < 1e-9);
     assert!((up.static_pitch + down.static_pitch).abs() < 1e-12);
+}
+
+/// The preset-angle terms: with every term on, the study reproduces the
+/// full model; with every term off, the flutter speed no longer depends on
+/// the preset angle (the model is then the zero-angle one).
+#[test]
+fn preset_angle_term_study() {
+    use aeroflutter::linear::ablation::{against_equilibrium_angle, interpolate, term_study};
+    let case = Case::table1();
+    let o = LinearOptions::default();
+    let study = term_study(&case, &o, &[0.0, 6.0, 12.0]).unwrap();
+    let rise = |v: &[(f64, f64)]| v[2].1 - v[0].1;
+    let full = &study[0];
+    assert_eq!(full.name, "none");
+    let base = rise(&full.flutter_speeds);
+    for v in &study {
+        eprintln!(
+            "{:<26} V_F {:.5} {:.5} {:.5}: 0-12 rise {:+.5} ({:+.1} % of the full rise), 6-12 {:+.2} %",
+            v.name,
+            v.flutter_speeds[0].1,
+            v.flutter_speeds[1].1,
+            v.flutter_speeds[2].1,
+            rise(&v.flutter_speeds),
+            100.0 * (base - rise(&v.flutter_speeds)) / base,
+            100.0 * (v.flutter_speeds[2].1 / v.flutter_speeds[1].1 - 1.0)
+        );
+    }
+    let none = study.iter().find(|v| v.name == "all").unwrap();
+    // Only the far wake (straight along the freestream, not along the
+    // chord) still sees the preset angle.
+    assert!(
+        rise(&none.flutter_speeds).abs() < 1e-5,
+        "{:?}",
+        none.flutter_speeds
+    );
+    let angles: Vec<f64> = (0..=14).map(f64::from).collect();
+    let curve = against_equilibrium_angle(&case, &o, &angles).unwrap();
+    let by_theta: Vec<(f64, f64)> = curve.iter().map(|p| (p.1, p.2)).collect();
+    let (v0, v6, v12) = (
+        interpolate(&by_theta, 0.0).unwrap(),
+        interpolate(&by_theta, 6.0).unwrap(),
+        interpolate(&by_theta, 12.0).unwrap(),
+    );
+    eprintln!(
+        "against the equilibrium angle at flutter: V_F {v0:.5} (0 deg), {v6:.5} (6 deg), {v12:.5} (12 deg): \
+         {:+.2} % from 0 to 6, {:+.2} % from 6 to 12; theta_F at alpha0 = 6 and 12: {:.2}, {:.2} deg",
+        100.0 * (v6 / v0 - 1.0),
+        100.0 * (v12 / v6 - 1.0),
+        curve[6].1,
+        curve[12].1
+    );
+    assert!(v12 > v6 && v6 > v0);
 }

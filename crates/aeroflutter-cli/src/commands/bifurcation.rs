@@ -82,8 +82,9 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         settle,
         args.hold_semichords,
     );
+    super::accuracy::warn_for_case(&resolved.file, &resolved.case, &angles, "bifurcation");
     let out = &args.common.out;
-    std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
+    super::create_out(out)?;
     let total = plan.branches.len() * speeds.len();
     let bar = progress_counter(total as u64, args.common.quiet, "bifurcation", "points");
     let started = std::time::Instant::now();

@@ -37,8 +37,9 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         None => vec![resolved.file.flow.preset_angle_deg],
     };
     super::lists::check_angles(&resolved.case, &angles, "--preset-angles")?;
+    super::accuracy::warn_for_case(&resolved.file, &resolved.case, &angles, "damping");
     let out = &args.common.out;
-    std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
+    super::create_out(out)?;
     let guess = vg_flutter(&resolved.case.section)
         .map(|f| f.frequency)
         .unwrap_or(0.8);

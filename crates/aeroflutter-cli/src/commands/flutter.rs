@@ -6,6 +6,7 @@ use crate::config;
 use crate::output::{self, Column};
 use crate::plot::{self, Panel, Series};
 use aeroflutter::analysis::flutter::{FlutterResult, flutter_search, richardson};
+use aeroflutter::linear::ErrorBar;
 use aeroflutter::theory::flutter::vg_flutter;
 use anyhow::Context;
 use rayon::prelude::*;
@@ -26,6 +27,11 @@ pub struct Args {
     /// Refinement levels of `--convergence`: 2 (N, 2N) or 3 (N, 2N, 4N).
     #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u8).range(2..=3))]
     pub levels: u8,
+    /// `time`: Brent's method on the damping identified from time-domain
+    /// runs (the paper's method); `eigen`: the linearised UVLM's
+    /// eigenvalues; `both`: both, with their difference.
+    #[arg(long, default_value = "time", value_parser = ["time", "eigen", "both"])]
+    pub method: String,
 }
 
 fn point_json(r: &FlutterResult) -> serde_json::Value {
@@ -76,8 +82,35 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             jobs.push((a, l, c));
         }
     }
+    let (linear, error_tolerance) = config::linear_options(&resolved.file)?;
+    let use_time = args.method != "eigen";
+    let use_eigen = args.method != "time";
     let out = &args.common.out;
-    std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
+    super::create_out(out)?;
+    // The eigen flutter point and its error bar at each angle: reported
+    // with `eigen`, and the error bar and the search's starting bracket of
+    // `time`.
+    let eigen: Vec<(f64, Result<ErrorBar, String>)> = angles
+        .par_iter()
+        .map(|&a| {
+            let mut c = base.clone();
+            c.preset_angle = a.to_radians();
+            (
+                a,
+                super::accuracy::error_bar(&c, &linear, error_tolerance, 3, None)
+                    .map_err(|e| e.to_string()),
+            )
+        })
+        .collect();
+    let eigen_at = |a: f64| -> Option<&ErrorBar> {
+        eigen
+            .iter()
+            .find(|(x, _)| *x == a)
+            .and_then(|(_, r)| r.as_ref().ok())
+    };
+    if !use_time {
+        jobs.clear();
+    }
     let bar = progress_counter(
         (jobs.len() * 7) as u64,
         args.common.quiet,
@@ -92,6 +125,10 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             if let Some(r) = crate::cache::load::<FlutterResult>(out, "flutter", &key) {
                 bar.inc(r.points.len() as u64);
                 return (*a, *l, Ok(r));
+            }
+            let mut options = options;
+            if let Some(e) = eigen_at(*a) {
+                options.prediction = Some((e.flutter.flutter_speed, e.flutter.flutter_frequency));
             }
             let r = flutter_search(c, &options, &|p| {
                 bar.inc(1);
@@ -148,8 +185,113 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             }));
         }
     }
+    // One entry per angle and method.
+    struct Row {
+        angle: f64,
+        method: &'static str,
+        speed: f64,
+        frequency: f64,
+        bracket: (f64, f64),
+        evaluations: usize,
+        json: serde_json::Value,
+        bar: Option<ErrorBar>,
+    }
+    let mut rows: Vec<Row> = Vec::new();
+    let mut comparison = Vec::new();
+    let mut warnings = Vec::new();
+    for &a in &angles {
+        let e = eigen_at(a).cloned();
+        let time = base_results
+            .iter()
+            .find(|r| super::degrees(r.preset_angle) == a)
+            .copied();
+        if use_time && let Some(r) = time {
+            let mut v = point_json(r);
+            v["method"] = json!("time");
+            if let Some(b) = &e {
+                for (k, x) in super::accuracy::fields(b, r.flutter_speed, error_tolerance)
+                    .as_object()
+                    .into_iter()
+                    .flatten()
+                {
+                    v[k] = x.clone();
+                }
+                warnings.extend(super::accuracy::warning(
+                    b,
+                    r.flutter_speed,
+                    error_tolerance,
+                    &format!("flutter (time), preset angle {a} deg"),
+                ));
+            }
+            rows.push(Row {
+                angle: a,
+                method: "time",
+                speed: r.flutter_speed,
+                frequency: r.flutter_frequency,
+                bracket: r.bracket,
+                evaluations: r.points.len(),
+                json: v,
+                bar: e.clone(),
+            });
+        }
+        if use_eigen && let Some(b) = &e {
+            let f = b.flutter;
+            let mut v = json!({
+                "preset_angle_deg": a,
+                "method": "eigen",
+                "flutter_speed": f.flutter_speed,
+                "flutter_frequency": f.flutter_frequency,
+                "bracket": [f.flutter_speed, f.flutter_speed],
+                "evaluations": 0,
+                "points": [],
+                "mode": {"plunge_over_pitch": f.mode.plunge_over_pitch, "phase": f.mode.phase, "phase_deg": f.mode.phase_deg},
+                "static_pitch": f.static_pitch,
+                "equilibrium_angle_deg": a + f.static_pitch.to_degrees(),
+            });
+            for (k, x) in super::accuracy::fields(b, f.flutter_speed, error_tolerance)
+                .as_object()
+                .into_iter()
+                .flatten()
+            {
+                v[k] = x.clone();
+            }
+            warnings.extend(super::accuracy::warning(
+                b,
+                f.flutter_speed,
+                error_tolerance,
+                &format!("flutter (eigen), preset angle {a} deg"),
+            ));
+            rows.push(Row {
+                angle: a,
+                method: "eigen",
+                speed: f.flutter_speed,
+                frequency: f.flutter_frequency,
+                bracket: (f.flutter_speed, f.flutter_speed),
+                evaluations: 0,
+                json: v,
+                bar: e.clone(),
+            });
+        }
+        if use_time
+            && use_eigen
+            && let (Some(r), Some(b)) = (time, &e)
+        {
+            let ve = b.flutter.flutter_speed;
+            comparison.push(json!({
+                "preset_angle_deg": a,
+                "time": r.flutter_speed,
+                "eigen": ve,
+                "difference": r.flutter_speed - ve,
+                "relative_difference": (r.flutter_speed - ve) / ve,
+            }));
+        }
+        if use_eigen && let Some((_, Err(msg))) = eigen.iter().find(|(x, _)| *x == a) {
+            failures.push(format!("preset {a} deg, eigen: {msg}"));
+        }
+    }
     let doc = json!({
-        "results": base_results.iter().map(|r| point_json(r)).collect::<Vec<_>>(),
+        "results": rows.iter().map(|r| r.json.clone()).collect::<Vec<_>>(),
+        "comparison": comparison,
         "refined": results.iter().filter(|(_, l, _)| *l > 0).filter_map(|(_, l, r)| r.as_ref().ok().map(|r| {
             let mut v = point_json(r);
             v["elements"] = json!(base.aero.elements << l);
@@ -157,13 +299,14 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         })).collect::<Vec<_>>(),
         "convergence": convergence,
         "theodorsen": classical.map(|c| json!({"flutter_speed": c.reduced_velocity, "reduced_frequency": c.reduced_frequency, "flutter_frequency": c.frequency})),
+        "method": args.method,
         "elements": base.aero.elements,
         "time_step": base.aero.time_step,
         "tolerance": options.tolerance,
         "failures": failures,
         "wall_time_s": wall,
         "inputs": resolved.file,
-        "units": {"flutter_speed": "U / (b w_alpha)", "flutter_frequency": "w / w_alpha", "damping": "damping ratio zeta"},
+        "units": {"flutter_speed": "U / (b w_alpha)", "flutter_frequency": "w / w_alpha", "damping": "damping ratio zeta", "estimated_error": "relative"},
     });
     output::write_atomic(
         &out.join("flutter.json"),
@@ -171,14 +314,19 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             .context("json")?
             .as_bytes(),
     )?;
-    let col =
-        |f: &dyn Fn(&FlutterResult) -> f64| base_results.iter().map(|r| f(r)).collect::<Vec<f64>>();
+    let col = |f: &dyn Fn(&Row) -> f64| rows.iter().map(f).collect::<Vec<f64>>();
+    let field = |r: &Row, k: &str| -> f64 { r.json[k].as_f64().unwrap_or(f64::NAN) };
     let (ca, cv, cw, clo, chi) = (
-        col(&|r| super::degrees(r.preset_angle)),
-        col(&|r| r.flutter_speed),
-        col(&|r| r.flutter_frequency),
+        col(&|r| r.angle),
+        col(&|r| r.speed),
+        col(&|r| r.frequency),
         col(&|r| r.bracket.0),
         col(&|r| r.bracket.1),
+    );
+    let (cx, ce, co) = (
+        col(&|r| field(r, "extrapolated_flutter_speed")),
+        col(&|r| field(r, "estimated_error")),
+        col(&|r| field(r, "observed_order")),
     );
     let csv = output::csv(&[
         ("preset_angle_deg", Column::Float(&ca)),
@@ -188,15 +336,59 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         ("bracket_high", Column::Float(&chi)),
         (
             "evaluations",
-            Column::Int(base_results.iter().map(|r| r.points.len() as i64).collect()),
+            Column::Int(rows.iter().map(|r| r.evaluations as i64).collect()),
+        ),
+        (
+            "method_eigen",
+            Column::Int(rows.iter().map(|r| (r.method == "eigen") as i64).collect()),
+        ),
+        ("extrapolated_flutter_speed", Column::Float(&cx)),
+        ("estimated_error", Column::Float(&ce)),
+        ("observed_order", Column::Float(&co)),
+        (
+            "converged",
+            Column::Int(
+                rows.iter()
+                    .map(|r| r.json["converged"].as_bool().unwrap_or(false) as i64)
+                    .collect(),
+            ),
         ),
     ]);
     output::write_atomic(&out.join("flutter.csv"), &csv)?;
-    let mut series = vec![Series {
-        label: format!("UVLM, {} elements", base.aero.elements),
-        points: ca.iter().copied().zip(cv.iter().copied()).collect(),
-        dashed: false,
-    }];
+    let mut series = Vec::new();
+    for method in ["time", "eigen"] {
+        let pts: Vec<(f64, f64)> = rows
+            .iter()
+            .filter(|r| r.method == method)
+            .map(|r| (r.angle, r.speed))
+            .collect();
+        if !pts.is_empty() {
+            series.push(Series {
+                label: format!("UVLM ({method}), {} elements", base.aero.elements),
+                points: pts,
+                dashed: false,
+            });
+        }
+    }
+    let mut seen = Vec::new();
+    let extrapolated: Vec<(f64, f64)> = rows
+        .iter()
+        .filter_map(|r| {
+            let b = r.bar.as_ref()?;
+            if seen.contains(&r.angle.to_bits()) {
+                return None;
+            }
+            seen.push(r.angle.to_bits());
+            Some((r.angle, b.extrapolated_flutter_speed))
+        })
+        .collect();
+    if !extrapolated.is_empty() {
+        series.push(Series {
+            label: "extrapolated in the elements (eigen, N, 2N, 4N)".into(),
+            points: extrapolated,
+            dashed: false,
+        });
+    }
     if let Some(c) = classical {
         let (lo, hi) = ca
             .iter()
@@ -222,17 +414,51 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             legend_right: false,
         }],
     )?;
+    for w in &warnings {
+        eprintln!("{w}");
+    }
     if !args.common.quiet {
-        println!("flutter: {} searches in {wall:.1} s", results.len());
-        for r in &base_results {
+        let searches = results.len();
+        println!(
+            "flutter ({}): {} in {wall:.1} s",
+            args.method,
+            if use_time {
+                format!("{searches} search{}", if searches == 1 { "" } else { "es" })
+            } else {
+                format!(
+                    "{} eigen solution{}",
+                    angles.len(),
+                    if angles.len() == 1 { "" } else { "s" }
+                )
+            }
+        );
+        for r in &rows {
+            let bar = match &r.bar {
+                Some(b) => format!(
+                    ", extrapolated {:.5} (estimated error {:.2} %)",
+                    b.extrapolated_flutter_speed,
+                    100.0 * field(r, "estimated_error")
+                ),
+                None => String::new(),
+            };
+            if r.method == "time" {
+                println!(
+                    "  preset {:>6.2} deg, time:  V_F = {:.5} (bracket {:.5}-{:.5}), w/w_alpha = {:.4}, {} runs{bar}",
+                    r.angle, r.speed, r.bracket.0, r.bracket.1, r.frequency, r.evaluations
+                );
+            } else {
+                println!(
+                    "  preset {:>6.2} deg, eigen: V_F = {:.5}, w/w_alpha = {:.4}{bar}",
+                    r.angle, r.speed, r.frequency
+                );
+            }
+        }
+        for c in &comparison {
             println!(
-                "  preset {:>6.2} deg: V_F = {:.5} (bracket {:.5}-{:.5}), w/w_alpha = {:.4}, {} runs",
-                super::degrees(r.preset_angle),
-                r.flutter_speed,
-                r.bracket.0,
-                r.bracket.1,
-                r.flutter_frequency,
-                r.points.len()
+                "  preset {} deg: time - eigen = {:+.2e} ({:+.4} %)",
+                c["preset_angle_deg"],
+                c["difference"].as_f64().unwrap_or(f64::NAN),
+                100.0 * c["relative_difference"].as_f64().unwrap_or(f64::NAN)
             );
         }
         for c in &convergence {

@@ -42,8 +42,14 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         ))
         .into());
     }
+    super::accuracy::warn_for_case(
+        &resolved.file,
+        &resolved.case,
+        &[resolved.file.flow.preset_angle_deg],
+        "lco",
+    );
     let out = &args.common.out;
-    std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
+    super::create_out(out)?;
     let started = std::time::Instant::now();
     let spinner = super::progress_counter(1, args.common.quiet, "lco", "runs");
     spinner.set_message(format!(

@@ -1,5 +1,6 @@
 //! One module per subcommand, and what they share.
 
+pub mod accuracy;
 pub mod bifurcation;
 pub mod damping;
 pub mod flutter;
@@ -7,6 +8,7 @@ pub mod lco;
 pub mod lists;
 pub mod reproduce;
 pub mod simulate;
+pub mod stability;
 pub mod theodorsen;
 
 use crate::config::InputError;
@@ -50,6 +52,17 @@ impl From<anyhow::Error> for CommandError {
     fn from(e: anyhow::Error) -> Self {
         CommandError::Runtime(e)
     }
+}
+
+/// Creates the output directory before any work: a path that cannot be a
+/// directory (a file on the way, no permission) is bad input (exit 2).
+pub fn create_out(out: &std::path::Path) -> Result<(), CommandError> {
+    std::fs::create_dir_all(out).map_err(|e| {
+        CommandError::Input(InputError(vec![format!(
+            "--out {}: cannot create the output directory: {e}",
+            out.display()
+        )]))
+    })
 }
 
 /// A progress bar on stderr, hidden with `--quiet` or when stderr is not a

@@ -28,7 +28,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     let vg = vg_flutter(&section);
     let pk = pk_flutter(&section);
     let out = &args.common.out;
-    std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
+    super::create_out(out)?;
     let point = |p: Option<aeroflutter::theory::flutter::FlutterPoint>| match p {
         Some(p) => json!({
             "flutter_speed": p.reduced_velocity,

@@ -1,10 +1,14 @@
 //! The static equilibrium of the section at a preset angle, with the
-//! steady loads of a flat plate (`Cn = 2 pi sin(theta)`, centre of pressure
-//! at the quarter chord), which the lumped-vortex plate reproduces exactly.
+//! steady loads of the lumped-vortex plate: circulation `pi c sin(theta)`
+//! and the centre of pressure at the quarter chord (exact for any number of
+//! elements), and a normal force `Cn = 2 pi sin(theta) cos(theta)`: the
+//! plate has no leading-edge suction, so the normal force is the lift's
+//! projection on the normal ([`crate::linear::reference`] checks these
+//! against the discrete solve).
 //!
-//! From equations (1)-(2) at rest, in the units of model.md section 1:
-//! `alpha = V^2 (1 + 2a) sin(theta) / (r_a^2 mu)` and
-//! `h = Nel V^2 sin(theta) cos(theta) / (wbar^2 mu)`, `theta = alpha0 + alpha`.
+//! From equations (1)-(2) at rest, in the nondimensional units of the
+//! method: `alpha = V^2 (1 + 2a) sin(theta) cos(theta) / (r_a^2 mu)` and
+//! `h = Nel V^2 sin(theta) cos^2(theta) / (wbar^2 mu)`, `theta = alpha0 + alpha`.
 
 use crate::section::Section;
 
@@ -20,11 +24,12 @@ pub fn static_equilibrium(
     let v2 = reduced_velocity * reduced_velocity;
     let ra2 = section.radius_of_gyration * section.radius_of_gyration;
     let gain = v2 * (1.0 + 2.0 * section.elastic_axis) / (ra2 * section.mass_ratio);
-    // Newton on f(alpha) = alpha - gain sin(alpha0 + alpha).
+    // Newton on f(alpha) = alpha - gain sin(theta) cos(theta).
     let mut alpha = 0.0;
     for _ in 0..100 {
-        let f = alpha - gain * (preset_angle + alpha).sin();
-        let df = 1.0 - gain * (preset_angle + alpha).cos();
+        let theta = preset_angle + alpha;
+        let f = alpha - 0.5 * gain * (2.0 * theta).sin();
+        let df = 1.0 - gain * (2.0 * theta).cos();
         if df.abs() < 1e-12 {
             return None;
         }
@@ -35,11 +40,14 @@ pub fn static_equilibrium(
         }
     }
     let theta = preset_angle + alpha;
-    if !(alpha.is_finite() && (alpha - gain * theta.sin()).abs() < 1e-12 && theta.abs() < 1.5) {
+    if !(alpha.is_finite()
+        && (alpha - 0.5 * gain * (2.0 * theta).sin()).abs() < 1e-12
+        && theta.abs() < 1.5)
+    {
         return None;
     }
     let w2 = section.frequency_ratio * section.frequency_ratio;
-    let load = elements as f64 * v2 * theta.sin() * theta.cos() / section.mass_ratio;
+    let load = elements as f64 * v2 * theta.sin() * theta.cos() * theta.cos() / section.mass_ratio;
     let h = if load == 0.0 {
         0.0
     } else if w2 > 0.0 {
@@ -64,7 +72,7 @@ mod tests {
         let (h, alpha) = static_equilibrium(&s, v, a0, n).unwrap();
         assert!(alpha > 0.0 && h > 0.0);
         let theta = a0 + alpha;
-        let cn = 2.0 * std::f64::consts::PI * theta.sin();
+        let cn = 2.0 * std::f64::consts::PI * theta.sin() * theta.cos();
         let cm = cn * (1.0 + 2.0 * s.elastic_axis) / 4.0;
         let st = Structure {
             section: s,

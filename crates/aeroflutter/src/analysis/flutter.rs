@@ -1,11 +1,14 @@
 //! The coupled damping and frequency of the free response, and the flutter
 //! speed as the zero of the damping, found by Brent's method.
 //!
-//! A damping evaluation at speed `V` (model.md section 6):
-//! 1. the plate is held at the static equilibrium of its preset angle for
-//!    `hold_semichords` semichords of travel (none at zero preset angle,
-//!    where the equilibrium carries no load), so that the starting vortex
-//!    washes downstream; then it is released with the case's initial
+//! A damping evaluation at speed `V`:
+//! 1. the run starts from the static equilibrium of its preset angle, in
+//!    one of two ways ([`Start`]): by default in the discrete steady state
+//!    itself (steady bound circulation, the starting vortex taken to
+//!    infinity), or, as before, with the plate held at the equilibrium for
+//!    `hold_semichords` semichords of travel while the starting vortex
+//!    washes downstream (none at zero preset angle, where the equilibrium
+//!    carries no load); then it is released with the case's initial
 //!    perturbation (`initial.pitch_deg`, ...) about that equilibrium, its
 //!    sign mirrored for negative preset angles (so that `+alpha0` and
 //!    `-alpha0` are exact mirror images);
@@ -24,9 +27,23 @@ use crate::motion::Motion;
 use crate::simulation::Simulation;
 use std::f64::consts::PI;
 
+/// How a damping run reaches the static equilibrium before its release.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Start {
+    /// In the discrete steady state (no starting vortex in the flow): the
+    /// reference the linear model is linearised about.
+    Steady,
+    /// Held at the equilibrium for `hold_semichords` while the starting
+    /// vortex washes downstream (its induced flow then lingers: at 12 deg
+    /// the flutter speed moves by up to 0.07 % with the hold length).
+    Hold,
+}
+
 /// Settings of damping evaluations and of the flutter search.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FlutterOptions {
+    /// How a run reaches the equilibrium (`flutter.start`).
+    pub start: Start,
     /// Search tolerance: the final bracket on `V_F` is at most this wide.
     pub tolerance: f64,
     /// Periods of the mode used by the identification.
@@ -37,8 +54,12 @@ pub struct FlutterOptions {
     /// equilibrium before release (preset angles other than 0 only).
     pub hold_semichords: f64,
     /// Initial bracket `(V_lo, V_hi)`; widened outwards until `zeta` changes
-    /// sign. `None`: 0.97 and 1.03 times the Theodorsen flutter speed.
+    /// sign. `None`: 0.995 and 1.005 times `prediction` when there is one,
+    /// else 0.97 and 1.03 times the Theodorsen flutter speed.
     pub bracket: Option<(f64, f64)>,
+    /// A predicted flutter point `(V_F, w_F / w_alpha)`, e.g. from the
+    /// linear model ([`crate::linear::eigen_flutter`]).
+    pub prediction: Option<(f64, f64)>,
     /// Most damping evaluations in one search.
     pub max_evaluations: usize,
     /// Identification settings.
@@ -48,11 +69,13 @@ pub struct FlutterOptions {
 impl Default for FlutterOptions {
     fn default() -> Self {
         Self {
+            start: Start::Steady,
             tolerance: 1e-4,
             cycles: 10.0,
             skip_cycles: 2.0,
             hold_semichords: 40.0,
             bracket: None,
+            prediction: None,
             max_evaluations: 40,
             identify: IdentifyOptions::default(),
         }
@@ -167,7 +190,7 @@ fn damping_run(
     }
     let dt = c.aero.time_step;
     let b = c.semichord();
-    c.hold_steps = if c.preset_angle == 0.0 {
+    c.hold_steps = if c.preset_angle == 0.0 || options.start == Start::Steady {
         0
     } else {
         (options.hold_semichords * b / dt).round() as usize
@@ -178,7 +201,14 @@ fn damping_run(
     let free_steps = ((options.skip_cycles + options.cycles) * period_steps).ceil() as usize;
     c.steps = c.hold_steps + free_steps;
     let hold = c.hold_steps;
-    let mut sim = Simulation::new(c.clone())?;
+    let mut sim = match options.start {
+        Start::Hold => Simulation::new(c.clone())?,
+        Start::Steady => {
+            c.validate()?;
+            let i = &c.initial;
+            crate::linear::response::steady_start(&c, [i.h, i.alpha, i.h_dot, i.alpha_dot])?
+        }
+    };
     let mut alpha = Vec::with_capacity(free_steps);
     let mut failure = None;
     for _ in 0..c.steps {
@@ -226,12 +256,17 @@ pub fn flutter_search(
 ) -> Result<FlutterResult, FlutterError> {
     case.validate()?;
     let classical = crate::theory::flutter::vg_flutter(&case.section);
-    let default_bracket = match classical {
-        Some(f) => (0.97 * f.reduced_velocity, 1.03 * f.reduced_velocity),
-        None => (0.5, 5.0),
+    let default_bracket = match (options.prediction, classical) {
+        (Some((v, _)), _) => (0.995 * v, 1.005 * v),
+        (None, Some(f)) => (0.97 * f.reduced_velocity, 1.03 * f.reduced_velocity),
+        (None, None) => (0.5, 5.0),
     };
     let (mut lo, mut hi) = options.bracket.unwrap_or(default_bracket);
-    let mut guess = classical.map(|f| f.frequency).unwrap_or(0.8);
+    let mut guess = match (options.prediction, classical) {
+        (Some((_, w)), _) => w,
+        (None, Some(f)) => f.frequency,
+        (None, None) => 0.8,
+    };
     let mut points: Vec<DampingPoint> = Vec::new();
     let eval =
         |v: f64, guess: &mut f64, points: &mut Vec<DampingPoint>| -> Result<f64, FlutterError> {

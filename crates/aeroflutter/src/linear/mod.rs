@@ -16,6 +16,7 @@
 // Small dense linear algebra reads best with explicit indices.
 #![allow(clippy::needless_range_loop)]
 
+pub mod ablation;
 pub mod eigen;
 pub mod model;
 pub mod reference;

@@ -235,3 +235,27 @@ mod tests {
         assert!(alpha > 0.0 && h > 0.0);
     }
 }
+
+#[cfg(test)]
+mod agreement {
+    use super::*;
+
+    /// The closed-form equilibrium that the time-domain runs start from
+    /// equals the one from the discrete steady solve.
+    #[test]
+    fn closed_form_equilibrium_equals_the_discrete_one() {
+        let s = Section::TABLE1;
+        for (v, deg, n) in [(2.46, 12.0, 20), (2.1, 5.0, 40), (1.5, -8.0, 10)] {
+            let a0 = f64::to_radians(deg);
+            let plate = Plate::new(n, s.elastic_axis);
+            let solver = CirculationSolver::new(n);
+            let f = steady_load_factors(&solver, &plate);
+            let (h1, a1) = equilibrium(&s, v, a0, n, f).unwrap();
+            let (h2, a2) = crate::analysis::equilibrium::static_equilibrium(&s, v, a0, n).unwrap();
+            assert!(
+                (a1 - a2).abs() < 1e-12 && (h1 - h2).abs() < 1e-10 * (1.0 + h1.abs()),
+                "{a1} {a2} {h1} {h2}"
+            );
+        }
+    }
+}

@@ -2,11 +2,15 @@
 //! in the same steady state (to compare the two).
 
 use super::model::{FUNCTIONALS, LinearModel, STATE};
+use super::reference::{self, SteadyState};
+use crate::State;
 use crate::case::Case;
 use crate::error::InvalidParameters;
 use crate::hamming::HammingState;
 use crate::history::StepRecord;
 use crate::simulation::{Checkpoint, Simulation};
+use crate::structure::Structure;
+use crate::uvlm::CirculationSolver;
 use crate::uvlm::{AeroState, Plate, Wake};
 
 /// One step of a linear response: perturbations from the steady state.
@@ -63,27 +67,61 @@ pub fn linear_response(model: &LinearModel, x0: [f64; 4], steps: usize) -> Vec<L
     out
 }
 
+/// The discrete steady state of `case` at its reduced velocity and preset
+/// angle ([`super::reference`]), or `None` without a static equilibrium.
+pub fn steady_state(case: &Case) -> Option<SteadyState> {
+    let n = case.aero.elements;
+    let plate = Plate::new(n, case.section.elastic_axis);
+    let solver = CirculationSolver::new(n);
+    let factors = reference::steady_load_factors(&solver, &plate);
+    let (h, alpha) = reference::equilibrium(
+        &case.section,
+        case.reduced_velocity,
+        case.preset_angle,
+        n,
+        factors,
+    )?;
+    Some(SteadyState::at(
+        &solver,
+        &plate,
+        h,
+        alpha,
+        case.preset_angle,
+    ))
+}
+
 /// A nonlinear [`Simulation`] of `case` that starts in the discrete steady
-/// state of `model` (the plate at rest at its equilibrium, the steady
-/// bound circulation, the starting vortex taken to infinity), released
-/// with the perturbation `x0 = (h, alpha, h_dot, alpha_dot)` from it. Its
-/// unperturbed run (`x0 = 0`) stays at rest, so its response to a small
-/// `x0` is what the linear model predicts, up to second order.
-pub fn steady_start(
-    case: &Case,
-    model: &LinearModel,
-    x0: [f64; 4],
-) -> Result<Simulation, InvalidParameters> {
+/// state at its reduced velocity and preset angle (the plate at rest at its
+/// equilibrium, the steady bound circulation, the starting vortex taken to
+/// infinity: its circulation counts in Kelvin's theorem as if truncated),
+/// released with the perturbation `x0 = (h, alpha, h_dot, alpha_dot)` from
+/// it; the first derivative uses the steady loads, as a release after a
+/// hold does. Its unperturbed run (`x0 = 0`) stays at rest, so its response
+/// to a small `x0` is what the linear model predicts, up to second order.
+pub fn steady_start(case: &Case, x0: [f64; 4]) -> Result<Simulation, InvalidParameters> {
     let mut c = case.clone();
-    c.reduced_velocity = model.reduced_velocity;
     c.about_equilibrium = false;
     c.hold_steps = 0;
     c.motion = crate::Motion::Free;
-    let st = &model.steady;
+    let st = steady_state(&c).ok_or_else(|| {
+        InvalidParameters(vec![crate::error::InvalidParameter {
+            key: "flow.reduced_velocity",
+            value: format!("{}", c.reduced_velocity),
+            requirement: "the section has no static equilibrium at this speed and preset \
+                          angle (static divergence)"
+                .into(),
+        }])
+    })?;
     let plate = Plate::new(c.aero.elements, c.section.elastic_axis);
     let y0 = [st.pose.h + x0[0], st.alpha + x0[1], x0[2], x0[3]];
-    let fl = model.free_derivative(&x0);
-    let f0 = vec![y0[2], y0[3], fl[2], fl[3]];
+    let structure = Structure {
+        section: c.section,
+        reduced_velocity: c.reduced_velocity,
+        preset_angle: c.preset_angle,
+        elements: c.aero.elements,
+    };
+    let (hdd, add) = structure.accelerations(&State::from_array(y0), st.cn, st.cm);
+    let f0 = vec![y0[2], y0[3], hdd, add];
     let integrator = HammingState {
         dt: c.aero.time_step,
         tolerance: c.corrector.tolerance,
@@ -111,7 +149,7 @@ pub fn steady_start(
         },
         unconverged_steps: 0,
         release_step: 0,
-        reduced_velocity: model.reduced_velocity,
+        reduced_velocity: c.reduced_velocity,
         aero: AeroState {
             wake: Wake::default(),
             bound_circulation: st.bound_circulation.clone(),

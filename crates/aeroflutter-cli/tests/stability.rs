@@ -1,0 +1,145 @@
+//! `aeroflutter stability` and `flutter --method` as a user meets them:
+//! outputs and their keys, the eigen and time-domain flutter speeds side by
+//! side, the warning for an unconverged section, and bad input.
+
+use assert_cmd::Command;
+
+fn aeroflutter() -> Command {
+    Command::cargo_bin("aeroflutter").expect("binary built")
+}
+
+fn read_json(path: &std::path::Path) -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+}
+
+#[test]
+fn stability_writes_branches_flutter_mode_and_error_bars() {
+    let dir = tempfile::tempdir().unwrap();
+    aeroflutter()
+        .args(["stability", "--quiet", "--preset-angles", "0,6", "--out"])
+        .arg(dir.path())
+        .assert()
+        .success();
+    for f in [
+        "stability.json",
+        "stability.csv",
+        "root_locus.png",
+        "stability_damping.png",
+    ] {
+        assert!(dir.path().join(f).exists(), "{f}");
+    }
+    let doc = read_json(&dir.path().join("stability.json"));
+    let results = doc["results"].as_array().unwrap();
+    assert_eq!(results.len(), 2);
+    let r0 = &results[0];
+    let vf = r0["flutter_speed"].as_f64().unwrap();
+    // The paper's section: inside the paper's 2.08-2.10, 0.3 % below Theodorsen.
+    assert!((2.08..2.10).contains(&vf), "{vf}");
+    for key in [
+        "flutter_frequency",
+        "extrapolated_flutter_speed",
+        "estimated_error",
+        "observed_order",
+    ] {
+        assert!(r0[key].is_number(), "{key}");
+    }
+    assert_eq!(r0["converged"], true);
+    assert!(r0["mode"]["plunge_over_pitch"].is_number());
+    let branches = r0["branches"].as_array().unwrap();
+    assert_eq!(branches.len(), 2 * 41);
+    for key in ["reduced_velocity", "damping", "frequency", "branch"] {
+        assert!(branches[0][key].is_number(), "{key}");
+    }
+    assert_eq!(branches[0]["eigenvalue"].as_array().unwrap().len(), 2);
+    // Flutter speed grows with the preset angle.
+    assert!(results[1]["flutter_speed"].as_f64().unwrap() > vf);
+    let csv = std::fs::read_to_string(dir.path().join("stability.csv")).unwrap();
+    assert!(csv.starts_with("preset_angle_deg,branch,reduced_velocity,damping,frequency"));
+    assert_eq!(csv.lines().count(), 1 + 2 * 2 * 41);
+}
+
+#[test]
+fn flutter_both_methods_agree_and_carry_error_bars() {
+    let dir = tempfile::tempdir().unwrap();
+    aeroflutter()
+        .args([
+            "flutter",
+            "--quiet",
+            "--method",
+            "both",
+            "--set",
+            "aero.elements=10",
+        ])
+        .args(["--set", "flutter.tolerance=1e-4", "--out"])
+        .arg(dir.path())
+        .assert()
+        .success();
+    let doc = read_json(&dir.path().join("flutter.json"));
+    let results = doc["results"].as_array().unwrap();
+    let methods: Vec<&str> = results
+        .iter()
+        .map(|r| r["method"].as_str().unwrap())
+        .collect();
+    assert_eq!(methods, ["time", "eigen"]);
+    for r in results {
+        assert!(r["estimated_error"].is_number() && r["converged"].is_boolean());
+    }
+    let c = &doc["comparison"][0];
+    let rel = c["relative_difference"].as_f64().unwrap();
+    eprintln!("time - eigen at 10 elements: {rel:.2e}");
+    assert!(rel.abs() < 5e-4, "{rel}");
+    // The search started from the eigen prediction: few runs.
+    assert!(results[0]["evaluations"].as_u64().unwrap() <= 6);
+}
+
+#[test]
+fn an_unconverged_section_is_flagged_with_the_elements_needed() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = aeroflutter()
+        .args([
+            "flutter",
+            "--method",
+            "eigen",
+            "--set",
+            "section.frequency_ratio=1.2",
+            "--out",
+        ])
+        .arg(dir.path())
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("warning") && err.contains("aero.elements="),
+        "{err}"
+    );
+    let doc = read_json(&dir.path().join("flutter.json"));
+    assert_eq!(doc["results"][0]["converged"], false);
+    let e = doc["results"][0]["estimated_error"].as_f64().unwrap();
+    assert!(e > 0.1, "{e}");
+}
+
+#[test]
+fn bad_input_exits_2_and_writes_nothing() {
+    for args in [
+        vec!["--speeds", "0:2:0.1"],
+        vec!["--speeds", "2.0"],
+        vec!["--speeds", "2:1:0.1"],
+        vec!["--set", "linear.wake_length=0"],
+        vec!["--set", "flutter.error_tolerance=-1"],
+        vec!["--speeds", "1:3:0.5", "--set", "section.elastic_axis=0.5"],
+    ] {
+        let dir = tempfile::tempdir().unwrap();
+        let out_dir = dir.path().join("out");
+        let out = aeroflutter()
+            .arg("stability")
+            .args(&args)
+            .arg("--out")
+            .arg(&out_dir)
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert!(!out_dir.exists(), "{args:?} wrote output");
+    }
+}
