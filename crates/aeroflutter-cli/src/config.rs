@@ -96,6 +96,7 @@ pub struct AeroKeys {
     pub wake_length: f64,
     pub wake_method: String,
     pub fmm_order: i64,
+    pub load_scheme: String,
 }
 
 /// `[initial]`: the initial state of the free response.
@@ -162,6 +163,7 @@ impl Default for CaseFile {
                 shed_fraction: c.aero.shed_fraction,
                 wake_length: c.aero.wake_length,
                 wake_method: "auto".into(),
+                load_scheme: "paper".into(),
                 fmm_order: c.aero.fmm_order as i64,
             },
             initial: InitialKeys {
@@ -651,6 +653,18 @@ pub fn to_case(f: &CaseFile) -> Result<Case, InputError> {
             WakeMethod::Auto
         }
     };
+    let load_scheme = match f.aero.load_scheme.as_str() {
+        "paper" => aeroflutter::uvlm::LoadScheme::Paper,
+        "second_order" => aeroflutter::uvlm::LoadScheme::SecondOrder,
+        other => {
+            problems.push(format!(
+                "aero.load_scheme = \"{other}\": must be \"paper\" (the paper's scheme, first \
+                 order in the elements) or \"second_order\" (element-averaged potential, \
+                 second-order rate)"
+            ));
+            aeroflutter::uvlm::LoadScheme::Paper
+        }
+    };
     let model = match CORE_MODELS.iter().find(|(n, _)| *n == f.aero.core_model) {
         Some((_, m)) => *m,
         None => {
@@ -719,6 +733,7 @@ pub fn to_case(f: &CaseFile) -> Result<Case, InputError> {
             wake_length: f.aero.wake_length,
             wake_method,
             fmm_order,
+            load_scheme,
         },
         initial: State {
             h: f.initial.plunge,

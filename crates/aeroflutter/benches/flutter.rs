@@ -1,31 +1,108 @@
-//! Benchmark of the flutter search: one flutter speed at 20 elements to
-//! 1e-3 in V, and the whole V_F(alpha0) curve for alpha0 = 0, 2, ..., 12
-//! degrees (searches in parallel across angles with rayon).
+//! Benchmark of the flutter analyses:
+//!
+//! 1. the eigen flutter speed of the linearised UVLM (one at 20 elements;
+//!    with its error bar from 20, 40 and 80 elements; the whole
+//!    `stability` analysis for preset angles 0 to 12 degrees: 41 speeds
+//!    of branch tracking, the flutter point and its error bar, in parallel
+//!    across angles);
+//! 2. the time-domain search (Brent on the identified damping) started
+//!    from Theodorsen's bracket (+-3 %) and from the eigen prediction
+//!    (+-0.5 %): damping runs and time, one search after the other;
+//! 3. the whole time-domain V_F(alpha0) curve, 0 to 12 degrees.
 //!
 //! Run with `cargo bench -p aeroflutter --bench flutter`.
 
 use aeroflutter::Case;
 use aeroflutter::analysis::flutter::{FlutterOptions, flutter_search};
+use aeroflutter::linear::stability::{error_bar_from, flutter_in};
+use aeroflutter::linear::{LinearOptions, eigen_flutter, error_bar, track_branches};
 use rayon::prelude::*;
 use std::time::Instant;
 
+fn best_of<T>(n: usize, mut f: impl FnMut() -> T) -> (T, f64) {
+    let mut best = f64::INFINITY;
+    let mut out = None;
+    for _ in 0..n {
+        let t = Instant::now();
+        let r = f();
+        best = best.min(t.elapsed().as_secs_f64());
+        out = Some(r);
+    }
+    (out.expect("n >= 1"), best)
+}
+
 fn main() {
+    println!(
+        "# aeroflutter flutter benchmark ({} threads)",
+        rayon::current_num_threads()
+    );
+    let lin = LinearOptions::default();
+    let case = Case::table1();
+    let (f, t) = best_of(5, || eigen_flutter(&case, &lin).unwrap());
+    println!(
+        "eigen flutter speed (preset 0, 20 elements): V_F = {:.6}, {:.1} ms (best of 5)",
+        f.flutter_speed,
+        1e3 * t
+    );
+    let (e, t) = best_of(5, || error_bar(&case, &lin, 3, 0.01).unwrap());
+    println!(
+        "with its error bar (20, 40, 80 elements): extrapolated {:.6}, {:.1} ms (best of 5)",
+        e.extrapolated_flutter_speed,
+        1e3 * t
+    );
+    let (n, t) = best_of(3, || {
+        (0..=6)
+            .into_par_iter()
+            .map(|i| {
+                let mut c = Case::table1();
+                c.preset_angle = (2.0 * i as f64).to_radians();
+                let f = eigen_flutter(&c, &lin).unwrap();
+                let speeds: Vec<f64> = (0..41)
+                    .map(|k| f.flutter_speed * (0.5 + k as f64 / 40.0))
+                    .collect();
+                let points = track_branches(&c, &speeds, &lin).unwrap();
+                let g = flutter_in(&c, &lin, &points).unwrap().unwrap();
+                error_bar_from(&c, &lin, 3, 0.01, g).unwrap();
+                points.len()
+            })
+            .sum::<usize>()
+    });
+    println!(
+        "stability 0 to 12 deg (7 angles x {} speeds, flutter points, error bars to 80 elements): {:.3} s (best of 3)",
+        n / 7,
+        t
+    );
+
+    println!("time-domain search (tolerance 1e-4), Theodorsen bracket vs eigen prediction:");
+    for deg in [0.0, 6.0, 12.0] {
+        let mut c = Case::table1();
+        c.preset_angle = f64::to_radians(deg);
+        let plain = FlutterOptions::default();
+        let t = Instant::now();
+        let a = flutter_search(&c, &plain, &|_| {}).unwrap();
+        let ta = t.elapsed().as_secs_f64();
+        let t = Instant::now();
+        let p = eigen_flutter(&c, &lin).unwrap();
+        let predicted = FlutterOptions {
+            prediction: Some((p.flutter_speed, p.flutter_frequency)),
+            ..plain
+        };
+        let b = flutter_search(&c, &predicted, &|_| {}).unwrap();
+        let tb = t.elapsed().as_secs_f64();
+        println!(
+            "  {deg:>4.1} deg: Theodorsen bracket {} runs, {ta:.2} s, V_F {:.6}; eigen prediction {} runs, {tb:.2} s, V_F {:.6} (eigen {:.6})",
+            a.points.len(),
+            a.flutter_speed,
+            b.points.len(),
+            b.flutter_speed,
+            p.flutter_speed
+        );
+    }
+
     let options = FlutterOptions {
         tolerance: 1e-3,
         ..FlutterOptions::default()
     };
-    println!(
-        "# aeroflutter flutter-search benchmark ({} threads)",
-        rayon::current_num_threads()
-    );
-    let t = Instant::now();
-    let r = flutter_search(&Case::table1(), &options, &|_| {}).unwrap();
-    println!(
-        "one flutter speed (preset 0, 20 elements, tolerance 1e-3): V_F = {:.5}, {} damping runs, {:.2} s",
-        r.flutter_speed,
-        r.points.len(),
-        t.elapsed().as_secs_f64()
-    );
     let t = Instant::now();
     let curve: Vec<_> = (0..=6)
         .into_par_iter()
@@ -37,7 +114,7 @@ fn main() {
         .collect();
     let runs: usize = curve.iter().map(|r| r.points.len()).sum();
     println!(
-        "whole curve, preset 0 to 12 deg in steps of 2 (7 searches, {runs} damping runs): {:.2} s",
+        "whole time-domain curve, preset 0 to 12 deg in steps of 2 (7 searches, {runs} damping runs, tolerance 1e-3): {:.2} s",
         t.elapsed().as_secs_f64()
     );
     for r in &curve {

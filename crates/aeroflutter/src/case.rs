@@ -63,6 +63,7 @@ impl Case {
                 wake_length: 0.0,
                 wake_method: WakeMethod::Auto,
                 fmm_order: 24,
+                load_scheme: crate::uvlm::LoadScheme::Paper,
             },
             initial: State {
                 alpha: 0.5f64.to_radians(),

@@ -157,3 +157,51 @@ fn mirror_symmetry_of_preset_angles() {
         "the response is not trivial"
     );
 }
+
+/// Lift amplitude of harmonic pitch (0.1 deg) about a = -0.4 at k = 0.5 against
+/// Theodorsen, at 10 to 80 elements (time step 1): the paper's load
+/// scheme converges at first order, the second-order scheme at second.
+#[test]
+fn harmonic_pitch_convergence_of_the_two_load_schemes() {
+    let k = 0.5;
+    // A small amplitude: the lift's own nonlinearity (cos theta, about
+    // amp^2 / 2 = 1.5e-4 at 1 degree) would otherwise floor the error.
+    let amp = 0.1f64.to_radians();
+    let theory = harmonic_lift(k, -0.4, Complex64::new(0.0, -amp), Complex64::new(0.0, 0.0));
+    let error = |n: usize, scheme: aeroflutter::uvlm::LoadScheme| {
+        let w = 2.0 * k / n as f64;
+        let period = 2.0 * PI / w;
+        let steps = (12.0 * period).ceil() as usize;
+        let motion = Motion::HarmonicPitch {
+            amplitude: amp,
+            reduced_frequency: k,
+        };
+        let mut case = prescribed(motion, n, 0.0, steps);
+        case.aero.load_scheme = scheme;
+        let h = run(case);
+        let from = h.len() - (2.0 * period) as usize;
+        let (sa, cb) = fit_harmonic(&h.time[from..], &h.cl[from..], w);
+        let uvlm = Complex64::new(cb, -sa);
+        (uvlm - theory).norm() / theory.norm()
+    };
+    for scheme in [
+        aeroflutter::uvlm::LoadScheme::Paper,
+        aeroflutter::uvlm::LoadScheme::SecondOrder,
+    ] {
+        let e: Vec<f64> = [10, 20, 40].iter().map(|&n| error(n, scheme)).collect();
+        let orders = [(e[0] / e[1]).log2(), (e[1] / e[2]).log2()];
+        eprintln!(
+            "harmonic pitch k = {k}, {scheme:?}: complex lift error {:.3e} {:.3e} {:.3e} at 10/20/40 elements, orders {:.2} {:.2}",
+            e[0], e[1], e[2], orders[0], orders[1]
+        );
+        match scheme {
+            aeroflutter::uvlm::LoadScheme::Paper => {
+                assert!(orders.iter().all(|p| (0.8..1.2).contains(p)), "{orders:?}")
+            }
+            aeroflutter::uvlm::LoadScheme::SecondOrder => {
+                assert!(orders.iter().all(|p| *p > 1.8), "{orders:?}");
+                assert!(e[1] < 0.05 * error(20, aeroflutter::uvlm::LoadScheme::Paper));
+            }
+        }
+    }
+}

@@ -8,6 +8,7 @@ use aeroflutter::linear::eigen::Characteristic;
 use aeroflutter::linear::model::{FUNCTIONALS, STATE};
 use aeroflutter::linear::response::{linear_response, steady_start};
 use aeroflutter::linear::{LinearModel, LinearOptions, eigen_flutter, error_bar};
+use aeroflutter::uvlm::LoadScheme;
 use num_complex::Complex64;
 
 /// Largest difference over the run between the nonlinear response to a
@@ -59,8 +60,13 @@ fn linearisation_error(case: &Case, speed: f64, eps: f64, steps: usize) -> (f64,
 /// (at zero preset angle, by symmetry, third order: divided by eight).
 #[test]
 fn linear_model_matches_the_nonlinear_model_to_second_order() {
-    for (deg, speed) in [(0.0, 2.05), (8.0, 2.2)] {
+    for (deg, speed, scheme) in [
+        (0.0, 2.05, LoadScheme::Paper),
+        (8.0, 2.2, LoadScheme::Paper),
+        (8.0, 2.2, LoadScheme::SecondOrder),
+    ] {
         let mut case = Case::table1();
+        case.aero.load_scheme = scheme;
         case.preset_angle = f64::to_radians(deg);
         case.aero.elements = 10;
         case.corrector.tolerance = 1e-14;
@@ -70,7 +76,7 @@ fn linear_model_matches_the_nonlinear_model_to_second_order() {
         let (e2, s2) = linearisation_error(&case, speed, 1e-4, steps);
         let ratio = e1 / e2;
         eprintln!(
-            "preset {deg} deg: relative error {:.2e} (eps 2e-4), {:.2e} (eps 1e-4), ratio {ratio:.3}",
+            "preset {deg} deg, {scheme:?}: relative error {:.2e} (eps 2e-4), {:.2e} (eps 1e-4), ratio {ratio:.3}",
             e1 / s1,
             e2 / s2
         );
@@ -291,4 +297,39 @@ fn preset_angle_term_study() {
         curve[12].1
     );
     assert!(v12 > v6 && v6 > v0);
+}
+
+/// The second-order load scheme (element-averaged potential, second-order
+/// rate) converges at second order in the elements to Theodorsen's flutter
+/// speed, where the paper's scheme converges at first order with a large
+/// constant at high reduced frequency.
+#[test]
+fn second_order_load_scheme_converges_at_second_order() {
+    for wbar in [0.6, 1.0, 1.2] {
+        let mut case = Case::table1();
+        case.section.frequency_ratio = wbar;
+        case.aero.load_scheme = LoadScheme::SecondOrder;
+        let theodorsen = aeroflutter::theory::flutter::vg_flutter(&case.section)
+            .unwrap()
+            .reduced_velocity;
+        let e = error_bar(&case, &LinearOptions::default(), 3, 0.01).unwrap();
+        let errors: Vec<f64> = e
+            .levels
+            .iter()
+            .map(|l| (l.1 - theodorsen) / theodorsen)
+            .collect();
+        let order = (errors[1] / errors[2]).abs().log2();
+        let extrapolated = (e.extrapolated_flutter_speed - theodorsen) / theodorsen;
+        eprintln!(
+            "wbar {wbar}, second order: errors {:?} %, order {order:.2} (observed {:.2}), extrapolated {:+.4} %",
+            errors
+                .iter()
+                .map(|x| (x * 1e5).round() / 1e3)
+                .collect::<Vec<_>>(),
+            e.observed_order,
+            100.0 * extrapolated
+        );
+        assert!(order > 1.7, "{wbar}: order {order}");
+        assert!(extrapolated.abs() < 5e-4, "{wbar}: {extrapolated}");
+    }
 }

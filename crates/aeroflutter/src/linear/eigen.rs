@@ -15,7 +15,7 @@
 //!               | c^T             d . Phi(lambda) - lambda |
 //! ```
 //!
-//! a 32 x 32 matrix whatever the element count. Roots are found by the
+//! a 34 x 34 matrix whatever the element count. Roots are found by the
 //! secant method in the continuous-time variable `sigma = s / w_alpha`,
 //! `lambda = exp(sigma w_alpha dtau)`, from a nearby guess.
 //!

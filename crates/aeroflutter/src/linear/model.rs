@@ -15,7 +15,8 @@
 //! * three sums of the bound circulations of the last step, which is all
 //!   the next step needs of them (Kelvin's theorem and the `dG/dtau` term of
 //!   the loads): `sum G_j`, `sum (Nel - j) G_j`, `sum c_j G_j`, with
-//!   `c_j = sum_{i >= j} (x_ea - x_i)`.
+//!   `c_j = sum_{i >= j} (x_ea - x_i)`; and the last two of the step
+//!   before (used only by [`crate::uvlm::LoadScheme::SecondOrder`]).
 //!
 //! One step is then `q' = A q + B phi`, shed circulation `c . q + d . phi`,
 //! with `phi = sum_k gamma_k phi_k`.
@@ -25,8 +26,9 @@ use crate::case::Case;
 use crate::structure::Structure;
 use crate::uvlm::{CirculationSolver, Plate, VortexKernel};
 
-/// Size of the small state `q` of one step.
-pub const STATE: usize = 31;
+/// Size of the small state `q` of one step: 28 integrator values and 5
+/// circulation sums.
+pub const STATE: usize = 33;
 /// Number of wake functionals `phi`.
 pub const FUNCTIONALS: usize = 6;
 
@@ -146,6 +148,7 @@ pub struct LinearModel {
     pub(crate) far_start: num_complex::Complex64,
     // Scalars of the linear evaluation.
     coef: Coefficients,
+    second_order: bool,
     /// Structural Jacobian rows of `h''` and `alpha''` with respect to
     /// `(h, alpha, h_dot, alpha_dot, Cn, Cm)`.
     jac: [[f64; 6]; 2],
@@ -283,12 +286,16 @@ impl LinearModel {
             .iter()
             .map(|x| x - plate.elastic_axis_x)
             .collect();
-        let weights2: Vec<f64> = (0..n).map(|j| (n - j) as f64).collect();
+        // The loads' potential jump: at the element's end (the paper) or
+        // averaged over the element (the second-order scheme).
+        let second_order = case.aero.load_scheme == crate::uvlm::LoadScheme::SecondOrder;
+        let off = if second_order { 0.5 } else { 0.0 };
+        let weights2: Vec<f64> = (0..n).map(|j| (n - j) as f64 - off).collect();
         let mut cum = vec![0.0; n];
         let mut acc = 0.0;
         for j in (0..n).rev() {
             acc += arm[j];
-            cum[j] = acc;
+            cum[j] = acc - off * arm[j];
         }
         let w = solver.functional(&vec![1.0; n]);
         let v2 = solver.functional(&weights2);
@@ -404,6 +411,7 @@ impl LinearModel {
             far,
             far_start,
             coef,
+            second_order,
             jac,
         })
     }
@@ -420,7 +428,7 @@ impl LinearModel {
 
     /// One linear evaluation at the trial perturbation `x = (h, alpha,
     /// h_dot, alpha_dot)`, with the circulation sums `g` of the last step
-    /// and the wake functionals `phi`.
+    /// (and the last two of the step before) and the wake functionals `phi`.
     ///
     /// With `d_i` the arm of control point `i` from the elastic axis:
     ///
@@ -430,7 +438,7 @@ impl LinearModel {
     /// tangential flow         dq_j = -sin(theta) alpha + sin(theta) h_dot + wt_j + G_w S_j
     /// pressure jump           cos(theta) G_j + G0_j dq_j + d/dtau sum_{k <= j} G_k
     /// ```
-    pub fn evaluate(&self, x: &[f64; 4], g: &[f64; 3], phi: &[f64; FUNCTIONALS]) -> Evaluation {
+    pub fn evaluate(&self, x: &[f64; 4], g: &[f64; 5], phi: &[f64; FUNCTIONALS]) -> Evaluation {
         let c = &self.coef;
         let [_, alpha, h_dot, alpha_dot] = *x;
         let base = -c.ct * alpha + c.ct * h_dot;
@@ -446,8 +454,15 @@ impl LinearModel {
         let g0_dq = c.g0[0] * dq + phi[4] + shed * c.g0[1];
         let arm_g0_dq = c.g0[2] * dq + phi[5] + shed * c.g0[3];
         let dt = self.time_step;
-        let force = c.ct * sum_g + g0_dq + (s2 - g[1]) / dt;
-        let moment = c.ct * sm + arm_g0_dq + (s3 - g[2]) / dt;
+        let (rate2, rate3) = match self.second_order {
+            false => ((s2 - g[1]) / dt, (s3 - g[2]) / dt),
+            true => (
+                (3.0 * s2 - 4.0 * g[1] + g[3]) / (2.0 * dt),
+                (3.0 * s3 - 4.0 * g[2] + g[4]) / (2.0 * dt),
+            ),
+        };
+        let force = c.ct * sum_g + g0_dq + rate2;
+        let moment = c.ct * sm + arm_g0_dq + rate3;
         let cn = force / (0.5 * c.n);
         let cm = moment / (0.5 * c.n * c.n);
         let acc = |row: &[f64; 6]| {
@@ -488,7 +503,7 @@ impl LinearModel {
         let part = |k: usize| -> [f64; 4] { [q[4 * k], q[4 * k + 1], q[4 * k + 2], q[4 * k + 3]] };
         let (y0, y1, y2, y3) = (part(0), part(1), part(2), part(3));
         let (f0, f1, f2) = (part(4), part(5), part(6));
-        let g = [q[28], q[29], q[30]];
+        let g = [q[28], q[29], q[30], q[31], q[32]];
         let comb = |terms: &[(f64, &[f64; 4])]| {
             let mut out = [0.0; 4];
             for (c, v) in terms {
@@ -522,7 +537,7 @@ impl LinearModel {
             e[k] = 1.0;
             (
                 k,
-                self.evaluate(&e, &[0.0; 3], &[0.0; FUNCTIONALS]).derivative,
+                self.evaluate(&e, &[0.0; 5], &[0.0; FUNCTIONALS]).derivative,
             )
         }) {
             for i in 0..4 {
@@ -554,6 +569,8 @@ impl LinearModel {
             out[4 * k..4 * k + 4].copy_from_slice(v);
         }
         out[28..31].copy_from_slice(&e.sums);
+        out[31] = g[1];
+        out[32] = g[2];
         (out, e)
     }
 

@@ -153,6 +153,7 @@ pub fn steady_start(case: &Case, x0: [f64; 4]) -> Result<Simulation, InvalidPara
         aero: AeroState {
             wake: Wake::default(),
             bound_circulation: st.bound_circulation.clone(),
+            previous_bound_circulation: st.bound_circulation.clone(),
             trailing_edge: plate.trailing_edge(&st.pose),
             pose: st.pose,
             removed_circulation: -total,

@@ -9,7 +9,9 @@
 //! `q_j` is the flow relative to the plate at bound vortex `j` (freestream
 //! plus wake-induced minus body velocity); the bound vortices induce no
 //! tangential velocity on a flat plate. The time derivative is the backward
-//! difference over one step. A lumped-vortex plate has no leading-edge
+//! difference over one step ([`super::LoadScheme::Paper`]; the
+//! [`super::LoadScheme::SecondOrder`] variant averages the potential over
+//! the element and differences it to second order). A lumped-vortex plate has no leading-edge
 //! suction, so the force is normal to the plate: `Cl = Cn cos(theta)` and the
 //! drag is `Cn sin(theta)`.
 
@@ -43,14 +45,29 @@ pub fn coefficients(dp: &[f64], vortex_x: &[f64], elastic_axis_x: f64, theta: f6
 }
 
 /// Pressure jumps `dp_j` from the tangential relative flow `qt_j`, the
-/// bound circulations now and one step ago, and the step `dt`.
-pub fn pressure_jumps(qt: &[f64], gamma: &[f64], previous: &[f64], dt: f64, dp: &mut [f64]) {
-    let mut running = 0.0;
-    let mut running_prev = 0.0;
+/// bound circulations now, one step ago and two steps ago
+/// (`[G[n+1], G[n], G[n-1]]`), and the step `dt`, by `scheme`.
+pub fn pressure_jumps(
+    scheme: super::LoadScheme,
+    qt: &[f64],
+    gamma: [&[f64]; 3],
+    dt: f64,
+    dp: &mut [f64],
+) {
+    let [now, previous, before] = gamma;
+    let mut running = [0.0; 3];
     for j in 0..dp.len() {
-        running += gamma[j];
-        running_prev += previous[j];
-        dp[j] = qt[j] * gamma[j] + (running - running_prev) / dt;
+        running[0] += now[j];
+        running[1] += previous[j];
+        running[2] += before[j];
+        let rate = match scheme {
+            super::LoadScheme::Paper => (running[0] - running[1]) / dt,
+            super::LoadScheme::SecondOrder => {
+                let p = |k: usize, g: &[f64]| running[k] - 0.5 * g[j];
+                (3.0 * p(0, now) - 4.0 * p(1, previous) + p(2, before)) / (2.0 * dt)
+            }
+        };
+        dp[j] = qt[j] * now[j] + rate;
     }
 }
 

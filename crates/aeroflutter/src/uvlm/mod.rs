@@ -45,6 +45,23 @@ pub enum WakeMethod {
 /// `cargo bench -p aeroflutter --bench step`).
 pub const FMM_CROSSOVER: usize = 1_000;
 
+/// How the unsteady term of the pressure jump, `d/dtau` of the potential
+/// jump `sum_{k <= j} G_k`, is discretised ([`loads`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub enum LoadScheme {
+    /// The paper's: the potential at the element's end,
+    /// `sum_{k <= j} G_k`, differenced backwards over one step (first order
+    /// in the element count).
+    #[default]
+    Paper,
+    /// The potential averaged over the element, `sum_{k < j} G_k + G_j / 2`,
+    /// and the second-order backward difference
+    /// `(3 P[n+1] - 4 P[n] + P[n-1]) / (2 dtau)`: second order in the
+    /// element count at `dtau = 1` (measured; see the README).
+    SecondOrder,
+}
+
 /// Parameters of the vortex-lattice discretisation.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AeroParameters {
@@ -65,6 +82,8 @@ pub struct AeroParameters {
     pub wake_method: WakeMethod,
     /// Expansion order of the FMM (relative precision about `3^-order`).
     pub fmm_order: usize,
+    /// Discretisation of the unsteady term of the loads.
+    pub load_scheme: LoadScheme,
 }
 
 /// The flow state that persists between steps (for checkpoints).
@@ -75,6 +94,10 @@ pub struct AeroState {
     pub wake: Wake,
     /// Bound circulations of the last accepted step.
     pub bound_circulation: Vec<f64>,
+    /// Bound circulations of the step before (empty in checkpoints written
+    /// before it was kept: taken equal to `bound_circulation`).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub previous_bound_circulation: Vec<f64>,
     /// Trailing edge at the last accepted step.
     pub trailing_edge: (f64, f64),
     /// Last accepted pose.
@@ -103,6 +126,8 @@ pub struct Aerodynamics {
     wake: Wake,
     /// Bound circulations at the last accepted step.
     gamma: Vec<f64>,
+    /// Bound circulations of the step before.
+    gamma_before: Vec<f64>,
     /// Trailing edge at the last accepted step.
     trailing_edge: (f64, f64),
     /// Pose at the last accepted step.
@@ -142,6 +167,7 @@ impl Aerodynamics {
             plate,
             wake: Wake::default(),
             gamma: vec![0.0; n],
+            gamma_before: vec![0.0; n],
             trailing_edge,
             pose,
             removed_circulation: 0.0,
@@ -183,6 +209,7 @@ impl Aerodynamics {
         AeroState {
             wake: self.wake.clone(),
             bound_circulation: self.gamma.clone(),
+            previous_bound_circulation: self.gamma_before.clone(),
             trailing_edge: self.trailing_edge,
             pose: self.pose,
             removed_circulation: self.removed_circulation,
@@ -196,6 +223,11 @@ impl Aerodynamics {
         }
         self.wake = s.wake.clone();
         self.gamma = s.bound_circulation.clone();
+        self.gamma_before = if s.previous_bound_circulation.len() == self.params.elements {
+            s.previous_bound_circulation.clone()
+        } else {
+            s.bound_circulation.clone()
+        };
         self.trailing_edge = s.trailing_edge;
         self.pose = s.pose;
         self.removed_circulation = s.removed_circulation;
@@ -315,7 +347,13 @@ impl Aerodynamics {
             let v = self.tv[n + j] + shed_gamma * cv - by;
             self.qt[j] = u * tx + v * ty;
         }
-        loads::pressure_jumps(&self.qt, &gamma, &self.gamma, dt, &mut self.dp);
+        loads::pressure_jumps(
+            self.params.load_scheme,
+            &self.qt,
+            [&gamma, &self.gamma, &self.gamma_before],
+            dt,
+            &mut self.dp,
+        );
         let loads =
             loads::coefficients(&self.dp, &plate.vortex_x, plate.elastic_axis_x, pose.theta);
         self.trial = Trial {
@@ -406,6 +444,7 @@ impl Aerodynamics {
             self.wake.x[k] += self.wu[k] * dt;
             self.wake.y[k] += self.wv[k] * dt;
         }
+        std::mem::swap(&mut self.gamma_before, &mut self.gamma);
         self.gamma.copy_from_slice(&trial.gamma);
         self.trailing_edge = self.plate.trailing_edge(&trial.pose);
         self.pose = trial.pose;
