@@ -772,6 +772,30 @@ mod tests {
     use super::*;
     use proptest::prelude::*;
 
+    /// `cases/table1.toml` holds exactly the schema's keys, each at its
+    /// default.
+    #[test]
+    fn table1_case_file_holds_every_key_at_its_default() {
+        let text = include_str!("../../../cases/table1.toml");
+        let file: toml::Table = text.parse().unwrap();
+        let defaults = toml::Table::try_from(CaseFile::default()).unwrap();
+        let keys = |t: &toml::Table| -> Vec<String> {
+            let mut k: Vec<String> = t
+                .iter()
+                .flat_map(|(s, v)| {
+                    v.as_table()
+                        .into_iter()
+                        .flat_map(move |t| t.keys().map(move |k| format!("{s}.{k}")))
+                })
+                .collect();
+            k.sort();
+            k
+        };
+        assert_eq!(keys(&file), keys(&defaults));
+        let resolved = load_text(Some((text, "cases/table1.toml")), &[]).unwrap();
+        assert_eq!(resolved.file, CaseFile::default());
+    }
+
     fn value() -> impl Strategy<Value = String> {
         prop_oneof![
             any::<f64>().prop_map(|v| format!("{v:?}")),

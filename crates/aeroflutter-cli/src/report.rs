@@ -27,6 +27,9 @@ pub struct Report {
     pub claims: Vec<Claim>,
     headline: Vec<(String, String)>,
     convergence: Vec<(String, String)>,
+    /// The preset-angle term study: name, description, V_F at 0/6/12 deg,
+    /// share of the 0-12 rise, 6-12 rise in percent.
+    terms: Vec<(String, String, [f64; 3], f64, f64)>,
 }
 
 fn f(v: &Value) -> f64 {
@@ -42,10 +45,18 @@ fn verdict(ok: Option<bool>) -> &'static str {
 }
 
 /// Figures of the report: (caption, path relative to the output folder).
-const FIGURES: [(&str, &str); 17] = [
+const FIGURES: [(&str, &str); 19] = [
     (
         "Fig. 5: flutter speed against preset angle",
         "fig05/flutter.png",
+    ),
+    (
+        "Linear UVLM: damping and frequency of the structural branches (a V-g diagram of the UVLM)",
+        "stability/stability_damping.png",
+    ),
+    (
+        "Linear UVLM: root locus across V",
+        "stability/root_locus.png",
     ),
     (
         "Classical (Theodorsen p-k) damping and frequency",
@@ -214,6 +225,53 @@ impl Report {
                 .unwrap_or("n/a".into()),
             verdict: verdict(r612.map(|r| (5.0..=9.0).contains(&r))),
         });
+        // The same rise read against the equilibrium angle at flutter
+        // (preset angle plus static twist), from the linear model.
+        let pt = stage_json(out, "stability", "preset_angle_terms.json");
+        let by = &pt["by_equilibrium_angle"];
+        let (e06, e612) = (
+            by["rise_0_6_percent"].as_f64(),
+            by["rise_6_12_percent"].as_f64(),
+        );
+        let theta_at = |deg: f64| {
+            pt["equilibrium_angle"].as_array().and_then(|a| {
+                a.iter()
+                    .find(|p| (f(&p["preset_angle_deg"]) - deg).abs() < 1e-9)
+                    .map(|p| f(&p["equilibrium_angle_deg"]))
+            })
+        };
+        claims.push(Claim {
+            claim: "the same two claims, with V_F read against the equilibrium angle at flutter (alpha0 + static twist; linear model)".into(),
+            ours: match (e06, e612) {
+                (Some(a), Some(b)) => format!(
+                    "{a:+.1} % from 0 to 6 deg, {b:+.1} % from 6 to 12 deg (the equilibrium angle at flutter is {} and {} deg for alpha0 = 6 and 12 deg)",
+                    theta_at(6.0).map(|t| format!("{t:.2}")).unwrap_or("n/a".into()),
+                    theta_at(12.0).map(|t| format!("{t:.2}")).unwrap_or("n/a".into()),
+                ),
+                _ => "n/a".into(),
+            },
+            verdict: verdict(match (e06, e612) {
+                (Some(a), Some(b)) => Some(a < 0.5 * b && (5.0..=9.0).contains(&b)),
+                _ => None,
+            }),
+        });
+        let terms: Vec<(String, String, [f64; 3], f64, f64)> = pt["variants"]
+            .as_array()
+            .map(|a| {
+                a.iter()
+                    .map(|v| {
+                        let at = |i: usize| f(&v["flutter_speeds"][i]["flutter_speed"]);
+                        (
+                            v["name"].as_str().unwrap_or("").to_string(),
+                            v["description"].as_str().unwrap_or("").to_string(),
+                            [at(0), at(1), at(2)],
+                            f(&v["share_0_12"]),
+                            f(&v["rise_6_12_percent"]),
+                        )
+                    })
+                    .collect()
+            })
+            .unwrap_or_default();
         // Mirror symmetry from Fig. 6.
         let mut worst: Option<f64> = None;
         for col in ["h", "alpha", "cn", "cm"] {
@@ -452,7 +510,7 @@ impl Report {
             ),
             verdict: verdict(two),
         });
-        let headline = vec![
+        let mut headline = vec![
             (
                 "Theodorsen V-g flutter speed".to_string(),
                 format!("{tv:.4} (k = {tk:.4}, w_F = {tw:.4} w_alpha)"),
@@ -470,6 +528,29 @@ impl Report {
                 vf(12.0).map(|v| format!("{v:.4}")).unwrap_or("n/a".into()),
             ),
         ];
+        let st = stage_json(out, "stability", "stability.json");
+        for deg in [0.0, 6.0, 12.0] {
+            if let Some(r) = st["results"].as_array().and_then(|a| {
+                a.iter()
+                    .find(|r| (f(&r["preset_angle_deg"]) - deg).abs() < 1e-9)
+            }) {
+                let ve = f(&r["flutter_speed"]);
+                headline.push((
+                    format!("linear UVLM (eigenvalues) at alpha0 = {deg} deg"),
+                    format!(
+                        "{ve:.4}{}; extrapolated in the elements {:.4}, estimated error {:.2} %",
+                        vf(deg)
+                            .map(|v| format!(
+                                " (time-domain search {:+.3} %)",
+                                100.0 * (v / ve - 1.0)
+                            ))
+                            .unwrap_or_default(),
+                        f(&r["extrapolated_flutter_speed"]),
+                        100.0 * f(&r["estimated_error"])
+                    ),
+                ));
+            }
+        }
         let mut convergence = Vec::new();
         let ce = stage_json(out, "convergence_elements", "flutter.json");
         if let Some(c) = ce["convergence"].as_array().and_then(|a| a.first()) {
@@ -520,6 +601,7 @@ impl Report {
             claims,
             headline,
             convergence,
+            terms,
         }
     }
 
@@ -550,6 +632,19 @@ impl Report {
         m.push_str("\n## Convergence of the flutter speed at alpha0 = 0\n\n| refinement | result |\n|---|---|\n");
         for (k, v) in &self.convergence {
             m.push_str(&format!("| {k} | {v} |\n"));
+        }
+        if !self.terms.is_empty() {
+            m.push_str("\n## Why V_F rises with the preset angle (linear model, one term off at a time)\n\n| term off | what changes | V_F at 0 / 6 / 12 deg | share of the 0-12 rise | 6 to 12 deg |\n|---|---|---|---|---|\n");
+            for (name, what, v, share, r612) in &self.terms {
+                m.push_str(&format!(
+                    "| {name} | {what} | {:.4} / {:.4} / {:.4} | {:.0} % | {r612:+.1} % |\n",
+                    v[0],
+                    v[1],
+                    v[2],
+                    100.0 * share
+                ));
+            }
+            m.push_str("\nShares need not add up: the terms interact.\n");
         }
         m.push_str("\n## Figures\n\n");
         for (caption, path) in FIGURES {
@@ -614,6 +709,21 @@ impl Report {
         h.push_str("</table><h2>Convergence of the flutter speed at alpha0 = 0</h2><table><tr><th>refinement</th><th>result</th></tr>");
         for (k, v) in &self.convergence {
             h.push_str(&format!("<tr><td>{}</td><td>{}</td></tr>", esc(k), esc(v)));
+        }
+        if !self.terms.is_empty() {
+            h.push_str("</table><h2>Why V_F rises with the preset angle (linear model, one term off at a time)</h2><table><tr><th>term off</th><th>what changes</th><th>V_F at 0 / 6 / 12 deg</th><th>share of the 0-12 rise</th><th>6 to 12 deg</th></tr>");
+            for (name, what, v, share, r612) in &self.terms {
+                h.push_str(&format!(
+                    "<tr><td>{}</td><td>{}</td><td>{:.4} / {:.4} / {:.4}</td><td>{:.0} %</td><td>{r612:+.1} %</td></tr>",
+                    esc(name),
+                    esc(what),
+                    v[0],
+                    v[1],
+                    v[2],
+                    100.0 * share
+                ));
+            }
+            h.push_str("</table><p>Shares need not add up: the terms interact.</p><table>");
         }
         h.push_str("</table><h2>Figures</h2>");
         for (caption, path) in FIGURES {

@@ -32,6 +32,7 @@ fn quick_reproduction_writes_every_figure_and_claim() {
         "V = 2.21: periodic one-frequency limit cycle",
         "V = 2.90: a two-frequency response",
         "decays at V = 2.08 and grows at V = 2.10",
+        "read against the equilibrium angle at flutter",
     ] {
         let row = md
             .lines()
@@ -50,12 +51,13 @@ fn quick_reproduction_writes_every_figure_and_claim() {
         .filter_map(|l| l.split("](").nth(1))
         .map(|l| l.trim_end_matches(')'))
         .collect();
-    assert_eq!(figures.len(), 17);
+    assert_eq!(figures.len(), 19);
     for f in &figures {
         let bytes = std::fs::read(dir.path().join(f)).unwrap_or_else(|_| panic!("{f} missing"));
         assert_eq!(&bytes[1..4], b"PNG", "{f}");
     }
-    assert_eq!(html.matches("data:image/png;base64,").count(), 17);
+    assert_eq!(html.matches("data:image/png;base64,").count(), 19);
+    assert!(md.contains("## Why V_F rises with the preset angle"));
     // Headline numbers.
     let theo: serde_json::Value = serde_json::from_str(
         &std::fs::read_to_string(dir.path().join("theodorsen/theodorsen.json")).unwrap(),

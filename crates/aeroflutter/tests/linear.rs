@@ -178,10 +178,12 @@ fn far_wake_correction_removes_the_truncation_error() {
 
 /// The eigen flutter speed converges to Theodorsen's, and the estimated
 /// error at 20 elements is within a factor 2 of the true one, for sections
-/// of several frequency ratios (reduced frequency at flutter 0.2 to 1.0).
+/// of several frequency ratios (reduced frequency at flutter 0.2 to 1.5;
+/// at 1.5 the paper's scheme is not yet monotone at 20 to 80 elements and
+/// the extrapolation from the second-order scheme carries the estimate).
 #[test]
 fn error_bars_against_theodorsen_for_several_frequency_ratios() {
-    for wbar in [0.2, 0.6, 1.0, 1.2] {
+    for wbar in [0.2, 0.6, 1.0, 1.2, 1.5] {
         let mut case = Case::table1();
         case.section.frequency_ratio = wbar;
         let theodorsen = aeroflutter::theory::flutter::vg_flutter(&case.section)
@@ -191,10 +193,11 @@ fn error_bars_against_theodorsen_for_several_frequency_ratios() {
         let true_error = ((e.flutter.flutter_speed - theodorsen) / theodorsen).abs();
         let extrapolation = (e.extrapolated_flutter_speed - theodorsen) / theodorsen;
         eprintln!(
-            "wbar {wbar}: V_F {:.5} {:?}, extrapolated {:.5} ({:+.3} % of Theodorsen {theodorsen:.5}), \
+            "wbar {wbar}: V_F {:.5} {:?} (second order {:?}), extrapolated {:.5} ({:+.3} % of Theodorsen {theodorsen:.5}), \
              estimated error {:.4} vs true {true_error:.4}, order {:.2}",
             e.flutter.flutter_speed,
             e.levels,
+            e.reference_levels,
             e.extrapolated_flutter_speed,
             100.0 * extrapolation,
             e.estimated_error,
@@ -226,7 +229,7 @@ fn other_mass_ratios_and_elastic_axes() {
             e.extrapolated_flutter_speed,
             100.0 * off
         );
-        assert!(off.abs() < 5e-3, "{off}");
+        assert!(off.abs() < 2e-4, "{off}");
     }
 }
 

@@ -38,6 +38,9 @@ pub fn fields(bar: &ErrorBar, reported: f64, tolerance: f64) -> serde_json::Valu
         "converged": error <= tolerance,
         "error_tolerance": tolerance,
         "error_levels": bar.levels.iter().map(|(n, v)| json!({"elements": n, "flutter_speed": v})).collect::<Vec<_>>(),
+        "reference_levels": bar.reference_levels.iter().map(|(n, v)| json!({"elements": n, "flutter_speed": v})).collect::<Vec<_>>(),
+        "reference_order": bar.reference_order,
+        "monotone": bar.monotone,
         "elements_needed": elements_needed(bar, error, tolerance),
     })
 }
@@ -60,15 +63,22 @@ pub fn warning(bar: &ErrorBar, reported: f64, tolerance: f64, what: &str) -> Opt
     }
     let n = bar.levels[0].0;
     let needed = elements_needed(bar, error, tolerance);
+    let range = if bar.monotone {
+        String::new()
+    } else {
+        " The flutter speed does not yet converge monotonically over these element counts, \
+         so the element count suggested is rough; aero.load_scheme = \"second_order\" converges \
+         faster."
+            .to_string()
+    };
     Some(format!(
         "warning: {what}: the flutter speed at {n} elements ({reported:.4}) is estimated {:.1} % off \
-         (extrapolated {ext:.4} from {} to {} elements, order {:.2}), above flutter.error_tolerance = {} %; \
+         (extrapolated {ext:.4} from {} to {} elements), above flutter.error_tolerance = {} %; \
          about {needed} elements would bring it within (--set aero.elements={needed}), \
-         or use the extrapolated value",
+         or use the extrapolated value.{range}",
         100.0 * error,
         n,
         bar.levels.last().map(|l| l.0).unwrap_or(n),
-        bar.observed_order,
         100.0 * tolerance,
     ))
 }

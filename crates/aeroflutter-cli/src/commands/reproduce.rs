@@ -254,6 +254,20 @@ fn stages(quick: bool) -> Vec<Stage> {
             args: with(&[]),
         },
         Stage {
+            name: "stability",
+            figure: "linear stability",
+            command: "stability",
+            case: "fig05_flutter.toml",
+            args: {
+                let mut v = with(&["--terms"]);
+                v.extend(q(
+                    &["--preset-angles", "0,3,6,9,12"],
+                    &["--preset-angles", "0,1,2,3,4,5,6,7,8,9,10,11,12,13,14"],
+                ));
+                v
+            },
+        },
+        Stage {
             name: "convergence_elements",
             figure: "convergence",
             command: "flutter",

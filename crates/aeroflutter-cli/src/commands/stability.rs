@@ -34,6 +34,73 @@ pub struct Args {
     /// Refinement levels of the error bar: 2 (N, 2N) or 3 (N, 2N, 4N).
     #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u8).range(2..=3))]
     pub levels: u8,
+    /// Also write `preset_angle_terms.json`: the flutter speed at 0, 6 and
+    /// 12 degrees with each preset-angle-dependent term of the linear model
+    /// switched off in turn, and V_F against the equilibrium angle at
+    /// flutter.
+    #[arg(long)]
+    pub terms: bool,
+}
+
+/// The term study of `--terms` as JSON.
+fn term_study_json(
+    case: &Case,
+    options: &LinearOptions,
+    angles: &[f64],
+) -> Result<serde_json::Value, StabilityError> {
+    use aeroflutter::linear::ablation::{against_equilibrium_angle, interpolate, term_study};
+    let study = term_study(case, options, &[0.0, 6.0, 12.0])?;
+    let rise = |v: &[(f64, f64)], a: usize, b: usize| v[b].1 - v[a].1;
+    let full = &study[0].flutter_speeds;
+    let (full_012, full_612) = (rise(full, 0, 2), rise(full, 1, 2));
+    let describe = |name: &str| match name {
+        "none" => "the full linear model",
+        "structural_trig" => "cos/sin(theta) of equations (4)-(5) taken at theta = 0",
+        "steady_circulation_loads" => {
+            "no load terms proportional to the steady circulation (G0_j dq_j)"
+        }
+        "wake_inclination" => "the wake leaves along the extended chord line",
+        "aero_trig" => "cos/sin(theta) of the plate's kinematics in the flow taken at theta = 0",
+        "static_offsets" => "linearised about alpha0 instead of the equilibrium alpha0 + alpha_s",
+        _ => "every term above off",
+    };
+    let variants: Vec<serde_json::Value> = study
+        .iter()
+        .map(|v| {
+            let f = &v.flutter_speeds;
+            json!({
+                "name": v.name,
+                "description": describe(v.name),
+                "flutter_speeds": f.iter().map(|(a, s)| json!({"preset_angle_deg": a, "flutter_speed": s})).collect::<Vec<_>>(),
+                "rise_0_12": rise(f, 0, 2),
+                "share_0_12": (full_012 - rise(f, 0, 2)) / full_012,
+                "rise_6_12": rise(f, 1, 2),
+                "share_6_12": (full_612 - rise(f, 1, 2)) / full_612,
+                "rise_6_12_percent": 100.0 * (f[2].1 / f[1].1 - 1.0),
+                "rise_0_6_percent": 100.0 * (f[1].1 / f[0].1 - 1.0),
+            })
+        })
+        .collect();
+    let curve = against_equilibrium_angle(case, options, angles)?;
+    let by_theta: Vec<(f64, f64)> = curve.iter().map(|p| (p.1, p.2)).collect();
+    let at = |t: f64| interpolate(&by_theta, t);
+    let pct = |a: Option<f64>, b: Option<f64>| match (a, b) {
+        (Some(a), Some(b)) => Some(100.0 * (b / a - 1.0)),
+        _ => None,
+    };
+    Ok(json!({
+        "variants": variants,
+        "equilibrium_angle": curve.iter().map(|(a, t, v)| json!({"preset_angle_deg": a, "equilibrium_angle_deg": t, "flutter_speed": v})).collect::<Vec<_>>(),
+        "by_equilibrium_angle": {
+            "flutter_speed_at_0_6_12_deg": [at(0.0), at(6.0), at(12.0)],
+            "rise_0_6_percent": pct(at(0.0), at(6.0)),
+            "rise_6_12_percent": pct(at(6.0), at(12.0)),
+        },
+        "definitions": {
+            "share_0_12": "fraction of the full model's V_F(12) - V_F(0) that disappears with the term off (shares need not add up: the terms interact)",
+            "equilibrium_angle_deg": "alpha0 + static pitch at the flutter speed",
+        },
+    }))
 }
 
 /// What one preset angle gave.
@@ -182,9 +249,23 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             }
         }
     }
+    let terms = if args.terms {
+        Some(
+            term_study_json(case, &options, &angles)
+                .map_err(|e| CommandError::Runtime(anyhow::anyhow!("--terms: {e}")))?,
+        )
+    } else {
+        None
+    };
     let wall = started.elapsed().as_secs_f64();
     let out = &args.common.out;
     super::create_out(out)?;
+    if let Some(t) = &terms {
+        output::write_atomic(
+            &out.join("preset_angle_terms.json"),
+            serde_json::to_string_pretty(t).context("json")?.as_bytes(),
+        )?;
+    }
     let classical = vg_flutter(&case.section);
     let result_json = |r: &AngleResult| {
         let mut v = json!({
@@ -431,6 +512,33 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             println!(
                 "  Theodorsen V-g (preset 0): V_F = {:.5}, w/w_alpha = {:.4}",
                 c.reduced_velocity, c.frequency
+            );
+        }
+        if let Some(t) = &terms {
+            println!(
+                "  preset-angle terms (V_F at 0, 6, 12 deg; share of the 0-12 rise; 6-12 rise):"
+            );
+            for v in t["variants"].as_array().into_iter().flatten() {
+                let f = |i: usize| {
+                    v["flutter_speeds"][i]["flutter_speed"]
+                        .as_f64()
+                        .unwrap_or(f64::NAN)
+                };
+                println!(
+                    "    {:<26} {:.5} {:.5} {:.5}  {:>6.1} %  {:+.2} %",
+                    v["name"].as_str().unwrap_or(""),
+                    f(0),
+                    f(1),
+                    f(2),
+                    100.0 * v["share_0_12"].as_f64().unwrap_or(f64::NAN),
+                    v["rise_6_12_percent"].as_f64().unwrap_or(f64::NAN)
+                );
+            }
+            let b = &t["by_equilibrium_angle"];
+            println!(
+                "  against the equilibrium angle at flutter: {:+.2} % from 0 to 6 deg, {:+.2} % from 6 to 12 deg",
+                b["rise_0_6_percent"].as_f64().unwrap_or(f64::NAN),
+                b["rise_6_12_percent"].as_f64().unwrap_or(f64::NAN)
             );
         }
         println!("  outputs in {}", out.display());

@@ -367,16 +367,28 @@ pub fn flutter_from(
 pub struct ErrorBar {
     /// The flutter point at the case's element count.
     pub flutter: EigenFlutter,
-    /// `(elements, flutter speed)` at each refinement level.
+    /// `(elements, flutter speed)` at each refinement level, with the
+    /// case's load scheme.
     pub levels: Vec<(usize, f64)>,
-    /// Richardson-extrapolated flutter speed.
+    /// The same levels with the second-order load scheme, from which the
+    /// extrapolation is made (equal to `levels` when the case uses it).
+    pub reference_levels: Vec<(usize, f64)>,
+    /// Richardson-extrapolated flutter speed (from `reference_levels`,
+    /// with their observed order).
     pub extrapolated_flutter_speed: f64,
     /// Estimated relative error of `flutter.flutter_speed`:
     /// `|V_F(Nel) - V_extrapolated| / V_extrapolated`.
     pub estimated_error: f64,
-    /// Observed order of convergence in the element count (1 assumed with
-    /// two levels).
+    /// Observed order of convergence of `levels` in the element count (the
+    /// scheme's nominal order, 1 or 2, when the levels do not converge
+    /// monotonically).
     pub observed_order: f64,
+    /// Observed order of `reference_levels`.
+    pub reference_order: f64,
+    /// Whether the case's levels converge monotonically (the increments
+    /// keep their sign and shrink); when not, the element count is not in
+    /// the asymptotic range.
+    pub monotone: bool,
     /// Whether `estimated_error <= tolerance`.
     pub converged: bool,
     /// Elements needed for `estimated_error <= tolerance` at the observed
@@ -385,10 +397,15 @@ pub struct ErrorBar {
 }
 
 /// The eigen flutter speed at `Nel`, `2 Nel` (and `4 Nel` with
-/// `levels = 3`), Richardson-extrapolated with the observed order.
-/// `tolerance` is the relative error above which the result is flagged
-/// unconverged. The time step scales with the element length (the same
-/// `aero.time_step` in element units), as in the paper's scheme.
+/// `levels = 3`), and its error bar. The converged value is estimated by
+/// Richardson extrapolation of the same levels with the second-order load
+/// scheme ([`crate::uvlm::LoadScheme::SecondOrder`]), which converges to
+/// the same limit at second order and cleanly where the paper's scheme is
+/// not yet in its asymptotic range; the estimated error is the distance of
+/// the case's own flutter speed from it. `tolerance` is the relative error
+/// above which the result is flagged unconverged. The time step scales
+/// with the element length (the same `aero.time_step` in element units),
+/// as in the paper's scheme.
 pub fn error_bar(
     case: &Case,
     options: &LinearOptions,
@@ -397,6 +414,35 @@ pub fn error_bar(
 ) -> Result<ErrorBar, StabilityError> {
     let base = eigen_flutter(case, options)?;
     error_bar_from(case, options, levels, tolerance, base)
+}
+
+/// The flutter speeds of `case` at `Nel << level` for `level < levels`,
+/// each continued from the previous one.
+fn refine_levels(
+    case: &Case,
+    options: &LinearOptions,
+    levels: usize,
+    base: EigenFlutter,
+) -> Result<Vec<(usize, f64)>, StabilityError> {
+    let n = case.aero.elements;
+    let mut values = vec![(n, base.flutter_speed)];
+    let mut near = base;
+    for level in 1..levels.max(2) {
+        let mut c = case.clone();
+        c.aero.elements = n << level;
+        let f = flutter_from(&c, options, &near)?;
+        values.push((c.aero.elements, f.flutter_speed));
+        near = f;
+    }
+    Ok(values)
+}
+
+/// Whether successive values converge monotonically.
+fn monotone(values: &[f64]) -> bool {
+    values.windows(3).all(|w| {
+        let (d1, d2) = (w[1] - w[0], w[2] - w[1]);
+        d1.signum() == d2.signum() && d2.abs() < d1.abs()
+    })
 }
 
 /// [`error_bar`] from the flutter point `base` already found at the case's
@@ -408,18 +454,27 @@ pub fn error_bar_from(
     tolerance: f64,
     base: EigenFlutter,
 ) -> Result<ErrorBar, StabilityError> {
+    use crate::uvlm::LoadScheme;
     let n = case.aero.elements;
-    let mut values = vec![(n, base.flutter_speed)];
-    let mut near = base;
-    for level in 1..levels.max(2) {
-        let mut c = case.clone();
-        c.aero.elements = n << level;
-        let f = flutter_from(&c, options, &near)?;
-        values.push((c.aero.elements, f.flutter_speed));
-        near = f;
-    }
+    let values = refine_levels(case, options, levels, base)?;
+    let (reference_levels, nominal) = match case.aero.load_scheme {
+        LoadScheme::SecondOrder => (values.clone(), 2.0),
+        LoadScheme::Paper => {
+            let mut c = case.clone();
+            c.aero.load_scheme = LoadScheme::SecondOrder;
+            let start = flutter_from(&c, options, &base)?;
+            (refine_levels(&c, options, levels, start)?, 1.0)
+        }
+    };
     let speeds: Vec<f64> = values.iter().map(|v| v.1).collect();
-    let (extrapolated, _, order) = richardson(&speeds).unwrap_or((base.flutter_speed, 0.0, 1.0));
+    let reference: Vec<f64> = reference_levels.iter().map(|v| v.1).collect();
+    let (extrapolated, _, reference_order) =
+        richardson(&reference).unwrap_or((base.flutter_speed, 0.0, 2.0));
+    let is_monotone = monotone(&speeds);
+    let order = match richardson(&speeds) {
+        Some((_, _, p)) if is_monotone && speeds.len() >= 3 => p,
+        _ => nominal,
+    };
     let estimated_error = ((base.flutter_speed - extrapolated) / extrapolated).abs();
     let converged = estimated_error <= tolerance;
     let elements_needed = if converged {
@@ -430,9 +485,12 @@ pub fn error_bar_from(
     Ok(ErrorBar {
         flutter: base,
         levels: values,
+        reference_levels,
         extrapolated_flutter_speed: extrapolated,
         estimated_error,
         observed_order: order,
+        reference_order,
+        monotone: is_monotone,
         converged,
         elements_needed,
     })
