@@ -527,14 +527,7 @@ fn apply_override(table: &mut toml::Table, spec: &str) -> Result<(), String> {
 fn check_schema(table: &toml::Table, problems: &mut Vec<String>) -> Vec<(String, Option<String>)> {
     let mut bad = Vec::new();
     let defaults = toml::Table::try_from(CaseFile::default()).expect("defaults serialise");
-    let all_keys: Vec<String> = defaults
-        .iter()
-        .flat_map(|(s, v)| {
-            v.as_table()
-                .into_iter()
-                .flat_map(move |t| t.keys().map(move |k| format!("{s}.{k}")))
-        })
-        .collect();
+    let all_keys = dotted_keys(&defaults);
     for (section, value) in table {
         let Some(known) = defaults.get(section).and_then(|v| v.as_table()) else {
             problems.push(format!(
@@ -575,6 +568,18 @@ fn check_schema(table: &toml::Table, problems: &mut Vec<String>) -> Vec<(String,
         }
     }
     bad
+}
+
+/// The `section.key` paths of a case table.
+fn dotted_keys(table: &toml::Table) -> Vec<String> {
+    table
+        .iter()
+        .flat_map(|(s, v)| {
+            v.as_table()
+                .into_iter()
+                .flat_map(move |t| t.keys().map(move |k| format!("{s}.{k}")))
+        })
+        .collect()
 }
 
 fn type_mismatch(default: &toml::Value, v: &toml::Value) -> Option<&'static str> {
@@ -780,14 +785,7 @@ mod tests {
         let file: toml::Table = text.parse().unwrap();
         let defaults = toml::Table::try_from(CaseFile::default()).unwrap();
         let keys = |t: &toml::Table| -> Vec<String> {
-            let mut k: Vec<String> = t
-                .iter()
-                .flat_map(|(s, v)| {
-                    v.as_table()
-                        .into_iter()
-                        .flat_map(move |t| t.keys().map(move |k| format!("{s}.{k}")))
-                })
-                .collect();
+            let mut k = dotted_keys(t);
             k.sort();
             k
         };

@@ -292,6 +292,64 @@ const PALETTE: [RGBColor; 8] = [
     RGBColor(23, 190, 207),
 ];
 
+/// The two panels of a V-g diagram: damping and frequency against the
+/// reduced velocity.
+pub fn vg_panels(damping: Vec<Series>, frequency: Vec<Series>) -> [Panel; 2] {
+    let panel = |y_label: &str, series| Panel {
+        x_label: "reduced velocity V = U / (b w_alpha)".into(),
+        y_label: y_label.into(),
+        series,
+        legend_right: false,
+    };
+    [
+        panel("damping ratio zeta", damping),
+        panel("frequency w / w_alpha", frequency),
+    ]
+}
+
+/// A chart with the common frame: axes over `xs` x `ys`, grid, labels.
+type Chart<'a, 'b> = ChartContext<
+    'a,
+    BitMapBackend<'b>,
+    Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+>;
+
+fn framed_chart<'a, 'b>(
+    area: &'a DrawingArea<BitMapBackend<'b>, plotters::coord::Shift>,
+    xs: (f64, f64),
+    ys: (f64, f64),
+    labels: (&str, &str),
+) -> Result<Chart<'a, 'b>> {
+    let mut chart = ChartBuilder::on(area)
+        .margin(12)
+        .x_label_area_size(45)
+        .y_label_area_size(90)
+        .build_cartesian_2d(xs.0..xs.1, ys.0..ys.1)
+        .map_err(|e| anyhow!("{e}"))?;
+    chart
+        .configure_mesh()
+        .x_desc(labels.0)
+        .y_desc(labels.1)
+        .light_line_style(RGBColor(238, 238, 238))
+        .label_style(("sans-serif", 14))
+        .axis_desc_style(("sans-serif", 16))
+        .draw()
+        .map_err(|e| anyhow!("{e}"))?;
+    Ok(chart)
+}
+
+/// Draws the legend of `chart` at `position`.
+fn legend<'a, 'b: 'a>(chart: &mut Chart<'a, 'b>, position: SeriesLabelPosition) -> Result<()> {
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .label_font(("sans-serif", 14))
+        .position(position)
+        .draw()
+        .map_err(|e| anyhow!("{e}"))
+}
+
 /// Panels stacked vertically, each with its curves and a legend.
 pub fn curves(path: &Path, title: &str, panels: &[Panel]) -> Result<()> {
     let height = 380 * panels.len() as u32 + 60;
@@ -313,21 +371,12 @@ pub fn curves(path: &Path, title: &str, panels: &[Panel]) -> Result<()> {
                     .iter()
                     .flat_map(|s| s.points.iter().filter(finite).map(|p| p.1)),
             );
-            let mut chart = ChartBuilder::on(area)
-                .margin(12)
-                .x_label_area_size(45)
-                .y_label_area_size(90)
-                .build_cartesian_2d(xs.0..xs.1, ys.0..ys.1)
-                .map_err(|e| anyhow!("{e}"))?;
-            chart
-                .configure_mesh()
-                .x_desc(panel.x_label.as_str())
-                .y_desc(panel.y_label.as_str())
-                .light_line_style(RGBColor(238, 238, 238))
-                .label_style(("sans-serif", 14))
-                .axis_desc_style(("sans-serif", 16))
-                .draw()
-                .map_err(|e| anyhow!("{e}"))?;
+            let mut chart = framed_chart(
+                area,
+                xs,
+                ys,
+                (panel.x_label.as_str(), panel.y_label.as_str()),
+            )?;
             for (i, s) in panel.series.iter().enumerate() {
                 let colour = if s.dashed {
                     BLACK
@@ -359,18 +408,14 @@ pub fn curves(path: &Path, title: &str, panels: &[Panel]) -> Result<()> {
                     }
                 }
             }
-            chart
-                .configure_series_labels()
-                .background_style(WHITE.mix(0.85))
-                .border_style(BLACK)
-                .label_font(("sans-serif", 14))
-                .position(if panel.legend_right {
+            legend(
+                &mut chart,
+                if panel.legend_right {
                     SeriesLabelPosition::UpperRight
                 } else {
                     SeriesLabelPosition::UpperLeft
-                })
-                .draw()
-                .map_err(|e| anyhow!("{e}"))?;
+                },
+            )?;
         }
         Ok(())
     })
@@ -420,21 +465,7 @@ pub fn root_locus(
         let xs = range(all().map(|p| p.0).chain([0.0]));
         let ys = range(all().map(|p| p.1));
         let vs = range(all().map(|p| p.2));
-        let mut chart = ChartBuilder::on(&body)
-            .margin(12)
-            .x_label_area_size(45)
-            .y_label_area_size(90)
-            .build_cartesian_2d(xs.0..xs.1, ys.0..ys.1)
-            .map_err(|e| anyhow!("{e}"))?;
-        chart
-            .configure_mesh()
-            .x_desc(axis_labels.0)
-            .y_desc(axis_labels.1)
-            .light_line_style(RGBColor(238, 238, 238))
-            .label_style(("sans-serif", 14))
-            .axis_desc_style(("sans-serif", 16))
-            .draw()
-            .map_err(|e| anyhow!("{e}"))?;
+        let mut chart = framed_chart(&body, xs, ys, axis_labels)?;
         chart
             .draw_series(DashedLineSeries::new(
                 [(0.0, ys.0), (0.0, ys.1)],
@@ -473,14 +504,7 @@ pub fn root_locus(
                 .label("flutter (|lambda| = 1)")
                 .legend(|(x, y)| Cross::new((x, y), 6, RED.stroke_width(3)));
         }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .label_font(("sans-serif", 14))
-            .position(SeriesLabelPosition::UpperLeft)
-            .draw()
-            .map_err(|e| anyhow!("{e}"))?;
+        legend(&mut chart, SeriesLabelPosition::UpperLeft)?;
         // Colour scale of the speed.
         let (w, _) = body.dim_in_pixel();
         let (x0, y0) = (w as i32 - 260, 20);

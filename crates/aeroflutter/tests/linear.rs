@@ -336,3 +336,35 @@ fn second_order_load_scheme_converges_at_second_order() {
         assert!(extrapolated.abs() < 5e-4, "{wbar}: {extrapolated}");
     }
 }
+
+/// The damping that the time-domain method identifies (matrix pencil on a
+/// nonlinear run released by 0.5 deg from the steady state) equals the
+/// eigen damping, at 12 deg on both sides of flutter.
+#[test]
+fn identified_damping_equals_the_eigen_damping() {
+    use aeroflutter::analysis::identify::{IdentifyOptions, identify};
+    let mut case = Case::table1();
+    case.preset_angle = 12f64.to_radians();
+    let o = LinearOptions::default();
+    for v in [2.455, 2.465] {
+        case.reduced_velocity = v;
+        let model = LinearModel::new(&case, v, &o).unwrap();
+        let s = Characteristic::new(&model)
+            .root(Complex64::new(0.0, 0.786))
+            .unwrap();
+        let eigen = -s.re / s.norm();
+        let mut sim = steady_start(&case, [0.0, 0.5f64.to_radians(), 0.0, 0.0]).unwrap();
+        let period = 2.0 * std::f64::consts::PI / (s.im * model.pitch_frequency);
+        let (skip, total) = ((2.0 * period) as usize, (12.0 * period) as usize);
+        let alpha: Vec<f64> = (0..total)
+            .map(|_| sim.step().unwrap().alpha)
+            .skip(skip)
+            .collect();
+        let id = identify(&alpha, 1.0, &IdentifyOptions::default()).unwrap();
+        eprintln!(
+            "V = {v}: eigen zeta {eigen:+.4e}, identified {:+.4e}",
+            id.dominant.damping
+        );
+        assert!((id.dominant.damping - eigen).abs() < 2e-5);
+    }
+}

@@ -54,6 +54,25 @@ fn elements_needed(bar: &ErrorBar, error: f64, tolerance: f64) -> usize {
     }
 }
 
+/// Adds the error-bar [`fields`] to the result object `v` and returns the
+/// [`warning`], if any.
+pub fn attach(
+    v: &mut serde_json::Value,
+    bar: &ErrorBar,
+    reported: f64,
+    tolerance: f64,
+    what: &str,
+) -> Option<String> {
+    for (k, x) in fields(bar, reported, tolerance)
+        .as_object()
+        .into_iter()
+        .flatten()
+    {
+        v[k] = x.clone();
+    }
+    warning(bar, reported, tolerance, what)
+}
+
 /// The warning for an unconverged flutter speed, or `None`.
 pub fn warning(bar: &ErrorBar, reported: f64, tolerance: f64, what: &str) -> Option<String> {
     let ext = bar.extrapolated_flutter_speed;

@@ -209,14 +209,8 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             let mut v = point_json(r);
             v["method"] = json!("time");
             if let Some(b) = &e {
-                for (k, x) in super::accuracy::fields(b, r.flutter_speed, error_tolerance)
-                    .as_object()
-                    .into_iter()
-                    .flatten()
-                {
-                    v[k] = x.clone();
-                }
-                warnings.extend(super::accuracy::warning(
+                warnings.extend(super::accuracy::attach(
+                    &mut v,
                     b,
                     r.flutter_speed,
                     error_tolerance,
@@ -248,14 +242,8 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
                 "static_pitch": f.static_pitch,
                 "equilibrium_angle_deg": a + f.static_pitch.to_degrees(),
             });
-            for (k, x) in super::accuracy::fields(b, f.flutter_speed, error_tolerance)
-                .as_object()
-                .into_iter()
-                .flatten()
-            {
-                v[k] = x.clone();
-            }
-            warnings.extend(super::accuracy::warning(
+            warnings.extend(super::accuracy::attach(
+                &mut v,
                 b,
                 f.flutter_speed,
                 error_tolerance,
@@ -384,7 +372,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         .collect();
     if !extrapolated.is_empty() {
         series.push(Series {
-            label: "extrapolated in the elements (eigen, N, 2N, 4N)".into(),
+            label: "extrapolated in the elements (eigen, second-order scheme, N to 4N)".into(),
             points: extrapolated,
             dashed: false,
         });

@@ -7,7 +7,7 @@ use super::accuracy;
 use super::{CommandError, CommonArgs};
 use crate::config::{self, InputError};
 use crate::output::{self, Column};
-use crate::plot::{self, LocusBranch, Panel, Series};
+use crate::plot::{self, LocusBranch, Series};
 use aeroflutter::Case;
 use aeroflutter::linear::stability::flutter_in;
 use aeroflutter::linear::{
@@ -293,10 +293,8 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             "notes": r.notes,
         });
         if let (Some(bar), Some(f)) = (&r.bar, &r.flutter) {
-            let extra = accuracy::fields(bar, f.flutter_speed, tolerance);
-            for (k, x) in extra.as_object().into_iter().flatten() {
-                v[k] = x.clone();
-            }
+            // The warning is printed after the outputs are written.
+            let _ = accuracy::attach(&mut v, bar, f.flutter_speed, tolerance, "");
         }
         v
     };
@@ -449,20 +447,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             "Damping and frequency of the structural branches ({} elements)",
             case.aero.elements
         ),
-        &[
-            Panel {
-                x_label: "reduced velocity V = U / (b w_alpha)".into(),
-                y_label: "damping ratio zeta".into(),
-                series: damping_series,
-                legend_right: false,
-            },
-            Panel {
-                x_label: "reduced velocity V = U / (b w_alpha)".into(),
-                y_label: "frequency w / w_alpha".into(),
-                series: frequency_series,
-                legend_right: false,
-            },
-        ],
+        &plot::vg_panels(damping_series, frequency_series),
     )?;
     for r in &done {
         for n in &r.notes {

@@ -4,7 +4,7 @@
 use super::{CommandError, CommonArgs};
 use crate::config;
 use crate::output;
-use crate::plot::{self, Panel, Series};
+use crate::plot::{self, Series};
 use aeroflutter::theory::flutter::{pk_flutter, pk_track, vg_flutter};
 use anyhow::Context;
 use serde_json::json;
@@ -106,20 +106,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             ),
             None => "Theodorsen p-k: no flutter found".into(),
         },
-        &[
-            Panel {
-                x_label: "reduced velocity V = U / (b w_alpha)".into(),
-                y_label: "damping ratio zeta".into(),
-                series: damping_series,
-                legend_right: false,
-            },
-            Panel {
-                x_label: "reduced velocity V = U / (b w_alpha)".into(),
-                y_label: "frequency w / w_alpha".into(),
-                series: mode_series(false),
-                legend_right: false,
-            },
-        ],
+        &plot::vg_panels(damping_series, mode_series(false)),
     )?;
     if args.json {
         let v = point(vg);

@@ -21,41 +21,15 @@ pub fn static_equilibrium(
     preset_angle: f64,
     elements: usize,
 ) -> Option<(f64, f64)> {
-    let v2 = reduced_velocity * reduced_velocity;
-    let ra2 = section.radius_of_gyration * section.radius_of_gyration;
-    let gain = v2 * (1.0 + 2.0 * section.elastic_axis) / (ra2 * section.mass_ratio);
-    // Newton on f(alpha) = alpha - gain sin(theta) cos(theta).
-    let mut alpha = 0.0;
-    for _ in 0..100 {
-        let theta = preset_angle + alpha;
-        let f = alpha - 0.5 * gain * (2.0 * theta).sin();
-        let df = 1.0 - gain * (2.0 * theta).cos();
-        if df.abs() < 1e-12 {
-            return None;
-        }
-        let step = f / df;
-        alpha -= step;
-        if step.abs() < 1e-15 {
-            break;
-        }
-    }
-    let theta = preset_angle + alpha;
-    if !(alpha.is_finite()
-        && (alpha - 0.5 * gain * (2.0 * theta).sin()).abs() < 1e-12
-        && theta.abs() < 1.5)
-    {
-        return None;
-    }
-    let w2 = section.frequency_ratio * section.frequency_ratio;
-    let load = elements as f64 * v2 * theta.sin() * theta.cos() * theta.cos() / section.mass_ratio;
-    let h = if load == 0.0 {
-        0.0
-    } else if w2 > 0.0 {
-        load / w2
-    } else {
-        return None;
-    };
-    Some((h, alpha))
+    let pi = std::f64::consts::PI;
+    let factors = (2.0 * pi, 0.5 * pi * (1.0 + 2.0 * section.elastic_axis));
+    crate::linear::reference::equilibrium(
+        section,
+        reduced_velocity,
+        preset_angle,
+        elements,
+        factors,
+    )
 }
 
 #[cfg(test)]

@@ -259,10 +259,13 @@ fn asymptotic_sum(li: &[Complex64], a: Complex64) -> Complex64 {
     sum
 }
 
-/// Determinant of a dense complex `n x n` matrix (destroyed) by LU with
-/// partial pivoting.
-pub(crate) fn lu_determinant(m: &mut [Complex64], n: usize) -> Complex64 {
-    let mut det = Complex64::new(1.0, 0.0);
+/// LU factorisation in place with partial pivoting of a dense complex
+/// `n x n` matrix, row-major; returns the row permutation (`perm[k]` is
+/// the original row now at `k`) and its sign. A zero pivot is replaced by
+/// a tiny one (the matrix is then singular to round-off).
+fn lu_factor(m: &mut [Complex64], n: usize) -> (Vec<usize>, f64) {
+    let mut perm: Vec<usize> = (0..n).collect();
+    let mut sign = 1.0;
     for col in 0..n {
         let p = (col..n)
             .max_by(|&a, &b| m[a * n + col].norm().total_cmp(&m[b * n + col].norm()))
@@ -271,63 +274,51 @@ pub(crate) fn lu_determinant(m: &mut [Complex64], n: usize) -> Complex64 {
             for k in 0..n {
                 m.swap(col * n + k, p * n + k);
             }
-            det = -det;
+            perm.swap(col, p);
+            sign = -sign;
+        }
+        if m[col * n + col].norm() == 0.0 {
+            m[col * n + col] = Complex64::new(1e-300, 0.0);
         }
         let pivot = m[col * n + col];
-        det *= pivot;
-        if pivot.norm() == 0.0 {
-            return Complex64::new(0.0, 0.0);
-        }
         for row in col + 1..n {
             let f = m[row * n + col] / pivot;
+            m[row * n + col] = f;
             if f.norm() != 0.0 {
-                for k in col..n {
+                for k in col + 1..n {
                     let v = m[col * n + k];
                     m[row * n + k] -= f * v;
                 }
             }
         }
     }
-    det
+    (perm, sign)
+}
+
+/// Determinant of a dense complex `n x n` matrix (destroyed).
+pub(crate) fn lu_determinant(m: &mut [Complex64], n: usize) -> Complex64 {
+    let (_, sign) = lu_factor(m, n);
+    (0..n).fold(Complex64::new(sign, 0.0), |d, i| d * m[i * n + i])
 }
 
 /// Solves `m x = r` for a dense complex matrix (destroyed).
 fn lu_solve(m: &mut [Complex64], n: usize, r: &[Complex64]) -> Vec<Complex64> {
-    let mut r = r.to_vec();
-    for col in 0..n {
-        let p = (col..n)
-            .max_by(|&a, &b| m[a * n + col].norm().total_cmp(&m[b * n + col].norm()))
-            .unwrap_or(col);
-        if p != col {
-            for k in 0..n {
-                m.swap(col * n + k, p * n + k);
-            }
-            r.swap(col, p);
-        }
-        let mut pivot = m[col * n + col];
-        if pivot.norm() == 0.0 {
-            pivot = Complex64::new(1e-300, 0.0);
-            m[col * n + col] = pivot;
-        }
-        for row in col + 1..n {
-            let f = m[row * n + col] / pivot;
-            for k in col..n {
-                let v = m[col * n + k];
-                m[row * n + k] -= f * v;
-            }
-            let v = r[col];
-            r[row] -= f * v;
+    let (perm, _) = lu_factor(m, n);
+    let mut y: Vec<Complex64> = perm.iter().map(|&p| r[p]).collect();
+    for i in 0..n {
+        for k in 0..i {
+            let v = y[k];
+            y[i] -= m[i * n + k] * v;
         }
     }
-    let mut x = vec![Complex64::new(0.0, 0.0); n];
     for i in (0..n).rev() {
-        let mut s = r[i];
         for k in i + 1..n {
-            s -= m[i * n + k] * x[k];
+            let v = y[k];
+            y[i] -= m[i * n + k] * v;
         }
-        x[i] = s / m[i * n + i];
+        y[i] /= m[i * n + i];
     }
-    x
+    y
 }
 
 #[cfg(test)]
@@ -369,6 +360,38 @@ mod tests {
             let err = (fast - direct).norm() / direct.norm();
             assert!(err < 1e-6, "{x} {a}: {fast} vs {direct} ({err:.2e})");
         }
+    }
+
+    #[test]
+    fn lu_solves_and_gives_the_determinant() {
+        let n = 5;
+        let a: Vec<Complex64> = (0..n * n)
+            .map(|k| {
+                Complex64::new(
+                    ((k * 7 + 3) % 11) as f64 - 5.0,
+                    ((k * 5 + 1) % 7) as f64 - 3.0,
+                )
+            })
+            .collect();
+        let x: Vec<Complex64> = (0..n)
+            .map(|i| Complex64::new(i as f64, 1.0 - i as f64))
+            .collect();
+        let r: Vec<Complex64> = (0..n)
+            .map(|i| (0..n).map(|j| a[i * n + j] * x[j]).sum())
+            .collect();
+        let got = lu_solve(&mut a.clone(), n, &r);
+        for (g, e) in got.iter().zip(&x) {
+            assert!((g - e).norm() < 1e-12, "{g} {e}");
+        }
+        // det of a 2x2 permutation-needing matrix.
+        let mut m = vec![
+            Complex64::new(0.0, 0.0),
+            Complex64::new(2.0, 0.0),
+            Complex64::new(3.0, 1.0),
+            Complex64::new(1.0, 0.0),
+        ];
+        let d = lu_determinant(&mut m, 2);
+        assert!((d - Complex64::new(-6.0, -2.0)).norm() < 1e-14, "{d}");
     }
 
     #[test]
