@@ -143,3 +143,33 @@ fn bad_input_exits_2_and_writes_nothing() {
         assert!(!out_dir.exists(), "{args:?} wrote output");
     }
 }
+
+#[test]
+fn a_too_short_linear_wake_is_flagged() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = aeroflutter()
+        .args([
+            "stability",
+            "--set",
+            "linear.wake_length=0.5",
+            "--set",
+            "linear.far_wake=false",
+        ])
+        .arg("--out")
+        .arg(dir.path())
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("linear.wake_length = 0.5 chords is too short"),
+        "{err}"
+    );
+    let doc = read_json(&dir.path().join("stability.json"));
+    assert!(
+        doc["results"][0]["notes"][0]
+            .as_str()
+            .unwrap()
+            .contains("too short")
+    );
+}

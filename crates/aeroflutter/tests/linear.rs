@@ -368,3 +368,35 @@ fn identified_damping_equals_the_eigen_damping() {
         assert!((id.dominant.damping - eigen).abs() < 2e-5);
     }
 }
+
+/// Hamming's scheme in the structural branches: in vacuo (a section a
+/// billion times denser than the air) the branch frequencies of the
+/// discrete map equal the exact natural frequencies to the scheme's order,
+/// so the integrator's part of the flutter speed's error is negligible.
+#[test]
+fn hamming_error_in_the_structural_frequencies() {
+    let mut case = Case::table1();
+    case.section.mass_ratio = 1e9;
+    let (x, r2, w2) = (0.2f64, 0.25f64, 0.36f64);
+    let (qa, qb, qc) = (r2 - x * x, -(w2 * r2 + r2), w2 * r2);
+    let d = (qb * qb - 4.0 * qa * qc).sqrt();
+    let exact = [
+        ((-qb - d) / (2.0 * qa)).sqrt(),
+        ((-qb + d) / (2.0 * qa)).sqrt(),
+    ];
+    let model = LinearModel::new(&case, 2.0, &LinearOptions::default()).unwrap();
+    let ch = Characteristic::new(&model);
+    let mut found = Vec::new();
+    for w in exact {
+        let s = ch.root_excluding(Complex64::new(0.0, w), &found).unwrap();
+        found.push(s);
+        let omega_dt = w * model.pitch_frequency * model.time_step;
+        eprintln!(
+            "in vacuo: frequency {:.12} against {w:.12} (relative {:.1e}, omega dtau = {omega_dt:.4}), damping {:.1e}",
+            s.im,
+            s.im / w - 1.0,
+            -s.re / s.norm()
+        );
+        assert!((s.im / w - 1.0).abs() < 1e-7 && (s.re / w).abs() < 1e-7);
+    }
+}
