@@ -10,6 +10,16 @@ use crate::output;
 use serde::Serialize;
 use serde::de::DeserializeOwned;
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+/// Stored results read back so far by this process.
+static REUSED: AtomicUsize = AtomicUsize::new(0);
+
+/// How many stored results this process has read back so far (a command
+/// reports the difference over its run).
+pub fn reused() -> usize {
+    REUSED.load(Ordering::Relaxed)
+}
 
 /// The key of a case.
 pub fn key(description: &impl Serialize) -> String {
@@ -29,7 +39,9 @@ fn path(out: &Path, kind: &str, key: &str) -> PathBuf {
 /// A stored result, if there is a readable one.
 pub fn load<T: DeserializeOwned>(out: &Path, kind: &str, key: &str) -> Option<T> {
     let text = std::fs::read_to_string(path(out, kind, key)).ok()?;
-    serde_json::from_str(&text).ok()
+    let value = serde_json::from_str(&text).ok()?;
+    REUSED.fetch_add(1, Ordering::Relaxed);
+    Some(value)
 }
 
 /// Stores a result (best effort: a failure only costs a recomputation).

@@ -421,6 +421,17 @@ pub fn curves(path: &Path, title: &str, panels: &[Panel]) -> Result<()> {
     })
 }
 
+/// How a quantity is written in figures: `c_l`, `c_m`, `c_n` for the load
+/// coefficients (the font sets `cl` so tightly that it reads as `d`).
+pub fn symbol(name: &str) -> String {
+    match name {
+        "cl" => "c_l".into(),
+        "cm" => "c_m".into(),
+        "cn" => "c_n".into(),
+        other => other.into(),
+    }
+}
+
 /// One branch of a root locus: points `(Re, Im, V)`.
 pub struct LocusBranch {
     /// Legend label.

@@ -625,7 +625,7 @@ impl Report {
             m.push_str(&format!(
                 "| {} | {} | {} |\n",
                 c.claim,
-                c.ours.replace('|', "/"),
+                c.ours.replace('|', "\\|"),
                 c.verdict
             ));
         }

@@ -61,6 +61,7 @@ const MAIN: [(usize, &str, &str); 4] = [
 /// Runs every branch in parallel and writes `bifurcation.json`,
 /// `bifurcation.csv` and the figures.
 pub fn run(args: &Args) -> Result<(), CommandError> {
+    let reused_at_start = crate::cache::reused();
     let resolved = config::load(args.common.case.as_deref(), &args.common.set)?;
     let settle = config::settle_options(&resolved.file)?;
     let speeds = super::lists::parse_speeds(&args.speeds)?;
@@ -327,7 +328,9 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     ] {
         let panels: Vec<Panel> = MAIN
             .iter()
-            .map(|&(i, name, unit)| against_speed(m, i, &format!("{short} of {name}{unit}")))
+            .map(|&(i, name, unit)| {
+                against_speed(m, i, &format!("{short} of {}{unit}", plot::symbol(name)))
+            })
             .collect();
         plot::curves(&out.join(file), &title(what), &panels)?;
     }
@@ -355,7 +358,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             }
             Panel {
                 x_label: "preset angle [deg]".into(),
-                y_label: format!("amplitude of {name}{label}"),
+                y_label: format!("amplitude of {}{label}", plot::symbol(name)),
                 series,
                 legend_right: true,
             }
@@ -373,13 +376,20 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             plan.branches.len()
         );
         for h in &hopf {
+            let num = |v: &serde_json::Value| match v.as_f64() {
+                Some(x) => format!("{x:.4}"),
+                None => "n/a".into(),
+            };
             println!(
                 "  preset {:>5} deg: {}, eq. (20) onset {}, flutter search {}",
                 h["preset_angle_deg"],
-                h["character"],
-                h["onset_equation_20"],
-                h["flutter_speed_search"]
+                h["character"].as_str().unwrap_or("?"),
+                num(&h["onset_equation_20"]),
+                num(&h["flutter_speed_search"])
             );
+        }
+        if let Some(note) = super::reused_note(reused_at_start, out) {
+            println!("{note}");
         }
         println!("  outputs in {}", out.display());
     }

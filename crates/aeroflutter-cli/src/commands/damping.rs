@@ -27,6 +27,7 @@ pub struct Args {
 /// Runs every (preset angle, speed) case in parallel and writes
 /// `damping.json`, `damping.csv`, `damping.png`.
 pub fn run(args: &Args) -> Result<(), CommandError> {
+    let reused_at_start = crate::cache::reused();
     let resolved = config::load(args.common.case.as_deref(), &args.common.set)?;
     let options = config::flutter_options(&resolved.file)?;
     let speeds = super::lists::parse_speeds(&args.speeds)?;
@@ -176,6 +177,9 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
                 "  preset {a:>5} deg  V = {:.4}  zeta = {:+.5}  w/w_alpha = {:.4}",
                 p.reduced_velocity, p.damping, p.frequency
             );
+        }
+        if let Some(note) = super::reused_note(reused_at_start, out) {
+            println!("{note}");
         }
         println!("  outputs in {}", out.display());
     }

@@ -52,6 +52,7 @@ fn point_json(r: &FlutterResult) -> serde_json::Value {
 /// Runs the searches (parallel across preset angles and levels) and writes
 /// `flutter.json`, `flutter.csv` and `flutter.png`.
 pub fn run(args: &Args) -> Result<(), CommandError> {
+    let reused_at_start = crate::cache::reused();
     let resolved = config::load(args.common.case.as_deref(), &args.common.set)?;
     let options = config::flutter_options(&resolved.file)?;
     let angles = match &args.preset_angles {
@@ -450,14 +451,27 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             );
         }
         for c in &convergence {
+            let list = |v: &serde_json::Value, digits: usize| {
+                v.as_array()
+                    .map(|a| {
+                        a.iter()
+                            .map(|x| match x.as_f64() {
+                                Some(f) if digits > 0 => format!("{f:.digits$}"),
+                                _ => x.to_string(),
+                            })
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    })
+                    .unwrap_or_default()
+            };
             println!(
-                "  convergence at {} deg: elements {} -> V_F {} -> extrapolated {:.5} +- {:.1e} (order {})",
+                "  convergence at {} deg: elements {} -> V_F {} -> extrapolated {:.5} +- {:.1e} (order {:.2})",
                 c["preset_angle_deg"],
-                c["elements"],
-                c["flutter_speed"],
+                list(&c["elements"], 0),
+                list(&c["flutter_speed"], 5),
                 c["extrapolated_flutter_speed"].as_f64().unwrap_or(f64::NAN),
                 c["error_estimate"].as_f64().unwrap_or(f64::NAN),
-                c["order"]
+                c["order"].as_f64().unwrap_or(f64::NAN)
             );
         }
         if let Some(c) = classical {
@@ -465,6 +479,9 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
                 "  Theodorsen V-g (preset 0): V_F = {:.5}, w/w_alpha = {:.4}",
                 c.reduced_velocity, c.frequency
             );
+        }
+        if let Some(note) = super::reused_note(reused_at_start, out) {
+            println!("{note}");
         }
         println!("  outputs in {}", out.display());
     }

@@ -159,23 +159,30 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             "not settled".to_string()
         }
     );
+    let b = case.semichord();
+    let s_axis: Vec<f64> = t.iter().map(|t| t / b).collect();
+    let h_over_b: Vec<f64> = cols[0].iter().map(|h| h / b).collect();
     plot::time_series(
         &out.join("lco_time.png"),
         &title,
-        &t,
-        "time tau [l/U]",
+        &s_axis,
+        "semichords travelled s = U t / b",
         &[
-            ("h [element lengths]", &cols[0]),
-            ("alpha [rad]", &cols[1]),
-            ("cl", &cols[4]),
-            ("cm", &cols[5]),
+            ("plunge h / b", &h_over_b),
+            ("pitch alpha [rad]", &cols[1]),
+            ("lift coefficient c_l", &cols[4]),
+            ("moment coefficient c_m", &cols[5]),
         ],
     )?;
     let portrait = |x: usize, y: usize, xl: &str, yl: &str| Panel {
         x_label: xl.into(),
         y_label: yl.into(),
         series: vec![Series {
-            label: format!("{} against {}", QUANTITIES[y], QUANTITIES[x]),
+            label: format!(
+                "{} against {}",
+                plot::symbol(QUANTITIES[y]),
+                plot::symbol(QUANTITIES[x])
+            ),
             points: cols[x]
                 .iter()
                 .copied()
@@ -191,8 +198,8 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         &[
             portrait(1, 3, "alpha [rad]", "alpha_dot [rad per l/U]"),
             portrait(0, 2, "h [element lengths]", "h_dot [l per l/U]"),
-            portrait(1, 4, "alpha [rad]", "cl"),
-            portrait(1, 5, "alpha [rad]", "cm"),
+            portrait(1, 4, "alpha [rad]", "lift coefficient c_l"),
+            portrait(1, 5, "alpha [rad]", "moment coefficient c_m"),
         ],
     )?;
     let spectrum_panel = |i: usize, name: &str| {
@@ -200,7 +207,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             aeroflutter::analysis::spectrum::amplitude_spectrum(&cols[i], case.aero.time_step);
         Panel {
             x_label: "frequency w / w_alpha".into(),
-            y_label: format!("amplitude of {name}"),
+            y_label: format!("log10 of the amplitude of {name}"),
             series: vec![Series {
                 label: format!(
                     "{name}, peaks at {}",
@@ -214,7 +221,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
                 points: f
                     .iter()
                     .zip(&a)
-                    .map(|(f, a)| (f / w_alpha, *a))
+                    .map(|(f, a)| (f / w_alpha, a.max(1e-300).log10()))
                     .filter(|p| p.0 <= 5.0)
                     .collect(),
                 dashed: false,
@@ -228,8 +235,8 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         &[
             spectrum_panel(0, "h"),
             spectrum_panel(1, "alpha"),
-            spectrum_panel(4, "cl"),
-            spectrum_panel(5, "cm"),
+            spectrum_panel(4, "c_l"),
+            spectrum_panel(5, "c_m"),
         ],
     )?;
     let figs: Vec<_> = snapshots.iter().map(|s| s.figure()).collect();

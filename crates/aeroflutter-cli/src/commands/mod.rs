@@ -65,6 +65,19 @@ pub fn create_out(out: &std::path::Path) -> Result<(), CommandError> {
     })
 }
 
+/// The line a sweep prints when it reused finished cases of an earlier
+/// run (`since` is [`crate::cache::reused`] at the sweep's start).
+pub fn reused_note(since: usize, out: &std::path::Path) -> Option<String> {
+    let n = crate::cache::reused() - since;
+    (n > 0).then(|| {
+        format!(
+            "  {n} finished case{} reused from {} (delete it to recompute)",
+            if n == 1 { "" } else { "s" },
+            out.join("cases").display()
+        )
+    })
+}
+
 /// A progress bar on stderr, hidden with `--quiet` or when stderr is not a
 /// terminal; `template` is an indicatif template.
 fn bar(len: u64, quiet: bool, template: &str) -> indicatif::ProgressBar {
@@ -85,7 +98,7 @@ pub fn progress(len: u64, quiet: bool, what: &str) -> indicatif::ProgressBar {
     bar(
         len,
         quiet,
-        &format!("{what} [{{bar:40}}] {{pos}}/{{len}} steps, {{per_sec}}, eta {{eta}}"),
+        &format!("{what} [{{bar:30}}] {{human_pos}}/{{human_len}} steps, eta {{eta}}"),
     )
 }
 

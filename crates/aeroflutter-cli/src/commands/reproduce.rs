@@ -435,10 +435,19 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     output::write_atomic(&out.join("report.md"), report.markdown().as_bytes())?;
     output::write_atomic(&out.join("report.html"), report.html(out).as_bytes())?;
     if !args.common.quiet {
+        let reused = timings.iter().filter(|t| t.2).count();
         println!(
-            "reproduce: {} stages in {wall:.0} s{}",
+            "reproduce: {} stages in {wall:.0} s{}{}",
             plan.len(),
-            if args.quick { " (quick settings)" } else { "" }
+            if args.quick { " (quick settings)" } else { "" },
+            if reused > 0 {
+                format!(
+                    "; {reused} of them reused from an earlier run in {} (their inputs are unchanged)",
+                    out.display()
+                )
+            } else {
+                String::new()
+            }
         );
         for row in &report.claims {
             println!("  [{}] {}: {}", row.verdict, row.claim, row.ours);

@@ -208,7 +208,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     let wall = started.elapsed().as_secs_f64();
     let steps_done = history.len() - 1;
 
-    write_history(out, &history)?;
+    write_history(out, &history, case.semichord())?;
     write_wake(out, &sim, &snapshots)?;
     let status = match (&failure, stop) {
         (Some(_), _) => "diverged",
@@ -224,6 +224,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         stats(&history.cm),
     );
     let last = *sim.current();
+    let verdict = response_verdict(&history, q);
     let summary = json!({
         "status": status,
         "complete": status == "completed",
@@ -236,16 +237,17 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             "cn": last.cn, "cm": last.cm, "cl": last.cl,
         },
         "statistics_window": {"from_step": history.step[q], "to_step": last.step},
-        "mean": {"h": sh.mean, "alpha": sa.mean, "cl": sl.mean, "cm": sm.mean},
-        "amplitude": {"h": sh.amplitude, "alpha": sa.amplitude, "cl": sl.amplitude, "cm": sm.amplitude},
+        "mean": {"h": sh.mean, "h_over_b": sh.mean / case.semichord(), "alpha": sa.mean, "cl": sl.mean, "cm": sm.mean},
+        "amplitude": {"h": sh.amplitude, "h_over_b": sh.amplitude / case.semichord(), "alpha": sa.amplitude, "cl": sl.amplitude, "cm": sm.amplitude},
+        "response": verdict.as_ref().map(|v| json!({"trend": v.trend, "ratio": v.ratio, "initial_pitch_amplitude": v.initial})),
         "wall_time_s": wall,
         "steps_per_second": if wall > 0.0 { (steps_done - first) as f64 / wall } else { 0.0 },
         "max_corrector_iterations": history.iterations.iter().copied().max().unwrap_or(0),
         "unconverged_steps": sim.unconverged_steps(),
         "wake_vortices": sim.wake().len(),
         "units": {
-            "length": "element length l = chord / elements (h, wake x and y)",
-            "time": "l / U",
+            "length": "element length l = chord / elements (h, wake x and y); h_over_b in semichords",
+            "time": "l / U (s = U t / b in semichords in history.csv)",
             "angles": "radians",
             "cl": "lift / (rho U^2 b) = cn cos(theta); no leading-edge suction",
             "cm": "moment about the elastic axis / (2 rho U^2 b^2), nose-up positive",
@@ -278,15 +280,31 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         );
     }
     if !common.quiet {
+        let ran = steps_done - first;
+        let resumed = if first > 0 {
+            format!(
+                " (resumed at step {first}: steps {} to {steps_done} ran now)",
+                first + 1
+            )
+        } else {
+            String::new()
+        };
         println!(
-            "simulate: {steps_done} steps in {wall:.1} s ({:.0} steps/s), {} wake vortices",
-            (steps_done - first) as f64 / wall.max(1e-9),
+            "simulate: {ran} steps in {wall:.1} s ({:.0} steps/s){resumed}, {} wake vortices",
+            ran as f64 / wall.max(1e-9),
             sim.wake().len()
         );
         println!(
-            "  last quarter: alpha mean {:.4e} rad, amplitude {:.4e} rad; h mean {:.4e}, amplitude {:.4e}",
-            sa.mean, sa.amplitude, sh.mean, sh.amplitude
+            "  last quarter: pitch mean {:.3e} rad, amplitude {:.3e} rad ({:.3} deg); plunge mean {:.3e} b, amplitude {:.3e} b",
+            sa.mean,
+            sa.amplitude,
+            sa.amplitude.to_degrees(),
+            sh.mean / case.semichord(),
+            sh.amplitude / case.semichord()
         );
+        if let Some(v) = &verdict {
+            println!("  {}", v.sentence());
+        }
         if sim.unconverged_steps() > 0 {
             println!(
                 "  warning: the corrector did not converge in {} steps (see history.csv, column iterations)",
@@ -298,7 +316,14 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     Ok(())
 }
 
-fn write_history(out: &std::path::Path, h: &History) -> anyhow::Result<()> {
+/// Semichords travelled `s = U t / b` at each row (`b` in element lengths).
+fn semichords(h: &History, b: f64) -> Vec<f64> {
+    h.time.iter().map(|t| t / b).collect()
+}
+
+fn write_history(out: &std::path::Path, h: &History, b: f64) -> anyhow::Result<()> {
+    let s = semichords(h, b);
+    let h_over_b: Vec<f64> = h.h.iter().map(|x| x / b).collect();
     let step: Vec<i64> = h.step.iter().map(|&s| s as i64).collect();
     let iterations: Vec<i64> = h.iterations.iter().map(|&s| s as i64).collect();
     let converged: Vec<i64> = h.converged.iter().map(|&c| i64::from(c)).collect();
@@ -315,6 +340,8 @@ fn write_history(out: &std::path::Path, h: &History) -> anyhow::Result<()> {
         ("iterations", Column::Int(iterations.clone())),
         ("converged", Column::Int(converged.clone())),
         ("total_circulation", Column::Float(&h.total_circulation)),
+        ("s", Column::Float(&s)),
+        ("h_over_b", Column::Float(&h_over_b)),
     ]);
     output::write_atomic(&out.join("history.csv"), &csv)?;
     let n = vec![h.len()];
@@ -330,7 +357,13 @@ fn write_history(out: &std::path::Path, h: &History) -> anyhow::Result<()> {
         ("cl", n.clone(), NpyData::F64(&h.cl)),
         ("iterations", n.clone(), NpyData::I64(&iterations)),
         ("converged", n.clone(), NpyData::I64(&converged)),
-        ("total_circulation", n, NpyData::F64(&h.total_circulation)),
+        (
+            "total_circulation",
+            n.clone(),
+            NpyData::F64(&h.total_circulation),
+        ),
+        ("s", n.clone(), NpyData::F64(&s)),
+        ("h_over_b", n, NpyData::F64(&h_over_b)),
     ])?;
     output::write_atomic(&out.join("history.npz"), &npz)
 }
@@ -341,10 +374,15 @@ fn write_wake(
     snapshots: &[Snapshot],
 ) -> anyhow::Result<()> {
     let w = sim.wake();
+    let chord = sim.case().aero.elements as f64;
+    let per_chord = |v: &[f64]| v.iter().map(|x| x / chord).collect::<Vec<f64>>();
+    let (xc, yc) = (per_chord(&w.x), per_chord(&w.y));
     let csv = output::csv(&[
         ("x", Column::Float(&w.x)),
         ("y", Column::Float(&w.y)),
         ("gamma", Column::Float(&w.gamma)),
+        ("x_over_c", Column::Float(&xc)),
+        ("y_over_c", Column::Float(&yc)),
     ]);
     output::write_atomic(&out.join("wake.csv"), &csv)?;
     if snapshots.is_empty() {
@@ -371,6 +409,8 @@ fn write_wake(
         ("x", vec![rows, cols], NpyData::F64(&x)),
         ("y", vec![rows, cols], NpyData::F64(&y)),
         ("gamma", vec![rows, cols], NpyData::F64(&g)),
+        ("x_over_c", vec![rows, cols], NpyData::F64(&per_chord(&x))),
+        ("y_over_c", vec![rows, cols], NpyData::F64(&per_chord(&y))),
     ])?;
     output::write_atomic(&out.join("wake.npz"), &npz)
 }
@@ -386,16 +426,18 @@ fn draw(
         "V = {}, preset angle {} deg, {} elements, dtau = {}",
         case.reduced_velocity, deg, case.aero.elements, case.aero.time_step
     );
+    let b = case.semichord();
+    let h_over_b: Vec<f64> = h.h.iter().map(|x| x / b).collect();
     plot::time_series(
         &out.join("history.png"),
         &title,
-        &h.time,
-        "time tau [l/U]",
+        &semichords(h, b),
+        "semichords travelled s = U t / b",
         &[
-            ("h [element lengths]", &h.h),
-            ("alpha [rad]", &h.alpha),
-            ("cl", &h.cl),
-            ("cm", &h.cm),
+            ("plunge h / b", &h_over_b),
+            ("pitch alpha [rad]", &h.alpha),
+            ("lift coefficient c_l", &h.cl),
+            ("moment coefficient c_m", &h.cm),
         ],
     )?;
     let chord = case.aero.elements as f64;
@@ -419,4 +461,70 @@ fn draw(
         ),
     };
     plot::wake(&out.join("wake.png"), &fig, 8.0)
+}
+
+/// What the response did: the pitch amplitude of the last quarter of the
+/// run against the third quarter.
+struct Verdict {
+    trend: &'static str,
+    ratio: f64,
+    initial: f64,
+    last: f64,
+}
+
+impl Verdict {
+    fn sentence(&self) -> String {
+        let against = if self.initial > 0.0 {
+            format!(
+                "; {:.3} times the initial {:.3} deg",
+                self.last / self.initial,
+                self.initial.to_degrees()
+            )
+        } else {
+            String::new()
+        };
+        match self.trend {
+            "decaying" => format!(
+                "the response decays: pitch amplitude x{:.3} from the third to the last quarter{against}",
+                self.ratio
+            ),
+            "growing" => format!(
+                "the response grows: pitch amplitude x{:.3} from the third to the last quarter{against}",
+                self.ratio
+            ),
+            "at rest" => "the section is at rest (no pitch oscillation)".to_string(),
+            _ => format!(
+                "the response is steady: pitch amplitude x{:.3} from the third to the last quarter (a limit cycle or a held state){against}",
+                self.ratio
+            ),
+        }
+    }
+}
+
+/// The verdict from the pitch history, `q` the start of the last quarter.
+fn response_verdict(h: &History, q: usize) -> Option<Verdict> {
+    let n = h.len();
+    if n < 16 || q < n / 2 {
+        return None;
+    }
+    let third = n / 2..q;
+    let amp = |r: std::ops::Range<usize>| mean_amplitude(&h.alpha[r]).amplitude;
+    let (a3, a4) = (amp(third), amp(q..n));
+    let initial = h.alpha[0].abs();
+    let ratio = if a3 > 0.0 { a4 / a3 } else { f64::NAN };
+    let trend = if a3 == 0.0 && a4 == 0.0 {
+        "at rest"
+    } else if ratio < 0.95 {
+        "decaying"
+    } else if ratio > 1.05 {
+        "growing"
+    } else {
+        "steady"
+    };
+    Some(Verdict {
+        trend,
+        ratio,
+        initial,
+        last: a4,
+    })
 }

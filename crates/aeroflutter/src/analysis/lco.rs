@@ -15,7 +15,7 @@
 //! cycles) after having decayed tenfold: the attractor is then the
 //! equilibrium, reached only asymptotically.
 
-use super::spectrum::{Peak, amplitude_spectrum, peaks};
+use super::spectrum::{Peak, amplitude_spectrum, main_lobe, peaks};
 
 /// Names of the observed quantities, in [`Observation::values`] order.
 pub const QUANTITIES: [&str; 6] = ["h", "alpha", "h_dot", "alpha_dot", "cl", "cm"];
@@ -88,8 +88,10 @@ pub struct Measures {
     pub amplitude: f64,
     /// Root mean square (about zero).
     pub rms: f64,
-    /// Local maxima per period of the dominant frequency (1 for a simple
-    /// cycle, more for several frequencies or strong harmonics).
+    /// Local maxima above the mean per period of the dominant (pitch)
+    /// frequency, counted over the whole periods of the measure window: 1
+    /// for a simple cycle, an integer above 1 for strong harmonics, a
+    /// non-integer for several incommensurate frequencies.
     pub peaks_per_period: f64,
 }
 
@@ -185,16 +187,34 @@ pub fn measures(x: &[f64], period_samples: f64) -> Measures {
     let (lo, hi) = refined_extremes(x);
     let rms = (x.iter().map(|v| v * v).sum::<f64>() / n).sqrt();
     let amplitude = 0.5 * (hi - lo);
-    // Local maxima that stand out of round-off.
+    // Local maxima above the mean that stand out of round-off, counted
+    // over whole periods that start at the lowest sample of the first
+    // period (far from any maximum: a maximum at a window edge, or a
+    // partial period, would bias the count).
     let floor = 1e-9 * (amplitude + mean.abs());
-    let maxima = (1..x.len().saturating_sub(1))
-        .filter(|&i| x[i] > x[i - 1] && x[i] >= x[i + 1] && x[i] - mean > floor)
-        .count();
-    let periods = if period_samples > 0.0 {
-        n / period_samples
+    let first = (period_samples.ceil() as usize).min(x.len());
+    let start = (0..first)
+        .min_by(|&a, &b| x[a].total_cmp(&x[b]))
+        .unwrap_or(0);
+    let whole = if period_samples > 0.0 {
+        ((x.len() - start) as f64 / period_samples).floor()
     } else {
         0.0
     };
+    let end = (start + (whole * period_samples).round() as usize).min(x.len());
+    // A maximum is the largest sample within a twentieth of a period on
+    // either side (so that a flat stretch sampled unevenly does not count
+    // as several).
+    let k = ((period_samples / 20.0).round() as usize).max(1);
+    let maxima = (start..end)
+        .filter(|&i| {
+            let (lo, hi) = (i.saturating_sub(k), (i + k + 1).min(x.len()));
+            x[i] - mean > floor
+                && x[lo..i].iter().all(|&v| v < x[i])
+                && x[i + 1..hi].iter().all(|&v| v <= x[i])
+        })
+        .count();
+    let periods = whole;
     Measures {
         mean,
         amplitude,
@@ -282,7 +302,7 @@ pub fn settle<S: LimitCycleSystem>(
         .len()
         .saturating_sub((check_every * options.measure_cycles * 2).max(8))..];
     let (f, a) = amplitude_spectrum(probe, dt);
-    let dominant = peaks(&f, &a, 0.0, 1)
+    let dominant = peaks(&f, &a, 0.0, 1, 0.0)
         .first()
         .map(|p| p.frequency)
         .unwrap_or(0.0);
@@ -300,7 +320,7 @@ pub fn settle<S: LimitCycleSystem>(
         let x: Vec<f64> = window.iter().map(|o| o.values[q]).collect();
         ms[q] = measures(&x, period_samples);
         let (f, a) = amplitude_spectrum(&x, dt);
-        sp[q] = peaks(&f, &a, 0.01, 8);
+        sp[q] = peaks(&f, &a, 1e-3, 8, main_lobe(x.len(), dt));
     }
     Ok(LimitCycle {
         settled,
