@@ -1,4 +1,4 @@
-//! The reproduction report: the paper's claims (model.md section 7) beside
+//! The reproduction report: the paper's claims about its results beside
 //! our results, the convergence evidence, the Theodorsen comparison, the
 //! figures and links to every data file; as Markdown and as self-contained
 //! HTML (figures embedded).

@@ -16,7 +16,7 @@ fn quick_reproduction_writes_every_figure_and_claim() {
     eprintln!("reproduce --quick: {:.1} s", t.elapsed().as_secs_f64());
     let md = std::fs::read_to_string(dir.path().join("report.md")).unwrap();
     assert!(md.contains("QUICK RUN"), "quick runs are labelled");
-    // Every claim of model.md section 7 has a row with a verdict.
+    // Every claim the paper makes about its results has a row with a verdict.
     for claim in [
         "alpha0 = 0: V_F between 2.08 and 2.10",
         "classical V-g analysis",

@@ -225,8 +225,10 @@ fn sigterm_writes_what_was_computed_and_exits_non_zero() {
     interrupt_with("-TERM");
 }
 
+/// An output path that cannot be a directory fails before any work: bad
+/// input (exit 2).
 #[test]
-fn an_unwritable_output_directory_is_a_run_time_failure() {
+fn an_unwritable_output_directory_is_bad_input() {
     let dir = tempfile::tempdir().unwrap();
     let file = dir.path().join("a-file");
     std::fs::write(&file, "x").unwrap();
@@ -235,7 +237,7 @@ fn an_unwritable_output_directory_is_a_run_time_failure() {
         .arg(file.join("sub"))
         .output()
         .unwrap();
-    assert_eq!(out.status.code(), Some(1));
+    assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("cannot create the output directory"));
 }
 

@@ -1,4 +1,4 @@
-//! Hamming's fourth-order predictor-corrector (model.md section 5), with
+//! Hamming's fourth-order predictor-corrector (docs/method.md section 5), with
 //! its start-up steps: step 1 Euler / modified Euler (trapezoid), step 2
 //! Adams-Bashforth 2 / Adams-Moulton 2, step 3 Adams-Bashforth 3 /
 //! Adams-Moulton 3, then Hamming with the modifier and final correction:

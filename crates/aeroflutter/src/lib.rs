@@ -31,6 +31,7 @@ pub mod hamming;
 pub mod history;
 pub mod linear;
 pub mod motion;
+pub mod resolution;
 pub mod section;
 pub mod simulation;
 pub mod structure;

@@ -1,7 +1,7 @@
 //! The driver: the caller calls [`Simulation::step`] and records what it
 //! needs; the simulation owns no loop and writes nothing.
 //!
-//! A step of the free response (model.md section 5): Hamming's
+//! A step of the free response (docs/method.md section 5): Hamming's
 //! predictor-corrector advances `(h, alpha, h_dot, alpha_dot)`, each
 //! evaluation solving the circulations and loads of its trial state with
 //! the wake as it stands; the accepted state's vortex is then shed and the
@@ -26,6 +26,7 @@ pub struct Simulation {
     current: StepRecord,
     unconverged_steps: usize,
     release_step: usize,
+    warnings: Vec<String>,
 }
 
 /// Everything a [`Simulation`] needs to continue exactly where it was
@@ -109,6 +110,10 @@ impl Simulation {
     /// Sets up a case, validating it first.
     pub fn new(case: Case) -> Result<Self, InvalidParameters> {
         case.validate()?;
+        let resolution = crate::resolution::check(&case);
+        if !resolution.errors.is_empty() {
+            return Err(InvalidParameters(resolution.errors));
+        }
         let structure = Structure {
             section: case.section,
             reduced_velocity: case.reduced_velocity,
@@ -190,7 +195,14 @@ impl Simulation {
             driver,
             current,
             unconverged_steps: 0,
+            warnings: resolution.warnings,
         })
+    }
+
+    /// Warnings about the case's resolution ([`crate::resolution`]), for
+    /// the caller to show.
+    pub fn warnings(&self) -> &[String] {
+        &self.warnings
     }
 
     /// The case being run.

@@ -1,5 +1,5 @@
 //! Equations (4)-(5) of the paper: the section's accelerations from its
-//! state and the aerodynamic loads, in the units of model.md section 1
+//! state and the aerodynamic loads, in the units of docs/method.md section 1
 //! (lengths in bound elements `l = c / Nel`, time in `l / U`).
 
 use crate::section::Section;

@@ -77,8 +77,17 @@ proptest! {
     fn random_valid_cases_run_or_stop_cleanly(case in case()) {
         prop_assume!(case.validate().is_ok());
         match Simulation::new(case.clone()) {
-            // A case with no static equilibrium is refused, naming the key.
-            Err(e) => prop_assert!(e.0.iter().any(|p| p.key == "initial.about_equilibrium"), "{e}"),
+            // A case with no static equilibrium, or one its time step does
+            // not resolve, is refused, naming the key.
+            Err(e) => prop_assert!(
+                e.0.iter().any(|p| [
+                    "initial.about_equilibrium",
+                    "aero.time_step",
+                    "section.mass_ratio"
+                ]
+                .contains(&p.key)),
+                "{e}"
+            ),
             Ok(mut sim) => {
                 for _ in 0..case.steps {
                     match sim.step() {

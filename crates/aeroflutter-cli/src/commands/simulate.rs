@@ -142,8 +142,10 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             (sim, h, Vec::new())
         }
     };
-    std::fs::create_dir_all(&out)
-        .with_context(|| format!("cannot create the output directory {}", out.display()))?;
+    for w in sim.warnings() {
+        eprintln!("warning: {w}");
+    }
+    super::create_out(&out)?;
     let out = &out;
     let resolved_text = toml::to_string(&resolved.file).context("case.resolved.toml")?;
     output::write_atomic(&out.join("case.resolved.toml"), resolved_text.as_bytes())?;

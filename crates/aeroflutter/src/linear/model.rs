@@ -194,16 +194,16 @@ impl LinearModel {
         let plate = Plate::new(n, section.elastic_axis);
         let solver = CirculationSolver::new(n);
         let factors = reference::steady_load_factors(&solver, &plate);
-        let (h, alpha) = reference::equilibrium(&section, speed, case.preset_angle, n, factors)
-            .ok_or(LinearError::NoEquilibrium {
-                speed,
-                preset_angle_deg: case.preset_angle.to_degrees(),
-            })?;
-        let steady_true = SteadyState::at(&solver, &plate, h, alpha, case.preset_angle);
         // Without the static offsets the model is linearised about the
-        // preset angle itself (not an equilibrium; a what-if).
+        // preset angle itself (not an equilibrium; a what-if, and the
+        // corrector check of `resolution`, which needs no equilibrium).
         let steady = if terms.static_offsets {
-            steady_true
+            let (h, alpha) = reference::equilibrium(&section, speed, case.preset_angle, n, factors)
+                .ok_or(LinearError::NoEquilibrium {
+                    speed,
+                    preset_angle_deg: case.preset_angle.to_degrees(),
+                })?;
+            SteadyState::at(&solver, &plate, h, alpha, case.preset_angle)
         } else {
             SteadyState::at(&solver, &plate, 0.0, 0.0, case.preset_angle)
         };
@@ -481,6 +481,22 @@ impl LinearModel {
         }
     }
 
+    /// `dF/dx`: the derivative of the state's time derivative with respect
+    /// to the trial state, aerodynamics included (the corrector's
+    /// fixed-point map is `weight` times it).
+    pub fn trial_jacobian(&self) -> [[f64; 4]; 4] {
+        let mut j = [[0.0; 4]; 4];
+        for k in 0..4 {
+            let mut e = [0.0; 4];
+            e[k] = 1.0;
+            let col = self.evaluate(&e, &[0.0; 5], &[0.0; FUNCTIONALS]).derivative;
+            for i in 0..4 {
+                j[i][k] = col[i];
+            }
+        }
+        j
+    }
+
     /// The structural part of the derivative with zero load perturbation
     /// (the first derivative of a release from the steady state).
     pub fn free_derivative(&self, x: &[f64; 4]) -> [f64; 4] {
@@ -531,19 +547,7 @@ impl LinearModel {
         };
         // The converged corrector: c = fixed + weight F(c), F affine in c.
         let f_zero = self.evaluate(&[0.0; 4], &g, phi).derivative;
-        let mut jx = [[0.0; 4]; 4];
-        for (k, col) in (0..4).map(|k| {
-            let mut e = [0.0; 4];
-            e[k] = 1.0;
-            (
-                k,
-                self.evaluate(&e, &[0.0; 5], &[0.0; FUNCTIONALS]).derivative,
-            )
-        }) {
-            for i in 0..4 {
-                jx[i][k] = col[i];
-            }
-        }
+        let jx = self.trial_jacobian();
         let mut m = [[0.0; 4]; 4];
         let mut rhs = [0.0; 4];
         for i in 0..4 {

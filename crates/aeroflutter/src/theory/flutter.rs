@@ -301,7 +301,7 @@ pub fn pk_flutter(section: &Section) -> Option<FlutterPoint> {
 mod tests {
     use super::*;
 
-    /// model.md section 7: the classical V-g analysis of Table 1 gives
+    /// The paper: the classical V-g analysis of Table 1 gives
     /// V_F = 2.0907 at k = 0.388, flutter frequency 0.812 w_alpha.
     #[test]
     fn table1_flutter_by_vg_and_pk() {

@@ -1,5 +1,5 @@
 //! Loads by the unsteady Bernoulli equation for lumped vortices
-//! (model.md section 4):
+//! (docs/method.md section 4):
 //!
 //! ```text
 //! dp_j = (q_j . t) G_j / dl + d/dtau sum_{k<=j} G_k,      dl = 1

@@ -1,5 +1,5 @@
 //! The aerodynamics: a 2D nonlinear unsteady vortex-lattice method with a
-//! free wake (model.md section 4).
+//! free wake (docs/method.md section 4).
 //!
 //! One time level has two phases, following the predictor-corrector:
 //! [`Aerodynamics::evaluate`] solves the circulations and loads for a trial

@@ -1,4 +1,4 @@
-//! Geometry and kinematics of the flat plate (model.md section 2).
+//! Geometry and kinematics of the flat plate (docs/method.md section 2).
 //!
 //! Body coordinate `x` runs along the chord from the leading edge (0) to the
 //! trailing edge (`Nel`); the elastic axis is at `x_ea = (Nel/2)(1 + a)` and
