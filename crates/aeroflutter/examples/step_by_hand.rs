@@ -22,7 +22,7 @@ fn main() {
     println!("    step   s = Ut/b   h / b        alpha [rad]   cl");
     for _ in 0..case.steps {
         let r = sim.step().expect("the run stays bounded");
-        if r.step % 250 == 0 {
+        if r.step.is_multiple_of(250) {
             println!(
                 "{:>8}   {:>8.1}   {:+.4e}   {:+.4e}   {:+.4e}",
                 r.step,
