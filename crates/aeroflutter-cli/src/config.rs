@@ -605,25 +605,10 @@ fn nearest<'a>(key: &str, candidates: &'a [String]) -> &'a str {
             // Compare the key name alone too, for a key under the wrong section.
             let name = key.rsplit('.').next().unwrap_or(key);
             let cname = c.rsplit('.').next().unwrap_or(c);
-            levenshtein(key, c).min(levenshtein(name, cname) + 1)
+            strsim::levenshtein(key, c).min(strsim::levenshtein(name, cname) + 1)
         })
         .map(|s| s.as_str())
         .unwrap_or("")
-}
-
-fn levenshtein(a: &str, b: &str) -> usize {
-    let b: Vec<char> = b.chars().collect();
-    let mut row: Vec<usize> = (0..=b.len()).collect();
-    for (i, ca) in a.chars().enumerate() {
-        let mut prev = row[0];
-        row[0] = i + 1;
-        for (j, cb) in b.iter().enumerate() {
-            let cur = row[j + 1];
-            row[j + 1] = (prev + usize::from(ca != *cb)).min(row[j] + 1).min(cur + 1);
-            prev = cur;
-        }
-    }
-    row[b.len()]
 }
 
 /// Converts the file's keys to the numerics' case and validates it.

@@ -52,58 +52,55 @@ impl Column<'_> {
     }
 }
 
-/// A CSV table with a header row; floats in shortest round-trip form.
+/// A CSV table with a header row (the `csv` crate); floats in shortest
+/// round-trip form.
 pub fn csv(columns: &[(&str, Column<'_>)]) -> Vec<u8> {
-    let mut out = String::new();
+    let mut w = csv::Writer::from_writer(Vec::new());
     let names: Vec<&str> = columns.iter().map(|(n, _)| *n).collect();
-    out.push_str(&names.join(","));
-    out.push('\n');
+    // Writing to memory cannot fail.
+    w.write_record(&names).expect("in-memory CSV");
     let rows = columns.iter().map(|(_, c)| c.len()).min().unwrap_or(0);
+    let mut record: Vec<String> = Vec::with_capacity(columns.len());
     for i in 0..rows {
-        for (k, (_, c)) in columns.iter().enumerate() {
-            if k > 0 {
-                out.push(',');
-            }
-            match c {
-                Column::Float(v) => out.push_str(&format!("{:?}", v[i])),
-                Column::Int(v) => out.push_str(&v[i].to_string()),
-            }
+        record.clear();
+        for (_, c) in columns {
+            record.push(match c {
+                Column::Float(v) => format!("{:?}", v[i]),
+                Column::Int(v) => v[i].to_string(),
+            });
         }
-        out.push('\n');
+        w.write_record(&record).expect("in-memory CSV");
     }
-    out.into_bytes()
+    w.into_inner().expect("in-memory CSV")
 }
 
-/// A NumPy `.npy` array of little-endian f64 (`<f8`) or i64 (`<i8`) values
-/// with the given shape (C order).
-fn npy(shape: &[usize], data: NpyData<'_>) -> Vec<u8> {
-    let (descr, bytes): (&str, Vec<u8>) = match data {
-        NpyData::F64(v) => ("<f8", v.iter().flat_map(|x| x.to_le_bytes()).collect()),
-        NpyData::I64(v) => ("<i8", v.iter().flat_map(|x| x.to_le_bytes()).collect()),
-    };
-    let shape_text = match shape {
-        [n] => format!("({n},)"),
-        _ => format!(
-            "({})",
-            shape
-                .iter()
-                .map(|s| s.to_string())
-                .collect::<Vec<_>>()
-                .join(", ")
-        ),
-    };
-    let mut header =
-        format!("{{'descr': '{descr}', 'fortran_order': False, 'shape': {shape_text}, }}");
-    // Magic (6) + version (2) + header length (2) + header, padded to 64 bytes.
-    let unpadded = 10 + header.len() + 1;
-    header.push_str(&" ".repeat((64 - unpadded % 64) % 64));
-    header.push('\n');
-    let mut out = Vec::with_capacity(10 + header.len() + bytes.len());
-    out.extend_from_slice(b"\x93NUMPY\x01\x00");
-    out.extend_from_slice(&(header.len() as u16).to_le_bytes());
-    out.extend_from_slice(header.as_bytes());
-    out.extend_from_slice(&bytes);
-    out
+/// A NumPy `.npy` array (the `npyz` crate) of little-endian f64 (`<f8`) or
+/// i64 (`<i8`) values with the given shape (C order).
+fn npy(shape: &[usize], data: NpyData<'_>) -> Result<Vec<u8>> {
+    use npyz::WriterBuilder;
+    let shape: Vec<u64> = shape.iter().map(|&n| n as u64).collect();
+    let mut out = Vec::new();
+    match data {
+        NpyData::F64(v) => {
+            let mut w = npyz::WriteOptions::new()
+                .default_dtype()
+                .shape(&shape)
+                .writer(&mut out)
+                .begin_nd()?;
+            w.extend(v.iter().copied())?;
+            w.finish()?;
+        }
+        NpyData::I64(v) => {
+            let mut w = npyz::WriteOptions::new()
+                .default_dtype()
+                .shape(&shape)
+                .writer(&mut out)
+                .begin_nd()?;
+            w.extend(v.iter().copied())?;
+            w.finish()?;
+        }
+    }
+    Ok(out)
 }
 
 /// Data of one npz member.
@@ -129,7 +126,7 @@ pub fn npz(members: &[(&str, Vec<usize>, NpyData<'_>)]) -> Result<Vec<u8>> {
                 NpyData::I64(v) => NpyData::I64(v),
             };
             zip.start_file(format!("{name}.npy"), opts)?;
-            zip.write_all(&npy(shape, data))?;
+            zip.write_all(&npy(shape, data)?)?;
         }
         zip.finish()?;
     }
@@ -142,12 +139,15 @@ mod tests {
 
     #[test]
     fn npy_header_is_aligned_and_parsable() {
-        let a = npy(&[3], NpyData::F64(&[1.0, 2.0, 3.5]));
+        let a = npy(&[3], NpyData::F64(&[1.0, 2.0, 3.5])).unwrap();
         assert_eq!(&a[..6], b"\x93NUMPY");
         let hlen = u16::from_le_bytes([a[8], a[9]]) as usize;
         assert_eq!((10 + hlen) % 64, 0);
         let header = std::str::from_utf8(&a[10..10 + hlen]).unwrap();
-        assert!(header.contains("'shape': (3,)") && header.ends_with('\n'));
+        assert!(
+            header.contains("'shape': (3,") && header.ends_with('\n'),
+            "{header}"
+        );
         assert_eq!(a.len(), 10 + hlen + 24);
         assert_eq!(
             f64::from_le_bytes(a[10 + hlen + 16..].try_into().unwrap()),

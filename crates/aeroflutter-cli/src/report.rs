@@ -558,7 +558,10 @@ impl Report {
                 "elements".to_string(),
                 format!(
                     "{} elements: V_F = {}; Richardson {:.5} +- {:.1e} (order {:.2})",
-                    c["elements"],
+                    c["elements"]
+                        .as_array()
+                        .map(|a| a.iter().map(|v| v.to_string()).collect::<Vec<_>>().join(", "))
+                        .unwrap_or_default(),
                     c["flutter_speed"]
                         .as_array()
                         .map(|a| a
@@ -765,22 +768,11 @@ impl Report {
     }
 }
 
-/// Standard base64 (RFC 4648) of `bytes`.
+/// Standard base64 (RFC 4648) of `bytes`, for the figures embedded in the
+/// HTML report.
 fn base64(bytes: &[u8]) -> String {
-    const T: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    let mut s = String::with_capacity(bytes.len().div_ceil(3) * 4);
-    for c in bytes.chunks(3) {
-        let b = [c[0], *c.get(1).unwrap_or(&0), *c.get(2).unwrap_or(&0)];
-        let n = (u32::from(b[0]) << 16) | (u32::from(b[1]) << 8) | u32::from(b[2]);
-        for i in 0..4 {
-            if i <= c.len() {
-                s.push(T[(n >> (18 - 6 * i)) as usize & 63] as char);
-            } else {
-                s.push('=');
-            }
-        }
-    }
-    s
+    use base64::Engine;
+    base64::engine::general_purpose::STANDARD.encode(bytes)
 }
 
 #[cfg(test)]

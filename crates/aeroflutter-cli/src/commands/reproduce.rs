@@ -9,7 +9,6 @@
 use super::{CommandError, CommonArgs};
 use crate::config::InputError;
 use crate::output;
-use anyhow::Context;
 use serde_json::Value;
 use std::path::{Path, PathBuf};
 
@@ -384,8 +383,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     extra.extend(args.common.set.iter().cloned());
     // Validate the overrides once, against the default case.
     crate::config::load(None, &extra)?;
-    std::fs::create_dir_all(out.join("paper"))
-        .with_context(|| format!("cannot create {}", out.display()))?;
+    super::create_out(&out.join("paper"))?;
     for (name, text) in PAPER {
         output::write_atomic(&out.join("paper").join(name), text.as_bytes())?;
     }
