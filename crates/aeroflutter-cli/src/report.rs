@@ -560,7 +560,11 @@ impl Report {
                     "{} elements: V_F = {}; Richardson {:.5} +- {:.1e} (order {:.2})",
                     c["elements"]
                         .as_array()
-                        .map(|a| a.iter().map(|v| v.to_string()).collect::<Vec<_>>().join(", "))
+                        .map(|a| a
+                            .iter()
+                            .map(|v| v.to_string())
+                            .collect::<Vec<_>>()
+                            .join(", "))
                         .unwrap_or_default(),
                     c["flutter_speed"]
                         .as_array()

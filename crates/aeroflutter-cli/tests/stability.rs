@@ -173,3 +173,34 @@ fn a_too_short_linear_wake_is_flagged() {
             .contains("too short")
     );
 }
+
+/// Sections away from the paper's: no plunge stiffness (the pitch branch
+/// alone), and a section that diverges statically before it flutters
+/// (reported as such, not as an error).
+#[test]
+fn unusual_sections_are_reported_plainly() {
+    let dir = tempfile::tempdir().unwrap();
+    aeroflutter()
+        .args([
+            "stability",
+            "--quiet",
+            "--set",
+            "section.frequency_ratio=0",
+            "--out",
+        ])
+        .arg(dir.path())
+        .assert()
+        .success();
+    let doc = read_json(&dir.path().join("stability.json"));
+    assert!(doc["results"][0]["flutter_speed"].as_f64().unwrap() > 1.0);
+    let dir = tempfile::tempdir().unwrap();
+    let out = aeroflutter()
+        .args(["stability", "--set", "section.cg_offset=0", "--out"])
+        .arg(dir.path())
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("static divergence speed V_D = 5.0000"));
+    let doc = read_json(&dir.path().join("stability.json"));
+    assert!(doc["results"][0]["flutter_speed"].is_null());
+}

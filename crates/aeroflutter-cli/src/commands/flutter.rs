@@ -487,7 +487,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     }
     if !failures.is_empty() {
         return Err(CommandError::Runtime(anyhow::anyhow!(
-            "{} searches failed: {}",
+            "{} of the flutter analyses failed: {}",
             failures.len(),
             failures.join("; ")
         )));

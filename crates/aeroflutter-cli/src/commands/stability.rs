@@ -136,23 +136,31 @@ fn analyse(
     let mut c = case.clone();
     c.preset_angle = angle.to_radians();
     let mut notes = Vec::new();
-    let first = match speeds {
-        Some(_) => None,
-        None => Some(eigen_flutter(&c, options)?),
-    };
     let grid: Vec<f64> = match speeds {
         Some(s) => s.to_vec(),
-        None => {
-            let vf = first.map(|f| f.flutter_speed).unwrap_or(2.0);
-            (0..41).map(|i| vf * (0.5 + i as f64 / 40.0)).collect()
-        }
+        None => match eigen_flutter(&c, options) {
+            Ok(f) => (0..41)
+                .map(|i| f.flutter_speed * (0.5 + i as f64 / 40.0))
+                .collect(),
+            // No flutter before the static divergence: the branches up to
+            // just below it.
+            Err(StabilityError::Divergence { speed }) => {
+                notes.push(format!(
+                    "no flutter below the static divergence speed V_D = {speed:.4}"
+                ));
+                (0..41)
+                    .map(|i| speed * (0.3 + 0.69 * i as f64 / 40.0))
+                    .collect()
+            }
+            Err(e) => return Err(e),
+        },
     };
     let points = track_branches(&c, &grid, options)?;
     let flutter = match flutter_in(&c, options, &points)? {
         Some(f) => Some(f),
         None => {
             notes.push(format!(
-                "no branch crosses |lambda| = 1 between V = {} and {}",
+                "no branch crosses |lambda| = 1 between V = {:.4} and {:.4}",
                 grid[0],
                 grid[grid.len() - 1]
             ));

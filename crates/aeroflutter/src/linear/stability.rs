@@ -42,7 +42,29 @@ impl EigenPoint {
     fn sigma(&self) -> Complex64 {
         Complex64::new(self.eigenvalue.0, self.eigenvalue.1)
     }
+
+    /// A branch no longer followed (its root was lost, or it stopped
+    /// oscillating): every value NaN (`null` in JSON).
+    fn lost(speed: f64, branch: usize) -> Self {
+        Self {
+            reduced_velocity: speed,
+            branch,
+            damping: f64::NAN,
+            frequency: f64::NAN,
+            eigenvalue: (f64::NAN, f64::NAN),
+            discrete_eigenvalue: (f64::NAN, f64::NAN),
+        }
+    }
+
+    /// Whether the branch is followed and oscillates.
+    fn alive(&self) -> bool {
+        self.frequency.is_finite() && self.frequency.abs() > MIN_FREQUENCY
+    }
 }
+
+/// A branch whose frequency falls below this (over `w_alpha`) has become
+/// non-oscillatory (a pair of real roots) and is no longer followed.
+const MIN_FREQUENCY: f64 = 1e-2;
 
 /// The mode shape at flutter.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -87,6 +109,15 @@ pub enum StabilityError {
         /// Reduced velocity.
         speed: f64,
     },
+    /// The section diverges statically before any branch flutters.
+    #[error(
+        "no flutter below the static divergence speed: the section has no static equilibrium \
+         from V = {speed:.4} on"
+    )]
+    Divergence {
+        /// The first speed without an equilibrium.
+        speed: f64,
+    },
     /// No crossing of the unit circle in the range searched.
     #[error("no flutter between V = {lo} and V = {hi}: every structural branch stays damped")]
     NoFlutter {
@@ -112,7 +143,15 @@ fn vacuum_guesses(case: &Case) -> [Complex64; 2] {
     let d = (qb * qb - 4.0 * qa * qc).max(0.0).sqrt();
     let lo = ((-qb - d) / (2.0 * qa)).max(1e-6).sqrt();
     let hi = ((-qb + d) / (2.0 * qa)).max(1e-6).sqrt();
-    [lo, hi].map(|w| Complex64::new(-0.02 * w, w))
+    // A zero in-vacuo frequency (no plunge stiffness) is not an
+    // oscillatory branch: marked lost from the start.
+    [lo, hi].map(|w| {
+        if w > MIN_FREQUENCY {
+            Complex64::new(-0.02 * w, w)
+        } else {
+            Complex64::new(f64::NAN, f64::NAN)
+        }
+    })
 }
 
 /// The roots of both structural branches at `v`, from guesses.
@@ -126,9 +165,12 @@ fn roots_at(
     c.reduced_velocity = v;
     let model = LinearModel::new(&c, v, options)?;
     let ch = Characteristic::new(&model);
-    let mut out = [EigenPoint::new(v, 0, guesses[0], ch.lambda(guesses[0])); 2];
+    let mut out = [EigenPoint::lost(v, 0), EigenPoint::lost(v, 1)];
     let mut found: Vec<Complex64> = Vec::new();
     for (b, g) in guesses.iter().enumerate() {
+        if !g.is_finite() || g.im.abs() <= MIN_FREQUENCY {
+            continue;
+        }
         // The second branch's root is sought with the first one deflated.
         let s = ch
             .root_excluding(*g, &found)
@@ -178,13 +220,35 @@ fn continue_to(
     options: &LinearOptions,
     depth: usize,
 ) -> Result<[EigenPoint; 2], StabilityError> {
-    let guesses = extrapolate(history, v).unwrap_or_else(|| vacuum_guesses(case));
+    let mut guesses = extrapolate(history, v).unwrap_or_else(|| vacuum_guesses(case));
+    // A branch lost at the last speed stays lost.
+    if let Some(last) = history.last() {
+        for b in 0..2 {
+            if !last[b].alive() {
+                guesses[b] = Complex64::new(f64::NAN, f64::NAN);
+            }
+        }
+    }
     let attempt = roots_at(case, v, options, guesses);
     let ok = match &attempt {
-        Ok(p) => (p[0].sigma() - p[1].sigma()).norm() > 1e-6,
+        Ok(p) => !(p[0].alive() && p[1].alive()) || (p[0].sigma() - p[1].sigma()).norm() > 1e-6,
         Err(_) => false,
     };
-    if ok || depth >= 6 || history.is_empty() {
+    if ok {
+        return attempt;
+    }
+    if depth >= 6 || history.is_empty() {
+        // Give up on the branch that cannot be continued and follow the
+        // other one alone.
+        if let Err(StabilityError::Lost { branch, .. }) = attempt
+            && !history.is_empty()
+        {
+            guesses[branch] = Complex64::new(f64::NAN, f64::NAN);
+            let rest = roots_at(case, v, options, guesses)?;
+            if rest.iter().any(EigenPoint::alive) {
+                return Ok(rest);
+            }
+        }
         return attempt;
     }
     // Halve the step: continue to the midpoint first.
@@ -286,7 +350,8 @@ pub fn flutter_in(
 ) -> Result<Option<EigenFlutter>, StabilityError> {
     for w in points.windows(2) {
         for b in 0..2 {
-            if w[0][b].damping >= 0.0 && w[1][b].damping < 0.0 {
+            if w[0][b].alive() && w[1][b].alive() && w[0][b].damping >= 0.0 && w[1][b].damping < 0.0
+            {
                 return refine(case, options, b, w[0][b], w[1][b]).map(Some);
             }
         }
@@ -307,8 +372,19 @@ pub fn eigen_flutter(case: &Case, options: &LinearOptions) -> Result<EigenFlutte
     let mut points: Vec<[EigenPoint; 2]> = Vec::new();
     let mut v = start;
     while v <= 8.0 * reference {
-        let p = continue_to(case, &points, v, options, 0)?;
+        let p = match continue_to(case, &points, v, options, 0) {
+            Err(StabilityError::Model(LinearError::NoEquilibrium { .. })) => {
+                return Err(StabilityError::Divergence {
+                    speed: divergence_speed(case, v - step, v),
+                });
+            }
+            other => other?,
+        };
+        let alive = p.iter().any(EigenPoint::alive);
         points.push(p);
+        if !alive {
+            break;
+        }
         if let Some(f) = flutter_in(case, options, &points[points.len().saturating_sub(2)..])? {
             return Ok(f);
         }
@@ -318,6 +394,30 @@ pub fn eigen_flutter(case: &Case, options: &LinearOptions) -> Result<EigenFlutte
         lo: start,
         hi: v - step,
     })
+}
+
+/// The static divergence speed between `lo` (an equilibrium exists) and
+/// `hi` (none), by bisection to 1e-4.
+fn divergence_speed(case: &Case, mut lo: f64, mut hi: f64) -> f64 {
+    let n = case.aero.elements;
+    let plate = crate::uvlm::Plate::new(n, case.section.elastic_axis);
+    let solver = crate::uvlm::CirculationSolver::new(n);
+    let factors = super::reference::steady_load_factors(&solver, &plate);
+    let exists = |v: f64| {
+        super::reference::equilibrium(&case.section, v, case.preset_angle, n, factors).is_some()
+    };
+    if !exists(lo) {
+        return lo;
+    }
+    while hi - lo > 1e-4 {
+        let mid = 0.5 * (lo + hi);
+        if exists(mid) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    hi
 }
 
 /// The flutter point of `case` with a different element count, from a
