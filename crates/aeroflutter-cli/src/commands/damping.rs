@@ -185,8 +185,9 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     }
     if !failures.is_empty() {
         return Err(CommandError::Runtime(anyhow::anyhow!(
-            "{} runs failed: {}",
+            "{} damping run{} failed: {}",
             failures.len(),
+            if failures.len() == 1 { "" } else { "s" },
             failures.join("; ")
         )));
     }
