@@ -77,29 +77,23 @@ pub fn csv(columns: &[(&str, Column<'_>)]) -> Vec<u8> {
 /// A NumPy `.npy` array (the `npyz` crate) of little-endian f64 (`<f8`) or
 /// i64 (`<i8`) values with the given shape (C order).
 fn npy(shape: &[usize], data: NpyData<'_>) -> Result<Vec<u8>> {
+    match data {
+        NpyData::F64(v) => npy_of(shape, v),
+        NpyData::I64(v) => npy_of(shape, v),
+    }
+}
+
+fn npy_of<T: npyz::AutoSerialize + Copy>(shape: &[usize], values: &[T]) -> Result<Vec<u8>> {
     use npyz::WriterBuilder;
     let shape: Vec<u64> = shape.iter().map(|&n| n as u64).collect();
     let mut out = Vec::new();
-    match data {
-        NpyData::F64(v) => {
-            let mut w = npyz::WriteOptions::new()
-                .default_dtype()
-                .shape(&shape)
-                .writer(&mut out)
-                .begin_nd()?;
-            w.extend(v.iter().copied())?;
-            w.finish()?;
-        }
-        NpyData::I64(v) => {
-            let mut w = npyz::WriteOptions::new()
-                .default_dtype()
-                .shape(&shape)
-                .writer(&mut out)
-                .begin_nd()?;
-            w.extend(v.iter().copied())?;
-            w.finish()?;
-        }
-    }
+    let mut w = npyz::WriteOptions::new()
+        .default_dtype()
+        .shape(&shape)
+        .writer(&mut out)
+        .begin_nd()?;
+    w.extend(values.iter().copied())?;
+    w.finish()?;
     Ok(out)
 }
 

@@ -133,16 +133,7 @@ pub enum StabilityError {
 /// `M = [[1, x_a], [x_a, r_a^2]]`, `K = diag(wbar^2, r_a^2)`, in `w_alpha`),
 /// lightly damped.
 fn vacuum_guesses(case: &Case) -> [Complex64; 2] {
-    let s = &case.section;
-    let (x, r2, w2) = (
-        s.cg_offset,
-        s.radius_of_gyration.powi(2),
-        s.frequency_ratio.powi(2),
-    );
-    let (qa, qb, qc) = (r2 - x * x, -(w2 * r2 + r2), w2 * r2);
-    let d = (qb * qb - 4.0 * qa * qc).max(0.0).sqrt();
-    let lo = ((-qb - d) / (2.0 * qa)).max(1e-6).sqrt();
-    let hi = ((-qb + d) / (2.0 * qa)).max(1e-6).sqrt();
+    let (lo, hi) = crate::resolution::vacuum_frequencies(case);
     // A zero in-vacuo frequency (no plunge stiffness) is not an
     // oscillatory branch: marked lost from the start.
     [lo, hi].map(|w| {
