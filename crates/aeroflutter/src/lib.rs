@@ -26,6 +26,8 @@
 
 pub mod analysis;
 pub mod case;
+#[cfg(feature = "toml")]
+pub mod config;
 pub mod error;
 pub mod hamming;
 pub mod history;

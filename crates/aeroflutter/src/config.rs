@@ -1,0 +1,917 @@
+//! Case files: TOML with dotted `section.key=value` overrides (the command
+//! line's `--set`), checked key by key (unknown keys with the nearest valid
+//! one, wrong types) and then range-validated by the numerics, every
+//! problem reported at once. One schema and one set of messages for every
+//! front end (feature `toml`).
+//!
+//! Each field of the `*Keys` structs is the case key of the same name,
+//! `section.field` (`cases/table1.toml` lists them all with their defaults
+//! and units; the README's key table gives the allowed ranges).
+//!
+//! ```
+//! let resolved = aeroflutter::config::load_text(
+//!     Some(("[flow]\nreduced_velocity = 2.1", "example.toml")),
+//!     &["aero.elements=10".to_string()],
+//! )
+//! .unwrap();
+//! assert_eq!(resolved.case.aero.elements, 10);
+//! assert_eq!(resolved.case.reduced_velocity, 2.1);
+//! let bad = aeroflutter::config::load_text(None, &["section.mass_ratoi=3".to_string()]);
+//! assert!(bad.unwrap_err().to_string().contains("did you mean `section.mass_ratio`?"));
+//! ```
+
+use crate::analysis::flutter::FlutterOptions;
+use crate::analysis::lco::SettleOptions;
+use crate::hamming::CorrectorOptions;
+use crate::structure::State;
+use crate::uvlm::{AeroParameters, CoreModel, VortexKernel, WakeMethod};
+use crate::{Case, Motion, Section};
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+
+/// A case file as written by the user: nondimensional units of the paper,
+/// angles in degrees. Every key has a default (the paper's Table 1 case).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct CaseFile {
+    pub section: SectionKeys,
+    pub flow: FlowKeys,
+    pub aero: AeroKeys,
+    pub initial: InitialKeys,
+    pub run: RunKeys,
+    pub motion: MotionKeys,
+    pub output: OutputKeys,
+    pub flutter: FlutterKeys,
+    pub lco: LcoKeys,
+    pub linear: LinearKeys,
+}
+
+/// `[linear]`: the linearised model (`stability`, `flutter --method eigen`,
+/// the error bars).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct LinearKeys {
+    /// Explicit perturbation wake, chords behind the trailing edge.
+    pub wake_length: f64,
+    /// The far wake beyond it in closed form.
+    pub far_wake: bool,
+}
+
+/// `[lco]`: steady-state detection of limit cycles (`lco`, `bifurcation`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct LcoKeys {
+    pub tolerance: f64,
+    pub settle_cycles: i64,
+    pub min_cycles: i64,
+    pub max_cycles: i64,
+    pub measure_cycles: i64,
+    pub rest_amplitude_deg: f64,
+}
+
+/// `[flutter]`: damping identification and the flutter search.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct FlutterKeys {
+    pub tolerance: f64,
+    pub cycles: f64,
+    pub skip_cycles: f64,
+    pub hold_semichords: f64,
+    pub speed_min: f64,
+    pub speed_max: f64,
+    pub error_tolerance: f64,
+    pub start: String,
+}
+
+/// `[section]`: the structural groups.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct SectionKeys {
+    pub mass_ratio: f64,
+    pub frequency_ratio: f64,
+    pub radius_of_gyration: f64,
+    pub elastic_axis: f64,
+    pub cg_offset: f64,
+}
+
+/// `[flow]`: the flight condition.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct FlowKeys {
+    pub reduced_velocity: f64,
+    pub preset_angle_deg: f64,
+}
+
+/// `[aero]`: the vortex-lattice discretisation.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct AeroKeys {
+    pub elements: i64,
+    pub time_step: f64,
+    pub core_model: String,
+    pub core_radius: f64,
+    pub shed_fraction: f64,
+    pub wake_length: f64,
+    pub wake_method: String,
+    pub fmm_order: i64,
+    pub load_scheme: String,
+}
+
+/// `[initial]`: the initial state of the free response.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct InitialKeys {
+    pub plunge: f64,
+    pub pitch_deg: f64,
+    pub plunge_rate: f64,
+    pub pitch_rate: f64,
+    pub about_equilibrium: bool,
+    pub hold_steps: i64,
+}
+
+/// `[run]`: length of the run and integrator settings.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct RunKeys {
+    pub steps: i64,
+    pub corrector_tolerance: f64,
+    pub max_corrector_iterations: i64,
+    pub max_pitch_deg: f64,
+    pub on_corrector_failure: String,
+    pub memory_budget_mb: f64,
+}
+
+/// `[motion]`: what drives the plate.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct MotionKeys {
+    pub kind: String,
+    pub pitch_amplitude_deg: f64,
+    pub plunge_amplitude: f64,
+    pub reduced_frequency: f64,
+}
+
+/// `[output]`: what is written besides the defaults.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct OutputKeys {
+    pub wake_every: i64,
+}
+
+impl Default for CaseFile {
+    fn default() -> Self {
+        let c = Case::table1();
+        Self {
+            section: SectionKeys {
+                mass_ratio: c.section.mass_ratio,
+                frequency_ratio: c.section.frequency_ratio,
+                radius_of_gyration: c.section.radius_of_gyration,
+                elastic_axis: c.section.elastic_axis,
+                cg_offset: c.section.cg_offset,
+            },
+            flow: FlowKeys {
+                reduced_velocity: c.reduced_velocity,
+                preset_angle_deg: c.preset_angle.to_degrees(),
+            },
+            aero: AeroKeys {
+                elements: c.aero.elements as i64,
+                time_step: c.aero.time_step,
+                core_model: core_name(c.aero.core.model).into(),
+                core_radius: c.aero.core.radius,
+                shed_fraction: c.aero.shed_fraction,
+                wake_length: c.aero.wake_length,
+                wake_method: "auto".into(),
+                load_scheme: "paper".into(),
+                fmm_order: c.aero.fmm_order as i64,
+            },
+            initial: InitialKeys {
+                plunge: c.initial.h,
+                pitch_deg: round_deg(c.initial.alpha),
+                plunge_rate: c.initial.h_dot,
+                pitch_rate: round_deg(c.initial.alpha_dot),
+                about_equilibrium: c.about_equilibrium,
+                hold_steps: c.hold_steps as i64,
+            },
+            run: RunKeys {
+                steps: c.steps as i64,
+                corrector_tolerance: c.corrector.tolerance,
+                max_corrector_iterations: c.corrector.max_iterations as i64,
+                max_pitch_deg: round_deg(c.max_pitch),
+                on_corrector_failure: "warn".into(),
+                memory_budget_mb: 4096.0,
+            },
+            motion: MotionKeys {
+                kind: "free".into(),
+                pitch_amplitude_deg: 1.0,
+                plunge_amplitude: 1.0,
+                reduced_frequency: 0.2,
+            },
+            output: OutputKeys { wake_every: 0 },
+            lco: {
+                let l = SettleOptions::default();
+                LcoKeys {
+                    tolerance: l.tolerance,
+                    settle_cycles: l.settle_cycles as i64,
+                    min_cycles: l.min_cycles as i64,
+                    max_cycles: l.max_cycles as i64,
+                    measure_cycles: l.measure_cycles as i64,
+                    rest_amplitude_deg: round_deg(l.rest_amplitude),
+                }
+            },
+            flutter: {
+                let f = FlutterOptions::default();
+                FlutterKeys {
+                    tolerance: f.tolerance,
+                    cycles: f.cycles,
+                    skip_cycles: f.skip_cycles,
+                    hold_semichords: f.hold_semichords,
+                    speed_min: 0.0,
+                    speed_max: 0.0,
+                    error_tolerance: 0.01,
+                    start: "steady".into(),
+                }
+            },
+            linear: {
+                let l = crate::linear::LinearOptions::default();
+                LinearKeys {
+                    wake_length: l.wake_length,
+                    far_wake: l.far_wake,
+                }
+            },
+        }
+    }
+}
+
+macro_rules! impl_default_from_case_file {
+    ($($t:ident => $field:ident),*) => {
+        $(impl Default for $t {
+            fn default() -> Self {
+                CaseFile::default().$field
+            }
+        })*
+    };
+}
+impl_default_from_case_file!(
+    SectionKeys => section, FlowKeys => flow, AeroKeys => aero, InitialKeys => initial,
+    RunKeys => run, MotionKeys => motion, OutputKeys => output, FlutterKeys => flutter, LcoKeys => lco,
+    LinearKeys => linear
+);
+
+/// The steady-state detection settings of `[lco]`, validated.
+pub fn settle_options(f: &CaseFile) -> Result<SettleOptions, InputError> {
+    let k = &f.lco;
+    let mut problems = Vec::new();
+    if !(k.tolerance.is_finite() && k.tolerance > 0.0) {
+        problems.push(format!(
+            "lco.tolerance = {}: must be a finite number > 0",
+            k.tolerance
+        ));
+    }
+    if !(k.rest_amplitude_deg.is_finite() && k.rest_amplitude_deg >= 0.0) {
+        problems.push(format!(
+            "lco.rest_amplitude_deg = {}: must be a finite number >= 0",
+            k.rest_amplitude_deg
+        ));
+    }
+    let mut count = |key: &str, v: i64, min: i64| -> usize {
+        if v < min {
+            problems.push(format!("{key} = {v}: must be an integer >= {min}"));
+        }
+        v.max(0) as usize
+    };
+    let settle_cycles = count("lco.settle_cycles", k.settle_cycles, 1);
+    let min_cycles = count("lco.min_cycles", k.min_cycles, 1);
+    let max_cycles = count("lco.max_cycles", k.max_cycles, 2);
+    let measure_cycles = count("lco.measure_cycles", k.measure_cycles, 1);
+    if max_cycles < min_cycles {
+        problems.push(format!(
+            "lco.max_cycles = {max_cycles}: must be >= lco.min_cycles = {min_cycles}"
+        ));
+    }
+    if !problems.is_empty() {
+        return Err(InputError(problems));
+    }
+    Ok(SettleOptions {
+        tolerance: k.tolerance,
+        settle_cycles,
+        rest_amplitude: k.rest_amplitude_deg.to_radians(),
+        min_cycles,
+        max_cycles,
+        measure_cycles,
+    })
+}
+
+/// The flutter-search settings of `[flutter]`, validated.
+pub fn flutter_options(f: &CaseFile) -> Result<FlutterOptions, InputError> {
+    let k = &f.flutter;
+    let mut problems = Vec::new();
+    let mut positive = |key: &str, v: f64| {
+        if !(v.is_finite() && v > 0.0) {
+            problems.push(format!("{key} = {v}: must be a finite number > 0"));
+        }
+    };
+    positive("flutter.tolerance", k.tolerance);
+    positive("flutter.cycles", k.cycles);
+    if !(k.skip_cycles.is_finite() && k.skip_cycles >= 0.0) {
+        problems.push(format!(
+            "flutter.skip_cycles = {}: must be a finite number >= 0",
+            k.skip_cycles
+        ));
+    }
+    if !(k.hold_semichords.is_finite() && k.hold_semichords >= 0.0) {
+        problems.push(format!(
+            "flutter.hold_semichords = {}: must be a finite number >= 0",
+            k.hold_semichords
+        ));
+    }
+    if k.cycles.is_finite() && k.cycles < 3.0 {
+        problems.push(format!(
+            "flutter.cycles = {}: must be at least 3 for the identification",
+            k.cycles
+        ));
+    }
+    let bracket = match (k.speed_min, k.speed_max) {
+        (lo, hi) if lo == 0.0 && hi == 0.0 => None,
+        (lo, hi) if lo.is_finite() && hi.is_finite() && 0.0 < lo && lo < hi => Some((lo, hi)),
+        (lo, hi) => {
+            problems.push(format!(
+                "flutter.speed_min = {lo}, flutter.speed_max = {hi}: need 0 < speed_min < speed_max \
+                 (or both 0 for a bracket about the Theodorsen flutter speed)"
+            ));
+            None
+        }
+    };
+    let start = match k.start.as_str() {
+        "steady" => crate::analysis::flutter::Start::Steady,
+        "hold" => crate::analysis::flutter::Start::Hold,
+        other => {
+            problems.push(format!(
+                "flutter.start = \"{other}\": must be \"steady\" (start in the discrete steady \
+                 state) or \"hold\" (hold for flutter.hold_semichords, then release)"
+            ));
+            crate::analysis::flutter::Start::Steady
+        }
+    };
+    if !problems.is_empty() {
+        return Err(InputError(problems));
+    }
+    Ok(FlutterOptions {
+        start,
+        tolerance: k.tolerance,
+        cycles: k.cycles,
+        skip_cycles: k.skip_cycles,
+        hold_semichords: k.hold_semichords,
+        bracket,
+        ..FlutterOptions::default()
+    })
+}
+
+/// The linear model's settings of `[linear]` and the error tolerance of
+/// `[flutter]`, validated.
+pub fn linear_options(f: &CaseFile) -> Result<(crate::linear::LinearOptions, f64), InputError> {
+    let mut problems = Vec::new();
+    let l = &f.linear;
+    if !(l.wake_length.is_finite() && (0.5..=10_000.0).contains(&l.wake_length)) {
+        problems.push(format!(
+            "linear.wake_length = {}: must be a number of chords from 0.5 to 10000",
+            l.wake_length
+        ));
+    }
+    let t = f.flutter.error_tolerance;
+    if !(t.is_finite() && t > 0.0 && t < 1.0) {
+        problems.push(format!(
+            "flutter.error_tolerance = {t}: must be a relative error with 0 < error_tolerance < 1"
+        ));
+    }
+    if !problems.is_empty() {
+        return Err(InputError(problems));
+    }
+    Ok((
+        crate::linear::LinearOptions {
+            wake_length: l.wake_length,
+            far_wake: l.far_wake,
+            ..Default::default()
+        },
+        t,
+    ))
+}
+
+fn round_deg(rad: f64) -> f64 {
+    (rad.to_degrees() * 1e12).round() / 1e12
+}
+
+const CORE_MODELS: [(&str, CoreModel); 3] = [
+    ("lamb_oseen", CoreModel::LambOseen),
+    ("algebraic", CoreModel::Algebraic),
+    ("singular", CoreModel::Singular),
+];
+
+const MOTION_KINDS: [&str; 4] = ["free", "fixed", "harmonic_pitch", "harmonic_plunge"];
+
+fn core_name(model: CoreModel) -> &'static str {
+    CORE_MODELS
+        .iter()
+        .find(|(_, m)| *m == model)
+        .map(|(n, _)| *n)
+        .unwrap_or("lamb_oseen")
+}
+
+/// A resolved case: the file's keys with defaults filled in, and the
+/// numerics' typed case built from them.
+#[derive(Debug, Clone)]
+pub struct Resolved {
+    /// Every key, defaults filled in (echoed as `case.resolved.toml`).
+    pub file: CaseFile,
+    /// The case in the numerics' units.
+    pub case: Case,
+}
+
+/// Bad input: every problem found, one per line, each naming its key.
+#[derive(Debug, Clone, PartialEq)]
+pub struct InputError(pub Vec<String>);
+
+impl std::fmt::Display for InputError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        writeln!(f, "invalid input:")?;
+        for p in &self.0 {
+            writeln!(f, "  - {p}")?;
+        }
+        Ok(())
+    }
+}
+
+impl std::error::Error for InputError {}
+
+impl From<String> for InputError {
+    fn from(s: String) -> Self {
+        InputError(vec![s])
+    }
+}
+
+/// Reads an optional case file, applies `--set` overrides and validates.
+pub fn load(path: Option<&Path>, sets: &[String]) -> Result<Resolved, InputError> {
+    match path {
+        None => load_text(None, sets),
+        Some(p) => {
+            let text = std::fs::read_to_string(p)
+                .map_err(|e| format!("cannot read case file {}: {e}", p.display()))?;
+            load_text(Some((&text, &p.display().to_string())), sets)
+        }
+    }
+}
+
+/// [`load`] from the text of a case file (and the name to report it by).
+pub fn load_text(text: Option<(&str, &str)>, sets: &[String]) -> Result<Resolved, InputError> {
+    let mut table = match text {
+        None => toml::Table::new(),
+        Some((text, name)) => text
+            .parse::<toml::Table>()
+            .map_err(|e| format!("case file {name} is not valid TOML: {e}"))?,
+    };
+    let mut problems = Vec::new();
+    for s in sets {
+        if let Err(e) = apply_override(&mut table, s) {
+            problems.push(e);
+        }
+    }
+    // Keys that fail the schema check are reported and dropped, so that
+    // the range checks of the rest are reported in the same message.
+    for (section, key) in check_schema(&table, &mut problems) {
+        match key {
+            None => {
+                table.remove(&section);
+            }
+            Some(k) => {
+                if let Some(t) = table.get_mut(&section).and_then(|v| v.as_table_mut()) {
+                    t.remove(&k);
+                }
+            }
+        }
+    }
+    let file = CaseFile::deserialize(toml::Value::Table(table));
+    let file = match file {
+        Ok(f) => f,
+        Err(e) => {
+            problems.push(format!("case file: {e}"));
+            return Err(InputError(problems));
+        }
+    };
+    match to_case(&file) {
+        Ok(case) if problems.is_empty() => Ok(Resolved { file, case }),
+        Ok(_) => Err(InputError(problems)),
+        Err(InputError(more)) => {
+            problems.extend(more);
+            Err(InputError(problems))
+        }
+    }
+}
+
+/// `section.key=value`: the value is read as a TOML value (`2.1`, `true`,
+/// `"fixed"`), or else taken as a bare string (`fixed`).
+fn apply_override(table: &mut toml::Table, spec: &str) -> Result<(), String> {
+    let (key, raw) = spec
+        .split_once('=')
+        .ok_or_else(|| format!("--set {spec}: expected section.key=value"))?;
+    let key = key.trim();
+    let raw = raw.trim();
+    let (section, name) = key
+        .split_once('.')
+        .filter(|(s, n)| !s.is_empty() && !n.is_empty() && !n.contains('.'))
+        .ok_or_else(|| {
+            format!("--set {spec}: the key must be section.key, e.g. flow.reduced_velocity")
+        })?;
+    let value = format!("v = {raw}")
+        .parse::<toml::Table>()
+        .ok()
+        .and_then(|mut t| t.remove("v"))
+        .unwrap_or_else(|| toml::Value::String(raw.to_string()));
+    let entry = table
+        .entry(section.to_string())
+        .or_insert_with(|| toml::Value::Table(toml::Table::new()));
+    match entry {
+        toml::Value::Table(t) => {
+            t.insert(name.to_string(), value);
+            Ok(())
+        }
+        _ => Err(format!("--set {spec}: `{section}` is not a section")),
+    }
+}
+
+/// Unknown sections and keys (with the nearest valid key) and wrong value
+/// types, checked against the defaults. Returns the offending
+/// `(section, key)` paths (`key = None` for a whole section).
+fn check_schema(table: &toml::Table, problems: &mut Vec<String>) -> Vec<(String, Option<String>)> {
+    let mut bad = Vec::new();
+    let defaults = toml::Table::try_from(CaseFile::default()).expect("defaults serialise");
+    let all_keys = dotted_keys(&defaults);
+    for (section, value) in table {
+        let Some(known) = defaults.get(section).and_then(|v| v.as_table()) else {
+            problems.push(format!(
+                "unknown section `[{section}]`; the sections are {}",
+                defaults
+                    .keys()
+                    .map(|k| format!("[{k}]"))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ));
+            bad.push((section.clone(), None));
+            continue;
+        };
+        let Some(keys) = value.as_table() else {
+            problems.push(format!(
+                "`{section}` must be a section ([{section}]) of keys"
+            ));
+            bad.push((section.clone(), None));
+            continue;
+        };
+        for (key, v) in keys {
+            let path = format!("{section}.{key}");
+            match known.get(key) {
+                None => {
+                    problems.push(format!(
+                        "unknown key `{path}`; did you mean `{}`?",
+                        nearest(&path, &all_keys)
+                    ));
+                    bad.push((section.clone(), Some(key.clone())));
+                }
+                Some(default) => {
+                    if let Some(expected) = type_mismatch(default, v) {
+                        problems.push(format!("{path} = {v}: expected {expected}"));
+                        bad.push((section.clone(), Some(key.clone())));
+                    }
+                }
+            }
+        }
+    }
+    bad
+}
+
+/// The `section.key` paths of a case table.
+fn dotted_keys(table: &toml::Table) -> Vec<String> {
+    table
+        .iter()
+        .flat_map(|(s, v)| {
+            v.as_table()
+                .into_iter()
+                .flat_map(move |t| t.keys().map(move |k| format!("{s}.{k}")))
+        })
+        .collect()
+}
+
+fn type_mismatch(default: &toml::Value, v: &toml::Value) -> Option<&'static str> {
+    use toml::Value as V;
+    match (default, v) {
+        (V::Float(_), V::Float(_) | V::Integer(_)) => None,
+        (V::Float(_), _) => Some("a number"),
+        (V::Integer(_), V::Integer(_)) => None,
+        (V::Integer(_), _) => Some("an integer"),
+        (V::String(_), V::String(_)) => None,
+        (V::String(_), _) => Some("a string"),
+        (V::Boolean(_), V::Boolean(_)) => None,
+        (V::Boolean(_), _) => Some("true or false"),
+        _ => None,
+    }
+}
+
+/// The candidate closest to `key` in edit distance.
+fn nearest<'a>(key: &str, candidates: &'a [String]) -> &'a str {
+    candidates
+        .iter()
+        .min_by_key(|c| {
+            // Compare the key name alone too, for a key under the wrong section.
+            let name = key.rsplit('.').next().unwrap_or(key);
+            let cname = c.rsplit('.').next().unwrap_or(c);
+            strsim::levenshtein(key, c).min(strsim::levenshtein(name, cname) + 1)
+        })
+        .map(|s| s.as_str())
+        .unwrap_or("")
+}
+
+/// Converts the file's keys to the numerics' case and validates it.
+pub fn to_case(f: &CaseFile) -> Result<Case, InputError> {
+    let mut problems = Vec::new();
+    let count = |key: &str, v: i64, problems: &mut Vec<String>| -> usize {
+        if v < 0 {
+            problems.push(format!("{key} = {v}: must be a positive integer"));
+            0
+        } else {
+            v as usize
+        }
+    };
+    let elements = count("aero.elements", f.aero.elements, &mut problems);
+    let steps = count("run.steps", f.run.steps, &mut problems);
+    let max_iterations = count(
+        "run.max_corrector_iterations",
+        f.run.max_corrector_iterations,
+        &mut problems,
+    );
+    count("output.wake_every", f.output.wake_every, &mut problems);
+    let hold_steps = count("initial.hold_steps", f.initial.hold_steps, &mut problems);
+    let fmm_order = count("aero.fmm_order", f.aero.fmm_order, &mut problems);
+    let wake_method = match f.aero.wake_method.as_str() {
+        "auto" => WakeMethod::Auto,
+        "direct" => WakeMethod::Direct,
+        "fmm" => WakeMethod::Fmm,
+        other => {
+            problems.push(format!(
+                "aero.wake_method = \"{other}\": must be one of \"auto\", \"direct\", \"fmm\""
+            ));
+            WakeMethod::Auto
+        }
+    };
+    let load_scheme = match f.aero.load_scheme.as_str() {
+        "paper" => crate::uvlm::LoadScheme::Paper,
+        "second_order" => crate::uvlm::LoadScheme::SecondOrder,
+        other => {
+            problems.push(format!(
+                "aero.load_scheme = \"{other}\": must be \"paper\" (the paper's scheme, first \
+                 order in the elements) or \"second_order\" (element-averaged potential, \
+                 second-order rate)"
+            ));
+            crate::uvlm::LoadScheme::Paper
+        }
+    };
+    let model = match CORE_MODELS.iter().find(|(n, _)| *n == f.aero.core_model) {
+        Some((_, m)) => *m,
+        None => {
+            problems.push(format!(
+                "aero.core_model = \"{}\": must be one of {}",
+                f.aero.core_model,
+                CORE_MODELS.map(|(n, _)| format!("\"{n}\"")).join(", ")
+            ));
+            CoreModel::LambOseen
+        }
+    };
+    let fail_on_unconverged = match f.run.on_corrector_failure.as_str() {
+        "warn" => false,
+        "fail" => true,
+        other => {
+            problems.push(format!(
+                "run.on_corrector_failure = \"{other}\": must be \"warn\" or \"fail\""
+            ));
+            false
+        }
+    };
+    if !(f.run.memory_budget_mb.is_finite() && f.run.memory_budget_mb > 0.0) {
+        problems.push(format!(
+            "run.memory_budget_mb = {}: must be a finite number > 0",
+            f.run.memory_budget_mb
+        ));
+    }
+    let m = &f.motion;
+    let motion = match m.kind.as_str() {
+        "free" => Motion::Free,
+        "fixed" => Motion::Fixed,
+        "harmonic_pitch" => Motion::HarmonicPitch {
+            amplitude: m.pitch_amplitude_deg.to_radians(),
+            reduced_frequency: m.reduced_frequency,
+        },
+        "harmonic_plunge" => Motion::HarmonicPlunge {
+            amplitude: m.plunge_amplitude,
+            reduced_frequency: m.reduced_frequency,
+        },
+        other => {
+            problems.push(format!(
+                "motion.kind = \"{other}\": must be one of {}",
+                MOTION_KINDS.map(|k| format!("\"{k}\"")).join(", ")
+            ));
+            Motion::Free
+        }
+    };
+    let case = Case {
+        section: Section {
+            mass_ratio: f.section.mass_ratio,
+            frequency_ratio: f.section.frequency_ratio,
+            radius_of_gyration: f.section.radius_of_gyration,
+            elastic_axis: f.section.elastic_axis,
+            cg_offset: f.section.cg_offset,
+        },
+        reduced_velocity: f.flow.reduced_velocity,
+        preset_angle: f.flow.preset_angle_deg.to_radians(),
+        aero: AeroParameters {
+            elements,
+            time_step: f.aero.time_step,
+            core: VortexKernel {
+                model,
+                radius: f.aero.core_radius,
+            },
+            shed_fraction: f.aero.shed_fraction,
+            wake_length: f.aero.wake_length,
+            wake_method,
+            fmm_order,
+            load_scheme,
+        },
+        initial: State {
+            h: f.initial.plunge,
+            alpha: f.initial.pitch_deg.to_radians(),
+            h_dot: f.initial.plunge_rate,
+            alpha_dot: f.initial.pitch_rate.to_radians(),
+        },
+        about_equilibrium: f.initial.about_equilibrium,
+        hold_steps,
+        motion,
+        steps,
+        corrector: CorrectorOptions {
+            tolerance: f.run.corrector_tolerance,
+            max_iterations,
+        },
+        max_pitch: f.run.max_pitch_deg.to_radians(),
+        fail_on_unconverged,
+    };
+    if let Err(e) = case.validate() {
+        // Keys already reported as negative counts are not repeated.
+        for p in e.0 {
+            if !problems.iter().any(|q| q.starts_with(p.key)) {
+                problems.push(p.to_string());
+            }
+        }
+    }
+    if problems.is_empty() {
+        Ok(case)
+    } else {
+        Err(InputError(problems))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    /// `cases/table1.toml` holds exactly the schema's keys, each at its
+    /// default.
+    #[test]
+    fn table1_case_file_holds_every_key_at_its_default() {
+        let text = include_str!("../../../cases/table1.toml");
+        let file: toml::Table = text.parse().unwrap();
+        let defaults = toml::Table::try_from(CaseFile::default()).unwrap();
+        let keys = |t: &toml::Table| -> Vec<String> {
+            let mut k = dotted_keys(t);
+            k.sort();
+            k
+        };
+        assert_eq!(keys(&file), keys(&defaults));
+        let resolved = load_text(Some((text, "cases/table1.toml")), &[]).unwrap();
+        assert_eq!(resolved.file, CaseFile::default());
+    }
+
+    fn value() -> impl Strategy<Value = String> {
+        prop_oneof![
+            any::<f64>().prop_map(|v| format!("{v:?}")),
+            any::<i64>().prop_map(|v| v.to_string()),
+            (-1e3f64..1e3).prop_map(|v| v.to_string()),
+            (0i64..5000).prop_map(|v| v.to_string()),
+            any::<bool>().prop_map(|v| v.to_string()),
+            "[a-z_]{0,12}".prop_map(|v| format!("\"{v}\"")),
+            Just("[1, 2]".to_string()),
+            Just("{ a = 1 }".to_string()),
+            Just("nan".to_string()),
+            Just("inf".to_string()),
+            Just("-inf".to_string()),
+            Just("1e400".to_string()),
+            "\\PC{0,8}",
+        ]
+    }
+
+    fn key() -> impl Strategy<Value = String> {
+        let known = toml::Table::try_from(CaseFile::default()).unwrap();
+        let keys: Vec<String> = known
+            .iter()
+            .flat_map(|(_, v)| v.as_table().unwrap().keys().cloned().collect::<Vec<_>>())
+            .collect();
+        prop_oneof![
+            4 => proptest::sample::select(keys),
+            1 => "[a-z_]{1,20}",
+        ]
+    }
+
+    fn section() -> impl Strategy<Value = String> {
+        prop_oneof![
+            6 => proptest::sample::select(vec!["section", "flow", "aero", "initial", "run", "motion", "output", "flutter", "lco"])
+                .prop_map(|s| s.to_string()),
+            1 => "[a-z]{1,8}",
+        ]
+    }
+
+    fn line() -> impl Strategy<Value = String> {
+        prop_oneof![
+            1 => section().prop_map(|s| format!("[{s}]")),
+            5 => (key(), value()).prop_map(|(k, v)| format!("{k} = {v}")),
+            1 => "\\PC{0,30}",
+        ]
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 100_000, failure_persistence: None, ..ProptestConfig::default() })]
+        /// The parser and validator never panic, whatever the case file and
+        /// the overrides; every rejection names at least one problem.
+        #[test]
+        fn parser_and_validator_never_panic(
+            lines in proptest::collection::vec(line(), 0..12),
+            sets in proptest::collection::vec((section(), key(), value()).prop_map(|(s, k, v)| format!("{s}.{k}={v}")), 0..3),
+            junk_set in proptest::option::of("\\PC{0,20}"),
+        ) {
+            let text = lines.join("\n");
+            let mut sets = sets;
+            sets.extend(junk_set);
+            match load_text(Some((&text, "fuzz.toml")), &sets) {
+                Ok(r) => prop_assert!(r.case.validate().is_ok()),
+                Err(InputError(problems)) => prop_assert!(!problems.is_empty()),
+            }
+        }
+    }
+
+    #[test]
+    fn defaults_are_table1_and_round_trip() {
+        let r = load(None, &[]).unwrap();
+        assert_eq!(r.case, Case::table1());
+        let text = toml::to_string(&r.file).unwrap();
+        let back: CaseFile = toml::from_str(&text).unwrap();
+        assert_eq!(back, r.file);
+    }
+
+    #[test]
+    fn overrides_and_errors_name_their_keys() {
+        let r = load(
+            None,
+            &[
+                "flow.reduced_velocity=2.1".into(),
+                "motion.kind=fixed".into(),
+            ],
+        )
+        .unwrap();
+        assert_eq!(r.case.reduced_velocity, 2.1);
+        assert_eq!(r.case.motion, Motion::Fixed);
+        let e = load(
+            None,
+            &[
+                "section.mass_ratoi=3".into(),
+                "aero.elements=abc".into(),
+                "section.radius_of_gyration=0.1".into(),
+            ],
+        )
+        .unwrap_err();
+        let text = e.to_string();
+        assert!(text.contains("did you mean `section.mass_ratio`"), "{text}");
+        assert!(text.contains("aero.elements"), "{text}");
+        // Range problems are reported beside schema problems.
+        assert!(text.contains("section.radius_of_gyration"), "{text}");
+        let e = load(
+            None,
+            &[
+                "section.radius_of_gyration=0.1".into(),
+                "aero.elements=0".into(),
+            ],
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(
+            e.contains("section.radius_of_gyration") && e.contains("singular"),
+            "{e}"
+        );
+        assert!(
+            e.contains("aero.elements = 0: must be an integer from 2"),
+            "{e}"
+        );
+    }
+}
