@@ -13,6 +13,8 @@ use crate::motion::Motion;
 pub const MIN_STEPS_PER_PERIOD: f64 = 6.0;
 /// Steps per period below which a run is warned about.
 pub const WARN_STEPS_PER_PERIOD: f64 = 30.0;
+/// Element count at most at which the corrector's contraction is evaluated.
+pub const CHECK_ELEMENTS: usize = 200;
 
 /// What the check found.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -79,8 +81,15 @@ pub fn check(case: &Case) -> Resolution {
     // The corrector: c = fixed + w F(c) contracts if the spectral radius of
     // w dF/dc is below 1; F includes the aerodynamic response to the trial
     // state's rates.
+    // The contraction is a property of the physical time step and the
+    // mass ratio; above `CHECK_ELEMENTS` elements it is evaluated at that
+    // count with the same physical step (the check then costs little
+    // beside the run's own set-up).
     let mut c = case.clone();
-    c.aero.wake_length = 0.0;
+    if c.aero.elements > CHECK_ELEMENTS {
+        c.aero.time_step *= CHECK_ELEMENTS as f64 / c.aero.elements as f64;
+        c.aero.elements = CHECK_ELEMENTS;
+    }
     let options = LinearOptions {
         wake_length: 1.0,
         far_wake: false,
@@ -91,7 +100,7 @@ pub fn check(case: &Case) -> Resolution {
     };
     if let Ok(model) = LinearModel::new(&c, case.reduced_velocity, &options) {
         let j = model.trial_jacobian();
-        let w = 0.5 * case.aero.time_step;
+        let w = 0.5 * c.aero.time_step;
         let mut m = [[0.0; 4]; 4];
         for i in 0..4 {
             for k in 0..4 {
@@ -196,6 +205,17 @@ mod tests {
         light.section.mass_ratio = 1e-12;
         let r = check(&light);
         assert_eq!(r.errors[0].key, "section.mass_ratio", "{r:?}");
+        // The contraction is (nearly) the same at a finer plate with the
+        // same physical step: the air's added mass against the section's.
+        let mut fine = Case::table1();
+        fine.section.mass_ratio = 2.0;
+        let coarse_rho = check(&fine).corrector_contraction.unwrap();
+        fine.aero.elements = 80;
+        let fine_rho = check(&fine).corrector_contraction.unwrap();
+        assert!(
+            (fine_rho / coarse_rho - 1.0).abs() < 0.2,
+            "{coarse_rho} {fine_rho}"
+        );
         let mut marginal = Case::table1();
         marginal.reduced_velocity = 0.4;
         let r = check(&marginal);
