@@ -400,3 +400,24 @@ fn hamming_error_in_the_structural_frequencies() {
         assert!((s.im / w - 1.0).abs() < 1e-7 && (s.re / w).abs() < 1e-7);
     }
 }
+
+/// The error bar holds for other time steps too (the reference levels are
+/// taken at one element per step, where the schemes converge cleanly).
+#[test]
+fn error_bars_for_other_time_steps() {
+    let mut case = Case::table1();
+    case.section.frequency_ratio = 1.2;
+    let theodorsen = aeroflutter::theory::flutter::vg_flutter(&case.section)
+        .unwrap()
+        .reduced_velocity;
+    for dt in [0.5, 2.0] {
+        case.aero.time_step = dt;
+        let e = error_bar(&case, &LinearOptions::default(), 3, 0.01).unwrap();
+        let true_error = ((e.flutter.flutter_speed - theodorsen) / theodorsen).abs();
+        eprintln!(
+            "dtau {dt}: V_F {:.5}, estimated error {:.4}, true {true_error:.4}",
+            e.flutter.flutter_speed, e.estimated_error
+        );
+        assert!((e.estimated_error / true_error - 1.0).abs() < 0.05);
+    }
+}

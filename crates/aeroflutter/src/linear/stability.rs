@@ -490,10 +490,11 @@ pub struct ErrorBar {
 /// The eigen flutter speed at `Nel`, `2 Nel` (and `4 Nel` with
 /// `levels = 3`), and its error bar. The converged value is estimated by
 /// Richardson extrapolation of the same levels with the second-order load
-/// scheme ([`crate::uvlm::LoadScheme::SecondOrder`]), which converges to
-/// the same limit at second order and cleanly where the paper's scheme is
-/// not yet in its asymptotic range; the estimated error is the distance of
-/// the case's own flutter speed from it. `tolerance` is the relative error
+/// scheme ([`crate::uvlm::LoadScheme::SecondOrder`]) at one element per
+/// step, which converges to the same limit at second order and cleanly
+/// where the paper's scheme (or another time step) is not yet in its
+/// asymptotic range; the estimated error is the distance of the case's own
+/// flutter speed from it. `tolerance` is the relative error
 /// above which the result is flagged unconverged. The time step scales
 /// with the element length (the same `aero.time_step` in element units),
 /// as in the paper's scheme.
@@ -548,15 +549,23 @@ pub fn error_bar_from(
     use crate::uvlm::LoadScheme;
     let n = case.aero.elements;
     let values = refine_levels(case, options, levels, base)?;
-    let (reference_levels, nominal) = match case.aero.load_scheme {
-        LoadScheme::SecondOrder => (values.clone(), 2.0),
-        LoadScheme::Paper => {
+    // The reference: the second-order scheme at one element per step (a
+    // wake spacing equal to the element length; other steps converge
+    // poorly with either scheme).
+    let nominal = match case.aero.load_scheme {
+        LoadScheme::SecondOrder => 2.0,
+        LoadScheme::Paper => 1.0,
+    };
+    let reference_levels =
+        if case.aero.load_scheme == LoadScheme::SecondOrder && case.aero.time_step == 1.0 {
+            values.clone()
+        } else {
             let mut c = case.clone();
             c.aero.load_scheme = LoadScheme::SecondOrder;
+            c.aero.time_step = 1.0;
             let start = flutter_from(&c, options, &base)?;
-            (refine_levels(&c, options, levels, start)?, 1.0)
-        }
-    };
+            refine_levels(&c, options, levels, start)?
+        };
     let speeds: Vec<f64> = values.iter().map(|v| v.1).collect();
     let reference: Vec<f64> = reference_levels.iter().map(|v| v.1).collect();
     let (extrapolated, _, reference_order) =
