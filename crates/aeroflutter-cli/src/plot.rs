@@ -543,3 +543,47 @@ pub fn root_locus(
         Ok(())
     })
 }
+
+/// A scatter plot of points (a Poincaré section), with `trace` drawn
+/// faintly behind as a line (the orbit the points lie on).
+pub fn scatter(
+    path: &Path,
+    title: &str,
+    labels: (&str, &str),
+    points: &[(f64, f64)],
+    trace: &[(f64, f64)],
+) -> Result<()> {
+    render(path, (900, 760), |root| {
+        let (top, body) = root.split_vertically(50);
+        top.titled(title, ("sans-serif", 20))
+            .map_err(|e| anyhow!("{e}"))?;
+        let all = || {
+            points
+                .iter()
+                .chain(trace.iter())
+                .filter(|p| p.0.is_finite() && p.1.is_finite())
+        };
+        let xs = range(all().map(|p| p.0));
+        let ys = range(all().map(|p| p.1));
+        let mut chart = framed_chart(&body, xs, ys, labels)?;
+        let grey = RGBColor(190, 190, 190);
+        chart
+            .draw_series(LineSeries::new(trace.iter().copied(), grey.stroke_width(1)))
+            .map_err(|e| anyhow!("{e}"))?
+            .label("orbit over the measure window")
+            .legend(move |(x, y)| {
+                PathElement::new([(x - 10, y), (x + 10, y)], grey.stroke_width(2))
+            });
+        chart
+            .draw_series(
+                points
+                    .iter()
+                    .map(|&p| Circle::new(p, 5, PALETTE[3].filled())),
+            )
+            .map_err(|e| anyhow!("{e}"))?
+            .label(format!("Poincaré section ({} points)", points.len()))
+            .legend(|(x, y)| Circle::new((x, y), 5, PALETTE[3].filled()));
+        legend(&mut chart, SeriesLabelPosition::UpperRight)?;
+        Ok(())
+    })
+}

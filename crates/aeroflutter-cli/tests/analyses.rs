@@ -176,7 +176,12 @@ fn lco_writes_measures_figures_and_animation() {
     }
     assert!(doc["amplitude"]["alpha"].as_f64().unwrap() > 0.05);
     assert!(!doc["spectral_peaks"].as_array().unwrap().is_empty());
+    // A settled one-frequency cycle: periodic, one point in the section.
+    assert_eq!(doc["character"], "periodic", "{doc}");
+    assert_eq!(doc["character_evidence"]["poincare_clusters"], 1);
     for f in [
+        "poincare.csv",
+        "poincare.png",
         "lco.csv",
         "lco_time.png",
         "lco_phase.png",

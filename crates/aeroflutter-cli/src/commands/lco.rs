@@ -114,7 +114,33 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             })
         })
         .collect();
+    // The character of the response: Poincaré section (alpha, alpha_dot at
+    // the upward crossings of h_dot = 0), spectrum, 0-1 test.
+    let window_col = |i: usize| {
+        cycle
+            .window
+            .iter()
+            .map(|o| o.values[i])
+            .collect::<Vec<f64>>()
+    };
+    let (w_alpha_sig, w_alpha_dot, w_h_dot) = (window_col(1), window_col(3), window_col(2));
+    let section =
+        aeroflutter::analysis::character::poincare_section(&w_h_dot, &w_alpha_sig, &w_alpha_dot);
+    let character = aeroflutter::analysis::character::classify(
+        &w_alpha_sig,
+        &w_alpha_dot,
+        case.aero.time_step,
+        &section,
+    );
     let doc = json!({
+        "character": character.kind.name(),
+        "character_evidence": {
+            "poincare_points": character.section_points,
+            "poincare_clusters": character.section_clusters,
+            "incommensurate_peaks": character.incommensurate_peaks.iter().map(|p| json!({"frequency": p.frequency / w_alpha, "amplitude": p.amplitude})).collect::<Vec<_>>(),
+            "zero_one_k": character.zero_one_k,
+            "section": "alpha, alpha_dot at the upward crossings of h_dot = 0",
+        },
         "settled": cycle.settled,
         "at_rest": cycle.at_rest,
         "frequency": frequency,
@@ -146,6 +172,14 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         table.push((name, Column::Float(&cols[i])));
     }
     output::write_atomic(&out.join("lco.csv"), &output::csv(&table))?;
+    let (pa, pd): (Vec<f64>, Vec<f64>) = section.iter().copied().unzip();
+    output::write_atomic(
+        &out.join("poincare.csv"),
+        &output::csv(&[
+            ("alpha", Column::Float(&pa)),
+            ("alpha_dot", Column::Float(&pd)),
+        ]),
+    )?;
     let title = format!(
         "V = {}, preset angle {} deg, {} elements: {}",
         case.reduced_velocity,
@@ -239,6 +273,23 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             spectrum_panel(5, "c_m"),
         ],
     )?;
+    let trace: Vec<(f64, f64)> = cols[1]
+        .iter()
+        .copied()
+        .zip(cols[3].iter().copied())
+        .collect();
+    plot::scatter(
+        &out.join("poincare.png"),
+        &format!(
+            "Poincaré section (h_dot = 0, upward): {}; V = {}, {} deg",
+            character.kind.name(),
+            case.reduced_velocity,
+            super::degrees(case.preset_angle)
+        ),
+        ("alpha [rad]", "alpha_dot [rad per l/U]"),
+        &section,
+        &trace,
+    )?;
     let figs: Vec<_> = snapshots.iter().map(|s| s.figure()).collect();
     plot::wake_snapshots(
         &out.join("wake_cycle.png"),
@@ -250,7 +301,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     plot::wake_gif(&out.join("wake.gif"), &gif, 10.0, 120)?;
     if !args.common.quiet {
         println!(
-            "lco: {} after {} steps ({:.1} s); frequency {frequency:.4} w_alpha",
+            "lco: {} after {} steps ({:.1} s); frequency {frequency:.4} w_alpha; {}",
             if cycle.at_rest {
                 "at rest"
             } else if cycle.settled {
@@ -259,7 +310,8 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
                 "NOT settled (step cap reached)"
             },
             cycle.steps,
-            started.elapsed().as_secs_f64()
+            started.elapsed().as_secs_f64(),
+            character.kind.name()
         );
         for (i, name) in MAIN {
             let m = cycle.measures[i];

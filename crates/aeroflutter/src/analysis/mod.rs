@@ -2,6 +2,7 @@
 //! identification, the static equilibrium, the flutter search, limit
 //! cycles, spectra and the character of the Hopf bifurcation.
 
+pub mod character;
 pub mod equilibrium;
 pub mod flutter;
 pub mod hopf;
