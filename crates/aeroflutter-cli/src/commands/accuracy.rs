@@ -29,10 +29,9 @@ pub fn error_bar(
 /// (relative error of `reported`), `observed_order`, `converged`, and the
 /// refinement levels.
 pub fn fields(bar: &ErrorBar, reported: f64, tolerance: f64) -> serde_json::Value {
-    let ext = bar.extrapolated_flutter_speed;
-    let error = ((reported - ext) / ext).abs();
+    let error = bar.relative_error(reported);
     json!({
-        "extrapolated_flutter_speed": ext,
+        "extrapolated_flutter_speed": bar.extrapolated_flutter_speed,
         "estimated_error": error,
         "observed_order": bar.observed_order,
         "converged": error <= tolerance,
@@ -41,17 +40,8 @@ pub fn fields(bar: &ErrorBar, reported: f64, tolerance: f64) -> serde_json::Valu
         "reference_levels": bar.reference_levels.iter().map(|(n, v)| json!({"elements": n, "flutter_speed": v})).collect::<Vec<_>>(),
         "reference_order": bar.reference_order,
         "monotone": bar.monotone,
-        "elements_needed": elements_needed(bar, error, tolerance),
+        "elements_needed": bar.elements_for(error, tolerance),
     })
-}
-
-fn elements_needed(bar: &ErrorBar, error: f64, tolerance: f64) -> usize {
-    let n = bar.levels[0].0;
-    if error <= tolerance {
-        n
-    } else {
-        (n as f64 * (error / tolerance).powf(1.0 / bar.observed_order)).ceil() as usize
-    }
 }
 
 /// Adds the error-bar [`fields`] to the result object `v` and returns the
@@ -76,12 +66,12 @@ pub fn attach(
 /// The warning for an unconverged flutter speed, or `None`.
 pub fn warning(bar: &ErrorBar, reported: f64, tolerance: f64, what: &str) -> Option<String> {
     let ext = bar.extrapolated_flutter_speed;
-    let error = ((reported - ext) / ext).abs();
+    let error = bar.relative_error(reported);
     if error <= tolerance {
         return None;
     }
     let n = bar.levels[0].0;
-    let needed = elements_needed(bar, error, tolerance);
+    let needed = bar.elements_for(error, tolerance);
     let range = if bar.monotone {
         String::new()
     } else {

@@ -152,6 +152,8 @@ pub struct LinearModel {
     /// Structural Jacobian rows of `h''` and `alpha''` with respect to
     /// `(h, alpha, h_dot, alpha_dot, Cn, Cm)`.
     jac: [[f64; 6]; 2],
+    /// `dF/dx` of [`LinearModel::trial_jacobian`], computed once.
+    trial: [[f64; 4]; 4],
 }
 
 /// The scalars that one linear evaluation needs (see [`LinearModel::evaluate`]).
@@ -413,7 +415,22 @@ impl LinearModel {
             coef,
             second_order,
             jac,
-        })
+            trial: [[0.0; 4]; 4],
+        }
+        .with_trial_jacobian())
+    }
+
+    /// Fills the trial Jacobian from the finished evaluation coefficients.
+    fn with_trial_jacobian(mut self) -> Self {
+        for k in 0..4 {
+            let mut e = [0.0; 4];
+            e[k] = 1.0;
+            let col = self.evaluate(&e, &[0.0; 5], &[0.0; FUNCTIONALS]).derivative;
+            for i in 0..4 {
+                self.trial[i][k] = col[i];
+            }
+        }
+        self
     }
 
     /// The number of explicit wake vortices.
@@ -485,16 +502,7 @@ impl LinearModel {
     /// to the trial state, aerodynamics included (the corrector's
     /// fixed-point map is `weight` times it).
     pub fn trial_jacobian(&self) -> [[f64; 4]; 4] {
-        let mut j = [[0.0; 4]; 4];
-        for k in 0..4 {
-            let mut e = [0.0; 4];
-            e[k] = 1.0;
-            let col = self.evaluate(&e, &[0.0; 5], &[0.0; FUNCTIONALS]).derivative;
-            for i in 0..4 {
-                j[i][k] = col[i];
-            }
-        }
-        j
+        self.trial
     }
 
     /// The structural part of the derivative with zero load perturbation
@@ -547,7 +555,7 @@ impl LinearModel {
         };
         // The converged corrector: c = fixed + weight F(c), F affine in c.
         let f_zero = self.evaluate(&[0.0; 4], &g, phi).derivative;
-        let jx = self.trial_jacobian();
+        let jx = self.trial;
         let mut m = [[0.0; 4]; 4];
         let mut rhs = [0.0; 4];
         for i in 0..4 {

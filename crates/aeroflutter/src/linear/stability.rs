@@ -152,9 +152,7 @@ fn roots_at(
     options: &LinearOptions,
     guesses: [Complex64; 2],
 ) -> Result<[EigenPoint; 2], StabilityError> {
-    let mut c = case.clone();
-    c.reduced_velocity = v;
-    let model = LinearModel::new(&c, v, options)?;
+    let model = LinearModel::new(case, v, options)?;
     let ch = Characteristic::new(&model);
     let mut out = [EigenPoint::lost(v, 0), EigenPoint::lost(v, 1)];
     let mut found: Vec<Complex64> = Vec::new();
@@ -264,21 +262,21 @@ fn refine(
     let (mut a, mut fa, mut sa) = (lo.reduced_velocity, lo.eigenvalue.0, lo.sigma());
     let (mut c, mut fc, mut sc) = (hi.reduced_velocity, hi.eigenvalue.0, hi.sigma());
     let mut side = 0;
-    let mut best = (a, sa);
+    let mut best = None;
     for _ in 0..100 {
         let v = (a * fc - c * fa) / (fc - fa);
         let t = (v - a) / (c - a);
         let guess = sa + (sc - sa) * t;
-        let mut cc = case.clone();
-        cc.reduced_velocity = v;
-        let model = LinearModel::new(&cc, v, options)?;
-        let ch = Characteristic::new(&model);
-        let s = ch.root(guess).ok_or(StabilityError::Lost {
-            branch: b,
-            speed: v,
-        })?;
-        best = (v, s);
-        if (c - a).abs() < 1e-10 || s.re == 0.0 {
+        let model = LinearModel::new(case, v, options)?;
+        let s = Characteristic::new(&model)
+            .root(guess)
+            .ok_or(StabilityError::Lost {
+                branch: b,
+                speed: v,
+            })?;
+        let done = (c - a).abs() < 1e-10 || s.re == 0.0;
+        best = Some((model, s));
+        if done {
             break;
         }
         if s.re.signum() == fa.signum() {
@@ -302,25 +300,16 @@ fn refine(
             break;
         }
     }
-    let (v, s) = best;
-    flutter_point(case, options, b, v, s)
+    let (model, s) = best.expect("at least one iteration");
+    Ok(flutter_point(case, &model, b, s))
 }
 
-fn flutter_point(
-    case: &Case,
-    options: &LinearOptions,
-    b: usize,
-    v: f64,
-    s: Complex64,
-) -> Result<EigenFlutter, StabilityError> {
-    let mut cc = case.clone();
-    cc.reduced_velocity = v;
-    let model = LinearModel::new(&cc, v, options)?;
-    let ch = Characteristic::new(&model);
-    let (h, alpha) = ch.mode(s);
+/// The flutter point of branch `b` at root `s` of `model`, with its mode.
+fn flutter_point(case: &Case, model: &LinearModel, b: usize, s: Complex64) -> EigenFlutter {
+    let (h, alpha) = Characteristic::new(model).mode(s);
     let r = h / alpha / (0.5 * case.aero.elements as f64);
-    Ok(EigenFlutter {
-        flutter_speed: v,
+    EigenFlutter {
+        flutter_speed: model.reduced_velocity,
         flutter_frequency: s.im,
         branch: b,
         mode: ModeShape {
@@ -329,7 +318,7 @@ fn flutter_point(
             phase_deg: r.arg().to_degrees(),
         },
         static_pitch: model.steady.alpha,
-    })
+    }
 }
 
 /// The first flutter crossing along tracked branches `points` (one entry
@@ -419,28 +408,29 @@ pub fn flutter_from(
     near: &EigenFlutter,
 ) -> Result<EigenFlutter, StabilityError> {
     let b = near.branch;
-    let eval = |v: f64, guess: Complex64| -> Result<Complex64, StabilityError> {
-        let mut cc = case.clone();
-        cc.reduced_velocity = v;
-        let model = LinearModel::new(&cc, v, options)?;
-        let ch = Characteristic::new(&model);
-        ch.root(guess).ok_or(StabilityError::Lost {
-            branch: b,
-            speed: v,
-        })
+    let eval = |v: f64, guess: Complex64| -> Result<(LinearModel, Complex64), StabilityError> {
+        let model = LinearModel::new(case, v, options)?;
+        let s = Characteristic::new(&model)
+            .root(guess)
+            .ok_or(StabilityError::Lost {
+                branch: b,
+                speed: v,
+            })?;
+        Ok((model, s))
     };
     let g = Complex64::new(0.0, near.flutter_frequency);
     let mut v0 = near.flutter_speed;
-    let mut s0 = eval(v0, g)?;
+    let (_, mut s0) = eval(v0, g)?;
     let mut v1 = v0 * (1.0 + 0.01 * if s0.re < 0.0 { -1.0 } else { 1.0 });
-    let mut s1 = eval(v1, s0)?;
+    let (mut last, mut s1) = eval(v1, s0)?;
     for _ in 0..60 {
         if s1.re == s0.re {
             break;
         }
         let v2 = v1 - s1.re * (v1 - v0) / (s1.re - s0.re);
         let guess = s1 + (s1 - s0) * ((v2 - v1) / (v1 - v0));
-        let s2 = eval(v2, guess)?;
+        let (model, s2) = eval(v2, guess)?;
+        last = model;
         v0 = v1;
         s0 = s1;
         v1 = v2;
@@ -449,7 +439,7 @@ pub fn flutter_from(
             break;
         }
     }
-    flutter_point(case, options, b, v1, s1)
+    Ok(flutter_point(case, &last, b, s1))
 }
 
 /// An eigen flutter speed with its discretisation error estimate.
@@ -575,23 +565,41 @@ pub fn error_bar_from(
         Some((_, _, p)) if is_monotone && speeds.len() >= 3 => p,
         _ => nominal,
     };
-    let estimated_error = ((base.flutter_speed - extrapolated) / extrapolated).abs();
-    let converged = estimated_error <= tolerance;
-    let elements_needed = if converged {
-        n
-    } else {
-        (n as f64 * (estimated_error / tolerance).powf(1.0 / order)).ceil() as usize
-    };
-    Ok(ErrorBar {
+    let mut bar = ErrorBar {
         flutter: base,
         levels: values,
         reference_levels,
         extrapolated_flutter_speed: extrapolated,
-        estimated_error,
+        estimated_error: 0.0,
         observed_order: order,
         reference_order,
         monotone: is_monotone,
-        converged,
-        elements_needed,
-    })
+        converged: false,
+        elements_needed: n,
+    };
+    bar.estimated_error = bar.relative_error(base.flutter_speed);
+    bar.converged = bar.estimated_error <= tolerance;
+    bar.elements_needed = bar.elements_for(bar.estimated_error, tolerance);
+    Ok(bar)
+}
+
+impl ErrorBar {
+    /// The estimated relative error of a flutter speed `reported` at the
+    /// case's discretisation: its distance from the extrapolation.
+    pub fn relative_error(&self, reported: f64) -> f64 {
+        let ext = self.extrapolated_flutter_speed;
+        ((reported - ext) / ext).abs()
+    }
+
+    /// Elements needed to bring a relative error `error` at the case's
+    /// count within `tolerance`, at the observed order (the case's count
+    /// when it is within already).
+    pub fn elements_for(&self, error: f64, tolerance: f64) -> usize {
+        let n = self.levels[0].0;
+        if error <= tolerance {
+            n
+        } else {
+            (n as f64 * (error / tolerance).powf(1.0 / self.observed_order)).ceil() as usize
+        }
+    }
 }
