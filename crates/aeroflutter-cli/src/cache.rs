@@ -8,7 +8,6 @@
 
 use crate::output;
 use serde::Serialize;
-use serde::de::DeserializeOwned;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
@@ -23,36 +22,30 @@ pub fn reused() -> usize {
 
 /// The key of a case.
 pub fn key(description: &impl Serialize) -> String {
-    let text = serde_json::to_string(description).unwrap_or_default();
-    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    for b in text.bytes() {
-        h ^= u64::from(b);
-        h = h.wrapping_mul(0x0100_0000_01b3);
+    aeroflutter::jobs::key(description)
+}
+
+/// `OUT/cases/` as the library's store of finished cases.
+pub struct FileStore<'a>(pub &'a Path);
+
+impl aeroflutter::jobs::Store for FileStore<'_> {
+    fn load(&self, kind: &str, key: &str) -> Option<String> {
+        let text = std::fs::read_to_string(path(self.0, kind, key)).ok()?;
+        REUSED.fetch_add(1, Ordering::Relaxed);
+        Some(text)
     }
-    format!("{h:016x}")
+    fn store(&self, kind: &str, key: &str, text: &str) {
+        let p = path(self.0, kind, key);
+        if let Some(dir) = p.parent()
+            && std::fs::create_dir_all(dir).is_ok()
+        {
+            let _ = output::write_atomic(&p, text.as_bytes());
+        }
+    }
 }
 
 fn path(out: &Path, kind: &str, key: &str) -> PathBuf {
     out.join("cases").join(format!("{kind}-{key}.json"))
-}
-
-/// A stored result, if there is a readable one.
-pub fn load<T: DeserializeOwned>(out: &Path, kind: &str, key: &str) -> Option<T> {
-    let text = std::fs::read_to_string(path(out, kind, key)).ok()?;
-    let value = serde_json::from_str(&text).ok()?;
-    REUSED.fetch_add(1, Ordering::Relaxed);
-    Some(value)
-}
-
-/// Stores a result (best effort: a failure only costs a recomputation).
-pub fn store<T: Serialize>(out: &Path, kind: &str, key: &str, value: &T) {
-    let p = path(out, kind, key);
-    if let Some(dir) = p.parent()
-        && std::fs::create_dir_all(dir).is_ok()
-        && let Ok(text) = serde_json::to_string(value)
-    {
-        let _ = output::write_atomic(&p, text.as_bytes());
-    }
 }
 
 #[cfg(test)]

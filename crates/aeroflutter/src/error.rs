@@ -120,6 +120,13 @@ pub enum SimulationError {
         /// What was violated.
         reason: String,
     },
+    /// A stop was requested ([`crate::cancel::request`]) before this step;
+    /// nothing was changed, the run can go on after [`crate::cancel::clear`].
+    #[error("interrupted before step {step}")]
+    Interrupted {
+        /// The step that was not taken.
+        step: usize,
+    },
     /// The corrector did not converge and the policy is to fail.
     #[error(
         "the corrector did not converge at step {step} (time {time}) within {iterations} iterations (run.on_corrector_failure = \"fail\")"

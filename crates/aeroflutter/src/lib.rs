@@ -25,12 +25,15 @@
 //! Wagner).
 
 pub mod analysis;
+pub mod cancel;
 pub mod case;
 #[cfg(feature = "toml")]
 pub mod config;
 pub mod error;
 pub mod hamming;
 pub mod history;
+#[cfg(feature = "jobs")]
+pub mod jobs;
 pub mod linear;
 pub mod motion;
 pub mod resolution;

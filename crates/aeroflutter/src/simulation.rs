@@ -240,6 +240,9 @@ impl Simulation {
     /// Advances one time step and returns its record.
     pub fn step(&mut self) -> Result<StepRecord, SimulationError> {
         let n = self.current.step + 1;
+        if crate::cancel::requested() {
+            return Err(SimulationError::Interrupted { step: n });
+        }
         let dt = self.case.aero.time_step;
         let t = n as f64 * dt;
         let preset = self.case.preset_angle;

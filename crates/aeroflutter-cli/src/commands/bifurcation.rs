@@ -2,17 +2,15 @@
 //! continuation up and down, for several preset angles (the paper's Figs.
 //! 9-12), and the character of the Hopf bifurcation.
 
-use super::{CommandError, CommonArgs, long_run_wake_length, progress_counter};
+use super::{CommandError, CommonArgs, progress_counter};
 use crate::config;
 use crate::output::{self, Column};
 use crate::plot::{self, Panel, Series};
-use aeroflutter::analysis::flutter::{FlutterOptions, flutter_search};
-use aeroflutter::analysis::hopf::{HopfCharacter, classify, onset_from_branch};
 use aeroflutter::analysis::lco::BranchPoint;
-use aeroflutter::sweep::{BifurcationPlan, Direction, run_branch};
+use aeroflutter::jobs::Hooks;
+use aeroflutter::jobs::bifurcation::{BifurcationJob, BifurcationRequest, MAIN};
+use aeroflutter::sweep::Direction;
 use anyhow::Context;
-use rayon::prelude::*;
-use serde_json::json;
 
 /// Sweep directions.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -51,188 +49,60 @@ pub struct Args {
     pub no_flutter: bool,
 }
 
-const MAIN: [(usize, &str, &str); 4] = [
-    (0, "h", " [element lengths]"),
-    (1, "alpha", " [rad]"),
-    (4, "cl", ""),
-    (5, "cm", ""),
-];
-
 /// Runs every branch in parallel and writes `bifurcation.json`,
 /// `bifurcation.csv` and the figures.
 pub fn run(args: &Args) -> Result<(), CommandError> {
     let reused_at_start = crate::cache::reused();
     let resolved = config::load(args.common.case.as_deref(), &args.common.set)?;
-    let settle = config::settle_options(&resolved.file)?;
     let speeds = super::lists::parse_speeds(&args.speeds)?;
     let angles = super::lists::parse_list("--preset-angles", &args.preset_angles)
         .map_err(config::InputError::from)?;
-    let mut base = resolved.case.clone();
-    base.aero.wake_length = long_run_wake_length(args.wake_length, base.aero.wake_length, 60.0)?;
-    super::lists::check_angles(&base, &angles, "--preset-angles")?;
-    let directions: Vec<Direction> = match args.direction {
-        Directions::Up => vec![Direction::Up],
-        Directions::Down => vec![Direction::Down],
-        Directions::Both => vec![Direction::Up, Direction::Down],
+    let request = BifurcationRequest {
+        speeds: speeds.clone(),
+        preset_angles: angles.clone(),
+        directions: match args.direction {
+            Directions::Up => vec![Direction::Up],
+            Directions::Down => vec![Direction::Down],
+            Directions::Both => vec![Direction::Up, Direction::Down],
+        },
+        wake_length: args.wake_length,
+        hold_semichords: args.hold_semichords,
+        flutter_search: !args.no_flutter,
     };
-    let plan = BifurcationPlan::new(
-        base.clone(),
-        &angles,
-        &speeds,
-        &directions,
-        settle,
-        args.hold_semichords,
-    );
-    super::accuracy::warn_for_case(&resolved.file, &resolved.case, &angles, "bifurcation");
+    let job = BifurcationJob::new(
+        &resolved,
+        &request,
+        [
+            "--speeds",
+            "--preset-angles",
+            "--wake-length",
+            "--hold-semichords",
+        ],
+    )?;
+    for w in &job.warnings {
+        eprintln!("{w}");
+    }
     let out = &args.common.out;
     super::create_out(out)?;
-    let total = plan.branches.len() * speeds.len();
-    let bar = progress_counter(total as u64, args.common.quiet, "bifurcation", "points");
-    let started = std::time::Instant::now();
-    let flutter_options = FlutterOptions {
-        tolerance: 1e-3,
-        ..config::flutter_options(&resolved.file)?
-    };
-    // Branches and (optionally) one flutter search per angle, all in parallel.
-    let (branches, flutter): (Vec<_>, Vec<_>) = rayon::join(
-        || {
-            (0..plan.branches.len())
-                .into_par_iter()
-                .map(|i| {
-                    let b = &plan.branches[i];
-                    let key = crate::cache::key(&(
-                        &resolved.file,
-                        base.aero.wake_length,
-                        args.hold_semichords,
-                        b.preset_angle,
-                        format!("{:?}", b.direction),
-                        &b.speeds,
-                        "branch",
-                    ));
-                    if let Some(points) =
-                        crate::cache::load::<Vec<BranchPoint>>(out, "branch", &key)
-                    {
-                        bar.inc(points.len() as u64);
-                        return (i, Ok(points));
-                    }
-                    let r = run_branch(&plan, i, &mut |p| {
-                        bar.inc(1);
-                        bar.set_message(format!(
-                            "V = {:.3}: alpha amplitude {:.3e}",
-                            p.parameter, p.cycle.measures[1].amplitude
-                        ));
-                    });
-                    if let Ok(points) = &r {
-                        // The measure windows are not needed to redraw the figures.
-                        let light: Vec<BranchPoint> = points
-                            .iter()
-                            .map(|p| {
-                                let mut p = p.clone();
-                                p.cycle.window.clear();
-                                p
-                            })
-                            .collect();
-                        crate::cache::store(out, "branch", &key, &light);
-                    }
-                    (i, r.map_err(|e| e.to_string()))
-                })
-                .collect::<Vec<_>>()
-        },
-        || {
-            if args.no_flutter {
-                return Vec::new();
-            }
-            angles
-                .par_iter()
-                .map(|&a| {
-                    let mut c = resolved.case.clone();
-                    c.preset_angle = a.to_radians();
-                    (
-                        a,
-                        flutter_search(&c, &flutter_options, &|_| {})
-                            .ok()
-                            .map(|r| r.flutter_speed),
-                    )
-                })
-                .collect::<Vec<_>>()
-        },
+    let bar = progress_counter(
+        job.points() as u64,
+        args.common.quiet,
+        "bifurcation",
+        "points",
     );
-    let (branches, flutter) = (branches, flutter);
+    let started = std::time::Instant::now();
+    let report = job.run(Hooks {
+        progress: &super::BarProgress(bar.clone()),
+        store: Some(&crate::cache::FileStore(out)),
+    });
     bar.finish_and_clear();
     let wall = started.elapsed().as_secs_f64();
+    let base = job.case();
     let w_alpha = base.pitch_frequency();
-
-    let mut failures = Vec::new();
-    let mut rows: Vec<(f64, Direction, BranchPoint)> = Vec::new();
-    for (i, r) in &branches {
-        let b = &plan.branches[*i];
-        match r {
-            Ok(points) => rows.extend(
-                points
-                    .iter()
-                    .map(|p| (super::degrees(b.preset_angle), b.direction, p.clone())),
-            ),
-            Err(e) => failures.push(format!(
-                "preset {} deg, {:?}: {e}",
-                super::degrees(b.preset_angle),
-                b.direction
-            )),
-        }
-    }
-    let amp = |p: &BranchPoint| {
-        if p.cycle.at_rest {
-            0.0
-        } else {
-            p.cycle.measures[1].amplitude
-        }
-    };
-    let rest = settle.rest_amplitude.max(1e-5);
-    let mut hopf = Vec::new();
-    for &a in &angles {
-        let branch = |d: Direction| -> Vec<(f64, f64)> {
-            rows.iter()
-                .filter(|r| r.0 == a && r.1 == d && r.2.cycle.settled)
-                .map(|r| (r.2.parameter, amp(&r.2)))
-                .collect()
-        };
-        let (up, down) = (branch(Direction::Up), branch(Direction::Down));
-        let character = classify(&up, &down, rest);
-        let onset = onset_from_branch(if up.is_empty() { &down } else { &up }, rest);
-        let vf = flutter
-            .iter()
-            .find(|(fa, _)| *fa == a)
-            .and_then(|(_, v)| *v);
-        hopf.push(json!({
-            "preset_angle_deg": a,
-            "character": match character { HopfCharacter::Supercritical => "supercritical", HopfCharacter::Subcritical => "subcritical", HopfCharacter::Undetermined => "undetermined" },
-            "onset_equation_20": onset,
-            "flutter_speed_search": vf,
-        }));
-    }
-    let point_json = |(a, d, p): &(f64, Direction, BranchPoint)| {
-        let c = &p.cycle;
-        let mut m = serde_json::Map::new();
-        for (i, name, _) in MAIN {
-            m.insert(name.into(), json!({"amplitude": c.measures[i].amplitude, "mean": c.measures[i].mean, "rms": c.measures[i].rms, "peaks_per_period": c.measures[i].peaks_per_period}));
-        }
-        json!({
-            "preset_angle_deg": a, "direction": format!("{d:?}").to_lowercase(), "reduced_velocity": p.parameter,
-            "settled": c.settled, "at_rest": c.at_rest, "steps": c.steps, "frequency": c.frequency / w_alpha,
-            "measures": m,
-        })
-    };
-    let doc = json!({
-        "results": rows.iter().map(point_json).collect::<Vec<_>>(),
-        "hopf": hopf,
-        "failures": failures,
-        "wake_length_chords": base.aero.wake_length,
-        "wall_time_s": wall,
-        "inputs": resolved.file,
-        "units": {"frequency": "w / w_alpha", "h": "element lengths", "alpha": "radians"},
-    });
+    let (rows, hopf, failures, doc) = (&report.rows, &report.hopf, &report.failures, &report.doc);
     output::write_atomic(
         &out.join("bifurcation.json"),
-        serde_json::to_string_pretty(&doc)
+        serde_json::to_string_pretty(doc)
             .context("json")?
             .as_bytes(),
     )?;
@@ -272,7 +142,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         |measure: &dyn Fn(&BranchPoint, usize) -> f64, i: usize, label: &str| -> Panel {
             let mut series = Vec::new();
             for &a in &angles {
-                for &d in &directions {
+                for &d in &request.directions {
                     let mut pts: Vec<(f64, f64)> = rows
                         .iter()
                         .filter(|r| r.0 == a && r.1 == d)
@@ -346,7 +216,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             for &v in &shown {
                 let mut pts: Vec<(f64, f64)> = rows
                     .iter()
-                    .filter(|r| r.1 == directions[0] && (r.2.parameter - v).abs() < 1e-9)
+                    .filter(|r| r.1 == request.directions[0] && (r.2.parameter - v).abs() < 1e-9)
                     .map(|r| (r.0, dynamic(&r.2, i)))
                     .collect();
                 pts.sort_by(|p, q| p.0.total_cmp(&q.0));
@@ -373,9 +243,9 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         println!(
             "bifurcation: {} points on {} branches in {wall:.1} s",
             rows.len(),
-            plan.branches.len()
+            job.branches()
         );
-        for h in &hopf {
+        for h in hopf {
             let num = |v: &serde_json::Value| match v.as_f64() {
                 Some(x) => format!("{x:.4}"),
                 None => "n/a".into(),

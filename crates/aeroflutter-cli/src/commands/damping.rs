@@ -5,11 +5,10 @@ use super::{CommandError, CommonArgs, progress_counter};
 use crate::config;
 use crate::output::{self, Column};
 use crate::plot::{self, Panel, Series};
-use aeroflutter::analysis::flutter::{DampingPoint, damping_at};
-use aeroflutter::theory::flutter::vg_flutter;
+use aeroflutter::analysis::flutter::DampingPoint;
+use aeroflutter::jobs::Hooks;
+use aeroflutter::jobs::damping::DampingJob;
 use anyhow::Context;
-use rayon::prelude::*;
-use serde_json::json;
 
 /// Arguments of `damping`.
 #[derive(Debug, Clone, clap::Args)]
@@ -29,78 +28,37 @@ pub struct Args {
 pub fn run(args: &Args) -> Result<(), CommandError> {
     let reused_at_start = crate::cache::reused();
     let resolved = config::load(args.common.case.as_deref(), &args.common.set)?;
-    let options = config::flutter_options(&resolved.file)?;
     let speeds = super::lists::parse_speeds(&args.speeds)?;
     let angles = match &args.preset_angles {
         Some(t) => {
-            super::lists::parse_list("--preset-angles", t).map_err(config::InputError::from)?
+            Some(super::lists::parse_list("--preset-angles", t).map_err(config::InputError::from)?)
         }
-        None => vec![resolved.file.flow.preset_angle_deg],
+        None => None,
     };
-    super::lists::check_angles(&resolved.case, &angles, "--preset-angles")?;
-    super::accuracy::warn_for_case(&resolved.file, &resolved.case, &angles, "damping");
+    let job = DampingJob::new(
+        &resolved,
+        &speeds,
+        angles.as_deref(),
+        ("--speeds", "--preset-angles"),
+    )?;
+    for w in &job.warnings {
+        eprintln!("{w}");
+    }
     let out = &args.common.out;
     super::create_out(out)?;
-    let guess = vg_flutter(&resolved.case.section)
-        .map(|f| f.frequency)
-        .unwrap_or(0.8);
-    let jobs: Vec<(f64, f64)> = angles
-        .iter()
-        .flat_map(|&a| speeds.iter().map(move |&v| (a, v)))
-        .collect();
-    let bar = progress_counter(jobs.len() as u64, args.common.quiet, "damping", "runs");
+    let bar = progress_counter(job.runs() as u64, args.common.quiet, "damping", "runs");
     let started = std::time::Instant::now();
-    let results: Vec<(f64, Result<DampingPoint, String>)> = jobs
-        .par_iter()
-        .map(|&(a, v)| {
-            let key = crate::cache::key(&(&resolved.file, a, v, "damping"));
-            let r = match crate::cache::load::<DampingPoint>(out, "damping", &key) {
-                Some(p) => Ok(p),
-                None => {
-                    let mut c = resolved.case.clone();
-                    c.preset_angle = a.to_radians();
-                    let r = damping_at(&c, v, guess, &options).map_err(|e| e.to_string());
-                    if let Ok(p) = &r {
-                        crate::cache::store(out, "damping", &key, p);
-                    }
-                    r
-                }
-            };
-            bar.inc(1);
-            (a, r)
-        })
-        .collect();
+    let report = job.run(Hooks {
+        progress: &super::BarProgress(bar.clone()),
+        store: Some(&crate::cache::FileStore(out)),
+    });
     bar.finish_and_clear();
     let wall = started.elapsed().as_secs_f64();
-    let mut rows = Vec::new();
-    let mut failures = Vec::new();
-    for (a, r) in &results {
-        match r {
-            Ok(p) => rows.push((*a, *p)),
-            Err(e) => failures.push(format!("preset {a} deg: {e}")),
-        }
-    }
-    let json_rows: Vec<_> = rows
-        .iter()
-        .map(|(a, p)| {
-            json!({
-                "preset_angle_deg": a, "reduced_velocity": p.reduced_velocity, "damping": p.damping,
-                "frequency": p.frequency, "log_decrement_damping": p.log_decrement_damping,
-                "residual": p.residual, "cycles": p.cycles, "steps": p.steps, "hold_steps": p.hold_steps,
-            })
-        })
-        .collect();
-    let doc = json!({
-        "results": json_rows,
-        "failures": failures,
-        "elements": resolved.case.aero.elements,
-        "wall_time_s": wall,
-        "inputs": resolved.file,
-        "units": {"damping": "damping ratio zeta of the dominant mode (< 0: growing)", "frequency": "w / w_alpha (undamped natural frequency of the mode)"},
-    });
+    let (rows, failures, angles, doc) =
+        (&report.rows, &report.failures, &report.angles, &report.doc);
     output::write_atomic(
         &out.join("damping.json"),
-        serde_json::to_string_pretty(&doc)
+        serde_json::to_string_pretty(doc)
             .context("json")?
             .as_bytes(),
     )?;
@@ -172,7 +130,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     )?;
     if !args.common.quiet {
         println!("damping: {} runs in {wall:.1} s", rows.len());
-        for (a, p) in &rows {
+        for (a, p) in rows {
             println!(
                 "  preset {a:>5} deg  V = {:.4}  zeta = {:+.5}  w/w_alpha = {:.4}",
                 p.reduced_velocity, p.damping, p.frequency

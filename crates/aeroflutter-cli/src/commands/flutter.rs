@@ -5,12 +5,9 @@ use super::{CommandError, CommonArgs, progress_counter};
 use crate::config;
 use crate::output::{self, Column};
 use crate::plot::{self, Panel, Series};
-use aeroflutter::analysis::flutter::{FlutterResult, flutter_search, richardson};
-use aeroflutter::linear::ErrorBar;
-use aeroflutter::theory::flutter::vg_flutter;
+use aeroflutter::jobs::Hooks;
+use aeroflutter::jobs::flutter::{FlutterJob, FlutterRequest, FlutterRow, Method};
 use anyhow::Context;
-use rayon::prelude::*;
-use serde_json::json;
 
 /// Arguments of `flutter`.
 #[derive(Debug, Clone, clap::Args)]
@@ -34,277 +31,56 @@ pub struct Args {
     pub method: String,
 }
 
-fn point_json(r: &FlutterResult) -> serde_json::Value {
-    json!({
-        "preset_angle_deg": super::degrees(r.preset_angle),
-        "flutter_speed": r.flutter_speed,
-        "flutter_frequency": r.flutter_frequency,
-        "bracket": [r.bracket.0, r.bracket.1],
-        "evaluations": r.points.len(),
-        "points": r.points.iter().map(|p| json!({
-            "reduced_velocity": p.reduced_velocity, "damping": p.damping, "frequency": p.frequency,
-            "log_decrement_damping": p.log_decrement_damping, "residual": p.residual,
-            "cycles": p.cycles, "steps": p.steps, "hold_steps": p.hold_steps,
-        })).collect::<Vec<_>>(),
-    })
-}
-
 /// Runs the searches (parallel across preset angles and levels) and writes
 /// `flutter.json`, `flutter.csv` and `flutter.png`.
 pub fn run(args: &Args) -> Result<(), CommandError> {
     let reused_at_start = crate::cache::reused();
     let resolved = config::load(args.common.case.as_deref(), &args.common.set)?;
-    let options = config::flutter_options(&resolved.file)?;
     let angles = match &args.preset_angles {
         Some(t) => {
-            super::lists::parse_list("--preset-angles", t).map_err(config::InputError::from)?
+            Some(super::lists::parse_list("--preset-angles", t).map_err(config::InputError::from)?)
         }
-        None => vec![resolved.file.flow.preset_angle_deg],
+        None => None,
     };
-    let levels: Vec<usize> = if args.convergence {
-        (0..args.levels as usize).collect()
-    } else {
-        vec![0]
+    let request = FlutterRequest {
+        preset_angles: angles,
+        method: Method::parse(&args.method, "--method")?,
+        convergence_levels: args.convergence.then_some(args.levels as usize),
     };
-    let base = resolved.case.clone();
-    let mut jobs = Vec::new();
-    for &a in &angles {
-        for &l in &levels {
-            let mut c = base.clone();
-            c.preset_angle = a.to_radians();
-            c.aero.elements = base.aero.elements << l;
-            c.validate().map_err(|e| {
-                config::InputError(
-                    e.0.iter()
-                        .map(|p| format!("--preset-angles/--convergence: {p}"))
-                        .collect(),
-                )
-            })?;
-            jobs.push((a, l, c));
-        }
-    }
-    let (linear, error_tolerance) = config::linear_options(&resolved.file)?;
-    let use_time = args.method != "eigen";
-    let use_eigen = args.method != "time";
+    let job = FlutterJob::new(&resolved, &request, "--preset-angles")?;
     let out = &args.common.out;
     super::create_out(out)?;
-    // The eigen flutter point and its error bar at each angle: reported
-    // with `eigen`, and the error bar and the search's starting bracket of
-    // `time`.
-    let eigen: Vec<(f64, Result<ErrorBar, String>)> = angles
-        .par_iter()
-        .map(|&a| {
-            let mut c = base.clone();
-            c.preset_angle = a.to_radians();
-            (
-                a,
-                super::accuracy::error_bar(&c, &linear, error_tolerance, 3, None)
-                    .map_err(|e| e.to_string()),
-            )
-        })
-        .collect();
-    let eigen_at = |a: f64| -> Option<&ErrorBar> {
-        eigen
-            .iter()
-            .find(|(x, _)| *x == a)
-            .and_then(|(_, r)| r.as_ref().ok())
-    };
-    if !use_time {
-        jobs.clear();
-    }
     let bar = progress_counter(
-        (jobs.len() * 7) as u64,
+        job.expected_runs(),
         args.common.quiet,
         "flutter",
         "damping runs",
     );
     let started = std::time::Instant::now();
-    let results: Vec<(f64, usize, Result<FlutterResult, String>)> = jobs
-        .par_iter()
-        .map(|(a, l, c)| {
-            let key = crate::cache::key(&(&resolved.file, a, l, "flutter"));
-            if let Some(r) = crate::cache::load::<FlutterResult>(out, "flutter", &key) {
-                bar.inc(r.points.len() as u64);
-                return (*a, *l, Ok(r));
-            }
-            let mut options = options;
-            if let Some(e) = eigen_at(*a) {
-                options.prediction = Some((e.flutter.flutter_speed, e.flutter.flutter_frequency));
-            }
-            let r = flutter_search(c, &options, &|p| {
-                bar.inc(1);
-                bar.set_message(format!(
-                    "preset {a} deg, V = {:.4}: zeta = {:+.5}",
-                    p.reduced_velocity, p.damping
-                ));
-            })
-            .map_err(|e| e.to_string());
-            if let Ok(r) = &r {
-                crate::cache::store(out, "flutter", &key, r);
-            }
-            (*a, *l, r)
-        })
-        .collect();
+    let report = job.run(Hooks {
+        progress: &super::BarProgress(bar.clone()),
+        store: Some(&crate::cache::FileStore(out)),
+    });
     bar.finish_and_clear();
     let wall = started.elapsed().as_secs_f64();
-    let classical = vg_flutter(&base.section);
-    let mut failures = Vec::new();
-    let mut base_results: Vec<&FlutterResult> = Vec::new();
-    let mut convergence = Vec::new();
-    for &a in &angles {
-        let found: Vec<(usize, &FlutterResult)> = results
-            .iter()
-            .filter(|(ra, _, _)| *ra == a)
-            .filter_map(|(_, l, r)| match r {
-                Ok(r) => Some((*l, r)),
-                Err(_) => None,
-            })
-            .collect();
-        for (ra, l, r) in &results {
-            if *ra == a
-                && let Err(e) = r
-            {
-                failures.push(format!(
-                    "preset {a} deg, {} elements: {e}",
-                    base.aero.elements << l
-                ));
-            }
-        }
-        if let Some((_, r)) = found.iter().find(|(l, _)| *l == 0) {
-            base_results.push(r);
-        }
-        if args.convergence && found.len() == levels.len() {
-            let speeds: Vec<f64> = found.iter().map(|(_, r)| r.flutter_speed).collect();
-            let (extrapolated, error, order) = richardson(&speeds).expect("two or three levels");
-            convergence.push(json!({
-                "preset_angle_deg": a,
-                "elements": levels.iter().map(|l| base.aero.elements << l).collect::<Vec<_>>(),
-                "flutter_speed": speeds,
-                "extrapolated_flutter_speed": extrapolated,
-                "error_estimate": error,
-                "order": order,
-            }));
-        }
-    }
-    // One entry per angle and method.
-    struct Row {
-        angle: f64,
-        method: &'static str,
-        speed: f64,
-        frequency: f64,
-        bracket: (f64, f64),
-        evaluations: usize,
-        json: serde_json::Value,
-        bar: Option<ErrorBar>,
-    }
-    let mut rows: Vec<Row> = Vec::new();
-    let mut comparison = Vec::new();
-    let mut warnings = Vec::new();
-    for &a in &angles {
-        let e = eigen_at(a).cloned();
-        let time = base_results
-            .iter()
-            .find(|r| super::degrees(r.preset_angle) == a)
-            .copied();
-        if use_time && let Some(r) = time {
-            let mut v = point_json(r);
-            v["method"] = json!("time");
-            if let Some(b) = &e {
-                warnings.extend(super::accuracy::attach(
-                    &mut v,
-                    b,
-                    r.flutter_speed,
-                    error_tolerance,
-                    &format!("flutter (time), preset angle {a} deg"),
-                ));
-            }
-            rows.push(Row {
-                angle: a,
-                method: "time",
-                speed: r.flutter_speed,
-                frequency: r.flutter_frequency,
-                bracket: r.bracket,
-                evaluations: r.points.len(),
-                json: v,
-                bar: e.clone(),
-            });
-        }
-        if use_eigen && let Some(b) = &e {
-            let f = b.flutter;
-            let mut v = json!({
-                "preset_angle_deg": a,
-                "method": "eigen",
-                "flutter_speed": f.flutter_speed,
-                "flutter_frequency": f.flutter_frequency,
-                "bracket": [f.flutter_speed, f.flutter_speed],
-                "evaluations": 0,
-                "points": [],
-                "mode": {"plunge_over_pitch": f.mode.plunge_over_pitch, "phase": f.mode.phase, "phase_deg": f.mode.phase_deg},
-                "static_pitch": f.static_pitch,
-                "equilibrium_angle_deg": a + f.static_pitch.to_degrees(),
-            });
-            warnings.extend(super::accuracy::attach(
-                &mut v,
-                b,
-                f.flutter_speed,
-                error_tolerance,
-                &format!("flutter (eigen), preset angle {a} deg"),
-            ));
-            rows.push(Row {
-                angle: a,
-                method: "eigen",
-                speed: f.flutter_speed,
-                frequency: f.flutter_frequency,
-                bracket: (f.flutter_speed, f.flutter_speed),
-                evaluations: 0,
-                json: v,
-                bar: e.clone(),
-            });
-        }
-        if use_time
-            && use_eigen
-            && let (Some(r), Some(b)) = (time, &e)
-        {
-            let ve = b.flutter.flutter_speed;
-            comparison.push(json!({
-                "preset_angle_deg": a,
-                "time": r.flutter_speed,
-                "eigen": ve,
-                "difference": r.flutter_speed - ve,
-                "relative_difference": (r.flutter_speed - ve) / ve,
-            }));
-        }
-        if use_eigen && let Some((_, Err(msg))) = eigen.iter().find(|(x, _)| *x == a) {
-            failures.push(format!("preset {a} deg, eigen: {msg}"));
-        }
-    }
-    let doc = json!({
-        "results": rows.iter().map(|r| r.json.clone()).collect::<Vec<_>>(),
-        "comparison": comparison,
-        "refined": results.iter().filter(|(_, l, _)| *l > 0).filter_map(|(_, l, r)| r.as_ref().ok().map(|r| {
-            let mut v = point_json(r);
-            v["elements"] = json!(base.aero.elements << l);
-            v
-        })).collect::<Vec<_>>(),
-        "convergence": convergence,
-        "theodorsen": classical.map(|c| json!({"flutter_speed": c.reduced_velocity, "reduced_frequency": c.reduced_frequency, "flutter_frequency": c.frequency})),
-        "method": args.method,
-        "elements": base.aero.elements,
-        "time_step": base.aero.time_step,
-        "tolerance": options.tolerance,
-        "failures": failures,
-        "wall_time_s": wall,
-        "inputs": resolved.file,
-        "units": {"flutter_speed": "U / (b w_alpha)", "flutter_frequency": "w / w_alpha", "damping": "damping ratio zeta", "estimated_error": "relative"},
-    });
+    let base = &resolved.case;
+    let (rows, comparison, convergence, classical, failures, warnings) = (
+        &report.rows,
+        &report.comparison,
+        &report.convergence,
+        report.classical,
+        &report.failures,
+        &report.warnings,
+    );
+    let doc = &report.doc;
     output::write_atomic(
         &out.join("flutter.json"),
-        serde_json::to_string_pretty(&doc)
+        serde_json::to_string_pretty(doc)
             .context("json")?
             .as_bytes(),
     )?;
-    let col = |f: &dyn Fn(&Row) -> f64| rows.iter().map(f).collect::<Vec<f64>>();
-    let field = |r: &Row, k: &str| -> f64 { r.json[k].as_f64().unwrap_or(f64::NAN) };
+    let col = |f: &dyn Fn(&FlutterRow) -> f64| rows.iter().map(f).collect::<Vec<f64>>();
+    let field = |r: &FlutterRow, k: &str| -> f64 { r.json[k].as_f64().unwrap_or(f64::NAN) };
     let (ca, cv, cw, clo, chi) = (
         col(&|r| r.angle),
         col(&|r| r.speed),
@@ -403,11 +179,17 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             legend_right: false,
         }],
     )?;
-    for w in &warnings {
+    for w in warnings {
         eprintln!("{w}");
     }
     if !args.common.quiet {
-        let searches = results.len();
+        let searches = report.searches;
+        let use_time = request.method != Method::Eigen;
+        let n_angles = rows
+            .iter()
+            .map(|r| r.angle.to_bits())
+            .collect::<std::collections::BTreeSet<_>>()
+            .len();
         println!(
             "flutter ({}): {} in {wall:.1} s",
             args.method,
@@ -416,12 +198,12 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             } else {
                 format!(
                     "{} eigen solution{}",
-                    angles.len(),
-                    if angles.len() == 1 { "" } else { "s" }
+                    n_angles,
+                    if n_angles == 1 { "" } else { "s" }
                 )
             }
         );
-        for r in &rows {
+        for r in rows {
             let bar = match &r.bar {
                 Some(b) => format!(
                     ", extrapolated {:.5} (estimated error {:.2} %)",
@@ -442,7 +224,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
                 );
             }
         }
-        for c in &comparison {
+        for c in comparison {
             println!(
                 "  preset {} deg: time - eigen = {:+.2e} ({:+.4} %)",
                 c["preset_angle_deg"],
@@ -450,7 +232,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
                 100.0 * c["relative_difference"].as_f64().unwrap_or(f64::NAN)
             );
         }
-        for c in &convergence {
+        for c in convergence {
             let list = |v: &serde_json::Value, digits: usize| {
                 v.as_array()
                     .map(|a| {

@@ -1,14 +1,14 @@
 //! `aeroflutter lco`: one limit cycle in detail: measures, time series,
 //! phase portraits, spectra, the wake over one cycle and an animation.
 
-use super::{CommandError, CommonArgs, WakeSnapshot, long_run_wake_length};
+use super::{CommandError, CommonArgs};
 use crate::config;
 use crate::output::{self, Column};
 use crate::plot::{self, Panel, Series};
-use aeroflutter::analysis::lco::{LimitCycleSystem, QUANTITIES};
-use aeroflutter::sweep::limit_cycle;
+use aeroflutter::analysis::lco::QUANTITIES;
+use aeroflutter::jobs::Hooks;
+use aeroflutter::jobs::lco::{LcoJob, LcoReport, MAIN};
 use anyhow::Context;
-use serde_json::json;
 
 /// Arguments of `lco`.
 #[derive(Debug, Clone, clap::Args)]
@@ -24,142 +24,47 @@ pub struct Args {
     pub hold_semichords: f64,
 }
 
-/// Indices of h, alpha, cl, cm in the observation vector.
-const MAIN: [(usize, &str); 4] = [(0, "h"), (1, "alpha"), (4, "cl"), (5, "cm")];
-
 /// Runs the case to its limit cycle and writes `lco.json`, `lco.csv`,
 /// `lco_time.png`, `lco_phase.png`, `lco_spectrum.png`, `wake_cycle.png`
 /// and `wake.gif`.
 pub fn run(args: &Args) -> Result<(), CommandError> {
     let resolved = config::load(args.common.case.as_deref(), &args.common.set)?;
-    let settle = config::settle_options(&resolved.file)?;
-    let mut case = resolved.case.clone();
-    case.aero.wake_length = long_run_wake_length(args.wake_length, case.aero.wake_length, 60.0)?;
-    if !(args.hold_semichords.is_finite() && args.hold_semichords >= 0.0) {
-        return Err(config::InputError::from(format!(
-            "--hold-semichords {}: must be >= 0",
-            args.hold_semichords
-        ))
-        .into());
+    let job = LcoJob::new(
+        &resolved,
+        args.wake_length,
+        args.hold_semichords,
+        ("--wake-length", "--hold-semichords"),
+    )?;
+    for w in &job.warnings {
+        eprintln!("{w}");
     }
-    super::accuracy::warn_for_case(
-        &resolved.file,
-        &resolved.case,
-        &[resolved.file.flow.preset_angle_deg],
-        "lco",
-    );
+    let case = &job.case;
     let out = &args.common.out;
     super::create_out(out)?;
     let started = std::time::Instant::now();
     let spinner = super::progress_counter(1, args.common.quiet, "lco", "runs");
-    spinner.set_message(format!(
-        "V = {}, preset {} deg",
-        case.reduced_velocity,
-        super::degrees(case.preset_angle)
-    ));
     spinner.enable_steady_tick(std::time::Duration::from_millis(500));
-    let (cycle, mut system) = limit_cycle(&case, &settle, args.hold_semichords)
+    let report = job
+        .run(Hooks {
+            progress: &super::BarProgress(spinner.clone()),
+            store: None,
+        })
         .map_err(|e| CommandError::Runtime(e.into()))?;
     spinner.finish_and_clear();
+    let LcoReport {
+        cycle,
+        frequency,
+        section,
+        character,
+        snapshots,
+        frames,
+        doc,
+    } = &report;
+    let frequency = *frequency;
     let w_alpha = case.pitch_frequency();
-    let frequency = cycle.frequency / w_alpha;
-    // One more pair of cycles for the wake: four snapshots over one, and
-    // animation frames over two.
-    let period_steps = if cycle.frequency > 0.0 {
-        (2.0 * std::f64::consts::PI / cycle.frequency / case.aero.time_step).round() as usize
-    } else {
-        (2.0 * std::f64::consts::PI / (0.8 * w_alpha) / case.aero.time_step).round() as usize
-    };
-    let frames_wanted = 48usize;
-    let frame_every = (2 * period_steps / frames_wanted).max(1);
-    let mut snapshots = Vec::new();
-    let mut frames = Vec::new();
-    for k in 0..2 * period_steps {
-        let o = system
-            .advance()
-            .map_err(|e| CommandError::Runtime(e.into()))?;
-        let caption = |phase: f64| {
-            format!(
-                "tau = {:.0}, phase {:.2} of a cycle, alpha = {:.4} rad",
-                o.time, phase, o.values[1]
-            )
-        };
-        if k < period_steps && k % (period_steps / 4).max(1) == 0 && snapshots.len() < 4 {
-            snapshots.push(WakeSnapshot::of(
-                &system.simulation,
-                caption(k as f64 / period_steps as f64),
-            ));
-        }
-        if k % frame_every == 0 {
-            frames.push(WakeSnapshot::of(
-                &system.simulation,
-                caption((k % period_steps) as f64 / period_steps as f64),
-            ));
-        }
-    }
-    let q =
-        |i: usize, f: &dyn Fn(&aeroflutter::analysis::lco::Measures) -> f64| f(&cycle.measures[i]);
-    let obj = |f: &dyn Fn(&aeroflutter::analysis::lco::Measures) -> f64| {
-        let mut m = serde_json::Map::new();
-        for (i, name) in MAIN {
-            m.insert(name.into(), json!(q(i, f)));
-        }
-        serde_json::Value::Object(m)
-    };
-    let peaks: Vec<_> = MAIN
-        .iter()
-        .flat_map(|&(i, name)| {
-            cycle.spectral_peaks[i].iter().map(move |p| {
-                json!({"quantity": name, "frequency": p.frequency / w_alpha, "amplitude": p.amplitude})
-            })
-        })
-        .collect();
-    // The character of the response: Poincaré section (alpha, alpha_dot at
-    // the upward crossings of h_dot = 0), spectrum, 0-1 test.
-    let window_col = |i: usize| {
-        cycle
-            .window
-            .iter()
-            .map(|o| o.values[i])
-            .collect::<Vec<f64>>()
-    };
-    let (w_alpha_sig, w_alpha_dot, w_h_dot) = (window_col(1), window_col(3), window_col(2));
-    let section =
-        aeroflutter::analysis::character::poincare_section(&w_h_dot, &w_alpha_sig, &w_alpha_dot);
-    let character = aeroflutter::analysis::character::classify(
-        &w_alpha_sig,
-        &w_alpha_dot,
-        case.aero.time_step,
-        &section,
-    );
-    let doc = json!({
-        "character": character.kind.name(),
-        "character_evidence": {
-            "poincare_points": character.section_points,
-            "poincare_clusters": character.section_clusters,
-            "incommensurate_peaks": character.incommensurate_peaks.iter().map(|p| json!({"frequency": p.frequency / w_alpha, "amplitude": p.amplitude})).collect::<Vec<_>>(),
-            "zero_one_k": character.zero_one_k,
-            "section": "alpha, alpha_dot at the upward crossings of h_dot = 0",
-        },
-        "settled": cycle.settled,
-        "at_rest": cycle.at_rest,
-        "frequency": frequency,
-        "amplitude": obj(&|m| m.amplitude),
-        "mean": obj(&|m| m.mean),
-        "rms": obj(&|m| m.rms),
-        "peaks_per_period": obj(&|m| m.peaks_per_period),
-        "spectral_peaks": peaks,
-        "steps": cycle.steps,
-        "cycles": cycle.cycles,
-        "last_change": cycle.last_change,
-        "wake_length_chords": case.aero.wake_length,
-        "wall_time_s": started.elapsed().as_secs_f64(),
-        "inputs": resolved.file,
-        "units": {"frequency": "w / w_alpha", "h": "element lengths", "alpha": "radians", "spectral_peaks.frequency": "w / w_alpha"},
-    });
     output::write_atomic(
         &out.join("lco.json"),
-        serde_json::to_string_pretty(&doc)
+        serde_json::to_string_pretty(doc)
             .context("json")?
             .as_bytes(),
     )?;
@@ -287,17 +192,17 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             super::degrees(case.preset_angle)
         ),
         ("alpha [rad]", "alpha_dot [rad per l/U]"),
-        &section,
+        section,
         &trace,
     )?;
-    let figs: Vec<_> = snapshots.iter().map(|s| s.figure()).collect();
+    let figs: Vec<_> = snapshots.iter().map(super::wake_figure).collect();
     plot::wake_snapshots(
         &out.join("wake_cycle.png"),
         &format!("Wake over one cycle; {title}"),
         &figs,
         10.0,
     )?;
-    let gif: Vec<_> = frames.iter().map(|s| s.figure()).collect();
+    let gif: Vec<_> = frames.iter().map(super::wake_figure).collect();
     plot::wake_gif(&out.join("wake.gif"), &gif, 10.0, 120)?;
     if !args.common.quiet {
         println!(

@@ -51,22 +51,6 @@ pub fn parse_speeds(text: &str) -> Result<Vec<f64>, crate::config::InputError> {
     }
 }
 
-/// Checks `case` at each preset angle (degrees), naming `flag` in errors.
-pub fn check_angles(
-    case: &aeroflutter::Case,
-    angles: &[f64],
-    flag: &str,
-) -> Result<(), crate::config::InputError> {
-    for a in angles {
-        let mut c = case.clone();
-        c.preset_angle = a.to_radians();
-        c.validate().map_err(|e| {
-            crate::config::InputError(e.0.iter().map(|p| format!("{flag}: {p}")).collect())
-        })?;
-    }
-    Ok(())
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;

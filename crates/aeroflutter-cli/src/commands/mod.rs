@@ -1,6 +1,5 @@
 //! One module per subcommand, and what they share.
 
-pub mod accuracy;
 pub mod bifurcation;
 pub mod damping;
 pub mod flutter;
@@ -111,73 +110,32 @@ pub fn progress_counter(len: u64, quiet: bool, what: &str, unit: &str) -> indica
     )
 }
 
-/// An owned snapshot of the wake and the plate, in chords.
-pub struct WakeSnapshot {
-    /// Abscissae, chords.
-    pub x: Vec<f64>,
-    /// Ordinates, chords.
-    pub y: Vec<f64>,
-    /// Circulations.
-    pub gamma: Vec<f64>,
-    /// Leading and trailing edge, chords.
-    pub plate: [(f64, f64); 2],
-    /// Caption.
-    pub title: String,
-}
+pub use aeroflutter::jobs::{WakeSnapshot, degrees};
 
-impl WakeSnapshot {
-    /// The current wake of `sim`.
-    pub fn of(sim: &aeroflutter::Simulation, title: String) -> Self {
-        let chord = sim.case().aero.elements as f64;
-        let w = sim.wake();
-        let aero = sim.aerodynamics();
-        let (le, te) = (
-            aero.plate().position(aero.pose(), 0.0),
-            aero.plate().trailing_edge(aero.pose()),
-        );
-        Self {
-            x: w.x.iter().map(|v| v / chord).collect(),
-            y: w.y.iter().map(|v| v / chord).collect(),
-            gamma: w.gamma.clone(),
-            plate: [(le.0 / chord, le.1 / chord), (te.0 / chord, te.1 / chord)],
-            title,
-        }
-    }
-
-    /// The snapshot as a figure.
-    pub fn figure(&self) -> crate::plot::WakeFigure<'_> {
-        crate::plot::WakeFigure {
-            x: &self.x,
-            y: &self.y,
-            gamma: &self.gamma,
-            plate: self.plate,
-            title: self.title.clone(),
-        }
+/// The wake snapshot as a figure.
+pub fn wake_figure(s: &WakeSnapshot) -> crate::plot::WakeFigure<'_> {
+    crate::plot::WakeFigure {
+        x: &s.x,
+        y: &s.y,
+        gamma: &s.gamma,
+        plate: s.plate,
+        title: s.title.clone(),
     }
 }
 
-/// The far-wake truncation used by long runs: the `--wake-length` flag,
-/// else the case's `aero.wake_length`, else `default` chords.
-pub fn long_run_wake_length(
-    flag: Option<f64>,
-    case_value: f64,
-    default: f64,
-) -> Result<f64, crate::config::InputError> {
-    match flag {
-        Some(v) if v.is_finite() && v >= 0.0 => Ok(v),
-        Some(v) => Err(format!(
-            "--wake-length {v}: must be a finite number >= 0 (chords; 0 keeps every vortex)"
-        )
-        .into()),
-        None if case_value > 0.0 => Ok(case_value),
-        None => Ok(default),
-    }
-}
+/// The progress bar as the library's progress sink.
+pub struct BarProgress(pub indicatif::ProgressBar);
 
-/// Radians to degrees, rounded to 1e-9 degrees so that angles given in
-/// degrees come back exactly (`6.0`, not `6.000000000000001`).
-pub fn degrees(rad: f64) -> f64 {
-    (rad.to_degrees() * 1e9).round() / 1e9
+impl aeroflutter::jobs::Progress for BarProgress {
+    fn set_total(&self, total: u64) {
+        self.0.set_length(total);
+    }
+    fn advance(&self, n: u64) {
+        self.0.inc(n);
+    }
+    fn message(&self, text: &str) {
+        self.0.set_message(text.to_string());
+    }
 }
 
 #[cfg(test)]

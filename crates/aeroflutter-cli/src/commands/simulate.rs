@@ -5,11 +5,12 @@ use crate::config;
 use crate::output::{self, Column, NpyData};
 use crate::plot;
 use aeroflutter::history::mean_amplitude;
-use aeroflutter::simulation::Checkpoint;
-use aeroflutter::{History, Simulation, SimulationError};
+use aeroflutter::jobs::simulate::{
+    CheckpointFile, Column as HistoryColumn, Outcome, Run, Snapshot, Timing, Verdict,
+    history_columns, summary,
+};
+use aeroflutter::{History, Simulation};
 use anyhow::Context;
-use serde_json::json;
-use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
 /// Arguments of `simulate`.
@@ -32,59 +33,17 @@ pub struct Args {
     pub stop_after: Option<usize>,
 }
 
-/// A snapshot of the wake.
-#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
-struct Snapshot {
-    step: usize,
-    time: f64,
-    x: Vec<f64>,
-    y: Vec<f64>,
-    gamma: Vec<f64>,
-}
-
-/// The checkpoint file: the simulation's state, the history and the wake
-/// snapshots so far.
-#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
-struct CheckpointFile {
-    version: u32,
-    checkpoint: Checkpoint,
-    history: History,
-    snapshots: Vec<Snapshot>,
-}
-
 const CHECKPOINT: &str = "checkpoint.json";
 
-static INTERRUPTED: AtomicBool = AtomicBool::new(false);
-
-/// SIGINT, SIGTERM (and SIGHUP) set a flag that the time loop reads.
+/// SIGINT, SIGTERM (and SIGHUP) ask the run to stop at its next step
+/// ([`aeroflutter::cancel`]).
 fn install_interrupt_handler() {
     static ONCE: std::sync::Once = std::sync::Once::new();
     ONCE.call_once(|| {
         // If a handler cannot be installed, Ctrl-C simply kills the run;
         // the outputs written so far are still whole (atomic writes).
-        let _ = ctrlc::set_handler(|| INTERRUPTED.store(true, Ordering::SeqCst));
+        let _ = ctrlc::set_handler(aeroflutter::cancel::request);
     });
-}
-
-/// Estimated peak memory of a run, in MB: the wake (positions,
-/// circulations and velocity buffers, 40 B a vortex, and the multipole
-/// tree with its expansions and work arrays, about 120 B a vortex at the
-/// default order), the history (12 columns) and the wake snapshots.
-fn memory_estimate_mb(case: &aeroflutter::Case, wake_every: usize) -> f64 {
-    let steps = case.steps as f64;
-    let per_step = if case.aero.wake_length > 0.0 {
-        (case.aero.wake_length * case.aero.elements as f64 / case.aero.time_step).min(steps)
-    } else {
-        steps
-    };
-    let wake = per_step * (40.0 + 120.0);
-    let history = steps * 12.0 * 8.0 * 2.0;
-    let snapshots = if wake_every > 0 {
-        (steps / wake_every as f64) * 0.5 * per_step * 24.0 * 2.0
-    } else {
-        0.0
-    };
-    (wake + history + snapshots) / 1e6
 }
 
 /// Runs the case and writes its outputs.
@@ -101,26 +60,13 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         ),
     };
     let case = resolved.case.clone();
-    let wake_every = resolved.file.output.wake_every as usize;
-    let estimate = memory_estimate_mb(&case, wake_every);
-    if estimate > resolved.file.run.memory_budget_mb {
-        return Err(config::InputError::from(format!(
-            "run.memory_budget_mb = {}: this run needs about {estimate:.0} MB (run.steps = {}, output.wake_every = {wake_every}); \
-             raise the budget, shorten the run, set aero.wake_length or snapshot less often",
-            resolved.file.run.memory_budget_mb, case.steps
-        ))
-        .into());
-    }
     if args.checkpoint_every == Some(0) {
         return Err(config::InputError::from(
             "--checkpoint-every 0: must be a positive number of steps".to_string(),
         )
         .into());
     }
-    let invalid = |e: aeroflutter::InvalidParameters| {
-        config::InputError(e.0.iter().map(|p| p.to_string()).collect())
-    };
-    let (mut sim, mut history, mut snapshots) = match &args.resume {
+    let mut run = match &args.resume {
         Some(dir) => {
             let path = dir.join(CHECKPOINT);
             let text = std::fs::read_to_string(&path).map_err(|e| {
@@ -132,17 +78,11 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
                     path.display()
                 ))
             })?;
-            let sim = Simulation::resume(case.clone(), &file.checkpoint).map_err(invalid)?;
-            (sim, file.history, file.snapshots)
+            Run::resume(&resolved, &file)?
         }
-        None => {
-            let sim = Simulation::new(case.clone()).map_err(invalid)?;
-            let mut h = History::default();
-            h.push(sim.current());
-            (sim, h, Vec::new())
-        }
+        None => Run::new(&resolved)?,
     };
-    for w in sim.warnings() {
+    for w in run.simulation.warnings() {
         eprintln!("warning: {w}");
     }
     super::create_out(&out)?;
@@ -151,121 +91,63 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     output::write_atomic(&out.join("case.resolved.toml"), resolved_text.as_bytes())?;
     install_interrupt_handler();
 
-    let first = sim.current().step;
+    let first = run.step_number();
     let bar = progress(case.steps as u64, common.quiet, "simulate");
     bar.set_position(first as u64);
     let started = Instant::now();
-    let mut failure: Option<SimulationError> = None;
-    let mut stop: Option<&str> = None;
-    let save =
-        |sim: &Simulation, history: &History, snapshots: &Vec<Snapshot>| -> anyhow::Result<()> {
-            let file = CheckpointFile {
-                version: 1,
-                checkpoint: sim.checkpoint(),
-                history: history.clone(),
-                snapshots: snapshots.clone(),
-            };
-            output::write_atomic(
-                &out.join(CHECKPOINT),
-                serde_json::to_string(&file)?.as_bytes(),
-            )
+    let save = |run: &Run| -> anyhow::Result<()> {
+        output::write_atomic(
+            &out.join(CHECKPOINT),
+            serde_json::to_string(&run.checkpoint())?.as_bytes(),
+        )
+    };
+    let mut save_error = None;
+    let target = args.stop_after.map_or(case.steps, |s| s.min(case.steps));
+    let outcome = {
+        let mut checkpoint = |run: &Run| {
+            if let Err(e) = save(run) {
+                save_error.get_or_insert(e);
+            }
         };
-    while sim.current().step < case.steps {
-        if INTERRUPTED.load(Ordering::SeqCst) {
-            stop = Some("interrupted");
-            break;
-        }
-        if args.stop_after.is_some_and(|s| sim.current().step >= s) {
-            stop = Some("stopped");
-            break;
-        }
-        match sim.step() {
-            Ok(r) => {
-                history.push(&r);
-                if wake_every > 0 && r.step % wake_every == 0 {
-                    let w = sim.wake();
-                    snapshots.push(Snapshot {
-                        step: r.step,
-                        time: r.time,
-                        x: w.x.clone(),
-                        y: w.y.clone(),
-                        gamma: w.gamma.clone(),
-                    });
-                }
-                if args.checkpoint_every.is_some_and(|k| r.step % k == 0) {
-                    save(&sim, &history, &snapshots)?;
-                }
-                bar.inc(1);
-            }
-            Err(e) => {
-                failure = Some(e);
-                break;
-            }
-        }
+        let every = args
+            .checkpoint_every
+            .map(|k| (k, &mut checkpoint as &mut dyn FnMut(&Run)));
+        run.run_to(target, &super::BarProgress(bar.clone()), every)
+    };
+    if let Some(e) = save_error {
+        return Err(e.into());
     }
-    if stop.is_some() {
-        save(&sim, &history, &snapshots)?;
+    let stopped = matches!(outcome, Outcome::Reached) && target < case.steps;
+    if outcome == Outcome::Interrupted || stopped {
+        save(&run)?;
     }
     bar.finish_and_clear();
     let wall = started.elapsed().as_secs_f64();
+    let (sim, history) = (&run.simulation, &run.history);
     let steps_done = history.len() - 1;
 
-    write_history(out, &history, case.semichord())?;
-    write_wake(out, &sim, &snapshots)?;
-    let status = match (&failure, stop) {
-        (Some(_), _) => "diverged",
-        (None, Some(s)) => s,
-        (None, None) => "completed",
-    };
-    let q = history.last_quarter_start();
-    let stats = |x: &[f64]| mean_amplitude(&x[q..]);
-    let (sh, sa, sl, sm) = (
-        stats(&history.h),
-        stats(&history.alpha),
-        stats(&history.cl),
-        stats(&history.cm),
+    write_history(out, history, case.semichord())?;
+    write_wake(out, sim, &run.snapshots)?;
+    let summary = summary(
+        &resolved,
+        &run,
+        &outcome,
+        Timing {
+            wall_time_s: wall,
+            first_step: first,
+        },
     );
-    let last = *sim.current();
-    let verdict = response_verdict(&history, q);
-    let summary = json!({
-        "status": status,
-        "complete": status == "completed",
-        "message": failure.as_ref().map(|e| e.to_string()),
-        "inputs": resolved.file,
-        "steps_completed": steps_done,
-        "final": {
-            "step": last.step, "time": last.time, "h": last.h, "alpha": last.alpha,
-            "h_dot": last.h_dot, "alpha_dot": last.alpha_dot,
-            "cn": last.cn, "cm": last.cm, "cl": last.cl,
-        },
-        "statistics_window": {"from_step": history.step[q], "to_step": last.step},
-        "mean": {"h": sh.mean, "h_over_b": sh.mean / case.semichord(), "alpha": sa.mean, "cl": sl.mean, "cm": sm.mean},
-        "amplitude": {"h": sh.amplitude, "h_over_b": sh.amplitude / case.semichord(), "alpha": sa.amplitude, "cl": sl.amplitude, "cm": sm.amplitude},
-        "response": verdict.as_ref().map(|v| json!({"trend": v.trend, "ratio": v.ratio, "initial_pitch_amplitude": v.initial})),
-        "wall_time_s": wall,
-        "steps_per_second": if wall > 0.0 { (steps_done - first) as f64 / wall } else { 0.0 },
-        "max_corrector_iterations": history.iterations.iter().copied().max().unwrap_or(0),
-        "unconverged_steps": sim.unconverged_steps(),
-        "wake_vortices": sim.wake().len(),
-        "units": {
-            "length": "element length l = chord / elements (h, wake x and y); h_over_b in semichords",
-            "time": "l / U (s = U t / b in semichords in history.csv)",
-            "angles": "radians",
-            "cl": "lift / (rho U^2 b) = cn cos(theta); no leading-edge suction",
-            "cm": "moment about the elastic axis / (2 rho U^2 b^2), nose-up positive",
-        },
-    });
     let text = serde_json::to_string_pretty(&summary).context("summary.json")?;
     output::write_atomic(&out.join("summary.json"), text.as_bytes())?;
-    draw(out, &case, &history, &sim)?;
+    draw(out, &case, history, sim)?;
 
-    if let Some(e) = failure {
+    if let Outcome::Failed(e) = &outcome {
         return Err(CommandError::Runtime(anyhow::anyhow!(
             "{e}; the history up to step {steps_done} is in {}",
             out.display()
         )));
     }
-    if stop == Some("interrupted") {
+    if outcome == Outcome::Interrupted {
         return Err(CommandError::Interrupted(format!(
             "interrupted at step {steps_done} of {}: the outputs in {} are marked incomplete; \
              continue with `aeroflutter simulate --resume {}`",
@@ -274,7 +156,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             out.display()
         )));
     }
-    if stop == Some("stopped") && !common.quiet {
+    if stopped && !common.quiet {
         println!(
             "simulate: stopped after step {steps_done} of {} as asked; continue with `aeroflutter simulate --resume {}`",
             case.steps,
@@ -296,6 +178,11 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             ran as f64 / wall.max(1e-9),
             sim.wake().len()
         );
+        let q = history.last_quarter_start();
+        let (sa, sh) = (
+            mean_amplitude(&history.alpha[q..]),
+            mean_amplitude(&history.h[q..]),
+        );
         println!(
             "  last quarter: pitch mean {:.3e} rad, amplitude {:.3e} rad ({:.3} deg); plunge mean {:.3e} b, amplitude {:.3e} b",
             sa.mean,
@@ -304,7 +191,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             sh.mean / case.semichord(),
             sh.amplitude / case.semichord()
         );
-        if let Some(v) = &verdict {
+        if let Some(v) = Verdict::of(history) {
             println!("  {}", v.sentence());
         }
         if sim.unconverged_steps() > 0 {
@@ -318,55 +205,39 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     Ok(())
 }
 
-/// Semichords travelled `s = U t / b` at each row (`b` in element lengths).
-fn semichords(h: &History, b: f64) -> Vec<f64> {
-    h.time.iter().map(|t| t / b).collect()
-}
-
 fn write_history(out: &std::path::Path, h: &History, b: f64) -> anyhow::Result<()> {
-    let s = semichords(h, b);
-    let h_over_b: Vec<f64> = h.h.iter().map(|x| x / b).collect();
-    let step: Vec<i64> = h.step.iter().map(|&s| s as i64).collect();
-    let iterations: Vec<i64> = h.iterations.iter().map(|&s| s as i64).collect();
-    let converged: Vec<i64> = h.converged.iter().map(|&c| i64::from(c)).collect();
-    let csv = output::csv(&[
-        ("step", Column::Int(step.clone())),
-        ("time", Column::Float(&h.time)),
-        ("h", Column::Float(&h.h)),
-        ("alpha", Column::Float(&h.alpha)),
-        ("h_dot", Column::Float(&h.h_dot)),
-        ("alpha_dot", Column::Float(&h.alpha_dot)),
-        ("cn", Column::Float(&h.cn)),
-        ("cm", Column::Float(&h.cm)),
-        ("cl", Column::Float(&h.cl)),
-        ("iterations", Column::Int(iterations.clone())),
-        ("converged", Column::Int(converged.clone())),
-        ("total_circulation", Column::Float(&h.total_circulation)),
-        ("s", Column::Float(&s)),
-        ("h_over_b", Column::Float(&h_over_b)),
-    ]);
-    output::write_atomic(&out.join("history.csv"), &csv)?;
+    let columns = history_columns(h, b);
     let n = vec![h.len()];
-    let npz = output::npz(&[
-        ("step", n.clone(), NpyData::I64(&step)),
-        ("time", n.clone(), NpyData::F64(&h.time)),
-        ("h", n.clone(), NpyData::F64(&h.h)),
-        ("alpha", n.clone(), NpyData::F64(&h.alpha)),
-        ("h_dot", n.clone(), NpyData::F64(&h.h_dot)),
-        ("alpha_dot", n.clone(), NpyData::F64(&h.alpha_dot)),
-        ("cn", n.clone(), NpyData::F64(&h.cn)),
-        ("cm", n.clone(), NpyData::F64(&h.cm)),
-        ("cl", n.clone(), NpyData::F64(&h.cl)),
-        ("iterations", n.clone(), NpyData::I64(&iterations)),
-        ("converged", n.clone(), NpyData::I64(&converged)),
-        (
-            "total_circulation",
-            n.clone(),
-            NpyData::F64(&h.total_circulation),
-        ),
-        ("s", n.clone(), NpyData::F64(&s)),
-        ("h_over_b", n, NpyData::F64(&h_over_b)),
-    ])?;
+    let csv = output::csv(
+        &columns
+            .iter()
+            .map(|(name, c)| {
+                (
+                    *name,
+                    match c {
+                        HistoryColumn::Float(v) => Column::Float(v),
+                        HistoryColumn::Int(v) => Column::Int(v.clone()),
+                    },
+                )
+            })
+            .collect::<Vec<_>>(),
+    );
+    output::write_atomic(&out.join("history.csv"), &csv)?;
+    let npz = output::npz(
+        &columns
+            .iter()
+            .map(|(name, c)| {
+                (
+                    *name,
+                    n.clone(),
+                    match c {
+                        HistoryColumn::Float(v) => NpyData::F64(v),
+                        HistoryColumn::Int(v) => NpyData::I64(v),
+                    },
+                )
+            })
+            .collect::<Vec<_>>(),
+    )?;
     output::write_atomic(&out.join("history.npz"), &npz)
 }
 
@@ -433,7 +304,7 @@ fn draw(
     plot::time_series(
         &out.join("history.png"),
         &title,
-        &semichords(h, b),
+        &h.time.iter().map(|t| t / b).collect::<Vec<_>>(),
         "semichords travelled s = U t / b",
         &[
             ("plunge h / b", &h_over_b),
@@ -463,70 +334,4 @@ fn draw(
         ),
     };
     plot::wake(&out.join("wake.png"), &fig, 8.0)
-}
-
-/// What the response did: the pitch amplitude of the last quarter of the
-/// run against the third quarter.
-struct Verdict {
-    trend: &'static str,
-    ratio: f64,
-    initial: f64,
-    last: f64,
-}
-
-impl Verdict {
-    fn sentence(&self) -> String {
-        let against = if self.initial > 0.0 {
-            format!(
-                "; {:.3} times the initial {:.3} deg",
-                self.last / self.initial,
-                self.initial.to_degrees()
-            )
-        } else {
-            String::new()
-        };
-        match self.trend {
-            "decaying" => format!(
-                "the response decays: pitch amplitude x{:.3} from the third to the last quarter{against}",
-                self.ratio
-            ),
-            "growing" => format!(
-                "the response grows: pitch amplitude x{:.3} from the third to the last quarter{against}",
-                self.ratio
-            ),
-            "at rest" => "the section is at rest (no pitch oscillation)".to_string(),
-            _ => format!(
-                "the response is steady: pitch amplitude x{:.3} from the third to the last quarter (a limit cycle or a held state){against}",
-                self.ratio
-            ),
-        }
-    }
-}
-
-/// The verdict from the pitch history, `q` the start of the last quarter.
-fn response_verdict(h: &History, q: usize) -> Option<Verdict> {
-    let n = h.len();
-    if n < 16 || q < n / 2 {
-        return None;
-    }
-    let third = n / 2..q;
-    let amp = |r: std::ops::Range<usize>| mean_amplitude(&h.alpha[r]).amplitude;
-    let (a3, a4) = (amp(third), amp(q..n));
-    let initial = h.alpha[0].abs();
-    let ratio = if a3 > 0.0 { a4 / a3 } else { f64::NAN };
-    let trend = if a3 == 0.0 && a4 == 0.0 {
-        "at rest"
-    } else if ratio < 0.95 {
-        "decaying"
-    } else if ratio > 1.05 {
-        "growing"
-    } else {
-        "steady"
-    };
-    Some(Verdict {
-        trend,
-        ratio,
-        initial,
-        last: a4,
-    })
 }

@@ -3,21 +3,14 @@
 //! frequency, a V-g diagram of the UVLM itself), the flutter speed where
 //! one crosses `|lambda| = 1`, its mode shape and its error bar.
 
-use super::accuracy;
 use super::{CommandError, CommonArgs};
 use crate::config::{self, InputError};
 use crate::output::{self, Column};
 use crate::plot::{self, LocusBranch, Series};
-use aeroflutter::Case;
-use aeroflutter::linear::stability::flutter_in;
-use aeroflutter::linear::{
-    EigenFlutter, EigenPoint, ErrorBar, LinearError, LinearOptions, StabilityError, eigen_flutter,
-    track_branches,
-};
-use aeroflutter::theory::flutter::{pk_track, vg_flutter};
+use aeroflutter::jobs::stability::{StabilityFailure, StabilityRequest, stability};
+use aeroflutter::linear::EigenPoint;
+use aeroflutter::theory::flutter::pk_track;
 use anyhow::Context;
-use rayon::prelude::*;
-use serde_json::json;
 
 /// Arguments of `stability`.
 #[derive(Debug, Clone, clap::Args)]
@@ -42,290 +35,54 @@ pub struct Args {
     pub terms: bool,
 }
 
-/// The term study of `--terms` as JSON.
-fn term_study_json(
-    case: &Case,
-    options: &LinearOptions,
-    angles: &[f64],
-) -> Result<serde_json::Value, StabilityError> {
-    use aeroflutter::linear::ablation::{against_equilibrium_angle, interpolate, term_study};
-    let study = term_study(case, options, &[0.0, 6.0, 12.0])?;
-    let rise = |v: &[(f64, f64)], a: usize, b: usize| v[b].1 - v[a].1;
-    let full = &study[0].flutter_speeds;
-    let (full_012, full_612) = (rise(full, 0, 2), rise(full, 1, 2));
-    let describe = |name: &str| match name {
-        "none" => "the full linear model",
-        "structural_trig" => "cos/sin(theta) of equations (4)-(5) taken at theta = 0",
-        "steady_circulation_loads" => {
-            "no load terms proportional to the steady circulation (G0_j dq_j)"
-        }
-        "wake_inclination" => "the wake leaves along the extended chord line",
-        "aero_trig" => "cos/sin(theta) of the plate's kinematics in the flow taken at theta = 0",
-        "static_offsets" => "linearised about alpha0 instead of the equilibrium alpha0 + alpha_s",
-        _ => "every term above off",
-    };
-    let variants: Vec<serde_json::Value> = study
-        .iter()
-        .map(|v| {
-            let f = &v.flutter_speeds;
-            json!({
-                "name": v.name,
-                "description": describe(v.name),
-                "flutter_speeds": f.iter().map(|(a, s)| json!({"preset_angle_deg": a, "flutter_speed": s})).collect::<Vec<_>>(),
-                "rise_0_12": rise(f, 0, 2),
-                "share_0_12": (full_012 - rise(f, 0, 2)) / full_012,
-                "rise_6_12": rise(f, 1, 2),
-                "share_6_12": (full_612 - rise(f, 1, 2)) / full_612,
-                "rise_6_12_percent": 100.0 * (f[2].1 / f[1].1 - 1.0),
-                "rise_0_6_percent": 100.0 * (f[1].1 / f[0].1 - 1.0),
-            })
-        })
-        .collect();
-    let curve = against_equilibrium_angle(case, options, angles)?;
-    let by_theta: Vec<(f64, f64)> = curve.iter().map(|p| (p.1, p.2)).collect();
-    let at = |t: f64| interpolate(&by_theta, t);
-    let pct = |a: Option<f64>, b: Option<f64>| match (a, b) {
-        (Some(a), Some(b)) => Some(100.0 * (b / a - 1.0)),
-        _ => None,
-    };
-    Ok(json!({
-        "variants": variants,
-        "equilibrium_angle": curve.iter().map(|(a, t, v)| json!({"preset_angle_deg": a, "equilibrium_angle_deg": t, "flutter_speed": v})).collect::<Vec<_>>(),
-        "by_equilibrium_angle": {
-            "flutter_speed_at_0_6_12_deg": [at(0.0), at(6.0), at(12.0)],
-            "rise_0_6_percent": pct(at(0.0), at(6.0)),
-            "rise_6_12_percent": pct(at(6.0), at(12.0)),
-        },
-        "definitions": {
-            "share_0_12": "fraction of the full model's V_F(12) - V_F(0) that disappears with the term off (shares need not add up: the terms interact)",
-            "equilibrium_angle_deg": "alpha0 + static pitch at the flutter speed",
-        },
-    }))
-}
-
-/// What one preset angle gave.
-struct AngleResult {
-    angle: f64,
-    points: Vec<[EigenPoint; 2]>,
-    flutter: Option<EigenFlutter>,
-    bar: Option<ErrorBar>,
-    notes: Vec<String>,
-}
-
-fn bad_speed(e: &StabilityError, angle: f64) -> Option<InputError> {
-    match e {
-        StabilityError::Model(LinearError::NoEquilibrium { speed, .. }) => {
-            Some(InputError(vec![format!(
-                "--speeds: the section has no static equilibrium at V = {speed:.4} and preset \
-                 angle {angle} deg (static divergence); choose lower speeds or a smaller \
-                 flow.preset_angle_deg"
-            )]))
-        }
-        _ => None,
-    }
-}
-
-fn analyse(
-    case: &Case,
-    angle: f64,
-    speeds: Option<&[f64]>,
-    options: &LinearOptions,
-    tolerance: f64,
-    levels: usize,
-) -> Result<AngleResult, StabilityError> {
-    let mut c = case.clone();
-    c.preset_angle = angle.to_radians();
-    let mut notes = Vec::new();
-    let grid: Vec<f64> = match speeds {
-        Some(s) => s.to_vec(),
-        None => match eigen_flutter(&c, options) {
-            Ok(f) => (0..41)
-                .map(|i| f.flutter_speed * (0.5 + i as f64 / 40.0))
-                .collect(),
-            // No flutter before the static divergence: the branches up to
-            // just below it.
-            Err(StabilityError::Divergence { speed }) => {
-                notes.push(format!(
-                    "no flutter below the static divergence speed V_D = {speed:.4}"
-                ));
-                (0..41)
-                    .map(|i| speed * (0.3 + 0.69 * i as f64 / 40.0))
-                    .collect()
-            }
-            Err(e) => return Err(e),
-        },
-    };
-    let points = track_branches(&c, &grid, options)?;
-    let flutter = match flutter_in(&c, options, &points)? {
-        Some(f) => Some(f),
-        None => {
-            notes.push(format!(
-                "no branch crosses |lambda| = 1 between V = {:.4} and {:.4}",
-                grid[0],
-                grid[grid.len() - 1]
-            ));
-            None
-        }
-    };
-    let bar = match flutter {
-        Some(f) => Some(accuracy::error_bar(
-            &c,
-            options,
-            tolerance,
-            levels,
-            Some(f),
-        )?),
-        None => None,
-    };
-    // The explicit wake must be long enough: doubling it must not move V_F
-    // by more than the tolerance.
-    if let Some(f) = flutter {
-        let longer = LinearOptions {
-            wake_length: 2.0 * options.wake_length,
-            ..*options
-        };
-        if let Ok(g) = aeroflutter::linear::stability::flutter_from(&c, &longer, &f) {
-            let moved = ((g.flutter_speed - f.flutter_speed) / f.flutter_speed).abs();
-            if moved > tolerance {
-                notes.push(format!(
-                    "linear.wake_length = {} chords is too short: doubling it moves V_F by {:.2} % \
-                     (more than flutter.error_tolerance); increase linear.wake_length",
-                    options.wake_length,
-                    100.0 * moved
-                ));
-            }
-        }
-    }
-    Ok(AngleResult {
-        angle,
-        points,
-        flutter,
-        bar,
-        notes,
-    })
-}
-
 /// Runs the analysis (parallel across preset angles) and writes
 /// `stability.json`, `stability.csv`, `root_locus.png` and
 /// `stability_damping.png`.
 pub fn run(args: &Args) -> Result<(), CommandError> {
     let resolved = config::load(args.common.case.as_deref(), &args.common.set)?;
-    let (options, tolerance) = config::linear_options(&resolved.file)?;
     let angles = match &args.preset_angles {
-        Some(t) => super::lists::parse_list("--preset-angles", t).map_err(InputError::from)?,
-        None => vec![resolved.file.flow.preset_angle_deg],
-    };
-    super::lists::check_angles(&resolved.case, &angles, "--preset-angles")?;
-    let speeds = match &args.speeds {
-        Some(t) => {
-            let s = super::lists::parse_speeds(t)?;
-            if s.len() < 2 {
-                return Err(InputError(vec![format!(
-                    "--speeds {t}: need at least two speeds to follow the branches"
-                )])
-                .into());
-            }
-            Some(s)
-        }
+        Some(t) => Some(super::lists::parse_list("--preset-angles", t).map_err(InputError::from)?),
         None => None,
     };
+    let speeds = match &args.speeds {
+        Some(t) => Some(super::lists::parse_speeds(t)?),
+        None => None,
+    };
+    let request = StabilityRequest {
+        speeds,
+        preset_angles: angles,
+        levels: args.levels as usize,
+        terms: args.terms,
+    };
     let started = std::time::Instant::now();
-    let case = &resolved.case;
-    let results: Vec<Result<AngleResult, StabilityError>> = angles
-        .par_iter()
-        .map(|&a| {
-            analyse(
-                case,
-                a,
-                speeds.as_deref(),
-                &options,
-                tolerance,
-                args.levels as usize,
-            )
-        })
-        .collect();
-    let mut done = Vec::new();
-    let mut failures = Vec::new();
-    for (r, &a) in results.into_iter().zip(&angles) {
-        match r {
-            Ok(r) => done.push(r),
-            Err(e) => {
-                if let Some(input) = bad_speed(&e, a) {
-                    return Err(input.into());
-                }
-                failures.push(format!("preset {a} deg: {e}"));
-            }
+    let report = match stability(&resolved, &request, ("--speeds", "--preset-angles")) {
+        Ok(r) => r,
+        Err(StabilityFailure::Input(e)) => return Err(e.into()),
+        Err(StabilityFailure::Terms(e)) => {
+            return Err(CommandError::Runtime(anyhow::anyhow!("--terms: {e}")));
         }
-    }
-    let terms = if args.terms {
-        Some(
-            term_study_json(case, &options, &angles)
-                .map_err(|e| CommandError::Runtime(anyhow::anyhow!("--terms: {e}")))?,
-        )
-    } else {
-        None
     };
     let wall = started.elapsed().as_secs_f64();
+    let case = &resolved.case;
+    let (done, failures, classical, terms, options, doc) = (
+        &report.results,
+        &report.failures,
+        report.classical,
+        &report.terms,
+        &report.options,
+        &report.doc,
+    );
     let out = &args.common.out;
     super::create_out(out)?;
-    if let Some(t) = &terms {
+    if let Some(t) = terms {
         output::write_atomic(
             &out.join("preset_angle_terms.json"),
             serde_json::to_string_pretty(t).context("json")?.as_bytes(),
         )?;
     }
-    let classical = vg_flutter(&case.section);
-    let result_json = |r: &AngleResult| {
-        let mut v = json!({
-            "preset_angle_deg": r.angle,
-            "method": "eigen",
-            "flutter_speed": r.flutter.map(|f| f.flutter_speed),
-            "flutter_frequency": r.flutter.map(|f| f.flutter_frequency),
-            "flutter_branch": r.flutter.map(|f| f.branch),
-            "static_pitch": r.flutter.map(|f| f.static_pitch),
-            "equilibrium_angle_deg": r.flutter.map(|f| r.angle + f.static_pitch.to_degrees()),
-            "mode": r.flutter.map(|f| json!({
-                "plunge_over_pitch": f.mode.plunge_over_pitch,
-                "phase": f.mode.phase,
-                "phase_deg": f.mode.phase_deg,
-                "definition": "h / b over alpha: amplitude ratio (semichords per radian) and phase of the plunge (positive up) relative to the pitch (nose up)",
-            })),
-            "branches": r.points.iter().flat_map(|p| p.iter()).map(|p| json!({
-                "reduced_velocity": p.reduced_velocity,
-                "branch": p.branch,
-                "damping": p.damping,
-                "frequency": p.frequency,
-                "eigenvalue": [p.eigenvalue.0, p.eigenvalue.1],
-                "discrete_eigenvalue": [p.discrete_eigenvalue.0, p.discrete_eigenvalue.1],
-            })).collect::<Vec<_>>(),
-            "notes": r.notes,
-        });
-        if let (Some(bar), Some(f)) = (&r.bar, &r.flutter) {
-            // The warning is printed after the outputs are written.
-            let _ = accuracy::attach(&mut v, bar, f.flutter_speed, tolerance, "");
-        }
-        v
-    };
-    let doc = json!({
-        "results": done.iter().map(result_json).collect::<Vec<_>>(),
-        "theodorsen": classical.map(|c| json!({"flutter_speed": c.reduced_velocity, "reduced_frequency": c.reduced_frequency, "flutter_frequency": c.frequency})),
-        "elements": case.aero.elements,
-        "time_step": case.aero.time_step,
-        "linear": {"wake_length": options.wake_length, "far_wake": options.far_wake},
-        "failures": failures,
-        "wall_time_s": wall,
-        "inputs": resolved.file,
-        "units": {
-            "reduced_velocity": "U / (b w_alpha)",
-            "frequency": "Im s / w_alpha",
-            "damping": "zeta = -Re s / |s|",
-            "eigenvalue": "s / w_alpha, s = ln(lambda) / dtau",
-            "discrete_eigenvalue": "lambda, growth factor per time step",
-        },
-    });
     output::write_atomic(
         &out.join("stability.json"),
-        serde_json::to_string_pretty(&doc)
+        serde_json::to_string_pretty(doc)
             .context("json")?
             .as_bytes(),
     )?;
@@ -366,7 +123,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     // Root locus.
     let mut locus = Vec::new();
     let mut crossings = Vec::new();
-    for r in &done {
+    for r in done {
         for b in 0..2 {
             locus.push(LocusBranch {
                 label: format!("preset {} deg, branch {b}", r.angle),
@@ -394,7 +151,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     // V-g diagram of the UVLM, with Theodorsen's p-k.
     let mut damping_series = Vec::new();
     let mut frequency_series = Vec::new();
-    for r in &done {
+    for r in done {
         for b in 0..2 {
             let label = format!("UVLM, preset {} deg, branch {b}", r.angle);
             damping_series.push(Series {
@@ -457,20 +214,8 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         ),
         &plot::vg_panels(damping_series, frequency_series),
     )?;
-    for r in &done {
-        for n in &r.notes {
-            eprintln!("warning: preset {} deg: {n}", r.angle);
-        }
-        if let (Some(bar), Some(f)) = (&r.bar, &r.flutter)
-            && let Some(w) = accuracy::warning(
-                bar,
-                f.flutter_speed,
-                tolerance,
-                &format!("stability, preset angle {} deg", r.angle),
-            )
-        {
-            eprintln!("{w}");
-        }
+    for w in &report.warnings {
+        eprintln!("{w}");
     }
     if !args.common.quiet {
         println!(
@@ -481,7 +226,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             options.wake_length,
             if options.far_wake { " + far wake" } else { "" }
         );
-        for r in &done {
+        for r in done {
             match (&r.flutter, &r.bar) {
                 (Some(f), Some(b)) => println!(
                     "  preset {:>6.2} deg: V_F = {:.5}, w/w_alpha = {:.4}, extrapolated {:.5} \
@@ -507,7 +252,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
                 c.reduced_velocity, c.frequency
             );
         }
-        if let Some(t) = &terms {
+        if let Some(t) = terms {
             println!(
                 "  preset-angle terms (V_F at 0, 6, 12 deg; share of the 0-12 rise; 6-12 rise):"
             );
@@ -540,7 +285,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         return Err(CommandError::Runtime(anyhow::anyhow!(
             "{} of {} preset angles failed: {}",
             failures.len(),
-            angles.len(),
+            failures.len() + done.len(),
             failures.join("; ")
         )));
     }

@@ -5,9 +5,8 @@ use super::{CommandError, CommonArgs};
 use crate::config;
 use crate::output;
 use crate::plot::{self, Series};
-use aeroflutter::theory::flutter::{pk_flutter, pk_track, vg_flutter};
+use aeroflutter::jobs::theodorsen::{point_json, theodorsen};
 use anyhow::Context;
-use serde_json::json;
 
 /// Arguments of `theodorsen`.
 #[derive(Debug, Clone, clap::Args)]
@@ -24,56 +23,30 @@ pub struct Args {
 /// against V).
 pub fn run(args: &Args) -> Result<(), CommandError> {
     let resolved = config::load(args.common.case.as_deref(), &args.common.set)?;
-    let section = resolved.case.section;
-    let vg = vg_flutter(&section);
-    let pk = pk_flutter(&section);
     let out = &args.common.out;
     super::create_out(out)?;
-    let point = |p: Option<aeroflutter::theory::flutter::FlutterPoint>| match p {
-        Some(p) => json!({
-            "flutter_speed": p.reduced_velocity,
-            "reduced_frequency": p.reduced_frequency,
-            "flutter_frequency": p.frequency,
-        }),
-        None => serde_json::Value::Null,
-    };
-    // p-k curves up to 1.5 times the flutter speed.
-    let v_max = vg.map(|p| 1.5 * p.reduced_velocity).unwrap_or(5.0);
-    let speeds: Vec<f64> = (1..=300).map(|i| v_max * i as f64 / 300.0).collect();
-    let modes = pk_track(&section, &speeds);
-    let curve = |m: usize, damping: bool| -> Vec<(f64, f64)> {
-        speeds
-            .iter()
-            .zip(&modes)
-            .map(|(&v, ms)| {
-                (
-                    v,
-                    if damping {
-                        ms[m].damping
-                    } else {
-                        ms[m].frequency
-                    },
-                )
-            })
-            .collect()
-    };
-    let summary = json!({
-        "vg": point(vg),
-        "pk": point(pk),
-        "section": resolved.file.section,
-        "pk_curves": {
-            "reduced_velocity": speeds,
-            "damping": [curve(0, true).iter().map(|p| p.1).collect::<Vec<_>>(), curve(1, true).iter().map(|p| p.1).collect::<Vec<_>>()],
-            "frequency": [curve(0, false).iter().map(|p| p.1).collect::<Vec<_>>(), curve(1, false).iter().map(|p| p.1).collect::<Vec<_>>()],
-        },
-        "units": {"flutter_speed": "U / (b w_alpha)", "reduced_frequency": "w b / U", "flutter_frequency": "w / w_alpha"},
-    });
+    let report = theodorsen(&resolved);
+    let (vg, pk) = (report.vg, report.pk);
+    let v_max = report.speeds.last().copied().unwrap_or(5.0);
     output::write_atomic(
         &out.join("theodorsen.json"),
-        serde_json::to_string_pretty(&summary)
+        serde_json::to_string_pretty(&report.doc)
             .context("json")?
             .as_bytes(),
     )?;
+    let curve = |m: usize, damping: bool| -> Vec<(f64, f64)> {
+        let y = if damping {
+            &report.damping[m]
+        } else {
+            &report.frequency[m]
+        };
+        report
+            .speeds
+            .iter()
+            .copied()
+            .zip(y.iter().copied())
+            .collect()
+    };
     let mode_series = |damping: bool| -> Vec<Series> {
         (0..2)
             .map(|m| Series {
@@ -109,7 +82,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         &plot::vg_panels(damping_series, mode_series(false)),
     )?;
     if args.json {
-        let v = point(vg);
+        let v = point_json(&report);
         println!("{}", serde_json::to_string(&v).context("json")?);
     } else if !args.common.quiet {
         match (vg, pk) {

@@ -1,10 +1,10 @@
 //! Error bars on flutter speeds from the linear model, their JSON fields,
 //! and the warning printed when a result is not converged in the elements.
 
+use crate::Case;
 use crate::config::{self, CaseFile};
-use aeroflutter::Case;
-use aeroflutter::linear::stability::error_bar_from;
-use aeroflutter::linear::{EigenFlutter, ErrorBar, LinearOptions, StabilityError, eigen_flutter};
+use crate::linear::stability::error_bar_from;
+use crate::linear::{EigenFlutter, ErrorBar, LinearOptions, StabilityError, eigen_flutter};
 use serde_json::json;
 
 /// The error bar of the eigen flutter speed of `case` (its preset angle):
@@ -93,11 +93,17 @@ pub fn warning(bar: &ErrorBar, reported: f64, tolerance: f64, what: &str) -> Opt
 }
 
 /// For `damping`, `lco` and `bifurcation`: the eigen error bar of the
-/// case at each preset angle, with the warning on stderr when one is
-/// unconverged (nothing when the section has no flutter point).
-pub fn warn_for_case(file: &CaseFile, case: &Case, angles_deg: &[f64], command: &str) {
+/// case at each preset angle, and the warning for each one that is
+/// unconverged (none when the section has no flutter point).
+pub fn warnings_for_case(
+    file: &CaseFile,
+    case: &Case,
+    angles_deg: &[f64],
+    command: &str,
+) -> Vec<String> {
+    let mut warnings = Vec::new();
     let Ok((options, tolerance)) = config::linear_options(file) else {
-        return;
+        return warnings;
     };
     for &a in angles_deg {
         let mut c = case.clone();
@@ -110,7 +116,8 @@ pub fn warn_for_case(file: &CaseFile, case: &Case, angles_deg: &[f64], command: 
                 &format!("{command}, preset angle {a} deg"),
             )
         {
-            eprintln!("{w}");
+            warnings.push(w);
         }
     }
+    warnings
 }

@@ -1,0 +1,315 @@
+//! Limit-cycle measures along the speed, by continuation up and down, for
+//! several preset angles (the paper's Figs. 9-12), and the character of
+//! the Hopf bifurcation (`aeroflutter bifurcation`, `af.bifurcation`).
+
+use super::{Hooks, degrees};
+use crate::Case;
+use crate::analysis::flutter::{FlutterOptions, flutter_search};
+use crate::analysis::hopf::{HopfCharacter, classify, onset_from_branch};
+use crate::analysis::lco::{BranchPoint, SettleOptions};
+use crate::config::{self, InputError, Resolved};
+use crate::sweep::{BifurcationPlan, Direction, run_branch};
+use rayon::prelude::*;
+use serde_json::json;
+
+/// Indices of h, alpha, cl, cm in the observation vector, their names and
+/// units.
+pub const MAIN: [(usize, &str, &str); 4] = [
+    (0, "h", " [element lengths]"),
+    (1, "alpha", " [rad]"),
+    (4, "cl", ""),
+    (5, "cm", ""),
+];
+
+/// What to compute.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BifurcationRequest {
+    /// Reduced velocities, in the order of the upward sweep.
+    pub speeds: Vec<f64>,
+    /// Preset angles, degrees.
+    pub preset_angles: Vec<f64>,
+    /// Continuation directions.
+    pub directions: Vec<Direction>,
+    /// Far-wake truncation in chords (`None`: the case's, or 60 if 0).
+    pub wake_length: Option<f64>,
+    /// Travel (semichords) at the static equilibrium before each branch.
+    pub hold_semichords: f64,
+    /// Also a flutter search (to 1e-3) per angle, beside the Hopf estimate.
+    pub flutter_search: bool,
+}
+
+impl Default for BifurcationRequest {
+    fn default() -> Self {
+        BifurcationRequest {
+            speeds: (0..=25).map(|i| 2.0 + 0.01 * i as f64).collect(),
+            preset_angles: vec![0.0, 2.0, 4.0, 6.0],
+            directions: vec![Direction::Up, Direction::Down],
+            wake_length: None,
+            hold_semichords: 40.0,
+            flutter_search: true,
+        }
+    }
+}
+
+/// The directions named `up`, `down` or `both`.
+pub fn directions(name: &str, what: &str) -> Result<Vec<Direction>, InputError> {
+    match name {
+        "up" => Ok(vec![Direction::Up]),
+        "down" => Ok(vec![Direction::Down]),
+        "both" => Ok(vec![Direction::Up, Direction::Down]),
+        _ => Err(format!("{what} = \"{name}\": must be \"up\", \"down\" or \"both\"").into()),
+    }
+}
+
+/// A checked continuation, ready to run.
+#[derive(Debug, Clone)]
+pub struct BifurcationJob {
+    resolved: Resolved,
+    plan: BifurcationPlan,
+    base: Case,
+    angles: Vec<f64>,
+    settle: SettleOptions,
+    hold_semichords: f64,
+    flutter_search: bool,
+    flutter_options: FlutterOptions,
+    /// Warnings for the case (an unconverged flutter speed).
+    pub warnings: Vec<String>,
+}
+
+/// What a continuation found.
+#[derive(Debug, Clone)]
+pub struct BifurcationReport {
+    /// `(preset angle in degrees, direction, point)` for every point of
+    /// the branches that succeeded.
+    pub rows: Vec<(f64, Direction, BranchPoint)>,
+    /// Per angle: the Hopf character, the onset of equation (20) and the
+    /// flutter search's V_F (JSON, as in `bifurcation.json`).
+    pub hopf: Vec<serde_json::Value>,
+    /// Branches that failed.
+    pub failures: Vec<String>,
+    /// Branches read back from the store.
+    pub reused: usize,
+    /// `bifurcation.json`.
+    pub doc: serde_json::Value,
+}
+
+impl BifurcationJob {
+    /// Checks the request; `what` names the speeds, the angles, the wake
+    /// length and the hold in errors.
+    pub fn new(
+        resolved: &Resolved,
+        request: &BifurcationRequest,
+        what: [&str; 4],
+    ) -> Result<Self, InputError> {
+        let settle = config::settle_options(&resolved.file)?;
+        super::check_speeds(&request.speeds, 1, what[0])?;
+        let mut base = resolved.case.clone();
+        base.aero.wake_length =
+            super::long_run_wake_length(request.wake_length, base.aero.wake_length, 60.0, what[2])?;
+        super::check_angles(&base, &request.preset_angles, what[1])?;
+        if !(request.hold_semichords.is_finite() && request.hold_semichords >= 0.0) {
+            return Err(format!("{} {}: must be >= 0", what[3], request.hold_semichords).into());
+        }
+        if request.directions.is_empty() {
+            return Err("directions: give at least one (up, down)"
+                .to_string()
+                .into());
+        }
+        let plan = BifurcationPlan::new(
+            base.clone(),
+            &request.preset_angles,
+            &request.speeds,
+            &request.directions,
+            settle,
+            request.hold_semichords,
+        );
+        let flutter_options = FlutterOptions {
+            tolerance: 1e-3,
+            ..config::flutter_options(&resolved.file)?
+        };
+        let warnings = super::accuracy::warnings_for_case(
+            &resolved.file,
+            &resolved.case,
+            &request.preset_angles,
+            "bifurcation",
+        );
+        Ok(BifurcationJob {
+            resolved: resolved.clone(),
+            plan,
+            base,
+            angles: request.preset_angles.clone(),
+            settle,
+            hold_semichords: request.hold_semichords,
+            flutter_search: request.flutter_search,
+            flutter_options,
+            warnings,
+        })
+    }
+
+    /// The points to compute.
+    pub fn points(&self) -> usize {
+        self.plan.branches.iter().map(|b| b.speeds.len()).sum()
+    }
+
+    /// The number of branches.
+    pub fn branches(&self) -> usize {
+        self.plan.branches.len()
+    }
+
+    /// The case as run (its far-wake truncation set).
+    pub fn case(&self) -> &Case {
+        &self.base
+    }
+
+    /// Runs every branch (and the flutter searches) in parallel.
+    pub fn run(&self, hooks: Hooks<'_>) -> BifurcationReport {
+        let started = std::time::Instant::now();
+        let (plan, base, resolved, angles) = (&self.plan, &self.base, &self.resolved, &self.angles);
+        hooks.progress.set_total(self.points() as u64);
+        let flutter_options = self.flutter_options;
+        let reused = std::sync::atomic::AtomicUsize::new(0);
+        // Branches and (optionally) one flutter search per angle, all in parallel.
+        let (branches, flutter): (Vec<_>, Vec<_>) = rayon::join(
+            || {
+                (0..plan.branches.len())
+                    .into_par_iter()
+                    .map(|i| {
+                        let b = &plan.branches[i];
+                        let description = (
+                            &resolved.file,
+                            base.aero.wake_length,
+                            self.hold_semichords,
+                            b.preset_angle,
+                            format!("{:?}", b.direction),
+                            &b.speeds,
+                            "branch",
+                        );
+                        let (r, was_reused) = hooks.cached("branch", &description, || {
+                            run_branch(plan, i, &mut |p| {
+                                hooks.progress.advance(1);
+                                hooks.progress.message(&format!(
+                                    "V = {:.3}: alpha amplitude {:.3e}",
+                                    p.parameter, p.cycle.measures[1].amplitude
+                                ));
+                            })
+                            .map(|points| {
+                                // The measure windows are not kept: the
+                                // measures and figures do not need them.
+                                points
+                                    .into_iter()
+                                    .map(|mut p| {
+                                        p.cycle.window.clear();
+                                        p
+                                    })
+                                    .collect::<Vec<BranchPoint>>()
+                            })
+                            .map_err(|e| e.to_string())
+                        });
+                        if was_reused {
+                            reused.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                            if let Ok(points) = &r {
+                                hooks.progress.advance(points.len() as u64);
+                            }
+                        }
+                        (i, r)
+                    })
+                    .collect::<Vec<_>>()
+            },
+            || {
+                if !self.flutter_search {
+                    return Vec::new();
+                }
+                angles
+                    .par_iter()
+                    .map(|&a| {
+                        let mut c = resolved.case.clone();
+                        c.preset_angle = a.to_radians();
+                        (
+                            a,
+                            flutter_search(&c, &flutter_options, &|_| {})
+                                .ok()
+                                .map(|r| r.flutter_speed),
+                        )
+                    })
+                    .collect::<Vec<_>>()
+            },
+        );
+        let w_alpha = base.pitch_frequency();
+
+        let mut failures = Vec::new();
+        let mut rows: Vec<(f64, Direction, BranchPoint)> = Vec::new();
+        for (i, r) in &branches {
+            let b = &plan.branches[*i];
+            match r {
+                Ok(points) => rows.extend(
+                    points
+                        .iter()
+                        .map(|p| (degrees(b.preset_angle), b.direction, p.clone())),
+                ),
+                Err(e) => failures.push(format!(
+                    "preset {} deg, {:?}: {e}",
+                    degrees(b.preset_angle),
+                    b.direction
+                )),
+            }
+        }
+        let amp = |p: &BranchPoint| {
+            if p.cycle.at_rest {
+                0.0
+            } else {
+                p.cycle.measures[1].amplitude
+            }
+        };
+        let rest = self.settle.rest_amplitude.max(1e-5);
+        let mut hopf = Vec::new();
+        for &a in angles {
+            let branch = |d: Direction| -> Vec<(f64, f64)> {
+                rows.iter()
+                    .filter(|r| r.0 == a && r.1 == d && r.2.cycle.settled)
+                    .map(|r| (r.2.parameter, amp(&r.2)))
+                    .collect()
+            };
+            let (up, down) = (branch(Direction::Up), branch(Direction::Down));
+            let character = classify(&up, &down, rest);
+            let onset = onset_from_branch(if up.is_empty() { &down } else { &up }, rest);
+            let vf = flutter
+                .iter()
+                .find(|(fa, _)| *fa == a)
+                .and_then(|(_, v)| *v);
+            hopf.push(json!({
+                "preset_angle_deg": a,
+                "character": match character { HopfCharacter::Supercritical => "supercritical", HopfCharacter::Subcritical => "subcritical", HopfCharacter::Undetermined => "undetermined" },
+                "onset_equation_20": onset,
+                "flutter_speed_search": vf,
+            }));
+        }
+        let point_json = |(a, d, p): &(f64, Direction, BranchPoint)| {
+            let c = &p.cycle;
+            let mut m = serde_json::Map::new();
+            for (i, name, _) in MAIN {
+                m.insert(name.into(), json!({"amplitude": c.measures[i].amplitude, "mean": c.measures[i].mean, "rms": c.measures[i].rms, "peaks_per_period": c.measures[i].peaks_per_period}));
+            }
+            json!({
+                "preset_angle_deg": a, "direction": format!("{d:?}").to_lowercase(), "reduced_velocity": p.parameter,
+                "settled": c.settled, "at_rest": c.at_rest, "steps": c.steps, "frequency": c.frequency / w_alpha,
+                "measures": m,
+            })
+        };
+        let doc = json!({
+            "results": rows.iter().map(point_json).collect::<Vec<_>>(),
+            "hopf": hopf,
+            "failures": failures,
+            "wake_length_chords": base.aero.wake_length,
+            "wall_time_s": started.elapsed().as_secs_f64(),
+            "inputs": resolved.file,
+            "units": {"frequency": "w / w_alpha", "h": "element lengths", "alpha": "radians"},
+        });
+        BifurcationReport {
+            rows,
+            hopf,
+            failures,
+            reused: reused.into_inner(),
+            doc,
+        }
+    }
+}

@@ -1,0 +1,409 @@
+//! The flutter speed against the preset angle (the paper's Fig. 5), by the
+//! time-domain search, the linear model's eigenvalues or both, each with
+//! its error bar: `aeroflutter flutter`, `af.flutter`.
+
+use super::{Hooks, accuracy, classical_json, degrees};
+use crate::Case;
+use crate::analysis::flutter::{FlutterOptions, FlutterResult, flutter_search, richardson};
+use crate::config::{self, InputError, Resolved};
+use crate::linear::{ErrorBar, LinearOptions};
+use crate::theory::flutter::{FlutterPoint, vg_flutter};
+use rayon::prelude::*;
+use serde_json::json;
+
+/// How the flutter speed is found.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Method {
+    /// Brent's method on the damping identified from time-domain runs (the
+    /// paper's method), started from the eigen prediction.
+    Time,
+    /// The linearised UVLM's flutter point.
+    Eigen,
+    /// Both, with their difference.
+    Both,
+}
+
+impl Method {
+    /// `time`, `eigen` or `both`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Method::Time => "time",
+            Method::Eigen => "eigen",
+            Method::Both => "both",
+        }
+    }
+
+    /// The method named `time`, `eigen` or `both`.
+    pub fn parse(name: &str, what: &str) -> Result<Method, InputError> {
+        match name {
+            "time" => Ok(Method::Time),
+            "eigen" => Ok(Method::Eigen),
+            "both" => Ok(Method::Both),
+            _ => {
+                Err(format!("{what} = \"{name}\": must be \"time\", \"eigen\" or \"both\"").into())
+            }
+        }
+    }
+}
+
+/// What to compute.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FlutterRequest {
+    /// Preset angles in degrees (`None`: the case's).
+    pub preset_angles: Option<Vec<f64>>,
+    /// The method.
+    pub method: Method,
+    /// Repeat each time-domain search at 2x (and 4x) the elements: 2 or 3
+    /// levels, or `None`.
+    pub convergence_levels: Option<usize>,
+}
+
+impl Default for FlutterRequest {
+    fn default() -> Self {
+        FlutterRequest {
+            preset_angles: None,
+            method: Method::Time,
+            convergence_levels: None,
+        }
+    }
+}
+
+/// One result: a preset angle and a method.
+#[derive(Debug, Clone)]
+pub struct FlutterRow {
+    /// Preset angle, degrees.
+    pub angle: f64,
+    /// `time` or `eigen`.
+    pub method: &'static str,
+    /// Flutter speed `V_F = U / (b w_alpha)`.
+    pub speed: f64,
+    /// Flutter frequency `w / w_alpha`.
+    pub frequency: f64,
+    /// Final bracket on `V_F`.
+    pub bracket: (f64, f64),
+    /// Damping runs used (0 for `eigen`).
+    pub evaluations: usize,
+    /// The result as in `flutter.json`'s `results`.
+    pub json: serde_json::Value,
+    /// The error bar from the linear model, when it has one.
+    pub bar: Option<ErrorBar>,
+}
+
+/// A checked flutter job, ready to run.
+#[derive(Debug, Clone)]
+pub struct FlutterJob {
+    resolved: Resolved,
+    request: FlutterRequest,
+    angles: Vec<f64>,
+    levels: Vec<usize>,
+    options: FlutterOptions,
+    linear: LinearOptions,
+    error_tolerance: f64,
+    jobs: Vec<(f64, usize, Case)>,
+}
+
+/// What a flutter job found.
+#[derive(Debug, Clone)]
+pub struct FlutterReport {
+    /// One row per preset angle and method.
+    pub rows: Vec<FlutterRow>,
+    /// Time against eigen, per angle (`both`).
+    pub comparison: Vec<serde_json::Value>,
+    /// The Richardson extrapolations of `convergence_levels`.
+    pub convergence: Vec<serde_json::Value>,
+    /// Theodorsen's V-g flutter point at preset angle 0.
+    pub classical: Option<FlutterPoint>,
+    /// Analyses that failed (the others are reported).
+    pub failures: Vec<String>,
+    /// Warnings for unconverged results.
+    pub warnings: Vec<String>,
+    /// Time-domain searches run or reused.
+    pub searches: usize,
+    /// Searches read back from the store.
+    pub reused: usize,
+    /// `flutter.json`.
+    pub doc: serde_json::Value,
+}
+
+fn point_json(r: &FlutterResult) -> serde_json::Value {
+    json!({
+        "preset_angle_deg": degrees(r.preset_angle),
+        "flutter_speed": r.flutter_speed,
+        "flutter_frequency": r.flutter_frequency,
+        "bracket": [r.bracket.0, r.bracket.1],
+        "evaluations": r.points.len(),
+        "points": r.points.iter().map(|p| json!({
+            "reduced_velocity": p.reduced_velocity, "damping": p.damping, "frequency": p.frequency,
+            "log_decrement_damping": p.log_decrement_damping, "residual": p.residual,
+            "cycles": p.cycles, "steps": p.steps, "hold_steps": p.hold_steps,
+        })).collect::<Vec<_>>(),
+    })
+}
+
+impl FlutterJob {
+    /// Checks the request against the case (every angle and refinement
+    /// level); `what` names where the angles came from in errors.
+    pub fn new(
+        resolved: &Resolved,
+        request: &FlutterRequest,
+        what: &str,
+    ) -> Result<Self, InputError> {
+        let options = config::flutter_options(&resolved.file)?;
+        let (linear, error_tolerance) = config::linear_options(&resolved.file)?;
+        let angles = super::angles_or_case(request.preset_angles.as_deref(), &resolved.file);
+        super::check_angles(&resolved.case, &angles, what)?;
+        let levels: Vec<usize> = match request.convergence_levels {
+            None => vec![0],
+            Some(n @ 2..=3) => (0..n).collect(),
+            Some(n) => {
+                return Err(format!("convergence levels {n}: must be 2 or 3").into());
+            }
+        };
+        let base = &resolved.case;
+        let mut jobs = Vec::new();
+        if request.method != Method::Eigen {
+            for &a in &angles {
+                for &l in &levels {
+                    let mut c = base.clone();
+                    c.preset_angle = a.to_radians();
+                    c.aero.elements = base.aero.elements << l;
+                    c.validate().map_err(|e| {
+                        InputError(
+                            e.0.iter()
+                                .map(|p| format!("{what}/convergence: {p}"))
+                                .collect(),
+                        )
+                    })?;
+                    jobs.push((a, l, c));
+                }
+            }
+        }
+        Ok(FlutterJob {
+            resolved: resolved.clone(),
+            request: request.clone(),
+            angles,
+            levels,
+            options,
+            linear,
+            error_tolerance,
+            jobs,
+        })
+    }
+
+    /// The damping runs expected (about seven per search).
+    pub fn expected_runs(&self) -> u64 {
+        (self.jobs.len() * 7) as u64
+    }
+
+    /// Runs the searches (parallel across preset angles and levels).
+    pub fn run(&self, hooks: Hooks<'_>) -> FlutterReport {
+        let started = std::time::Instant::now();
+        let base = &self.resolved.case;
+        let (use_time, use_eigen) = (
+            self.request.method != Method::Eigen,
+            self.request.method != Method::Time,
+        );
+        let tolerance = self.error_tolerance;
+        hooks.progress.set_total(self.expected_runs());
+        // The eigen flutter point and its error bar at each angle: reported
+        // with `eigen`, and the error bar and the search's starting bracket
+        // of `time`.
+        let eigen: Vec<(f64, Result<ErrorBar, String>)> = self
+            .angles
+            .par_iter()
+            .map(|&a| {
+                let mut c = base.clone();
+                c.preset_angle = a.to_radians();
+                (
+                    a,
+                    accuracy::error_bar(&c, &self.linear, tolerance, 3, None)
+                        .map_err(|e| e.to_string()),
+                )
+            })
+            .collect();
+        let eigen_at = |a: f64| -> Option<&ErrorBar> {
+            eigen
+                .iter()
+                .find(|(x, _)| *x == a)
+                .and_then(|(_, r)| r.as_ref().ok())
+        };
+        let reused = std::sync::atomic::AtomicUsize::new(0);
+        let results: Vec<(f64, usize, Result<FlutterResult, String>)> = self
+            .jobs
+            .par_iter()
+            .map(|(a, l, c)| {
+                let (r, was_reused) =
+                    hooks.cached("flutter", &(&self.resolved.file, a, l, "flutter"), || {
+                        let mut options = self.options;
+                        if let Some(e) = eigen_at(*a) {
+                            options.prediction =
+                                Some((e.flutter.flutter_speed, e.flutter.flutter_frequency));
+                        }
+                        flutter_search(c, &options, &|p| {
+                            hooks.progress.advance(1);
+                            hooks.progress.message(&format!(
+                                "preset {a} deg, V = {:.4}: zeta = {:+.5}",
+                                p.reduced_velocity, p.damping
+                            ));
+                        })
+                        .map_err(|e| e.to_string())
+                    });
+                if was_reused {
+                    reused.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                    if let Ok(r) = &r {
+                        hooks.progress.advance(r.points.len() as u64);
+                    }
+                }
+                (*a, *l, r)
+            })
+            .collect();
+        let classical = vg_flutter(&base.section);
+        let mut failures = Vec::new();
+        let mut base_results: Vec<&FlutterResult> = Vec::new();
+        let mut convergence = Vec::new();
+        for &a in &self.angles {
+            let found: Vec<(usize, &FlutterResult)> = results
+                .iter()
+                .filter(|(ra, _, _)| *ra == a)
+                .filter_map(|(_, l, r)| r.as_ref().ok().map(|r| (*l, r)))
+                .collect();
+            for (ra, l, r) in &results {
+                if *ra == a
+                    && let Err(e) = r
+                {
+                    failures.push(format!(
+                        "preset {a} deg, {} elements: {e}",
+                        base.aero.elements << l
+                    ));
+                }
+            }
+            if let Some((_, r)) = found.iter().find(|(l, _)| *l == 0) {
+                base_results.push(r);
+            }
+            if self.request.convergence_levels.is_some() && found.len() == self.levels.len() {
+                let speeds: Vec<f64> = found.iter().map(|(_, r)| r.flutter_speed).collect();
+                if let Some((extrapolated, error, order)) = richardson(&speeds) {
+                    convergence.push(json!({
+                        "preset_angle_deg": a,
+                        "elements": self.levels.iter().map(|l| base.aero.elements << l).collect::<Vec<_>>(),
+                        "flutter_speed": speeds,
+                        "extrapolated_flutter_speed": extrapolated,
+                        "error_estimate": error,
+                        "order": order,
+                    }));
+                }
+            }
+        }
+        let mut rows: Vec<FlutterRow> = Vec::new();
+        let mut comparison = Vec::new();
+        let mut warnings = Vec::new();
+        for &a in &self.angles {
+            let e = eigen_at(a).cloned();
+            let time = base_results
+                .iter()
+                .find(|r| degrees(r.preset_angle) == a)
+                .copied();
+            if use_time && let Some(r) = time {
+                let mut v = point_json(r);
+                v["method"] = json!("time");
+                if let Some(b) = &e {
+                    warnings.extend(accuracy::attach(
+                        &mut v,
+                        b,
+                        r.flutter_speed,
+                        tolerance,
+                        &format!("flutter (time), preset angle {a} deg"),
+                    ));
+                }
+                rows.push(FlutterRow {
+                    angle: a,
+                    method: "time",
+                    speed: r.flutter_speed,
+                    frequency: r.flutter_frequency,
+                    bracket: r.bracket,
+                    evaluations: r.points.len(),
+                    json: v,
+                    bar: e.clone(),
+                });
+            }
+            if use_eigen && let Some(b) = &e {
+                let f = b.flutter;
+                let mut v = json!({
+                    "preset_angle_deg": a,
+                    "method": "eigen",
+                    "flutter_speed": f.flutter_speed,
+                    "flutter_frequency": f.flutter_frequency,
+                    "bracket": [f.flutter_speed, f.flutter_speed],
+                    "evaluations": 0,
+                    "points": [],
+                    "mode": {"plunge_over_pitch": f.mode.plunge_over_pitch, "phase": f.mode.phase, "phase_deg": f.mode.phase_deg},
+                    "static_pitch": f.static_pitch,
+                    "equilibrium_angle_deg": a + f.static_pitch.to_degrees(),
+                });
+                warnings.extend(accuracy::attach(
+                    &mut v,
+                    b,
+                    f.flutter_speed,
+                    tolerance,
+                    &format!("flutter (eigen), preset angle {a} deg"),
+                ));
+                rows.push(FlutterRow {
+                    angle: a,
+                    method: "eigen",
+                    speed: f.flutter_speed,
+                    frequency: f.flutter_frequency,
+                    bracket: (f.flutter_speed, f.flutter_speed),
+                    evaluations: 0,
+                    json: v,
+                    bar: e.clone(),
+                });
+            }
+            if use_time
+                && use_eigen
+                && let (Some(r), Some(b)) = (time, &e)
+            {
+                let ve = b.flutter.flutter_speed;
+                comparison.push(json!({
+                    "preset_angle_deg": a,
+                    "time": r.flutter_speed,
+                    "eigen": ve,
+                    "difference": r.flutter_speed - ve,
+                    "relative_difference": (r.flutter_speed - ve) / ve,
+                }));
+            }
+            if use_eigen && let Some((_, Err(msg))) = eigen.iter().find(|(x, _)| *x == a) {
+                failures.push(format!("preset {a} deg, eigen: {msg}"));
+            }
+        }
+        let doc = json!({
+            "results": rows.iter().map(|r| r.json.clone()).collect::<Vec<_>>(),
+            "comparison": comparison,
+            "refined": results.iter().filter(|(_, l, _)| *l > 0).filter_map(|(_, l, r)| r.as_ref().ok().map(|r| {
+                let mut v = point_json(r);
+                v["elements"] = json!(base.aero.elements << l);
+                v
+            })).collect::<Vec<_>>(),
+            "convergence": convergence,
+            "theodorsen": classical.map(|c| classical_json(Some(c))),
+            "method": self.request.method.name(),
+            "elements": base.aero.elements,
+            "time_step": base.aero.time_step,
+            "tolerance": self.options.tolerance,
+            "failures": failures,
+            "wall_time_s": started.elapsed().as_secs_f64(),
+            "inputs": self.resolved.file,
+            "units": {"flutter_speed": "U / (b w_alpha)", "flutter_frequency": "w / w_alpha", "damping": "damping ratio zeta", "estimated_error": "relative"},
+        });
+        FlutterReport {
+            rows,
+            comparison,
+            convergence,
+            classical,
+            failures,
+            warnings,
+            searches: results.len(),
+            reused: reused.into_inner(),
+            doc,
+        }
+    }
+}

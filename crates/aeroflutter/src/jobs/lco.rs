@@ -1,0 +1,198 @@
+//! One limit cycle in detail: the section released from its static
+//! equilibrium and run until the cycle settles; its measures, spectra,
+//! Poincaré section, character and the wake over a cycle (`aeroflutter
+//! lco`, `af.lco`).
+
+use super::{Hooks, WakeSnapshot};
+use crate::Case;
+use crate::SimulationError;
+use crate::analysis::character::Character;
+use crate::analysis::lco::{LimitCycle, LimitCycleSystem, Measures, SettleOptions};
+use crate::config::{self, InputError, Resolved};
+use crate::sweep::limit_cycle;
+use serde_json::json;
+
+/// Indices of h, alpha, cl, cm in the observation vector, and their names.
+pub const MAIN: [(usize, &str); 4] = [(0, "h"), (1, "alpha"), (4, "cl"), (5, "cm")];
+
+/// A checked limit-cycle job.
+#[derive(Debug, Clone)]
+pub struct LcoJob {
+    resolved: Resolved,
+    settle: SettleOptions,
+    hold_semichords: f64,
+    /// The case as run (its far-wake truncation set).
+    pub case: Case,
+    /// Warnings for the case (an unconverged flutter speed).
+    pub warnings: Vec<String>,
+}
+
+/// What a limit-cycle job found.
+#[derive(Debug, Clone)]
+pub struct LcoReport {
+    /// The cycle: measures, spectra, the measure window.
+    pub cycle: LimitCycle,
+    /// Its frequency, `w / w_alpha`.
+    pub frequency: f64,
+    /// The Poincaré section (alpha, alpha_dot at the upward crossings of
+    /// `h_dot = 0`) over the measure window.
+    pub section: Vec<(f64, f64)>,
+    /// The character of the response and its evidence.
+    pub character: Character,
+    /// The wake at four phases of one more cycle.
+    pub snapshots: Vec<WakeSnapshot>,
+    /// Animation frames of the wake over two more cycles.
+    pub frames: Vec<WakeSnapshot>,
+    /// `lco.json`.
+    pub doc: serde_json::Value,
+}
+
+impl LcoJob {
+    /// Checks the inputs: `wake_length` in chords (`None`: the case's, or
+    /// 60 if that is 0), the travel at the static equilibrium before the
+    /// release in semichords; `what` names the two in errors.
+    pub fn new(
+        resolved: &Resolved,
+        wake_length: Option<f64>,
+        hold_semichords: f64,
+        what: (&str, &str),
+    ) -> Result<Self, InputError> {
+        let settle = config::settle_options(&resolved.file)?;
+        let mut case = resolved.case.clone();
+        case.aero.wake_length =
+            super::long_run_wake_length(wake_length, case.aero.wake_length, 60.0, what.0)?;
+        if !(hold_semichords.is_finite() && hold_semichords >= 0.0) {
+            return Err(format!("{} {hold_semichords}: must be >= 0", what.1).into());
+        }
+        let warnings = super::accuracy::warnings_for_case(
+            &resolved.file,
+            &resolved.case,
+            &[resolved.file.flow.preset_angle_deg],
+            "lco",
+        );
+        Ok(LcoJob {
+            resolved: resolved.clone(),
+            settle,
+            hold_semichords,
+            case,
+            warnings,
+        })
+    }
+
+    /// Runs the case to its limit cycle, then two more cycles for the wake.
+    pub fn run(&self, hooks: Hooks<'_>) -> Result<LcoReport, SimulationError> {
+        let started = std::time::Instant::now();
+        let case = &self.case;
+        let resolved = &self.resolved;
+        hooks.progress.set_total(1);
+        hooks.progress.message(&format!(
+            "V = {}, preset {} deg",
+            case.reduced_velocity,
+            super::degrees(case.preset_angle)
+        ));
+        let (cycle, mut system) = limit_cycle(case, &self.settle, self.hold_semichords)?;
+        let w_alpha = case.pitch_frequency();
+        let frequency = cycle.frequency / w_alpha;
+        // One more pair of cycles for the wake: four snapshots over one, and
+        // animation frames over two.
+        let period_steps = if cycle.frequency > 0.0 {
+            (2.0 * std::f64::consts::PI / cycle.frequency / case.aero.time_step).round() as usize
+        } else {
+            (2.0 * std::f64::consts::PI / (0.8 * w_alpha) / case.aero.time_step).round() as usize
+        };
+        let frames_wanted = 48usize;
+        let frame_every = (2 * period_steps / frames_wanted).max(1);
+        let mut snapshots = Vec::new();
+        let mut frames = Vec::new();
+        for k in 0..2 * period_steps {
+            let o = system.advance()?;
+            let caption = |phase: f64| {
+                format!(
+                    "tau = {:.0}, phase {:.2} of a cycle, alpha = {:.4} rad",
+                    o.time, phase, o.values[1]
+                )
+            };
+            if k < period_steps && k % (period_steps / 4).max(1) == 0 && snapshots.len() < 4 {
+                snapshots.push(WakeSnapshot::of(
+                    &system.simulation,
+                    caption(k as f64 / period_steps as f64),
+                ));
+            }
+            if k % frame_every == 0 {
+                frames.push(WakeSnapshot::of(
+                    &system.simulation,
+                    caption((k % period_steps) as f64 / period_steps as f64),
+                ));
+            }
+        }
+        let q = |i: usize, f: &dyn Fn(&Measures) -> f64| f(&cycle.measures[i]);
+        let obj = |f: &dyn Fn(&Measures) -> f64| {
+            let mut m = serde_json::Map::new();
+            for (i, name) in MAIN {
+                m.insert(name.into(), json!(q(i, f)));
+            }
+            serde_json::Value::Object(m)
+        };
+        let peaks: Vec<_> = MAIN
+        .iter()
+        .flat_map(|&(i, name)| {
+            cycle.spectral_peaks[i].iter().map(move |p| {
+                json!({"quantity": name, "frequency": p.frequency / w_alpha, "amplitude": p.amplitude})
+            })
+        })
+        .collect();
+        // The character of the response: Poincaré section (alpha, alpha_dot at
+        // the upward crossings of h_dot = 0), spectrum, 0-1 test.
+        let window_col = |i: usize| {
+            cycle
+                .window
+                .iter()
+                .map(|o| o.values[i])
+                .collect::<Vec<f64>>()
+        };
+        let (w_alpha_sig, w_alpha_dot, w_h_dot) = (window_col(1), window_col(3), window_col(2));
+        let section =
+            crate::analysis::character::poincare_section(&w_h_dot, &w_alpha_sig, &w_alpha_dot);
+        let character = crate::analysis::character::classify(
+            &w_alpha_sig,
+            &w_alpha_dot,
+            case.aero.time_step,
+            &section,
+        );
+        let doc = json!({
+            "character": character.kind.name(),
+            "character_evidence": {
+                "poincare_points": character.section_points,
+                "poincare_clusters": character.section_clusters,
+                "incommensurate_peaks": character.incommensurate_peaks.iter().map(|p| json!({"frequency": p.frequency / w_alpha, "amplitude": p.amplitude})).collect::<Vec<_>>(),
+                "zero_one_k": character.zero_one_k,
+                "section": "alpha, alpha_dot at the upward crossings of h_dot = 0",
+            },
+            "settled": cycle.settled,
+            "at_rest": cycle.at_rest,
+            "frequency": frequency,
+            "amplitude": obj(&|m| m.amplitude),
+            "mean": obj(&|m| m.mean),
+            "rms": obj(&|m| m.rms),
+            "peaks_per_period": obj(&|m| m.peaks_per_period),
+            "spectral_peaks": peaks,
+            "steps": cycle.steps,
+            "cycles": cycle.cycles,
+            "last_change": cycle.last_change,
+            "wake_length_chords": case.aero.wake_length,
+            "wall_time_s": started.elapsed().as_secs_f64(),
+            "inputs": resolved.file,
+            "units": {"frequency": "w / w_alpha", "h": "element lengths", "alpha": "radians", "spectral_peaks.frequency": "w / w_alpha"},
+        });
+        hooks.progress.advance(1);
+        Ok(LcoReport {
+            cycle,
+            frequency,
+            section,
+            character,
+            snapshots,
+            frames,
+            doc,
+        })
+    }
+}

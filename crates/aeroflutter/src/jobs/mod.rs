@@ -1,0 +1,231 @@
+//! The analyses as whole jobs: what each command of the command line and
+//! each function of the Python package computes, from a resolved case to
+//! the documents (`summary.json`, `flutter.json`, ...) and the data behind
+//! their tables and figures.
+//!
+//! "One library, two shells": the shells parse their inputs, call these
+//! functions and write, print or return what they give; they hold no
+//! numerics and no orchestration of their own. Nothing here reads or
+//! writes files or prints; progress goes through [`Progress`], finished
+//! sweep cases through an optional [`Store`], and a stop is requested
+//! through [`crate::cancel`].
+
+pub mod accuracy;
+pub mod bifurcation;
+pub mod damping;
+pub mod flutter;
+pub mod lco;
+pub mod simulate;
+pub mod stability;
+pub mod theodorsen;
+
+use crate::config::InputError;
+use serde::Serialize;
+use serde::de::DeserializeOwned;
+
+/// Where a long job reports its progress. Every method has an empty
+/// default, so a shell implements only what it shows.
+pub trait Progress: Sync {
+    /// The amount of work expected (steps, runs), when known.
+    fn set_total(&self, _total: u64) {}
+    /// `n` more units done.
+    fn advance(&self, _n: u64) {}
+    /// What is being done now (a short sentence).
+    fn message(&self, _text: &str) {}
+}
+
+/// A [`Progress`] that shows nothing.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Silent;
+
+impl Progress for Silent {}
+
+/// Finished cases of a sweep, kept so that a rerun skips them (the
+/// command line keeps them in `OUT/cases/`). A case's key is a hash of
+/// everything it depends on; a store may forget anything.
+pub trait Store: Sync {
+    /// The text stored under `kind` and `key`, if any.
+    fn load(&self, kind: &str, key: &str) -> Option<String>;
+    /// Stores `text` under `kind` and `key` (best effort).
+    fn store(&self, kind: &str, key: &str, text: &str);
+}
+
+/// What a job is given besides its inputs: where its progress goes and
+/// where finished cases are kept.
+#[derive(Clone, Copy)]
+pub struct Hooks<'a> {
+    /// Progress of the job.
+    pub progress: &'a dyn Progress,
+    /// Finished cases, or `None` to keep nothing.
+    pub store: Option<&'a dyn Store>,
+}
+
+impl Default for Hooks<'_> {
+    fn default() -> Self {
+        Hooks {
+            progress: &Silent,
+            store: None,
+        }
+    }
+}
+
+impl Hooks<'_> {
+    /// The stored result for `description` under `kind`, or `compute`'s,
+    /// which is then stored. The second value says whether it was reused.
+    pub fn cached<T, E>(
+        &self,
+        kind: &str,
+        description: &impl Serialize,
+        compute: impl FnOnce() -> Result<T, E>,
+    ) -> (Result<T, E>, bool)
+    where
+        T: Serialize + DeserializeOwned,
+    {
+        let Some(store) = self.store else {
+            return (compute(), false);
+        };
+        let key = key(description);
+        if let Some(v) = store
+            .load(kind, &key)
+            .and_then(|t| serde_json::from_str(&t).ok())
+        {
+            return (Ok(v), true);
+        }
+        let r = compute();
+        if let Ok(v) = &r
+            && let Ok(text) = serde_json::to_string(v)
+        {
+            store.store(kind, &key, &text);
+        }
+        (r, false)
+    }
+}
+
+/// The key of a case: a 64-bit FNV-1a hash of the JSON of its description
+/// (everything the result depends on), as 16 hexadecimal digits.
+pub fn key(description: &impl Serialize) -> String {
+    let text = serde_json::to_string(description).unwrap_or_default();
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for b in text.bytes() {
+        h ^= u64::from(b);
+        h = h.wrapping_mul(0x0100_0000_01b3);
+    }
+    format!("{h:016x}")
+}
+
+/// Radians to degrees, rounded to 1e-9 degrees so that angles given in
+/// degrees come back exactly (`6.0`, not `6.000000000000001`).
+pub fn degrees(rad: f64) -> f64 {
+    (rad.to_degrees() * 1e9).round() / 1e9
+}
+
+/// Checks `case` at each preset angle (degrees), naming `what` (the option
+/// or argument that gave the angles) in errors.
+pub fn check_angles(case: &crate::Case, angles: &[f64], what: &str) -> Result<(), InputError> {
+    if angles.is_empty() {
+        return Err(format!("{what}: give at least one preset angle").into());
+    }
+    for a in angles {
+        if !a.is_finite() {
+            return Err(
+                format!("{what}: preset angle {a} is not a finite number of degrees").into(),
+            );
+        }
+        let mut c = case.clone();
+        c.preset_angle = a.to_radians();
+        c.validate()
+            .map_err(|e| InputError(e.0.iter().map(|p| format!("{what}: {p}")).collect()))?;
+    }
+    Ok(())
+}
+
+/// Checks a list of reduced velocities (each finite and > 0, at least
+/// `at_least` of them), naming `what` in errors.
+pub fn check_speeds(speeds: &[f64], at_least: usize, what: &str) -> Result<(), InputError> {
+    if speeds.len() < at_least {
+        return Err(format!(
+            "{what}: give at least {at_least} reduced velocit{}",
+            if at_least == 1 { "y" } else { "ies" }
+        )
+        .into());
+    }
+    match speeds.iter().find(|v| !(v.is_finite() && **v > 0.0)) {
+        Some(v) => Err(format!("{what}: reduced velocity {v} must be > 0").into()),
+        None => Ok(()),
+    }
+}
+
+/// The preset angles of a job: the ones given, or the case's.
+pub fn angles_or_case(given: Option<&[f64]>, file: &crate::config::CaseFile) -> Vec<f64> {
+    match given {
+        Some(a) => a.to_vec(),
+        None => vec![file.flow.preset_angle_deg],
+    }
+}
+
+/// An owned snapshot of the wake and the plate, in chords.
+#[derive(Debug, Clone, Serialize, serde::Deserialize)]
+pub struct WakeSnapshot {
+    /// Abscissae, chords.
+    pub x: Vec<f64>,
+    /// Ordinates, chords.
+    pub y: Vec<f64>,
+    /// Circulations.
+    pub gamma: Vec<f64>,
+    /// Leading and trailing edge, chords.
+    pub plate: [(f64, f64); 2],
+    /// Caption.
+    pub title: String,
+}
+
+impl WakeSnapshot {
+    /// The current wake of `sim`.
+    pub fn of(sim: &crate::Simulation, title: String) -> Self {
+        let chord = sim.case().aero.elements as f64;
+        let w = sim.wake();
+        let aero = sim.aerodynamics();
+        let (le, te) = (
+            aero.plate().position(aero.pose(), 0.0),
+            aero.plate().trailing_edge(aero.pose()),
+        );
+        Self {
+            x: w.x.iter().map(|v| v / chord).collect(),
+            y: w.y.iter().map(|v| v / chord).collect(),
+            gamma: w.gamma.clone(),
+            plate: [(le.0 / chord, le.1 / chord), (te.0 / chord, te.1 / chord)],
+            title,
+        }
+    }
+}
+
+/// The far-wake truncation used by long runs: the value asked for, else
+/// the case's `aero.wake_length`, else `default` chords.
+pub fn long_run_wake_length(
+    asked: Option<f64>,
+    case_value: f64,
+    default: f64,
+    what: &str,
+) -> Result<f64, InputError> {
+    match asked {
+        Some(v) if v.is_finite() && v >= 0.0 => Ok(v),
+        Some(v) => Err(format!(
+            "{what} {v}: must be a finite number >= 0 (chords; 0 keeps every vortex)"
+        )
+        .into()),
+        None if case_value > 0.0 => Ok(case_value),
+        None => Ok(default),
+    }
+}
+
+/// Classical flutter point as JSON (`flutter_speed`, `reduced_frequency`,
+/// `flutter_frequency`), or null.
+pub fn classical_json(p: Option<crate::theory::flutter::FlutterPoint>) -> serde_json::Value {
+    match p {
+        Some(p) => serde_json::json!({
+            "flutter_speed": p.reduced_velocity,
+            "reduced_frequency": p.reduced_frequency,
+            "flutter_frequency": p.frequency,
+        }),
+        None => serde_json::Value::Null,
+    }
+}

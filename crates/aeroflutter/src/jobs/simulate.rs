@@ -1,0 +1,400 @@
+//! One time-domain run of a case, with its history, wake snapshots,
+//! checkpoints and summary: `aeroflutter simulate`, `af.simulate` and
+//! `af.Simulation`.
+
+use super::Progress;
+use crate::config::{InputError, Resolved};
+use crate::history::mean_amplitude;
+use crate::simulation::Checkpoint;
+use crate::{Case, History, Simulation, SimulationError, StepRecord};
+use serde_json::json;
+
+/// A snapshot of the wake (element lengths).
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Snapshot {
+    /// Step of the snapshot.
+    pub step: usize,
+    /// Time `tau`.
+    pub time: f64,
+    /// Wake abscissae.
+    pub x: Vec<f64>,
+    /// Wake ordinates.
+    pub y: Vec<f64>,
+    /// Wake circulations.
+    pub gamma: Vec<f64>,
+}
+
+/// Everything needed to continue a run bit for bit: the simulation's
+/// state, the history and the wake snapshots so far (`checkpoint.json`,
+/// and what a pickled `af.Simulation` holds).
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
+pub struct CheckpointFile {
+    /// Format version (1).
+    pub version: u32,
+    /// The simulation's state.
+    pub checkpoint: Checkpoint,
+    /// The history so far.
+    pub history: History,
+    /// The wake snapshots so far.
+    pub snapshots: Vec<Snapshot>,
+}
+
+/// How a call to [`Run::run_to`] ended.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Outcome {
+    /// The target step was reached.
+    Reached,
+    /// A stop was requested ([`crate::cancel`]); the run can go on.
+    Interrupted,
+    /// The run diverged (or its corrector failed by policy).
+    Failed(SimulationError),
+}
+
+/// A run in progress: the simulation, its history (step 0 the initial
+/// state) and its wake snapshots (`output.wake_every`).
+pub struct Run {
+    /// The simulation.
+    pub simulation: Simulation,
+    /// One row per step.
+    pub history: History,
+    /// Wake snapshots.
+    pub snapshots: Vec<Snapshot>,
+    /// Snapshot interval in steps (0: none).
+    pub wake_every: usize,
+    /// Set once the run has diverged: it cannot go on.
+    pub failure: Option<SimulationError>,
+}
+
+/// Estimated peak memory of a run, in MB: the wake (positions,
+/// circulations and velocity buffers, 40 B a vortex, and the multipole
+/// tree with its expansions and work arrays, about 120 B a vortex at the
+/// default order), the history (12 columns) and the wake snapshots.
+pub fn memory_estimate_mb(case: &Case, wake_every: usize) -> f64 {
+    let steps = case.steps as f64;
+    let per_step = if case.aero.wake_length > 0.0 {
+        (case.aero.wake_length * case.aero.elements as f64 / case.aero.time_step).min(steps)
+    } else {
+        steps
+    };
+    let wake = per_step * (40.0 + 120.0);
+    let history = steps * 12.0 * 8.0 * 2.0;
+    let snapshots = if wake_every > 0 {
+        (steps / wake_every as f64) * 0.5 * per_step * 24.0 * 2.0
+    } else {
+        0.0
+    };
+    (wake + history + snapshots) / 1e6
+}
+
+fn check_memory(resolved: &Resolved) -> Result<(), InputError> {
+    let wake_every = resolved.file.output.wake_every as usize;
+    let estimate = memory_estimate_mb(&resolved.case, wake_every);
+    if estimate > resolved.file.run.memory_budget_mb {
+        return Err(InputError::from(format!(
+            "run.memory_budget_mb = {}: this run needs about {estimate:.0} MB (run.steps = {}, output.wake_every = {wake_every}); \
+             raise the budget, shorten the run, set aero.wake_length or snapshot less often",
+            resolved.file.run.memory_budget_mb, resolved.case.steps
+        )));
+    }
+    Ok(())
+}
+
+fn invalid(e: crate::InvalidParameters) -> InputError {
+    InputError(e.0.iter().map(|p| p.to_string()).collect())
+}
+
+/// A step interval and what to do after each multiple of it (for
+/// checkpoints).
+pub type Every<'a> = (usize, &'a mut dyn FnMut(&Run));
+
+impl Run {
+    /// A new run of the resolved case, at step 0.
+    pub fn new(resolved: &Resolved) -> Result<Run, InputError> {
+        check_memory(resolved)?;
+        let simulation = Simulation::new(resolved.case.clone()).map_err(invalid)?;
+        let mut history = History::default();
+        history.push(simulation.current());
+        Ok(Run {
+            simulation,
+            history,
+            snapshots: Vec::new(),
+            wake_every: resolved.file.output.wake_every as usize,
+            failure: None,
+        })
+    }
+
+    /// The run saved in `file`, for the same resolved case.
+    pub fn resume(resolved: &Resolved, file: &CheckpointFile) -> Result<Run, InputError> {
+        check_memory(resolved)?;
+        if file.history.step.last() != Some(&file.checkpoint.current.step) {
+            return Err(InputError::from(
+                "checkpoint: its history does not end at its state's step".to_string(),
+            ));
+        }
+        let simulation =
+            Simulation::resume(resolved.case.clone(), &file.checkpoint).map_err(invalid)?;
+        Ok(Run {
+            simulation,
+            history: file.history.clone(),
+            snapshots: file.snapshots.clone(),
+            wake_every: resolved.file.output.wake_every as usize,
+            failure: None,
+        })
+    }
+
+    /// The state to continue from, bit for bit.
+    pub fn checkpoint(&self) -> CheckpointFile {
+        CheckpointFile {
+            version: 1,
+            checkpoint: self.simulation.checkpoint(),
+            history: self.history.clone(),
+            snapshots: self.snapshots.clone(),
+        }
+    }
+
+    /// The last step taken.
+    pub fn step_number(&self) -> usize {
+        self.simulation.current().step
+    }
+
+    /// One step: the history and the snapshots grow with it. After a
+    /// divergence the run stays where it was and every call repeats the
+    /// error.
+    pub fn step(&mut self) -> Result<StepRecord, SimulationError> {
+        if let Some(e) = &self.failure {
+            return Err(e.clone());
+        }
+        match self.simulation.step() {
+            Ok(r) => {
+                self.history.push(&r);
+                if self.wake_every > 0 && r.step % self.wake_every == 0 {
+                    let w = self.simulation.wake();
+                    self.snapshots.push(Snapshot {
+                        step: r.step,
+                        time: r.time,
+                        x: w.x.clone(),
+                        y: w.y.clone(),
+                        gamma: w.gamma.clone(),
+                    });
+                }
+                Ok(r)
+            }
+            Err(e @ SimulationError::Interrupted { .. }) => Err(e),
+            Err(e) => {
+                self.failure = Some(e.clone());
+                Err(e)
+            }
+        }
+    }
+
+    /// Steps until step `target` (or an interruption, or a failure),
+    /// calling `every` after each step whose number is a multiple of
+    /// `every.0` (checkpoints).
+    pub fn run_to(
+        &mut self,
+        target: usize,
+        progress: &dyn Progress,
+        mut every: Option<Every<'_>>,
+    ) -> Outcome {
+        while self.step_number() < target {
+            match self.step() {
+                Ok(r) => {
+                    progress.advance(1);
+                    if let Some((k, f)) = every.as_mut()
+                        && *k > 0
+                        && r.step % *k == 0
+                    {
+                        f(self);
+                    }
+                }
+                Err(SimulationError::Interrupted { .. }) => return Outcome::Interrupted,
+                Err(e) => return Outcome::Failed(e),
+            }
+        }
+        Outcome::Reached
+    }
+}
+
+/// A column of [`history_columns`].
+#[derive(Debug, Clone, PartialEq)]
+pub enum Column {
+    /// Floating-point values.
+    Float(Vec<f64>),
+    /// Integer values (step, iterations, converged as 1/0).
+    Int(Vec<i64>),
+}
+
+/// The columns of `history.csv` / `history.npz`, in order: `step, time, h,
+/// alpha, h_dot, alpha_dot, cn, cm, cl, iterations, converged,
+/// total_circulation, s, h_over_b` (`b` the semichord in element lengths).
+pub fn history_columns(h: &History, b: f64) -> Vec<(&'static str, Column)> {
+    use Column::{Float, Int};
+    vec![
+        ("step", Int(h.step.iter().map(|&s| s as i64).collect())),
+        ("time", Float(h.time.clone())),
+        ("h", Float(h.h.clone())),
+        ("alpha", Float(h.alpha.clone())),
+        ("h_dot", Float(h.h_dot.clone())),
+        ("alpha_dot", Float(h.alpha_dot.clone())),
+        ("cn", Float(h.cn.clone())),
+        ("cm", Float(h.cm.clone())),
+        ("cl", Float(h.cl.clone())),
+        (
+            "iterations",
+            Int(h.iterations.iter().map(|&s| s as i64).collect()),
+        ),
+        (
+            "converged",
+            Int(h.converged.iter().map(|&c| i64::from(c)).collect()),
+        ),
+        ("total_circulation", Float(h.total_circulation.clone())),
+        ("s", Float(h.time.iter().map(|t| t / b).collect())),
+        ("h_over_b", Float(h.h.iter().map(|x| x / b).collect())),
+    ]
+}
+
+/// What the response did: the pitch amplitude of the last quarter of the
+/// run against the third quarter.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Verdict {
+    /// `decaying`, `growing`, `steady` or `at rest`.
+    pub trend: &'static str,
+    /// Pitch amplitude of the last quarter over the third.
+    pub ratio: f64,
+    /// `|alpha(0)|`, radians.
+    pub initial: f64,
+    /// Pitch amplitude of the last quarter, radians.
+    pub last: f64,
+}
+
+impl Verdict {
+    /// The verdict from the pitch history, `None` for a history shorter
+    /// than 16 rows.
+    pub fn of(h: &History) -> Option<Verdict> {
+        let n = h.len();
+        let q = h.last_quarter_start();
+        if n < 16 || q < n / 2 {
+            return None;
+        }
+        let amp = |r: std::ops::Range<usize>| mean_amplitude(&h.alpha[r]).amplitude;
+        let (a3, a4) = (amp(n / 2..q), amp(q..n));
+        let ratio = if a3 > 0.0 { a4 / a3 } else { f64::NAN };
+        let trend = if a3 == 0.0 && a4 == 0.0 {
+            "at rest"
+        } else if ratio < 0.95 {
+            "decaying"
+        } else if ratio > 1.05 {
+            "growing"
+        } else {
+            "steady"
+        };
+        Some(Verdict {
+            trend,
+            ratio,
+            initial: h.alpha[0].abs(),
+            last: a4,
+        })
+    }
+
+    /// The verdict in words.
+    pub fn sentence(&self) -> String {
+        let against = if self.initial > 0.0 {
+            format!(
+                "; {:.3} times the initial {:.3} deg",
+                self.last / self.initial,
+                self.initial.to_degrees()
+            )
+        } else {
+            String::new()
+        };
+        match self.trend {
+            "decaying" => format!(
+                "the response decays: pitch amplitude x{:.3} from the third to the last quarter{against}",
+                self.ratio
+            ),
+            "growing" => format!(
+                "the response grows: pitch amplitude x{:.3} from the third to the last quarter{against}",
+                self.ratio
+            ),
+            "at rest" => "the section is at rest (no pitch oscillation)".to_string(),
+            _ => format!(
+                "the response is steady: pitch amplitude x{:.3} from the third to the last quarter (a limit cycle or a held state){against}",
+                self.ratio
+            ),
+        }
+    }
+}
+
+/// How long the run took, for the summary.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Timing {
+    /// Wall time of this process's part of the run, seconds.
+    pub wall_time_s: f64,
+    /// The step this process started from (0, or the step resumed at).
+    pub first_step: usize,
+}
+
+/// `summary.json` of a run that ended with `outcome` (`status`:
+/// `completed`, `diverged`, `interrupted` or `stopped` when it reached a
+/// target before the case's last step).
+pub fn summary(
+    resolved: &Resolved,
+    run: &Run,
+    outcome: &Outcome,
+    timing: Timing,
+) -> serde_json::Value {
+    let case = &resolved.case;
+    let sim = &run.simulation;
+    let history = &run.history;
+    let steps_done = history.len() - 1;
+    let status = match outcome {
+        Outcome::Failed(_) => "diverged",
+        Outcome::Interrupted => "interrupted",
+        Outcome::Reached if sim.current().step < case.steps => "stopped",
+        Outcome::Reached => "completed",
+    };
+    let message = match outcome {
+        Outcome::Failed(e) => Some(e.to_string()),
+        _ => None,
+    };
+    let q = history.last_quarter_start();
+    let stats = |x: &[f64]| mean_amplitude(&x[q..]);
+    let (sh, sa, sl, sm) = (
+        stats(&history.h),
+        stats(&history.alpha),
+        stats(&history.cl),
+        stats(&history.cm),
+    );
+    let last = *sim.current();
+    let b = case.semichord();
+    let verdict = Verdict::of(history);
+    let wall = timing.wall_time_s;
+    json!({
+        "status": status,
+        "complete": status == "completed",
+        "message": message,
+        "inputs": resolved.file,
+        "steps_completed": steps_done,
+        "final": {
+            "step": last.step, "time": last.time, "h": last.h, "alpha": last.alpha,
+            "h_dot": last.h_dot, "alpha_dot": last.alpha_dot,
+            "cn": last.cn, "cm": last.cm, "cl": last.cl,
+        },
+        "statistics_window": {"from_step": history.step[q], "to_step": last.step},
+        "mean": {"h": sh.mean, "h_over_b": sh.mean / b, "alpha": sa.mean, "cl": sl.mean, "cm": sm.mean},
+        "amplitude": {"h": sh.amplitude, "h_over_b": sh.amplitude / b, "alpha": sa.amplitude, "cl": sl.amplitude, "cm": sm.amplitude},
+        "response": verdict.as_ref().map(|v| json!({"trend": v.trend, "ratio": v.ratio, "initial_pitch_amplitude": v.initial})),
+        "wall_time_s": wall,
+        "steps_per_second": if wall > 0.0 { steps_done.saturating_sub(timing.first_step) as f64 / wall } else { 0.0 },
+        "max_corrector_iterations": history.iterations.iter().copied().max().unwrap_or(0),
+        "unconverged_steps": sim.unconverged_steps(),
+        "wake_vortices": sim.wake().len(),
+        "units": {
+            "length": "element length l = chord / elements (h, wake x and y); h_over_b in semichords",
+            "time": "l / U (s = U t / b in semichords in history.csv)",
+            "angles": "radians",
+            "cl": "lift / (rho U^2 b) = cn cos(theta); no leading-edge suction",
+            "cm": "moment about the elastic axis / (2 rho U^2 b^2), nose-up positive",
+        },
+    })
+}
