@@ -462,6 +462,17 @@ pub fn load(path: Option<&Path>, sets: &[String]) -> Result<Resolved, InputError
 
 /// [`load`] from the text of a case file (and the name to report it by).
 pub fn load_text(text: Option<(&str, &str)>, sets: &[String]) -> Result<Resolved, InputError> {
+    resolve(text, sets, &[])
+}
+
+/// [`load_text`] with overrides given as typed values (`("flow.reduced_velocity",
+/// 2.1)`), as the Python package passes them, applied after the `--set`
+/// strings `sets`. The same schema, checks and messages.
+pub fn resolve(
+    text: Option<(&str, &str)>,
+    sets: &[String],
+    values: &[(String, toml::Value)],
+) -> Result<Resolved, InputError> {
     let mut table = match text {
         None => toml::Table::new(),
         Some((text, name)) => text
@@ -471,6 +482,11 @@ pub fn load_text(text: Option<(&str, &str)>, sets: &[String]) -> Result<Resolved
     let mut problems = Vec::new();
     for s in sets {
         if let Err(e) = apply_override(&mut table, s) {
+            problems.push(e);
+        }
+    }
+    for (key, value) in values {
+        if let Err(e) = insert_override(&mut table, key, value.clone(), key) {
             problems.push(e);
         }
     }
@@ -512,19 +528,29 @@ fn apply_override(table: &mut toml::Table, spec: &str) -> Result<(), String> {
     let (key, raw) = spec
         .split_once('=')
         .ok_or_else(|| format!("--set {spec}: expected section.key=value"))?;
-    let key = key.trim();
     let raw = raw.trim();
-    let (section, name) = key
-        .split_once('.')
-        .filter(|(s, n)| !s.is_empty() && !n.is_empty() && !n.contains('.'))
-        .ok_or_else(|| {
-            format!("--set {spec}: the key must be section.key, e.g. flow.reduced_velocity")
-        })?;
     let value = format!("v = {raw}")
         .parse::<toml::Table>()
         .ok()
         .and_then(|mut t| t.remove("v"))
         .unwrap_or_else(|| toml::Value::String(raw.to_string()));
+    insert_override(table, key.trim(), value, &format!("--set {spec}"))
+}
+
+/// Sets the dotted `key` (`section.key`) of the case table to `value`;
+/// `what` names the override in errors.
+fn insert_override(
+    table: &mut toml::Table,
+    key: &str,
+    value: toml::Value,
+    what: &str,
+) -> Result<(), String> {
+    let (section, name) = key
+        .split_once('.')
+        .filter(|(s, n)| !s.is_empty() && !n.is_empty() && !n.contains('.'))
+        .ok_or_else(|| {
+            format!("{what}: the key must be section.key, e.g. flow.reduced_velocity")
+        })?;
     let entry = table
         .entry(section.to_string())
         .or_insert_with(|| toml::Value::Table(toml::Table::new()));
@@ -533,7 +559,7 @@ fn apply_override(table: &mut toml::Table, spec: &str) -> Result<(), String> {
             t.insert(name.to_string(), value);
             Ok(())
         }
-        _ => Err(format!("--set {spec}: `{section}` is not a section")),
+        _ => Err(format!("{what}: `{section}` is not a section")),
     }
 }
 

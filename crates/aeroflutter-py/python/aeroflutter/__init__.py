@@ -1,0 +1,348 @@
+"""aeroflutter: aeroelasticity of rigid pitch-plunge airfoils in a 2D
+free-wake unsteady vortex-lattice flow, marched by Hamming's fourth-order
+predictor-corrector.
+
+The same cases, runs and analyses as the ``aeroflutter`` command line, over
+the same Rust library::
+
+    import aeroflutter as af
+    case = af.Case.table1().replace({"flow.reduced_velocity": 2.1})
+    run = af.simulate(case)
+    run.history["alpha"]                     # numpy float64 array
+    res = af.flutter(case, preset_angles=[0, 4])
+    res[0].flutter_speed, res[0].estimated_error
+
+Units are nondimensional as in the command line: lengths in bound elements
+(``l = chord / elements``), time in ``l / U``, the reduced velocity
+``V = U / (b w_alpha)``, frequencies in ``w_alpha``; angles in radians in
+every result unless a name ends in ``_deg``.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+import warnings
+from collections.abc import Iterator, Mapping, Sequence
+from typing import Any, Callable, Optional, Union
+
+import numpy as np
+
+from . import _native
+from ._native import Case, InputError, Simulation, SimulationError, __version__
+
+__all__ = [
+    "AccuracyWarning",
+    "Case",
+    "FlutterResult",
+    "History",
+    "InputError",
+    "Run",
+    "Simulation",
+    "SimulationError",
+    "bifurcation",
+    "damping",
+    "flutter",
+    "lco",
+    "simulate",
+    "stability",
+    "theodorsen",
+    "__version__",
+]
+
+CaseLike = Union[Case, Mapping[str, Any], str, "os.PathLike[str]", None]
+"""A case: a ``Case``; a dict of dotted-key overrides of the Table 1 case;
+the path of a case file; or ``None`` for the Table 1 case."""
+
+
+class AccuracyWarning(UserWarning):
+    """A flutter speed whose estimated discretisation error exceeds
+    ``flutter.error_tolerance`` (the message names the element count that
+    would bring it within)."""
+
+
+def _case(case: CaseLike) -> Case:
+    if case is None:
+        return Case.table1()
+    if isinstance(case, Case):
+        return case
+    if isinstance(case, Mapping):
+        return Case(dict(case))
+    if isinstance(case, (str, os.PathLike)):
+        return Case.load(os.fspath(case))
+    raise TypeError(
+        f"case: expected an aeroflutter.Case, a dict of dotted keys, a path or None, got {type(case).__name__}"
+    )
+
+
+class _Bar:
+    """Progress as ``tqdm`` when it is installed, else a line on stderr."""
+
+    def __init__(self, description: str, unit: str) -> None:
+        self._tqdm: Any = None
+        self._description = description
+        self._unit = unit
+        self._last = -1
+        try:
+            from tqdm.auto import tqdm
+
+            self._tqdm = tqdm(desc=description, unit=unit, total=None)
+        except ImportError:
+            pass
+
+    def __call__(self, done: int, total: int, message: str) -> None:
+        if self._tqdm is not None:
+            if total and self._tqdm.total != total:
+                self._tqdm.total = total
+            self._tqdm.update(done - self._tqdm.n)
+            if message:
+                self._tqdm.set_postfix_str(message, refresh=False)
+            return
+        if done != self._last:
+            self._last = done
+            of = f"/{total}" if total else ""
+            sys.stderr.write(f"\r{self._description}: {done}{of} {self._unit} {message[:60]:<60}")
+            sys.stderr.flush()
+
+    def close(self) -> None:
+        if self._tqdm is not None:
+            self._tqdm.close()
+        elif self._last >= 0:
+            sys.stderr.write("\n")
+
+
+def _call(description: str, unit: str, progress: bool, f: Callable[..., Any], *args: Any, **kwargs: Any) -> Any:
+    bar = _Bar(description, unit) if progress else None
+    try:
+        return f(*args, progress=bar, **kwargs)
+    finally:
+        if bar is not None:
+            bar.close()
+
+
+def _warn(result: Mapping[str, Any]) -> None:
+    for w in result.get("warnings", []):
+        warnings.warn(w.removeprefix("warning: "), AccuracyWarning, stacklevel=3)
+
+
+class History(Mapping[str, np.ndarray]):
+    """The history of a run: the columns of ``history.csv`` (``step, time, h,
+    alpha, h_dot, alpha_dot, cn, cm, cl, iterations, converged,
+    total_circulation, s, h_over_b``) as numpy arrays, one row per step (row
+    0 the initial state). float64, and int64 for ``step``, ``iterations`` and
+    ``converged``."""
+
+    def __init__(self, columns: Mapping[str, np.ndarray]) -> None:
+        self._columns = dict(columns)
+
+    def __getitem__(self, key: str) -> np.ndarray:
+        return self._columns[key]
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self._columns)
+
+    def __len__(self) -> int:
+        return len(self._columns)
+
+    @property
+    def rows(self) -> int:
+        """The number of rows (steps + 1)."""
+        return len(self._columns["step"])
+
+    def to_pandas(self) -> Any:
+        """The history as a ``pandas.DataFrame`` (needs pandas)."""
+        import pandas as pd
+
+        return pd.DataFrame(self._columns)
+
+    def __repr__(self) -> str:
+        return f"History({self.rows} rows: {', '.join(self._columns)})"
+
+
+class Run:
+    """A finished time-domain run: ``history`` (a ``History``), ``wake`` (dict
+    of arrays ``x``, ``y`` in element lengths, ``gamma``, ``x_over_c``,
+    ``y_over_c``), ``summary`` (the keys of ``summary.json``), ``snapshots``
+    (wake snapshots every ``output.wake_every`` steps), ``case``."""
+
+    def __init__(self, case: Case, raw: Mapping[str, Any]) -> None:
+        self.case: Case = case
+        self.history: History = History(raw["history"])
+        self.wake: dict[str, np.ndarray] = dict(raw["wake"])
+        self.summary: dict[str, Any] = dict(raw["summary"])
+        self.snapshots: list[dict[str, Any]] = list(raw["snapshots"])
+        self.warnings: list[str] = list(raw["warnings"])
+
+    def __repr__(self) -> str:
+        return f"Run({self.history.rows - 1} steps, {self.summary.get('status')}, {self.case!r})"
+
+
+def simulate(case: CaseLike = None, progress: bool = False) -> Run:
+    """One time-domain run of ``case`` (``run.steps`` steps), as
+    ``aeroflutter simulate`` without the files. Releases the GIL; Ctrl-C
+    raises ``KeyboardInterrupt``; a diverging run raises ``SimulationError``
+    with ``step``, ``quantity``, ``value`` and the partial ``history``."""
+    c = _case(case)
+    try:
+        raw = _call("simulate", "steps", progress, _native.simulate, c)
+    except SimulationError as e:
+        h = getattr(e, "history", None)
+        if isinstance(h, Mapping):
+            e.history = History(h)  # type: ignore[attr-defined]
+        raise
+    return Run(c, raw)
+
+
+def theodorsen(case: CaseLike = None) -> dict[str, Any]:
+    """The classical flutter point of the section (V-g with Theodorsen's
+    ``C(k)``): ``flutter_speed`` (``U / (b w_alpha)``), ``reduced_frequency``
+    (``w b / U``), ``flutter_frequency`` (``w / w_alpha``), all None when the
+    section does not flutter; also ``pk`` (the p-k point) and ``pk_curves``."""
+    doc = _native.theodorsen(_case(case))["doc"]
+    vg = doc["vg"] or {"flutter_speed": None, "reduced_frequency": None, "flutter_frequency": None}
+    return {**vg, "pk": doc["pk"], "pk_curves": doc["pk_curves"]}
+
+
+class FlutterResult:
+    """One flutter speed: a preset angle and a method (``time`` or
+    ``eigen``). Attributes: ``preset_angle_deg``, ``method``,
+    ``flutter_speed``, ``flutter_frequency`` (``w / w_alpha``), ``bracket``
+    (a tuple), ``points`` (the damping evaluations, dicts), and the error bar:
+    ``extrapolated_flutter_speed``, ``estimated_error`` (relative),
+    ``observed_order``, ``converged``, ``elements_needed``. Every key of the
+    result in ``flutter.json`` is an attribute; ``to_dict()`` gives them."""
+
+    def __init__(self, fields: Mapping[str, Any]) -> None:
+        self._fields = dict(fields)
+
+    def __getattr__(self, name: str) -> Any:
+        try:
+            value = self.__dict__["_fields"][name]
+        except KeyError:
+            raise AttributeError(name) from None
+        return tuple(value) if name == "bracket" else value
+
+    def __dir__(self) -> list[str]:
+        return sorted(set(super().__dir__()) | set(self._fields))
+
+    def to_dict(self) -> dict[str, Any]:
+        """The result as in ``flutter.json``'s ``results``."""
+        return dict(self._fields)
+
+    def __repr__(self) -> str:
+        f = self._fields
+        err = f.get("estimated_error")
+        bar = f", estimated error {100 * err:.2f} %" if isinstance(err, float) else ""
+        return (
+            f"FlutterResult(preset_angle_deg={f['preset_angle_deg']}, method={f['method']!r}, "
+            f"flutter_speed={f['flutter_speed']:.6g}, flutter_frequency={f['flutter_frequency']:.4g}{bar})"
+        )
+
+
+def flutter(
+    case: CaseLike = None,
+    preset_angles: Optional[Sequence[float]] = None,
+    method: str = "time",
+    convergence_levels: Optional[int] = None,
+    progress: bool = False,
+) -> list[FlutterResult]:
+    """The flutter speed at each preset angle (degrees; default the case's),
+    as ``aeroflutter flutter``: ``method="time"`` (Brent's method on the
+    damping of time-domain runs, from the eigen prediction), ``"eigen"`` (the
+    linearised UVLM) or ``"both"``. Each result carries its error bar; an
+    unconverged one issues an ``AccuracyWarning``. ``convergence_levels`` (2
+    or 3) repeats each search at 2x (4x) the elements."""
+    raw = _call(
+        "flutter", "damping runs", progress, _native.flutter, _case(case),
+        None if preset_angles is None else [float(a) for a in preset_angles],
+        method, convergence_levels,
+    )
+    _warn(raw)
+    return [FlutterResult(r) for r in raw["doc"]["results"]]
+
+
+def damping(
+    case: CaseLike = None,
+    speeds: Sequence[float] = (1.9, 2.0, 2.1, 2.2, 2.3),
+    preset_angles: Optional[Sequence[float]] = None,
+    progress: bool = False,
+) -> dict[str, Any]:
+    """Damping ratio ``zeta`` and frequency ``w / w_alpha`` of the dominant
+    mode at each speed and preset angle (degrees), as ``aeroflutter damping``:
+    the document of ``damping.json`` (``results``: one dict per run)."""
+    raw = _call(
+        "damping", "runs", progress, _native.damping, _case(case), [float(v) for v in speeds],
+        None if preset_angles is None else [float(a) for a in preset_angles],
+    )
+    _warn(raw)
+    return dict(raw["doc"])
+
+
+def stability(
+    case: CaseLike = None,
+    speeds: Optional[Sequence[float]] = None,
+    preset_angles: Optional[Sequence[float]] = None,
+    levels: int = 3,
+    terms: bool = False,
+    progress: bool = False,
+) -> dict[str, Any]:
+    """Eigenvalues of the linearised UVLM along the speed (default 41 speeds
+    from 0.5 to 1.5 times the flutter speed) for each preset angle, as
+    ``aeroflutter stability``: the document of ``stability.json``
+    (``results``: per angle the branches, ``flutter_speed``,
+    ``flutter_frequency``, ``mode`` and the error-bar fields) and, with
+    ``terms=True``, ``terms`` (``preset_angle_terms.json``)."""
+    raw = _call(
+        "stability", "", progress, _native.stability, _case(case),
+        None if speeds is None else [float(v) for v in speeds],
+        None if preset_angles is None else [float(a) for a in preset_angles],
+        levels, terms,
+    )
+    _warn(raw)
+    doc = dict(raw["doc"])
+    if "terms" in raw:
+        doc["terms"] = raw["terms"]
+    return doc
+
+
+def lco(
+    case: CaseLike = None,
+    wake_length: Optional[float] = None,
+    hold_semichords: float = 40.0,
+    progress: bool = False,
+) -> dict[str, Any]:
+    """One limit cycle in detail, as ``aeroflutter lco``: the document of
+    ``lco.json`` (``settled``, ``frequency``, ``amplitude``, ``mean``,
+    ``rms``, ``spectral_peaks``, ``character``...) plus ``window`` (the
+    measured cycles: ``time, h, alpha, h_dot, alpha_dot, cl, cm`` arrays) and
+    ``poincare`` (``alpha``, ``alpha_dot`` arrays)."""
+    raw = _call("lco", "runs", progress, _native.lco, _case(case), wake_length, hold_semichords)
+    _warn(raw)
+    doc = dict(raw["doc"])
+    doc["window"] = raw["window"]
+    doc["poincare"] = raw["poincare"]
+    return doc
+
+
+def bifurcation(
+    case: CaseLike = None,
+    speeds: Sequence[float] = tuple(2.0 + 0.01 * i for i in range(26)),
+    preset_angles: Optional[Sequence[float]] = None,
+    direction: str = "both",
+    wake_length: Optional[float] = None,
+    hold_semichords: float = 40.0,
+    flutter_search: bool = True,
+    progress: bool = False,
+) -> dict[str, Any]:
+    """Limit-cycle measures along the speed by continuation (``direction``
+    ``"up"``, ``"down"`` or ``"both"``) for each preset angle (degrees;
+    default the case's), as ``aeroflutter bifurcation``: the document of
+    ``bifurcation.json`` (``results``, ``hopf``)."""
+    raw = _call(
+        "bifurcation", "points", progress, _native.bifurcation, _case(case),
+        [float(v) for v in speeds],
+        None if preset_angles is None else [float(a) for a in preset_angles],
+        direction, wake_length, hold_semichords, flutter_search,
+    )
+    _warn(raw)
+    return dict(raw["doc"])
