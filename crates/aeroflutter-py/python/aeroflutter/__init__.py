@@ -84,7 +84,7 @@ class _Bar:
         self._unit = unit
         self._last = -1
         try:
-            from tqdm.auto import tqdm
+            from tqdm.auto import tqdm  # type: ignore[import-untyped,unused-ignore]
 
             self._tqdm = tqdm(desc=description, unit=unit, total=None)
         except ImportError:
@@ -151,7 +151,7 @@ class History(Mapping[str, np.ndarray]):
 
     def to_pandas(self) -> Any:
         """The history as a ``pandas.DataFrame`` (needs pandas)."""
-        import pandas as pd
+        import pandas as pd  # type: ignore[import-untyped,unused-ignore]
 
         return pd.DataFrame(self._columns)
 
@@ -324,9 +324,13 @@ def lco(
     return doc
 
 
+_BIFURCATION_SPEEDS = tuple(round(2.0 + 0.01 * k, 12) for k in range(26))
+"""The command line's default speeds of ``bifurcation``: 2.0 to 2.25 by 0.01."""
+
+
 def bifurcation(
     case: CaseLike = None,
-    speeds: Sequence[float] = tuple(2.0 + 0.01 * i for i in range(26)),
+    speeds: Sequence[float] = _BIFURCATION_SPEEDS,
     preset_angles: Optional[Sequence[float]] = None,
     direction: str = "both",
     wake_length: Optional[float] = None,

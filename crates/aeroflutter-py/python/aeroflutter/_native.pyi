@@ -2,7 +2,7 @@
 
 from collections.abc import Callable
 from os import PathLike
-from typing import Any, Optional
+from typing import Any, Optional, final
 
 import numpy as np
 
@@ -19,6 +19,7 @@ class SimulationError(RuntimeError):
     """A run that failed (``step``, ``time``, ``quantity``, ``value``,
     ``history``, ``partial`` where they apply)."""
 
+@final
 class Case:
     """A validated case: every key of the case file, defaults filled in."""
 
@@ -32,11 +33,12 @@ class Case:
     def replace(self, overrides: dict[str, Any]) -> "Case": ...
     def to_dict(self) -> dict[str, dict[str, Any]]: ...
     def to_toml(self) -> str: ...
-    def __getitem__(self, key: str) -> Any: ...
-    def __eq__(self, other: object) -> bool: ...
+    def __getitem__(self, key: str, /) -> Any: ...
+    def __eq__(self, value: object, /) -> bool: ...
     def __hash__(self) -> int: ...
     def __reduce__(self) -> tuple[Any, tuple[str]]: ...
 
+@final
 class Simulation:
     """A time-domain run stepped from Python."""
 

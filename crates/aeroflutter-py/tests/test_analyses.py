@@ -1,0 +1,108 @@
+"""Analyses against the command line's documents and against theory."""
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+import aeroflutter as af
+from conftest import ROOT
+
+COARSE = {"aero.elements": 10}
+
+
+def sets(overrides):
+    return sum((["--set", f"{k}={v}"] for k, v in overrides.items()), [])
+
+
+def test_theodorsen_equals_the_cli_and_the_classical_value(cli):
+    out = subprocess.run([str(cli), "theodorsen", "--json"], check=True, capture_output=True, text=True, cwd="/tmp")
+    expected = json.loads(out.stdout)
+    got = af.theodorsen()
+    for k in ("flutter_speed", "reduced_frequency", "flutter_frequency"):
+        assert got[k] == expected[k]
+    # The classical flutter point of the Table 1 section (V-g, Theodorsen).
+    assert got["flutter_speed"] == pytest.approx(2.0907, abs=1e-4)
+    assert got["flutter_frequency"] == pytest.approx(0.8121, abs=1e-4)
+
+
+@pytest.mark.parametrize("method", ["time", "eigen"])
+def test_flutter_equals_the_cli_flutter_json(run_cli, method):
+    # 10 elements are about 0.8 % off: flagged against a 0.5 % tolerance.
+    strict = {**COARSE, "flutter.error_tolerance": 0.005}
+    out = run_cli("flutter", "--method", method, "--preset-angles", "0,4", *sets(strict))
+    doc = json.loads((out / "flutter.json").read_text())
+    with pytest.warns(af.AccuracyWarning, match="aero.elements="):
+        res = af.flutter(af.Case(strict), preset_angles=[0, 4], method=method)
+    assert len(res) == len(doc["results"]) == 2
+    for r, d in zip(res, doc["results"]):
+        assert r.to_dict() == d
+        assert r.flutter_speed == d["flutter_speed"] and r.bracket == tuple(d["bracket"])
+        assert r.points == d["points"]
+        assert r.converged is False and r.elements_needed > 10
+
+
+def test_flutter_at_20_elements_is_near_theodorsen_with_an_honest_error_bar():
+    (r,) = af.flutter(method="both", preset_angles=[0])[:1]
+    classical = af.theodorsen()["flutter_speed"]
+    # The error bar brackets the classical value: the extrapolated V_F equals
+    # it within its estimated error, and the reported one is off by about
+    # the estimated error.
+    assert abs(r.extrapolated_flutter_speed - classical) / classical < 1e-4
+    assert abs(r.flutter_speed - classical) / classical == pytest.approx(r.estimated_error, rel=0.1)
+    assert r.converged is True
+
+
+def test_stability_and_damping_agree_on_the_flutter_speed():
+    doc = af.stability(af.Case(COARSE), preset_angles=[0.0])
+    vf = doc["results"][0]["flutter_speed"]
+    (eigen,) = af.flutter(af.Case(COARSE), method="eigen")
+    assert vf == pytest.approx(eigen.flutter_speed, rel=1e-9)
+    d = af.damping(af.Case(COARSE), speeds=[vf - 0.02, vf + 0.02])
+    below, above = d["results"]
+    assert below["damping"] > 0 > above["damping"]
+
+
+def test_lco_equals_the_cli(run_cli):
+    overrides = {**COARSE, "flow.reduced_velocity": 2.2}
+    out = run_cli("lco", *sets(overrides))
+    doc = json.loads((out / "lco.json").read_text())
+    got = af.lco(af.Case(overrides))
+    for k in ("settled", "frequency", "amplitude", "mean", "rms", "character", "steps"):
+        assert got[k] == doc[k], k
+    assert got["settled"] and got["character"] == "periodic"
+    assert got["window"]["alpha"].shape == got["window"]["time"].shape
+    assert len(got["poincare"]["alpha"]) == doc["character_evidence"]["poincare_points"]
+
+
+def test_bifurcation_equals_the_cli(run_cli):
+    out = run_cli("bifurcation", "--speeds", "2.1,2.2", "--preset-angles", "0", "--direction", "up", "--no-flutter", *sets(COARSE))
+    doc = json.loads((out / "bifurcation.json").read_text())
+    got = af.bifurcation(af.Case(COARSE), speeds=[2.1, 2.2], preset_angles=[0], direction="up", flutter_search=False)
+    assert got["results"] == doc["results"]
+    assert got["hopf"] == doc["hopf"]
+
+
+def test_the_example_runs(tmp_path):
+    pytest.importorskip("matplotlib")
+    script = ROOT / "examples" / "python" / "flutter_vs_preset_angle.py"
+    env = {"MPLBACKEND": "Agg", "PATH": "/usr/bin:/bin"}
+    subprocess.run([sys.executable, str(script), "--out", str(tmp_path / "vf.png"), "--elements", "10"], check=True, env=env)
+    assert (tmp_path / "vf.png").stat().st_size > 10_000
+
+
+def test_stubs_match_the_module():
+    pytest.importorskip("mypy")
+    r = subprocess.run([sys.executable, "-m", "mypy.stubtest", "aeroflutter", "--ignore-missing-stub"], capture_output=True, text=True)
+    assert r.returncode == 0, r.stdout + r.stderr
+
+
+def test_help_is_useful():
+    import pydoc
+
+    text = pydoc.render_doc(af.flutter, renderer=pydoc.plaintext)
+    assert "preset_angles" in text and "flutter speed at each preset angle" in text
+    assert "Table 1" in af.Case.table1.__doc__
+    assert "dotted" in af.Case.replace.__doc__
+    assert "GIL" in af.Simulation.run.__doc__
