@@ -6,6 +6,7 @@ mod config;
 mod output;
 mod plot;
 mod report;
+mod study;
 
 use clap::{Parser, Subcommand};
 use commands::CommandError;
@@ -39,6 +40,8 @@ pub(crate) enum Command {
     Bifurcation(commands::bifurcation::Args),
     /// The paper's whole study, with a report setting its claims beside ours.
     Reproduce(commands::reproduce::Args),
+    /// Parameter studies over any case keys: plan, run (locally or on Slurm), gather.
+    Study(study::Args),
 }
 
 /// Runs a parsed subcommand.
@@ -52,6 +55,7 @@ pub(crate) fn dispatch(command: &Command) -> Result<(), CommandError> {
         Command::Lco(args) => commands::lco::run(args),
         Command::Bifurcation(args) => commands::bifurcation::run(args),
         Command::Reproduce(args) => commands::reproduce::run(args),
+        Command::Study(args) => study::run(args),
     }
 }
 

@@ -50,6 +50,18 @@ fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
     (lo - pad, hi + pad)
 }
 
+static ENABLED: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(true);
+
+/// Turns every figure of this process on or off (a study's points skip
+/// their figures unless `study.figures = true`).
+pub fn set_enabled(on: bool) {
+    ENABLED.store(on, std::sync::atomic::Ordering::Relaxed);
+}
+
+fn enabled() -> bool {
+    ENABLED.load(std::sync::atomic::Ordering::Relaxed)
+}
+
 /// A stack of time series sharing the abscissa: `(label, values)` panels.
 pub fn time_series(
     path: &Path,
@@ -58,6 +70,9 @@ pub fn time_series(
     x_label: &str,
     panels: &[(&str, &[f64])],
 ) -> Result<()> {
+    if !enabled() {
+        return Ok(());
+    }
     let height = 220 * panels.len() as u32 + 60;
     render(path, (1100, height), |root| {
         let (top, body) = root.split_vertically(50);
@@ -186,6 +201,9 @@ fn near_ranges(fig: &WakeFigure<'_>, near: f64) -> ((f64, f64), (f64, f64)) {
 /// The whole wake (top) and the near wake, the first `near` chords behind
 /// the leading edge (bottom).
 pub fn wake(path: &Path, fig: &WakeFigure<'_>, near: f64) -> Result<()> {
+    if !enabled() {
+        return Ok(());
+    }
     render(path, (1200, 900), |root| {
         let (top, body) = root.split_vertically(50);
         top.titled(&fig.title, ("sans-serif", 24))
@@ -217,6 +235,9 @@ pub fn wake_snapshots(
     frames: &[WakeFigure<'_>],
     near: f64,
 ) -> Result<()> {
+    if !enabled() {
+        return Ok(());
+    }
     let h = 300 * frames.len() as u32 + 50;
     let yr = common_y(frames, near);
     render(path, (1100, h), |root| {
@@ -243,6 +264,9 @@ fn common_y(frames: &[WakeFigure<'_>], near: f64) -> (f64, f64) {
 /// An animated GIF of near-wake frames on common axes, `delay_ms` apart,
 /// written atomically.
 pub fn wake_gif(path: &Path, frames: &[WakeFigure<'_>], near: f64, delay_ms: u32) -> Result<()> {
+    if !enabled() {
+        return Ok(());
+    }
     register_font();
     let yr = common_y(frames, near);
     crate::output::write_via_temp(path, |tmp| {
@@ -352,6 +376,9 @@ fn legend<'a, 'b: 'a>(chart: &mut Chart<'a, 'b>, position: SeriesLabelPosition) 
 
 /// Panels stacked vertically, each with its curves and a legend.
 pub fn curves(path: &Path, title: &str, panels: &[Panel]) -> Result<()> {
+    if !enabled() {
+        return Ok(());
+    }
     let height = 380 * panels.len() as u32 + 60;
     render(path, (1000, height), |root| {
         let (top, body) = root.split_vertically(50);
@@ -468,6 +495,9 @@ pub fn root_locus(
     crossings: &[(f64, f64)],
     axis_labels: (&str, &str),
 ) -> Result<()> {
+    if !enabled() {
+        return Ok(());
+    }
     render(path, (1000, 760), |root| {
         let (top, body) = root.split_vertically(50);
         top.titled(title, ("sans-serif", 22))
@@ -553,6 +583,9 @@ pub fn scatter(
     points: &[(f64, f64)],
     trace: &[(f64, f64)],
 ) -> Result<()> {
+    if !enabled() {
+        return Ok(());
+    }
     render(path, (900, 760), |root| {
         let (top, body) = root.split_vertically(50);
         top.titled(title, ("sans-serif", 20))
@@ -584,6 +617,181 @@ pub fn scatter(
             .label(format!("Poincaré section ({} points)", points.len()))
             .legend(|(x, y)| Circle::new((x, y), 5, PALETTE[3].filled()));
         legend(&mut chart, SeriesLabelPosition::UpperRight)?;
+        Ok(())
+    })
+}
+
+/// A colour of a perceptually ordered map (dark blue to yellow), `t` in
+/// `[0, 1]`.
+fn colour_map(t: f64) -> RGBColor {
+    const STOPS: [(f64, (f64, f64, f64)); 5] = [
+        (0.0, (68.0, 1.0, 84.0)),
+        (0.25, (59.0, 82.0, 139.0)),
+        (0.5, (33.0, 145.0, 140.0)),
+        (0.75, (94.0, 201.0, 98.0)),
+        (1.0, (253.0, 231.0, 37.0)),
+    ];
+    let t = if t.is_finite() {
+        t.clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    let k = STOPS
+        .iter()
+        .position(|s| s.0 >= t)
+        .unwrap_or(STOPS.len() - 1)
+        .max(1);
+    let (a, b) = (STOPS[k - 1], STOPS[k]);
+    let f = (t - a.0) / (b.0 - a.0);
+    let mix = |x: f64, y: f64| (x + f * (y - x)).round() as u8;
+    RGBColor(mix(a.1.0, b.1.0), mix(a.1.1, b.1.1), mix(a.1.2, b.1.2))
+}
+
+/// Segments of the level set `z = level` of a grid (`z[j][i]` at `(x[i],
+/// y[j])`), by marching squares with linear interpolation on the edges.
+pub fn contour_segments(x: &[f64], y: &[f64], z: &[Vec<f64>], level: f64) -> Vec<[(f64, f64); 2]> {
+    let mut out = Vec::new();
+    for j in 0..y.len().saturating_sub(1) {
+        for i in 0..x.len().saturating_sub(1) {
+            // Corners counter-clockwise from (i, j).
+            let c = [
+                (x[i], y[j], z[j][i]),
+                (x[i + 1], y[j], z[j][i + 1]),
+                (x[i + 1], y[j + 1], z[j + 1][i + 1]),
+                (x[i], y[j + 1], z[j + 1][i]),
+            ];
+            if c.iter().any(|p| !p.2.is_finite()) {
+                continue;
+            }
+            let mut crossings = Vec::new();
+            for e in 0..4 {
+                let (p, q) = (c[e], c[(e + 1) % 4]);
+                if (p.2 < level) != (q.2 < level) {
+                    let f = (level - p.2) / (q.2 - p.2);
+                    crossings.push((p.0 + f * (q.0 - p.0), p.1 + f * (q.1 - p.1)));
+                }
+            }
+            match crossings.len() {
+                2 => out.push([crossings[0], crossings[1]]),
+                4 => {
+                    out.push([crossings[0], crossings[1]]);
+                    out.push([crossings[2], crossings[3]]);
+                }
+                _ => {}
+            }
+        }
+    }
+    out
+}
+
+/// A heat map of `z[j][i]` over `(x[i], y[j])` with `levels` labelled
+/// contour lines and a colour bar.
+pub fn heatmap(
+    path: &Path,
+    title: &str,
+    labels: (&str, &str, &str),
+    x: &[f64],
+    y: &[f64],
+    z: &[Vec<f64>],
+    levels: usize,
+) -> Result<()> {
+    if !enabled() {
+        return Ok(());
+    }
+    let finite: Vec<f64> = z
+        .iter()
+        .flatten()
+        .copied()
+        .filter(|v| v.is_finite())
+        .collect();
+    let (lo, hi) = finite
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+            (a.min(v), b.max(v))
+        });
+    let span = if hi > lo { hi - lo } else { 1.0 };
+    // Cell edges halfway between the grid values.
+    let edges = |v: &[f64]| -> Vec<f64> {
+        let n = v.len();
+        if n == 1 {
+            return vec![v[0] - 0.5, v[0] + 0.5];
+        }
+        let mut e = vec![v[0] - 0.5 * (v[1] - v[0])];
+        e.extend((0..n - 1).map(|i| 0.5 * (v[i] + v[i + 1])));
+        e.push(v[n - 1] + 0.5 * (v[n - 1] - v[n - 2]));
+        e
+    };
+    let (ex, ey) = (edges(x), edges(y));
+    render(path, (1000, 760), |root| {
+        let (top, body) = root.split_vertically(50);
+        top.titled(title, ("sans-serif", 20))
+            .map_err(|e| anyhow!("{e}"))?;
+        let (plot_area, bar_area) = body.split_horizontally(860);
+        let xs = (ex[0].min(ex[ex.len() - 1]), ex[0].max(ex[ex.len() - 1]));
+        let ys = (ey[0].min(ey[ey.len() - 1]), ey[0].max(ey[ey.len() - 1]));
+        let mut chart = framed_chart(&plot_area, xs, ys, (labels.0, labels.1))?;
+        for (j, row) in z.iter().enumerate() {
+            for (i, &v) in row.iter().enumerate() {
+                let style = if v.is_finite() {
+                    colour_map((v - lo) / span).filled()
+                } else {
+                    RGBColor(200, 200, 200).filled()
+                };
+                chart
+                    .draw_series(std::iter::once(Rectangle::new(
+                        [(ex[i], ey[j]), (ex[i + 1], ey[j + 1])],
+                        style,
+                    )))
+                    .map_err(|e| anyhow!("{e}"))?;
+            }
+        }
+        if hi > lo && x.len() > 1 && y.len() > 1 {
+            for k in 1..=levels {
+                let level = lo + span * k as f64 / (levels + 1) as f64;
+                let segments = contour_segments(x, y, z, level);
+                chart
+                    .draw_series(
+                        segments
+                            .iter()
+                            .map(|s| PathElement::new(s.to_vec(), WHITE.stroke_width(2))),
+                    )
+                    .map_err(|e| anyhow!("{e}"))?;
+                if let Some(s) = segments.get(segments.len() / 2) {
+                    chart
+                        .draw_series(std::iter::once(Text::new(
+                            format!("{level:.4}"),
+                            s[0],
+                            ("sans-serif", 13).into_font().color(&WHITE),
+                        )))
+                        .map_err(|e| anyhow!("{e}"))?;
+                }
+            }
+        }
+        // Colour bar.
+        let mut bar = ChartBuilder::on(&bar_area)
+            .margin(12)
+            .y_label_area_size(60)
+            .x_label_area_size(45)
+            .build_cartesian_2d(0.0..1.0, lo..(lo + span))
+            .map_err(|e| anyhow!("{e}"))?;
+        bar.configure_mesh()
+            .disable_x_mesh()
+            .disable_x_axis()
+            .y_desc(labels.2)
+            .label_style(("sans-serif", 13))
+            .axis_desc_style(("sans-serif", 14))
+            .draw()
+            .map_err(|e| anyhow!("{e}"))?;
+        let steps = 100;
+        bar.draw_series((0..steps).map(|k| {
+            let a = lo + span * k as f64 / steps as f64;
+            let b = lo + span * (k + 1) as f64 / steps as f64;
+            Rectangle::new(
+                [(0.0, a), (1.0, b)],
+                colour_map(k as f64 / steps as f64).filled(),
+            )
+        }))
+        .map_err(|e| anyhow!("{e}"))?;
         Ok(())
     })
 }

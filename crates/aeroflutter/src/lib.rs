@@ -40,6 +40,8 @@ pub mod resolution;
 pub mod section;
 pub mod simulation;
 pub mod structure;
+#[cfg(feature = "study")]
+pub mod study;
 pub mod sweep;
 pub mod theory;
 pub mod uvlm;

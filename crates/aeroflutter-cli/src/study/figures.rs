@@ -1,0 +1,187 @@
+//! The figures of `study gather`: each headline number against a single
+//! varied key (Theodorsen overlaid on flutter speeds), one curve per value
+//! of a short second key, and heat maps with contour lines over two keys.
+
+use crate::plot::{self, Panel, Series};
+use aeroflutter::study::{Gathered, Plan};
+use serde_json::{Map, Value};
+use std::path::Path;
+
+/// Numeric headline columns worth a panel (not the keys, not the overlay).
+fn numeric_columns(g: &Gathered, keys: &[String]) -> Vec<String> {
+    g.columns
+        .iter()
+        .filter(|c| {
+            !keys.contains(c)
+                && ![
+                    "index",
+                    "status",
+                    "theodorsen_flutter_speed",
+                    "converged",
+                    "settled",
+                ]
+                .contains(&c.as_str())
+                && g.rows
+                    .iter()
+                    .any(|r| r.get(*c).and_then(Value::as_f64).is_some())
+        })
+        .cloned()
+        .collect()
+}
+
+fn num(r: &Map<String, Value>, k: &str) -> f64 {
+    r.get(k).and_then(Value::as_f64).unwrap_or(f64::NAN)
+}
+
+fn distinct(g: &Gathered, k: &str) -> Vec<f64> {
+    let mut v: Vec<f64> = g
+        .rows
+        .iter()
+        .map(|r| num(r, k))
+        .filter(|x| x.is_finite())
+        .collect();
+    v.sort_by(f64::total_cmp);
+    v.dedup();
+    v
+}
+
+/// Draws the figures for the gathered table into `dir`.
+pub fn draw(dir: &Path, plan: &Plan, g: &Gathered) -> anyhow::Result<()> {
+    let keys = plan.keys();
+    let columns = numeric_columns(g, &keys);
+    if columns.is_empty() {
+        return Ok(());
+    }
+    let analysis = plan.analysis().name();
+    let done = |r: &&Map<String, Value>| r.get("status").and_then(Value::as_str) == Some("done");
+    match keys.as_slice() {
+        [x] => lines(dir, analysis, g, x, None, &columns, done),
+        [a, b] => {
+            // Curves against the key with more values, one per value of the
+            // other when it has few.
+            let (na, nb) = (distinct(g, a).len(), distinct(g, b).len());
+            let (x, by) = if na >= nb { (a, b) } else { (b, a) };
+            if distinct(g, by).len() <= 8 {
+                lines(dir, analysis, g, x, Some(by), &columns, done)?;
+            }
+            for c in columns.iter().take(4) {
+                heat(dir, analysis, g, (a, b), c)?;
+            }
+            Ok(())
+        }
+        _ => Ok(()),
+    }
+}
+
+fn lines(
+    dir: &Path,
+    analysis: &str,
+    g: &Gathered,
+    x: &str,
+    by: Option<&String>,
+    columns: &[String],
+    done: impl Fn(&&Map<String, Value>) -> bool,
+) -> anyhow::Result<()> {
+    let groups: Vec<Option<f64>> = match by {
+        Some(b) => distinct(g, b).into_iter().map(Some).collect(),
+        None => vec![None],
+    };
+    let in_group = |r: &&Map<String, Value>, grp: &Option<f64>| match (by, grp) {
+        (Some(b), Some(v)) => num(r, b) == *v,
+        _ => true,
+    };
+    let curve = |grp: &Option<f64>, y: &str| -> Vec<(f64, f64)> {
+        let mut pts: Vec<(f64, f64)> = g
+            .rows
+            .iter()
+            .filter(&done)
+            .filter(|r| in_group(r, grp))
+            .map(|r| (num(r, x), num(r, y)))
+            .filter(|p| p.1.is_finite())
+            .collect();
+        pts.sort_by(|p, q| p.0.total_cmp(&q.0));
+        pts
+    };
+    let label = |what: &str, grp: &Option<f64>| match (by, grp) {
+        (Some(b), Some(v)) => format!("{what}, {b} = {v}"),
+        _ => what.to_string(),
+    };
+    let mut panels = Vec::new();
+    for c in columns.iter().take(6) {
+        let mut series: Vec<Series> = groups
+            .iter()
+            .map(|grp| Series {
+                label: label(c, grp),
+                points: curve(grp, c),
+                dashed: false,
+            })
+            .collect();
+        if c == "flutter_speed" {
+            for grp in &groups {
+                let points = curve(grp, "extrapolated_flutter_speed");
+                if !points.is_empty() {
+                    series.push(Series {
+                        label: label("extrapolated in the elements", grp),
+                        points,
+                        dashed: false,
+                    });
+                }
+            }
+            // Theodorsen's flutter speed of each section (it does not
+            // depend on the preset angle: one curve when only that varies
+            // between the groups).
+            let mut seen: Vec<Vec<(f64, f64)>> = Vec::new();
+            for grp in &groups {
+                let points = curve(grp, "theodorsen_flutter_speed");
+                if !points.is_empty() && !seen.contains(&points) {
+                    seen.push(points.clone());
+                    series.push(Series {
+                        label: label("Theodorsen (V-g)", grp),
+                        points,
+                        dashed: true,
+                    });
+                }
+            }
+        }
+        panels.push(Panel {
+            x_label: x.to_string(),
+            y_label: c.clone(),
+            series,
+            legend_right: false,
+        });
+    }
+    plot::curves(
+        &dir.join("study.png"),
+        &format!("Study ({analysis}): headline numbers against {x}"),
+        &panels,
+    )
+}
+
+fn heat(
+    dir: &Path,
+    analysis: &str,
+    g: &Gathered,
+    (a, b): (&str, &str),
+    c: &str,
+) -> anyhow::Result<()> {
+    let (xs, ys) = (distinct(g, a), distinct(g, b));
+    let mut z = vec![vec![f64::NAN; xs.len()]; ys.len()];
+    for r in &g.rows {
+        let (i, j) = (
+            xs.iter().position(|v| *v == num(r, a)),
+            ys.iter().position(|v| *v == num(r, b)),
+        );
+        if let (Some(i), Some(j)) = (i, j) {
+            z[j][i] = num(r, c);
+        }
+    }
+    plot::heatmap(
+        &dir.join(format!("heatmap_{c}.png")),
+        &format!("Study ({analysis}): {c} over {a} and {b}"),
+        (a, b, c),
+        &xs,
+        &ys,
+        &z,
+        6,
+    )
+}

@@ -1,0 +1,97 @@
+//! The numbers a study's table shows for each analysis, picked from the
+//! analysis's document.
+
+use super::spec::Analysis;
+use serde_json::{Map, Value};
+
+fn copy(out: &mut Map<String, Value>, from: &Value, keys: &[&str]) {
+    for k in keys {
+        out.insert(
+            (*k).to_string(),
+            from.get(*k).cloned().unwrap_or(Value::Null),
+        );
+    }
+}
+
+const ERROR_BAR: [&str; 4] = [
+    "extrapolated_flutter_speed",
+    "estimated_error",
+    "observed_order",
+    "converged",
+];
+
+/// The headline numbers of `analysis` from its document `doc`: flutter
+/// speeds and frequencies with their error bars (and Theodorsen's flutter
+/// speed beside them), damping, amplitudes.
+pub fn headline(analysis: Analysis, doc: &Value) -> Map<String, Value> {
+    let mut out = Map::new();
+    let theodorsen = |out: &mut Map<String, Value>| {
+        out.insert(
+            "theodorsen_flutter_speed".into(),
+            doc["theodorsen"]["flutter_speed"].clone(),
+        );
+    };
+    match analysis {
+        Analysis::Theodorsen => {
+            copy(
+                &mut out,
+                &doc["vg"],
+                &["flutter_speed", "reduced_frequency", "flutter_frequency"],
+            );
+            out.insert(
+                "pk_flutter_speed".into(),
+                doc["pk"]["flutter_speed"].clone(),
+            );
+        }
+        Analysis::Stability => {
+            let r = &doc["results"][0];
+            copy(&mut out, r, &["flutter_speed", "flutter_frequency"]);
+            copy(&mut out, r, &ERROR_BAR);
+            copy(&mut out, r, &["equilibrium_angle_deg"]);
+            theodorsen(&mut out);
+        }
+        Analysis::Flutter => {
+            let results = doc["results"].as_array().cloned().unwrap_or_default();
+            let of = |m: &str| results.iter().find(|r| r["method"] == m).cloned();
+            let main = of("time").or_else(|| of("eigen")).unwrap_or(Value::Null);
+            copy(
+                &mut out,
+                &main,
+                &["method", "flutter_speed", "flutter_frequency"],
+            );
+            copy(&mut out, &main, &ERROR_BAR);
+            if let (Some(_), Some(e)) = (of("time"), of("eigen")) {
+                out.insert("eigen_flutter_speed".into(), e["flutter_speed"].clone());
+            }
+            theodorsen(&mut out);
+        }
+        Analysis::Damping => {
+            let results = doc["results"].as_array().cloned().unwrap_or_default();
+            if results.len() == 1 {
+                copy(&mut out, &results[0], &["damping", "frequency"]);
+            } else {
+                for r in &results {
+                    let v = r["reduced_velocity"].as_f64().unwrap_or(f64::NAN);
+                    out.insert(format!("damping_at_{v}"), r["damping"].clone());
+                    out.insert(format!("frequency_at_{v}"), r["frequency"].clone());
+                }
+            }
+        }
+        Analysis::Lco => {
+            copy(&mut out, doc, &["settled", "character", "frequency"]);
+            for q in ["h", "alpha", "cl", "cm"] {
+                out.insert(format!("amplitude_{q}"), doc["amplitude"][q].clone());
+            }
+            out.insert("mean_alpha".into(), doc["mean"]["alpha"].clone());
+        }
+        Analysis::Simulate => {
+            copy(&mut out, doc, &["status"]);
+            out.insert("trend".into(), doc["response"]["trend"].clone());
+            out.insert("ratio".into(), doc["response"]["ratio"].clone());
+            out.insert("amplitude_alpha".into(), doc["amplitude"]["alpha"].clone());
+            out.insert("mean_alpha".into(), doc["mean"]["alpha"].clone());
+            out.insert("final_alpha".into(), doc["final"]["alpha"].clone());
+        }
+    }
+    out
+}
