@@ -1,12 +1,24 @@
 #!/usr/bin/env bash
-# The whole test suite: the Rust tests (release mode), then the Python
-# package's tests (pytest) in a virtual environment of its own, made here
-# and kept in target/pytest-venv (delete it to start afresh).
+# The whole test suite: the Rust tests (release mode); the Slurm study
+# tests on a single-node Slurm started here (scripts/slurm.sh: Debian
+# packages installed if missing, state in target/slurm-test, stopped at
+# the end); then the Python package's tests (pytest) in a virtual
+# environment of its own, kept in target/pytest-venv (delete it to start
+# afresh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 echo "== Rust tests"
 cargo test --release
+
+echo "== Slurm study tests (a single-node cluster)"
+cluster="$PWD/target/slurm-test"
+scripts/slurm.sh down "$cluster" >/dev/null 2>&1 || true
+trap 'scripts/slurm.sh down "$cluster" >/dev/null 2>&1 || true' EXIT
+eval "$(MAX_ARRAY_SIZE=4 scripts/slurm.sh up "$cluster")"
+cargo test --release -p aeroflutter-cli --test slurm -- --ignored --test-threads 1
+scripts/slurm.sh down "$cluster"
+unset SLURM_CONF
 
 echo "== Python package"
 venv=target/pytest-venv

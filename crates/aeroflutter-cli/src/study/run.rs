@@ -125,6 +125,9 @@ pub enum Ran {
     Done,
     /// Failed (error.json written).
     Failed(String),
+    /// Interrupted (SIGINT, SIGTERM, a cancelled Slurm task): nothing
+    /// written, the point stays missing.
+    Interrupted,
 }
 
 /// Computes point `index` unless it is done: into `points/.<index>.<pid>.tmp`,
@@ -158,6 +161,10 @@ pub fn run_point(dir: &Path, plan: &Plan, index: usize) -> anyhow::Result<Ran> {
         Ok(doc) => {
             study::write_result(&tmp, plan, index, &doc, wall)?;
             Ran::Done
+        }
+        Err(_) if aeroflutter::cancel::requested() => {
+            std::fs::remove_dir_all(&tmp)?;
+            return Ok(Ran::Interrupted);
         }
         Err(e) => {
             let (message, code) = match e {
@@ -226,11 +233,17 @@ pub fn run(a: &RunArgs) -> Result<(), CommandError> {
         .num_threads(a.jobs.unwrap_or(0))
         .build()
         .map_err(|e| CommandError::Runtime(e.into()))?;
+    // SIGINT and SIGTERM (a cancelled array task) stop the point being
+    // computed at its next time step and start no other.
+    let _ = ctrlc::set_handler(aeroflutter::cancel::request);
     let started = std::time::Instant::now();
     let results: Vec<(usize, anyhow::Result<Ran>)> = pool.install(|| {
         indices
             .par_iter()
             .map(|&i| {
+                if aeroflutter::cancel::requested() {
+                    return (i, Ok(Ran::Interrupted));
+                }
                 let r = run_point(&a.dir, &plan, i);
                 bar.inc(1);
                 (i, r)
@@ -238,11 +251,12 @@ pub fn run(a: &RunArgs) -> Result<(), CommandError> {
             .collect()
     });
     bar.finish_and_clear();
-    let (mut done, mut skipped, mut failed) = (0, 0, Vec::new());
+    let (mut done, mut skipped, mut failed, mut stopped) = (0, 0, Vec::new(), 0);
     for (i, r) in results {
         match r {
             Ok(Ran::Done) => done += 1,
             Ok(Ran::Skipped) => skipped += 1,
+            Ok(Ran::Interrupted) => stopped += 1,
             Ok(Ran::Failed(m)) => failed.push(format!("point {i}: {m}")),
             Err(e) => failed.push(format!("point {i}: {e:#}")),
         }
@@ -253,6 +267,12 @@ pub fn run(a: &RunArgs) -> Result<(), CommandError> {
             failed.len(),
             started.elapsed().as_secs_f64()
         );
+    }
+    if stopped > 0 {
+        return Err(CommandError::Interrupted(format!(
+            "study run: interrupted; {stopped} point{} not run (missing: run again to finish)",
+            if stopped == 1 { "" } else { "s" }
+        )));
     }
     if failed.is_empty() {
         Ok(())
