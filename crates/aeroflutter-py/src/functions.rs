@@ -278,3 +278,47 @@ pub fn bifurcation<'py>(
     check_failures(py, &report.failures, &report.doc)?;
     result(py, &report.doc, &job.warnings)
 }
+
+/// Plans the study file `study` into the directory `out` (`plan.json`,
+/// `study.toml`): the number of points, the varied keys, and whether the
+/// plan is new.
+#[pyfunction]
+pub fn study_plan<'py>(
+    py: Python<'py>,
+    study: std::path::PathBuf,
+    out: std::path::PathBuf,
+) -> PyResult<Bound<'py, PyDict>> {
+    let (plan, text) = aeroflutter::study::plan_file(&study).map_err(|e| input_error(py, &e))?;
+    let new =
+        aeroflutter::study::write_plan(&out, &plan, &text).map_err(|e| input_error(py, &e))?;
+    let d = PyDict::new(py);
+    d.set_item("points", plan.points.len())?;
+    d.set_item("keys", plan.keys())?;
+    d.set_item("analysis", plan.analysis().name())?;
+    d.set_item("new", new)?;
+    Ok(d)
+}
+
+/// Gathers the study in `dir` (writes `results.csv` and `results.json`):
+/// `columns`, `rows` (one dict per point), `missing`, `failed`.
+#[pyfunction]
+pub fn study_gather<'py>(py: Python<'py>, dir: std::path::PathBuf) -> PyResult<Bound<'py, PyDict>> {
+    let g = aeroflutter::study::gather(&dir).map_err(|e| input_error(py, &e))?;
+    let d = PyDict::new(py);
+    d.set_item("columns", g.columns.clone())?;
+    let rows = PyList::empty(py);
+    for r in &g.rows {
+        rows.append(json_to_py(py, &serde_json::Value::Object(r.clone()))?)?;
+    }
+    d.set_item("rows", rows)?;
+    d.set_item("missing", g.missing.clone())?;
+    let failed = PyList::empty(py);
+    for (i, m) in &g.failed {
+        let f = PyDict::new(py);
+        f.set_item("index", i)?;
+        f.set_item("message", m)?;
+        failed.append(f)?;
+    }
+    d.set_item("failed", failed)?;
+    Ok(d)
+}

@@ -6,7 +6,6 @@ mod run;
 mod slurm;
 
 use crate::commands::CommandError;
-use crate::config::InputError;
 use std::path::PathBuf;
 
 /// Arguments of `study`.
@@ -75,27 +74,8 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     }
 }
 
-/// Reads and plans a study file: the study and its text.
-pub fn plan_file(path: &std::path::Path) -> Result<(aeroflutter::study::Plan, String), InputError> {
-    use aeroflutter::study;
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| format!("cannot read study file {}: {e}", path.display()))?;
-    let spec = study::parse_spec(&text, &path.display().to_string())?;
-    let base = match &spec.case {
-        Some(c) => {
-            let p = path.parent().unwrap_or(std::path::Path::new(".")).join(c);
-            let t = std::fs::read_to_string(&p)
-                .map_err(|e| format!("study.case = \"{c}\": cannot read {}: {e}", p.display()))?;
-            Some((t, p.display().to_string()))
-        }
-        None => None,
-    };
-    let plan = study::plan(spec, base.as_ref().map(|(t, n)| (t.as_str(), n.as_str())))?;
-    Ok((plan, text))
-}
-
 fn plan(a: &PlanArgs) -> Result<(), CommandError> {
-    let (plan, text) = plan_file(&a.study)?;
+    let (plan, text) = aeroflutter::study::plan_file(&a.study)?;
     let new = aeroflutter::study::write_plan(&a.out, &plan, &text)?;
     if !a.quiet {
         println!(

@@ -46,6 +46,8 @@ __all__ = [
     "lco",
     "simulate",
     "stability",
+    "study_gather",
+    "study_plan",
     "theodorsen",
     "__version__",
 ]
@@ -350,3 +352,22 @@ def bifurcation(
     )
     _warn(raw)
     return dict(raw["doc"])
+
+
+def study_plan(study: Union[str, "os.PathLike[str]"], out: Union[str, "os.PathLike[str]"]) -> dict[str, Any]:
+    """Plans the study file ``study`` (``STUDY.toml``: ``[study]``,
+    ``[set]``, ``[grid]``, ``[zip]``) into the directory ``out``, as
+    ``aeroflutter study plan``: every point is checked first (an
+    ``InputError`` names the point and the key). Returns ``points``,
+    ``keys``, ``analysis`` and ``new`` (False when the same study was
+    planned there already). Run it with ``aeroflutter study run OUT --all``
+    or ``study submit OUT --slurm``."""
+    return dict(_native.study_plan(os.fspath(study), os.fspath(out)))
+
+
+def study_gather(dir: Union[str, "os.PathLike[str]"]) -> dict[str, Any]:
+    """Gathers the study in ``dir``, as ``aeroflutter study gather`` without
+    the figures: writes ``results.csv`` and ``results.json`` and returns
+    ``columns``, ``rows`` (one dict per point: ``index``, the varied keys,
+    ``status``, the headline numbers), ``missing`` and ``failed``."""
+    return dict(_native.study_gather(os.fspath(dir)))

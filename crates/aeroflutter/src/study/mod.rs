@@ -21,5 +21,5 @@ pub use files::{
     write_atomic, write_error, write_plan, write_result,
 };
 pub use headline::headline;
-pub use plan::{Plan, PlanPoint, plan};
+pub use plan::{Plan, PlanPoint, plan, plan_file};
 pub use spec::{Analysis, StudySpec, parse_range, parse_spec};

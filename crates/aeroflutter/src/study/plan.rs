@@ -222,3 +222,22 @@ pub fn plan(spec: StudySpec, base: Option<(&str, &str)>) -> Result<Plan, InputEr
         study_hash,
     })
 }
+
+/// Reads and plans the study file at `path` (its `study.case` relative to
+/// it): the plan and the study's text.
+pub fn plan_file(path: &std::path::Path) -> Result<(Plan, String), InputError> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| format!("cannot read study file {}: {e}", path.display()))?;
+    let spec = super::spec::parse_spec(&text, &path.display().to_string())?;
+    let base = match &spec.case {
+        Some(c) => {
+            let p = path.parent().unwrap_or(std::path::Path::new(".")).join(c);
+            let t = std::fs::read_to_string(&p)
+                .map_err(|e| format!("study.case = \"{c}\": cannot read {}: {e}", p.display()))?;
+            Some((t, p.display().to_string()))
+        }
+        None => None,
+    };
+    let plan = plan(spec, base.as_ref().map(|(t, n)| (t.as_str(), n.as_str())))?;
+    Ok((plan, text))
+}
