@@ -204,3 +204,35 @@ fn unusual_sections_are_reported_plainly() {
     let doc = read_json(&dir.path().join("stability.json"));
     assert!(doc["results"][0]["flutter_speed"].is_null());
 }
+
+/// Where the refinement levels find crossings that move with the
+/// resolution (w_h / w_alpha = 1.5 at 6 degrees: a nearly neutral branch),
+/// the tool says that no error estimate can be made instead of printing
+/// one, and the result is not `converged`.
+#[test]
+fn disagreeing_levels_give_no_error_estimate() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = assert_cmd::Command::cargo_bin("aeroflutter")
+        .unwrap()
+        .args([
+            "flutter",
+            "--method",
+            "eigen",
+            "--preset-angles",
+            "6",
+            "--set",
+            "section.frequency_ratio=1.5",
+            "--quiet",
+            "--out",
+        ])
+        .arg(tmp.path())
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("no error estimate can be made"), "{err}");
+    let doc: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(tmp.path().join("flutter.json")).unwrap())
+            .unwrap();
+    assert_eq!(doc["results"][0]["converged"], false);
+}

@@ -421,3 +421,28 @@ fn error_bars_for_other_time_steps() {
         assert!((e.estimated_error / true_error - 1.0).abs() < 0.05);
     }
 }
+
+/// A low plunge frequency (w_h / w_alpha = 0.1): the plunge branch is so
+/// damped at the usual starting speed that the in-vacuo frequencies do not
+/// lead to it; the branches are followed up from a lower speed, and the
+/// flutter speed agrees with Theodorsen's (a pitch-dominated flutter that
+/// converges fast in the elements).
+#[test]
+fn low_frequency_ratio_flutter_against_theodorsen() {
+    let mut case = Case::table1();
+    case.section.frequency_ratio = 0.1;
+    let theodorsen = aeroflutter::theory::flutter::vg_flutter(&case.section)
+        .unwrap()
+        .reduced_velocity;
+    let e = error_bar(&case, &LinearOptions::default(), 3, 0.01).unwrap();
+    let off = (e.flutter.flutter_speed - theodorsen) / theodorsen;
+    let extrapolated = (e.extrapolated_flutter_speed - theodorsen) / theodorsen;
+    eprintln!(
+        "wbar 0.1: V_F {:.5} ({:+.4} % of Theodorsen {theodorsen:.5}), extrapolated {:+.4} %",
+        e.flutter.flutter_speed,
+        100.0 * off,
+        100.0 * extrapolated
+    );
+    assert!(off.abs() < 1e-3, "{off}");
+    assert!(extrapolated.abs() < 5e-4, "{extrapolated}");
+}

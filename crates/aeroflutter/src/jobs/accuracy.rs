@@ -41,8 +41,22 @@ pub fn fields(bar: &ErrorBar, reported: f64, tolerance: f64) -> serde_json::Valu
         "reference_order": bar.reference_order,
         "monotone": bar.monotone,
         "elements_needed": bar.elements_for(error, tolerance),
+        "steps_per_period": steps_per_period(bar),
     })
 }
+
+/// Time steps per period of the flutter mode at the flutter speed:
+/// `pi Nel V_F / (w_F dtau)` (the period `2 pi / (w_F w_alpha)`, `w_alpha =
+/// 2 / (Nel V)` in units of `U / l`).
+pub fn steps_per_period(bar: &ErrorBar) -> f64 {
+    let f = &bar.flutter;
+    let (n, dt) = (bar.levels[0].0 as f64, bar.time_step);
+    std::f64::consts::PI * n * f.flutter_speed / (f.flutter_frequency.abs() * dt)
+}
+
+/// Below this many time steps per period, a flutter crossing may come
+/// from the integrator's own damping of a nearly neutral mode.
+pub const MIN_STEPS_PER_PERIOD: f64 = 30.0;
 
 /// Adds the error-bar [`fields`] to the result object `v` and returns the
 /// [`warning`], if any.
@@ -67,11 +81,35 @@ pub fn attach(
 pub fn warning(bar: &ErrorBar, reported: f64, tolerance: f64, what: &str) -> Option<String> {
     let ext = bar.extrapolated_flutter_speed;
     let error = bar.relative_error(reported);
-    if error <= tolerance {
-        return None;
+    let steps = steps_per_period(bar);
+    let coarse = (steps < MIN_STEPS_PER_PERIOD).then(|| {
+        format!(
+            " The flutter mode has only {steps:.0} time steps per period at this speed (fewer than {MIN_STEPS_PER_PERIOD:.0}): \
+             the crossing may come from the time integration's own damping of a nearly neutral mode \
+             rather than from the flow; check it with a smaller aero.time_step."
+        )
+    });
+    if !(ext > 0.0) || (ext - reported).abs() > 0.5 * reported {
+        let list = |l: &[(usize, f64)]| {
+            l.iter()
+                .map(|(n, v)| format!("{v:.4} at {n}"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        return Some(format!(
+            "warning: {what}: no error estimate can be made: the refinement levels disagree \
+             (flutter speeds {} elements; with the second-order scheme {}), so the crossing \
+             found may not be the same mode at every level (a nearly neutral branch crossing \
+             |lambda| = 1 at a speed that moves with the resolution); follow the branches with \
+             `aeroflutter stability --speeds A:B:STEP` before trusting this flutter speed.{}",
+            list(&bar.levels),
+            list(&bar.reference_levels),
+            coarse.as_deref().unwrap_or("")
+        ));
     }
-    let n = bar.levels[0].0;
-    let needed = bar.elements_for(error, tolerance);
+    if error <= tolerance {
+        return coarse.map(|c| format!("warning: {what}:{c}"));
+    }
     let range = if bar.monotone {
         String::new()
     } else {
@@ -79,7 +117,9 @@ pub fn warning(bar: &ErrorBar, reported: f64, tolerance: f64, what: &str) -> Opt
          so the element count suggested is rough; aero.load_scheme = \"second_order\" converges \
          faster."
             .to_string()
-    };
+    } + coarse.as_deref().unwrap_or("");
+    let n = bar.levels[0].0;
+    let needed = bar.elements_for(error, tolerance);
     Some(format!(
         "warning: {what}: the flutter speed at {n} elements ({reported:.4}) is estimated {:.1} % off \
          (extrapolated {ext:.4} from {} to {} elements), above flutter.error_tolerance = {} %; \

@@ -350,6 +350,15 @@ pub fn eigen_flutter(case: &Case, options: &LinearOptions) -> Result<EigenFlutte
     let start = 0.5 * reference;
     let step = 0.05 * reference;
     let mut points: Vec<[EigenPoint; 2]> = Vec::new();
+    // Where the in-vacuo frequencies are too far from the roots at the
+    // start (a heavily damped low plunge branch), follow the branches up
+    // from a quarter of the start, where the flow changes them less.
+    if let Err(StabilityError::Lost { .. }) = continue_to(case, &points, start, options, 0) {
+        for k in 1..=3 {
+            let v = start * 0.25 * k as f64;
+            points.push(continue_to(case, &points, v, options, 0)?);
+        }
+    }
     let mut v = start;
     while v <= 8.0 * reference {
         let p = match continue_to(case, &points, v, options, 0) {
@@ -401,8 +410,28 @@ fn divergence_speed(case: &Case, mut lo: f64, mut hi: f64) -> f64 {
 }
 
 /// The flutter point of `case` with a different element count, from a
-/// nearby flutter point `near` (a secant on `Re s(V)`, roots continued).
+/// nearby flutter point `near`: a secant on `Re s(V)` with its steps held
+/// to 5 % of V (roots continued); if the secant does not converge or loses
+/// the root, a bracket is walked out from `near` in 2 % steps and refined
+/// by regula falsi, and failing that the branches are tracked afresh
+/// ([`eigen_flutter`]).
 pub fn flutter_from(
+    case: &Case,
+    options: &LinearOptions,
+    near: &EigenFlutter,
+) -> Result<EigenFlutter, StabilityError> {
+    match secant_from(case, options, near) {
+        Ok(f) => Ok(f),
+        Err(StabilityError::Model(e)) => Err(StabilityError::Model(e)),
+        Err(_) => match bracket_from(case, options, near) {
+            Ok(f) => Ok(f),
+            Err(StabilityError::Model(e)) => Err(StabilityError::Model(e)),
+            Err(_) => eigen_flutter(case, options),
+        },
+    }
+}
+
+fn secant_from(
     case: &Case,
     options: &LinearOptions,
     near: &EigenFlutter,
@@ -412,6 +441,7 @@ pub fn flutter_from(
         let model = LinearModel::new(case, v, options)?;
         let s = Characteristic::new(&model)
             .root(guess)
+            .filter(|s| (s - guess).norm() < 0.25 * guess.norm().max(0.05))
             .ok_or(StabilityError::Lost {
                 branch: b,
                 speed: v,
@@ -422,24 +452,67 @@ pub fn flutter_from(
     let mut v0 = near.flutter_speed;
     let (_, mut s0) = eval(v0, g)?;
     let mut v1 = v0 * (1.0 + 0.01 * if s0.re < 0.0 { -1.0 } else { 1.0 });
-    let (mut last, mut s1) = eval(v1, s0)?;
+    let (_, mut s1) = eval(v1, s0)?;
     for _ in 0..60 {
         if s1.re == s0.re {
             break;
         }
-        let v2 = v1 - s1.re * (v1 - v0) / (s1.re - s0.re);
+        let step = (-s1.re * (v1 - v0) / (s1.re - s0.re)).clamp(-0.05 * v1, 0.05 * v1);
+        let v2 = v1 + step;
         let guess = s1 + (s1 - s0) * ((v2 - v1) / (v1 - v0));
         let (model, s2) = eval(v2, guess)?;
-        last = model;
+        if (v2 - v1).abs() < 1e-10 {
+            return Ok(flutter_point(case, &model, b, s2));
+        }
         v0 = v1;
         s0 = s1;
         v1 = v2;
         s1 = s2;
-        if (v1 - v0).abs() < 1e-10 {
-            break;
-        }
     }
-    Ok(flutter_point(case, &last, b, s1))
+    Err(StabilityError::Lost {
+        branch: b,
+        speed: v1,
+    })
+}
+
+fn bracket_from(
+    case: &Case,
+    options: &LinearOptions,
+    near: &EigenFlutter,
+) -> Result<EigenFlutter, StabilityError> {
+    let b = near.branch;
+    let at = |v: f64, guess: Complex64| -> Result<EigenPoint, StabilityError> {
+        let model = LinearModel::new(case, v, options)?;
+        let ch = Characteristic::new(&model);
+        let s = ch
+            .root(guess)
+            .filter(|s| (s - guess).norm() < 0.25 * guess.norm().max(0.05))
+            .ok_or(StabilityError::Lost {
+                branch: b,
+                speed: v,
+            })?;
+        Ok(EigenPoint::new(v, b, s, ch.lambda(s)))
+    };
+    let start = at(
+        near.flutter_speed,
+        Complex64::new(0.0, near.flutter_frequency),
+    )?;
+    // Damped at the start: flutter lies above; growing: below.
+    let up = start.damping >= 0.0;
+    let mut prev = start;
+    for _ in 0..60 {
+        let v = prev.reduced_velocity * if up { 1.02 } else { 1.0 / 1.02 };
+        let p = at(v, prev.sigma())?;
+        if (p.damping >= 0.0) != (prev.damping >= 0.0) {
+            let (lo, hi) = if up { (prev, p) } else { (p, prev) };
+            return refine(case, options, b, lo, hi);
+        }
+        prev = p;
+    }
+    Err(StabilityError::Lost {
+        branch: b,
+        speed: prev.reduced_velocity,
+    })
 }
 
 /// An eigen flutter speed with its discretisation error estimate.
@@ -475,6 +548,8 @@ pub struct ErrorBar {
     /// Elements needed for `estimated_error <= tolerance` at the observed
     /// order (the case's count when converged).
     pub elements_needed: usize,
+    /// The case's time step `dtau` (in `l / U`).
+    pub time_step: f64,
 }
 
 /// The eigen flutter speed at `Nel`, `2 Nel` (and `4 Nel` with
@@ -576,6 +651,7 @@ pub fn error_bar_from(
         monotone: is_monotone,
         converged: false,
         elements_needed: n,
+        time_step: case.aero.time_step,
     };
     bar.estimated_error = bar.relative_error(base.flutter_speed);
     bar.converged = bar.estimated_error <= tolerance;
