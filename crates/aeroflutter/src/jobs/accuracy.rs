@@ -89,7 +89,7 @@ pub fn warning(bar: &ErrorBar, reported: f64, tolerance: f64, what: &str) -> Opt
              rather than from the flow; check it with a smaller aero.time_step."
         )
     });
-    if !(ext > 0.0) || (ext - reported).abs() > 0.5 * reported {
+    if ext.is_nan() || ext <= 0.0 || (ext - reported).abs() > 0.5 * reported {
         let list = |l: &[(usize, f64)]| {
             l.iter()
                 .map(|(n, v)| format!("{v:.4} at {n}"))
