@@ -39,10 +39,12 @@ for method, marker in (("time", "o"), ("eigen", "s")):
     a = [r.preset_angle_deg for r in rows]
     v = [r.flutter_speed for r in rows]
     # The error bar: from the reported value to the extrapolated one.
-    err = [abs(r.extrapolated_flutter_speed - r.flutter_speed) for r in rows]
+    err = [abs(r.extrapolated_flutter_speed - r.flutter_speed) if r.error_estimate_reliable else 0.0
+           for r in rows]
     ax.errorbar(a, v, yerr=err, marker=marker, capsize=3, label=f"UVLM ({method}), {args.elements} elements")
 first = [r for r in results if r.method == results[0].method]
-ax.plot([r.preset_angle_deg for r in first], [r.extrapolated_flutter_speed for r in first], "k:",
+ax.plot([r.preset_angle_deg for r in first if r.error_estimate_reliable],
+        [r.extrapolated_flutter_speed for r in first if r.error_estimate_reliable], "k:",
         label="extrapolated in the elements")
 ax.axhline(classical, color="gray", ls="--", label=f"Theodorsen (preset 0): {classical:.4f}")
 ax.set_xlabel("preset angle alpha0 [deg]")
@@ -53,8 +55,9 @@ fig.tight_layout()
 fig.savefig(args.out, dpi=120)
 
 for r in results:
-    print(f"{r.preset_angle_deg:5.1f} deg  {r.method:5}  V_F = {r.flutter_speed:.5f}  "
-          f"extrapolated {r.extrapolated_flutter_speed:.5f}  estimated error {100 * r.estimated_error:.2f} %")
+    bar = (f"extrapolated {r.extrapolated_flutter_speed:.5f}  estimated error {100 * r.estimated_error:.2f} %"
+           if r.error_estimate_reliable else "no error estimate (the refinement levels disagree)")
+    print(f"{r.preset_angle_deg:5.1f} deg  {r.method:5}  V_F = {r.flutter_speed:.5f}  {bar}")
 for w in caught:
     print("warning:", w.message)
 print(f"figure: {args.out}")

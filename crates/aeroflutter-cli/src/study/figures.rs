@@ -9,7 +9,17 @@ use std::path::Path;
 
 /// Numeric headline columns worth a panel (not the keys, not the overlay).
 fn numeric_columns(g: &Gathered, keys: &[String]) -> Vec<String> {
-    g.columns
+    // The flutter point first, its error bar next, the rest after.
+    const FIRST: [&str; 5] = [
+        "flutter_speed",
+        "flutter_frequency",
+        "estimated_error",
+        "damping",
+        "frequency",
+    ];
+    let rank = |c: &String| FIRST.iter().position(|f| f == c).unwrap_or(FIRST.len());
+    let mut columns: Vec<String> = g
+        .columns
         .iter()
         .filter(|c| {
             !keys.contains(c)
@@ -19,6 +29,7 @@ fn numeric_columns(g: &Gathered, keys: &[String]) -> Vec<String> {
                     "theodorsen_flutter_speed",
                     "converged",
                     "settled",
+                    "extrapolated_flutter_speed",
                 ]
                 .contains(&c.as_str())
                 && g.rows
@@ -26,7 +37,9 @@ fn numeric_columns(g: &Gathered, keys: &[String]) -> Vec<String> {
                     .any(|r| r.get(*c).and_then(Value::as_f64).is_some())
         })
         .cloned()
-        .collect()
+        .collect();
+    columns.sort_by_key(rank);
+    columns
 }
 
 fn num(r: &Map<String, Value>, k: &str) -> f64 {

@@ -30,11 +30,22 @@ pub fn error_bar(
 /// refinement levels.
 pub fn fields(bar: &ErrorBar, reported: f64, tolerance: f64) -> serde_json::Value {
     let error = bar.relative_error(reported);
+    // Without a reliable estimate, the extrapolation and the error are
+    // null and the result is not converged.
+    let reliable = reliable(bar, reported);
+    let known = |v: f64| {
+        if reliable {
+            json!(v)
+        } else {
+            serde_json::Value::Null
+        }
+    };
     json!({
-        "extrapolated_flutter_speed": bar.extrapolated_flutter_speed,
-        "estimated_error": error,
+        "extrapolated_flutter_speed": known(bar.extrapolated_flutter_speed),
+        "estimated_error": known(error),
+        "error_estimate_reliable": reliable,
         "observed_order": bar.observed_order,
-        "converged": error <= tolerance,
+        "converged": reliable && error <= tolerance,
         "error_tolerance": tolerance,
         "error_levels": bar.levels.iter().map(|(n, v)| json!({"elements": n, "flutter_speed": v})).collect::<Vec<_>>(),
         "reference_levels": bar.reference_levels.iter().map(|(n, v)| json!({"elements": n, "flutter_speed": v})).collect::<Vec<_>>(),
@@ -43,6 +54,14 @@ pub fn fields(bar: &ErrorBar, reported: f64, tolerance: f64) -> serde_json::Valu
         "elements_needed": bar.elements_for(error, tolerance),
         "steps_per_period": steps_per_period(bar),
     })
+}
+
+/// Whether the refinement levels agree well enough for an error estimate:
+/// the extrapolated flutter speed is positive and within half of the
+/// reported one.
+pub fn reliable(bar: &ErrorBar, reported: f64) -> bool {
+    let ext = bar.extrapolated_flutter_speed;
+    ext.is_finite() && ext > 0.0 && (ext - reported).abs() <= 0.5 * reported
 }
 
 /// Time steps per period of the flutter mode at the flutter speed:
@@ -89,7 +108,7 @@ pub fn warning(bar: &ErrorBar, reported: f64, tolerance: f64, what: &str) -> Opt
              rather than from the flow; check it with a smaller aero.time_step."
         )
     });
-    if ext.is_nan() || ext <= 0.0 || (ext - reported).abs() > 0.5 * reported {
+    if !reliable(bar, reported) {
         let list = |l: &[(usize, f64)]| {
             l.iter()
                 .map(|(n, v)| format!("{v:.4} at {n}"))
