@@ -99,6 +99,38 @@ fn main() {
         );
     }
 
+    // One preset angle on both cores: Brent one run after the other
+    // against pairs of runs at once, both from the eigen prediction, on the
+    // section of issue 16 (mass ratio 100, frequency ratio 0.2, 20 elements).
+    {
+        let mut c = Case::table1();
+        c.section.mass_ratio = 100.0;
+        c.section.frequency_ratio = 0.2;
+        let p = eigen_flutter(&c, &lin).unwrap();
+        let run = |parallel: bool| {
+            let options = FlutterOptions {
+                prediction: Some((p.flutter_speed, p.flutter_frequency)),
+                parallel,
+                ..FlutterOptions::default()
+            };
+            let t = Instant::now();
+            let r = flutter_search(&c, &options, &|_| {}).unwrap();
+            (t.elapsed().as_secs_f64(), r)
+        };
+        let (tb, brent) = run(false);
+        let (tp, pairs) = run(true);
+        println!(
+            "one angle, mass ratio 100, frequency ratio 0.2: Brent {} runs {tb:.2} s, V_F {:.8}; \
+             pairs {} runs {tp:.2} s, V_F {:.8}; {:.2}x faster, |dV_F| = {:.1e}",
+            brent.points.len(),
+            brent.flutter_speed,
+            pairs.points.len(),
+            pairs.flutter_speed,
+            tb / tp,
+            (pairs.flutter_speed - brent.flutter_speed).abs()
+        );
+    }
+
     let options = FlutterOptions {
         tolerance: 1e-3,
         ..FlutterOptions::default()

@@ -81,3 +81,44 @@ fn flutter_speed_is_symmetric_in_the_preset_angle() {
     );
     assert!(p.bracket.1 - p.bracket.0 <= 1e-4);
 }
+
+/// Two speeds at once (the default) against Brent's method one evaluation
+/// after the other, from the eigen prediction, on a section away from the
+/// paper's (mass ratio 100, frequency ratio 0.2, 10 elements): the same
+/// flutter speed to 1e-6, and fewer rounds of evaluations.
+#[test]
+fn pairs_of_evaluations_find_brents_flutter_speed() {
+    let mut case = Case::table1();
+    case.aero.elements = 10;
+    case.section.mass_ratio = 100.0;
+    case.section.frequency_ratio = 0.2;
+    let e = aeroflutter::linear::eigen_flutter(&case, &Default::default()).unwrap();
+    let run = |parallel: bool| {
+        let options = FlutterOptions {
+            prediction: Some((e.flutter_speed, e.flutter_frequency)),
+            parallel,
+            ..FlutterOptions::default()
+        };
+        flutter_search(&case, &options, &|_| {}).unwrap()
+    };
+    let (pairs, brent) = (run(true), run(false));
+    eprintln!(
+        "pairs: V_F {:.8} ({} evaluations, bracket {:?}); Brent: V_F {:.8} ({} evaluations, bracket {:?}); eigen {:.8}",
+        pairs.flutter_speed,
+        pairs.points.len(),
+        pairs.bracket,
+        brent.flutter_speed,
+        brent.points.len(),
+        brent.bracket,
+        e.flutter_speed
+    );
+    assert!((pairs.flutter_speed - brent.flutter_speed).abs() < 1e-6);
+    assert!(pairs.bracket.1 - pairs.bracket.0 <= 1e-4);
+    // Rounds: pairs evaluate two at a time.
+    assert!(
+        pairs.points.len() / 2 < brent.points.len(),
+        "{} {}",
+        pairs.points.len(),
+        brent.points.len()
+    );
+}

@@ -64,6 +64,10 @@ pub struct FlutterOptions {
     pub max_evaluations: usize,
     /// Identification settings.
     pub identify: IdentifyOptions,
+    /// Evaluate two speeds at once (both bracket ends, then a pair of
+    /// speeds around each interpolated zero), on two cores; `false`:
+    /// Brent's method, one evaluation after the other.
+    pub parallel: bool,
 }
 
 impl Default for FlutterOptions {
@@ -78,6 +82,7 @@ impl Default for FlutterOptions {
             prediction: None,
             max_evaluations: 40,
             identify: IdentifyOptions::default(),
+            parallel: true,
         }
     }
 }
@@ -276,8 +281,49 @@ pub fn flutter_search(
             points.push(p);
             Ok(p.damping)
         };
-    let mut zlo = eval(lo, &mut guess, &mut points)?;
-    let mut zhi = eval(hi, &mut guess, &mut points)?;
+    // Two speeds at once, from the same frequency guess; recorded in order.
+    let eval2 = |v: (f64, f64),
+                 guess: &mut f64,
+                 points: &mut Vec<DampingPoint>|
+     -> Result<(f64, f64), FlutterError> {
+        let g = *guess;
+        let (p, q) = rayon::join(
+            || damping_at(case, v.0, g, options),
+            || damping_at(case, v.1, g, options),
+        );
+        let (p, q) = (p?, q?);
+        for r in [&p, &q] {
+            report(r);
+            points.push(*r);
+        }
+        *guess = 0.5 * (p.frequency + q.frequency);
+        Ok((p.damping, q.damping))
+    };
+    if options.parallel {
+        // From a prediction, the first pair is +-0.1 % around it (the
+        // linear model's V_F is usually closer than that); the bracket is
+        // then widened two speeds at a time.
+        let (lo, hi) = match (options.bracket, options.prediction) {
+            (None, Some((v, _))) => (0.999 * v, 1.001 * v),
+            _ => (lo, hi),
+        };
+        let ((lo, zlo), (hi, zhi)) =
+            bracket_in_pairs(lo, hi, options, &mut points, &mut |v, pts| {
+                eval2(v, &mut guess, pts)
+            })?;
+        return pairs(
+            case.preset_angle,
+            (lo, zlo),
+            (hi, zhi),
+            options,
+            points,
+            |v, pts| eval2(v, &mut guess, pts),
+        );
+    }
+    let (mut zlo, mut zhi) = {
+        let zlo = eval(lo, &mut guess, &mut points)?;
+        (zlo, eval(hi, &mut guess, &mut points)?)
+    };
     let mut widen = 0;
     while zlo.signum() == zhi.signum() {
         widen += 1;
@@ -370,6 +416,111 @@ pub fn flutter_search(
         flutter_speed: speed,
         flutter_frequency: frequency,
         bracket: (b.min(c), b.max(c)),
+        points,
+    })
+}
+
+/// Two speeds at once until `zeta` changes sign: first `lo` and `hi`; while
+/// both are damped (or both growing) the next two speeds beyond the
+/// bracket, one and three widths out, in the direction of the zero.
+#[allow(clippy::type_complexity)]
+fn bracket_in_pairs(
+    mut lo: f64,
+    mut hi: f64,
+    options: &FlutterOptions,
+    points: &mut Vec<DampingPoint>,
+    eval2: &mut dyn FnMut((f64, f64), &mut Vec<DampingPoint>) -> Result<(f64, f64), FlutterError>,
+) -> Result<((f64, f64), (f64, f64)), FlutterError> {
+    let (mut zlo, mut zhi) = eval2((lo, hi), points)?;
+    for _ in 0..6 {
+        if zlo.signum() != zhi.signum() {
+            return Ok(((lo, zlo), (hi, zhi)));
+        }
+        if points.len() + 2 > options.max_evaluations {
+            break;
+        }
+        let w = hi - lo;
+        if zlo < 0.0 {
+            // Both growing: the zero is lower.
+            let (u, v) = ((lo - 3.0 * w).max(1e-3), (lo - w).max(2e-3));
+            let (zu, zv) = eval2((u, v), points)?;
+            if zv.signum() != zlo.signum() {
+                (hi, zhi) = (lo, zlo);
+                (lo, zlo) = (v, zv);
+            } else {
+                (hi, zhi) = (v, zv);
+                (lo, zlo) = (u, zu);
+            }
+        } else {
+            let (u, v) = (hi + w, hi + 3.0 * w);
+            let (zu, zv) = eval2((u, v), points)?;
+            if zu.signum() != zhi.signum() {
+                (lo, zlo) = (hi, zhi);
+                (hi, zhi) = (u, zu);
+            } else {
+                (lo, zlo) = (u, zu);
+                (hi, zhi) = (v, zv);
+            }
+        }
+    }
+    if zlo.signum() != zhi.signum() {
+        return Ok(((lo, zlo), (hi, zhi)));
+    }
+    Err(FlutterError::NoBracket { lo, hi })
+}
+
+/// The zero of `zeta(V)` in a bracket by pairs of evaluations: each round
+/// evaluates two speeds at once, `x - d` and `x + d` around the linearly
+/// interpolated zero `x`, with `d` half the tolerance (when the zero is
+/// caught between them the search ends) or, after two rounds that missed,
+/// a quarter of the bracket (which then shrinks at least twofold). Ends when the bracket is at most
+/// `options.tolerance` wide; the zero by linear interpolation in it.
+fn pairs(
+    preset_angle: f64,
+    lo: (f64, f64),
+    hi: (f64, f64),
+    options: &FlutterOptions,
+    mut points: Vec<DampingPoint>,
+    mut eval2: impl FnMut((f64, f64), &mut Vec<DampingPoint>) -> Result<(f64, f64), FlutterError>,
+) -> Result<FlutterResult, FlutterError> {
+    let tol = options.tolerance;
+    let ((mut a, mut fa), (mut b, mut fb)) = (lo, hi);
+    let mut missed = 0;
+    while (b - a).abs() > tol && fa != 0.0 && fb != 0.0 {
+        if points.len() + 2 > options.max_evaluations {
+            break;
+        }
+        let w = b - a;
+        let x = (a - fa * w / (fb - fa)).clamp(a + 0.05 * w, b - 0.05 * w);
+        // Half a tolerance either side: the widest pair that ends the
+        // search when it catches the zero.
+        let d = if missed >= 2 { 0.25 * w } else { 0.4999 * tol };
+        let (u, v) = ((x - d).max(a + 0.01 * w), (x + d).min(b - 0.01 * w));
+        let (fu, fv) = eval2((u, v), &mut points)?;
+        let before = b - a;
+        // The sub-interval of a < u < v < b where zeta changes sign.
+        if fa.signum() != fu.signum() {
+            (b, fb) = (u, fu);
+        } else if fu.signum() != fv.signum() {
+            (a, fa, b, fb) = (u, fu, v, fv);
+        } else {
+            (a, fa) = (v, fv);
+        }
+        if (b - a) > tol {
+            missed = if (b - a) > 0.5 * before {
+                missed + 1
+            } else {
+                0
+            };
+        }
+    }
+    let (pa, pb) = (find(&points, a), find(&points, b));
+    let t = if fa != fb { fa / (fa - fb) } else { 0.5 };
+    Ok(FlutterResult {
+        preset_angle,
+        flutter_speed: a + t * (b - a),
+        flutter_frequency: pa.frequency + t * (pb.frequency - pa.frequency),
+        bracket: (a.min(b), a.max(b)),
         points,
     })
 }
