@@ -431,23 +431,33 @@ pub fn flutter_from(
     }
 }
 
+/// The model at `v` and its root of branch `b` near `guess` (within a
+/// quarter of its size: a root further off is another branch).
+fn near_root(
+    case: &Case,
+    options: &LinearOptions,
+    b: usize,
+    v: f64,
+    guess: Complex64,
+) -> Result<(LinearModel, Complex64), StabilityError> {
+    let model = LinearModel::new(case, v, options)?;
+    let s = Characteristic::new(&model)
+        .root(guess)
+        .filter(|s| (s - guess).norm() < 0.25 * guess.norm().max(0.05))
+        .ok_or(StabilityError::Lost {
+            branch: b,
+            speed: v,
+        })?;
+    Ok((model, s))
+}
+
 fn secant_from(
     case: &Case,
     options: &LinearOptions,
     near: &EigenFlutter,
 ) -> Result<EigenFlutter, StabilityError> {
     let b = near.branch;
-    let eval = |v: f64, guess: Complex64| -> Result<(LinearModel, Complex64), StabilityError> {
-        let model = LinearModel::new(case, v, options)?;
-        let s = Characteristic::new(&model)
-            .root(guess)
-            .filter(|s| (s - guess).norm() < 0.25 * guess.norm().max(0.05))
-            .ok_or(StabilityError::Lost {
-                branch: b,
-                speed: v,
-            })?;
-        Ok((model, s))
-    };
+    let eval = |v: f64, guess: Complex64| near_root(case, options, b, v, guess);
     let g = Complex64::new(0.0, near.flutter_frequency);
     let mut v0 = near.flutter_speed;
     let (_, mut s0) = eval(v0, g)?;
@@ -482,16 +492,13 @@ fn bracket_from(
 ) -> Result<EigenFlutter, StabilityError> {
     let b = near.branch;
     let at = |v: f64, guess: Complex64| -> Result<EigenPoint, StabilityError> {
-        let model = LinearModel::new(case, v, options)?;
-        let ch = Characteristic::new(&model);
-        let s = ch
-            .root(guess)
-            .filter(|s| (s - guess).norm() < 0.25 * guess.norm().max(0.05))
-            .ok_or(StabilityError::Lost {
-                branch: b,
-                speed: v,
-            })?;
-        Ok(EigenPoint::new(v, b, s, ch.lambda(s)))
+        let (model, s) = near_root(case, options, b, v, guess)?;
+        Ok(EigenPoint::new(
+            v,
+            b,
+            s,
+            Characteristic::new(&model).lambda(s),
+        ))
     };
     let start = at(
         near.flutter_speed,
