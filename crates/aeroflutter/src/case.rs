@@ -13,6 +13,9 @@ use crate::uvlm::{AeroParameters, CoreModel, VortexKernel, WakeMethod};
 pub struct Case {
     /// Structural groups.
     pub section: Section,
+    /// Nonlinear springs and structural damping (zero: the paper's linear,
+    /// undamped structure).
+    pub springs: crate::structure::Springs,
     /// Reduced velocity `V = U / (b w_alpha)`.
     pub reduced_velocity: f64,
     /// Preset angle of attack `alpha0`, radians.
@@ -50,6 +53,7 @@ impl Case {
     pub fn table1() -> Self {
         Self {
             section: Section::TABLE1,
+            springs: crate::structure::Springs::default(),
             reduced_velocity: 2.0,
             preset_angle: 0.0,
             aero: AeroParameters {
@@ -94,6 +98,27 @@ impl Case {
     pub fn validate(&self) -> Result<(), InvalidParameters> {
         let mut c = Checker::default();
         c.extend(self.section.validate());
+        let sp = &self.springs;
+        c.finite("structure.pitch_cubic", sp.pitch_cubic);
+        c.finite("structure.plunge_cubic", sp.plunge_cubic);
+        let free = sp.pitch_freeplay.to_degrees();
+        c.require(
+            free.is_finite() && (0.0..45.0).contains(&free),
+            "structure.pitch_freeplay_deg",
+            free,
+            "must satisfy 0 <= pitch_freeplay_deg < 45 (the half-width of the freeplay, degrees)",
+        );
+        for (key, z) in [
+            ("structure.pitch_damping", sp.pitch_damping),
+            ("structure.plunge_damping", sp.plunge_damping),
+        ] {
+            c.require(
+                z.is_finite() && (0.0..=10.0).contains(&z),
+                key,
+                z,
+                "must be a damping ratio from 0 to 10",
+            );
+        }
         c.greater("flow.reduced_velocity", self.reduced_velocity, 0.0);
         let deg = self.preset_angle.to_degrees();
         c.require(

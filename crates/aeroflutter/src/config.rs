@@ -35,6 +35,7 @@ use std::path::Path;
 #[serde(default, deny_unknown_fields)]
 pub struct CaseFile {
     pub section: SectionKeys,
+    pub structure: StructureKeys,
     pub flow: FlowKeys,
     pub aero: AeroKeys,
     pub initial: InitialKeys,
@@ -92,6 +93,23 @@ pub struct SectionKeys {
     pub radius_of_gyration: f64,
     pub elastic_axis: f64,
     pub cg_offset: f64,
+}
+
+/// `[structure]`: nonlinear springs and structural damping (all 0: the
+/// paper's linear, undamped structure).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct StructureKeys {
+    /// Cubic pitch stiffness `c`: moment `k_a (alpha + c alpha^3)`.
+    pub pitch_cubic: f64,
+    /// Cubic plunge stiffness: force `k_h (h + c h^3 / b^2)`.
+    pub plunge_cubic: f64,
+    /// Pitch freeplay half-width, degrees.
+    pub pitch_freeplay_deg: f64,
+    /// Viscous pitch damping ratio.
+    pub pitch_damping: f64,
+    /// Viscous plunge damping ratio.
+    pub plunge_damping: f64,
 }
 
 /// `[flow]`: the flight condition.
@@ -168,6 +186,13 @@ impl Default for CaseFile {
                 radius_of_gyration: c.section.radius_of_gyration,
                 elastic_axis: c.section.elastic_axis,
                 cg_offset: c.section.cg_offset,
+            },
+            structure: StructureKeys {
+                pitch_cubic: c.springs.pitch_cubic,
+                plunge_cubic: c.springs.plunge_cubic,
+                pitch_freeplay_deg: c.springs.pitch_freeplay.to_degrees(),
+                pitch_damping: c.springs.pitch_damping,
+                plunge_damping: c.springs.plunge_damping,
             },
             flow: FlowKeys {
                 reduced_velocity: c.reduced_velocity,
@@ -252,7 +277,7 @@ macro_rules! impl_default_from_case_file {
     };
 }
 impl_default_from_case_file!(
-    SectionKeys => section, FlowKeys => flow, AeroKeys => aero, InitialKeys => initial,
+    SectionKeys => section, StructureKeys => structure, FlowKeys => flow, AeroKeys => aero, InitialKeys => initial,
     RunKeys => run, MotionKeys => motion, OutputKeys => output, FlutterKeys => flutter, LcoKeys => lco,
     LinearKeys => linear
 );
@@ -752,6 +777,13 @@ pub fn to_case(f: &CaseFile) -> Result<Case, InputError> {
             elastic_axis: f.section.elastic_axis,
             cg_offset: f.section.cg_offset,
         },
+        springs: crate::structure::Springs {
+            pitch_cubic: f.structure.pitch_cubic,
+            plunge_cubic: f.structure.plunge_cubic,
+            pitch_freeplay: f.structure.pitch_freeplay_deg.to_radians(),
+            pitch_damping: f.structure.pitch_damping,
+            plunge_damping: f.structure.plunge_damping,
+        },
         reduced_velocity: f.flow.reduced_velocity,
         preset_angle: f.flow.preset_angle_deg.to_radians(),
         aero: AeroParameters {
@@ -790,6 +822,31 @@ pub fn to_case(f: &CaseFile) -> Result<Case, InputError> {
             if !problems.iter().any(|q| q.starts_with(p.key)) {
                 problems.push(p.to_string());
             }
+        }
+    }
+    // A softening spring can leave no static equilibrium where the linear
+    // one has one: name the key rather than fail later.
+    if problems.is_empty() && !case.springs.is_linear() && case.preset_angle != 0.0 {
+        let at = |springs: &crate::structure::Springs| {
+            crate::analysis::equilibrium::static_equilibrium(
+                &case.section,
+                springs,
+                case.reduced_velocity,
+                case.preset_angle,
+                case.aero.elements,
+            )
+        };
+        if at(&case.springs).is_none() && at(&Default::default()).is_some() {
+            let key = if case.springs.pitch_cubic < 0.0 {
+                format!("structure.pitch_cubic = {}", f.structure.pitch_cubic)
+            } else {
+                format!("structure.plunge_cubic = {}", f.structure.plunge_cubic)
+            };
+            problems.push(format!(
+                "{key}: with it the section has no static equilibrium at V = {} and preset angle {} deg \
+                 (the softened spring cannot balance the steady load); use a smaller softening or a lower speed",
+                f.flow.reduced_velocity, f.flow.preset_angle_deg
+            ));
         }
     }
     if problems.is_empty() {

@@ -116,6 +116,7 @@ impl Simulation {
         }
         let structure = Structure {
             section: case.section,
+            springs: case.springs,
             reduced_velocity: case.reduced_velocity,
             preset_angle: case.preset_angle,
             elements: case.aero.elements,
@@ -127,6 +128,7 @@ impl Simulation {
                 let (h0, a0) = if case.about_equilibrium {
                     static_equilibrium(
                         &case.section,
+                        &case.springs,
                         case.reduced_velocity,
                         case.preset_angle,
                         case.aero.elements,

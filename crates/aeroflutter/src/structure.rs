@@ -37,12 +37,73 @@ impl State {
     }
 }
 
+/// Nonlinear springs and viscous damping of the section (all zero: the
+/// paper's linear, undamped structure).
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Springs {
+    /// Cubic pitch stiffness `c`: the restoring moment is `k_a (g + c g^3)`
+    /// with `g` the spring's deflection (`alpha`, or `alpha` less the
+    /// freeplay). Positive hardens, negative softens.
+    pub pitch_cubic: f64,
+    /// Cubic plunge stiffness: the restoring force is `k_h (h + c h^3 / b^2)`.
+    pub plunge_cubic: f64,
+    /// Pitch freeplay half-width `delta`, radians: no pitch stiffness for
+    /// `|alpha| < delta`; outside, the spring deflects by `|alpha| - delta`
+    /// (the moment is continuous, its slope jumps).
+    pub pitch_freeplay: f64,
+    /// Viscous pitch damping ratio `zeta_a` (moment `2 zeta_a w_a I_a alpha'`).
+    pub pitch_damping: f64,
+    /// Viscous plunge damping ratio `zeta_h` (force `2 zeta_h w_h m h'`).
+    pub plunge_damping: f64,
+}
+
+impl Springs {
+    /// Whether every term is zero (the linear, undamped structure).
+    pub fn is_linear(&self) -> bool {
+        *self == Springs::default()
+    }
+
+    /// The pitch spring's restoring function `f(alpha)` (the moment over
+    /// `k_a`) and its slope.
+    pub fn pitch(&self, alpha: f64) -> (f64, f64) {
+        let (g, dg) = if self.pitch_freeplay != 0.0 {
+            if alpha.abs() <= self.pitch_freeplay {
+                (0.0, 0.0)
+            } else {
+                (alpha - self.pitch_freeplay.copysign(alpha), 1.0)
+            }
+        } else {
+            (alpha, 1.0)
+        };
+        if self.pitch_cubic != 0.0 {
+            let c = self.pitch_cubic;
+            (g + c * g * g * g, dg * (1.0 + 3.0 * c * g * g))
+        } else {
+            (g, dg)
+        }
+    }
+
+    /// The plunge spring's restoring function `f(h)` (the force over
+    /// `k_h`, element lengths) and its slope; `b` the semichord.
+    pub fn plunge(&self, h: f64, b: f64) -> (f64, f64) {
+        if self.plunge_cubic != 0.0 {
+            let c = self.plunge_cubic / (b * b);
+            (h + c * h * h * h, 1.0 + 3.0 * c * h * h)
+        } else {
+            (h, 1.0)
+        }
+    }
+}
+
 /// The structural model: section, reduced velocity, preset angle and the
 /// discretisation's length unit.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Structure {
     /// Structural groups.
     pub section: Section,
+    /// Nonlinear springs and structural damping.
+    pub springs: Springs,
     /// Reduced velocity `V = U / (b w_alpha)`.
     pub reduced_velocity: f64,
     /// Preset angle of attack `alpha0`, radians.
@@ -71,15 +132,31 @@ impl Structure {
         let pimu = std::f64::consts::PI * mu;
         let ad2 = s.alpha_dot * s.alpha_dot;
         let d = ra2 - (xa * cos) * (xa * cos);
+        // The spring deflections as the restoring terms see them (exactly
+        // h and alpha for the paper's linear springs) and the damping, as
+        // deflections (2 zeta w dq/dtau / w^2, in units where w_a = a / V).
+        let (mut h, mut alpha) = (s.h, s.alpha);
+        let sp = &self.springs;
+        if !sp.is_linear() {
+            h = sp.plunge(s.h, 1.0 / a).0;
+            alpha = sp.pitch(s.alpha).0;
+            let v_over_a = self.reduced_velocity / a;
+            if sp.plunge_damping != 0.0 && wbar != 0.0 {
+                h += 2.0 * sp.plunge_damping / wbar * v_over_a * s.h_dot;
+            }
+            if sp.pitch_damping != 0.0 {
+                alpha += 2.0 * sp.pitch_damping * v_over_a * s.alpha_dot;
+            }
+        }
         let hdd = (-ra2 * xa / a * sin * ad2
-            - a * a * ra2 * wbar * wbar * s.h / v2
-            - a * xa * ra2 * cos * s.alpha / v2
+            - a * a * ra2 * wbar * wbar * h / v2
+            - a * xa * ra2 * cos * alpha / v2
             + a * ra2 * cn * cos / pimu
             + 2.0 * a * xa * cm * cos / pimu)
             / d;
         let add = (-xa * xa * sin * cos * ad2
-            - a * a * a * xa * wbar * wbar * cos * s.h / v2
-            - a * a * ra2 * s.alpha / v2
+            - a * a * a * xa * wbar * wbar * cos * h / v2
+            - a * a * ra2 * alpha / v2
             + a * a * xa * cn * cos * cos / pimu
             + 2.0 * a * a * cm / pimu)
             / d;
@@ -97,6 +174,7 @@ mod tests {
     fn linearised_coefficients_match_equations_8_to_10() {
         let sec = Section::TABLE1;
         let st = Structure {
+            springs: Springs::default(),
             section: sec,
             reduced_velocity: 2.3,
             preset_angle: 0.0,
@@ -131,5 +209,38 @@ mod tests {
         let al_ = dd[0] * h / v2 + dd[1] * al / v2 + dd[2] * cn + dd[3] * cm;
         assert!((hdd - hl).abs() < 1e-12 * hl.abs().max(1e-3));
         assert!((add - al_).abs() < 1e-12 * al_.abs().max(1e-3));
+    }
+}
+
+#[cfg(test)]
+mod spring_tests {
+    use super::Springs;
+
+    /// The restoring functions: linear by default, cubic, freeplay
+    /// (zero inside, continuous at its ends), and their slopes.
+    #[test]
+    fn restoring_functions() {
+        let linear = Springs::default();
+        assert_eq!(linear.pitch(0.3), (0.3, 1.0));
+        assert_eq!(linear.plunge(2.0, 10.0), (2.0, 1.0));
+        let cubic = Springs {
+            pitch_cubic: 2.0,
+            plunge_cubic: 1.0,
+            ..Springs::default()
+        };
+        let (f, k) = cubic.pitch(0.1);
+        assert!((f - (0.1 + 2.0 * 1e-3)).abs() < 1e-15 && (k - 1.06).abs() < 1e-15);
+        let (f, k) = cubic.plunge(2.0, 10.0);
+        assert!((f - (2.0 + 8.0 / 100.0)).abs() < 1e-15 && (k - 1.12).abs() < 1e-15);
+        let free = Springs {
+            pitch_freeplay: 0.01,
+            ..Springs::default()
+        };
+        assert_eq!(free.pitch(0.005), (0.0, 0.0));
+        assert_eq!(free.pitch(-0.01), (0.0, 0.0));
+        let (f, k) = free.pitch(-0.03);
+        assert!((f + 0.02).abs() < 1e-15 && k == 1.0);
+        // Continuous at the freeplay's end.
+        assert!(free.pitch(0.01 + 1e-12).0.abs() < 2e-12);
     }
 }

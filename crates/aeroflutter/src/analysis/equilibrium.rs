@@ -17,6 +17,7 @@ use crate::section::Section;
 /// load).
 pub fn static_equilibrium(
     section: &Section,
+    springs: &crate::structure::Springs,
     reduced_velocity: f64,
     preset_angle: f64,
     elements: usize,
@@ -25,6 +26,7 @@ pub fn static_equilibrium(
     let factors = (2.0 * pi, 0.5 * pi * (1.0 + 2.0 * section.elastic_axis));
     crate::linear::reference::equilibrium(
         section,
+        springs,
         reduced_velocity,
         preset_angle,
         elements,
@@ -43,13 +45,14 @@ mod tests {
     fn equilibrium_balances_equations_4_and_5() {
         let s = Section::TABLE1;
         let (v, a0, n) = (2.05, 5f64.to_radians(), 20);
-        let (h, alpha) = static_equilibrium(&s, v, a0, n).unwrap();
+        let (h, alpha) = static_equilibrium(&s, &Default::default(), v, a0, n).unwrap();
         assert!(alpha > 0.0 && h > 0.0);
         let theta = a0 + alpha;
         let cn = 2.0 * std::f64::consts::PI * theta.sin() * theta.cos();
         let cm = cn * (1.0 + 2.0 * s.elastic_axis) / 4.0;
         let st = Structure {
             section: s,
+            springs: Default::default(),
             reduced_velocity: v,
             preset_angle: a0,
             elements: n,
@@ -65,6 +68,9 @@ mod tests {
             cm,
         );
         assert!(hdd.abs() < 1e-15 && add.abs() < 1e-15, "{hdd} {add}");
-        assert_eq!(static_equilibrium(&s, v, 0.0, n), Some((0.0, 0.0)));
+        assert_eq!(
+            static_equilibrium(&s, &Default::default(), v, 0.0, n),
+            Some((0.0, 0.0))
+        );
     }
 }

@@ -200,11 +200,18 @@ impl LinearModel {
         // preset angle itself (not an equilibrium; a what-if, and the
         // corrector check of `resolution`, which needs no equilibrium).
         let steady = if terms.static_offsets {
-            let (h, alpha) = reference::equilibrium(&section, speed, case.preset_angle, n, factors)
-                .ok_or(LinearError::NoEquilibrium {
-                    speed,
-                    preset_angle_deg: case.preset_angle.to_degrees(),
-                })?;
+            let (h, alpha) = reference::equilibrium(
+                &section,
+                &case.springs,
+                speed,
+                case.preset_angle,
+                n,
+                factors,
+            )
+            .ok_or(LinearError::NoEquilibrium {
+                speed,
+                preset_angle_deg: case.preset_angle.to_degrees(),
+            })?;
             SteadyState::at(&solver, &plate, h, alpha, case.preset_angle)
         } else {
             SteadyState::at(&solver, &plate, 0.0, 0.0, case.preset_angle)
@@ -395,6 +402,7 @@ impl LinearModel {
         };
         let structure = Structure {
             section,
+            springs: case.springs,
             reduced_velocity: speed,
             preset_angle: case.preset_angle,
             elements: n,
@@ -679,6 +687,22 @@ fn structural_jacobian(s: &Structure, steady: &SteadyState, trig: bool) -> [[f64
     let w2 = wbar * wbar;
     let d = ra2 - xa * xa * cos * cos;
     let d_theta = 2.0 * xa * xa * cos * sin;
+    // The springs' restoring functions and slopes at the equilibrium (h,
+    // alpha and 1 for the paper's linear springs), and the damping as
+    // deflection per rate (2 zeta V / (a wbar) and 2 zeta V / a).
+    let sp = &s.springs;
+    let ((fh, kh), (fa, ka)) = if sp.is_linear() {
+        ((h, 1.0), (alpha, 1.0))
+    } else {
+        (sp.plunge(h, 1.0 / a), sp.pitch(alpha))
+    };
+    let ch = if sp.plunge_damping != 0.0 && wbar != 0.0 {
+        2.0 * sp.plunge_damping / wbar * s.reduced_velocity / a
+    } else {
+        0.0
+    };
+    let ca = 2.0 * sp.pitch_damping * s.reduced_velocity / a;
+    let (h, alpha) = (fh, fa);
     let num_h = -a * a * ra2 * w2 * h / v2 - a * xa * ra2 * cos * alpha / v2
         + a * ra2 * cn * cos / pimu
         + 2.0 * a * xa * cm * cos / pimu;
@@ -686,22 +710,22 @@ fn structural_jacobian(s: &Structure, steady: &SteadyState, trig: bool) -> [[f64
         + a * a * xa * cn * cos * cos / pimu
         + 2.0 * a * a * cm / pimu;
     let nh = [
-        -a * a * ra2 * w2 / v2,
-        -a * xa * ra2 * (cos - sin * alpha) / v2
+        -a * a * ra2 * w2 * kh / v2,
+        -a * xa * ra2 * (cos * ka - sin * alpha) / v2
             - a * ra2 * cn * sin / pimu
             - 2.0 * a * xa * cm * sin / pimu,
-        0.0,
-        0.0,
+        -a * a * ra2 * w2 * ch / v2,
+        -a * xa * ra2 * cos * ca / v2,
         a * ra2 * cos / pimu,
         2.0 * a * xa * cos / pimu,
     ];
     let na = [
-        -a * a * a * xa * w2 * cos / v2,
+        -a * a * a * xa * w2 * cos * kh / v2,
         a * a * a * xa * w2 * sin * h / v2
-            - a * a * ra2 / v2
+            - a * a * ra2 * ka / v2
             - 2.0 * a * a * xa * cn * cos * sin / pimu,
-        0.0,
-        0.0,
+        -a * a * a * xa * w2 * cos * ch / v2,
+        -a * a * ra2 * ca / v2,
         a * a * xa * cos * cos / pimu,
         2.0 * a * a / pimu,
     ];
@@ -720,14 +744,30 @@ mod tests {
     use crate::State;
 
     /// The analytic Jacobian of equations (4)-(5) against central
-    /// differences of the nonlinear accelerations.
+    /// differences of the nonlinear accelerations, with the paper's linear
+    /// springs and with cubic springs and structural damping.
     #[test]
     fn structural_jacobian_matches_finite_differences() {
+        let springs = crate::structure::Springs {
+            pitch_cubic: 3.0,
+            plunge_cubic: -0.5,
+            pitch_freeplay: 0.0,
+            pitch_damping: 0.02,
+            plunge_damping: 0.05,
+        };
+        for springs in [crate::structure::Springs::default(), springs] {
+            jacobian_case(springs);
+        }
+    }
+
+    fn jacobian_case(springs: crate::structure::Springs) {
         let mut case = Case::table1();
         case.preset_angle = 10f64.to_radians();
+        case.springs = springs;
         let m = LinearModel::new(&case, 2.3, &LinearOptions::default()).unwrap();
         let st = Structure {
             section: case.section,
+            springs: case.springs,
             reduced_velocity: 2.3,
             preset_angle: case.preset_angle,
             elements: case.aero.elements,

@@ -17,6 +17,7 @@
 //! convects them.
 
 use crate::section::Section;
+use crate::structure::Springs;
 use crate::uvlm::{CirculationSolver, Plate, Pose, VortexKernel};
 
 /// The steady state of the discrete model at one speed and preset angle.
@@ -60,6 +61,7 @@ pub fn steady_load_factors(solver: &CirculationSolver, plate: &Plate) -> (f64, f
 /// `h = Nel V^2 Cn cos(theta) / (2 pi mu wbar^2)`.
 pub fn equilibrium(
     section: &Section,
+    springs: &Springs,
     speed: f64,
     preset_angle: f64,
     elements: usize,
@@ -69,12 +71,14 @@ pub fn equilibrium(
     let pimu = std::f64::consts::PI * section.mass_ratio;
     let ra2 = section.radius_of_gyration.powi(2);
     let gain = 2.0 * speed * speed * km / (pimu * ra2);
-    // Newton on alpha - gain sin(theta) cos(theta) = 0, theta = alpha0 + alpha.
+    // Newton on f(alpha) - gain sin(theta) cos(theta) = 0, theta = alpha0 +
+    // alpha, f the pitch spring's restoring function (alpha when linear).
     let mut alpha: f64 = 0.0;
     for _ in 0..100 {
         let theta = preset_angle + alpha;
-        let f = alpha - 0.5 * gain * (2.0 * theta).sin();
-        let df = 1.0 - gain * (2.0 * theta).cos();
+        let (f, df) = springs.pitch(alpha);
+        let f = f - 0.5 * gain * (2.0 * theta).sin();
+        let df = df - gain * (2.0 * theta).cos();
         if df.abs() < 1e-12 || !df.is_finite() {
             return None;
         }
@@ -85,23 +89,47 @@ pub fn equilibrium(
         }
     }
     let theta = preset_angle + alpha;
-    let residual = alpha - 0.5 * gain * (2.0 * theta).sin();
+    let (f, slope) = springs.pitch(alpha);
+    let residual = f - 0.5 * gain * (2.0 * theta).sin();
     // A stable static equilibrium: the torsional stiffness exceeds the
-    // aerodynamic one (else the section diverges statically).
-    let stiff = 1.0 - gain * (2.0 * theta).cos();
-    if !(alpha.is_finite() && residual.abs() < 1e-12 && theta.abs() < 1.5 && stiff > 0.0) {
+    // aerodynamic one (else the section diverges statically). Inside a
+    // freeplay (no spring stiffness) the position is held by the freeplay's
+    // ends and is accepted as it is.
+    let stiff = slope - gain * (2.0 * theta).cos();
+    if !(alpha.is_finite()
+        && residual.abs() < 1e-12
+        && theta.abs() < 1.5
+        && (stiff > 0.0 || slope == 0.0))
+    {
         return None;
     }
     let cn = kn * theta.sin() * theta.cos();
     let load = elements as f64 * speed * speed * cn * theta.cos() / (2.0 * pimu);
     let w2 = section.frequency_ratio * section.frequency_ratio;
-    let h = if load == 0.0 {
-        0.0
-    } else if w2 > 0.0 {
-        load / w2
-    } else {
+    if load == 0.0 {
+        return Some((0.0, alpha));
+    }
+    if w2 <= 0.0 {
         return None;
-    };
+    }
+    // w2 f_h(h) = load (Newton from the linear spring's deflection).
+    let b = 0.5 * elements as f64;
+    let mut h = load / w2;
+    for _ in 0..100 {
+        let (f, df) = springs.plunge(h, b);
+        if df.is_nan() || df <= 0.0 {
+            return None;
+        }
+        let step = (f - load / w2) / df;
+        h -= step;
+        if step.abs() <= 1e-15 * h.abs().max(1e-300) {
+            break;
+        }
+    }
+    let (f, df) = springs.plunge(h, b);
+    if !(h.is_finite() && df > 0.0 && (w2 * f - load).abs() <= 1e-10 * load.abs()) {
+        return None;
+    }
     Some((h, alpha))
 }
 
@@ -213,10 +241,11 @@ mod tests {
         let solver = CirculationSolver::new(n);
         let f = steady_load_factors(&solver, &plate);
         let a0 = 8f64.to_radians();
-        let (h, alpha) = equilibrium(&s, 2.2, a0, n, f).unwrap();
+        let (h, alpha) = equilibrium(&s, &Springs::default(), 2.2, a0, n, f).unwrap();
         let st = SteadyState::at(&solver, &plate, h, alpha, a0);
         let structure = crate::structure::Structure {
             section: s,
+            springs: Springs::default(),
             reduced_velocity: 2.2,
             preset_angle: a0,
             elements: n,
@@ -250,8 +279,10 @@ mod agreement {
             let plate = Plate::new(n, s.elastic_axis);
             let solver = CirculationSolver::new(n);
             let f = steady_load_factors(&solver, &plate);
-            let (h1, a1) = equilibrium(&s, v, a0, n, f).unwrap();
-            let (h2, a2) = crate::analysis::equilibrium::static_equilibrium(&s, v, a0, n).unwrap();
+            let (h1, a1) = equilibrium(&s, &Springs::default(), v, a0, n, f).unwrap();
+            let (h2, a2) =
+                crate::analysis::equilibrium::static_equilibrium(&s, &Springs::default(), v, a0, n)
+                    .unwrap();
             assert!(
                 (a1 - a2).abs() < 1e-12 && (h1 - h2).abs() < 1e-10 * (1.0 + h1.abs()),
                 "{a1} {a2} {h1} {h2}"

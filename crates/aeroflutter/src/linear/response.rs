@@ -76,6 +76,7 @@ pub fn steady_state(case: &Case) -> Option<SteadyState> {
     let factors = reference::steady_load_factors(&solver, &plate);
     let (h, alpha) = reference::equilibrium(
         &case.section,
+        &case.springs,
         case.reduced_velocity,
         case.preset_angle,
         n,
@@ -116,6 +117,7 @@ pub fn steady_start(case: &Case, x0: [f64; 4]) -> Result<Simulation, InvalidPara
     let y0 = [st.pose.h + x0[0], st.alpha + x0[1], x0[2], x0[3]];
     let structure = Structure {
         section: c.section,
+        springs: c.springs,
         reduced_velocity: c.reduced_velocity,
         preset_angle: c.preset_angle,
         elements: c.aero.elements,

@@ -393,7 +393,15 @@ fn divergence_speed(case: &Case, mut lo: f64, mut hi: f64) -> f64 {
     let solver = crate::uvlm::CirculationSolver::new(n);
     let factors = super::reference::steady_load_factors(&solver, &plate);
     let exists = |v: f64| {
-        super::reference::equilibrium(&case.section, v, case.preset_angle, n, factors).is_some()
+        super::reference::equilibrium(
+            &case.section,
+            &case.springs,
+            v,
+            case.preset_angle,
+            n,
+            factors,
+        )
+        .is_some()
     };
     if !exists(lo) {
         return lo;
