@@ -296,7 +296,18 @@ pub fn settle<S: LimitCycleSystem>(
             }
         }
     }
-    // The measure window: the last `measure_cycles` periods.
+    // The measure window (the last `measure_cycles` periods) must lie in
+    // the settled part of the run, which begins about `settle_cycles + 1`
+    // periods before the settling was detected: run on until it holds the
+    // window (else a long window would take in the transient).
+    if settled && !at_rest {
+        let settled_from = steps.saturating_sub(check_every * (options.settle_cycles + 1));
+        let want = (1.05 * options.measure_cycles as f64 * guess_steps).ceil() as usize;
+        while steps - settled_from < want {
+            record.push(system.advance()?);
+            steps += 1;
+        }
+    }
     let alpha: Vec<f64> = record.iter().map(|o| o.values[1]).collect();
     let probe = &alpha[alpha
         .len()
