@@ -58,7 +58,8 @@ pub struct Character {
     /// Spectral peaks (frequency in rad per time unit) not at a multiple of
     /// the lowest strong frequency.
     pub incommensurate_peaks: Vec<Peak>,
-    /// The 0-1 test's `K` (`None` with fewer than 40 section points).
+    /// The 0-1 test's `K` (`None` with fewer than 40 section points, or
+    /// when the section is one cluster: a fixed point of the return map).
     pub zero_one_k: Option<f64>,
 }
 
@@ -184,7 +185,11 @@ pub fn classify(alpha: &[f64], alpha_dot: &[f64], dt: f64, section: &[(f64, f64)
         Vec::new()
     };
     let n_clusters = clusters(section, (range(alpha), range(alpha_dot)), 1e-2, 64);
-    let k = (section.len() >= 40)
+    // On a section of one cluster (a fixed point of the return map) the
+    // 0-1 test would read the rounding noise of the points as chaos (K near
+    // 1 was seen on a periodic limit cycle): it is run only on a section
+    // that moves.
+    let k = (section.len() >= 40 && n_clusters > 1)
         .then(|| zero_one_test(&section.iter().map(|p| p.0).collect::<Vec<_>>()));
     let kind = match k {
         Some(k) if k > 0.5 && n_clusters >= 32 => Kind::Chaotic,
@@ -229,6 +234,8 @@ mod tests {
         let c = classify(&a, &ad, 1.0, &s);
         assert_eq!(c.kind, Kind::Periodic, "{c:?}");
         assert_eq!(c.section_clusters, 1);
+        // A fixed point of the section: no 0-1 test on its rounding noise.
+        assert!(s.len() >= 40 && c.zero_one_k.is_none(), "{c:?}");
     }
 
     #[test]
