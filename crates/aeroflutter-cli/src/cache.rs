@@ -7,7 +7,6 @@
 //! atomically, so a file under that name is always whole.
 
 use crate::output;
-use serde::Serialize;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
@@ -18,11 +17,6 @@ static REUSED: AtomicUsize = AtomicUsize::new(0);
 /// reports the difference over its run).
 pub fn reused() -> usize {
     REUSED.load(Ordering::Relaxed)
-}
-
-/// The key of a case.
-pub fn key(description: &impl Serialize) -> String {
-    aeroflutter::jobs::key(description)
 }
 
 /// `OUT/cases/` as the library's store of finished cases.
@@ -46,13 +40,4 @@ impl aeroflutter::jobs::Store for FileStore<'_> {
 
 fn path(out: &Path, kind: &str, key: &str) -> PathBuf {
     out.join("cases").join(format!("{kind}-{key}.json"))
-}
-
-#[cfg(test)]
-mod tests {
-    #[test]
-    fn keys_are_stable_and_distinguish_inputs() {
-        assert_eq!(super::key(&(1.0, "a")), super::key(&(1.0, "a")));
-        assert_ne!(super::key(&(1.0, "a")), super::key(&(1.0000001, "a")));
-    }
 }

@@ -42,13 +42,10 @@ pub fn parse_range(flag: &str, text: &str) -> Result<Vec<f64>, String> {
         .collect())
 }
 
-/// `--speeds`: a range or list of reduced velocities, each > 0.
+/// `--speeds`: a range or list of reduced velocities (each job checks
+/// them, [`aeroflutter::jobs::check_speeds`], naming `--speeds`).
 pub fn parse_speeds(text: &str) -> Result<Vec<f64>, crate::config::InputError> {
-    let speeds = parse_range("--speeds", text)?;
-    match speeds.iter().find(|v| **v <= 0.0) {
-        Some(v) => Err(format!("--speeds: reduced velocity {v} must be > 0").into()),
-        None => Ok(speeds),
-    }
+    Ok(parse_range("--speeds", text)?)
 }
 
 #[cfg(test)]

@@ -396,7 +396,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     for st in &plan {
         bar.set_message(format!("{} ({})", st.figure, st.name));
         let dir = out.join(st.name);
-        let key = crate::cache::key(&(
+        let key = aeroflutter::jobs::key(&(
             st.command,
             st.case,
             &st.args,

@@ -229,3 +229,12 @@ pub fn classical_json(p: Option<crate::theory::flutter::FlutterPoint>) -> serde_
         None => serde_json::Value::Null,
     }
 }
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn keys_are_stable_and_distinguish_inputs() {
+        assert_eq!(super::key(&(1.0, "a")), super::key(&(1.0, "a")));
+        assert_ne!(super::key(&(1.0, "a")), super::key(&(1.0000001, "a")));
+    }
+}

@@ -53,15 +53,12 @@ impl Plan {
     pub fn analysis(&self) -> Analysis {
         self.spec.analysis
     }
+}
 
-    /// The hash a point's stored result must carry.
-    pub fn hash_of(&self, resolved: &Resolved) -> String {
-        crate::jobs::key(&(
-            self.spec.analysis.name(),
-            &self.spec.options,
-            &resolved.file,
-        ))
-    }
+/// The hash of a point: its analysis, the analysis's options and its
+/// resolved case.
+fn point_hash(spec: &StudySpec, resolved: &Resolved) -> String {
+    crate::jobs::key(&(spec.analysis.name(), &spec.options, &resolved.file))
 }
 
 fn describe(overrides: &[(String, toml::Value)]) -> String {
@@ -174,7 +171,7 @@ pub fn plan(spec: StudySpec, base: Option<(&str, &str)>) -> Result<Plan, InputEr
         }
         match config::resolve(Some((&base_case, "base case")), &[], &overrides) {
             Ok(r) => {
-                let hash = crate::jobs::key(&(spec.analysis.name(), &spec.options, &r.file));
+                let hash = point_hash(&spec, &r);
                 points.push(PlanPoint {
                     index,
                     overrides,
