@@ -174,7 +174,6 @@ impl VortexKernel {
         if n == 0 {
             return;
         }
-        let (d2, cut2) = self.far_parameters();
         let blocks = if n >= SELF_PARALLEL_MIN {
             SELF_BLOCKS
         } else if n >= SELF_TEAM_MIN {
@@ -200,12 +199,7 @@ impl VortexKernel {
                 y: &y[from..],
                 gamma: &g[from..],
             };
-            for i in 0..to - from {
-                let near = self_row(i, rows, d2, cut2, &mut bu, &mut bv);
-                if near > 0.0 {
-                    self.self_row_near(i, rows, cut2, &mut bu, &mut bv);
-                }
-            }
+            self.add_pairs_of_rows(rows, to - from, &mut bu, &mut bv);
             (bu, bv)
         };
         let parts: Vec<(Vec<f64>, Vec<f64>)> = if blocks == 2 {
@@ -231,20 +225,116 @@ impl VortexKernel {
         }
     }
 
-    /// The pairs `(i, j > i)` of a row closer than the cut-off (Lamb-Oseen
-    /// core), both ways, unscaled.
-    #[allow(clippy::too_many_arguments)]
-    fn self_row_near(&self, i: usize, s: Sources<'_>, cut2: f64, u: &mut [f64], v: &mut [f64]) {
+    /// The pairs of the point `me` with the points `s` closer than the
+    /// cut-off, both ways, unscaled (`me`'s share into `out`).
+    fn near_row(
+        &self,
+        (xi, yi, gi): (f64, f64, f64),
+        s: Sources<'_>,
+        cut2: f64,
+        out: (&mut f64, &mut f64),
+        u: &mut [f64],
+        v: &mut [f64],
+    ) {
         let (x, y, g) = (s.x, s.y, s.gamma);
-        for j in i + 1..x.len() {
-            let (dx, dy) = (x[i] - x[j], y[i] - y[j]);
+        for j in 0..x.len() {
+            let (dx, dy) = (xi - x[j], yi - y[j]);
             let r2 = dx * dx + dy * dy;
             if r2 > 0.0 && r2 <= cut2 {
                 let w = self.weight(r2);
-                u[i] += g[j] * w * dy;
-                v[i] -= g[j] * w * dx;
-                u[j] -= g[i] * w * dy;
-                v[j] += g[i] * w * dx;
+                *out.0 += g[j] * w * dy;
+                *out.1 -= g[j] * w * dx;
+                u[j] -= gi * w * dy;
+                v[j] += gi * w * dx;
+            }
+        }
+    }
+
+    /// Adds to `(u, v)` the velocities the points `s` induce on one
+    /// another (each pair computed once, for both; unscaled: times `2 pi`),
+    /// on one thread.
+    pub(crate) fn add_pairs_within(&self, s: Sources<'_>, u: &mut [f64], v: &mut [f64]) {
+        self.add_pairs_of_rows(s, s.x.len(), u, v);
+    }
+
+    /// The pairs `(i, j)` with `i < rows` and `j > i` of the points `s`,
+    /// both ways, unscaled, on one thread, row by row.
+    fn add_pairs_of_rows(&self, s: Sources<'_>, rows: usize, u: &mut [f64], v: &mut [f64]) {
+        #[cfg(target_arch = "x86_64")]
+        {
+            if std::arch::is_x86_feature_detected!("avx512f") {
+                // SAFETY: the CPU supports AVX-512F, checked just above.
+                return unsafe { simd::pairs_of_rows_avx512(self, s, rows, u, v) };
+            }
+        }
+        self.pairs_of_rows_with(s, rows, u, v, sym_row_portable);
+    }
+
+    /// [`VortexKernel::add_pairs_of_rows`] with the row kernel `row`.
+    #[inline(always)]
+    fn pairs_of_rows_with(
+        &self,
+        s: Sources<'_>,
+        rows: usize,
+        u: &mut [f64],
+        v: &mut [f64],
+        row: impl Fn((f64, f64, f64), Sources<'_>, f64, f64, &mut [f64], &mut [f64]) -> (f64, f64, f64)
+        + Copy,
+    ) {
+        for i in 0..rows {
+            let (head, rest) = split_after(s, i);
+            let (head_u, rest_u) = u.split_at_mut(i + 1);
+            let (head_v, rest_v) = v.split_at_mut(i + 1);
+            self.pairs_between_with(
+                head,
+                rest,
+                (&mut head_u[i..], &mut head_v[i..]),
+                (rest_u, rest_v),
+                row,
+            );
+        }
+    }
+
+    /// Adds to `(ua, va)` the velocities the points `b` induce at the points
+    /// `a`, and to `(ub, vb)` those `a` induce at `b` (each pair computed
+    /// once, for both; unscaled: times `2 pi`), on one thread. The two sets
+    /// are disjoint.
+    pub(crate) fn add_pairs_between(
+        &self,
+        a: Sources<'_>,
+        b: Sources<'_>,
+        ua: (&mut [f64], &mut [f64]),
+        ub: (&mut [f64], &mut [f64]),
+    ) {
+        #[cfg(target_arch = "x86_64")]
+        {
+            if std::arch::is_x86_feature_detected!("avx512f") {
+                // SAFETY: the CPU supports AVX-512F, checked just above.
+                return unsafe { simd::pairs_between_avx512(self, a, b, ua, ub) };
+            }
+        }
+        self.pairs_between_with(a, b, ua, ub, sym_row_portable);
+    }
+
+    /// [`VortexKernel::add_pairs_between`] with the row kernel `row`
+    /// (inlined into each path's copy).
+    #[inline(always)]
+    fn pairs_between_with(
+        &self,
+        a: Sources<'_>,
+        b: Sources<'_>,
+        (ua, va): (&mut [f64], &mut [f64]),
+        (ub, vb): (&mut [f64], &mut [f64]),
+        row: impl Fn((f64, f64, f64), Sources<'_>, f64, f64, &mut [f64], &mut [f64]) -> (f64, f64, f64),
+    ) {
+        let (d2, cut2) = self.far_parameters();
+        for i in 0..a.x.len() {
+            let me = (a.x[i], a.y[i], a.gamma[i]);
+            let (du, dv, near) = row(me, b, d2, cut2, ub, vb);
+            ua[i] += du;
+            va[i] += dv;
+            if near > 0.0 {
+                self.near_row(me, b, cut2, (&mut ua[i], &mut va[i]), ub, vb);
             }
         }
     }
@@ -364,20 +454,14 @@ const SELF_TEAM_MIN: usize = 256;
 /// not depend on the thread count).
 const SELF_BLOCKS: usize = 8;
 
-/// One row of the symmetric self-induction: the pairs `(i, j)` for every
-/// `j > i`, the target's sum in eight lanes (added to `u[i]`, `v[i]`) and
-/// each source's share added to `u[j]`, `v[j]` (all unscaled); returns
-/// the number of pairs left to the near pass.
-#[allow(clippy::too_many_arguments)]
-fn self_row(i: usize, s: Sources<'_>, d2: f64, cut2: f64, u: &mut [f64], v: &mut [f64]) -> f64 {
-    #[cfg(target_arch = "x86_64")]
-    {
-        if std::arch::is_x86_feature_detected!("avx512f") {
-            // SAFETY: the CPU supports AVX-512F, checked just above.
-            return unsafe { simd::self_row_avx512(i, s, d2, cut2, u, v) };
-        }
-    }
-    self_row_portable(i, s, d2, cut2, u, v)
+/// The point `i` of `s` (as a set of one) and the points after it.
+fn split_after(s: Sources<'_>, i: usize) -> (Sources<'_>, Sources<'_>) {
+    let part = |a: std::ops::Range<usize>| Sources {
+        x: &s.x[a.clone()],
+        y: &s.y[a.clone()],
+        gamma: &s.gamma[a],
+    };
+    (part(i..i + 1), part(i + 1..s.x.len()))
 }
 
 /// One symmetric pair: the weight `1 / (r^2 + d2)` (zero within the
@@ -409,20 +493,19 @@ fn self_pair(
     *out.1 += dx * wj;
 }
 
-/// The row's tail after the full vectors, and the lane totals into `u[i]`, `v[i]`.
+/// The row's tail after the full vectors, and the lane totals.
 #[allow(clippy::too_many_arguments)]
-fn self_row_finish(
-    i: usize,
+fn sym_row_finish(
+    me: (f64, f64, f64),
     from: usize,
     s: Sources<'_>,
     (d2, cut2): (f64, f64),
     (u, v): (&mut [f64], &mut [f64]),
     mut acc: (Lanes, Lanes, Lanes),
-) -> f64 {
+) -> (f64, f64, f64) {
     let (x, y, g) = (s.x, s.y, s.gamma);
-    let me = (x[i], y[i], g[i]);
     for j in from..x.len() {
-        let lane = (j - i - 1) % LANES;
+        let lane = j % LANES;
         let (uj, vj) = (&mut u[j], &mut v[j]);
         self_pair(
             me,
@@ -433,28 +516,28 @@ fn self_row_finish(
             (uj, vj),
         );
     }
-    u[i] += lane_total(&acc.0);
-    v[i] += lane_total(&acc.1);
-    lane_total(&acc.2)
+    (lane_total(&acc.0), lane_total(&acc.1), lane_total(&acc.2))
 }
 
-/// Portable version of [`self_row`] (eight scalar lanes).
+/// One point `me = (x, y, g)` against the points `s` (not containing it),
+/// both ways, in eight scalar lanes: returns `me`'s sum (unscaled, the
+/// lanes added in the fixed order) and the number of pairs left to the
+/// near pass, and adds each point's share of the pair to `(u[j], v[j])`.
+/// The AVX-512 path (`simd::sym_row_avx512`) does the same operations.
 #[allow(clippy::too_many_arguments)]
-fn self_row_portable(
-    i: usize,
+fn sym_row_portable(
+    me: (f64, f64, f64),
     s: Sources<'_>,
     d2: f64,
     cut2: f64,
     u: &mut [f64],
     v: &mut [f64],
-) -> f64 {
+) -> (f64, f64, f64) {
     let (x, y, g) = (s.x, s.y, s.gamma);
     let n = x.len();
-    let start = i + 1;
-    let body = start + (n - start) / LANES * LANES;
-    let me = (x[i], y[i], g[i]);
+    let body = n / LANES * LANES;
     let mut acc = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
-    for base in (start..body).step_by(LANES) {
+    for base in (0..body).step_by(LANES) {
         for l in 0..LANES {
             let j = base + l;
             let (uj, vj) = (&mut u[j], &mut v[j]);
@@ -468,7 +551,7 @@ fn self_row_portable(
             );
         }
     }
-    self_row_finish(i, body, s, (d2, cut2), (u, v), acc)
+    sym_row_finish(me, body, s, (d2, cut2), (u, v), acc)
 }
 
 /// Pairs from which (below the rayon thresholds) a per-target sum is split
@@ -691,7 +774,7 @@ fn far_sum_portable(x: f64, y: f64, s: Sources<'_>, d2: f64, cut2: f64) -> (f64,
 #[cfg(target_arch = "x86_64")]
 mod simd {
     //! Explicit AVX and AVX-512 versions of the vectorised pass.
-    use super::{LANES, Lanes, Sources, finish, self_row_finish, source_len};
+    use super::{LANES, Lanes, Sources, VortexKernel, finish, lane_total, source_len};
     use std::arch::x86_64::*;
 
     /// One vector of pairs: the operations of `super::pair`, lane-wise.
@@ -800,39 +883,75 @@ mod simd {
         acc
     }
 
-    /// AVX-512F version of `self_row`.
+    /// `add_pairs_of_rows` with the AVX-512F row.
+    #[target_feature(enable = "avx512f")]
+    pub(super) unsafe fn pairs_of_rows_avx512(
+        k: &VortexKernel,
+        s: Sources<'_>,
+        rows: usize,
+        u: &mut [f64],
+        v: &mut [f64],
+    ) {
+        k.pairs_of_rows_with(s, rows, u, v, |me, s, d2, cut2, u, v| {
+            // SAFETY: this copy runs only where AVX-512F was detected.
+            unsafe { sym_row_avx512(me, s, d2, cut2, u, v) }
+        });
+    }
+
+    /// `add_pairs_between` with the AVX-512F row.
+    #[target_feature(enable = "avx512f")]
+    pub(super) unsafe fn pairs_between_avx512(
+        k: &VortexKernel,
+        a: Sources<'_>,
+        b: Sources<'_>,
+        ua: (&mut [f64], &mut [f64]),
+        ub: (&mut [f64], &mut [f64]),
+    ) {
+        k.pairs_between_with(a, b, ua, ub, |me, s, d2, cut2, u, v| {
+            // SAFETY: this copy runs only where AVX-512F was detected.
+            unsafe { sym_row_avx512(me, s, d2, cut2, u, v) }
+        });
+    }
+
+    /// AVX-512F version of `sym_row`.
     #[target_feature(enable = "avx512f")]
     #[allow(clippy::too_many_arguments)]
-    pub(super) unsafe fn self_row_avx512(
-        i: usize,
+    pub(super) unsafe fn sym_row_avx512(
+        me: (f64, f64, f64),
         s: Sources<'_>,
         d2: f64,
         cut2: f64,
         u: &mut [f64],
         v: &mut [f64],
-    ) -> f64 {
+    ) -> (f64, f64, f64) {
         let (x, y, g) = (s.x, s.y, s.gamma);
         let n = x.len();
-        assert!(y.len() == n && g.len() == n && u.len() == n && v.len() == n && i < n);
-        let start = i + 1;
-        let body = start + (n - start) / LANES * LANES;
+        assert!(y.len() == n && g.len() == n && u.len() == n && v.len() == n);
         let (vx, vy, vg) = (
-            _mm512_set1_pd(x[i]),
-            _mm512_set1_pd(y[i]),
-            _mm512_set1_pd(g[i]),
+            _mm512_set1_pd(me.0),
+            _mm512_set1_pd(me.1),
+            _mm512_set1_pd(me.2),
         );
         let (vd2, vcut) = (_mm512_set1_pd(d2), _mm512_set1_pd(cut2));
         let zero = _mm512_setzero_pd();
         let one = _mm512_set1_pd(1.0);
         let (mut au, mut av, mut an) = (zero, zero, zero);
-        let mut j = start;
-        while j < body {
-            // SAFETY: j + 8 <= body <= n for all five arrays.
+        let mut j = 0;
+        // The full vectors, then the tail as one masked vector: the lanes
+        // past the end load zeros and are left out of every sum and store,
+        // so each pair gets the operations of `super::self_pair` in its lane.
+        while j < n {
+            let live: __mmask8 = if j + LANES <= n {
+                0xff
+            } else {
+                (1u8 << (n - j)) - 1
+            };
+            // SAFETY: the masked loads and stores touch only j..n.
             unsafe {
                 let (xj, yj, gj) = (
-                    _mm512_loadu_pd(x.as_ptr().add(j)),
-                    _mm512_loadu_pd(y.as_ptr().add(j)),
-                    _mm512_loadu_pd(g.as_ptr().add(j)),
+                    _mm512_maskz_loadu_pd(live, x.as_ptr().add(j)),
+                    _mm512_maskz_loadu_pd(live, y.as_ptr().add(j)),
+                    _mm512_maskz_loadu_pd(live, g.as_ptr().add(j)),
                 );
                 let dx = _mm512_sub_pd(vx, xj);
                 let dy = _mm512_sub_pd(vy, yj);
@@ -841,19 +960,21 @@ mod simd {
                 let far = _mm512_cmp_pd_mask::<_CMP_GT_OQ>(r2, vcut);
                 let positive = _mm512_cmp_pd_mask::<_CMP_GT_OQ>(r2, zero);
                 let w = _mm512_maskz_mov_pd(far, q);
-                an = _mm512_mask_add_pd(an, !far & positive, an, one);
+                an = _mm512_mask_add_pd(an, !far & positive & live, an, one);
                 let wi = _mm512_mul_pd(gj, w);
-                au = _mm512_add_pd(au, _mm512_mul_pd(dy, wi));
-                av = _mm512_sub_pd(av, _mm512_mul_pd(dx, wi));
+                au = _mm512_mask_add_pd(au, live, au, _mm512_mul_pd(dy, wi));
+                av = _mm512_mask_sub_pd(av, live, av, _mm512_mul_pd(dx, wi));
                 let wj = _mm512_mul_pd(vg, w);
                 let (pu, pv) = (u.as_mut_ptr().add(j), v.as_mut_ptr().add(j));
-                _mm512_storeu_pd(
+                _mm512_mask_storeu_pd(
                     pu,
-                    _mm512_sub_pd(_mm512_loadu_pd(pu), _mm512_mul_pd(dy, wj)),
+                    live,
+                    _mm512_sub_pd(_mm512_maskz_loadu_pd(live, pu), _mm512_mul_pd(dy, wj)),
                 );
-                _mm512_storeu_pd(
+                _mm512_mask_storeu_pd(
                     pv,
-                    _mm512_add_pd(_mm512_loadu_pd(pv), _mm512_mul_pd(dx, wj)),
+                    live,
+                    _mm512_add_pd(_mm512_maskz_loadu_pd(live, pv), _mm512_mul_pd(dx, wj)),
                 );
             }
             j += LANES;
@@ -865,7 +986,7 @@ mod simd {
             _mm512_storeu_pd(acc.1.as_mut_ptr(), av);
             _mm512_storeu_pd(acc.2.as_mut_ptr(), an);
         }
-        self_row_finish(i, body, s, (d2, cut2), (u, v), acc)
+        (lane_total(&acc.0), lane_total(&acc.1), lane_total(&acc.2))
     }
 
     /// AVX: two registers of four lanes each.
@@ -1110,21 +1231,35 @@ mod tests {
         };
         let (a, b) = (run(1), run(2));
         assert!(same_bits(&a.0, &b.0) && same_bits(&a.1, &b.1));
-        // The dispatched row against the portable lanes, row by row.
-        let (d2, cut2) = k.far_parameters();
-        for i in [0usize, 1, 7, 8, 100, 2990, 3000] {
+        // The dispatched rows against the portable lanes.
+        let s = Sources {
+            x: &x,
+            y: &y,
+            gamma: &g,
+        };
+        for rows in [1usize, 7, 8, 100, 3000] {
             let (mut u1, mut v1) = (vec![0.0; x.len()], vec![0.0; x.len()]);
             let (mut u2, mut v2) = (vec![0.0; x.len()], vec![0.0; x.len()]);
-            let s = Sources {
-                x: &x,
-                y: &y,
-                gamma: &g,
-            };
-            let c1 = self_row(i, s, d2, cut2, &mut u1, &mut v1);
-            let c2 = self_row_portable(i, s, d2, cut2, &mut u2, &mut v2);
-            assert_eq!(c1.to_bits(), c2.to_bits());
-            assert!(same_bits(&u1, &u2) && same_bits(&v1, &v2));
+            k.add_pairs_of_rows(s, rows, &mut u1, &mut v1);
+            k.pairs_of_rows_with(s, rows, &mut u2, &mut v2, sym_row_portable);
+            assert!(same_bits(&u1, &u2) && same_bits(&v1, &v2), "{rows} rows");
         }
+        // Two disjoint sets of lengths that are not multiples of the lanes.
+        let part = |r: std::ops::Range<usize>| Sources {
+            x: &x[r.clone()],
+            y: &y[r.clone()],
+            gamma: &g[r],
+        };
+        let (a, b) = (part(0..13), part(13..x.len()));
+        let (mut u1, mut v1) = (vec![0.0; x.len()], vec![0.0; x.len()]);
+        let (mut u2, mut v2) = (vec![0.0; x.len()], vec![0.0; x.len()]);
+        let (u1a, u1b) = u1.split_at_mut(13);
+        let (v1a, v1b) = v1.split_at_mut(13);
+        k.add_pairs_between(a, b, (u1a, v1a), (u1b, v1b));
+        let (u2a, u2b) = u2.split_at_mut(13);
+        let (v2a, v2b) = v2.split_at_mut(13);
+        k.pairs_between_with(a, b, (u2a, v2a), (u2b, v2b), sym_row_portable);
+        assert!(same_bits(&u1, &u2) && same_bits(&v1, &v2));
     }
 
     #[test]

@@ -18,7 +18,7 @@
 
 use std::cell::UnsafeCell;
 use std::sync::OnceLock;
-use std::sync::atomic::{AtomicBool, AtomicU8, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU8, AtomicUsize, Ordering};
 use std::thread::Thread;
 use std::time::{Duration, Instant};
 
@@ -167,6 +167,39 @@ pub fn join<A: FnOnce(), B: FnOnce() + Send>(a: A, b: B) {
     }
 }
 
+/// Runs `f(0)`, ..., `f(count - 1)` on the team's two threads, each
+/// thread taking the next index when it is free (so uneven pieces still
+/// keep both busy), and returns the results in index order. Each result is
+/// `f`'s alone: neither its bits nor its place depend on which thread
+/// computed it, or on whether the helper took part.
+pub fn share<R: Send>(count: usize, f: impl Fn(usize) -> R + Sync) -> Vec<R> {
+    let next = AtomicUsize::new(0);
+    let take = || {
+        let mut mine = Vec::new();
+        loop {
+            let k = next.fetch_add(1, Ordering::Relaxed);
+            if k >= count {
+                return mine;
+            }
+            mine.push((k, f(k)));
+        }
+    };
+    let (mut first, mut second) = (Vec::new(), Vec::new());
+    if count > 1 {
+        join(|| first = take(), || second = take());
+    } else {
+        first = take();
+    }
+    let mut slots: Vec<Option<R>> = (0..count).map(|_| None).collect();
+    for (k, r) in first.into_iter().chain(second) {
+        slots[k] = Some(r);
+    }
+    slots
+        .into_iter()
+        .map(|r| r.expect("every index was taken once"))
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -184,6 +217,18 @@ mod tests {
                 // Let the helper park now and then.
                 std::thread::sleep(Duration::from_millis(2));
             }
+        }
+    }
+
+    #[test]
+    fn shared_pieces_come_back_in_order_whoever_ran_them() {
+        for count in [0usize, 1, 2, 7, 64] {
+            // Uneven pieces: the later ones take longer.
+            let out = share(count, |k| (0..k * 1000).fold(k as u64, |a, b| a ^ b as u64));
+            let want: Vec<u64> = (0..count)
+                .map(|k| (0..k * 1000).fold(k as u64, |a, b| a ^ b as u64))
+                .collect();
+            assert_eq!(out, want);
         }
     }
 

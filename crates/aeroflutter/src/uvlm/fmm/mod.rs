@@ -14,7 +14,14 @@
 //! precision, so the far field is exact and the error is only the
 //! truncation at `order` terms, at most about `theta^order` (measured
 //! errors are far smaller). Closer nodes interact directly with the cored
-//! kernel. With the algebraic core the far field is that of singular
+//! kernel.
+//!
+//! The self-induction is split into tasks (subtrees); each computes the
+//! velocities at its own points only, so the bits do not depend on which
+//! thread runs it. Within a task the pairs of its own nodes are visited
+//! once for both sides (a symmetric traversal: one weight per pair of
+//! points, two translations per pair of separated nodes); the sources
+//! outside it by a one-sided traversal. With the algebraic core the far field is that of singular
 //! vortices, which differs from the cored one by about `(delta / r)^2`.
 
 mod expansions;
@@ -85,37 +92,25 @@ impl WakeTree {
         let nn = tree.nodes.len();
         let tasks = partition_tasks(&tree);
         let mut multi = vec![ZERO; nn * p];
-        // Upward pass: each task's subtree (a contiguous run of nodes) in
-        // parallel, then the nodes above them.
-        {
-            let mut slices = Vec::with_capacity(tasks.len());
-            let mut rest: &mut [Complex64] = &mut multi;
-            let mut at = 0;
-            for &t in &tasks {
-                let (_, tail) = rest.split_at_mut((t - at) * p);
-                let (mine, tail) = tail.split_at_mut((tree.nodes[t].last - t) * p);
-                slices.push((t, mine));
-                rest = tail;
-                at = tree.nodes[t].last;
+        // Upward pass: each task's subtree (a contiguous run of nodes) on
+        // its own, the tasks shared between the team's threads (or on
+        // rayon's pool for large trees), then the nodes above them.
+        let run = |t: usize| {
+            let mut scratch = Scratch::new(p);
+            let mut mine = vec![ZERO; (tree.nodes[t].last - t) * p];
+            for k in (t..tree.nodes[t].last).rev() {
+                upward_node(&tree, &tables, &mut scratch, k, t, &mut mine);
             }
-            let run = |(t, slice): &mut (usize, &mut [Complex64])| {
-                let mut scratch = Scratch::new(p);
-                for k in (*t..tree.nodes[*t].last).rev() {
-                    upward_node(&tree, &tables, &mut scratch, k, *t, slice);
-                }
-            };
+            mine
+        };
+        let parts: Vec<Vec<Complex64>> =
             if tree.x.len() >= RAYON_MIN && rayon::current_num_threads() > 2 {
-                slices.par_iter_mut().for_each(run);
-            } else if slices.len() >= 2 {
-                let split = halfway(&tasks, |t| tree.nodes[t].len(), tree.x.len());
-                let (first, second) = slices.split_at_mut(split);
-                crate::uvlm::team::join(
-                    || first.iter_mut().for_each(run),
-                    || second.iter_mut().for_each(run),
-                );
+                tasks.par_iter().map(|&t| run(t)).collect()
             } else {
-                slices.iter_mut().for_each(run);
-            }
+                crate::uvlm::team::share(tasks.len(), |k| run(tasks[k]))
+            };
+        for (&t, part) in tasks.iter().zip(&parts) {
+            multi[t * p..t * p + part.len()].copy_from_slice(part);
         }
         let mut in_task = vec![false; nn];
         for &t in &tasks {
@@ -183,19 +178,10 @@ impl WakeTree {
         let parts: Vec<(usize, Vec<f64>, Vec<f64>)> =
             if n >= RAYON_MIN && rayon::current_num_threads() > 2 {
                 tasks.par_iter().map(|&t| self.subtree(t)).collect()
-            } else if tasks.len() >= 2 {
-                // The tasks in two runs of about equal points, one on each
-                // thread of the step's team.
-                let split = halfway(tasks, |t| self.tree.nodes[t].len(), n);
-                let (mut first, mut second) = (Vec::new(), Vec::new());
-                crate::uvlm::team::join(
-                    || first = tasks[..split].iter().map(|&t| self.subtree(t)).collect(),
-                    || second = tasks[split..].iter().map(|&t| self.subtree(t)).collect(),
-                );
-                first.extend(second);
-                first
             } else {
-                tasks.iter().map(|&t| self.subtree(t)).collect()
+                // Shared between the two threads of the step's team, each
+                // taking the next task when free (their costs differ).
+                crate::uvlm::team::share(tasks.len(), |k| self.subtree(tasks[k]))
             };
         for (start, du, dv) in parts {
             for (k, (a, b)) in du.into_iter().zip(dv).enumerate() {
@@ -207,7 +193,9 @@ impl WakeTree {
     }
 
     /// Velocities at the points of the subtree `root` (tree order, from its
-    /// first point), from every source of the tree.
+    /// first point), from every source of the tree: the pairs within the
+    /// subtree by a symmetric traversal (each pair of nodes once, for
+    /// both), then the sources outside it by a traversal of the rest.
     fn subtree(&self, root: usize) -> (usize, Vec<f64>, Vec<f64>) {
         let p = self.tables.p;
         let nodes = &self.tree.nodes;
@@ -215,27 +203,78 @@ impl WakeTree {
         let (start, count) = (top.start, top.len());
         let mut local = vec![ZERO; (top.last - root) * p];
         let (mut su, mut sv) = (vec![0.0; count], vec![0.0; count]);
+        // Direct pairs within the subtree, unscaled (times 2 pi).
+        let (mut pu, mut pv) = (vec![0.0; count], vec![0.0; count]);
         let mut scratch = Scratch::new(p);
+        let mut stack = vec![(root, root)];
+        while let Some((a, b)) = stack.pop() {
+            let (na, nb) = (&nodes[a], &nodes[b]);
+            if a == b {
+                if na.is_leaf() {
+                    let o = na.start - start..na.end - start;
+                    self.kernel.add_pairs_within(
+                        self.leaf_sources(na),
+                        &mut pu[o.clone()],
+                        &mut pv[o],
+                    );
+                } else {
+                    let children = na.children();
+                    for (i, &c) in children.iter().enumerate() {
+                        stack.extend(children[i..].iter().map(|&d| (c, d)));
+                    }
+                }
+                continue;
+            }
+            let d = centre(na) - centre(nb);
+            if self.separated(d.norm(), na.radius, nb.radius) {
+                let inv = 1.0 / d;
+                self.m2l_into(&mut scratch, (a, b, inv), root, &mut local);
+                self.m2l_into(&mut scratch, (b, a, -inv), root, &mut local);
+                continue;
+            }
+            match (na.is_leaf(), nb.is_leaf()) {
+                (true, true) => {
+                    // Disjoint leaves in preorder: a's points come first or last.
+                    let (first, second) = if na.start < nb.start {
+                        (na, nb)
+                    } else {
+                        (nb, na)
+                    };
+                    let (u0, u1) = pu.split_at_mut(second.start - start);
+                    let (v0, v1) = pv.split_at_mut(second.start - start);
+                    let o = first.start - start..first.end - start;
+                    let m = second.len();
+                    self.kernel.add_pairs_between(
+                        self.leaf_sources(first),
+                        self.leaf_sources(second),
+                        (&mut u0[o.clone()], &mut v0[o]),
+                        (&mut u1[..m], &mut v1[..m]),
+                    );
+                }
+                _ => refine(nodes, a, b, &mut stack),
+            }
+        }
+        for k in 0..count {
+            su[k] += pu[k] / (2.0 * PI);
+            sv[k] += pv[k] / (2.0 * PI);
+        }
+        // The sources outside the subtree: its own nodes are skipped, and
+        // its ancestors, which hold some of its points, are never
+        // separated from it (they are split).
+        let inside = root..top.last;
         let mut stack = vec![(root, 0usize)];
         while let Some((t, s)) = stack.pop() {
+            if inside.contains(&s) {
+                continue;
+            }
             let (nt, ns) = (&nodes[t], &nodes[s]);
             let d = centre(nt) - centre(ns);
-            if t != s && self.separated(d.norm(), nt.radius, ns.radius) {
-                let off = (t - root) * p;
-                m2l(
-                    &self.tables,
-                    &mut scratch,
-                    self.multipole(s),
-                    1.0 / d,
-                    ns.radius,
-                    nt.radius,
-                    &mut local[off..off + p],
-                );
+            if self.separated(d.norm(), nt.radius, ns.radius) {
+                self.m2l_into(&mut scratch, (t, s, 1.0 / d), root, &mut local);
                 continue;
             }
             match (nt.is_leaf(), ns.is_leaf()) {
                 (true, true) => {
-                    // A coincident point, the target itself, contributes nothing.
                     let r = nt.start..nt.end;
                     let o = nt.start - start..nt.end - start;
                     self.kernel.add_over_targets_serial(
@@ -246,13 +285,7 @@ impl WakeTree {
                         &mut sv[o],
                     );
                 }
-                (false, false) if nt.radius >= ns.radius => {
-                    stack.extend(nt.children().iter().map(|&c| (c, s)));
-                }
-                (false, _) if ns.is_leaf() => {
-                    stack.extend(nt.children().iter().map(|&c| (c, s)));
-                }
-                _ => stack.extend(ns.children().iter().map(|&c| (t, c))),
+                _ => refine(nodes, t, s, &mut stack),
             }
         }
         // Downward pass, parents before children (preorder).
@@ -289,6 +322,30 @@ impl WakeTree {
             }
         }
         (start, su, sv)
+    }
+
+    /// The multipole of node `s` into the local expansion of node `t`
+    /// (`inv = 1 / (c_t - c_s)`), in `local`, which holds the expansions of
+    /// the nodes from `root` on.
+    fn m2l_into(
+        &self,
+        scratch: &mut Scratch,
+        (t, s, inv): (usize, usize, Complex64),
+        root: usize,
+        local: &mut [Complex64],
+    ) {
+        let p = self.tables.p;
+        let (nt, ns) = (&self.tree.nodes[t], &self.tree.nodes[s]);
+        let off = (t - root) * p;
+        m2l(
+            &self.tables,
+            scratch,
+            self.multipole(s),
+            inv,
+            ns.radius,
+            nt.radius,
+            &mut local[off..off + p],
+        );
     }
 
     /// Adds to `(u, v)` the velocity the vortices induce at the points
@@ -331,25 +388,24 @@ impl WakeTree {
     }
 }
 
+/// Pushes the pairs that refine the pair of nodes `(a, b)`, which are
+/// neither separated nor both leaves: the larger node's children (a
+/// leaf's partner's, if one is a leaf) with the other node.
+fn refine(nodes: &[Node], a: usize, b: usize, stack: &mut Vec<(usize, usize)>) {
+    let (na, nb) = (&nodes[a], &nodes[b]);
+    if !na.is_leaf() && (nb.is_leaf() || na.radius >= nb.radius) {
+        stack.extend(na.children().iter().map(|&c| (c, b)));
+    } else {
+        stack.extend(nb.children().iter().map(|&c| (a, c)));
+    }
+}
+
 /// Trees from this many vortices run their tasks on rayon's pool when it
-/// has more than two threads; otherwise in two halves on the step's team
+/// has more than two threads; otherwise on the two threads of the step's team
 /// ([`crate::uvlm::team`]). Measured on two cores: rayon's wake-up made a
 /// step at 4000 vortices 1.3 times slower than one thread, and at 32000
 /// it gained nothing, where the team gains 1.5.
 const RAYON_MIN: usize = 16_384;
-
-/// The index that splits `tasks` into two runs holding about half of the
-/// `total` points each (`size` of a task), both non-empty.
-fn halfway(tasks: &[usize], size: impl Fn(usize) -> usize, total: usize) -> usize {
-    let mut count = 0;
-    tasks
-        .iter()
-        .position(|&t| {
-            count += size(t);
-            2 * count >= total
-        })
-        .map_or(1, |k| (k + 1).min(tasks.len() - 1))
-}
 
 /// Subtrees that partition the points, of at most `max(n / 64, 256)`
 /// points each (or leaves), in node order.
