@@ -102,6 +102,7 @@ fn main() {
                 order,
                 leaf_size,
                 theta,
+                ..FmmOptions::default()
             };
             // Best of three, on one thread like the direct sum.
             let (mut u, mut v) = (vec![0.0; n], vec![0.0; n]);

@@ -41,10 +41,11 @@ pub enum WakeMethod {
 }
 
 /// Wake size from which `Auto` uses the FMM (measured crossover with the
-/// direct kernel, whole free-response steps on 2 threads: at 500 wake
-/// vortices direct summation is faster, at 1000 the FMM (order 24) is;
-/// `cargo bench -p aeroflutter --bench step`).
-pub const FMM_CROSSOVER: usize = 1_000;
+/// direct kernel, whole free-response steps on 2 threads: direct / FMM
+/// 0.95 at 500 wake vortices, 1.9 at 1000; the 2000-step run of the
+/// benchmarks' case is equally fast with 400, 600 or 800, 5 % slower with
+/// 1000; `cargo bench -p aeroflutter --bench step`).
+pub const FMM_CROSSOVER: usize = 600;
 
 /// How the unsteady term of the pressure jump, `d/dtau` of the potential
 /// jump `sum_{k <= j} G_k`, is discretised ([`loads`]).
@@ -259,8 +260,10 @@ impl Aerodynamics {
     /// calls for one and it is not built yet.
     fn ensure_tree(&mut self) {
         if self.tree.is_none() && self.use_fmm(self.wake.len()) {
+            // The wake is stored oldest first, along the sheet.
             let options = fmm::FmmOptions {
                 order: self.params.fmm_order,
+                grouping: fmm::Grouping::Sequence,
                 ..fmm::FmmOptions::default()
             };
             self.tree = Some(fmm::WakeTree::new(

@@ -44,6 +44,21 @@ pub struct FmmOptions {
     pub leaf_size: usize,
     /// Separation parameter of the acceptance criterion (below 1).
     pub theta: f64,
+    /// How the tree groups the points.
+    pub grouping: Grouping,
+}
+
+/// How the multipole tree groups the points into nodes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Grouping {
+    /// By position: each box splits at its centre (any point set).
+    #[default]
+    Space,
+    /// Runs of consecutive points, halved: for points along a curve in
+    /// their order, like a wake (oldest vortex first). No sorting, and the
+    /// tree depends only on the number of points; any order is correct,
+    /// a scattered one only slow.
+    Sequence,
 }
 
 impl Default for FmmOptions {
@@ -52,6 +67,7 @@ impl Default for FmmOptions {
             order: 24,
             leaf_size: 64,
             theta: 0.5,
+            grouping: Grouping::Space,
         }
     }
 }
@@ -87,7 +103,11 @@ impl WakeTree {
     /// expansions (upward pass).
     pub fn new(kernel: &VortexKernel, sources: Sources<'_>, options: &FmmOptions) -> Self {
         let p = options.order.clamp(2, MAX_ORDER);
-        let tree = tree::build(sources.x, sources.y, sources.gamma, options.leaf_size);
+        let (x, y, g, leaf) = (sources.x, sources.y, sources.gamma, options.leaf_size);
+        let tree = match options.grouping {
+            Grouping::Space => tree::build(x, y, g, leaf),
+            Grouping::Sequence => tree::build_in_sequence(x, y, g, leaf),
+        };
         let tables = Tables::new(p);
         let nn = tree.nodes.len();
         let tasks = partition_tasks(&tree);
@@ -508,7 +528,14 @@ mod tests {
     }
 
     /// Largest error over the largest direct velocity.
-    fn error(x: &[f64], y: &[f64], g: &[f64], kernel: &VortexKernel, order: usize) -> f64 {
+    fn error(
+        x: &[f64],
+        y: &[f64],
+        g: &[f64],
+        kernel: &VortexKernel,
+        order: usize,
+        grouping: Grouping,
+    ) -> f64 {
         let n = x.len();
         let (mut u, mut v) = (vec![0.0; n], vec![0.0; n]);
         self_velocities(
@@ -520,6 +547,7 @@ mod tests {
             &mut v,
             &FmmOptions {
                 order,
+                grouping,
                 ..FmmOptions::default()
             },
         );
@@ -602,16 +630,20 @@ mod tests {
             model: CoreModel::LambOseen,
             radius: 0.05,
         };
-        for (name, x, y, g) in distributions() {
-            let e10 = error(&x, &y, &g, &kernel, 10);
-            let e20 = error(&x, &y, &g, &kernel, 20);
-            let e32 = error(&x, &y, &g, &kernel, 32);
-            eprintln!(
-                "{name}: max error / max velocity at order 10: {e10:.1e}, 20: {e20:.1e}, 32: {e32:.1e}"
-            );
-            assert!(e10 < 1e-4, "{name} order 10: {e10:e}");
-            assert!(e20 < 1e-8, "{name} order 20: {e20:e}");
-            assert!(e32 < 1e-10, "{name} order 32: {e32:e}");
+        // Grouped by position, and in the points' order (correct for any
+        // order; the scattered clouds are only slower).
+        for grouping in [Grouping::Space, Grouping::Sequence] {
+            for (name, x, y, g) in distributions() {
+                let e10 = error(&x, &y, &g, &kernel, 10, grouping);
+                let e20 = error(&x, &y, &g, &kernel, 20, grouping);
+                let e32 = error(&x, &y, &g, &kernel, 32, grouping);
+                eprintln!(
+                    "{name} ({grouping:?}): max error / max velocity at order 10: {e10:.1e}, 20: {e20:.1e}, 32: {e32:.1e}"
+                );
+                assert!(e10 < 1e-4, "{name} order 10: {e10:e}");
+                assert!(e20 < 1e-8, "{name} order 20: {e20:e}");
+                assert!(e32 < 1e-10, "{name} order 32: {e32:e}");
+            }
         }
     }
 
@@ -697,22 +729,30 @@ mod tests {
                 .map(|j| (x[0] - 20.0 + 0.5 * j as f64, 0.2 + y[0]))
                 .unzip();
             let tym: Vec<f64> = ty.iter().map(|a| -a).collect();
-            let options = FmmOptions::default();
-            let run = |y: &[f64], g: &[f64], ty: &[f64]| {
-                let tree = WakeTree::new(&kernel, Sources { x: &x, y, gamma: g }, &options);
-                let (mut u, mut v) = (vec![0.0; x.len()], vec![0.0; x.len()]);
-                tree.add_self_velocities(&mut u, &mut v);
-                let (mut pu, mut pv) = (vec![0.0; tx.len()], vec![0.0; tx.len()]);
-                tree.add_velocities(&tx, ty, &mut pu, &mut pv);
-                (u, v, pu, pv)
-            };
-            let (a, b) = (run(&y, &g, &ty), run(&ym, &gm, &tym));
-            let neg = |v: &[f64]| v.iter().map(|a| -a).collect::<Vec<f64>>();
-            assert!(same_bits(&a.0, &b.0) && same_bits(&a.2, &b.2), "{name}: u");
-            assert!(
-                same_bits(&a.1, &neg(&b.1)) && same_bits(&a.3, &neg(&b.3)),
-                "{name}: v"
-            );
+            for grouping in [Grouping::Space, Grouping::Sequence] {
+                let options = FmmOptions {
+                    grouping,
+                    ..FmmOptions::default()
+                };
+                let run = |y: &[f64], g: &[f64], ty: &[f64]| {
+                    let tree = WakeTree::new(&kernel, Sources { x: &x, y, gamma: g }, &options);
+                    let (mut u, mut v) = (vec![0.0; x.len()], vec![0.0; x.len()]);
+                    tree.add_self_velocities(&mut u, &mut v);
+                    let (mut pu, mut pv) = (vec![0.0; tx.len()], vec![0.0; tx.len()]);
+                    tree.add_velocities(&tx, ty, &mut pu, &mut pv);
+                    (u, v, pu, pv)
+                };
+                let (a, b) = (run(&y, &g, &ty), run(&ym, &gm, &tym));
+                let neg = |v: &[f64]| v.iter().map(|a| -a).collect::<Vec<f64>>();
+                assert!(
+                    same_bits(&a.0, &b.0) && same_bits(&a.2, &b.2),
+                    "{name} {grouping:?}: u"
+                );
+                assert!(
+                    same_bits(&a.1, &neg(&b.1)) && same_bits(&a.3, &neg(&b.3)),
+                    "{name} {grouping:?}: v"
+                );
+            }
         }
     }
 }

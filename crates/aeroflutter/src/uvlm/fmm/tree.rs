@@ -211,6 +211,70 @@ pub(super) fn build(x: &[f64], y: &[f64], g: &[f64], leaf: usize) -> Tree {
     }
 }
 
+/// Builds the tree of the points `(x, y)` with circulations `g` in their
+/// given order: every node holds a run of consecutive points and splits it
+/// in two halves, down to leaves of at most `leaf` points. For points
+/// along a curve in order (a wake, oldest vortex first) the runs are
+/// compact pieces of it; the tree costs one pass over the points per
+/// level, with no sorting, and depends only on the number of points.
+pub(super) fn build_in_sequence(x: &[f64], y: &[f64], g: &[f64], leaf: usize) -> Tree {
+    let n = x.len();
+    assert!(n > 0 && y.len() == n && g.len() == n);
+    let mut root = EMPTY;
+    for i in 0..n {
+        grow(&mut root, x[i], y[i]);
+    }
+    let tiny = 1e-12 * (root.1 - root.0).max(root.3 - root.2) + f64::MIN_POSITIVE;
+    let mut nodes = Vec::with_capacity(2 * n.div_ceil(leaf.max(1)));
+    sequence_node(x, y, 0, n, leaf.max(1), tiny, &mut nodes);
+    Tree {
+        nodes,
+        order: (0..n).collect(),
+        x: x.to_vec(),
+        y: y.to_vec(),
+        g: g.to_vec(),
+    }
+}
+
+/// The node of the points `start..end` and, below it, its subtree (preorder).
+fn sequence_node(
+    x: &[f64],
+    y: &[f64],
+    start: usize,
+    end: usize,
+    leaf: usize,
+    tiny: f64,
+    nodes: &mut Vec<Node>,
+) -> usize {
+    let mut b = EMPTY;
+    for i in start..end {
+        grow(&mut b, x[i], y[i]);
+    }
+    let (wx, wy) = (b.1 - b.0, b.3 - b.2);
+    let k = nodes.len();
+    nodes.push(Node {
+        cx: 0.5 * (b.0 + b.1),
+        cy: 0.5 * (b.2 + b.3),
+        radius: (0.5 * wx.hypot(wy)).max(tiny),
+        start,
+        end,
+        children: [0; 4],
+        n_children: 0,
+        last: 0,
+    });
+    if end - start > leaf {
+        let mid = start + (end - start) / 2;
+        for (a, e) in [(start, mid), (mid, end)] {
+            let child = sequence_node(x, y, a, e, leaf, tiny, nodes);
+            let node = &mut nodes[k];
+            node.children[node.n_children] = child;
+            node.n_children += 1;
+        }
+    }
+    nodes[k].last = nodes.len();
+    k
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -223,7 +287,14 @@ mod tests {
             .collect();
         let y: Vec<f64> = (0..n).map(|i| (i as f64 * 0.05).cos()).collect();
         let g = vec![1.0; n];
-        let t = build(&x, &y, &g, 16);
+        for t in [build(&x, &y, &g, 16), build_in_sequence(&x, &y, &g, 16)] {
+            check_partition(&t, 16);
+        }
+    }
+
+    /// Every node holds a contiguous run of the points, bounds them, and
+    /// its children partition it, in preorder.
+    fn check_partition(t: &Tree, leaf: usize) {
         let mut seen = t.order.clone();
         seen.sort_unstable();
         assert!(seen.iter().enumerate().all(|(i, &j)| i == j));
@@ -234,7 +305,7 @@ mod tests {
                 assert!(d <= node.radius * (1.0 + 1e-12));
             }
             if node.is_leaf() {
-                assert!(node.len() <= 16);
+                assert!(node.len() <= leaf);
                 assert_eq!(node.last, k + 1);
             } else {
                 let mut at = node.start;
