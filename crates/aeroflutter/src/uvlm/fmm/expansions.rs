@@ -59,6 +59,18 @@ pub(super) struct Tables {
 }
 
 impl Tables {
+    /// Tables for `p` terms (at most [`MAX_ORDER`]), made once per process
+    /// and shared (a tree is built every step).
+    pub fn shared(p: usize) -> std::sync::Arc<Self> {
+        use std::sync::{Arc, Mutex, OnceLock};
+        static MADE: OnceLock<Mutex<Vec<Option<Arc<Tables>>>>> = OnceLock::new();
+        let made = MADE.get_or_init(|| Mutex::new(vec![None; MAX_ORDER + 1]));
+        let mut made = made.lock().unwrap_or_else(|e| e.into_inner());
+        made[p]
+            .get_or_insert_with(|| Arc::new(Tables::new(p)))
+            .clone()
+    }
+
     /// Tables for `p` terms.
     pub fn new(p: usize) -> Self {
         let n = 2 * p;

@@ -91,7 +91,7 @@ pub struct WakeTree {
     tasks: Vec<usize>,
     /// Multipole expansions, `p` per node.
     multi: Vec<Complex64>,
-    tables: Tables,
+    tables: std::sync::Arc<Tables>,
     kernel: VortexKernel,
     theta: f64,
     /// Pairs closer than this interact directly.
@@ -108,7 +108,7 @@ impl WakeTree {
             Grouping::Space => tree::build(x, y, g, leaf),
             Grouping::Sequence => tree::build_in_sequence(x, y, g, leaf),
         };
-        let tables = Tables::new(p);
+        let tables = Tables::shared(p);
         let nn = tree.nodes.len();
         let tasks = partition_tasks(&tree);
         let mut multi = vec![ZERO; nn * p];
@@ -246,7 +246,7 @@ impl WakeTree {
                 continue;
             }
             let d = centre(na) - centre(nb);
-            if self.separated(d.norm(), na.radius, nb.radius) {
+            if self.separated(distance(d), na.radius, nb.radius) {
                 let inv = 1.0 / d;
                 self.m2l_into(&mut scratch, (a, b, inv), root, &mut local);
                 self.m2l_into(&mut scratch, (b, a, -inv), root, &mut local);
@@ -289,7 +289,7 @@ impl WakeTree {
             }
             let (nt, ns) = (&nodes[t], &nodes[s]);
             let d = centre(nt) - centre(ns);
-            if self.separated(d.norm(), nt.radius, ns.radius) {
+            if self.separated(distance(d), nt.radius, ns.radius) {
                 self.m2l_into(&mut scratch, (t, s, 1.0 / d), root, &mut local);
                 continue;
             }
@@ -393,7 +393,7 @@ impl WakeTree {
         while let Some(s) = stack.pop() {
             let ns = &self.tree.nodes[s];
             let d = z - centre(ns);
-            if self.separated(POINT_STRICTNESS * d.norm(), 0.0, ns.radius) {
+            if self.separated(POINT_STRICTNESS * distance(d), 0.0, ns.radius) {
                 far += m2p(self.multipole(s), ns.radius, 1.0 / d);
             } else if ns.is_leaf() {
                 let (du, dv) = self.kernel.velocity_at(x, y, self.leaf_sources(ns));
@@ -483,6 +483,12 @@ fn upward_node(
             );
         }
     }
+}
+
+/// `|d|` (a square root, not `hypot`: no overflow is possible at the
+/// scale of a wake, and it is several times cheaper).
+fn distance(d: Complex64) -> f64 {
+    (d.re * d.re + d.im * d.im).sqrt()
 }
 
 fn centre(node: &Node) -> Complex64 {

@@ -132,7 +132,7 @@ impl Builder {
             cx,
             cy,
             // Half the diagonal of the bounding box bounds every point's distance.
-            radius: (0.5 * wx.hypot(wy)).max(self.tiny),
+            radius: half_diagonal(wx, wy).max(self.tiny),
             start,
             end,
             children: [0; 4],
@@ -236,7 +236,9 @@ pub(super) fn build_in_sequence(x: &[f64], y: &[f64], g: &[f64], leaf: usize) ->
     }
 }
 
-/// The node of the points `start..end` and, below it, its subtree (preorder).
+/// The node of the points `start..end` and, below it, its subtree
+/// (preorder); returns the node and its points' bounding box (a leaf's
+/// from its points, a parent's from its children's).
 fn sequence_node(
     x: &[f64],
     y: &[f64],
@@ -245,34 +247,47 @@ fn sequence_node(
     leaf: usize,
     tiny: f64,
     nodes: &mut Vec<Node>,
-) -> usize {
-    let mut b = EMPTY;
-    for i in start..end {
-        grow(&mut b, x[i], y[i]);
-    }
-    let (wx, wy) = (b.1 - b.0, b.3 - b.2);
+) -> (usize, Bbox) {
     let k = nodes.len();
     nodes.push(Node {
-        cx: 0.5 * (b.0 + b.1),
-        cy: 0.5 * (b.2 + b.3),
-        radius: (0.5 * wx.hypot(wy)).max(tiny),
+        cx: 0.0,
+        cy: 0.0,
+        radius: 0.0,
         start,
         end,
         children: [0; 4],
         n_children: 0,
         last: 0,
     });
+    let mut b = EMPTY;
     if end - start > leaf {
         let mid = start + (end - start) / 2;
         for (a, e) in [(start, mid), (mid, end)] {
-            let child = sequence_node(x, y, a, e, leaf, tiny, nodes);
+            let (child, cb) = sequence_node(x, y, a, e, leaf, tiny, nodes);
+            b = (b.0.min(cb.0), b.1.max(cb.1), b.2.min(cb.2), b.3.max(cb.3));
             let node = &mut nodes[k];
             node.children[node.n_children] = child;
             node.n_children += 1;
         }
+    } else {
+        for i in start..end {
+            grow(&mut b, x[i], y[i]);
+        }
     }
-    nodes[k].last = nodes.len();
-    k
+    let (wx, wy) = (b.1 - b.0, b.3 - b.2);
+    let last = nodes.len();
+    let node = &mut nodes[k];
+    node.cx = 0.5 * (b.0 + b.1);
+    node.cy = 0.5 * (b.2 + b.3);
+    node.radius = half_diagonal(wx, wy).max(tiny);
+    node.last = last;
+    (k, b)
+}
+
+/// Half the diagonal of a `wx` by `wy` box: it bounds every point's
+/// distance from the box's centre.
+fn half_diagonal(wx: f64, wy: f64) -> f64 {
+    0.5 * (wx * wx + wy * wy).sqrt()
 }
 
 #[cfg(test)]
