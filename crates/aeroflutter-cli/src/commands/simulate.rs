@@ -308,21 +308,43 @@ fn draw(
     );
     let b = case.semichord();
     let h_over_b: Vec<f64> = h.h.iter().map(|x| x / b).collect();
-    plot::time_series(
-        &out.join("history.png"),
-        &title,
-        &h.time.iter().map(|t| t / b).collect::<Vec<_>>(),
-        "semichords travelled s = U t / b",
-        &[
-            ("plunge h / b", &h_over_b),
-            ("pitch alpha [rad]", &h.alpha),
-            ("lift coefficient c_l", &h.cl),
-            ("moment coefficient c_m", &h.cm),
-        ],
-    )?;
-    if case.is_wagner() {
-        return Ok(());
-    }
+    let s_axis: Vec<f64> = h.time.iter().map(|t| t / b).collect();
+    // The two figures are independent: drawn on two threads.
+    std::thread::scope(|scope| {
+        let history = scope.spawn(|| {
+            plot::time_series(
+                &out.join("history.png"),
+                &title,
+                &s_axis,
+                "semichords travelled s = U t / b",
+                &[
+                    ("plunge h / b", &h_over_b),
+                    ("pitch alpha [rad]", &h.alpha),
+                    ("lift coefficient c_l", &h.cl),
+                    ("moment coefficient c_m", &h.cm),
+                ],
+            )
+        });
+        let wake = if case.is_wagner() {
+            Ok(())
+        } else {
+            draw_wake(out, case, h, sim, &title)
+        };
+        match history.join() {
+            Ok(drawn) => drawn.and(wake),
+            Err(panic) => std::panic::resume_unwind(panic),
+        }
+    })
+}
+
+/// The wake figure of the last step.
+fn draw_wake(
+    out: &std::path::Path,
+    case: &aeroflutter::Case,
+    h: &History,
+    sim: &Simulation,
+    title: &str,
+) -> anyhow::Result<()> {
     let chord = case.aero.elements as f64;
     let w = sim.wake();
     let scale = |v: &[f64]| v.iter().map(|x| x / chord).collect::<Vec<_>>();
