@@ -147,31 +147,76 @@ pub(super) fn p2m(x: &[f64], y: &[f64], g: &[f64], c: Complex64, r: f64, a: &mut
 fn p2m_body(x: &[f64], y: &[f64], g: &[f64], c: Complex64, r: f64, a: &mut [Complex64]) {
     let p = a.len();
     assert!(p <= MAX_ORDER && y.len() == x.len() && g.len() == x.len());
-    let mut accr = [[0.0f64; LANES]; MAX_ORDER];
-    let mut acci = [[0.0f64; LANES]; MAX_ORDER];
-    for base in (0..x.len()).step_by(LANES) {
-        let (mut wr, mut wi) = ([0.0; LANES], [0.0; LANES]);
-        let (mut pr, mut pi) = ([0.0; LANES], [0.0; LANES]);
-        for l in 0..LANES.min(x.len() - base) {
-            let j = base + l;
-            wr[l] = (x[j] - c.re) / r;
-            wi[l] = (y[j] - c.im) / r;
-            pr[l] = g[j];
+    let mut acc = ([[0.0f64; LANES]; MAX_ORDER], [[0.0f64; LANES]; MAX_ORDER]);
+    let groups = x.len().div_ceil(LANES);
+    let mut group = 0;
+    // Several groups in flight hide the latency of each group's chain of
+    // powers; every lane still adds its groups in order, so the sums are
+    // those of one group at a time, to the bit.
+    while group < groups {
+        let base = group * LANES;
+        let take = in_flight(groups - group);
+        match take {
+            4 => p2m_groups::<4>(x, y, g, c, r, base, p, &mut acc),
+            2 => p2m_groups::<2>(x, y, g, c, r, base, p, &mut acc),
+            _ => p2m_groups::<1>(x, y, g, c, r, base, p, &mut acc),
         }
-        for k in 0..p {
-            for l in 0..LANES {
-                accr[k][l] += pr[l];
-                acci[k][l] += pi[l];
-            }
-            for l in 0..LANES {
-                let (sr, si) = (pr[l], pi[l]);
-                pr[l] = sr * wr[l] - si * wi[l];
-                pi[l] = sr * wi[l] + si * wr[l];
-            }
+        group += take;
+    }
+    for k in 0..p {
+        a[k] += Complex64::new(lane_total(&acc.0[k]), lane_total(&acc.1[k]));
+    }
+}
+
+/// How many groups of eight points to take at once when `left` remain.
+fn in_flight(left: usize) -> usize {
+    match left {
+        4.. => 4,
+        2 | 3 => 2,
+        _ => 1,
+    }
+}
+
+/// Lane accumulators of the multipole terms, real and imaginary parts.
+type TermLanes = ([[f64; LANES]; MAX_ORDER], [[f64; LANES]; MAX_ORDER]);
+
+/// `G` groups of eight points from `base` into the lane accumulators, the
+/// groups added in order within each term.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn p2m_groups<const G: usize>(
+    x: &[f64],
+    y: &[f64],
+    g: &[f64],
+    c: Complex64,
+    r: f64,
+    base: usize,
+    p: usize,
+    acc: &mut TermLanes,
+) {
+    let (mut wr, mut wi) = ([[0.0; LANES]; G], [[0.0; LANES]; G]);
+    let (mut pr, mut pi) = ([[0.0; LANES]; G], [[0.0; LANES]; G]);
+    for q in 0..G {
+        let from = base + q * LANES;
+        for l in 0..LANES.min(x.len().saturating_sub(from)) {
+            let j = from + l;
+            wr[q][l] = (x[j] - c.re) / r;
+            wi[q][l] = (y[j] - c.im) / r;
+            pr[q][l] = g[j];
         }
     }
     for k in 0..p {
-        a[k] += Complex64::new(lane_total(&accr[k]), lane_total(&acci[k]));
+        for q in 0..G {
+            for l in 0..LANES {
+                acc.0[k][l] += pr[q][l];
+                acc.1[k][l] += pi[q][l];
+            }
+            for l in 0..LANES {
+                let (sr, si) = (pr[q][l], pi[q][l]);
+                pr[q][l] = sr * wr[q][l] - si * wi[q][l];
+                pi[q][l] = sr * wi[q][l] + si * wr[q][l];
+            }
+        }
     }
 }
 
@@ -363,7 +408,8 @@ pub(super) fn l2p(
     l2p_body(b, x, y, c, r, u, v)
 }
 
-/// `sum_l b_l w^l` by Horner's rule at eight points at a time.
+/// `sum_l b_l w^l` by Horner's rule at eight points at a time (several
+/// groups of eight in flight, each lane's operations unchanged).
 #[inline(always)]
 fn l2p_body(
     b: &[Complex64],
@@ -376,25 +422,58 @@ fn l2p_body(
 ) {
     let n = x.len();
     assert!(y.len() == n && u.len() == n && v.len() == n);
-    for base in (0..n).step_by(LANES) {
-        let take = LANES.min(n - base);
-        let (mut wr, mut wi) = ([0.0; LANES], [0.0; LANES]);
-        for l in 0..take {
-            wr[l] = (x[base + l] - c.re) / r;
-            wi[l] = (y[base + l] - c.im) / r;
+    let groups = n.div_ceil(LANES);
+    let mut group = 0;
+    while group < groups {
+        let base = group * LANES;
+        let take = in_flight(groups - group);
+        match take {
+            4 => l2p_groups::<4>(b, x, y, c, r, base, u, v),
+            2 => l2p_groups::<2>(b, x, y, c, r, base, u, v),
+            _ => l2p_groups::<1>(b, x, y, c, r, base, u, v),
         }
-        let (mut fr, mut fi) = ([0.0; LANES], [0.0; LANES]);
-        for k in (0..b.len()).rev() {
+        group += take;
+    }
+}
+
+/// Horner's rule at `G` groups of eight points from `base`.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn l2p_groups<const G: usize>(
+    b: &[Complex64],
+    x: &[f64],
+    y: &[f64],
+    c: Complex64,
+    r: f64,
+    base: usize,
+    u: &mut [f64],
+    v: &mut [f64],
+) {
+    let n = x.len();
+    let (mut wr, mut wi) = ([[0.0; LANES]; G], [[0.0; LANES]; G]);
+    for q in 0..G {
+        let from = base + q * LANES;
+        for l in 0..LANES.min(n.saturating_sub(from)) {
+            wr[q][l] = (x[from + l] - c.re) / r;
+            wi[q][l] = (y[from + l] - c.im) / r;
+        }
+    }
+    let (mut fr, mut fi) = ([[0.0; LANES]; G], [[0.0; LANES]; G]);
+    for k in (0..b.len()).rev() {
+        for q in 0..G {
             for l in 0..LANES {
-                let (sr, si) = (fr[l], fi[l]);
-                fr[l] = sr * wr[l] - si * wi[l] + b[k].re;
-                fi[l] = sr * wi[l] + si * wr[l] + b[k].im;
+                let (sr, si) = (fr[q][l], fi[q][l]);
+                fr[q][l] = sr * wr[q][l] - si * wi[q][l] + b[k].re;
+                fi[q][l] = sr * wi[q][l] + si * wr[q][l] + b[k].im;
             }
         }
-        for l in 0..take {
-            let (du, dv) = super::velocity(Complex64::new(fr[l], fi[l]));
-            u[base + l] += du;
-            v[base + l] += dv;
+    }
+    for q in 0..G {
+        let from = base + q * LANES;
+        for l in 0..LANES.min(n.saturating_sub(from)) {
+            let (du, dv) = super::velocity(Complex64::new(fr[q][l], fi[q][l]));
+            u[from + l] += du;
+            v[from + l] += dv;
         }
     }
 }
