@@ -256,11 +256,32 @@ pub(super) fn m2m(
 
 /// `w^0 .. w^(p-1)` into `(re, im)`.
 fn powers(w: Complex64, re: &mut [f64], im: &mut [f64]) {
-    let mut pw = Complex64::new(1.0, 0.0);
-    for i in 0..re.len() {
-        re[i] = pw.re;
-        im[i] = pw.im;
+    scaled_powers(Complex64::new(1.0, 0.0), w, re, im);
+}
+
+/// `first w^k` for `k = 0 .. len - 1` into `(re, im)`: the first eight by
+/// a chain of products, each later one as the one eight before times
+/// `w^8` (independent products rather than one chain as long as the
+/// expansion, whose latency dominated the translations).
+fn scaled_powers(first: Complex64, w: Complex64, re: &mut [f64], im: &mut [f64]) {
+    const BLOCK: usize = 8;
+    let n = re.len();
+    let mut pw = first;
+    for k in 0..n.min(BLOCK) {
+        re[k] = pw.re;
+        im[k] = pw.im;
         pw *= w;
+    }
+    if n > BLOCK {
+        let mut w8 = Complex64::new(1.0, 0.0);
+        for _ in 0..BLOCK {
+            w8 *= w;
+        }
+        for k in BLOCK..n {
+            let q = Complex64::new(re[k - BLOCK], im[k - BLOCK]) * w8;
+            re[k] = q.re;
+            im[k] = q.im;
+        }
     }
 }
 
@@ -301,20 +322,21 @@ pub(super) fn m2l(
     b: &mut [Complex64],
 ) {
     let p = t.p;
-    let step = inv * rs;
-    let mut pw = Complex64::new(1.0, 0.0);
+    scaled_powers(
+        Complex64::new(1.0, 0.0),
+        inv * rs,
+        &mut s.pr[..p],
+        &mut s.pi[..p],
+    );
     for k in 0..p {
-        let v = a[k] * pw;
+        let v = a[k] * Complex64::new(s.pr[k], s.pi[k]);
         s.ar[k] = v.re;
         s.ai[k] = v.im;
-        pw *= step;
     }
     hankel(&t.hankel, p, &s.ar, &s.ai, &mut s.br, &mut s.bi);
-    let step = -(inv * rt);
-    let mut pw = inv;
+    scaled_powers(inv, -(inv * rt), &mut s.pr[..p], &mut s.pi[..p]);
     for l in 0..p {
-        b[l] += Complex64::new(s.br[l], s.bi[l]) * pw;
-        pw *= step;
+        b[l] += Complex64::new(s.br[l], s.bi[l]) * Complex64::new(s.pr[l], s.pi[l]);
     }
 }
 
