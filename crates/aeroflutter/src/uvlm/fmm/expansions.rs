@@ -524,6 +524,49 @@ pub(super) fn m2p(a: &[Complex64], r: f64, inv: Complex64) -> Complex64 {
     f * inv
 }
 
+/// [`m2p`] of four nodes `(a, r, inv)` at once: the same operations for
+/// each (those of `Complex64`'s product and sum), in four lanes, so that
+/// the four chains run side by side (one alone is latency-bound).
+pub(super) fn m2p4(nodes: [(&[Complex64], f64, Complex64); 4]) -> [Complex64; 4] {
+    let p = nodes[0].0.len();
+    if nodes.iter().any(|n| n.0.len() != p) {
+        return nodes.map(|(a, r, inv)| m2p(a, r, inv));
+    }
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::arch::is_x86_feature_detected!("avx512f") {
+            // SAFETY: the CPU supports AVX-512F, checked just above.
+            return unsafe { m2p4_avx512(nodes) };
+        }
+    }
+    m2p4_body(nodes)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+unsafe fn m2p4_avx512(nodes: [(&[Complex64], f64, Complex64); 4]) -> [Complex64; 4] {
+    m2p4_body(nodes)
+}
+
+/// The lanes of [`m2p4`] (every expansion of the same length).
+#[inline(always)]
+fn m2p4_body(nodes: [(&[Complex64], f64, Complex64); 4]) -> [Complex64; 4] {
+    let t = nodes.map(|(_, r, inv)| inv * r);
+    let (tr, ti) = (t.map(|z| z.re), t.map(|z| z.im));
+    let (mut fr, mut fi) = ([0.0f64; 4], [0.0f64; 4]);
+    let p = nodes[0].0.len();
+    for k in (0..p).rev() {
+        let ar: [f64; 4] = std::array::from_fn(|q| nodes[q].0[k].re);
+        let ai: [f64; 4] = std::array::from_fn(|q| nodes[q].0[k].im);
+        for q in 0..4 {
+            let (r, i) = (fr[q], fi[q]);
+            fr[q] = (r * tr[q] - i * ti[q]) + ar[q];
+            fi[q] = (r * ti[q] + i * tr[q]) + ai[q];
+        }
+    }
+    std::array::from_fn(|q| Complex64::new(fr[q], fi[q]) * nodes[q].2)
+}
+
 /// `(br, bi) = H (ar, ai)` with `H[k][l] = h[k * p + l]` (symmetric), each
 /// output summed over `k` in increasing order.
 fn hankel(h: &[f64], p: usize, ar: &[f64], ai: &[f64], br: &mut [f64], bi: &mut [f64]) {
@@ -639,6 +682,28 @@ mod tests {
         let mut bc = vec![Complex64::new(0.0, 0.0); p];
         l2l(&t, &mut s, &b, rc / rt, (cc - ct) / rt, &mut bc);
         assert!(rel(local(&bc, cc, rc)) < 1e-13);
+    }
+
+    #[test]
+    fn four_point_evaluations_at_once_give_the_bits_of_one_at_a_time() {
+        let p = 24;
+        let expansion = |seed: f64| -> Vec<Complex64> {
+            (0..p)
+                .map(|k| Complex64::new((seed + k as f64).sin(), (seed * 1.7 - k as f64).cos()))
+                .collect()
+        };
+        let a: Vec<Vec<Complex64>> = (0..4).map(|q| expansion(q as f64)).collect();
+        let nodes: [(&[Complex64], f64, Complex64); 4] = std::array::from_fn(|q| {
+            let d = Complex64::new(30.0 + 7.0 * q as f64, -4.0 + 3.0 * q as f64);
+            (a[q].as_slice(), 5.0 + q as f64, 1.0 / d)
+        });
+        let one_by_one = nodes.map(|(a, r, inv)| m2p(a, r, inv));
+        for f in [m2p4(nodes), m2p4_body(nodes)] {
+            for q in 0..4 {
+                assert_eq!(f[q].re.to_bits(), one_by_one[q].re.to_bits());
+                assert_eq!(f[q].im.to_bits(), one_by_one[q].im.to_bits());
+            }
+        }
     }
 
     #[test]

@@ -28,7 +28,7 @@ mod expansions;
 mod tree;
 
 use super::kernel::{CoreModel, GAUSSIAN_CUTOFF, Sources, VortexKernel, add_per_target};
-use expansions::{MAX_ORDER, Scratch, Tables, l2l, l2p, m2l, m2m, m2p, p2m};
+use expansions::{MAX_ORDER, Scratch, Tables, l2l, l2p, m2l, m2m, m2p, m2p4, p2m};
 use num_complex::Complex64;
 use rayon::prelude::*;
 use std::f64::consts::PI;
@@ -389,12 +389,16 @@ impl WakeTree {
         let z = Complex64::new(x, y);
         let (mut u, mut v) = (0.0, 0.0);
         let mut far = ZERO;
+        // Separated nodes wait in groups of four, whose expansions are
+        // summed together (independent Horner chains) and then added to
+        // `far` in the order the traversal met them.
+        let mut pending = Pending::default();
         let mut stack = vec![0usize];
         while let Some(s) = stack.pop() {
             let ns = &self.tree.nodes[s];
             let d = z - centre(ns);
             if self.separated(POINT_STRICTNESS * distance(d), 0.0, ns.radius) {
-                far += m2p(self.multipole(s), ns.radius, 1.0 / d);
+                pending.push(self.multipole(s), ns.radius, 1.0 / d, &mut far);
             } else if ns.is_leaf() {
                 let (du, dv) = self.kernel.velocity_at(x, y, self.leaf_sources(ns));
                 u += du;
@@ -403,8 +407,45 @@ impl WakeTree {
                 stack.extend(ns.children());
             }
         }
+        pending.flush(&mut far);
         let (du, dv) = velocity(far);
         (u + du, v + dv)
+    }
+}
+
+/// Multipole-to-point evaluations waiting to be summed four at a time.
+#[derive(Default)]
+struct Pending<'a> {
+    /// (multipole, radius, `1 / (z - c)`) of each waiting node.
+    nodes: [Option<(&'a [Complex64], f64, Complex64)>; 4],
+    count: usize,
+}
+
+impl<'a> Pending<'a> {
+    /// Adds a node; with four waiting, sums them into `far`.
+    fn push(&mut self, a: &'a [Complex64], r: f64, inv: Complex64, far: &mut Complex64) {
+        self.nodes[self.count] = Some((a, r, inv));
+        self.count += 1;
+        if self.count == 4 {
+            self.flush(far);
+        }
+    }
+
+    /// Sums the waiting nodes into `far`, in the order they came.
+    fn flush(&mut self, far: &mut Complex64) {
+        if self.count == 4 {
+            let [Some(n0), Some(n1), Some(n2), Some(n3)] = self.nodes else {
+                unreachable!("four nodes are waiting")
+            };
+            for f in m2p4([n0, n1, n2, n3]) {
+                *far += f;
+            }
+        } else {
+            for &(a, r, inv) in self.nodes[..self.count].iter().flatten() {
+                *far += m2p(a, r, inv);
+            }
+        }
+        self.count = 0;
     }
 }
 
