@@ -107,21 +107,30 @@ struct IndicialAeroelastic<'a> {
     step: usize,
 }
 
-const INDICIAL_NAMES: [&str; 6] = ["h", "alpha", "h_dot", "alpha_dot", "z1", "z2"];
+/// Names of the integrated states: the section's four, then the Wagner
+/// model's two aerodynamic states.
+const STATE_NAMES: [&str; 6] = ["h", "alpha", "h_dot", "alpha_dot", "z1", "z2"];
+
+/// A corrector's trial state `y` (named by [`STATE_NAMES`]) at step `step`
+/// and time `t`, refused if any component is not finite.
+fn finite_trial(y: &[f64], step: usize, t: f64) -> Result<(), SimulationError> {
+    match y.iter().position(|v| !v.is_finite()) {
+        Some(k) => Err(SimulationError::Diverged {
+            step,
+            time: t,
+            quantity: STATE_NAMES[k],
+            value: y[k],
+            reason: "non-finite trial state in the corrector".into(),
+        }),
+        None => Ok(()),
+    }
+}
 
 impl OdeSystem<6> for IndicialAeroelastic<'_> {
     type Error = SimulationError;
 
     fn derivative(&mut self, t: f64, y: &[f64; 6]) -> Result<[f64; 6], SimulationError> {
-        if let Some(k) = y.iter().position(|v| !v.is_finite()) {
-            return Err(SimulationError::Diverged {
-                step: self.step,
-                time: t,
-                quantity: INDICIAL_NAMES[k],
-                value: y[k],
-                reason: "non-finite trial state in the corrector".into(),
-            });
-        }
+        finite_trial(y, self.step, t)?;
         Ok(self.model.rates(self.structure, y))
     }
 }
@@ -160,21 +169,11 @@ fn pose_of(state: &State, preset_angle: f64) -> Pose {
     }
 }
 
-const STATE_NAMES: [&str; 4] = ["h", "alpha", "h_dot", "alpha_dot"];
-
 impl OdeSystem<4> for Aeroelastic<'_> {
     type Error = SimulationError;
 
     fn derivative(&mut self, t: f64, y: &[f64; 4]) -> Result<[f64; 4], SimulationError> {
-        if let Some(k) = y.iter().position(|v| !v.is_finite()) {
-            return Err(SimulationError::Diverged {
-                step: self.step,
-                time: t,
-                quantity: STATE_NAMES[k],
-                value: y[k],
-                reason: "non-finite trial state in the corrector".into(),
-            });
-        }
+        finite_trial(y, self.step, t)?;
         let state = State::from_array(*y);
         let loads = self
             .aero

@@ -493,38 +493,12 @@ fn self_pair(
     *out.1 += dx * wj;
 }
 
-/// The row's tail after the full vectors, and the lane totals.
-#[allow(clippy::too_many_arguments)]
-fn sym_row_finish(
-    me: (f64, f64, f64),
-    from: usize,
-    s: Sources<'_>,
-    (d2, cut2): (f64, f64),
-    (u, v): (&mut [f64], &mut [f64]),
-    mut acc: (Lanes, Lanes, Lanes),
-) -> (f64, f64, f64) {
-    let (x, y, g) = (s.x, s.y, s.gamma);
-    for j in from..x.len() {
-        let lane = j % LANES;
-        let (uj, vj) = (&mut u[j], &mut v[j]);
-        self_pair(
-            me,
-            (x[j], y[j], g[j]),
-            d2,
-            cut2,
-            (&mut acc.0[lane], &mut acc.1[lane], &mut acc.2[lane]),
-            (uj, vj),
-        );
-    }
-    (lane_total(&acc.0), lane_total(&acc.1), lane_total(&acc.2))
-}
-
 /// One point `me = (x, y, g)` against the points `s` (not containing it),
-/// both ways, in eight scalar lanes: returns `me`'s sum (unscaled, the
-/// lanes added in the fixed order) and the number of pairs left to the
-/// near pass, and adds each point's share of the pair to `(u[j], v[j])`.
-/// The AVX-512 path (`simd::sym_row_avx512`) does the same operations.
-#[allow(clippy::too_many_arguments)]
+/// both ways, in eight scalar lanes (point `j` in lane `j % 8`): returns
+/// `me`'s sum (unscaled, the lanes added in the fixed order) and the
+/// number of pairs left to the near pass, and adds each point's share of
+/// the pair to `(u[j], v[j])`. The AVX-512 path (`simd::sym_row_avx512`)
+/// does the same operations.
 fn sym_row_portable(
     me: (f64, f64, f64),
     s: Sources<'_>,
@@ -534,24 +508,19 @@ fn sym_row_portable(
     v: &mut [f64],
 ) -> (f64, f64, f64) {
     let (x, y, g) = (s.x, s.y, s.gamma);
-    let n = x.len();
-    let body = n / LANES * LANES;
     let mut acc = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
-    for base in (0..body).step_by(LANES) {
-        for l in 0..LANES {
-            let j = base + l;
-            let (uj, vj) = (&mut u[j], &mut v[j]);
-            self_pair(
-                me,
-                (x[j], y[j], g[j]),
-                d2,
-                cut2,
-                (&mut acc.0[l], &mut acc.1[l], &mut acc.2[l]),
-                (uj, vj),
-            );
-        }
+    for j in 0..x.len() {
+        let lane = j % LANES;
+        self_pair(
+            me,
+            (x[j], y[j], g[j]),
+            d2,
+            cut2,
+            (&mut acc.0[lane], &mut acc.1[lane], &mut acc.2[lane]),
+            (&mut u[j], &mut v[j]),
+        );
     }
-    sym_row_finish(me, body, s, (d2, cut2), (u, v), acc)
+    (lane_total(&acc.0), lane_total(&acc.1), lane_total(&acc.2))
 }
 
 /// Pairs from which (below the rayon thresholds) a per-target sum is split

@@ -148,33 +148,39 @@ fn p2m_body(x: &[f64], y: &[f64], g: &[f64], c: Complex64, r: f64, a: &mut [Comp
     let p = a.len();
     assert!(p <= MAX_ORDER && y.len() == x.len() && g.len() == x.len());
     let mut acc = ([[0.0f64; LANES]; MAX_ORDER], [[0.0f64; LANES]; MAX_ORDER]);
-    let groups = x.len().div_ceil(LANES);
-    let mut group = 0;
     // Several groups in flight hide the latency of each group's chain of
     // powers; every lane still adds its groups in order, so the sums are
     // those of one group at a time, to the bit.
-    while group < groups {
-        let base = group * LANES;
-        let take = in_flight(groups - group);
+    for (base, take) in group_runs(x.len()) {
         match take {
             4 => p2m_groups::<4>(x, y, g, c, r, base, p, &mut acc),
             2 => p2m_groups::<2>(x, y, g, c, r, base, p, &mut acc),
             _ => p2m_groups::<1>(x, y, g, c, r, base, p, &mut acc),
         }
-        group += take;
     }
     for k in 0..p {
         a[k] += Complex64::new(lane_total(&acc.0[k]), lane_total(&acc.1[k]));
     }
 }
 
-/// How many groups of eight points to take at once when `left` remain.
-fn in_flight(left: usize) -> usize {
-    match left {
-        4.. => 4,
-        2 | 3 => 2,
-        _ => 1,
-    }
+/// The runs of groups of eight among `n` points, in order, as (first
+/// point, number of groups): four at a time while four remain, then two,
+/// then one.
+fn group_runs(n: usize) -> impl Iterator<Item = (usize, usize)> {
+    let groups = n.div_ceil(LANES);
+    let mut group = 0;
+    std::iter::from_fn(move || {
+        let left = groups - group;
+        let take = match left {
+            0 => return None,
+            4.. => 4,
+            2 | 3 => 2,
+            _ => 1,
+        };
+        let base = group * LANES;
+        group += take;
+        Some((base, take))
+    })
 }
 
 /// Lane accumulators of the multipole terms, real and imaginary parts.
@@ -444,17 +450,12 @@ fn l2p_body(
 ) {
     let n = x.len();
     assert!(y.len() == n && u.len() == n && v.len() == n);
-    let groups = n.div_ceil(LANES);
-    let mut group = 0;
-    while group < groups {
-        let base = group * LANES;
-        let take = in_flight(groups - group);
+    for (base, take) in group_runs(n) {
         match take {
             4 => l2p_groups::<4>(b, x, y, c, r, base, u, v),
             2 => l2p_groups::<2>(b, x, y, c, r, base, u, v),
             _ => l2p_groups::<1>(b, x, y, c, r, base, u, v),
         }
-        group += take;
     }
 }
 

@@ -21,7 +21,9 @@
 //! thread runs it. Within a task the pairs of its own nodes are visited
 //! once for both sides (a symmetric traversal: one weight per pair of
 //! points, two translations per pair of separated nodes); the sources
-//! outside it by a one-sided traversal. With the algebraic core the far field is that of singular
+//! outside it by a one-sided traversal.
+//!
+//! With the algebraic core the far field is that of singular
 //! vortices, which differs from the cored one by about `(delta / r)^2`.
 
 mod expansions;
@@ -413,18 +415,29 @@ impl WakeTree {
     }
 }
 
+/// A node waiting for its multipole-to-point sum: its multipole, its
+/// radius and `1 / (z - c)`.
+type PointTerm<'a> = (&'a [Complex64], f64, Complex64);
+
 /// Multipole-to-point evaluations waiting to be summed four at a time.
-#[derive(Default)]
 struct Pending<'a> {
-    /// (multipole, radius, `1 / (z - c)`) of each waiting node.
-    nodes: [Option<(&'a [Complex64], f64, Complex64)>; 4],
+    nodes: [PointTerm<'a>; 4],
     count: usize,
+}
+
+impl Default for Pending<'_> {
+    fn default() -> Self {
+        Self {
+            nodes: [(&[], 0.0, ZERO); 4],
+            count: 0,
+        }
+    }
 }
 
 impl<'a> Pending<'a> {
     /// Adds a node; with four waiting, sums them into `far`.
     fn push(&mut self, a: &'a [Complex64], r: f64, inv: Complex64, far: &mut Complex64) {
-        self.nodes[self.count] = Some((a, r, inv));
+        self.nodes[self.count] = (a, r, inv);
         self.count += 1;
         if self.count == 4 {
             self.flush(far);
@@ -434,14 +447,11 @@ impl<'a> Pending<'a> {
     /// Sums the waiting nodes into `far`, in the order they came.
     fn flush(&mut self, far: &mut Complex64) {
         if self.count == 4 {
-            let [Some(n0), Some(n1), Some(n2), Some(n3)] = self.nodes else {
-                unreachable!("four nodes are waiting")
-            };
-            for f in m2p4([n0, n1, n2, n3]) {
+            for f in m2p4(self.nodes) {
                 *far += f;
             }
         } else {
-            for &(a, r, inv) in self.nodes[..self.count].iter().flatten() {
+            for &(a, r, inv) in &self.nodes[..self.count] {
                 *far += m2p(a, r, inv);
             }
         }

@@ -178,15 +178,25 @@ impl Builder {
     }
 }
 
-/// Builds the tree of the points `(x, y)` with circulations `g`, leaves of
-/// at most `leaf` points (more only where points coincide).
-pub(super) fn build(x: &[f64], y: &[f64], g: &[f64], leaf: usize) -> Tree {
+/// The bounding box of all the points (at least one; `x`, `y`, `g` of one
+/// length) and the smallest radius a node is given: a 1e-12 fraction of
+/// the box's size.
+fn root_box(x: &[f64], y: &[f64], g: &[f64]) -> (Bbox, f64) {
     let n = x.len();
     assert!(n > 0 && y.len() == n && g.len() == n);
     let mut root = EMPTY;
     for i in 0..n {
         grow(&mut root, x[i], y[i]);
     }
+    let tiny = 1e-12 * (root.1 - root.0).max(root.3 - root.2) + f64::MIN_POSITIVE;
+    (root, tiny)
+}
+
+/// Builds the tree of the points `(x, y)` with circulations `g`, leaves of
+/// at most `leaf` points (more only where points coincide).
+pub(super) fn build(x: &[f64], y: &[f64], g: &[f64], leaf: usize) -> Tree {
+    let n = x.len();
+    let (root, tiny) = root_box(x, y, g);
     let mut b = Builder {
         pts: (0..n)
             .map(|i| Point {
@@ -199,7 +209,7 @@ pub(super) fn build(x: &[f64], y: &[f64], g: &[f64], leaf: usize) -> Tree {
         scratch: Vec::with_capacity(n),
         nodes: Vec::new(),
         leaf: leaf.max(1),
-        tiny: 1e-12 * (root.1 - root.0).max(root.3 - root.2) + f64::MIN_POSITIVE,
+        tiny,
     };
     b.node(0, n, root, 0);
     Tree {
@@ -215,16 +225,12 @@ pub(super) fn build(x: &[f64], y: &[f64], g: &[f64], leaf: usize) -> Tree {
 /// given order: every node holds a run of consecutive points and splits it
 /// in two halves, down to leaves of at most `leaf` points. For points
 /// along a curve in order (a wake, oldest vortex first) the runs are
-/// compact pieces of it; the tree costs one pass over the points per
-/// level, with no sorting, and depends only on the number of points.
+/// compact pieces of it; the boxes are found bottom-up (the leaves' from
+/// their points, a parent's from its children's), with no sorting, and
+/// the tree's shape depends only on the number of points.
 pub(super) fn build_in_sequence(x: &[f64], y: &[f64], g: &[f64], leaf: usize) -> Tree {
     let n = x.len();
-    assert!(n > 0 && y.len() == n && g.len() == n);
-    let mut root = EMPTY;
-    for i in 0..n {
-        grow(&mut root, x[i], y[i]);
-    }
-    let tiny = 1e-12 * (root.1 - root.0).max(root.3 - root.2) + f64::MIN_POSITIVE;
+    let (_, tiny) = root_box(x, y, g);
     let mut nodes = Vec::with_capacity(2 * n.div_ceil(leaf.max(1)));
     sequence_node(x, y, 0, n, leaf.max(1), tiny, &mut nodes);
     Tree {
