@@ -12,11 +12,16 @@
 //! - [`CoreModel::Singular`]: `w = 1 / r^2` (coincident points contribute 0).
 //!
 //! The sums are evaluated in eight independent lanes with a fixed
-//! summation order: with AVX-512 or AVX intrinsics where the processor has
+//! summation order: with AVX-512 or AVX2 intrinsics where the processor has
 //! them (detected at run time, so the default build is fast), or with a
 //! portable scalar version of the same lanes elsewhere. Every path performs
-//! the same IEEE operations in the same order (no fused multiply-add), so
-//! results are bit-identical whichever runs. For the Lamb-Oseen core the vectorised
+//! the same IEEE operations in the same order, so results are bit-identical
+//! whichever runs. The products that are added (`dx^2 + dy^2` and the
+//! accumulations) are fused multiply-adds: a fused multiply-add is
+//! correctly rounded, so the vector instructions and `f64::mul_add` give
+//! the same bits (the portable lanes are compiled with FMA enabled where
+//! the processor has it, and call the correctly rounded library routine
+//! elsewhere). For the Lamb-Oseen core the vectorised
 //! pass skips pairs closer than the cut-off and a scalar pass adds them.
 
 use rayon::prelude::*;
@@ -266,6 +271,10 @@ impl VortexKernel {
                 // SAFETY: the CPU supports AVX-512F, checked just above.
                 return unsafe { simd::pairs_of_rows_avx512(self, s, rows, u, v) };
             }
+            if std::arch::is_x86_feature_detected!("fma") {
+                // SAFETY: the CPU supports FMA, checked just above.
+                return unsafe { simd::pairs_of_rows_fma(self, s, rows, u, v) };
+            }
         }
         self.pairs_of_rows_with(s, rows, u, v, sym_row_portable);
     }
@@ -311,6 +320,10 @@ impl VortexKernel {
             if std::arch::is_x86_feature_detected!("avx512f") {
                 // SAFETY: the CPU supports AVX-512F, checked just above.
                 return unsafe { simd::pairs_between_avx512(self, a, b, ua, ub) };
+            }
+            if std::arch::is_x86_feature_detected!("fma") {
+                // SAFETY: the CPU supports FMA, checked just above.
+                return unsafe { simd::pairs_between_fma(self, a, b, ua, ub) };
             }
         }
         self.pairs_between_with(a, b, ua, ub, sym_row_portable);
@@ -480,17 +493,16 @@ fn self_pair(
 ) {
     let dx = xi - xj;
     let dy = yi - yj;
-    let r2 = dx * dx + dy * dy;
-    let q = 1.0 / (r2 + d2);
+    let r2 = dx.mul_add(dx, dy * dy);
     let far = r2 > cut2;
-    let w = if far { q } else { 0.0 };
+    let w = if far { 1.0 / (r2 + d2) } else { 0.0 };
     *acc.2 += if !far & (r2 > 0.0) { 1.0 } else { 0.0 };
     let wi = gj * w;
-    *acc.0 += dy * wi;
-    *acc.1 -= dx * wi;
+    *acc.0 = dy.mul_add(wi, *acc.0);
+    *acc.1 = (-dx).mul_add(wi, *acc.1);
     let wj = gi * w;
-    *out.0 -= dy * wj;
-    *out.1 += dx * wj;
+    *out.0 = (-dy).mul_add(wj, *out.0);
+    *out.1 = dx.mul_add(wj, *out.1);
 }
 
 /// One point `me = (x, y, g)` against the points `s` (not containing it),
@@ -499,6 +511,7 @@ fn self_pair(
 /// number of pairs left to the near pass, and adds each point's share of
 /// the pair to `(u[j], v[j])`. The AVX-512 path (`simd::sym_row_avx512`)
 /// does the same operations.
+#[inline(always)]
 fn sym_row_portable(
     me: (f64, f64, f64),
     s: Sources<'_>,
@@ -563,11 +576,16 @@ fn far_sum_over_targets(
             // SAFETY: the CPU supports AVX-512F, checked just above.
             return unsafe { simd::far_sum_over_targets_avx512(tx, ty, s, d2, cut2) };
         }
+        if std::arch::is_x86_feature_detected!("fma") {
+            // SAFETY: the CPU supports FMA, checked just above.
+            return unsafe { simd::far_sum_over_targets_fma(tx, ty, s, d2, cut2) };
+        }
     }
     far_sum_over_targets_portable(tx, ty, s, d2, cut2)
 }
 
 /// Portable version: the same operations, lane by lane.
+#[inline(always)]
 fn far_sum_over_targets_portable(
     tx: &[f64],
     ty: &[f64],
@@ -605,8 +623,9 @@ fn far_sum(x: f64, y: f64, s: Sources<'_>, d2: f64, cut2: f64) -> (f64, f64, f64
             // SAFETY: the CPU supports AVX-512F, checked just above.
             return unsafe { simd::far_sum_avx512(x, y, s, d2, cut2) };
         }
-        if std::arch::is_x86_feature_detected!("avx") {
-            // SAFETY: the CPU supports AVX, checked just above.
+        if std::arch::is_x86_feature_detected!("avx") && std::arch::is_x86_feature_detected!("fma")
+        {
+            // SAFETY: the CPU supports AVX and FMA, checked just above.
             return unsafe { simd::far_sum_avx(x, y, s, d2, cut2) };
         }
     }
@@ -668,15 +687,12 @@ fn pair(
 ) {
     let dx = x - sx;
     let dy = y - sy;
-    let r2 = dx * dx + dy * dy;
-    // Computed unconditionally (a coincident pair gives inf or NaN,
-    // discarded by the select) as the vector paths do.
-    let q = g / (r2 + d2);
+    let r2 = dx.mul_add(dx, dy * dy);
     let far = r2 > cut2;
-    let w = if far { q } else { 0.0 };
+    let w = if far { g / (r2 + d2) } else { 0.0 };
     *acc.2 += if !far & (r2 > 0.0) { 1.0 } else { 0.0 };
-    *acc.0 += dy * w;
-    *acc.1 -= dx * w;
+    *acc.0 = dy.mul_add(w, *acc.0);
+    *acc.1 = (-dx).mul_add(w, *acc.1);
 }
 
 /// Adds the sources from `from` on (the remainder after full vectors) to
@@ -718,6 +734,7 @@ fn source_len(s: &Sources<'_>) -> usize {
 }
 
 /// Portable version of the vectorised pass (eight scalar lanes).
+#[inline(always)]
 fn far_sum_portable(x: f64, y: f64, s: Sources<'_>, d2: f64, cut2: f64) -> (f64, f64, f64) {
     let n = source_len(&s);
     let body = n - n % LANES;
@@ -742,9 +759,53 @@ fn far_sum_portable(x: f64, y: f64, s: Sources<'_>, d2: f64, cut2: f64) -> (f64,
 
 #[cfg(target_arch = "x86_64")]
 mod simd {
-    //! Explicit AVX and AVX-512 versions of the vectorised pass.
-    use super::{LANES, Lanes, Sources, VortexKernel, finish, lane_total, source_len};
+    //! Explicit AVX and AVX-512 versions of the vectorised pass, and the
+    //! portable lanes compiled with FMA (for processors without AVX-512).
+    use super::{
+        LANES, Lanes, Sources, VortexKernel, far_sum_over_targets_portable, finish, lane_total,
+        source_len, sym_row_portable,
+    };
     use std::arch::x86_64::*;
+
+    /// The portable lanes of `far_sum_over_targets`, with FMA instructions.
+    #[target_feature(enable = "fma")]
+    pub(super) unsafe fn far_sum_over_targets_fma(
+        tx: &[f64],
+        ty: &[f64],
+        s: Sources<'_>,
+        d2: f64,
+        cut2: f64,
+    ) -> (Lanes, Lanes, Lanes) {
+        far_sum_over_targets_portable(tx, ty, s, d2, cut2)
+    }
+
+    /// `add_pairs_of_rows` with the portable row, with FMA instructions.
+    #[target_feature(enable = "fma")]
+    pub(super) unsafe fn pairs_of_rows_fma(
+        k: &VortexKernel,
+        s: Sources<'_>,
+        rows: usize,
+        u: &mut [f64],
+        v: &mut [f64],
+    ) {
+        k.pairs_of_rows_with(s, rows, u, v, |me, s, d2, cut2, u, v| {
+            sym_row_portable(me, s, d2, cut2, u, v)
+        });
+    }
+
+    /// `add_pairs_between` with the portable row, with FMA instructions.
+    #[target_feature(enable = "fma")]
+    pub(super) unsafe fn pairs_between_fma(
+        k: &VortexKernel,
+        a: Sources<'_>,
+        b: Sources<'_>,
+        ua: (&mut [f64], &mut [f64]),
+        ub: (&mut [f64], &mut [f64]),
+    ) {
+        k.pairs_between_with(a, b, ua, ub, |me, s, d2, cut2, u, v| {
+            sym_row_portable(me, s, d2, cut2, u, v)
+        });
+    }
 
     /// One vector of pairs: the operations of `super::pair`, lane-wise.
     #[target_feature(enable = "avx512f")]
@@ -759,14 +820,13 @@ mod simd {
             let zero = _mm512_setzero_pd();
             let dx = _mm512_sub_pd(t.0, s.0);
             let dy = _mm512_sub_pd(t.1, s.1);
-            let r2 = _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy));
-            let q = _mm512_div_pd(s.2, _mm512_add_pd(r2, vd2));
+            let r2 = _mm512_fmadd_pd(dx, dx, _mm512_mul_pd(dy, dy));
             let far = _mm512_cmp_pd_mask::<_CMP_GT_OQ>(r2, vcut);
             let positive = _mm512_cmp_pd_mask::<_CMP_GT_OQ>(r2, zero);
-            let w = _mm512_maskz_mov_pd(far, q);
+            let w = _mm512_maskz_div_pd(far, s.2, _mm512_add_pd(r2, vd2));
             *an = _mm512_mask_add_pd(*an, !far & positive, *an, _mm512_set1_pd(1.0));
-            *au = _mm512_add_pd(*au, _mm512_mul_pd(dy, w));
-            *av = _mm512_sub_pd(*av, _mm512_mul_pd(dx, w));
+            *au = _mm512_fmadd_pd(dy, w, *au);
+            *av = _mm512_fnmadd_pd(dx, w, *av);
         }
     }
 
@@ -924,26 +984,25 @@ mod simd {
                 );
                 let dx = _mm512_sub_pd(vx, xj);
                 let dy = _mm512_sub_pd(vy, yj);
-                let r2 = _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy));
-                let q = _mm512_div_pd(one, _mm512_add_pd(r2, vd2));
+                let r2 = _mm512_fmadd_pd(dx, dx, _mm512_mul_pd(dy, dy));
                 let far = _mm512_cmp_pd_mask::<_CMP_GT_OQ>(r2, vcut);
                 let positive = _mm512_cmp_pd_mask::<_CMP_GT_OQ>(r2, zero);
-                let w = _mm512_maskz_mov_pd(far, q);
+                let w = _mm512_maskz_div_pd(far, one, _mm512_add_pd(r2, vd2));
                 an = _mm512_mask_add_pd(an, !far & positive & live, an, one);
                 let wi = _mm512_mul_pd(gj, w);
-                au = _mm512_mask_add_pd(au, live, au, _mm512_mul_pd(dy, wi));
-                av = _mm512_mask_sub_pd(av, live, av, _mm512_mul_pd(dx, wi));
+                au = _mm512_mask3_fmadd_pd(dy, wi, au, live);
+                av = _mm512_mask3_fnmadd_pd(dx, wi, av, live);
                 let wj = _mm512_mul_pd(vg, w);
                 let (pu, pv) = (u.as_mut_ptr().add(j), v.as_mut_ptr().add(j));
                 _mm512_mask_storeu_pd(
                     pu,
                     live,
-                    _mm512_sub_pd(_mm512_maskz_loadu_pd(live, pu), _mm512_mul_pd(dy, wj)),
+                    _mm512_fnmadd_pd(dy, wj, _mm512_maskz_loadu_pd(live, pu)),
                 );
                 _mm512_mask_storeu_pd(
                     pv,
                     live,
-                    _mm512_add_pd(_mm512_maskz_loadu_pd(live, pv), _mm512_mul_pd(dx, wj)),
+                    _mm512_fmadd_pd(dx, wj, _mm512_maskz_loadu_pd(live, pv)),
                 );
             }
             j += LANES;
@@ -958,8 +1017,8 @@ mod simd {
         (lane_total(&acc.0), lane_total(&acc.1), lane_total(&acc.2))
     }
 
-    /// AVX: two registers of four lanes each.
-    #[target_feature(enable = "avx")]
+    /// AVX with FMA: two registers of four lanes each.
+    #[target_feature(enable = "avx,fma")]
     pub(super) unsafe fn far_sum_avx(
         x: f64,
         y: f64,
@@ -990,14 +1049,14 @@ mod simd {
                 };
                 let dx = _mm256_sub_pd(vx, sx);
                 let dy = _mm256_sub_pd(vy, sy);
-                let r2 = _mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy));
+                let r2 = _mm256_fmadd_pd(dx, dx, _mm256_mul_pd(dy, dy));
                 let q = _mm256_div_pd(sg, _mm256_add_pd(r2, vd2));
                 let far = _mm256_cmp_pd::<_CMP_GT_OQ>(r2, vcut);
                 let positive = _mm256_cmp_pd::<_CMP_GT_OQ>(r2, zero);
                 let w = _mm256_and_pd(far, q);
                 an[h] = _mm256_add_pd(an[h], _mm256_and_pd(_mm256_andnot_pd(far, positive), one));
-                au[h] = _mm256_add_pd(au[h], _mm256_mul_pd(dy, w));
-                av[h] = _mm256_sub_pd(av[h], _mm256_mul_pd(dx, w));
+                au[h] = _mm256_fmadd_pd(dy, w, au[h]);
+                av[h] = _mm256_fnmadd_pd(dx, w, av[h]);
             }
             i += LANES;
         }
@@ -1261,6 +1320,87 @@ mod tests {
                 assert_eq!(a.2[l].to_bits(), b.2[l].to_bits());
             }
         }
+    }
+
+    /// The paths the dispatch picks on processors without AVX-512 (AVX
+    /// with FMA, and the portable lanes compiled with FMA), run directly
+    /// where this processor has the features: the portable bits.
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn fma_paths_without_avx512_give_the_portable_bits() {
+        if !std::arch::is_x86_feature_detected!("avx")
+            || !std::arch::is_x86_feature_detected!("fma")
+        {
+            eprintln!("no AVX with FMA here: nothing to compare");
+            return;
+        }
+        let (x, y, g) = cloud(1003, 5);
+        let k = VortexKernel {
+            model: CoreModel::LambOseen,
+            radius: 0.05,
+        };
+        let (d2, cut2) = k.far_parameters();
+        let s = Sources {
+            x: &x,
+            y: &y,
+            gamma: &g,
+        };
+        for (dd, cc) in [(0.0, 0.0), (0.0025, 0.0), (d2, cut2)] {
+            for i in (0..x.len()).step_by(97) {
+                // SAFETY: AVX and FMA detected above.
+                let a = unsafe { simd::far_sum_avx(x[i], y[i], s, dd, cc) };
+                let b = far_sum_reference(x[i], y[i], s, dd, cc);
+                assert_eq!(
+                    (a.0.to_bits(), a.1.to_bits()),
+                    (b.0.to_bits(), b.1.to_bits())
+                );
+                assert_eq!(a.2.to_bits(), b.2.to_bits());
+            }
+            for i in (0..992).step_by(8) {
+                let (tx, ty) = (&x[i..i + 8], &y[i..i + 8]);
+                // SAFETY: FMA detected above.
+                let a = unsafe { simd::far_sum_over_targets_fma(tx, ty, s, dd, cc) };
+                let b = far_sum_over_targets_portable(tx, ty, s, dd, cc);
+                assert!(same_bits(&a.0, &b.0) && same_bits(&a.1, &b.1) && same_bits(&a.2, &b.2));
+            }
+        }
+        let n = x.len();
+        let (mut u1, mut v1) = (vec![0.0; n], vec![0.0; n]);
+        let (mut u2, mut v2) = (vec![0.0; n], vec![0.0; n]);
+        // SAFETY: FMA detected above.
+        unsafe { simd::pairs_of_rows_fma(&k, s, 500, &mut u1, &mut v1) };
+        k.pairs_of_rows_with(s, 500, &mut u2, &mut v2, sym_row_portable);
+        assert!(same_bits(&u1, &u2) && same_bits(&v1, &v2));
+        // And the AVX-512 rows, where there are some, against both.
+        if std::arch::is_x86_feature_detected!("avx512f") {
+            let (mut u3, mut v3) = (vec![0.0; n], vec![0.0; n]);
+            k.add_pairs_of_rows(s, 500, &mut u3, &mut v3);
+            assert!(same_bits(&u1, &u3) && same_bits(&v1, &v3));
+        }
+        let (a, b) = split_after(s, 0);
+        let (mut ua, mut va, mut ub, mut vb) = (
+            vec![0.0; 1],
+            vec![0.0; 1],
+            vec![0.0; n - 1],
+            vec![0.0; n - 1],
+        );
+        // SAFETY: FMA detected above.
+        unsafe { simd::pairs_between_fma(&k, a, b, (&mut ua, &mut va), (&mut ub, &mut vb)) };
+        let (mut ua2, mut va2, mut ub2, mut vb2) = (
+            vec![0.0; 1],
+            vec![0.0; 1],
+            vec![0.0; n - 1],
+            vec![0.0; n - 1],
+        );
+        k.pairs_between_with(
+            a,
+            b,
+            (&mut ua2, &mut va2),
+            (&mut ub2, &mut vb2),
+            sym_row_portable,
+        );
+        assert!(same_bits(&ua, &ua2) && same_bits(&va, &va2));
+        assert!(same_bits(&ub, &ub2) && same_bits(&vb, &vb2));
     }
 
     #[test]
