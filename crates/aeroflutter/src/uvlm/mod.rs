@@ -152,8 +152,10 @@ pub struct Aerodynamics {
     dp: Vec<f64>,
     wu: Vec<f64>,
     wv: Vec<f64>,
+    /// Bound vortices at the committed pose, then the vortex just shed.
     bx: Vec<f64>,
     by: Vec<f64>,
+    bg: Vec<f64>,
 }
 
 impl Aerodynamics {
@@ -186,8 +188,9 @@ impl Aerodynamics {
             dp: vec![0.0; n],
             wu: Vec::new(),
             wv: Vec::new(),
-            bx: vec![0.0; n],
-            by: vec![0.0; n],
+            bx: vec![0.0; n + 1],
+            by: vec![0.0; n + 1],
+            bg: vec![0.0; n + 1],
         }
     }
 
@@ -399,50 +402,43 @@ impl Aerodynamics {
             self.bx[j] = x;
             self.by[j] = y;
         }
+        self.bx[n] = trial.shed_x;
+        self.by[n] = trial.shed_y;
+        self.bg[..n].copy_from_slice(&trial.gamma);
+        self.bg[n] = trial.shed_gamma;
         let bound = Sources {
-            x: &self.bx,
-            y: &self.by,
-            gamma: &trial.gamma,
+            x: &self.bx[..n],
+            y: &self.by[..n],
+            gamma: &self.bg[..n],
         };
-        kernel.add_velocities_over_targets(
-            &self.wake.x,
-            &self.wake.y,
-            bound,
-            &mut self.wu,
-            &mut self.wv,
-        );
+        let (wx, wy) = (&self.wake.x, &self.wake.y);
         match tree {
             Some(tree) => {
-                // Old vortices on themselves by the multipole method, the
-                // new vortex on them directly, and they on it by the tree.
-                let (wx, wy) = (&self.wake.x, &self.wake.y);
-                tree.add_self_velocities(&mut self.wu[..old], &mut self.wv[..old]);
-                let new = Sources {
-                    x: &wx[old..],
-                    y: &wy[old..],
-                    gamma: &self.wake.gamma[old..],
+                // The old vortices: on one another by the multipole
+                // method, with the bound vortices and the new one as one
+                // more node of it.
+                let others = Sources {
+                    x: &self.bx,
+                    y: &self.by,
+                    gamma: &self.bg,
                 };
+                tree.add_self_velocities_with(others, &mut self.wu[..old], &mut self.wv[..old]);
+                // The new vortex: the old ones on it by the tree, the bound
+                // ones directly.
+                let (nx, ny) = (&wx[old..], &wy[old..]);
+                tree.add_velocities(nx, ny, &mut self.wu[old..], &mut self.wv[old..]);
                 kernel.add_velocities_over_targets(
-                    &wx[..old],
-                    &wy[..old],
-                    new,
-                    &mut self.wu[..old],
-                    &mut self.wv[..old],
-                );
-                tree.add_velocities(
-                    &wx[old..],
-                    &wy[old..],
+                    nx,
+                    ny,
+                    bound,
                     &mut self.wu[old..],
                     &mut self.wv[old..],
                 );
             }
-            None => kernel.add_self_velocities(
-                &self.wake.x,
-                &self.wake.y,
-                &self.wake.gamma,
-                &mut self.wu,
-                &mut self.wv,
-            ),
+            None => {
+                kernel.add_velocities_over_targets(wx, wy, bound, &mut self.wu, &mut self.wv);
+                kernel.add_self_velocities(wx, wy, &self.wake.gamma, &mut self.wu, &mut self.wv);
+            }
         }
         for k in 0..m {
             self.wake.x[k] += self.wu[k] * dt;

@@ -192,18 +192,38 @@ impl WakeTree {
     /// sources the tree was built from. Independent of the thread count
     /// to the last bit.
     pub fn add_self_velocities(&self, u: &mut [f64], v: &mut [f64]) {
+        let none = Sources {
+            x: &[],
+            y: &[],
+            gamma: &[],
+        };
+        self.add_self_velocities_with(none, u, v);
+    }
+
+    /// [`WakeTree::add_self_velocities`], plus the velocity that `others`
+    /// induce at the tree's vortices: a few vortices outside the tree
+    /// (the plate's bound vortices and the vortex just shed), taken as one
+    /// more node. Its multipole serves the tree's nodes separated from it,
+    /// its vortices (with the cored kernel) the leaves near it, in each
+    /// task's traversal. Independent of the thread count to the last bit.
+    pub fn add_self_velocities_with(&self, others: Sources<'_>, u: &mut [f64], v: &mut [f64]) {
         let n = self.len();
         assert!(u.len() == n && v.len() == n);
+        let cluster = Cluster::new(others, &self.tables);
+        let cluster = cluster.as_ref();
         // Each task runs the dual traversal of its own subtree against the
         // whole tree and its own downward pass, writing only its points.
         let tasks = &self.tasks;
         let parts: Vec<(usize, Vec<f64>, Vec<f64>)> =
             if n >= RAYON_MIN && rayon::current_num_threads() > 2 {
-                tasks.par_iter().map(|&t| self.subtree(t)).collect()
+                tasks
+                    .par_iter()
+                    .map(|&t| self.subtree(t, cluster))
+                    .collect()
             } else {
                 // Shared between the two threads of the step's team, each
                 // taking the next task when free (their costs differ).
-                crate::uvlm::team::share(tasks.len(), |k| self.subtree(tasks[k]))
+                crate::uvlm::team::share(tasks.len(), |k| self.subtree(tasks[k], cluster))
             };
         for (start, du, dv) in parts {
             for (k, (a, b)) in du.into_iter().zip(dv).enumerate() {
@@ -217,8 +237,9 @@ impl WakeTree {
     /// Velocities at the points of the subtree `root` (tree order, from its
     /// first point), from every source of the tree: the pairs within the
     /// subtree by a symmetric traversal (each pair of nodes once, for
-    /// both), then the sources outside it by a traversal of the rest.
-    fn subtree(&self, root: usize) -> (usize, Vec<f64>, Vec<f64>) {
+    /// both), then the sources outside it by a traversal of the rest, and
+    /// the `cluster` of other vortices, if any.
+    fn subtree(&self, root: usize, cluster: Option<&Cluster<'_>>) -> (usize, Vec<f64>, Vec<f64>) {
         let p = self.tables.p;
         let nodes = &self.tree.nodes;
         let top = &nodes[root];
@@ -308,6 +329,37 @@ impl WakeTree {
                     );
                 }
                 _ => refine(nodes, t, s, &mut stack),
+            }
+        }
+        if let Some(c) = cluster {
+            let mut stack = vec![root];
+            while let Some(t) = stack.pop() {
+                let nt = &nodes[t];
+                let d = centre(nt) - c.centre;
+                if self.separated(distance(d), nt.radius, c.radius) {
+                    let off = (t - root) * p;
+                    m2l(
+                        &self.tables,
+                        &mut scratch,
+                        &c.multi,
+                        1.0 / d,
+                        c.radius,
+                        nt.radius,
+                        &mut local[off..off + p],
+                    );
+                } else if nt.is_leaf() {
+                    let r = nt.start..nt.end;
+                    let o = nt.start - start..nt.end - start;
+                    self.kernel.add_over_targets_serial(
+                        &self.tree.x[r.clone()],
+                        &self.tree.y[r],
+                        c.sources,
+                        &mut su[o.clone()],
+                        &mut sv[o],
+                    );
+                } else {
+                    stack.extend(nt.children());
+                }
             }
         }
         // Downward pass, parents before children (preorder).
@@ -412,6 +464,36 @@ impl WakeTree {
         pending.flush(&mut far);
         let (du, dv) = velocity(far);
         (u + du, v + dv)
+    }
+}
+
+/// A few vortices outside the tree as one node: their multipole about
+/// the centre of their bounding box, and the vortices themselves.
+struct Cluster<'a> {
+    sources: Sources<'a>,
+    centre: Complex64,
+    radius: f64,
+    multi: Vec<Complex64>,
+}
+
+impl<'a> Cluster<'a> {
+    /// The node of `sources` (`None` if there are none).
+    fn new(sources: Sources<'a>, tables: &Tables) -> Option<Self> {
+        let (x, y, g) = (sources.x, sources.y, sources.gamma);
+        assert!(y.len() == x.len() && g.len() == x.len());
+        if x.is_empty() {
+            return None;
+        }
+        let (cx, cy, radius) = tree::enclosing(x, y);
+        let centre = Complex64::new(cx, cy);
+        let mut multi = vec![ZERO; tables.p];
+        p2m(x, y, g, centre, radius, &mut multi);
+        Some(Self {
+            sources,
+            centre,
+            radius,
+            multi,
+        })
     }
 }
 
@@ -586,6 +668,20 @@ mod tests {
         }
     }
 
+    /// The largest of the speeds `|(u, v)|`.
+    fn largest_speed(u: &[f64], v: &[f64]) -> f64 {
+        u.iter().zip(v).fold(0.0f64, |m, (a, b)| m.max(a.hypot(*b)))
+    }
+
+    /// `f` in a rayon pool of `threads` threads.
+    fn on_threads<T: Send>(threads: usize, f: impl FnOnce() -> T + Send) -> T {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap()
+            .install(f)
+    }
+
     /// Largest error over the largest direct velocity.
     fn error(
         x: &[f64],
@@ -612,10 +708,7 @@ mod tests {
         );
         let (mut ud, mut vd) = (vec![0.0; n], vec![0.0; n]);
         kernel.add_velocities(x, y, Sources { x, y, gamma: g }, &mut ud, &mut vd);
-        let scale = ud
-            .iter()
-            .zip(&vd)
-            .fold(0.0f64, |m, (a, b)| m.max(a.hypot(*b)));
+        let scale = largest_speed(&ud, &vd);
         (0..n).fold(0.0f64, |m, i| m.max((u[i] - ud[i]).hypot(v[i] - vd[i]))) / scale
     }
 
@@ -669,11 +762,7 @@ mod tests {
         };
         let (_, x, y, g) = distributions().swap_remove(1);
         let run = |threads: usize| {
-            let pool = rayon::ThreadPoolBuilder::new()
-                .num_threads(threads)
-                .build()
-                .unwrap();
-            pool.install(|| {
+            on_threads(threads, || {
                 let (mut u, mut v) = (vec![0.0; x.len()], vec![0.0; x.len()]);
                 self_velocities(&kernel, &x, &y, &g, &mut u, &mut v, &FmmOptions::default());
                 (u, v)
@@ -702,6 +791,95 @@ mod tests {
                 assert!(e10 < 1e-4, "{name} order 10: {e10:e}");
                 assert!(e20 < 1e-8, "{name} order 20: {e20:e}");
                 assert!(e32 < 1e-10, "{name} order 32: {e32:e}");
+            }
+        }
+    }
+
+    /// A plate-like cluster of 21 vortices (20 bound along 10 chords just
+    /// ahead of the first point, one shed at its end) outside the tree.
+    fn plate_cluster(x0: f64, y0: f64) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+        let (mut x, mut y, mut g) = (Vec::new(), Vec::new(), Vec::new());
+        for j in 0..21 {
+            x.push(x0 - 21.0 + j as f64);
+            y.push(y0 + 0.3 * (0.4 * j as f64).sin());
+            g.push(0.05 * (1.0 + 0.1 * j as f64));
+        }
+        (x, y, g)
+    }
+
+    /// The self-induction with other vortices as one more node, against
+    /// direct sums (the tree's vortices on one another and the others on
+    /// them), at orders 12, 24 and 32; the same bits on one and two threads.
+    #[test]
+    fn other_vortices_as_one_node_match_direct_summation() {
+        let kernel = VortexKernel {
+            model: CoreModel::LambOseen,
+            radius: 0.05,
+        };
+        for grouping in [Grouping::Space, Grouping::Sequence] {
+            for (name, x, y, g) in distributions() {
+                let n = x.len();
+                let (ox, oy, og) = plate_cluster(x[0], y[0]);
+                let others = Sources {
+                    x: &ox,
+                    y: &oy,
+                    gamma: &og,
+                };
+                let sources = Sources {
+                    x: &x,
+                    y: &y,
+                    gamma: &g,
+                };
+                let (mut ud, mut vd) = (vec![0.0; n], vec![0.0; n]);
+                kernel.add_velocities(&x, &y, sources, &mut ud, &mut vd);
+                let (mut uo, mut vo) = (vec![0.0; n], vec![0.0; n]);
+                kernel.add_velocities(&x, &y, others, &mut uo, &mut vo);
+                let scale_o = largest_speed(&uo, &vo);
+                for i in 0..n {
+                    ud[i] += uo[i];
+                    vd[i] += vo[i];
+                }
+                let scale = largest_speed(&ud, &vd);
+                for order in [12usize, 24, 32] {
+                    let options = FmmOptions {
+                        order,
+                        grouping,
+                        ..FmmOptions::default()
+                    };
+                    let tree = WakeTree::new(&kernel, sources, &options);
+                    let run = |threads: usize| {
+                        on_threads(threads, || {
+                            let (mut u, mut v) = (vec![0.0; n], vec![0.0; n]);
+                            tree.add_self_velocities_with(others, &mut u, &mut v);
+                            (u, v)
+                        })
+                    };
+                    let (u, v) = run(2);
+                    let one = run(1);
+                    assert!(same_bits(&u, &one.0) && same_bits(&v, &one.1));
+                    let err = (0..n).fold(0.0f64, |m, i| m.max((u[i] - ud[i]).hypot(v[i] - vd[i])))
+                        / scale;
+                    // The others' share alone: with them less without them.
+                    let (mut us, mut vs) = (vec![0.0; n], vec![0.0; n]);
+                    tree.add_self_velocities(&mut us, &mut vs);
+                    let share = (0..n).fold(0.0f64, |m, i| {
+                        let (a, b) = (u[i] - us[i], v[i] - vs[i]);
+                        m.max((a - uo[i]).hypot(b - vo[i]))
+                    }) / scale_o;
+                    eprintln!(
+                        "{name} ({grouping:?}) with others, order {order}: {err:.1e}, their share: {share:.1e}"
+                    );
+                    let tol = match order {
+                        12 => 1e-5,
+                        24 => 1e-9,
+                        _ => 1e-11,
+                    };
+                    assert!(err < tol, "{name} {grouping:?} order {order}: {err:e}");
+                    assert!(
+                        share < tol,
+                        "{name} {grouping:?} order {order}: share {share:e}"
+                    );
+                }
             }
         }
     }
@@ -742,10 +920,7 @@ mod tests {
                 &mut ud,
                 &mut vd,
             );
-            let scale = ud
-                .iter()
-                .zip(&vd)
-                .fold(0.0f64, |m, (a, b)| m.max(a.hypot(*b)));
+            let scale = largest_speed(&ud, &vd);
             for order in [12usize, 24, 32] {
                 let tree = WakeTree::new(
                     &kernel,

@@ -290,6 +290,19 @@ fn sequence_node(
     (k, b)
 }
 
+/// The centre of the bounding box of the points `(x, y)` (at least one)
+/// and its half-diagonal (at least the smallest radius a node is given):
+/// the centre and radius of a node that holds them.
+pub(super) fn enclosing(x: &[f64], y: &[f64]) -> (f64, f64, f64) {
+    let (b, tiny) = root_box(x, y, x);
+    let (wx, wy) = (b.1 - b.0, b.3 - b.2);
+    (
+        0.5 * (b.0 + b.1),
+        0.5 * (b.2 + b.3),
+        half_diagonal(wx, wy).max(tiny),
+    )
+}
+
 /// Half the diagonal of a `wx` by `wy` box: it bounds every point's
 /// distance from the box's centre.
 fn half_diagonal(wx: f64, wy: f64) -> f64 {
