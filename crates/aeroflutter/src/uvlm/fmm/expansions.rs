@@ -10,9 +10,12 @@
 //!
 //! The multipole-to-local translation, the inner loop of the method, is a
 //! fixed real Hankel matrix `C(k + l, k)` applied to a scaled complex
-//! vector; that product runs with AVX-512 or AVX where the processor has
-//! them (detected at run time), with the same operations in the same order
-//! as the portable loop, so every path gives the same bits.
+//! vector. Every operation runs through a copy compiled for AVX-512 or for
+//! AVX with FMA where the processor has them (detected at run time), or as
+//! portable code: the same IEEE operations in the same order in each, with
+//! the products that are added fused (`f64::mul_add`, correctly rounded,
+//! so the FMA instructions and the portable code agree), so every path
+//! gives the same bits.
 
 // Index loops over expansion coefficients read more clearly here.
 #![allow(clippy::needless_range_loop)]
@@ -20,29 +23,94 @@
 use super::super::kernel::{LANES, lane_total};
 use num_complex::Complex64;
 
-/// Calls `name(args)` through a copy compiled for AVX-512F when the
-/// processor has it (the same operations, vectorised), else directly.
-macro_rules! dispatch {
-    ($name:ident($($arg:expr),* $(,)?)) => {{
-        #[cfg(target_arch = "x86_64")]
-        {
-            #[target_feature(enable = "avx512f")]
+/// Defines the function `$name`, whose `$body` runs in a copy compiled for
+/// AVX-512F, or for AVX with FMA, where the processor has them, else as
+/// portable code (which calls the library's correctly rounded `fma` on a
+/// processor without FMA: slow, but the same bits).
+macro_rules! fast_fn {
+    ($(#[$attr:meta])* $vis:vis fn $name:ident($($arg:ident: $ty:ty),* $(,)?) $(-> $ret:ty)? $body:block) => {
+        $(#[$attr])*
+        #[allow(clippy::too_many_arguments)]
+        $vis fn $name($($arg: $ty),*) $(-> $ret)? {
+            #[inline(always)]
             #[allow(clippy::too_many_arguments)]
-            unsafe fn fast(ct: &[f64], p: usize, ar: &[f64], ai: &[f64], pr: &[f64], pi: &[f64], br: &mut [f64], bi: &mut [f64]) {
-                $name(ct, p, ar, ai, pr, pi, br, bi)
+            fn body($($arg: $ty),*) $(-> $ret)? $body
+            #[cfg(target_arch = "x86_64")]
+            if forced() != Path::Portable {
+                #[target_feature(enable = "avx512f")]
+                #[allow(clippy::too_many_arguments)]
+                unsafe fn avx512($($arg: $ty),*) $(-> $ret)? {
+                    body($($arg),*)
+                }
+                #[target_feature(enable = "avx,fma")]
+                #[allow(clippy::too_many_arguments)]
+                unsafe fn avx_fma($($arg: $ty),*) $(-> $ret)? {
+                    body($($arg),*)
+                }
+                if forced() != Path::AvxFma && std::arch::is_x86_feature_detected!("avx512f") {
+                    // SAFETY: the CPU supports AVX-512F, checked just above.
+                    return unsafe { avx512($($arg),*) };
+                }
+                if std::arch::is_x86_feature_detected!("avx")
+                    && std::arch::is_x86_feature_detected!("fma")
+                {
+                    // SAFETY: the CPU supports AVX and FMA, checked just above.
+                    return unsafe { avx_fma($($arg),*) };
+                }
             }
-            if std::arch::is_x86_feature_detected!("avx512f") {
-                // SAFETY: the CPU supports AVX-512F, checked just above.
-                unsafe { fast($($arg),*) }
-            } else {
-                $name($($arg),*)
-            }
+            body($($arg),*)
         }
-        #[cfg(not(target_arch = "x86_64"))]
-        {
-            $name($($arg),*)
-        }
-    }};
+    };
+}
+
+/// The path a test asks the dispatch to take on its thread.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(not(test), allow(dead_code))]
+enum Path {
+    /// The fastest the processor has.
+    Fastest,
+    /// AVX with FMA (when the processor has it), not AVX-512.
+    AvxFma,
+    /// The portable code.
+    Portable,
+}
+
+#[cfg(test)]
+thread_local! {
+    static FORCED: std::cell::Cell<Path> = const { std::cell::Cell::new(Path::Fastest) };
+}
+
+/// The path the dispatch must take ([`Path::Fastest`] outside tests).
+#[inline(always)]
+fn forced() -> Path {
+    #[cfg(test)]
+    {
+        FORCED.with(|f| f.get())
+    }
+    #[cfg(not(test))]
+    {
+        Path::Fastest
+    }
+}
+
+/// `a b` with fused multiply-adds: `(a.re b.re - a.im b.im, a.re b.im +
+/// a.im b.re)`, each part one product rounded and one fused (the mirror
+/// image of the operands gives the mirror image of the result, exactly).
+#[inline(always)]
+fn cmul(a: Complex64, b: Complex64) -> Complex64 {
+    Complex64::new(
+        a.re.mul_add(b.re, -(a.im * b.im)),
+        a.re.mul_add(b.im, a.im * b.re),
+    )
+}
+
+/// `f w + a` by fused multiply-adds (one step of Horner's rule).
+#[inline(always)]
+fn horner(f: (f64, f64), w: (f64, f64), a: (f64, f64)) -> (f64, f64) {
+    (
+        f.0.mul_add(w.0, (-f.1).mul_add(w.1, a.0)),
+        f.0.mul_add(w.1, f.1.mul_add(w.0, a.1)),
+    )
 }
 
 /// Binomial tables for expansions of `p` terms.
@@ -54,8 +122,10 @@ pub(super) struct Tables {
     binom: Vec<f64>,
     /// `C(n, k)` at `k * p + n` (transposed).
     binom_t: Vec<f64>,
-    /// `C(k + l, k)` at `k * p + l`, for `k, l < p`.
+    /// `C(k + l, k)` at `k * stride + l`, for `k, l < p` (zeros for `l >= p`).
     hankel: Vec<f64>,
+    /// Row length of `hankel`: `p` rounded up to a multiple of the lanes.
+    stride: usize,
 }
 
 impl Tables {
@@ -83,12 +153,13 @@ impl Tables {
         }
         let mut binom = vec![0.0; p * p];
         let mut binom_t = vec![0.0; p * p];
-        let mut hankel = vec![0.0; p * p];
+        let stride = p.div_ceil(LANES) * LANES;
+        let mut hankel = vec![0.0; p * stride];
         for a in 0..p {
             for b in 0..p {
                 binom[a * p + b] = pascal[a][b];
                 binom_t[b * p + a] = pascal[a][b];
-                hankel[a * p + b] = pascal[a + b][a];
+                hankel[a * stride + b] = pascal[a + b][a];
             }
         }
         Self {
@@ -96,6 +167,7 @@ impl Tables {
             binom,
             binom_t,
             hankel,
+            stride,
         }
     }
 }
@@ -112,13 +184,15 @@ pub(super) struct Scratch {
 }
 
 impl Scratch {
-    /// Work arrays for `p` terms.
+    /// Work arrays for `p` terms (the outputs of the Hankel product padded
+    /// to a multiple of the lanes).
     pub fn new(p: usize) -> Self {
+        let padded = p.div_ceil(LANES) * LANES;
         Self {
             ar: vec![0.0; p],
             ai: vec![0.0; p],
-            br: vec![0.0; p],
-            bi: vec![0.0; p],
+            br: vec![0.0; padded],
+            bi: vec![0.0; padded],
             pr: vec![0.0; p],
             pi: vec![0.0; p],
         }
@@ -128,38 +202,28 @@ impl Scratch {
 /// Largest number of terms.
 pub(super) const MAX_ORDER: usize = 64;
 
-/// Particle to multipole: adds the sources `(x, y, g)` to the expansion
-/// `a` (at most [`MAX_ORDER`] terms) of centre `c` and radius `r`.
-pub(super) fn p2m(x: &[f64], y: &[f64], g: &[f64], c: Complex64, r: f64, a: &mut [Complex64]) {
-    #[cfg(target_arch = "x86_64")]
-    {
-        if std::arch::is_x86_feature_detected!("avx512f") {
-            // SAFETY: the CPU supports AVX-512F, checked just above.
-            return unsafe { p2m_avx512(x, y, g, c, r, a) };
+fast_fn! {
+    /// Particle to multipole: adds the sources `(x, y, g)` to the expansion
+    /// `a` (at most [`MAX_ORDER`] terms) of centre `c` and radius `r`:
+    /// eight points at a time, one lane each (the last group padded with
+    /// zero circulations), lane sums added in a fixed order.
+    pub(super) fn p2m(x: &[f64], y: &[f64], g: &[f64], c: Complex64, r: f64, a: &mut [Complex64]) {
+        let p = a.len();
+        assert!(p <= MAX_ORDER && y.len() == x.len() && g.len() == x.len());
+        let mut acc = ([[0.0f64; LANES]; MAX_ORDER], [[0.0f64; LANES]; MAX_ORDER]);
+        // Several groups in flight hide the latency of each group's chain of
+        // powers; every lane still adds its groups in order, so the sums are
+        // those of one group at a time, to the bit.
+        for (base, take) in group_runs(x.len()) {
+            match take {
+                4 => p2m_groups::<4>(x, y, g, c, r, base, p, &mut acc),
+                2 => p2m_groups::<2>(x, y, g, c, r, base, p, &mut acc),
+                _ => p2m_groups::<1>(x, y, g, c, r, base, p, &mut acc),
+            }
         }
-    }
-    p2m_body(x, y, g, c, r, a)
-}
-
-/// Eight points at a time, one lane each (the last group padded with
-/// zero circulations); lane sums added in a fixed order.
-#[inline(always)]
-fn p2m_body(x: &[f64], y: &[f64], g: &[f64], c: Complex64, r: f64, a: &mut [Complex64]) {
-    let p = a.len();
-    assert!(p <= MAX_ORDER && y.len() == x.len() && g.len() == x.len());
-    let mut acc = ([[0.0f64; LANES]; MAX_ORDER], [[0.0f64; LANES]; MAX_ORDER]);
-    // Several groups in flight hide the latency of each group's chain of
-    // powers; every lane still adds its groups in order, so the sums are
-    // those of one group at a time, to the bit.
-    for (base, take) in group_runs(x.len()) {
-        match take {
-            4 => p2m_groups::<4>(x, y, g, c, r, base, p, &mut acc),
-            2 => p2m_groups::<2>(x, y, g, c, r, base, p, &mut acc),
-            _ => p2m_groups::<1>(x, y, g, c, r, base, p, &mut acc),
+        for k in 0..p {
+            a[k] += Complex64::new(lane_total(&acc.0[k]), lane_total(&acc.1[k]));
         }
-    }
-    for k in 0..p {
-        a[k] += Complex64::new(lane_total(&acc.0[k]), lane_total(&acc.1[k]));
     }
 }
 
@@ -218,49 +282,47 @@ fn p2m_groups<const G: usize>(
                 acc.1[k][l] += pi[q][l];
             }
             for l in 0..LANES {
-                let (sr, si) = (pr[q][l], pi[q][l]);
-                pr[q][l] = sr * wr[q][l] - si * wi[q][l];
-                pi[q][l] = sr * wi[q][l] + si * wr[q][l];
+                let w = cmul(
+                    Complex64::new(pr[q][l], pi[q][l]),
+                    Complex64::new(wr[q][l], wi[q][l]),
+                );
+                pr[q][l] = w.re;
+                pi[q][l] = w.im;
             }
         }
     }
 }
 
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx512f")]
-unsafe fn p2m_avx512(x: &[f64], y: &[f64], g: &[f64], c: Complex64, r: f64, a: &mut [Complex64]) {
-    p2m_body(x, y, g, c, r, a)
-}
-
-/// Multipole to multipole: adds the child expansion `child` (radius
-/// `ratio` times the parent's, centre `d` parent radii from the parent's)
-/// to the parent's `parent`:
-/// `a0_k += sum_{m <= k} C(k, m) a1_m ratio^m d^(k - m)`.
-pub(super) fn m2m(
-    t: &Tables,
-    s: &mut Scratch,
-    child: &[Complex64],
-    ratio: f64,
-    d: Complex64,
-    parent: &mut [Complex64],
-) {
-    let p = t.p;
-    powers(d, &mut s.pr, &mut s.pi);
-    let mut rp = 1.0;
-    for m in 0..p {
-        s.ar[m] = child[m].re * rp;
-        s.ai[m] = child[m].im * rp;
-        rp *= ratio;
-    }
-    dispatch!(m2m_sum(
-        &t.binom_t, p, &s.ar, &s.ai, &s.pr, &s.pi, &mut s.br, &mut s.bi
-    ));
-    for k in 0..p {
-        parent[k] += Complex64::new(s.br[k], s.bi[k]);
+fast_fn! {
+    /// Multipole to multipole: adds the child expansion `child` (radius
+    /// `ratio` times the parent's, centre `d` parent radii from the parent's)
+    /// to the parent's `parent`:
+    /// `a0_k += sum_{m <= k} C(k, m) a1_m ratio^m d^(k - m)`.
+    pub(super) fn m2m(
+        t: &Tables,
+        s: &mut Scratch,
+        child: &[Complex64],
+        ratio: f64,
+        d: Complex64,
+        parent: &mut [Complex64],
+    ) {
+        let p = t.p;
+        powers(d, &mut s.pr, &mut s.pi);
+        let mut rp = 1.0;
+        for m in 0..p {
+            s.ar[m] = child[m].re * rp;
+            s.ai[m] = child[m].im * rp;
+            rp *= ratio;
+        }
+        m2m_sum(&t.binom_t, p, &s.ar, &s.ai, &s.pr, &s.pi, &mut s.br, &mut s.bi);
+        for k in 0..p {
+            parent[k] += Complex64::new(s.br[k], s.bi[k]);
+        }
     }
 }
 
 /// `w^0 .. w^(p-1)` into `(re, im)`.
+#[inline(always)]
 fn powers(w: Complex64, re: &mut [f64], im: &mut [f64]) {
     scaled_powers(Complex64::new(1.0, 0.0), w, re, im);
 }
@@ -269,6 +331,7 @@ fn powers(w: Complex64, re: &mut [f64], im: &mut [f64]) {
 /// a chain of products, each later one as the one eight before times
 /// `w^8` (independent products rather than one chain as long as the
 /// expansion, whose latency dominated the translations).
+#[inline(always)]
 fn scaled_powers(first: Complex64, w: Complex64, re: &mut [f64], im: &mut [f64]) {
     const BLOCK: usize = 8;
     let n = re.len();
@@ -276,15 +339,15 @@ fn scaled_powers(first: Complex64, w: Complex64, re: &mut [f64], im: &mut [f64])
     for k in 0..n.min(BLOCK) {
         re[k] = pw.re;
         im[k] = pw.im;
-        pw *= w;
+        pw = cmul(pw, w);
     }
     if n > BLOCK {
         let mut w8 = Complex64::new(1.0, 0.0);
         for _ in 0..BLOCK {
-            w8 *= w;
+            w8 = cmul(w8, w);
         }
         for k in BLOCK..n {
-            let q = Complex64::new(re[k - BLOCK], im[k - BLOCK]) * w8;
+            let q = cmul(Complex64::new(re[k - BLOCK], im[k - BLOCK]), w8);
             re[k] = q.re;
             im[k] = q.im;
         }
@@ -315,64 +378,66 @@ fn m2m_sum(
     }
 }
 
-/// Multipole to local: adds to the local expansion `b` (radius `rt`) the
-/// field of the multipole `a` (radius `rs`), where `inv = 1 / (c_t - c_s)`:
-/// `b_l += inv (-rt inv)^l sum_k C(k + l, k) a_k (rs inv)^k`.
-pub(super) fn m2l(
-    t: &Tables,
-    s: &mut Scratch,
-    a: &[Complex64],
-    inv: Complex64,
-    rs: f64,
-    rt: f64,
-    b: &mut [Complex64],
-) {
-    let p = t.p;
-    scaled_powers(
-        Complex64::new(1.0, 0.0),
-        inv * rs,
-        &mut s.pr[..p],
-        &mut s.pi[..p],
-    );
-    for k in 0..p {
-        let v = a[k] * Complex64::new(s.pr[k], s.pi[k]);
-        s.ar[k] = v.re;
-        s.ai[k] = v.im;
-    }
-    hankel(&t.hankel, p, &s.ar, &s.ai, &mut s.br, &mut s.bi);
-    scaled_powers(inv, -(inv * rt), &mut s.pr[..p], &mut s.pi[..p]);
-    for l in 0..p {
-        b[l] += Complex64::new(s.br[l], s.bi[l]) * Complex64::new(s.pr[l], s.pi[l]);
+fast_fn! {
+    /// Multipole to local: adds to the local expansion `b` (radius `rt`) the
+    /// field of the multipole `a` (radius `rs`), where `inv = 1 / (c_t - c_s)`:
+    /// `b_l += inv (-rt inv)^l sum_k C(k + l, k) a_k (rs inv)^k`.
+    pub(super) fn m2l(
+        t: &Tables,
+        s: &mut Scratch,
+        a: &[Complex64],
+        inv: Complex64,
+        rs: f64,
+        rt: f64,
+        b: &mut [Complex64],
+    ) {
+        let p = t.p;
+        scaled_powers(
+            Complex64::new(1.0, 0.0),
+            inv * rs,
+            &mut s.pr[..p],
+            &mut s.pi[..p],
+        );
+        for k in 0..p {
+            let v = cmul(a[k], Complex64::new(s.pr[k], s.pi[k]));
+            s.ar[k] = v.re;
+            s.ai[k] = v.im;
+        }
+        hankel(&t.hankel, t.stride, p, &s.ar, &s.ai, &mut s.br, &mut s.bi);
+        scaled_powers(inv, -(inv * rt), &mut s.pr[..p], &mut s.pi[..p]);
+        for l in 0..p {
+            b[l] += cmul(Complex64::new(s.br[l], s.bi[l]), Complex64::new(s.pr[l], s.pi[l]));
+        }
     }
 }
 
-/// Local to local: adds the parent expansion `parent` shifted to a child
-/// of radius `ratio` times the parent's, centred `e` parent radii from it:
-/// `b1_m += ratio^m sum_{l >= m} b_l C(l, m) e^(l - m)`.
-pub(super) fn l2l(
-    t: &Tables,
-    s: &mut Scratch,
-    parent: &[Complex64],
-    ratio: f64,
-    e: Complex64,
-    child: &mut [Complex64],
-) {
-    let p = t.p;
-    // Reversed powers: pr[p - 1 - j] = e^j.
-    powers(e, &mut s.pr, &mut s.pi);
-    s.pr.reverse();
-    s.pi.reverse();
-    for l in 0..p {
-        s.ar[l] = parent[l].re;
-        s.ai[l] = parent[l].im;
-    }
-    dispatch!(l2l_sum(
-        &t.binom, p, &s.ar, &s.ai, &s.pr, &s.pi, &mut s.br, &mut s.bi
-    ));
-    let mut rp = 1.0;
-    for m in 0..p {
-        child[m] += Complex64::new(s.br[m], s.bi[m]) * rp;
-        rp *= ratio;
+fast_fn! {
+    /// Local to local: adds the parent expansion `parent` shifted to a child
+    /// of radius `ratio` times the parent's, centred `e` parent radii from it:
+    /// `b1_m += ratio^m sum_{l >= m} b_l C(l, m) e^(l - m)`.
+    pub(super) fn l2l(
+        t: &Tables,
+        s: &mut Scratch,
+        parent: &[Complex64],
+        ratio: f64,
+        e: Complex64,
+        child: &mut [Complex64],
+    ) {
+        let p = t.p;
+        // Reversed powers: pr[p - 1 - j] = e^j.
+        powers(e, &mut s.pr, &mut s.pi);
+        s.pr.reverse();
+        s.pi.reverse();
+        for l in 0..p {
+            s.ar[l] = parent[l].re;
+            s.ai[l] = parent[l].im;
+        }
+        l2l_sum(&t.binom, p, &s.ar, &s.ai, &s.pr, &s.pi, &mut s.br, &mut s.bi);
+        let mut rp = 1.0;
+        for m in 0..p {
+            child[m] += Complex64::new(s.br[m], s.bi[m]) * rp;
+            rp *= ratio;
+        }
     }
 }
 
@@ -383,10 +448,9 @@ fn axpy(c: &[f64], x: (f64, f64), w: (&[f64], &[f64]), o: (&mut [f64], &mut [f64
     let n = c.len();
     let (wr, wi, or, oi) = (&w.0[..n], &w.1[..n], &mut o.0[..n], &mut o.1[..n]);
     for j in 0..n {
-        let tr = x.0 * wr[j] - x.1 * wi[j];
-        let ti = x.0 * wi[j] + x.1 * wr[j];
-        or[j] += c[j] * tr;
-        oi[j] += c[j] * ti;
+        let t = cmul(Complex64::new(x.0, x.1), Complex64::new(wr[j], wi[j]));
+        or[j] = c[j].mul_add(t.re, or[j]);
+        oi[j] = c[j].mul_add(t.im, oi[j]);
     }
 }
 
@@ -415,46 +479,28 @@ fn l2l_sum(
     }
 }
 
-/// Local to particle: adds to `(u, v)` the velocity of the local
-/// expansion `b` (centre `c`, radius `r`) at the points `(x, y)`.
-pub(super) fn l2p(
-    b: &[Complex64],
-    x: &[f64],
-    y: &[f64],
-    c: Complex64,
-    r: f64,
-    u: &mut [f64],
-    v: &mut [f64],
-) {
-    #[cfg(target_arch = "x86_64")]
-    {
-        if std::arch::is_x86_feature_detected!("avx512f") {
-            // SAFETY: the CPU supports AVX-512F, checked just above.
-            return unsafe { l2p_avx512(b, x, y, c, r, u, v) };
-        }
-    }
-    l2p_body(b, x, y, c, r, u, v)
-}
-
-/// `sum_l b_l w^l` by Horner's rule at eight points at a time (several
-/// groups of eight in flight, each lane's operations unchanged).
-#[inline(always)]
-fn l2p_body(
-    b: &[Complex64],
-    x: &[f64],
-    y: &[f64],
-    c: Complex64,
-    r: f64,
-    u: &mut [f64],
-    v: &mut [f64],
-) {
-    let n = x.len();
-    assert!(y.len() == n && u.len() == n && v.len() == n);
-    for (base, take) in group_runs(n) {
-        match take {
-            4 => l2p_groups::<4>(b, x, y, c, r, base, u, v),
-            2 => l2p_groups::<2>(b, x, y, c, r, base, u, v),
-            _ => l2p_groups::<1>(b, x, y, c, r, base, u, v),
+fast_fn! {
+    /// Local to particle: adds to `(u, v)` the velocity of the local
+    /// expansion `b` (centre `c`, radius `r`) at the points `(x, y)`:
+    /// `sum_l b_l w^l` by Horner's rule at eight points at a time (several
+    /// groups of eight in flight, each lane's operations unchanged).
+    pub(super) fn l2p(
+        b: &[Complex64],
+        x: &[f64],
+        y: &[f64],
+        c: Complex64,
+        r: f64,
+        u: &mut [f64],
+        v: &mut [f64],
+    ) {
+        let n = x.len();
+        assert!(y.len() == n && u.len() == n && v.len() == n);
+        for (base, take) in group_runs(n) {
+            match take {
+                4 => l2p_groups::<4>(b, x, y, c, r, base, u, v),
+                2 => l2p_groups::<2>(b, x, y, c, r, base, u, v),
+                _ => l2p_groups::<1>(b, x, y, c, r, base, u, v),
+            }
         }
     }
 }
@@ -485,9 +531,13 @@ fn l2p_groups<const G: usize>(
     for k in (0..b.len()).rev() {
         for q in 0..G {
             for l in 0..LANES {
-                let (sr, si) = (fr[q][l], fi[q][l]);
-                fr[q][l] = sr * wr[q][l] - si * wi[q][l] + b[k].re;
-                fi[q][l] = sr * wi[q][l] + si * wr[q][l] + b[k].im;
+                let f = horner(
+                    (fr[q][l], fi[q][l]),
+                    (wr[q][l], wi[q][l]),
+                    (b[k].re, b[k].im),
+                );
+                fr[q][l] = f.0;
+                fi[q][l] = f.1;
             }
         }
     }
@@ -501,125 +551,110 @@ fn l2p_groups<const G: usize>(
     }
 }
 
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx512f")]
-unsafe fn l2p_avx512(
-    b: &[Complex64],
-    x: &[f64],
-    y: &[f64],
-    c: Complex64,
-    r: f64,
-    u: &mut [f64],
-    v: &mut [f64],
-) {
-    l2p_body(b, x, y, c, r, u, v)
-}
-
-/// Multipole to particle: `inv sum_k a_k (r inv)^k` with `inv = 1 / (z - c)`.
-pub(super) fn m2p(a: &[Complex64], r: f64, inv: Complex64) -> Complex64 {
-    let t = inv * r;
-    let mut f = Complex64::new(0.0, 0.0);
-    for k in (0..a.len()).rev() {
-        f = f * t + a[k];
+fast_fn! {
+    /// Multipole to particle: `inv sum_k a_k (r inv)^k` with `inv = 1 / (z - c)`.
+    pub(super) fn m2p(a: &[Complex64], r: f64, inv: Complex64) -> Complex64 {
+        let t = inv * r;
+        let mut f = (0.0, 0.0);
+        for k in (0..a.len()).rev() {
+            f = horner(f, (t.re, t.im), (a[k].re, a[k].im));
+        }
+        cmul(Complex64::new(f.0, f.1), inv)
     }
-    f * inv
 }
 
 /// [`m2p`] of four nodes `(a, r, inv)` at once: the same operations for
-/// each (those of `Complex64`'s product and sum), in four lanes, so that
-/// the four chains run side by side (one alone is latency-bound).
+/// each, in four lanes, so that the four chains run side by side (one
+/// alone is latency-bound).
 pub(super) fn m2p4(nodes: [(&[Complex64], f64, Complex64); 4]) -> [Complex64; 4] {
     let p = nodes[0].0.len();
     if nodes.iter().any(|n| n.0.len() != p) {
         return nodes.map(|(a, r, inv)| m2p(a, r, inv));
     }
-    #[cfg(target_arch = "x86_64")]
-    {
-        if std::arch::is_x86_feature_detected!("avx512f") {
-            // SAFETY: the CPU supports AVX-512F, checked just above.
-            return unsafe { m2p4_avx512(nodes) };
+    m2p4_lanes(nodes)
+}
+
+fast_fn! {
+    /// The lanes of [`m2p4`] (every expansion of the same length).
+    fn m2p4_lanes(nodes: [(&[Complex64], f64, Complex64); 4]) -> [Complex64; 4] {
+        let t = nodes.map(|(_, r, inv)| inv * r);
+        let (tr, ti) = (t.map(|z| z.re), t.map(|z| z.im));
+        let (mut fr, mut fi) = ([0.0f64; 4], [0.0f64; 4]);
+        let p = nodes[0].0.len();
+        for k in (0..p).rev() {
+            let ar: [f64; 4] = std::array::from_fn(|q| nodes[q].0[k].re);
+            let ai: [f64; 4] = std::array::from_fn(|q| nodes[q].0[k].im);
+            for q in 0..4 {
+                let f = horner((fr[q], fi[q]), (tr[q], ti[q]), (ar[q], ai[q]));
+                fr[q] = f.0;
+                fi[q] = f.1;
+            }
         }
+        std::array::from_fn(|q| cmul(Complex64::new(fr[q], fi[q]), nodes[q].2))
     }
-    m2p4_body(nodes)
 }
 
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx512f")]
-unsafe fn m2p4_avx512(nodes: [(&[Complex64], f64, Complex64); 4]) -> [Complex64; 4] {
-    m2p4_body(nodes)
-}
-
-/// The lanes of [`m2p4`] (every expansion of the same length).
+/// `(br, bi) = H (ar, ai)` with `H[k][l] = h[k * stride + l]` (symmetric,
+/// rows padded with zeros to `stride`, a multiple of the lanes), each
+/// output summed over `k` in increasing order by fused multiply-adds:
+/// up to four vectors of eight outputs at a time, held in registers
+/// while `k` runs (`br`, `bi` hold at least `stride` values).
 #[inline(always)]
-fn m2p4_body(nodes: [(&[Complex64], f64, Complex64); 4]) -> [Complex64; 4] {
-    let t = nodes.map(|(_, r, inv)| inv * r);
-    let (tr, ti) = (t.map(|z| z.re), t.map(|z| z.im));
-    let (mut fr, mut fi) = ([0.0f64; 4], [0.0f64; 4]);
-    let p = nodes[0].0.len();
-    for k in (0..p).rev() {
-        let ar: [f64; 4] = std::array::from_fn(|q| nodes[q].0[k].re);
-        let ai: [f64; 4] = std::array::from_fn(|q| nodes[q].0[k].im);
-        for q in 0..4 {
-            let (r, i) = (fr[q], fi[q]);
-            fr[q] = (r * tr[q] - i * ti[q]) + ar[q];
-            fi[q] = (r * ti[q] + i * tr[q]) + ai[q];
-        }
-    }
-    std::array::from_fn(|q| Complex64::new(fr[q], fi[q]) * nodes[q].2)
-}
-
-/// `(br, bi) = H (ar, ai)` with `H[k][l] = h[k * p + l]` (symmetric), each
-/// output summed over `k` in increasing order.
-fn hankel(h: &[f64], p: usize, ar: &[f64], ai: &[f64], br: &mut [f64], bi: &mut [f64]) {
-    #[cfg(target_arch = "x86_64")]
-    {
-        if std::arch::is_x86_feature_detected!("avx512f") {
-            // SAFETY: the CPU supports AVX-512F, checked just above.
-            return unsafe { hankel_avx512(h, p, ar, ai, br, bi) };
-        }
-        if std::arch::is_x86_feature_detected!("avx") {
-            // SAFETY: the CPU supports AVX, checked just above.
-            return unsafe { hankel_avx(h, p, ar, ai, br, bi) };
-        }
-    }
-    hankel_body(h, p, ar, ai, br, bi)
-}
-
-/// The product as plain loops: the compiler vectorises the inner loop over
-/// `l` for whichever instruction set the caller enables, without
-/// reassociating anything.
-#[inline(always)]
-fn hankel_body(h: &[f64], p: usize, ar: &[f64], ai: &[f64], br: &mut [f64], bi: &mut [f64]) {
-    let (br, bi) = (&mut br[..p], &mut bi[..p]);
-    br.fill(0.0);
-    bi.fill(0.0);
-    for k in 0..p {
-        let row = &h[k * p..(k + 1) * p];
-        let (xr, xi) = (ar[k], ai[k]);
-        for l in 0..p {
-            br[l] += row[l] * xr;
-            bi[l] += row[l] * xi;
-        }
-    }
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx512f")]
-unsafe fn hankel_avx512(
+#[allow(clippy::too_many_arguments)]
+fn hankel(
     h: &[f64],
+    stride: usize,
     p: usize,
     ar: &[f64],
     ai: &[f64],
     br: &mut [f64],
     bi: &mut [f64],
 ) {
-    hankel_body(h, p, ar, ai, br, bi)
+    let blocks = stride / LANES;
+    let mut first = 0;
+    while first < blocks {
+        let take = (blocks - first).min(4);
+        match take {
+            4 => hankel_blocks::<4>(h, stride, p, ar, ai, first, br, bi),
+            3 => hankel_blocks::<3>(h, stride, p, ar, ai, first, br, bi),
+            2 => hankel_blocks::<2>(h, stride, p, ar, ai, first, br, bi),
+            _ => hankel_blocks::<1>(h, stride, p, ar, ai, first, br, bi),
+        }
+        first += take;
+    }
 }
 
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx")]
-unsafe fn hankel_avx(h: &[f64], p: usize, ar: &[f64], ai: &[f64], br: &mut [f64], bi: &mut [f64]) {
-    hankel_body(h, p, ar, ai, br, bi)
+/// `B` vectors of eight outputs of [`hankel`], from vector `first`.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn hankel_blocks<const B: usize>(
+    h: &[f64],
+    stride: usize,
+    p: usize,
+    ar: &[f64],
+    ai: &[f64],
+    first: usize,
+    br: &mut [f64],
+    bi: &mut [f64],
+) {
+    let (mut sr, mut si) = ([[0.0f64; LANES]; B], [[0.0f64; LANES]; B]);
+    let from = first * LANES;
+    for k in 0..p {
+        let row = &h[k * stride + from..k * stride + from + B * LANES];
+        let (xr, xi) = (ar[k], ai[k]);
+        for q in 0..B {
+            for l in 0..LANES {
+                let c = row[q * LANES + l];
+                sr[q][l] = c.mul_add(xr, sr[q][l]);
+                si[q][l] = c.mul_add(xi, si[q][l]);
+            }
+        }
+    }
+    for q in 0..B {
+        let o = from + q * LANES;
+        br[o..o + LANES].copy_from_slice(&sr[q]);
+        bi[o..o + LANES].copy_from_slice(&si[q]);
+    }
 }
 
 #[cfg(test)]
@@ -685,6 +720,25 @@ mod tests {
         assert!(rel(local(&bc, cc, rc)) < 1e-13);
     }
 
+    /// `f` with the dispatch forced to `path` on this thread.
+    fn on_path<T>(path: Path, f: impl FnOnce() -> T) -> T {
+        FORCED.with(|c| c.set(path));
+        let out = f();
+        FORCED.with(|c| c.set(Path::Fastest));
+        out
+    }
+
+    fn portable<T>(f: impl FnOnce() -> T) -> T {
+        on_path(Path::Portable, f)
+    }
+
+    fn same(a: &[Complex64], b: &[Complex64]) -> bool {
+        a.len() == b.len()
+            && a.iter()
+                .zip(b)
+                .all(|(x, y)| x.re.to_bits() == y.re.to_bits() && x.im.to_bits() == y.im.to_bits())
+    }
+
     #[test]
     fn four_point_evaluations_at_once_give_the_bits_of_one_at_a_time() {
         let p = 24;
@@ -699,17 +753,20 @@ mod tests {
             (a[q].as_slice(), 5.0 + q as f64, 1.0 / d)
         });
         let one_by_one = nodes.map(|(a, r, inv)| m2p(a, r, inv));
-        for f in [m2p4(nodes), m2p4_body(nodes)] {
-            for q in 0..4 {
-                assert_eq!(f[q].re.to_bits(), one_by_one[q].re.to_bits());
-                assert_eq!(f[q].im.to_bits(), one_by_one[q].im.to_bits());
-            }
-        }
+        assert!(same(
+            &one_by_one,
+            &portable(|| nodes.map(|(a, r, inv)| m2p(a, r, inv)))
+        ));
+        assert!(same(&m2p4(nodes), &one_by_one));
+        assert!(same(&portable(|| m2p4(nodes)), &one_by_one));
     }
 
+    /// The blocked Hankel product against the plain double loop (each
+    /// output summed over `k` in order, fused), for orders that leave
+    /// partial vectors and more than four vectors.
     #[test]
-    fn dispatched_hankel_product_is_bit_identical_to_the_plain_loop() {
-        for p in [4, 9, 24, 33] {
+    fn blocked_hankel_product_is_bit_identical_to_the_plain_loop() {
+        for p in [4, 9, 24, 33, 64] {
             let t = Tables::new(p);
             let ar: Vec<f64> = (0..p)
                 .map(|k| (0.37 * k as f64).sin() * 0.8f64.powi(k as i32))
@@ -717,13 +774,66 @@ mod tests {
             let ai: Vec<f64> = (0..p)
                 .map(|k| (0.11 * k as f64).cos() * 0.7f64.powi(k as i32))
                 .collect();
-            let (mut b1, mut c1) = (vec![0.0; p], vec![0.0; p]);
-            let (mut b2, mut c2) = (vec![0.0; p], vec![0.0; p]);
-            hankel(&t.hankel, p, &ar, &ai, &mut b1, &mut c1);
-            hankel_body(&t.hankel, p, &ar, &ai, &mut b2, &mut c2);
+            let mut s = Scratch::new(p);
+            hankel(&t.hankel, t.stride, p, &ar, &ai, &mut s.br, &mut s.bi);
             for l in 0..p {
-                assert_eq!(b1[l].to_bits(), b2[l].to_bits());
-                assert_eq!(c1[l].to_bits(), c2[l].to_bits());
+                let (mut br, mut bi) = (0.0f64, 0.0f64);
+                for k in 0..p {
+                    let c = t.hankel[k * t.stride + l];
+                    br = c.mul_add(ar[k], br);
+                    bi = c.mul_add(ai[k], bi);
+                }
+                assert_eq!(s.br[l].to_bits(), br.to_bits(), "p {p}, l {l}");
+                assert_eq!(s.bi[l].to_bits(), bi.to_bits(), "p {p}, l {l}");
+            }
+        }
+    }
+
+    /// Every expansion operation gives the same bits through each copy:
+    /// the fastest here, AVX with FMA, and the portable code.
+    #[test]
+    fn dispatched_and_portable_expansions_give_the_same_bits() {
+        for p in [7usize, 24, 33] {
+            let t = Tables::new(p);
+            let (cs, rs) = (Complex64::new(0.3, -0.2), 1.0);
+            let src: Vec<(Complex64, f64)> = (0..37)
+                .map(|j| {
+                    let w = Complex64::from_polar(0.9 * rs * (j as f64 / 37.0), 2.3 * j as f64);
+                    (cs + w, 0.5 - 0.01 * j as f64)
+                })
+                .collect();
+            let (cp, rp) = (Complex64::new(1.0, 0.4), 2.2);
+            let (ct, rt) = (Complex64::new(8.5, 3.6), 1.0);
+            let (cc, rc) = (Complex64::new(8.8, 3.8), 0.5);
+            let z: Vec<Complex64> = (0..13)
+                .map(|j| cc + Complex64::from_polar(0.4, j as f64))
+                .collect();
+            let run = || {
+                let mut s = Scratch::new(p);
+                let a = multipole(&src, cs, rs, p);
+                let mut parent = vec![Complex64::new(0.0, 0.0); p];
+                m2m(&t, &mut s, &a, rs / rp, (cs - cp) / rp, &mut parent);
+                let mut b = vec![Complex64::new(0.0, 0.0); p];
+                m2l(&t, &mut s, &parent, 1.0 / (ct - cp), rp, rt, &mut b);
+                let mut bc = vec![Complex64::new(0.0, 0.0); p];
+                l2l(&t, &mut s, &b, rc / rt, (cc - ct) / rt, &mut bc);
+                let (x, y): (Vec<f64>, Vec<f64>) = z.iter().map(|w| (w.re, w.im)).unzip();
+                let (mut u, mut v) = (vec![0.0; z.len()], vec![0.0; z.len()]);
+                l2p(&bc, &x, &y, cc, rc, &mut u, &mut v);
+                let far: Vec<Complex64> = z.iter().map(|w| m2p(&a, rs, 1.0 / (*w - cs))).collect();
+                let uv: Vec<Complex64> = u
+                    .iter()
+                    .zip(&v)
+                    .map(|(a, b)| Complex64::new(*a, *b))
+                    .collect();
+                [a, parent, b, bc, uv, far]
+            };
+            let plain = portable(run);
+            for path in [Path::Fastest, Path::AvxFma] {
+                let fast = on_path(path, run);
+                for (k, (f, q)) in fast.iter().zip(&plain).enumerate() {
+                    assert!(same(f, q), "order {p}, stage {k}, {path:?}");
+                }
             }
         }
     }

@@ -563,9 +563,11 @@ const RAYON_MIN: usize = 16_384;
 /// Subtrees that partition the points, of at most `max(n / 64, 512)`
 /// points each (or leaves), in node order (512: fewer pairs across tasks,
 /// which are computed from both sides; the 2000-step run's median 5 %
-/// faster than with 256).
+/// faster than with 256), and at most `n / 4`, so that there are at least
+/// four to share (with two, one thread waited for the other's: 14-26 ms
+/// of the 2000-step run, 4-9 ms with four).
 fn partition_tasks(tree: &Tree) -> Vec<usize> {
-    let chunk = (tree.x.len() / 64).max(512);
+    let chunk = (tree.x.len() / 64).max(512).min(tree.x.len() / 4);
     let mut tasks = Vec::new();
     let mut stack = vec![0usize];
     while let Some(k) = stack.pop() {
