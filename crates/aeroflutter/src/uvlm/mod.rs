@@ -47,6 +47,10 @@ pub enum WakeMethod {
 /// 1000; `cargo bench -p aeroflutter --bench step`).
 pub const FMM_CROSSOVER: usize = 600;
 
+/// The disc about the plate in which the wake's field is prepared once per
+/// step extends this fraction of the half-chord beyond the plate.
+const REGION_MARGIN: f64 = 0.3;
+
 /// How the unsteady term of the pressure jump, `d/dtau` of the potential
 /// jump `sum_{k <= j} G_k`, is discretised ([`loads`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -269,11 +273,15 @@ impl Aerodynamics {
                 grouping: fmm::Grouping::Sequence,
                 ..fmm::FmmOptions::default()
             };
-            self.tree = Some(fmm::WakeTree::new(
-                &self.params.core,
-                self.wake.sources(),
-                &options,
-            ));
+            let mut tree = fmm::WakeTree::new(&self.params.core, self.wake.sources(), &options);
+            // The plate's evaluations of this step: a disc about the
+            // mid-chord of the last accepted pose, wider than the chord by
+            // enough for one step's motion (a trial pose outside it is
+            // evaluated by the tree's traversal instead).
+            let half = 0.5 * self.plate.chord();
+            let centre = self.plate.position(&self.pose, half);
+            tree.prepare_region(centre, half + REGION_MARGIN * half.max(1.0));
+            self.tree = Some(tree);
         }
     }
 

@@ -98,6 +98,20 @@ pub struct WakeTree {
     theta: f64,
     /// Pairs closer than this interact directly.
     cut: f64,
+    /// The field prepared for a region ([`WakeTree::prepare_region`]).
+    region: Option<Region>,
+}
+
+/// The field of the tree in a disc (about a plate that is evaluated many
+/// times per step): a local expansion of the nodes separated from the disc,
+/// and the runs of vortices near it, summed directly.
+#[derive(Debug, Clone)]
+struct Region {
+    centre: Complex64,
+    radius: f64,
+    local: Vec<Complex64>,
+    /// Runs `start..end` of tree positions summed directly.
+    near: Vec<std::ops::Range<usize>>,
 }
 
 impl WakeTree {
@@ -154,7 +168,56 @@ impl WakeTree {
             kernel: *kernel,
             theta: options.theta,
             cut,
+            region: None,
         }
+    }
+
+    /// Prepares the field in the disc of centre `at` and `radius`: from then
+    /// on [`WakeTree::add_velocities`] at targets that all lie in the disc
+    /// adds the local expansion of the nodes separated from it and the
+    /// direct sums of the vortices near it, instead of a traversal per
+    /// target. A node serves the expansion from `1 / POINT_STRICTNESS`
+    /// times the distance of the pair test, as a node serves a point (the
+    /// same truncation bound, `(r_s + r_t) / d` in place of `r_s / d`).
+    pub fn prepare_region(&mut self, at: (f64, f64), radius: f64) {
+        let p = self.tables.p;
+        let c = Complex64::new(at.0, at.1);
+        let nodes = &self.tree.nodes;
+        let mut local = vec![ZERO; p];
+        let mut near: Vec<std::ops::Range<usize>> = Vec::new();
+        let mut scratch = Scratch::new(p);
+        // Children pushed last first, so leaves come out in tree order
+        // and the near ones join into runs.
+        let mut stack = vec![0usize];
+        while let Some(s) = stack.pop() {
+            let ns = &nodes[s];
+            let d = c - centre(ns);
+            if self.separated(POINT_STRICTNESS * distance(d), radius, ns.radius) {
+                let inv = 1.0 / d;
+                m2l(
+                    &self.tables,
+                    &mut scratch,
+                    self.multipole(s),
+                    inv,
+                    ns.radius,
+                    radius,
+                    &mut local,
+                );
+            } else if ns.is_leaf() {
+                match near.last_mut() {
+                    Some(run) if run.end == ns.start => run.end = ns.end,
+                    _ => near.push(ns.start..ns.end),
+                }
+            } else {
+                stack.extend(ns.children().iter().rev());
+            }
+        }
+        self.region = Some(Region {
+            centre: c,
+            radius,
+            local,
+            near,
+        });
     }
 
     /// Number of vortices.
@@ -425,6 +488,17 @@ impl WakeTree {
     /// Adds to `(u, v)` the velocity the vortices induce at the points
     /// `(tx, ty)` (a vortex coincident with a point contributes nothing).
     pub fn add_velocities(&self, tx: &[f64], ty: &[f64], u: &mut [f64], v: &mut [f64]) {
+        if let Some(region) = self.region.as_ref().filter(|r| r.holds(tx, ty)) {
+            let f = |tx: &[f64], ty: &[f64], u: &mut [f64], v: &mut [f64]| {
+                self.add_region_velocities(region, tx, ty, u, v)
+            };
+            if tx.len() >= 2 {
+                crate::uvlm::kernel::halves(tx, ty, u, v, f);
+            } else {
+                f(tx, ty, u, v);
+            }
+            return;
+        }
         let f = |x, y| self.velocity_at(x, y);
         if tx.len() >= 4096 {
             add_per_target(tx, ty, u, v, true, 64, f);
@@ -435,6 +509,32 @@ impl WakeTree {
         } else {
             add_per_target(tx, ty, u, v, false, 64, f);
         }
+    }
+
+    /// [`WakeTree::add_velocities`] at targets in the prepared `region`:
+    /// the direct sums of its near runs, then its local expansion.
+    fn add_region_velocities(
+        &self,
+        region: &Region,
+        tx: &[f64],
+        ty: &[f64],
+        u: &mut [f64],
+        v: &mut [f64],
+    ) {
+        let (x, y, g) = (&self.tree.x, &self.tree.y, &self.tree.g);
+        for i in 0..tx.len() {
+            for run in &region.near {
+                let sources = Sources {
+                    x: &x[run.clone()],
+                    y: &y[run.clone()],
+                    gamma: &g[run.clone()],
+                };
+                let (du, dv) = self.kernel.velocity_at(tx[i], ty[i], sources);
+                u[i] += du;
+                v[i] += dv;
+            }
+        }
+        l2p(&region.local, tx, ty, region.centre, region.radius, u, v);
     }
 
     /// Velocity at one point: expansions of the separated nodes, direct
@@ -464,6 +564,15 @@ impl WakeTree {
         pending.flush(&mut far);
         let (du, dv) = velocity(far);
         (u + du, v + dv)
+    }
+}
+
+impl Region {
+    /// Whether every target lies in the disc.
+    fn holds(&self, tx: &[f64], ty: &[f64]) -> bool {
+        tx.iter()
+            .zip(ty)
+            .all(|(&x, &y)| distance(Complex64::new(x, y) - self.centre) <= self.radius)
     }
 }
 
@@ -670,6 +779,29 @@ mod tests {
         }
     }
 
+    /// The Lamb-Oseen kernel of the wakes (core radius 0.05).
+    fn wake_kernel() -> VortexKernel {
+        VortexKernel {
+            model: CoreModel::LambOseen,
+            radius: 0.05,
+        }
+    }
+
+    /// The largest of `|(u - ud, v - vd)|`.
+    fn largest_difference(u: &[f64], v: &[f64], ud: &[f64], vd: &[f64]) -> f64 {
+        (0..u.len()).fold(0.0f64, |m, i| m.max((u[i] - ud[i]).hypot(v[i] - vd[i])))
+    }
+
+    /// Error allowed at points other than the tree's, relative to the
+    /// largest velocity, at orders 12, 24 and 32.
+    fn point_tolerance(order: usize) -> f64 {
+        match order {
+            12 => 1e-6,
+            24 => 1e-12,
+            _ => 1e-14,
+        }
+    }
+
     /// The largest of the speeds `|(u, v)|`.
     fn largest_speed(u: &[f64], v: &[f64]) -> f64 {
         u.iter().zip(v).fold(0.0f64, |m, (a, b)| m.max(a.hypot(*b)))
@@ -711,7 +843,7 @@ mod tests {
         let (mut ud, mut vd) = (vec![0.0; n], vec![0.0; n]);
         kernel.add_velocities(x, y, Sources { x, y, gamma: g }, &mut ud, &mut vd);
         let scale = largest_speed(&ud, &vd);
-        (0..n).fold(0.0f64, |m, i| m.max((u[i] - ud[i]).hypot(v[i] - vd[i]))) / scale
+        largest_difference(&u, &v, &ud, &vd) / scale
     }
 
     /// A named point set: `(name, x, y, gamma)`.
@@ -758,10 +890,7 @@ mod tests {
 
     #[test]
     fn fmm_gives_the_same_bits_on_one_and_two_threads() {
-        let kernel = VortexKernel {
-            model: CoreModel::LambOseen,
-            radius: 0.05,
-        };
+        let kernel = wake_kernel();
         let (_, x, y, g) = distributions().swap_remove(1);
         let run = |threads: usize| {
             on_threads(threads, || {
@@ -776,10 +905,7 @@ mod tests {
 
     #[test]
     fn fmm_matches_direct_summation_to_the_requested_precision() {
-        let kernel = VortexKernel {
-            model: CoreModel::LambOseen,
-            radius: 0.05,
-        };
+        let kernel = wake_kernel();
         // Grouped by position, and in the points' order (correct for any
         // order; the scattered clouds are only slower).
         for grouping in [Grouping::Space, Grouping::Sequence] {
@@ -814,10 +940,7 @@ mod tests {
     /// them), at orders 12, 24 and 32; the same bits on one and two threads.
     #[test]
     fn other_vortices_as_one_node_match_direct_summation() {
-        let kernel = VortexKernel {
-            model: CoreModel::LambOseen,
-            radius: 0.05,
-        };
+        let kernel = wake_kernel();
         for grouping in [Grouping::Space, Grouping::Sequence] {
             for (name, x, y, g) in distributions() {
                 let n = x.len();
@@ -859,8 +982,7 @@ mod tests {
                     let (u, v) = run(2);
                     let one = run(1);
                     assert!(same_bits(&u, &one.0) && same_bits(&v, &one.1));
-                    let err = (0..n).fold(0.0f64, |m, i| m.max((u[i] - ud[i]).hypot(v[i] - vd[i])))
-                        / scale;
+                    let err = largest_difference(&u, &v, &ud, &vd) / scale;
                     // The others' share alone: with them less without them.
                     let (mut us, mut vs) = (vec![0.0; n], vec![0.0; n]);
                     tree.add_self_velocities(&mut us, &mut vs);
@@ -891,10 +1013,7 @@ mod tests {
     /// direct summation.
     #[test]
     fn tree_velocities_at_other_points_match_direct_summation() {
-        let kernel = VortexKernel {
-            model: CoreModel::LambOseen,
-            radius: 0.05,
-        };
+        let kernel = wake_kernel();
         let mut r = rng(21);
         for (name, x, y, g) in distributions() {
             let (mut tx, mut ty) = (Vec::new(), Vec::new());
@@ -938,15 +1057,60 @@ mod tests {
                 );
                 let (mut u, mut v) = (vec![0.0; n], vec![0.0; n]);
                 tree.add_velocities(&tx, &ty, &mut u, &mut v);
-                let err =
-                    (0..n).fold(0.0f64, |m, i| m.max((u[i] - ud[i]).hypot(v[i] - vd[i]))) / scale;
+                let err = largest_difference(&u, &v, &ud, &vd) / scale;
                 eprintln!("{name}: other points, order {order}: {err:.1e}");
-                let tol = match order {
-                    12 => 1e-6,
-                    24 => 1e-12,
-                    _ => 1e-14,
-                };
+                let tol = point_tolerance(order);
                 assert!(err < tol, "{name} order {order}: {err:e}");
+            }
+        }
+    }
+
+    /// A prepared region about a plate of 40 points just ahead of each
+    /// cloud: at the plate (all inside) the region's field against direct
+    /// summation, at orders 12, 24 and 32, with the tolerances of the
+    /// traversal; with one point outside, the traversal's own bits.
+    #[test]
+    fn prepared_region_matches_direct_summation_and_falls_back_outside() {
+        let kernel = wake_kernel();
+        for grouping in [Grouping::Space, Grouping::Sequence] {
+            for (name, x, y, g) in distributions() {
+                let sources = Sources {
+                    x: &x,
+                    y: &y,
+                    gamma: &g,
+                };
+                let (tx, ty): (Vec<f64>, Vec<f64>) = (0..40)
+                    .map(|j| (x[0] - 25.0 + 0.5 * j as f64, y[0] + 0.1 * (j as f64).sin()))
+                    .unzip();
+                let n = tx.len();
+                let (mut ud, mut vd) = (vec![0.0; n], vec![0.0; n]);
+                kernel.add_velocities(&tx, &ty, sources, &mut ud, &mut vd);
+                let scale = largest_speed(&ud, &vd);
+                for order in [12usize, 24, 32] {
+                    let options = FmmOptions {
+                        order,
+                        grouping,
+                        ..FmmOptions::default()
+                    };
+                    let plain = WakeTree::new(&kernel, sources, &options);
+                    let mut tree = plain.clone();
+                    tree.prepare_region((x[0] - 15.25, y[0]), 13.0);
+                    assert!(tree.region.as_ref().unwrap().holds(&tx, &ty));
+                    let (mut u, mut v) = (vec![0.0; n], vec![0.0; n]);
+                    tree.add_velocities(&tx, &ty, &mut u, &mut v);
+                    let err = largest_difference(&u, &v, &ud, &vd) / scale;
+                    eprintln!("{name} ({grouping:?}): region, order {order}: {err:.1e}");
+                    let tol = point_tolerance(order);
+                    assert!(err < tol, "{name} {grouping:?} order {order}: {err:e}");
+                    // One target outside the disc: the whole set by traversal.
+                    let (mut ox, oy) = (tx.clone(), ty.clone());
+                    ox[7] = x[0] + 40.0;
+                    let (mut u1, mut v1) = (vec![0.0; n], vec![0.0; n]);
+                    let (mut u2, mut v2) = (vec![0.0; n], vec![0.0; n]);
+                    tree.add_velocities(&ox, &oy, &mut u1, &mut v1);
+                    plain.add_velocities(&ox, &oy, &mut u2, &mut v2);
+                    assert!(same_bits(&u1, &u2) && same_bits(&v1, &v2));
+                }
             }
         }
     }
@@ -955,10 +1119,7 @@ mod tests {
     /// mirrored velocities to the last bit, on itself and at mirrored points.
     #[test]
     fn mirror_images_give_mirrored_velocities_exactly() {
-        let kernel = VortexKernel {
-            model: CoreModel::LambOseen,
-            radius: 0.05,
-        };
+        let kernel = wake_kernel();
         for (name, x, y, g) in distributions() {
             let (ym, gm): (Vec<f64>, Vec<f64>) = y.iter().zip(&g).map(|(a, b)| (-a, -b)).unzip();
             let (tx, ty): (Vec<f64>, Vec<f64>) = (0..40)
