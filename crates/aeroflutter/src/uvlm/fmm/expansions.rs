@@ -118,13 +118,14 @@ fn horner(f: (f64, f64), w: (f64, f64), a: (f64, f64)) -> (f64, f64) {
 pub(super) struct Tables {
     /// Number of terms.
     pub p: usize,
-    /// `C(n, k)` at `n * p + k`, for `n, k < p`.
+    /// `C(n, k)` at `n * stride + k`, for `n, k < p` (zero for `k > n`
+    /// and in the padding).
     binom: Vec<f64>,
-    /// `C(n, k)` at `k * p + n` (transposed).
+    /// `C(n, k)` at `k * stride + n` (transposed).
     binom_t: Vec<f64>,
     /// `C(k + l, k)` at `k * stride + l`, for `k, l < p` (zeros for `l >= p`).
     hankel: Vec<f64>,
-    /// Row length of `hankel`: `p` rounded up to a multiple of the lanes.
+    /// Row length of the tables: `p` rounded up to a multiple of the lanes.
     stride: usize,
 }
 
@@ -151,14 +152,14 @@ impl Tables {
                 pascal[i][k] = pascal[i - 1][k - 1] + if k < i { pascal[i - 1][k] } else { 0.0 };
             }
         }
-        let mut binom = vec![0.0; p * p];
-        let mut binom_t = vec![0.0; p * p];
         let stride = p.div_ceil(LANES) * LANES;
+        let mut binom = vec![0.0; p * stride];
+        let mut binom_t = vec![0.0; p * stride];
         let mut hankel = vec![0.0; p * stride];
         for a in 0..p {
             for b in 0..p {
-                binom[a * p + b] = pascal[a][b];
-                binom_t[b * p + a] = pascal[a][b];
+                binom[a * stride + b] = pascal[a][b];
+                binom_t[b * stride + a] = pascal[a][b];
                 hankel[a * stride + b] = pascal[a + b][a];
             }
         }
@@ -181,6 +182,10 @@ pub(super) struct Scratch {
     bi: Vec<f64>,
     pr: Vec<f64>,
     pi: Vec<f64>,
+    /// Powers of a shift with zeros on both sides (`p` before, the
+    /// padding after), for the translations between nodes of one kind.
+    wr: Vec<f64>,
+    wi: Vec<f64>,
 }
 
 impl Scratch {
@@ -195,6 +200,8 @@ impl Scratch {
             bi: vec![0.0; padded],
             pr: vec![0.0; p],
             pi: vec![0.0; p],
+            wr: vec![0.0; p + padded],
+            wi: vec![0.0; p + padded],
         }
     }
 }
@@ -307,14 +314,20 @@ fast_fn! {
         parent: &mut [Complex64],
     ) {
         let p = t.p;
-        powers(d, &mut s.pr, &mut s.pi);
+        // wr[p + j] = d^j (zero for j < 0), so that row m reads d^(k - m)
+        // from p - m on.
+        s.wr.fill(0.0);
+        s.wi.fill(0.0);
+        powers(d, &mut s.wr[p..2 * p], &mut s.wi[p..2 * p]);
         let mut rp = 1.0;
         for m in 0..p {
             s.ar[m] = child[m].re * rp;
             s.ai[m] = child[m].im * rp;
             rp *= ratio;
         }
-        m2m_sum(&t.binom_t, p, &s.ar, &s.ai, &s.pr, &s.pi, &mut s.br, &mut s.bi);
+        // b_k = sum_m C(k, m) a_m d^(k - m): the terms with m > k are zero.
+        let w = (s.wr.as_slice(), s.wi.as_slice());
+        shifted_rows(&t.binom_t, t.stride, p, p, (&s.ar, &s.ai), w, (&mut s.br, &mut s.bi));
         for k in 0..p {
             parent[k] += Complex64::new(s.br[k], s.bi[k]);
         }
@@ -351,30 +364,6 @@ fn scaled_powers(first: Complex64, w: Complex64, re: &mut [f64], im: &mut [f64])
             re[k] = q.re;
             im[k] = q.im;
         }
-    }
-}
-
-/// `b_k = sum_{m <= k} C(k, m) a_m d^(k - m)`, vectorised over `k`.
-#[inline(always)]
-#[allow(clippy::too_many_arguments)]
-fn m2m_sum(
-    ct: &[f64],
-    p: usize,
-    ar: &[f64],
-    ai: &[f64],
-    pr: &[f64],
-    pi: &[f64],
-    br: &mut [f64],
-    bi: &mut [f64],
-) {
-    let (br, bi) = (&mut br[..p], &mut bi[..p]);
-    br.fill(0.0);
-    bi.fill(0.0);
-    for m in 0..p {
-        let (xr, xi) = (ar[m], ai[m]);
-        let c = &ct[m * p + m..(m + 1) * p];
-        let (wr, wi) = (&pr[..p - m], &pi[..p - m]);
-        axpy(c, (xr, xi), (wr, wi), (&mut br[m..], &mut bi[m..]));
     }
 }
 
@@ -424,15 +413,20 @@ fast_fn! {
         child: &mut [Complex64],
     ) {
         let p = t.p;
-        // Reversed powers: pr[p - 1 - j] = e^j.
-        powers(e, &mut s.pr, &mut s.pi);
-        s.pr.reverse();
-        s.pi.reverse();
+        // Reversed powers: wr[p - 1 - j] = e^j (zero for j < 0), so that
+        // row l reads e^(l - m) from p - 1 - l on.
+        s.wr.fill(0.0);
+        s.wi.fill(0.0);
+        powers(e, &mut s.wr[..p], &mut s.wi[..p]);
+        s.wr[..p].reverse();
+        s.wi[..p].reverse();
         for l in 0..p {
             s.ar[l] = parent[l].re;
             s.ai[l] = parent[l].im;
         }
-        l2l_sum(&t.binom, p, &s.ar, &s.ai, &s.pr, &s.pi, &mut s.br, &mut s.bi);
+        // b_m = sum_l C(l, m) a_l e^(l - m): the terms with l < m are zero.
+        let w = (s.wr.as_slice(), s.wi.as_slice());
+        shifted_rows(&t.binom, t.stride, p, p - 1, (&s.ar, &s.ai), w, (&mut s.br, &mut s.bi));
         let mut rp = 1.0;
         for m in 0..p {
             child[m] += Complex64::new(s.br[m], s.bi[m]) * rp;
@@ -441,41 +435,69 @@ fast_fn! {
     }
 }
 
-/// `o_j += c_j x w_j` for a complex `x` and complex vectors `w`, `o`
-/// (split into real and imaginary parts), over the length of `c`.
+/// `o_k = sum_r c[r * stride + k] (x_r w_(base - r + k))` for `k <
+/// stride`, over the rows `r < rows` in increasing order, fused: a complex
+/// vector `x` against shifted windows of the powers `w` (of length at
+/// least `base + stride`), weighted by a table of `stride` columns; up to
+/// four vectors of eight outputs at a time, held in registers while `r`
+/// runs. The zeros of the table and of `w` stand for the terms a
+/// triangular sum leaves out.
 #[inline(always)]
-fn axpy(c: &[f64], x: (f64, f64), w: (&[f64], &[f64]), o: (&mut [f64], &mut [f64])) {
-    let n = c.len();
-    let (wr, wi, or, oi) = (&w.0[..n], &w.1[..n], &mut o.0[..n], &mut o.1[..n]);
-    for j in 0..n {
-        let t = cmul(Complex64::new(x.0, x.1), Complex64::new(wr[j], wi[j]));
-        or[j] = c[j].mul_add(t.re, or[j]);
-        oi[j] = c[j].mul_add(t.im, oi[j]);
+fn shifted_rows(
+    c: &[f64],
+    stride: usize,
+    rows: usize,
+    base: usize,
+    x: (&[f64], &[f64]),
+    w: (&[f64], &[f64]),
+    o: (&mut [f64], &mut [f64]),
+) {
+    let blocks = stride / LANES;
+    let mut first = 0;
+    while first < blocks {
+        let take = (blocks - first).min(4);
+        let at = (first, base);
+        match take {
+            4 => shifted_blocks::<4>(c, stride, rows, at, x, w, (&mut *o.0, &mut *o.1)),
+            3 => shifted_blocks::<3>(c, stride, rows, at, x, w, (&mut *o.0, &mut *o.1)),
+            2 => shifted_blocks::<2>(c, stride, rows, at, x, w, (&mut *o.0, &mut *o.1)),
+            _ => shifted_blocks::<1>(c, stride, rows, at, x, w, (&mut *o.0, &mut *o.1)),
+        }
+        first += take;
     }
 }
 
-/// `b_m = sum_{l >= m} C(l, m) a_l e^(l - m)` with reversed powers of `e`,
-/// vectorised over `m`.
+/// `B` vectors of eight outputs of [`shifted_rows`], from vector `first`.
 #[inline(always)]
-#[allow(clippy::too_many_arguments)]
-fn l2l_sum(
+fn shifted_blocks<const B: usize>(
     c: &[f64],
-    p: usize,
-    ar: &[f64],
-    ai: &[f64],
-    pr: &[f64],
-    pi: &[f64],
-    br: &mut [f64],
-    bi: &mut [f64],
+    stride: usize,
+    rows: usize,
+    (first, base): (usize, usize),
+    x: (&[f64], &[f64]),
+    w: (&[f64], &[f64]),
+    o: (&mut [f64], &mut [f64]),
 ) {
-    let (br, bi) = (&mut br[..p], &mut bi[..p]);
-    br.fill(0.0);
-    bi.fill(0.0);
-    for l in 0..p {
-        let (xr, xi) = (ar[l], ai[l]);
-        let row = &c[l * p..l * p + l + 1];
-        let (wr, wi) = (&pr[p - 1 - l..p], &pi[p - 1 - l..p]);
-        axpy(row, (xr, xi), (wr, wi), (&mut br[..=l], &mut bi[..=l]));
+    let (mut sr, mut si) = ([[0.0f64; LANES]; B], [[0.0f64; LANES]; B]);
+    let from = first * LANES;
+    for r in 0..rows {
+        let row = &c[r * stride + from..r * stride + from + B * LANES];
+        let at = base - r + from;
+        let (wr, wi) = (&w.0[at..at + B * LANES], &w.1[at..at + B * LANES]);
+        let xr = Complex64::new(x.0[r], x.1[r]);
+        for q in 0..B {
+            for l in 0..LANES {
+                let j = q * LANES + l;
+                let t = cmul(xr, Complex64::new(wr[j], wi[j]));
+                sr[q][l] = row[j].mul_add(t.re, sr[q][l]);
+                si[q][l] = row[j].mul_add(t.im, si[q][l]);
+            }
+        }
+    }
+    for q in 0..B {
+        let k = from + q * LANES;
+        o.0[k..k + LANES].copy_from_slice(&sr[q]);
+        o.1[k..k + LANES].copy_from_slice(&si[q]);
     }
 }
 
