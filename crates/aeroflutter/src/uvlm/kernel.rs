@@ -510,7 +510,8 @@ fn self_pair(
 /// `me`'s sum (unscaled, the lanes added in the fixed order) and the
 /// number of pairs left to the near pass, and adds each point's share of
 /// the pair to `(u[j], v[j])`. The AVX-512 path (`simd::sym_row_avx512`)
-/// does the same operations.
+/// does the same operations on the velocities (and returns 1 for any
+/// number of near pairs: only whether there are some matters).
 #[inline(always)]
 fn sym_row_portable(
     me: (f64, f64, f64),
@@ -942,10 +943,31 @@ mod simd {
         });
     }
 
-    /// AVX-512F version of `sym_row`.
+    /// AVX-512F version of `sym_row` (the third value is 1 if some pair
+    /// was left to the near pass, else 0).
     #[target_feature(enable = "avx512f")]
     #[allow(clippy::too_many_arguments)]
     pub(super) unsafe fn sym_row_avx512(
+        me: (f64, f64, f64),
+        s: Sources<'_>,
+        d2: f64,
+        cut2: f64,
+        u: &mut [f64],
+        v: &mut [f64],
+    ) -> (f64, f64, f64) {
+        // `r^2 + 0` is `r^2`: without the core's `d2` the addition is left out.
+        if d2 == 0.0 {
+            sym_row_lanes::<false>(me, s, d2, cut2, u, v)
+        } else {
+            sym_row_lanes::<true>(me, s, d2, cut2, u, v)
+        }
+    }
+
+    /// The lanes of `sym_row_avx512`, with (`ADD_D2`) or without the
+    /// addition of `d2`.
+    #[target_feature(enable = "avx512f")]
+    #[inline]
+    fn sym_row_lanes<const ADD_D2: bool>(
         me: (f64, f64, f64),
         s: Sources<'_>,
         d2: f64,
@@ -964,7 +986,8 @@ mod simd {
         let (vd2, vcut) = (_mm512_set1_pd(d2), _mm512_set1_pd(cut2));
         let zero = _mm512_setzero_pd();
         let one = _mm512_set1_pd(1.0);
-        let (mut au, mut av, mut an) = (zero, zero, zero);
+        let (mut au, mut av) = (zero, zero);
+        let mut near: __mmask8 = 0;
         let mut j = 0;
         // The full vectors, then the tail as one masked vector: the lanes
         // past the end load zeros and are left out of every sum and store,
@@ -986,9 +1009,10 @@ mod simd {
                 let dy = _mm512_sub_pd(vy, yj);
                 let r2 = _mm512_fmadd_pd(dx, dx, _mm512_mul_pd(dy, dy));
                 let far = _mm512_cmp_pd_mask::<_CMP_GT_OQ>(r2, vcut);
-                let positive = _mm512_cmp_pd_mask::<_CMP_GT_OQ>(r2, zero);
-                let w = _mm512_maskz_div_pd(far, one, _mm512_add_pd(r2, vd2));
-                an = _mm512_mask_add_pd(an, !far & positive & live, an, one);
+                // Live pairs within the cut-off and not coincident.
+                near |= _mm512_mask_cmp_pd_mask::<_CMP_GT_OQ>(live & !far, r2, zero);
+                let q = if ADD_D2 { _mm512_add_pd(r2, vd2) } else { r2 };
+                let w = _mm512_maskz_div_pd(far, one, q);
                 let wi = _mm512_mul_pd(gj, w);
                 au = _mm512_mask3_fmadd_pd(dy, wi, au, live);
                 av = _mm512_mask3_fnmadd_pd(dx, wi, av, live);
@@ -1007,14 +1031,14 @@ mod simd {
             }
             j += LANES;
         }
-        let mut acc: (Lanes, Lanes, Lanes) = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
+        let mut acc: (Lanes, Lanes) = ([0.0; LANES], [0.0; LANES]);
         // SAFETY: each destination holds eight f64.
         unsafe {
             _mm512_storeu_pd(acc.0.as_mut_ptr(), au);
             _mm512_storeu_pd(acc.1.as_mut_ptr(), av);
-            _mm512_storeu_pd(acc.2.as_mut_ptr(), an);
         }
-        (lane_total(&acc.0), lane_total(&acc.1), lane_total(&acc.2))
+        let any = if near != 0 { 1.0 } else { 0.0 };
+        (lane_total(&acc.0), lane_total(&acc.1), any)
     }
 
     /// AVX with FMA: two registers of four lanes each.
