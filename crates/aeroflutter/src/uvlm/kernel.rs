@@ -768,6 +768,55 @@ mod simd {
     };
     use std::arch::x86_64::*;
 
+    /// `add_pairs_of_rows` and `add_pairs_between` compiled with the
+    /// target feature `$feature`, each row computed by `$row`.
+    macro_rules! pair_copies {
+        ($feature:literal, $rows:ident, $between:ident, $row:expr) => {
+            #[doc = concat!("`add_pairs_of_rows` compiled with ", $feature, ".")]
+            #[target_feature(enable = $feature)]
+            pub(super) unsafe fn $rows(
+                k: &VortexKernel,
+                s: Sources<'_>,
+                rows: usize,
+                u: &mut [f64],
+                v: &mut [f64],
+            ) {
+                k.pairs_of_rows_with(s, rows, u, v, $row);
+            }
+
+            #[doc = concat!("`add_pairs_between` compiled with ", $feature, ".")]
+            #[target_feature(enable = $feature)]
+            pub(super) unsafe fn $between(
+                k: &VortexKernel,
+                a: Sources<'_>,
+                b: Sources<'_>,
+                ua: (&mut [f64], &mut [f64]),
+                ub: (&mut [f64], &mut [f64]),
+            ) {
+                k.pairs_between_with(a, b, ua, ub, $row);
+            }
+        };
+    }
+
+    // The portable row, with FMA instructions (processors without AVX-512).
+    pair_copies!(
+        "fma",
+        pairs_of_rows_fma,
+        pairs_between_fma,
+        |me, s, d2, cut2, u, v| { sym_row_portable(me, s, d2, cut2, u, v) }
+    );
+
+    // The AVX-512F row.
+    pair_copies!(
+        "avx512f",
+        pairs_of_rows_avx512,
+        pairs_between_avx512,
+        |me, s, d2, cut2, u, v| {
+            // SAFETY: these copies run only where AVX-512F was detected.
+            unsafe { sym_row_avx512(me, s, d2, cut2, u, v) }
+        }
+    );
+
     /// The portable lanes of `far_sum_over_targets`, with FMA instructions.
     #[target_feature(enable = "fma")]
     pub(super) unsafe fn far_sum_over_targets_fma(
@@ -778,34 +827,6 @@ mod simd {
         cut2: f64,
     ) -> (Lanes, Lanes, Lanes) {
         far_sum_over_targets_portable(tx, ty, s, d2, cut2)
-    }
-
-    /// `add_pairs_of_rows` with the portable row, with FMA instructions.
-    #[target_feature(enable = "fma")]
-    pub(super) unsafe fn pairs_of_rows_fma(
-        k: &VortexKernel,
-        s: Sources<'_>,
-        rows: usize,
-        u: &mut [f64],
-        v: &mut [f64],
-    ) {
-        k.pairs_of_rows_with(s, rows, u, v, |me, s, d2, cut2, u, v| {
-            sym_row_portable(me, s, d2, cut2, u, v)
-        });
-    }
-
-    /// `add_pairs_between` with the portable row, with FMA instructions.
-    #[target_feature(enable = "fma")]
-    pub(super) unsafe fn pairs_between_fma(
-        k: &VortexKernel,
-        a: Sources<'_>,
-        b: Sources<'_>,
-        ua: (&mut [f64], &mut [f64]),
-        ub: (&mut [f64], &mut [f64]),
-    ) {
-        k.pairs_between_with(a, b, ua, ub, |me, s, d2, cut2, u, v| {
-            sym_row_portable(me, s, d2, cut2, u, v)
-        });
     }
 
     /// One vector of pairs: the operations of `super::pair`, lane-wise.
@@ -911,36 +932,6 @@ mod simd {
             _mm512_storeu_pd(acc.2.as_mut_ptr(), an);
         }
         acc
-    }
-
-    /// `add_pairs_of_rows` with the AVX-512F row.
-    #[target_feature(enable = "avx512f")]
-    pub(super) unsafe fn pairs_of_rows_avx512(
-        k: &VortexKernel,
-        s: Sources<'_>,
-        rows: usize,
-        u: &mut [f64],
-        v: &mut [f64],
-    ) {
-        k.pairs_of_rows_with(s, rows, u, v, |me, s, d2, cut2, u, v| {
-            // SAFETY: this copy runs only where AVX-512F was detected.
-            unsafe { sym_row_avx512(me, s, d2, cut2, u, v) }
-        });
-    }
-
-    /// `add_pairs_between` with the AVX-512F row.
-    #[target_feature(enable = "avx512f")]
-    pub(super) unsafe fn pairs_between_avx512(
-        k: &VortexKernel,
-        a: Sources<'_>,
-        b: Sources<'_>,
-        ua: (&mut [f64], &mut [f64]),
-        ub: (&mut [f64], &mut [f64]),
-    ) {
-        k.pairs_between_with(a, b, ua, ub, |me, s, d2, cut2, u, v| {
-            // SAFETY: this copy runs only where AVX-512F was detected.
-            unsafe { sym_row_avx512(me, s, d2, cut2, u, v) }
-        });
     }
 
     /// AVX-512F version of `sym_row` (the third value is 1 if some pair
