@@ -182,36 +182,35 @@ impl WakeTree {
     pub fn prepare_region(&mut self, at: (f64, f64), radius: f64) {
         let p = self.tables.p;
         let c = Complex64::new(at.0, at.1);
-        let nodes = &self.tree.nodes;
         let mut local = vec![ZERO; p];
         let mut near: Vec<std::ops::Range<usize>> = Vec::new();
         let mut scratch = Scratch::new(p);
-        // Children pushed last first, so leaves come out in tree order
-        // and the near ones join into runs.
-        let mut stack = vec![0usize];
-        while let Some(s) = stack.pop() {
-            let ns = &nodes[s];
-            let d = c - centre(ns);
-            if self.separated(POINT_STRICTNESS * distance(d), radius, ns.radius) {
-                let inv = 1.0 / d;
+        // The leaves come in tree order, so the near ones join into runs.
+        self.against_disc(
+            0,
+            (c, radius),
+            POINT_STRICTNESS,
+            |s, d| {
+                let ns = &self.tree.nodes[s];
+                let m = self.multipole(s);
                 m2l(
                     &self.tables,
                     &mut scratch,
-                    self.multipole(s),
-                    inv,
+                    m,
+                    1.0 / d,
                     ns.radius,
                     radius,
                     &mut local,
                 );
-            } else if ns.is_leaf() {
+            },
+            |s| {
+                let ns = &self.tree.nodes[s];
                 match near.last_mut() {
                     Some(run) if run.end == ns.start => run.end = ns.end,
                     _ => near.push(ns.start..ns.end),
                 }
-            } else {
-                stack.extend(ns.children().iter().rev());
-            }
-        }
+            },
+        );
         self.region = Some(Region {
             centre: c,
             radius,
@@ -395,35 +394,33 @@ impl WakeTree {
             }
         }
         if let Some(c) = cluster {
-            let mut stack = vec![root];
-            while let Some(t) = stack.pop() {
-                let nt = &nodes[t];
-                let d = centre(nt) - c.centre;
-                if self.separated(distance(d), nt.radius, c.radius) {
-                    let off = (t - root) * p;
+            // Each node and each leaf's points are reached once, so the
+            // order of the visits does not matter.
+            self.against_disc(
+                root,
+                (c.centre, c.radius),
+                1.0,
+                |t, d| {
+                    let (nt, off) = (&nodes[t], (t - root) * p);
+                    let b = &mut local[off..off + p];
                     m2l(
                         &self.tables,
                         &mut scratch,
                         &c.multi,
-                        1.0 / d,
+                        -1.0 / d,
                         c.radius,
                         nt.radius,
-                        &mut local[off..off + p],
+                        b,
                     );
-                } else if nt.is_leaf() {
-                    let r = nt.start..nt.end;
-                    let o = nt.start - start..nt.end - start;
-                    self.kernel.add_over_targets_serial(
-                        &self.tree.x[r.clone()],
-                        &self.tree.y[r],
-                        c.sources,
-                        &mut su[o.clone()],
-                        &mut sv[o],
-                    );
-                } else {
-                    stack.extend(nt.children());
-                }
-            }
+                },
+                |t| {
+                    let nt = &nodes[t];
+                    let (r, o) = (nt.start..nt.end, nt.start - start..nt.end - start);
+                    let (x, y) = (&self.tree.x[r.clone()], &self.tree.y[r]);
+                    let (u, v) = (&mut su[o.clone()], &mut sv[o]);
+                    self.kernel.add_over_targets_serial(x, y, c.sources, u, v);
+                },
+            );
         }
         // Downward pass, parents before children (preorder).
         let mut parent = vec![ZERO; p];
@@ -459,6 +456,34 @@ impl WakeTree {
             }
         }
         (start, su, sv)
+    }
+
+    /// The nodes of the subtree `root` against the disc of centre `c` and
+    /// radius `r`, in tree order: `far(k, d)`, with `d = c - c_k`, for each
+    /// node separated from the disc (the distance of the pair test scaled by
+    /// `strictness`, at most 1), and `near(k)` for each leaf that is not.
+    fn against_disc(
+        &self,
+        root: usize,
+        (c, r): (Complex64, f64),
+        strictness: f64,
+        mut far: impl FnMut(usize, Complex64),
+        mut near: impl FnMut(usize),
+    ) {
+        let nodes = &self.tree.nodes;
+        let mut stack = vec![root];
+        while let Some(k) = stack.pop() {
+            let node = &nodes[k];
+            let d = c - centre(node);
+            if self.separated(strictness * distance(d), r, node.radius) {
+                far(k, d);
+            } else if node.is_leaf() {
+                near(k);
+            } else {
+                // Last child first, so that they come out in order.
+                stack.extend(node.children().iter().rev());
+            }
+        }
     }
 
     /// The multipole of node `s` into the local expansion of node `t`
