@@ -564,7 +564,7 @@ impl Report {
                         .as_array()
                         .map(|a| a
                             .iter()
-                            .map(|v| v.to_string())
+                            .map(std::string::ToString::to_string)
                             .collect::<Vec<_>>()
                             .join(", "))
                         .unwrap_or_default(),
@@ -750,7 +750,7 @@ impl Report {
         for (name, _, _) in &self.timings {
             let mut files: Vec<String> = std::fs::read_dir(out.join(name))
                 .map(|d| {
-                    d.filter_map(|e| e.ok())
+                    d.filter_map(std::result::Result::ok)
                         .map(|e| e.file_name().to_string_lossy().into_owned())
                         .filter(|n| {
                             n.ends_with(".csv") || n.ends_with(".npz") || n.ends_with(".json")

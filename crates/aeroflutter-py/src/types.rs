@@ -198,7 +198,7 @@ pub fn wake_dict<'py>(py: Python<'py>, run: &Run) -> PyResult<Bound<'py, PyDict>
 /// The error of a failed run, with the history so far.
 pub fn run_error(py: Python<'_>, run: &Run, e: &LibSimulationError) -> PyErr {
     let history = history_dict(py, &run.history, run.simulation.case().semichord())
-        .map(|d| d.into_any())
+        .map(pyo3::Bound::into_any)
         .unwrap_or_else(|_| py.None().into_bound(py));
     let mut attrs = vec![("history", history)];
     if let LibSimulationError::Diverged {
@@ -212,7 +212,7 @@ pub fn run_error(py: Python<'_>, run: &Run, e: &LibSimulationError) -> PyErr {
         attrs.push((
             "step",
             step.into_pyobject(py)
-                .map(|v| v.into_any())
+                .map(pyo3::Bound::into_any)
                 .ok()
                 .unwrap_or_else(|| py.None().into_bound(py)),
         ));

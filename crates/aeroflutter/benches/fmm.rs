@@ -9,8 +9,8 @@
 //! `FMM_ORDERS=10,20,32` the orders, `FMM_SIZES=1000,...` the sizes, and
 //! `FMM_CLOUD=uniform` replaces the wake by a compact random cloud.
 
-use aeroflutter::uvlm::fmm::{FmmOptions, self_velocities};
-use aeroflutter::uvlm::{CoreModel, VortexKernel};
+use aeroflutter::aero::lattice::fmm::{FmmOptions, self_velocities};
+use aeroflutter::aero::lattice::{CoreModel, VortexKernel};
 use std::time::Instant;
 
 fn wake(n: usize) -> (Vec<f64>, Vec<f64>, Vec<f64>) {

@@ -7,8 +7,8 @@
 //! Run with `cargo bench -p aeroflutter --bench step` (`STEP_BENCH=kernel`
 //! or `STEP_BENCH=steps` for one part).
 
-use aeroflutter::uvlm::kernel::velocity_at_scalar;
-use aeroflutter::uvlm::{CoreModel, Sources, VortexKernel, Wake, WakeMethod};
+use aeroflutter::aero::lattice::kernel::velocity_at_scalar;
+use aeroflutter::aero::lattice::{CoreModel, Sources, VortexKernel, Wake, WakeMethod};
 use aeroflutter::{Case, Simulation};
 use std::hint::black_box;
 use std::time::Instant;

@@ -10,9 +10,9 @@
 //! travel), each entry the flutter speed's relative error in percent.
 
 use aeroflutter::Case;
+use aeroflutter::aero::lattice::LoadScheme;
 use aeroflutter::linear::stability::flutter_from;
 use aeroflutter::linear::{LinearOptions, eigen_flutter};
-use aeroflutter::uvlm::LoadScheme;
 
 fn main() {
     let ratios: Vec<f64> = std::env::args()

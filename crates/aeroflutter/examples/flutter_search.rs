@@ -37,7 +37,7 @@ fn main() {
         println!(
             "  damping run at V = {:.5}: zeta = {:+.3e}",
             p.reduced_velocity, p.damping
-        )
+        );
     })
     .expect("the search brackets the flutter speed");
     println!(

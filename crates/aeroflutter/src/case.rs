@@ -1,37 +1,46 @@
 //! A complete, typed case: everything a run needs, in the units of the
 //! numerics (angles in radians, lengths in element lengths).
 
+use crate::aero::lattice::{AeroParameters, CoreModel, VortexKernel, WakeMethod};
 use crate::error::{Checker, InvalidParameters};
 use crate::hamming::CorrectorOptions;
 use crate::motion::Motion;
 use crate::section::Section;
 use crate::structure::State;
-use crate::uvlm::{AeroParameters, CoreModel, VortexKernel, WakeMethod};
 
 /// Which aerodynamics computes the loads (`aero.model`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum AeroModel {
-    /// The nonlinear free-wake vortex lattice ([`crate::uvlm`]): the paper's.
+    /// The nonlinear free-wake vortex lattice ([`crate::aero::lattice`]): the paper's.
     #[default]
     Uvlm,
     /// Classical linear aerodynamics with Wagner's function in Jones's
-    /// approximation and the apparent-mass terms ([`crate::wagner`]).
+    /// approximation and the apparent-mass terms ([`crate::aero::indicial`]).
     Wagner,
 }
 
 impl Case {
-    /// Whether the loads come from the Wagner-function model.
-    pub fn is_wagner(&self) -> bool {
-        self.aero_model == AeroModel::Wagner
-    }
-
     /// A short name of the aerodynamic model, for figures and messages.
     pub fn aero_model_label(&self) -> &'static str {
-        match self.aero_model {
-            AeroModel::Uvlm => "UVLM",
-            AeroModel::Wagner => "Wagner (Jones)",
+        crate::aero::info(self).label
+    }
+
+    /// The structure of the case (its section, springs, preset angle and
+    /// element count) at reduced velocity `reduced_velocity`.
+    pub fn structure(&self, reduced_velocity: f64) -> crate::structure::Structure {
+        crate::structure::Structure {
+            section: self.section,
+            springs: self.springs,
+            reduced_velocity,
+            preset_angle: self.preset_angle,
+            elements: self.aero.elements,
         }
+    }
+
+    /// What the case's aerodynamic model is and can do.
+    pub fn aero_info(&self) -> crate::aero::ModelInfo {
+        crate::aero::info(self)
     }
 }
 
@@ -98,7 +107,7 @@ impl Case {
                 wake_length: 0.0,
                 wake_method: WakeMethod::Auto,
                 fmm_order: 24,
-                load_scheme: crate::uvlm::LoadScheme::Paper,
+                load_scheme: crate::aero::lattice::LoadScheme::Paper,
             },
             initial: State {
                 alpha: 0.5f64.to_radians(),

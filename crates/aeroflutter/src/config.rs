@@ -20,11 +20,15 @@
 //! assert!(bad.unwrap_err().to_string().contains("did you mean `section.mass_ratio`?"));
 //! ```
 
+// The `*Keys` fields are the case keys themselves, documented once in
+// `cases/table1.toml` and the README's key table (see above), not twice.
+#![allow(missing_docs)]
+
+use crate::aero::lattice::{AeroParameters, CoreModel, VortexKernel, WakeMethod};
 use crate::analysis::flutter::FlutterOptions;
 use crate::analysis::lco::SettleOptions;
 use crate::hamming::CorrectorOptions;
 use crate::structure::State;
-use crate::uvlm::{AeroParameters, CoreModel, VortexKernel, WakeMethod};
 use crate::{AeroModel, Case, Motion, Section};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
@@ -684,7 +688,7 @@ fn nearest<'a>(key: &str, candidates: &'a [String]) -> &'a str {
             let cname = c.rsplit('.').next().unwrap_or(c);
             strsim::levenshtein(key, c).min(strsim::levenshtein(name, cname) + 1)
         })
-        .map(|s| s.as_str())
+        .map(std::string::String::as_str)
         .unwrap_or("")
 }
 
@@ -759,15 +763,15 @@ pub fn to_case(f: &CaseFile) -> Result<Case, InputError> {
         }
     };
     let load_scheme = match f.aero.load_scheme.as_str() {
-        "paper" => crate::uvlm::LoadScheme::Paper,
-        "second_order" => crate::uvlm::LoadScheme::SecondOrder,
+        "paper" => crate::aero::lattice::LoadScheme::Paper,
+        "second_order" => crate::aero::lattice::LoadScheme::SecondOrder,
         other => {
             problems.push(format!(
                 "aero.load_scheme = \"{other}\": must be \"paper\" (the paper's scheme, first \
                  order in the elements) or \"second_order\" (element-averaged potential, \
                  second-order rate)"
             ));
-            crate::uvlm::LoadScheme::Paper
+            crate::aero::lattice::LoadScheme::Paper
         }
     };
     let aero_model = match f.aero.model.as_str() {
@@ -894,7 +898,7 @@ pub fn to_case(f: &CaseFile) -> Result<Case, InputError> {
         let at = |springs: &crate::structure::Springs| {
             let mut c = case.clone();
             c.springs = *springs;
-            crate::analysis::equilibrium::case_equilibrium(&c, case.reduced_velocity)
+            crate::equilibrium::case_equilibrium(&c, case.reduced_velocity)
         };
         if at(&case.springs).is_none() && at(&Default::default()).is_some() {
             let key = if case.springs.pitch_quintic < 0.0 {
@@ -973,7 +977,7 @@ mod tests {
     fn section() -> impl Strategy<Value = String> {
         prop_oneof![
             6 => proptest::sample::select(vec!["section", "flow", "aero", "initial", "run", "motion", "output", "flutter", "lco"])
-                .prop_map(|s| s.to_string()),
+                .prop_map(std::string::ToString::to_string),
             1 => "[a-z]{1,8}",
         ]
     }

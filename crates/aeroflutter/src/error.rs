@@ -29,7 +29,7 @@ pub struct InvalidParameters(pub Vec<InvalidParameter>);
 
 fn format_list(list: &[InvalidParameter]) -> String {
     list.iter()
-        .map(|p| p.to_string())
+        .map(std::string::ToString::to_string)
         .collect::<Vec<_>>()
         .join("; ")
 }

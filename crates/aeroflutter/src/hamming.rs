@@ -21,12 +21,18 @@
 //! third order; [`Hamming::from_history`] starts from four exact back values
 //! and shows the scheme's own fourth order.
 
-/// A first-order system `y' = f(t, y)` of dimension `N`.
-pub trait OdeSystem<const N: usize> {
+/// Most states an integrator carries (the section's four, an aerodynamic
+/// model's and, later, a circuit's); a larger system is refused by
+/// [`Hamming::new`].
+pub const MAX_STATES: usize = 16;
+
+/// A first-order system `y' = f(t, y)` of dimension `y.len()`.
+pub trait OdeSystem {
     /// Error the evaluation may report.
     type Error;
-    /// The derivative at time `t` and trial state `y`.
-    fn derivative(&mut self, t: f64, y: &[f64; N]) -> Result<[f64; N], Self::Error>;
+    /// Writes the derivative at time `t` and trial state `y` into `f`
+    /// (both of the integrator's dimension).
+    fn derivative(&mut self, t: f64, y: &[f64], f: &mut [f64]) -> Result<(), Self::Error>;
 }
 
 /// Corrector iteration settings.
@@ -59,19 +65,23 @@ pub struct StepReport {
     pub evaluations: usize,
 }
 
+/// One state vector of the integrator (the first `dim` components used).
+type Vector = [f64; MAX_STATES];
+
 /// The integrator state: time, step, and the back values it needs.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Hamming<const N: usize> {
+pub struct Hamming {
+    dim: usize,
     dt: f64,
     options: CorrectorOptions,
     t: f64,
     steps: usize,
     /// `y[n], y[n-1], y[n-2], y[n-3]` (only the first `steps + 1` are valid).
-    y: [[f64; N]; 4],
+    y: [Vector; 4],
     /// `f[n], f[n-1], f[n-2]`.
-    f: [[f64; N]; 3],
+    f: [Vector; 3],
     /// Predictor and final corrector of the last Hamming step (for the modifier).
-    last_pc: Option<([f64; N], [f64; N])>,
+    last_pc: Option<(Vector, Vector)>,
 }
 
 /// Everything a [`Hamming`] integrator needs to continue, in plain vectors
@@ -97,48 +107,77 @@ pub struct HammingState {
     pub last_pc: Option<(Vec<f64>, Vec<f64>)>,
 }
 
-fn axpy<const N: usize>(terms: &[(f64, &[f64; N])]) -> [f64; N] {
-    let mut out = [0.0; N];
+/// `sum_i c_i v_i` over the first `dim` components, each term added in
+/// order to an accumulator that starts at zero.
+fn axpy(dim: usize, terms: &[(f64, &Vector)]) -> Vector {
+    let mut out = [0.0; MAX_STATES];
     for (c, v) in terms {
-        for k in 0..N {
+        for k in 0..dim {
             out[k] += c * v[k];
         }
     }
     out
 }
 
-impl<const N: usize> Hamming<N> {
+/// A vector from the first `dim` components of `v` (`None` past
+/// [`MAX_STATES`]).
+fn vector(v: &[f64]) -> Option<Vector> {
+    let mut out = [0.0; MAX_STATES];
+    out.get_mut(..v.len())?.copy_from_slice(v);
+    Some(out)
+}
+
+impl Hamming {
     /// Starts at `(t0, y0)` with `f0 = f(t0, y0)` and step `dt`.
-    pub fn new(t0: f64, y0: [f64; N], f0: [f64; N], dt: f64, options: CorrectorOptions) -> Self {
+    ///
+    /// # Panics
+    /// If `y0` and `f0` differ in length or exceed [`MAX_STATES`].
+    pub fn new(t0: f64, y0: &[f64], f0: &[f64], dt: f64, options: CorrectorOptions) -> Self {
+        assert_eq!(y0.len(), f0.len(), "state and derivative dimensions");
+        let y = vector(y0).expect("at most MAX_STATES states");
+        let f = vector(f0).expect("at most MAX_STATES states");
         Self {
+            dim: y0.len(),
             dt,
             options,
             t: t0,
             steps: 0,
-            y: [y0; 4],
-            f: [f0; 3],
+            y: [y; 4],
+            f: [f; 3],
             last_pc: None,
         }
     }
 
     /// Starts directly with Hamming's formula from four back values
     /// `y[0..4]` at `t0, t0 + dt, t0 + 2 dt, t0 + 3 dt` and their derivatives.
+    ///
+    /// # Panics
+    /// If the vectors differ in length or exceed [`MAX_STATES`].
     pub fn from_history(
         t0: f64,
-        y: [[f64; N]; 4],
-        f: [[f64; N]; 4],
+        y: [&[f64]; 4],
+        f: [&[f64]; 4],
         dt: f64,
         options: CorrectorOptions,
     ) -> Self {
+        let dim = y[0].len();
+        assert!(y.iter().chain(&f).all(|v| v.len() == dim));
+        let v = |s: &[f64]| vector(s).expect("at most MAX_STATES states");
         Self {
+            dim,
             dt,
             options,
             t: t0 + 3.0 * dt,
             steps: 3,
-            y: [y[3], y[2], y[1], y[0]],
-            f: [f[3], f[2], f[1]],
+            y: [v(y[3]), v(y[2]), v(y[1]), v(y[0])],
+            f: [v(f[3]), v(f[2]), v(f[1])],
             last_pc: None,
         }
+    }
+
+    /// Number of states.
+    pub fn dimension(&self) -> usize {
+        self.dim
     }
 
     /// Current time.
@@ -147,13 +186,13 @@ impl<const N: usize> Hamming<N> {
     }
 
     /// Current state `y[n]`.
-    pub fn state(&self) -> &[f64; N] {
-        &self.y[0]
+    pub fn state(&self) -> &[f64] {
+        &self.y[0][..self.dim]
     }
 
     /// Current derivative `f[n]`.
-    pub fn derivative(&self) -> &[f64; N] {
-        &self.f[0]
+    pub fn derivative(&self) -> &[f64] {
+        &self.f[0][..self.dim]
     }
 
     /// Steps taken.
@@ -168,28 +207,33 @@ impl<const N: usize> Hamming<N> {
 
     /// The integrator's full state.
     pub fn save(&self) -> HammingState {
+        let d = self.dim;
         HammingState {
             dt: self.dt,
             tolerance: self.options.tolerance,
             max_iterations: self.options.max_iterations,
             t: self.t,
             steps: self.steps,
-            y: self.y.iter().map(|v| v.to_vec()).collect(),
-            f: self.f.iter().map(|v| v.to_vec()).collect(),
-            last_pc: self.last_pc.map(|(p, c)| (p.to_vec(), c.to_vec())),
+            y: self.y.iter().map(|v| v[..d].to_vec()).collect(),
+            f: self.f.iter().map(|v| v[..d].to_vec()).collect(),
+            last_pc: self
+                .last_pc
+                .map(|(p, c)| (p[..d].to_vec(), c[..d].to_vec())),
         }
     }
 
-    /// An integrator from a saved state (`None` if the dimensions differ).
-    pub fn load(s: &HammingState) -> Option<Self> {
-        let arr = |v: &Vec<f64>| -> Option<[f64; N]> { v.as_slice().try_into().ok() };
-        let y: Vec<[f64; N]> = s.y.iter().map(arr).collect::<Option<_>>()?;
-        let f: Vec<[f64; N]> = s.f.iter().map(arr).collect::<Option<_>>()?;
+    /// An integrator of `dim` states from a saved state (`None` if its
+    /// dimensions differ).
+    pub fn load(s: &HammingState, dim: usize) -> Option<Self> {
+        let arr = |v: &Vec<f64>| -> Option<Vector> { (v.len() == dim).then(|| vector(v))? };
+        let y: Vec<Vector> = s.y.iter().map(arr).collect::<Option<_>>()?;
+        let f: Vec<Vector> = s.f.iter().map(arr).collect::<Option<_>>()?;
         let last_pc = match &s.last_pc {
             Some((p, c)) => Some((arr(p)?, arr(c)?)),
             None => None,
         };
         Some(Self {
+            dim,
             dt: s.dt,
             options: CorrectorOptions {
                 tolerance: s.tolerance,
@@ -204,60 +248,70 @@ impl<const N: usize> Hamming<N> {
     }
 
     /// Advances one step of size `dt`.
-    pub fn step<S: OdeSystem<N>>(&mut self, sys: &mut S) -> Result<StepReport, S::Error> {
+    pub fn step<S: OdeSystem>(&mut self, sys: &mut S) -> Result<StepReport, S::Error> {
         let dt = self.dt;
+        let d = self.dim;
         let t1 = self.t + dt;
         let [y0, y1, y2, y3] = self.y;
         let [f0, f1, f2] = self.f;
         // Predictor, and the part of the corrector that does not change.
         let (predictor, start, fixed, weight) = match self.steps {
             0 => {
-                let p = axpy(&[(1.0, &y0), (dt, &f0)]);
-                (p, p, axpy(&[(1.0, &y0), (0.5 * dt, &f0)]), 0.5 * dt)
+                let p = axpy(d, &[(1.0, &y0), (dt, &f0)]);
+                (p, p, axpy(d, &[(1.0, &y0), (0.5 * dt, &f0)]), 0.5 * dt)
             }
             1 => {
-                let p = axpy(&[(1.0, &y0), (1.5 * dt, &f0), (-0.5 * dt, &f1)]);
-                (p, p, axpy(&[(1.0, &y0), (0.5 * dt, &f0)]), 0.5 * dt)
+                let p = axpy(d, &[(1.0, &y0), (1.5 * dt, &f0), (-0.5 * dt, &f1)]);
+                (p, p, axpy(d, &[(1.0, &y0), (0.5 * dt, &f0)]), 0.5 * dt)
             }
             2 => {
                 let h = dt / 12.0;
-                let p = axpy(&[
-                    (1.0, &y0),
-                    (23.0 * h, &f0),
-                    (-16.0 * h, &f1),
-                    (5.0 * h, &f2),
-                ]);
+                let p = axpy(
+                    d,
+                    &[
+                        (1.0, &y0),
+                        (23.0 * h, &f0),
+                        (-16.0 * h, &f1),
+                        (5.0 * h, &f2),
+                    ],
+                );
                 (
                     p,
                     p,
-                    axpy(&[(1.0, &y0), (8.0 * h, &f0), (-h, &f1)]),
+                    axpy(d, &[(1.0, &y0), (8.0 * h, &f0), (-h, &f1)]),
                     5.0 * h,
                 )
             }
             _ => {
                 let q = 4.0 * dt / 3.0;
-                let p = axpy(&[(1.0, &y3), (2.0 * q, &f0), (-q, &f1), (2.0 * q, &f2)]);
+                let p = axpy(d, &[(1.0, &y3), (2.0 * q, &f0), (-q, &f1), (2.0 * q, &f2)]);
                 let m = match &self.last_pc {
-                    Some((pn, cn)) => axpy(&[(1.0, &p), (-112.0 / 121.0, pn), (112.0 / 121.0, cn)]),
+                    Some((pn, cn)) => {
+                        axpy(d, &[(1.0, &p), (-112.0 / 121.0, pn), (112.0 / 121.0, cn)])
+                    }
                     None => p,
                 };
-                let fixed = axpy(&[
-                    (9.0 / 8.0, &y0),
-                    (-1.0 / 8.0, &y2),
-                    (6.0 * dt / 8.0, &f0),
-                    (-3.0 * dt / 8.0, &f1),
-                ]);
+                let fixed = axpy(
+                    d,
+                    &[
+                        (9.0 / 8.0, &y0),
+                        (-1.0 / 8.0, &y2),
+                        (6.0 * dt / 8.0, &f0),
+                        (-3.0 * dt / 8.0, &f1),
+                    ],
+                );
                 (p, m, fixed, 3.0 * dt / 8.0)
             }
         };
         let mut c = start;
+        let mut fc = [0.0; MAX_STATES];
         let mut iterations = 0;
         let mut converged = false;
         while iterations < self.options.max_iterations {
-            let fc = sys.derivative(t1, &c)?;
-            let next = axpy(&[(1.0, &fixed), (weight, &fc)]);
+            sys.derivative(t1, &c[..d], &mut fc[..d])?;
+            let next = axpy(d, &[(1.0, &fixed), (weight, &fc)]);
             iterations += 1;
-            let settled = (0..N)
+            let settled = (0..d)
                 .all(|k| (next[k] - c[k]).abs() <= self.options.tolerance * (1.0 + next[k].abs()));
             c = next;
             if settled {
@@ -267,11 +321,15 @@ impl<const N: usize> Hamming<N> {
         }
         let accepted = if self.steps >= 3 {
             self.last_pc = Some((predictor, c));
-            axpy(&[(1.0, &c), (9.0 / 121.0, &predictor), (-9.0 / 121.0, &c)])
+            axpy(
+                d,
+                &[(1.0, &c), (9.0 / 121.0, &predictor), (-9.0 / 121.0, &c)],
+            )
         } else {
             c
         };
-        let f_new = sys.derivative(t1, &accepted)?;
+        let mut f_new = [0.0; MAX_STATES];
+        sys.derivative(t1, &accepted[..d], &mut f_new[..d])?;
         self.y = [accepted, y0, y1, y2];
         self.f = [f_new, f0, f1];
         self.t = t1;
@@ -295,11 +353,13 @@ mod tests {
         evaluations: usize,
     }
 
-    impl OdeSystem<2> for Oscillator {
+    impl OdeSystem for Oscillator {
         type Error = Infallible;
-        fn derivative(&mut self, _t: f64, y: &[f64; 2]) -> Result<[f64; 2], Infallible> {
+        fn derivative(&mut self, _t: f64, y: &[f64], f: &mut [f64]) -> Result<(), Infallible> {
             self.evaluations += 1;
-            Ok([y[1], -self.w * self.w * y[0]])
+            f[0] = y[1];
+            f[1] = -self.w * self.w * y[0];
+            Ok(())
         }
     }
 
@@ -316,7 +376,13 @@ mod tests {
             tolerance: 1e-15,
             max_iterations: 50,
         };
-        let mut h = Hamming::from_history(0.0, ys, fs, dt, tight);
+        let mut h = Hamming::from_history(
+            0.0,
+            ys.each_ref().map(<[f64; 2]>::as_slice),
+            fs.each_ref().map(<[f64; 2]>::as_slice),
+            dt,
+            tight,
+        );
         let t_end = 12.0;
         while h.time() < t_end - 1e-9 {
             h.step(&mut sys).unwrap();
@@ -331,8 +397,8 @@ mod tests {
         let y0 = exact(w, 0.0);
         let mut h = Hamming::new(
             0.0,
-            y0,
-            [y0[1], -w * w * y0[0]],
+            &y0,
+            &[y0[1], -w * w * y0[0]],
             dt,
             CorrectorOptions::default(),
         );
@@ -388,15 +454,15 @@ mod tests {
             tolerance: 1e-14,
             max_iterations: 2,
         };
-        let mut h = Hamming::new(0.0, [1.0, 0.0], [0.0, -1.0], 0.1, opts);
+        let mut h = Hamming::new(0.0, &[1.0, 0.0], &[0.0, -1.0], 0.1, opts);
         let r = h.step(&mut sys).unwrap();
         assert_eq!(r.iterations, 2);
         assert!(!r.converged);
         assert_eq!(sys.evaluations, 3);
         let mut h = Hamming::new(
             0.0,
-            [1.0, 0.0],
-            [0.0, -1.0],
+            &[1.0, 0.0],
+            &[0.0, -1.0],
             0.1,
             CorrectorOptions::default(),
         );

@@ -19,17 +19,22 @@
 //! assert!(sim.current().total_circulation.abs() < 1e-12);
 //! ```
 //!
-//! Modules: [`section`] and [`structure`] (equations (4)-(5)), [`uvlm`] (the
-//! aerodynamics), [`hamming`] (the integrator), [`motion`], [`simulation`]
-//! (the driver), [`history`], [`theory`] (closed-form oracles: Theodorsen,
-//! Wagner), [`wagner`] (the second aerodynamic model: Wagner's function in
-//! Jones's approximation).
+//! Modules: [`section`] and [`structure`] (equations (4)-(5)), [`aero`] (the
+//! aerodynamic models behind one seam: the vortex lattice
+//! [`aero::lattice`], Wagner's function in Jones's approximation
+//! [`aero::indicial`], and the one [`aero::inflow`]), [`hamming`] (the
+//! integrator), [`coupling`] (structure and model as one system),
+//! [`equilibrium`], [`motion`], [`simulation`] (the driver), [`history`],
+//! [`theory`] (closed-form oracles: Theodorsen, Wagner).
 
+pub mod aero;
 pub mod analysis;
 pub mod cancel;
 pub mod case;
 #[cfg(feature = "toml")]
 pub mod config;
+pub mod coupling;
+pub mod equilibrium;
 pub mod error;
 pub mod hamming;
 pub mod history;
@@ -37,6 +42,7 @@ pub mod history;
 pub mod jobs;
 pub mod linear;
 pub mod motion;
+pub mod numerics;
 pub mod resolution;
 pub mod section;
 pub mod simulation;
@@ -45,8 +51,6 @@ pub mod structure;
 pub mod study;
 pub mod sweep;
 pub mod theory;
-pub mod uvlm;
-pub mod wagner;
 
 pub use case::{AeroModel, Case};
 pub use error::{InvalidParameter, InvalidParameters, SimulationError};

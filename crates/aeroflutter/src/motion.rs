@@ -1,7 +1,7 @@
 //! What drives the plate: the aeroelastic response, or a prescribed motion
 //! (aerodynamics only, for validation and for loads of a given motion).
 
-use crate::uvlm::Pose;
+use crate::aero::lattice::Pose;
 
 /// How the plate moves.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -31,20 +31,10 @@ pub struct Resolution {
     pub warnings: Vec<String>,
 }
 
-/// The coupled natural frequencies of the section in vacuo, over `w_alpha`.
+/// The coupled natural frequencies of `case`'s section in vacuo
+/// ([`crate::Section::vacuum_frequencies`]).
 pub fn vacuum_frequencies(case: &Case) -> (f64, f64) {
-    let s = &case.section;
-    let (x, r2, w2) = (
-        s.cg_offset,
-        s.radius_of_gyration.powi(2),
-        s.frequency_ratio.powi(2),
-    );
-    let (qa, qb, qc) = (r2 - x * x, -(w2 * r2 + r2), w2 * r2);
-    let d = (qb * qb - 4.0 * qa * qc).max(0.0).sqrt();
-    (
-        ((-qb - d) / (2.0 * qa)).max(0.0).sqrt(),
-        ((-qb + d) / (2.0 * qa)).max(0.0).sqrt(),
-    )
+    case.section.vacuum_frequencies()
 }
 
 /// Checks the resolution of a valid free-response case (prescribed motions
@@ -85,9 +75,10 @@ pub fn check(case: &Case) -> Resolution {
     // mass ratio; above `CHECK_ELEMENTS` elements it is evaluated at that
     // count with the same physical step (the check then costs little
     // beside the run's own set-up).
-    // The Wagner model solves its apparent mass with the accelerations, so
-    // its corrector iterates on an explicit right-hand side and contracts.
-    if case.is_wagner() {
+    // A continuous model (the Wagner model) solves its apparent mass with
+    // the accelerations, so its corrector iterates on an explicit
+    // right-hand side and contracts.
+    if crate::aero::info(case).linearisation != crate::aero::Linearisation::DiscreteLattice {
         return r;
     }
     let mut c = case.clone();

@@ -62,3 +62,22 @@ impl Default for Section {
         Self::TABLE1
     }
 }
+
+impl Section {
+    /// The coupled natural frequencies of the section in vacuo, over
+    /// `w_alpha`: the roots of `det(K - w^2 M) = 0` with
+    /// `M = [[1, x_a], [x_a, r_a^2]]`, `K = diag(wbar^2, r_a^2)`, lowest first.
+    pub fn vacuum_frequencies(&self) -> (f64, f64) {
+        let (x, r2, w2) = (
+            self.cg_offset,
+            self.radius_of_gyration.powi(2),
+            self.frequency_ratio.powi(2),
+        );
+        let (qa, qb, qc) = (r2 - x * x, -(w2 * r2 + r2), w2 * r2);
+        let d = (qb * qb - 4.0 * qa * qc).max(0.0).sqrt();
+        (
+            ((-qb - d) / (2.0 * qa)).max(0.0).sqrt(),
+            ((-qb + d) / (2.0 * qa)).max(0.0).sqrt(),
+        )
+    }
+}

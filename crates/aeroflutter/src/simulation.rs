@@ -8,25 +8,27 @@
 //! wake convected. The flow starts from rest at `tau = 0`, so the initial
 //! loads are zero and the first step carries the impulsive start.
 
-use crate::analysis::equilibrium::case_equilibrium;
+use crate::aero::{self, AeroState, AerodynamicModel, Loads, Pose, Wake};
 use crate::case::Case;
+use crate::coupling::{self, FreeResponse, ModelStates, SECTION_STATES, pose_of, state_of};
+use crate::equilibrium::model_equilibrium;
 use crate::error::{InvalidParameter, InvalidParameters, SimulationError};
-use crate::hamming::{Hamming, HammingState, OdeSystem};
+use crate::hamming::{Hamming, HammingState};
 use crate::history::StepRecord;
 use crate::structure::{State, Structure};
-use crate::uvlm::{AeroState, Aerodynamics, Pose, Wake};
-use crate::wagner::Indicial;
 
 /// A running simulation of one case.
 #[derive(Debug, Clone)]
 pub struct Simulation {
     case: Case,
-    aero: Aerodynamics,
+    /// The aerodynamic model ([`crate::aero::build`]).
+    model: Box<dyn AerodynamicModel>,
     structure: Structure,
     driver: Driver,
-    /// The Wagner model's flow (`aero.model = "wagner"`); `None` with the
-    /// vortex lattice, which then computes every load.
-    indicial: Option<IndicialFlow>,
+    /// The model's own states and their integrator while the motion is
+    /// prescribed or held (`None` for a model without states, or once the
+    /// section is free and they join its integrator).
+    states: Option<Hamming>,
     current: StepRecord,
     unconverged_steps: usize,
     release_step: usize,
@@ -46,93 +48,21 @@ pub struct Checkpoint {
     pub release_step: usize,
     /// Reduced velocity in force (it may change during a continuation).
     pub reduced_velocity: f64,
-    /// The flow.
-    pub aero: AeroState,
+    /// The flow that persists between steps (the vortex lattice's wake and
+    /// bound circulations; `None` for a model whose states are all
+    /// integrated).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub aero: Option<AeroState>,
     /// The driver: `None` for prescribed motion; `Some((until, pose,
     /// release))` while held; the integrator state once free.
     pub holding: Option<(usize, Pose, State)>,
-    /// The integrator, for the free response (six states with the Wagner
-    /// model: the section's four and the two aerodynamic states).
+    /// The integrator, for the free response (the section's four states,
+    /// then the model's).
     pub integrator: Option<HammingState>,
-    /// The Wagner model's aerodynamic states and their integrator while
-    /// the motion is prescribed or held (`None` otherwise).
+    /// The model's integrated states and their integrator while the motion
+    /// is prescribed or held (`None` otherwise).
     #[cfg_attr(feature = "serde", serde(default))]
     pub aero_states: Option<HammingState>,
-}
-
-/// The flow of the Wagner model: its two aerodynamic states are integrated
-/// on their own while the motion is prescribed or held, and with the
-/// section (in a six-state integrator) once it is free.
-#[derive(Debug, Clone)]
-struct IndicialFlow {
-    model: Indicial,
-    /// The states' own integrator (prescribed or held motion).
-    states: Hamming<2>,
-}
-
-/// The Wagner model's states under a known motion.
-struct IndicialStates<'a> {
-    model: &'a Indicial,
-    motion: crate::Motion,
-    elements: usize,
-    preset_angle: f64,
-    /// A held pose (else the motion's).
-    held: Option<Pose>,
-}
-
-impl IndicialStates<'_> {
-    fn pose(&self, t: f64) -> Pose {
-        self.held.unwrap_or_else(|| {
-            self.motion
-                .pose(t, self.elements, self.preset_angle)
-                .expect("prescribed motion has a pose")
-        })
-    }
-}
-
-impl OdeSystem<2> for IndicialStates<'_> {
-    type Error = SimulationError;
-
-    fn derivative(&mut self, t: f64, z: &[f64; 2]) -> Result<[f64; 2], SimulationError> {
-        let p = self.pose(t);
-        let w = self.model.downwash(p.theta, p.h_dot, p.alpha_dot);
-        Ok(self.model.state_rates(w, *z))
-    }
-}
-
-/// The free response with the Wagner model: six states.
-struct IndicialAeroelastic<'a> {
-    model: &'a Indicial,
-    structure: &'a Structure,
-    step: usize,
-}
-
-/// Names of the integrated states: the section's four, then the Wagner
-/// model's two aerodynamic states.
-const STATE_NAMES: [&str; 6] = ["h", "alpha", "h_dot", "alpha_dot", "z1", "z2"];
-
-/// A corrector's trial state `y` (named by [`STATE_NAMES`]) at step `step`
-/// and time `t`, refused if any component is not finite.
-fn finite_trial(y: &[f64], step: usize, t: f64) -> Result<(), SimulationError> {
-    match y.iter().position(|v| !v.is_finite()) {
-        Some(k) => Err(SimulationError::Diverged {
-            step,
-            time: t,
-            quantity: STATE_NAMES[k],
-            value: y[k],
-            reason: "non-finite trial state in the corrector".into(),
-        }),
-        None => Ok(()),
-    }
-}
-
-impl OdeSystem<6> for IndicialAeroelastic<'_> {
-    type Error = SimulationError;
-
-    fn derivative(&mut self, t: f64, y: &[f64; 6]) -> Result<[f64; 6], SimulationError> {
-        finite_trial(y, self.step, t)?;
-        Ok(self.model.rates(self.structure, y))
-    }
 }
 
 /// What moves the plate.
@@ -146,58 +76,39 @@ enum Driver {
         pose: Pose,
         release: State,
     },
-    /// The free response.
-    Free(Box<Hamming<4>>),
-    /// The free response with the Wagner model (the section's state and
-    /// the two aerodynamic states).
-    FreeIndicial(Box<Hamming<6>>),
-}
-
-/// The aeroelastic right-hand side seen by the integrator.
-struct Aeroelastic<'a> {
-    aero: &'a mut Aerodynamics,
-    structure: &'a Structure,
-    step: usize,
-}
-
-fn pose_of(state: &State, preset_angle: f64) -> Pose {
-    Pose {
-        h: state.h,
-        theta: preset_angle + state.alpha,
-        h_dot: state.h_dot,
-        alpha_dot: state.alpha_dot,
-    }
-}
-
-impl OdeSystem<4> for Aeroelastic<'_> {
-    type Error = SimulationError;
-
-    fn derivative(&mut self, t: f64, y: &[f64; 4]) -> Result<[f64; 4], SimulationError> {
-        finite_trial(y, self.step, t)?;
-        let state = State::from_array(*y);
-        let loads = self
-            .aero
-            .evaluate(&pose_of(&state, self.structure.preset_angle));
-        let (hdd, add) = self.structure.accelerations(&state, loads.cn, loads.cm);
-        Ok([y[2], y[3], hdd, add])
-    }
+    /// The free response: the section's states, then the model's.
+    Free(Box<Hamming>),
 }
 
 impl Simulation {
     /// Sets up a case, validating it first.
     pub fn new(case: Case) -> Result<Self, InvalidParameters> {
+        Self::with_model(case, aero::build)
+    }
+
+    /// Sets up a case with the aerodynamic model that `build` makes for it
+    /// (given the case and the pose it starts at) in place of the case's
+    /// `aero.model`: how a new model is run before the case schema knows
+    /// it.
+    pub fn with_model(
+        case: Case,
+        build: impl Fn(&Case, Pose) -> Box<dyn AerodynamicModel>,
+    ) -> Result<Self, InvalidParameters> {
         case.validate()?;
         let resolution = crate::resolution::check(&case);
         if !resolution.errors.is_empty() {
             return Err(InvalidParameters(resolution.errors));
         }
-        let structure = Structure::of(&case, case.reduced_velocity);
+        let structure = case.structure(case.reduced_velocity);
         let prescribed = case.motion.pose(0.0, case.aero.elements, case.preset_angle);
-        let (pose, state, driver) = match prescribed {
-            Some(pose) => (pose, state_of(&pose, case.preset_angle), Driver::Prescribed),
+        // The flow starts at tau = 0 with no circulation: a model's own
+        // states are zero (the sudden start), and so are the loads.
+        let (pose, state, release) = match prescribed {
+            Some(pose) => (pose, state_of(&pose, case.preset_angle), None),
             None => {
                 let (h0, a0) = if case.about_equilibrium {
-                    case_equilibrium(&case, case.reduced_velocity).ok_or_else(|| {
+                    let model = build(&case, Pose::default());
+                    model_equilibrium(&*model, &case, case.reduced_velocity).ok_or_else(|| {
                         InvalidParameters(vec![InvalidParameter {
                             key: "initial.about_equilibrium",
                             value: "true".into(),
@@ -221,44 +132,36 @@ impl Simulation {
                         h_dot: 0.0,
                         alpha_dot: 0.0,
                     };
-                    let pose = pose_of(&held, case.preset_angle);
-                    let driver = Driver::Holding {
-                        until: case.hold_steps,
-                        pose,
-                        release,
-                    };
-                    (pose, held, driver)
-                } else if case.is_wagner() {
-                    // The flow starts at tau = 0 with no circulation: the
-                    // aerodynamic states are zero (the sudden start).
-                    let model = Indicial::new(case.aero.elements, case.section.elastic_axis);
-                    let integrator =
-                        start_indicial(&model, &structure, &case, 0.0, release, [0.0; 2]);
-                    (
-                        pose_of(&release, case.preset_angle),
-                        release,
-                        Driver::FreeIndicial(Box::new(integrator)),
-                    )
+                    (pose_of(&held, case.preset_angle), held, Some(release))
                 } else {
-                    // The fluid is at rest at tau = 0: no circulation, no loads.
-                    let integrator = start_integrator(&structure, &case, 0.0, release, 0.0, 0.0);
-                    (
-                        pose_of(&release, case.preset_angle),
-                        release,
-                        Driver::Free(Box::new(integrator)),
-                    )
+                    (pose_of(&release, case.preset_angle), release, Some(release))
                 }
             }
         };
-        let aero = Aerodynamics::new(case.aero, case.section.elastic_axis, pose);
-        let indicial = case.is_wagner().then(|| {
-            let model = Indicial::new(case.aero.elements, case.section.elastic_axis);
-            let w = model.downwash(pose.theta, pose.h_dot, pose.alpha_dot);
-            let f0 = model.state_rates(w, [0.0; 2]);
-            IndicialFlow {
-                model,
-                states: Hamming::new(0.0, [0.0; 2], f0, case.aero.time_step, case.corrector),
-            }
+        let mut model = build(&case, pose);
+        let zeros = vec![0.0; model.state_names().len()];
+        let free = release.is_some() && case.hold_steps == 0;
+        let driver = match release {
+            None => Driver::Prescribed,
+            Some(release) if case.hold_steps > 0 => Driver::Holding {
+                until: case.hold_steps,
+                pose,
+                release,
+            },
+            Some(release) => Driver::Free(Box::new(start_free(
+                &mut *model,
+                &structure,
+                &case,
+                0.0,
+                release,
+                &zeros,
+                (0.0, 0.0),
+            ))),
+        };
+        let states = (!zeros.is_empty() && !free).then(|| {
+            let mut f0 = zeros.clone();
+            model.evaluate(0.0, &pose, &zeros, &mut f0);
+            Hamming::new(0.0, &zeros, &f0, case.aero.time_step, case.corrector)
         });
         let current = StepRecord {
             step: 0,
@@ -272,14 +175,14 @@ impl Simulation {
         };
         Ok(Self {
             case,
-            aero,
+            model,
             structure,
             release_step: match driver {
                 Driver::Holding { until, .. } => until,
                 _ => 0,
             },
             driver,
-            indicial,
+            states,
             current,
             unconverged_steps: 0,
             warnings: resolution.warnings,
@@ -302,21 +205,35 @@ impl Simulation {
         &self.current
     }
 
-    /// The wake as of the latest step.
+    /// The wake as of the latest step (empty for a model without one).
     pub fn wake(&self) -> &Wake {
-        self.aero.wake()
+        static EMPTY: Wake = Wake {
+            x: Vec::new(),
+            y: Vec::new(),
+            gamma: Vec::new(),
+        };
+        self.model.lattice().map_or(&EMPTY, |a| a.wake())
     }
 
-    /// The aerodynamic model (plate, wake, bound circulation).
-    pub fn aerodynamics(&self) -> &Aerodynamics {
-        &self.aero
+    /// The aerodynamic model.
+    pub fn model(&self) -> &dyn AerodynamicModel {
+        &*self.model
+    }
+
+    /// The vortex lattice (plate, wake, bound circulation), when the model
+    /// is one.
+    pub fn lattice(&self) -> Option<&aero::lattice::Aerodynamics> {
+        self.model.lattice()
     }
 
     /// Replaces the wake (a restart from a saved wake, or a benchmark with
     /// a wake of chosen size). Kelvin's theorem then holds only if the new
-    /// wake's circulation is minus the bound circulation.
+    /// wake's circulation is minus the bound circulation. No effect on a
+    /// model without a wake.
     pub fn replace_wake(&mut self, wake: Wake) {
-        self.aero.replace_wake(wake);
+        if let Some(lattice) = self.model.lattice_mut() {
+            lattice.replace_wake(wake);
+        }
     }
 
     /// Steps whose corrector did not meet its tolerance so far.
@@ -333,84 +250,65 @@ impl Simulation {
         let dt = self.case.aero.time_step;
         let t = n as f64 * dt;
         let preset = self.case.preset_angle;
-        let (state, iterations, converged, loads) = if let Some(flow) = &mut self.indicial {
-            let motion = self.case.motion;
-            let elements = self.case.aero.elements;
-            match &mut self.driver {
-                Driver::Prescribed | Driver::Holding { .. } => {
-                    let held = match &self.driver {
-                        Driver::Holding { pose, .. } => Some(*pose),
-                        _ => None,
-                    };
-                    let mut sys = IndicialStates {
-                        model: &flow.model,
-                        motion,
-                        elements,
-                        preset_angle: preset,
-                        held,
-                    };
-                    let report = flow.states.step(&mut sys)?;
-                    let pose = sys.pose(t);
-                    let state = state_of(&pose, preset);
-                    let acc = match held {
-                        Some(_) => (0.0, 0.0),
-                        None => motion.accelerations(t, elements),
-                    };
-                    let e = flow
-                        .model
-                        .prescribed(pose.theta, &state, *flow.states.state(), acc);
-                    (state, report.iterations, report.converged, e.loads())
-                }
-                Driver::FreeIndicial(integrator) => {
-                    let mut sys = IndicialAeroelastic {
-                        model: &flow.model,
-                        structure: &self.structure,
-                        step: n,
-                    };
-                    let report = integrator.step(&mut sys)?;
-                    let y = *integrator.state();
-                    let state = State::from_array([y[0], y[1], y[2], y[3]]);
-                    let e = flow.model.derivative(&self.structure, &state, [y[4], y[5]]);
-                    (state, report.iterations, report.converged, e.loads())
-                }
-                Driver::Free(_) => {
-                    unreachable!("the vortex-lattice integrator with the Wagner model")
-                }
+        let (state, iterations, converged, loads) = match &mut self.driver {
+            Driver::Free(integrator) => {
+                let mut sys = FreeResponse {
+                    model: &mut *self.model,
+                    structure: &self.structure,
+                    step: n,
+                    loads: Loads::default(),
+                };
+                let report = integrator.step(&mut sys)?;
+                let loads = sys.loads;
+                self.model.commit();
+                (
+                    coupling::section_state(integrator.state()),
+                    report.iterations,
+                    report.converged,
+                    loads,
+                )
             }
-        } else {
-            let (state, iterations, converged) = match &mut self.driver {
-                Driver::Prescribed => {
-                    let pose = self
-                        .case
-                        .motion
-                        .pose(t, self.case.aero.elements, preset)
-                        .expect("prescribed motion has a pose");
-                    self.aero.evaluate(&pose);
-                    (state_of(&pose, preset), 0, true)
-                }
-                Driver::Holding { pose, .. } => {
-                    let pose = *pose;
-                    self.aero.evaluate(&pose);
-                    (state_of(&pose, preset), 0, true)
-                }
-                Driver::Free(integrator) => {
-                    let mut sys = Aeroelastic {
-                        aero: &mut self.aero,
-                        structure: &self.structure,
-                        step: n,
-                    };
-                    let report = integrator.step(&mut sys)?;
-                    (
-                        State::from_array(*integrator.state()),
-                        report.iterations,
-                        report.converged,
-                    )
-                }
-                Driver::FreeIndicial(_) => unreachable!("the Wagner integrator without its model"),
-            };
-            let loads = self.aero.last_loads();
-            self.aero.commit();
-            (state, iterations, converged, loads)
+            Driver::Prescribed | Driver::Holding { .. } => {
+                let motion = self.case.motion;
+                let elements = self.case.aero.elements;
+                let held = match &self.driver {
+                    Driver::Holding { pose, .. } => Some(*pose),
+                    _ => None,
+                };
+                let pose_at = |t: f64| {
+                    held.unwrap_or_else(|| {
+                        motion
+                            .pose(t, elements, preset)
+                            .expect("prescribed motion has a pose")
+                    })
+                };
+                let (iterations, converged) = match &mut self.states {
+                    Some(states) => {
+                        let mut sys = ModelStates {
+                            model: &mut *self.model,
+                            pose: pose_at,
+                        };
+                        let report = states.step(&mut sys)?;
+                        (report.iterations, report.converged)
+                    }
+                    None => (0, true),
+                };
+                let pose = pose_at(t);
+                let acc = match held {
+                    Some(_) => (0.0, 0.0),
+                    None => motion.accelerations(t, elements),
+                };
+                let z = self.states.as_ref().map_or(&[][..], |h| h.state());
+                let mut rates = [0.0; crate::hamming::MAX_STATES];
+                let r = self.model.evaluate(t, &pose, z, &mut rates[..z.len()]);
+                self.model.commit();
+                (
+                    state_of(&pose, preset),
+                    iterations,
+                    converged,
+                    r.with_accelerations(acc),
+                )
+            }
         };
         if !converged {
             self.unconverged_steps += 1;
@@ -434,11 +332,7 @@ impl Simulation {
             cl: loads.cl,
             iterations,
             converged,
-            total_circulation: if self.indicial.is_some() {
-                0.0
-            } else {
-                self.aero.total_circulation()
-            },
+            total_circulation: self.model.total_circulation(),
         };
         self.check(&record)?;
         self.current = record;
@@ -447,24 +341,20 @@ impl Simulation {
         if let Driver::Holding { until, release, .. } = self.driver
             && n >= until
         {
-            self.driver = match &self.indicial {
-                Some(flow) => Driver::FreeIndicial(Box::new(start_indicial(
-                    &flow.model,
-                    &self.structure,
-                    &self.case,
-                    t,
-                    release,
-                    *flow.states.state(),
-                ))),
-                None => Driver::Free(Box::new(start_integrator(
-                    &self.structure,
-                    &self.case,
-                    t,
-                    release,
-                    loads.cn,
-                    loads.cm,
-                ))),
-            };
+            let z = self
+                .states
+                .take()
+                .map(|h| h.state().to_vec())
+                .unwrap_or_default();
+            self.driver = Driver::Free(Box::new(start_free(
+                &mut *self.model,
+                &self.structure,
+                &self.case,
+                t,
+                release,
+                &z,
+                (loads.cn, loads.cm),
+            )));
         }
         Ok(record)
     }
@@ -504,27 +394,16 @@ impl Simulation {
     }
 
     fn restart(&mut self, s: State) {
-        if let (Driver::FreeIndicial(h), Some(flow)) = (&self.driver, &self.indicial) {
-            let y = h.state();
-            let integrator = start_indicial(
-                &flow.model,
+        if let Driver::Free(h) = &self.driver {
+            let z = h.state()[SECTION_STATES..].to_vec();
+            let integrator = start_free(
+                &mut *self.model,
                 &self.structure,
                 &self.case,
                 self.current.time,
                 s,
-                [y[4], y[5]],
-            );
-            self.driver = Driver::FreeIndicial(Box::new(integrator));
-            return;
-        }
-        if let Driver::Free(_) = self.driver {
-            let integrator = start_integrator(
-                &self.structure,
-                &self.case,
-                self.current.time,
-                s,
-                self.current.cn,
-                self.current.cm,
+                &z,
+                (self.current.cn, self.current.cm),
             );
             self.driver = Driver::Free(Box::new(integrator));
         }
@@ -537,7 +416,7 @@ impl Simulation {
             unconverged_steps: self.unconverged_steps,
             release_step: self.release_step,
             reduced_velocity: self.case.reduced_velocity,
-            aero: self.aero.save(),
+            aero: self.model.save(),
             holding: match self.driver {
                 Driver::Holding {
                     until,
@@ -548,15 +427,9 @@ impl Simulation {
             },
             integrator: match &self.driver {
                 Driver::Free(h) => Some(h.save()),
-                Driver::FreeIndicial(h) => Some(h.save()),
                 _ => None,
             },
-            aero_states: match (&self.driver, &self.indicial) {
-                (Driver::Prescribed | Driver::Holding { .. }, Some(flow)) => {
-                    Some(flow.states.save())
-                }
-                _ => None,
-            },
+            aero_states: self.states.as_ref().map(Hamming::save),
         }
     }
 
@@ -570,9 +443,8 @@ impl Simulation {
                 requirement: format!("does not fit the case: {why}"),
             }])
         };
-        if !sim.aero.load(&checkpoint.aero) {
-            return Err(bad("a different number of elements"));
-        }
+        sim.model.restore(checkpoint.aero.as_ref()).map_err(bad)?;
+        let dim = SECTION_STATES + sim.model.state_names().len();
         sim.driver = match (&sim.driver, checkpoint.holding, &checkpoint.integrator) {
             (Driver::Prescribed, None, None) => Driver::Prescribed,
             (Driver::Prescribed, _, _) => return Err(bad("prescribed motion expected")),
@@ -581,17 +453,19 @@ impl Simulation {
                 pose,
                 release,
             },
-            (_, None, Some(h)) if sim.indicial.is_some() => Driver::FreeIndicial(Box::new(
-                Hamming::load(h).ok_or_else(|| bad("integrator state"))?,
-            )),
             (_, None, Some(h)) => Driver::Free(Box::new(
-                Hamming::load(h).ok_or_else(|| bad("integrator state"))?,
+                Hamming::load(h, dim).ok_or_else(|| bad("integrator state"))?,
             )),
             _ => return Err(bad("inconsistent driver state")),
         };
-        if let (Some(flow), Some(states)) = (&mut sim.indicial, &checkpoint.aero_states) {
-            flow.states = Hamming::load(states).ok_or_else(|| bad("aerodynamic states"))?;
-        }
+        sim.states = match &checkpoint.aero_states {
+            Some(states) => Some(
+                Hamming::load(states, dim - SECTION_STATES)
+                    .ok_or_else(|| bad("aerodynamic states"))?,
+            ),
+            None if matches!(sim.driver, Driver::Free(_)) => None,
+            None => sim.states,
+        };
         sim.current = checkpoint.current;
         sim.unconverged_steps = checkpoint.unconverged_steps;
         sim.release_step = checkpoint.release_step;
@@ -641,40 +515,18 @@ impl Simulation {
     }
 }
 
-/// A Hamming integrator starting at `(t0, state)` with the loads `(cn, cm)`.
-fn start_integrator(
+/// The integrator of the free response starting at `(t0, s)` with model
+/// states `z`, after the loads `(cn, cm)` of the last step
+/// ([`coupling::start_derivative`]).
+fn start_free(
+    model: &mut dyn AerodynamicModel,
     structure: &Structure,
     case: &Case,
     t0: f64,
     s: State,
-    cn: f64,
-    cm: f64,
-) -> Hamming<4> {
-    let (hdd, add) = structure.accelerations(&s, cn, cm);
-    let f0 = [s.h_dot, s.alpha_dot, hdd, add];
-    Hamming::new(t0, s.to_array(), f0, case.aero.time_step, case.corrector)
-}
-
-/// A six-state integrator of the Wagner model starting at `(t0, state)`
-/// with aerodynamic states `z`.
-fn start_indicial(
-    model: &Indicial,
-    structure: &Structure,
-    case: &Case,
-    t0: f64,
-    s: State,
-    z: [f64; 2],
-) -> Hamming<6> {
-    let y0 = [s.h, s.alpha, s.h_dot, s.alpha_dot, z[0], z[1]];
-    let f0 = model.rates(structure, &y0);
-    Hamming::new(t0, y0, f0, case.aero.time_step, case.corrector)
-}
-
-fn state_of(pose: &Pose, preset_angle: f64) -> State {
-    State {
-        h: pose.h,
-        alpha: pose.theta - preset_angle,
-        h_dot: pose.h_dot,
-        alpha_dot: pose.alpha_dot,
-    }
+    z: &[f64],
+    loads: (f64, f64),
+) -> Hamming {
+    let (y0, f0) = coupling::start_derivative(model, structure, t0, &s, z, loads);
+    Hamming::new(t0, &y0, &f0, case.aero.time_step, case.corrector)
 }

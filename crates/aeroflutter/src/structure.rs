@@ -125,18 +125,6 @@ pub struct Structure {
 }
 
 impl Structure {
-    /// The structure of `case` (its section, springs, preset angle and
-    /// element count) at reduced velocity `reduced_velocity`.
-    pub fn of(case: &crate::Case, reduced_velocity: f64) -> Self {
-        Self {
-            section: case.section,
-            springs: case.springs,
-            reduced_velocity,
-            preset_angle: case.preset_angle,
-            elements: case.aero.elements,
-        }
-    }
-
     /// Plunge and pitch accelerations `(h'', alpha'')` from equations (4)-(5),
     /// given the normal-force coefficient `cn = N / (rho U^2 b)` and the
     /// moment coefficient about the elastic axis `cm = M / (2 rho U^2 b^2)`.

@@ -168,7 +168,7 @@ fn harmonic_pitch_convergence_of_the_two_load_schemes() {
     // amp^2 / 2 = 1.5e-4 at 1 degree) would otherwise floor the error.
     let amp = 0.1f64.to_radians();
     let theory = harmonic_lift(k, -0.4, Complex64::new(0.0, -amp), Complex64::new(0.0, 0.0));
-    let error = |n: usize, scheme: aeroflutter::uvlm::LoadScheme| {
+    let error = |n: usize, scheme: aeroflutter::aero::lattice::LoadScheme| {
         let w = 2.0 * k / n as f64;
         let period = 2.0 * PI / w;
         let steps = (12.0 * period).ceil() as usize;
@@ -185,8 +185,8 @@ fn harmonic_pitch_convergence_of_the_two_load_schemes() {
         (uvlm - theory).norm() / theory.norm()
     };
     for scheme in [
-        aeroflutter::uvlm::LoadScheme::Paper,
-        aeroflutter::uvlm::LoadScheme::SecondOrder,
+        aeroflutter::aero::lattice::LoadScheme::Paper,
+        aeroflutter::aero::lattice::LoadScheme::SecondOrder,
     ] {
         let e: Vec<f64> = [10, 20, 40].iter().map(|&n| error(n, scheme)).collect();
         let orders = [(e[0] / e[1]).log2(), (e[1] / e[2]).log2()];
@@ -195,12 +195,12 @@ fn harmonic_pitch_convergence_of_the_two_load_schemes() {
             e[0], e[1], e[2], orders[0], orders[1]
         );
         match scheme {
-            aeroflutter::uvlm::LoadScheme::Paper => {
-                assert!(orders.iter().all(|p| (0.8..1.2).contains(p)), "{orders:?}")
+            aeroflutter::aero::lattice::LoadScheme::Paper => {
+                assert!(orders.iter().all(|p| (0.8..1.2).contains(p)), "{orders:?}");
             }
-            aeroflutter::uvlm::LoadScheme::SecondOrder => {
+            aeroflutter::aero::lattice::LoadScheme::SecondOrder => {
                 assert!(orders.iter().all(|p| *p > 1.8), "{orders:?}");
-                assert!(e[1] < 0.05 * error(20, aeroflutter::uvlm::LoadScheme::Paper));
+                assert!(e[1] < 0.05 * error(20, aeroflutter::aero::lattice::LoadScheme::Paper));
             }
         }
     }

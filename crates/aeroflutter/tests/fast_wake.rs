@@ -4,8 +4,8 @@
 mod common;
 
 use aeroflutter::Case;
+use aeroflutter::aero::lattice::WakeMethod;
 use aeroflutter::analysis::flutter::{FlutterOptions, flutter_search};
-use aeroflutter::uvlm::WakeMethod;
 use common::run;
 
 fn with(method: WakeMethod, mut case: Case) -> Case {
@@ -58,7 +58,7 @@ fn fmm_flutter_speed_matches_direct_summation() {
     assert!((d.flutter_speed - f.flutter_speed).abs() < 1e-9);
 }
 
-/// The step's two-thread team ([`aeroflutter::uvlm::team`]) splits the
+/// The step's two-thread team ([`aeroflutter::aero::lattice::team`]) splits the
 /// wake sums in a fixed way: a run from the main thread (team on) and the
 /// same run inside a one-thread pool (both halves on one thread) give the
 /// same bits, through the direct sums (two blocks from 256 vortices) and

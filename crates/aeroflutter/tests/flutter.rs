@@ -24,7 +24,7 @@ fn search(
         eprintln!(
             "  Nel {elements} preset {preset_deg}: V = {:.5} zeta = {:+.6} (log-dec {:?}) w/wa = {:.5} residual {:.1e} cycles {:.1} steps {}",
             p.reduced_velocity, p.damping, p.log_decrement_damping, p.frequency, p.residual, p.cycles, p.steps
-        )
+        );
     })
     .expect("flutter found");
     eprintln!(

@@ -4,11 +4,11 @@
 //! the limit of fine discretisation, and mirror symmetry in the preset angle.
 
 use aeroflutter::Case;
+use aeroflutter::aero::lattice::LoadScheme;
 use aeroflutter::linear::eigen::Characteristic;
 use aeroflutter::linear::model::{FUNCTIONALS, STATE};
 use aeroflutter::linear::response::{linear_response, steady_start};
 use aeroflutter::linear::{LinearModel, LinearOptions, eigen_flutter, error_bar};
-use aeroflutter::uvlm::LoadScheme;
 use num_complex::Complex64;
 
 /// Largest difference over the run between the nonlinear response to a

@@ -2,9 +2,9 @@
 
 mod common;
 
+use aeroflutter::aero::lattice::WakeMethod;
 use aeroflutter::analysis::lco::SettleOptions;
 use aeroflutter::sweep::limit_cycle;
-use aeroflutter::uvlm::WakeMethod;
 use aeroflutter::{Case, Simulation};
 
 fn lco(elements: usize) -> aeroflutter::analysis::lco::LimitCycle {

@@ -1,7 +1,7 @@
 //! Property tests: random valid cases (short runs) never panic; every step
 //! is finite or the run stops with a clean divergence error.
 
-use aeroflutter::uvlm::{CoreModel, VortexKernel};
+use aeroflutter::aero::lattice::{CoreModel, VortexKernel};
 use aeroflutter::{Case, Motion, Simulation, SimulationError};
 use proptest::prelude::*;
 

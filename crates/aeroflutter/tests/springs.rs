@@ -99,7 +99,10 @@ fn bad_springs_are_refused_naming_the_key() {
     let load = |sets: &[&str]| {
         aeroflutter::config::load_text(
             None,
-            &sets.iter().map(|s| s.to_string()).collect::<Vec<_>>(),
+            &sets
+                .iter()
+                .map(std::string::ToString::to_string)
+                .collect::<Vec<_>>(),
         )
     };
     let e = load(&["structure.pitch_freeplay_deg=-1"]).unwrap_err();

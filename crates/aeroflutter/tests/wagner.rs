@@ -6,10 +6,10 @@
 //! Price & Wong; the nonlinear springs against the first-order harmonic
 //! balance (describing function) of the same linear model.
 
+use aeroflutter::aero::indicial::jones_phi;
 use aeroflutter::analysis::lco::SettleOptions;
 use aeroflutter::linear::{LinearOptions, eigen_flutter};
 use aeroflutter::theory::flutter::{jones_lift_deficiency, vg_flutter, vg_flutter_with};
-use aeroflutter::wagner::jones_phi;
 use aeroflutter::{AeroModel, Case, Motion, Section, Simulation};
 use std::f64::consts::PI;
 

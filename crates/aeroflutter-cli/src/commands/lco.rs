@@ -199,8 +199,8 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         section,
         &trace,
     )?;
-    // The Wagner model has no wake to show.
-    if !case.is_wagner() {
+    // A model without a wake (the Wagner model) has none to show.
+    if case.aero_info().has_wake {
         let figs: Vec<_> = snapshots.iter().map(super::wake_figure).collect();
         plot::wake_snapshots(
             &out.join("wake_cycle.png"),

@@ -115,7 +115,7 @@ pub use aeroflutter::jobs::{WakeSnapshot, degrees};
 /// The aerodynamics of a long run, for figure titles: the discretisation
 /// and wake truncation of the vortex lattice, or the Wagner model.
 pub fn aero_label(case: &aeroflutter::Case) -> String {
-    if case.is_wagner() {
+    if !case.aero_info().has_wake {
         format!("{} aerodynamics", case.aero_model_label())
     } else {
         format!(

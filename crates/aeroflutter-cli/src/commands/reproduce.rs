@@ -69,7 +69,7 @@ struct Stage {
 }
 
 fn s(v: &[&str]) -> Vec<String> {
-    v.iter().map(|x| x.to_string()).collect()
+    v.iter().map(std::string::ToString::to_string).collect()
 }
 
 fn stages(quick: bool) -> Vec<Stage> {
@@ -383,7 +383,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     extra.extend(args.common.set.iter().cloned());
     // Validate the overrides once, against the default case.
     let resolved = crate::config::load(None, &extra)?;
-    if resolved.case.is_wagner() {
+    if resolved.case.aero_info() != aeroflutter::aero::lattice::INFO {
         return Err(InputError::from(
             "aero.model = \"wagner\": `reproduce` runs the paper's study of the vortex lattice \
              (its wake lengths, term study and claims are the UVLM's); run the individual \

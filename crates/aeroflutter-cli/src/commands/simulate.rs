@@ -127,8 +127,8 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     let steps_done = history.len() - 1;
 
     write_history(out, history, case.semichord())?;
-    // The Wagner model has no wake to write.
-    if !case.is_wagner() {
+    // A model without a wake (the Wagner model) has none to write.
+    if case.aero_info().has_wake {
         write_wake(out, sim, &run.snapshots)?;
     }
     let summary = summary(
@@ -176,7 +176,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         } else {
             String::new()
         };
-        let flow = if case.is_wagner() {
+        let flow = if !case.aero_info().has_wake {
             "Wagner-function aerodynamics".to_string()
         } else {
             format!("{} wake vortices", sim.wake().len())
@@ -325,7 +325,7 @@ fn draw(
                 ],
             )
         });
-        let wake = if case.is_wagner() {
+        let wake = if !case.aero_info().has_wake {
             Ok(())
         } else {
             draw_wake(out, case, h, sim, &title)
@@ -349,7 +349,9 @@ fn draw_wake(
     let w = sim.wake();
     let scale = |v: &[f64]| v.iter().map(|x| x / chord).collect::<Vec<_>>();
     let (x, y) = (scale(&w.x), scale(&w.y));
-    let aero = sim.aerodynamics();
+    let Some(aero) = sim.lattice() else {
+        return Ok(());
+    };
     let plate = aero.plate();
     let pose = aero.pose();
     let le = plate.position(pose, 0.0);

@@ -223,7 +223,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         eprintln!("{w}");
     }
     if !args.common.quiet {
-        let model = if case.is_wagner() {
+        let model = if !case.aero_info().discretised {
             super::aero_label(case)
         } else {
             format!(

@@ -67,7 +67,10 @@ fn analyse(plan: &Plan, case_file: &Path, out: &Path) -> Result<serde_json::Valu
             common,
             speeds: list(o.get("speeds")),
             preset_angles: None,
-            levels: o.get("levels").and_then(|v| v.as_integer()).unwrap_or(3) as u8,
+            levels: o
+                .get("levels")
+                .and_then(toml::Value::as_integer)
+                .unwrap_or(3) as u8,
             terms: false,
         }),
         Analysis::Flutter => commands::flutter::run(&commands::flutter::Args {
@@ -76,7 +79,7 @@ fn analyse(plan: &Plan, case_file: &Path, out: &Path) -> Result<serde_json::Valu
             convergence: o.contains_key("convergence_levels"),
             levels: o
                 .get("convergence_levels")
-                .and_then(|v| v.as_integer())
+                .and_then(toml::Value::as_integer)
                 .unwrap_or(2) as u8,
             method: o
                 .get("method")
@@ -225,7 +228,7 @@ pub fn run(a: &RunArgs) -> Result<(), CommandError> {
         .spec
         .options
         .get("figures")
-        .and_then(|v| v.as_bool())
+        .and_then(toml::Value::as_bool)
         .unwrap_or(false);
     crate::plot::set_enabled(figures);
     let bar = commands::progress_counter(indices.len() as u64, a.quiet, "study", "points");

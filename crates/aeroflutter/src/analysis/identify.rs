@@ -162,7 +162,7 @@ pub fn identify(
             which.push(None);
         }
     }
-    if !which.iter().any(|w| w.is_some()) {
+    if !which.iter().any(std::option::Option::is_some) {
         return Err(IdentifyError::NoOscillation);
     }
     let basis = Mat::<f64>::from_fn(n, columns.len(), |i, j| columns[j][i]);

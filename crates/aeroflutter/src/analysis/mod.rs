@@ -1,9 +1,8 @@
 //! Analyses that turn histories into numbers: damping and frequency
-//! identification, the static equilibrium, the flutter search, limit
+//! identification, the flutter search, limit
 //! cycles, spectra and the character of the Hopf bifurcation.
 
 pub mod character;
-pub mod equilibrium;
 pub mod flutter;
 pub mod hopf;
 pub mod identify;

@@ -183,11 +183,24 @@ impl WakeSnapshot {
     pub fn of(sim: &crate::Simulation, title: String) -> Self {
         let chord = sim.case().aero.elements as f64;
         let w = sim.wake();
-        let aero = sim.aerodynamics();
-        let (le, te) = (
-            aero.plate().position(aero.pose(), 0.0),
-            aero.plate().trailing_edge(aero.pose()),
-        );
+        let (le, te) = match sim.lattice() {
+            Some(aero) => (
+                aero.plate().position(aero.pose(), 0.0),
+                aero.plate().trailing_edge(aero.pose()),
+            ),
+            None => {
+                let case = sim.case();
+                let plate = crate::aero::Plate::new(case.aero.elements, case.section.elastic_axis);
+                let r = sim.current();
+                let pose = crate::aero::Pose {
+                    h: r.h,
+                    theta: case.preset_angle + r.alpha,
+                    h_dot: r.h_dot,
+                    alpha_dot: r.alpha_dot,
+                };
+                (plate.position(&pose, 0.0), plate.trailing_edge(&pose))
+            }
+        };
         Self {
             x: w.x.iter().map(|v| v / chord).collect(),
             y: w.y.iter().map(|v| v / chord).collect(),
@@ -199,20 +212,21 @@ impl WakeSnapshot {
 }
 
 /// The far-wake truncation used by long runs: the value asked for, else
-/// the case's `aero.wake_length`, else `default` chords; with the Wagner
-/// model, which has no wake, 0 (and asking for one is bad input).
+/// the case's `aero.wake_length`, else `default` chords; with a model
+/// without a wake (the Wagner model), 0 (and asking for one is bad input).
 pub fn long_run_wake_length(
     asked: Option<f64>,
     case: &crate::Case,
     default: f64,
     what: &str,
 ) -> Result<f64, InputError> {
+    let has_wake = crate::aero::info(case).has_wake;
     match asked {
-        Some(v) if case.is_wagner() => Err(format!(
+        Some(v) if !has_wake => Err(format!(
             "{what} {v}: aero.model = \"wagner\" has no wake to truncate; leave it out"
         )
         .into()),
-        None if case.is_wagner() => Ok(0.0),
+        None if !has_wake => Ok(0.0),
         Some(v) if v.is_finite() && v >= 0.0 => Ok(v),
         Some(v) => Err(format!(
             "{what} {v}: must be a finite number >= 0 (chords; 0 keeps every vortex)"

@@ -100,7 +100,7 @@ fn check_memory(resolved: &Resolved) -> Result<(), InputError> {
 }
 
 fn invalid(e: crate::InvalidParameters) -> InputError {
-    InputError(e.0.iter().map(|p| p.to_string()).collect())
+    InputError(e.0.iter().map(std::string::ToString::to_string).collect())
 }
 
 /// A step interval and what to do after each multiple of it (for

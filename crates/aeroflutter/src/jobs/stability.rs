@@ -81,7 +81,10 @@ pub fn stability(
     if let Some(s) = &request.speeds {
         super::check_speeds(s, 2, what.0).map_err(input)?;
     }
-    if request.terms && resolved.case.is_wagner() {
+    if request.terms
+        && crate::aero::info(&resolved.case).linearisation
+            != crate::aero::Linearisation::DiscreteLattice
+    {
         return Err(input(
             "--terms: the preset-angle term study takes apart the vortex lattice's linear terms; \
              it does not apply to aero.model = \"wagner\""

@@ -199,7 +199,11 @@ impl<'a> Characteristic<'a> {
         for _ in 0..3 {
             let mut m = t.clone();
             x = lu_solve(&mut m, DIM, &x);
-            let norm = x.iter().map(|v| v.norm_sqr()).sum::<f64>().sqrt();
+            let norm = x
+                .iter()
+                .map(num_complex::Complex::norm_sqr)
+                .sum::<f64>()
+                .sqrt();
             for v in &mut x {
                 *v /= norm;
             }

@@ -10,7 +10,8 @@
 //! * [`eigen`]: its eigenvalues, with the wake eliminated in the z-domain;
 //! * [`stability`]: branches across the speed, the flutter speed and its
 //!   error bar from a refinement in the element count;
-//! * [`indicial`]: the Wagner model's six-state system, linearised;
+//! * [`continuous`]: a model whose states are all integrated (the Wagner
+//!   model's six-state system), linearised;
 //! * [`response`]: linear time responses, and a nonlinear run started in
 //!   the same steady state (to check one against the other).
 
@@ -18,8 +19,8 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod ablation;
+pub mod continuous;
 pub mod eigen;
-pub mod indicial;
 pub mod model;
 pub mod reference;
 pub mod response;

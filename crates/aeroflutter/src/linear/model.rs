@@ -16,15 +16,15 @@
 //!   the next step needs of them (Kelvin's theorem and the `dG/dtau` term of
 //!   the loads): `sum G_j`, `sum (Nel - j) G_j`, `sum c_j G_j`, with
 //!   `c_j = sum_{i >= j} (x_ea - x_i)`; and the last two of the step
-//!   before (used only by [`crate::uvlm::LoadScheme::SecondOrder`]).
+//!   before (used only by [`crate::aero::lattice::LoadScheme::SecondOrder`]).
 //!
 //! One step is then `q' = A q + B phi`, shed circulation `c . q + d . phi`,
 //! with `phi = sum_k gamma_k phi_k`.
 
 use super::reference::{self, SteadyState};
+use crate::aero::lattice::{CirculationSolver, Plate, VortexKernel};
 use crate::case::Case;
 use crate::structure::Structure;
-use crate::uvlm::{CirculationSolver, Plate, VortexKernel};
 
 /// Size of the small state `q` of one step: 28 integrator values and 5
 /// circulation sums.
@@ -248,8 +248,8 @@ impl LinearModel {
             (xs, ys)
         };
         let pose = steady.pose;
-        let (nx, ny) = crate::uvlm::Plate::normal(&pose);
-        let (tx, ty) = crate::uvlm::Plate::tangent(&pose);
+        let (nx, ny) = crate::aero::lattice::Plate::normal(&pose);
+        let (tx, ty) = crate::aero::lattice::Plate::tangent(&pose);
         let cps: Vec<(f64, f64)> = plate
             .control_x
             .iter()
@@ -297,7 +297,7 @@ impl LinearModel {
             .collect();
         // The loads' potential jump: at the element's end (the paper) or
         // averaged over the element (the second-order scheme).
-        let second_order = case.aero.load_scheme == crate::uvlm::LoadScheme::SecondOrder;
+        let second_order = case.aero.load_scheme == crate::aero::lattice::LoadScheme::SecondOrder;
         let off = if second_order { 0.5 } else { 0.0 };
         let weights2: Vec<f64> = (0..n).map(|j| (n - j) as f64 - off).collect();
         let mut cum = vec![0.0; n];
@@ -400,7 +400,7 @@ impl LinearModel {
         } else {
             Vec::new()
         };
-        let structure = Structure::of(case, speed);
+        let structure = case.structure(speed);
         let jac = structural_jacobian(&structure, &steady, terms.structural_trig);
         let w_alpha = 2.0 / (nf * speed);
         Ok(Self {

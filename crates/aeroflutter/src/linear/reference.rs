@@ -16,9 +16,7 @@
 //! the velocity the bound vortices induce, exactly as the nonlinear model
 //! convects them.
 
-use crate::section::Section;
-use crate::structure::Springs;
-use crate::uvlm::{CirculationSolver, Plate, Pose, VortexKernel};
+use crate::aero::lattice::{CirculationSolver, Plate, Pose, VortexKernel};
 
 /// The steady state of the discrete model at one speed and preset angle.
 #[derive(Debug, Clone, PartialEq)]
@@ -39,153 +37,12 @@ pub struct SteadyState {
 /// The steady-load constants `(k_n, k_m)` of a plate of `elements`
 /// elements: `Cn = k_n sin(theta) cos(theta)`, `Cm = k_m sin(theta) cos(theta)`.
 pub fn steady_load_factors(solver: &CirculationSolver, plate: &Plate) -> (f64, f64) {
-    let n = plate.elements;
-    let g = solver.apply_inverse(&vec![-1.0; n]);
-    let nf = n as f64;
-    let total: f64 = g.iter().sum();
-    let moment: f64 = g
-        .iter()
-        .zip(&plate.vortex_x)
-        .map(|(g, x)| g * (plate.elastic_axis_x - x))
-        .sum();
-    (total / (0.5 * nf), moment / (0.5 * nf * nf))
+    crate::aero::lattice::steady::discrete_factors(solver, plate)
 }
 
-/// The static equilibrium `(h, alpha)` of the section at reduced velocity
-/// `speed` and preset angle `preset_angle` (radians) under the discrete
-/// model's steady loads `Cn = k_n sin cos`, `Cm = k_m sin cos`, or `None`
-/// when there is none (static divergence, a twist beyond 1.5 rad, or no
-/// plunge stiffness under a load).
-///
-/// From equations (1)-(2) at rest: `alpha = 2 V^2 Cm / (pi mu r_a^2)` and
-/// `h = Nel V^2 Cn cos(theta) / (2 pi mu wbar^2)`.
-pub fn equilibrium(
-    section: &Section,
-    springs: &Springs,
-    speed: f64,
-    preset_angle: f64,
-    elements: usize,
-    factors: (f64, f64),
-) -> Option<(f64, f64)> {
-    equilibrium_under(
-        SteadyLoads::Plate(factors),
-        section,
-        springs,
-        speed,
-        preset_angle,
-        elements,
-    )
-}
-
-/// The shape of the steady loads an equilibrium is found under.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum SteadyLoads {
-    /// The plate's: `Cn = k_n sin(theta) cos(theta)`, `Cm = k_m sin cos`.
-    Plate((f64, f64)),
-    /// A linear model's (the Wagner model's thin-airfoil loads):
-    /// `Cn = k_n theta`, `Cm = k_m theta`.
-    Linear((f64, f64)),
-}
-
-/// The steady load's shape: `sin(theta) cos(theta)` (the plate), or
-/// `theta` (`linear`), and its slope.
-fn load_shape(theta: f64, linear: bool) -> (f64, f64) {
-    if linear {
-        (theta, 1.0)
-    } else {
-        (0.5 * (2.0 * theta).sin(), (2.0 * theta).cos())
-    }
-}
-
-/// [`equilibrium`] under the steady loads `loads`.
-pub fn equilibrium_under(
-    loads: SteadyLoads,
-    section: &Section,
-    springs: &Springs,
-    speed: f64,
-    preset_angle: f64,
-    elements: usize,
-) -> Option<(f64, f64)> {
-    let (factors, linear) = match loads {
-        SteadyLoads::Plate(f) => (f, false),
-        SteadyLoads::Linear(f) => (f, true),
-    };
-    let (kn, km) = factors;
-    let pimu = std::f64::consts::PI * section.mass_ratio;
-    let ra2 = section.radius_of_gyration.powi(2);
-    let gain = 2.0 * speed * speed * km / (pimu * ra2);
-    // Newton on f(alpha) - gain sin(theta) cos(theta) = 0, theta = alpha0 +
-    // alpha, f the pitch spring's restoring function (alpha when linear).
-    let mut alpha: f64 = 0.0;
-    for _ in 0..100 {
-        let theta = preset_angle + alpha;
-        let (f, df) = springs.pitch(alpha);
-        let (load, slope) = load_shape(theta, linear);
-        let f = f - gain * load;
-        let df = df - gain * slope;
-        // Balanced exactly (e.g. inside a freeplay with no aerodynamic
-        // moment, the elastic axis at the quarter chord).
-        if f == 0.0 {
-            break;
-        }
-        if df.abs() < 1e-12 || !df.is_finite() {
-            return None;
-        }
-        let step = f / df;
-        alpha -= step;
-        if step.abs() < 1e-16 {
-            break;
-        }
-    }
-    let theta = preset_angle + alpha;
-    let (f, slope) = springs.pitch(alpha);
-    let (load, load_slope) = load_shape(theta, linear);
-    let residual = f - gain * load;
-    // A stable static equilibrium: the torsional stiffness exceeds the
-    // aerodynamic one (else the section diverges statically). Inside a
-    // freeplay (no spring stiffness) the position is held by the freeplay's
-    // ends and is accepted as it is.
-    let stiff = slope - gain * load_slope;
-    if !(alpha.is_finite()
-        && residual.abs() < 1e-12
-        && theta.abs() < 1.5
-        && (stiff > 0.0 || slope == 0.0))
-    {
-        return None;
-    }
-    let cn = if linear {
-        kn * theta
-    } else {
-        kn * theta.sin() * theta.cos()
-    };
-    let load = elements as f64 * speed * speed * cn * theta.cos() / (2.0 * pimu);
-    let w2 = section.frequency_ratio * section.frequency_ratio;
-    if load == 0.0 {
-        return Some((0.0, alpha));
-    }
-    if w2 <= 0.0 {
-        return None;
-    }
-    // w2 f_h(h) = load (Newton from the linear spring's deflection).
-    let b = 0.5 * elements as f64;
-    let mut h = load / w2;
-    for _ in 0..100 {
-        let (f, df) = springs.plunge(h, b);
-        if df.is_nan() || df <= 0.0 {
-            return None;
-        }
-        let step = (f - load / w2) / df;
-        h -= step;
-        if step.abs() <= 1e-15 * h.abs().max(1e-300) {
-            break;
-        }
-    }
-    let (f, df) = springs.plunge(h, b);
-    if !(h.is_finite() && df > 0.0 && (w2 * f - load).abs() <= 1e-10 * load.abs()) {
-        return None;
-    }
-    Some((h, alpha))
-}
+/// The static equilibrium under the discrete plate's steady loads
+/// (see [`crate::equilibrium::equilibrium`]).
+pub use crate::equilibrium::equilibrium;
 
 impl SteadyState {
     /// The steady state of `plate` at the equilibrium `(h, alpha)` for the
@@ -197,17 +54,8 @@ impl SteadyState {
         alpha: f64,
         preset_angle: f64,
     ) -> Self {
-        let n = plate.elements;
         let theta = preset_angle + alpha;
-        let g = solver.apply_inverse(&vec![-theta.sin(); n]);
-        let nf = n as f64;
-        let c = theta.cos();
-        let force: f64 = g.iter().map(|g| c * g).sum();
-        let moment: f64 = g
-            .iter()
-            .zip(&plate.vortex_x)
-            .map(|(g, x)| c * g * (plate.elastic_axis_x - x))
-            .sum();
+        let flow = crate::aero::lattice::steady::SteadyFlow::at(solver, plate, theta);
         Self {
             pose: Pose {
                 h,
@@ -216,9 +64,9 @@ impl SteadyState {
                 alpha_dot: 0.0,
             },
             alpha,
-            bound_circulation: g,
-            cn: force / (0.5 * nf),
-            cm: moment / (0.5 * nf * nf),
+            bound_circulation: flow.bound_circulation,
+            cn: flow.cn,
+            cm: flow.cm,
         }
     }
 }
@@ -269,6 +117,8 @@ pub fn tracer_wake(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::section::Section;
+    use crate::structure::Springs;
 
     /// The lumped-vortex plate gives the flat plate's steady lift exactly:
     /// total circulation `pi c sin(theta)` and the centre of pressure at the
@@ -322,6 +172,8 @@ mod tests {
 #[cfg(test)]
 mod agreement {
     use super::*;
+    use crate::section::Section;
+    use crate::structure::Springs;
 
     /// The closed-form equilibrium that the time-domain runs start from
     /// equals the one from the discrete steady solve.
@@ -335,8 +187,7 @@ mod agreement {
             let f = steady_load_factors(&solver, &plate);
             let (h1, a1) = equilibrium(&s, &Springs::default(), v, a0, n, f).unwrap();
             let (h2, a2) =
-                crate::analysis::equilibrium::static_equilibrium(&s, &Springs::default(), v, a0, n)
-                    .unwrap();
+                crate::equilibrium::static_equilibrium(&s, &Springs::default(), v, a0, n).unwrap();
             assert!(
                 (a1 - a2).abs() < 1e-12 && (h1 - h2).abs() < 1e-10 * (1.0 + h1.abs()),
                 "{a1} {a2} {h1} {h2}"

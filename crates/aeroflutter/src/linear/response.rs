@@ -4,14 +4,13 @@
 use super::model::{FUNCTIONALS, LinearModel, STATE};
 use super::reference::{self, SteadyState};
 use crate::State;
+use crate::aero::lattice::{AeroState, CirculationSolver, Plate};
+use crate::aero::{Linearisation, Pose};
 use crate::case::Case;
 use crate::error::InvalidParameters;
 use crate::hamming::HammingState;
 use crate::history::StepRecord;
 use crate::simulation::{Checkpoint, Simulation};
-use crate::structure::Structure;
-use crate::uvlm::CirculationSolver;
-use crate::uvlm::{AeroState, Plate, Wake};
 
 /// One step of a linear response: perturbations from the steady state.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -104,26 +103,39 @@ pub fn steady_start(case: &Case, x0: [f64; 4]) -> Result<Simulation, InvalidPara
     c.about_equilibrium = false;
     c.hold_steps = 0;
     c.motion = crate::Motion::Free;
-    if c.is_wagner() {
-        return indicial_steady_start(c, x0);
-    }
-    let st = steady_state(&c).ok_or_else(|| no_equilibrium(&c))?;
-    let plate = Plate::new(c.aero.elements, c.section.elastic_axis);
-    let y0 = [st.pose.h + x0[0], st.alpha + x0[1], x0[2], x0[3]];
-    let structure = Structure::of(&c, c.reduced_velocity);
-    let (hdd, add) = structure.accelerations(&State::from_array(y0), st.cn, st.cm);
-    let f0 = vec![y0[2], y0[3], hdd, add];
-    let total: f64 = st.bound_circulation.iter().sum();
-    let aero = AeroState {
-        wake: Wake::default(),
-        bound_circulation: st.bound_circulation.clone(),
-        previous_bound_circulation: st.bound_circulation.clone(),
-        trailing_edge: plate.trailing_edge(&st.pose),
-        pose: st.pose,
-        removed_circulation: -total,
+    let mut model = crate::aero::build(&c, Pose::default());
+    // The equilibrium the linear model is taken about: the discrete
+    // plate's for the lattice's linearisation, the model's steady loads
+    // otherwise.
+    let (h, alpha) = match model.info().linearisation {
+        Linearisation::DiscreteLattice => {
+            let st = steady_state(&c).ok_or_else(|| no_equilibrium(&c))?;
+            (st.pose.h, st.alpha)
+        }
+        Linearisation::ContinuousStates => {
+            crate::equilibrium::model_equilibrium(&*model, &c, c.reduced_velocity)
+                .ok_or_else(|| no_equilibrium(&c))?
+        }
     };
-    let loads = (st.cn, st.cm, st.cn * st.pose.theta.cos());
-    let checkpoint = at_rest(&c, y0.to_vec(), f0, loads, aero);
+    let pose = Pose {
+        h,
+        theta: c.preset_angle + alpha,
+        h_dot: 0.0,
+        alpha_dot: 0.0,
+    };
+    let mut z = vec![0.0; model.state_names().len()];
+    let loads = model.settle(&pose, &mut z);
+    let s = State::from_array([h + x0[0], alpha + x0[1], x0[2], x0[3]]);
+    let structure = c.structure(c.reduced_velocity);
+    let (y0, f0) = crate::coupling::start_derivative(
+        &mut *model,
+        &structure,
+        0.0,
+        &s,
+        &z,
+        (loads.cn, loads.cm),
+    );
+    let checkpoint = at_rest(&c, y0, f0, (loads.cn, loads.cm, loads.cl), model.save());
     Simulation::resume(c, &checkpoint)
 }
 
@@ -134,7 +146,7 @@ fn at_rest(
     y0: Vec<f64>,
     f0: Vec<f64>,
     loads: (f64, f64, f64),
-    aero: AeroState,
+    aero: Option<AeroState>,
 ) -> Checkpoint {
     Checkpoint {
         current: StepRecord {
@@ -177,28 +189,4 @@ fn no_equilibrium(c: &Case) -> InvalidParameters {
                       angle (static divergence)"
             .into(),
     }])
-}
-
-/// [`steady_start`] with the Wagner model: the section at rest at its
-/// equilibrium under the thin-airfoil loads, the aerodynamic states at
-/// their steady values, released with `x0`.
-fn indicial_steady_start(c: Case, x0: [f64; 4]) -> Result<Simulation, InvalidParameters> {
-    let (h, alpha) = crate::analysis::equilibrium::case_equilibrium(&c, c.reduced_velocity)
-        .ok_or_else(|| no_equilibrium(&c))?;
-    let theta = c.preset_angle + alpha;
-    let model = crate::wagner::Indicial::new(c.aero.elements, c.section.elastic_axis);
-    let z = crate::wagner::Indicial::steady_states(theta);
-    let y0 = [h + x0[0], alpha + x0[1], x0[2], x0[3], z[0], z[1]];
-    let structure = Structure::of(&c, c.reduced_velocity);
-    let f0 = model.rates(&structure, &y0).to_vec();
-    let (cn, cm) = model.steady_loads(theta);
-    let pose = crate::uvlm::Pose {
-        h,
-        theta,
-        h_dot: 0.0,
-        alpha_dot: 0.0,
-    };
-    let aero = crate::uvlm::Aerodynamics::new(c.aero, c.section.elastic_axis, pose).save();
-    let checkpoint = at_rest(&c, y0.to_vec(), f0, (cn, cm, cn), aero);
-    Simulation::resume(c, &checkpoint)
 }

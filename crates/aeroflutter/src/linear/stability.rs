@@ -3,18 +3,20 @@
 //! branch crosses `|lambda| = 1`, and its error bar from a refinement in
 //! the element count.
 
+use super::continuous::ContinuousLinear;
 use super::eigen::Characteristic;
-use super::indicial::IndicialLinear;
 use super::model::{LinearError, LinearModel, LinearOptions};
-use crate::analysis::flutter::richardson;
+use crate::aero::Linearisation;
 use crate::case::Case;
+use crate::numerics::richardson;
 use num_complex::Complex64;
 
-/// The linear model of a case at one speed: the vortex lattice's, or the
-/// Wagner model's (`aero.model = "wagner"`).
+/// The linear model of a case at one speed, by its model's linearisation
+/// ([`crate::aero::ModelInfo::linearisation`]): the vortex lattice's
+/// discrete map, or a continuous model's Jacobian (the Wagner model's).
 enum Model {
     Lattice(Box<LinearModel>),
-    Indicial(IndicialLinear),
+    Continuous(ContinuousLinear),
 }
 
 /// Root finding on a [`Model`] (short-lived: built where it is used, so
@@ -22,36 +24,39 @@ enum Model {
 #[allow(clippy::large_enum_variant)]
 enum Roots<'a> {
     Lattice(Characteristic<'a>),
-    Indicial(&'a IndicialLinear),
+    Continuous(&'a ContinuousLinear),
 }
 
 impl Model {
     fn new(case: &Case, v: f64, options: &LinearOptions) -> Result<Self, LinearError> {
-        if case.is_wagner() {
-            IndicialLinear::new(case, v).map(Model::Indicial)
-        } else {
-            LinearModel::new(case, v, options).map(|m| Model::Lattice(Box::new(m)))
+        match crate::aero::info(case).linearisation {
+            Linearisation::ContinuousStates => {
+                ContinuousLinear::new(case, v).map(Model::Continuous)
+            }
+            Linearisation::DiscreteLattice => {
+                LinearModel::new(case, v, options).map(|m| Model::Lattice(Box::new(m)))
+            }
         }
     }
 
     fn roots(&self) -> Roots<'_> {
         match self {
             Model::Lattice(m) => Roots::Lattice(Characteristic::new(m)),
-            Model::Indicial(m) => Roots::Indicial(m),
+            Model::Continuous(m) => Roots::Continuous(m),
         }
     }
 
     fn reduced_velocity(&self) -> f64 {
         match self {
             Model::Lattice(m) => m.reduced_velocity,
-            Model::Indicial(m) => m.reduced_velocity,
+            Model::Continuous(m) => m.reduced_velocity,
         }
     }
 
     fn static_pitch(&self) -> f64 {
         match self {
             Model::Lattice(m) => m.steady.alpha,
-            Model::Indicial(m) => m.steady_alpha,
+            Model::Continuous(m) => m.steady_alpha,
         }
     }
 }
@@ -64,7 +69,7 @@ impl Roots<'_> {
     fn root_excluding(&self, guess: Complex64, known: &[Complex64]) -> Option<Complex64> {
         match self {
             Roots::Lattice(c) => c.root_excluding(guess, known),
-            Roots::Indicial(m) => {
+            Roots::Continuous(m) => {
                 // The eigenvalues are all known: the nearest one that is
                 // not already taken.
                 let taken = |s: &Complex64| known.iter().any(|k| (k - s).norm() < 1e-9);
@@ -80,14 +85,14 @@ impl Roots<'_> {
     fn lambda(&self, sigma: Complex64) -> Complex64 {
         match self {
             Roots::Lattice(c) => c.lambda(sigma),
-            Roots::Indicial(m) => m.lambda(sigma),
+            Roots::Continuous(m) => m.lambda(sigma),
         }
     }
 
     fn mode(&self, sigma: Complex64) -> (Complex64, Complex64) {
         match self {
             Roots::Lattice(c) => c.mode(sigma),
-            Roots::Indicial(m) => m.mode(sigma),
+            Roots::Continuous(m) => m.mode(sigma),
         }
     }
 }
@@ -216,7 +221,7 @@ pub enum StabilityError {
 /// `M = [[1, x_a], [x_a, r_a^2]]`, `K = diag(wbar^2, r_a^2)`, in `w_alpha`),
 /// lightly damped.
 fn vacuum_guesses(case: &Case) -> [Complex64; 2] {
-    let (lo, hi) = crate::resolution::vacuum_frequencies(case);
+    let (lo, hi) = case.section.vacuum_frequencies();
     // A zero in-vacuo frequency (no plunge stiffness) is not an
     // oscillatory branch: marked lost from the start.
     [lo, hi].map(|w| {
@@ -470,12 +475,13 @@ pub fn eigen_flutter(case: &Case, options: &LinearOptions) -> Result<EigenFlutte
 /// `hi` (none), by bisection to 1e-4.
 fn divergence_speed(case: &Case, mut lo: f64, mut hi: f64) -> f64 {
     let n = case.aero.elements;
-    let plate = crate::uvlm::Plate::new(n, case.section.elastic_axis);
-    let solver = crate::uvlm::CirculationSolver::new(n);
+    let plate = crate::aero::lattice::Plate::new(n, case.section.elastic_axis);
+    let solver = crate::aero::lattice::CirculationSolver::new(n);
     let factors = super::reference::steady_load_factors(&solver, &plate);
+    let continuous = crate::aero::info(case).linearisation == Linearisation::ContinuousStates;
     let exists = |v: f64| {
-        if case.is_wagner() {
-            return crate::analysis::equilibrium::case_equilibrium(case, v).is_some();
+        if continuous {
+            return crate::equilibrium::case_equilibrium(case, v).is_some();
         }
         super::reference::equilibrium(
             &case.section,
@@ -650,7 +656,7 @@ pub struct ErrorBar {
 /// The eigen flutter speed at `Nel`, `2 Nel` (and `4 Nel` with
 /// `levels = 3`), and its error bar. The converged value is estimated by
 /// Richardson extrapolation of the same levels with the second-order load
-/// scheme ([`crate::uvlm::LoadScheme::SecondOrder`]) at one element per
+/// scheme ([`crate::aero::lattice::LoadScheme::SecondOrder`]) at one element per
 /// step, which converges to the same limit at second order and cleanly
 /// where the paper's scheme (or another time step) is not yet in its
 /// asymptotic range; the estimated error is the distance of the case's own
@@ -706,9 +712,9 @@ pub fn error_bar_from(
     tolerance: f64,
     base: EigenFlutter,
 ) -> Result<ErrorBar, StabilityError> {
-    use crate::uvlm::LoadScheme;
+    use crate::aero::lattice::LoadScheme;
     let n = case.aero.elements;
-    if case.is_wagner() {
+    if !crate::aero::info(case).discretised {
         return Ok(ErrorBar::exact(case, base));
     }
     let values = refine_levels(case, options, levels, base)?;

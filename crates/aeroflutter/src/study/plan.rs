@@ -155,7 +155,7 @@ pub fn plan(spec: StudySpec, base: Option<(&str, &str)>) -> Result<Plan, InputEr
                 .collect(),
         );
     }
-    let total: usize = factors.iter().map(|f| f.len()).product();
+    let total: usize = factors.iter().map(std::vec::Vec::len).product();
     if total > 1_000_000 {
         return Err(format!("the grid has {total} points; at most 1000000").into());
     }

@@ -220,7 +220,7 @@ pub fn parse_spec(text: &str, name: &str) -> Result<StudySpec, InputError> {
         } else {
             problems.push(format!(
                 "study.{k}: not an option of {}; its options are {}",
-                analysis.map(|a| a.name()).unwrap_or("this analysis"),
+                analysis.map(Analysis::name).unwrap_or("this analysis"),
                 allowed
                     .iter()
                     .chain(&["figures"])

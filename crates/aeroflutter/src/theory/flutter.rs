@@ -41,9 +41,9 @@ pub fn aerodynamic_coefficients(k: f64, a: f64) -> [[Complex64; 2]; 2] {
 
 /// The lift-deficiency function of R. T. Jones's approximation of Wagner's
 /// function, `C(k) = 1/2 + sum_i A_i beta_i / (i k + beta_i)` (the
-/// frequency response of [`crate::wagner`]'s circulatory lift).
+/// frequency response of [`crate::aero::indicial`]'s circulatory lift).
 pub fn jones_lift_deficiency(k: f64) -> Complex64 {
-    use crate::wagner::{JONES_AMPLITUDES as A, JONES_EXPONENTS as B};
+    use crate::aero::indicial::{JONES_AMPLITUDES as A, JONES_EXPONENTS as B};
     let ik = Complex64::new(0.0, k);
     Complex64::new(1.0 - A[0] - A[1], 0.0) + A[0] * B[0] / (ik + B[0]) + A[1] * B[1] / (ik + B[1])
 }

@@ -1,20 +1,23 @@
-//! The linearised Wagner model (`aero.model = "wagner"`): the six-state
-//! system of [`crate::wagner`] (plunge, pitch, their rates and the two
-//! aerodynamic states) linearised about the static equilibrium, and its
-//! eigenvalues. Unlike the vortex lattice's, this model is continuous in
-//! time and has no spatial discretisation: its eigenvalues are those of
-//! the model itself, and the time step enters only through the discrete
-//! eigenvalue `exp(s dtau)` reported beside them.
+//! The linearised model of an aerodynamic model whose states are all
+//! integrated with the section and whose evaluation is pure
+//! ([`crate::aero::Linearisation::ContinuousStates`]: the Wagner model
+//! today, `aero.model = "wagner"`): the coupled system (plunge, pitch,
+//! their rates and the model's states) linearised about the static
+//! equilibrium, and its eigenvalues. Unlike the vortex lattice's, such a
+//! model is continuous in time and has no spatial discretisation: its
+//! eigenvalues are those of the model itself, and the time step enters
+//! only through the discrete eigenvalue `exp(s dtau)` reported beside them.
 
 use super::model::LinearError;
+use crate::aero::{AerodynamicModel, Pose};
 use crate::case::Case;
+use crate::coupling::{self, SECTION_STATES};
 use crate::structure::Structure;
-use crate::wagner::Indicial;
 use num_complex::Complex64;
 
-/// The linearised Wagner model at one speed.
+/// The linearised continuous model at one speed.
 #[derive(Debug, Clone)]
-pub struct IndicialLinear {
+pub struct ContinuousLinear {
     /// Reduced velocity `V`.
     pub reduced_velocity: f64,
     /// Static pitch `alpha_s` at the equilibrium, radians.
@@ -27,28 +30,46 @@ pub struct IndicialLinear {
     pub eigen: Vec<(Complex64, Complex64, Complex64)>,
 }
 
-impl IndicialLinear {
+impl ContinuousLinear {
     /// The model of `case` at reduced velocity `speed`, linearised about its
     /// static equilibrium there.
     pub fn new(case: &Case, speed: f64) -> Result<Self, LinearError> {
-        let (h, alpha) = crate::analysis::equilibrium::case_equilibrium(case, speed).ok_or(
+        Self::with_model(case, speed, &*crate::aero::build(case, Pose::default()))
+    }
+
+    /// [`ContinuousLinear::new`] with the aerodynamic model `model` (pure,
+    /// every state integrated) in place of the case's `aero.model`.
+    pub fn with_model(
+        case: &Case,
+        speed: f64,
+        model: &dyn AerodynamicModel,
+    ) -> Result<Self, LinearError> {
+        let mut model = model.clone_box();
+        let (h, alpha) = crate::equilibrium::model_equilibrium(&*model, case, speed).ok_or(
             LinearError::NoEquilibrium {
                 speed,
                 preset_angle_deg: case.preset_angle.to_degrees(),
             },
         )?;
-        let structure = Structure::of(case, speed);
-        let model = Indicial::new(case.aero.elements, case.section.elastic_axis);
-        let z = Indicial::steady_states(case.preset_angle + alpha);
-        let y0 = [h, alpha, 0.0, 0.0, z[0], z[1]];
-        let jacobian = jacobian(&model, &structure, &y0);
-        let m = faer::Mat::<f64>::from_fn(6, 6, |i, j| jacobian[i][j]);
+        let structure = case.structure(speed);
+        let dim = SECTION_STATES + model.state_names().len();
+        let mut y0 = vec![h, alpha, 0.0, 0.0];
+        y0.resize(dim, 0.0);
+        let pose = Pose {
+            h,
+            theta: case.preset_angle + alpha,
+            h_dot: 0.0,
+            alpha_dot: 0.0,
+        };
+        model.settle(&pose, &mut y0[SECTION_STATES..]);
+        let jacobian = jacobian(&mut *model, &structure, &y0);
+        let m = faer::Mat::<f64>::from_fn(dim, dim, |i, j| jacobian[i][j]);
         let w_alpha = case.aero.elements as f64;
         let w_alpha = 2.0 / (w_alpha * speed);
         let eigen = match m.eigen() {
             Ok(e) => {
                 let (s, u) = (e.S(), e.U());
-                (0..6)
+                (0..dim)
                     .map(|k| {
                         let v = s.column_vector()[k];
                         let sigma = Complex64::new(v.re, v.im) / w_alpha;
@@ -98,21 +119,21 @@ impl IndicialLinear {
     }
 }
 
-/// The Jacobian of the six-state right-hand side at `y0`, by central
+/// The Jacobian of the coupled right-hand side at `y0`, by central
 /// differences (the system is linear but for the structural trigonometry
 /// and the springs, so the truncation error is far below the rounding).
-fn jacobian(model: &Indicial, structure: &Structure, y0: &[f64; 6]) -> [[f64; 6]; 6] {
-    let mut j = [[0.0; 6]; 6];
-    for k in 0..6 {
+fn jacobian(model: &mut dyn AerodynamicModel, structure: &Structure, y0: &[f64]) -> Vec<Vec<f64>> {
+    let dim = y0.len();
+    let mut j = vec![vec![0.0; dim]; dim];
+    let (mut fp, mut fm) = (vec![0.0; dim], vec![0.0; dim]);
+    for k in 0..dim {
         let step = 1e-6 * y0[k].abs().max(1e-2);
-        let (mut plus, mut minus) = (*y0, *y0);
+        let (mut plus, mut minus) = (y0.to_vec(), y0.to_vec());
         plus[k] += step;
         minus[k] -= step;
-        let (fp, fm) = (
-            model.rates(structure, &plus),
-            model.rates(structure, &minus),
-        );
-        for i in 0..6 {
+        coupling::rates(model, structure, 0.0, &plus, &mut fp);
+        coupling::rates(model, structure, 0.0, &minus, &mut fm);
+        for i in 0..dim {
             j[i][k] = (fp[i] - fm[i]) / (plus[k] - minus[k]);
         }
     }

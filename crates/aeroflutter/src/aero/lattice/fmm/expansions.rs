@@ -85,7 +85,7 @@ thread_local! {
 fn forced() -> Path {
     #[cfg(test)]
     {
-        FORCED.with(|f| f.get())
+        FORCED.with(std::cell::Cell::get)
     }
     #[cfg(not(test))]
     {
@@ -136,7 +136,9 @@ impl Tables {
         use std::sync::{Arc, Mutex, OnceLock};
         static MADE: OnceLock<Mutex<Vec<Option<Arc<Tables>>>>> = OnceLock::new();
         let made = MADE.get_or_init(|| Mutex::new(vec![None; MAX_ORDER + 1]));
-        let mut made = made.lock().unwrap_or_else(|e| e.into_inner());
+        let mut made = made
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner);
         made[p]
             .get_or_insert_with(|| Arc::new(Tables::new(p)))
             .clone()

@@ -153,7 +153,7 @@ impl VortexKernel {
             add_per_target(tx, ty, u, v, true, 16, f);
         } else if pairs >= TEAM_MIN_PAIRS && tx.len() >= 2 {
             halves(tx, ty, u, v, |tx, ty, u, v| {
-                add_per_target(tx, ty, u, v, false, 16, f)
+                add_per_target(tx, ty, u, v, false, 16, f);
             });
         } else {
             add_per_target(tx, ty, u, v, false, 16, f);

@@ -143,7 +143,7 @@ impl WakeTree {
             if tree.x.len() >= RAYON_MIN && rayon::current_num_threads() > 2 {
                 tasks.par_iter().map(|&t| run(t)).collect()
             } else {
-                crate::uvlm::team::share(tasks.len(), |k| run(tasks[k]))
+                crate::aero::lattice::team::share(tasks.len(), |k| run(tasks[k]))
             };
         for (&t, part) in tasks.iter().zip(&parts) {
             multi[t * p..t * p + part.len()].copy_from_slice(part);
@@ -285,7 +285,7 @@ impl WakeTree {
             } else {
                 // Shared between the two threads of the step's team, each
                 // taking the next task when free (their costs differ).
-                crate::uvlm::team::share(tasks.len(), |k| self.subtree(tasks[k], cluster))
+                crate::aero::lattice::team::share(tasks.len(), |k| self.subtree(tasks[k], cluster))
             };
         for (start, du, dv) in parts {
             for (k, (a, b)) in du.into_iter().zip(dv).enumerate() {
@@ -515,10 +515,10 @@ impl WakeTree {
     pub fn add_velocities(&self, tx: &[f64], ty: &[f64], u: &mut [f64], v: &mut [f64]) {
         if let Some(region) = self.region.as_ref().filter(|r| r.holds(tx, ty)) {
             let f = |tx: &[f64], ty: &[f64], u: &mut [f64], v: &mut [f64]| {
-                self.add_region_velocities(region, tx, ty, u, v)
+                self.add_region_velocities(region, tx, ty, u, v);
             };
             if tx.len() >= 2 {
-                crate::uvlm::kernel::halves(tx, ty, u, v, f);
+                crate::aero::lattice::kernel::halves(tx, ty, u, v, f);
             } else {
                 f(tx, ty, u, v);
             }
@@ -528,8 +528,8 @@ impl WakeTree {
         if tx.len() >= 4096 {
             add_per_target(tx, ty, u, v, true, 64, f);
         } else if tx.len() >= 2 {
-            crate::uvlm::kernel::halves(tx, ty, u, v, |tx, ty, u, v| {
-                add_per_target(tx, ty, u, v, false, 64, f)
+            crate::aero::lattice::kernel::halves(tx, ty, u, v, |tx, ty, u, v| {
+                add_per_target(tx, ty, u, v, false, 64, f);
             });
         } else {
             add_per_target(tx, ty, u, v, false, 64, f);
@@ -689,7 +689,7 @@ fn refine(nodes: &[Node], a: usize, b: usize, stack: &mut Vec<(usize, usize)>) {
 
 /// Trees from this many vortices run their tasks on rayon's pool when it
 /// has more than two threads; otherwise on the two threads of the step's team
-/// ([`crate::uvlm::team`]). Measured on two cores: rayon's wake-up made a
+/// ([`crate::aero::lattice::team`]). Measured on two cores: rayon's wake-up made a
 /// step at 4000 vortices 1.3 times slower than one thread, and at 32000
 /// it gained nothing, where the team gains 1.5.
 const RAYON_MIN: usize = 16_384;

@@ -18,10 +18,21 @@ pub mod kernel;
 pub mod loads;
 pub mod plate;
 pub mod solve;
+pub mod steady;
 pub mod team;
 pub mod wake;
 
 pub use kernel::{CoreModel, Sources, VortexKernel};
+
+use super::{AeroLoads, AerodynamicModel, Inflow, Linearisation, ModelInfo, SteadyLoads};
+
+/// What the vortex lattice is.
+pub const INFO: ModelInfo = ModelInfo {
+    label: "UVLM",
+    has_wake: true,
+    discretised: true,
+    linearisation: Linearisation::DiscreteLattice,
+};
 pub use loads::Loads;
 pub use plate::{Plate, Pose};
 pub use solve::CirculationSolver;
@@ -127,6 +138,10 @@ struct Trial {
 #[derive(Debug, Clone)]
 pub struct Aerodynamics {
     params: AeroParameters,
+    /// The flow reaching the plate and the wake.
+    inflow: Inflow,
+    /// Elastic axis `a`, semichords aft of mid-chord.
+    elastic_axis: f64,
     plate: Plate,
     solver: CirculationSolver,
     wake: Wake,
@@ -166,11 +181,23 @@ impl Aerodynamics {
     /// A plate at rest in a fluid at rest, about to start at `pose`, with
     /// its elastic axis at `elastic_axis` semichords aft of mid-chord.
     pub fn new(params: AeroParameters, elastic_axis: f64, pose: Pose) -> Self {
+        Self::with_inflow(params, elastic_axis, pose, Inflow::UNIFORM)
+    }
+
+    /// [`Aerodynamics::new`] in the flow `inflow`.
+    pub fn with_inflow(
+        params: AeroParameters,
+        elastic_axis: f64,
+        pose: Pose,
+        inflow: Inflow,
+    ) -> Self {
         let n = params.elements;
         let plate = Plate::new(n, elastic_axis);
         let trailing_edge = plate.trailing_edge(&pose);
         Self {
             params,
+            inflow,
+            elastic_axis,
             solver: CirculationSolver::new(n),
             plate,
             wake: Wake::default(),
@@ -307,8 +334,16 @@ impl Aerodynamics {
     }
 
     /// Solves the circulations for a trial `pose` one step after the last
-    /// accepted one, with the current wake, and returns the loads.
+    /// accepted one, with the current wake, and returns the loads (in a
+    /// steady inflow, whatever the time; see [`Aerodynamics::evaluate_at`]).
     pub fn evaluate(&mut self, pose: &Pose) -> Loads {
+        self.evaluate_at(0.0, pose)
+    }
+
+    /// Solves the circulations for a trial `pose` at time `t`, one step
+    /// after the last accepted one, with the current wake, and returns the
+    /// loads.
+    pub fn evaluate_at(&mut self, t: f64, pose: &Pose) -> Loads {
         let n = self.params.elements;
         let dt = self.params.time_step;
         let kernel = self.params.core;
@@ -343,9 +378,10 @@ impl Aerodynamics {
         let (nx, ny) = Plate::normal(pose);
         let (tx, ty) = Plate::tangent(pose);
         for i in 0..n {
-            let (bx, by) = plate.velocity(pose, plate.control_x[i]);
-            let (u, v) = (1.0 + self.tu[i] - bx, self.tv[i] - by);
-            self.rhs[i] = -(u * nx + v * ny);
+            let body = plate.velocity(pose, plate.control_x[i]);
+            let at = (self.tx[i], self.ty[i]);
+            let induced = (self.tu[i], self.tv[i]);
+            self.rhs[i] = -self.inflow.normal_wash(t, at, induced, body, (nx, ny));
             let (cu, cv) = kernel.unit_velocity(self.tx[i], self.ty[i], shed_x, shed_y);
             self.column[i] = cu * nx + cv * ny;
         }
@@ -357,9 +393,11 @@ impl Aerodynamics {
             .solve(&self.rhs, &self.column, kelvin, &mut gamma);
         for j in 0..n {
             let (bx, by) = plate.velocity(pose, plate.vortex_x[j]);
-            let (cu, cv) = kernel.unit_velocity(self.tx[n + j], self.ty[n + j], shed_x, shed_y);
-            let u = 1.0 + self.tu[n + j] + shed_gamma * cu - bx;
-            let v = self.tv[n + j] + shed_gamma * cv - by;
+            let (x, y) = (self.tx[n + j], self.ty[n + j]);
+            let (cu, cv) = kernel.unit_velocity(x, y, shed_x, shed_y);
+            let (fu, fv) = self.inflow.velocity(t, x, y);
+            let u = fu + self.tu[n + j] + shed_gamma * cu - bx;
+            let v = fv + self.tv[n + j] + shed_gamma * cv - by;
             self.qt[j] = u * tx + v * ty;
         }
         loads::pressure_jumps(
@@ -401,10 +439,12 @@ impl Aerodynamics {
         let old = self.wake.len();
         self.wake.push(trial.shed_x, trial.shed_y, trial.shed_gamma);
         let m = self.wake.len();
+        // The wake moves with the freestream and what the vortices induce.
+        let (fu, fv) = self.inflow.freestream;
         self.wu.clear();
-        self.wu.resize(m, 1.0);
+        self.wu.resize(m, fu);
         self.wv.clear();
-        self.wv.resize(m, 0.0);
+        self.wv.resize(m, fv);
         for j in 0..n {
             let (x, y) = self.plate.position(&trial.pose, self.plate.vortex_x[j]);
             self.bx[j] = x;
@@ -465,5 +505,88 @@ impl Aerodynamics {
     /// The loads of the last evaluation.
     pub fn last_loads(&self) -> Loads {
         self.trial.loads
+    }
+
+    /// Puts the plate at rest at `pose` in its steady flow: the steady
+    /// bound circulation (the starting vortex taken to infinity, its
+    /// circulation counted as truncated), no wake; returns the steady loads.
+    pub fn settle_at(&mut self, pose: &Pose) -> Loads {
+        let at_rest = Pose {
+            h_dot: 0.0,
+            alpha_dot: 0.0,
+            ..*pose
+        };
+        let steady = steady::SteadyFlow::at(&self.solver, &self.plate, pose.theta);
+        let total: f64 = steady.bound_circulation.iter().sum();
+        self.wake = Wake::default();
+        self.tree = None;
+        self.gamma.copy_from_slice(&steady.bound_circulation);
+        self.gamma_before.copy_from_slice(&steady.bound_circulation);
+        self.trailing_edge = self.plate.trailing_edge(&at_rest);
+        self.pose = at_rest;
+        self.removed_circulation = -total;
+        self.evaluated = false;
+        Loads {
+            cn: steady.cn,
+            cm: steady.cm,
+            cl: steady.cn * pose.theta.cos(),
+        }
+    }
+}
+
+impl AerodynamicModel for Aerodynamics {
+    fn info(&self) -> ModelInfo {
+        INFO
+    }
+
+    fn evaluate(&mut self, t: f64, pose: &Pose, _states: &[f64], _rates: &mut [f64]) -> AeroLoads {
+        AeroLoads {
+            loads: self.evaluate_at(t, pose),
+            apparent_mass: None,
+        }
+    }
+
+    fn commit(&mut self) {
+        Aerodynamics::commit(self);
+    }
+
+    fn settle(&mut self, pose: &Pose, _states: &mut [f64]) -> Loads {
+        self.settle_at(pose)
+    }
+
+    /// The lumped-vortex plate's steady loads in closed form: lift
+    /// `2 pi sin(theta) cos(theta)` at the quarter chord (exact for any
+    /// number of elements; `linear::reference` checks them against the
+    /// discrete solve).
+    fn steady_loads(&self) -> SteadyLoads {
+        SteadyLoads::Plate(steady::closed_form_factors(self.elastic_axis))
+    }
+
+    fn save(&self) -> Option<AeroState> {
+        Some(Aerodynamics::save(self))
+    }
+
+    fn restore(&mut self, state: Option<&AeroState>) -> Result<(), &'static str> {
+        match state {
+            Some(s) if self.load(s) => Ok(()),
+            Some(_) => Err("a different number of elements"),
+            None => Err("no flow state for the vortex lattice"),
+        }
+    }
+
+    fn total_circulation(&self) -> f64 {
+        Aerodynamics::total_circulation(self)
+    }
+
+    fn lattice(&self) -> Option<&Aerodynamics> {
+        Some(self)
+    }
+
+    fn lattice_mut(&mut self) -> Option<&mut Aerodynamics> {
+        Some(self)
+    }
+
+    fn clone_box(&self) -> Box<dyn AerodynamicModel> {
+        Box::new(self.clone())
     }
 }

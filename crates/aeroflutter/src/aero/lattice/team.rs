@@ -94,7 +94,7 @@ fn helper_loop() {
         if let Some(job) = job {
             // SAFETY: the caller keeps `data` alive until DONE.
             let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| unsafe {
-                (job.call)(job.data)
+                (job.call)(job.data);
             }));
             if let Err(p) = result {
                 // SAFETY: as above.

@@ -1,0 +1,200 @@
+//! The second aerodynamic model (`aero.model = "wagner"`): the classical
+//! linear unsteady aerodynamics of the typical section, with the
+//! circulatory lift built from Wagner's indicial function in R. T. Jones's
+//! two-exponential approximation and the apparent-mass (non-circulatory)
+//! terms of Theodorsen's theory.
+//!
+//! In the method's units (lengths in element lengths `l = c / Nel`, time
+//! `tau` in `l / U`, `A = l / b = 2 / Nel`, `e` the elastic axis in
+//! semichords aft of mid-chord, `theta = alpha0 + alpha`):
+//!
+//! ```text
+//! w    = theta - h' + (1/2 - e) alpha' / A          (3/4-chord normal flow over U)
+//! z_i' = A (w - beta_i z_i),  i = 1, 2              (the two aerodynamic states)
+//! Q    = phi(0) w + A1 beta1 z1 + A2 beta2 z2       (phi(s) = 1 - A1 e^-beta1 s - A2 e^-beta2 s)
+//! Cn   = 2 pi Q + (pi / A) (alpha' - h'') - (pi e / A^2) alpha''
+//! Cm   = pi (e + 1/2) Q - (pi / 2) [e h'' / A + (1/2 - e) alpha' / A + (1/8 + e^2) alpha'' / A^2]
+//! ```
+//!
+//! with `A1 = 0.165`, `beta1 = 0.0455`, `A2 = 0.335`, `beta2 = 0.3` (per
+//! semichord travelled), `h` positive up, `Cn = L / (rho U^2 b)` and
+//! `Cm = M / (2 rho U^2 b^2)` about the elastic axis, as the vortex lattice
+//! reports them. `z_i` is the convolution of `w` with `exp(-beta_i s)`, so
+//! a sudden start gives half the steady lift at once and Jones's `phi(s)`
+//! after it. The apparent-mass terms make the loads depend on the
+//! accelerations: the model reports them as an apparent-mass matrix
+//! ([`super::AeroLoads`]), which the coupling with the structure
+//! ([`crate::coupling`]) solves with the structural equations (a 2x2
+//! system). The loads are fed to the
+//! structural equations as the normal force: the classical model does not
+//! distinguish lift and normal force at the small angles it holds for.
+
+use super::{
+    AeroLoads, AerodynamicModel, Inflow, Linearisation, Loads, ModelInfo, Pose, SteadyLoads,
+};
+use std::f64::consts::PI;
+
+/// What the Wagner model is.
+pub const INFO: ModelInfo = ModelInfo {
+    label: "Wagner (Jones)",
+    has_wake: false,
+    discretised: false,
+    linearisation: Linearisation::ContinuousStates,
+};
+
+/// Names of the model's two integrated states.
+const STATE_NAMES: [&str; 2] = ["z1", "z2"];
+
+/// R. T. Jones's approximation of Wagner's function:
+/// `phi(s) = 1 - A1 exp(-beta1 s) - A2 exp(-beta2 s)`, `s` in semichords.
+pub const JONES_AMPLITUDES: [f64; 2] = [0.165, 0.335];
+/// The exponents `beta1, beta2` of [`JONES_AMPLITUDES`], per semichord.
+pub const JONES_EXPONENTS: [f64; 2] = [0.0455, 0.3];
+
+/// Jones's `phi(s)`, the lift after a sudden start over the steady lift.
+pub fn jones_phi(s: f64) -> f64 {
+    1.0 - JONES_AMPLITUDES[0] * (-JONES_EXPONENTS[0] * s).exp()
+        - JONES_AMPLITUDES[1] * (-JONES_EXPONENTS[1] * s).exp()
+}
+
+/// The model for one plate: its length unit and elastic axis.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Indicial {
+    /// `A = l / b = 2 / Nel`.
+    pub unit: f64,
+    /// Elastic axis `e`, semichords aft of mid-chord.
+    pub elastic_axis: f64,
+    /// The flow reaching the plate.
+    pub inflow: Inflow,
+}
+
+impl Indicial {
+    /// The model for a plate of `elements` elements (the length unit) with
+    /// its elastic axis at `elastic_axis` semichords.
+    pub fn new(elements: usize, elastic_axis: f64) -> Self {
+        Self::with_inflow(elements, elastic_axis, Inflow::UNIFORM)
+    }
+
+    /// [`Indicial::new`] in the flow `inflow`.
+    pub fn with_inflow(elements: usize, elastic_axis: f64, inflow: Inflow) -> Self {
+        Self {
+            unit: 2.0 / elements as f64,
+            elastic_axis,
+            inflow,
+        }
+    }
+
+    /// The 3/4-chord normal flow over `U` at time `t`:
+    /// `theta - h' + (1/2 - e) alpha' / A` in the freestream.
+    pub fn downwash(&self, t: f64, pose: &Pose) -> f64 {
+        let three_quarters = (1.5 / self.unit, pose.h);
+        self.inflow
+            .linear_normal_flow(t, three_quarters, pose.theta)
+            - pose.h_dot
+            + (0.5 - self.elastic_axis) * pose.alpha_dot / self.unit
+    }
+
+    /// `(z1', z2')` for the normal flow `w`.
+    pub fn state_rates(&self, w: f64, z: [f64; 2]) -> [f64; 2] {
+        [0, 1].map(|i| self.unit * (w - JONES_EXPONENTS[i] * z[i]))
+    }
+
+    /// The aerodynamic states in the steady flow `w`: `z_i = w / beta_i`.
+    pub fn steady_states(w: f64) -> [f64; 2] {
+        [0, 1].map(|i| w / JONES_EXPONENTS[i])
+    }
+
+    /// The effective normal flow `Q` of the circulatory loads.
+    fn circulatory(w: f64, z: [f64; 2]) -> f64 {
+        let phi0 = 1.0 - JONES_AMPLITUDES[0] - JONES_AMPLITUDES[1];
+        phi0 * w
+            + JONES_AMPLITUDES[0] * JONES_EXPONENTS[0] * z[0]
+            + JONES_AMPLITUDES[1] * JONES_EXPONENTS[1] * z[1]
+    }
+
+    /// The loads without their acceleration terms, and the matrix of those
+    /// terms: `(Cn, Cm) = base + M (h'', alpha'')`.
+    fn load_parts(&self, w: f64, z: [f64; 2], alpha_dot: f64) -> ((f64, f64), [[f64; 2]; 2]) {
+        let (a, e) = (self.unit, self.elastic_axis);
+        let q = Self::circulatory(w, z);
+        let cn = 2.0 * PI * q + PI / a * alpha_dot;
+        let cm = PI * (e + 0.5) * q - 0.5 * PI * (0.5 - e) * alpha_dot / a;
+        let m = [
+            [-PI / a, -PI * e / (a * a)],
+            [-0.5 * PI * e / a, -0.5 * PI * (0.125 + e * e) / (a * a)],
+        ];
+        ((cn, cm), m)
+    }
+
+    /// The steady loads at twist `theta`: `Cn = 2 pi theta`,
+    /// `Cm = pi (e + 1/2) theta`.
+    pub fn steady_coefficients(&self, theta: f64) -> (f64, f64) {
+        (2.0 * PI * theta, PI * (self.elastic_axis + 0.5) * theta)
+    }
+}
+
+impl AerodynamicModel for Indicial {
+    fn info(&self) -> ModelInfo {
+        INFO
+    }
+
+    fn state_names(&self) -> &'static [&'static str] {
+        &STATE_NAMES
+    }
+
+    fn is_pure(&self) -> bool {
+        true
+    }
+
+    fn evaluate(&mut self, t: f64, pose: &Pose, states: &[f64], rates: &mut [f64]) -> AeroLoads {
+        let w = self.downwash(t, pose);
+        let z = [states[0], states[1]];
+        let ((cn, cm), m) = self.load_parts(w, z, pose.alpha_dot);
+        rates[..2].copy_from_slice(&self.state_rates(w, z));
+        // The classical model does not tell lift and normal force apart.
+        AeroLoads {
+            loads: Loads { cn, cm, cl: cn },
+            apparent_mass: Some([m[0], m[1], m[0]]),
+        }
+    }
+
+    fn commit(&mut self) {}
+
+    fn settle(&mut self, pose: &Pose, states: &mut [f64]) -> Loads {
+        states[..2].copy_from_slice(&Self::steady_states(pose.theta));
+        let (cn, cm) = self.steady_coefficients(pose.theta);
+        Loads { cn, cm, cl: cn }
+    }
+
+    fn steady_loads(&self) -> SteadyLoads {
+        SteadyLoads::Linear(self.steady_coefficients(1.0))
+    }
+
+    fn clone_box(&self) -> Box<dyn AerodynamicModel> {
+        Box::new(*self)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// In a steady flow the states hold still and the loads are the
+    /// thin-airfoil ones (lift 2 pi theta at the quarter chord).
+    #[test]
+    fn steady_flow_gives_thin_airfoil_loads() {
+        let mut m = Indicial::new(20, -0.4);
+        let theta = 0.03;
+        let z = Indicial::steady_states(theta);
+        let pose = Pose {
+            theta,
+            ..Pose::default()
+        };
+        let mut rates = [1.0; 2];
+        let e = m.evaluate(5.0, &pose, &z, &mut rates);
+        assert!(rates.iter().all(|r| r.abs() < 1e-16));
+        let (cn, cm) = m.steady_coefficients(theta);
+        assert!((e.loads.cn - cn).abs() < 1e-14 && (e.loads.cm - cm).abs() < 1e-14);
+        assert!((cm / cn - 0.25 * (1.0 + 2.0 * -0.4)).abs() < 1e-14);
+    }
+}

@@ -1,0 +1,211 @@
+//! The coupling of the structure (equations (4)-(5)) with an aerodynamic
+//! model: the right-hand side that Hamming's scheme integrates.
+//!
+//! The integrated state is one vector: the section's generalised
+//! coordinates and rates `(h, alpha, h_dot, alpha_dot)` (indices
+//! [`H`], [`ALPHA`], [`H_DOT`], [`ALPHA_DOT`]), then the model's own
+//! states in the order of [`AerodynamicModel::state_names`]. A model whose
+//! loads depend on the accelerations explicitly (an apparent-mass matrix)
+//! has them solved here with the structural equations: with
+//! `acc = base + G (Cn, Cm)` (the structure, affine in the loads) and
+//! `(Cn, Cm) = loads + M acc`, `(I - G M) acc = base`.
+
+use crate::aero::{AeroLoads, AerodynamicModel, Loads, Pose};
+use crate::error::SimulationError;
+use crate::hamming::OdeSystem;
+use crate::structure::{State, Structure};
+
+/// Index of the plunge `h` in the integrated state.
+pub const H: usize = 0;
+/// Index of the pitch `alpha`.
+pub const ALPHA: usize = 1;
+/// Index of the plunge rate.
+pub const H_DOT: usize = 2;
+/// Index of the pitch rate.
+pub const ALPHA_DOT: usize = 3;
+/// Number of the section's states; the model's follow.
+pub const SECTION_STATES: usize = 4;
+/// Names of the section's states.
+pub const SECTION_STATE_NAMES: [&str; SECTION_STATES] = ["h", "alpha", "h_dot", "alpha_dot"];
+
+/// The section's state from the first four components of `y`.
+pub fn section_state(y: &[f64]) -> State {
+    State {
+        h: y[H],
+        alpha: y[ALPHA],
+        h_dot: y[H_DOT],
+        alpha_dot: y[ALPHA_DOT],
+    }
+}
+
+/// The plate's pose for section state `s` at preset angle `preset_angle`.
+pub fn pose_of(s: &State, preset_angle: f64) -> Pose {
+    Pose {
+        h: s.h,
+        theta: preset_angle + s.alpha,
+        h_dot: s.h_dot,
+        alpha_dot: s.alpha_dot,
+    }
+}
+
+/// The section's state of a pose at preset angle `preset_angle`.
+pub fn state_of(pose: &Pose, preset_angle: f64) -> State {
+    State {
+        h: pose.h,
+        alpha: pose.theta - preset_angle,
+        h_dot: pose.h_dot,
+        alpha_dot: pose.alpha_dot,
+    }
+}
+
+/// The accelerations `(h'', alpha'')` of `structure` at `s` under the loads
+/// `r`, and the loads at those accelerations.
+pub fn accelerations(structure: &Structure, s: &State, r: &AeroLoads) -> ((f64, f64), Loads) {
+    let (cn, cm) = (r.loads.cn, r.loads.cm);
+    let Some(m) = r.apparent_mass else {
+        return (structure.accelerations(s, cn, cm), r.loads);
+    };
+    let (b0, b1) = structure.accelerations(s, cn, cm);
+    let g = structure.load_gains(s);
+    let gm = [0, 1].map(|i| [0, 1].map(|j| g[i][0] * m[0][j] + g[i][1] * m[1][j]));
+    let (k00, k01, k10, k11) = (1.0 - gm[0][0], -gm[0][1], -gm[1][0], 1.0 - gm[1][1]);
+    let det = k00 * k11 - k01 * k10;
+    let hdd = (b0 * k11 - k01 * b1) / det;
+    let add = (k00 * b1 - k10 * b0) / det;
+    ((hdd, add), r.with_accelerations((hdd, add)))
+}
+
+/// The coupled right-hand side at time `t` and state `y` (section then
+/// model states) into `f`, without checking `y`; returns the loads.
+pub fn rates(
+    model: &mut dyn AerodynamicModel,
+    structure: &Structure,
+    t: f64,
+    y: &[f64],
+    f: &mut [f64],
+) -> Loads {
+    let s = section_state(y);
+    let pose = pose_of(&s, structure.preset_angle);
+    let r = model.evaluate(t, &pose, &y[SECTION_STATES..], &mut f[SECTION_STATES..]);
+    let ((hdd, add), loads) = accelerations(structure, &s, &r);
+    f[H] = y[H_DOT];
+    f[ALPHA] = y[ALPHA_DOT];
+    f[H_DOT] = hdd;
+    f[ALPHA_DOT] = add;
+    loads
+}
+
+/// The derivative of a free response about to start at `(t0, s)` with
+/// model states `z` after loads `loads`: evaluated for a pure model, from
+/// `loads` (the last accepted step's) otherwise.
+pub fn start_derivative(
+    model: &mut dyn AerodynamicModel,
+    structure: &Structure,
+    t0: f64,
+    s: &State,
+    z: &[f64],
+    loads: (f64, f64),
+) -> (Vec<f64>, Vec<f64>) {
+    let mut y = s.to_array().to_vec();
+    y.extend_from_slice(z);
+    let mut f = vec![0.0; y.len()];
+    if model.is_pure() {
+        rates(model, structure, t0, &y, &mut f);
+    } else {
+        let (hdd, add) = structure.accelerations(s, loads.0, loads.1);
+        f[..SECTION_STATES].copy_from_slice(&[s.h_dot, s.alpha_dot, hdd, add]);
+    }
+    (y, f)
+}
+
+/// The free response of the section with its model, as the integrator
+/// sees it; keeps the loads of the last evaluation.
+pub struct FreeResponse<'a> {
+    /// The aerodynamic model.
+    pub model: &'a mut dyn AerodynamicModel,
+    /// The structure.
+    pub structure: &'a Structure,
+    /// The step being taken (for messages).
+    pub step: usize,
+    /// Loads of the last evaluation.
+    pub loads: Loads,
+}
+
+impl OdeSystem for FreeResponse<'_> {
+    type Error = SimulationError;
+
+    fn derivative(&mut self, t: f64, y: &[f64], f: &mut [f64]) -> Result<(), SimulationError> {
+        if let Some(k) = y.iter().position(|v| !v.is_finite()) {
+            return Err(SimulationError::Diverged {
+                step: self.step,
+                time: t,
+                quantity: state_name(&*self.model, k),
+                value: y[k],
+                reason: "non-finite trial state in the corrector".into(),
+            });
+        }
+        self.loads = rates(self.model, self.structure, t, y, f);
+        Ok(())
+    }
+}
+
+/// The name of component `k` of the integrated state.
+pub fn state_name(model: &dyn AerodynamicModel, k: usize) -> &'static str {
+    match k.checked_sub(SECTION_STATES) {
+        None => SECTION_STATE_NAMES[k],
+        Some(j) => model.state_names().get(j).copied().unwrap_or("model state"),
+    }
+}
+
+/// The model's own states under a known motion (prescribed, or held at a
+/// pose): `pose(t)` gives the plate's pose at time `t`.
+pub struct ModelStates<'a, P: Fn(f64) -> Pose> {
+    /// The aerodynamic model.
+    pub model: &'a mut dyn AerodynamicModel,
+    /// The pose at each time.
+    pub pose: P,
+}
+
+impl<P: Fn(f64) -> Pose> OdeSystem for ModelStates<'_, P> {
+    type Error = SimulationError;
+
+    fn derivative(&mut self, t: f64, z: &[f64], f: &mut [f64]) -> Result<(), SimulationError> {
+        let pose = (self.pose)(t);
+        self.model.evaluate(t, &pose, z, f);
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::aero::indicial::Indicial;
+    use crate::section::Section;
+
+    /// The accelerations solved with the apparent mass satisfy the
+    /// structural equations under the loads they produce.
+    #[test]
+    fn apparent_mass_solve_is_consistent() {
+        let st = Structure {
+            section: Section::TABLE1,
+            springs: Default::default(),
+            reduced_velocity: 2.1,
+            preset_angle: 0.05,
+            elements: 20,
+        };
+        let mut m = Indicial::new(20, -0.4);
+        let s = State {
+            h: 0.3,
+            alpha: 0.02,
+            h_dot: -0.01,
+            alpha_dot: 0.004,
+        };
+        let mut rate = [0.0; 2];
+        let r = m.evaluate(0.0, &pose_of(&s, 0.05), &[0.2, 0.1], &mut rate);
+        let ((hdd, add), loads) = accelerations(&st, &s, &r);
+        let (h2, a2) = st.accelerations(&s, loads.cn, loads.cm);
+        assert!((hdd - h2).abs() < 1e-15 * hdd.abs().max(1e-3));
+        assert!((add - a2).abs() < 1e-15 * add.abs().max(1e-3));
+        assert_eq!(loads.cl, loads.cn);
+    }
+}
