@@ -2,6 +2,7 @@
 //! numerics (angles in radians, lengths in element lengths).
 
 use crate::aero::lattice::{AeroParameters, CoreModel, VortexKernel, WakeMethod};
+use crate::aero::{AerodynamicModel, Inflow, ModelInfo, Pose, indicial, lattice};
 use crate::error::{Checker, InvalidParameters};
 use crate::hamming::CorrectorOptions;
 use crate::motion::Motion;
@@ -23,7 +24,7 @@ pub enum AeroModel {
 impl Case {
     /// A short name of the aerodynamic model, for figures and messages.
     pub fn aero_model_label(&self) -> &'static str {
-        crate::aero::info(self).label
+        self.aero_info().label
     }
 
     /// The structure of the case (its section, springs, preset angle and
@@ -39,8 +40,30 @@ impl Case {
     }
 
     /// What the case's aerodynamic model is and can do.
-    pub fn aero_info(&self) -> crate::aero::ModelInfo {
-        crate::aero::info(self)
+    pub fn aero_info(&self) -> ModelInfo {
+        match self.aero_model {
+            AeroModel::Uvlm => lattice::INFO,
+            AeroModel::Wagner => indicial::INFO,
+        }
+    }
+
+    /// The model the case asks for (`aero.model`), about to start at
+    /// `pose`: the one place where the choice of model is read.
+    pub fn build_model(&self, pose: Pose) -> Box<dyn AerodynamicModel> {
+        let inflow = Inflow::UNIFORM;
+        match self.aero_model {
+            AeroModel::Uvlm => Box::new(lattice::Aerodynamics::with_inflow(
+                self.aero,
+                self.section.elastic_axis,
+                pose,
+                inflow,
+            )),
+            AeroModel::Wagner => Box::new(indicial::Indicial::with_inflow(
+                self.aero.elements,
+                self.section.elastic_axis,
+                inflow,
+            )),
+        }
     }
 }
 

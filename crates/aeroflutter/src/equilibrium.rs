@@ -41,7 +41,7 @@ pub fn static_equilibrium(
 /// preset angle under the steady loads of its aerodynamic model
 /// ([`AerodynamicModel::steady_loads`]).
 pub fn case_equilibrium(case: &crate::Case, speed: f64) -> Option<(f64, f64)> {
-    model_equilibrium(&*crate::aero::build(case, Default::default()), case, speed)
+    model_equilibrium(&*case.build_model(Default::default()), case, speed)
 }
 
 /// [`case_equilibrium`] with the model already built.

@@ -78,7 +78,7 @@ pub fn check(case: &Case) -> Resolution {
     // A continuous model (the Wagner model) solves its apparent mass with
     // the accelerations, so its corrector iterates on an explicit
     // right-hand side and contracts.
-    if crate::aero::info(case).linearisation != crate::aero::Linearisation::DiscreteLattice {
+    if case.aero_info().linearisation != crate::aero::Linearisation::DiscreteLattice {
         return r;
     }
     let mut c = case.clone();

@@ -21,7 +21,7 @@ use crate::structure::{State, Structure};
 #[derive(Debug, Clone)]
 pub struct Simulation {
     case: Case,
-    /// The aerodynamic model ([`crate::aero::build`]).
+    /// The aerodynamic model ([`Case::build_model`]).
     model: Box<dyn AerodynamicModel>,
     structure: Structure,
     driver: Driver,
@@ -83,7 +83,7 @@ enum Driver {
 impl Simulation {
     /// Sets up a case, validating it first.
     pub fn new(case: Case) -> Result<Self, InvalidParameters> {
-        Self::with_model(case, aero::build)
+        Self::with_model(case, Case::build_model)
     }
 
     /// Sets up a case with the aerodynamic model that `build` makes for it

@@ -1,12 +1,14 @@
-//! The aerodynamic models behind one seam ([`AerodynamicModel`]), and the
-//! one place that builds a model from a case ([`build`], [`info`]).
+//! The aerodynamic models behind one seam ([`AerodynamicModel`]).
 //!
 //! A model is told the plate's kinematics **and the time** and returns the
 //! loads; it may carry states that the integrator advances with the
 //! section's (the Wagner model's lag states), and state of its own that
 //! persists between steps (the vortex lattice's wake), which it accepts in
 //! [`AerodynamicModel::commit`] and exposes for checkpoints. Everything it
-//! sees of the flow that is not its own comes from [`inflow`].
+//! sees of the flow that is not its own comes from [`inflow`]. The one
+//! place that reads a case's `aero.model` and builds its model is
+//! [`crate::Case::build_model`] (above this module: the models know
+//! nothing of cases).
 //!
 //! Floors: [`inflow`] and the models ([`lattice`], [`indicial`]) import
 //! nothing above them; the coupling with the structure
@@ -18,8 +20,6 @@ pub mod lattice;
 
 pub use inflow::Inflow;
 pub use lattice::{AeroState, Loads, Plate, Pose, Wake};
-
-use crate::case::{AeroModel, Case};
 
 /// The loads of one evaluation, and how they change with the section's
 /// accelerations (the apparent mass of a model that has it explicitly).
@@ -167,32 +167,5 @@ pub trait AerodynamicModel: std::fmt::Debug + Send + Sync {
 impl Clone for Box<dyn AerodynamicModel> {
     fn clone(&self) -> Self {
         self.clone_box()
-    }
-}
-
-/// The model `case` asks for (`aero.model`), about to start at `pose`:
-/// the one place where the choice of model is read.
-pub fn build(case: &Case, pose: Pose) -> Box<dyn AerodynamicModel> {
-    let inflow = Inflow::UNIFORM;
-    match case.aero_model {
-        AeroModel::Uvlm => Box::new(lattice::Aerodynamics::with_inflow(
-            case.aero,
-            case.section.elastic_axis,
-            pose,
-            inflow,
-        )),
-        AeroModel::Wagner => Box::new(indicial::Indicial::with_inflow(
-            case.aero.elements,
-            case.section.elastic_axis,
-            inflow,
-        )),
-    }
-}
-
-/// What the model of `case` is, without building it.
-pub fn info(case: &Case) -> ModelInfo {
-    match case.aero_model {
-        AeroModel::Uvlm => lattice::INFO,
-        AeroModel::Wagner => indicial::INFO,
     }
 }

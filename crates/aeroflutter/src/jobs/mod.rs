@@ -220,7 +220,7 @@ pub fn long_run_wake_length(
     default: f64,
     what: &str,
 ) -> Result<f64, InputError> {
-    let has_wake = crate::aero::info(case).has_wake;
+    let has_wake = case.aero_info().has_wake;
     match asked {
         Some(v) if !has_wake => Err(format!(
             "{what} {v}: aero.model = \"wagner\" has no wake to truncate; leave it out"

@@ -82,8 +82,7 @@ pub fn stability(
         super::check_speeds(s, 2, what.0).map_err(input)?;
     }
     if request.terms
-        && crate::aero::info(&resolved.case).linearisation
-            != crate::aero::Linearisation::DiscreteLattice
+        && resolved.case.aero_info().linearisation != crate::aero::Linearisation::DiscreteLattice
     {
         return Err(input(
             "--terms: the preset-angle term study takes apart the vortex lattice's linear terms; \

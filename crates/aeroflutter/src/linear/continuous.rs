@@ -34,7 +34,7 @@ impl ContinuousLinear {
     /// The model of `case` at reduced velocity `speed`, linearised about its
     /// static equilibrium there.
     pub fn new(case: &Case, speed: f64) -> Result<Self, LinearError> {
-        Self::with_model(case, speed, &*crate::aero::build(case, Pose::default()))
+        Self::with_model(case, speed, &*case.build_model(Pose::default()))
     }
 
     /// [`ContinuousLinear::new`] with the aerodynamic model `model` (pure,

@@ -103,7 +103,7 @@ pub fn steady_start(case: &Case, x0: [f64; 4]) -> Result<Simulation, InvalidPara
     c.about_equilibrium = false;
     c.hold_steps = 0;
     c.motion = crate::Motion::Free;
-    let mut model = crate::aero::build(&c, Pose::default());
+    let mut model = c.build_model(Pose::default());
     // The equilibrium the linear model is taken about: the discrete
     // plate's for the lattice's linearisation, the model's steady loads
     // otherwise.

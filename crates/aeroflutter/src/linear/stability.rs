@@ -29,7 +29,7 @@ enum Roots<'a> {
 
 impl Model {
     fn new(case: &Case, v: f64, options: &LinearOptions) -> Result<Self, LinearError> {
-        match crate::aero::info(case).linearisation {
+        match case.aero_info().linearisation {
             Linearisation::ContinuousStates => {
                 ContinuousLinear::new(case, v).map(Model::Continuous)
             }
@@ -478,7 +478,7 @@ fn divergence_speed(case: &Case, mut lo: f64, mut hi: f64) -> f64 {
     let plate = crate::aero::lattice::Plate::new(n, case.section.elastic_axis);
     let solver = crate::aero::lattice::CirculationSolver::new(n);
     let factors = super::reference::steady_load_factors(&solver, &plate);
-    let continuous = crate::aero::info(case).linearisation == Linearisation::ContinuousStates;
+    let continuous = case.aero_info().linearisation == Linearisation::ContinuousStates;
     let exists = |v: f64| {
         if continuous {
             return crate::equilibrium::case_equilibrium(case, v).is_some();
@@ -714,7 +714,7 @@ pub fn error_bar_from(
 ) -> Result<ErrorBar, StabilityError> {
     use crate::aero::lattice::LoadScheme;
     let n = case.aero.elements;
-    if !crate::aero::info(case).discretised {
+    if !case.aero_info().discretised {
         return Ok(ErrorBar::exact(case, base));
     }
     let values = refine_levels(case, options, levels, base)?;
