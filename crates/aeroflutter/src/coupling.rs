@@ -61,11 +61,10 @@ pub fn state_of(pose: &Pose, preset_angle: f64) -> State {
 /// The accelerations `(h'', alpha'')` of `structure` at `s` under the loads
 /// `r`, and the loads at those accelerations.
 pub fn accelerations(structure: &Structure, s: &State, r: &AeroLoads) -> ((f64, f64), Loads) {
-    let (cn, cm) = (r.loads.cn, r.loads.cm);
+    let (b0, b1) = structure.accelerations(s, r.loads.cn, r.loads.cm);
     let Some(m) = r.apparent_mass else {
-        return (structure.accelerations(s, cn, cm), r.loads);
+        return ((b0, b1), r.loads);
     };
-    let (b0, b1) = structure.accelerations(s, cn, cm);
     let g = structure.load_gains(s);
     let gm = [0, 1].map(|i| [0, 1].map(|j| g[i][0] * m[0][j] + g[i][1] * m[1][j]));
     let (k00, k01, k10, k11) = (1.0 - gm[0][0], -gm[0][1], -gm[1][0], 1.0 - gm[1][1]);
