@@ -25,14 +25,11 @@ pub fn write_via_temp(path: &Path, make: impl FnOnce(&Path) -> Result<()>) -> Re
     result.with_context(|| format!("cannot write {}", path.display()))
 }
 
-/// Writes `bytes` to `path` atomically (temporary file, flush, rename).
+/// Writes `bytes` to `path` atomically (temporary file, synced, renamed:
+/// [`aeroflutter::study::write_atomic`]).
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
-    write_via_temp(path, |tmp| {
-        let mut f = std::fs::File::create(tmp)?;
-        f.write_all(bytes)?;
-        f.sync_all()?;
-        Ok(())
-    })
+    aeroflutter::study::write_atomic(path, bytes)
+        .with_context(|| format!("cannot write {}", path.display()))
 }
 
 /// One named column of a table.

@@ -3,7 +3,6 @@
 //! figures and links to every data file; as Markdown and as self-contained
 //! HTML (figures embedded).
 
-use crate::commands::reproduce::stage_json;
 use serde_json::Value;
 use std::path::Path;
 
@@ -781,18 +780,14 @@ fn base64(bytes: &[u8]) -> String {
     base64::engine::general_purpose::STANDARD.encode(bytes)
 }
 
-#[cfg(test)]
-mod tests {
-    #[test]
-    fn base64_matches_rfc4648_vectors() {
-        for (i, o) in [
-            ("", ""),
-            ("f", "Zg=="),
-            ("fo", "Zm8="),
-            ("foo", "Zm9v"),
-            ("foobar", "Zm9vYmFy"),
-        ] {
-            assert_eq!(super::base64(i.as_bytes()), o);
-        }
-    }
+/// JSON of the output file `file` of the reproduction's stage `name` under
+/// `out` (Null if missing or unreadable).
+fn stage_json(out: &Path, name: &str, file: &str) -> Value {
+    std::fs::read_to_string(out.join(name).join(file))
+        .ok()
+        .and_then(|t| serde_json::from_str(&t).ok())
+        .unwrap_or(Value::Null)
 }
+
+#[cfg(test)]
+mod tests;

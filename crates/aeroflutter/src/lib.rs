@@ -46,6 +46,7 @@ pub mod numerics;
 pub mod resolution;
 pub mod section;
 pub mod simulation;
+pub mod steady_start;
 pub mod structure;
 #[cfg(feature = "study")]
 pub mod study;

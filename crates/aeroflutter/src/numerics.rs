@@ -26,9 +26,47 @@ pub fn richardson(values: &[f64]) -> Option<(f64, f64, f64)> {
     }
 }
 
+/// An angle in degrees, rounded to nine decimals: how results show angles
+/// (a preset angle given as 6 degrees reads 6, not 6.000000000000001).
+pub fn degrees_shown(rad: f64) -> f64 {
+    (rad.to_degrees() * 1e9).round() / 1e9
+}
+
+/// An angle in degrees, rounded to twelve decimals: how a resolved case
+/// echoes the angles it was given (they read back to the same radians).
+pub fn degrees_echoed(rad: f64) -> f64 {
+    (rad.to_degrees() * 1e12).round() / 1e12
+}
+
+/// Number of steps of the grid `start, start + step, ...` up to `stop`
+/// (included when it falls on the grid, to 1e-9 of a step); the grid has
+/// one value more. The caller checks that `step` goes from `start` towards
+/// `stop`.
+pub fn grid_steps(start: f64, stop: f64, step: f64) -> usize {
+    ((stop - start) / step + 1e-9).floor() as usize
+}
+
+/// The `steps + 1` values of the grid from `start` in steps of `step`,
+/// each rounded to 1e-12 (so that 0.1:0.3:0.1 gives 0.3, not
+/// 0.30000000000000004).
+pub fn grid_values(start: f64, step: f64, steps: usize) -> Vec<f64> {
+    (0..=steps)
+        .map(|i| ((start + i as f64 * step) * 1e12).round() / 1e12)
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn grids_include_their_stop_and_round() {
+        let n = grid_steps(0.1, 0.3, 0.1);
+        assert_eq!(grid_values(0.1, 0.1, n), vec![0.1, 0.2, 0.3]);
+        assert_eq!(grid_steps(2.0, 1.0, -0.5), 2);
+        assert_eq!(degrees_shown(6f64.to_radians()), 6.0);
+        assert_eq!(degrees_echoed(4.58f64.to_radians()), 4.58);
+    }
 
     #[test]
     fn richardson_recovers_a_power_law() {

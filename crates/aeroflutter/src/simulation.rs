@@ -507,7 +507,7 @@ impl Simulation {
                 value: r.alpha,
                 reason: format!(
                     "|alpha| exceeds run.max_pitch_deg = {} degrees",
-                    (self.case.max_pitch.to_degrees() * 1e9).round() / 1e9
+                    crate::numerics::degrees_shown(self.case.max_pitch)
                 ),
             });
         }

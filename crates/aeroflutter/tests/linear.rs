@@ -7,8 +7,9 @@ use aeroflutter::Case;
 use aeroflutter::aero::lattice::LoadScheme;
 use aeroflutter::linear::eigen::Characteristic;
 use aeroflutter::linear::model::{FUNCTIONALS, STATE};
-use aeroflutter::linear::response::{linear_response, steady_start};
+use aeroflutter::linear::response::linear_response;
 use aeroflutter::linear::{LinearModel, LinearOptions, eigen_flutter, error_bar};
+use aeroflutter::steady_start::steady_start;
 use num_complex::Complex64;
 
 /// Largest difference over the run between the nonlinear response to a

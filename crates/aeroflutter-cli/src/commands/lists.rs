@@ -33,13 +33,11 @@ pub fn parse_range(flag: &str, text: &str) -> Result<Vec<f64>, String> {
     if !(a.is_finite() && b.is_finite() && h.is_finite() && h > 0.0 && b >= a) {
         return Err(bad());
     }
-    let n = ((b - a) / h + 1e-9).floor() as usize;
+    let n = aeroflutter::numerics::grid_steps(a, b, h);
     if n > 10_000 {
         return Err(format!("{flag} {text}: more than 10000 values"));
     }
-    Ok((0..=n)
-        .map(|i| ((a + i as f64 * h) * 1e12).round() / 1e12)
-        .collect())
+    Ok(aeroflutter::numerics::grid_values(a, h, n))
 }
 
 /// `--speeds`: a range or list of reduced velocities (each job checks

@@ -9,8 +9,7 @@
 use super::{CommandError, CommonArgs};
 use crate::config::InputError;
 use crate::output;
-use serde_json::Value;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 /// The case files of the reproduction, one per figure.
 const PAPER: [(&str, &str); 8] = [
@@ -350,13 +349,6 @@ fn run_stage(
     crate::dispatch(&cli.command)
 }
 
-fn read(dir: &Path, file: &str) -> Value {
-    std::fs::read_to_string(dir.join(file))
-        .ok()
-        .and_then(|t| serde_json::from_str(&t).ok())
-        .unwrap_or(Value::Null)
-}
-
 /// Runs the study and writes the report.
 pub fn run(args: &Args) -> Result<(), CommandError> {
     let out = &args.common.out;
@@ -469,14 +461,4 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         )));
     }
     Ok(())
-}
-
-/// The folder of a stage.
-pub fn stage_dir(out: &Path, name: &str) -> PathBuf {
-    out.join(name)
-}
-
-/// JSON of a stage's output file (Null if missing).
-pub fn stage_json(out: &Path, name: &str, file: &str) -> Value {
-    read(&stage_dir(out, name), file)
 }

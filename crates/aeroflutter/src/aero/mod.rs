@@ -129,6 +129,14 @@ pub trait AerodynamicModel: std::fmt::Debug + Send + Sync {
     /// The steady loads' shape, for the static equilibrium.
     fn steady_loads(&self) -> SteadyLoads;
 
+    /// The steady loads' shape that the model's linearisation is taken
+    /// about: [`steady_loads`](Self::steady_loads) unless its discrete
+    /// steady state differs from the closed form by round-off (the vortex
+    /// lattice's, from one solve).
+    fn linear_steady_loads(&self) -> SteadyLoads {
+        self.steady_loads()
+    }
+
     /// The state that persists between steps, for a checkpoint (`None`
     /// for a model whose states are all integrated).
     fn save(&self) -> Option<AeroState> {

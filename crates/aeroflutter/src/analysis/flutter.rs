@@ -211,7 +211,7 @@ fn damping_run(
         Start::Steady => {
             c.validate()?;
             let i = &c.initial;
-            crate::linear::response::steady_start(&c, [i.h, i.alpha, i.h_dot, i.alpha_dot])?
+            crate::steady_start::steady_start(&c, [i.h, i.alpha, i.h_dot, i.alpha_dot])?
         }
     };
     let mut alpha = Vec::with_capacity(free_steps);

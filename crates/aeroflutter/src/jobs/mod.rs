@@ -116,7 +116,7 @@ pub fn key(description: &impl Serialize) -> String {
 /// Radians to degrees, rounded to 1e-9 degrees so that angles given in
 /// degrees come back exactly (`6.0`, not `6.000000000000001`).
 pub fn degrees(rad: f64) -> f64 {
-    (rad.to_degrees() * 1e9).round() / 1e9
+    crate::numerics::degrees_shown(rad)
 }
 
 /// Checks `case` at each preset angle (degrees), naming `what` (the option

@@ -474,18 +474,7 @@ pub fn eigen_flutter(case: &Case, options: &LinearOptions) -> Result<EigenFlutte
 /// The static divergence speed between `lo` (an equilibrium exists) and
 /// `hi` (none), by bisection to 1e-4.
 fn divergence_speed(case: &Case, mut lo: f64, mut hi: f64) -> f64 {
-    // The steady loads the linear model's equilibrium is found under: the
-    // discrete plate's for the lattice's linearisation, the model's own
-    // otherwise (chosen once, outside the bisection).
-    let loads = match case.aero_info().linearisation {
-        Linearisation::ContinuousStates => case.build_model(Default::default()).steady_loads(),
-        Linearisation::DiscreteLattice => {
-            let n = case.aero.elements;
-            let plate = crate::aero::lattice::Plate::new(n, case.section.elastic_axis);
-            let solver = crate::aero::lattice::CirculationSolver::new(n);
-            crate::aero::SteadyLoads::Plate(super::reference::steady_load_factors(&solver, &plate))
-        }
-    };
+    let loads = case.build_model(Default::default()).linear_steady_loads();
     let exists = |v: f64| {
         crate::equilibrium::equilibrium_under(
             loads,

@@ -9,7 +9,9 @@ use crate::config::InputError;
 use serde_json::{Map, Value, json};
 use std::path::{Path, PathBuf};
 
-/// Writes `bytes` to `path` atomically (the parent directories created).
+/// Writes `bytes` to `path` atomically (the parent directories created):
+/// a temporary file, written and synced to disk, then renamed, so a file
+/// under its final name is whole even after a crash.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     if let Some(dir) = path.parent() {
         std::fs::create_dir_all(dir)?;
@@ -23,7 +25,16 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
         std::process::id(),
         std::thread::current().id()
     ));
-    std::fs::write(&tmp, bytes)?;
+    let written = (|| {
+        use std::io::Write;
+        let mut f = std::fs::File::create(&tmp)?;
+        f.write_all(bytes)?;
+        f.sync_all()
+    })();
+    if let Err(e) = written {
+        let _ = std::fs::remove_file(&tmp);
+        return Err(e);
+    }
     std::fs::rename(&tmp, path)
 }
 

@@ -107,13 +107,11 @@ pub fn parse_range(what: &str, text: &str) -> Result<Vec<f64>, String> {
     if (b - a) * h < 0.0 {
         return Err(bad("the step has the wrong sign (it never reaches stop)"));
     }
-    let n = ((b - a) / h + 1e-9).floor() as usize;
+    let n = crate::numerics::grid_steps(a, b, h);
     if n > 1_000_000 {
         return Err(bad("more than a million values"));
     }
-    Ok((0..=n)
-        .map(|i| ((a + i as f64 * h) * 1e12).round() / 1e12)
-        .collect())
+    Ok(crate::numerics::grid_values(a, h, n))
 }
 
 /// Dotted keys of a table of sections (`section.key = value` in TOML is a

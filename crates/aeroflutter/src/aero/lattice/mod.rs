@@ -562,6 +562,12 @@ impl AerodynamicModel for Aerodynamics {
         SteadyLoads::Plate(steady::closed_form_factors(self.elastic_axis))
     }
 
+    /// The discrete plate's constants from one solve
+    /// ([`steady::discrete_factors`]), as the linear model uses them.
+    fn linear_steady_loads(&self) -> SteadyLoads {
+        SteadyLoads::Plate(steady::discrete_factors(&self.solver, &self.plate))
+    }
+
     fn save(&self) -> Option<AeroState> {
         Some(Aerodynamics::save(self))
     }

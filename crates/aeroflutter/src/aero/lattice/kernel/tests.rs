@@ -1,0 +1,319 @@
+use super::*;
+
+fn cloud(n: usize, seed: u64) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+    let mut state = seed;
+    let mut next = || {
+        state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let mut x = Vec::new();
+    let mut y = Vec::new();
+    let mut g = Vec::new();
+    for _ in 0..n {
+        x.push(10.0 * next());
+        y.push(0.3 * next());
+        g.push(next() - 0.5);
+    }
+    (x, y, g)
+}
+
+#[test]
+fn vectorised_matches_scalar_for_every_core() {
+    let (x, y, g) = cloud(1037, 7);
+    let s = Sources {
+        x: &x,
+        y: &y,
+        gamma: &g,
+    };
+    for model in [
+        CoreModel::Singular,
+        CoreModel::Algebraic,
+        CoreModel::LambOseen,
+    ] {
+        let k = VortexKernel {
+            model,
+            radius: 0.05,
+        };
+        for i in (0..x.len()).step_by(97) {
+            let (u, v) = k.velocity_at(x[i], y[i], s);
+            let (us, vs) = velocity_at_scalar(&k, x[i], y[i], s);
+            let scale = us.abs().max(vs.abs());
+            assert!((u - us).abs() <= 1e-14 * scale, "{model:?} u {u} {us}");
+            assert!((v - vs).abs() <= 1e-14 * scale, "{model:?} v {v} {vs}");
+        }
+    }
+}
+
+#[test]
+fn dispatched_simd_path_is_bit_identical_to_the_portable_lanes() {
+    for n in [0, 1, 7, 8, 9, 63, 1000] {
+        let (x, y, g) = cloud(n, 11);
+        let s = Sources {
+            x: &x,
+            y: &y,
+            gamma: &g,
+        };
+        for (d2, cut2) in [(0.0, 0.0), (0.0025, 0.0), (0.0, 0.09)] {
+            for (tx, ty) in [
+                (0.3, 0.1),
+                (5.0, 0.2),
+                (x.first().copied().unwrap_or(0.0), 0.0),
+            ] {
+                let a = far_sum(tx, ty, s, d2, cut2);
+                let b = far_sum_reference(tx, ty, s, d2, cut2);
+                assert_eq!(a.0.to_bits(), b.0.to_bits());
+                assert_eq!(a.1.to_bits(), b.1.to_bits());
+                assert_eq!(a.2.to_bits(), b.2.to_bits());
+            }
+        }
+    }
+}
+
+/// Largest error of `(u, v)` against the plain scalar loop over all
+/// sources, relative to the largest speed, and relative to each
+/// target's sum of the moduli of its terms (the sum's condition).
+fn against_scalar(
+    k: &VortexKernel,
+    x: &[f64],
+    y: &[f64],
+    g: &[f64],
+    u: &[f64],
+    v: &[f64],
+) -> (f64, f64) {
+    let s = Sources { x, y, gamma: g };
+    let (mut worst, mut worst_terms, mut scale) = (0.0f64, 0.0f64, 0.0f64);
+    for i in 0..x.len() {
+        let (us, vs) = velocity_at_scalar(k, x[i], y[i], s);
+        let terms: f64 = (0..x.len())
+            .map(|j| {
+                let (a, b) = k.unit_velocity(x[i], y[i], x[j], y[j]);
+                (g[j] * a).abs() + (g[j] * b).abs()
+            })
+            .sum();
+        let e = (u[i] - us).abs().max((v[i] - vs).abs());
+        worst = worst.max(e);
+        worst_terms = worst_terms.max(e / terms);
+        scale = scale.max(us.abs()).max(vs.abs());
+    }
+    (worst / scale, worst_terms)
+}
+
+#[test]
+fn symmetric_self_induction_matches_the_scalar_loop() {
+    // Spread out (mostly far pairs) and packed (many pairs inside the
+    // Lamb-Oseen cut-off) clouds, sizes around the lane width.
+    for (n, spread) in [(1037usize, 1.0), (9, 1.0), (300, 0.02), (2500, 0.3)] {
+        let (mut x, mut y, g) = cloud(n, 5);
+        for k in 0..n {
+            x[k] *= spread;
+            y[k] *= spread;
+        }
+        for model in [
+            CoreModel::Singular,
+            CoreModel::Algebraic,
+            CoreModel::LambOseen,
+        ] {
+            let k = VortexKernel {
+                model,
+                radius: 0.05,
+            };
+            let (mut u, mut v) = (vec![0.0; n], vec![0.0; n]);
+            k.add_self_velocities(&x, &y, &g, &mut u, &mut v);
+            let (rel, cond) = against_scalar(&k, &x, &y, &g, &u, &v);
+            eprintln!(
+                "symmetric kernel, {n} vortices x{spread}, {model:?}: {rel:.1e} of the largest speed, {cond:.1e} of the terms' moduli"
+            );
+            assert!(
+                rel <= 1e-14 && cond <= 1e-14,
+                "{model:?} {n}: {rel:e} {cond:e}"
+            );
+        }
+    }
+}
+
+#[test]
+fn symmetric_self_induction_has_the_same_bits_on_every_path_and_thread_count() {
+    let (x, y, g) = cloud(3001, 9);
+    let k = VortexKernel {
+        model: CoreModel::LambOseen,
+        radius: 0.05,
+    };
+    let run = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        pool.install(|| {
+            let (mut u, mut v) = (vec![0.0; x.len()], vec![0.0; x.len()]);
+            k.add_self_velocities(&x, &y, &g, &mut u, &mut v);
+            (u, v)
+        })
+    };
+    let (a, b) = (run(1), run(2));
+    assert!(same_bits(&a.0, &b.0) && same_bits(&a.1, &b.1));
+    // The dispatched rows against the portable lanes.
+    let s = Sources {
+        x: &x,
+        y: &y,
+        gamma: &g,
+    };
+    for rows in [1usize, 7, 8, 100, 3000] {
+        let (mut u1, mut v1) = (vec![0.0; x.len()], vec![0.0; x.len()]);
+        let (mut u2, mut v2) = (vec![0.0; x.len()], vec![0.0; x.len()]);
+        k.add_pairs_of_rows(s, rows, &mut u1, &mut v1);
+        k.pairs_of_rows_with(s, rows, &mut u2, &mut v2, sym_row_portable);
+        assert!(same_bits(&u1, &u2) && same_bits(&v1, &v2), "{rows} rows");
+    }
+    // Two disjoint sets of lengths that are not multiples of the lanes.
+    let part = |r: std::ops::Range<usize>| Sources {
+        x: &x[r.clone()],
+        y: &y[r.clone()],
+        gamma: &g[r],
+    };
+    let (a, b) = (part(0..13), part(13..x.len()));
+    let (mut u1, mut v1) = (vec![0.0; x.len()], vec![0.0; x.len()]);
+    let (mut u2, mut v2) = (vec![0.0; x.len()], vec![0.0; x.len()]);
+    let (u1a, u1b) = u1.split_at_mut(13);
+    let (v1a, v1b) = v1.split_at_mut(13);
+    k.add_pairs_between(a, b, (u1a, v1a), (u1b, v1b));
+    let (u2a, u2b) = u2.split_at_mut(13);
+    let (v2a, v2b) = v2.split_at_mut(13);
+    k.pairs_between_with(a, b, (u2a, v2a), (u2b, v2b), sym_row_portable);
+    assert!(same_bits(&u1, &u2) && same_bits(&v1, &v2));
+}
+
+#[test]
+fn over_targets_kernel_matches_the_scalar_loop_and_its_portable_lanes() {
+    let (x, y, g) = cloud(203, 13);
+    let (tx, ty, _) = cloud(1030, 17);
+    let s = Sources {
+        x: &x[..20],
+        y: &y[..20],
+        gamma: &g[..20],
+    };
+    let k = VortexKernel {
+        model: CoreModel::LambOseen,
+        radius: 0.05,
+    };
+    let (mut u, mut v) = (vec![0.0; tx.len()], vec![0.0; tx.len()]);
+    k.add_velocities_over_targets(&tx, &ty, s, &mut u, &mut v);
+    for i in 0..tx.len() {
+        let (us, vs) = velocity_at_scalar(&k, tx[i], ty[i], s);
+        let scale = us.abs().max(vs.abs());
+        assert!((u[i] - us).abs() <= 1e-14 * scale && (v[i] - vs).abs() <= 1e-14 * scale);
+    }
+    let (d2, cut2) = k.far_parameters();
+    for i in (0..1000).step_by(8) {
+        let a = far_sum_over_targets(&tx[i..i + 8], &ty[i..i + 8], s, d2, cut2);
+        let b = far_sum_over_targets_portable(&tx[i..i + 8], &ty[i..i + 8], s, d2, cut2);
+        for l in 0..8 {
+            assert_eq!(a.0[l].to_bits(), b.0[l].to_bits());
+            assert_eq!(a.1[l].to_bits(), b.1[l].to_bits());
+            assert_eq!(a.2[l].to_bits(), b.2[l].to_bits());
+        }
+    }
+}
+
+/// The paths the dispatch picks on processors without AVX-512 (AVX
+/// with FMA, and the portable lanes compiled with FMA), run directly
+/// where this processor has the features: the portable bits.
+#[cfg(target_arch = "x86_64")]
+#[test]
+fn fma_paths_without_avx512_give_the_portable_bits() {
+    if !std::arch::is_x86_feature_detected!("avx") || !std::arch::is_x86_feature_detected!("fma") {
+        eprintln!("no AVX with FMA here: nothing to compare");
+        return;
+    }
+    let (x, y, g) = cloud(1003, 5);
+    let k = VortexKernel {
+        model: CoreModel::LambOseen,
+        radius: 0.05,
+    };
+    let (d2, cut2) = k.far_parameters();
+    let s = Sources {
+        x: &x,
+        y: &y,
+        gamma: &g,
+    };
+    for (dd, cc) in [(0.0, 0.0), (0.0025, 0.0), (d2, cut2)] {
+        for i in (0..x.len()).step_by(97) {
+            // SAFETY: AVX and FMA detected above.
+            let a = unsafe { simd::far_sum_avx(x[i], y[i], s, dd, cc) };
+            let b = far_sum_reference(x[i], y[i], s, dd, cc);
+            assert_eq!(
+                (a.0.to_bits(), a.1.to_bits()),
+                (b.0.to_bits(), b.1.to_bits())
+            );
+            assert_eq!(a.2.to_bits(), b.2.to_bits());
+        }
+        for i in (0..992).step_by(8) {
+            let (tx, ty) = (&x[i..i + 8], &y[i..i + 8]);
+            // SAFETY: FMA detected above.
+            let a = unsafe { simd::far_sum_over_targets_fma(tx, ty, s, dd, cc) };
+            let b = far_sum_over_targets_portable(tx, ty, s, dd, cc);
+            assert!(same_bits(&a.0, &b.0) && same_bits(&a.1, &b.1) && same_bits(&a.2, &b.2));
+        }
+    }
+    let n = x.len();
+    let (mut u1, mut v1) = (vec![0.0; n], vec![0.0; n]);
+    let (mut u2, mut v2) = (vec![0.0; n], vec![0.0; n]);
+    // SAFETY: FMA detected above.
+    unsafe { simd::pairs_of_rows_fma(&k, s, 500, &mut u1, &mut v1) };
+    k.pairs_of_rows_with(s, 500, &mut u2, &mut v2, sym_row_portable);
+    assert!(same_bits(&u1, &u2) && same_bits(&v1, &v2));
+    // And the AVX-512 rows, where there are some, against both.
+    if std::arch::is_x86_feature_detected!("avx512f") {
+        let (mut u3, mut v3) = (vec![0.0; n], vec![0.0; n]);
+        k.add_pairs_of_rows(s, 500, &mut u3, &mut v3);
+        assert!(same_bits(&u1, &u3) && same_bits(&v1, &v3));
+    }
+    let (a, b) = split_after(s, 0);
+    let (mut ua, mut va, mut ub, mut vb) = (
+        vec![0.0; 1],
+        vec![0.0; 1],
+        vec![0.0; n - 1],
+        vec![0.0; n - 1],
+    );
+    // SAFETY: FMA detected above.
+    unsafe { simd::pairs_between_fma(&k, a, b, (&mut ua, &mut va), (&mut ub, &mut vb)) };
+    let (mut ua2, mut va2, mut ub2, mut vb2) = (
+        vec![0.0; 1],
+        vec![0.0; 1],
+        vec![0.0; n - 1],
+        vec![0.0; n - 1],
+    );
+    k.pairs_between_with(
+        a,
+        b,
+        (&mut ua2, &mut va2),
+        (&mut ub2, &mut vb2),
+        sym_row_portable,
+    );
+    assert!(same_bits(&ua, &ua2) && same_bits(&va, &va2));
+    assert!(same_bits(&ub, &ub2) && same_bits(&vb, &vb2));
+}
+
+#[test]
+fn point_vortex_law_and_cores() {
+    // A clockwise unit vortex at the origin: at (0, 1) the flow goes +x
+    // with speed 1/(2 pi).
+    let k = VortexKernel::SINGULAR;
+    let (u, v) = k.unit_velocity(0.0, 1.0, 0.0, 0.0);
+    assert!((u - 1.0 / (2.0 * PI)).abs() < 1e-15 && v.abs() < 1e-15);
+    let lo = VortexKernel {
+        model: CoreModel::LambOseen,
+        radius: 0.1,
+    };
+    // Far outside the core the Gaussian core is exactly singular ...
+    assert_eq!(lo.weight(0.7 * 0.7), 1.0 / (0.7 * 0.7));
+    // ... and near the centre it is solid-body rotation: w -> 1/delta^2.
+    assert!((lo.weight(1e-12) - 100.0).abs() < 1e-6);
+    let al = VortexKernel {
+        model: CoreModel::Algebraic,
+        radius: 0.1,
+    };
+    assert!((al.weight(1.0) - 1.0 / 1.01).abs() < 1e-15);
+    assert_eq!(k.weight(0.0), 0.0);
+}

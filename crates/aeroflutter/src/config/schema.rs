@@ -1,0 +1,276 @@
+//! The case-file schema: the `*Keys` structs, one per section of a case
+//! file, each field a case key of the same name, with the paper's Table 1
+//! case as every default (`cases/table1.toml` lists them with their units,
+//! the README's key table gives the allowed ranges).
+
+// The fields are the case keys themselves, documented once in
+// `cases/table1.toml` and the README's key table, not twice.
+#![allow(missing_docs)]
+
+use super::{core_name, round_deg};
+use crate::analysis::flutter::FlutterOptions;
+use crate::analysis::lco::SettleOptions;
+use crate::{AeroModel, Case};
+use serde::{Deserialize, Serialize};
+/// A case file as written by the user: nondimensional units of the paper,
+/// angles in degrees. Every key has a default (the paper's Table 1 case).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct CaseFile {
+    pub section: SectionKeys,
+    pub structure: StructureKeys,
+    pub flow: FlowKeys,
+    pub aero: AeroKeys,
+    pub initial: InitialKeys,
+    pub run: RunKeys,
+    pub motion: MotionKeys,
+    pub output: OutputKeys,
+    pub flutter: FlutterKeys,
+    pub lco: LcoKeys,
+    pub linear: LinearKeys,
+}
+
+/// `[linear]`: the linearised model (`stability`, `flutter --method eigen`,
+/// the error bars).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct LinearKeys {
+    /// Explicit perturbation wake, chords behind the trailing edge.
+    pub wake_length: f64,
+    /// The far wake beyond it in closed form.
+    pub far_wake: bool,
+}
+
+/// `[lco]`: steady-state detection of limit cycles (`lco`, `bifurcation`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct LcoKeys {
+    pub tolerance: f64,
+    pub settle_cycles: i64,
+    pub min_cycles: i64,
+    pub max_cycles: i64,
+    pub measure_cycles: i64,
+    pub rest_amplitude_deg: f64,
+}
+
+/// `[flutter]`: damping identification and the flutter search.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct FlutterKeys {
+    pub tolerance: f64,
+    pub cycles: f64,
+    pub skip_cycles: f64,
+    pub hold_semichords: f64,
+    pub speed_min: f64,
+    pub speed_max: f64,
+    pub error_tolerance: f64,
+    pub start: String,
+}
+
+/// `[section]`: the structural groups.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct SectionKeys {
+    pub mass_ratio: f64,
+    pub frequency_ratio: f64,
+    pub radius_of_gyration: f64,
+    pub elastic_axis: f64,
+    pub cg_offset: f64,
+}
+
+/// `[structure]`: nonlinear springs and structural damping (all 0: the
+/// paper's linear, undamped structure).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct StructureKeys {
+    /// Cubic pitch stiffness `c`: moment `k_a (alpha + c alpha^3)`.
+    pub pitch_cubic: f64,
+    /// Quintic pitch stiffness `c5`: moment gains `k_a c5 alpha^5`.
+    pub pitch_quintic: f64,
+    /// Cubic plunge stiffness: force `k_h (h + c h^3 / b^2)`.
+    pub plunge_cubic: f64,
+    /// Pitch freeplay half-width, degrees.
+    pub pitch_freeplay_deg: f64,
+    /// Viscous pitch damping ratio.
+    pub pitch_damping: f64,
+    /// Viscous plunge damping ratio.
+    pub plunge_damping: f64,
+}
+
+/// `[flow]`: the flight condition.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct FlowKeys {
+    pub reduced_velocity: f64,
+    pub preset_angle_deg: f64,
+}
+
+/// `[aero]`: the vortex-lattice discretisation.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct AeroKeys {
+    /// `"uvlm"` (the free-wake vortex lattice) or `"wagner"`.
+    pub model: String,
+    pub elements: i64,
+    pub time_step: f64,
+    pub core_model: String,
+    pub core_radius: f64,
+    pub shed_fraction: f64,
+    pub wake_length: f64,
+    pub wake_method: String,
+    pub fmm_order: i64,
+    pub load_scheme: String,
+}
+
+/// `[initial]`: the initial state of the free response.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct InitialKeys {
+    pub plunge: f64,
+    pub pitch_deg: f64,
+    pub plunge_rate: f64,
+    pub pitch_rate: f64,
+    pub about_equilibrium: bool,
+    pub hold_steps: i64,
+}
+
+/// `[run]`: length of the run and integrator settings.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct RunKeys {
+    pub steps: i64,
+    pub corrector_tolerance: f64,
+    pub max_corrector_iterations: i64,
+    pub max_pitch_deg: f64,
+    pub on_corrector_failure: String,
+    pub memory_budget_mb: f64,
+}
+
+/// `[motion]`: what drives the plate.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct MotionKeys {
+    pub kind: String,
+    pub pitch_amplitude_deg: f64,
+    pub plunge_amplitude: f64,
+    pub reduced_frequency: f64,
+}
+
+/// `[output]`: what is written besides the defaults.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct OutputKeys {
+    pub wake_every: i64,
+}
+
+impl Default for CaseFile {
+    fn default() -> Self {
+        let c = Case::table1();
+        Self {
+            section: SectionKeys {
+                mass_ratio: c.section.mass_ratio,
+                frequency_ratio: c.section.frequency_ratio,
+                radius_of_gyration: c.section.radius_of_gyration,
+                elastic_axis: c.section.elastic_axis,
+                cg_offset: c.section.cg_offset,
+            },
+            structure: StructureKeys {
+                pitch_cubic: c.springs.pitch_cubic,
+                pitch_quintic: c.springs.pitch_quintic,
+                plunge_cubic: c.springs.plunge_cubic,
+                pitch_freeplay_deg: c.springs.pitch_freeplay.to_degrees(),
+                pitch_damping: c.springs.pitch_damping,
+                plunge_damping: c.springs.plunge_damping,
+            },
+            flow: FlowKeys {
+                reduced_velocity: c.reduced_velocity,
+                preset_angle_deg: c.preset_angle.to_degrees(),
+            },
+            aero: AeroKeys {
+                model: match c.aero_model {
+                    AeroModel::Uvlm => "uvlm",
+                    AeroModel::Wagner => "wagner",
+                }
+                .into(),
+                elements: c.aero.elements as i64,
+                time_step: c.aero.time_step,
+                core_model: core_name(c.aero.core.model).into(),
+                core_radius: c.aero.core.radius,
+                shed_fraction: c.aero.shed_fraction,
+                wake_length: c.aero.wake_length,
+                wake_method: "auto".into(),
+                load_scheme: "paper".into(),
+                fmm_order: c.aero.fmm_order as i64,
+            },
+            initial: InitialKeys {
+                plunge: c.initial.h,
+                pitch_deg: round_deg(c.initial.alpha),
+                plunge_rate: c.initial.h_dot,
+                pitch_rate: round_deg(c.initial.alpha_dot),
+                about_equilibrium: c.about_equilibrium,
+                hold_steps: c.hold_steps as i64,
+            },
+            run: RunKeys {
+                steps: c.steps as i64,
+                corrector_tolerance: c.corrector.tolerance,
+                max_corrector_iterations: c.corrector.max_iterations as i64,
+                max_pitch_deg: round_deg(c.max_pitch),
+                on_corrector_failure: "warn".into(),
+                memory_budget_mb: 4096.0,
+            },
+            motion: MotionKeys {
+                kind: "free".into(),
+                pitch_amplitude_deg: 1.0,
+                plunge_amplitude: 1.0,
+                reduced_frequency: 0.2,
+            },
+            output: OutputKeys { wake_every: 0 },
+            lco: {
+                let l = SettleOptions::default();
+                LcoKeys {
+                    tolerance: l.tolerance,
+                    settle_cycles: l.settle_cycles as i64,
+                    min_cycles: l.min_cycles as i64,
+                    max_cycles: l.max_cycles as i64,
+                    measure_cycles: l.measure_cycles as i64,
+                    rest_amplitude_deg: round_deg(l.rest_amplitude),
+                }
+            },
+            flutter: {
+                let f = FlutterOptions::default();
+                FlutterKeys {
+                    tolerance: f.tolerance,
+                    cycles: f.cycles,
+                    skip_cycles: f.skip_cycles,
+                    hold_semichords: f.hold_semichords,
+                    speed_min: 0.0,
+                    speed_max: 0.0,
+                    error_tolerance: 0.01,
+                    start: "steady".into(),
+                }
+            },
+            linear: {
+                let l = crate::linear::LinearOptions::default();
+                LinearKeys {
+                    wake_length: l.wake_length,
+                    far_wake: l.far_wake,
+                }
+            },
+        }
+    }
+}
+
+macro_rules! impl_default_from_case_file {
+    ($($t:ident => $field:ident),*) => {
+        $(impl Default for $t {
+            fn default() -> Self {
+                CaseFile::default().$field
+            }
+        })*
+    };
+}
+impl_default_from_case_file!(
+    SectionKeys => section, StructureKeys => structure, FlowKeys => flow, AeroKeys => aero, InitialKeys => initial,
+    RunKeys => run, MotionKeys => motion, OutputKeys => output, FlutterKeys => flutter, LcoKeys => lco,
+    LinearKeys => linear
+);

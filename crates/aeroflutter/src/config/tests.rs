@@ -1,0 +1,139 @@
+use super::*;
+use proptest::prelude::*;
+
+/// `cases/table1.toml` holds exactly the schema's keys, each at its
+/// default.
+#[test]
+fn table1_case_file_holds_every_key_at_its_default() {
+    let text = include_str!("../../../../cases/table1.toml");
+    let file: toml::Table = text.parse().unwrap();
+    let defaults = toml::Table::try_from(CaseFile::default()).unwrap();
+    let keys = |t: &toml::Table| -> Vec<String> {
+        let mut k = dotted_keys(t);
+        k.sort();
+        k
+    };
+    assert_eq!(keys(&file), keys(&defaults));
+    let resolved = load_text(Some((text, "cases/table1.toml")), &[]).unwrap();
+    assert_eq!(resolved.file, CaseFile::default());
+}
+
+fn value() -> impl Strategy<Value = String> {
+    prop_oneof![
+        any::<f64>().prop_map(|v| format!("{v:?}")),
+        any::<i64>().prop_map(|v| v.to_string()),
+        (-1e3f64..1e3).prop_map(|v| v.to_string()),
+        (0i64..5000).prop_map(|v| v.to_string()),
+        any::<bool>().prop_map(|v| v.to_string()),
+        "[a-z_]{0,12}".prop_map(|v| format!("\"{v}\"")),
+        Just("[1, 2]".to_string()),
+        Just("{ a = 1 }".to_string()),
+        Just("nan".to_string()),
+        Just("inf".to_string()),
+        Just("-inf".to_string()),
+        Just("1e400".to_string()),
+        "\\PC{0,8}",
+    ]
+}
+
+fn key() -> impl Strategy<Value = String> {
+    let known = toml::Table::try_from(CaseFile::default()).unwrap();
+    let keys: Vec<String> = known
+        .iter()
+        .flat_map(|(_, v)| v.as_table().unwrap().keys().cloned().collect::<Vec<_>>())
+        .collect();
+    prop_oneof![
+        4 => proptest::sample::select(keys),
+        1 => "[a-z_]{1,20}",
+    ]
+}
+
+fn section() -> impl Strategy<Value = String> {
+    prop_oneof![
+        6 => proptest::sample::select(vec!["section", "flow", "aero", "initial", "run", "motion", "output", "flutter", "lco"])
+            .prop_map(std::string::ToString::to_string),
+        1 => "[a-z]{1,8}",
+    ]
+}
+
+fn line() -> impl Strategy<Value = String> {
+    prop_oneof![
+        1 => section().prop_map(|s| format!("[{s}]")),
+        5 => (key(), value()).prop_map(|(k, v)| format!("{k} = {v}")),
+        1 => "\\PC{0,30}",
+    ]
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 100_000, failure_persistence: None, ..ProptestConfig::default() })]
+    /// The parser and validator never panic, whatever the case file and
+    /// the overrides; every rejection names at least one problem.
+    #[test]
+    fn parser_and_validator_never_panic(
+        lines in proptest::collection::vec(line(), 0..12),
+        sets in proptest::collection::vec((section(), key(), value()).prop_map(|(s, k, v)| format!("{s}.{k}={v}")), 0..3),
+        junk_set in proptest::option::of("\\PC{0,20}"),
+    ) {
+        let text = lines.join("\n");
+        let mut sets = sets;
+        sets.extend(junk_set);
+        match load_text(Some((&text, "fuzz.toml")), &sets) {
+            Ok(r) => prop_assert!(r.case.validate().is_ok()),
+            Err(InputError(problems)) => prop_assert!(!problems.is_empty()),
+        }
+    }
+}
+
+#[test]
+fn defaults_are_table1_and_round_trip() {
+    let r = load(None, &[]).unwrap();
+    assert_eq!(r.case, Case::table1());
+    let text = toml::to_string(&r.file).unwrap();
+    let back: CaseFile = toml::from_str(&text).unwrap();
+    assert_eq!(back, r.file);
+}
+
+#[test]
+fn overrides_and_errors_name_their_keys() {
+    let r = load(
+        None,
+        &[
+            "flow.reduced_velocity=2.1".into(),
+            "motion.kind=fixed".into(),
+        ],
+    )
+    .unwrap();
+    assert_eq!(r.case.reduced_velocity, 2.1);
+    assert_eq!(r.case.motion, Motion::Fixed);
+    let e = load(
+        None,
+        &[
+            "section.mass_ratoi=3".into(),
+            "aero.elements=abc".into(),
+            "section.radius_of_gyration=0.1".into(),
+        ],
+    )
+    .unwrap_err();
+    let text = e.to_string();
+    assert!(text.contains("did you mean `section.mass_ratio`"), "{text}");
+    assert!(text.contains("aero.elements"), "{text}");
+    // Range problems are reported beside schema problems.
+    assert!(text.contains("section.radius_of_gyration"), "{text}");
+    let e = load(
+        None,
+        &[
+            "section.radius_of_gyration=0.1".into(),
+            "aero.elements=0".into(),
+        ],
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.contains("section.radius_of_gyration") && e.contains("singular"),
+        "{e}"
+    );
+    assert!(
+        e.contains("aero.elements = 0: must be an integer from 2"),
+        "{e}"
+    );
+}
