@@ -32,6 +32,19 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
         .with_context(|| format!("cannot write {}", path.display()))
 }
 
+/// Writes `document` as pretty JSON to `path` atomically, its keys in
+/// alphabetical order at every level (as `serde_json::Value` has them:
+/// the same file whether the document is a typed struct or a value).
+pub fn write_json(path: &Path, document: &impl serde::Serialize) -> Result<()> {
+    let value = serde_json::to_value(document).context("json")?;
+    write_atomic(
+        path,
+        serde_json::to_string_pretty(&value)
+            .context("json")?
+            .as_bytes(),
+    )
+}
+
 /// One named column of a table.
 pub enum Column<'a> {
     /// Floating-point values.

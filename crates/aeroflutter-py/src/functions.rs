@@ -25,15 +25,16 @@ fn result<'py>(
 
 /// Raises `SimulationError` when some analyses of a job failed (the
 /// others' results are in the error's `partial`), `KeyboardInterrupt` if
-/// they failed because of Ctrl-C.
-fn check_failures(py: Python<'_>, failures: &[String], doc: &serde_json::Value) -> PyResult<()> {
+/// one of them stopped because of Ctrl-C (told by the typed failure).
+fn check_failures(
+    py: Python<'_>,
+    failures: &[jobs::Failure],
+    doc: &serde_json::Value,
+) -> PyResult<()> {
     if failures.is_empty() {
         return Ok(());
     }
-    if failures
-        .iter()
-        .any(|f| f.contains("interrupted before step"))
-    {
+    if failures.iter().any(|f| f.interrupted) {
         return Err(PyKeyboardInterrupt::new_err("interrupted"));
     }
     Err(simulation_error(
@@ -41,10 +42,15 @@ fn check_failures(py: Python<'_>, failures: &[String], doc: &serde_json::Value) 
         format!(
             "{} of the analyses failed: {}",
             failures.len(),
-            failures.join("; ")
+            jobs::Failure::join(failures)
         ),
         &[("partial", json_to_py(py, doc)?)],
     ))
+}
+
+/// A document that cannot be serialised (a bug) as a Python error.
+fn to_py_error(e: serde_json::Error) -> PyErr {
+    pyo3::exceptions::PyRuntimeError::new_err(format!("cannot serialise the result: {e}"))
 }
 
 fn hooks(counters: &crate::runner::Counters) -> Hooks<'_> {
@@ -116,7 +122,8 @@ pub fn simulate<'py>(
 #[pyfunction]
 pub fn theodorsen<'py>(py: Python<'py>, case: &Case) -> PyResult<Bound<'py, PyDict>> {
     let report = jobs::theodorsen::theodorsen(&case.resolved);
-    result(py, &report.doc, &[])
+    let doc = serde_json::to_value(&report.document).map_err(to_py_error)?;
+    result(py, &doc, &[])
 }
 
 /// The flutter speed at each preset angle.
@@ -161,8 +168,9 @@ pub fn damping<'py>(
     )
     .map_err(|e| input_error(py, &e))?;
     let report = blocking(py, progress, |c| job.run(hooks(c)))?;
-    check_failures(py, &report.failures, &report.doc)?;
-    result(py, &report.doc, &job.warnings)
+    let doc = serde_json::to_value(&report.document).map_err(to_py_error)?;
+    check_failures(py, &report.failures, &doc)?;
+    result(py, &doc, &job.warnings)
 }
 
 /// Eigenvalues of the linearised UVLM along V, the flutter point and its

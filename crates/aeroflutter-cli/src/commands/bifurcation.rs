@@ -262,7 +262,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         return Err(CommandError::Runtime(anyhow::anyhow!(
             "{} branches failed: {}",
             failures.len(),
-            failures.join("; ")
+            aeroflutter::jobs::Failure::join(failures)
         )));
     }
     Ok(())

@@ -8,7 +8,6 @@ use crate::plot::{self, Panel, Series};
 use aeroflutter::analysis::flutter::DampingPoint;
 use aeroflutter::jobs::Hooks;
 use aeroflutter::jobs::damping::DampingJob;
-use anyhow::Context;
 
 /// Arguments of `damping`.
 #[derive(Debug, Clone, clap::Args)]
@@ -54,14 +53,8 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     });
     bar.finish_and_clear();
     let wall = started.elapsed().as_secs_f64();
-    let (rows, failures, angles, doc) =
-        (&report.rows, &report.failures, &report.angles, &report.doc);
-    output::write_atomic(
-        &out.join("damping.json"),
-        serde_json::to_string_pretty(doc)
-            .context("json")?
-            .as_bytes(),
-    )?;
+    let (rows, failures, angles) = (&report.rows, &report.failures, &report.angles);
+    output::write_json(&out.join("damping.json"), &report.document)?;
     let col = |f: &dyn Fn(&(f64, DampingPoint)) -> f64| rows.iter().map(f).collect::<Vec<f64>>();
     let (ca, cv, cz, cw, cl, cr, cc) = (
         col(&|r| r.0),
@@ -146,7 +139,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             "{} damping run{} failed: {}",
             failures.len(),
             if failures.len() == 1 { "" } else { "s" },
-            failures.join("; ")
+            aeroflutter::jobs::Failure::join(failures)
         )));
     }
     Ok(())

@@ -275,7 +275,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         return Err(CommandError::Runtime(anyhow::anyhow!(
             "{} of the flutter analyses failed: {}",
             failures.len(),
-            failures.join("; ")
+            aeroflutter::jobs::Failure::join(failures)
         )));
     }
     Ok(())

@@ -298,7 +298,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             "{} of {} preset angles failed: {}",
             failures.len(),
             failures.len() + done.len(),
-            failures.join("; ")
+            aeroflutter::jobs::Failure::join(failures)
         )));
     }
     Ok(())

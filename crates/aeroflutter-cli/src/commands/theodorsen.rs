@@ -28,12 +28,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     let report = theodorsen(&resolved);
     let (vg, pk) = (report.vg, report.pk);
     let v_max = report.speeds.last().copied().unwrap_or(5.0);
-    output::write_atomic(
-        &out.join("theodorsen.json"),
-        serde_json::to_string_pretty(&report.doc)
-            .context("json")?
-            .as_bytes(),
-    )?;
+    output::write_json(&out.join("theodorsen.json"), &report.document)?;
     let curve = |m: usize, damping: bool| -> Vec<(f64, f64)> {
         let y = if damping {
             &report.damping[m]
@@ -82,7 +77,8 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         &plot::vg_panels(damping_series, mode_series(false)),
     )?;
     if args.json {
-        let v = point_json(&report);
+        // Keys in alphabetical order, as every document has them.
+        let v = serde_json::to_value(point_json(&report)).context("json")?;
         println!("{}", serde_json::to_string(&v).context("json")?);
     } else if !args.common.quiet {
         match (vg, pk) {

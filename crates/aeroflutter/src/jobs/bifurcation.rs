@@ -86,7 +86,7 @@ pub struct BifurcationReport {
     /// flutter search's V_F (JSON, as in `bifurcation.json`).
     pub hopf: Vec<serde_json::Value>,
     /// Branches that failed.
-    pub failures: Vec<String>,
+    pub failures: Vec<super::Failure>,
     /// Branches read back from the store.
     pub reused: usize,
     /// `bifurcation.json`.
@@ -203,7 +203,7 @@ impl BifurcationJob {
                                     })
                                     .collect::<Vec<BranchPoint>>()
                             })
-                            .map_err(|e| e.to_string())
+                            .map_err(|e| super::Failure::of(&e))
                         });
                         if was_reused {
                             reused.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
@@ -246,11 +246,11 @@ impl BifurcationJob {
                         .iter()
                         .map(|p| (degrees(b.preset_angle), b.direction, p.clone())),
                 ),
-                Err(e) => failures.push(format!(
-                    "preset {} deg, {:?}: {e}",
+                Err(e) => failures.push(e.within(format_args!(
+                    "preset {} deg, {:?}",
                     degrees(b.preset_angle),
                     b.direction
-                )),
+                ))),
             }
         }
         let amp = |p: &BranchPoint| {

@@ -7,7 +7,7 @@ use crate::analysis::flutter::{DampingPoint, FlutterOptions, damping_at};
 use crate::config::{self, InputError, Resolved};
 use crate::theory::flutter::vg_flutter;
 use rayon::prelude::*;
-use serde_json::json;
+use serde::Serialize;
 
 /// A checked damping sweep, ready to run.
 #[derive(Debug, Clone)]
@@ -21,6 +21,73 @@ pub struct DampingJob {
     pub warnings: Vec<String>,
 }
 
+/// One run of `damping.json`'s `results`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct DampingRow {
+    /// Preset angle `alpha0`, degrees.
+    pub preset_angle_deg: f64,
+    /// Reduced velocity `V = U / (b w_alpha)`.
+    pub reduced_velocity: f64,
+    /// Damping ratio `zeta` of the dominant mode (< 0: growing).
+    pub damping: f64,
+    /// Frequency `w / w_alpha` (undamped natural frequency of the mode).
+    pub frequency: f64,
+    /// The damping ratio from the logarithmic decrement of the peaks (a
+    /// cross-check; `None` when too few peaks).
+    pub log_decrement_damping: Option<f64>,
+    /// Relative RMS residual of the fit.
+    pub residual: f64,
+    /// Periods of the mode in the identification window.
+    pub cycles: f64,
+    /// Time steps run.
+    pub steps: usize,
+    /// Steps held at the equilibrium before the release.
+    pub hold_steps: usize,
+}
+
+impl DampingRow {
+    /// The row of point `p` at preset angle `preset_angle_deg` (degrees).
+    pub fn of(preset_angle_deg: f64, p: &DampingPoint) -> Self {
+        Self {
+            preset_angle_deg,
+            reduced_velocity: p.reduced_velocity,
+            damping: p.damping,
+            frequency: p.frequency,
+            log_decrement_damping: p.log_decrement_damping,
+            residual: p.residual,
+            cycles: p.cycles,
+            steps: p.steps,
+            hold_steps: p.hold_steps,
+        }
+    }
+}
+
+/// What the columns of a damping sweep mean.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct DampingUnits {
+    /// Of `damping`.
+    pub damping: &'static str,
+    /// Of `frequency`.
+    pub frequency: &'static str,
+}
+
+/// `damping.json`: every run, the failures, the case.
+#[derive(Debug, Clone, Serialize)]
+pub struct DampingDocument {
+    /// The runs that succeeded, by preset angle, then speed.
+    pub results: Vec<DampingRow>,
+    /// The runs that failed.
+    pub failures: Vec<super::Failure>,
+    /// Element count `Nel`.
+    pub elements: usize,
+    /// Wall time of the sweep, seconds.
+    pub wall_time_s: f64,
+    /// The case file as resolved.
+    pub inputs: config::CaseFile,
+    /// What the columns mean.
+    pub units: DampingUnits,
+}
+
 /// What a damping sweep found.
 #[derive(Debug, Clone)]
 pub struct DampingReport {
@@ -28,7 +95,7 @@ pub struct DampingReport {
     /// the order of the angles, then the speeds.
     pub rows: Vec<(f64, DampingPoint)>,
     /// Runs that failed.
-    pub failures: Vec<String>,
+    pub failures: Vec<super::Failure>,
     /// The speeds asked for.
     pub speeds: Vec<f64>,
     /// The preset angles (degrees).
@@ -36,7 +103,7 @@ pub struct DampingReport {
     /// Runs read back from the store.
     pub reused: usize,
     /// `damping.json`.
-    pub doc: serde_json::Value,
+    pub document: DampingDocument,
 }
 
 impl DampingJob {
@@ -81,14 +148,14 @@ impl DampingJob {
             .flat_map(|&a| self.speeds.iter().map(move |&v| (a, v)))
             .collect();
         let reused = std::sync::atomic::AtomicUsize::new(0);
-        let results: Vec<(f64, Result<DampingPoint, String>)> = jobs
+        let results: Vec<(f64, Result<DampingPoint, super::Failure>)> = jobs
             .par_iter()
             .map(|&(a, v)| {
                 let (r, was_reused) =
                     hooks.cached("damping", &(&self.resolved.file, a, v, "damping"), || {
                         let mut c = self.resolved.case.clone();
                         c.preset_angle = a.to_radians();
-                        damping_at(&c, v, guess, &self.options).map_err(|e| e.to_string())
+                        damping_at(&c, v, guess, &self.options).map_err(|e| super::Failure::of(&e))
                     });
                 if was_reused {
                     reused.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
@@ -102,34 +169,27 @@ impl DampingJob {
         for (a, r) in results {
             match r {
                 Ok(p) => rows.push((a, p)),
-                Err(e) => failures.push(format!("preset {a} deg: {e}")),
+                Err(e) => failures.push(e.within(format_args!("preset {a} deg"))),
             }
         }
-        let json_rows: Vec<_> = rows
-            .iter()
-            .map(|(a, p)| {
-                json!({
-                    "preset_angle_deg": a, "reduced_velocity": p.reduced_velocity, "damping": p.damping,
-                    "frequency": p.frequency, "log_decrement_damping": p.log_decrement_damping,
-                    "residual": p.residual, "cycles": p.cycles, "steps": p.steps, "hold_steps": p.hold_steps,
-                })
-            })
-            .collect();
-        let doc = json!({
-            "results": json_rows,
-            "failures": failures,
-            "elements": self.resolved.case.aero.elements,
-            "wall_time_s": started.elapsed().as_secs_f64(),
-            "inputs": self.resolved.file,
-            "units": {"damping": "damping ratio zeta of the dominant mode (< 0: growing)", "frequency": "w / w_alpha (undamped natural frequency of the mode)"},
-        });
+        let document = DampingDocument {
+            results: rows.iter().map(|(a, p)| DampingRow::of(*a, p)).collect(),
+            failures: failures.clone(),
+            elements: self.resolved.case.aero.elements,
+            wall_time_s: started.elapsed().as_secs_f64(),
+            inputs: self.resolved.file.clone(),
+            units: DampingUnits {
+                damping: "damping ratio zeta of the dominant mode (< 0: growing)",
+                frequency: "w / w_alpha (undamped natural frequency of the mode)",
+            },
+        };
         DampingReport {
             rows,
             failures,
             speeds: self.speeds.clone(),
             angles: self.angles.clone(),
             reused: reused.into_inner(),
-            doc,
+            document,
         }
     }
 }

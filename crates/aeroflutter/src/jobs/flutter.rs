@@ -2,7 +2,7 @@
 //! time-domain search, the linear model's eigenvalues or both, each with
 //! its error bar: `aeroflutter flutter`, `af.flutter`.
 
-use super::{Hooks, accuracy, classical_json, degrees};
+use super::{ClassicalPoint, Hooks, accuracy, degrees};
 use crate::Case;
 use crate::analysis::flutter::{FlutterOptions, FlutterResult, flutter_search, richardson};
 use crate::config::{self, InputError, Resolved};
@@ -114,7 +114,7 @@ pub struct FlutterReport {
     /// Theodorsen's V-g flutter point at preset angle 0.
     pub classical: Option<FlutterPoint>,
     /// Analyses that failed (the others are reported).
-    pub failures: Vec<String>,
+    pub failures: Vec<super::Failure>,
     /// Warnings for unconverged results.
     pub warnings: Vec<String>,
     /// Time-domain searches run or reused.
@@ -208,7 +208,7 @@ impl FlutterJob {
         // The eigen flutter point and its error bar at each angle: reported
         // with `eigen`, and the error bar and the search's starting bracket
         // of `time`.
-        let eigen: Vec<(f64, Result<ErrorBar, String>)> = self
+        let eigen: Vec<(f64, Result<ErrorBar, super::Failure>)> = self
             .angles
             .par_iter()
             .map(|&a| {
@@ -217,7 +217,7 @@ impl FlutterJob {
                 (
                     a,
                     accuracy::error_bar(&c, &self.linear, tolerance, 3, None)
-                        .map_err(|e| e.to_string()),
+                        .map_err(|e| super::Failure::of(&e)),
                 )
             })
             .collect();
@@ -228,7 +228,7 @@ impl FlutterJob {
                 .and_then(|(_, r)| r.as_ref().ok())
         };
         let reused = std::sync::atomic::AtomicUsize::new(0);
-        let results: Vec<(f64, usize, Result<FlutterResult, String>)> = self
+        let results: Vec<(f64, usize, Result<FlutterResult, super::Failure>)> = self
             .jobs
             .par_iter()
             .map(|(a, l, c)| {
@@ -246,7 +246,7 @@ impl FlutterJob {
                                 p.reduced_velocity, p.damping
                             ));
                         })
-                        .map_err(|e| e.to_string())
+                        .map_err(|e| super::Failure::of(&e))
                     });
                 if was_reused {
                     reused.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
@@ -271,10 +271,10 @@ impl FlutterJob {
                 if *ra == a
                     && let Err(e) = r
                 {
-                    failures.push(format!(
-                        "preset {a} deg, {} elements: {e}",
+                    failures.push(e.within(format_args!(
+                        "preset {a} deg, {} elements",
                         base.aero.elements << l
-                    ));
+                    )));
                 }
             }
             if let Some((_, r)) = found.iter().find(|(l, _)| *l == 0) {
@@ -372,7 +372,7 @@ impl FlutterJob {
                 }));
             }
             if use_eigen && let Some((_, Err(msg))) = eigen.iter().find(|(x, _)| *x == a) {
-                failures.push(format!("preset {a} deg, eigen: {msg}"));
+                failures.push(msg.within(format_args!("preset {a} deg, eigen")));
             }
         }
         let doc = json!({
@@ -384,7 +384,7 @@ impl FlutterJob {
                 v
             })).collect::<Vec<_>>(),
             "convergence": convergence,
-            "theodorsen": classical.map(|c| classical_json(Some(c))),
+            "theodorsen": ClassicalPoint::of(classical),
             "method": self.request.method.name(),
             "elements": base.aero.elements,
             "time_step": base.aero.time_step,

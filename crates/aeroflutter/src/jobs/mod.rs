@@ -101,6 +101,66 @@ impl Hooks<'_> {
     }
 }
 
+/// One analysis of a job that failed: what it was, why, and whether it
+/// stopped because a stop was requested (Ctrl-C), read from the typed
+/// error (a [`SimulationError::Interrupted`] anywhere in its chain of
+/// sources), never from its text. Serialised as its message, so the
+/// documents' `failures` stay lists of strings.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Failure {
+    /// What failed and why, e.g. `preset 4 deg: at V = 2.1: ...`.
+    pub message: String,
+    /// Whether the analysis stopped because a stop was requested.
+    pub interrupted: bool,
+}
+
+impl Failure {
+    /// The failure of `error`.
+    pub fn of(error: &(dyn std::error::Error + 'static)) -> Self {
+        let mut interrupted = false;
+        let mut cause = Some(error);
+        while let Some(e) = cause {
+            if let Some(crate::SimulationError::Interrupted { .. }) = e.downcast_ref() {
+                interrupted = true;
+            }
+            cause = e.source();
+        }
+        Self {
+            message: error.to_string(),
+            interrupted,
+        }
+    }
+
+    /// The same failure with `context` (which analysis) before its message.
+    pub fn within(&self, context: impl std::fmt::Display) -> Self {
+        Self {
+            message: format!("{context}: {}", self.message),
+            interrupted: self.interrupted,
+        }
+    }
+
+    /// The messages of `failures`, joined by `"; "`.
+    pub fn join(failures: &[Failure]) -> String {
+        failures
+            .iter()
+            .map(|f| f.message.as_str())
+            .collect::<Vec<_>>()
+            .join("; ")
+    }
+}
+
+impl std::fmt::Display for Failure {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.message)
+    }
+}
+
+impl Serialize for Failure {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(&self.message)
+    }
+}
+
 /// The key of a case: a 64-bit FNV-1a hash of the JSON of its description
 /// (everything the result depends on), as 16 hexadecimal digits.
 pub fn key(description: &impl Serialize) -> String {
@@ -237,16 +297,26 @@ pub fn long_run_wake_length(
     }
 }
 
-/// Classical flutter point as JSON (`flutter_speed`, `reduced_frequency`,
-/// `flutter_frequency`), or null.
-pub fn classical_json(p: Option<crate::theory::flutter::FlutterPoint>) -> serde_json::Value {
-    match p {
-        Some(p) => serde_json::json!({
-            "flutter_speed": p.reduced_velocity,
-            "reduced_frequency": p.reduced_frequency,
-            "flutter_frequency": p.frequency,
-        }),
-        None => serde_json::Value::Null,
+/// A classical flutter point as the documents give it (`null` in JSON
+/// for a section that does not flutter: `Option<ClassicalPoint>`).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ClassicalPoint {
+    /// Flutter speed `V_F = U / (b w_alpha)`.
+    pub flutter_speed: f64,
+    /// Reduced frequency `k = w b / U` at flutter.
+    pub reduced_frequency: f64,
+    /// Flutter frequency `w / w_alpha`.
+    pub flutter_frequency: f64,
+}
+
+impl ClassicalPoint {
+    /// The point of `p` (`None` stays `None`).
+    pub fn of(p: Option<crate::theory::flutter::FlutterPoint>) -> Option<Self> {
+        p.map(|p| Self {
+            flutter_speed: p.reduced_velocity,
+            reduced_frequency: p.reduced_frequency,
+            flutter_frequency: p.frequency,
+        })
     }
 }
 
@@ -256,5 +326,39 @@ mod tests {
     fn keys_are_stable_and_distinguish_inputs() {
         assert_eq!(super::key(&(1.0, "a")), super::key(&(1.0, "a")));
         assert_ne!(super::key(&(1.0, "a")), super::key(&(1.0000001, "a")));
+    }
+
+    /// A failure knows it was an interrupt from the error's sources, not
+    /// its text; its context goes before the message, and it serialises as
+    /// that message.
+    #[test]
+    fn failures_tell_an_interrupt_from_its_type() {
+        use crate::SimulationError;
+        use crate::analysis::flutter::FlutterError;
+        let stopped = FlutterError::Simulation {
+            speed: 2.1,
+            source: SimulationError::Interrupted { step: 7 },
+        };
+        let f = super::Failure::of(&stopped).within("preset 4 deg");
+        assert!(f.interrupted);
+        assert_eq!(f.message, format!("preset 4 deg: {stopped}"));
+        assert_eq!(
+            serde_json::to_value(&f).unwrap(),
+            serde_json::json!(f.message)
+        );
+        let diverged = FlutterError::Simulation {
+            speed: 2.1,
+            source: SimulationError::CorrectorFailed {
+                step: 7,
+                time: 7.0,
+                iterations: 20,
+            },
+        };
+        let g = super::Failure::of(&diverged);
+        assert!(!g.interrupted);
+        assert_eq!(
+            super::Failure::join(&[f.clone(), g.clone()]),
+            format!("{f}; {g}")
+        );
     }
 }

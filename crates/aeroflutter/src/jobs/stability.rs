@@ -54,7 +54,7 @@ pub struct StabilityReport {
     /// One result per preset angle that succeeded.
     pub results: Vec<AngleResult>,
     /// Angles that failed.
-    pub failures: Vec<String>,
+    pub failures: Vec<super::Failure>,
     /// Theodorsen's V-g flutter point at preset angle 0.
     pub classical: Option<FlutterPoint>,
     /// `preset_angle_terms.json`, when asked for.
@@ -120,7 +120,7 @@ pub fn stability(
                 if let Some(bad) = bad_speed(&e, a, what.0) {
                     return Err(StabilityFailure::Input(bad));
                 }
-                failures.push(format!("preset {a} deg: {e}"));
+                failures.push(super::Failure::of(&e).within(format_args!("preset {a} deg")));
             }
         }
     }

@@ -1,10 +1,47 @@
 //! The classical flutter of the typical section (Theodorsen's
 //! aerodynamics, V-g and p-k): `aeroflutter theodorsen`, `af.theodorsen`.
 
-use super::classical_json;
-use crate::config::Resolved;
+use super::ClassicalPoint;
+use crate::config::{Resolved, SectionKeys};
 use crate::theory::flutter::{FlutterPoint, pk_flutter, pk_track, vg_flutter};
-use serde_json::json;
+use serde::Serialize;
+
+/// The p-k curves of `theodorsen.json`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PkCurves {
+    /// Speeds `V = U / (b w_alpha)` (up to 1.5 times the flutter speed).
+    pub reduced_velocity: Vec<f64>,
+    /// Damping of the two modes at each speed, `[mode][speed]`.
+    pub damping: [Vec<f64>; 2],
+    /// Frequency `w / w_alpha` of the two modes at each speed.
+    pub frequency: [Vec<f64>; 2],
+}
+
+/// What the fields of `theodorsen.json` mean.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ClassicalUnits {
+    /// Of `flutter_speed`.
+    pub flutter_speed: &'static str,
+    /// Of `reduced_frequency`.
+    pub reduced_frequency: &'static str,
+    /// Of `flutter_frequency`.
+    pub flutter_frequency: &'static str,
+}
+
+/// `theodorsen.json`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct TheodorsenDocument {
+    /// The V-g flutter point (`null`: no flutter).
+    pub vg: Option<ClassicalPoint>,
+    /// The p-k flutter point.
+    pub pk: Option<ClassicalPoint>,
+    /// The section's keys.
+    pub section: SectionKeys,
+    /// The p-k curves.
+    pub pk_curves: PkCurves,
+    /// What the fields mean.
+    pub units: ClassicalUnits,
+}
 
 /// The classical flutter point and the p-k curves of a section.
 #[derive(Debug, Clone)]
@@ -20,14 +57,14 @@ pub struct TheodorsenReport {
     /// Frequency `w / w_alpha` of the two modes at each speed.
     pub frequency: [Vec<f64>; 2],
     /// `theodorsen.json`.
-    pub doc: serde_json::Value,
+    pub document: TheodorsenDocument,
 }
 
 /// The V-g point as the short document `theodorsen --json` prints:
 /// `flutter_speed`, `reduced_frequency`, `flutter_frequency` (null when the
 /// section does not flutter).
-pub fn point_json(report: &TheodorsenReport) -> serde_json::Value {
-    classical_json(report.vg)
+pub fn point_json(report: &TheodorsenReport) -> Option<ClassicalPoint> {
+    ClassicalPoint::of(report.vg)
 }
 
 /// Computes the classical flutter point and the p-k curves.
@@ -52,23 +89,27 @@ pub fn theodorsen(resolved: &Resolved) -> TheodorsenReport {
     };
     let damping = [column(0, true), column(1, true)];
     let frequency = [column(0, false), column(1, false)];
-    let doc = json!({
-        "vg": classical_json(vg),
-        "pk": classical_json(pk),
-        "section": resolved.file.section,
-        "pk_curves": {
-            "reduced_velocity": speeds,
-            "damping": damping,
-            "frequency": frequency,
+    let document = TheodorsenDocument {
+        vg: ClassicalPoint::of(vg),
+        pk: ClassicalPoint::of(pk),
+        section: resolved.file.section.clone(),
+        pk_curves: PkCurves {
+            reduced_velocity: speeds.clone(),
+            damping: damping.clone(),
+            frequency: frequency.clone(),
         },
-        "units": {"flutter_speed": "U / (b w_alpha)", "reduced_frequency": "w b / U", "flutter_frequency": "w / w_alpha"},
-    });
+        units: ClassicalUnits {
+            flutter_speed: "U / (b w_alpha)",
+            reduced_frequency: "w b / U",
+            flutter_frequency: "w / w_alpha",
+        },
+    };
     TheodorsenReport {
         vg,
         pk,
         speeds,
         damping,
         frequency,
-        doc,
+        document,
     }
 }
