@@ -204,10 +204,12 @@ pub fn stability<'py>(
             return Err(simulation_error(py, format!("terms: {e}"), &[]));
         }
     };
-    check_failures(py, &report.failures, &report.doc)?;
-    let d = result(py, &report.doc, &report.warnings)?;
+    let doc = serde_json::to_value(&report.document).map_err(to_py_error)?;
+    check_failures(py, &report.failures, &doc)?;
+    let d = result(py, &doc, &report.warnings)?;
     if let Some(t) = &report.terms {
-        d.set_item("terms", json_to_py(py, t)?)?;
+        let t = serde_json::to_value(t).map_err(to_py_error)?;
+        d.set_item("terms", json_to_py(py, &t)?)?;
     }
     Ok(d)
 }
@@ -237,7 +239,8 @@ pub fn lco<'py>(
         }
         Err(e) => return Err(simulation_error(py, e.to_string(), &[])),
     };
-    let d = result(py, &report.doc, &job.warnings)?;
+    let doc = serde_json::to_value(&report.document).map_err(to_py_error)?;
+    let d = result(py, &doc, &job.warnings)?;
     let window = &report.cycle.window;
     let mut columns = vec![("time", window.iter().map(|o| o.time).collect::<Vec<f64>>())];
     for (i, name) in aeroflutter::analysis::lco::QUANTITIES.iter().enumerate() {

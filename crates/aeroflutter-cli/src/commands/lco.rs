@@ -8,7 +8,6 @@ use crate::plot::{self, Panel, Series};
 use aeroflutter::analysis::lco::QUANTITIES;
 use aeroflutter::jobs::Hooks;
 use aeroflutter::jobs::lco::{LcoJob, LcoReport, MAIN};
-use anyhow::Context;
 
 /// Arguments of `lco`.
 #[derive(Debug, Clone, clap::Args)]
@@ -58,16 +57,11 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         character,
         snapshots,
         frames,
-        doc,
+        document,
     } = &report;
     let frequency = *frequency;
     let w_alpha = case.pitch_frequency();
-    output::write_atomic(
-        &out.join("lco.json"),
-        serde_json::to_string_pretty(doc)
-            .context("json")?
-            .as_bytes(),
-    )?;
+    output::write_json(&out.join("lco.json"), document)?;
     let win = &cycle.window;
     let t: Vec<f64> = win.iter().map(|o| o.time).collect();
     let col = |i: usize| win.iter().map(|o| o.values[i]).collect::<Vec<f64>>();

@@ -10,7 +10,6 @@ use crate::plot::{self, LocusBranch, Series};
 use aeroflutter::jobs::stability::{StabilityFailure, StabilityRequest, stability};
 use aeroflutter::linear::EigenPoint;
 use aeroflutter::theory::flutter::pk_track;
-use anyhow::Context;
 
 /// Arguments of `stability`.
 #[derive(Debug, Clone, clap::Args)]
@@ -64,28 +63,19 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     };
     let wall = started.elapsed().as_secs_f64();
     let case = &resolved.case;
-    let (done, failures, classical, terms, options, doc) = (
+    let (done, failures, classical, terms, options) = (
         &report.results,
         &report.failures,
         report.classical,
         &report.terms,
         &report.options,
-        &report.doc,
     );
     let out = &args.common.out;
     super::create_out(out)?;
     if let Some(t) = terms {
-        output::write_atomic(
-            &out.join("preset_angle_terms.json"),
-            serde_json::to_string_pretty(t).context("json")?.as_bytes(),
-        )?;
+        output::write_json(&out.join("preset_angle_terms.json"), t)?;
     }
-    output::write_atomic(
-        &out.join("stability.json"),
-        serde_json::to_string_pretty(doc)
-            .context("json")?
-            .as_bytes(),
-    )?;
+    output::write_json(&out.join("stability.json"), &report.document)?;
     let rows: Vec<(f64, &EigenPoint)> = done
         .iter()
         .flat_map(|r| {
@@ -268,27 +258,27 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             println!(
                 "  preset-angle terms (V_F at 0, 6, 12 deg; share of the 0-12 rise; 6-12 rise):"
             );
-            for v in t["variants"].as_array().into_iter().flatten() {
+            for v in &t.variants {
                 let f = |i: usize| {
-                    v["flutter_speeds"][i]["flutter_speed"]
-                        .as_f64()
-                        .unwrap_or(f64::NAN)
+                    v.flutter_speeds
+                        .get(i)
+                        .map_or(f64::NAN, |p| p.flutter_speed)
                 };
                 println!(
                     "    {:<26} {:.5} {:.5} {:.5}  {:>6.1} %  {:+.2} %",
-                    v["name"].as_str().unwrap_or(""),
+                    v.name,
                     f(0),
                     f(1),
                     f(2),
-                    100.0 * v["share_0_12"].as_f64().unwrap_or(f64::NAN),
-                    v["rise_6_12_percent"].as_f64().unwrap_or(f64::NAN)
+                    100.0 * v.share_0_12,
+                    v.rise_6_12_percent
                 );
             }
-            let b = &t["by_equilibrium_angle"];
+            let b = &t.by_equilibrium_angle;
             println!(
                 "  against the equilibrium angle at flutter: {:+.2} % from 0 to 6 deg, {:+.2} % from 6 to 12 deg",
-                b["rise_0_6_percent"].as_f64().unwrap_or(f64::NAN),
-                b["rise_6_12_percent"].as_f64().unwrap_or(f64::NAN)
+                b.rise_0_6_percent.unwrap_or(f64::NAN),
+                b.rise_6_12_percent.unwrap_or(f64::NAN)
             );
         }
         println!("  outputs in {}", out.display());

@@ -5,7 +5,7 @@ use crate::Case;
 use crate::config::{self, CaseFile};
 use crate::linear::stability::error_bar_from;
 use crate::linear::{EigenFlutter, ErrorBar, LinearOptions, StabilityError, eigen_flutter};
-use serde_json::json;
+use serde::Serialize;
 
 /// The error bar of the eigen flutter speed of `case` (its preset angle):
 /// `Nel`, `2 Nel`, `4 Nel` (`levels`), from `base` if already found.
@@ -23,37 +23,84 @@ pub fn error_bar(
     error_bar_from(case, options, levels, tolerance, base)
 }
 
+/// One refinement level: an element count and its flutter speed.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Level {
+    /// Element count `Nel`.
+    pub elements: usize,
+    /// Flutter speed at that count.
+    pub flutter_speed: f64,
+}
+
+/// The error-bar fields of a result (flattened into it).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ErrorBarFields {
+    /// The flutter speed extrapolated in the elements (`None` without a
+    /// reliable estimate).
+    pub extrapolated_flutter_speed: Option<f64>,
+    /// Estimated relative error of the reported flutter speed (`None`
+    /// without a reliable estimate).
+    pub estimated_error: Option<f64>,
+    /// Whether the refinement levels agree well enough for an estimate.
+    pub error_estimate_reliable: bool,
+    /// Observed order of convergence in the elements.
+    pub observed_order: f64,
+    /// Whether the estimate is reliable and within the tolerance.
+    pub converged: bool,
+    /// The tolerance (`flutter.error_tolerance`), relative.
+    pub error_tolerance: f64,
+    /// The refinement levels of the case's scheme.
+    pub error_levels: Vec<Level>,
+    /// The levels of the reference (second-order) scheme.
+    pub reference_levels: Vec<Level>,
+    /// The reference scheme's observed order.
+    pub reference_order: f64,
+    /// Whether the levels converge monotonically.
+    pub monotone: bool,
+    /// Elements needed for the tolerance.
+    pub elements_needed: usize,
+    /// Time steps per period of the flutter mode ([`steps_per_period`]).
+    pub steps_per_period: f64,
+}
+
 /// The error-bar fields of a result whose reported flutter speed is
 /// `reported` (the eigen one, or the time-domain one at the same
 /// discretisation): `extrapolated_flutter_speed`, `estimated_error`
 /// (relative error of `reported`), `observed_order`, `converged`, and the
 /// refinement levels.
-pub fn fields(bar: &ErrorBar, reported: f64, tolerance: f64) -> serde_json::Value {
+pub fn error_bar_fields(bar: &ErrorBar, reported: f64, tolerance: f64) -> ErrorBarFields {
     let error = bar.relative_error(reported);
     // Without a reliable estimate, the extrapolation and the error are
     // null and the result is not converged.
     let reliable = reliable(bar, reported);
-    let known = |v: f64| {
-        if reliable {
-            json!(v)
-        } else {
-            serde_json::Value::Null
-        }
+    let known = |v: f64| reliable.then_some(v);
+    let levels = |l: &[(usize, f64)]| {
+        l.iter()
+            .map(|&(elements, flutter_speed)| Level {
+                elements,
+                flutter_speed,
+            })
+            .collect()
     };
-    json!({
-        "extrapolated_flutter_speed": known(bar.extrapolated_flutter_speed),
-        "estimated_error": known(error),
-        "error_estimate_reliable": reliable,
-        "observed_order": bar.observed_order,
-        "converged": reliable && error <= tolerance,
-        "error_tolerance": tolerance,
-        "error_levels": bar.levels.iter().map(|(n, v)| json!({"elements": n, "flutter_speed": v})).collect::<Vec<_>>(),
-        "reference_levels": bar.reference_levels.iter().map(|(n, v)| json!({"elements": n, "flutter_speed": v})).collect::<Vec<_>>(),
-        "reference_order": bar.reference_order,
-        "monotone": bar.monotone,
-        "elements_needed": bar.elements_for(error, tolerance),
-        "steps_per_period": steps_per_period(bar),
-    })
+    ErrorBarFields {
+        extrapolated_flutter_speed: known(bar.extrapolated_flutter_speed),
+        estimated_error: known(error),
+        error_estimate_reliable: reliable,
+        observed_order: bar.observed_order,
+        converged: reliable && error <= tolerance,
+        error_tolerance: tolerance,
+        error_levels: levels(&bar.levels),
+        reference_levels: levels(&bar.reference_levels),
+        reference_order: bar.reference_order,
+        monotone: bar.monotone,
+        elements_needed: bar.elements_for(error, tolerance),
+        steps_per_period: steps_per_period(bar),
+    }
+}
+
+/// [`error_bar_fields`] as a JSON object.
+pub fn fields(bar: &ErrorBar, reported: f64, tolerance: f64) -> serde_json::Value {
+    serde_json::to_value(error_bar_fields(bar, reported, tolerance)).unwrap_or_default()
 }
 
 /// Whether the refinement levels agree well enough for an error estimate:

@@ -10,10 +10,125 @@ use crate::analysis::character::Character;
 use crate::analysis::lco::{LimitCycle, LimitCycleSystem, Measures, SettleOptions};
 use crate::config::{self, InputError, Resolved};
 use crate::sweep::limit_cycle;
-use serde_json::json;
+use serde::Serialize;
 
 /// Indices of h, alpha, cl, cm in the observation vector, and their names.
 pub const MAIN: [(usize, &str); 4] = [(0, "h"), (1, "alpha"), (4, "cl"), (5, "cm")];
+
+/// One measure of the four main quantities (`amplitude`, `mean`, ...).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct MainQuantities {
+    /// Plunge `h`, element lengths.
+    pub h: f64,
+    /// Pitch `alpha`, radians.
+    pub alpha: f64,
+    /// Lift coefficient.
+    pub cl: f64,
+    /// Moment coefficient about the elastic axis.
+    pub cm: f64,
+}
+
+impl MainQuantities {
+    /// The measure `f` of `cycle`'s main quantities ([`MAIN`]).
+    pub fn of(cycle: &LimitCycle, f: impl Fn(&Measures) -> f64) -> Self {
+        let q = |k: usize| f(&cycle.measures[MAIN[k].0]);
+        Self {
+            h: q(0),
+            alpha: q(1),
+            cl: q(2),
+            cm: q(3),
+        }
+    }
+}
+
+/// A spectral peak of one quantity.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct QuantityPeak {
+    /// `h`, `alpha`, `cl` or `cm`.
+    pub quantity: &'static str,
+    /// Frequency `w / w_alpha`.
+    pub frequency: f64,
+    /// Amplitude (the quantity's units).
+    pub amplitude: f64,
+}
+
+/// A spectral peak of the pitch that is not a harmonic of the fundamental.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct FrequencyPeak {
+    /// Frequency `w / w_alpha`.
+    pub frequency: f64,
+    /// Amplitude, radians.
+    pub amplitude: f64,
+}
+
+/// Why the response was given its character.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CharacterEvidence {
+    /// Points of the Poincaré section.
+    pub poincare_points: usize,
+    /// Their clusters.
+    pub poincare_clusters: usize,
+    /// Peaks incommensurate with the fundamental.
+    pub incommensurate_peaks: Vec<FrequencyPeak>,
+    /// The 0-1 test's `K` (near 0 regular, near 1 chaotic), when computed.
+    pub zero_one_k: Option<f64>,
+    /// What the section is.
+    pub section: &'static str,
+}
+
+/// What the fields of `lco.json` mean.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct LcoUnits {
+    /// Of `frequency`.
+    pub frequency: &'static str,
+    /// Of `h`.
+    pub h: &'static str,
+    /// Of `alpha`.
+    pub alpha: &'static str,
+    /// Of the spectral peaks' frequencies.
+    #[serde(rename = "spectral_peaks.frequency")]
+    pub spectral_peaks_frequency: &'static str,
+}
+
+/// `lco.json`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct LcoDocument {
+    /// `periodic`, `period-n`, `quasi-periodic`, `chaotic`, `at rest` (a
+    /// response that decayed has no cycle to classify).
+    pub character: String,
+    /// Why.
+    pub character_evidence: CharacterEvidence,
+    /// Whether the amplitude settled to the tolerance.
+    pub settled: bool,
+    /// Whether the response decayed to rest.
+    pub at_rest: bool,
+    /// Fundamental frequency `w / w_alpha`.
+    pub frequency: f64,
+    /// Amplitudes (half peak to peak).
+    pub amplitude: MainQuantities,
+    /// Means.
+    pub mean: MainQuantities,
+    /// RMS about the mean.
+    pub rms: MainQuantities,
+    /// Peaks per period.
+    pub peaks_per_period: MainQuantities,
+    /// The spectral peaks of the main quantities.
+    pub spectral_peaks: Vec<QuantityPeak>,
+    /// Time steps run.
+    pub steps: usize,
+    /// Cycles detected.
+    pub cycles: usize,
+    /// Relative change of the amplitude over the last cycle.
+    pub last_change: f64,
+    /// Far-wake truncation, chords (0 keeps every vortex).
+    pub wake_length_chords: f64,
+    /// Wall time, seconds.
+    pub wall_time_s: f64,
+    /// The case file as resolved.
+    pub inputs: config::CaseFile,
+    /// What the fields mean.
+    pub units: LcoUnits,
+}
 
 /// A checked limit-cycle job.
 #[derive(Debug, Clone)]
@@ -44,7 +159,7 @@ pub struct LcoReport {
     /// Animation frames of the wake over two more cycles.
     pub frames: Vec<WakeSnapshot>,
     /// `lco.json`.
-    pub doc: serde_json::Value,
+    pub document: LcoDocument,
 }
 
 impl LcoJob {
@@ -124,22 +239,16 @@ impl LcoJob {
                 ));
             }
         }
-        let q = |i: usize, f: &dyn Fn(&Measures) -> f64| f(&cycle.measures[i]);
-        let obj = |f: &dyn Fn(&Measures) -> f64| {
-            let mut m = serde_json::Map::new();
-            for (i, name) in MAIN {
-                m.insert(name.into(), json!(q(i, f)));
-            }
-            serde_json::Value::Object(m)
-        };
-        let peaks: Vec<_> = MAIN
-        .iter()
-        .flat_map(|&(i, name)| {
-            cycle.spectral_peaks[i].iter().map(move |p| {
-                json!({"quantity": name, "frequency": p.frequency / w_alpha, "amplitude": p.amplitude})
+        let peaks: Vec<QuantityPeak> = MAIN
+            .iter()
+            .flat_map(|&(i, name)| {
+                cycle.spectral_peaks[i].iter().map(move |p| QuantityPeak {
+                    quantity: name,
+                    frequency: p.frequency / w_alpha,
+                    amplitude: p.amplitude,
+                })
             })
-        })
-        .collect();
+            .collect();
         // The character of the response: Poincaré section (alpha, alpha_dot at
         // the upward crossings of h_dot = 0), spectrum, 0-1 test.
         let window_col = |i: usize| {
@@ -158,32 +267,48 @@ impl LcoJob {
             case.aero.time_step,
             &section,
         );
-        let doc = json!({
+        let document = LcoDocument {
             // A response that decayed has no cycle to classify.
-            "character": if cycle.at_rest { "at rest".to_string() } else { character.kind.name() },
-            "character_evidence": {
-                "poincare_points": character.section_points,
-                "poincare_clusters": character.section_clusters,
-                "incommensurate_peaks": character.incommensurate_peaks.iter().map(|p| json!({"frequency": p.frequency / w_alpha, "amplitude": p.amplitude})).collect::<Vec<_>>(),
-                "zero_one_k": character.zero_one_k,
-                "section": "alpha, alpha_dot at the upward crossings of h_dot = 0",
+            character: if cycle.at_rest {
+                "at rest".to_string()
+            } else {
+                character.kind.name()
             },
-            "settled": cycle.settled,
-            "at_rest": cycle.at_rest,
-            "frequency": frequency,
-            "amplitude": obj(&|m| m.amplitude),
-            "mean": obj(&|m| m.mean),
-            "rms": obj(&|m| m.rms),
-            "peaks_per_period": obj(&|m| m.peaks_per_period),
-            "spectral_peaks": peaks,
-            "steps": cycle.steps,
-            "cycles": cycle.cycles,
-            "last_change": cycle.last_change,
-            "wake_length_chords": case.aero.wake_length,
-            "wall_time_s": started.elapsed().as_secs_f64(),
-            "inputs": resolved.file,
-            "units": {"frequency": "w / w_alpha", "h": "element lengths", "alpha": "radians", "spectral_peaks.frequency": "w / w_alpha"},
-        });
+            character_evidence: CharacterEvidence {
+                poincare_points: character.section_points,
+                poincare_clusters: character.section_clusters,
+                incommensurate_peaks: character
+                    .incommensurate_peaks
+                    .iter()
+                    .map(|p| FrequencyPeak {
+                        frequency: p.frequency / w_alpha,
+                        amplitude: p.amplitude,
+                    })
+                    .collect(),
+                zero_one_k: character.zero_one_k,
+                section: "alpha, alpha_dot at the upward crossings of h_dot = 0",
+            },
+            settled: cycle.settled,
+            at_rest: cycle.at_rest,
+            frequency,
+            amplitude: MainQuantities::of(&cycle, |m| m.amplitude),
+            mean: MainQuantities::of(&cycle, |m| m.mean),
+            rms: MainQuantities::of(&cycle, |m| m.rms),
+            peaks_per_period: MainQuantities::of(&cycle, |m| m.peaks_per_period),
+            spectral_peaks: peaks,
+            steps: cycle.steps,
+            cycles: cycle.cycles,
+            last_change: cycle.last_change,
+            wake_length_chords: case.aero.wake_length,
+            wall_time_s: started.elapsed().as_secs_f64(),
+            inputs: resolved.file.clone(),
+            units: LcoUnits {
+                frequency: "w / w_alpha",
+                h: "element lengths",
+                alpha: "radians",
+                spectral_peaks_frequency: "w / w_alpha",
+            },
+        };
         hooks.progress.advance(1);
         Ok(LcoReport {
             cycle,
@@ -192,7 +317,7 @@ impl LcoJob {
             character,
             snapshots,
             frames,
-            doc,
+            document,
         })
     }
 }

@@ -12,7 +12,7 @@ use crate::linear::{
 };
 use crate::theory::flutter::{FlutterPoint, vg_flutter};
 use rayon::prelude::*;
-use serde_json::json;
+use serde::Serialize;
 
 /// What to compute.
 #[derive(Debug, Clone, PartialEq)]
@@ -58,13 +58,195 @@ pub struct StabilityReport {
     /// Theodorsen's V-g flutter point at preset angle 0.
     pub classical: Option<FlutterPoint>,
     /// `preset_angle_terms.json`, when asked for.
-    pub terms: Option<serde_json::Value>,
+    pub terms: Option<TermStudyDocument>,
     /// Notes and unconverged error bars, one sentence each.
     pub warnings: Vec<String>,
     /// The linear model's options.
     pub options: LinearOptions,
     /// `stability.json`.
-    pub doc: serde_json::Value,
+    pub document: StabilityDocument,
+}
+
+/// The mode shape at flutter.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ModeRow {
+    /// `|h / b| / |alpha|`, semichords per radian.
+    pub plunge_over_pitch: f64,
+    /// Phase of the plunge relative to the pitch, radians.
+    pub phase: f64,
+    /// The same, degrees.
+    pub phase_deg: f64,
+    /// What the two mean.
+    pub definition: &'static str,
+}
+
+/// One eigenvalue of a branch at one speed.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct BranchRow {
+    /// Reduced velocity `V`.
+    pub reduced_velocity: f64,
+    /// Branch index (0 starts as the plunge mode).
+    pub branch: usize,
+    /// Damping ratio `zeta = -Re s / |s|`.
+    pub damping: f64,
+    /// Frequency `Im s / w_alpha`.
+    pub frequency: f64,
+    /// `s / w_alpha` as `[re, im]`.
+    pub eigenvalue: [f64; 2],
+    /// `lambda` (growth per step) as `[re, im]`.
+    pub discrete_eigenvalue: [f64; 2],
+}
+
+/// One preset angle of `stability.json`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct StabilityRow {
+    /// Preset angle, degrees.
+    pub preset_angle_deg: f64,
+    /// `eigen`.
+    pub method: &'static str,
+    /// Flutter speed (`None`: no crossing in the range).
+    pub flutter_speed: Option<f64>,
+    /// Flutter frequency `w / w_alpha`.
+    pub flutter_frequency: Option<f64>,
+    /// The branch that crosses.
+    pub flutter_branch: Option<usize>,
+    /// Static pitch at flutter, radians.
+    pub static_pitch: Option<f64>,
+    /// `alpha0 + static pitch` at flutter, degrees.
+    pub equilibrium_angle_deg: Option<f64>,
+    /// The mode at flutter.
+    pub mode: Option<ModeRow>,
+    /// Both branches at every speed.
+    pub branches: Vec<BranchRow>,
+    /// What the analysis noticed.
+    pub notes: Vec<String>,
+    /// The error bar of the flutter speed.
+    #[serde(flatten)]
+    pub error_bar: Option<super::accuracy::ErrorBarFields>,
+}
+
+/// The linear model's options as `stability.json` gives them.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct LinearRow {
+    /// Explicit wake, chords.
+    pub wake_length: f64,
+    /// Whether the far wake beyond it is summed in closed form.
+    pub far_wake: bool,
+}
+
+/// What the columns of `stability.json` mean.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct StabilityUnits {
+    /// Of `reduced_velocity`.
+    pub reduced_velocity: &'static str,
+    /// Of `frequency`.
+    pub frequency: &'static str,
+    /// Of `damping`.
+    pub damping: &'static str,
+    /// Of `eigenvalue`.
+    pub eigenvalue: &'static str,
+    /// Of `discrete_eigenvalue`.
+    pub discrete_eigenvalue: &'static str,
+}
+
+/// `stability.json`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct StabilityDocument {
+    /// One row per preset angle that succeeded.
+    pub results: Vec<StabilityRow>,
+    /// Theodorsen's V-g flutter point (preset angle 0).
+    pub theodorsen: Option<super::ClassicalPoint>,
+    /// Element count `Nel`.
+    pub elements: usize,
+    /// Time step `dtau`.
+    pub time_step: f64,
+    /// The linear model's options.
+    pub linear: LinearRow,
+    /// Angles that failed.
+    pub failures: Vec<super::Failure>,
+    /// Wall time, seconds.
+    pub wall_time_s: f64,
+    /// The case file as resolved.
+    pub inputs: config::CaseFile,
+    /// What the columns mean.
+    pub units: StabilityUnits,
+}
+
+/// A flutter speed at one preset angle.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct AngleSpeed {
+    /// Preset angle, degrees.
+    pub preset_angle_deg: f64,
+    /// Flutter speed.
+    pub flutter_speed: f64,
+}
+
+/// One variant of the term study (one term off).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct TermVariant {
+    /// Which term is off (`none`: the full model; `all`: every one).
+    pub name: &'static str,
+    /// What that means.
+    pub description: &'static str,
+    /// Its flutter speeds at 0, 6 and 12 degrees.
+    pub flutter_speeds: Vec<AngleSpeed>,
+    /// `V_F(12) - V_F(0)`.
+    pub rise_0_12: f64,
+    /// Fraction of the full model's rise from 0 to 12 degrees that goes.
+    pub share_0_12: f64,
+    /// `V_F(12) - V_F(6)`.
+    pub rise_6_12: f64,
+    /// Fraction of the full model's rise from 6 to 12 degrees that goes.
+    pub share_6_12: f64,
+    /// Rise from 6 to 12 degrees, percent.
+    pub rise_6_12_percent: f64,
+    /// Rise from 0 to 6 degrees, percent.
+    pub rise_0_6_percent: f64,
+}
+
+/// The flutter speed against the equilibrium angle at flutter.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct EquilibriumPoint {
+    /// Preset angle, degrees.
+    pub preset_angle_deg: f64,
+    /// `alpha0 + static pitch` at flutter, degrees.
+    pub equilibrium_angle_deg: f64,
+    /// Flutter speed.
+    pub flutter_speed: f64,
+}
+
+/// The rise read against the equilibrium angle.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ByEquilibriumAngle {
+    /// Interpolated flutter speeds at equilibrium angles 0, 6, 12 degrees.
+    pub flutter_speed_at_0_6_12_deg: [Option<f64>; 3],
+    /// Rise from 0 to 6 degrees, percent.
+    pub rise_0_6_percent: Option<f64>,
+    /// Rise from 6 to 12 degrees, percent.
+    pub rise_6_12_percent: Option<f64>,
+}
+
+/// What the term study's fields mean.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct TermDefinitions {
+    /// Of `share_0_12`.
+    pub share_0_12: &'static str,
+    /// Of `equilibrium_angle_deg`.
+    pub equilibrium_angle_deg: &'static str,
+}
+
+/// `preset_angle_terms.json`: where the rise of `V_F` with the preset
+/// angle comes from, term by term.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct TermStudyDocument {
+    /// One variant per term off.
+    pub variants: Vec<TermVariant>,
+    /// The full model's flutter speed against the equilibrium angle.
+    pub equilibrium_angle: Vec<EquilibriumPoint>,
+    /// The rise read against the equilibrium angle.
+    pub by_equilibrium_angle: ByEquilibriumAngle,
+    /// What the fields mean.
+    pub definitions: TermDefinitions,
 }
 
 /// Checks the request (`what`: the names of the speeds and the angles in
@@ -133,54 +315,66 @@ pub fn stability(
         None
     };
     let classical = vg_flutter(&case.section);
-    let result_json = |r: &AngleResult| {
-        let mut v = json!({
-            "preset_angle_deg": r.angle,
-            "method": "eigen",
-            "flutter_speed": r.flutter.map(|f| f.flutter_speed),
-            "flutter_frequency": r.flutter.map(|f| f.flutter_frequency),
-            "flutter_branch": r.flutter.map(|f| f.branch),
-            "static_pitch": r.flutter.map(|f| f.static_pitch),
-            "equilibrium_angle_deg": r.flutter.map(|f| r.angle + f.static_pitch.to_degrees()),
-            "mode": r.flutter.map(|f| json!({
-                "plunge_over_pitch": f.mode.plunge_over_pitch,
-                "phase": f.mode.phase,
-                "phase_deg": f.mode.phase_deg,
-                "definition": "h / b over alpha: amplitude ratio (semichords per radian) and phase of the plunge (positive up) relative to the pitch (nose up)",
-            })),
-            "branches": r.points.iter().flat_map(|p| p.iter()).map(|p| json!({
-                "reduced_velocity": p.reduced_velocity,
-                "branch": p.branch,
-                "damping": p.damping,
-                "frequency": p.frequency,
-                "eigenvalue": [p.eigenvalue.0, p.eigenvalue.1],
-                "discrete_eigenvalue": [p.discrete_eigenvalue.0, p.discrete_eigenvalue.1],
-            })).collect::<Vec<_>>(),
-            "notes": r.notes,
-        });
-        if let (Some(bar), Some(f)) = (&r.bar, &r.flutter) {
-            // The warning is printed after the outputs are written.
-            let _ = super::accuracy::attach(&mut v, bar, f.flutter_speed, tolerance, "");
-        }
-        v
-    };
-    let doc = json!({
-        "results": done.iter().map(result_json).collect::<Vec<_>>(),
-        "theodorsen": classical.map(|c| json!({"flutter_speed": c.reduced_velocity, "reduced_frequency": c.reduced_frequency, "flutter_frequency": c.frequency})),
-        "elements": case.aero.elements,
-        "time_step": case.aero.time_step,
-        "linear": {"wake_length": options.wake_length, "far_wake": options.far_wake},
-        "failures": failures,
-        "wall_time_s": started.elapsed().as_secs_f64(),
-        "inputs": resolved.file,
-        "units": {
-            "reduced_velocity": "U / (b w_alpha)",
-            "frequency": "Im s / w_alpha",
-            "damping": "zeta = -Re s / |s|",
-            "eigenvalue": "s / w_alpha, s = ln(lambda) / dtau",
-            "discrete_eigenvalue": "lambda, growth factor per time step",
+    let row = |r: &AngleResult| {
+        StabilityRow {
+        preset_angle_deg: r.angle,
+        method: "eigen",
+        flutter_speed: r.flutter.map(|f| f.flutter_speed),
+        flutter_frequency: r.flutter.map(|f| f.flutter_frequency),
+        flutter_branch: r.flutter.map(|f| f.branch),
+        static_pitch: r.flutter.map(|f| f.static_pitch),
+        equilibrium_angle_deg: r.flutter.map(|f| r.angle + f.static_pitch.to_degrees()),
+        mode: r.flutter.map(|f| ModeRow {
+            plunge_over_pitch: f.mode.plunge_over_pitch,
+            phase: f.mode.phase,
+            phase_deg: f.mode.phase_deg,
+            definition: "h / b over alpha: amplitude ratio (semichords per radian) and phase of the plunge (positive up) relative to the pitch (nose up)",
+        }),
+        branches: r
+            .points
+            .iter()
+            .flat_map(|p| p.iter())
+            .map(|p| BranchRow {
+                reduced_velocity: p.reduced_velocity,
+                branch: p.branch,
+                damping: p.damping,
+                frequency: p.frequency,
+                eigenvalue: [p.eigenvalue.0, p.eigenvalue.1],
+                discrete_eigenvalue: [p.discrete_eigenvalue.0, p.discrete_eigenvalue.1],
+            })
+            .collect(),
+        notes: r.notes.clone(),
+        // The warning is printed after the outputs are written.
+        error_bar: match (&r.bar, &r.flutter) {
+            (Some(bar), Some(f)) => Some(super::accuracy::error_bar_fields(
+                bar,
+                f.flutter_speed,
+                tolerance,
+            )),
+            _ => None,
         },
-    });
+    }
+    };
+    let document = StabilityDocument {
+        results: done.iter().map(row).collect(),
+        theodorsen: super::ClassicalPoint::of(classical),
+        elements: case.aero.elements,
+        time_step: case.aero.time_step,
+        linear: LinearRow {
+            wake_length: options.wake_length,
+            far_wake: options.far_wake,
+        },
+        failures: failures.clone(),
+        wall_time_s: started.elapsed().as_secs_f64(),
+        inputs: resolved.file.clone(),
+        units: StabilityUnits {
+            reduced_velocity: "U / (b w_alpha)",
+            frequency: "Im s / w_alpha",
+            damping: "zeta = -Re s / |s|",
+            eigenvalue: "s / w_alpha, s = ln(lambda) / dtau",
+            discrete_eigenvalue: "lambda, growth factor per time step",
+        },
+    };
     let mut warnings = Vec::new();
     for r in &done {
         for n in &r.notes {
@@ -204,7 +398,7 @@ pub fn stability(
         terms,
         warnings,
         options,
-        doc,
+        document,
     })
 }
 
@@ -213,7 +407,7 @@ fn term_study_json(
     case: &Case,
     options: &LinearOptions,
     angles: &[f64],
-) -> Result<serde_json::Value, StabilityError> {
+) -> Result<TermStudyDocument, StabilityError> {
     use crate::linear::ablation::{against_equilibrium_angle, interpolate, term_study};
     let study = term_study(case, options, &[0.0, 6.0, 12.0])?;
     let rise = |v: &[(f64, f64)], a: usize, b: usize| v[b].1 - v[a].1;
@@ -230,21 +424,27 @@ fn term_study_json(
         "static_offsets" => "linearised about alpha0 instead of the equilibrium alpha0 + alpha_s",
         _ => "every term above off",
     };
-    let variants: Vec<serde_json::Value> = study
+    let variants: Vec<TermVariant> = study
         .iter()
         .map(|v| {
             let f = &v.flutter_speeds;
-            json!({
-                "name": v.name,
-                "description": describe(v.name),
-                "flutter_speeds": f.iter().map(|(a, s)| json!({"preset_angle_deg": a, "flutter_speed": s})).collect::<Vec<_>>(),
-                "rise_0_12": rise(f, 0, 2),
-                "share_0_12": (full_012 - rise(f, 0, 2)) / full_012,
-                "rise_6_12": rise(f, 1, 2),
-                "share_6_12": (full_612 - rise(f, 1, 2)) / full_612,
-                "rise_6_12_percent": 100.0 * (f[2].1 / f[1].1 - 1.0),
-                "rise_0_6_percent": 100.0 * (f[1].1 / f[0].1 - 1.0),
-            })
+            TermVariant {
+                name: v.name,
+                description: describe(v.name),
+                flutter_speeds: f
+                    .iter()
+                    .map(|&(preset_angle_deg, flutter_speed)| AngleSpeed {
+                        preset_angle_deg,
+                        flutter_speed,
+                    })
+                    .collect(),
+                rise_0_12: rise(f, 0, 2),
+                share_0_12: (full_012 - rise(f, 0, 2)) / full_012,
+                rise_6_12: rise(f, 1, 2),
+                share_6_12: (full_612 - rise(f, 1, 2)) / full_612,
+                rise_6_12_percent: 100.0 * (f[2].1 / f[1].1 - 1.0),
+                rise_0_6_percent: 100.0 * (f[1].1 / f[0].1 - 1.0),
+            }
         })
         .collect();
     let curve = against_equilibrium_angle(case, options, angles)?;
@@ -254,19 +454,28 @@ fn term_study_json(
         (Some(a), Some(b)) => Some(100.0 * (b / a - 1.0)),
         _ => None,
     };
-    Ok(json!({
-        "variants": variants,
-        "equilibrium_angle": curve.iter().map(|(a, t, v)| json!({"preset_angle_deg": a, "equilibrium_angle_deg": t, "flutter_speed": v})).collect::<Vec<_>>(),
-        "by_equilibrium_angle": {
-            "flutter_speed_at_0_6_12_deg": [at(0.0), at(6.0), at(12.0)],
-            "rise_0_6_percent": pct(at(0.0), at(6.0)),
-            "rise_6_12_percent": pct(at(6.0), at(12.0)),
+    Ok(TermStudyDocument {
+        variants,
+        equilibrium_angle: curve
+            .iter()
+            .map(
+                |&(preset_angle_deg, equilibrium_angle_deg, flutter_speed)| EquilibriumPoint {
+                    preset_angle_deg,
+                    equilibrium_angle_deg,
+                    flutter_speed,
+                },
+            )
+            .collect(),
+        by_equilibrium_angle: ByEquilibriumAngle {
+            flutter_speed_at_0_6_12_deg: [at(0.0), at(6.0), at(12.0)],
+            rise_0_6_percent: pct(at(0.0), at(6.0)),
+            rise_6_12_percent: pct(at(6.0), at(12.0)),
         },
-        "definitions": {
-            "share_0_12": "fraction of the full model's V_F(12) - V_F(0) that disappears with the term off (shares need not add up: the terms interact)",
-            "equilibrium_angle_deg": "alpha0 + static pitch at the flutter speed",
+        definitions: TermDefinitions {
+            share_0_12: "fraction of the full model's V_F(12) - V_F(0) that disappears with the term off (shares need not add up: the terms interact)",
+            equilibrium_angle_deg: "alpha0 + static pitch at the flutter speed",
         },
-    }))
+    })
 }
 
 /// What one preset angle gave.
