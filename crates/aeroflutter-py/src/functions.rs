@@ -286,8 +286,9 @@ pub fn bifurcation<'py>(
     )
     .map_err(|e| input_error(py, &e))?;
     let report = blocking(py, progress, |c| job.run(hooks(c)))?;
-    check_failures(py, &report.failures, &report.doc)?;
-    result(py, &report.doc, &job.warnings)
+    let doc = serde_json::to_value(&report.document).map_err(to_py_error)?;
+    check_failures(py, &report.failures, &doc)?;
+    result(py, &doc, &job.warnings)
 }
 
 /// Plans the study file `study` into the directory `out` (`plan.json`,

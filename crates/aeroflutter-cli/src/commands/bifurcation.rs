@@ -10,7 +10,6 @@ use aeroflutter::analysis::lco::BranchPoint;
 use aeroflutter::jobs::Hooks;
 use aeroflutter::jobs::bifurcation::{BifurcationJob, BifurcationRequest, MAIN};
 use aeroflutter::sweep::Direction;
-use anyhow::Context;
 
 /// Sweep directions.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -99,13 +98,8 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     let wall = started.elapsed().as_secs_f64();
     let base = job.case();
     let w_alpha = base.pitch_frequency();
-    let (rows, hopf, failures, doc) = (&report.rows, &report.hopf, &report.failures, &report.doc);
-    output::write_atomic(
-        &out.join("bifurcation.json"),
-        serde_json::to_string_pretty(doc)
-            .context("json")?
-            .as_bytes(),
-    )?;
+    let (rows, hopf, failures) = (&report.rows, &report.hopf, &report.failures);
+    output::write_json(&out.join("bifurcation.json"), &report.document)?;
     // CSV: one row per point.
     let f = |g: &dyn Fn(&(f64, Direction, BranchPoint)) -> f64| {
         rows.iter().map(g).collect::<Vec<f64>>()
@@ -241,16 +235,13 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             job.branches()
         );
         for h in hopf {
-            let num = |v: &serde_json::Value| match v.as_f64() {
-                Some(x) => format!("{x:.4}"),
-                None => "n/a".into(),
-            };
+            let num = |v: Option<f64>| v.map_or("n/a".into(), |x| format!("{x:.4}"));
             println!(
-                "  preset {:>5} deg: {}, eq. (20) onset {}, flutter search {}",
-                h["preset_angle_deg"],
-                h["character"].as_str().unwrap_or("?"),
-                num(&h["onset_equation_20"]),
-                num(&h["flutter_speed_search"])
+                "  preset {:?} deg: {}, eq. (20) onset {}, flutter search {}",
+                h.preset_angle_deg,
+                h.character,
+                num(h.onset_equation_20),
+                num(h.flutter_speed_search)
             );
         }
         if let Some(note) = super::reused_note(reused_at_start, out) {

@@ -10,7 +10,7 @@ use crate::analysis::lco::{BranchPoint, SettleOptions};
 use crate::config::{self, InputError, Resolved};
 use crate::sweep::{BifurcationPlan, Direction, run_branch};
 use rayon::prelude::*;
-use serde_json::json;
+use serde::Serialize;
 
 /// Indices of h, alpha, cl, cm in the observation vector, their names and
 /// units.
@@ -83,14 +83,104 @@ pub struct BifurcationReport {
     /// the branches that succeeded.
     pub rows: Vec<(f64, Direction, BranchPoint)>,
     /// Per angle: the Hopf character, the onset of equation (20) and the
-    /// flutter search's V_F (JSON, as in `bifurcation.json`).
-    pub hopf: Vec<serde_json::Value>,
+    /// flutter search's V_F (as in `bifurcation.json`).
+    pub hopf: Vec<HopfRow>,
     /// Branches that failed.
     pub failures: Vec<super::Failure>,
     /// Branches read back from the store.
     pub reused: usize,
     /// `bifurcation.json`.
-    pub doc: serde_json::Value,
+    pub document: BifurcationDocument,
+}
+
+/// The Hopf bifurcation at one preset angle.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct HopfRow {
+    /// Preset angle, degrees.
+    pub preset_angle_deg: f64,
+    /// `supercritical`, `subcritical` or `undetermined`.
+    pub character: &'static str,
+    /// The onset from the amplitudes along the branch (equation (20)).
+    pub onset_equation_20: Option<f64>,
+    /// The flutter speed of the time-domain search (`None` without it).
+    pub flutter_speed_search: Option<f64>,
+}
+
+/// The measures of one quantity at one point.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct PointMeasures {
+    /// Amplitude (half peak to peak).
+    pub amplitude: f64,
+    /// Mean.
+    pub mean: f64,
+    /// RMS about the mean.
+    pub rms: f64,
+    /// Peaks per period.
+    pub peaks_per_period: f64,
+}
+
+/// The measures of the four main quantities ([`MAIN`]).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct MainMeasures {
+    /// Plunge `h`, element lengths.
+    pub h: PointMeasures,
+    /// Pitch `alpha`, radians.
+    pub alpha: PointMeasures,
+    /// Lift coefficient.
+    pub cl: PointMeasures,
+    /// Moment coefficient.
+    pub cm: PointMeasures,
+}
+
+/// One point of a branch in `bifurcation.json`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct BifurcationRow {
+    /// Preset angle, degrees.
+    pub preset_angle_deg: f64,
+    /// `up` or `down`.
+    pub direction: String,
+    /// Reduced velocity `V`.
+    pub reduced_velocity: f64,
+    /// Whether the cycle settled.
+    pub settled: bool,
+    /// Whether the response decayed to rest.
+    pub at_rest: bool,
+    /// Time steps run at this speed.
+    pub steps: usize,
+    /// Fundamental frequency `w / w_alpha`.
+    pub frequency: f64,
+    /// The measures.
+    pub measures: MainMeasures,
+}
+
+/// What the fields of `bifurcation.json` mean.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct BifurcationUnits {
+    /// Of `frequency`.
+    pub frequency: &'static str,
+    /// Of `h`.
+    pub h: &'static str,
+    /// Of `alpha`.
+    pub alpha: &'static str,
+}
+
+/// `bifurcation.json`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct BifurcationDocument {
+    /// Every point of the branches that succeeded.
+    pub results: Vec<BifurcationRow>,
+    /// The Hopf bifurcation per preset angle.
+    pub hopf: Vec<HopfRow>,
+    /// Branches that failed.
+    pub failures: Vec<super::Failure>,
+    /// Far-wake truncation, chords.
+    pub wake_length_chords: f64,
+    /// Wall time, seconds.
+    pub wall_time_s: f64,
+    /// The case file as resolved.
+    pub inputs: config::CaseFile,
+    /// What the fields mean.
+    pub units: BifurcationUnits,
 }
 
 impl BifurcationJob {
@@ -276,40 +366,63 @@ impl BifurcationJob {
                 .iter()
                 .find(|(fa, _)| *fa == a)
                 .and_then(|(_, v)| *v);
-            hopf.push(json!({
-                "preset_angle_deg": a,
-                "character": match character { HopfCharacter::Supercritical => "supercritical", HopfCharacter::Subcritical => "subcritical", HopfCharacter::Undetermined => "undetermined" },
-                "onset_equation_20": onset,
-                "flutter_speed_search": vf,
-            }));
+            hopf.push(HopfRow {
+                preset_angle_deg: a,
+                character: match character {
+                    HopfCharacter::Supercritical => "supercritical",
+                    HopfCharacter::Subcritical => "subcritical",
+                    HopfCharacter::Undetermined => "undetermined",
+                },
+                onset_equation_20: onset,
+                flutter_speed_search: vf,
+            });
         }
-        let point_json = |(a, d, p): &(f64, Direction, BranchPoint)| {
+        let row = |(a, d, p): &(f64, Direction, BranchPoint)| {
             let c = &p.cycle;
-            let mut m = serde_json::Map::new();
-            for (i, name, _) in MAIN {
-                m.insert(name.into(), json!({"amplitude": c.measures[i].amplitude, "mean": c.measures[i].mean, "rms": c.measures[i].rms, "peaks_per_period": c.measures[i].peaks_per_period}));
+            let m = |k: usize| {
+                let q = &c.measures[MAIN[k].0];
+                PointMeasures {
+                    amplitude: q.amplitude,
+                    mean: q.mean,
+                    rms: q.rms,
+                    peaks_per_period: q.peaks_per_period,
+                }
+            };
+            BifurcationRow {
+                preset_angle_deg: *a,
+                direction: format!("{d:?}").to_lowercase(),
+                reduced_velocity: p.parameter,
+                settled: c.settled,
+                at_rest: c.at_rest,
+                steps: c.steps,
+                frequency: c.frequency / w_alpha,
+                measures: MainMeasures {
+                    h: m(0),
+                    alpha: m(1),
+                    cl: m(2),
+                    cm: m(3),
+                },
             }
-            json!({
-                "preset_angle_deg": a, "direction": format!("{d:?}").to_lowercase(), "reduced_velocity": p.parameter,
-                "settled": c.settled, "at_rest": c.at_rest, "steps": c.steps, "frequency": c.frequency / w_alpha,
-                "measures": m,
-            })
         };
-        let doc = json!({
-            "results": rows.iter().map(point_json).collect::<Vec<_>>(),
-            "hopf": hopf,
-            "failures": failures,
-            "wake_length_chords": base.aero.wake_length,
-            "wall_time_s": started.elapsed().as_secs_f64(),
-            "inputs": resolved.file,
-            "units": {"frequency": "w / w_alpha", "h": "element lengths", "alpha": "radians"},
-        });
+        let document = BifurcationDocument {
+            results: rows.iter().map(row).collect(),
+            hopf: hopf.clone(),
+            failures: failures.clone(),
+            wake_length_chords: base.aero.wake_length,
+            wall_time_s: started.elapsed().as_secs_f64(),
+            inputs: resolved.file.clone(),
+            units: BifurcationUnits {
+                frequency: "w / w_alpha",
+                h: "element lengths",
+                alpha: "radians",
+            },
+        };
         BifurcationReport {
             rows,
             hopf,
             failures,
             reused: reused.into_inner(),
-            doc,
+            document,
         }
     }
 }
