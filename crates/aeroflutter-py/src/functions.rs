@@ -146,8 +146,9 @@ pub fn flutter<'py>(
     let job = FlutterJob::new(&case.resolved, &request, "preset_angles")
         .map_err(|e| input_error(py, &e))?;
     let report = blocking(py, progress, |c| job.run(hooks(c)))?;
-    check_failures(py, &report.failures, &report.doc)?;
-    result(py, &report.doc, &report.warnings)
+    let doc = serde_json::to_value(&report.document).map_err(to_py_error)?;
+    check_failures(py, &report.failures, &doc)?;
+    result(py, &doc, &report.warnings)
 }
 
 /// Damping and frequency of the dominant mode at each speed and angle.

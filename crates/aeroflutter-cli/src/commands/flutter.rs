@@ -6,8 +6,8 @@ use crate::config;
 use crate::output::{self, Column};
 use crate::plot::{self, Panel, Series};
 use aeroflutter::jobs::Hooks;
+use aeroflutter::jobs::accuracy::ErrorBarFields;
 use aeroflutter::jobs::flutter::{FlutterJob, FlutterRequest, FlutterRow, Method};
-use anyhow::Context;
 
 /// Arguments of `flutter`.
 #[derive(Debug, Clone, clap::Args)]
@@ -72,15 +72,12 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         &report.failures,
         &report.warnings,
     );
-    let doc = &report.doc;
-    output::write_atomic(
-        &out.join("flutter.json"),
-        serde_json::to_string_pretty(doc)
-            .context("json")?
-            .as_bytes(),
-    )?;
+    output::write_json(&out.join("flutter.json"), &report.document)?;
     let col = |f: &dyn Fn(&FlutterRow) -> f64| rows.iter().map(f).collect::<Vec<f64>>();
-    let field = |r: &FlutterRow, k: &str| -> f64 { r.json[k].as_f64().unwrap_or(f64::NAN) };
+    // An error-bar field of a row (NaN without an error bar or an estimate).
+    let field = |r: &FlutterRow, f: &dyn Fn(&ErrorBarFields) -> Option<f64>| -> f64 {
+        r.result.error_bar.as_ref().and_then(f).unwrap_or(f64::NAN)
+    };
     let (ca, cv, cw, clo, chi) = (
         col(&|r| r.angle),
         col(&|r| r.speed),
@@ -89,9 +86,9 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         col(&|r| r.bracket.1),
     );
     let (cx, ce, co) = (
-        col(&|r| field(r, "extrapolated_flutter_speed")),
-        col(&|r| field(r, "estimated_error")),
-        col(&|r| field(r, "observed_order")),
+        col(&|r| field(r, &|b| b.extrapolated_flutter_speed)),
+        col(&|r| field(r, &|b| b.estimated_error)),
+        col(&|r| field(r, &|b| Some(b.observed_order))),
     );
     let csv = output::csv(&[
         ("preset_angle_deg", Column::Float(&ca)),
@@ -105,7 +102,11 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         ),
         (
             "method_eigen",
-            Column::Int(rows.iter().map(|r| (r.method == "eigen") as i64).collect()),
+            Column::Int(
+                rows.iter()
+                    .map(|r| (r.method == Method::Eigen) as i64)
+                    .collect(),
+            ),
         ),
         ("extrapolated_flutter_speed", Column::Float(&cx)),
         ("estimated_error", Column::Float(&ce)),
@@ -114,14 +115,14 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             "converged",
             Column::Int(
                 rows.iter()
-                    .map(|r| r.json["converged"].as_bool().unwrap_or(false) as i64)
+                    .map(|r| r.result.error_bar.as_ref().is_some_and(|b| b.converged) as i64)
                     .collect(),
             ),
         ),
     ]);
     output::write_atomic(&out.join("flutter.csv"), &csv)?;
     let mut series = Vec::new();
-    for method in ["time", "eigen"] {
+    for method in [Method::Time, Method::Eigen] {
         let pts: Vec<(f64, f64)> = rows
             .iter()
             .filter(|r| r.method == method)
@@ -212,11 +213,11 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
                 Some(b) => format!(
                     ", extrapolated {:.5} (estimated error {:.2} %)",
                     b.extrapolated_flutter_speed,
-                    100.0 * field(r, "estimated_error")
+                    100.0 * field(r, &|b| b.estimated_error)
                 ),
                 None => String::new(),
             };
-            if r.method == "time" {
+            if r.method == Method::Time {
                 println!(
                     "  preset {:>6.2} deg, time:  V_F = {:.5} (bracket {:.5}-{:.5}), w/w_alpha = {:.4}, {} runs{bar}",
                     r.angle, r.speed, r.bracket.0, r.bracket.1, r.frequency, r.evaluations
@@ -230,34 +231,22 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         }
         for c in comparison {
             println!(
-                "  preset {} deg: time - eigen = {:+.2e} ({:+.4} %)",
-                c["preset_angle_deg"],
-                c["difference"].as_f64().unwrap_or(f64::NAN),
-                100.0 * c["relative_difference"].as_f64().unwrap_or(f64::NAN)
+                "  preset {:?} deg: time - eigen = {:+.2e} ({:+.4} %)",
+                c.preset_angle_deg,
+                c.difference,
+                100.0 * c.relative_difference
             );
         }
         for c in convergence {
-            let list = |v: &serde_json::Value, digits: usize| {
-                v.as_array()
-                    .map(|a| {
-                        a.iter()
-                            .map(|x| match x.as_f64() {
-                                Some(f) if digits > 0 => format!("{f:.digits$}"),
-                                _ => x.to_string(),
-                            })
-                            .collect::<Vec<_>>()
-                            .join(", ")
-                    })
-                    .unwrap_or_default()
-            };
+            let join = |v: Vec<String>| v.join(", ");
             println!(
-                "  convergence at {} deg: elements {} -> V_F {} -> extrapolated {:.5} +- {:.1e} (order {:.2})",
-                c["preset_angle_deg"],
-                list(&c["elements"], 0),
-                list(&c["flutter_speed"], 5),
-                c["extrapolated_flutter_speed"].as_f64().unwrap_or(f64::NAN),
-                c["error_estimate"].as_f64().unwrap_or(f64::NAN),
-                c["order"].as_f64().unwrap_or(f64::NAN)
+                "  convergence at {:?} deg: elements {} -> V_F {} -> extrapolated {:.5} +- {:.1e} (order {:.2})",
+                c.preset_angle_deg,
+                join(c.elements.iter().map(ToString::to_string).collect()),
+                join(c.flutter_speed.iter().map(|v| format!("{v:.5}")).collect()),
+                c.extrapolated_flutter_speed,
+                c.error_estimate,
+                c.order
             );
         }
         if let Some(c) = classical {

@@ -98,11 +98,6 @@ pub fn error_bar_fields(bar: &ErrorBar, reported: f64, tolerance: f64) -> ErrorB
     }
 }
 
-/// [`error_bar_fields`] as a JSON object.
-pub fn fields(bar: &ErrorBar, reported: f64, tolerance: f64) -> serde_json::Value {
-    serde_json::to_value(error_bar_fields(bar, reported, tolerance)).unwrap_or_default()
-}
-
 /// Whether the refinement levels agree well enough for an error estimate:
 /// the extrapolated flutter speed is positive and within half of the
 /// reported one.
@@ -123,25 +118,6 @@ pub fn steps_per_period(bar: &ErrorBar) -> f64 {
 /// Below this many time steps per period, a flutter crossing may come
 /// from the integrator's own damping of a nearly neutral mode.
 pub const MIN_STEPS_PER_PERIOD: f64 = 30.0;
-
-/// Adds the error-bar [`fields`] to the result object `v` and returns the
-/// [`warning`], if any.
-pub fn attach(
-    v: &mut serde_json::Value,
-    bar: &ErrorBar,
-    reported: f64,
-    tolerance: f64,
-    what: &str,
-) -> Option<String> {
-    for (k, x) in fields(bar, reported, tolerance)
-        .as_object()
-        .into_iter()
-        .flatten()
-    {
-        v[k] = x.clone();
-    }
-    warning(bar, reported, tolerance, what)
-}
 
 /// The warning for an unconverged flutter speed, or `None`.
 pub fn warning(bar: &ErrorBar, reported: f64, tolerance: f64, what: &str) -> Option<String> {

@@ -9,10 +9,12 @@ use crate::config::{self, InputError, Resolved};
 use crate::linear::{ErrorBar, LinearOptions};
 use crate::theory::flutter::{FlutterPoint, vg_flutter};
 use rayon::prelude::*;
-use serde_json::json;
+use serde::Serialize;
 
-/// How the flutter speed is found.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// How the flutter speed is found (`time`, `eigen` or `both` in the
+/// documents).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
 pub enum Method {
     /// Brent's method on the damping identified from time-domain runs (the
     /// paper's method), started from the eigen prediction.
@@ -21,6 +23,12 @@ pub enum Method {
     Eigen,
     /// Both, with their difference.
     Both,
+}
+
+impl std::fmt::Display for Method {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
 }
 
 impl Method {
@@ -68,13 +76,159 @@ impl Default for FlutterRequest {
     }
 }
 
+/// One damping evaluation of a time-domain search, as `flutter.json`
+/// gives it.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PointRow {
+    /// Reduced velocity `V`.
+    pub reduced_velocity: f64,
+    /// Damping ratio `zeta` of the dominant mode.
+    pub damping: f64,
+    /// Frequency `w / w_alpha`.
+    pub frequency: f64,
+    /// The damping ratio from the logarithmic decrement of the peaks.
+    pub log_decrement_damping: Option<f64>,
+    /// Relative RMS residual of the fit.
+    pub residual: f64,
+    /// Periods of the mode in the identification window.
+    pub cycles: f64,
+    /// Time steps run.
+    pub steps: usize,
+    /// Steps held at the equilibrium before the release.
+    pub hold_steps: usize,
+}
+
+/// The mode shape at the eigen flutter point.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct FlutterMode {
+    /// `|h / b| / |alpha|`, semichords per radian.
+    pub plunge_over_pitch: f64,
+    /// Phase of the plunge relative to the pitch, radians.
+    pub phase: f64,
+    /// The same, degrees.
+    pub phase_deg: f64,
+}
+
+/// One entry of `flutter.json`'s `results` (and of `refined`, with
+/// `elements`): a preset angle and a method.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FlutterResultRow {
+    /// Preset angle, degrees.
+    pub preset_angle_deg: f64,
+    /// `time` or `eigen` (absent from `refined`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub method: Option<Method>,
+    /// Flutter speed `V_F`.
+    pub flutter_speed: f64,
+    /// Flutter frequency `w / w_alpha`.
+    pub flutter_frequency: f64,
+    /// Final bracket on `V_F` (`[V_F, V_F]` for `eigen`).
+    pub bracket: [f64; 2],
+    /// Damping runs used (0 for `eigen`).
+    pub evaluations: usize,
+    /// The damping evaluations of the search.
+    pub points: Vec<PointRow>,
+    /// Element count, in `refined` only.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub elements: Option<usize>,
+    /// The mode at flutter (`eigen` only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub mode: Option<FlutterMode>,
+    /// Static pitch at flutter, radians (`eigen` only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub static_pitch: Option<f64>,
+    /// `alpha0 + static pitch` at flutter, degrees (`eigen` only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub equilibrium_angle_deg: Option<f64>,
+    /// The error bar from the linear model, when it has one.
+    #[serde(flatten)]
+    pub error_bar: Option<accuracy::ErrorBarFields>,
+}
+
+/// Time against eigen at one preset angle (`--method both`).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ComparisonRow {
+    /// Preset angle, degrees.
+    pub preset_angle_deg: f64,
+    /// The time-domain flutter speed.
+    pub time: f64,
+    /// The eigen flutter speed.
+    pub eigen: f64,
+    /// `time - eigen`.
+    pub difference: f64,
+    /// `(time - eigen) / eigen`.
+    pub relative_difference: f64,
+}
+
+/// The Richardson extrapolation of the time-domain searches at `Nel`,
+/// `2 Nel` (, `4 Nel`) elements (`convergence_levels`).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ConvergenceRow {
+    /// Preset angle, degrees.
+    pub preset_angle_deg: f64,
+    /// The element counts.
+    pub elements: Vec<usize>,
+    /// The flutter speed at each.
+    pub flutter_speed: Vec<f64>,
+    /// Extrapolated in the elements.
+    pub extrapolated_flutter_speed: f64,
+    /// The size of the correction.
+    pub error_estimate: f64,
+    /// The order used.
+    pub order: f64,
+}
+
+/// What the fields of `flutter.json` mean.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct FlutterUnits {
+    /// Of `flutter_speed`.
+    pub flutter_speed: &'static str,
+    /// Of `flutter_frequency`.
+    pub flutter_frequency: &'static str,
+    /// Of `damping`.
+    pub damping: &'static str,
+    /// Of `estimated_error`.
+    pub estimated_error: &'static str,
+}
+
+/// `flutter.json`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FlutterDocument {
+    /// One entry per preset angle and method.
+    pub results: Vec<FlutterResultRow>,
+    /// Time against eigen (`both`).
+    pub comparison: Vec<ComparisonRow>,
+    /// The searches at the refined element counts.
+    pub refined: Vec<FlutterResultRow>,
+    /// Their Richardson extrapolations.
+    pub convergence: Vec<ConvergenceRow>,
+    /// Theodorsen's V-g flutter point (preset angle 0).
+    pub theodorsen: Option<super::ClassicalPoint>,
+    /// `time`, `eigen` or `both`.
+    pub method: Method,
+    /// Element count `Nel`.
+    pub elements: usize,
+    /// Time step `dtau`.
+    pub time_step: f64,
+    /// Tolerance of the search on `V_F`.
+    pub tolerance: f64,
+    /// Analyses that failed.
+    pub failures: Vec<super::Failure>,
+    /// Wall time, seconds.
+    pub wall_time_s: f64,
+    /// The case file as resolved.
+    pub inputs: config::CaseFile,
+    /// What the fields mean.
+    pub units: FlutterUnits,
+}
+
 /// One result: a preset angle and a method.
 #[derive(Debug, Clone)]
 pub struct FlutterRow {
     /// Preset angle, degrees.
     pub angle: f64,
-    /// `time` or `eigen`.
-    pub method: &'static str,
+    /// [`Method::Time`] or [`Method::Eigen`].
+    pub method: Method,
     /// Flutter speed `V_F = U / (b w_alpha)`.
     pub speed: f64,
     /// Flutter frequency `w / w_alpha`.
@@ -84,7 +238,7 @@ pub struct FlutterRow {
     /// Damping runs used (0 for `eigen`).
     pub evaluations: usize,
     /// The result as in `flutter.json`'s `results`.
-    pub json: serde_json::Value,
+    pub result: FlutterResultRow,
     /// The error bar from the linear model, when it has one.
     pub bar: Option<ErrorBar>,
 }
@@ -108,9 +262,9 @@ pub struct FlutterReport {
     /// One row per preset angle and method.
     pub rows: Vec<FlutterRow>,
     /// Time against eigen, per angle (`both`).
-    pub comparison: Vec<serde_json::Value>,
+    pub comparison: Vec<ComparisonRow>,
     /// The Richardson extrapolations of `convergence_levels`.
-    pub convergence: Vec<serde_json::Value>,
+    pub convergence: Vec<ConvergenceRow>,
     /// Theodorsen's V-g flutter point at preset angle 0.
     pub classical: Option<FlutterPoint>,
     /// Analyses that failed (the others are reported).
@@ -122,22 +276,38 @@ pub struct FlutterReport {
     /// Searches read back from the store.
     pub reused: usize,
     /// `flutter.json`.
-    pub doc: serde_json::Value,
+    pub document: FlutterDocument,
 }
 
-fn point_json(r: &FlutterResult) -> serde_json::Value {
-    json!({
-        "preset_angle_deg": degrees(r.preset_angle),
-        "flutter_speed": r.flutter_speed,
-        "flutter_frequency": r.flutter_frequency,
-        "bracket": [r.bracket.0, r.bracket.1],
-        "evaluations": r.points.len(),
-        "points": r.points.iter().map(|p| json!({
-            "reduced_velocity": p.reduced_velocity, "damping": p.damping, "frequency": p.frequency,
-            "log_decrement_damping": p.log_decrement_damping, "residual": p.residual,
-            "cycles": p.cycles, "steps": p.steps, "hold_steps": p.hold_steps,
-        })).collect::<Vec<_>>(),
-    })
+/// The row of a time-domain search (no method, elements or error bar yet).
+fn time_row(r: &FlutterResult) -> FlutterResultRow {
+    FlutterResultRow {
+        preset_angle_deg: degrees(r.preset_angle),
+        method: None,
+        flutter_speed: r.flutter_speed,
+        flutter_frequency: r.flutter_frequency,
+        bracket: [r.bracket.0, r.bracket.1],
+        evaluations: r.points.len(),
+        points: r
+            .points
+            .iter()
+            .map(|p| PointRow {
+                reduced_velocity: p.reduced_velocity,
+                damping: p.damping,
+                frequency: p.frequency,
+                log_decrement_damping: p.log_decrement_damping,
+                residual: p.residual,
+                cycles: p.cycles,
+                steps: p.steps,
+                hold_steps: p.hold_steps,
+            })
+            .collect(),
+        elements: None,
+        mode: None,
+        static_pitch: None,
+        equilibrium_angle_deg: None,
+        error_bar: None,
+    }
 }
 
 impl FlutterJob {
@@ -283,14 +453,18 @@ impl FlutterJob {
             if self.request.convergence_levels.is_some() && found.len() == self.levels.len() {
                 let speeds: Vec<f64> = found.iter().map(|(_, r)| r.flutter_speed).collect();
                 if let Some((extrapolated, error, order)) = richardson(&speeds) {
-                    convergence.push(json!({
-                        "preset_angle_deg": a,
-                        "elements": self.levels.iter().map(|l| base.aero.elements << l).collect::<Vec<_>>(),
-                        "flutter_speed": speeds,
-                        "extrapolated_flutter_speed": extrapolated,
-                        "error_estimate": error,
-                        "order": order,
-                    }));
+                    convergence.push(ConvergenceRow {
+                        preset_angle_deg: a,
+                        elements: self
+                            .levels
+                            .iter()
+                            .map(|l| base.aero.elements << l)
+                            .collect(),
+                        flutter_speed: speeds,
+                        extrapolated_flutter_speed: extrapolated,
+                        error_estimate: error,
+                        order,
+                    });
                 }
             }
         }
@@ -304,11 +478,13 @@ impl FlutterJob {
                 .find(|r| degrees(r.preset_angle) == a)
                 .copied();
             if use_time && let Some(r) = time {
-                let mut v = point_json(r);
-                v["method"] = json!("time");
+                let mut v = FlutterResultRow {
+                    method: Some(Method::Time),
+                    ..time_row(r)
+                };
                 if let Some(b) = &e {
-                    warnings.extend(accuracy::attach(
-                        &mut v,
+                    v.error_bar = Some(accuracy::error_bar_fields(b, r.flutter_speed, tolerance));
+                    warnings.extend(accuracy::warning(
                         b,
                         r.flutter_speed,
                         tolerance,
@@ -317,31 +493,36 @@ impl FlutterJob {
                 }
                 rows.push(FlutterRow {
                     angle: a,
-                    method: "time",
+                    method: Method::Time,
                     speed: r.flutter_speed,
                     frequency: r.flutter_frequency,
                     bracket: r.bracket,
                     evaluations: r.points.len(),
-                    json: v,
+                    result: v,
                     bar: e.clone(),
                 });
             }
             if use_eigen && let Some(b) = &e {
                 let f = b.flutter;
-                let mut v = json!({
-                    "preset_angle_deg": a,
-                    "method": "eigen",
-                    "flutter_speed": f.flutter_speed,
-                    "flutter_frequency": f.flutter_frequency,
-                    "bracket": [f.flutter_speed, f.flutter_speed],
-                    "evaluations": 0,
-                    "points": [],
-                    "mode": {"plunge_over_pitch": f.mode.plunge_over_pitch, "phase": f.mode.phase, "phase_deg": f.mode.phase_deg},
-                    "static_pitch": f.static_pitch,
-                    "equilibrium_angle_deg": a + f.static_pitch.to_degrees(),
-                });
-                warnings.extend(accuracy::attach(
-                    &mut v,
+                let v = FlutterResultRow {
+                    preset_angle_deg: a,
+                    method: Some(Method::Eigen),
+                    flutter_speed: f.flutter_speed,
+                    flutter_frequency: f.flutter_frequency,
+                    bracket: [f.flutter_speed, f.flutter_speed],
+                    evaluations: 0,
+                    points: Vec::new(),
+                    elements: None,
+                    mode: Some(FlutterMode {
+                        plunge_over_pitch: f.mode.plunge_over_pitch,
+                        phase: f.mode.phase,
+                        phase_deg: f.mode.phase_deg,
+                    }),
+                    static_pitch: Some(f.static_pitch),
+                    equilibrium_angle_deg: Some(a + f.static_pitch.to_degrees()),
+                    error_bar: Some(accuracy::error_bar_fields(b, f.flutter_speed, tolerance)),
+                };
+                warnings.extend(accuracy::warning(
                     b,
                     f.flutter_speed,
                     tolerance,
@@ -349,12 +530,12 @@ impl FlutterJob {
                 ));
                 rows.push(FlutterRow {
                     angle: a,
-                    method: "eigen",
+                    method: Method::Eigen,
                     speed: f.flutter_speed,
                     frequency: f.flutter_frequency,
                     bracket: (f.flutter_speed, f.flutter_speed),
                     evaluations: 0,
-                    json: v,
+                    result: v,
                     bar: e.clone(),
                 });
             }
@@ -363,37 +544,47 @@ impl FlutterJob {
                 && let (Some(r), Some(b)) = (time, &e)
             {
                 let ve = b.flutter.flutter_speed;
-                comparison.push(json!({
-                    "preset_angle_deg": a,
-                    "time": r.flutter_speed,
-                    "eigen": ve,
-                    "difference": r.flutter_speed - ve,
-                    "relative_difference": (r.flutter_speed - ve) / ve,
-                }));
+                comparison.push(ComparisonRow {
+                    preset_angle_deg: a,
+                    time: r.flutter_speed,
+                    eigen: ve,
+                    difference: r.flutter_speed - ve,
+                    relative_difference: (r.flutter_speed - ve) / ve,
+                });
             }
             if use_eigen && let Some((_, Err(msg))) = eigen.iter().find(|(x, _)| *x == a) {
                 failures.push(msg.within(format_args!("preset {a} deg, eigen")));
             }
         }
-        let doc = json!({
-            "results": rows.iter().map(|r| r.json.clone()).collect::<Vec<_>>(),
-            "comparison": comparison,
-            "refined": results.iter().filter(|(_, l, _)| *l > 0).filter_map(|(_, l, r)| r.as_ref().ok().map(|r| {
-                let mut v = point_json(r);
-                v["elements"] = json!(base.aero.elements << l);
-                v
-            })).collect::<Vec<_>>(),
-            "convergence": convergence,
-            "theodorsen": ClassicalPoint::of(classical),
-            "method": self.request.method.name(),
-            "elements": base.aero.elements,
-            "time_step": base.aero.time_step,
-            "tolerance": self.options.tolerance,
-            "failures": failures,
-            "wall_time_s": started.elapsed().as_secs_f64(),
-            "inputs": self.resolved.file,
-            "units": {"flutter_speed": "U / (b w_alpha)", "flutter_frequency": "w / w_alpha", "damping": "damping ratio zeta", "estimated_error": "relative"},
-        });
+        let document = FlutterDocument {
+            results: rows.iter().map(|r| r.result.clone()).collect(),
+            comparison: comparison.clone(),
+            refined: results
+                .iter()
+                .filter(|(_, l, _)| *l > 0)
+                .filter_map(|(_, l, r)| {
+                    r.as_ref().ok().map(|r| FlutterResultRow {
+                        elements: Some(base.aero.elements << l),
+                        ..time_row(r)
+                    })
+                })
+                .collect(),
+            convergence: convergence.clone(),
+            theodorsen: ClassicalPoint::of(classical),
+            method: self.request.method,
+            elements: base.aero.elements,
+            time_step: base.aero.time_step,
+            tolerance: self.options.tolerance,
+            failures: failures.clone(),
+            wall_time_s: started.elapsed().as_secs_f64(),
+            inputs: self.resolved.file.clone(),
+            units: FlutterUnits {
+                flutter_speed: "U / (b w_alpha)",
+                flutter_frequency: "w / w_alpha",
+                damping: "damping ratio zeta",
+                estimated_error: "relative",
+            },
+        };
         FlutterReport {
             rows,
             comparison,
@@ -403,7 +594,7 @@ impl FlutterJob {
             warnings,
             searches: results.len(),
             reused: reused.into_inner(),
-            doc,
+            document,
         }
     }
 }
