@@ -98,6 +98,7 @@ pub fn simulate<'py>(
         history_dict(py, &run.history, resolved.case.semichord())?,
     )?;
     d.set_item("wake", wake_dict(py, &run)?)?;
+    let doc = serde_json::to_value(&doc).map_err(to_py_error)?;
     d.set_item("summary", json_to_py(py, &doc)?)?;
     d.set_item("warnings", run.simulation.warnings().to_vec())?;
     let snapshots = PyList::empty(py);

@@ -140,8 +140,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             first_step: first,
         },
     );
-    let text = serde_json::to_string_pretty(&summary).context("summary.json")?;
-    output::write_atomic(&out.join("summary.json"), text.as_bytes())?;
+    output::write_json(&out.join("summary.json"), &summary)?;
     draw(out, &case, history, sim)?;
 
     if let Outcome::Failed(e) = &outcome {

@@ -7,7 +7,7 @@ use crate::config::{InputError, Resolved};
 use crate::history::mean_amplitude;
 use crate::simulation::Checkpoint;
 use crate::{Case, History, Simulation, SimulationError, StepRecord};
-use serde_json::json;
+use serde::Serialize;
 
 /// A snapshot of the wake (element lengths).
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -253,12 +253,29 @@ pub fn history_columns(h: &History, b: f64) -> Vec<(&'static str, Column)> {
     ]
 }
 
+/// Which way the pitch amplitude went from the third to the last quarter.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub enum Trend {
+    /// Shrank by more than 5 %.
+    #[serde(rename = "decaying")]
+    Decaying,
+    /// Grew by more than 5 %.
+    #[serde(rename = "growing")]
+    Growing,
+    /// Within 5 %: a limit cycle or a held state.
+    #[serde(rename = "steady")]
+    Steady,
+    /// No pitch oscillation at all.
+    #[serde(rename = "at rest")]
+    AtRest,
+}
+
 /// What the response did: the pitch amplitude of the last quarter of the
 /// run against the third quarter.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Verdict {
-    /// `decaying`, `growing`, `steady` or `at rest`.
-    pub trend: &'static str,
+    /// Decaying, growing, steady or at rest.
+    pub trend: Trend,
     /// Pitch amplitude of the last quarter over the third.
     pub ratio: f64,
     /// `|alpha(0)|`, radians.
@@ -280,13 +297,13 @@ impl Verdict {
         let (a3, a4) = (amp(n / 2..q), amp(q..n));
         let ratio = if a3 > 0.0 { a4 / a3 } else { f64::NAN };
         let trend = if a3 == 0.0 && a4 == 0.0 {
-            "at rest"
+            Trend::AtRest
         } else if ratio < 0.95 {
-            "decaying"
+            Trend::Decaying
         } else if ratio > 1.05 {
-            "growing"
+            Trend::Growing
         } else {
-            "steady"
+            Trend::Steady
         };
         Some(Verdict {
             trend,
@@ -308,16 +325,16 @@ impl Verdict {
             String::new()
         };
         match self.trend {
-            "decaying" => format!(
+            Trend::Decaying => format!(
                 "the response decays: pitch amplitude x{:.3} from the third to the last quarter{against}",
                 self.ratio
             ),
-            "growing" => format!(
+            Trend::Growing => format!(
                 "the response grows: pitch amplitude x{:.3} from the third to the last quarter{against}",
                 self.ratio
             ),
-            "at rest" => "the section is at rest (no pitch oscillation)".to_string(),
-            _ => format!(
+            Trend::AtRest => "the section is at rest (no pitch oscillation)".to_string(),
+            Trend::Steady => format!(
                 "the response is steady: pitch amplitude x{:.3} from the third to the last quarter (a limit cycle or a held state){against}",
                 self.ratio
             ),
@@ -334,24 +351,144 @@ pub struct Timing {
     pub first_step: usize,
 }
 
+/// How a run ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Status {
+    /// Every step of the case ran.
+    Completed,
+    /// It stopped at a target step before the case's last.
+    Stopped,
+    /// A stop was requested (Ctrl-C, SIGTERM).
+    Interrupted,
+    /// It diverged (the message says where and what).
+    Diverged,
+}
+
+/// The state at the last step.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct FinalState {
+    /// Step.
+    pub step: usize,
+    /// Time `tau`, `l / U`.
+    pub time: f64,
+    /// Plunge, element lengths.
+    pub h: f64,
+    /// Pitch, radians.
+    pub alpha: f64,
+    /// Plunge rate.
+    pub h_dot: f64,
+    /// Pitch rate.
+    pub alpha_dot: f64,
+    /// Normal-force coefficient.
+    pub cn: f64,
+    /// Moment coefficient.
+    pub cm: f64,
+    /// Lift coefficient.
+    pub cl: f64,
+}
+
+/// The steps the statistics are taken over (the last quarter).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct StatisticsWindow {
+    /// First step.
+    pub from_step: usize,
+    /// Last step.
+    pub to_step: usize,
+}
+
+/// One statistic of the last quarter.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct QuarterStatistic {
+    /// Plunge, element lengths.
+    pub h: f64,
+    /// Plunge, semichords.
+    pub h_over_b: f64,
+    /// Pitch, radians.
+    pub alpha: f64,
+    /// Lift coefficient.
+    pub cl: f64,
+    /// Moment coefficient.
+    pub cm: f64,
+}
+
+/// The response's trend in `summary.json`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ResponseRow {
+    /// Decaying, growing, steady or at rest.
+    pub trend: Trend,
+    /// Pitch amplitude of the last quarter over the third.
+    pub ratio: f64,
+    /// `|alpha(0)|`, radians.
+    pub initial_pitch_amplitude: f64,
+}
+
+/// What the fields of `summary.json` mean.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct SummaryUnits {
+    /// Of lengths.
+    pub length: &'static str,
+    /// Of time.
+    pub time: &'static str,
+    /// Of angles.
+    pub angles: &'static str,
+    /// Of `cl`.
+    pub cl: &'static str,
+    /// Of `cm`.
+    pub cm: &'static str,
+}
+
+/// `summary.json`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Summary {
+    /// How the run ended.
+    pub status: Status,
+    /// Whether it completed.
+    pub complete: bool,
+    /// The divergence's message, if it diverged.
+    pub message: Option<String>,
+    /// The case file as resolved.
+    pub inputs: crate::config::CaseFile,
+    /// Steps run.
+    pub steps_completed: usize,
+    /// The last step.
+    #[serde(rename = "final")]
+    pub final_state: FinalState,
+    /// The steps of the statistics.
+    pub statistics_window: StatisticsWindow,
+    /// Means over the last quarter.
+    pub mean: QuarterStatistic,
+    /// Amplitudes over the last quarter.
+    pub amplitude: QuarterStatistic,
+    /// The trend (`None` for fewer than 16 steps).
+    pub response: Option<ResponseRow>,
+    /// Wall time, seconds.
+    pub wall_time_s: f64,
+    /// Steps per second of this process.
+    pub steps_per_second: f64,
+    /// The most corrector iterations of a step.
+    pub max_corrector_iterations: usize,
+    /// Steps whose corrector did not converge.
+    pub unconverged_steps: usize,
+    /// Wake vortices at the end.
+    pub wake_vortices: usize,
+    /// What the fields mean.
+    pub units: SummaryUnits,
+}
+
 /// `summary.json` of a run that ended with `outcome` (`status`:
 /// `completed`, `diverged`, `interrupted` or `stopped` when it reached a
 /// target before the case's last step).
-pub fn summary(
-    resolved: &Resolved,
-    run: &Run,
-    outcome: &Outcome,
-    timing: Timing,
-) -> serde_json::Value {
+pub fn summary(resolved: &Resolved, run: &Run, outcome: &Outcome, timing: Timing) -> Summary {
     let case = &resolved.case;
     let sim = &run.simulation;
     let history = &run.history;
     let steps_done = history.len() - 1;
     let status = match outcome {
-        Outcome::Failed(_) => "diverged",
-        Outcome::Interrupted => "interrupted",
-        Outcome::Reached if sim.current().step < case.steps => "stopped",
-        Outcome::Reached => "completed",
+        Outcome::Failed(_) => Status::Diverged,
+        Outcome::Interrupted => Status::Interrupted,
+        Outcome::Reached if sim.current().step < case.steps => Status::Stopped,
+        Outcome::Reached => Status::Completed,
     };
     let message = match outcome {
         Outcome::Failed(e) => Some(e.to_string()),
@@ -367,34 +504,62 @@ pub fn summary(
     );
     let last = *sim.current();
     let b = case.semichord();
-    let verdict = Verdict::of(history);
     let wall = timing.wall_time_s;
-    json!({
-        "status": status,
-        "complete": status == "completed",
-        "message": message,
-        "inputs": resolved.file,
-        "steps_completed": steps_done,
-        "final": {
-            "step": last.step, "time": last.time, "h": last.h, "alpha": last.alpha,
-            "h_dot": last.h_dot, "alpha_dot": last.alpha_dot,
-            "cn": last.cn, "cm": last.cm, "cl": last.cl,
+    Summary {
+        status,
+        complete: status == Status::Completed,
+        message,
+        inputs: resolved.file.clone(),
+        steps_completed: steps_done,
+        final_state: FinalState {
+            step: last.step,
+            time: last.time,
+            h: last.h,
+            alpha: last.alpha,
+            h_dot: last.h_dot,
+            alpha_dot: last.alpha_dot,
+            cn: last.cn,
+            cm: last.cm,
+            cl: last.cl,
         },
-        "statistics_window": {"from_step": history.step[q], "to_step": last.step},
-        "mean": {"h": sh.mean, "h_over_b": sh.mean / b, "alpha": sa.mean, "cl": sl.mean, "cm": sm.mean},
-        "amplitude": {"h": sh.amplitude, "h_over_b": sh.amplitude / b, "alpha": sa.amplitude, "cl": sl.amplitude, "cm": sm.amplitude},
-        "response": verdict.as_ref().map(|v| json!({"trend": v.trend, "ratio": v.ratio, "initial_pitch_amplitude": v.initial})),
-        "wall_time_s": wall,
-        "steps_per_second": if wall > 0.0 { steps_done.saturating_sub(timing.first_step) as f64 / wall } else { 0.0 },
-        "max_corrector_iterations": history.iterations.iter().copied().max().unwrap_or(0),
-        "unconverged_steps": sim.unconverged_steps(),
-        "wake_vortices": sim.wake().len(),
-        "units": {
-            "length": "element length l = chord / elements (h, wake x and y); h_over_b in semichords",
-            "time": "l / U (s = U t / b in semichords in history.csv)",
-            "angles": "radians",
-            "cl": "lift / (rho U^2 b) = cn cos(theta); no leading-edge suction",
-            "cm": "moment about the elastic axis / (2 rho U^2 b^2), nose-up positive",
+        statistics_window: StatisticsWindow {
+            from_step: history.step[q],
+            to_step: last.step,
         },
-    })
+        mean: QuarterStatistic {
+            h: sh.mean,
+            h_over_b: sh.mean / b,
+            alpha: sa.mean,
+            cl: sl.mean,
+            cm: sm.mean,
+        },
+        amplitude: QuarterStatistic {
+            h: sh.amplitude,
+            h_over_b: sh.amplitude / b,
+            alpha: sa.amplitude,
+            cl: sl.amplitude,
+            cm: sm.amplitude,
+        },
+        response: Verdict::of(history).map(|v| ResponseRow {
+            trend: v.trend,
+            ratio: v.ratio,
+            initial_pitch_amplitude: v.initial,
+        }),
+        wall_time_s: wall,
+        steps_per_second: if wall > 0.0 {
+            steps_done.saturating_sub(timing.first_step) as f64 / wall
+        } else {
+            0.0
+        },
+        max_corrector_iterations: history.iterations.iter().copied().max().unwrap_or(0),
+        unconverged_steps: sim.unconverged_steps(),
+        wake_vortices: sim.wake().len(),
+        units: SummaryUnits {
+            length: "element length l = chord / elements (h, wake x and y); h_over_b in semichords",
+            time: "l / U (s = U t / b in semichords in history.csv)",
+            angles: "radians",
+            cl: "lift / (rho U^2 b) = cn cos(theta); no leading-edge suction",
+            cm: "moment about the elastic axis / (2 rho U^2 b^2), nose-up positive",
+        },
+    }
 }
