@@ -62,6 +62,13 @@ def test_stability_and_damping_agree_on_the_flutter_speed():
     d = af.damping(af.Case(COARSE), speeds=[vf - 0.02, vf + 0.02])
     below, above = d["results"]
     assert below["damping"] > 0 > above["damping"]
+    # Results are classes with the document's keys as attributes.
+    assert isinstance(d, af.DampingResult) and d.results is d["results"]
+    assert d.to_dict() == dict(d) and "results" in dir(d) and repr(d) == "DampingResult(2 runs)"
+    assert isinstance(doc, af.StabilityResult) and doc.results[0]["flutter_speed"] == vf
+    assert "V_F" in repr(doc)
+    with pytest.raises(AttributeError):
+        d.no_such_key
 
 
 def test_wagner_model_flutters_near_theodorsen_with_no_discretisation_error():
@@ -86,6 +93,8 @@ def test_lco_equals_the_cli(run_cli):
     got = af.lco(af.Case(overrides))
     for k in ("settled", "frequency", "amplitude", "mean", "rms", "character", "steps"):
         assert got[k] == doc[k], k
+        assert getattr(got, k) == doc[k], k
+    assert isinstance(got, af.LcoResult) and "periodic" in repr(got)
     assert got["settled"] and got["character"] == "periodic"
     assert got["window"]["alpha"].shape == got["window"]["time"].shape
     assert len(got["poincare"]["alpha"]) == doc["character_evidence"]["poincare_points"]
@@ -97,6 +106,10 @@ def test_bifurcation_equals_the_cli(run_cli):
     got = af.bifurcation(af.Case(COARSE), speeds=[2.1, 2.2], preset_angles=[0], direction="up", flutter_search=False)
     assert got["results"] == doc["results"]
     assert got["hopf"] == doc["hopf"]
+    assert isinstance(got, af.BifurcationResult) and got.hopf == doc["hopf"]
+    assert {k: v for k, v in got.to_dict().items() if k != "wall_time_s"} == {
+        k: v for k, v in doc.items() if k != "wall_time_s"
+    }
 
 
 def test_the_example_runs(tmp_path):

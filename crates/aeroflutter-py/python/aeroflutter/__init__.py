@@ -33,13 +33,17 @@ from ._native import Case, InputError, Simulation, SimulationError, __version__
 
 __all__ = [
     "AccuracyWarning",
+    "BifurcationResult",
     "Case",
+    "DampingResult",
     "FlutterResult",
     "History",
     "InputError",
+    "LcoResult",
     "Run",
     "Simulation",
     "SimulationError",
+    "StabilityResult",
     "bifurcation",
     "damping",
     "flutter",
@@ -241,6 +245,97 @@ class FlutterResult:
         )
 
 
+class _Document(Mapping[str, Any]):
+    """An analysis's result: the command line's JSON document, whose keys
+    are both items (``r["results"]``) and attributes (``r.results``);
+    ``to_dict()`` gives the document as a plain dict."""
+
+    def __init__(self, fields: Mapping[str, Any]) -> None:
+        self._fields = dict(fields)
+
+    def __getitem__(self, key: str) -> Any:
+        return self._fields[key]
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self._fields)
+
+    def __len__(self) -> int:
+        return len(self._fields)
+
+    def __getattr__(self, name: str) -> Any:
+        try:
+            return self.__dict__["_fields"][name]
+        except KeyError:
+            raise AttributeError(name) from None
+
+    def __dir__(self) -> list[str]:
+        return sorted(set(super().__dir__()) | set(self._fields))
+
+    def to_dict(self) -> dict[str, Any]:
+        """The document as a plain dict (as in the command line's JSON file)."""
+        return dict(self._fields)
+
+    def _failures(self) -> str:
+        failed = self._fields.get("failures") or []
+        return f", {len(failed)} failed" if failed else ""
+
+
+class DampingResult(_Document):
+    """``damping.json``: ``results`` (one dict per run: ``preset_angle_deg``,
+    ``reduced_velocity``, ``damping``, ``frequency``,
+    ``log_decrement_damping``, ``residual``, ``cycles``, ``steps``), and
+    ``failures``, ``elements``, ``units``, ``inputs``."""
+
+    def __repr__(self) -> str:
+        return f"DampingResult({len(self._fields['results'])} runs{self._failures()})"
+
+
+class StabilityResult(_Document):
+    """``stability.json``: ``results`` (per preset angle: ``flutter_speed``,
+    ``flutter_frequency``, ``mode``, ``branches``, ``notes`` and the error
+    bar ``extrapolated_flutter_speed``, ``estimated_error``, ``converged``...),
+    ``theodorsen``, ``linear``, ``failures``; with ``terms=True`` also
+    ``terms`` (``preset_angle_terms.json``)."""
+
+    def __repr__(self) -> str:
+        speeds = ", ".join(
+            f"{r['preset_angle_deg']} deg: V_F = {r['flutter_speed']:.6g}" if r["flutter_speed"] is not None
+            else f"{r['preset_angle_deg']} deg: no crossing"
+            for r in self._fields["results"]
+        )
+        return f"StabilityResult({speeds}{self._failures()})"
+
+
+class LcoResult(_Document):
+    """``lco.json``: ``settled``, ``character`` and ``character_evidence``,
+    ``frequency`` (``w / w_alpha``), ``amplitude``, ``mean``, ``rms``,
+    ``peaks_per_period`` (each a dict of ``h``, ``alpha``, ``cl``, ``cm``),
+    ``spectral_peaks``, ``steps``, ``cycles``, ``last_change``; plus
+    ``window`` (the measured cycles: ``time, h, alpha, h_dot, alpha_dot, cl,
+    cm`` arrays) and ``poincare`` (``alpha``, ``alpha_dot`` arrays)."""
+
+    def __repr__(self) -> str:
+        f = self._fields
+        state = "settled" if f["settled"] else "not settled"
+        return (
+            f"LcoResult({f['character']}, {state}, frequency {f['frequency']:.4g} w_alpha, "
+            f"pitch amplitude {f['amplitude']['alpha']:.4g} rad)"
+        )
+
+
+class BifurcationResult(_Document):
+    """``bifurcation.json``: ``results`` (one dict per point of each branch:
+    ``preset_angle_deg``, ``direction``, ``reduced_velocity``, ``settled``,
+    ``at_rest``, ``frequency``, ``measures``), ``hopf`` (per angle: the
+    character, the onset of equation (20), the flutter search's speed) and
+    ``failures``."""
+
+    def __repr__(self) -> str:
+        f = self._fields
+        hopf = ", ".join(f"{h['preset_angle_deg']} deg {h['character']}" for h in f["hopf"])
+        return f"BifurcationResult({len(f['results'])} points; {hopf}{self._failures()})"
+
+
 def flutter(
     case: CaseLike = None,
     preset_angles: Optional[Sequence[float]] = None,
@@ -268,16 +363,17 @@ def damping(
     speeds: Sequence[float] = (1.9, 2.0, 2.1, 2.2, 2.3),
     preset_angles: Optional[Sequence[float]] = None,
     progress: bool = False,
-) -> dict[str, Any]:
+) -> DampingResult:
     """Damping ratio ``zeta`` and frequency ``w / w_alpha`` of the dominant
     mode at each speed and preset angle (degrees), as ``aeroflutter damping``:
-    the document of ``damping.json`` (``results``: one dict per run)."""
+    a ``DampingResult``, the document of ``damping.json`` (``results``: one
+    dict per run)."""
     raw = _call(
         "damping", "runs", progress, _native.damping, _case(case), [float(v) for v in speeds],
         None if preset_angles is None else [float(a) for a in preset_angles],
     )
     _warn(raw)
-    return dict(raw["doc"])
+    return DampingResult(raw["doc"])
 
 
 def stability(
@@ -287,10 +383,10 @@ def stability(
     levels: int = 3,
     terms: bool = False,
     progress: bool = False,
-) -> dict[str, Any]:
+) -> StabilityResult:
     """Eigenvalues of the linearised UVLM along the speed (default 41 speeds
     from 0.5 to 1.5 times the flutter speed) for each preset angle, as
-    ``aeroflutter stability``: the document of ``stability.json``
+    ``aeroflutter stability``: a ``StabilityResult``, the document of ``stability.json``
     (``results``: per angle the branches, ``flutter_speed``,
     ``flutter_frequency``, ``mode`` and the error-bar fields) and, with
     ``terms=True``, ``terms`` (``preset_angle_terms.json``)."""
@@ -304,7 +400,7 @@ def stability(
     doc = dict(raw["doc"])
     if "terms" in raw:
         doc["terms"] = raw["terms"]
-    return doc
+    return StabilityResult(doc)
 
 
 def lco(
@@ -312,8 +408,8 @@ def lco(
     wake_length: Optional[float] = None,
     hold_semichords: float = 40.0,
     progress: bool = False,
-) -> dict[str, Any]:
-    """One limit cycle in detail, as ``aeroflutter lco``: the document of
+) -> LcoResult:
+    """One limit cycle in detail, as ``aeroflutter lco``: an ``LcoResult``, the document of
     ``lco.json`` (``settled``, ``frequency``, ``amplitude``, ``mean``,
     ``rms``, ``spectral_peaks``, ``character``...) plus ``window`` (the
     measured cycles: ``time, h, alpha, h_dot, alpha_dot, cl, cm`` arrays) and
@@ -323,7 +419,7 @@ def lco(
     doc = dict(raw["doc"])
     doc["window"] = raw["window"]
     doc["poincare"] = raw["poincare"]
-    return doc
+    return LcoResult(doc)
 
 
 _BIFURCATION_SPEEDS = tuple(round(2.0 + 0.01 * k, 12) for k in range(26))
@@ -339,11 +435,12 @@ def bifurcation(
     hold_semichords: float = 40.0,
     flutter_search: bool = True,
     progress: bool = False,
-) -> dict[str, Any]:
+) -> BifurcationResult:
     """Limit-cycle measures along the speed by continuation (``direction``
     ``"up"``, ``"down"`` or ``"both"``) for each preset angle (degrees;
-    default the case's), as ``aeroflutter bifurcation``: the document of
-    ``bifurcation.json`` (``results``, ``hopf``)."""
+    default the case's), as ``aeroflutter bifurcation``: a
+    ``BifurcationResult``, the document of ``bifurcation.json`` (``results``,
+    ``hopf``)."""
     raw = _call(
         "bifurcation", "points", progress, _native.bifurcation, _case(case),
         [float(v) for v in speeds],
@@ -351,7 +448,7 @@ def bifurcation(
         direction, wake_length, hold_semichords, flutter_search,
     )
     _warn(raw)
-    return dict(raw["doc"])
+    return BifurcationResult(raw["doc"])
 
 
 def study_plan(study: Union[str, "os.PathLike[str]"], out: Union[str, "os.PathLike[str]"]) -> dict[str, Any]:
