@@ -267,6 +267,12 @@ fn asymptotic_sum(li: &[Complex64], a: Complex64) -> Complex64 {
 /// `n x n` matrix, row-major; returns the row permutation (`perm[k]` is
 /// the original row now at `k`) and its sign. A zero pivot is replaced by
 /// a tiny one (the matrix is then singular to round-off).
+///
+/// Not faer: the secant iterations of the root finding call this on the
+/// small characteristic matrix many times per flutter speed, in place and
+/// without allocating; faer's LU adds in another order, so every eigen
+/// flutter speed (and the tests pinned to their bits) would move in the
+/// last digits for no gain that has been measured.
 fn lu_factor(m: &mut [Complex64], n: usize) -> (Vec<usize>, f64) {
     let mut perm: Vec<usize> = (0..n).collect();
     let mut sign = 1.0;

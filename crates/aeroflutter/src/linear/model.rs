@@ -633,6 +633,10 @@ pub struct StepMatrices {
 }
 
 /// Solves a 4x4 system by Gaussian elimination with partial pivoting.
+///
+/// Not faer: a fixed 4x4 on the stack, where a `Mat` would allocate; and
+/// faer's LU adds in another order, so every linear flutter speed would
+/// move in its last bits.
 fn solve4(mut m: [[f64; 4]; 4], mut r: [f64; 4]) -> [f64; 4] {
     for col in 0..4 {
         let p = (col..4)

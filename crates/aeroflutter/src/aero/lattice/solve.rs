@@ -110,6 +110,11 @@ impl CirculationSolver {
 /// Gauss-Jordan inversion with partial pivoting of a dense `n x n` matrix.
 /// The lumped-vortex matrix is well conditioned (diagonally dominant in
 /// structure), so this is accurate to round-off for the sizes used here.
+///
+/// Not faer: the inverse is formed once per plate and then applied by
+/// [`CirculationSolver::solve`] every corrector evaluation; replacing it by
+/// faer's LU would change the bits of every history, for a step that runs
+/// once per plate.
 fn invert(n: usize, mut a: Vec<f64>) -> Vec<f64> {
     let mut inv = vec![0.0; n * n];
     for i in 0..n {
