@@ -267,13 +267,16 @@ impl VortexKernel {
     fn add_pairs_of_rows(&self, s: Sources<'_>, rows: usize, u: &mut [f64], v: &mut [f64]) {
         #[cfg(target_arch = "x86_64")]
         {
-            if std::arch::is_x86_feature_detected!("avx512f") {
-                // SAFETY: the CPU supports AVX-512F, checked just above.
-                return unsafe { simd::pairs_of_rows_avx512(self, s, rows, u, v) };
-            }
-            if std::arch::is_x86_feature_detected!("fma") {
-                // SAFETY: the CPU supports FMA, checked just above.
-                return unsafe { simd::pairs_of_rows_fma(self, s, rows, u, v) };
+            match super::dispatch::level() {
+                // SAFETY: the CPU supports AVX-512F (detected).
+                super::dispatch::Level::Avx512 => {
+                    return unsafe { simd::pairs_of_rows_avx512(self, s, rows, u, v) };
+                }
+                // SAFETY: the CPU supports AVX and FMA (detected).
+                super::dispatch::Level::AvxFma => {
+                    return unsafe { simd::pairs_of_rows_fma(self, s, rows, u, v) };
+                }
+                super::dispatch::Level::Portable => {}
             }
         }
         self.pairs_of_rows_with(s, rows, u, v, sym_row_portable);
@@ -317,13 +320,16 @@ impl VortexKernel {
     ) {
         #[cfg(target_arch = "x86_64")]
         {
-            if std::arch::is_x86_feature_detected!("avx512f") {
-                // SAFETY: the CPU supports AVX-512F, checked just above.
-                return unsafe { simd::pairs_between_avx512(self, a, b, ua, ub) };
-            }
-            if std::arch::is_x86_feature_detected!("fma") {
-                // SAFETY: the CPU supports FMA, checked just above.
-                return unsafe { simd::pairs_between_fma(self, a, b, ua, ub) };
+            match super::dispatch::level() {
+                // SAFETY: the CPU supports AVX-512F (detected).
+                super::dispatch::Level::Avx512 => {
+                    return unsafe { simd::pairs_between_avx512(self, a, b, ua, ub) };
+                }
+                // SAFETY: the CPU supports AVX and FMA (detected).
+                super::dispatch::Level::AvxFma => {
+                    return unsafe { simd::pairs_between_fma(self, a, b, ua, ub) };
+                }
+                super::dispatch::Level::Portable => {}
             }
         }
         self.pairs_between_with(a, b, ua, ub, sym_row_portable);
@@ -573,13 +579,16 @@ fn far_sum_over_targets(
 ) -> (Lanes, Lanes, Lanes) {
     #[cfg(target_arch = "x86_64")]
     {
-        if std::arch::is_x86_feature_detected!("avx512f") {
-            // SAFETY: the CPU supports AVX-512F, checked just above.
-            return unsafe { simd::far_sum_over_targets_avx512(tx, ty, s, d2, cut2) };
-        }
-        if std::arch::is_x86_feature_detected!("fma") {
-            // SAFETY: the CPU supports FMA, checked just above.
-            return unsafe { simd::far_sum_over_targets_fma(tx, ty, s, d2, cut2) };
+        match super::dispatch::level() {
+            // SAFETY: the CPU supports AVX-512F (detected).
+            super::dispatch::Level::Avx512 => {
+                return unsafe { simd::far_sum_over_targets_avx512(tx, ty, s, d2, cut2) };
+            }
+            // SAFETY: the CPU supports AVX and FMA (detected).
+            super::dispatch::Level::AvxFma => {
+                return unsafe { simd::far_sum_over_targets_fma(tx, ty, s, d2, cut2) };
+            }
+            super::dispatch::Level::Portable => {}
         }
     }
     far_sum_over_targets_portable(tx, ty, s, d2, cut2)
@@ -620,14 +629,16 @@ pub(crate) const LANES: usize = 8;
 fn far_sum(x: f64, y: f64, s: Sources<'_>, d2: f64, cut2: f64) -> (f64, f64, f64) {
     #[cfg(target_arch = "x86_64")]
     {
-        if std::arch::is_x86_feature_detected!("avx512f") {
-            // SAFETY: the CPU supports AVX-512F, checked just above.
-            return unsafe { simd::far_sum_avx512(x, y, s, d2, cut2) };
-        }
-        if std::arch::is_x86_feature_detected!("avx") && std::arch::is_x86_feature_detected!("fma")
-        {
-            // SAFETY: the CPU supports AVX and FMA, checked just above.
-            return unsafe { simd::far_sum_avx(x, y, s, d2, cut2) };
+        match super::dispatch::level() {
+            // SAFETY: the CPU supports AVX-512F (detected).
+            super::dispatch::Level::Avx512 => {
+                return unsafe { simd::far_sum_avx512(x, y, s, d2, cut2) };
+            }
+            // SAFETY: the CPU supports AVX and FMA (detected).
+            super::dispatch::Level::AvxFma => {
+                return unsafe { simd::far_sum_avx(x, y, s, d2, cut2) };
+            }
+            super::dispatch::Level::Portable => {}
         }
     }
     far_sum_portable(x, y, s, d2, cut2)

@@ -13,6 +13,7 @@
 //! bound vortices on the wake); the bound-on-control-point influences of the
 //! lumped-vortex plate are singular, as the method intends.
 
+mod dispatch;
 pub mod fmm;
 pub mod kernel;
 pub mod loads;

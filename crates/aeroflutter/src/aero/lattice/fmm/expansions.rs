@@ -47,14 +47,15 @@ macro_rules! fast_fn {
                 unsafe fn avx_fma($($arg: $ty),*) $(-> $ret)? {
                     body($($arg),*)
                 }
-                if forced() != Path::AvxFma && std::arch::is_x86_feature_detected!("avx512f") {
-                    // SAFETY: the CPU supports AVX-512F, checked just above.
+                let level = crate::aero::lattice::dispatch::level();
+                let forced_down = forced() == Path::AvxFma;
+                use crate::aero::lattice::dispatch::Level;
+                if level == Level::Avx512 && !forced_down {
+                    // SAFETY: the CPU supports AVX-512F (detected).
                     return unsafe { avx512($($arg),*) };
                 }
-                if std::arch::is_x86_feature_detected!("avx")
-                    && std::arch::is_x86_feature_detected!("fma")
-                {
-                    // SAFETY: the CPU supports AVX and FMA, checked just above.
+                if crate::aero::lattice::dispatch::has_avx_fma() {
+                    // SAFETY: the CPU supports AVX and FMA (detected).
                     return unsafe { avx_fma($($arg),*) };
                 }
             }
