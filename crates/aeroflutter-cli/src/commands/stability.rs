@@ -7,9 +7,13 @@ use super::{CommandError, CommonArgs};
 use crate::config::{self, InputError};
 use crate::output::{self, Column};
 use crate::plot::{self, LocusBranch, Series};
-use aeroflutter::jobs::stability::{StabilityFailure, StabilityRequest, stability};
+use aeroflutter::Case;
+use aeroflutter::jobs::stability::{
+    AngleResult, StabilityFailure, StabilityReport, StabilityRequest, stability,
+};
 use aeroflutter::linear::EigenPoint;
 use aeroflutter::theory::flutter::pk_track;
+use std::path::Path;
 
 /// Arguments of `stability`.
 #[derive(Debug, Clone, clap::Args)]
@@ -63,19 +67,35 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     };
     let wall = started.elapsed().as_secs_f64();
     let case = &resolved.case;
-    let (done, failures, classical, terms, options) = (
-        &report.results,
-        &report.failures,
-        report.classical,
-        &report.terms,
-        &report.options,
-    );
+    let (done, failures, terms) = (&report.results, &report.failures, &report.terms);
     let out = &args.common.out;
     super::create_out(out)?;
     if let Some(t) = terms {
         output::write_json(&out.join("preset_angle_terms.json"), t)?;
     }
     output::write_json(&out.join("stability.json"), &report.document)?;
+    write_csv(out, done)?;
+    draw_root_locus(out, case, done)?;
+    draw_damping(out, case, done)?;
+    for w in &report.warnings {
+        eprintln!("{w}");
+    }
+    if !args.common.quiet {
+        print_summary(&report, case, wall, out);
+    }
+    if !failures.is_empty() {
+        return Err(CommandError::Runtime(anyhow::anyhow!(
+            "{} of {} preset angles failed: {}",
+            failures.len(),
+            failures.len() + done.len(),
+            aeroflutter::jobs::Failure::join(failures)
+        )));
+    }
+    Ok(())
+}
+
+/// `stability.csv`: every eigenvalue of both branches at every speed.
+fn write_csv(out: &Path, done: &[AngleResult]) -> anyhow::Result<()> {
     let rows: Vec<(f64, &EigenPoint)> = done
         .iter()
         .flat_map(|r| {
@@ -110,6 +130,11 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         ("discrete_eigenvalue_im", Column::Float(&di)),
     ]);
     output::write_atomic(&out.join("stability.csv"), &csv)?;
+    Ok(())
+}
+
+/// `root_locus.png`: the branches in the complex plane, coloured by V.
+fn draw_root_locus(out: &Path, case: &Case, done: &[AngleResult]) -> anyhow::Result<()> {
     // Root locus.
     let mut locus = Vec::new();
     let mut crossings = Vec::new();
@@ -139,6 +164,12 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         &crossings,
         ("Re s / w_alpha", "Im s / w_alpha"),
     )?;
+    Ok(())
+}
+
+/// `stability_damping.png`: damping and frequency of the branches against
+/// V, with Theodorsen's p-k at preset angle 0.
+fn draw_damping(out: &Path, case: &Case, done: &[AngleResult]) -> anyhow::Result<()> {
     // V-g diagram of the UVLM, with Theodorsen's p-k.
     let mut damping_series = Vec::new();
     let mut frequency_series = Vec::new();
@@ -209,87 +240,82 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         ),
         &plot::vg_panels(damping_series, frequency_series),
     )?;
-    for w in &report.warnings {
-        eprintln!("{w}");
-    }
-    if !args.common.quiet {
-        let model = if !case.aero_info().discretised {
-            super::aero_label(case)
-        } else {
-            format!(
-                "{} elements, wake {} chords{}",
-                case.aero.elements,
-                options.wake_length,
-                if options.far_wake { " + far wake" } else { "" }
-            )
-        };
-        println!(
-            "stability: {} preset angle{} in {wall:.2} s ({model})",
-            done.len(),
-            if done.len() == 1 { "" } else { "s" },
-        );
-        for r in done {
-            match (&r.flutter, &r.bar) {
-                (Some(f), Some(b)) => println!(
-                    "  preset {:>6.2} deg: V_F = {:.5}, w/w_alpha = {:.4}, extrapolated {:.5} \
-                     (estimated error {:.2} %, order {:.2}), mode |h/b|/|alpha| = {:.3} at {:.1} deg",
-                    r.angle,
-                    f.flutter_speed,
-                    f.flutter_frequency,
-                    b.extrapolated_flutter_speed,
-                    100.0 * b.estimated_error,
-                    b.observed_order,
-                    f.mode.plunge_over_pitch,
-                    f.mode.phase_deg
-                ),
-                _ => println!(
-                    "  preset {:>6.2} deg: no flutter in the speed range",
-                    r.angle
-                ),
-            }
-        }
-        if let Some(c) = classical {
-            println!(
-                "  Theodorsen V-g (preset 0): V_F = {:.5}, w/w_alpha = {:.4}",
-                c.reduced_velocity, c.frequency
-            );
-        }
-        if let Some(t) = terms {
-            println!(
-                "  preset-angle terms (V_F at 0, 6, 12 deg; share of the 0-12 rise; 6-12 rise):"
-            );
-            for v in &t.variants {
-                let f = |i: usize| {
-                    v.flutter_speeds
-                        .get(i)
-                        .map_or(f64::NAN, |p| p.flutter_speed)
-                };
-                println!(
-                    "    {:<26} {:.5} {:.5} {:.5}  {:>6.1} %  {:+.2} %",
-                    v.name,
-                    f(0),
-                    f(1),
-                    f(2),
-                    100.0 * v.share_0_12,
-                    v.rise_6_12_percent
-                );
-            }
-            let b = &t.by_equilibrium_angle;
-            println!(
-                "  against the equilibrium angle at flutter: {:+.2} % from 0 to 6 deg, {:+.2} % from 6 to 12 deg",
-                b.rise_0_6_percent.unwrap_or(f64::NAN),
-                b.rise_6_12_percent.unwrap_or(f64::NAN)
-            );
-        }
-        println!("  outputs in {}", out.display());
-    }
-    if !failures.is_empty() {
-        return Err(CommandError::Runtime(anyhow::anyhow!(
-            "{} of {} preset angles failed: {}",
-            failures.len(),
-            failures.len() + done.len(),
-            aeroflutter::jobs::Failure::join(failures)
-        )));
-    }
     Ok(())
+}
+
+/// The summary on standard output.
+fn print_summary(report: &StabilityReport, case: &Case, wall: f64, out: &Path) {
+    let (done, classical, terms, options) = (
+        &report.results,
+        report.classical,
+        &report.terms,
+        &report.options,
+    );
+    let model = if !case.aero_info().discretised {
+        super::aero_label(case)
+    } else {
+        format!(
+            "{} elements, wake {} chords{}",
+            case.aero.elements,
+            options.wake_length,
+            if options.far_wake { " + far wake" } else { "" }
+        )
+    };
+    println!(
+        "stability: {} preset angle{} in {wall:.2} s ({model})",
+        done.len(),
+        if done.len() == 1 { "" } else { "s" },
+    );
+    for r in done {
+        match (&r.flutter, &r.bar) {
+            (Some(f), Some(b)) => println!(
+                "  preset {:>6.2} deg: V_F = {:.5}, w/w_alpha = {:.4}, extrapolated {:.5} \
+                     (estimated error {:.2} %, order {:.2}), mode |h/b|/|alpha| = {:.3} at {:.1} deg",
+                r.angle,
+                f.flutter_speed,
+                f.flutter_frequency,
+                b.extrapolated_flutter_speed,
+                100.0 * b.estimated_error,
+                b.observed_order,
+                f.mode.plunge_over_pitch,
+                f.mode.phase_deg
+            ),
+            _ => println!(
+                "  preset {:>6.2} deg: no flutter in the speed range",
+                r.angle
+            ),
+        }
+    }
+    if let Some(c) = classical {
+        println!(
+            "  Theodorsen V-g (preset 0): V_F = {:.5}, w/w_alpha = {:.4}",
+            c.reduced_velocity, c.frequency
+        );
+    }
+    if let Some(t) = terms {
+        println!("  preset-angle terms (V_F at 0, 6, 12 deg; share of the 0-12 rise; 6-12 rise):");
+        for v in &t.variants {
+            let f = |i: usize| {
+                v.flutter_speeds
+                    .get(i)
+                    .map_or(f64::NAN, |p| p.flutter_speed)
+            };
+            println!(
+                "    {:<26} {:.5} {:.5} {:.5}  {:>6.1} %  {:+.2} %",
+                v.name,
+                f(0),
+                f(1),
+                f(2),
+                100.0 * v.share_0_12,
+                v.rise_6_12_percent
+            );
+        }
+        let b = &t.by_equilibrium_angle;
+        println!(
+            "  against the equilibrium angle at flutter: {:+.2} % from 0 to 6 deg, {:+.2} % from 6 to 12 deg",
+            b.rise_0_6_percent.unwrap_or(f64::NAN),
+            b.rise_6_12_percent.unwrap_or(f64::NAN)
+        );
+    }
+    println!("  outputs in {}", out.display());
 }
