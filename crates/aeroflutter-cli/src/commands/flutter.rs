@@ -5,9 +5,12 @@ use super::{CommandError, CommonArgs, progress_counter};
 use crate::config;
 use crate::output::{self, Column};
 use crate::plot::{self, Panel, Series};
+use aeroflutter::Case;
 use aeroflutter::jobs::Hooks;
 use aeroflutter::jobs::accuracy::ErrorBarFields;
-use aeroflutter::jobs::flutter::{FlutterJob, FlutterRequest, FlutterRow, Method};
+use aeroflutter::jobs::flutter::{FlutterJob, FlutterReport, FlutterRequest, FlutterRow, Method};
+use aeroflutter::theory::flutter::FlutterPoint;
+use std::path::Path;
 
 /// Arguments of `flutter`.
 #[derive(Debug, Clone, clap::Args)]
@@ -64,20 +67,39 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     bar.finish_and_clear();
     let wall = started.elapsed().as_secs_f64();
     let base = &resolved.case;
-    let (rows, comparison, convergence, classical, failures, warnings) = (
+    let (rows, classical, failures, warnings) = (
         &report.rows,
-        &report.comparison,
-        &report.convergence,
         report.classical,
         &report.failures,
         &report.warnings,
     );
     output::write_json(&out.join("flutter.json"), &report.document)?;
+    write_csv(out, rows)?;
+    draw(out, base, rows, classical)?;
+    for w in warnings {
+        eprintln!("{w}");
+    }
+    if !args.common.quiet {
+        print_summary(&args.method, &request, &report, wall, out, reused_at_start);
+    }
+    if !failures.is_empty() {
+        return Err(CommandError::Runtime(anyhow::anyhow!(
+            "{} of the flutter analyses failed: {}",
+            failures.len(),
+            aeroflutter::jobs::Failure::join(failures)
+        )));
+    }
+    Ok(())
+}
+
+/// An error-bar field of a row (NaN without an error bar or an estimate).
+fn error_field(r: &FlutterRow, f: &dyn Fn(&ErrorBarFields) -> Option<f64>) -> f64 {
+    r.result.error_bar.as_ref().and_then(f).unwrap_or(f64::NAN)
+}
+
+/// `flutter.csv`: one row per preset angle and method.
+fn write_csv(out: &Path, rows: &[FlutterRow]) -> anyhow::Result<()> {
     let col = |f: &dyn Fn(&FlutterRow) -> f64| rows.iter().map(f).collect::<Vec<f64>>();
-    // An error-bar field of a row (NaN without an error bar or an estimate).
-    let field = |r: &FlutterRow, f: &dyn Fn(&ErrorBarFields) -> Option<f64>| -> f64 {
-        r.result.error_bar.as_ref().and_then(f).unwrap_or(f64::NAN)
-    };
     let (ca, cv, cw, clo, chi) = (
         col(&|r| r.angle),
         col(&|r| r.speed),
@@ -86,9 +108,9 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         col(&|r| r.bracket.1),
     );
     let (cx, ce, co) = (
-        col(&|r| field(r, &|b| b.extrapolated_flutter_speed)),
-        col(&|r| field(r, &|b| b.estimated_error)),
-        col(&|r| field(r, &|b| Some(b.observed_order))),
+        col(&|r| error_field(r, &|b| b.extrapolated_flutter_speed)),
+        col(&|r| error_field(r, &|b| b.estimated_error)),
+        col(&|r| error_field(r, &|b| Some(b.observed_order))),
     );
     let csv = output::csv(&[
         ("preset_angle_deg", Column::Float(&ca)),
@@ -121,6 +143,18 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         ),
     ]);
     output::write_atomic(&out.join("flutter.csv"), &csv)?;
+    Ok(())
+}
+
+/// `flutter.png`: the flutter speed against the preset angle, extrapolated
+/// in the elements, beside Theodorsen's.
+fn draw(
+    out: &Path,
+    base: &Case,
+    rows: &[FlutterRow],
+    classical: Option<FlutterPoint>,
+) -> anyhow::Result<()> {
+    let ca: Vec<f64> = rows.iter().map(|r| r.angle).collect();
     let mut series = Vec::new();
     for method in [Method::Time, Method::Eigen] {
         let pts: Vec<(f64, f64)> = rows
@@ -184,88 +218,93 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             legend_right: false,
         }],
     )?;
-    for w in warnings {
-        eprintln!("{w}");
-    }
-    if !args.common.quiet {
-        let searches = report.searches;
-        let use_time = request.method != Method::Eigen;
-        let n_angles = rows
-            .iter()
-            .map(|r| r.angle.to_bits())
-            .collect::<std::collections::BTreeSet<_>>()
-            .len();
-        println!(
-            "flutter ({}): {} in {wall:.1} s",
-            args.method,
-            if use_time {
-                format!("{searches} search{}", if searches == 1 { "" } else { "es" })
-            } else {
-                format!(
-                    "{} eigen solution{}",
-                    n_angles,
-                    if n_angles == 1 { "" } else { "s" }
-                )
-            }
-        );
-        for r in rows {
-            let bar = match &r.bar {
-                Some(b) => format!(
-                    ", extrapolated {:.5} (estimated error {:.2} %)",
-                    b.extrapolated_flutter_speed,
-                    100.0 * field(r, &|b| b.estimated_error)
-                ),
-                None => String::new(),
-            };
-            if r.method == Method::Time {
-                println!(
-                    "  preset {:>6.2} deg, time:  V_F = {:.5} (bracket {:.5}-{:.5}), w/w_alpha = {:.4}, {} runs{bar}",
-                    r.angle, r.speed, r.bracket.0, r.bracket.1, r.frequency, r.evaluations
-                );
-            } else {
-                println!(
-                    "  preset {:>6.2} deg, eigen: V_F = {:.5}, w/w_alpha = {:.4}{bar}",
-                    r.angle, r.speed, r.frequency
-                );
-            }
-        }
-        for c in comparison {
-            println!(
-                "  preset {:?} deg: time - eigen = {:+.2e} ({:+.4} %)",
-                c.preset_angle_deg,
-                c.difference,
-                100.0 * c.relative_difference
-            );
-        }
-        for c in convergence {
-            let join = |v: Vec<String>| v.join(", ");
-            println!(
-                "  convergence at {:?} deg: elements {} -> V_F {} -> extrapolated {:.5} +- {:.1e} (order {:.2})",
-                c.preset_angle_deg,
-                join(c.elements.iter().map(ToString::to_string).collect()),
-                join(c.flutter_speed.iter().map(|v| format!("{v:.5}")).collect()),
-                c.extrapolated_flutter_speed,
-                c.error_estimate,
-                c.order
-            );
-        }
-        if let Some(c) = classical {
-            println!(
-                "  Theodorsen V-g (preset 0): V_F = {:.5}, w/w_alpha = {:.4}",
-                c.reduced_velocity, c.frequency
-            );
-        }
-        if let Some(note) = super::reused_note(reused_at_start, out) {
-            println!("{note}");
-        }
-        println!("  outputs in {}", out.display());
-    }
-    if !failures.is_empty() {
-        return Err(CommandError::Runtime(anyhow::anyhow!(
-            "{} of the flutter analyses failed: {}",
-            failures.len(),
-            aeroflutter::jobs::Failure::join(failures)
-        )));
-    }
     Ok(())
+}
+
+/// The summary on standard output.
+fn print_summary(
+    method_name: &str,
+    request: &FlutterRequest,
+    report: &FlutterReport,
+    wall: f64,
+    out: &Path,
+    reused_at_start: usize,
+) {
+    let (rows, comparison, convergence, classical) = (
+        &report.rows,
+        &report.comparison,
+        &report.convergence,
+        report.classical,
+    );
+    let searches = report.searches;
+    let use_time = request.method != Method::Eigen;
+    let n_angles = rows
+        .iter()
+        .map(|r| r.angle.to_bits())
+        .collect::<std::collections::BTreeSet<_>>()
+        .len();
+    println!(
+        "flutter ({}): {} in {wall:.1} s",
+        method_name,
+        if use_time {
+            format!("{searches} search{}", if searches == 1 { "" } else { "es" })
+        } else {
+            format!(
+                "{} eigen solution{}",
+                n_angles,
+                if n_angles == 1 { "" } else { "s" }
+            )
+        }
+    );
+    for r in rows {
+        let bar = match &r.bar {
+            Some(b) => format!(
+                ", extrapolated {:.5} (estimated error {:.2} %)",
+                b.extrapolated_flutter_speed,
+                100.0 * error_field(r, &|b| b.estimated_error)
+            ),
+            None => String::new(),
+        };
+        if r.method == Method::Time {
+            println!(
+                "  preset {:>6.2} deg, time:  V_F = {:.5} (bracket {:.5}-{:.5}), w/w_alpha = {:.4}, {} runs{bar}",
+                r.angle, r.speed, r.bracket.0, r.bracket.1, r.frequency, r.evaluations
+            );
+        } else {
+            println!(
+                "  preset {:>6.2} deg, eigen: V_F = {:.5}, w/w_alpha = {:.4}{bar}",
+                r.angle, r.speed, r.frequency
+            );
+        }
+    }
+    for c in comparison {
+        println!(
+            "  preset {:?} deg: time - eigen = {:+.2e} ({:+.4} %)",
+            c.preset_angle_deg,
+            c.difference,
+            100.0 * c.relative_difference
+        );
+    }
+    for c in convergence {
+        let join = |v: Vec<String>| v.join(", ");
+        println!(
+            "  convergence at {:?} deg: elements {} -> V_F {} -> extrapolated {:.5} +- {:.1e} (order {:.2})",
+            c.preset_angle_deg,
+            join(c.elements.iter().map(ToString::to_string).collect()),
+            join(c.flutter_speed.iter().map(|v| format!("{v:.5}")).collect()),
+            c.extrapolated_flutter_speed,
+            c.error_estimate,
+            c.order
+        );
+    }
+    if let Some(c) = classical {
+        println!(
+            "  Theodorsen V-g (preset 0): V_F = {:.5}, w/w_alpha = {:.4}",
+            c.reduced_velocity, c.frequency
+        );
+    }
+    if let Some(note) = super::reused_note(reused_at_start, out) {
+        println!("{note}");
+    }
+    println!("  outputs in {}", out.display());
 }
