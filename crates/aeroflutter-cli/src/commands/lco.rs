@@ -5,9 +5,12 @@ use super::{CommandError, CommonArgs};
 use crate::config;
 use crate::output::{self, Column};
 use crate::plot::{self, Panel, Series};
-use aeroflutter::analysis::lco::QUANTITIES;
+use aeroflutter::Case;
+use aeroflutter::analysis::character::Character;
+use aeroflutter::analysis::lco::{LimitCycle, QUANTITIES};
 use aeroflutter::jobs::Hooks;
 use aeroflutter::jobs::lco::{LcoJob, LcoReport, MAIN};
+use std::path::Path;
 
 /// Arguments of `lco`.
 #[derive(Debug, Clone, clap::Args)]
@@ -60,13 +63,49 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         document,
     } = &report;
     let frequency = *frequency;
-    let w_alpha = case.pitch_frequency();
     output::write_json(&out.join("lco.json"), document)?;
     let win = &cycle.window;
     let t: Vec<f64> = win.iter().map(|o| o.time).collect();
     let col = |i: usize| win.iter().map(|o| o.values[i]).collect::<Vec<f64>>();
     let cols: Vec<Vec<f64>> = (0..6).map(col).collect();
-    let mut table = vec![("time", Column::Float(&t))];
+    write_tables(out, &t, &cols, section)?;
+    let title = title_of(case, cycle, frequency);
+    draw_time(out, case, &title, &t, &cols)?;
+    draw_phase(out, &title, &cols)?;
+    draw_spectrum(out, case, cycle, &title, &cols)?;
+    draw_poincare(out, case, cycle, character, section, &cols)?;
+    // A model without a wake (the Wagner model) has none to show.
+    if case.aero_info().has_wake {
+        let figs: Vec<_> = snapshots.iter().map(super::wake_figure).collect();
+        plot::wake_snapshots(
+            &out.join("wake_cycle.png"),
+            &format!("Wake over one cycle; {title}"),
+            &figs,
+            10.0,
+        )?;
+        let gif: Vec<_> = frames.iter().map(super::wake_figure).collect();
+        plot::wake_gif(&out.join("wake.gif"), &gif, 10.0, 120)?;
+    }
+    if !args.common.quiet {
+        print_summary(
+            cycle,
+            character,
+            frequency,
+            started.elapsed().as_secs_f64(),
+            out,
+        );
+    }
+    Ok(())
+}
+
+/// `lco.csv` (the measured cycles) and `poincare.csv`.
+fn write_tables(
+    out: &Path,
+    t: &[f64],
+    cols: &[Vec<f64>],
+    section: &[(f64, f64)],
+) -> anyhow::Result<()> {
+    let mut table = vec![("time", Column::Float(t))];
     for (i, name) in QUANTITIES.iter().enumerate() {
         table.push((name, Column::Float(&cols[i])));
     }
@@ -79,7 +118,12 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             ("alpha_dot", Column::Float(&pd)),
         ]),
     )?;
-    let title = format!(
+    Ok(())
+}
+
+/// The figures' title: speed, angle, elements and what the cycle is.
+fn title_of(case: &Case, cycle: &LimitCycle, frequency: f64) -> String {
+    format!(
         "V = {}, preset angle {} deg, {} elements: {}",
         case.reduced_velocity,
         super::degrees(case.preset_angle),
@@ -91,13 +135,23 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         } else {
             "not settled".to_string()
         }
-    );
+    )
+}
+
+/// `lco_time.png`: the measured cycles against the distance travelled.
+fn draw_time(
+    out: &Path,
+    case: &Case,
+    title: &str,
+    t: &[f64],
+    cols: &[Vec<f64>],
+) -> anyhow::Result<()> {
     let b = case.semichord();
     let s_axis: Vec<f64> = t.iter().map(|t| t / b).collect();
     let h_over_b: Vec<f64> = cols[0].iter().map(|h| h / b).collect();
     plot::time_series(
         &out.join("lco_time.png"),
-        &title,
+        title,
         &s_axis,
         "semichords travelled s = U t / b",
         &[
@@ -107,6 +161,11 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             ("moment coefficient c_m", &cols[5]),
         ],
     )?;
+    Ok(())
+}
+
+/// `lco_phase.png`: four phase portraits.
+fn draw_phase(out: &Path, title: &str, cols: &[Vec<f64>]) -> anyhow::Result<()> {
     let portrait = |x: usize, y: usize, xl: &str, yl: &str| Panel {
         x_label: xl.into(),
         y_label: yl.into(),
@@ -135,6 +194,18 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             portrait(1, 5, "alpha [rad]", "moment coefficient c_m"),
         ],
     )?;
+    Ok(())
+}
+
+/// `lco_spectrum.png`: the amplitude spectra of the main quantities.
+fn draw_spectrum(
+    out: &Path,
+    case: &Case,
+    cycle: &LimitCycle,
+    title: &str,
+    cols: &[Vec<f64>],
+) -> anyhow::Result<()> {
+    let w_alpha = case.pitch_frequency();
     let spectrum_panel = |i: usize, name: &str| {
         let (f, a) =
             aeroflutter::analysis::spectrum::amplitude_spectrum(&cols[i], case.aero.time_step);
@@ -172,6 +243,18 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             spectrum_panel(5, "c_m"),
         ],
     )?;
+    Ok(())
+}
+
+/// `poincare.png`: the section over the pitch phase portrait.
+fn draw_poincare(
+    out: &Path,
+    case: &Case,
+    cycle: &LimitCycle,
+    character: &Character,
+    section: &[(f64, f64)],
+    cols: &[Vec<f64>],
+) -> anyhow::Result<()> {
     let trace: Vec<(f64, f64)> = cols[1]
         .iter()
         .copied()
@@ -193,44 +276,40 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         section,
         &trace,
     )?;
-    // A model without a wake (the Wagner model) has none to show.
-    if case.aero_info().has_wake {
-        let figs: Vec<_> = snapshots.iter().map(super::wake_figure).collect();
-        plot::wake_snapshots(
-            &out.join("wake_cycle.png"),
-            &format!("Wake over one cycle; {title}"),
-            &figs,
-            10.0,
-        )?;
-        let gif: Vec<_> = frames.iter().map(super::wake_figure).collect();
-        plot::wake_gif(&out.join("wake.gif"), &gif, 10.0, 120)?;
-    }
-    if !args.common.quiet {
-        println!(
-            "lco: {} after {} steps ({:.1} s); frequency {frequency:.4} w_alpha; {}",
-            if cycle.at_rest {
-                "at rest"
-            } else if cycle.settled {
-                "settled"
-            } else {
-                "NOT settled (step cap reached)"
-            },
-            cycle.steps,
-            started.elapsed().as_secs_f64(),
-            if cycle.at_rest {
-                "no cycle".to_string()
-            } else {
-                character.kind.name()
-            }
-        );
-        for (i, name) in MAIN {
-            let m = cycle.measures[i];
-            println!(
-                "  {name:>5}: amplitude {:.5e}  mean {:.5e}  rms {:.5e}  peaks/period {:.2}",
-                m.amplitude, m.mean, m.rms, m.peaks_per_period
-            );
-        }
-        println!("  outputs in {}", out.display());
-    }
     Ok(())
+}
+
+/// The summary on standard output.
+fn print_summary(
+    cycle: &LimitCycle,
+    character: &Character,
+    frequency: f64,
+    seconds: f64,
+    out: &Path,
+) {
+    println!(
+        "lco: {} after {} steps ({:.1} s); frequency {frequency:.4} w_alpha; {}",
+        if cycle.at_rest {
+            "at rest"
+        } else if cycle.settled {
+            "settled"
+        } else {
+            "NOT settled (step cap reached)"
+        },
+        cycle.steps,
+        seconds,
+        if cycle.at_rest {
+            "no cycle".to_string()
+        } else {
+            character.kind.name()
+        }
+    );
+    for (i, name) in MAIN {
+        let m = cycle.measures[i];
+        println!(
+            "  {name:>5}: amplitude {:.5e}  mean {:.5e}  rms {:.5e}  peaks/period {:.2}",
+            m.amplitude, m.mean, m.rms, m.peaks_per_period
+        );
+    }
+    println!("  outputs in {}", out.display());
 }
