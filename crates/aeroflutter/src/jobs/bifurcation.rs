@@ -343,69 +343,17 @@ impl BifurcationJob {
                 ))),
             }
         }
-        let amp = |p: &BranchPoint| {
-            if p.cycle.at_rest {
-                0.0
-            } else {
-                p.cycle.measures[1].amplitude
-            }
-        };
-        let rest = self.settle.rest_amplitude.max(1e-5);
-        let mut hopf = Vec::new();
-        for &a in angles {
-            let branch = |d: Direction| -> Vec<(f64, f64)> {
-                rows.iter()
-                    .filter(|r| r.0 == a && r.1 == d && r.2.cycle.settled)
-                    .map(|r| (r.2.parameter, amp(&r.2)))
-                    .collect()
-            };
-            let (up, down) = (branch(Direction::Up), branch(Direction::Down));
-            let character = classify(&up, &down, rest);
-            let onset = onset_from_branch(if up.is_empty() { &down } else { &up }, rest);
-            let vf = flutter
-                .iter()
-                .find(|(fa, _)| *fa == a)
-                .and_then(|(_, v)| *v);
-            hopf.push(HopfRow {
-                preset_angle_deg: a,
-                character: match character {
-                    HopfCharacter::Supercritical => "supercritical",
-                    HopfCharacter::Subcritical => "subcritical",
-                    HopfCharacter::Undetermined => "undetermined",
-                },
-                onset_equation_20: onset,
-                flutter_speed_search: vf,
-            });
-        }
-        let row = |(a, d, p): &(f64, Direction, BranchPoint)| {
-            let c = &p.cycle;
-            let m = |k: usize| {
-                let q = &c.measures[MAIN[k].0];
-                PointMeasures {
-                    amplitude: q.amplitude,
-                    mean: q.mean,
-                    rms: q.rms,
-                    peaks_per_period: q.peaks_per_period,
-                }
-            };
-            BifurcationRow {
-                preset_angle_deg: *a,
-                direction: format!("{d:?}").to_lowercase(),
-                reduced_velocity: p.parameter,
-                settled: c.settled,
-                at_rest: c.at_rest,
-                steps: c.steps,
-                frequency: c.frequency / w_alpha,
-                measures: MainMeasures {
-                    h: m(0),
-                    alpha: m(1),
-                    cl: m(2),
-                    cm: m(3),
-                },
-            }
-        };
+        let hopf = hopf_rows(
+            angles,
+            &rows,
+            &flutter,
+            self.settle.rest_amplitude.max(1e-5),
+        );
         let document = BifurcationDocument {
-            results: rows.iter().map(row).collect(),
+            results: rows
+                .iter()
+                .map(|(a, d, p)| BifurcationRow::of(*a, *d, p, w_alpha))
+                .collect(),
             hopf: hopf.clone(),
             failures: failures.clone(),
             wake_length_chords: base.aero.wake_length,
@@ -423,6 +371,83 @@ impl BifurcationJob {
             failures,
             reused: reused.into_inner(),
             document,
+        }
+    }
+}
+
+/// The Hopf bifurcation at each preset angle of `angles` from the settled
+/// points of its branches `rows` (an amplitude at most `rest` is no cycle)
+/// and the flutter searches' speeds `flutter`.
+fn hopf_rows(
+    angles: &[f64],
+    rows: &[(f64, Direction, BranchPoint)],
+    flutter: &[(f64, Option<f64>)],
+    rest: f64,
+) -> Vec<HopfRow> {
+    let amp = |p: &BranchPoint| {
+        if p.cycle.at_rest {
+            0.0
+        } else {
+            p.cycle.measures[1].amplitude
+        }
+    };
+    let mut hopf = Vec::new();
+    for &a in angles {
+        let branch = |d: Direction| -> Vec<(f64, f64)> {
+            rows.iter()
+                .filter(|r| r.0 == a && r.1 == d && r.2.cycle.settled)
+                .map(|r| (r.2.parameter, amp(&r.2)))
+                .collect()
+        };
+        let (up, down) = (branch(Direction::Up), branch(Direction::Down));
+        let character = classify(&up, &down, rest);
+        let onset = onset_from_branch(if up.is_empty() { &down } else { &up }, rest);
+        let vf = flutter
+            .iter()
+            .find(|(fa, _)| *fa == a)
+            .and_then(|(_, v)| *v);
+        hopf.push(HopfRow {
+            preset_angle_deg: a,
+            character: match character {
+                HopfCharacter::Supercritical => "supercritical",
+                HopfCharacter::Subcritical => "subcritical",
+                HopfCharacter::Undetermined => "undetermined",
+            },
+            onset_equation_20: onset,
+            flutter_speed_search: vf,
+        });
+    }
+    hopf
+}
+
+impl BifurcationRow {
+    /// The row of point `p` of the branch at `preset_angle_deg` (degrees)
+    /// going `direction`; frequencies over `w_alpha`.
+    pub fn of(preset_angle_deg: f64, direction: Direction, p: &BranchPoint, w_alpha: f64) -> Self {
+        let c = &p.cycle;
+        let m = |k: usize| {
+            let q = &c.measures[MAIN[k].0];
+            PointMeasures {
+                amplitude: q.amplitude,
+                mean: q.mean,
+                rms: q.rms,
+                peaks_per_period: q.peaks_per_period,
+            }
+        };
+        BifurcationRow {
+            preset_angle_deg,
+            direction: format!("{direction:?}").to_lowercase(),
+            reduced_velocity: p.parameter,
+            settled: c.settled,
+            at_rest: c.at_rest,
+            steps: c.steps,
+            frequency: c.frequency / w_alpha,
+            measures: MainMeasures {
+                h: m(0),
+                alpha: m(1),
+                cl: m(2),
+                cm: m(3),
+            },
         }
     }
 }

@@ -145,6 +145,32 @@ pub struct FlutterResultRow {
     pub error_bar: Option<accuracy::ErrorBarFields>,
 }
 
+impl FlutterResultRow {
+    /// The row of the eigen flutter point of error bar `b` at preset angle
+    /// `a` (degrees), its error judged against `tolerance`.
+    pub fn eigen(a: f64, b: &ErrorBar, tolerance: f64) -> Self {
+        let f = b.flutter;
+        FlutterResultRow {
+            preset_angle_deg: a,
+            method: Some(Method::Eigen),
+            flutter_speed: f.flutter_speed,
+            flutter_frequency: f.flutter_frequency,
+            bracket: [f.flutter_speed, f.flutter_speed],
+            evaluations: 0,
+            points: Vec::new(),
+            elements: None,
+            mode: Some(FlutterMode {
+                plunge_over_pitch: f.mode.plunge_over_pitch,
+                phase: f.mode.phase,
+                phase_deg: f.mode.phase_deg,
+            }),
+            static_pitch: Some(f.static_pitch),
+            equilibrium_angle_deg: Some(a + f.static_pitch.to_degrees()),
+            error_bar: Some(accuracy::error_bar_fields(b, f.flutter_speed, tolerance)),
+        }
+    }
+}
+
 /// Time against eigen at one preset angle (`--method both`).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct ComparisonRow {
@@ -365,6 +391,51 @@ impl FlutterJob {
         (self.jobs.len() * 7) as u64
     }
 
+    /// `flutter.json` of the rows, comparisons, extrapolations and every
+    /// search's result (`results`: by angle and refinement level).
+    #[allow(clippy::too_many_arguments)]
+    fn document(
+        &self,
+        rows: &[FlutterRow],
+        comparison: &[ComparisonRow],
+        convergence: &[ConvergenceRow],
+        results: &[(f64, usize, Result<FlutterResult, super::Failure>)],
+        classical: Option<FlutterPoint>,
+        failures: &[super::Failure],
+        wall_time_s: f64,
+    ) -> FlutterDocument {
+        let base = &self.resolved.case;
+        FlutterDocument {
+            results: rows.iter().map(|r| r.result.clone()).collect(),
+            comparison: comparison.to_vec(),
+            refined: results
+                .iter()
+                .filter(|(_, l, _)| *l > 0)
+                .filter_map(|(_, l, r)| {
+                    r.as_ref().ok().map(|r| FlutterResultRow {
+                        elements: Some(base.aero.elements << l),
+                        ..time_row(r)
+                    })
+                })
+                .collect(),
+            convergence: convergence.to_vec(),
+            theodorsen: ClassicalPoint::of(classical),
+            method: self.request.method,
+            elements: base.aero.elements,
+            time_step: base.aero.time_step,
+            tolerance: self.options.tolerance,
+            failures: failures.to_vec(),
+            wall_time_s,
+            inputs: self.resolved.file.clone(),
+            units: FlutterUnits {
+                flutter_speed: "U / (b w_alpha)",
+                flutter_frequency: "w / w_alpha",
+                damping: "damping ratio zeta",
+                estimated_error: "relative",
+            },
+        }
+    }
+
     /// Runs the searches (parallel across preset angles and levels).
     pub fn run(&self, hooks: Hooks<'_>) -> FlutterReport {
         let started = std::time::Instant::now();
@@ -504,24 +575,7 @@ impl FlutterJob {
             }
             if use_eigen && let Some(b) = &e {
                 let f = b.flutter;
-                let v = FlutterResultRow {
-                    preset_angle_deg: a,
-                    method: Some(Method::Eigen),
-                    flutter_speed: f.flutter_speed,
-                    flutter_frequency: f.flutter_frequency,
-                    bracket: [f.flutter_speed, f.flutter_speed],
-                    evaluations: 0,
-                    points: Vec::new(),
-                    elements: None,
-                    mode: Some(FlutterMode {
-                        plunge_over_pitch: f.mode.plunge_over_pitch,
-                        phase: f.mode.phase,
-                        phase_deg: f.mode.phase_deg,
-                    }),
-                    static_pitch: Some(f.static_pitch),
-                    equilibrium_angle_deg: Some(a + f.static_pitch.to_degrees()),
-                    error_bar: Some(accuracy::error_bar_fields(b, f.flutter_speed, tolerance)),
-                };
+                let v = FlutterResultRow::eigen(a, b, tolerance);
                 warnings.extend(accuracy::warning(
                     b,
                     f.flutter_speed,
@@ -556,35 +610,15 @@ impl FlutterJob {
                 failures.push(msg.within(format_args!("preset {a} deg, eigen")));
             }
         }
-        let document = FlutterDocument {
-            results: rows.iter().map(|r| r.result.clone()).collect(),
-            comparison: comparison.clone(),
-            refined: results
-                .iter()
-                .filter(|(_, l, _)| *l > 0)
-                .filter_map(|(_, l, r)| {
-                    r.as_ref().ok().map(|r| FlutterResultRow {
-                        elements: Some(base.aero.elements << l),
-                        ..time_row(r)
-                    })
-                })
-                .collect(),
-            convergence: convergence.clone(),
-            theodorsen: ClassicalPoint::of(classical),
-            method: self.request.method,
-            elements: base.aero.elements,
-            time_step: base.aero.time_step,
-            tolerance: self.options.tolerance,
-            failures: failures.clone(),
-            wall_time_s: started.elapsed().as_secs_f64(),
-            inputs: self.resolved.file.clone(),
-            units: FlutterUnits {
-                flutter_speed: "U / (b w_alpha)",
-                flutter_frequency: "w / w_alpha",
-                damping: "damping ratio zeta",
-                estimated_error: "relative",
-            },
-        };
+        let document = self.document(
+            &rows,
+            &comparison,
+            &convergence,
+            &results,
+            classical,
+            &failures,
+            started.elapsed().as_secs_f64(),
+        );
         FlutterReport {
             rows,
             comparison,

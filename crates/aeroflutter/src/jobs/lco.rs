@@ -130,6 +130,73 @@ pub struct LcoDocument {
     pub units: LcoUnits,
 }
 
+impl LcoDocument {
+    /// The document of `cycle` of `case` with its `character`, after
+    /// `wall_time_s` seconds.
+    pub fn of(
+        resolved: &Resolved,
+        case: &Case,
+        cycle: &LimitCycle,
+        character: &Character,
+        wall_time_s: f64,
+    ) -> Self {
+        let w_alpha = case.pitch_frequency();
+        let frequency = cycle.frequency / w_alpha;
+        let peaks: Vec<QuantityPeak> = MAIN
+            .iter()
+            .flat_map(|&(i, name)| {
+                cycle.spectral_peaks[i].iter().map(move |p| QuantityPeak {
+                    quantity: name,
+                    frequency: p.frequency / w_alpha,
+                    amplitude: p.amplitude,
+                })
+            })
+            .collect();
+        LcoDocument {
+            // A response that decayed has no cycle to classify.
+            character: if cycle.at_rest {
+                "at rest".to_string()
+            } else {
+                character.kind.name()
+            },
+            character_evidence: CharacterEvidence {
+                poincare_points: character.section_points,
+                poincare_clusters: character.section_clusters,
+                incommensurate_peaks: character
+                    .incommensurate_peaks
+                    .iter()
+                    .map(|p| FrequencyPeak {
+                        frequency: p.frequency / w_alpha,
+                        amplitude: p.amplitude,
+                    })
+                    .collect(),
+                zero_one_k: character.zero_one_k,
+                section: "alpha, alpha_dot at the upward crossings of h_dot = 0",
+            },
+            settled: cycle.settled,
+            at_rest: cycle.at_rest,
+            frequency,
+            amplitude: MainQuantities::of(cycle, |m| m.amplitude),
+            mean: MainQuantities::of(cycle, |m| m.mean),
+            rms: MainQuantities::of(cycle, |m| m.rms),
+            peaks_per_period: MainQuantities::of(cycle, |m| m.peaks_per_period),
+            spectral_peaks: peaks,
+            steps: cycle.steps,
+            cycles: cycle.cycles,
+            last_change: cycle.last_change,
+            wake_length_chords: case.aero.wake_length,
+            wall_time_s,
+            inputs: resolved.file.clone(),
+            units: LcoUnits {
+                frequency: "w / w_alpha",
+                h: "element lengths",
+                alpha: "radians",
+                spectral_peaks_frequency: "w / w_alpha",
+            },
+        }
+    }
+}
+
 /// A checked limit-cycle job.
 #[derive(Debug, Clone)]
 pub struct LcoJob {
@@ -239,16 +306,6 @@ impl LcoJob {
                 ));
             }
         }
-        let peaks: Vec<QuantityPeak> = MAIN
-            .iter()
-            .flat_map(|&(i, name)| {
-                cycle.spectral_peaks[i].iter().map(move |p| QuantityPeak {
-                    quantity: name,
-                    frequency: p.frequency / w_alpha,
-                    amplitude: p.amplitude,
-                })
-            })
-            .collect();
         // The character of the response: Poincaré section (alpha, alpha_dot at
         // the upward crossings of h_dot = 0), spectrum, 0-1 test.
         let window_col = |i: usize| {
@@ -267,48 +324,13 @@ impl LcoJob {
             case.aero.time_step,
             &section,
         );
-        let document = LcoDocument {
-            // A response that decayed has no cycle to classify.
-            character: if cycle.at_rest {
-                "at rest".to_string()
-            } else {
-                character.kind.name()
-            },
-            character_evidence: CharacterEvidence {
-                poincare_points: character.section_points,
-                poincare_clusters: character.section_clusters,
-                incommensurate_peaks: character
-                    .incommensurate_peaks
-                    .iter()
-                    .map(|p| FrequencyPeak {
-                        frequency: p.frequency / w_alpha,
-                        amplitude: p.amplitude,
-                    })
-                    .collect(),
-                zero_one_k: character.zero_one_k,
-                section: "alpha, alpha_dot at the upward crossings of h_dot = 0",
-            },
-            settled: cycle.settled,
-            at_rest: cycle.at_rest,
-            frequency,
-            amplitude: MainQuantities::of(&cycle, |m| m.amplitude),
-            mean: MainQuantities::of(&cycle, |m| m.mean),
-            rms: MainQuantities::of(&cycle, |m| m.rms),
-            peaks_per_period: MainQuantities::of(&cycle, |m| m.peaks_per_period),
-            spectral_peaks: peaks,
-            steps: cycle.steps,
-            cycles: cycle.cycles,
-            last_change: cycle.last_change,
-            wake_length_chords: case.aero.wake_length,
-            wall_time_s: started.elapsed().as_secs_f64(),
-            inputs: resolved.file.clone(),
-            units: LcoUnits {
-                frequency: "w / w_alpha",
-                h: "element lengths",
-                alpha: "radians",
-                spectral_peaks_frequency: "w / w_alpha",
-            },
-        };
+        let document = LcoDocument::of(
+            resolved,
+            case,
+            &cycle,
+            &character,
+            started.elapsed().as_secs_f64(),
+        );
         hooks.progress.advance(1);
         Ok(LcoReport {
             cycle,

@@ -149,6 +149,61 @@ pub struct StabilityUnits {
     pub discrete_eigenvalue: &'static str,
 }
 
+impl StabilityRow {
+    /// The row of one preset angle's result, its error bar judged against
+    /// `tolerance` (the warning is printed after the outputs are written).
+    pub fn of(r: &AngleResult, tolerance: f64) -> Self {
+        StabilityRow {
+        preset_angle_deg: r.angle,
+        method: "eigen",
+        flutter_speed: r.flutter.map(|f| f.flutter_speed),
+        flutter_frequency: r.flutter.map(|f| f.flutter_frequency),
+        flutter_branch: r.flutter.map(|f| f.branch),
+        static_pitch: r.flutter.map(|f| f.static_pitch),
+        equilibrium_angle_deg: r.flutter.map(|f| r.angle + f.static_pitch.to_degrees()),
+        mode: r.flutter.map(|f| ModeRow {
+            plunge_over_pitch: f.mode.plunge_over_pitch,
+            phase: f.mode.phase,
+            phase_deg: f.mode.phase_deg,
+            definition: "h / b over alpha: amplitude ratio (semichords per radian) and phase of the plunge (positive up) relative to the pitch (nose up)",
+        }),
+        branches: r
+            .points
+            .iter()
+            .flat_map(|p| p.iter())
+            .map(|p| BranchRow {
+                reduced_velocity: p.reduced_velocity,
+                branch: p.branch,
+                damping: p.damping,
+                frequency: p.frequency,
+                eigenvalue: [p.eigenvalue.0, p.eigenvalue.1],
+                discrete_eigenvalue: [p.discrete_eigenvalue.0, p.discrete_eigenvalue.1],
+            })
+            .collect(),
+        notes: r.notes.clone(),
+        error_bar: match (&r.bar, &r.flutter) {
+            (Some(bar), Some(f)) => Some(super::accuracy::error_bar_fields(
+                bar,
+                f.flutter_speed,
+                tolerance,
+            )),
+            _ => None,
+        },
+    }
+    }
+}
+
+impl StabilityUnits {
+    /// What the columns of `stability.json` mean.
+    pub const DOCUMENTED: StabilityUnits = StabilityUnits {
+        reduced_velocity: "U / (b w_alpha)",
+        frequency: "Im s / w_alpha",
+        damping: "zeta = -Re s / |s|",
+        eigenvalue: "s / w_alpha, s = ln(lambda) / dtau",
+        discrete_eigenvalue: "lambda, growth factor per time step",
+    };
+}
+
 /// `stability.json`.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct StabilityDocument {
@@ -315,48 +370,11 @@ pub fn stability(
         None
     };
     let classical = vg_flutter(&case.section);
-    let row = |r: &AngleResult| {
-        StabilityRow {
-        preset_angle_deg: r.angle,
-        method: "eigen",
-        flutter_speed: r.flutter.map(|f| f.flutter_speed),
-        flutter_frequency: r.flutter.map(|f| f.flutter_frequency),
-        flutter_branch: r.flutter.map(|f| f.branch),
-        static_pitch: r.flutter.map(|f| f.static_pitch),
-        equilibrium_angle_deg: r.flutter.map(|f| r.angle + f.static_pitch.to_degrees()),
-        mode: r.flutter.map(|f| ModeRow {
-            plunge_over_pitch: f.mode.plunge_over_pitch,
-            phase: f.mode.phase,
-            phase_deg: f.mode.phase_deg,
-            definition: "h / b over alpha: amplitude ratio (semichords per radian) and phase of the plunge (positive up) relative to the pitch (nose up)",
-        }),
-        branches: r
-            .points
-            .iter()
-            .flat_map(|p| p.iter())
-            .map(|p| BranchRow {
-                reduced_velocity: p.reduced_velocity,
-                branch: p.branch,
-                damping: p.damping,
-                frequency: p.frequency,
-                eigenvalue: [p.eigenvalue.0, p.eigenvalue.1],
-                discrete_eigenvalue: [p.discrete_eigenvalue.0, p.discrete_eigenvalue.1],
-            })
-            .collect(),
-        notes: r.notes.clone(),
-        // The warning is printed after the outputs are written.
-        error_bar: match (&r.bar, &r.flutter) {
-            (Some(bar), Some(f)) => Some(super::accuracy::error_bar_fields(
-                bar,
-                f.flutter_speed,
-                tolerance,
-            )),
-            _ => None,
-        },
-    }
-    };
     let document = StabilityDocument {
-        results: done.iter().map(row).collect(),
+        results: done
+            .iter()
+            .map(|r| StabilityRow::of(r, tolerance))
+            .collect(),
         theodorsen: super::ClassicalPoint::of(classical),
         elements: case.aero.elements,
         time_step: case.aero.time_step,
@@ -367,13 +385,7 @@ pub fn stability(
         failures: failures.clone(),
         wall_time_s: started.elapsed().as_secs_f64(),
         inputs: resolved.file.clone(),
-        units: StabilityUnits {
-            reduced_velocity: "U / (b w_alpha)",
-            frequency: "Im s / w_alpha",
-            damping: "zeta = -Re s / |s|",
-            eigenvalue: "s / w_alpha, s = ln(lambda) / dtau",
-            discrete_eigenvalue: "lambda, growth factor per time step",
-        },
+        units: StabilityUnits::DOCUMENTED,
     };
     let mut warnings = Vec::new();
     for r in &done {
