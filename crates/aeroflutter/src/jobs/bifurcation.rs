@@ -251,12 +251,34 @@ impl BifurcationJob {
         &self.base
     }
 
+    /// The time-domain flutter search's speed at each preset angle (`None`
+    /// where it fails), or nothing without `flutter_search`.
+    fn flutter_speeds(&self) -> Vec<(f64, Option<f64>)> {
+        let (resolved, angles, flutter_options) =
+            (&self.resolved, &self.angles, self.flutter_options);
+        if !self.flutter_search {
+            return Vec::new();
+        }
+        angles
+            .par_iter()
+            .map(|&a| {
+                let mut c = resolved.case.clone();
+                c.preset_angle = a.to_radians();
+                (
+                    a,
+                    flutter_search(&c, &flutter_options, &|_| {})
+                        .ok()
+                        .map(|r| r.flutter_speed),
+                )
+            })
+            .collect::<Vec<_>>()
+    }
+
     /// Runs every branch (and the flutter searches) in parallel.
     pub fn run(&self, hooks: Hooks<'_>) -> BifurcationReport {
         let started = std::time::Instant::now();
         let (plan, base, resolved, angles) = (&self.plan, &self.base, &self.resolved, &self.angles);
         hooks.progress.set_total(self.points() as u64);
-        let flutter_options = self.flutter_options;
         let reused = std::sync::atomic::AtomicUsize::new(0);
         // Branches and (optionally) one flutter search per angle, all in parallel.
         let (branches, flutter): (Vec<_>, Vec<_>) = rayon::join(
@@ -305,24 +327,7 @@ impl BifurcationJob {
                     })
                     .collect::<Vec<_>>()
             },
-            || {
-                if !self.flutter_search {
-                    return Vec::new();
-                }
-                angles
-                    .par_iter()
-                    .map(|&a| {
-                        let mut c = resolved.case.clone();
-                        c.preset_angle = a.to_radians();
-                        (
-                            a,
-                            flutter_search(&c, &flutter_options, &|_| {})
-                                .ok()
-                                .map(|r| r.flutter_speed),
-                        )
-                    })
-                    .collect::<Vec<_>>()
-            },
+            || self.flutter_speeds(),
         );
         let w_alpha = base.pitch_frequency();
 

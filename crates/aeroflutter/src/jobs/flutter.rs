@@ -436,21 +436,13 @@ impl FlutterJob {
         }
     }
 
-    /// Runs the searches (parallel across preset angles and levels).
-    pub fn run(&self, hooks: Hooks<'_>) -> FlutterReport {
-        let started = std::time::Instant::now();
+    /// The eigen flutter point and its error bar at each angle: reported
+    /// with `eigen`, and the error bar and the search's starting bracket of
+    /// `time`.
+    fn eigen_bars(&self) -> Vec<(f64, Result<ErrorBar, super::Failure>)> {
         let base = &self.resolved.case;
-        let (use_time, use_eigen) = (
-            self.request.method != Method::Eigen,
-            self.request.method != Method::Time,
-        );
         let tolerance = self.error_tolerance;
-        hooks.progress.set_total(self.expected_runs());
-        // The eigen flutter point and its error bar at each angle: reported
-        // with `eigen`, and the error bar and the search's starting bracket
-        // of `time`.
-        let eigen: Vec<(f64, Result<ErrorBar, super::Failure>)> = self
-            .angles
+        self.angles
             .par_iter()
             .map(|&a| {
                 let mut c = base.clone();
@@ -461,16 +453,19 @@ impl FlutterJob {
                         .map_err(|e| super::Failure::of(&e)),
                 )
             })
-            .collect();
-        let eigen_at = |a: f64| -> Option<&ErrorBar> {
-            eigen
-                .iter()
-                .find(|(x, _)| *x == a)
-                .and_then(|(_, r)| r.as_ref().ok())
-        };
-        let reused = std::sync::atomic::AtomicUsize::new(0);
-        let results: Vec<(f64, usize, Result<FlutterResult, super::Failure>)> = self
-            .jobs
+            .collect()
+    }
+
+    /// Every time-domain search (by angle and refinement level), each
+    /// started from the eigen prediction `eigen_at` gives, from the store
+    /// when it has it (counted in `reused`).
+    fn searches<'a>(
+        &self,
+        hooks: &Hooks<'_>,
+        eigen_at: &(dyn Fn(f64) -> Option<&'a ErrorBar> + Sync),
+        reused: &std::sync::atomic::AtomicUsize,
+    ) -> Vec<(f64, usize, Result<FlutterResult, super::Failure>)> {
+        self.jobs
             .par_iter()
             .map(|(a, l, c)| {
                 let (r, was_reused) =
@@ -497,7 +492,28 @@ impl FlutterJob {
                 }
                 (*a, *l, r)
             })
-            .collect();
+            .collect()
+    }
+
+    /// Runs the searches (parallel across preset angles and levels).
+    pub fn run(&self, hooks: Hooks<'_>) -> FlutterReport {
+        let started = std::time::Instant::now();
+        let base = &self.resolved.case;
+        let (use_time, use_eigen) = (
+            self.request.method != Method::Eigen,
+            self.request.method != Method::Time,
+        );
+        let tolerance = self.error_tolerance;
+        hooks.progress.set_total(self.expected_runs());
+        let eigen = self.eigen_bars();
+        let eigen_at = |a: f64| -> Option<&ErrorBar> {
+            eigen
+                .iter()
+                .find(|(x, _)| *x == a)
+                .and_then(|(_, r)| r.as_ref().ok())
+        };
+        let reused = std::sync::atomic::AtomicUsize::new(0);
+        let results = self.searches(&hooks, &eigen_at, &reused);
         let classical = vg_flutter(&base.section);
         let mut failures = Vec::new();
         let mut base_results: Vec<&FlutterResult> = Vec::new();
@@ -549,49 +565,10 @@ impl FlutterJob {
                 .find(|r| degrees(r.preset_angle) == a)
                 .copied();
             if use_time && let Some(r) = time {
-                let mut v = FlutterResultRow {
-                    method: Some(Method::Time),
-                    ..time_row(r)
-                };
-                if let Some(b) = &e {
-                    v.error_bar = Some(accuracy::error_bar_fields(b, r.flutter_speed, tolerance));
-                    warnings.extend(accuracy::warning(
-                        b,
-                        r.flutter_speed,
-                        tolerance,
-                        &format!("flutter (time), preset angle {a} deg"),
-                    ));
-                }
-                rows.push(FlutterRow {
-                    angle: a,
-                    method: Method::Time,
-                    speed: r.flutter_speed,
-                    frequency: r.flutter_frequency,
-                    bracket: r.bracket,
-                    evaluations: r.points.len(),
-                    result: v,
-                    bar: e.clone(),
-                });
+                rows.push(time_flutter_row(a, r, e.as_ref(), tolerance, &mut warnings));
             }
             if use_eigen && let Some(b) = &e {
-                let f = b.flutter;
-                let v = FlutterResultRow::eigen(a, b, tolerance);
-                warnings.extend(accuracy::warning(
-                    b,
-                    f.flutter_speed,
-                    tolerance,
-                    &format!("flutter (eigen), preset angle {a} deg"),
-                ));
-                rows.push(FlutterRow {
-                    angle: a,
-                    method: Method::Eigen,
-                    speed: f.flutter_speed,
-                    frequency: f.flutter_frequency,
-                    bracket: (f.flutter_speed, f.flutter_speed),
-                    evaluations: 0,
-                    result: v,
-                    bar: e.clone(),
-                });
+                rows.push(eigen_flutter_row(a, b, tolerance, &mut warnings));
             }
             if use_time
                 && use_eigen
@@ -630,5 +607,67 @@ impl FlutterJob {
             reused: reused.into_inner(),
             document,
         }
+    }
+}
+
+/// The row of the time-domain search `r` at preset angle `a` (degrees),
+/// with the error bar `bar` of the eigen analysis when there is one (its
+/// warning, if the result is not converged, added to `warnings`).
+fn time_flutter_row(
+    a: f64,
+    r: &FlutterResult,
+    bar: Option<&ErrorBar>,
+    tolerance: f64,
+    warnings: &mut Vec<String>,
+) -> FlutterRow {
+    let mut v = FlutterResultRow {
+        method: Some(Method::Time),
+        ..time_row(r)
+    };
+    if let Some(b) = bar {
+        v.error_bar = Some(accuracy::error_bar_fields(b, r.flutter_speed, tolerance));
+        warnings.extend(accuracy::warning(
+            b,
+            r.flutter_speed,
+            tolerance,
+            &format!("flutter (time), preset angle {a} deg"),
+        ));
+    }
+    FlutterRow {
+        angle: a,
+        method: Method::Time,
+        speed: r.flutter_speed,
+        frequency: r.flutter_frequency,
+        bracket: r.bracket,
+        evaluations: r.points.len(),
+        result: v,
+        bar: bar.cloned(),
+    }
+}
+
+/// The row of the eigen flutter point of error bar `b` at preset angle `a`
+/// (degrees), its warning added to `warnings`.
+fn eigen_flutter_row(
+    a: f64,
+    b: &ErrorBar,
+    tolerance: f64,
+    warnings: &mut Vec<String>,
+) -> FlutterRow {
+    let f = b.flutter;
+    warnings.extend(accuracy::warning(
+        b,
+        f.flutter_speed,
+        tolerance,
+        &format!("flutter (eigen), preset angle {a} deg"),
+    ));
+    FlutterRow {
+        angle: a,
+        method: Method::Eigen,
+        speed: f.flutter_speed,
+        frequency: f.flutter_frequency,
+        bracket: (f.flutter_speed, f.flutter_speed),
+        evaluations: 0,
+        result: FlutterResultRow::eigen(a, b, tolerance),
+        bar: Some(b.clone()),
     }
 }
