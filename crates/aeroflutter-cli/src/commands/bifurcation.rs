@@ -6,10 +6,12 @@ use super::{CommandError, CommonArgs, progress_counter};
 use crate::config;
 use crate::output::{self, Column};
 use crate::plot::{self, Panel, Series};
+use aeroflutter::Case;
 use aeroflutter::analysis::lco::BranchPoint;
 use aeroflutter::jobs::Hooks;
 use aeroflutter::jobs::bifurcation::{BifurcationJob, BifurcationRequest, MAIN};
 use aeroflutter::sweep::Direction;
+use std::path::Path;
 
 /// Sweep directions.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -100,6 +102,44 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     let w_alpha = base.pitch_frequency();
     let (rows, hopf, failures) = (&report.rows, &report.hopf, &report.failures);
     output::write_json(&out.join("bifurcation.json"), &report.document)?;
+    write_csv(out, rows, w_alpha)?;
+    draw(out, base, rows, &angles, &speeds, &request.directions)?;
+    if !args.common.quiet {
+        println!(
+            "bifurcation: {} points on {} branches in {wall:.1} s",
+            rows.len(),
+            job.branches()
+        );
+        for h in hopf {
+            let num = |v: Option<f64>| v.map_or("n/a".into(), |x| format!("{x:.4}"));
+            println!(
+                "  preset {:?} deg: {}, eq. (20) onset {}, flutter search {}",
+                h.preset_angle_deg,
+                h.character,
+                num(h.onset_equation_20),
+                num(h.flutter_speed_search)
+            );
+        }
+        if let Some(note) = super::reused_note(reused_at_start, out) {
+            println!("{note}");
+        }
+        println!("  outputs in {}", out.display());
+    }
+    if !failures.is_empty() {
+        return Err(CommandError::Runtime(anyhow::anyhow!(
+            "{} branches failed: {}",
+            failures.len(),
+            aeroflutter::jobs::Failure::join(failures)
+        )));
+    }
+    Ok(())
+}
+
+/// The branches' points, with the preset angle in degrees and the direction.
+type Points = [(f64, Direction, BranchPoint)];
+
+/// `bifurcation.csv`: one row per point (frequencies over `w_alpha`).
+fn write_csv(out: &Path, rows: &Points, w_alpha: f64) -> anyhow::Result<()> {
     // CSV: one row per point.
     let f = |g: &dyn Fn(&(f64, Direction, BranchPoint)) -> f64| {
         rows.iter().map(g).collect::<Vec<f64>>()
@@ -130,13 +170,26 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         table.push((n.as_str(), Column::Float(c)));
     }
     output::write_atomic(&out.join("bifurcation.csv"), &output::csv(&table))?;
+    Ok(())
+}
+
+/// The figures: amplitude, static position and RMS against V (the paper's
+/// Figs. 9, 11, 12) and the amplitude against the preset angle (Fig. 10).
+fn draw(
+    out: &Path,
+    base: &Case,
+    rows: &Points,
+    angles: &[f64],
+    speeds: &[f64],
+    directions: &[Direction],
+) -> anyhow::Result<()> {
     // Figures: amplitude, static position and RMS against V (Figs. 9, 11, 12),
     // amplitude against preset angle (Fig. 10).
     let against_speed =
         |measure: &dyn Fn(&BranchPoint, usize) -> f64, i: usize, label: &str| -> Panel {
             let mut series = Vec::new();
-            for &a in &angles {
-                for &d in &request.directions {
+            for &a in angles {
+                for &d in directions {
                     let mut pts: Vec<(f64, f64)> = rows
                         .iter()
                         .filter(|r| r.0 == a && r.1 == d)
@@ -205,7 +258,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             for &v in &shown {
                 let mut pts: Vec<(f64, f64)> = rows
                     .iter()
-                    .filter(|r| r.1 == request.directions[0] && (r.2.parameter - v).abs() < 1e-9)
+                    .filter(|r| r.1 == directions[0] && (r.2.parameter - v).abs() < 1e-9)
                     .map(|r| (r.0, dynamic(&r.2, i)))
                     .collect();
                 pts.sort_by(|p, q| p.0.total_cmp(&q.0));
@@ -228,33 +281,5 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         &title("Dynamic amplitudes against preset angle"),
         &vs_angle,
     )?;
-    if !args.common.quiet {
-        println!(
-            "bifurcation: {} points on {} branches in {wall:.1} s",
-            rows.len(),
-            job.branches()
-        );
-        for h in hopf {
-            let num = |v: Option<f64>| v.map_or("n/a".into(), |x| format!("{x:.4}"));
-            println!(
-                "  preset {:?} deg: {}, eq. (20) onset {}, flutter search {}",
-                h.preset_angle_deg,
-                h.character,
-                num(h.onset_equation_20),
-                num(h.flutter_speed_search)
-            );
-        }
-        if let Some(note) = super::reused_note(reused_at_start, out) {
-            println!("{note}");
-        }
-        println!("  outputs in {}", out.display());
-    }
-    if !failures.is_empty() {
-        return Err(CommandError::Runtime(anyhow::anyhow!(
-            "{} branches failed: {}",
-            failures.len(),
-            aeroflutter::jobs::Failure::join(failures)
-        )));
-    }
     Ok(())
 }
