@@ -66,22 +66,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         )
         .into());
     }
-    let mut run = match &args.resume {
-        Some(dir) => {
-            let path = dir.join(CHECKPOINT);
-            let text = std::fs::read_to_string(&path).map_err(|e| {
-                config::InputError::from(format!("--resume: cannot read {}: {e}", path.display()))
-            })?;
-            let file: CheckpointFile = serde_json::from_str(&text).map_err(|e| {
-                config::InputError::from(format!(
-                    "--resume: {} is not a checkpoint: {e}",
-                    path.display()
-                ))
-            })?;
-            Run::resume(&resolved, &file)?
-        }
-        None => Run::new(&resolved)?,
-    };
+    let mut run = start(args, &resolved)?;
     for w in run.simulation.warnings() {
         eprintln!("warning: {w}");
     }
@@ -166,47 +151,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         );
     }
     if !common.quiet {
-        let ran = steps_done - first;
-        let resumed = if first > 0 {
-            format!(
-                " (resumed at step {first}: steps {} to {steps_done} ran now)",
-                first + 1
-            )
-        } else {
-            String::new()
-        };
-        let flow = if !case.aero_info().has_wake {
-            "Wagner-function aerodynamics".to_string()
-        } else {
-            format!("{} wake vortices", sim.wake().len())
-        };
-        println!(
-            "simulate: {ran} steps in {wall:.1} s ({:.0} steps/s){resumed}, {flow}",
-            ran as f64 / wall.max(1e-9),
-        );
-        let q = history.last_quarter_start();
-        let (sa, sh) = (
-            mean_amplitude(&history.alpha[q..]),
-            mean_amplitude(&history.h[q..]),
-        );
-        println!(
-            "  last quarter: pitch mean {:.3e} rad, amplitude {:.3e} rad ({:.3} deg); plunge mean {:.3e} b, amplitude {:.3e} b",
-            sa.mean,
-            sa.amplitude,
-            sa.amplitude.to_degrees(),
-            sh.mean / case.semichord(),
-            sh.amplitude / case.semichord()
-        );
-        if let Some(v) = Verdict::of(history) {
-            println!("  {}", v.sentence());
-        }
-        if sim.unconverged_steps() > 0 {
-            println!(
-                "  warning: the corrector did not converge in {} steps (see history.csv, column iterations)",
-                sim.unconverged_steps()
-            );
-        }
-        println!("  outputs in {}", out.display());
+        print_summary(&run, &case, first, wall, out);
     }
     Ok(())
 }
@@ -367,4 +312,78 @@ fn draw_wake(
         ),
     };
     plot::wake(&out.join("wake.png"), &fig, 8.0)
+}
+
+/// The run: resumed from the checkpoint of `--resume`, or new.
+fn start(args: &Args, resolved: &config::Resolved) -> Result<Run, CommandError> {
+    Ok(match &args.resume {
+        Some(dir) => {
+            let path = dir.join(CHECKPOINT);
+            let text = std::fs::read_to_string(&path).map_err(|e| {
+                config::InputError::from(format!("--resume: cannot read {}: {e}", path.display()))
+            })?;
+            let file: CheckpointFile = serde_json::from_str(&text).map_err(|e| {
+                config::InputError::from(format!(
+                    "--resume: {} is not a checkpoint: {e}",
+                    path.display()
+                ))
+            })?;
+            Run::resume(resolved, &file)?
+        }
+        None => Run::new(resolved)?,
+    })
+}
+
+/// The summary on standard output: speed, the last quarter's statistics,
+/// the verdict and any unconverged steps.
+fn print_summary(
+    run: &Run,
+    case: &aeroflutter::Case,
+    first: usize,
+    wall: f64,
+    out: &std::path::Path,
+) {
+    let (sim, history) = (&run.simulation, &run.history);
+    let steps_done = history.len() - 1;
+    let ran = steps_done - first;
+    let resumed = if first > 0 {
+        format!(
+            " (resumed at step {first}: steps {} to {steps_done} ran now)",
+            first + 1
+        )
+    } else {
+        String::new()
+    };
+    let flow = if !case.aero_info().has_wake {
+        "Wagner-function aerodynamics".to_string()
+    } else {
+        format!("{} wake vortices", sim.wake().len())
+    };
+    println!(
+        "simulate: {ran} steps in {wall:.1} s ({:.0} steps/s){resumed}, {flow}",
+        ran as f64 / wall.max(1e-9),
+    );
+    let q = history.last_quarter_start();
+    let (sa, sh) = (
+        mean_amplitude(&history.alpha[q..]),
+        mean_amplitude(&history.h[q..]),
+    );
+    println!(
+        "  last quarter: pitch mean {:.3e} rad, amplitude {:.3e} rad ({:.3} deg); plunge mean {:.3e} b, amplitude {:.3e} b",
+        sa.mean,
+        sa.amplitude,
+        sa.amplitude.to_degrees(),
+        sh.mean / case.semichord(),
+        sh.amplitude / case.semichord()
+    );
+    if let Some(v) = Verdict::of(history) {
+        println!("  {}", v.sentence());
+    }
+    if sim.unconverged_steps() > 0 {
+        println!(
+            "  warning: the corrector did not converge in {} steps (see history.csv, column iterations)",
+            sim.unconverged_steps()
+        );
+    }
+    println!("  outputs in {}", out.display());
 }
