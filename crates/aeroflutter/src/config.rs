@@ -471,124 +471,76 @@ fn wagner_ignored_keys(f: &CaseFile) -> Vec<String> {
 /// Converts the file's keys to the numerics' case and validates it.
 pub fn to_case(f: &CaseFile) -> Result<Case, InputError> {
     let mut problems = Vec::new();
-    let count = |key: &str, v: i64, problems: &mut Vec<String>| -> usize {
-        if v < 0 {
-            problems.push(format!("{key} = {v}: must be a positive integer"));
-            0
-        } else {
-            v as usize
-        }
-    };
-    let elements = count("aero.elements", f.aero.elements, &mut problems);
-    let steps = count("run.steps", f.run.steps, &mut problems);
-    let max_iterations = count(
-        "run.max_corrector_iterations",
-        f.run.max_corrector_iterations,
+    let Counts {
+        elements,
+        steps,
+        max_iterations,
+        hold_steps,
+        fmm_order,
+    } = counts(f, &mut problems);
+    let wake_method = one_of(
+        "aero.wake_method",
+        &f.aero.wake_method,
+        &[
+            ("auto", WakeMethod::Auto),
+            ("direct", WakeMethod::Direct),
+            ("fmm", WakeMethod::Fmm),
+        ],
+        "must be one of \"auto\", \"direct\", \"fmm\"",
         &mut problems,
     );
-    count("output.wake_every", f.output.wake_every, &mut problems);
-    let hold_steps = count("initial.hold_steps", f.initial.hold_steps, &mut problems);
-    let fmm_order = count("aero.fmm_order", f.aero.fmm_order, &mut problems);
-    let wake_method = match f.aero.wake_method.as_str() {
-        "auto" => WakeMethod::Auto,
-        "direct" => WakeMethod::Direct,
-        "fmm" => WakeMethod::Fmm,
-        other => {
-            problems.push(format!(
-                "aero.wake_method = \"{other}\": must be one of \"auto\", \"direct\", \"fmm\""
-            ));
-            WakeMethod::Auto
-        }
-    };
-    let load_scheme = match f.aero.load_scheme.as_str() {
-        "paper" => crate::aero::lattice::LoadScheme::Paper,
-        "second_order" => crate::aero::lattice::LoadScheme::SecondOrder,
-        other => {
-            problems.push(format!(
-                "aero.load_scheme = \"{other}\": must be \"paper\" (the paper's scheme, first \
-                 order in the elements) or \"second_order\" (element-averaged potential, \
-                 second-order rate)"
-            ));
-            crate::aero::lattice::LoadScheme::Paper
-        }
-    };
-    let aero_model = match f.aero.model.as_str() {
-        "uvlm" => AeroModel::Uvlm,
-        "wagner" => AeroModel::Wagner,
-        other => {
-            problems.push(format!(
-                "aero.model = \"{other}\": must be \"uvlm\" (the free-wake vortex lattice) or \
-                 \"wagner\" (classical aerodynamics with Wagner's function, Jones's approximation)"
-            ));
-            AeroModel::Uvlm
-        }
-    };
+    let load_scheme = one_of(
+        "aero.load_scheme",
+        &f.aero.load_scheme,
+        &[
+            ("paper", crate::aero::lattice::LoadScheme::Paper),
+            (
+                "second_order",
+                crate::aero::lattice::LoadScheme::SecondOrder,
+            ),
+        ],
+        "must be \"paper\" (the paper's scheme, first order in the elements) or \
+         \"second_order\" (element-averaged potential, second-order rate)",
+        &mut problems,
+    );
+    let aero_model = one_of(
+        "aero.model",
+        &f.aero.model,
+        &[("uvlm", AeroModel::Uvlm), ("wagner", AeroModel::Wagner)],
+        "must be \"uvlm\" (the free-wake vortex lattice) or \"wagner\" (classical \
+         aerodynamics with Wagner's function, Jones's approximation)",
+        &mut problems,
+    );
     if aero_model == AeroModel::Wagner {
         problems.extend(wagner_ignored_keys(f));
     }
-    let model = match CORE_MODELS.iter().find(|(n, _)| *n == f.aero.core_model) {
-        Some((_, m)) => *m,
-        None => {
-            problems.push(format!(
-                "aero.core_model = \"{}\": must be one of {}",
-                f.aero.core_model,
-                CORE_MODELS.map(|(n, _)| format!("\"{n}\"")).join(", ")
-            ));
-            CoreModel::LambOseen
-        }
-    };
-    let fail_on_unconverged = match f.run.on_corrector_failure.as_str() {
-        "warn" => false,
-        "fail" => true,
-        other => {
-            problems.push(format!(
-                "run.on_corrector_failure = \"{other}\": must be \"warn\" or \"fail\""
-            ));
-            false
-        }
-    };
+    let model = one_of(
+        "aero.core_model",
+        &f.aero.core_model,
+        &CORE_MODELS,
+        &format!(
+            "must be one of {}",
+            CORE_MODELS.map(|(n, _)| format!("\"{n}\"")).join(", ")
+        ),
+        &mut problems,
+    );
+    let fail_on_unconverged = one_of(
+        "run.on_corrector_failure",
+        &f.run.on_corrector_failure,
+        &[("warn", false), ("fail", true)],
+        "must be \"warn\" or \"fail\"",
+        &mut problems,
+    );
     if !(f.run.memory_budget_mb.is_finite() && f.run.memory_budget_mb > 0.0) {
         problems.push(format!(
             "run.memory_budget_mb = {}: must be a finite number > 0",
             f.run.memory_budget_mb
         ));
     }
-    let m = &f.motion;
-    let motion = match m.kind.as_str() {
-        "free" => Motion::Free,
-        "fixed" => Motion::Fixed,
-        "harmonic_pitch" => Motion::HarmonicPitch {
-            amplitude: m.pitch_amplitude_deg.to_radians(),
-            reduced_frequency: m.reduced_frequency,
-        },
-        "harmonic_plunge" => Motion::HarmonicPlunge {
-            amplitude: m.plunge_amplitude,
-            reduced_frequency: m.reduced_frequency,
-        },
-        other => {
-            problems.push(format!(
-                "motion.kind = \"{other}\": must be one of {}",
-                MOTION_KINDS.map(|k| format!("\"{k}\"")).join(", ")
-            ));
-            Motion::Free
-        }
-    };
+    let motion = motion_of(&f.motion, &mut problems);
     let case = Case {
-        section: Section {
-            mass_ratio: f.section.mass_ratio,
-            frequency_ratio: f.section.frequency_ratio,
-            radius_of_gyration: f.section.radius_of_gyration,
-            elastic_axis: f.section.elastic_axis,
-            cg_offset: f.section.cg_offset,
-        },
-        springs: crate::structure::Springs {
-            pitch_cubic: f.structure.pitch_cubic,
-            pitch_quintic: f.structure.pitch_quintic,
-            plunge_cubic: f.structure.plunge_cubic,
-            pitch_freeplay: f.structure.pitch_freeplay_deg.to_radians(),
-            pitch_damping: f.structure.pitch_damping,
-            plunge_damping: f.structure.plunge_damping,
-        },
+        section: section_of(&f.section),
+        springs: springs_of(&f.structure),
         reduced_velocity: f.flow.reduced_velocity,
         preset_angle: f.flow.preset_angle_deg.to_radians(),
         aero_model,
@@ -605,12 +557,7 @@ pub fn to_case(f: &CaseFile) -> Result<Case, InputError> {
             fmm_order,
             load_scheme,
         },
-        initial: State {
-            h: f.initial.plunge,
-            alpha: f.initial.pitch_deg.to_radians(),
-            h_dot: f.initial.plunge_rate,
-            alpha_dot: f.initial.pitch_rate.to_radians(),
-        },
+        initial: initial_of(&f.initial),
         about_equilibrium: f.initial.about_equilibrium,
         hold_steps,
         motion,
@@ -630,34 +577,154 @@ pub fn to_case(f: &CaseFile) -> Result<Case, InputError> {
             }
         }
     }
-    // A softening spring can leave no static equilibrium where the linear
-    // one has one: name the key rather than fail later.
-    if problems.is_empty() && !case.springs.is_linear() && case.preset_angle != 0.0 {
-        let at = |springs: &crate::structure::Springs| {
-            let mut c = case.clone();
-            c.springs = *springs;
-            crate::equilibrium::case_equilibrium(&c, case.reduced_velocity)
-        };
-        if at(&case.springs).is_none() && at(&Default::default()).is_some() {
-            let key = if case.springs.pitch_quintic < 0.0 {
-                format!("structure.pitch_quintic = {}", f.structure.pitch_quintic)
-            } else if case.springs.pitch_cubic < 0.0 {
-                format!("structure.pitch_cubic = {}", f.structure.pitch_cubic)
-            } else {
-                format!("structure.plunge_cubic = {}", f.structure.plunge_cubic)
-            };
-            problems.push(format!(
-                "{key}: with it the section has no static equilibrium at V = {} and preset angle {} deg \
-                 (the softened spring cannot balance the steady load); use a smaller softening or a lower speed",
-                f.flow.reduced_velocity, f.flow.preset_angle_deg
-            ));
-        }
+    if problems.is_empty() {
+        problems.extend(softening_problem(&case, f));
     }
     if problems.is_empty() {
         Ok(case)
     } else {
         Err(InputError(problems))
     }
+}
+
+/// The section of `[section]`.
+fn section_of(k: &SectionKeys) -> Section {
+    Section {
+        mass_ratio: k.mass_ratio,
+        frequency_ratio: k.frequency_ratio,
+        radius_of_gyration: k.radius_of_gyration,
+        elastic_axis: k.elastic_axis,
+        cg_offset: k.cg_offset,
+    }
+}
+
+/// The springs of `[structure]` (the freeplay given in degrees).
+fn springs_of(k: &StructureKeys) -> crate::structure::Springs {
+    crate::structure::Springs {
+        pitch_cubic: k.pitch_cubic,
+        pitch_quintic: k.pitch_quintic,
+        plunge_cubic: k.plunge_cubic,
+        pitch_freeplay: k.pitch_freeplay_deg.to_radians(),
+        pitch_damping: k.pitch_damping,
+        plunge_damping: k.plunge_damping,
+    }
+}
+
+/// The initial state of `[initial]` (angles given in degrees).
+fn initial_of(k: &InitialKeys) -> State {
+    State {
+        h: k.plunge,
+        alpha: k.pitch_deg.to_radians(),
+        h_dot: k.plunge_rate,
+        alpha_dot: k.pitch_rate.to_radians(),
+    }
+}
+
+/// The case's counts (negative ones reported in `problems` and taken as 0).
+struct Counts {
+    elements: usize,
+    steps: usize,
+    max_iterations: usize,
+    hold_steps: usize,
+    fmm_order: usize,
+}
+
+fn counts(f: &CaseFile, problems: &mut Vec<String>) -> Counts {
+    let count = |key: &str, v: i64, problems: &mut Vec<String>| -> usize {
+        if v < 0 {
+            problems.push(format!("{key} = {v}: must be a positive integer"));
+            0
+        } else {
+            v as usize
+        }
+    };
+    let elements = count("aero.elements", f.aero.elements, problems);
+    let steps = count("run.steps", f.run.steps, problems);
+    let max_iterations = count(
+        "run.max_corrector_iterations",
+        f.run.max_corrector_iterations,
+        problems,
+    );
+    count("output.wake_every", f.output.wake_every, problems);
+    let hold_steps = count("initial.hold_steps", f.initial.hold_steps, problems);
+    let fmm_order = count("aero.fmm_order", f.aero.fmm_order, problems);
+    Counts {
+        elements,
+        steps,
+        max_iterations,
+        hold_steps,
+        fmm_order,
+    }
+}
+
+/// The value named `value` among `options` (the first if none: the error
+/// goes to `problems` as `key = "value": must`).
+fn one_of<T: Copy>(
+    key: &str,
+    value: &str,
+    options: &[(&str, T)],
+    must: &str,
+    problems: &mut Vec<String>,
+) -> T {
+    match options.iter().find(|(name, _)| *name == value) {
+        Some((_, t)) => *t,
+        None => {
+            problems.push(format!("{key} = \"{value}\": {must}"));
+            options[0].1
+        }
+    }
+}
+
+/// The motion of `[motion]` (free if its kind is unknown, with the error in
+/// `problems`).
+fn motion_of(m: &MotionKeys, problems: &mut Vec<String>) -> Motion {
+    match m.kind.as_str() {
+        "free" => Motion::Free,
+        "fixed" => Motion::Fixed,
+        "harmonic_pitch" => Motion::HarmonicPitch {
+            amplitude: m.pitch_amplitude_deg.to_radians(),
+            reduced_frequency: m.reduced_frequency,
+        },
+        "harmonic_plunge" => Motion::HarmonicPlunge {
+            amplitude: m.plunge_amplitude,
+            reduced_frequency: m.reduced_frequency,
+        },
+        other => {
+            problems.push(format!(
+                "motion.kind = \"{other}\": must be one of {}",
+                MOTION_KINDS.map(|k| format!("\"{k}\"")).join(", ")
+            ));
+            Motion::Free
+        }
+    }
+}
+
+/// A softening spring can leave no static equilibrium where the linear one
+/// has one: the key to blame, rather than a failure later.
+fn softening_problem(case: &Case, f: &CaseFile) -> Option<String> {
+    if case.springs.is_linear() || case.preset_angle == 0.0 {
+        return None;
+    }
+    let at = |springs: &crate::structure::Springs| {
+        let mut c = case.clone();
+        c.springs = *springs;
+        crate::equilibrium::case_equilibrium(&c, case.reduced_velocity)
+    };
+    if at(&case.springs).is_some() || at(&Default::default()).is_none() {
+        return None;
+    }
+    let key = if case.springs.pitch_quintic < 0.0 {
+        format!("structure.pitch_quintic = {}", f.structure.pitch_quintic)
+    } else if case.springs.pitch_cubic < 0.0 {
+        format!("structure.pitch_cubic = {}", f.structure.pitch_cubic)
+    } else {
+        format!("structure.plunge_cubic = {}", f.structure.plunge_cubic)
+    };
+    Some(format!(
+        "{key}: with it the section has no static equilibrium at V = {} and preset angle {} deg \
+         (the softened spring cannot balance the steady load); use a smaller softening or a lower speed",
+        f.flow.reduced_velocity, f.flow.preset_angle_deg
+    ))
 }
 
 #[cfg(test)]
