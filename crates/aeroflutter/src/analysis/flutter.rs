@@ -345,67 +345,9 @@ pub fn flutter_search(
         }
     }
     // Brent's method on zeta(V) in [lo, hi].
-    let tol = options.tolerance;
-    let (mut a, mut fa, mut b, mut fb) = (lo, zlo, hi, zhi);
-    let (mut c, mut fc) = (a, fa);
-    let mut d = b - a;
-    let mut e = d;
-    while points.len() < options.max_evaluations {
-        if fb.signum() == fc.signum() {
-            c = a;
-            fc = fa;
-            d = b - a;
-            e = d;
-        }
-        if fc.abs() < fb.abs() {
-            a = b;
-            b = c;
-            c = a;
-            fa = fb;
-            fb = fc;
-            fc = fa;
-        }
-        let tol1 = 2.0 * f64::EPSILON * b.abs() + 0.5 * tol;
-        let xm = 0.5 * (c - b);
-        if xm.abs() <= tol1 || fb == 0.0 {
-            break;
-        }
-        if e.abs() >= tol1 && fa.abs() > fb.abs() {
-            let s = fb / fa;
-            let (mut p, mut q);
-            if a == c {
-                p = 2.0 * xm * s;
-                q = 1.0 - s;
-            } else {
-                let qq = fa / fc;
-                let r = fb / fc;
-                p = s * (2.0 * xm * qq * (qq - r) - (b - a) * (r - 1.0));
-                q = (qq - 1.0) * (r - 1.0) * (s - 1.0);
-            }
-            if p > 0.0 {
-                q = -q;
-            }
-            p = p.abs();
-            if 2.0 * p < (3.0 * xm * q - (tol1 * q).abs()).min((e * q).abs()) {
-                e = d;
-                d = p / q;
-            } else {
-                d = xm;
-                e = d;
-            }
-        } else {
-            d = xm;
-            e = d;
-        }
-        a = b;
-        fa = fb;
-        b += if d.abs() > tol1 {
-            d
-        } else {
-            tol1 * xm.signum()
-        };
-        fb = eval(b, &mut guess, &mut points)?;
-    }
+    let ((b, fb), (c, fc)) = brent((lo, zlo), (hi, zhi), options, &mut points, &mut |v, pts| {
+        eval(v, &mut guess, pts)
+    })?;
     // The zero by linear interpolation in the final bracket [b, c].
     let (pb, pc) = (find(&points, b), find(&points, c));
     let t = if fb != fc { fb / (fb - fc) } else { 0.5 };
@@ -531,6 +473,83 @@ fn find(points: &[DampingPoint], v: f64) -> DampingPoint {
         .rev()
         .find(|p| p.reduced_velocity == v)
         .expect("every bracket end was evaluated")
+}
+
+/// Brent's method on the damping `zeta(V)` from the bracket `lo`, `hi`
+/// (speed and damping, of opposite signs) to `options.tolerance` in V or
+/// `options.max_evaluations`, each evaluation by `eval` (which records its
+/// point in `points`); returns the final bracket `(b, zeta(b))`,
+/// `(c, zeta(c))`.
+#[allow(clippy::type_complexity)]
+fn brent(
+    lo: (f64, f64),
+    hi: (f64, f64),
+    options: &FlutterOptions,
+    points: &mut Vec<DampingPoint>,
+    eval: &mut dyn FnMut(f64, &mut Vec<DampingPoint>) -> Result<f64, FlutterError>,
+) -> Result<((f64, f64), (f64, f64)), FlutterError> {
+    let tol = options.tolerance;
+    let ((mut a, mut fa), (mut b, mut fb)) = (lo, hi);
+    let (mut c, mut fc) = (a, fa);
+    let mut d = b - a;
+    let mut e = d;
+    while points.len() < options.max_evaluations {
+        if fb.signum() == fc.signum() {
+            c = a;
+            fc = fa;
+            d = b - a;
+            e = d;
+        }
+        if fc.abs() < fb.abs() {
+            a = b;
+            b = c;
+            c = a;
+            fa = fb;
+            fb = fc;
+            fc = fa;
+        }
+        let tol1 = 2.0 * f64::EPSILON * b.abs() + 0.5 * tol;
+        let xm = 0.5 * (c - b);
+        if xm.abs() <= tol1 || fb == 0.0 {
+            break;
+        }
+        if e.abs() >= tol1 && fa.abs() > fb.abs() {
+            let s = fb / fa;
+            let (mut p, mut q);
+            if a == c {
+                p = 2.0 * xm * s;
+                q = 1.0 - s;
+            } else {
+                let qq = fa / fc;
+                let r = fb / fc;
+                p = s * (2.0 * xm * qq * (qq - r) - (b - a) * (r - 1.0));
+                q = (qq - 1.0) * (r - 1.0) * (s - 1.0);
+            }
+            if p > 0.0 {
+                q = -q;
+            }
+            p = p.abs();
+            if 2.0 * p < (3.0 * xm * q - (tol1 * q).abs()).min((e * q).abs()) {
+                e = d;
+                d = p / q;
+            } else {
+                d = xm;
+                e = d;
+            }
+        } else {
+            d = xm;
+            e = d;
+        }
+        a = b;
+        fa = fb;
+        b += if d.abs() > tol1 {
+            d
+        } else {
+            tol1 * xm.signum()
+        };
+        fb = eval(b, points)?;
+    }
+    Ok(((b, fb), (c, fc)))
 }
 
 /// Richardson extrapolation in the element count ([`crate::numerics`]).
