@@ -227,6 +227,46 @@ pub fn measures(x: &[f64], period_samples: f64) -> Measures {
     }
 }
 
+/// The measures of the settled response in `record`: its dominant
+/// frequency (from the last `2 measure_cycles` guessed periods), the
+/// window of the last `measure_cycles` periods, and each quantity's
+/// measures and spectral peaks over it.
+#[allow(clippy::type_complexity)]
+fn measure(
+    record: &[Observation],
+    options: &SettleOptions,
+    dt: f64,
+    guess_steps: f64,
+    check_every: usize,
+) -> (f64, Vec<Observation>, [Measures; 6], [Vec<Peak>; 6]) {
+    let alpha: Vec<f64> = record.iter().map(|o| o.values[1]).collect();
+    let probe = &alpha[alpha
+        .len()
+        .saturating_sub((check_every * options.measure_cycles * 2).max(8))..];
+    let (f, a) = amplitude_spectrum(probe, dt);
+    let dominant = peaks(&f, &a, 0.0, 1, 0.0)
+        .first()
+        .map(|p| p.frequency)
+        .unwrap_or(0.0);
+    let period_samples = if dominant > 0.0 {
+        2.0 * std::f64::consts::PI / dominant / dt
+    } else {
+        guess_steps
+    };
+    let window_len =
+        ((options.measure_cycles as f64 * period_samples).round() as usize).clamp(4, record.len());
+    let window = record[record.len() - window_len..].to_vec();
+    let mut ms = [Measures::default(); 6];
+    let mut sp: [Vec<Peak>; 6] = Default::default();
+    for q in 0..6 {
+        let x: Vec<f64> = window.iter().map(|o| o.values[q]).collect();
+        ms[q] = measures(&x, period_samples);
+        let (f, a) = amplitude_spectrum(&x, dt);
+        sp[q] = peaks(&f, &a, 1e-3, 8, main_lobe(x.len(), dt));
+    }
+    (dominant, window, ms, sp)
+}
+
 /// Runs `system` until its response settles or comes to rest (or the cap).
 pub fn settle<S: LimitCycleSystem>(
     system: &mut S,
@@ -314,31 +354,7 @@ pub fn settle<S: LimitCycleSystem>(
             steps += 1;
         }
     }
-    let alpha: Vec<f64> = record.iter().map(|o| o.values[1]).collect();
-    let probe = &alpha[alpha
-        .len()
-        .saturating_sub((check_every * options.measure_cycles * 2).max(8))..];
-    let (f, a) = amplitude_spectrum(probe, dt);
-    let dominant = peaks(&f, &a, 0.0, 1, 0.0)
-        .first()
-        .map(|p| p.frequency)
-        .unwrap_or(0.0);
-    let period_samples = if dominant > 0.0 {
-        2.0 * std::f64::consts::PI / dominant / dt
-    } else {
-        guess_steps
-    };
-    let window_len =
-        ((options.measure_cycles as f64 * period_samples).round() as usize).clamp(4, record.len());
-    let window = record[record.len() - window_len..].to_vec();
-    let mut ms = [Measures::default(); 6];
-    let mut sp: [Vec<Peak>; 6] = Default::default();
-    for q in 0..6 {
-        let x: Vec<f64> = window.iter().map(|o| o.values[q]).collect();
-        ms[q] = measures(&x, period_samples);
-        let (f, a) = amplitude_spectrum(&x, dt);
-        sp[q] = peaks(&f, &a, 1e-3, 8, main_lobe(x.len(), dt));
-    }
+    let (dominant, window, ms, sp) = measure(&record, options, dt, guess_steps, check_every);
     Ok(LimitCycle {
         settled,
         at_rest,
