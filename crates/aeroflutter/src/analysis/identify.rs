@@ -87,6 +87,49 @@ pub enum IdentifyError {
     Numerical(String),
 }
 
+/// The real basis of the fit from the poles `(|z|, arg z, Re z)`: `r^k` for
+/// a real pole, `r^k cos(k theta)` and `r^k sin(k theta)` for each pole in
+/// the upper half-plane (poles below are the conjugates), over `n` samples;
+/// beside each column, `(ln r, theta)` for the cosine of an oscillatory
+/// pair and `None` otherwise.
+#[allow(clippy::type_complexity)]
+fn real_basis(
+    poles: impl Iterator<Item = (f64, f64, f64)>,
+    n: usize,
+) -> (Vec<Vec<f64>>, Vec<Option<(f64, f64)>>) {
+    // Real basis: r^k for real poles, r^k cos, r^k sin for each upper pole.
+    let mut columns: Vec<Vec<f64>> = Vec::new();
+    let mut which: Vec<Option<(f64, f64)>> = Vec::new(); // (ln r, theta) for oscillatory pairs
+    for (r, th, re) in poles {
+        if !(r.is_finite() && r > 0.0) || th < 0.0 {
+            continue;
+        }
+        let lr = r.ln();
+        if th < 1e-12 || (std::f64::consts::PI - th) < 1e-12 {
+            columns.push(
+                (0..n)
+                    .map(|k| (re.signum()).powi(k as i32) * (lr * k as f64).exp())
+                    .collect(),
+            );
+            which.push(None);
+        } else {
+            columns.push(
+                (0..n)
+                    .map(|k| (lr * k as f64).exp() * (th * k as f64).cos())
+                    .collect(),
+            );
+            columns.push(
+                (0..n)
+                    .map(|k| (lr * k as f64).exp() * (th * k as f64).sin())
+                    .collect(),
+            );
+            which.push(Some((lr, th)));
+            which.push(None);
+        }
+    }
+    (columns, which)
+}
+
 /// Identifies the modes of `signal` sampled every `dt`.
 pub fn identify(
     signal: &[f64],
@@ -131,37 +174,7 @@ pub fn identify(
     let poles = shift
         .eigenvalues()
         .map_err(|e| IdentifyError::Numerical(format!("eigenvalues: {e:?}")))?;
-    // Real basis: r^k for real poles, r^k cos, r^k sin for each upper pole.
-    let mut columns: Vec<Vec<f64>> = Vec::new();
-    let mut which: Vec<Option<(f64, f64)>> = Vec::new(); // (ln r, theta) for oscillatory pairs
-    for z in poles {
-        let (r, th) = (z.norm(), z.arg());
-        if !(r.is_finite() && r > 0.0) || th < 0.0 {
-            continue;
-        }
-        let lr = r.ln();
-        if th < 1e-12 || (std::f64::consts::PI - th) < 1e-12 {
-            columns.push(
-                (0..n)
-                    .map(|k| (z.re.signum()).powi(k as i32) * (lr * k as f64).exp())
-                    .collect(),
-            );
-            which.push(None);
-        } else {
-            columns.push(
-                (0..n)
-                    .map(|k| (lr * k as f64).exp() * (th * k as f64).cos())
-                    .collect(),
-            );
-            columns.push(
-                (0..n)
-                    .map(|k| (lr * k as f64).exp() * (th * k as f64).sin())
-                    .collect(),
-            );
-            which.push(Some((lr, th)));
-            which.push(None);
-        }
-    }
+    let (columns, which) = real_basis(poles.into_iter().map(|z| (z.norm(), z.arg(), z.re)), n);
     if !which.iter().any(std::option::Option::is_some) {
         return Err(IdentifyError::NoOscillation);
     }
