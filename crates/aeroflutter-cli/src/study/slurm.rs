@@ -119,11 +119,8 @@ fn script(dir: &Path, a: &SubmitArgs, first_array: &str) -> anyhow::Result<Strin
     ));
     Ok(s)
 }
-
-/// Writes `DIR/slurm/array.sbatch`, submits the arrays and records them in
-/// `DIR/slurm/jobs.json`.
-pub fn submit(a: &SubmitArgs) -> Result<(), CommandError> {
-    let plan = aeroflutter::study::read_plan(&a.dir)?;
+/// Checks `--chunk`, `--max-parallel` and `--time`.
+fn check(a: &SubmitArgs) -> Result<(), CommandError> {
     if a.chunk == 0 {
         return Err(InputError::from("--chunk 0: must be at least 1".to_string()).into());
     }
@@ -137,6 +134,40 @@ pub fn submit(a: &SubmitArgs) -> Result<(), CommandError> {
             InputError::from(format!("--time {t}: expected [D-]HH:MM:SS, e.g. 01:30:00")).into(),
         );
     }
+    Ok(())
+}
+
+/// Runs `sbatch args` in `dir` and returns the job id it prints.
+fn sbatch(args: &[String], dir: &Path) -> Result<String, CommandError> {
+    let out = Command::new("sbatch")
+        .args(args)
+        .current_dir(dir)
+        .output()
+        .map_err(|e| {
+            CommandError::Runtime(anyhow::anyhow!(
+                "sbatch: cannot run it ({e}); is Slurm installed here? (--dry-run writes the script only)"
+            ))
+        })?;
+    if !out.status.success() {
+        return Err(CommandError::Runtime(anyhow::anyhow!(
+            "sbatch {} failed: {}",
+            args.join(" "),
+            String::from_utf8_lossy(&out.stderr).trim()
+        )));
+    }
+    Ok(String::from_utf8_lossy(&out.stdout)
+        .trim()
+        .split(';')
+        .next()
+        .unwrap_or("")
+        .to_string())
+}
+
+/// Writes `DIR/slurm/array.sbatch`, submits the arrays and records them in
+/// `DIR/slurm/jobs.json`.
+pub fn submit(a: &SubmitArgs) -> Result<(), CommandError> {
+    let plan = aeroflutter::study::read_plan(&a.dir)?;
+    check(a)?;
     let dir = std::fs::canonicalize(&a.dir).map_err(|e| CommandError::Runtime(e.into()))?;
     let n = plan.points.len();
     let counts = super::counts(&dir, &plan);
@@ -187,28 +218,7 @@ pub fn submit(a: &SubmitArgs) -> Result<(), CommandError> {
             }
             continue;
         }
-        let out = Command::new("sbatch")
-            .args(&args)
-            .current_dir(&dir)
-            .output()
-            .map_err(|e| {
-                CommandError::Runtime(anyhow::anyhow!(
-                    "sbatch: cannot run it ({e}); is Slurm installed here? (--dry-run writes the script only)"
-                ))
-            })?;
-        if !out.status.success() {
-            return Err(CommandError::Runtime(anyhow::anyhow!(
-                "sbatch {} failed: {}",
-                args.join(" "),
-                String::from_utf8_lossy(&out.stderr).trim()
-            )));
-        }
-        let id = String::from_utf8_lossy(&out.stdout)
-            .trim()
-            .split(';')
-            .next()
-            .unwrap_or("")
-            .to_string();
+        let id = sbatch(&args, &dir)?;
         jobs.push(json!({"job_id": id, "offset": offset, "tasks": ids, "chunk": a.chunk}));
     }
     if a.dry_run {

@@ -151,6 +151,34 @@ fn values(what: &str, v: &toml::Value) -> Result<Vec<toml::Value>, String> {
     }
 }
 
+/// `study.analysis` (`None`, with the reason in `problems`, when missing
+/// or unknown).
+fn analysis_of(study: &toml::Table, problems: &mut Vec<String>) -> Option<Analysis> {
+    match study.get("analysis").and_then(|v| v.as_str()) {
+        Some(n) => match Analysis::ALL.iter().find(|(a, _)| *a == n) {
+            Some((_, a)) => Some(*a),
+            None => {
+                problems.push(format!(
+                    "study.analysis = \"{n}\": must be one of {}",
+                    Analysis::ALL
+                        .iter()
+                        .map(|(n, _)| format!("\"{n}\""))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ));
+                None
+            }
+        },
+        None => {
+            problems.push(
+                "study.analysis: missing; one of \"theodorsen\", \"stability\", \"flutter\", \"damping\", \"lco\", \"simulate\""
+                    .to_string(),
+            );
+            None
+        }
+    }
+}
+
 /// Parses the text of a study file (`name` to report it by).
 pub fn parse_spec(text: &str, name: &str) -> Result<StudySpec, InputError> {
     let table: toml::Table = text
@@ -174,29 +202,7 @@ pub fn parse_spec(text: &str, name: &str) -> Result<StudySpec, InputError> {
         }
     };
     let study = section("study", &mut problems);
-    let analysis = match study.get("analysis").and_then(|v| v.as_str()) {
-        Some(n) => match Analysis::ALL.iter().find(|(a, _)| *a == n) {
-            Some((_, a)) => Some(*a),
-            None => {
-                problems.push(format!(
-                    "study.analysis = \"{n}\": must be one of {}",
-                    Analysis::ALL
-                        .iter()
-                        .map(|(n, _)| format!("\"{n}\""))
-                        .collect::<Vec<_>>()
-                        .join(", ")
-                ));
-                None
-            }
-        },
-        None => {
-            problems.push(
-                "study.analysis: missing; one of \"theodorsen\", \"stability\", \"flutter\", \"damping\", \"lco\", \"simulate\""
-                    .to_string(),
-            );
-            None
-        }
-    };
+    let analysis = analysis_of(&study, &mut problems);
     let case = match study.get("case") {
         None => None,
         Some(toml::Value::String(s)) => Some(s.clone()),
