@@ -73,6 +73,13 @@ fn main() {
         t
     );
 
+    time_domain_searches(&lin);
+    brent_against_pairs(&lin);
+    whole_curve();
+}
+
+/// The time-domain search from the Theodorsen bracket against from the eigen prediction, at 0, 6 and 12 degrees.
+fn time_domain_searches(lin: &LinearOptions) {
     println!("time-domain search (tolerance 1e-4), Theodorsen bracket vs eigen prediction:");
     for deg in [0.0, 6.0, 12.0] {
         let mut c = Case::table1();
@@ -82,7 +89,7 @@ fn main() {
         let a = flutter_search(&c, &plain, &|_| {}).unwrap();
         let ta = t.elapsed().as_secs_f64();
         let t = Instant::now();
-        let p = eigen_flutter(&c, &lin).unwrap();
+        let p = eigen_flutter(&c, lin).unwrap();
         let predicted = FlutterOptions {
             prediction: Some((p.flutter_speed, p.flutter_frequency)),
             ..plain
@@ -98,39 +105,40 @@ fn main() {
             p.flutter_speed
         );
     }
+}
 
-    // One preset angle on both cores: Brent one run after the other
-    // against pairs of runs at once, both from the eigen prediction, on the
-    // section of issue 16 (mass ratio 100, frequency ratio 0.2, 20 elements).
-    {
-        let mut c = Case::table1();
-        c.section.mass_ratio = 100.0;
-        c.section.frequency_ratio = 0.2;
-        let p = eigen_flutter(&c, &lin).unwrap();
-        let run = |parallel: bool| {
-            let options = FlutterOptions {
-                prediction: Some((p.flutter_speed, p.flutter_frequency)),
-                parallel,
-                ..FlutterOptions::default()
-            };
-            let t = Instant::now();
-            let r = flutter_search(&c, &options, &|_| {}).unwrap();
-            (t.elapsed().as_secs_f64(), r)
+/// One preset angle on both cores: Brent one run after the other against pairs of runs at once, both from the eigen prediction, on the section of issue 16 (mass ratio 100, frequency ratio 0.2, 20 elements).
+fn brent_against_pairs(lin: &LinearOptions) {
+    let mut c = Case::table1();
+    c.section.mass_ratio = 100.0;
+    c.section.frequency_ratio = 0.2;
+    let p = eigen_flutter(&c, lin).unwrap();
+    let run = |parallel: bool| {
+        let options = FlutterOptions {
+            prediction: Some((p.flutter_speed, p.flutter_frequency)),
+            parallel,
+            ..FlutterOptions::default()
         };
-        let (tb, brent) = run(false);
-        let (tp, pairs) = run(true);
-        println!(
-            "one angle, mass ratio 100, frequency ratio 0.2: Brent {} runs {tb:.2} s, V_F {:.8}; \
-             pairs {} runs {tp:.2} s, V_F {:.8}; {:.2}x faster, |dV_F| = {:.1e}",
-            brent.points.len(),
-            brent.flutter_speed,
-            pairs.points.len(),
-            pairs.flutter_speed,
-            tb / tp,
-            (pairs.flutter_speed - brent.flutter_speed).abs()
-        );
-    }
+        let t = Instant::now();
+        let r = flutter_search(&c, &options, &|_| {}).unwrap();
+        (t.elapsed().as_secs_f64(), r)
+    };
+    let (tb, brent) = run(false);
+    let (tp, pairs) = run(true);
+    println!(
+        "one angle, mass ratio 100, frequency ratio 0.2: Brent {} runs {tb:.2} s, V_F {:.8}; \
+         pairs {} runs {tp:.2} s, V_F {:.8}; {:.2}x faster, |dV_F| = {:.1e}",
+        brent.points.len(),
+        brent.flutter_speed,
+        pairs.points.len(),
+        pairs.flutter_speed,
+        tb / tp,
+        (pairs.flutter_speed - brent.flutter_speed).abs()
+    );
+}
 
+/// The whole time-domain curve of the flutter speed against the preset angle, 0 to 12 degrees.
+fn whole_curve() {
     let options = FlutterOptions {
         tolerance: 1e-3,
         ..FlutterOptions::default()
