@@ -308,57 +308,9 @@ impl WakeTree {
         let (start, count) = (top.start, top.len());
         let mut local = vec![ZERO; (top.last - root) * p];
         let (mut su, mut sv) = (vec![0.0; count], vec![0.0; count]);
-        // Direct pairs within the subtree, unscaled (times 2 pi).
-        let (mut pu, mut pv) = (vec![0.0; count], vec![0.0; count]);
         let mut scratch = Scratch::new(p);
-        let mut stack = vec![(root, root)];
-        while let Some((a, b)) = stack.pop() {
-            let (na, nb) = (&nodes[a], &nodes[b]);
-            if a == b {
-                if na.is_leaf() {
-                    let o = na.start - start..na.end - start;
-                    self.kernel.add_pairs_within(
-                        self.leaf_sources(na),
-                        &mut pu[o.clone()],
-                        &mut pv[o],
-                    );
-                } else {
-                    let children = na.children();
-                    for (i, &c) in children.iter().enumerate() {
-                        stack.extend(children[i..].iter().map(|&d| (c, d)));
-                    }
-                }
-                continue;
-            }
-            let d = centre(na) - centre(nb);
-            if self.separated(distance(d), na.radius, nb.radius) {
-                let inv = 1.0 / d;
-                self.m2l_into(&mut scratch, (a, b, inv), root, &mut local);
-                self.m2l_into(&mut scratch, (b, a, -inv), root, &mut local);
-                continue;
-            }
-            match (na.is_leaf(), nb.is_leaf()) {
-                (true, true) => {
-                    // Disjoint leaves in preorder: a's points come first or last.
-                    let (first, second) = if na.start < nb.start {
-                        (na, nb)
-                    } else {
-                        (nb, na)
-                    };
-                    let (u0, u1) = pu.split_at_mut(second.start - start);
-                    let (v0, v1) = pv.split_at_mut(second.start - start);
-                    let o = first.start - start..first.end - start;
-                    let m = second.len();
-                    self.kernel.add_pairs_between(
-                        self.leaf_sources(first),
-                        self.leaf_sources(second),
-                        (&mut u0[o.clone()], &mut v0[o]),
-                        (&mut u1[..m], &mut v1[..m]),
-                    );
-                }
-                _ => refine(nodes, a, b, &mut stack),
-            }
-        }
+        // Direct pairs within the subtree, unscaled (times 2 pi).
+        let (pu, pv) = self.within_subtree(root, &mut scratch, &mut local);
         for k in 0..count {
             su[k] += pu[k] / (2.0 * PI);
             sv[k] += pv[k] / (2.0 * PI);
@@ -423,6 +375,87 @@ impl WakeTree {
             );
         }
         // Downward pass, parents before children (preorder).
+        self.downward(root, &mut scratch, &mut local, &mut su, &mut sv);
+        (start, su, sv)
+    }
+
+    /// The direct pairs within the subtree `root` (both ways, unscaled:
+    /// times `2 pi`), its separated node pairs' M2L into `local`.
+    fn within_subtree(
+        &self,
+        root: usize,
+        scratch: &mut Scratch,
+        local: &mut [Complex64],
+    ) -> (Vec<f64>, Vec<f64>) {
+        let nodes = &self.tree.nodes;
+        let top = &nodes[root];
+        let (start, count) = (top.start, top.len());
+        let (mut pu, mut pv) = (vec![0.0; count], vec![0.0; count]);
+        let mut stack = vec![(root, root)];
+        while let Some((a, b)) = stack.pop() {
+            let (na, nb) = (&nodes[a], &nodes[b]);
+            if a == b {
+                if na.is_leaf() {
+                    let o = na.start - start..na.end - start;
+                    self.kernel.add_pairs_within(
+                        self.leaf_sources(na),
+                        &mut pu[o.clone()],
+                        &mut pv[o],
+                    );
+                } else {
+                    let children = na.children();
+                    for (i, &c) in children.iter().enumerate() {
+                        stack.extend(children[i..].iter().map(|&d| (c, d)));
+                    }
+                }
+                continue;
+            }
+            let d = centre(na) - centre(nb);
+            if self.separated(distance(d), na.radius, nb.radius) {
+                let inv = 1.0 / d;
+                self.m2l_into(scratch, (a, b, inv), root, local);
+                self.m2l_into(scratch, (b, a, -inv), root, local);
+                continue;
+            }
+            match (na.is_leaf(), nb.is_leaf()) {
+                (true, true) => {
+                    // Disjoint leaves in preorder: a's points come first or last.
+                    let (first, second) = if na.start < nb.start {
+                        (na, nb)
+                    } else {
+                        (nb, na)
+                    };
+                    let (u0, u1) = pu.split_at_mut(second.start - start);
+                    let (v0, v1) = pv.split_at_mut(second.start - start);
+                    let o = first.start - start..first.end - start;
+                    let m = second.len();
+                    self.kernel.add_pairs_between(
+                        self.leaf_sources(first),
+                        self.leaf_sources(second),
+                        (&mut u0[o.clone()], &mut v0[o]),
+                        (&mut u1[..m], &mut v1[..m]),
+                    );
+                }
+                _ => refine(nodes, a, b, &mut stack),
+            }
+        }
+        (pu, pv)
+    }
+
+    /// The downward pass of the subtree `root`, parents before children
+    /// (preorder): L2L into the children, L2P at the leaves into `su`, `sv`.
+    fn downward(
+        &self,
+        root: usize,
+        scratch: &mut Scratch,
+        local: &mut [Complex64],
+        su: &mut [f64],
+        sv: &mut [f64],
+    ) {
+        let p = self.tables.p;
+        let nodes = &self.tree.nodes;
+        let top = &nodes[root];
+        let start = top.start;
         let mut parent = vec![ZERO; p];
         for k in root..top.last {
             let node = &nodes[k];
@@ -446,7 +479,7 @@ impl WakeTree {
                     let co = (c - root) * p;
                     l2l(
                         &self.tables,
-                        &mut scratch,
+                        scratch,
                         &parent,
                         child.radius / node.radius,
                         (centre(child) - centre(node)) / node.radius,
@@ -455,7 +488,6 @@ impl WakeTree {
                 }
             }
         }
-        (start, su, sv)
     }
 
     /// The nodes of the subtree `root` against the disc of centre `c` and
