@@ -71,28 +71,49 @@ fn s(v: &[&str]) -> Vec<String> {
     v.iter().map(std::string::ToString::to_string).collect()
 }
 
-fn stages(quick: bool) -> Vec<Stage> {
-    let q = |quick_args: &[&str], full: &[&str]| if quick { s(quick_args) } else { s(full) };
-    let el = if quick {
-        vec!["--set", "aero.elements=8"]
-    } else {
-        vec![]
-    };
-    let with = |extra: &[&str]| -> Vec<String> {
-        let mut v = s(&el);
+/// The stages' arguments, full or `--quick` (8 elements, 1200 steps).
+#[derive(Debug, Clone, Copy)]
+struct StageArgs {
+    quick: bool,
+}
+
+impl StageArgs {
+    /// `quick_args` with `--quick`, else `full`.
+    fn q(self, quick_args: &[&str], full: &[&str]) -> Vec<String> {
+        if self.quick { s(quick_args) } else { s(full) }
+    }
+
+    /// `extra` after the element count of `--quick`.
+    fn with(self, extra: &[&str]) -> Vec<String> {
+        let mut v = if self.quick {
+            s(&["--set", "aero.elements=8"])
+        } else {
+            vec![]
+        };
         v.extend(s(extra));
         v
-    };
-    let short = if quick {
-        vec!["--set", "run.steps=1200"]
-    } else {
-        vec![]
-    };
-    let with_short = |extra: &[&str]| -> Vec<String> {
-        let mut v = with(extra);
-        v.extend(s(&short));
+    }
+
+    /// [`StageArgs::with`], then the shorter runs of `--quick`.
+    fn with_short(self, extra: &[&str]) -> Vec<String> {
+        let mut v = self.with(extra);
+        if self.quick {
+            v.extend(s(&["--set", "run.steps=1200"]));
+        }
         v
-    };
+    }
+}
+
+fn stages(quick: bool) -> Vec<Stage> {
+    let mut all = time_history_stages(quick);
+    all.extend(response_stages(quick));
+    all.extend(convergence_stages(quick));
+    all
+}
+
+/// The classical point and the time histories below and above flutter, the flutter speed against the preset angle and the twists (Figs. 4-6).
+fn time_history_stages(quick: bool) -> Vec<Stage> {
+    let a = StageArgs { quick };
     vec![
         Stage {
             name: "theodorsen",
@@ -106,14 +127,14 @@ fn stages(quick: bool) -> Vec<Stage> {
             figure: "Fig. 4",
             command: "simulate",
             case: "fig04_time_histories.toml",
-            args: with_short(&["--set", "flow.reduced_velocity=2.08"]),
+            args: a.with_short(&["--set", "flow.reduced_velocity=2.08"]),
         },
         Stage {
             name: "fig04_v2.10",
             figure: "Fig. 4",
             command: "simulate",
             case: "fig04_time_histories.toml",
-            args: with_short(&["--set", "flow.reduced_velocity=2.10"]),
+            args: a.with_short(&["--set", "flow.reduced_velocity=2.10"]),
         },
         Stage {
             name: "fig05",
@@ -121,8 +142,8 @@ fn stages(quick: bool) -> Vec<Stage> {
             command: "flutter",
             case: "fig05_flutter.toml",
             args: {
-                let mut v = with(&[]);
-                v.extend(q(
+                let mut v = a.with(&[]);
+                v.extend(a.q(
                     &[
                         "--preset-angles",
                         "0,6,12",
@@ -141,14 +162,14 @@ fn stages(quick: bool) -> Vec<Stage> {
             figure: "Fig. 6",
             command: "simulate",
             case: "fig06_twist.toml",
-            args: with_short(&["--set", "flow.reduced_velocity=2.05"]),
+            args: a.with_short(&["--set", "flow.reduced_velocity=2.05"]),
         },
         Stage {
             name: "fig06_p5",
             figure: "Fig. 6",
             command: "simulate",
             case: "fig06_twist.toml",
-            args: with_short(&[
+            args: a.with_short(&[
                 "--set",
                 "flow.reduced_velocity=2.05",
                 "--set",
@@ -160,7 +181,7 @@ fn stages(quick: bool) -> Vec<Stage> {
             figure: "Fig. 6",
             command: "simulate",
             case: "fig06_twist.toml",
-            args: with_short(&[
+            args: a.with_short(&[
                 "--set",
                 "flow.reduced_velocity=2.05",
                 "--set",
@@ -169,14 +190,21 @@ fn stages(quick: bool) -> Vec<Stage> {
                 "initial.pitch_deg=-0.5",
             ]),
         },
+    ]
+}
+
+/// Damping, static positions, bifurcations and limit cycles (Figs. 7-14) and the linear stability.
+fn response_stages(quick: bool) -> Vec<Stage> {
+    let a = StageArgs { quick };
+    vec![
         Stage {
             name: "fig07",
             figure: "Fig. 7",
             command: "damping",
             case: "fig07_damping.toml",
             args: {
-                let mut v = with(&["--preset-angles", "0,4,8"]);
-                v.extend(q(
+                let mut v = a.with(&["--preset-angles", "0,4,8"]);
+                v.extend(a.q(
                     &["--speeds", "1.9:2.3:0.1", "--set", "flutter.cycles=6"],
                     &["--speeds", "1.9:2.3:0.02"],
                 ));
@@ -188,7 +216,7 @@ fn stages(quick: bool) -> Vec<Stage> {
             figure: "Fig. 8",
             command: "simulate",
             case: "fig08_wake.toml",
-            args: with(&[
+            args: a.with(&[
                 "--set",
                 "flow.reduced_velocity=2.22",
                 "--set",
@@ -200,14 +228,14 @@ fn stages(quick: bool) -> Vec<Stage> {
             figure: "Fig. 8",
             command: "simulate",
             case: "fig08_wake.toml",
-            args: with(&["--set", "flow.reduced_velocity=2.22"]),
+            args: a.with(&["--set", "flow.reduced_velocity=2.22"]),
         },
         Stage {
             name: "fig08_m5",
             figure: "Fig. 8",
             command: "simulate",
             case: "fig08_wake.toml",
-            args: with(&[
+            args: a.with(&[
                 "--set",
                 "flow.reduced_velocity=2.22",
                 "--set",
@@ -222,8 +250,8 @@ fn stages(quick: bool) -> Vec<Stage> {
             command: "bifurcation",
             case: "fig09_12_bifurcation.toml",
             args: {
-                let mut v = with(&[]);
-                v.extend(q(
+                let mut v = a.with(&[]);
+                v.extend(a.q(
                     &[
                         "--speeds",
                         "2.0:2.25:0.05",
@@ -242,14 +270,14 @@ fn stages(quick: bool) -> Vec<Stage> {
             figure: "Fig. 13",
             command: "lco",
             case: "fig13_lco.toml",
-            args: with(&[]),
+            args: a.with(&[]),
         },
         Stage {
             name: "fig14",
             figure: "Fig. 14",
             command: "lco",
             case: "fig14_lco.toml",
-            args: with(&[]),
+            args: a.with(&[]),
         },
         Stage {
             name: "stability",
@@ -257,20 +285,27 @@ fn stages(quick: bool) -> Vec<Stage> {
             command: "stability",
             case: "fig05_flutter.toml",
             args: {
-                let mut v = with(&["--terms"]);
-                v.extend(q(
+                let mut v = a.with(&["--terms"]);
+                v.extend(a.q(
                     &["--preset-angles", "0,3,6,9,12"],
                     &["--preset-angles", "0,1,2,3,4,5,6,7,8,9,10,11,12,13,14"],
                 ));
                 v
             },
         },
+    ]
+}
+
+/// The convergence checks in the elements, the core radius and the time step.
+fn convergence_stages(quick: bool) -> Vec<Stage> {
+    let a = StageArgs { quick };
+    vec![
         Stage {
             name: "convergence_elements",
             figure: "convergence",
             command: "flutter",
             case: "fig05_flutter.toml",
-            args: q(
+            args: a.q(
                 &[
                     "--set",
                     "aero.elements=8",
@@ -289,8 +324,8 @@ fn stages(quick: bool) -> Vec<Stage> {
             command: "flutter",
             case: "fig05_flutter.toml",
             args: {
-                let mut v = with(&["--set", "aero.core_radius=0.1"]);
-                v.extend(q(
+                let mut v = a.with(&["--set", "aero.core_radius=0.1"]);
+                v.extend(a.q(
                     &[
                         "--set",
                         "flutter.tolerance=5e-3",
@@ -308,8 +343,8 @@ fn stages(quick: bool) -> Vec<Stage> {
             command: "flutter",
             case: "fig05_flutter.toml",
             args: {
-                let mut v = with(&["--set", "aero.time_step=0.5"]);
-                v.extend(q(
+                let mut v = a.with(&["--set", "aero.time_step=0.5"]);
+                v.extend(a.q(
                     &[
                         "--set",
                         "flutter.tolerance=5e-3",
