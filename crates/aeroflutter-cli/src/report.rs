@@ -177,427 +177,13 @@ impl Report {
         );
         let mut claims = Vec::new();
         let v0 = vf(0.0);
-        claims.push(Claim {
-            claim: "alpha0 = 0: V_F between 2.08 and 2.10".into(),
-            ours: v0
-                .map(|v| format!("V_F = {v:.4}"))
-                .unwrap_or("not computed".into()),
-            verdict: verdict(v0.map(|v| (2.08..=2.10).contains(&v))),
-        });
-        claims.push(Claim {
-            claim: "classical V-g analysis: V_F = 2.0907, k = 0.388, w_F = 0.812 w_alpha; the UVLM at alpha0 = 0 agrees".into(),
-            ours: format!(
-                "Theodorsen V-g: V_F = {tv:.4}, k = {tk:.4}, w_F = {tw:.4}; UVLM differs by {}",
-                v0.map(|v| format!("{:+.2} %", 100.0 * (v / tv - 1.0))).unwrap_or("n/a".into())
-            ),
-            verdict: verdict(v0.map(|v| (tv - 2.0907).abs() < 5e-4 && (v / tv - 1.0).abs() < 0.005)),
-        });
-        let monotone = results.len() >= 2 && results.windows(2).all(|w| w[1].1 >= w[0].1 - 1e-9);
-        claims.push(Claim {
-            claim: "V_F grows with alpha0".into(),
-            ours: results
-                .iter()
-                .map(|(a, v)| format!("{a} deg: {v:.4}"))
-                .collect::<Vec<_>>()
-                .join(", "),
-            verdict: verdict((results.len() >= 2).then_some(monotone)),
-        });
-        let rise = |a: f64, b: f64| match (vf(a), vf(b)) {
-            (Some(x), Some(y)) => Some(100.0 * (y / x - 1.0)),
-            _ => None,
-        };
-        let (r06, r612) = (rise(0.0, 6.0), rise(6.0, 12.0));
-        claims.push(Claim {
-            claim: "slow rise of V_F from 0 to 6 deg".into(),
-            ours: r06
-                .map(|r| format!("{r:+.1} % from 0 to 6 deg"))
-                .unwrap_or("n/a".into()),
-            verdict: verdict(match (r06, r612) {
-                (Some(a), Some(b)) => Some(a < 0.5 * b),
-                _ => None,
-            }),
-        });
-        claims.push(Claim {
-            claim: "about +7 % from 6 to 12 deg".into(),
-            ours: r612
-                .map(|r| format!("{r:+.1} % from 6 to 12 deg"))
-                .unwrap_or("n/a".into()),
-            verdict: verdict(r612.map(|r| (5.0..=9.0).contains(&r))),
-        });
-        // The same rise read against the equilibrium angle at flutter
-        // (preset angle plus static twist), from the linear model.
-        let pt = stage_json(out, "stability", "preset_angle_terms.json");
-        let by = &pt["by_equilibrium_angle"];
-        let (e06, e612) = (
-            by["rise_0_6_percent"].as_f64(),
-            by["rise_6_12_percent"].as_f64(),
-        );
-        let theta_at = |deg: f64| {
-            pt["equilibrium_angle"].as_array().and_then(|a| {
-                a.iter()
-                    .find(|p| (f(&p["preset_angle_deg"]) - deg).abs() < 1e-9)
-                    .map(|p| f(&p["equilibrium_angle_deg"]))
-            })
-        };
-        claims.push(Claim {
-            claim: "the same two claims, with V_F read against the equilibrium angle at flutter (alpha0 + static twist; linear model)".into(),
-            ours: match (e06, e612) {
-                (Some(a), Some(b)) => format!(
-                    "{a:+.1} % from 0 to 6 deg, {b:+.1} % from 6 to 12 deg (the equilibrium angle at flutter is {} and {} deg for alpha0 = 6 and 12 deg)",
-                    theta_at(6.0).map(|t| format!("{t:.2}")).unwrap_or("n/a".into()),
-                    theta_at(12.0).map(|t| format!("{t:.2}")).unwrap_or("n/a".into()),
-                ),
-                _ => "n/a".into(),
-            },
-            verdict: verdict(match (e06, e612) {
-                (Some(a), Some(b)) => Some(a < 0.5 * b && (5.0..=9.0).contains(&b)),
-                _ => None,
-            }),
-        });
-        let terms: Vec<(String, String, [f64; 3], f64, f64)> = pt["variants"]
-            .as_array()
-            .map(|a| {
-                a.iter()
-                    .map(|v| {
-                        let at = |i: usize| f(&v["flutter_speeds"][i]["flutter_speed"]);
-                        (
-                            v["name"].as_str().unwrap_or("").to_string(),
-                            v["description"].as_str().unwrap_or("").to_string(),
-                            [at(0), at(1), at(2)],
-                            f(&v["share_0_12"]),
-                            f(&v["rise_6_12_percent"]),
-                        )
-                    })
-                    .collect()
-            })
-            .unwrap_or_default();
-        // Mirror symmetry from Fig. 6.
-        let mut worst: Option<f64> = None;
-        for col in ["h", "alpha", "cn", "cm"] {
-            let (p, m) = (
-                history_column(out, "fig06_p5", col),
-                history_column(out, "fig06_m5", col),
-            );
-            if !p.is_empty() && p.len() == m.len() {
-                let w = p
-                    .iter()
-                    .zip(&m)
-                    .fold(0.0f64, |w, (a, b)| w.max((a + b).abs()));
-                worst = Some(worst.unwrap_or(0.0).max(w));
-            }
-        }
-        claims.push(Claim {
-            claim: "positive and negative alpha0 give mirror-image results".into(),
-            ours: worst
-                .map(|w| format!("max |x(+5 deg) + x(-5 deg)| over h, alpha, cn, cm = {w:.1e}"))
-                .unwrap_or("n/a".into()),
-            verdict: verdict(worst.map(|w| w < 1e-10)),
-        });
-        // Fig. 4: decay at 2.08, growth at 2.10.
-        let growth = |stage: &str| {
-            let a = history_column(out, stage, "alpha");
-            (a.len() > 8).then(|| {
-                let q = a.len() / 4;
-                half_range(&a[3 * q..]) / half_range(&a[2 * q..3 * q])
-            })
-        };
-        let (g08, g10) = (growth("fig04_v2.08"), growth("fig04_v2.10"));
-        claims.push(Claim {
-            claim: "alpha0 = 0: the response decays at V = 2.08 and grows at V = 2.10 (Fig. 4)"
-                .into(),
-            ours: format!(
-                "pitch amplitude ratio, last to third quarter: {} at 2.08, {} at 2.10",
-                g08.map(|g| format!("{g:.3}")).unwrap_or("n/a".into()),
-                g10.map(|g| format!("{g:.3}")).unwrap_or("n/a".into())
-            ),
-            verdict: verdict(match (g08, g10, v0) {
-                (Some(a), Some(b), _) => Some(a < 1.0 && b > 1.0),
-                _ => None,
-            }),
-        });
-        // Bifurcations.
-        let bif = stage_json(out, "fig09_12", "bifurcation.json");
-        let hopf = bif["hopf"].as_array().cloned().unwrap_or_default();
-        let all_super = !hopf.is_empty() && hopf.iter().all(|h| h["character"] == "supercritical");
-        claims.push(Claim {
-            claim: "the Hopf bifurcation is supercritical for every alpha0".into(),
-            ours: hopf
-                .iter()
-                .map(|h| {
-                    format!(
-                        "{} deg: {} (eq. 20 onset {:.4}, search {:.4})",
-                        h["preset_angle_deg"],
-                        h["character"].as_str().unwrap_or("?"),
-                        f(&h["onset_equation_20"]),
-                        f(&h["flutter_speed_search"])
-                    )
-                })
-                .collect::<Vec<_>>()
-                .join("; "),
-            verdict: verdict((!hopf.is_empty()).then_some(all_super)),
-        });
-        let rows = bif["results"].as_array().cloned().unwrap_or_default();
-        let oscillating =
-            |r: &Value| r["settled"] == true && r["at_rest"] == false && r["direction"] == "up";
-        let angles: Vec<f64> = {
-            let mut a: Vec<f64> = rows.iter().map(|r| f(&r["preset_angle_deg"])).collect();
-            a.sort_by(f64::total_cmp);
-            a.dedup();
-            a
-        };
-        let amp = |r: &Value| f(&r["measures"]["alpha"]["amplitude"]);
-        let grows_with_v = angles.iter().all(|&a| {
-            let mut pts: Vec<(f64, f64)> = rows
-                .iter()
-                .filter(|r| oscillating(r) && f(&r["preset_angle_deg"]) == a)
-                .map(|r| (f(&r["reduced_velocity"]), amp(r)))
-                .collect();
-            pts.sort_by(|p, q| p.0.total_cmp(&q.0));
-            pts.windows(2).all(|w| w[1].1 > w[0].1)
-        });
-        claims.push(Claim {
-            claim: "LCO amplitudes (h, alpha, Cl, Cm) grow with V".into(),
-            ours: format!(
-                "pitch amplitude increases with V on every settled up branch: {grows_with_v}"
-            ),
-            verdict: verdict((!rows.is_empty()).then_some(grows_with_v)),
-        });
-        let mut shrink_checks = 0;
-        let mut shrink_ok = true;
-        let speeds: Vec<f64> = {
-            let mut v: Vec<f64> = rows.iter().map(|r| f(&r["reduced_velocity"])).collect();
-            v.sort_by(f64::total_cmp);
-            v.dedup();
-            v
-        };
-        for &v in &speeds {
-            let at: Vec<(f64, f64)> = angles
-                .iter()
-                .filter_map(|&a| {
-                    rows.iter()
-                        .find(|r| {
-                            oscillating(r)
-                                && f(&r["preset_angle_deg"]) == a
-                                && (f(&r["reduced_velocity"]) - v).abs() < 1e-9
-                        })
-                        .map(|r| (a, amp(r)))
-                })
-                .collect();
-            if at.len() == angles.len() && at.len() >= 2 {
-                shrink_checks += 1;
-                shrink_ok &= at.windows(2).all(|w| w[1].1 < w[0].1);
-            }
-        }
-        claims.push(Claim {
-            claim: "LCO amplitudes shrink as alpha0 grows".into(),
-            ours: format!(
-                "checked at {shrink_checks} speeds where every angle oscillates: {}",
-                if shrink_ok {
-                    "amplitude falls with alpha0 at each"
-                } else {
-                    "not at every speed"
-                }
-            ),
-            verdict: verdict((shrink_checks > 0).then_some(shrink_ok)),
-        });
-        // Static positions: grow with alpha0 (at the lowest speed) and with V (at rest).
-        let mean_alpha = |r: &Value| f(&r["measures"]["alpha"]["mean"]);
-        let low = speeds.first().copied().unwrap_or(f64::NAN);
-        let at_low: Vec<f64> = angles
-            .iter()
-            .filter_map(|&a| {
-                rows.iter()
-                    .find(|r| {
-                        r["direction"] == "up"
-                            && f(&r["preset_angle_deg"]) == a
-                            && f(&r["reduced_velocity"]) == low
-                    })
-                    .map(mean_alpha)
-            })
-            .collect();
-        let grows_alpha0 = at_low.len() >= 2 && at_low.windows(2).all(|w| w[1] > w[0]);
-        let top = angles.last().copied().unwrap_or(0.0);
-        let mut rest_means: Vec<(f64, f64)> = rows
-            .iter()
-            .filter(|r| {
-                r["direction"] == "up" && f(&r["preset_angle_deg"]) == top && r["at_rest"] == true
-            })
-            .map(|r| (f(&r["reduced_velocity"]), mean_alpha(r)))
-            .collect();
-        rest_means.sort_by(|p, q| p.0.total_cmp(&q.0));
-        let grows_v = rest_means.len() >= 2 && rest_means.windows(2).all(|w| w[1].1 > w[0].1);
-        claims.push(Claim {
-            claim: "static positions grow with V and alpha0".into(),
-            ours: format!(
-                "mean pitch at V = {low}: {}; at {top} deg below flutter it grows with V: {grows_v}",
-                at_low.iter().map(|m| format!("{m:.2e}")).collect::<Vec<_>>().join(", ")
-            ),
-            verdict: verdict((!rows.is_empty() && top != 0.0).then_some(grows_alpha0 && grows_v)),
-        });
-        let mut all_means: Vec<(f64, f64)> = rows
-            .iter()
-            .filter(|r| {
-                r["direction"] == "up" && f(&r["preset_angle_deg"]) == top && r["settled"] == true
-            })
-            .map(|r| (f(&r["reduced_velocity"]), mean_alpha(r)))
-            .collect();
-        all_means.sort_by(|p, q| p.0.total_cmp(&q.0));
-        let peak_v = all_means
-            .iter()
-            .fold((f64::NAN, f64::NEG_INFINITY), |b, p| {
-                if p.1 > b.1 { *p } else { b }
-            })
-            .0;
-        let vf_top = hopf
-            .iter()
-            .find(|h| f(&h["preset_angle_deg"]) == top)
-            .map(|h| f(&h["flutter_speed_search"]))
-            .filter(|v| v.is_finite())
-            .or_else(|| vf(top));
-        claims.push(Claim {
-            claim: "static positions peak at V_F".into(),
-            ours: format!(
-                "at {top} deg the mean pitch peaks at V = {peak_v:.3} (V_F = {})",
-                vf_top.map(|v| format!("{v:.3}")).unwrap_or("n/a".into())
-            ),
-            verdict: verdict(
-                vf_top
-                    .filter(|_| peak_v.is_finite())
-                    .map(|v| (peak_v - v).abs() <= 0.03),
-            ),
-        });
-        // LCOs in detail.
-        let harmonic = |lco: &Value, quantity: &str| -> Option<bool> {
-            let w = f(&lco["frequency"]);
-            let peaks = lco["spectral_peaks"].as_array()?;
-            let strongest = peaks
-                .iter()
-                .filter(|p| p["quantity"] == quantity)
-                .map(|p| f(&p["amplitude"]))
-                .fold(0.0, f64::max);
-            Some(
-                peaks
-                    .iter()
-                    .filter(|p| p["quantity"] == quantity && f(&p["amplitude"]) > 0.05 * strongest)
-                    .all(|p| {
-                        let r = f(&p["frequency"]) / w;
-                        (r - r.round()).abs() < 0.05
-                    }),
-            )
-        };
-        let l13 = stage_json(out, "fig13", "lco.json");
-        let one = l13["settled"] == true
-            && l13["at_rest"] == false
-            && harmonic(&l13, "alpha") == Some(true);
-        claims.push(Claim {
-            claim: "alpha0 = 4 deg, V = 2.21: periodic one-frequency limit cycle".into(),
-            ours: format!(
-                "settled {}, w = {:.4} w_alpha, pitch amplitude {:.3} rad, spectral peaks at multiples of w only: {}",
-                l13["settled"], f(&l13["frequency"]), f(&l13["amplitude"]["alpha"]), harmonic(&l13, "alpha").map(|b| b.to_string()).unwrap_or("n/a".into())
-            ),
-            verdict: verdict((!l13.is_null()).then_some(one)),
-        });
-        let l14 = stage_json(out, "fig14", "lco.json");
-        let two = harmonic(&l14, "cm").map(|h| !h);
-        claims.push(Claim {
-            claim: "alpha0 = 4 deg, V = 2.90: a two-frequency response (secondary Hopf), clearest in Cm".into(),
-            ours: format!(
-                "{}: w = {:.4} w_alpha, pitch amplitude {:.3} rad; Cm peaks: {} (the same with the full \
-                 wake over 100 cycles at 20 and 40 elements and dtau 1 and 0.5: see the README)",
-                l14["character"].as_str().unwrap_or("character n/a"),
-                f(&l14["frequency"]),
-                f(&l14["amplitude"]["alpha"]),
-                l14["spectral_peaks"].as_array().map(|p| p.iter().filter(|p| p["quantity"] == "cm").take(4).map(|p| format!("{:.3}", f(&p["frequency"]))).collect::<Vec<_>>().join(", ")).unwrap_or_default()
-            ),
-            verdict: verdict(two),
-        });
-        let mut headline = vec![
-            (
-                "Theodorsen V-g flutter speed".to_string(),
-                format!("{tv:.4} (k = {tk:.4}, w_F = {tw:.4} w_alpha)"),
-            ),
-            (
-                "UVLM flutter speed at alpha0 = 0".to_string(),
-                v0.map(|v| format!("{v:.4}")).unwrap_or("n/a".into()),
-            ),
-            (
-                "UVLM flutter speed at alpha0 = 6 deg".to_string(),
-                vf(6.0).map(|v| format!("{v:.4}")).unwrap_or("n/a".into()),
-            ),
-            (
-                "UVLM flutter speed at alpha0 = 12 deg".to_string(),
-                vf(12.0).map(|v| format!("{v:.4}")).unwrap_or("n/a".into()),
-            ),
-        ];
-        let st = stage_json(out, "stability", "stability.json");
-        for deg in [0.0, 6.0, 12.0] {
-            if let Some(r) = st["results"].as_array().and_then(|a| {
-                a.iter()
-                    .find(|r| (f(&r["preset_angle_deg"]) - deg).abs() < 1e-9)
-            }) {
-                let ve = f(&r["flutter_speed"]);
-                headline.push((
-                    format!("linear UVLM (eigenvalues) at alpha0 = {deg} deg"),
-                    format!(
-                        "{ve:.4}{}; extrapolated in the elements {:.4}, estimated error {:.2} %",
-                        vf(deg)
-                            .map(|v| format!(
-                                " (time-domain search {:+.3} %)",
-                                100.0 * (v / ve - 1.0)
-                            ))
-                            .unwrap_or_default(),
-                        f(&r["extrapolated_flutter_speed"]),
-                        100.0 * f(&r["estimated_error"])
-                    ),
-                ));
-            }
-        }
-        let mut convergence = Vec::new();
-        let ce = stage_json(out, "convergence_elements", "flutter.json");
-        if let Some(c) = ce["convergence"].as_array().and_then(|a| a.first()) {
-            convergence.push((
-                "elements".to_string(),
-                format!(
-                    "{} elements: V_F = {}; Richardson {:.5} +- {:.1e} (order {:.2})",
-                    c["elements"]
-                        .as_array()
-                        .map(|a| a
-                            .iter()
-                            .map(std::string::ToString::to_string)
-                            .collect::<Vec<_>>()
-                            .join(", "))
-                        .unwrap_or_default(),
-                    c["flutter_speed"]
-                        .as_array()
-                        .map(|a| a
-                            .iter()
-                            .map(|v| format!("{:.5}", f(v)))
-                            .collect::<Vec<_>>()
-                            .join(", "))
-                        .unwrap_or_default(),
-                    f(&c["extrapolated_flutter_speed"]),
-                    f(&c["error_estimate"]),
-                    f(&c["order"])
-                ),
-            ));
-        }
-        for (name, label) in [
-            ("convergence_core", "core radius 0.1 (default 0.05)"),
-            ("convergence_time_step", "time step 0.5 (default 1)"),
-        ] {
-            let d = stage_json(out, name, "flutter.json");
-            if let Some(r) = d["results"].as_array().and_then(|a| a.first()) {
-                let v = f(&r["flutter_speed"]);
-                convergence.push((
-                    label.to_string(),
-                    format!(
-                        "V_F = {v:.5} ({})",
-                        v0.map(|b| format!("{:+.3} % from the default", 100.0 * (v / b - 1.0)))
-                            .unwrap_or_default()
-                    ),
-                ));
-            }
-        }
+        let terms = flutter_claims(out, &results, (tv, tk, tw), &mut claims);
+        mirror_claims(out, &mut claims);
+        fig04_claims(out, v0, &mut claims);
+        bifurcation_claims(out, &vf, &mut claims);
+        lco_claims(out, &mut claims);
+        let headline = headline_rows(out, &results, (tv, tk, tw));
+        let convergence = convergence_rows(out, v0);
         Self {
             quick,
             wall,
@@ -779,6 +365,225 @@ fn base64(bytes: &[u8]) -> String {
     use base64::Engine;
     base64::engine::general_purpose::STANDARD.encode(bytes)
 }
+/// A time-domain flutter speed of `results` (preset angle in degrees, V_F)
+/// at the preset angle `deg`.
+fn speed_at(results: &[(f64, f64)], deg: f64) -> Option<f64> {
+    results
+        .iter()
+        .find(|r| (r.0 - deg).abs() < 1e-9)
+        .map(|r| r.1)
+}
+
+/// The paper's claims on the flutter speed (Fig. 5, the classical point,
+/// the rise with the preset angle, also against the equilibrium angle),
+/// and the preset-angle term study's rows.
+#[allow(clippy::type_complexity)]
+fn flutter_claims(
+    out: &Path,
+    results: &[(f64, f64)],
+    (tv, tk, tw): (f64, f64, f64),
+    claims: &mut Vec<Claim>,
+) -> Vec<(String, String, [f64; 3], f64, f64)> {
+    let vf = |deg: f64| speed_at(results, deg);
+    let v0 = vf(0.0);
+    claims.push(Claim {
+        claim: "alpha0 = 0: V_F between 2.08 and 2.10".into(),
+        ours: v0
+            .map(|v| format!("V_F = {v:.4}"))
+            .unwrap_or("not computed".into()),
+        verdict: verdict(v0.map(|v| (2.08..=2.10).contains(&v))),
+    });
+    claims.push(Claim {
+        claim: "classical V-g analysis: V_F = 2.0907, k = 0.388, w_F = 0.812 w_alpha; the UVLM at alpha0 = 0 agrees".into(),
+        ours: format!(
+            "Theodorsen V-g: V_F = {tv:.4}, k = {tk:.4}, w_F = {tw:.4}; UVLM differs by {}",
+            v0.map(|v| format!("{:+.2} %", 100.0 * (v / tv - 1.0))).unwrap_or("n/a".into())
+        ),
+        verdict: verdict(v0.map(|v| (tv - 2.0907).abs() < 5e-4 && (v / tv - 1.0).abs() < 0.005)),
+    });
+    let monotone = results.len() >= 2 && results.windows(2).all(|w| w[1].1 >= w[0].1 - 1e-9);
+    claims.push(Claim {
+        claim: "V_F grows with alpha0".into(),
+        ours: results
+            .iter()
+            .map(|(a, v)| format!("{a} deg: {v:.4}"))
+            .collect::<Vec<_>>()
+            .join(", "),
+        verdict: verdict((results.len() >= 2).then_some(monotone)),
+    });
+    let rise = |a: f64, b: f64| match (vf(a), vf(b)) {
+        (Some(x), Some(y)) => Some(100.0 * (y / x - 1.0)),
+        _ => None,
+    };
+    let (r06, r612) = (rise(0.0, 6.0), rise(6.0, 12.0));
+    claims.push(Claim {
+        claim: "slow rise of V_F from 0 to 6 deg".into(),
+        ours: r06
+            .map(|r| format!("{r:+.1} % from 0 to 6 deg"))
+            .unwrap_or("n/a".into()),
+        verdict: verdict(match (r06, r612) {
+            (Some(a), Some(b)) => Some(a < 0.5 * b),
+            _ => None,
+        }),
+    });
+    claims.push(Claim {
+        claim: "about +7 % from 6 to 12 deg".into(),
+        ours: r612
+            .map(|r| format!("{r:+.1} % from 6 to 12 deg"))
+            .unwrap_or("n/a".into()),
+        verdict: verdict(r612.map(|r| (5.0..=9.0).contains(&r))),
+    });
+    // The same rise read against the equilibrium angle at flutter
+    // (preset angle plus static twist), from the linear model.
+    let pt = stage_json(out, "stability", "preset_angle_terms.json");
+    let by = &pt["by_equilibrium_angle"];
+    let (e06, e612) = (
+        by["rise_0_6_percent"].as_f64(),
+        by["rise_6_12_percent"].as_f64(),
+    );
+    let theta_at = |deg: f64| {
+        pt["equilibrium_angle"].as_array().and_then(|a| {
+            a.iter()
+                .find(|p| (f(&p["preset_angle_deg"]) - deg).abs() < 1e-9)
+                .map(|p| f(&p["equilibrium_angle_deg"]))
+        })
+    };
+    claims.push(Claim {
+        claim: "the same two claims, with V_F read against the equilibrium angle at flutter (alpha0 + static twist; linear model)".into(),
+        ours: match (e06, e612) {
+            (Some(a), Some(b)) => format!(
+                "{a:+.1} % from 0 to 6 deg, {b:+.1} % from 6 to 12 deg (the equilibrium angle at flutter is {} and {} deg for alpha0 = 6 and 12 deg)",
+                theta_at(6.0).map(|t| format!("{t:.2}")).unwrap_or("n/a".into()),
+                theta_at(12.0).map(|t| format!("{t:.2}")).unwrap_or("n/a".into()),
+            ),
+            _ => "n/a".into(),
+        },
+        verdict: verdict(match (e06, e612) {
+            (Some(a), Some(b)) => Some(a < 0.5 * b && (5.0..=9.0).contains(&b)),
+            _ => None,
+        }),
+    });
+    let terms: Vec<(String, String, [f64; 3], f64, f64)> = pt["variants"]
+        .as_array()
+        .map(|a| {
+            a.iter()
+                .map(|v| {
+                    let at = |i: usize| f(&v["flutter_speeds"][i]["flutter_speed"]);
+                    (
+                        v["name"].as_str().unwrap_or("").to_string(),
+                        v["description"].as_str().unwrap_or("").to_string(),
+                        [at(0), at(1), at(2)],
+                        f(&v["share_0_12"]),
+                        f(&v["rise_6_12_percent"]),
+                    )
+                })
+                .collect()
+        })
+        .unwrap_or_default();
+    terms
+}
+
+/// The headline table: Theodorsen's and our flutter speeds, the linear
+/// model's at 0, 6 and 12 degrees with their error bars.
+fn headline_rows(
+    out: &Path,
+    results: &[(f64, f64)],
+    (tv, tk, tw): (f64, f64, f64),
+) -> Vec<(String, String)> {
+    let vf = |deg: f64| speed_at(results, deg);
+    let v0 = vf(0.0);
+    let mut headline = vec![
+        (
+            "Theodorsen V-g flutter speed".to_string(),
+            format!("{tv:.4} (k = {tk:.4}, w_F = {tw:.4} w_alpha)"),
+        ),
+        (
+            "UVLM flutter speed at alpha0 = 0".to_string(),
+            v0.map(|v| format!("{v:.4}")).unwrap_or("n/a".into()),
+        ),
+        (
+            "UVLM flutter speed at alpha0 = 6 deg".to_string(),
+            vf(6.0).map(|v| format!("{v:.4}")).unwrap_or("n/a".into()),
+        ),
+        (
+            "UVLM flutter speed at alpha0 = 12 deg".to_string(),
+            vf(12.0).map(|v| format!("{v:.4}")).unwrap_or("n/a".into()),
+        ),
+    ];
+    let st = stage_json(out, "stability", "stability.json");
+    for deg in [0.0, 6.0, 12.0] {
+        if let Some(r) = st["results"].as_array().and_then(|a| {
+            a.iter()
+                .find(|r| (f(&r["preset_angle_deg"]) - deg).abs() < 1e-9)
+        }) {
+            let ve = f(&r["flutter_speed"]);
+            headline.push((
+                format!("linear UVLM (eigenvalues) at alpha0 = {deg} deg"),
+                format!(
+                    "{ve:.4}{}; extrapolated in the elements {:.4}, estimated error {:.2} %",
+                    vf(deg)
+                        .map(|v| format!(" (time-domain search {:+.3} %)", 100.0 * (v / ve - 1.0)))
+                        .unwrap_or_default(),
+                    f(&r["extrapolated_flutter_speed"]),
+                    100.0 * f(&r["estimated_error"])
+                ),
+            ));
+        }
+    }
+    headline
+}
+
+/// The convergence table: elements, core radius and time step, against
+/// the default case's flutter speed `v0`.
+fn convergence_rows(out: &Path, v0: Option<f64>) -> Vec<(String, String)> {
+    let mut convergence = Vec::new();
+    let ce = stage_json(out, "convergence_elements", "flutter.json");
+    if let Some(c) = ce["convergence"].as_array().and_then(|a| a.first()) {
+        convergence.push((
+            "elements".to_string(),
+            format!(
+                "{} elements: V_F = {}; Richardson {:.5} +- {:.1e} (order {:.2})",
+                c["elements"]
+                    .as_array()
+                    .map(|a| a
+                        .iter()
+                        .map(std::string::ToString::to_string)
+                        .collect::<Vec<_>>()
+                        .join(", "))
+                    .unwrap_or_default(),
+                c["flutter_speed"]
+                    .as_array()
+                    .map(|a| a
+                        .iter()
+                        .map(|v| format!("{:.5}", f(v)))
+                        .collect::<Vec<_>>()
+                        .join(", "))
+                    .unwrap_or_default(),
+                f(&c["extrapolated_flutter_speed"]),
+                f(&c["error_estimate"]),
+                f(&c["order"])
+            ),
+        ));
+    }
+    for (name, label) in [
+        ("convergence_core", "core radius 0.1 (default 0.05)"),
+        ("convergence_time_step", "time step 0.5 (default 1)"),
+    ] {
+        let d = stage_json(out, name, "flutter.json");
+        if let Some(r) = d["results"].as_array().and_then(|a| a.first()) {
+            let v = f(&r["flutter_speed"]);
+            convergence.push((
+                label.to_string(),
+                format!(
+                    "V_F = {v:.5} ({})",
+                    v0.map(|b| format!("{:+.3} % from the default", 100.0 * (v / b - 1.0)))
+                        .unwrap_or_default()
+                ),
+            ));
+        }
+    }
+    convergence
+}
 
 /// JSON of the output file `file` of the reproduction's stage `name` under
 /// `out` (Null if missing or unreadable).
@@ -788,6 +593,9 @@ fn stage_json(out: &Path, name: &str, file: &str) -> Value {
         .and_then(|t| serde_json::from_str(&t).ok())
         .unwrap_or(Value::Null)
 }
+
+mod claims;
+use claims::{bifurcation_claims, fig04_claims, lco_claims, mirror_claims};
 
 #[cfg(test)]
 mod tests;
