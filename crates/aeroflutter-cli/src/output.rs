@@ -51,6 +51,8 @@ pub enum Column<'a> {
     Float(&'a [f64]),
     /// Integer values.
     Int(Vec<i64>),
+    /// Short labels.
+    Text(Vec<&'static str>),
 }
 
 impl Column<'_> {
@@ -58,6 +60,7 @@ impl Column<'_> {
         match self {
             Column::Float(v) => v.len(),
             Column::Int(v) => v.len(),
+            Column::Text(v) => v.len(),
         }
     }
 }
@@ -77,6 +80,7 @@ pub fn csv(columns: &[(&str, Column<'_>)]) -> Vec<u8> {
             record.push(match c {
                 Column::Float(v) => format!("{:?}", v[i]),
                 Column::Int(v) => v[i].to_string(),
+                Column::Text(v) => v[i].to_string(),
             });
         }
         w.write_record(&record).expect("in-memory CSV");

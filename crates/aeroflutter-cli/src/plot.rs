@@ -128,6 +128,8 @@ pub struct WakeFigure<'a> {
     pub y: &'a [f64],
     /// Circulations.
     pub gamma: &'a [f64],
+    /// Whether each vortex was shed at the leading edge (empty: none was).
+    pub leading_edge: &'a [bool],
     /// Plate leading and trailing edge, chords.
     pub plate: [(f64, f64); 2],
     /// Title.
@@ -160,15 +162,25 @@ fn wake_panel(
         .draw()
         .map_err(|e| anyhow!("{e}"))?;
     let inside = |i: &usize| fig.x[*i] >= xr.0 && fig.x[*i] <= xr.1;
-    for (positive, colour, name) in [
-        (true, RED, "clockwise (+) circulation"),
-        (false, BLUE, "counter-clockwise (-)"),
-    ] {
+    let leading = |i: usize| fig.leading_edge.get(i).copied().unwrap_or(false);
+    let any_leading = fig.leading_edge.iter().any(|&l| l);
+    let orange = RGBColor(230, 140, 0);
+    let green = RGBColor(0, 150, 80);
+    let kinds = [
+        (false, true, RED, "clockwise (+) circulation"),
+        (false, false, BLUE, "counter-clockwise (-)"),
+        (true, true, orange, "leading edge, clockwise (+)"),
+        (true, false, green, "leading edge, counter-clockwise (-)"),
+    ];
+    for (from_le, positive, colour, name) in kinds {
+        if from_le && !any_leading {
+            continue;
+        }
         chart
             .draw_series(
                 (0..fig.x.len())
                     .filter(inside)
-                    .filter(|&i| (fig.gamma[i] > 0.0) == positive)
+                    .filter(|&i| leading(i) == from_le && (fig.gamma[i] > 0.0) == positive)
                     .map(|i| Circle::new((fig.x[i], fig.y[i]), 2, colour.filled())),
             )
             .map_err(|e| anyhow!("{e}"))?

@@ -424,3 +424,65 @@ fn the_leading_edge_suction_envelope_is_flagged() {
         assert!(String::from_utf8_lossy(&out.stderr).contains("aero.lesp_critical"));
     }
 }
+
+/// `aero.leading_edge`: an unknown value, and "lesp" with the Wagner model
+/// (which has no vortex wake to shed into), exit 2 naming the key; a
+/// shedding run writes the leading-edge vortices to `wake.csv` and counts
+/// its shedding steps in `summary.json`, without the attached-flow
+/// warning.
+#[test]
+fn leading_edge_key() {
+    let dir = tempfile::tempdir().unwrap();
+    for sets in [
+        vec!["aero.leading_edge=separated"],
+        vec!["aero.leading_edge=lesp", "aero.model=wagner"],
+    ] {
+        let mut cmd = aeroflutter();
+        cmd.arg("simulate");
+        for s in sets {
+            cmd.args(["--set", s]);
+        }
+        let out = cmd
+            .arg("--out")
+            .arg(dir.path().join("bad"))
+            .output()
+            .unwrap();
+        assert_eq!(out.status.code(), Some(2));
+        assert!(String::from_utf8_lossy(&out.stderr).contains("aero.leading_edge"));
+        assert!(!dir.path().join("bad").join("summary.json").exists());
+    }
+    let run = dir.path().join("lesp");
+    let out = aeroflutter()
+        .args([
+            "simulate",
+            "--set",
+            "motion.kind=fixed",
+            "--set",
+            "flow.preset_angle_deg=20",
+            "--set",
+            "aero.elements=10",
+            "--set",
+            "aero.core_radius=0.5",
+            "--set",
+            "aero.leading_edge=lesp",
+            "--set",
+            "run.steps=100",
+            "--quiet",
+            "--out",
+        ])
+        .arg(&run)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{err}");
+    assert!(!err.contains("would separate"), "{err}");
+    let doc = read_json(&run.join("summary.json"));
+    assert_eq!(doc["leading_edge"], "lesp");
+    assert_eq!(doc["attached_flow_valid"], false);
+    let shed = doc["leading_edge_shedding_steps"].as_u64().unwrap();
+    assert!(shed > 90, "{shed}");
+    let wake = std::fs::read_to_string(run.join("wake.csv")).unwrap();
+    assert!(wake.lines().next().unwrap().ends_with(",origin"));
+    let le = wake.lines().filter(|l| l.ends_with(",le")).count();
+    assert_eq!(le as u64, shed);
+}

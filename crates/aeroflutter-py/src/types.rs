@@ -4,6 +4,7 @@
 use crate::convert::{arrays, history_dict, json_to_py, py_to_toml};
 use crate::errors::{input_error, simulation_error};
 use crate::runner::blocking;
+use aeroflutter::aero::lattice::Origin;
 use aeroflutter::config::{self, InputError as LibInputError, Resolved};
 use aeroflutter::jobs::simulate::{CheckpointFile, Outcome, Run};
 use aeroflutter::{SimulationError as LibSimulationError, StepRecord};
@@ -193,6 +194,12 @@ pub fn wake_dict<'py>(py: Python<'py>, run: &Run) -> PyResult<Bound<'py, PyDict>
             ("gamma", w.gamma.clone()),
             ("x_over_c", per_chord(&w.x)),
             ("y_over_c", per_chord(&w.y)),
+            (
+                "leading_edge",
+                (0..w.len())
+                    .map(|k| f64::from(u8::from(w.origin(k) == Origin::LeadingEdge)))
+                    .collect(),
+            ),
         ],
     )
 }

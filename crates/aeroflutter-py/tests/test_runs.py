@@ -52,7 +52,7 @@ def test_dtypes_shapes_and_summary():
         assert h[name].flags.c_contiguous
     assert h.rows == 401 and h["step"][-1] == 400
     n = run.wake["x"].shape
-    assert all(run.wake[k].shape == n for k in ("x", "y", "gamma", "x_over_c", "y_over_c"))
+    assert all(run.wake[k].shape == n for k in ("x", "y", "gamma", "x_over_c", "y_over_c", "leading_edge"))
     assert n == (400,)  # one vortex shed per step, none dropped
     assert run.summary["status"] == "completed" and run.summary["complete"] is True
     assert run.summary["steps_completed"] == 400

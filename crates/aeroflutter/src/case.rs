@@ -131,6 +131,7 @@ impl Case {
                 wake_method: WakeMethod::Auto,
                 fmm_order: 24,
                 load_scheme: crate::aero::lattice::LoadScheme::Paper,
+                leading_edge: crate::aero::lattice::LeadingEdge::Attached,
             },
             initial: State {
                 alpha: 0.5f64.to_radians(),
@@ -250,6 +251,17 @@ impl Case {
                 reduced_frequency,
             } => {
                 c.finite("motion.plunge_amplitude", amplitude);
+                c.greater("motion.reduced_frequency", reduced_frequency, 0.0);
+            }
+            Motion::HarmonicPitchPlunge {
+                pitch_amplitude,
+                plunge_amplitude,
+                phase,
+                reduced_frequency,
+            } => {
+                c.finite("motion.pitch_amplitude_deg", pitch_amplitude.to_degrees());
+                c.finite("motion.plunge_amplitude_chords", plunge_amplitude);
+                c.finite("motion.phase_deg", phase.to_degrees());
                 c.greater("motion.reduced_frequency", reduced_frequency, 0.0);
             }
             Motion::Free | Motion::Fixed => {}

@@ -190,7 +190,13 @@ const CORE_MODELS: [(&str, CoreModel); 3] = [
     ("singular", CoreModel::Singular),
 ];
 
-const MOTION_KINDS: [&str; 4] = ["free", "fixed", "harmonic_pitch", "harmonic_plunge"];
+const MOTION_KINDS: [&str; 5] = [
+    "free",
+    "fixed",
+    "harmonic_pitch",
+    "harmonic_plunge",
+    "harmonic_pitch_plunge",
+];
 
 pub(crate) fn core_name(model: CoreModel) -> &'static str {
     CORE_MODELS
@@ -454,7 +460,7 @@ fn wagner_ignored_keys(f: &CaseFile) -> Vec<String> {
             "aero",
             table(&f.aero),
             table(&d.aero),
-            &["model", "elements", "time_step"],
+            &["model", "elements", "time_step", "lesp_critical"],
         ),
         ("linear", table(&f.linear), table(&d.linear), &[]),
         ("output", table(&f.output), table(&d.output), &[]),
@@ -518,9 +524,36 @@ pub fn to_case(f: &CaseFile) -> Result<Case, InputError> {
          aerodynamics with Wagner's function, Jones's approximation)",
         &mut problems,
     );
+    let shedding = one_of(
+        "aero.leading_edge",
+        &f.aero.leading_edge,
+        &[("attached", false), ("lesp", true)],
+        "must be \"attached\" (the paper's model) or \"lesp\" (vortices shed at the \
+         leading edge whenever |LESP| would exceed aero.lesp_critical)",
+        &mut problems,
+    );
     if aero_model == AeroModel::Wagner {
-        problems.extend(wagner_ignored_keys(f));
+        if shedding {
+            problems.push(
+                "aero.leading_edge = \"lesp\": the Wagner model cannot shed at the leading \
+                 edge (it has no wake of vortices); use aero.model = \"uvlm\""
+                    .into(),
+            );
+        }
+        let ignored = wagner_ignored_keys(f);
+        problems.extend(
+            ignored
+                .into_iter()
+                .filter(|p| !p.starts_with("aero.leading_edge")),
+        );
     }
+    let leading_edge = if shedding {
+        crate::aero::lattice::LeadingEdge::Lesp {
+            critical: f.aero.lesp_critical,
+        }
+    } else {
+        crate::aero::lattice::LeadingEdge::Attached
+    };
     let model = one_of(
         "aero.core_model",
         &f.aero.core_model,
@@ -563,6 +596,7 @@ pub fn to_case(f: &CaseFile) -> Result<Case, InputError> {
             wake_method,
             fmm_order,
             load_scheme,
+            leading_edge,
         },
         initial: initial_of(&f.initial),
         about_equilibrium: f.initial.about_equilibrium,
@@ -701,6 +735,12 @@ fn motion_of(m: &MotionKeys, problems: &mut Vec<String>) -> Motion {
         },
         "harmonic_plunge" => Motion::HarmonicPlunge {
             amplitude: m.plunge_amplitude,
+            reduced_frequency: m.reduced_frequency,
+        },
+        "harmonic_pitch_plunge" => Motion::HarmonicPitchPlunge {
+            pitch_amplitude: m.pitch_amplitude_deg.to_radians(),
+            plunge_amplitude: m.plunge_amplitude_chords,
+            phase: m.phase_deg.to_radians(),
             reduced_frequency: m.reduced_frequency,
         },
         other => {

@@ -24,6 +24,21 @@ pub enum Motion {
         /// Reduced frequency `k = omega b / U`.
         reduced_frequency: f64,
     },
+    /// Pitch and plunge together at one frequency:
+    /// `h = plunge_amplitude sin(omega tau)`,
+    /// `alpha = pitch_amplitude sin(omega tau + phase)` (pitch leading plunge
+    /// by `phase`), pitching about the elastic axis.
+    HarmonicPitchPlunge {
+        /// Pitch amplitude, radians.
+        pitch_amplitude: f64,
+        /// Plunge amplitude, **chords** (positive up), so that the motion
+        /// does not change with the element count.
+        plunge_amplitude: f64,
+        /// Phase by which the pitch leads the plunge, radians.
+        phase: f64,
+        /// Reduced frequency `k = omega b / U`.
+        reduced_frequency: f64,
+    },
 }
 
 impl Motion {
@@ -68,6 +83,21 @@ impl Motion {
                     alpha_dot: 0.0,
                 })
             }
+            Motion::HarmonicPitchPlunge {
+                pitch_amplitude,
+                plunge_amplitude,
+                phase,
+                reduced_frequency,
+            } => {
+                let w = omega(reduced_frequency);
+                let h = plunge_amplitude * elements as f64;
+                Some(Pose {
+                    h: h * (w * tau).sin(),
+                    theta: preset_angle + pitch_amplitude * (w * tau + phase).sin(),
+                    h_dot: h * w * (w * tau).cos(),
+                    alpha_dot: pitch_amplitude * w * (w * tau + phase).cos(),
+                })
+            }
         }
     }
 
@@ -90,6 +120,19 @@ impl Motion {
             } => {
                 let w = omega(reduced_frequency);
                 (-amplitude * w * w * (w * tau).sin(), 0.0)
+            }
+            Motion::HarmonicPitchPlunge {
+                pitch_amplitude,
+                plunge_amplitude,
+                phase,
+                reduced_frequency,
+            } => {
+                let w = omega(reduced_frequency);
+                let h = plunge_amplitude * elements as f64;
+                (
+                    -h * w * w * (w * tau).sin(),
+                    -pitch_amplitude * w * w * (w * tau + phase).sin(),
+                )
             }
         }
     }

@@ -212,6 +212,7 @@ impl Simulation {
             x: Vec::new(),
             y: Vec::new(),
             gamma: Vec::new(),
+            origin: Vec::new(),
         };
         self.model.lattice().map_or(&EMPTY, |a| a.wake())
     }

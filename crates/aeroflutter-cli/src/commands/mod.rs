@@ -131,6 +131,7 @@ pub fn wake_figure(s: &WakeSnapshot) -> crate::plot::WakeFigure<'_> {
         x: &s.x,
         y: &s.y,
         gamma: &s.gamma,
+        leading_edge: &s.leading_edge,
         plate: s.plate,
         title: s.title.clone(),
     }

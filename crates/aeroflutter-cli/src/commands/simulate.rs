@@ -128,8 +128,11 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     output::write_json(&out.join("summary.json"), &summary)?;
     draw(out, &case, history, sim)?;
     // The attached-flow envelope, once.
-    let lesp =
-        aeroflutter::jobs::simulate::LespRecord::of(history, resolved.file.aero.lesp_critical);
+    let lesp = aeroflutter::jobs::simulate::LespRecord::of(
+        history,
+        resolved.file.aero.lesp_critical,
+        aeroflutter::jobs::envelope::sheds(&case),
+    );
     if let Some(w) = lesp.warning("simulate", |step| {
         history
             .step
@@ -219,6 +222,10 @@ fn write_wake(
         ("gamma", Column::Float(&w.gamma)),
         ("x_over_c", Column::Float(&xc)),
         ("y_over_c", Column::Float(&yc)),
+        (
+            "origin",
+            Column::Text((0..w.len()).map(|k| w.origin(k).label()).collect()),
+        ),
     ]);
     output::write_atomic(&out.join("wake.csv"), &csv)?;
     if snapshots.is_empty() {
@@ -312,10 +319,12 @@ fn draw_wake(
     let pose = aero.pose();
     let le = plate.position(pose, 0.0);
     let te = plate.trailing_edge(pose);
+    let leading = aeroflutter::jobs::leading_edge_flags(w);
     let fig = plot::WakeFigure {
         x: &x,
         y: &y,
         gamma: &w.gamma,
+        leading_edge: &leading,
         plate: [(le.0 / chord, le.1 / chord), (te.0 / chord, te.1 / chord)],
         title: format!(
             "wake at tau = {} ({} vortices); {title}",

@@ -129,6 +129,9 @@ pub struct AeroKeys {
     pub load_scheme: String,
     /// Critical leading-edge suction parameter (the attached-flow envelope).
     pub lesp_critical: f64,
+    /// `"attached"` (the paper's model) or `"lesp"` (leading-edge vortex
+    /// shedding by the LESP criterion).
+    pub leading_edge: String,
 }
 
 /// `[initial]`: the initial state of the free response.
@@ -162,6 +165,10 @@ pub struct MotionKeys {
     pub kind: String,
     pub pitch_amplitude_deg: f64,
     pub plunge_amplitude: f64,
+    /// `harmonic_pitch_plunge`: plunge amplitude in chords.
+    pub plunge_amplitude_chords: f64,
+    /// `harmonic_pitch_plunge`: the phase by which pitch leads plunge.
+    pub phase_deg: f64,
     pub reduced_frequency: f64,
 }
 
@@ -211,6 +218,7 @@ impl Default for CaseFile {
                 load_scheme: "paper".into(),
                 fmm_order: c.aero.fmm_order as i64,
                 lesp_critical: DEFAULT_LESP_CRITICAL,
+                leading_edge: "attached".into(),
             },
             initial: InitialKeys {
                 plunge: c.initial.h,
@@ -232,6 +240,8 @@ impl Default for CaseFile {
                 kind: "free".into(),
                 pitch_amplitude_deg: 1.0,
                 plunge_amplitude: 1.0,
+                plunge_amplitude_chords: 0.0,
+                phase_deg: 90.0,
                 reduced_frequency: 0.2,
             },
             output: OutputKeys { wake_every: 0 },

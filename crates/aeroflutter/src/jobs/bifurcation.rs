@@ -381,7 +381,7 @@ impl BifurcationJob {
             hopf: hopf.clone(),
             failures: failures.clone(),
             unsettled_points: rows.iter().filter(|r| !r.2.cycle.settled).count(),
-            attached_flow_valid: worst.is_none_or(|w| w.2 <= critical),
+            attached_flow_valid: worst.is_none_or(|w| !super::envelope::separated(w.2, critical)),
             wake_length_chords: base.aero.wake_length,
             wall_time_s: started.elapsed().as_secs_f64(),
             inputs: resolved.file.clone(),
@@ -398,7 +398,8 @@ impl BifurcationJob {
             reused: reused.into_inner(),
             document,
             warning: worst.and_then(|(a, v, l)| {
-                super::envelope::warning(
+                super::envelope::time_domain_warning(
+                    base,
                     "bifurcation",
                     l,
                     critical,

@@ -5,6 +5,37 @@
 
 use crate::Case;
 use crate::aero::SteadyLoads;
+use crate::aero::lattice::LeadingEdge;
+
+/// Whether `case` sheds vortices at its leading edge by the LESP
+/// criterion (`aero.leading_edge = "lesp"`): its time-domain results then
+/// model the separation instead of leaving their envelope there.
+pub fn sheds(case: &Case) -> bool {
+    matches!(case.aero.leading_edge, LeadingEdge::Lesp { .. })
+}
+
+/// Whether a largest `|LESP|` of `lesp_max` means the leading edge
+/// separated (or, in attached flow, would have): `|LESP|` reached the
+/// critical value (with shedding it is held exactly there).
+pub fn separated(lesp_max: f64, critical: f64) -> bool {
+    lesp_max.abs() >= critical
+}
+
+/// [`warning`] for a time-domain result of `case`: none when the case
+/// sheds at the leading edge (its separation is modelled).
+pub fn time_domain_warning(
+    case: &Case,
+    what: &str,
+    lesp: f64,
+    critical: f64,
+    at: &str,
+) -> Option<String> {
+    if sheds(case) {
+        None
+    } else {
+        warning(what, lesp, critical, at)
+    }
+}
 
 /// The steady `A0` at incidence `theta` (radians) under the steady loads
 /// `loads`: `sin(theta)` for the flat plate, `theta` for a linear model.
@@ -35,7 +66,8 @@ pub fn warning(what: &str, lesp: f64, critical: f64, at: &str) -> Option<String>
         format!(
             "warning: {what}: the leading edge would separate here: LESP {lesp:.3} exceeds \
              aero.lesp_critical = {critical} {at}; the model keeps the flow attached, so this \
-             result is outside its envelope (\"attached_flow_valid\": false)"
+             result is outside its envelope (\"attached_flow_valid\": false; \
+             aero.leading_edge = \"lesp\" sheds vortices there in time-domain runs)"
         )
     })
 }

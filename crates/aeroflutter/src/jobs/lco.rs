@@ -219,7 +219,10 @@ impl LcoDocument {
             amplitude_drift_per_cycle: cycle.amplitude_drift,
             lesp_max: cycle.lesp_max(),
             lesp_critical: resolved.file.aero.lesp_critical,
-            attached_flow_valid: cycle.lesp_max() <= resolved.file.aero.lesp_critical,
+            attached_flow_valid: !super::envelope::separated(
+                cycle.lesp_max(),
+                resolved.file.aero.lesp_critical,
+            ),
             wake_length_chords: case.aero.wake_length,
             wall_time_s,
             inputs: resolved.file.clone(),
@@ -370,7 +373,8 @@ impl LcoJob {
             started.elapsed().as_secs_f64(),
         );
         hooks.progress.advance(1);
-        let warning = super::envelope::warning(
+        let warning = super::envelope::time_domain_warning(
+            case,
             "lco",
             cycle.lesp_max(),
             resolved.file.aero.lesp_critical,

@@ -232,6 +232,17 @@ pub fn angles_or_case(given: Option<&[f64]>, file: &crate::config::CaseFile) -> 
     }
 }
 
+/// Whether each vortex of `w` came from the leading edge (empty when none
+/// did).
+pub fn leading_edge_flags(w: &crate::aero::lattice::Wake) -> Vec<bool> {
+    if w.leading_edge_count() == 0 {
+        return Vec::new();
+    }
+    (0..w.len())
+        .map(|k| w.origin(k) == crate::aero::lattice::Origin::LeadingEdge)
+        .collect()
+}
+
 /// An owned snapshot of the wake and the plate, in chords.
 #[derive(Debug, Clone, Serialize, serde::Deserialize)]
 pub struct WakeSnapshot {
@@ -241,6 +252,9 @@ pub struct WakeSnapshot {
     pub y: Vec<f64>,
     /// Circulations.
     pub gamma: Vec<f64>,
+    /// Whether each vortex was shed at the leading edge (empty: none was).
+    #[serde(default)]
+    pub leading_edge: Vec<bool>,
     /// Leading and trailing edge, chords.
     pub plate: [(f64, f64); 2],
     /// Caption.
@@ -274,6 +288,7 @@ impl WakeSnapshot {
             x: w.x.iter().map(|v| v / chord).collect(),
             y: w.y.iter().map(|v| v / chord).collect(),
             gamma: w.gamma.clone(),
+            leading_edge: leading_edge_flags(w),
             plate: [(le.0 / chord, le.1 / chord), (te.0 / chord, te.1 / chord)],
             title,
         }

@@ -22,6 +22,8 @@ pub struct Snapshot {
     pub y: Vec<f64>,
     /// Wake circulations.
     pub gamma: Vec<f64>,
+    /// Whether each vortex was shed at the leading edge (empty: none was).
+    pub leading_edge: Vec<bool>,
 }
 
 /// Everything needed to continue a run bit for bit: the simulation's
@@ -175,6 +177,7 @@ impl Run {
                         x: w.x.clone(),
                         y: w.y.clone(),
                         gamma: w.gamma.clone(),
+                        leading_edge: super::leading_edge_flags(w),
                     });
                 }
                 Ok(r)
@@ -485,6 +488,11 @@ pub struct Summary {
     pub attached_flow_valid: bool,
     /// The first step at which `|LESP|` exceeded it, if one did.
     pub lesp_exceeded_at_step: Option<usize>,
+    /// `aero.leading_edge`: `attached` or `lesp`.
+    pub leading_edge: String,
+    /// With `lesp`: the steps in which a vortex was shed at the leading
+    /// edge (0 in attached flow).
+    pub leading_edge_shedding_steps: usize,
     /// What the fields mean.
     pub units: SummaryUnits,
 }
@@ -501,13 +509,28 @@ pub struct LespRecord {
     pub critical: f64,
     /// The first step (and its `A0`) where `|A0| > critical`.
     pub exceeded: Option<(usize, f64)>,
+    /// Whether the run shed at the leading edge (`aero.leading_edge =
+    /// "lesp"`), which holds `|A0|` at the critical value.
+    pub sheds: bool,
+    /// With shedding, the steps in which a vortex was shed (where `|A0|`
+    /// stands at the critical value).
+    pub shedding_steps: usize,
 }
 
 impl LespRecord {
-    /// The record of `history` against `critical`.
-    pub fn of(history: &History, critical: f64) -> Self {
+    /// The record of `history` against `critical`, of a run that sheds at
+    /// the leading edge (`sheds`) or keeps the flow attached.
+    pub fn of(history: &History, critical: f64, sheds: bool) -> Self {
         let finite = || history.lesp.iter().copied().filter(|v| v.is_finite());
         Self {
+            sheds,
+            shedding_steps: if sheds {
+                finite()
+                    .filter(|&v| super::envelope::separated(v, critical))
+                    .count()
+            } else {
+                0
+            },
             min: finite().fold(f64::INFINITY, f64::min),
             max: finite().fold(f64::NEG_INFINITY, f64::max),
             critical,
@@ -522,6 +545,9 @@ impl LespRecord {
     /// The envelope warning for `what`, once, if `|A0|` exceeded the
     /// critical value.
     pub fn warning(&self, what: &str, time_of_step: impl Fn(usize) -> f64) -> Option<String> {
+        if self.sheds {
+            return None;
+        }
         self.exceeded.map(|(step, v)| {
             format!(
                 "warning: {what}: the leading edge would separate here: LESP {v:.3} exceeds \
@@ -566,7 +592,11 @@ pub fn summary(resolved: &Resolved, run: &Run, outcome: &Outcome, timing: Timing
     let last = *sim.current();
     let b = case.semichord();
     let wall = timing.wall_time_s;
-    let lesp = LespRecord::of(history, resolved.file.aero.lesp_critical);
+    let lesp = LespRecord::of(
+        history,
+        resolved.file.aero.lesp_critical,
+        super::envelope::sheds(case),
+    );
     Summary {
         status,
         complete: status == Status::Completed,
@@ -619,8 +649,10 @@ pub fn summary(resolved: &Resolved, run: &Run, outcome: &Outcome, timing: Timing
         lesp_min: lesp.min,
         lesp_max: lesp.max,
         lesp_critical: lesp.critical,
-        attached_flow_valid: lesp.exceeded.is_none(),
+        attached_flow_valid: lesp.exceeded.is_none() && lesp.shedding_steps == 0,
         lesp_exceeded_at_step: lesp.exceeded.map(|(step, _)| step),
+        leading_edge: resolved.file.aero.leading_edge.clone(),
+        leading_edge_shedding_steps: lesp.shedding_steps,
         units: SummaryUnits {
             length: "element length l = chord / elements (h, wake x and y); h_over_b in semichords",
             time: "l / U (s = U t / b in semichords in history.csv)",

@@ -418,12 +418,20 @@ pub fn stability(
         freeplay: freeplay.as_ref().map(|f| f.0.clone()),
         units: StabilityUnits::DOCUMENTED,
     };
-    let warnings = angle_warnings(
+    let mut warnings = angle_warnings(
         &done,
         freeplay.map(|f| f.1),
         tolerance,
         resolved.file.aero.lesp_critical,
     );
+    if super::envelope::sheds(&resolved.case) {
+        warnings.push(
+            "warning: stability: aero.leading_edge = \"lesp\" does not enter the linear \
+             analysis, which is of attached flow about the static equilibrium; the time-domain \
+             commands (simulate, lco, bifurcation, flutter's searches) shed at the leading edge"
+                .into(),
+        );
+    }
     Ok(StabilityReport {
         results: done,
         failures,

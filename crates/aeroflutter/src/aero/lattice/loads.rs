@@ -46,16 +46,25 @@ pub fn coefficients(dp: &[f64], vortex_x: &[f64], elastic_axis_x: f64, theta: f6
 
 /// Pressure jumps `dp_j` from the tangential relative flow `qt_j`, the
 /// bound circulations now, one step ago and two steps ago
-/// (`[G[n+1], G[n], G[n-1]]`), and the step `dt`, by `scheme`.
+/// (`[G[n+1], G[n], G[n-1]]`), the potential jump at the leading edge at
+/// the same three times, and the step `dt`, by `scheme`.
+///
+/// The potential jump at the leading edge is zero in attached flow. With
+/// vortices shed at the leading edge it is their total circulation: each
+/// stays joined to the edge by the shear layer that fed it (its branch
+/// cut), which a path round the leading edge crosses; without it the
+/// circulation a new leading-edge vortex takes from the plate would read
+/// as a sudden drop of the potential over the whole chord.
 pub fn pressure_jumps(
     scheme: super::LoadScheme,
     qt: &[f64],
     gamma: [&[f64]; 3],
+    leading_edge_jump: [f64; 3],
     dt: f64,
     dp: &mut [f64],
 ) {
     let [now, previous, before] = gamma;
-    let mut running = [0.0; 3];
+    let mut running = leading_edge_jump;
     for j in 0..dp.len() {
         running[0] += now[j];
         running[1] += previous[j];

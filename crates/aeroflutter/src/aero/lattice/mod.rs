@@ -16,6 +16,7 @@
 mod dispatch;
 pub mod fmm;
 pub mod kernel;
+pub mod leading_edge;
 pub mod lesp;
 pub mod loads;
 pub mod plate;
@@ -25,6 +26,7 @@ pub mod team;
 pub mod wake;
 
 pub use kernel::{CoreModel, Sources, VortexKernel};
+pub use leading_edge::LeadingEdge;
 
 use super::{AeroLoads, AerodynamicModel, Inflow, Linearisation, ModelInfo, SteadyLoads};
 
@@ -38,7 +40,7 @@ pub const INFO: ModelInfo = ModelInfo {
 pub use loads::Loads;
 pub use plate::{Plate, Pose};
 pub use solve::CirculationSolver;
-pub use wake::Wake;
+pub use wake::{Origin, Wake};
 
 /// How the wake's self-induction is summed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -103,6 +105,9 @@ pub struct AeroParameters {
     pub fmm_order: usize,
     /// Discretisation of the unsteady term of the loads.
     pub load_scheme: LoadScheme,
+    /// Attached flow at the leading edge, or shedding by the LESP
+    /// criterion ([`leading_edge`]).
+    pub leading_edge: LeadingEdge,
 }
 
 /// The flow state that persists between steps (for checkpoints).
@@ -123,6 +128,10 @@ pub struct AeroState {
     pub pose: Pose,
     /// Circulation dropped by the far-wake truncation.
     pub removed_circulation: f64,
+    /// Total circulation shed at the leading edge, at the last accepted
+    /// step and the one before (zero in attached flow).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub leading_edge_shed: [f64; 2],
 }
 
 /// The solution for one trial pose.
@@ -136,6 +145,9 @@ struct Trial {
     loads: Loads,
     /// The leading-edge suction parameter `A0` of this evaluation.
     lesp: f64,
+    /// The leading-edge vortex of this evaluation, `(x, y, G)`, if one is
+    /// shed.
+    leading: Option<(f64, f64, f64)>,
 }
 
 /// The flow about the plate: bound vortices, free wake, and the solver.
@@ -159,6 +171,11 @@ pub struct Aerodynamics {
     pose: Pose,
     /// Circulation of the vortices dropped by the far-wake truncation.
     removed_circulation: f64,
+    /// Total circulation shed at the leading edge up to the last accepted
+    /// step (the potential jump at the edge, [`loads::pressure_jumps`]).
+    leading_edge_shed: f64,
+    /// The same one step before.
+    leading_edge_shed_before: f64,
     trial: Trial,
     evaluated: bool,
     /// Multipole tree of the wake as it stands (built when the wake method
@@ -171,11 +188,15 @@ pub struct Aerodynamics {
     tv: Vec<f64>,
     rhs: Vec<f64>,
     column: Vec<f64>,
+    /// The leading-edge vortex's unit normal influence at the control
+    /// points.
+    column_le: Vec<f64>,
     qt: Vec<f64>,
     dp: Vec<f64>,
     wu: Vec<f64>,
     wv: Vec<f64>,
-    /// Bound vortices at the committed pose, then the vortex just shed.
+    /// Bound vortices at the committed pose, then the vortices just shed
+    /// (trailing edge, then leading edge).
     bx: Vec<f64>,
     by: Vec<f64>,
     bg: Vec<f64>,
@@ -212,6 +233,8 @@ impl Aerodynamics {
             trailing_edge,
             pose,
             removed_circulation: 0.0,
+            leading_edge_shed: 0.0,
+            leading_edge_shed_before: 0.0,
             trial: Trial::default(),
             evaluated: false,
             tree: None,
@@ -221,13 +244,14 @@ impl Aerodynamics {
             tv: vec![0.0; 2 * n],
             rhs: vec![0.0; n],
             column: vec![0.0; n],
+            column_le: vec![0.0; n],
             qt: vec![0.0; n],
             dp: vec![0.0; n],
             wu: Vec::new(),
             wv: Vec::new(),
-            bx: vec![0.0; n + 1],
-            by: vec![0.0; n + 1],
-            bg: vec![0.0; n + 1],
+            bx: vec![0.0; n + 2],
+            by: vec![0.0; n + 2],
+            bg: vec![0.0; n + 2],
             lesp_weights: lesp::weights(n),
         }
     }
@@ -262,6 +286,7 @@ impl Aerodynamics {
             trailing_edge: self.trailing_edge,
             pose: self.pose,
             removed_circulation: self.removed_circulation,
+            leading_edge_shed: [self.leading_edge_shed, self.leading_edge_shed_before],
         }
     }
 
@@ -280,6 +305,7 @@ impl Aerodynamics {
         self.trailing_edge = s.trailing_edge;
         self.pose = s.pose;
         self.removed_circulation = s.removed_circulation;
+        [self.leading_edge_shed, self.leading_edge_shed_before] = s.leading_edge_shed;
         self.evaluated = false;
         self.tree = None;
         true
@@ -308,9 +334,16 @@ impl Aerodynamics {
     fn ensure_tree(&mut self) {
         if self.tree.is_none() && self.use_fmm(self.wake.len()) {
             // The wake is stored oldest first, along the sheet.
+            // Leading-edge vortices interleave with the trailing edge's, so
+            // a wake with any is grouped by position.
+            let grouping = if self.wake.leading_edge_count() > 0 {
+                fmm::Grouping::Space
+            } else {
+                fmm::Grouping::Sequence
+            };
             let options = fmm::FmmOptions {
                 order: self.params.fmm_order,
-                grouping: fmm::Grouping::Sequence,
+                grouping,
                 ..fmm::FmmOptions::default()
             };
             let mut tree = fmm::WakeTree::new(&self.params.core, self.wake.sources(), &options);
@@ -401,33 +434,53 @@ impl Aerodynamics {
         let kelvin = -(self.wake.total_circulation() + self.removed_circulation);
         let mut gamma = std::mem::take(&mut self.trial.gamma);
         gamma.resize(n, 0.0);
-        let shed_gamma = self
+        let mut shed_gamma = self
             .solver
             .solve(&self.rhs, &self.column, kelvin, &mut gamma);
+        // The normal flow the bound vortices cancel: the external one and
+        // the new vortex's.
+        let mut lesp = lesp::leading_edge_suction(
+            (0..n).map(|i| -self.rhs[i] + self.column[i] * shed_gamma),
+            &self.lesp_weights,
+        );
+        let mut leading = None;
+        if let Some(target) = self.params.leading_edge.target(lesp)
+            && let Some((gt, lev)) = self.shed_leading_edge(pose, target, kelvin, &mut gamma)
+        {
+            shed_gamma = gt;
+            leading = Some(lev);
+            lesp = target;
+        }
+        let plate = &self.plate;
         for j in 0..n {
             let (bx, by) = plate.velocity(pose, plate.vortex_x[j]);
             let (x, y) = (self.tx[n + j], self.ty[n + j]);
             let (cu, cv) = kernel.unit_velocity(x, y, shed_x, shed_y);
             let (fu, fv) = self.inflow.velocity(t, x, y);
-            let u = fu + self.tu[n + j] + shed_gamma * cu - bx;
-            let v = fv + self.tv[n + j] + shed_gamma * cv - by;
+            let mut u = fu + self.tu[n + j] + shed_gamma * cu - bx;
+            let mut v = fv + self.tv[n + j] + shed_gamma * cv - by;
+            if let Some((lx, ly, lg)) = leading {
+                let (cu, cv) = kernel.unit_velocity(x, y, lx, ly);
+                u += lg * cu;
+                v += lg * cv;
+            }
             self.qt[j] = u * tx + v * ty;
         }
+        let shed_here = leading.map_or(0.0, |(_, _, g)| g);
         loads::pressure_jumps(
             self.params.load_scheme,
             &self.qt,
             [&gamma, &self.gamma, &self.gamma_before],
+            [
+                self.leading_edge_shed + shed_here,
+                self.leading_edge_shed,
+                self.leading_edge_shed_before,
+            ],
             dt,
             &mut self.dp,
         );
         let loads =
             loads::coefficients(&self.dp, &plate.vortex_x, plate.elastic_axis_x, pose.theta);
-        // The normal flow the bound vortices cancel: the external one and
-        // the new vortex's.
-        let lesp = lesp::leading_edge_suction(
-            (0..n).map(|i| -self.rhs[i] + self.column[i] * shed_gamma),
-            &self.lesp_weights,
-        );
         self.trial = Trial {
             pose: *pose,
             gamma,
@@ -436,9 +489,57 @@ impl Aerodynamics {
             shed_gamma,
             loads,
             lesp,
+            leading,
         };
         self.evaluated = true;
         loads
+    }
+
+    /// Re-solves the circulations (into `gamma`) with a vortex shed at the
+    /// leading edge that holds the suction parameter at `target`
+    /// ([`leading_edge`]); returns the trailing-edge vortex's circulation
+    /// and the leading-edge vortex `(x, y, G)`, or `None` if the system
+    /// is singular (the attached solution then stands).
+    fn shed_leading_edge(
+        &mut self,
+        pose: &Pose,
+        target: f64,
+        kelvin: f64,
+        gamma: &mut [f64],
+    ) -> Option<(f64, (f64, f64, f64))> {
+        let n = self.params.elements;
+        let (lx, ly) = leading_edge::placement(
+            &self.plate,
+            pose,
+            &self.pose,
+            &self.wake,
+            target,
+            self.params.shed_fraction,
+            self.params.time_step,
+        );
+        let (nx, ny) = Plate::normal(pose);
+        for i in 0..n {
+            let (cu, cv) = self
+                .params
+                .core
+                .unit_velocity(self.tx[i], self.ty[i], lx, ly);
+            self.column_le[i] = cu * nx + cv * ny;
+        }
+        let (gt, gl) = self.solver.solve_with_leading_edge(
+            &self.rhs,
+            &self.column,
+            &self.column_le,
+            kelvin,
+            &self.lesp_weights,
+            target,
+            gamma,
+        )?;
+        Some((gt, (lx, ly, gl)))
+    }
+
+    /// The leading-edge vortex shed by the last evaluation, `(x, y, G)`.
+    pub fn leading_edge_vortex(&self) -> Option<(f64, f64, f64)> {
+        self.trial.leading
     }
 
     /// Accepts the last evaluated pose: sheds its trailing-edge vortex into
@@ -458,6 +559,9 @@ impl Aerodynamics {
         let trial = &self.trial;
         let old = self.wake.len();
         self.wake.push(trial.shed_x, trial.shed_y, trial.shed_gamma);
+        if let Some((x, y, g)) = trial.leading {
+            self.wake.push_leading_edge(x, y, g);
+        }
         let m = self.wake.len();
         // The wake moves with the freestream and what the vortices induce.
         let (fu, fv) = self.inflow.freestream;
@@ -474,6 +578,12 @@ impl Aerodynamics {
         self.by[n] = trial.shed_y;
         self.bg[..n].copy_from_slice(&trial.gamma);
         self.bg[n] = trial.shed_gamma;
+        let shed = m - old;
+        if let Some((x, y, g)) = trial.leading {
+            self.bx[n + 1] = x;
+            self.by[n + 1] = y;
+            self.bg[n + 1] = g;
+        }
         let bound = Sources {
             x: &self.bx[..n],
             y: &self.by[..n],
@@ -486,9 +596,9 @@ impl Aerodynamics {
                 // method, with the bound vortices and the new one as one
                 // more node of it.
                 let others = Sources {
-                    x: &self.bx,
-                    y: &self.by,
-                    gamma: &self.bg,
+                    x: &self.bx[..n + shed],
+                    y: &self.by[..n + shed],
+                    gamma: &self.bg[..n + shed],
                 };
                 tree.add_self_velocities_with(others, &mut self.wu[..old], &mut self.wv[..old]);
                 // The new vortex: the old ones on it by the tree, the bound
@@ -502,6 +612,16 @@ impl Aerodynamics {
                     &mut self.wu[old..],
                     &mut self.wv[old..],
                 );
+                if shed > 1 {
+                    // The two new vortices on each other.
+                    kernel.add_self_velocities(
+                        nx,
+                        ny,
+                        &self.wake.gamma[old..],
+                        &mut self.wu[old..],
+                        &mut self.wv[old..],
+                    );
+                }
             }
             None => {
                 kernel.add_velocities_over_targets(wx, wy, bound, &mut self.wu, &mut self.wv);
@@ -512,8 +632,26 @@ impl Aerodynamics {
             self.wake.x[k] += self.wu[k] * dt;
             self.wake.y[k] += self.wv[k] * dt;
         }
+        if self.params.leading_edge != LeadingEdge::Attached {
+            // No vortex passes through the plate.
+            for k in 0..m {
+                let to = (self.wake.x[k], self.wake.y[k]);
+                let from = (to.0 - self.wu[k] * dt, to.1 - self.wv[k] * dt);
+                let before = if k < old { &self.pose } else { &trial.pose };
+                if let Some((x, y)) =
+                    leading_edge::crossing(&self.plate, before, &trial.pose, from, to)
+                {
+                    self.wake.x[k] = x;
+                    self.wake.y[k] = y;
+                }
+            }
+        }
         std::mem::swap(&mut self.gamma_before, &mut self.gamma);
         self.gamma.copy_from_slice(&trial.gamma);
+        self.leading_edge_shed_before = self.leading_edge_shed;
+        if let Some((_, _, g)) = trial.leading {
+            self.leading_edge_shed += g;
+        }
         self.trailing_edge = self.plate.trailing_edge(&trial.pose);
         self.pose = trial.pose;
         if self.params.wake_length > 0.0 {
@@ -545,6 +683,8 @@ impl Aerodynamics {
         self.trailing_edge = self.plate.trailing_edge(&at_rest);
         self.pose = at_rest;
         self.removed_circulation = -total;
+        self.leading_edge_shed = 0.0;
+        self.leading_edge_shed_before = 0.0;
         self.evaluated = false;
         // The steady plate's A0: its uniform normal flow sin(theta).
         self.trial.lesp = pose.theta.sin();

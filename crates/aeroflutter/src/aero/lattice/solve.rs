@@ -105,6 +105,62 @@ impl CirculationSolver {
         }
         shed
     }
+
+    /// Solves with a leading-edge vortex as well: the unknowns are the bound
+    /// circulations (written into `gamma`), the trailing-edge vortex `Gt`
+    /// and the leading-edge vortex `Gl` (returned as `(Gt, Gl)`), with the
+    /// leading-edge suction parameter held at `target`:
+    ///
+    /// ```text
+    ///   A G + bt Gt + bl Gl = r                    (no penetration)
+    ///   1.G + Gt + Gl       = K                    (Kelvin)
+    ///   q.(-r + bt Gt + bl Gl) = target            (A0, weights q)
+    /// ```
+    ///
+    /// The third row is the thin-aerofoil `A0` of the normal flow the bound
+    /// vortices cancel ([`super::lesp`]); it does not involve `G`, so the
+    /// two shed circulations come from a 2 x 2 system and `G` from one
+    /// application of `A^{-1}`. `None` if that system is singular (the two
+    /// vortices act alike on the plate).
+    #[allow(clippy::too_many_arguments)]
+    pub fn solve_with_leading_edge(
+        &self,
+        rhs: &[f64],
+        trailing: &[f64],
+        leading: &[f64],
+        kelvin: f64,
+        weights: &[f64],
+        target: f64,
+        gamma: &mut [f64],
+    ) -> Option<(f64, f64)> {
+        let dot = |a: &[f64], b: &[f64]| -> f64 { a.iter().zip(b).map(|(x, y)| x * y).sum() };
+        let w = &self.column_sums;
+        let (a11, a12, b1) = (
+            1.0 - dot(w, trailing),
+            1.0 - dot(w, leading),
+            kelvin - dot(w, rhs),
+        );
+        let (a21, a22, b2) = (
+            dot(weights, trailing),
+            dot(weights, leading),
+            target + dot(weights, rhs),
+        );
+        let det = a11 * a22 - a12 * a21;
+        let scale = (a11.abs() + a12.abs()) * (a21.abs() + a22.abs());
+        if det.is_nan() || det.abs() <= 1e-12 * scale {
+            return None;
+        }
+        let gt = (b1 * a22 - a12 * b2) / det;
+        let gl = (a11 * b2 - a21 * b1) / det;
+        let n = self.n;
+        for (i, g) in gamma.iter_mut().enumerate().take(n) {
+            let row = &self.inverse[i * n..(i + 1) * n];
+            *g = (0..n)
+                .map(|j| row[j] * (rhs[j] - trailing[j] * gt - leading[j] * gl))
+                .sum();
+        }
+        Some((gt, gl))
+    }
 }
 
 /// Gauss-Jordan inversion with partial pivoting of a dense `n x n` matrix.
@@ -170,5 +226,33 @@ mod tests {
             assert!((lhs - rhs[i]).abs() < 1e-13, "row {i}: {lhs} vs {}", rhs[i]);
         }
         assert!((g.iter().sum::<f64>() + shed - 0.3).abs() < 1e-13);
+    }
+
+    /// All three conditions hold with a leading-edge vortex.
+    #[test]
+    fn leading_edge_solution_satisfies_the_three_conditions() {
+        let n = 11;
+        let s = CirculationSolver::new(n);
+        let rhs: Vec<f64> = (0..n).map(|i| -0.3 + 0.02 * i as f64).collect();
+        let te: Vec<f64> = (0..n).map(|i| 0.02 / (1.0 + (n - i) as f64)).collect();
+        let le: Vec<f64> = (0..n).map(|i| -0.1 / (0.5 + i as f64)).collect();
+        let q = super::super::lesp::weights(n);
+        let mut g = vec![0.0; n];
+        let (gt, gl) = s
+            .solve_with_leading_edge(&rhs, &te, &le, 0.1, &q, 0.19, &mut g)
+            .unwrap();
+        for i in 0..n {
+            let lhs: f64 = (0..n)
+                .map(|j| CirculationSolver::influence(i, j) * g[j])
+                .sum::<f64>()
+                + te[i] * gt
+                + le[i] * gl;
+            assert!((lhs - rhs[i]).abs() < 1e-13, "row {i}: {lhs} vs {}", rhs[i]);
+        }
+        assert!((g.iter().sum::<f64>() + gt + gl - 0.1).abs() < 1e-13);
+        let a0: f64 = (0..n)
+            .map(|i| q[i] * (-rhs[i] + te[i] * gt + le[i] * gl))
+            .sum();
+        assert!((a0 - 0.19).abs() < 1e-13, "{a0}");
     }
 }

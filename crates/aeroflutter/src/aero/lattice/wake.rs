@@ -2,6 +2,27 @@
 
 use super::kernel::Sources;
 
+/// Which edge of the plate a wake vortex left.
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub enum Origin {
+    /// The trailing edge (Kutta condition; every step).
+    #[default]
+    TrailingEdge,
+    /// The leading edge (only where the LESP criterion sheds one).
+    LeadingEdge,
+}
+
+impl Origin {
+    /// The short name written to `wake.csv`: `te` or `le`.
+    pub fn label(self) -> &'static str {
+        match self {
+            Origin::TrailingEdge => "te",
+            Origin::LeadingEdge => "le",
+        }
+    }
+}
+
 /// Wake vortices: positions (element lengths, ground frame) and
 /// circulations (clockwise positive), oldest first.
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
@@ -13,6 +34,11 @@ pub struct Wake {
     pub y: Vec<f64>,
     /// Circulations.
     pub gamma: Vec<f64>,
+    /// Where each vortex was shed; empty when every vortex came from the
+    /// trailing edge (the attached-flow wake, and checkpoints written before
+    /// leading-edge shedding existed).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub origin: Vec<Origin>,
 }
 
 impl Wake {
@@ -22,6 +48,7 @@ impl Wake {
             x: Vec::with_capacity(capacity),
             y: Vec::with_capacity(capacity),
             gamma: Vec::with_capacity(capacity),
+            origin: Vec::new(),
         }
     }
 
@@ -35,11 +62,43 @@ impl Wake {
         self.x.is_empty()
     }
 
-    /// Appends a vortex.
+    /// Appends a vortex shed at the trailing edge.
     pub fn push(&mut self, x: f64, y: f64, gamma: f64) {
         self.x.push(x);
         self.y.push(y);
         self.gamma.push(gamma);
+        if !self.origin.is_empty() {
+            self.origin.push(Origin::TrailingEdge);
+        }
+    }
+
+    /// Appends a vortex shed at the leading edge.
+    pub fn push_leading_edge(&mut self, x: f64, y: f64, gamma: f64) {
+        if self.origin.len() != self.x.len() {
+            self.origin = vec![Origin::TrailingEdge; self.x.len()];
+        }
+        self.x.push(x);
+        self.y.push(y);
+        self.gamma.push(gamma);
+        self.origin.push(Origin::LeadingEdge);
+    }
+
+    /// Where vortex `k` was shed.
+    pub fn origin(&self, k: usize) -> Origin {
+        self.origin.get(k).copied().unwrap_or_default()
+    }
+
+    /// Number of vortices shed at the leading edge.
+    pub fn leading_edge_count(&self) -> usize {
+        self.origin
+            .iter()
+            .filter(|&&o| o == Origin::LeadingEdge)
+            .count()
+    }
+
+    /// Whether the newest vortex came from the leading edge.
+    pub fn newest_is_leading_edge(&self) -> bool {
+        self.origin.len() == self.x.len() && self.origin.last() == Some(&Origin::LeadingEdge)
     }
 
     /// Total circulation (summed oldest first).
@@ -55,6 +114,7 @@ impl Wake {
         }
         let mut removed = 0.0;
         let mut k = 0;
+        let tagged = self.origin.len() == self.x.len();
         for i in 0..self.x.len() {
             if self.x[i] > limit {
                 removed += self.gamma[i];
@@ -62,12 +122,18 @@ impl Wake {
                 self.x[k] = self.x[i];
                 self.y[k] = self.y[i];
                 self.gamma[k] = self.gamma[i];
+                if tagged {
+                    self.origin[k] = self.origin[i];
+                }
                 k += 1;
             }
         }
         self.x.truncate(k);
         self.y.truncate(k);
         self.gamma.truncate(k);
+        if tagged {
+            self.origin.truncate(k);
+        }
         removed
     }
 

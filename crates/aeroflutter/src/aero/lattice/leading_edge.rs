@@ -1,0 +1,118 @@
+//! Leading-edge separation by the LESP criterion (Ramesh, Gopalarathnam,
+//! Granlund, Ol & Edwards, J. Fluid Mech. 751, 2014, the "LDVM"): when the
+//! leading-edge suction parameter `A0` of the attached solution would
+//! exceed a critical value, a vortex is shed at the leading edge in that
+//! step, its strength solved together with the bound circulation and the
+//! trailing-edge vortex so that `A0` equals the critical value (with the
+//! sign of the attached `A0`) and Kelvin's theorem holds
+//! ([`super::CirculationSolver::solve_with_leading_edge`]). It then
+//! convects freely with the rest of the wake.
+//!
+//! Placement (our choice, after Ansari, Zbikowski & Knowles 2006 and the
+//! LDVM): a vortex shed in the step right after another leading-edge
+//! vortex sits a third of the way from the leading edge to that one (the
+//! shear layer feeding the vortex); the first of a run sits on the leading
+//! edge's path relative to the fluid, `shed_fraction` of its last
+//! displacement downstream of the edge, as the trailing-edge vortex does,
+//! mirrored across the plate's line if that puts it on the side away from
+//! the one the suction's sign calls for (above the plate for `A0 > 0`,
+//! where the flow turns round the edge from below).
+
+use super::plate::{Plate, Pose};
+use super::wake::Wake;
+
+/// What happens at the leading edge.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub enum LeadingEdge {
+    /// Attached flow (the paper's model): nothing is shed at the leading
+    /// edge, whatever its suction.
+    #[default]
+    Attached,
+    /// Vortices are shed so that `|A0|` never exceeds `critical`.
+    Lesp {
+        /// The critical leading-edge suction parameter (0.19 for a flat
+        /// plate's sharp edge; it depends on the edge's shape and the
+        /// Reynolds number).
+        critical: f64,
+    },
+}
+
+impl LeadingEdge {
+    /// The value `A0` is held at when the attached solution gives `a0`, or
+    /// `None` when nothing is shed.
+    pub fn target(self, a0: f64) -> Option<f64> {
+        match self {
+            LeadingEdge::Attached => None,
+            LeadingEdge::Lesp { critical } => (a0.abs() > critical).then(|| critical.copysign(a0)),
+        }
+    }
+}
+
+/// Where a leading-edge vortex shed at the trial `pose` sits, one step of
+/// `dt` after the accepted pose `before`, with the wake as it stands and
+/// the suction held at `target`.
+pub fn placement(
+    plate: &Plate,
+    pose: &Pose,
+    before: &Pose,
+    wake: &Wake,
+    target: f64,
+    shed_fraction: f64,
+    dt: f64,
+) -> (f64, f64) {
+    let (xl, yl) = plate.position(pose, 0.0);
+    if wake.newest_is_leading_edge() {
+        let k = wake.len() - 1;
+        return (xl + (wake.x[k] - xl) / 3.0, yl + (wake.y[k] - yl) / 3.0);
+    }
+    let (x0, y0) = plate.position(before, 0.0);
+    let (dx, dy) = (
+        shed_fraction * (dt - (xl - x0)),
+        shed_fraction * (0.0 - (yl - y0)),
+    );
+    // Height above the plate's line, and the mirror image if on the wrong side.
+    let (nx, ny) = Plate::normal(pose);
+    let above = dx * nx + dy * ny;
+    if above * target < 0.0 {
+        (xl + dx - 2.0 * above * nx, yl + dy - 2.0 * above * ny)
+    } else {
+        (xl + dx, yl + dy)
+    }
+}
+
+/// A wake vortex that moved from `from` (beside the plate at `before`) to
+/// `to` (beside it at `after`) through the plate, or `None` if it did not
+/// cross: it is put back at the mirror image of `to` across the plate's
+/// line. The lumped-vortex plate holds no penetration only at its control
+/// points, so a vortex close to it (leading-edge vortices are born there)
+/// can be carried through it between two of them; in an inviscid flow
+/// nothing crosses a solid wall.
+pub fn crossing(
+    plate: &Plate,
+    before: &Pose,
+    after: &Pose,
+    from: (f64, f64),
+    to: (f64, f64),
+) -> Option<(f64, f64)> {
+    // Chordwise position and height above the plate, in the body frame.
+    let body = |pose: &Pose, p: (f64, f64)| {
+        let (xl, yl) = plate.position(pose, 0.0);
+        let (tx, ty) = Plate::tangent(pose);
+        let (nx, ny) = Plate::normal(pose);
+        let (dx, dy) = (p.0 - xl, p.1 - yl);
+        (dx * tx + dy * ty, dx * nx + dy * ny)
+    };
+    let (s0, d0) = body(before, from);
+    let (s1, d1) = body(after, to);
+    if d0 * d1 >= 0.0 {
+        return None;
+    }
+    // Where the straight path meets the plate's line.
+    let s = s0 + (s1 - s0) * d0 / (d0 - d1);
+    if !(0.0..=plate.chord()).contains(&s) {
+        return None;
+    }
+    let (nx, ny) = Plate::normal(after);
+    Some((to.0 - 2.0 * d1 * nx, to.1 - 2.0 * d1 * ny))
+}
