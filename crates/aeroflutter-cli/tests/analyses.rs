@@ -243,6 +243,23 @@ fn bifurcation_sweep_finds_a_supercritical_hopf() {
         up.len() >= 3 && up.windows(2).all(|w| w[1].1 > w[0].1),
         "{up:?}"
     );
+    // Each cycle's largest leading-edge suction is kept (it once read 0
+    // because the measure windows are dropped): about the pitch amplitude,
+    // and past 0.19 the sweep leaves the attached-flow envelope.
+    let mut worst: f64 = 0.0;
+    for r in rows
+        .iter()
+        .filter(|r| r["settled"] == true && r["at_rest"] == false)
+    {
+        let amplitude = r["measures"]["alpha"]["amplitude"].as_f64().unwrap();
+        let lesp = r["lesp_max"].as_f64().unwrap();
+        assert!(
+            lesp > 0.3 * amplitude && lesp < 3.0 * amplitude,
+            "{lesp} at {amplitude}"
+        );
+        worst = worst.max(lesp);
+    }
+    assert_eq!(doc["attached_flow_valid"], worst < 0.19, "{worst}");
     for f in [
         "bifurcation.csv",
         "bifurcation_amplitude.png",

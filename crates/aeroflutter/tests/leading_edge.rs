@@ -174,3 +174,22 @@ fn checkpoints_carry_the_leading_edge_vortices() {
     }
     assert_eq!(a.wake(), b.wake());
 }
+
+/// Separation lowers the lift of a plate held at 20 degrees below the
+/// attached flow's `2 pi sin(a) cos(a)`, but a wake of discrete vortices
+/// keeps it above the free-streamline (Kirchhoff-Rayleigh) flow, whose dead
+/// water carries no vorticity: `Cn = 2 pi sin(a) / (4 + pi sin(a))`. (The
+/// DVM's mean lift, 1.4 here, is above the 0.8-1 measured on flat plates
+/// past stall; see the README.)
+#[test]
+fn separated_lift_lies_between_free_streamline_and_attached_flow() {
+    let a = 20f64.to_radians();
+    let h = run(shedding(prescribed(Motion::Fixed, 20, 20.0, 600)));
+    let late = &h.cl[300..];
+    let mean = late.iter().sum::<f64>() / late.len() as f64;
+    let attached = 2.0 * std::f64::consts::PI * a.sin() * a.cos();
+    let kirchhoff =
+        2.0 * std::f64::consts::PI * a.sin() / (4.0 + std::f64::consts::PI * a.sin()) * a.cos();
+    eprintln!("mean lift {mean:.3}: free streamline {kirchhoff:.3}, attached {attached:.3}");
+    assert!(mean > 1.5 * kirchhoff && mean < 0.85 * attached, "{mean}");
+}

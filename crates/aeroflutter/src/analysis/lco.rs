@@ -128,6 +128,10 @@ pub struct LimitCycle {
     pub spectral_peaks: [Vec<Peak>; 6],
     /// The samples of the measure window.
     pub window: Vec<Observation>,
+    /// The largest `|A0|` over the measure window, kept when the window's
+    /// samples are dropped (see [`LimitCycle::lesp_max`]).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub window_lesp_max: f64,
     /// The pitch amplitude the envelope approaches, from the slowing of
     /// its trend over the last cycles ([`envelope`]; `None`: no trend left
     /// above the scatter, or a drift that does not slow).
@@ -149,7 +153,9 @@ impl LimitCycle {
     /// The largest `|A0|` (leading-edge suction parameter) over the measure
     /// window.
     pub fn lesp_max(&self) -> f64 {
-        self.window.iter().fold(0.0f64, |m, o| m.max(o.lesp.abs()))
+        self.window
+            .iter()
+            .fold(self.window_lesp_max, |m, o| m.max(o.lesp.abs()))
     }
 }
 
@@ -498,6 +504,7 @@ pub fn settle<S: LimitCycleSystem>(
         frequency: dominant,
         measures: ms,
         spectral_peaks: sp,
+        window_lesp_max: window.iter().fold(0.0f64, |m, o| m.max(o.lesp.abs())),
         window,
     })
 }
