@@ -29,6 +29,10 @@ pub struct Report {
     /// The preset-angle term study: name, description, V_F at 0/6/12 deg,
     /// share of the 0-12 rise, 6-12 rise in percent.
     terms: Vec<(String, String, [f64; 3], f64, f64)>,
+    /// The sweeps with and without leading-edge separation.
+    separation: Vec<separation::Row>,
+    /// The paper's claims on its limit cycles, with separation.
+    pub separation_claims: Vec<Claim>,
 }
 
 fn f(v: &Value) -> f64 {
@@ -184,7 +188,18 @@ impl Report {
         lco_claims(out, &mut claims);
         let headline = headline_rows(out, &results, (tv, tk, tw));
         let convergence = convergence_rows(out, v0);
+        let separation = separation::rows(out);
+        let separation_claims = if separation.is_empty() {
+            Vec::new()
+        } else {
+            if let Err(e) = separation::figure(out, &separation) {
+                eprintln!("warning: reproduce: the separation figure: {e}");
+            }
+            separation::claims(out, &separation)
+        };
         Self {
+            separation,
+            separation_claims,
             quick,
             wall,
             timings: timings
@@ -214,15 +229,8 @@ impl Report {
         for (k, v) in &self.headline {
             m.push_str(&format!("| {k} | {v} |\n"));
         }
-        m.push_str("\n## Claims of the paper beside our results\n\n| claim of the paper | our result | agrees? |\n|---|---|---|\n");
-        for c in &self.claims {
-            m.push_str(&format!(
-                "| {} | {} | {} |\n",
-                c.claim,
-                c.ours.replace('|', "\\|"),
-                c.verdict
-            ));
-        }
+        m.push_str("\n## Claims of the paper beside our results\n\n");
+        m.push_str(&claims_markdown(&self.claims, "our result", "agrees?"));
         m.push_str("\n## Convergence of the flutter speed at alpha0 = 0\n\n| refinement | result |\n|---|---|\n");
         for (k, v) in &self.convergence {
             m.push_str(&format!("| {k} | {v} |\n"));
@@ -239,6 +247,12 @@ impl Report {
                 ));
             }
             m.push_str("\nShares need not add up: the terms interact.\n");
+        }
+        if !self.separation.is_empty() {
+            m.push_str(&separation::markdown(
+                &self.separation,
+                &self.separation_claims,
+            ));
         }
         m.push_str("\n## Figures\n\n");
         for (caption, path) in FIGURES {
@@ -286,20 +300,9 @@ impl Report {
         for (k, v) in &self.headline {
             h.push_str(&format!("<tr><td>{}</td><td>{}</td></tr>", esc(k), esc(v)));
         }
-        h.push_str("</table><h2>Claims of the paper beside our results</h2><table><tr><th>claim of the paper</th><th>our result</th><th>agrees?</th></tr>");
-        for c in &self.claims {
-            let class = match c.verdict {
-                "yes" => "yes",
-                "no" => "no",
-                _ => "na",
-            };
-            h.push_str(&format!(
-                "<tr><td>{}</td><td>{}</td><td class=\"{class}\">{}</td></tr>",
-                esc(&c.claim),
-                esc(&c.ours),
-                c.verdict
-            ));
-        }
+        h.push_str("</table><h2>Claims of the paper beside our results</h2>");
+        h.push_str(&claims_table(&self.claims, "agrees?"));
+        h.push_str("<table>");
         h.push_str("</table><h2>Convergence of the flutter speed at alpha0 = 0</h2><table><tr><th>refinement</th><th>result</th></tr>");
         for (k, v) in &self.convergence {
             h.push_str(&format!("<tr><td>{}</td><td>{}</td></tr>", esc(k), esc(v)));
@@ -319,7 +322,18 @@ impl Report {
             }
             h.push_str("</table><p>Shares need not add up: the terms interact.</p><table>");
         }
-        h.push_str("</table><h2>Figures</h2>");
+        h.push_str("</table>");
+        if !self.separation.is_empty() {
+            h.push_str("<h2>With leading-edge separation</h2><p>The section with <code>aero.leading_edge = \"lesp\"</code> beside attached flow (see <code>report.md</code> for the table of points).</p>");
+            h.push_str(&claims_table(&self.separation_claims, "survives?"));
+            if let Ok(bytes) = std::fs::read(out.join("separation.png")) {
+                h.push_str(&format!(
+                    "<img alt=\"separation\" src=\"data:image/png;base64,{}\">",
+                    base64(&bytes)
+                ));
+            }
+        }
+        h.push_str("<h2>Figures</h2>");
         for (caption, path) in FIGURES {
             h.push_str(&format!("<h3>{}</h3>", esc(caption)));
             match std::fs::read(out.join(path)) {
@@ -357,6 +371,47 @@ impl Report {
         h.push_str("</ul></body></html>\n");
         h
     }
+}
+
+/// A Markdown table of `claims`, the result and verdict columns headed
+/// `result` and `verdict`.
+fn claims_markdown(claims: &[Claim], result: &str, verdict: &str) -> String {
+    let mut m = format!("| claim of the paper | {result} | {verdict} |\n|---|---|---|\n");
+    for c in claims {
+        m.push_str(&format!(
+            "| {} | {} | {} |\n",
+            c.claim,
+            c.ours.replace('|', "\\|"),
+            c.verdict
+        ));
+    }
+    m
+}
+
+/// An HTML table of `claims`, the verdict column headed `verdict`.
+fn claims_table(claims: &[Claim], verdict: &str) -> String {
+    let esc = |s: &str| {
+        s.replace('&', "&amp;")
+            .replace('<', "&lt;")
+            .replace('>', "&gt;")
+    };
+    let mut h =
+        format!("<table><tr><th>claim of the paper</th><th>our result</th><th>{verdict}</th></tr>");
+    for c in claims {
+        let class = match c.verdict {
+            "yes" => "yes",
+            "no" => "no",
+            _ => "na",
+        };
+        h.push_str(&format!(
+            "<tr><td>{}</td><td>{}</td><td class=\"{class}\">{}</td></tr>",
+            esc(&c.claim),
+            esc(&c.ours),
+            c.verdict
+        ));
+    }
+    h.push_str("</table>");
+    h
 }
 
 /// Standard base64 (RFC 4648) of `bytes`, for the figures embedded in the
@@ -610,6 +665,7 @@ fn stage_json(out: &Path, name: &str, file: &str) -> Value {
 }
 
 mod claims;
+mod separation;
 use claims::{bifurcation_claims, fig04_claims, lco_claims, mirror_claims};
 
 #[cfg(test)]

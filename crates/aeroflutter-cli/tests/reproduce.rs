@@ -3,6 +3,18 @@
 
 use assert_cmd::Command;
 
+/// The report `md` has a row for `claim`, with a verdict.
+fn assert_claim_row(md: &str, claim: &str) {
+    let row = md
+        .lines()
+        .find(|l| l.starts_with('|') && l.contains(claim))
+        .unwrap_or_else(|| panic!("no row for {claim}"));
+    assert!(
+        row.ends_with("| yes |") || row.ends_with("| no |") || row.ends_with("| n/a |"),
+        "{row}"
+    );
+}
+
 #[test]
 fn quick_reproduction_writes_every_figure_and_claim() {
     let dir = tempfile::tempdir().unwrap();
@@ -34,14 +46,7 @@ fn quick_reproduction_writes_every_figure_and_claim() {
         "decays at V = 2.08 and grows at V = 2.10",
         "read against the equilibrium angle at flutter",
     ] {
-        let row = md
-            .lines()
-            .find(|l| l.starts_with('|') && l.contains(claim))
-            .unwrap_or_else(|| panic!("no row for {claim}"));
-        assert!(
-            row.ends_with("| yes |") || row.ends_with("| no |") || row.ends_with("| n/a |"),
-            "{row}"
-        );
+        assert_claim_row(&md, claim);
     }
     // Every figure the report shows exists and is embedded in the HTML.
     let html = std::fs::read_to_string(dir.path().join("report.html")).unwrap();
@@ -51,12 +56,28 @@ fn quick_reproduction_writes_every_figure_and_claim() {
         .filter_map(|l| l.split("](").nth(1))
         .map(|l| l.trim_end_matches(')'))
         .collect();
-    assert_eq!(figures.len(), 19);
+    assert_eq!(figures.len(), 20);
     for f in &figures {
         let bytes = std::fs::read(dir.path().join(f)).unwrap_or_else(|_| panic!("{f} missing"));
         assert_eq!(&bytes[1..4], b"PNG", "{f}");
     }
-    assert_eq!(html.matches("data:image/png;base64,").count(), 19);
+    assert_eq!(html.matches("data:image/png;base64,").count(), 20);
+    // The section with leading-edge separation: a row per point of the
+    // two sweeps, and the paper's claims on its limit cycles marked.
+    assert!(md.contains("## With leading-edge separation"));
+    for claim in [
+        "V = 2.21: a periodic limit cycle of pitch amplitude 0.41 rad, with leading-edge separation",
+        "V = 2.90: a two-frequency response of pitch amplitude 1.06 rad, with leading-edge separation",
+        "amplitude falls as the preset angle rises, with leading-edge separation",
+        "delays the onset of oscillations (Fig. 5), with leading-edge separation",
+    ] {
+        assert_claim_row(&md, claim);
+    }
+    let points = md
+        .lines()
+        .filter(|l| l.starts_with("| 0 deg | 2.21 |"))
+        .count();
+    assert_eq!(points, 1, "the sweep's rows");
     assert!(md.contains("## Why V_F rises with the preset angle"));
     // Headline numbers.
     let theo: serde_json::Value = serde_json::from_str(

@@ -40,7 +40,27 @@ def test_history_equals_the_cli_history_bit_for_bit(run_cli):
     assert np.array_equal(run.history["alpha"].view(np.uint64), np.array([float(r[3]) for r in rows]).view(np.uint64))
     header, rows = read_csv(out / "wake.csv")
     for j, name in enumerate(header):
+        if name == "origin":
+            # te / le in the file, 0 / 1 in Python's `leading_edge`.
+            flags = np.array([1.0 if r[j] == "le" else 0.0 for r in rows])
+            assert np.array_equal(run.wake["leading_edge"], flags)
+            continue
         assert np.array_equal(run.wake[name], np.array([float(r[j]) for r in rows])), name
+
+
+def test_leading_edge_shedding_keys_and_wake():
+    case = af.Case({
+        "motion.kind": "fixed", "flow.preset_angle_deg": 20.0, "aero.elements": 10,
+        "aero.core_radius": 0.5, "aero.leading_edge": "lesp", "run.steps": 100,
+    })
+    run = af.simulate(case)
+    shed = run.summary["leading_edge_shedding_steps"]
+    assert run.summary["leading_edge"] == "lesp" and shed > 90
+    assert run.summary["attached_flow_valid"] is False
+    assert int(run.wake["leading_edge"].sum()) == shed
+    # |LESP| is held at the critical value in the shedding steps.
+    lesp = np.abs(run.history["lesp"])
+    assert lesp.max() <= 0.19 + 1e-12 and int(np.sum(lesp >= 0.19)) == shed
 
 
 def test_dtypes_shapes_and_summary():

@@ -108,6 +108,7 @@ fn stages(quick: bool) -> Vec<Stage> {
     let mut all = time_history_stages(quick);
     all.extend(response_stages(quick));
     all.extend(convergence_stages(quick));
+    all.extend(separation_stages(quick));
     all
 }
 
@@ -356,6 +357,73 @@ fn convergence_stages(quick: bool) -> Vec<Stage> {
                 v
             },
         },
+    ]
+}
+
+/// With leading-edge separation (`aero.leading_edge = "lesp"`): the
+/// paper's two limit cycles, and the limit cycles at V = 2.21 and 2.90
+/// against the preset angle, shedding and attached (report section "with
+/// leading-edge separation").
+fn separation_stages(quick: bool) -> Vec<Stage> {
+    let a = StageArgs { quick };
+    let shedding = [
+        "--set",
+        "aero.leading_edge=lesp",
+        "--set",
+        "aero.core_radius=0.5",
+    ];
+    let bounded = [
+        "--wake-length",
+        "30",
+        "--set",
+        "lco.max_cycles=40",
+        "--set",
+        "run.max_pitch_deg=179",
+    ];
+    let sweep = |lesp: bool| {
+        let mut v = a.with(&[
+            "--direction",
+            "up",
+            "--no-flutter",
+            "--speeds",
+            "2.21,2.9",
+            "--preset-angles",
+            if quick { "0,8,16" } else { "0,4,8,12,16" },
+        ]);
+        v.extend(s(&bounded));
+        if lesp {
+            v.extend(s(&shedding));
+        }
+        v
+    };
+    let lco = |case: &'static str, name: &'static str| Stage {
+        name,
+        figure: "with separation",
+        command: "lco",
+        case,
+        args: {
+            let mut v = a.with(&bounded);
+            v.extend(s(&shedding));
+            v
+        },
+    };
+    vec![
+        Stage {
+            name: "separation_attached",
+            figure: "with separation",
+            command: "bifurcation",
+            case: "fig09_12_bifurcation.toml",
+            args: sweep(false),
+        },
+        Stage {
+            name: "separation_lesp",
+            figure: "with separation",
+            command: "bifurcation",
+            case: "fig09_12_bifurcation.toml",
+            args: sweep(true),
+        },
+        lco("fig13_lco.toml", "separation_lco_221"),
+        lco("fig14_lco.toml", "separation_lco_290"),
     ]
 }
 
