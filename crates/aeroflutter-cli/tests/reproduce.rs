@@ -70,6 +70,7 @@ fn quick_reproduction_writes_every_figure_and_claim() {
         "V = 2.90: a two-frequency response of pitch amplitude 1.06 rad, with leading-edge separation",
         "amplitude falls as the preset angle rises, with leading-edge separation",
         "delays the onset of oscillations (Fig. 5), with leading-edge separation",
+        "the flutter speed against the preset angle (Fig. 5), with leading-edge separation",
     ] {
         assert_claim_row(&md, claim);
     }

@@ -351,3 +351,41 @@ fn submit_dry_run_writes_the_array_script() {
         .unwrap();
     assert_eq!(bad.status.code(), Some(2));
 }
+
+/// A study over `aero.leading_edge`: the key takes its string values, and
+/// `results.csv` carries the trust columns of each run (the largest LESP,
+/// whether the flow stayed attached, the steps that shed).
+#[test]
+fn a_study_over_the_leading_edge_model() {
+    let tmp = tempfile::tempdir().unwrap();
+    let text = r#"
+[study]
+analysis = "simulate"
+
+[set]
+aero.elements = 10
+aero.core_radius = 0.5
+run.steps = 100
+motion.kind = "fixed"
+flow.preset_angle_deg = 20.0
+
+[grid]
+aero.leading_edge = ["attached", "lesp"]
+"#;
+    let s = write_study(tmp.path(), "s.toml", text);
+    let dir = tmp.path().join("d");
+    plan(&s, &dir).success();
+    study(&["run", "--all"], &dir).success();
+    study(&["gather"], &dir).success();
+    let csv = std::fs::read_to_string(dir.join("results.csv")).unwrap();
+    assert_eq!(csv_column(&csv, "aero.leading_edge"), ["attached", "lesp"]);
+    assert_eq!(csv_column(&csv, "attached_flow_valid"), ["false", "false"]);
+    let shed = csv_column(&csv, "leading_edge_shedding_steps");
+    assert_eq!(shed[0], "0");
+    assert!(shed[1].parse::<u32>().unwrap() > 90, "{shed:?}");
+    let lesp: Vec<f64> = csv_column(&csv, "lesp_max")
+        .iter()
+        .map(|v| v.parse().unwrap())
+        .collect();
+    assert!(lesp[0] > 0.3 && (lesp[1] - 0.19).abs() < 1e-12, "{lesp:?}");
+}

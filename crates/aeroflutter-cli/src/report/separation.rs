@@ -184,6 +184,39 @@ pub fn claims(out: &Path, rows: &[Row]) -> Vec<Claim> {
         ),
         verdict: verdict(sep),
     });
+    // The onset: below the critical value nothing is shed, so where the
+    // static equilibrium at the attached flutter speed is attached, the
+    // onset is the attached one.
+    let st = stage_json(out, "stability", "stability.json");
+    let at_vf: Vec<(f64, f64)> = st["results"]
+        .as_array()
+        .map(|a| {
+            a.iter()
+                .map(|r| (f(&r["preset_angle_deg"]), f(&r["equilibrium_lesp"]).abs()))
+                .filter(|r| r.1.is_finite())
+                .collect()
+        })
+        .unwrap_or_default();
+    let kept = at_vf
+        .iter()
+        .filter(|r| r.1 < 0.19)
+        .map(|r| r.0)
+        .fold(f64::NAN, f64::max);
+    let shed = at_vf
+        .iter()
+        .filter(|r| r.1 >= 0.19)
+        .map(|r| r.0)
+        .fold(f64::NAN, f64::min);
+    claims.push(Claim {
+        claim: "the flutter speed against the preset angle (Fig. 5), with leading-edge separation"
+            .into(),
+        ours: format!(
+            "unchanged up to {kept} deg: the static equilibrium at V_F stays below LESP 0.19, so \
+             nothing is shed until a limit cycle grows; from {shed} deg the equilibrium at V_F \
+             itself sheds (the linear analysis, attached, no longer describes the onset)"
+        ),
+        verdict: verdict(kept.is_finite().then(|| shed.is_nan())),
+    });
     // Fig. 5: a preset angle delays flutter. With separation, a section at
     // rest in attached flow that oscillates when shedding contradicts it.
     let earlier: Vec<String> = rows

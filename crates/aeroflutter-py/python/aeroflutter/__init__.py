@@ -168,7 +168,8 @@ class History(Mapping[str, np.ndarray]):
 class Run:
     """A finished time-domain run: ``history`` (a ``History``), ``wake`` (dict
     of arrays ``x``, ``y`` in element lengths, ``gamma``, ``x_over_c``,
-    ``y_over_c``), ``summary`` (the keys of ``summary.json``), ``snapshots``
+    ``y_over_c``, ``leading_edge``: 1.0 for a vortex shed at the leading edge
+    with ``aero.leading_edge = "lesp"``, else 0.0), ``summary`` (the keys of ``summary.json``), ``snapshots``
     (wake snapshots every ``output.wake_every`` steps), ``case``."""
 
     def __init__(self, case: Case, raw: Mapping[str, Any]) -> None:

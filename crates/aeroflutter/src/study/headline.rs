@@ -47,7 +47,15 @@ pub fn headline(analysis: Analysis, doc: &Value) -> Map<String, Value> {
             let r = &doc["results"][0];
             copy(&mut out, r, &["flutter_speed", "flutter_frequency"]);
             copy(&mut out, r, &ERROR_BAR);
-            copy(&mut out, r, &["equilibrium_angle_deg"]);
+            copy(
+                &mut out,
+                r,
+                &[
+                    "equilibrium_angle_deg",
+                    "equilibrium_lesp",
+                    "attached_flow_valid",
+                ],
+            );
             theodorsen(&mut out);
         }
         Analysis::Flutter => {
@@ -60,6 +68,11 @@ pub fn headline(analysis: Analysis, doc: &Value) -> Map<String, Value> {
                 &["method", "flutter_speed", "flutter_frequency"],
             );
             copy(&mut out, &main, &ERROR_BAR);
+            copy(
+                &mut out,
+                &main,
+                &["equilibrium_lesp", "attached_flow_valid"],
+            );
             if let (Some(_), Some(e)) = (of("time"), of("eigen")) {
                 out.insert("eigen_flutter_speed".into(), e["flutter_speed"].clone());
             }
@@ -83,6 +96,7 @@ pub fn headline(analysis: Analysis, doc: &Value) -> Map<String, Value> {
                 out.insert(format!("amplitude_{q}"), doc["amplitude"][q].clone());
             }
             out.insert("mean_alpha".into(), doc["mean"]["alpha"].clone());
+            copy(&mut out, doc, &["lesp_max", "attached_flow_valid"]);
         }
         Analysis::Simulate => {
             copy(&mut out, doc, &["status"]);
@@ -91,6 +105,15 @@ pub fn headline(analysis: Analysis, doc: &Value) -> Map<String, Value> {
             out.insert("amplitude_alpha".into(), doc["amplitude"]["alpha"].clone());
             out.insert("mean_alpha".into(), doc["mean"]["alpha"].clone());
             out.insert("final_alpha".into(), doc["final"]["alpha"].clone());
+            copy(
+                &mut out,
+                doc,
+                &[
+                    "lesp_max",
+                    "attached_flow_valid",
+                    "leading_edge_shedding_steps",
+                ],
+            );
         }
     }
     out
