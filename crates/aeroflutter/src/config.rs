@@ -516,44 +516,7 @@ pub fn to_case(f: &CaseFile) -> Result<Case, InputError> {
          \"second_order\" (element-averaged potential, second-order rate)",
         &mut problems,
     );
-    let aero_model = one_of(
-        "aero.model",
-        &f.aero.model,
-        &[("uvlm", AeroModel::Uvlm), ("wagner", AeroModel::Wagner)],
-        "must be \"uvlm\" (the free-wake vortex lattice) or \"wagner\" (classical \
-         aerodynamics with Wagner's function, Jones's approximation)",
-        &mut problems,
-    );
-    let shedding = one_of(
-        "aero.leading_edge",
-        &f.aero.leading_edge,
-        &[("attached", false), ("lesp", true)],
-        "must be \"attached\" (the paper's model) or \"lesp\" (vortices shed at the \
-         leading edge whenever |LESP| would exceed aero.lesp_critical)",
-        &mut problems,
-    );
-    if aero_model == AeroModel::Wagner {
-        if shedding {
-            problems.push(
-                "aero.leading_edge = \"lesp\": the Wagner model cannot shed at the leading \
-                 edge (it has no wake of vortices); use aero.model = \"uvlm\""
-                    .into(),
-            );
-        }
-        let ignored = wagner_ignored_keys(f);
-        problems.extend(
-            ignored
-                .into_iter()
-                .filter(|p| !p.starts_with("aero.leading_edge")),
-        );
-    }
-    let leading_edge = if shedding {
-        crate::aero::lattice::LeadingEdge::Lesp {
-            critical: f.aero.lesp_critical,
-        }
-    } else {
-        crate::aero::lattice::LeadingEdge::Attached
-    };
+    let (aero_model, leading_edge) = aero_model_of(f, &mut problems);
     let model = one_of(
         "aero.core_model",
         &f.aero.core_model,
@@ -626,6 +589,54 @@ pub fn to_case(f: &CaseFile) -> Result<Case, InputError> {
     } else {
         Err(InputError(problems))
     }
+}
+
+/// The aerodynamic model of `aero.model` and what happens at the leading
+/// edge (`aero.leading_edge`), with the keys the Wagner model cannot take
+/// reported in `problems`.
+fn aero_model_of(
+    f: &CaseFile,
+    problems: &mut Vec<String>,
+) -> (AeroModel, crate::aero::lattice::LeadingEdge) {
+    let aero_model = one_of(
+        "aero.model",
+        &f.aero.model,
+        &[("uvlm", AeroModel::Uvlm), ("wagner", AeroModel::Wagner)],
+        "must be \"uvlm\" (the free-wake vortex lattice) or \"wagner\" (classical \
+         aerodynamics with Wagner's function, Jones's approximation)",
+        problems,
+    );
+    let shedding = one_of(
+        "aero.leading_edge",
+        &f.aero.leading_edge,
+        &[("attached", false), ("lesp", true)],
+        "must be \"attached\" (the paper's model) or \"lesp\" (vortices shed at the \
+         leading edge whenever |LESP| would exceed aero.lesp_critical)",
+        problems,
+    );
+    if aero_model == AeroModel::Wagner {
+        if shedding {
+            problems.push(
+                "aero.leading_edge = \"lesp\": the Wagner model cannot shed at the leading \
+                 edge (it has no wake of vortices); use aero.model = \"uvlm\""
+                    .into(),
+            );
+        }
+        let ignored = wagner_ignored_keys(f);
+        problems.extend(
+            ignored
+                .into_iter()
+                .filter(|p| !p.starts_with("aero.leading_edge")),
+        );
+    }
+    let leading_edge = if shedding {
+        crate::aero::lattice::LeadingEdge::Lesp {
+            critical: f.aero.lesp_critical,
+        }
+    } else {
+        crate::aero::lattice::LeadingEdge::Attached
+    };
+    (aero_model, leading_edge)
 }
 
 /// The section of `[section]`.

@@ -127,21 +127,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     );
     output::write_json(&out.join("summary.json"), &summary)?;
     draw(out, &case, history, sim)?;
-    // The attached-flow envelope, once.
-    let lesp = aeroflutter::jobs::simulate::LespRecord::of(
-        history,
-        resolved.file.aero.lesp_critical,
-        aeroflutter::jobs::envelope::sheds(&case),
-    );
-    if let Some(w) = lesp.warning("simulate", |step| {
-        history
-            .step
-            .iter()
-            .position(|&s| s == step)
-            .map_or(f64::NAN, |i| history.time[i])
-    }) {
-        eprintln!("{w}");
-    }
+    warn_envelope(&resolved, history);
 
     if let Outcome::Failed(e) = &outcome {
         return Err(CommandError::Runtime(anyhow::anyhow!(
@@ -169,6 +155,25 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         print_summary(&run, &case, first, wall, out);
     }
     Ok(())
+}
+
+/// The attached-flow envelope's warning, once (none when the case sheds
+/// at the leading edge).
+fn warn_envelope(resolved: &config::Resolved, history: &History) {
+    let lesp = aeroflutter::jobs::simulate::LespRecord::of(
+        history,
+        resolved.file.aero.lesp_critical,
+        aeroflutter::jobs::envelope::sheds(&resolved.case),
+    );
+    if let Some(w) = lesp.warning("simulate", |step| {
+        history
+            .step
+            .iter()
+            .position(|&s| s == step)
+            .map_or(f64::NAN, |i| history.time[i])
+    }) {
+        eprintln!("{w}");
+    }
 }
 
 fn write_history(out: &std::path::Path, h: &History, b: f64) -> anyhow::Result<()> {
