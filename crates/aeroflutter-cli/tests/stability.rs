@@ -467,6 +467,8 @@ fn leading_edge_key() {
             "aero.leading_edge=lesp",
             "--set",
             "run.steps=100",
+            "--set",
+            "output.wake_every=50",
             "--quiet",
             "--out",
         ])
@@ -485,4 +487,7 @@ fn leading_edge_key() {
     assert!(wake.lines().next().unwrap().ends_with(",origin"));
     let le = wake.lines().filter(|l| l.ends_with(",le")).count();
     assert_eq!(le as u64, shed);
+    // The snapshots flag them too.
+    let npz = std::fs::read(run.join("wake.npz")).unwrap();
+    assert!(npz.windows(16).any(|w| w == b"leading_edge.npy"));
 }

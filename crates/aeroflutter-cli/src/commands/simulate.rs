@@ -247,6 +247,13 @@ fn write_wake(
         a
     };
     let (x, y, g) = (pad(&|s| &s.x), pad(&|s| &s.y), pad(&|s| &s.gamma));
+    // 1 for a vortex shed at the leading edge, 0 at the trailing edge.
+    let mut le = vec![f64::NAN; rows * cols];
+    for (k, s) in snapshots.iter().enumerate() {
+        for i in 0..s.x.len() {
+            le[k * cols + i] = f64::from(u8::from(s.leading_edge.get(i).copied().unwrap_or(false)));
+        }
+    }
     let step: Vec<i64> = snapshots.iter().map(|s| s.step as i64).collect();
     let time: Vec<f64> = snapshots.iter().map(|s| s.time).collect();
     let count: Vec<i64> = snapshots.iter().map(|s| s.x.len() as i64).collect();
@@ -259,6 +266,7 @@ fn write_wake(
         ("gamma", vec![rows, cols], NpyData::F64(&g)),
         ("x_over_c", vec![rows, cols], NpyData::F64(&per_chord(&x))),
         ("y_over_c", vec![rows, cols], NpyData::F64(&per_chord(&y))),
+        ("leading_edge", vec![rows, cols], NpyData::F64(&le)),
     ])?;
     output::write_atomic(&out.join("wake.npz"), &npz)
 }
