@@ -81,38 +81,61 @@ pub fn placement(
     }
 }
 
-/// A wake vortex that moved from `from` (beside the plate at `before`) to
-/// `to` (beside it at `after`) through the plate, or `None` if it did not
-/// cross: it is put back at the mirror image of `to` across the plate's
-/// line. The lumped-vortex plate holds no penetration only at its control
-/// points, so a vortex close to it (leading-edge vortices are born there)
-/// can be carried through it between two of them; in an inviscid flow
-/// nothing crosses a solid wall.
+/// The plate's line at one pose: its leading edge, tangent and normal
+/// (ground frame), for the chordwise position and height of many points.
+#[derive(Debug, Clone, Copy)]
+pub struct PlateFrame {
+    leading_edge: (f64, f64),
+    tangent: (f64, f64),
+    normal: (f64, f64),
+    chord: f64,
+}
+
+impl PlateFrame {
+    /// The frame of `plate` at `pose`.
+    pub fn of(plate: &Plate, pose: &Pose) -> Self {
+        Self {
+            leading_edge: plate.position(pose, 0.0),
+            tangent: Plate::tangent(pose),
+            normal: Plate::normal(pose),
+            chord: plate.chord(),
+        }
+    }
+
+    /// Chordwise position (from the leading edge) and height above the
+    /// plate's line of the point `p`.
+    fn body(&self, p: (f64, f64)) -> (f64, f64) {
+        let (dx, dy) = (p.0 - self.leading_edge.0, p.1 - self.leading_edge.1);
+        (
+            dx * self.tangent.0 + dy * self.tangent.1,
+            dx * self.normal.0 + dy * self.normal.1,
+        )
+    }
+}
+
+/// A wake vortex that moved from `from` (beside the plate in the frame
+/// `before`) to `to` (beside it in `after`) through the plate, or `None` if
+/// it did not cross: it is put back at the mirror image of `to` across the
+/// plate's line. The lumped-vortex plate holds no penetration only at its
+/// control points, so a vortex close to it (leading-edge vortices are born
+/// there) can be carried through it between two of them; in an inviscid
+/// flow nothing crosses a solid wall.
 pub fn crossing(
-    plate: &Plate,
-    before: &Pose,
-    after: &Pose,
+    before: &PlateFrame,
+    after: &PlateFrame,
     from: (f64, f64),
     to: (f64, f64),
 ) -> Option<(f64, f64)> {
-    // Chordwise position and height above the plate, in the body frame.
-    let body = |pose: &Pose, p: (f64, f64)| {
-        let (xl, yl) = plate.position(pose, 0.0);
-        let (tx, ty) = Plate::tangent(pose);
-        let (nx, ny) = Plate::normal(pose);
-        let (dx, dy) = (p.0 - xl, p.1 - yl);
-        (dx * tx + dy * ty, dx * nx + dy * ny)
-    };
-    let (s0, d0) = body(before, from);
-    let (s1, d1) = body(after, to);
+    let (s0, d0) = before.body(from);
+    let (s1, d1) = after.body(to);
     if d0 * d1 >= 0.0 {
         return None;
     }
     // Where the straight path meets the plate's line.
     let s = s0 + (s1 - s0) * d0 / (d0 - d1);
-    if !(0.0..=plate.chord()).contains(&s) {
+    if !(0.0..=after.chord).contains(&s) {
         return None;
     }
-    let (nx, ny) = Plate::normal(after);
+    let (nx, ny) = after.normal;
     Some((to.0 - 2.0 * d1 * nx, to.1 - 2.0 * d1 * ny))
 }

@@ -634,13 +634,13 @@ impl Aerodynamics {
         }
         if self.params.leading_edge != LeadingEdge::Attached {
             // No vortex passes through the plate.
+            let old_frame = leading_edge::PlateFrame::of(&self.plate, &self.pose);
+            let new_frame = leading_edge::PlateFrame::of(&self.plate, &trial.pose);
             for k in 0..m {
                 let to = (self.wake.x[k], self.wake.y[k]);
                 let from = (to.0 - self.wu[k] * dt, to.1 - self.wv[k] * dt);
-                let before = if k < old { &self.pose } else { &trial.pose };
-                if let Some((x, y)) =
-                    leading_edge::crossing(&self.plate, before, &trial.pose, from, to)
-                {
+                let before = if k < old { &old_frame } else { &new_frame };
+                if let Some((x, y)) = leading_edge::crossing(before, &new_frame, from, to) {
                     self.wake.x[k] = x;
                     self.wake.y[k] = y;
                 }
