@@ -137,3 +137,40 @@ impl Motion {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Combined pitch and plunge: the plunge amplitude is in chords, the
+    /// pitch leads by the phase, and the rates and accelerations are the
+    /// time derivatives of the pose (central differences).
+    #[test]
+    fn pitch_plunge_kinematics() {
+        let m = Motion::HarmonicPitchPlunge {
+            pitch_amplitude: 0.5,
+            plunge_amplitude: 1.0,
+            phase: std::f64::consts::FRAC_PI_2,
+            reduced_frequency: 0.377,
+        };
+        let (n, a0) = (40, 0.1);
+        let start = m.pose(0.0, n, a0).unwrap();
+        // sin(0) = 0 for the plunge, sin(pi/2) = 1 for the pitch.
+        assert!(start.h.abs() < 1e-15 && (start.theta - a0 - 0.5).abs() < 1e-15);
+        let w = 2.0 * 0.377 / n as f64;
+        let quarter = std::f64::consts::FRAC_PI_2 / w;
+        let later = m.pose(quarter, n, a0).unwrap();
+        assert!((later.h - n as f64).abs() < 1e-9, "one chord: {}", later.h);
+        let (t, d) = (37.0, 1e-4);
+        let (p, q, r) = (
+            m.pose(t - d, n, a0).unwrap(),
+            m.pose(t, n, a0).unwrap(),
+            m.pose(t + d, n, a0).unwrap(),
+        );
+        assert!(((r.h - p.h) / (2.0 * d) - q.h_dot).abs() < 1e-7);
+        assert!(((r.theta - p.theta) / (2.0 * d) - q.alpha_dot).abs() < 1e-9);
+        let (hdd, add) = m.accelerations(t, n);
+        assert!(((r.h_dot - p.h_dot) / (2.0 * d) - hdd).abs() < 1e-9);
+        assert!(((r.alpha_dot - p.alpha_dot) / (2.0 * d) - add).abs() < 1e-11);
+    }
+}
