@@ -139,3 +139,56 @@ pub fn crossing(
     let (nx, ny) = after.normal;
     Some((to.0 - 2.0 * d1 * nx, to.1 - 2.0 * d1 * ny))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn plate_at(theta: f64) -> (Plate, Pose) {
+        (
+            Plate::new(10, -0.4),
+            Pose {
+                theta,
+                ..Pose::default()
+            },
+        )
+    }
+
+    /// Through the plate within its chord: put back at the mirror image;
+    /// past its ends or on one side: left alone.
+    #[test]
+    fn a_vortex_never_crosses_the_plate() {
+        let (plate, pose) = plate_at(0.0);
+        let frame = PlateFrame::of(&plate, &pose);
+        // The plate lies on y = 0 from x = 0 to 10.
+        let back = crossing(&frame, &frame, (4.0, 0.2), (4.5, -0.3)).unwrap();
+        assert!((back.0 - 4.5).abs() < 1e-15 && (back.1 - 0.3).abs() < 1e-15);
+        assert!(crossing(&frame, &frame, (10.5, 0.2), (11.0, -0.3)).is_none());
+        assert!(crossing(&frame, &frame, (4.0, 0.2), (4.5, 0.1)).is_none());
+    }
+
+    /// The first vortex of a run sits a quarter of the step downstream of
+    /// the leading edge, on the side the suction's sign calls for; the next
+    /// a third of the way to it.
+    #[test]
+    fn placement_follows_the_suction_and_the_feeding_sheet() {
+        let (plate, pose) = plate_at(0.3);
+        let le = plate.position(&pose, 0.0);
+        let wake = Wake::default();
+        let above = |p: (f64, f64)| {
+            let (nx, ny) = Plate::normal(&pose);
+            (p.0 - le.0) * nx + (p.1 - le.1) * ny
+        };
+        let up = placement(&plate, &pose, &pose, &wake, 0.19, 0.25, 1.0);
+        assert!((up.0 - le.0 - 0.25).abs() < 1e-12 && (up.1 - le.1).abs() < 1e-12);
+        assert!(above(up) > 0.0);
+        let down = placement(&plate, &pose, &pose, &wake, -0.19, 0.25, 1.0);
+        assert!(above(down) < 0.0);
+        assert!((above(down) + above(up)).abs() < 1e-12);
+        let mut fed = Wake::default();
+        fed.push(20.0, 0.0, -1.0);
+        fed.push_leading_edge(le.0 + 3.0, le.1 + 1.5, 0.2);
+        let next = placement(&plate, &pose, &pose, &fed, 0.19, 0.25, 1.0);
+        assert!((next.0 - le.0 - 1.0).abs() < 1e-12 && (next.1 - le.1 - 0.5).abs() < 1e-12);
+    }
+}

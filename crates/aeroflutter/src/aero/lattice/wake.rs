@@ -146,3 +146,28 @@ impl Wake {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Origins stay with their vortices through the far-wake truncation,
+    /// and a wake without leading-edge vortices carries no tags.
+    #[test]
+    fn origins_follow_their_vortices() {
+        let mut w = Wake::default();
+        w.push(30.0, 0.0, -1.0);
+        assert!(w.origin.is_empty() && w.origin(0) == Origin::TrailingEdge);
+        w.push_leading_edge(5.0, 1.0, 0.3);
+        w.push(40.0, 0.0, -0.5);
+        w.push_leading_edge(6.0, 1.0, 0.2);
+        assert_eq!(w.leading_edge_count(), 2);
+        assert!(w.newest_is_leading_edge());
+        let removed = w.drop_beyond(25.0);
+        assert_eq!(removed, -1.5);
+        assert_eq!(w.len(), 2);
+        assert_eq!(w.origin, [Origin::LeadingEdge, Origin::LeadingEdge]);
+        assert_eq!(w.gamma, [0.3, 0.2]);
+        assert_eq!(Origin::LeadingEdge.label(), "le");
+    }
+}
