@@ -281,11 +281,6 @@ impl Report {
 
     /// The report as one self-contained HTML page (figures embedded).
     pub fn html(&self, out: &Path) -> String {
-        let esc = |s: &str| {
-            s.replace('&', "&amp;")
-                .replace('<', "&lt;")
-                .replace('>', "&gt;")
-        };
         let mut h = String::from(
             "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>aeroflutter reproduction</title><style>body{font-family:sans-serif;max-width:1100px;margin:2em auto;padding:0 1em}table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #bbb;padding:4px 8px;vertical-align:top}th{background:#eee}.yes{background:#d9f2d9}.no{background:#f8d7d7}.na{background:#eee}img{max-width:100%;border:1px solid #ddd}.quick{background:#fff3cd;padding:1em;border:1px solid #e0c36a}</style></head><body>",
         );
@@ -373,6 +368,13 @@ impl Report {
     }
 }
 
+/// `s` with `&`, `<` and `>` escaped for HTML.
+fn esc(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+}
+
 /// A Markdown table of `claims`, the result and verdict columns headed
 /// `result` and `verdict`.
 fn claims_markdown(claims: &[Claim], result: &str, verdict: &str) -> String {
@@ -390,11 +392,6 @@ fn claims_markdown(claims: &[Claim], result: &str, verdict: &str) -> String {
 
 /// An HTML table of `claims`, the verdict column headed `verdict`.
 fn claims_table(claims: &[Claim], verdict: &str) -> String {
-    let esc = |s: &str| {
-        s.replace('&', "&amp;")
-            .replace('<', "&lt;")
-            .replace('>', "&gt;")
-    };
     let mut h =
         format!("<table><tr><th>claim of the paper</th><th>our result</th><th>{verdict}</th></tr>");
     for c in claims {

@@ -460,7 +460,14 @@ fn wagner_ignored_keys(f: &CaseFile) -> Vec<String> {
             "aero",
             table(&f.aero),
             table(&d.aero),
-            &["model", "elements", "time_step", "lesp_critical"],
+            // leading_edge: refused with its own message (aero_model_of).
+            &[
+                "model",
+                "elements",
+                "time_step",
+                "lesp_critical",
+                "leading_edge",
+            ],
         ),
         ("linear", table(&f.linear), table(&d.linear), &[]),
         ("output", table(&f.output), table(&d.output), &[]),
@@ -622,12 +629,7 @@ fn aero_model_of(
                     .into(),
             );
         }
-        let ignored = wagner_ignored_keys(f);
-        problems.extend(
-            ignored
-                .into_iter()
-                .filter(|p| !p.starts_with("aero.leading_edge")),
-        );
+        problems.extend(wagner_ignored_keys(f));
     }
     let leading_edge = if shedding {
         crate::aero::lattice::LeadingEdge::Lesp {

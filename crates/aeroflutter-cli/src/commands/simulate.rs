@@ -332,7 +332,7 @@ fn draw_wake(
     let pose = aero.pose();
     let le = plate.position(pose, 0.0);
     let te = plate.trailing_edge(pose);
-    let leading = aeroflutter::jobs::leading_edge_flags(w);
+    let leading = w.leading_edge_flags();
     let fig = plot::WakeFigure {
         x: &x,
         y: &y,

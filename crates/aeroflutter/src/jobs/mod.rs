@@ -232,17 +232,6 @@ pub fn angles_or_case(given: Option<&[f64]>, file: &crate::config::CaseFile) -> 
     }
 }
 
-/// Whether each vortex of `w` came from the leading edge (empty when none
-/// did).
-pub fn leading_edge_flags(w: &crate::aero::lattice::Wake) -> Vec<bool> {
-    if w.leading_edge_count() == 0 {
-        return Vec::new();
-    }
-    (0..w.len())
-        .map(|k| w.origin(k) == crate::aero::lattice::Origin::LeadingEdge)
-        .collect()
-}
-
 /// An owned snapshot of the wake and the plate, in chords.
 #[derive(Debug, Clone, Serialize, serde::Deserialize)]
 pub struct WakeSnapshot {
@@ -288,7 +277,7 @@ impl WakeSnapshot {
             x: w.x.iter().map(|v| v / chord).collect(),
             y: w.y.iter().map(|v| v / chord).collect(),
             gamma: w.gamma.clone(),
-            leading_edge: leading_edge_flags(w),
+            leading_edge: w.leading_edge_flags(),
             plate: [(le.0 / chord, le.1 / chord), (te.0 / chord, te.1 / chord)],
             title,
         }

@@ -177,7 +177,7 @@ impl Run {
                         x: w.x.clone(),
                         y: w.y.clone(),
                         gamma: w.gamma.clone(),
-                        leading_edge: super::leading_edge_flags(w),
+                        leading_edge: w.leading_edge_flags(),
                     });
                 }
                 Ok(r)

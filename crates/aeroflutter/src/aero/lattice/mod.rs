@@ -628,19 +628,21 @@ impl Aerodynamics {
                 kernel.add_self_velocities(wx, wy, &self.wake.gamma, &mut self.wu, &mut self.wv);
             }
         }
+        // With shedding, no vortex passes through the plate.
+        let frames = (self.params.leading_edge != LeadingEdge::Attached).then(|| {
+            (
+                leading_edge::PlateFrame::of(&self.plate, &self.pose),
+                leading_edge::PlateFrame::of(&self.plate, &trial.pose),
+            )
+        });
         for k in 0..m {
+            let from = (self.wake.x[k], self.wake.y[k]);
             self.wake.x[k] += self.wu[k] * dt;
             self.wake.y[k] += self.wv[k] * dt;
-        }
-        if self.params.leading_edge != LeadingEdge::Attached {
-            // No vortex passes through the plate.
-            let old_frame = leading_edge::PlateFrame::of(&self.plate, &self.pose);
-            let new_frame = leading_edge::PlateFrame::of(&self.plate, &trial.pose);
-            for k in 0..m {
+            if let Some((old_frame, new_frame)) = &frames {
+                let before = if k < old { old_frame } else { new_frame };
                 let to = (self.wake.x[k], self.wake.y[k]);
-                let from = (to.0 - self.wu[k] * dt, to.1 - self.wv[k] * dt);
-                let before = if k < old { &old_frame } else { &new_frame };
-                if let Some((x, y)) = leading_edge::crossing(before, &new_frame, from, to) {
+                if let Some((x, y)) = leading_edge::crossing(before, new_frame, from, to) {
                     self.wake.x[k] = x;
                     self.wake.y[k] = y;
                 }

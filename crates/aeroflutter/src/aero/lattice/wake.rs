@@ -96,6 +96,17 @@ impl Wake {
             .count()
     }
 
+    /// Whether each vortex came from the leading edge (empty when none
+    /// did).
+    pub fn leading_edge_flags(&self) -> Vec<bool> {
+        if self.leading_edge_count() == 0 {
+            return Vec::new();
+        }
+        (0..self.len())
+            .map(|k| self.origin(k) == Origin::LeadingEdge)
+            .collect()
+    }
+
     /// Whether the newest vortex came from the leading edge.
     pub fn newest_is_leading_edge(&self) -> bool {
         self.origin.len() == self.x.len() && self.origin.last() == Some(&Origin::LeadingEdge)
