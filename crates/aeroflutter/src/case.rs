@@ -5,6 +5,7 @@ use crate::aero::lattice::{AeroParameters, CoreModel, VortexKernel, WakeMethod};
 use crate::aero::{AerodynamicModel, Inflow, ModelInfo, Pose, indicial, lattice};
 use crate::error::{Checker, InvalidParameters};
 use crate::hamming::CorrectorOptions;
+use crate::harvester::Harvester;
 use crate::motion::Motion;
 use crate::section::Section;
 use crate::structure::State;
@@ -36,6 +37,7 @@ impl Case {
             reduced_velocity,
             preset_angle: self.preset_angle,
             elements: self.aero.elements,
+            harvester: self.harvester,
         }
     }
 
@@ -106,6 +108,9 @@ pub struct Case {
     /// A step whose corrector does not converge stops the run (`true`) or is
     /// counted and reported (`false`).
     pub fail_on_unconverged: bool,
+    /// A piezoelectric harvester on one spring (`[harvester]`;
+    /// [`Harvester::NONE`] by default).
+    pub harvester: Harvester,
 }
 
 impl Case {
@@ -144,6 +149,7 @@ impl Case {
             corrector: CorrectorOptions::default(),
             max_pitch: 60f64.to_radians(),
             fail_on_unconverged: false,
+            harvester: Harvester::NONE,
         }
     }
 
@@ -266,6 +272,19 @@ impl Case {
             }
             Motion::Free | Motion::Fixed => {}
         }
+        let hv = &self.harvester;
+        c.require(
+            hv.coupling.is_finite() && (0.0..=10.0).contains(&hv.coupling),
+            "harvester.coupling",
+            hv.coupling,
+            "must be an electromechanical coupling kappa^2 = theta^2 / (C_p K) from 0 to 10",
+        );
+        c.require(
+            hv.load.is_finite() && hv.load >= 0.0,
+            "harvester.load",
+            hv.load,
+            "must be a finite beta = 1 / (R C_p w_alpha) >= 0 (0: open circuit; large: short circuit)",
+        );
         c.finish()
     }
 }

@@ -29,10 +29,12 @@ use crate::analysis::flutter::FlutterOptions;
 use crate::analysis::lco::SettleOptions;
 use crate::hamming::CorrectorOptions;
 use crate::structure::State;
-use crate::{AeroModel, Case, Motion, Section};
-use serde::{Deserialize, Serialize};
+use crate::{Case, Motion, Section};
+use serde::Deserialize;
 use std::path::Path;
 
+pub mod harvester;
+mod models;
 pub mod schema;
 pub use schema::*;
 
@@ -443,51 +445,6 @@ fn nearest<'a>(key: &str, candidates: &'a [String]) -> &'a str {
         .unwrap_or("")
 }
 
-/// The keys the Wagner model has no use for that `f` sets away from their
-/// defaults, one message each (a setting that would be silently ignored is
-/// an error).
-fn wagner_ignored_keys(f: &CaseFile) -> Vec<String> {
-    fn table<T: Serialize>(v: &T) -> toml::Table {
-        toml::Value::try_from(v)
-            .ok()
-            .and_then(|v| v.as_table().cloned())
-            .unwrap_or_default()
-    }
-    let d = CaseFile::default();
-    // Every key of these sections but those the Wagner model uses.
-    let sections: [(&str, toml::Table, toml::Table, &[&str]); 3] = [
-        (
-            "aero",
-            table(&f.aero),
-            table(&d.aero),
-            // leading_edge: refused with its own message (aero_model_of).
-            &[
-                "model",
-                "elements",
-                "time_step",
-                "lesp_critical",
-                "leading_edge",
-            ],
-        ),
-        ("linear", table(&f.linear), table(&d.linear), &[]),
-        ("output", table(&f.output), table(&d.output), &[]),
-    ];
-    let mut out = Vec::new();
-    for (section, mine, default, used) in sections {
-        for (key, value) in &mine {
-            if !used.contains(&key.as_str()) && default.get(key) != Some(value) {
-                out.push(format!(
-                    "{section}.{key} = {value}: aero.model = \"wagner\" ignores it (the \
-                     Wagner-function model has no vortex lattice or wake; only aero.elements, \
-                     the length unit, and aero.time_step apply); remove it or use aero.model = \
-                     \"uvlm\""
-                ));
-            }
-        }
-    }
-    out
-}
-
 /// Converts the file's keys to the numerics' case and validates it.
 pub fn to_case(f: &CaseFile) -> Result<Case, InputError> {
     let mut problems = Vec::new();
@@ -523,7 +480,7 @@ pub fn to_case(f: &CaseFile) -> Result<Case, InputError> {
          \"second_order\" (element-averaged potential, second-order rate)",
         &mut problems,
     );
-    let (aero_model, leading_edge) = aero_model_of(f, &mut problems);
+    let (aero_model, leading_edge) = models::aero_model_of(f, &mut problems);
     let model = one_of(
         "aero.core_model",
         &f.aero.core_model,
@@ -548,6 +505,7 @@ pub fn to_case(f: &CaseFile) -> Result<Case, InputError> {
         ));
     }
     let motion = motion_of(&f.motion, &mut problems);
+    let harvester = harvester::harvester_of(&f.harvester, &mut problems);
     let case = Case {
         section: section_of(&f.section),
         springs: springs_of(&f.structure),
@@ -579,6 +537,7 @@ pub fn to_case(f: &CaseFile) -> Result<Case, InputError> {
         },
         max_pitch: f.run.max_pitch_deg.to_radians(),
         fail_on_unconverged,
+        harvester,
     };
     if let Err(e) = case.validate() {
         // Keys already reported as negative counts are not repeated.
@@ -596,49 +555,6 @@ pub fn to_case(f: &CaseFile) -> Result<Case, InputError> {
     } else {
         Err(InputError(problems))
     }
-}
-
-/// The aerodynamic model of `aero.model` and what happens at the leading
-/// edge (`aero.leading_edge`), with the keys the Wagner model cannot take
-/// reported in `problems`.
-fn aero_model_of(
-    f: &CaseFile,
-    problems: &mut Vec<String>,
-) -> (AeroModel, crate::aero::lattice::LeadingEdge) {
-    let aero_model = one_of(
-        "aero.model",
-        &f.aero.model,
-        &[("uvlm", AeroModel::Uvlm), ("wagner", AeroModel::Wagner)],
-        "must be \"uvlm\" (the free-wake vortex lattice) or \"wagner\" (classical \
-         aerodynamics with Wagner's function, Jones's approximation)",
-        problems,
-    );
-    let shedding = one_of(
-        "aero.leading_edge",
-        &f.aero.leading_edge,
-        &[("attached", false), ("lesp", true)],
-        "must be \"attached\" (the paper's model) or \"lesp\" (vortices shed at the \
-         leading edge whenever |LESP| would exceed aero.lesp_critical)",
-        problems,
-    );
-    if aero_model == AeroModel::Wagner {
-        if shedding {
-            problems.push(
-                "aero.leading_edge = \"lesp\": the Wagner model cannot shed at the leading \
-                 edge (it has no wake of vortices); use aero.model = \"uvlm\""
-                    .into(),
-            );
-        }
-        problems.extend(wagner_ignored_keys(f));
-    }
-    let leading_edge = if shedding {
-        crate::aero::lattice::LeadingEdge::Lesp {
-            critical: f.aero.lesp_critical,
-        }
-    } else {
-        crate::aero::lattice::LeadingEdge::Attached
-    };
-    (aero_model, leading_edge)
 }
 
 /// The section of `[section]`.

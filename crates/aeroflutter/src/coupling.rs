@@ -4,7 +4,9 @@
 //! The integrated state is one vector: the section's generalised
 //! coordinates and rates `(h, alpha, h_dot, alpha_dot)` (indices
 //! [`H`], [`ALPHA`], [`H_DOT`], [`ALPHA_DOT`]), then the model's own
-//! states in the order of [`AerodynamicModel::state_names`]. A model whose
+//! states in the order of [`AerodynamicModel::state_names`], then the
+//! harvester's voltage when the section has one
+//! ([`crate::harvester`]). A model whose
 //! loads depend on the accelerations explicitly (an apparent-mass matrix)
 //! has them solved here with the structural equations: with
 //! `acc = base + G (Cn, Cm)` (the structure, affine in the loads) and
@@ -60,8 +62,14 @@ pub fn state_of(pose: &Pose, preset_angle: f64) -> State {
 
 /// The accelerations `(h'', alpha'')` of `structure` at `s` under the loads
 /// `r`, and the loads at those accelerations.
-pub fn accelerations(structure: &Structure, s: &State, r: &AeroLoads) -> ((f64, f64), Loads) {
-    let (b0, b1) = structure.accelerations(s, r.loads.cn, r.loads.cm);
+/// `voltage` is the harvester's (0 without one).
+pub fn accelerations(
+    structure: &Structure,
+    s: &State,
+    voltage: f64,
+    r: &AeroLoads,
+) -> ((f64, f64), Loads) {
+    let (b0, b1) = structure.accelerations_charged(s, voltage, r.loads.cn, r.loads.cm);
     let Some(m) = r.apparent_mass else {
         return ((b0, b1), r.loads);
     };
@@ -85,13 +93,32 @@ pub fn rates(
 ) -> Loads {
     let s = section_state(y);
     let pose = pose_of(&s, structure.preset_angle);
-    let r = model.evaluate(t, &pose, &y[SECTION_STATES..], &mut f[SECTION_STATES..]);
-    let ((hdd, add), loads) = accelerations(structure, &s, &r);
+    let end = y.len() - structure.harvester.states();
+    let r = model.evaluate(
+        t,
+        &pose,
+        &y[SECTION_STATES..end],
+        &mut f[SECTION_STATES..end],
+    );
+    let voltage = y.get(end).copied().unwrap_or(0.0);
+    let ((hdd, add), loads) = accelerations(structure, &s, voltage, &r);
     f[H] = y[H_DOT];
     f[ALPHA] = y[ALPHA_DOT];
     f[H_DOT] = hdd;
     f[ALPHA_DOT] = add;
+    if end < y.len() {
+        f[end] = voltage_rate(structure, &s, voltage);
+    }
     loads
+}
+
+/// The harvester's voltage rate `dv/dtau` at section state `s`
+/// ([`crate::harvester::Harvester::voltage_rate`]).
+pub fn voltage_rate(structure: &Structure, s: &State, voltage: f64) -> f64 {
+    let a = 2.0 / structure.elements as f64;
+    structure
+        .harvester
+        .voltage_rate(voltage, s.h_dot, s.alpha_dot, a, structure.reduced_velocity)
 }
 
 /// The derivative of a free response about to start at `(t0, s)` with
@@ -111,8 +138,17 @@ pub fn start_derivative(
     if model.is_pure() {
         rates(model, structure, t0, &y, &mut f);
     } else {
-        let (hdd, add) = structure.accelerations(s, loads.0, loads.1);
+        let voltage = if structure.harvester.is_active() {
+            z.last().copied().unwrap_or(0.0)
+        } else {
+            0.0
+        };
+        let (hdd, add) = structure.accelerations_charged(s, voltage, loads.0, loads.1);
         f[..SECTION_STATES].copy_from_slice(&[s.h_dot, s.alpha_dot, hdd, add]);
+        if structure.harvester.is_active() {
+            let k = f.len() - 1;
+            f[k] = voltage_rate(structure, s, voltage);
+        }
     }
     (y, f)
 }
@@ -148,19 +184,23 @@ impl OdeSystem for FreeResponse<'_> {
     }
 }
 
-/// The name of component `k` of the integrated state.
+/// The name of component `k` of the integrated state (past the model's
+/// states, the harvester's `voltage`).
 pub fn state_name(model: &dyn AerodynamicModel, k: usize) -> &'static str {
     match k.checked_sub(SECTION_STATES) {
         None => SECTION_STATE_NAMES[k],
-        Some(j) => model.state_names().get(j).copied().unwrap_or("model state"),
+        Some(j) => model.state_names().get(j).copied().unwrap_or("voltage"),
     }
 }
 
-/// The model's own states under a known motion (prescribed, or held at a
-/// pose): `pose(t)` gives the plate's pose at time `t`.
+/// The model's own states (then the harvester's voltage) under a known
+/// motion (prescribed, or held at a pose): `pose(t)` gives the plate's pose
+/// at time `t`.
 pub struct ModelStates<'a, P: Fn(f64) -> Pose> {
     /// The aerodynamic model.
     pub model: &'a mut dyn AerodynamicModel,
+    /// The structure (its harvester and preset angle).
+    pub structure: &'a Structure,
     /// The pose at each time.
     pub pose: P,
 }
@@ -170,9 +210,28 @@ impl<P: Fn(f64) -> Pose> OdeSystem for ModelStates<'_, P> {
 
     fn derivative(&mut self, t: f64, z: &[f64], f: &mut [f64]) -> Result<(), SimulationError> {
         let pose = (self.pose)(t);
-        self.model.evaluate(t, &pose, z, f);
+        model_state_rates(self.model, self.structure, t, &pose, z, f);
         Ok(())
     }
+}
+
+/// The rates of the model's states and the harvester's voltage `z` at a
+/// known pose (see [`ModelStates`]); returns the model's loads.
+pub fn model_state_rates(
+    model: &mut dyn AerodynamicModel,
+    structure: &Structure,
+    t: f64,
+    pose: &Pose,
+    z: &[f64],
+    f: &mut [f64],
+) -> AeroLoads {
+    let end = z.len() - structure.harvester.states();
+    let r = model.evaluate(t, pose, &z[..end], &mut f[..end]);
+    if end < z.len() {
+        let s = state_of(pose, structure.preset_angle);
+        f[end] = voltage_rate(structure, &s, z[end]);
+    }
+    r
 }
 
 #[cfg(test)]
@@ -191,6 +250,7 @@ mod tests {
             reduced_velocity: 2.1,
             preset_angle: 0.05,
             elements: 20,
+            harvester: crate::harvester::Harvester::NONE,
         };
         let mut m = Indicial::new(20, -0.4);
         let s = State {
@@ -201,7 +261,7 @@ mod tests {
         };
         let mut rate = [0.0; 2];
         let r = m.evaluate(0.0, &pose_of(&s, 0.05), &[0.2, 0.1], &mut rate);
-        let ((hdd, add), loads) = accelerations(&st, &s, &r);
+        let ((hdd, add), loads) = accelerations(&st, &s, 0.0, &r);
         let (h2, a2) = st.accelerations(&s, loads.cn, loads.cm);
         assert!((hdd - h2).abs() < 1e-15 * hdd.abs().max(1e-3));
         assert!((add - a2).abs() < 1e-15 * add.abs().max(1e-3));

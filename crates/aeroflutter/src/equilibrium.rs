@@ -220,6 +220,7 @@ mod tests {
             reduced_velocity: v,
             preset_angle: a0,
             elements: n,
+            harvester: crate::harvester::Harvester::NONE,
         };
         let (hdd, add) = st.accelerations(
             &State {

@@ -36,6 +36,15 @@ pub struct StepRecord {
     /// suction `2 pi A0^2` of attached flow: `cn sin(theta) - 2 pi A0^2
     /// cos(theta)` (negative: thrust).
     pub cd: f64,
+    /// The harvester's voltage `v` (0 without one; scaled as in
+    /// [`crate::harvester`]).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub voltage: f64,
+    /// The harvester's instantaneous electrical power `beta v^2`, in units
+    /// of `K b^2 w_alpha` (`K` the coupled spring's stiffness; `K w_alpha`
+    /// for the pitch).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub power: f64,
 }
 
 /// The history of a run in structure-of-arrays form.
@@ -72,6 +81,12 @@ pub struct History {
     /// Drag coefficient with the leading-edge suction.
     #[cfg_attr(feature = "serde", serde(default))]
     pub cd: Vec<f64>,
+    /// Harvester voltage.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub voltage: Vec<f64>,
+    /// Harvested power `beta v^2`.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub power: Vec<f64>,
 }
 
 /// Mean and half peak-to-peak amplitude of a signal.
@@ -120,6 +135,8 @@ impl History {
         self.total_circulation.push(r.total_circulation);
         self.lesp.push(r.lesp);
         self.cd.push(r.cd);
+        self.voltage.push(r.voltage);
+        self.power.push(r.power);
     }
 
     /// Number of rows.

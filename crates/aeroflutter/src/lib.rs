@@ -37,6 +37,7 @@ pub mod coupling;
 pub mod equilibrium;
 pub mod error;
 pub mod hamming;
+pub mod harvester;
 pub mod history;
 #[cfg(feature = "jobs")]
 pub mod jobs;

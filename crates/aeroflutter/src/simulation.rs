@@ -139,7 +139,8 @@ impl Simulation {
             }
         };
         let mut model = build(&case, pose);
-        let zeros = vec![0.0; model.state_names().len()];
+        // The model's states, then the harvester's voltage (uncharged).
+        let zeros = vec![0.0; model.state_names().len() + case.harvester.states()];
         let free = release.is_some() && case.hold_steps == 0;
         let driver = match release {
             None => Driver::Prescribed,
@@ -160,7 +161,7 @@ impl Simulation {
         };
         let states = (!zeros.is_empty() && !free).then(|| {
             let mut f0 = zeros.clone();
-            model.evaluate(0.0, &pose, &zeros, &mut f0);
+            coupling::model_state_rates(&mut *model, &structure, 0.0, &pose, &zeros, &mut f0);
             Hamming::new(0.0, &zeros, &f0, case.aero.time_step, case.corrector)
         });
         let current = StepRecord {
@@ -238,6 +239,20 @@ impl Simulation {
         }
     }
 
+    /// The harvester's voltage now (0 without a harvester): the last
+    /// component of whichever integrator carries it.
+    fn voltage(&self) -> f64 {
+        if !self.case.harvester.is_active() {
+            return 0.0;
+        }
+        let state = match (&self.driver, &self.states) {
+            (Driver::Free(h), _) => h.state(),
+            (_, Some(h)) => h.state(),
+            _ => &[],
+        };
+        state.last().copied().unwrap_or(0.0)
+    }
+
     /// Steps whose corrector did not meet its tolerance so far.
     pub fn unconverged_steps(&self) -> usize {
         self.unconverged_steps
@@ -288,6 +303,7 @@ impl Simulation {
                     Some(states) => {
                         let mut sys = ModelStates {
                             model: &mut *self.model,
+                            structure: &self.structure,
                             pose: pose_at,
                         };
                         let report = states.step(&mut sys)?;
@@ -302,7 +318,14 @@ impl Simulation {
                 };
                 let z = self.states.as_ref().map_or(&[][..], |h| h.state());
                 let mut rates = [0.0; crate::hamming::MAX_STATES];
-                let r = self.model.evaluate(t, &pose, z, &mut rates[..z.len()]);
+                let r = coupling::model_state_rates(
+                    &mut *self.model,
+                    &self.structure,
+                    t,
+                    &pose,
+                    z,
+                    &mut rates[..z.len()],
+                );
                 self.model.commit();
                 (
                     state_of(&pose, preset),
@@ -323,6 +346,7 @@ impl Simulation {
             }
         }
         let lesp = self.model.leading_edge_suction().unwrap_or(f64::NAN);
+        let voltage = self.voltage();
         let record = StepRecord {
             step: n,
             time: t,
@@ -338,6 +362,8 @@ impl Simulation {
             total_circulation: self.model.total_circulation(),
             lesp,
             cd: drag(loads.cn, lesp, self.case.preset_angle + state.alpha),
+            voltage,
+            power: self.case.harvester.power(voltage),
         };
         self.check(&record)?;
         self.current = record;
@@ -449,7 +475,7 @@ impl Simulation {
             }])
         };
         sim.model.restore(checkpoint.aero.as_ref()).map_err(bad)?;
-        let dim = SECTION_STATES + sim.model.state_names().len();
+        let dim = SECTION_STATES + sim.model.state_names().len() + sim.case.harvester.states();
         sim.driver = match (&sim.driver, checkpoint.holding, &checkpoint.integrator) {
             (Driver::Prescribed, None, None) => Driver::Prescribed,
             (Driver::Prescribed, _, _) => return Err(bad("prescribed motion expected")),

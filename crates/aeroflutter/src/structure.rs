@@ -2,6 +2,7 @@
 //! state and the aerodynamic loads, in the units of docs/method.md section 1
 //! (lengths in bound elements `l = c / Nel`, time in `l / U`).
 
+use crate::harvester::Harvester;
 use crate::section::Section;
 
 /// State of the section: plunge `h` (element lengths, positive up), pitch
@@ -122,6 +123,8 @@ pub struct Structure {
     pub preset_angle: f64,
     /// Number of bound elements `Nel` (sets the length unit, `A = 2 / Nel`).
     pub elements: usize,
+    /// The piezoelectric harvester on one spring ([`Harvester::NONE`]: none).
+    pub harvester: Harvester,
 }
 
 impl Structure {
@@ -129,6 +132,12 @@ impl Structure {
     /// given the normal-force coefficient `cn = N / (rho U^2 b)` and the
     /// moment coefficient about the elastic axis `cm = M / (2 rho U^2 b^2)`.
     pub fn accelerations(&self, s: &State, cn: f64, cm: f64) -> (f64, f64) {
+        self.accelerations_charged(s, 0.0, cn, cm)
+    }
+
+    /// [`Structure::accelerations`] with the harvester's voltage `voltage`
+    /// (its force on the coupled spring, [`Harvester::deflection`]).
+    pub fn accelerations_charged(&self, s: &State, voltage: f64, cn: f64, cm: f64) -> (f64, f64) {
         let Section {
             mass_ratio: mu,
             frequency_ratio: wbar,
@@ -159,6 +168,11 @@ impl Structure {
             if sp.pitch_damping != 0.0 {
                 alpha += 2.0 * sp.pitch_damping * v_over_a * s.alpha_dot;
             }
+        }
+        if voltage != 0.0 {
+            let (dh, dalpha) = self.harvester.deflection(voltage, a);
+            h += dh;
+            alpha += dalpha;
         }
         let hdd = (-ra2 * xa / a * sin * ad2
             - a * a * ra2 * wbar * wbar * h / v2
@@ -211,6 +225,7 @@ mod tests {
             reduced_velocity: 2.3,
             preset_angle: 0.0,
             elements: 16,
+            harvester: Harvester::NONE,
         };
         let a: f64 = 2.0 / 16.0;
         let (ra2, xa, wb, mu) = (0.25, 0.2, 0.6, 20.0);

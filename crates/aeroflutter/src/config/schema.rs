@@ -33,6 +33,28 @@ pub struct CaseFile {
     pub flutter: FlutterKeys,
     pub lco: LcoKeys,
     pub linear: LinearKeys,
+    pub harvester: HarvesterKeys,
+}
+
+/// `[harvester]`: a piezoelectric harvester on one spring (`dof = "none"`:
+/// the paper's section). The scaling is that of `crate::harvester`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct HarvesterKeys {
+    /// `"none"`, `"plunge"` or `"pitch"`.
+    pub dof: String,
+    /// `kappa^2 = theta^2 / (C_p K)`.
+    pub coupling: f64,
+    /// `beta = 1 / (R C_p w_alpha)`.
+    pub load: f64,
+    /// Optional, for dimensional outputs: the transducer's capacitance, F.
+    pub capacitance_f: f64,
+    /// Optional: the coupled spring's stiffness, N/m (plunge) or N m/rad (pitch).
+    pub stiffness_si: f64,
+    /// Optional: the semichord `b`, m.
+    pub semichord_m: f64,
+    /// Optional: the pitch frequency `w_alpha`, rad/s.
+    pub pitch_frequency_rad_s: f64,
 }
 
 /// `[linear]`: the linearised model (`stability`, `flutter --method eigen`,
@@ -269,6 +291,15 @@ impl Default for CaseFile {
                     start: "steady".into(),
                 }
             },
+            harvester: HarvesterKeys {
+                dof: "none".into(),
+                coupling: c.harvester.coupling,
+                load: c.harvester.load,
+                capacitance_f: 0.0,
+                stiffness_si: 0.0,
+                semichord_m: 0.0,
+                pitch_frequency_rad_s: 0.0,
+            },
             linear: {
                 let l = crate::linear::LinearOptions::default();
                 LinearKeys {
@@ -293,5 +324,5 @@ macro_rules! impl_default_from_case_file {
 impl_default_from_case_file!(
     SectionKeys => section, StructureKeys => structure, FlowKeys => flow, AeroKeys => aero, InitialKeys => initial,
     RunKeys => run, MotionKeys => motion, OutputKeys => output, FlutterKeys => flutter, LcoKeys => lco,
-    LinearKeys => linear
+    LinearKeys => linear, HarvesterKeys => harvester
 );

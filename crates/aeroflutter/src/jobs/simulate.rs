@@ -229,7 +229,7 @@ pub enum Column {
 
 /// The columns of `history.csv` / `history.npz`, in order: `step, time, h,
 /// alpha, h_dot, alpha_dot, cn, cm, cl, iterations, converged,
-/// total_circulation, s, h_over_b, lesp, cd` (`b` the semichord in
+/// total_circulation, s, h_over_b, lesp, cd, voltage, power` (`b` the semichord in
 /// element lengths).
 pub fn history_columns(h: &History, b: f64) -> Vec<(&'static str, Column)> {
     use Column::{Float, Int};
@@ -256,6 +256,8 @@ pub fn history_columns(h: &History, b: f64) -> Vec<(&'static str, Column)> {
         ("h_over_b", Float(h.h.iter().map(|x| x / b).collect())),
         ("lesp", Float(h.lesp.clone())),
         ("cd", Float(h.cd.clone())),
+        ("voltage", Float(h.voltage.clone())),
+        ("power", Float(h.power.clone())),
     ]
 }
 

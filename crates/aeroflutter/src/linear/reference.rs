@@ -153,6 +153,7 @@ mod tests {
             reduced_velocity: 2.2,
             preset_angle: a0,
             elements: n,
+            harvester: crate::harvester::Harvester::NONE,
         };
         let (hdd, add) = structure.accelerations(
             &crate::State {

@@ -30,6 +30,7 @@ fn jacobian_case(springs: crate::structure::Springs) {
         reduced_velocity: 2.3,
         preset_angle: case.preset_angle,
         elements: case.aero.elements,
+        harvester: crate::harvester::Harvester::NONE,
     };
     let base = [
         m.steady.pose.h,

@@ -1,0 +1,94 @@
+//! The aerodynamic model's keys: `aero.model`, `aero.leading_edge`, and
+//! the keys the Wagner model refuses.
+
+use super::{CaseFile, one_of};
+use crate::AeroModel;
+use serde::Serialize;
+
+/// The keys the Wagner model has no use for that `f` sets away from their
+/// defaults, one message each (a setting that would be silently ignored is
+/// an error).
+fn wagner_ignored_keys(f: &CaseFile) -> Vec<String> {
+    fn table<T: Serialize>(v: &T) -> toml::Table {
+        toml::Value::try_from(v)
+            .ok()
+            .and_then(|v| v.as_table().cloned())
+            .unwrap_or_default()
+    }
+    let d = CaseFile::default();
+    // Every key of these sections but those the Wagner model uses.
+    let sections: [(&str, toml::Table, toml::Table, &[&str]); 3] = [
+        (
+            "aero",
+            table(&f.aero),
+            table(&d.aero),
+            // leading_edge: refused with its own message (aero_model_of).
+            &[
+                "model",
+                "elements",
+                "time_step",
+                "lesp_critical",
+                "leading_edge",
+            ],
+        ),
+        ("linear", table(&f.linear), table(&d.linear), &[]),
+        ("output", table(&f.output), table(&d.output), &[]),
+    ];
+    let mut out = Vec::new();
+    for (section, mine, default, used) in sections {
+        for (key, value) in &mine {
+            if !used.contains(&key.as_str()) && default.get(key) != Some(value) {
+                out.push(format!(
+                    "{section}.{key} = {value}: aero.model = \"wagner\" ignores it (the \
+                     Wagner-function model has no vortex lattice or wake; only aero.elements, \
+                     the length unit, and aero.time_step apply); remove it or use aero.model = \
+                     \"uvlm\""
+                ));
+            }
+        }
+    }
+    out
+}
+
+/// The aerodynamic model of `aero.model` and what happens at the leading
+/// edge (`aero.leading_edge`), with the keys the Wagner model cannot take
+/// reported in `problems`.
+pub(super) fn aero_model_of(
+    f: &CaseFile,
+    problems: &mut Vec<String>,
+) -> (AeroModel, crate::aero::lattice::LeadingEdge) {
+    let aero_model = one_of(
+        "aero.model",
+        &f.aero.model,
+        &[("uvlm", AeroModel::Uvlm), ("wagner", AeroModel::Wagner)],
+        "must be \"uvlm\" (the free-wake vortex lattice) or \"wagner\" (classical \
+         aerodynamics with Wagner's function, Jones's approximation)",
+        problems,
+    );
+    let shedding = one_of(
+        "aero.leading_edge",
+        &f.aero.leading_edge,
+        &[("attached", false), ("lesp", true)],
+        "must be \"attached\" (the paper's model) or \"lesp\" (vortices shed at the \
+         leading edge whenever |LESP| would exceed aero.lesp_critical)",
+        problems,
+    );
+    if aero_model == AeroModel::Wagner {
+        if shedding {
+            problems.push(
+                "aero.leading_edge = \"lesp\": the Wagner model cannot shed at the leading \
+                 edge (it has no wake of vortices); use aero.model = \"uvlm\""
+                    .into(),
+            );
+        }
+        problems.extend(wagner_ignored_keys(f));
+    }
+    let leading_edge = if shedding {
+        crate::aero::lattice::LeadingEdge::Lesp {
+            critical: f.aero.lesp_critical,
+        }
+    } else {
+        crate::aero::lattice::LeadingEdge::Attached
+    };
+    (aero_model, leading_edge)
+}
