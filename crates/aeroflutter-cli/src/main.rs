@@ -38,6 +38,8 @@ pub(crate) enum Command {
     Lco(commands::lco::Args),
     /// Limit-cycle measures along the speed (continuation up and down).
     Bifurcation(commands::bifurcation::Args),
+    /// A piezoelectric harvester: cut-in speed against load, power of the limit cycles.
+    Harvest(commands::harvest::Args),
     /// The paper's whole study, with a report setting its claims beside ours.
     Reproduce(commands::reproduce::Args),
     /// Parameter studies over any case keys: plan, run (locally or on Slurm), gather.
@@ -54,6 +56,7 @@ pub(crate) fn dispatch(command: &Command) -> Result<(), CommandError> {
         Command::Theodorsen(args) => commands::theodorsen::run(args),
         Command::Lco(args) => commands::lco::run(args),
         Command::Bifurcation(args) => commands::bifurcation::run(args),
+        Command::Harvest(args) => commands::harvest::run(args),
         Command::Reproduce(args) => commands::reproduce::run(args),
         Command::Study(args) => study::run(args),
     }

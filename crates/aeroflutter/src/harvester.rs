@@ -9,10 +9,13 @@
 //! (the pitch: without the `1 / b`), the circuit and the force it adds are
 //!
 //! ```text
-//!   v' + beta v + kappa q' = 0,         beta    = 1 / (R C_p w_alpha)  (harvester.load)
-//!   (restoring force of the spring) K (q + kappa v),  kappa^2 = theta_e^2 / (C_p K)  (harvester.coupling)
+//!   v' + beta v - kappa q' = 0,         beta    = 1 / (R C_p w_alpha)  (harvester.load)
+//!   the force -theta_e V_e on q: the spring's restoring force becomes
+//!   K (q + kappa v),                    kappa^2 = theta_e^2 / (C_p K)   (harvester.coupling)
 //! ```
 //!
+//! (`v' + beta v + kappa q' = 0` with the force `+theta_e V_e` is the same
+//! harvester with the voltage's sign reversed.)
 //! so that the capacitor holds `K b^2 v^2 / 2` (the spring's energy at a
 //! deflection of `v` semichords) and the load dissipates the power
 //! `beta v^2` in units of `K b^2 w_alpha` (`K w_alpha` for the pitch).
@@ -95,7 +98,7 @@ impl Harvester {
             HarvesterDof::Plunge => a * h_dot,
             HarvesterDof::Pitch => alpha_dot,
         };
-        -(a / speed) * self.load * v - self.kappa() * q_dot
+        -(a / speed) * self.load * v + self.kappa() * q_dot
     }
 
     /// The voltage as the spring sees it: the deflection `(dh, dalpha)` (element
@@ -192,7 +195,7 @@ mod tests {
         };
         let (x, w) = (0.2, 0.7);
         let q_dot = |t: f64| x * w * (w * t).cos();
-        let rate = |t: f64, v: f64| -hv.load * v - hv.kappa() * q_dot(t);
+        let rate = |t: f64, v: f64| -hv.load * v + hv.kappa() * q_dot(t);
         let (dt, mut v, mut t) = (1e-3, 0.0, 0.0);
         let period = 2.0 * std::f64::consts::PI / w;
         let (mut energy, mut time) = (0.0, 0.0);
@@ -227,9 +230,9 @@ mod tests {
             load: 2.0,
         };
         let (a, speed) = (0.1, 2.0);
-        // q' = dq/dT = (V / a) a h_dot = V h_dot; v' = -beta v - kappa q'.
+        // q' = dq/dT = (V / a) a h_dot = V h_dot; v' = -beta v + kappa q'.
         let (v, h_dot) = (0.3, 0.01);
-        let expected = (a / speed) * (-2.0 * v - 0.2 * speed * h_dot);
+        let expected = (a / speed) * (-2.0 * v + 0.2 * speed * h_dot);
         assert!((hv.voltage_rate(v, h_dot, 5.0, a, speed) - expected).abs() < 1e-15);
         assert_eq!(hv.deflection(v, a), (0.2 * v / a, 0.0));
         let pitch = Harvester {

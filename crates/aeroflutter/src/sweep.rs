@@ -146,6 +146,8 @@ impl LimitCycleSystem for Aeroelastic {
             time: r.time,
             values: [r.h, r.alpha, r.h_dot, r.alpha_dot, r.cl, r.cm],
             lesp: r.lesp,
+            voltage: r.voltage,
+            power: r.power,
         })
     }
 

@@ -3,6 +3,7 @@
 pub mod bifurcation;
 pub mod damping;
 pub mod flutter;
+pub mod harvest;
 pub mod lco;
 pub mod lists;
 pub mod reproduce;

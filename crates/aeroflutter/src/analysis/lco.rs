@@ -39,6 +39,12 @@ pub struct Observation {
     /// Leading-edge suction parameter `A0` (0 where the system has none).
     #[cfg_attr(feature = "serde", serde(default))]
     pub lesp: f64,
+    /// The harvester's voltage (0 where the system has none).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub voltage: f64,
+    /// The harvester's electrical power `beta v^2` (0 without one).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub power: f64,
 }
 
 /// A system whose limit cycles are analysed.
@@ -640,6 +646,8 @@ pub(crate) mod tests {
                 time: self.t,
                 values: [x, y, d[0], d[1], x, y],
                 lesp: 0.0,
+                voltage: 0.0,
+                power: 0.0,
             })
         }
         fn kick(&mut self) {

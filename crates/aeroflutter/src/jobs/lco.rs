@@ -144,6 +144,9 @@ pub struct LcoDocument {
     /// Whether `lesp_max <= lesp_critical`: the attached flow of the model
     /// holds over the cycle.
     pub attached_flow_valid: bool,
+    /// What the harvester harvests over the measured cycles (`null`
+    /// without one).
+    pub harvester: Option<super::harvest::HarvestMeasures>,
     /// Far-wake truncation, chords (0 keeps every vortex).
     pub wake_length_chords: f64,
     /// Wall time, seconds.
@@ -223,6 +226,7 @@ impl LcoDocument {
                 cycle.lesp_max(),
                 resolved.file.aero.lesp_critical,
             ),
+            harvester: super::harvest::window_measures(&resolved.file, case, cycle),
             wake_length_chords: case.aero.wake_length,
             wall_time_s,
             inputs: resolved.file.clone(),

@@ -135,9 +135,14 @@ impl Run {
         }
         let simulation =
             Simulation::resume(resolved.case.clone(), &file.checkpoint).map_err(invalid)?;
+        // A checkpoint from before the harvester's columns: they were 0.
+        let mut history = file.history.clone();
+        let rows = history.len();
+        history.voltage.resize(rows, 0.0);
+        history.power.resize(rows, 0.0);
         Ok(Run {
             simulation,
-            history: file.history.clone(),
+            history,
             snapshots: file.snapshots.clone(),
             wake_every: resolved.file.output.wake_every as usize,
             failure: None,
@@ -468,6 +473,9 @@ pub struct Summary {
     pub mean: QuarterStatistic,
     /// Amplitudes over the last quarter.
     pub amplitude: QuarterStatistic,
+    /// What the harvester harvested over the last quarter (`null` without
+    /// one).
+    pub harvester: Option<super::harvest::HarvestMeasures>,
     /// The trend (`None` for fewer than 16 steps).
     pub response: Option<ResponseRow>,
     /// Wall time, seconds.
@@ -634,6 +642,12 @@ pub fn summary(resolved: &Resolved, run: &Run, outcome: &Outcome, timing: Timing
             cl: sl.amplitude,
             cm: sm.amplitude,
         },
+        harvester: super::harvest::HarvestMeasures::of(
+            &resolved.file,
+            &resolved.case.harvester,
+            history.voltage.get(q..).unwrap_or_default(),
+            history.power.get(q..).unwrap_or_default(),
+        ),
         response: Verdict::of(history).map(|v| ResponseRow {
             trend: v.trend,
             ratio: v.ratio,

@@ -52,7 +52,10 @@ impl ContinuousLinear {
             },
         )?;
         let structure = case.structure(speed);
-        let dim = SECTION_STATES + model.state_names().len();
+        // The section, the model's states, then the harvester's voltage
+        // (discharged at the equilibrium: one more real root).
+        let aero_states = model.state_names().len();
+        let dim = SECTION_STATES + aero_states + case.harvester.states();
         let mut y0 = vec![h, alpha, 0.0, 0.0];
         y0.resize(dim, 0.0);
         let pose = Pose {
@@ -61,7 +64,7 @@ impl ContinuousLinear {
             h_dot: 0.0,
             alpha_dot: 0.0,
         };
-        model.settle(&pose, &mut y0[SECTION_STATES..]);
+        model.settle(&pose, &mut y0[SECTION_STATES..SECTION_STATES + aero_states]);
         let jacobian = jacobian(&mut *model, &structure, &y0);
         let m = faer::Mat::<f64>::from_fn(dim, dim, |i, j| jacobian[i][j]);
         let w_alpha = case.aero.elements as f64;

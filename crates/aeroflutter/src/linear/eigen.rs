@@ -34,7 +34,8 @@
 use super::model::{FUNCTIONALS, LinearModel, STATE, StepMatrices};
 use num_complex::Complex64;
 
-/// Dimension of the characteristic matrix.
+/// Dimension of the characteristic matrix without a harvester (with one,
+/// [`Characteristic::dim`] is 7 larger: the voltage's back values).
 pub const DIM: usize = STATE + 1;
 
 /// The characteristic matrix of one linear model.
@@ -110,37 +111,44 @@ impl<'a> Characteristic<'a> {
         out
     }
 
-    /// `T(lambda)`, row-major `DIM x DIM`.
+    /// The dimension of `T(lambda)`: the model's state and the shed
+    /// circulation.
+    pub fn dim(&self) -> usize {
+        self.matrices.n + 1
+    }
+
+    /// `T(lambda)`, row-major `dim x dim` ([`Self::dim`]).
     pub fn matrix(&self, lambda: Complex64) -> Vec<Complex64> {
         let phi = self.wake_functionals(lambda);
-        let StepMatrices { a, b, c, d } = &self.matrices;
-        let mut t = vec![Complex64::new(0.0, 0.0); DIM * DIM];
-        for i in 0..STATE {
-            for j in 0..STATE {
-                t[i * DIM + j] = Complex64::new(a[i * STATE + j], 0.0);
+        let StepMatrices { n, a, b, c, d } = &self.matrices;
+        let (state, dim) = (*n, *n + 1);
+        let mut t = vec![Complex64::new(0.0, 0.0); dim * dim];
+        for i in 0..state {
+            for j in 0..state {
+                t[i * dim + j] = Complex64::new(a[i * state + j], 0.0);
             }
-            t[i * DIM + i] -= lambda;
+            t[i * dim + i] -= lambda;
             let mut s = Complex64::new(0.0, 0.0);
             for k in 0..FUNCTIONALS {
                 s += phi[k] * b[i * FUNCTIONALS + k];
             }
-            t[i * DIM + STATE] = s;
+            t[i * dim + state] = s;
         }
-        for j in 0..STATE {
-            t[STATE * DIM + j] = Complex64::new(c[j], 0.0);
+        for j in 0..state {
+            t[state * dim + j] = Complex64::new(c[j], 0.0);
         }
         let mut s = -lambda;
         for k in 0..FUNCTIONALS {
             s += phi[k] * d[k];
         }
-        t[STATE * DIM + STATE] = s;
+        t[state * dim + state] = s;
         t
     }
 
     /// `det T(lambda(sigma))`.
     pub fn determinant(&self, sigma: Complex64) -> Complex64 {
         let mut t = self.matrix(self.lambda(sigma));
-        lu_determinant(&mut t, DIM)
+        lu_determinant(&mut t, self.dim())
     }
 
     /// The root `sigma` of the determinant nearest `guess`, by the secant
@@ -195,10 +203,10 @@ impl<'a> Characteristic<'a> {
     pub fn mode(&self, sigma: Complex64) -> (Complex64, Complex64) {
         let t = self.matrix(self.lambda(sigma));
         // Inverse iteration: T is nearly singular at the root.
-        let mut x = vec![Complex64::new(1.0, 0.3); DIM];
+        let mut x = vec![Complex64::new(1.0, 0.3); self.dim()];
         for _ in 0..3 {
             let mut m = t.clone();
-            x = lu_solve(&mut m, DIM, &x);
+            x = lu_solve(&mut m, self.dim(), &x);
             let norm = x
                 .iter()
                 .map(num_complex::Complex::norm_sqr)

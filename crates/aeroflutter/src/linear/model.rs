@@ -11,7 +11,9 @@
 //! of the velocities they induce on the plate (the functionals `phi`
 //! below), so the state of one step is small whatever the element count:
 //!
-//! * the integrator's back values `y[n..n-3]` and `f[n..n-2]` (28 numbers),
+//! * the integrator's back values `y[n..n-3]` and `f[n..n-2]` of the
+//!   section's `(h, alpha, h_dot, alpha_dot)` and, with a harvester, its
+//!   voltage (28 numbers, or 35),
 //! * three sums of the bound circulations of the last step, which is all
 //!   the next step needs of them (Kelvin's theorem and the `dG/dtau` term of
 //!   the loads): `sum G_j`, `sum (Nel - j) G_j`, `sum c_j G_j`, with
@@ -29,9 +31,13 @@ use setup::{explicit_wake, far_targets, shed_columns, steady_state, wake_functio
 
 mod setup;
 
-/// Size of the small state `q` of one step: 28 integrator values and 5
-/// circulation sums.
+/// Size of the small state `q` of one step without a harvester: 28
+/// integrator values and 5 circulation sums ([`LinearModel::state_len`]:
+/// 40 with one).
 pub const STATE: usize = 33;
+/// Structural states at most: `(h, alpha, h_dot, alpha_dot)` and the
+/// harvester's voltage.
+pub const X: usize = 5;
 /// Number of wake functionals `phi`.
 pub const FUNCTIONALS: usize = 6;
 
@@ -192,10 +198,14 @@ pub struct LinearModel {
     coef: Coefficients,
     second_order: bool,
     /// Structural Jacobian rows of `h''` and `alpha''` with respect to
-    /// `(h, alpha, h_dot, alpha_dot, Cn, Cm)`.
-    jac: [[f64; 6]; 2],
+    /// `(h, alpha, h_dot, alpha_dot, Cn, Cm, v)`.
+    jac: [[f64; 7]; 2],
+    /// The harvester's voltage rate `dv/dtau` per `(h_dot, alpha_dot, v)`.
+    circuit: [f64; 3],
+    /// Structural states: 4, or 5 with a harvester (its voltage).
+    ns: usize,
     /// `dF/dx` of [`LinearModel::trial_jacobian`], computed once.
-    trial: [[f64; 4]; 4],
+    trial: [[f64; X]; X],
 }
 
 /// The scalars that one linear evaluation needs (see [`LinearModel::evaluate`]).
@@ -217,8 +227,9 @@ struct Coefficients {
 /// Output of one linear evaluation.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Evaluation {
-    /// Derivative of the state `(h, alpha, h_dot, alpha_dot)`.
-    pub derivative: [f64; 4],
+    /// Derivative of the state `(h, alpha, h_dot, alpha_dot, v)` (`v`
+    /// the harvester's voltage; its rate 0 without one).
+    pub derivative: [f64; X],
     /// The three circulation sums of this evaluation.
     pub sums: [f64; 3],
     /// Shed circulation.
@@ -331,6 +342,15 @@ impl LinearModel {
         let structure = case.structure(speed);
         let jac = structural_jacobian(&structure, &steady, terms.structural_trig);
         let w_alpha = 2.0 / (nf * speed);
+        let hv = case.harvester;
+        let rate = |h_dot: f64, alpha_dot: f64, v: f64| {
+            hv.voltage_rate(v, h_dot, alpha_dot, 2.0 / nf, speed)
+        };
+        let circuit = [
+            rate(1.0, 0.0, 0.0),
+            rate(0.0, 1.0, 0.0),
+            rate(0.0, 0.0, 1.0),
+        ];
         Ok(Self {
             elements: n,
             time_step: dt,
@@ -345,22 +365,37 @@ impl LinearModel {
             coef,
             second_order,
             jac,
-            trial: [[0.0; 4]; 4],
+            circuit,
+            ns: 4 + hv.states(),
+            trial: [[0.0; X]; X],
         }
         .with_trial_jacobian())
     }
 
     /// Fills the trial Jacobian from the finished evaluation coefficients.
     fn with_trial_jacobian(mut self) -> Self {
-        for k in 0..4 {
-            let mut e = [0.0; 4];
+        for k in 0..self.ns {
+            let mut e = [0.0; X];
             e[k] = 1.0;
             let col = self.evaluate(&e, &[0.0; 5], &[0.0; FUNCTIONALS]).derivative;
-            for i in 0..4 {
+            for i in 0..self.ns {
                 self.trial[i][k] = col[i];
             }
         }
         self
+    }
+
+    /// Structural states: 4 `(h, alpha, h_dot, alpha_dot)`, or 5 with the
+    /// harvester's voltage.
+    pub fn structural_states(&self) -> usize {
+        self.ns
+    }
+
+    /// Size of the small state `q` of one step: seven back values of the
+    /// structural states and five circulation sums ([`STATE`] without a
+    /// harvester).
+    pub fn state_len(&self) -> usize {
+        7 * self.ns + 5
     }
 
     /// The number of explicit wake vortices.
@@ -374,7 +409,8 @@ impl LinearModel {
     }
 
     /// One linear evaluation at the trial perturbation `x = (h, alpha,
-    /// h_dot, alpha_dot)`, with the circulation sums `g` of the last step
+    /// h_dot, alpha_dot, v)` (`v` the harvester's voltage, unused
+    /// without one), with the circulation sums `g` of the last step
     /// (and the last two of the step before) and the wake functionals `phi`.
     ///
     /// With `d_i` the arm of control point `i` from the elastic axis:
@@ -385,9 +421,9 @@ impl LinearModel {
     /// tangential flow         dq_j = -sin(theta) alpha + sin(theta) h_dot + wt_j + G_w S_j
     /// pressure jump           cos(theta) G_j + G0_j dq_j + d/dtau sum_{k <= j} G_k
     /// ```
-    pub fn evaluate(&self, x: &[f64; 4], g: &[f64; 5], phi: &[f64; FUNCTIONALS]) -> Evaluation {
+    pub fn evaluate(&self, x: &[f64; X], g: &[f64; 5], phi: &[f64; FUNCTIONALS]) -> Evaluation {
         let c = &self.coef;
-        let [_, alpha, h_dot, alpha_dot] = *x;
+        let [_, alpha, h_dot, alpha_dot, _] = *x;
         let base = -c.ct * alpha + c.ct * h_dot;
         // v . r for a functional v with [sum v, v . d, v . b].
         let vr = |v: &[f64; 3], wake: f64| base * v[0] - alpha_dot * v[1] - wake;
@@ -412,34 +448,63 @@ impl LinearModel {
         let moment = c.ct * sm + arm_g0_dq + rate3;
         let cn = force / (0.5 * c.n);
         let cm = moment / (0.5 * c.n * c.n);
-        let acc = |row: &[f64; 6]| {
-            row[0] * x[0]
+        let charged = self.ns > 4;
+        let acc = |row: &[f64; 7]| {
+            let a = row[0] * x[0]
                 + row[1] * x[1]
                 + row[2] * x[2]
                 + row[3] * x[3]
                 + row[4] * cn
-                + row[5] * cm
+                + row[5] * cm;
+            if charged { a + row[6] * x[4] } else { a }
         };
         Evaluation {
-            derivative: [h_dot, alpha_dot, acc(&self.jac[0]), acc(&self.jac[1])],
+            derivative: [
+                h_dot,
+                alpha_dot,
+                acc(&self.jac[0]),
+                acc(&self.jac[1]),
+                self.voltage_rate(x),
+            ],
             sums: [sum_g, s2, s3],
             shed,
             loads: [cn, cm],
         }
     }
 
-    /// `dF/dx`: the derivative of the state's time derivative with respect
-    /// to the trial state, aerodynamics included (the corrector's
-    /// fixed-point map is `weight` times it).
+    /// The harvester's voltage rate at `x` (0 without one).
+    fn voltage_rate(&self, x: &[f64; X]) -> f64 {
+        if self.ns > 4 {
+            let c = &self.circuit;
+            c[0] * x[2] + c[1] * x[3] + c[2] * x[4]
+        } else {
+            0.0
+        }
+    }
+
+    /// `dF/dx`: the derivative of the section's time derivative with
+    /// respect to the trial state, aerodynamics included (the corrector's
+    /// fixed-point map is `weight` times it); without the harvester's
+    /// voltage, whose rate is small and linear.
     pub fn trial_jacobian(&self) -> [[f64; 4]; 4] {
-        self.trial
+        std::array::from_fn(|i| std::array::from_fn(|k| self.trial[i][k]))
     }
 
     /// The structural part of the derivative with zero load perturbation
     /// (the first derivative of a release from the steady state).
-    pub fn free_derivative(&self, x: &[f64; 4]) -> [f64; 4] {
-        let acc = |row: &[f64; 6]| row[0] * x[0] + row[1] * x[1] + row[2] * x[2] + row[3] * x[3];
-        [x[2], x[3], acc(&self.jac[0]), acc(&self.jac[1])]
+    pub fn free_derivative(&self, x: &[f64; X]) -> [f64; X] {
+        let charged = self.ns > 4;
+        let acc = |row: &[f64; 7]| {
+            let a = row[0] * x[0] + row[1] * x[1] + row[2] * x[2] + row[3] * x[3];
+            if charged { a + row[6] * x[4] } else { a }
+        };
+        [
+            x[2],
+            x[3],
+            acc(&self.jac[0]),
+            acc(&self.jac[1]),
+            self.voltage_rate(x),
+        ]
     }
 
     /// One step of the linearised scheme in start-up phase `phase` (0:
@@ -447,21 +512,27 @@ impl LinearModel {
     /// from the small state `q` with the wake functionals `phi`. Returns the
     /// new state and the evaluation at the accepted state (its shed
     /// circulation and loads).
+    /// `q` has [`Self::state_len`] values, and so has the new state.
     pub fn step(
         &self,
         phase: usize,
-        q: &[f64; STATE],
+        q: &[f64],
         phi: &[f64; FUNCTIONALS],
-    ) -> ([f64; STATE], Evaluation) {
+    ) -> (Vec<f64>, Evaluation) {
         let dt = self.time_step;
-        let part = |k: usize| -> [f64; 4] { [q[4 * k], q[4 * k + 1], q[4 * k + 2], q[4 * k + 3]] };
+        let ns = self.ns;
+        let part = |k: usize| -> [f64; X] {
+            let mut out = [0.0; X];
+            out[..ns].copy_from_slice(&q[ns * k..ns * k + ns]);
+            out
+        };
         let (y0, y1, y2, y3) = (part(0), part(1), part(2), part(3));
         let (f0, f1, f2) = (part(4), part(5), part(6));
-        let g = [q[28], q[29], q[30], q[31], q[32]];
-        let comb = |terms: &[(f64, &[f64; 4])]| {
-            let mut out = [0.0; 4];
+        let g: [f64; 5] = std::array::from_fn(|k| q[7 * ns + k]);
+        let comb = |terms: &[(f64, &[f64; X])]| {
+            let mut out = [0.0; X];
             for (c, v) in terms {
-                for k in 0..4 {
+                for k in 0..ns {
                     out[k] += c * v[k];
                 }
             }
@@ -484,17 +555,17 @@ impl LinearModel {
             ),
         };
         // The converged corrector: c = fixed + weight F(c), F affine in c.
-        let f_zero = self.evaluate(&[0.0; 4], &g, phi).derivative;
+        let f_zero = self.evaluate(&[0.0; X], &g, phi).derivative;
         let jx = self.trial;
-        let mut m = [[0.0; 4]; 4];
-        let mut rhs = [0.0; 4];
-        for i in 0..4 {
-            for k in 0..4 {
+        let mut m = [[0.0; X]; X];
+        let mut rhs = [0.0; X];
+        for i in 0..ns {
+            for k in 0..ns {
                 m[i][k] = if i == k { 1.0 } else { 0.0 } - weight * jx[i][k];
             }
             rhs[i] = fixed[i] + weight * f_zero[i];
         }
-        let c = solve4(m, rhs);
+        let c = solve(ns, m, rhs);
         let accepted = if phase >= 3 {
             let q4 = 4.0 * dt / 3.0;
             let p = comb(&[(1.0, &y3), (2.0 * q4, &f0), (-q4, &f1), (2.0 * q4, &f2)]);
@@ -503,46 +574,47 @@ impl LinearModel {
             c
         };
         let e = self.evaluate(&accepted, &g, phi);
-        let mut out = [0.0; STATE];
+        let mut out = vec![0.0; self.state_len()];
         for (k, v) in [accepted, y0, y1, y2, e.derivative, f0, f1]
             .iter()
             .enumerate()
         {
-            out[4 * k..4 * k + 4].copy_from_slice(v);
+            out[ns * k..ns * k + ns].copy_from_slice(&v[..ns]);
         }
-        out[28..31].copy_from_slice(&e.sums);
-        out[31] = g[1];
-        out[32] = g[2];
+        out[7 * ns..7 * ns + 3].copy_from_slice(&e.sums);
+        out[7 * ns + 3] = g[1];
+        out[7 * ns + 4] = g[2];
         (out, e)
     }
 
     /// The Hamming step as matrices: `q' = A q + B phi` and shed
-    /// circulation `c . q + d . phi` (`A` row-major `STATE x STATE`, `B`
-    /// row-major `STATE x FUNCTIONALS`).
+    /// circulation `c . q + d . phi` (`A` row-major `n x n` with `n =`
+    /// [`Self::state_len`], `B` row-major `n x FUNCTIONALS`).
     pub fn step_matrices(&self) -> StepMatrices {
-        let mut a = vec![0.0; STATE * STATE];
-        let mut b = vec![0.0; STATE * FUNCTIONALS];
-        let mut c = [0.0; STATE];
+        let n = self.state_len();
+        let mut a = vec![0.0; n * n];
+        let mut b = vec![0.0; n * FUNCTIONALS];
+        let mut c = vec![0.0; n];
         let mut d = [0.0; FUNCTIONALS];
-        for j in 0..STATE {
-            let mut q = [0.0; STATE];
+        for j in 0..n {
+            let mut q = vec![0.0; n];
             q[j] = 1.0;
             let (out, e) = self.step(3, &q, &[0.0; FUNCTIONALS]);
-            for i in 0..STATE {
-                a[i * STATE + j] = out[i];
+            for i in 0..n {
+                a[i * n + j] = out[i];
             }
             c[j] = e.shed;
         }
         for j in 0..FUNCTIONALS {
             let mut phi = [0.0; FUNCTIONALS];
             phi[j] = 1.0;
-            let (out, e) = self.step(3, &[0.0; STATE], &phi);
-            for i in 0..STATE {
+            let (out, e) = self.step(3, &vec![0.0; n], &phi);
+            for i in 0..n {
                 b[i * FUNCTIONALS + j] = out[i];
             }
             d[j] = e.shed;
         }
-        StepMatrices { a, b, c, d }
+        StepMatrices { n, a, b, c, d }
     }
 }
 
@@ -550,49 +622,53 @@ impl LinearModel {
 /// [`LinearModel::step_matrices`]).
 #[derive(Debug, Clone, PartialEq)]
 pub struct StepMatrices {
-    /// `STATE x STATE`, row-major.
+    /// The state's size `n` ([`LinearModel::state_len`]).
+    pub n: usize,
+    /// `n x n`, row-major.
     pub a: Vec<f64>,
-    /// `STATE x FUNCTIONALS`, row-major.
+    /// `n x FUNCTIONALS`, row-major.
     pub b: Vec<f64>,
-    /// Shed circulation from the state.
-    pub c: [f64; STATE],
+    /// Shed circulation from the state (`n` values).
+    pub c: Vec<f64>,
     /// Shed circulation from the wake functionals.
     pub d: [f64; FUNCTIONALS],
 }
 
-/// Solves a 4x4 system by Gaussian elimination with partial pivoting.
+/// Solves the leading `n x n` system (`n` 4 or 5) by Gaussian elimination
+/// with partial pivoting.
 ///
-/// Not faer: a fixed 4x4 on the stack, where a `Mat` would allocate; and
-/// faer's LU adds in another order, so every linear flutter speed would
-/// move in its last bits.
-fn solve4(mut m: [[f64; 4]; 4], mut r: [f64; 4]) -> [f64; 4] {
-    for col in 0..4 {
-        let p = (col..4)
+/// Not faer: a small fixed array on the stack, where a `Mat` would
+/// allocate; and faer's LU adds in another order, so every linear flutter
+/// speed would move in its last bits.
+fn solve(n: usize, mut m: [[f64; X]; X], mut r: [f64; X]) -> [f64; X] {
+    for col in 0..n {
+        let p = (col..n)
             .max_by(|&a, &b| m[a][col].abs().total_cmp(&m[b][col].abs()))
             .unwrap_or(col);
         m.swap(col, p);
         r.swap(col, p);
-        for row in col + 1..4 {
+        for row in col + 1..n {
             let f = m[row][col] / m[col][col];
-            for k in col..4 {
+            for k in col..n {
                 m[row][k] -= f * m[col][k];
             }
             r[row] -= f * r[col];
         }
     }
-    let mut x = [0.0; 4];
-    for i in (0..4).rev() {
-        let s: f64 = (i + 1..4).map(|k| m[i][k] * x[k]).sum();
+    let mut x = [0.0; X];
+    for i in (0..n).rev() {
+        let s: f64 = (i + 1..n).map(|k| m[i][k] * x[k]).sum();
         x[i] = (r[i] - s) / m[i][i];
     }
     x
 }
 
 /// Rows of `h''` and `alpha''` of equations (4)-(5) differentiated with
-/// respect to `(h, alpha, h_dot, alpha_dot, Cn, Cm)` at the steady state
+/// respect to `(h, alpha, h_dot, alpha_dot, Cn, Cm, v)` (`v` the
+/// harvester's voltage, discharged at the steady state)
 /// (zero rates). With `trig = false` the factors `cos(theta)`, `sin(theta)`
 /// are taken at `theta = 0`.
-fn structural_jacobian(s: &Structure, steady: &SteadyState, trig: bool) -> [[f64; 6]; 2] {
+fn structural_jacobian(s: &Structure, steady: &SteadyState, trig: bool) -> [[f64; 7]; 2] {
     let sec = s.section;
     let (mu, wbar, ra, xa) = (
         sec.mass_ratio,
@@ -635,6 +711,8 @@ fn structural_jacobian(s: &Structure, steady: &SteadyState, trig: bool) -> [[f64
     let num_a = -a * a * a * xa * w2 * cos * h / v2 - a * a * ra2 * alpha / v2
         + a * a * xa * cn * cos * cos / pimu
         + 2.0 * a * a * cm / pimu;
+    // The voltage acts as a deflection of the coupled spring.
+    let (vh, va) = s.harvester.deflection(1.0, a);
     let nh = [
         -a * a * ra2 * w2 * kh / v2,
         -a * xa * ra2 * (cos * ka - sin * alpha) / v2
@@ -644,6 +722,7 @@ fn structural_jacobian(s: &Structure, steady: &SteadyState, trig: bool) -> [[f64
         -a * xa * ra2 * cos * ca / v2,
         a * ra2 * cos / pimu,
         2.0 * a * xa * cos / pimu,
+        -a * a * ra2 * w2 * vh / v2 - a * xa * ra2 * cos * va / v2,
     ];
     let na = [
         -a * a * a * xa * w2 * cos * kh / v2,
@@ -654,9 +733,10 @@ fn structural_jacobian(s: &Structure, steady: &SteadyState, trig: bool) -> [[f64
         -a * a * ra2 * ca / v2,
         a * a * xa * cos * cos / pimu,
         2.0 * a * a / pimu,
+        -a * a * a * xa * w2 * cos * vh / v2 - a * a * ra2 * va / v2,
     ];
-    let mut rows = [[0.0; 6]; 2];
-    for k in 0..6 {
+    let mut rows = [[0.0; 7]; 2];
+    for k in 0..7 {
         let dd = if k == 1 { d_theta } else { 0.0 };
         rows[0][k] = (nh[k] * d - num_h * dd) / (d * d);
         rows[1][k] = (na[k] * d - num_a * dd) / (d * d);

@@ -1,7 +1,7 @@
 //! Time responses of the linear model and its discrete steady state (a
 //! nonlinear run started in that state is [`crate::steady_start`]).
 
-use super::model::{FUNCTIONALS, LinearModel, STATE};
+use super::model::{FUNCTIONALS, LinearModel, X};
 use super::reference::{self, SteadyState};
 use crate::aero::lattice::{CirculationSolver, Plate};
 use crate::case::Case;
@@ -25,14 +25,18 @@ pub struct LinearRecord {
 /// the perturbation `x0 = (h, alpha, h_dot, alpha_dot)`, over `steps`
 /// steps, marched with the same start-up steps as the nonlinear integrator.
 /// Vortices older than the model's explicit wake are dropped.
+/// The harvester's voltage starts discharged.
 pub fn linear_response(model: &LinearModel, x0: [f64; 4], steps: usize) -> Vec<LinearRecord> {
-    let f0 = model.free_derivative(&x0);
-    let mut q = [0.0; STATE];
+    let mut x = [0.0; X];
+    x[..4].copy_from_slice(&x0);
+    let f0 = model.free_derivative(&x);
+    let ns = model.structural_states();
+    let mut q = vec![0.0; model.state_len()];
     for k in 0..4 {
-        q[4 * k..4 * k + 4].copy_from_slice(&x0);
+        q[ns * k..ns * k + ns].copy_from_slice(&x[..ns]);
     }
     for k in 4..7 {
-        q[4 * k..4 * k + 4].copy_from_slice(&f0);
+        q[ns * k..ns * k + ns].copy_from_slice(&f0[..ns]);
     }
     let m = model.wake_len();
     let mut shed: Vec<f64> = Vec::with_capacity(steps);
