@@ -389,3 +389,43 @@ aero.leading_edge = ["attached", "lesp"]
         .collect();
     assert!(lesp[0] > 0.3 && (lesp[1] - 0.19).abs() < 1e-12, "{lesp:?}");
 }
+
+/// `harvester.load` is a grid key like any other, and the limit cycles'
+/// mean power and voltage amplitude reach `results.csv`; a smaller load
+/// (a longer time constant) on Lee's section gives less power at this
+/// frequency (the closed-form optimum is beta = w, about 0.55).
+#[test]
+fn a_study_over_the_harvesters_load() {
+    let tmp = tempfile::tempdir().unwrap();
+    let text = r#"
+[study]
+analysis = "lco"
+
+[set]
+aero.model = "wagner"
+section.mass_ratio = 100.0
+section.frequency_ratio = 0.2
+section.elastic_axis = -0.5
+section.cg_offset = 0.25
+structure.pitch_cubic = 3.0
+flow.reduced_velocity = 7.5
+harvester.dof = "plunge"
+harvester.coupling = 0.05
+
+[grid]
+harvester.load = [0.05, 0.5]
+"#;
+    let s = write_study(tmp.path(), "s.toml", text);
+    let dir = tmp.path().join("d");
+    plan(&s, &dir).success();
+    study(&["run", "--all"], &dir).success();
+    study(&["gather"], &dir).success();
+    let csv = std::fs::read_to_string(dir.join("results.csv")).unwrap();
+    assert_eq!(csv_column(&csv, "harvester.load"), ["0.05", "0.5"]);
+    let power: Vec<f64> = csv_column(&csv, "mean_power")
+        .iter()
+        .map(|v| v.parse().unwrap())
+        .collect();
+    assert!(power[0] > 0.0 && power[1] > 2.0 * power[0], "{power:?}");
+    assert_eq!(csv_column(&csv, "voltage_amplitude").len(), 2);
+}

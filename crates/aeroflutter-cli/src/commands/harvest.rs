@@ -276,3 +276,15 @@ fn print_summary(doc: &HarvestDocument) {
         );
     }
 }
+
+/// One line on what a run's harvester harvested over `window`.
+pub fn measures_line(m: &aeroflutter::jobs::harvest::HarvestMeasures, window: &str) -> String {
+    let si = match (m.mean_power_w, m.voltage_amplitude_v, m.resistance_ohm) {
+        (Some(p), Some(v), Some(r)) => format!(" ({p:.4e} W, {v:.4e} V, R = {r:.4e} ohm)"),
+        _ => String::new(),
+    };
+    format!(
+        "  harvester ({} coupling {}, load {}): mean power {:.5e}, voltage amplitude {:.5e} over {window}{si}",
+        m.dof, m.coupling, m.load, m.mean_power, m.voltage_amplitude
+    )
+}

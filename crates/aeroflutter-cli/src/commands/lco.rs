@@ -96,7 +96,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             character,
             frequency,
             started.elapsed().as_secs_f64(),
-            out,
+            (out, report.document.harvester.as_ref()),
         );
     }
     Ok(())
@@ -289,7 +289,7 @@ fn print_summary(
     character: &Character,
     frequency: f64,
     seconds: f64,
-    out: &Path,
+    (out, harvest): (&Path, Option<&aeroflutter::jobs::harvest::HarvestMeasures>),
 ) {
     println!(
         "lco: {} after {} steps ({:.1} s); frequency {frequency:.4} w_alpha; {}",
@@ -328,6 +328,12 @@ fn print_summary(
             "  character: {} ({})",
             character.kind.name(),
             character.reason
+        );
+    }
+    if let Some(m) = harvest {
+        println!(
+            "{}",
+            super::harvest::measures_line(m, "the measured cycles")
         );
     }
     println!("  outputs in {}", out.display());

@@ -152,7 +152,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         );
     }
     if !common.quiet {
-        print_summary(&run, &case, first, wall, out);
+        print_summary(&run, &case, first, wall, out, summary.harvester.as_ref());
     }
     Ok(())
 }
@@ -278,27 +278,42 @@ fn draw(
     sim: &Simulation,
 ) -> anyhow::Result<()> {
     let deg = super::degrees(case.preset_angle);
-    let title = format!(
+    let mut title = format!(
         "V = {}, preset angle {} deg, {} elements, dtau = {}",
         case.reduced_velocity, deg, case.aero.elements, case.aero.time_step
     );
+    let hv = case.harvester;
+    if hv.is_active() {
+        title += &format!(
+            "; {} harvester kappa^2 = {}, beta = {}",
+            hv.dof.name(),
+            hv.coupling,
+            hv.load
+        );
+    }
     let b = case.semichord();
     let h_over_b: Vec<f64> = h.h.iter().map(|x| x / b).collect();
     let s_axis: Vec<f64> = h.time.iter().map(|t| t / b).collect();
     // The two figures are independent: drawn on two threads.
     std::thread::scope(|scope| {
         let history = scope.spawn(|| {
+            let mut panels: Vec<(&str, &[f64])> = vec![
+                ("plunge h / b", &h_over_b),
+                ("pitch alpha [rad]", &h.alpha),
+                ("lift coefficient c_l", &h.cl),
+                ("moment coefficient c_m", &h.cm),
+            ];
+            // With a harvester, its voltage and power too.
+            if case.harvester.is_active() {
+                panels.push(("harvester voltage v", &h.voltage));
+                panels.push(("electrical power beta v^2", &h.power));
+            }
             plot::time_series(
                 &out.join("history.png"),
                 &title,
                 &s_axis,
                 "semichords travelled s = U t / b",
-                &[
-                    ("plunge h / b", &h_over_b),
-                    ("pitch alpha [rad]", &h.alpha),
-                    ("lift coefficient c_l", &h.cl),
-                    ("moment coefficient c_m", &h.cm),
-                ],
+                &panels,
             )
         });
         let wake = if !case.aero_info().has_wake {
@@ -376,6 +391,7 @@ fn print_summary(
     first: usize,
     wall: f64,
     out: &std::path::Path,
+    harvest: Option<&aeroflutter::jobs::harvest::HarvestMeasures>,
 ) {
     let (sim, history) = (&run.simulation, &run.history);
     let steps_done = history.len() - 1;
@@ -412,6 +428,9 @@ fn print_summary(
     );
     if let Some(v) = Verdict::of(history) {
         println!("  {}", v.sentence());
+    }
+    if let Some(m) = harvest {
+        println!("{}", super::harvest::measures_line(m, "the last quarter"));
     }
     if sim.unconverged_steps() > 0 {
         println!(

@@ -97,6 +97,7 @@ pub fn headline(analysis: Analysis, doc: &Value) -> Map<String, Value> {
             }
             out.insert("mean_alpha".into(), doc["mean"]["alpha"].clone());
             copy(&mut out, doc, &["lesp_max", "attached_flow_valid"]);
+            harvest(&mut out, doc);
         }
         Analysis::Simulate => {
             copy(&mut out, doc, &["status"]);
@@ -114,7 +115,19 @@ pub fn headline(analysis: Analysis, doc: &Value) -> Map<String, Value> {
                     "leading_edge_shedding_steps",
                 ],
             );
+            harvest(&mut out, doc);
         }
     }
     out
+}
+
+/// The harvester's `mean_power`, `voltage_amplitude` and `mean_power_w` of
+/// a document that has one (`lco.json`, `summary.json`).
+fn harvest(out: &mut Map<String, Value>, doc: &Value) {
+    let h = &doc["harvester"];
+    if h.is_object() {
+        for k in ["mean_power", "voltage_amplitude", "mean_power_w"] {
+            out.insert(k.into(), h[k].clone());
+        }
+    }
 }

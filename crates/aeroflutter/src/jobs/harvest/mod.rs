@@ -57,7 +57,8 @@ pub struct PowerPoint {
     pub reduced_velocity: f64,
     /// `beta`.
     pub load: f64,
-    /// Mean power over the measured cycles (0 when the response decays).
+    /// Mean power over the measured cycles (0 when the response decays to
+    /// rest: below cut-in nothing is harvested once settled).
     pub mean_power: f64,
     /// Mean power in watts (with the physical keys).
     pub mean_power_w: Option<f64>,
@@ -211,7 +212,8 @@ impl HarvestJob {
             Ok((cycle, _)) => cycle,
             Err(e) => return PowerPoint::failed(speed, load, e.to_string()),
         };
-        let m = window_measures(&self.resolved.file, &case, &cycle);
+        // A response that decays to rest harvests nothing once settled.
+        let m = window_measures(&self.resolved.file, &case, &cycle).filter(|_| !cycle.at_rest);
         let b = case.semichord();
         let amplitude = |k: usize| cycle.measures[k].amplitude;
         PowerPoint {
