@@ -248,6 +248,8 @@ pub fn lco<'py>(
     for (i, name) in aeroflutter::analysis::lco::QUANTITIES.iter().enumerate() {
         columns.push((name, window.iter().map(|o| o.values[i]).collect()));
     }
+    columns.push(("voltage", window.iter().map(|o| o.voltage).collect()));
+    columns.push(("power", window.iter().map(|o| o.power).collect()));
     d.set_item("window", arrays(py, columns)?)?;
     let (pa, pd): (Vec<f64>, Vec<f64>) = report.section.iter().copied().unzip();
     d.set_item(
@@ -291,6 +293,26 @@ pub fn bifurcation<'py>(
     let doc = serde_json::to_value(&report.document).map_err(to_py_error)?;
     check_failures(py, &report.failures, &doc)?;
     result(py, &doc, &job.warnings)
+}
+
+/// A harvester's cut-in speed against its load and the power map of the
+/// settled limit cycles (`aeroflutter harvest`).
+#[pyfunction]
+#[pyo3(signature = (case, speeds = None, loads = None, hold_semichords = 40.0, progress = None))]
+pub fn harvest<'py>(
+    py: Python<'py>,
+    case: &Case,
+    speeds: Option<Vec<f64>>,
+    loads: Option<Vec<f64>>,
+    hold_semichords: f64,
+    progress: Option<&Bound<'py, PyAny>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let job = jobs::harvest::HarvestJob::new(&case.resolved, speeds, loads, hold_semichords)
+        .map_err(|e| input_error(py, &e))?;
+    let doc = blocking(py, progress, |c| job.run(hooks(c)))?;
+    let warnings = doc.warnings.clone();
+    let doc = serde_json::to_value(&doc).map_err(to_py_error)?;
+    result(py, &doc, &warnings)
 }
 
 /// Plans the study file `study` into the directory `out` (`plan.json`,

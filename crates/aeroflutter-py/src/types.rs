@@ -161,7 +161,7 @@ impl Case {
 }
 
 /// A record as a dict (`step, time, h, alpha, h_dot, alpha_dot, cn, cm, cl,
-/// iterations, converged, total_circulation, lesp, cd`).
+/// iterations, converged, total_circulation, lesp, cd, voltage, power`).
 pub fn record_dict<'py>(py: Python<'py>, r: &StepRecord) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
     d.set_item("step", r.step)?;
@@ -178,6 +178,8 @@ pub fn record_dict<'py>(py: Python<'py>, r: &StepRecord) -> PyResult<Bound<'py, 
     d.set_item("total_circulation", r.total_circulation)?;
     d.set_item("lesp", r.lesp)?;
     d.set_item("cd", r.cd)?;
+    d.set_item("voltage", r.voltage)?;
+    d.set_item("power", r.power)?;
     Ok(d)
 }
 

@@ -112,6 +112,37 @@ def test_bifurcation_equals_the_cli(run_cli):
     }
 
 
+LEE_HARVESTER = {
+    "aero.model": "wagner",
+    "section.mass_ratio": 100.0,
+    "section.frequency_ratio": 0.2,
+    "section.elastic_axis": -0.5,
+    "section.cg_offset": 0.25,
+    "structure.pitch_cubic": 3.0,
+    "harvester.dof": "plunge",
+    "harvester.coupling": 0.05,
+}
+
+
+def test_harvest_equals_the_cli(run_cli):
+    out = run_cli("harvest", "--speeds", "7.5", "--loads", "0.1,1", *sets(LEE_HARVESTER))
+    doc = json.loads((out / "harvest.json").read_text())
+    # At 1.2 V_F the cycles reach 20 deg of pitch: flagged as separated.
+    with pytest.warns(af.AccuracyWarning, match="lesp_critical"):
+        got = af.harvest(af.Case(LEE_HARVESTER), speeds=[7.5], loads=[0.1, 1.0])
+    assert isinstance(got, af.HarvestResult) and "cut-in" in repr(got)
+    assert got["cut_in"] == doc["cut_in"] and got["power"] == doc["power"]
+    speeds, loads, power = got.power_map()
+    assert list(speeds) == [7.5] and list(loads) == [0.1, 1.0]
+    assert power.shape == (1, 2) and (power > 0).all()
+    # The same cycle from lco: its harvest and its voltage and power arrays.
+    cycle = af.lco(af.Case({**LEE_HARVESTER, "flow.reduced_velocity": 7.5, "harvester.load": 1.0}))
+    assert cycle["harvester"]["mean_power"] == power[0, 1]
+    assert cycle["window"]["power"].mean() == pytest.approx(power[0, 1], rel=1e-12)
+    with pytest.raises(af.InputError, match="harvester.dof"):
+        af.harvest()
+
+
 def test_the_example_runs(tmp_path):
     pytest.importorskip("matplotlib")
     script = ROOT / "examples" / "python" / "flutter_vs_preset_angle.py"

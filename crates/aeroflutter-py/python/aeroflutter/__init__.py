@@ -37,6 +37,7 @@ __all__ = [
     "Case",
     "DampingResult",
     "FlutterResult",
+    "HarvestResult",
     "History",
     "InputError",
     "LcoResult",
@@ -47,6 +48,7 @@ __all__ = [
     "bifurcation",
     "damping",
     "flutter",
+    "harvest",
     "lco",
     "simulate",
     "stability",
@@ -134,7 +136,7 @@ def _warn(result: Mapping[str, Any]) -> None:
 class History(Mapping[str, np.ndarray]):
     """The history of a run: the columns of ``history.csv`` (``step, time, h,
     alpha, h_dot, alpha_dot, cn, cm, cl, iterations, converged,
-    total_circulation, s, h_over_b, lesp, cd``) as numpy arrays, one row per step (row
+    total_circulation, s, h_over_b, lesp, cd, voltage, power``) as numpy arrays, one row per step (row
     0 the initial state). float64, and int64 for ``step``, ``iterations`` and
     ``converged``."""
 
@@ -311,9 +313,11 @@ class LcoResult(_Document):
     """``lco.json``: ``settled``, ``character`` and ``character_evidence``,
     ``frequency`` (``w / w_alpha``), ``amplitude``, ``mean``, ``rms``,
     ``peaks_per_period`` (each a dict of ``h``, ``alpha``, ``cl``, ``cm``),
-    ``spectral_peaks``, ``steps``, ``cycles``, ``last_change``; plus
-    ``window`` (the measured cycles: ``time, h, alpha, h_dot, alpha_dot, cl,
-    cm`` arrays) and ``poincare`` (``alpha``, ``alpha_dot`` arrays)."""
+    ``spectral_peaks``, ``steps``, ``cycles``, ``last_change``, ``harvester``
+    (with one: ``mean_power``, ``voltage_amplitude``...); plus ``window``
+    (the measured cycles: ``time, h, alpha, h_dot, alpha_dot, cl, cm,
+    voltage, power`` arrays) and ``poincare`` (``alpha``, ``alpha_dot``
+    arrays)."""
 
     def __repr__(self) -> str:
         f = self._fields
@@ -335,6 +339,62 @@ class BifurcationResult(_Document):
         f = self._fields
         hopf = ", ".join(f"{h['preset_angle_deg']} deg {h['character']}" for h in f["hopf"])
         return f"BifurcationResult({len(f['results'])} points; {hopf}{self._failures()})"
+
+
+class HarvestResult(_Document):
+    """``harvest.json``: ``cut_in`` (per load ``beta``: ``cut_in_speed``,
+    ``flutter_frequency``), ``power`` (per speed and load: ``mean_power``,
+    ``voltage_amplitude``, ``pitch_amplitude``, ``settled``, ``at_rest``...),
+    ``optimum`` (the best load at each speed), ``uncoupled_flutter_speed``,
+    ``units``, ``warnings``; ``power_map()`` gives the mean power as a 2-D
+    array (speeds by loads)."""
+
+    def power_map(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """``(speeds, loads, power)``: the sorted speeds and loads of the
+        power map and its mean power, ``power[i, j]`` at ``speeds[i]`` and
+        ``loads[j]`` (NaN where a point failed)."""
+        points = self._fields["power"]
+        speeds = np.array(sorted({p["reduced_velocity"] for p in points}))
+        loads = np.array(sorted({p["load"] for p in points}))
+        power = np.full((len(speeds), len(loads)), np.nan)
+        for p in points:
+            i = int(np.searchsorted(speeds, p["reduced_velocity"]))
+            j = int(np.searchsorted(loads, p["load"]))
+            value = p["mean_power"]
+            power[i, j] = np.nan if value is None else value
+        return speeds, loads, power
+
+    def __repr__(self) -> str:
+        f = self._fields
+        cut = ", ".join(
+            f"beta {c['load']:g}: {c['cut_in_speed']:.6g}" if c["cut_in_speed"] is not None
+            else f"beta {c['load']:g}: none"
+            for c in f["cut_in"]
+        )
+        return f"HarvestResult({f['dof']} coupling {f['coupling']:g}; cut-in {cut}; {len(f['power'])} cycles)"
+
+
+def harvest(
+    case: CaseLike = None,
+    speeds: Optional[Sequence[float]] = None,
+    loads: Optional[Sequence[float]] = None,
+    hold_semichords: float = 40.0,
+    progress: bool = False,
+) -> HarvestResult:
+    """A piezoelectric harvester (the case's ``[harvester]``, which must
+    have ``dof`` ``"plunge"`` or ``"pitch"``), as ``aeroflutter harvest``: the
+    cut-in (flutter) speed at each load ``beta`` (default 0.03 to 30) from the
+    linear model, and the mean power of the settled limit cycles at each
+    speed (default 1.05 to 1.5 times the cut-in speed at the case's load)
+    and load: a ``HarvestResult``, the document of ``harvest.json``."""
+    raw = _call(
+        "harvest", "cycles", progress, _native.harvest, _case(case),
+        None if speeds is None else [float(v) for v in speeds],
+        None if loads is None else [float(b) for b in loads],
+        hold_semichords,
+    )
+    _warn(raw)
+    return HarvestResult(raw["doc"])
 
 
 def flutter(
