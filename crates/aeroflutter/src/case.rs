@@ -1,6 +1,7 @@
 //! A complete, typed case: everything a run needs, in the units of the
 //! numerics (angles in radians, lengths in element lengths).
 
+use crate::aero::gust::Gust;
 use crate::aero::lattice::{AeroParameters, CoreModel, VortexKernel, WakeMethod};
 use crate::aero::{AerodynamicModel, Inflow, ModelInfo, Pose, indicial, lattice};
 use crate::error::{Checker, InvalidParameters};
@@ -52,7 +53,7 @@ impl Case {
     /// The model the case asks for (`aero.model`), about to start at
     /// `pose`: the one place where the choice of model is read.
     pub fn build_model(&self, pose: Pose) -> Box<dyn AerodynamicModel> {
-        let inflow = Inflow::UNIFORM;
+        let inflow = Inflow::with_gust(self.gust.clone());
         match self.aero_model {
             AeroModel::Uvlm => Box::new(lattice::Aerodynamics::with_inflow(
                 self.aero,
@@ -111,6 +112,9 @@ pub struct Case {
     /// A piezoelectric harvester on one spring (`[harvester]`;
     /// [`Harvester::NONE`] by default).
     pub harvester: Harvester,
+    /// A vertical gust travelling with the freestream (`[gust]`;
+    /// [`Gust::NONE`] by default).
+    pub gust: Gust,
 }
 
 impl Case {
@@ -150,6 +154,7 @@ impl Case {
             max_pitch: 60f64.to_radians(),
             fail_on_unconverged: false,
             harvester: Harvester::NONE,
+            gust: Gust::NONE,
         }
     }
 

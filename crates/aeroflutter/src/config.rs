@@ -33,6 +33,7 @@ use crate::{Case, Motion, Section};
 use serde::Deserialize;
 use std::path::Path;
 
+mod gust;
 pub mod harvester;
 mod models;
 pub mod schema;
@@ -506,6 +507,12 @@ pub fn to_case(f: &CaseFile) -> Result<Case, InputError> {
     }
     let motion = motion_of(&f.motion, &mut problems);
     let harvester = harvester::harvester_of(&f.harvester, &mut problems);
+    let gust = gust::gust_of(
+        &f.gust,
+        elements.max(1),
+        steps as f64 * f.aero.time_step.abs().min(1e9),
+        &mut problems,
+    );
     let case = Case {
         section: section_of(&f.section),
         springs: springs_of(&f.structure),
@@ -538,6 +545,7 @@ pub fn to_case(f: &CaseFile) -> Result<Case, InputError> {
         max_pitch: f.run.max_pitch_deg.to_radians(),
         fail_on_unconverged,
         harvester,
+        gust,
     };
     if let Err(e) = case.validate() {
         // Keys already reported as negative counts are not repeated.

@@ -45,6 +45,10 @@ pub struct StepRecord {
     /// for the pitch).
     #[cfg_attr(feature = "serde", serde(default))]
     pub power: f64,
+    /// The gust's vertical velocity over `U` at the leading edge's
+    /// position at rest (0 without a gust).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub gust_w: f64,
 }
 
 /// The history of a run in structure-of-arrays form.
@@ -87,6 +91,9 @@ pub struct History {
     /// Harvested power `beta v^2`.
     #[cfg_attr(feature = "serde", serde(default))]
     pub power: Vec<f64>,
+    /// The gust at the leading edge.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub gust_w: Vec<f64>,
 }
 
 /// Mean and half peak-to-peak amplitude of a signal.
@@ -137,6 +144,7 @@ impl History {
         self.cd.push(r.cd);
         self.voltage.push(r.voltage);
         self.power.push(r.power);
+        self.gust_w.push(r.gust_w);
     }
 
     /// Number of rows.

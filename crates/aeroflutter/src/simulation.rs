@@ -364,6 +364,7 @@ impl Simulation {
             cd: drag(loads.cn, lesp, self.case.preset_angle + state.alpha),
             voltage,
             power: self.case.harvester.power(voltage),
+            gust_w: self.case.gust.at_leading_edge(t),
         };
         self.check(&record)?;
         self.current = record;

@@ -28,6 +28,15 @@
 //! system). The loads are fed to the
 //! structural equations as the normal force: the classical model does not
 //! distinguish lift and normal force at the small angles it holds for.
+//!
+//! **Gusts** (`[gust]`) enter through Kussner's function in R. T. Jones's
+//! three-exponential approximation, `psi(s) = 1 - sum_i B_i exp(-b_i s)`
+//! (`B = 0.236, 0.513, 0.171`, `b = 0.058, 0.364, 2.42` per semichord),
+//! driven by the gust at the leading edge `w_g`: three more states
+//! `g_i' = A (w_g - b_i g_i)`, and the circulatory flow `Q` gains `Q_g =
+//! psi(0) w_g + sum_i B_i b_i g_i`, acting at the quarter chord like `Q`
+//! (the flat plate's gust loads have no apparent-mass part). Jones's fit is
+//! 4.5 % low at half a semichord and 2.7 % at one (`theory::gust`).
 
 use super::{
     AeroLoads, AerodynamicModel, Inflow, Linearisation, Loads, ModelInfo, Pose, SteadyLoads,
@@ -44,6 +53,14 @@ pub const INFO: ModelInfo = ModelInfo {
 
 /// Names of the model's two integrated states.
 const STATE_NAMES: [&str; 2] = ["z1", "z2"];
+/// The same with a gust: Kussner's three lag states follow.
+const GUST_STATE_NAMES: [&str; 5] = ["z1", "z2", "g1", "g2", "g3"];
+
+/// R. T. Jones's approximation of Kussner's function:
+/// `psi(s) = 1 - sum_i B_i exp(-b_i s)`, `s` in semichords.
+pub const KUSSNER_AMPLITUDES: [f64; 3] = [0.236, 0.513, 0.171];
+/// The exponents `b_i` of [`KUSSNER_AMPLITUDES`], per semichord.
+pub const KUSSNER_EXPONENTS: [f64; 3] = [0.058, 0.364, 2.42];
 
 /// R. T. Jones's approximation of Wagner's function:
 /// `phi(s) = 1 - A1 exp(-beta1 s) - A2 exp(-beta2 s)`, `s` in semichords.
@@ -58,7 +75,7 @@ pub fn jones_phi(s: f64) -> f64 {
 }
 
 /// The model for one plate: its length unit and elastic axis.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Indicial {
     /// `A = l / b = 2 / Nel`.
     pub unit: f64,
@@ -89,11 +106,8 @@ impl Indicial {
 
     /// The 3/4-chord normal flow over `U` at time `t`:
     /// `theta - h' + (1/2 - e) alpha' / A` in the freestream.
-    pub fn downwash(&self, t: f64, pose: &Pose) -> f64 {
-        let three_quarters = (1.5 / self.unit, pose.h);
-        self.inflow
-            .linear_normal_flow(t, three_quarters, pose.theta)
-            - pose.h_dot
+    pub fn downwash(&self, _t: f64, pose: &Pose) -> f64 {
+        self.inflow.linear_normal_flow(pose.theta) - pose.h_dot
             + (0.5 - self.elastic_axis) * pose.alpha_dot / self.unit
     }
 
@@ -113,6 +127,20 @@ impl Indicial {
         phi0 * w
             + JONES_AMPLITUDES[0] * JONES_EXPONENTS[0] * z[0]
             + JONES_AMPLITUDES[1] * JONES_EXPONENTS[1] * z[1]
+    }
+
+    /// The gust's circulatory flow `Q_g` from the gust at the leading edge
+    /// `w_g` and Kussner's states `g`, and the states' rates.
+    fn gust_parts(&self, w_g: f64, g: [f64; 3]) -> (f64, [f64; 3]) {
+        let psi0 = 1.0 - KUSSNER_AMPLITUDES.iter().sum::<f64>();
+        let q = psi0 * w_g
+            + (0..3)
+                .map(|i| KUSSNER_AMPLITUDES[i] * KUSSNER_EXPONENTS[i] * g[i])
+                .sum::<f64>();
+        (
+            q,
+            [0, 1, 2].map(|i| self.unit * (w_g - KUSSNER_EXPONENTS[i] * g[i])),
+        )
     }
 
     /// The loads without their acceleration terms, and the matrix of those
@@ -142,7 +170,11 @@ impl AerodynamicModel for Indicial {
     }
 
     fn state_names(&self) -> &'static [&'static str] {
-        &STATE_NAMES
+        if self.inflow.gust.is_active() {
+            &GUST_STATE_NAMES
+        } else {
+            &STATE_NAMES
+        }
     }
 
     fn is_pure(&self) -> bool {
@@ -152,12 +184,20 @@ impl AerodynamicModel for Indicial {
     fn evaluate(&mut self, t: f64, pose: &Pose, states: &[f64], rates: &mut [f64]) -> AeroLoads {
         let w = self.downwash(t, pose);
         let z = [states[0], states[1]];
-        let ((cn, cm), m) = self.load_parts(w, z, pose.alpha_dot);
+        let ((mut cn, mut cm), m) = self.load_parts(w, z, pose.alpha_dot);
         // Thin-aerofoil theory with Theodorsen's wake: A0 = Q_eff / U - b
         // alpha' / (2 U), the effective three-quarter-chord flow less the
         // pitch rate's share (U = 1, b = 1 / unit).
         self.lesp = Self::circulatory(w, z) - 0.5 * pose.alpha_dot / self.unit;
         rates[..2].copy_from_slice(&self.state_rates(w, z));
+        if self.inflow.gust.is_active() {
+            let w_g = self.inflow.gust.at_leading_edge(t);
+            let (q, g_rates) = self.gust_parts(w_g, [states[2], states[3], states[4]]);
+            cn += 2.0 * PI * q;
+            cm += PI * (self.elastic_axis + 0.5) * q;
+            self.lesp += q;
+            rates[2..5].copy_from_slice(&g_rates);
+        }
         // The classical model does not tell lift and normal force apart.
         AeroLoads {
             loads: Loads { cn, cm, cl: cn },
@@ -173,6 +213,10 @@ impl AerodynamicModel for Indicial {
 
     fn settle(&mut self, pose: &Pose, states: &mut [f64]) -> Loads {
         states[..2].copy_from_slice(&Self::steady_states(pose.theta));
+        // No gust before it arrives.
+        for g in states.iter_mut().skip(2) {
+            *g = 0.0;
+        }
         let (cn, cm) = self.steady_coefficients(pose.theta);
         Loads { cn, cm, cl: cn }
     }
@@ -182,7 +226,7 @@ impl AerodynamicModel for Indicial {
     }
 
     fn clone_box(&self) -> Box<dyn AerodynamicModel> {
-        Box::new(*self)
+        Box::new(self.clone())
     }
 }
 

@@ -1,18 +1,23 @@
 //! The one description of the flow that reaches the plate from outside:
-//! the freestream now, a gust field next. Every model takes what the plate
+//! the freestream and a gust field ([`super::gust`]). Every model takes what the plate
 //! sees from here (the vortex lattice at its control points, bound vortices
-//! and wake; the Wagner model at its three-quarter chord), so a disturbance
-//! added here reaches them all.
+//! and wake; the Wagner model the freestream at its three-quarter chord and
+//! the gust at the leading edge, through Kussner's function), so a
+//! disturbance added here reaches them all.
 //!
 //! Units: velocities in `U`, positions in element lengths (ground frame),
 //! time in `l / U`.
 
+use super::gust::Gust;
+
 /// The undisturbed flow about the plate.
-#[derive(Debug, Clone, Copy, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Inflow {
     /// Freestream velocity `(u, v)` over `U`: `(1, 0)`.
     pub freestream: (f64, f64),
+    /// A vertical gust travelling with the freestream ([`Gust::NONE`]:
+    /// none).
+    pub gust: Gust,
 }
 
 impl Default for Inflow {
@@ -25,12 +30,37 @@ impl Inflow {
     /// The uniform unit freestream along `+x`.
     pub const UNIFORM: Inflow = Inflow {
         freestream: (1.0, 0.0),
+        gust: Gust::NONE,
     };
 
+    /// The uniform freestream with the gust `gust`.
+    pub fn with_gust(gust: Gust) -> Inflow {
+        Inflow {
+            gust,
+            ..Inflow::UNIFORM
+        }
+    }
+
     /// The velocity of the undisturbed flow at ground point `(x, y)` and
-    /// time `t`.
-    pub fn velocity(&self, _t: f64, _x: f64, _y: f64) -> (f64, f64) {
-        self.freestream
+    /// time `t`: the freestream and the gust.
+    pub fn velocity(&self, t: f64, x: f64, _y: f64) -> (f64, f64) {
+        if self.gust.is_active() {
+            let (u, v) = self.freestream;
+            (u, v + self.gust.vertical(t, x))
+        } else {
+            self.freestream
+        }
+    }
+
+    /// The velocity that convects a wake vortex at `(x, y)`, besides what
+    /// the vortices induce: the freestream, and the gust if
+    /// `gust.convect_wake` (else the classical frozen wake).
+    pub fn wake_velocity(&self, t: f64, x: f64, y: f64) -> (f64, f64) {
+        if self.gust.convect_wake {
+            self.velocity(t, x, y)
+        } else {
+            self.freestream
+        }
     }
 
     /// The flow relative to a point of the plate at `(x, y)` moving with
@@ -47,8 +77,9 @@ impl Inflow {
         (u + induced.0 - body.0, v + induced.1 - body.1)
     }
 
-    /// The normal wash `w = (inflow + induced - body) . n` at a point of
-    /// the plate with unit normal `normal`.
+    /// The normal wash `w = (inflow + induced - body) . n` at a control
+    /// point of the plate with unit normal `normal`, the gust averaged over
+    /// the element's length about it ([`Gust::average`]).
     pub fn normal_wash(
         &self,
         t: f64,
@@ -57,15 +88,23 @@ impl Inflow {
         body: (f64, f64),
         normal: (f64, f64),
     ) -> f64 {
-        let (u, v) = self.relative(t, at, induced, body);
+        let (mut u, mut v) = self.freestream;
+        if self.gust.is_active() {
+            v += self.gust.average(t, at.0, 1.0);
+        }
+        // (Summed in the order of `relative`.)
+        u = u + induced.0 - body.0;
+        v = v + induced.1 - body.1;
         u * normal.0 + v * normal.1
     }
 
-    /// The inflow's normal component over `U` at a point of the plate in
-    /// thin-airfoil theory (small twist `theta`, the plate along `x`):
-    /// `u theta + v` (a model subtracts the body's own normal velocity).
-    pub fn linear_normal_flow(&self, t: f64, at: (f64, f64), theta: f64) -> f64 {
-        let (u, v) = self.velocity(t, at.0, at.1);
+    /// The freestream's normal component over `U` at a point of the plate
+    /// in thin-airfoil theory (small twist `theta`, the plate along `x`):
+    /// `u theta + v` (a model subtracts the body's own normal velocity; a
+    /// gust enters such a model through its own lag, Kussner's function,
+    /// not at one point).
+    pub fn linear_normal_flow(&self, theta: f64) -> f64 {
+        let (u, v) = self.freestream;
         theta * u + v
     }
 }
@@ -86,6 +125,6 @@ mod tests {
         assert!((w - theta.sin()).abs() < 1e-16);
         let w = f.normal_wash(3.0, (1.0, 2.0), (0.0, 0.0), (0.0, -0.2), n);
         assert!((w - theta.sin() - 0.2 * theta.cos()).abs() < 1e-16);
-        assert_eq!(f.linear_normal_flow(0.0, (0.0, 0.0), theta), theta);
+        assert_eq!(f.linear_normal_flow(theta), theta);
     }
 }

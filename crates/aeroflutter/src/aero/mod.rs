@@ -14,9 +14,11 @@
 //! nothing above them; the coupling with the structure
 //! ([`crate::coupling`]), the equilibrium and the driver sit on top.
 
+pub mod gust;
 pub mod indicial;
 pub mod inflow;
 pub mod lattice;
+pub mod turbulence;
 
 pub use inflow::Inflow;
 pub use lattice::{AeroState, Loads, Plate, Pose, Wake};

@@ -34,6 +34,33 @@ pub struct CaseFile {
     pub lco: LcoKeys,
     pub linear: LinearKeys,
     pub harvester: HarvesterKeys,
+    pub gust: GustKeys,
+}
+
+/// `[gust]`: a vertical gust travelling with the freestream (`kind =
+/// "none"`: none).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct GustKeys {
+    /// `"none"`, `"sharp_edged"`, `"one_minus_cosine"`, `"sinusoidal"`,
+    /// `"von_karman"`.
+    pub kind: String,
+    /// Vertical gust velocity over `U`, positive up.
+    pub amplitude: f64,
+    /// Von Karman: the RMS vertical velocity over `U`.
+    pub intensity: f64,
+    /// 1-cosine: the gust's length, chords.
+    pub length_chords: f64,
+    /// Sinusoidal: `k = w b / U`.
+    pub reduced_frequency: f64,
+    /// Von Karman: the turbulence scale length, chords.
+    pub scale_chords: f64,
+    /// Von Karman: the random field's seed.
+    pub seed: i64,
+    /// When the front reaches the leading edge, semichords travelled.
+    pub arrival_s: f64,
+    /// The wake's vortices move with the gust too.
+    pub convect_wake: bool,
 }
 
 /// `[harvester]`: a piezoelectric harvester on one spring (`dof = "none"`:
@@ -291,6 +318,17 @@ impl Default for CaseFile {
                     start: "steady".into(),
                 }
             },
+            gust: GustKeys {
+                kind: "none".into(),
+                amplitude: 0.01,
+                intensity: 0.01,
+                length_chords: 10.0,
+                reduced_frequency: 0.5,
+                scale_chords: 100.0,
+                seed: 1,
+                arrival_s: 0.0,
+                convect_wake: true,
+            },
             harvester: HarvesterKeys {
                 dof: "none".into(),
                 coupling: c.harvester.coupling,
@@ -324,5 +362,5 @@ macro_rules! impl_default_from_case_file {
 impl_default_from_case_file!(
     SectionKeys => section, StructureKeys => structure, FlowKeys => flow, AeroKeys => aero, InitialKeys => initial,
     RunKeys => run, MotionKeys => motion, OutputKeys => output, FlutterKeys => flutter, LcoKeys => lco,
-    LinearKeys => linear, HarvesterKeys => harvester
+    LinearKeys => linear, HarvesterKeys => harvester, GustKeys => gust
 );

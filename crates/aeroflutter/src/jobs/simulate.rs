@@ -140,6 +140,7 @@ impl Run {
         let rows = history.len();
         history.voltage.resize(rows, 0.0);
         history.power.resize(rows, 0.0);
+        history.gust_w.resize(rows, 0.0);
         Ok(Run {
             simulation,
             history,
@@ -234,7 +235,7 @@ pub enum Column {
 
 /// The columns of `history.csv` / `history.npz`, in order: `step, time, h,
 /// alpha, h_dot, alpha_dot, cn, cm, cl, iterations, converged,
-/// total_circulation, s, h_over_b, lesp, cd, voltage, power` (`b` the semichord in
+/// total_circulation, s, h_over_b, lesp, cd, voltage, power, gust_w` (`b` the semichord in
 /// element lengths).
 pub fn history_columns(h: &History, b: f64) -> Vec<(&'static str, Column)> {
     use Column::{Float, Int};
@@ -263,6 +264,7 @@ pub fn history_columns(h: &History, b: f64) -> Vec<(&'static str, Column)> {
         ("cd", Float(h.cd.clone())),
         ("voltage", Float(h.voltage.clone())),
         ("power", Float(h.power.clone())),
+        ("gust_w", Float(h.gust_w.clone())),
     ]
 }
 

@@ -4,6 +4,7 @@
 
 pub mod bessel;
 pub mod flutter;
+pub mod gust;
 pub mod theodorsen;
 pub mod wagner;
 

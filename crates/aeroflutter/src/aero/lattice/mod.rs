@@ -137,6 +137,8 @@ pub struct AeroState {
 /// The solution for one trial pose.
 #[derive(Debug, Clone, Default)]
 struct Trial {
+    /// Time of the evaluation.
+    time: f64,
     pose: Pose,
     gamma: Vec<f64>,
     shed_x: f64,
@@ -419,8 +421,10 @@ impl Aerodynamics {
         // The new vortex, on the trailing edge's path relative to the fluid.
         let (xe, ye) = plate.trailing_edge(pose);
         let f = self.params.shed_fraction;
-        let shed_x = xe + f * (dt - (xe - self.trailing_edge.0));
-        let shed_y = ye + f * (0.0 - (ye - self.trailing_edge.1));
+        // (The fluid moves with the gust too when the wake does.)
+        let (fu, fv) = self.inflow.wake_velocity(t, xe, ye);
+        let shed_x = xe + f * (fu * dt - (xe - self.trailing_edge.0));
+        let shed_y = ye + f * (fv * dt - (ye - self.trailing_edge.1));
         let (nx, ny) = Plate::normal(pose);
         let (tx, ty) = Plate::tangent(pose);
         for i in 0..n {
@@ -482,6 +486,7 @@ impl Aerodynamics {
         let loads =
             loads::coefficients(&self.dp, &plate.vortex_x, plate.elastic_axis_x, pose.theta);
         self.trial = Trial {
+            time: t,
             pose: *pose,
             gamma,
             shed_x,
@@ -569,6 +574,11 @@ impl Aerodynamics {
         self.wu.resize(m, fu);
         self.wv.clear();
         self.wv.resize(m, fv);
+        if self.inflow.gust.is_active() && self.inflow.gust.convect_wake {
+            for k in 0..m {
+                self.wv[k] += self.inflow.gust.vertical(trial.time, self.wake.x[k]);
+            }
+        }
         for j in 0..n {
             let (x, y) = self.plate.position(&trial.pose, self.plate.vortex_x[j]);
             self.bx[j] = x;
