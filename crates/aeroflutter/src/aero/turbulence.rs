@@ -11,8 +11,8 @@
 //!
 //! The field is a sum of cosines on the wavenumbers of a periodic grid of
 //! `M` samples spaced `h` (at least twice the length the run needs, so the
-//! plate never sees it repeat), `w(x) = sum_j sqrt(2 Phi(W_j) dW) cos(W_j x
-//! + phi_j)`, with phases `phi_j` from a SplitMix64 generator seeded by
+//! plate never sees it repeat), `w(x) = sum_j sqrt(2 Phi(W_j) dW)
+//! cos(W_j x + phi_j)`, with phases `phi_j` from a SplitMix64 generator seeded by
 //! `gust.seed` (integer arithmetic: the same field on every machine), summed
 //! by one inverse FFT. Its variance is the spectrum's integral over the
 //! grid's band, just under 1.
