@@ -16,7 +16,7 @@ use std::f64::consts::PI;
 
 /// Quasi-steady aerodynamics of a plate of `Nel` elements (length unit
 /// `A = 2 / Nel` semichords), elastic axis `e` semichords aft of mid-chord.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 struct QuasiSteady {
     unit: f64,
     elastic_axis: f64,
@@ -47,10 +47,9 @@ impl AerodynamicModel for QuasiSteady {
         true
     }
 
-    fn evaluate(&mut self, t: f64, pose: &Pose, _states: &[f64], _rates: &mut [f64]) -> AeroLoads {
+    fn evaluate(&mut self, _t: f64, pose: &Pose, _states: &[f64], _rates: &mut [f64]) -> AeroLoads {
         let (a, e) = (self.unit, self.elastic_axis);
-        let at = (1.5 / a, pose.h);
-        let w = self.inflow.linear_normal_flow(t, at, pose.theta) - pose.h_dot
+        let w = self.inflow.linear_normal_flow(pose.theta) - pose.h_dot
             + (0.5 - e) * pose.alpha_dot / a;
         let cn = 2.0 * PI * w + PI / a * pose.alpha_dot;
         let cm = PI * (e + 0.5) * w - 0.5 * PI * (0.5 - e) * pose.alpha_dot / a;
@@ -78,7 +77,7 @@ impl AerodynamicModel for QuasiSteady {
     }
 
     fn clone_box(&self) -> Box<dyn AerodynamicModel> {
-        Box::new(*self)
+        Box::new(self.clone())
     }
 }
 
