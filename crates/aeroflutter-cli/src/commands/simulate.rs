@@ -112,6 +112,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     let steps_done = history.len() - 1;
 
     write_history(out, history, case.semichord())?;
+    write_gust_field(out, &case)?;
     // A model without a wake (the Wagner model) has none to write.
     if case.aero_info().has_wake {
         write_wake(out, sim, &run.snapshots)?;
@@ -174,6 +175,40 @@ fn warn_envelope(resolved: &config::Resolved, history: &History) {
     }) {
         eprintln!("{w}");
     }
+}
+
+/// `gust.csv`: the turbulence field of a von Karman gust over the
+/// distance the run covers: `xi_over_c` (chords behind the front), `s`
+/// (semichords) and `w` (the vertical velocity over `U`).
+fn write_gust_field(out: &std::path::Path, case: &aeroflutter::Case) -> anyhow::Result<()> {
+    use aeroflutter::aero::gust::GustShape;
+    let GustShape::VonKarman(field) = &case.gust.shape else {
+        return Ok(());
+    };
+    let chord = case.aero.elements as f64;
+    let cover = case.steps as f64 * case.aero.time_step + 2.0 * chord;
+    let n = ((cover / field.spacing).ceil() as usize).min(field.samples.len());
+    let xi: Vec<f64> = (0..n).map(|i| i as f64 * field.spacing).collect();
+    let csv = output::csv(&[
+        (
+            "xi_over_c",
+            Column::Float(&xi.iter().map(|x| x / chord).collect::<Vec<_>>()),
+        ),
+        (
+            "s",
+            Column::Float(&xi.iter().map(|x| 2.0 * x / chord).collect::<Vec<_>>()),
+        ),
+        (
+            "w",
+            Column::Float(
+                &field.samples[..n]
+                    .iter()
+                    .map(|w| w * case.gust.amplitude)
+                    .collect::<Vec<_>>(),
+            ),
+        ),
+    ]);
+    output::write_atomic(&out.join("gust.csv"), &csv)
 }
 
 fn write_history(out: &std::path::Path, h: &History, b: f64) -> anyhow::Result<()> {
@@ -291,6 +326,9 @@ fn draw(
             hv.load
         );
     }
+    if case.gust.is_active() {
+        title += &format!("; {}", gust_label(&case.gust));
+    }
     let b = case.semichord();
     let h_over_b: Vec<f64> = h.h.iter().map(|x| x / b).collect();
     let s_axis: Vec<f64> = h.time.iter().map(|t| t / b).collect();
@@ -307,6 +345,9 @@ fn draw(
             if case.harvester.is_active() {
                 panels.push(("harvester voltage v", &h.voltage));
                 panels.push(("electrical power beta v^2", &h.power));
+            }
+            if case.gust.is_active() {
+                panels.insert(0, ("gust at the leading edge w_g / U", &h.gust_w));
             }
             plot::time_series(
                 &out.join("history.png"),
@@ -326,6 +367,19 @@ fn draw(
             Err(panic) => std::panic::resume_unwind(panic),
         }
     })
+}
+
+/// A gust in a few words, for titles.
+fn gust_label(g: &aeroflutter::aero::gust::Gust) -> String {
+    use aeroflutter::aero::gust::GustShape;
+    let kind = match &g.shape {
+        GustShape::None => "no",
+        GustShape::SharpEdged => "sharp-edged",
+        GustShape::OneMinusCosine { .. } => "1-cosine",
+        GustShape::Sinusoidal { .. } => "sinusoidal",
+        GustShape::VonKarman(_) => "von Karman",
+    };
+    format!("{kind} gust {} U", g.amplitude)
 }
 
 /// The wake figure of the last step.

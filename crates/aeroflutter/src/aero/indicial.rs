@@ -33,7 +33,8 @@
 //! three-exponential approximation, `psi(s) = 1 - sum_i B_i exp(-b_i s)`
 //! (`B = 0.236, 0.513, 0.171`, `b = 0.058, 0.364, 2.42` per semichord),
 //! driven by the gust at the leading edge `w_g`: three more states
-//! `g_i' = A (w_g - b_i g_i)`, and the circulatory flow `Q` gains `Q_g =
+//! `g_i' = A (w_g - b_i g_i)` (`w_g` averaged over one element length about
+//! the leading edge), and the circulatory flow `Q` gains `Q_g =
 //! psi(0) w_g + sum_i B_i b_i g_i`, acting at the quarter chord like `Q`
 //! (the flat plate's gust loads have no apparent-mass part). Jones's fit is
 //! 4.5 % low at half a semichord and 2.7 % at one (`theory::gust`).
@@ -191,7 +192,11 @@ impl AerodynamicModel for Indicial {
         self.lesp = Self::circulatory(w, z) - 0.5 * pose.alpha_dot / self.unit;
         rates[..2].copy_from_slice(&self.state_rates(w, z));
         if self.inflow.gust.is_active() {
-            let w_g = self.inflow.gust.at_leading_edge(t);
+            // Averaged over one element's travel about the leading edge,
+            // as the lattice's elements see it: a sharp front then ramps
+            // over one step instead of jumping inside the multistep
+            // scheme's history.
+            let w_g = self.inflow.gust.average(t, 0.0, 1.0);
             let (q, g_rates) = self.gust_parts(w_g, [states[2], states[3], states[4]]);
             cn += 2.0 * PI * q;
             cm += PI * (self.elastic_axis + 0.5) * q;

@@ -16,6 +16,7 @@ pub mod damping;
 pub mod envelope;
 pub mod flutter;
 pub mod freeplay;
+pub mod gust;
 pub mod harvest;
 pub mod lco;
 pub mod simulate;

@@ -478,6 +478,9 @@ pub struct Summary {
     /// What the harvester harvested over the last quarter (`null` without
     /// one).
     pub harvester: Option<super::harvest::HarvestMeasures>,
+    /// The response to the gust (`null` without one): peaks and RMS from
+    /// its arrival.
+    pub gust: Option<super::gust::GustResponse>,
     /// The trend (`None` for fewer than 16 steps).
     pub response: Option<ResponseRow>,
     /// Wall time, seconds.
@@ -644,6 +647,12 @@ pub fn summary(resolved: &Resolved, run: &Run, outcome: &Outcome, timing: Timing
             cl: sl.amplitude,
             cm: sm.amplitude,
         },
+        gust: resolved
+            .case
+            .gust
+            .is_active()
+            .then(|| super::gust::GustResponse::of(history, b, resolved.case.gust.arrival))
+            .flatten(),
         harvester: super::harvest::HarvestMeasures::of(
             &resolved.file,
             &resolved.case.harvester,

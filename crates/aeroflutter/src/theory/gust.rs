@@ -85,23 +85,61 @@ pub fn kussner_sears_sparks(s: f64) -> f64 {
     1.0 - 0.5 * (-0.13 * s).exp() - 0.5 * (-s).exp()
 }
 
-/// The lift of a gust profile `w(xi)` (over `U`, `xi` the semichords
-/// behind the front) on a fixed plate: `Cl(s) = 2 pi int_0^s w'(xi)
-/// psi(s - xi) dxi` (with the front's jump `w(0+)`), by Duhamel's
-/// integral of Kussner's function on `n` intervals.
-pub fn gust_lift(w: impl Fn(f64) -> f64, s: f64, n: usize) -> f64 {
-    if s <= 0.0 {
-        return 0.0;
+/// Kussner's function tabulated on `0..s_max` every `ds` semichords and
+/// interpolated linearly (each value an inverse transform: tabulate once
+/// for a convolution).
+#[derive(Debug, Clone)]
+pub struct KussnerTable {
+    ds: f64,
+    values: Vec<f64>,
+}
+
+impl KussnerTable {
+    /// The table up to `s_max`, spacing `ds` (about 6 ms a value, computed
+    /// in parallel).
+    pub fn new(s_max: f64, ds: f64) -> Self {
+        use rayon::prelude::*;
+        let n = (s_max / ds).ceil() as usize + 1;
+        Self {
+            ds,
+            values: (0..=n)
+                .into_par_iter()
+                .map(|i| kussner(i as f64 * ds))
+                .collect(),
+        }
     }
-    let h = s / n as f64;
-    let jump = w(0.0) * kussner(s);
-    // Midpoint rule on w' by differences.
-    let mut total = 0.0;
-    for i in 0..n {
-        let (a, b) = (i as f64 * h, (i + 1) as f64 * h);
-        total += (w(b) - w(a)) * kussner(s - 0.5 * (a + b));
+
+    /// `psi(s)`, 0 for `s <= 0`, the last value beyond the table.
+    pub fn at(&self, s: f64) -> f64 {
+        if s <= 0.0 {
+            return 0.0;
+        }
+        let u = s / self.ds;
+        let i = u.floor() as usize;
+        match (self.values.get(i), self.values.get(i + 1)) {
+            (Some(a), Some(b)) => a + (u - i as f64) * (b - a),
+            _ => *self.values.last().unwrap_or(&1.0),
+        }
     }
-    2.0 * PI * (jump + total)
+
+    /// The lift coefficient of a gust profile `w(xi)` (over `U`, `xi` the
+    /// semichords behind the front, continuous) on a fixed plate at `s`:
+    /// Duhamel's integral `Cl(s) = 2 pi int_0^s w'(xi) psi(s - xi) dxi`,
+    /// by the midpoint rule on `n` intervals.
+    pub fn gust_lift(&self, w: impl Fn(f64) -> f64, s: f64, n: usize) -> f64 {
+        if s <= 0.0 {
+            return 0.0;
+        }
+        let h = s / n as f64;
+        let jump = w(0.0) * self.at(s);
+        let total: f64 = (0..n)
+            .map(|i| {
+                let (a, b) = (i as f64 * h, (i + 1) as f64 * h);
+                (w(b) - w(a)) * self.at(s - 0.5 * (a + b))
+            })
+            .sum();
+        2.0 * PI * (jump + total)
+    }
 }
 
 /// Ten-point Gauss-Legendre rule on `[a, b]`.
