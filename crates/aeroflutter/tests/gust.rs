@@ -86,23 +86,26 @@ fn sinusoidal_gust_follows_sears() {
         .iter()
         .flat_map(|&k| [20usize, 40, 80].map(|n| (k, n)))
         .collect();
-    let fits: Vec<num_complex::Complex64> = runs
+    let fits: Vec<(num_complex::Complex64, num_complex::Complex64)> = runs
         .par_iter()
         .map(|&(k, n)| {
             let shape = GustShape::Sinusoidal {
                 frequency: 2.0 * k / n as f64,
             };
             let periods = 6.0;
-            let (s, cl) = lift_curve(&fixed_plate(n, shape, 1e-3, 0.0, periods * 2.0 * PI / k));
+            let case = fixed_plate(n, shape, 1e-3, 0.0, periods * 2.0 * PI / k);
+            let (s, cl) = lift_curve(&case);
             // The last two periods: cl = a sin(k s) + b cos(k s) + c.
             let from = s
                 .iter()
                 .position(|&x| x >= s[s.len() - 1] - 4.0 * PI / k)
                 .unwrap();
             let (a, b) = common::fit_harmonic(&s[from..], &cl[from..], k);
-            num_complex::Complex64::new(a, b)
+            let linear = linear_gust(&case, k, true).cl / (2.0 * PI);
+            (num_complex::Complex64::new(a, b), linear)
         })
         .collect();
+    let (fits, linear): (Vec<_>, Vec<_>) = fits.into_iter().unzip();
     for (i, &k) in ks.iter().enumerate() {
         let exact = sears_leading_edge(k);
         let f: Vec<_> = fits[3 * i..3 * i + 3].to_vec();
@@ -128,7 +131,39 @@ fn sinusoidal_gust_follows_sears() {
             assert!(amp(extrapolated).abs() < 0.005, "k = {k}");
             assert!(phase(extrapolated).abs() < 1.0, "k = {k}");
         }
+        // The linear model's gust transfer function: the same numbers, and
+        // the time domain's at each element count.
+        let l: Vec<_> = linear[3 * i..3 * i + 3].to_vec();
+        let lx = (4.0 * l[2] - l[1]) / 3.0;
+        let apart: Vec<f64> = (0..3).map(|j| (l[j] - f[j]).norm() / f[j].norm()).collect();
+        eprintln!(
+            "    linear model: amplitude {:+.4} {:+.4} {:+.4}, phase {:+.3} {:+.3} {:+.3} deg; \
+             extrapolated {:+.5}, {:+.3} deg; from the time domain {apart:?}",
+            amp(l[0]),
+            amp(l[1]),
+            amp(l[2]),
+            phase(l[0]),
+            phase(l[1]),
+            phase(l[2]),
+            amp(lx),
+            phase(lx)
+        );
+        assert!(apart.iter().all(|&d| d < 1e-3), "k = {k}: {apart:?}");
+        if k <= 1.0 {
+            assert!(amp(lx).abs() < 0.005 && phase(lx).abs() < 1.0, "k = {k}");
+        }
     }
+}
+
+/// The linear model's harmonic gust response of `case` at reduced
+/// frequency `k` (the explicit wake three wavelengths long).
+fn linear_gust(case: &Case, k: f64, held: bool) -> aeroflutter::linear::frequency::Response {
+    use aeroflutter::linear::frequency::{Input, response};
+    use aeroflutter::linear::{LinearModel, LinearOptions};
+    let v = case.reduced_velocity;
+    let options = LinearOptions::default().for_mode(v, k * v);
+    let model = LinearModel::new(case, v, &options).unwrap();
+    response(&model, Input::Gust, held, k)
 }
 
 /// The peak lift of 1-cosine gusts of 1 to 50 chords against Duhamel's
@@ -189,5 +224,92 @@ fn wagner_model_takes_kussner_from_jones() {
         );
         assert!((v - kussner_jones(x)).abs() < 1e-3, "s = {x}: {v}");
         assert!((v / kussner(x) - 1.0).abs() < 0.05, "s = {x}: {v}");
+    }
+}
+
+/// The linear model's held responses to a prescribed harmonic pitch
+/// (about the elastic axis) and plunge against Theodorsen's loads,
+/// extrapolated from 40 and 80 elements (second order): within 0.5 % and
+/// 1 deg for k <= 1. And the free section's response to a small gust at
+/// 0.8 V_F: its lift, plunge and pitch equal the time domain's at 20
+/// elements to 1e-3.
+#[test]
+fn linear_model_against_theodorsen_and_the_free_time_domain() {
+    use aeroflutter::linear::frequency::{Input, response};
+    use aeroflutter::linear::{LinearModel, LinearOptions};
+    use aeroflutter::theory::harmonic_lift;
+    use num_complex::Complex64;
+    for k in [0.1, 0.5, 1.0] {
+        for (input, pitch, plunge) in [
+            (
+                Input::Pitch,
+                Complex64::new(1.0, 0.0),
+                Complex64::new(0.0, 0.0),
+            ),
+            (
+                Input::Plunge,
+                Complex64::new(0.0, 0.0),
+                Complex64::new(1.0, 0.0),
+            ),
+        ] {
+            let cl: Vec<Complex64> = [40, 80]
+                .iter()
+                .map(|&n| {
+                    let case = fixed_plate(n, GustShape::None, 0.0, 0.0, 1.0);
+                    let options = LinearOptions::default().for_mode(2.0, 2.0 * k);
+                    let model = LinearModel::new(&case, 2.0, &options).unwrap();
+                    response(&model, input, true, k).cl
+                })
+                .collect();
+            let x = (4.0 * cl[1] - cl[0]) / 3.0;
+            let exact = harmonic_lift(k, Case::table1().section.elastic_axis, pitch, plunge);
+            let (amp, phase) = (
+                x.norm() / exact.norm() - 1.0,
+                (x / exact).arg().to_degrees(),
+            );
+            eprintln!(
+                "{input:?} k = {k}: Theodorsen {exact:.5}, linear model {x:.5} ({amp:+.5}, {phase:+.4} deg)"
+            );
+            assert!(amp.abs() < 0.005 && phase.abs() < 1.0);
+        }
+    }
+    // The free section at 0.8 V_F (Table 1, V = 1.67) in a sinusoidal
+    // gust of k = 0.3, 1e-4 U.
+    let mut case = Case::table1();
+    case.reduced_velocity = 1.67;
+    case.initial.alpha = 0.0;
+    let k = 0.3;
+    let n = case.aero.elements;
+    case.gust = Gust {
+        shape: GustShape::Sinusoidal {
+            frequency: 2.0 * k / n as f64,
+        },
+        amplitude: 1e-4,
+        arrival: 0.0,
+        convect_wake: false,
+    };
+    let period = 2.0 * PI / k;
+    case.steps = (30.0 * period * case.semichord()) as usize;
+    let h = common::run(case.clone());
+    let b = case.semichord();
+    let s: Vec<f64> = h.time.iter().map(|t| t / b).collect();
+    let from = s
+        .iter()
+        .position(|&x| x >= s[s.len() - 1] - 4.0 * period)
+        .unwrap();
+    let fit = |y: &[f64]| {
+        let (a, c) = common::fit_harmonic(&s[from..], &y[from..], k);
+        Complex64::new(a, c) / 1e-4
+    };
+    let h_over_b: Vec<f64> = h.h.iter().map(|x| x / b).collect();
+    let linear = linear_gust(&case, k, false);
+    for (name, time, lin) in [
+        ("cl", fit(&h.cl), linear.cl),
+        ("h_over_b", fit(&h_over_b), linear.h_over_b),
+        ("alpha", fit(&h.alpha), linear.alpha),
+    ] {
+        let d = (time - lin).norm() / time.norm();
+        eprintln!("free section, {name}: time domain {time:.5}, linear model {lin:.5} ({d:.1e})");
+        assert!(d < 1e-3, "{name}");
     }
 }

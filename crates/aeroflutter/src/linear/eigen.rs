@@ -111,6 +111,11 @@ impl<'a> Characteristic<'a> {
         out
     }
 
+    /// The step map's matrices.
+    pub fn matrices(&self) -> &StepMatrices {
+        &self.matrices
+    }
+
     /// The dimension of `T(lambda)`: the model's state and the shed
     /// circulation.
     pub fn dim(&self) -> usize {
@@ -320,7 +325,7 @@ pub(crate) fn lu_determinant(m: &mut [Complex64], n: usize) -> Complex64 {
 }
 
 /// Solves `m x = r` for a dense complex matrix (destroyed).
-fn lu_solve(m: &mut [Complex64], n: usize, r: &[Complex64]) -> Vec<Complex64> {
+pub(crate) fn lu_solve(m: &mut [Complex64], n: usize, r: &[Complex64]) -> Vec<Complex64> {
     let (perm, _) = lu_factor(m, n);
     let mut y: Vec<Complex64> = perm.iter().map(|&p| r[p]).collect();
     for i in 0..n {

@@ -23,6 +23,7 @@ pub mod continuous;
 pub mod eigen;
 pub mod error_bar;
 pub mod freeplay;
+pub mod frequency;
 pub mod model;
 pub mod reference;
 pub mod response;

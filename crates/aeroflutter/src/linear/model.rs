@@ -27,7 +27,9 @@ use super::reference::SteadyState;
 use crate::aero::lattice::{CirculationSolver, Plate, VortexKernel};
 use crate::case::Case;
 use crate::structure::Structure;
-use setup::{explicit_wake, far_targets, shed_columns, steady_state, wake_functionals};
+use setup::{
+    explicit_wake, far_targets, gust_targets, shed_columns, steady_state, wake_functionals,
+};
 
 mod setup;
 
@@ -171,6 +173,18 @@ pub(crate) struct FarTarget {
     pub weights: [f64; FUNCTIONALS],
 }
 
+/// A point where a vertical gust enters the linear evaluation
+/// ([`crate::linear::frequency`]): its ground abscissa and its weight in
+/// each functional per unit gust velocity there.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct GustTarget {
+    pub x: f64,
+    pub weights: [f64; FUNCTIONALS],
+    /// Whether the gust is averaged over one element about the point (the
+    /// control points, as the time domain has it).
+    pub averaged: bool,
+}
+
 /// The linearised model at one speed.
 #[derive(Debug, Clone)]
 pub struct LinearModel {
@@ -194,6 +208,8 @@ pub struct LinearModel {
     pub(crate) far: Vec<FarTarget>,
     /// Where the far wake starts (the last tracer) and its spacing.
     pub(crate) far_start: num_complex::Complex64,
+    /// Where a vertical gust enters the evaluation.
+    pub(crate) gust: Vec<GustTarget>,
     // Scalars of the linear evaluation.
     coef: Coefficients,
     second_order: bool,
@@ -339,6 +355,7 @@ impl LinearModel {
         } else {
             Vec::new()
         };
+        let gust = gust_targets(&cps, &bvs, (nx, ny), (tx, ty), &wn_weights, &wt_weights);
         let structure = case.structure(speed);
         let jac = structural_jacobian(&structure, &steady, terms.structural_trig);
         let w_alpha = 2.0 / (nf * speed);
@@ -362,6 +379,7 @@ impl LinearModel {
             phi,
             far,
             far_start,
+            gust,
             coef,
             second_order,
             jac,

@@ -2,7 +2,7 @@
 //! explicit wake, the new vortex's columns, the wake functionals and the
 //! far wake's targets.
 
-use super::{FUNCTIONALS, FarTarget, LinearError, LinearOptions, Terms};
+use super::{FUNCTIONALS, FarTarget, GustTarget, LinearError, LinearOptions, Terms};
 use crate::aero::lattice::{CirculationSolver, Plate, VortexKernel};
 use crate::case::Case;
 use crate::linear::reference::{self, SteadyState};
@@ -199,6 +199,45 @@ pub(super) fn far_targets(
             z: num_complex::Complex64::new(x, y),
             direction: c(tangent.0, tangent.1),
             weights,
+        });
+    }
+    t
+}
+
+/// The points where a vertical gust enters the linear evaluation, with
+/// their weights in the functionals: the control points (the gust's normal
+/// component `cos(theta)`, averaged over an element as the time domain
+/// does, weighted by the normal-wash functionals) and the bound vortices
+/// (its tangential component `-sin(theta)`, by the tangential ones).
+pub(super) fn gust_targets(
+    cps: &[(f64, f64)],
+    bvs: &[(f64, f64)],
+    normal: (f64, f64),
+    tangent: (f64, f64),
+    wn_weights: &[&Vec<f64>; 4],
+    wt_weights: &[&Vec<f64>; 2],
+) -> Vec<GustTarget> {
+    let mut t = Vec::with_capacity(cps.len() + bvs.len());
+    for (i, &(x, _)) in cps.iter().enumerate() {
+        let mut weights = [0.0; FUNCTIONALS];
+        for (m, wv) in wn_weights.iter().enumerate() {
+            weights[m] = wv[i] * normal.1;
+        }
+        t.push(GustTarget {
+            x,
+            weights,
+            averaged: true,
+        });
+    }
+    for (j, &(x, _)) in bvs.iter().enumerate() {
+        let mut weights = [0.0; FUNCTIONALS];
+        for (m, wv) in wt_weights.iter().enumerate() {
+            weights[4 + m] = wv[j] * tangent.1;
+        }
+        t.push(GustTarget {
+            x,
+            weights,
+            averaged: false,
         });
     }
     t
