@@ -40,6 +40,8 @@ pub(crate) enum Command {
     Bifurcation(commands::bifurcation::Args),
     /// A piezoelectric harvester: cut-in speed against load, power of the limit cycles.
     Harvest(commands::harvest::Args),
+    /// Frequency response of lift, moment, plunge and pitch to a gust, pitch or plunge (linear model).
+    Response(commands::response::Args),
     /// The paper's whole study, with a report setting its claims beside ours.
     Reproduce(commands::reproduce::Args),
     /// Parameter studies over any case keys: plan, run (locally or on Slurm), gather.
@@ -57,6 +59,7 @@ pub(crate) fn dispatch(command: &Command) -> Result<(), CommandError> {
         Command::Lco(args) => commands::lco::run(args),
         Command::Bifurcation(args) => commands::bifurcation::run(args),
         Command::Harvest(args) => commands::harvest::run(args),
+        Command::Response(args) => commands::response::run(args),
         Command::Reproduce(args) => commands::reproduce::run(args),
         Command::Study(args) => study::run(args),
     }

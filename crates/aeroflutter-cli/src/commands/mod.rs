@@ -7,6 +7,7 @@ pub mod harvest;
 pub mod lco;
 pub mod lists;
 pub mod reproduce;
+pub mod response;
 pub mod simulate;
 pub mod stability;
 pub mod theodorsen;

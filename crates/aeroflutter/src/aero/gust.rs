@@ -46,11 +46,15 @@ pub struct Turbulence {
     /// The field's integral from 0 to each sample (trapezoids), one more
     /// than the samples (the last the period's).
     integral: Vec<f64>,
+    /// The von Karman scale length it was made with, element lengths (0:
+    /// not known).
+    pub scale: f64,
 }
 
 impl Turbulence {
-    /// The field of `samples` spaced `spacing` (element lengths).
-    pub fn new(spacing: f64, samples: Vec<f64>) -> Self {
+    /// The field of `samples` spaced `spacing` (element lengths), of scale
+    /// length `scale`.
+    pub fn new(spacing: f64, samples: Vec<f64>, scale: f64) -> Self {
         let n = samples.len();
         let mut integral = Vec::with_capacity(n + 1);
         let mut acc = 0.0;
@@ -63,6 +67,7 @@ impl Turbulence {
             spacing,
             samples,
             integral,
+            scale,
         }
     }
 
@@ -216,7 +221,7 @@ mod tests {
         assert!((cosine.vertical(12.0, 3.0) - cosine.vertical(9.0, 0.0)).abs() < 1e-15);
         let sine = g(GustShape::Sinusoidal { frequency: 0.5 });
         assert!((sine.vertical(5.0 + std::f64::consts::PI, 0.0) - 0.1).abs() < 1e-15);
-        let field = Turbulence::new(0.5, vec![0.0, 1.0, -1.0, 2.0]);
+        let field = Turbulence::new(0.5, vec![0.0, 1.0, -1.0, 2.0], 0.0);
         assert_eq!(field.at(0.25), 0.5);
         assert_eq!(field.at(2.0), 0.0);
         // Its integral: over one period, and half a sample in.

@@ -52,7 +52,7 @@ pub fn von_karman(scale: f64, length: f64, seed: u64) -> Turbulence {
     FftPlanner::<f64>::new()
         .plan_fft_inverse(m)
         .process(&mut spec);
-    Turbulence::new(SPACING, spec.iter().map(|c| c.re).collect())
+    Turbulence::new(SPACING, spec.iter().map(|c| c.re).collect(), scale)
 }
 
 /// Steele's SplitMix64: a small, fast, fully specified generator.

@@ -19,6 +19,7 @@ pub mod freeplay;
 pub mod gust;
 pub mod harvest;
 pub mod lco;
+pub mod response;
 pub mod simulate;
 pub mod stability;
 pub mod theodorsen;
