@@ -65,9 +65,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
 fn write_csv(out: &std::path::Path, doc: &ResponseDocument) -> Result<(), CommandError> {
     let p = &doc.points;
     let col = |f: &dyn Fn(&ResponsePoint) -> f64| -> Vec<f64> { p.iter().map(f).collect() };
-    let amp = |f: fn(&ResponsePoint) -> &Amplitude| -> [Vec<f64>; 2] {
-        [col(&|x| f(x).magnitude), col(&|x| f(x).phase_deg)]
-    };
+    let amp = |f: Pick| -> [Vec<f64>; 2] { [col(&|x| f(x).magnitude), col(&|x| f(x).phase_deg)] };
     let (k, w) = (col(&|x| x.reduced_frequency), col(&|x| x.frequency));
     let cl = amp(|x| &x.cl);
     let cm = amp(|x| &x.cm);
@@ -95,6 +93,9 @@ fn write_csv(out: &std::path::Path, doc: &ResponseDocument) -> Result<(), Comman
     Ok(())
 }
 
+/// One output of a response point.
+type Pick = fn(&ResponsePoint) -> &Amplitude;
+
 fn figure(out: &std::path::Path, doc: &ResponseDocument) -> Result<(), CommandError> {
     let p = &doc.points;
     let line = |label: &str, f: &dyn Fn(&ResponsePoint) -> f64| Series {
@@ -102,8 +103,7 @@ fn figure(out: &std::path::Path, doc: &ResponseDocument) -> Result<(), CommandEr
         points: p.iter().map(|x| (x.reduced_frequency, f(x))).collect(),
         style: Style::Line,
     };
-    let mut quantities: Vec<(&str, fn(&ResponsePoint) -> &Amplitude)> =
-        vec![("c_l", |x| &x.cl), ("c_m", |x| &x.cm)];
+    let mut quantities: Vec<(&str, Pick)> = vec![("c_l", |x| &x.cl), ("c_m", |x| &x.cm)];
     if !doc.held {
         quantities.push(("h / b", |x| &x.h_over_b));
         quantities.push(("alpha [rad]", |x| &x.alpha));
