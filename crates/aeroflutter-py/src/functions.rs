@@ -315,6 +315,30 @@ pub fn harvest<'py>(
     result(py, &doc, &warnings)
 }
 
+/// The linear model's frequency response to a gust, pitch or plunge
+/// (`aeroflutter response`).
+#[pyfunction]
+#[pyo3(signature = (case, input = "gust", frequencies = None))]
+pub fn response<'py>(
+    py: Python<'py>,
+    case: &Case,
+    input: &str,
+    frequencies: Option<Vec<f64>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    use jobs::response::{ResponseJob, input_of};
+    let input = input_of(input).map_err(|e| input_error(py, &e))?;
+    let frequencies =
+        frequencies.unwrap_or_else(|| (1..=100).map(|i| 0.02 * f64::from(i)).collect());
+    let job =
+        ResponseJob::new(&case.resolved, input, &frequencies).map_err(|e| input_error(py, &e))?;
+    let doc = py
+        .detach(|| job.run())
+        .map_err(|e| simulation_error(py, e.to_string(), &[]))?;
+    let warnings = doc.warnings.clone();
+    let doc = serde_json::to_value(&doc).map_err(to_py_error)?;
+    result(py, &doc, &warnings)
+}
+
 /// Plans the study file `study` into the directory `out` (`plan.json`,
 /// `study.toml`): the number of points, the varied keys, and whether the
 /// plan is new.

@@ -161,7 +161,8 @@ impl Case {
 }
 
 /// A record as a dict (`step, time, h, alpha, h_dot, alpha_dot, cn, cm, cl,
-/// iterations, converged, total_circulation, lesp, cd, voltage, power`).
+/// iterations, converged, total_circulation, lesp, cd, voltage, power,
+/// gust_w`).
 pub fn record_dict<'py>(py: Python<'py>, r: &StepRecord) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
     d.set_item("step", r.step)?;
@@ -180,6 +181,7 @@ pub fn record_dict<'py>(py: Python<'py>, r: &StepRecord) -> PyResult<Bound<'py, 
     d.set_item("cd", r.cd)?;
     d.set_item("voltage", r.voltage)?;
     d.set_item("power", r.power)?;
+    d.set_item("gust_w", r.gust_w)?;
     Ok(d)
 }
 

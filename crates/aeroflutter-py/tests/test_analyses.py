@@ -4,6 +4,7 @@ import json
 import subprocess
 import sys
 
+import numpy as np
 import pytest
 
 import aeroflutter as af
@@ -141,6 +142,21 @@ def test_harvest_equals_the_cli(run_cli):
     assert cycle["window"]["power"].mean() == pytest.approx(power[0, 1], rel=1e-12)
     with pytest.raises(af.InputError, match="harvester.dof"):
         af.harvest()
+
+
+def test_response_equals_the_cli_and_sears(run_cli):
+    held = {"motion.kind": "fixed", "aero.load_scheme": "second_order"}
+    out = run_cli("response", "--frequencies", "0.1,0.5,1", *sets(held))
+    doc = json.loads((out / "response.json").read_text())
+    got = af.response(af.Case(held), frequencies=[0.1, 0.5, 1.0])
+    assert isinstance(got, af.ResponseResult) and "held" in repr(got)
+    assert got["points"] == doc["points"]
+    k, cl = got.transfer("cl")
+    _, exact = got.transfer("cl_exact")
+    assert list(k) == [0.1, 0.5, 1.0]
+    assert np.allclose(cl, exact, rtol=0.01)
+    with pytest.raises(af.InputError, match="--input"):
+        af.response(input="heave")
 
 
 def test_the_example_runs(tmp_path):

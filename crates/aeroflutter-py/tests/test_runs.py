@@ -17,7 +17,7 @@ SHORT = {"aero.elements": 10, "run.steps": 400, "flow.reduced_velocity": 2.2}
 COLUMNS = [
     "step", "time", "h", "alpha", "h_dot", "alpha_dot", "cn", "cm", "cl",
     "iterations", "converged", "total_circulation", "s", "h_over_b", "lesp", "cd",
-    "voltage", "power",
+    "voltage", "power", "gust_w",
 ]
 
 

@@ -41,6 +41,7 @@ __all__ = [
     "History",
     "InputError",
     "LcoResult",
+    "ResponseResult",
     "Run",
     "Simulation",
     "SimulationError",
@@ -50,6 +51,7 @@ __all__ = [
     "flutter",
     "harvest",
     "lco",
+    "response",
     "simulate",
     "stability",
     "study_gather",
@@ -136,7 +138,7 @@ def _warn(result: Mapping[str, Any]) -> None:
 class History(Mapping[str, np.ndarray]):
     """The history of a run: the columns of ``history.csv`` (``step, time, h,
     alpha, h_dot, alpha_dot, cn, cm, cl, iterations, converged,
-    total_circulation, s, h_over_b, lesp, cd, voltage, power``) as numpy arrays, one row per step (row
+    total_circulation, s, h_over_b, lesp, cd, voltage, power, gust_w``) as numpy arrays, one row per step (row
     0 the initial state). float64, and int64 for ``step``, ``iterations`` and
     ``converged``."""
 
@@ -372,6 +374,44 @@ class HarvestResult(_Document):
             for c in f["cut_in"]
         )
         return f"HarvestResult({f['dof']} coupling {f['coupling']:g}; cut-in {cut}; {len(f['power'])} cycles)"
+
+
+class ResponseResult(_Document):
+    """``response.json``: ``points`` (per reduced frequency: ``cl``, ``cm``,
+    ``h_over_b``, ``alpha`` as ``magnitude``, ``phase_deg``, ``re``, ``im``,
+    and ``cl_exact``), ``held``, ``turbulence_rms``; ``transfer(name)`` gives
+    ``(k, H)``: the reduced frequencies and the complex response of one
+    output."""
+
+    def transfer(self, name: str) -> tuple[np.ndarray, np.ndarray]:
+        """``(k, H)`` of output ``name`` (``cl``, ``cm``, ``h_over_b``,
+        ``alpha`` or ``cl_exact``), ``H`` complex per unit input."""
+        pts = [p for p in self._fields["points"] if p.get(name) is not None]
+        k = np.array([p["reduced_frequency"] for p in pts])
+        h = np.array([complex(p[name]["re"], p[name]["im"]) for p in pts])
+        return k, h
+
+    def __repr__(self) -> str:
+        f = self._fields
+        held = ", held" if f["held"] else ""
+        return f"ResponseResult({f['input']}{held}, {len(f['points'])} frequencies)"
+
+
+def response(
+    case: CaseLike = None,
+    input: str = "gust",
+    frequencies: Optional[Sequence[float]] = None,
+) -> ResponseResult:
+    """The linear model's frequency response of lift, moment, plunge and
+    pitch to a harmonic ``input`` (``"gust"``: the section free, or held with
+    ``motion.kind = "fixed"``; ``"pitch"``, ``"plunge"``: prescribed, held)
+    at the reduced ``frequencies`` ``k = w b / U`` (default 0.02 to 2), as
+    ``aeroflutter response``: a ``ResponseResult``."""
+    raw = _native.response(
+        _case(case), input, None if frequencies is None else [float(k) for k in frequencies]
+    )
+    _warn(raw)
+    return ResponseResult(raw["doc"])
 
 
 def harvest(
