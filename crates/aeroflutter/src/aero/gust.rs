@@ -96,8 +96,12 @@ impl Turbulence {
         let u = xi / self.spacing;
         let k = u.floor();
         let f = u - k;
-        let i = (k as usize) % n;
-        let j = (i + 1) % n;
+        // The field is made longer than a run: the wrap is rare.
+        let mut i = k as usize;
+        if i >= n {
+            i %= n;
+        }
+        let j = if i + 1 == n { 0 } else { i + 1 };
         self.samples[i] * (1.0 - f) + self.samples[j] * f
     }
 }
