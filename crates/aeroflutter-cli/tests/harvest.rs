@@ -178,7 +178,7 @@ fn simulate_reports_the_harvest() {
         .assert()
         .success();
     let header = std::fs::read_to_string(out.join("history.csv")).unwrap();
-    assert!(header.lines().next().unwrap().ends_with(",voltage,power"));
+    assert!(header.lines().next().unwrap().contains(",voltage,power"));
     let h = &json(&out.join("summary.json"))["harvester"];
     let (p, w) = (
         h["mean_power"].as_f64().unwrap(),

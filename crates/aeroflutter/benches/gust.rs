@@ -43,14 +43,24 @@ fn main() {
         (
             "von Karman, frozen wake",
             GustShape::VonKarman(std::sync::Arc::new(
-                aeroflutter::aero::turbulence::von_karman(10.0 * n, 3000.0 + 2.0 * n, 1),
+                aeroflutter::aero::turbulence::von_karman(
+                    10.0 * n,
+                    3000.0 + 2.0 * n,
+                    1,
+                    2.0 * aeroflutter::aero::turbulence::MAX_REDUCED_FREQUENCY / n,
+                ),
             )),
             false,
         ),
         (
             "von Karman, convected wake",
             GustShape::VonKarman(std::sync::Arc::new(
-                aeroflutter::aero::turbulence::von_karman(10.0 * n, 3000.0 + 2.0 * n, 1),
+                aeroflutter::aero::turbulence::von_karman(
+                    10.0 * n,
+                    3000.0 + 2.0 * n,
+                    1,
+                    2.0 * aeroflutter::aero::turbulence::MAX_REDUCED_FREQUENCY / n,
+                ),
             )),
             true,
         ),

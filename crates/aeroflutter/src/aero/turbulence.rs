@@ -14,8 +14,8 @@
 //! plate never sees it repeat), `w(x) = sum_j sqrt(2 Phi(W_j) dW)
 //! cos(W_j x + phi_j)`, with phases `phi_j` from a SplitMix64 generator seeded by
 //! `gust.seed` (integer arithmetic: the same field on every machine), summed
-//! by one inverse FFT. Its variance is the spectrum's integral over the
-//! grid's band, just under 1.
+//! by one inverse FFT, up to a cutoff ([`MAX_REDUCED_FREQUENCY`]). Its variance is the spectrum's
+//! integral over that band, just under 1.
 
 use super::gust::Turbulence;
 use num_complex::Complex64;
@@ -25,6 +25,16 @@ use std::f64::consts::PI;
 /// Sample spacing of the field, element lengths.
 pub const SPACING: f64 = 0.5;
 
+/// The largest reduced frequency synthesised, `k = W b` (the wavenumber
+/// `W` per element length): 4, a wavelength of 0.8 chords, which the
+/// lattice's time step (one element of travel) resolves in 8 `Nel / 20`
+/// steps. Shorter waves are resolved neither by the time step nor by the
+/// plate (Sears's function falls like `1 / sqrt(k)`); left in, they only
+/// cost corrector iterations (4.4 a step instead of 1.1 at 20 elements,
+/// measured). They carry a few per cent of the variance (4 % at a scale of
+/// 10 chords), which the field then lacks.
+pub const MAX_REDUCED_FREQUENCY: f64 = 4.0;
+
 /// The von Karman spectrum `Phi(W)` of unit variance, scale `scale`.
 pub fn spectrum(scale: f64, wavenumber: f64) -> f64 {
     let x = 1.339 * scale * wavenumber;
@@ -32,8 +42,9 @@ pub fn spectrum(scale: f64, wavenumber: f64) -> f64 {
 }
 
 /// A field of scale `scale` covering at least `length` (element lengths),
-/// from `seed`.
-pub fn von_karman(scale: f64, length: f64, seed: u64) -> Turbulence {
+/// from `seed`, its wavenumbers up to `cutoff` (radians per element
+/// length; `2 MAX_REDUCED_FREQUENCY / Nel` for a plate of `Nel` elements).
+pub fn von_karman(scale: f64, length: f64, seed: u64, cutoff: f64) -> Turbulence {
     let m = ((2.0 * length.max(1.0) / SPACING).ceil() as usize)
         .max(64)
         .next_power_of_two();
@@ -42,6 +53,9 @@ pub fn von_karman(scale: f64, length: f64, seed: u64) -> Turbulence {
     let mut rng = SplitMix64(seed);
     let mut spec = vec![Complex64::new(0.0, 0.0); m];
     for j in 1..m / 2 {
+        if j as f64 * dw > cutoff {
+            break;
+        }
         let amplitude = (2.0 * spectrum(scale, j as f64 * dw) * dw).sqrt();
         let phase = 2.0 * PI * rng.uniform();
         // A cosine of amplitude a is a/2 at +j and its conjugate at -j.
@@ -94,13 +108,25 @@ mod tests {
             })
             .sum();
         assert!((integral - 1.0).abs() < 1e-3, "{integral}");
-        let f = von_karman(scale, 200_000.0, 7);
+        let cutoff = 0.5 * PI;
+        let f = von_karman(scale, 200_000.0, 7, cutoff);
         let var = f.samples.iter().map(|x| x * x).sum::<f64>() / f.samples.len() as f64;
-        assert!(var > 0.9 && var < 1.0, "{var}");
-        assert_eq!(f.samples, von_karman(scale, 200_000.0, 7).samples);
+        // The spectrum's integral up to the cutoff, by the same
+        // substitution (u up to atan(scale cutoff)).
+        let top = (scale * cutoff).atan();
+        let band: f64 = (0..n)
+            .map(|i| {
+                let u = (i as f64 + 0.5) / n as f64 * top;
+                let w = u.tan() / scale;
+                spectrum(scale, w) / (scale * u.cos() * u.cos()) * (top / n as f64)
+            })
+            .sum();
+        assert!((var / band - 1.0).abs() < 0.01, "{var} {band}");
+        assert!(band > 0.8 && band < 1.0, "{band}");
+        assert_eq!(f.samples, von_karman(scale, 200_000.0, 7, cutoff).samples);
         assert_ne!(
             f.samples[..100],
-            von_karman(scale, 200_000.0, 8).samples[..100]
+            von_karman(scale, 200_000.0, 8, cutoff).samples[..100]
         );
         // Averaged periodogram (Welch) on 128 segments of 8192 samples,
         // Hann window.

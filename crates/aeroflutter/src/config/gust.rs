@@ -107,6 +107,7 @@ pub(super) fn gust_of(
                     k.scale_chords * n,
                     duration + 2.0 * n,
                     k.seed.max(0) as u64,
+                    2.0 * crate::aero::turbulence::MAX_REDUCED_FREQUENCY / n,
                 )))
             } else {
                 GustShape::None
