@@ -179,7 +179,8 @@ fn warn_envelope(resolved: &config::Resolved, history: &History) {
 
 /// `gust.csv`: the turbulence field of a von Karman gust over the
 /// distance the run covers: `xi_over_c` (chords behind the front), `s`
-/// (semichords) and `w` (the vertical velocity over `U`).
+/// (semichords) and `w` (the vertical velocity over `U`); and
+/// `gust_spectrum.png`, its spectrum against von Karman's.
 fn write_gust_field(out: &std::path::Path, case: &aeroflutter::Case) -> anyhow::Result<()> {
     use aeroflutter::aero::gust::GustShape;
     let GustShape::VonKarman(field) = &case.gust.shape else {
@@ -208,7 +209,51 @@ fn write_gust_field(out: &std::path::Path, case: &aeroflutter::Case) -> anyhow::
             ),
         ),
     ]);
-    output::write_atomic(&out.join("gust.csv"), &csv)
+    output::write_atomic(&out.join("gust.csv"), &csv)?;
+    // Its spectrum against von Karman's (Welch, segments of 16 scale
+    // lengths), on logarithmic axes.
+    use aeroflutter::aero::turbulence::{spectrum, welch};
+    let segment = ((16.0 * field.scale / field.spacing) as usize)
+        .next_power_of_two()
+        .min(field.samples.len() / 8)
+        .max(64);
+    let estimate = welch(&field.samples, field.spacing, segment);
+    let b = 0.5 * chord;
+    let log = |(w, p): (f64, f64)| ((w * b).log10(), (p / b).log10());
+    crate::plot::curves(
+        &out.join("gust_spectrum.png"),
+        &format!(
+            "Turbulence spectrum: the field (Welch, {} segments) and von Karman's, scale {} chords",
+            field.samples.len() / segment,
+            field.scale / chord
+        ),
+        &[crate::plot::Panel {
+            x_label: "log10 reduced frequency k = W b".into(),
+            y_label: "log10 spectrum per unit k (variance 1)".into(),
+            series: vec![
+                crate::plot::Series {
+                    label: "the field".into(),
+                    points: estimate
+                        .iter()
+                        .copied()
+                        .filter(|(w, _)| *w * b <= 4.0)
+                        .map(log)
+                        .collect(),
+                    style: crate::plot::Style::Line,
+                },
+                crate::plot::Series {
+                    label: "von Karman".into(),
+                    points: estimate
+                        .iter()
+                        .filter(|(w, _)| *w * b <= 4.0)
+                        .map(|&(w, _)| log((w, spectrum(field.scale, w))))
+                        .collect(),
+                    style: crate::plot::Style::Dashed,
+                },
+            ],
+            legend_right: true,
+        }],
+    )
 }
 
 fn write_history(out: &std::path::Path, h: &History, b: f64) -> anyhow::Result<()> {

@@ -49,6 +49,7 @@ pub struct Turbulence {
     /// The von Karman scale length it was made with, element lengths (0:
     /// not known).
     pub scale: f64,
+    inverse_spacing: f64,
 }
 
 impl Turbulence {
@@ -68,6 +69,7 @@ impl Turbulence {
             samples,
             integral,
             scale,
+            inverse_spacing: 1.0 / spacing,
         }
     }
 
@@ -93,7 +95,7 @@ impl Turbulence {
         if n == 0 {
             return 0.0;
         }
-        let u = xi / self.spacing;
+        let u = xi * self.inverse_spacing;
         let k = u.floor();
         let f = u - k;
         // The field is made longer than a run: the wrap is rare.
@@ -156,6 +158,29 @@ impl Gust {
             }
             GustShape::Sinusoidal { frequency } => w * (frequency * xi).sin(),
             GustShape::VonKarman(field) => w * field.at(xi),
+        }
+    }
+
+    /// Adds the vertical gust at the ground abscissae `x` at time `t` to
+    /// `out` (the wake's velocities): [`Gust::vertical`] at each, with the
+    /// shape matched once.
+    pub fn add_vertical(&self, t: f64, x: &[f64], out: &mut [f64]) {
+        let front = t - self.arrival;
+        match &self.shape {
+            GustShape::VonKarman(field) => {
+                let w = self.amplitude;
+                for (o, &xk) in out.iter_mut().zip(x) {
+                    let xi = front - xk;
+                    if xi >= 0.0 {
+                        *o += w * field.at(xi);
+                    }
+                }
+            }
+            _ => {
+                for (o, &xk) in out.iter_mut().zip(x) {
+                    *o += self.vertical(t, xk);
+                }
+            }
         }
     }
 

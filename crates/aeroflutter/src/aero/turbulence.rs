@@ -69,6 +69,34 @@ pub fn von_karman(scale: f64, length: f64, seed: u64, cutoff: f64) -> Turbulence
     Turbulence::new(SPACING, spec.iter().map(|c| c.re).collect(), scale)
 }
 
+/// Welch's estimate of the one-sided spectrum of `samples` (spaced
+/// `spacing`), per unit wavenumber: the periodograms of consecutive
+/// segments of `segment` samples under a Hann window, averaged.
+/// Returns `(W, Phi)` for the segment's wavenumbers `W > 0`.
+pub fn welch(samples: &[f64], spacing: f64, segment: usize) -> Vec<(f64, f64)> {
+    let segments = samples.len() / segment;
+    if segments == 0 || segment < 4 {
+        return Vec::new();
+    }
+    let fft = FftPlanner::<f64>::new().plan_fft_forward(segment);
+    let window: Vec<f64> = (0..segment)
+        .map(|i| 0.5 - 0.5 * (2.0 * PI * i as f64 / segment as f64).cos())
+        .collect();
+    let norm: f64 = window.iter().map(|w| w * w).sum();
+    let mut psd = vec![0.0; segment / 2];
+    for s in 0..segments {
+        let mut buf: Vec<Complex64> = (0..segment)
+            .map(|i| Complex64::new(samples[s * segment + i] * window[i], 0.0))
+            .collect();
+        fft.process(&mut buf);
+        for j in 1..segment / 2 {
+            psd[j] += 2.0 * buf[j].norm_sqr() * spacing / (2.0 * PI * norm) / segments as f64;
+        }
+    }
+    let dw = 2.0 * PI / (segment as f64 * spacing);
+    (1..segment / 2).map(|j| (j as f64 * dw, psd[j])).collect()
+}
+
 /// Steele's SplitMix64: a small, fast, fully specified generator.
 struct SplitMix64(u64);
 
@@ -128,27 +156,11 @@ mod tests {
             f.samples[..100],
             von_karman(scale, 200_000.0, 8, cutoff).samples[..100]
         );
-        // Averaged periodogram (Welch) on 128 segments of 8192 samples,
-        // Hann window.
+        // Welch's estimate on 128 segments of 8192 samples.
         let seg = 8192;
-        let mut planner = FftPlanner::<f64>::new();
-        let fft = planner.plan_fft_forward(seg);
-        let window: Vec<f64> = (0..seg)
-            .map(|i| 0.5 - 0.5 * (2.0 * PI * i as f64 / seg as f64).cos())
+        let psd: Vec<f64> = std::iter::once(0.0)
+            .chain(welch(&f.samples, SPACING, seg).into_iter().map(|(_, p)| p))
             .collect();
-        let norm: f64 = window.iter().map(|w| w * w).sum();
-        let mut psd = vec![0.0; seg / 2];
-        let segments = f.samples.len() / seg;
-        for s in 0..segments {
-            let mut buf: Vec<Complex64> = (0..seg)
-                .map(|i| Complex64::new(f.samples[s * seg + i] * window[i], 0.0))
-                .collect();
-            fft.process(&mut buf);
-            for j in 1..seg / 2 {
-                // One-sided density per unit wavenumber.
-                psd[j] += 2.0 * buf[j].norm_sqr() * SPACING / (2.0 * PI * norm) / segments as f64;
-            }
-        }
         let dw = 2.0 * PI / (seg as f64 * SPACING);
         // A decade from W = 0.1 / L, in bands of 8 bins.
         let (lo, hi) = ((0.1 / scale / dw) as usize, (1.0 / scale / dw) as usize);

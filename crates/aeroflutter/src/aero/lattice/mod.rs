@@ -575,9 +575,9 @@ impl Aerodynamics {
         self.wv.clear();
         self.wv.resize(m, fv);
         if self.inflow.gust.is_active() && self.inflow.gust.convect_wake {
-            for k in 0..m {
-                self.wv[k] += self.inflow.gust.vertical(trial.time, self.wake.x[k]);
-            }
+            self.inflow
+                .gust
+                .add_vertical(trial.time, &self.wake.x, &mut self.wv[..m]);
         }
         for j in 0..n {
             let (x, y) = self.plate.position(&trial.pose, self.plate.vortex_x[j]);
