@@ -2,15 +2,9 @@
 //! summary, the turbulence field), `response` (its outputs against
 //! Sears's function), and bad input naming its key.
 
-use assert_cmd::Command;
+mod common;
 
-fn aeroflutter() -> Command {
-    Command::cargo_bin("aeroflutter").expect("binary built")
-}
-
-fn json(path: &std::path::Path) -> serde_json::Value {
-    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
-}
+use common::{aeroflutter, json, refused_naming_the_key};
 
 /// A 1-cosine gust on the free section: `gust_w` in the history, the
 /// gust's peak and RMS in `summary.json`; von Karman turbulence writes
@@ -141,18 +135,5 @@ fn bad_gust_input_names_the_key() {
         ("response", &["--input", "heave"], "--input"),
         ("response", &["--frequencies=0,2"], "--frequencies"),
     ];
-    for (i, (command, args, key)) in cases.iter().enumerate() {
-        let out = dir.path().join(format!("o{i}"));
-        let o = aeroflutter()
-            .arg(command)
-            .args(*args)
-            .arg("--out")
-            .arg(&out)
-            .output()
-            .unwrap();
-        let stderr = String::from_utf8_lossy(&o.stderr);
-        assert_eq!(o.status.code(), Some(2), "{command} {args:?}: {stderr}");
-        assert!(stderr.contains(key), "{command} {args:?}: {stderr}");
-        assert!(!out.join("summary.json").exists() && !out.join("response.json").exists());
-    }
+    refused_naming_the_key(dir.path(), &cases, &["summary.json", "response.json"]);
 }

@@ -2,11 +2,9 @@
 //! the outputs, the cut-in speed against the load, the power map, and bad
 //! input naming its key.
 
-use assert_cmd::Command;
+mod common;
 
-fn aeroflutter() -> Command {
-    Command::cargo_bin("aeroflutter").expect("binary built")
-}
+use common::{aeroflutter, json, refused_naming_the_key};
 
 /// Lee's section with a hardening pitch spring and a plunge harvester,
 /// in the Wagner model.
@@ -28,10 +26,6 @@ const LEE: [&str; 16] = [
     "--set",
     "harvester.coupling=0.05",
 ];
-
-fn json(path: &std::path::Path) -> serde_json::Value {
-    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
-}
 
 /// Every output is written; the cut-in speeds bracket the section's own
 /// flutter speed closely (a small coupling moves it by under 1 %); below
@@ -131,20 +125,7 @@ fn bad_harvester_input_names_the_key() {
             "--loads",
         ),
     ];
-    for (i, (command, args, key)) in cases.iter().enumerate() {
-        let out = dir.path().join(format!("o{i}"));
-        let o = aeroflutter()
-            .arg(command)
-            .args(*args)
-            .arg("--out")
-            .arg(&out)
-            .output()
-            .unwrap();
-        let stderr = String::from_utf8_lossy(&o.stderr);
-        assert_eq!(o.status.code(), Some(2), "{command} {args:?}: {stderr}");
-        assert!(stderr.contains(key), "{command} {args:?}: {stderr}");
-        assert!(!out.join("summary.json").exists() && !out.join("harvest.json").exists());
-    }
+    refused_naming_the_key(dir.path(), &cases, &["summary.json", "harvest.json"]);
 }
 
 /// `simulate` with a harvester writes `voltage` and `power` in its history

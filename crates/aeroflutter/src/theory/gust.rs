@@ -21,6 +21,7 @@
 //! checks it.
 
 use super::bessel::j0_j1_y0_y1;
+use super::quadrature::sine_transform_integral;
 use num_complex::Complex64;
 use std::f64::consts::PI;
 
@@ -48,19 +49,8 @@ pub fn step_response(g: impl Fn(f64) -> Complex64, s: f64, tail: f64) -> f64 {
         return 0.0;
     }
     let f = |k: f64| g(k).re * (k * s).sin() / k;
-    let mut total = 0.0;
-    let mut lo = 0.0;
-    for hi in [1e-6, 1e-5, 1e-4, 1e-3, 1e-2] {
-        total += gauss_legendre(&f, lo, hi);
-        lo = hi;
-    }
-    let width = (0.5 * PI / s).min(0.05);
     let k_max = 400.0;
-    while lo < k_max {
-        let hi = (lo + width).min(k_max);
-        total += gauss_legendre(&f, lo, hi);
-        lo = hi;
-    }
+    let total = sine_transform_integral(&f, s, k_max);
     // int_K^inf k^(-3/2) sin(k s) dk, integrated by parts twice:
     // cos(K s) / (s K^1.5) - 1.5 sin(K s) / (s^2 K^2.5) + O(K^-3.5).
     let k = k_max;
@@ -140,30 +130,6 @@ impl KussnerTable {
             .sum();
         2.0 * PI * (jump + total)
     }
-}
-
-/// Ten-point Gauss-Legendre rule on `[a, b]`.
-fn gauss_legendre(f: &impl Fn(f64) -> f64, a: f64, b: f64) -> f64 {
-    const X: [f64; 5] = [
-        0.148_874_338_981_631_2,
-        0.433_395_394_129_247_2,
-        0.679_409_568_299_024_4,
-        0.865_063_366_688_984_5,
-        0.973_906_528_517_171_7,
-    ];
-    const W: [f64; 5] = [
-        0.295_524_224_714_752_9,
-        0.269_266_719_309_996_4,
-        0.219_086_362_515_982,
-        0.149_451_349_150_580_6,
-        0.066_671_344_308_688_1,
-    ];
-    let (m, h) = (0.5 * (a + b), 0.5 * (b - a));
-    let mut sum = 0.0;
-    for i in 0..5 {
-        sum += W[i] * (f(m - h * X[i]) + f(m + h * X[i]));
-    }
-    sum * h
 }
 
 #[cfg(test)]

@@ -1,10 +1,12 @@
 //! Closed-form oracles of classical unsteady thin-airfoil theory, used to
 //! validate the vortex-lattice solver: Bessel functions, Theodorsen's
-//! function `C(k)`, the loads of harmonic motion, and Wagner's function.
+//! function `C(k)`, the loads of harmonic motion, Wagner's function, and
+//! the gust functions of Sears and Kussner.
 
 pub mod bessel;
 pub mod flutter;
 pub mod gust;
+pub mod quadrature;
 pub mod theodorsen;
 pub mod wagner;
 

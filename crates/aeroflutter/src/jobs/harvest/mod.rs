@@ -249,7 +249,13 @@ impl HarvestJob {
             .message("cut-in speeds from the linear model");
         let cut_in: Vec<CutInPoint> = self.loads.par_iter().map(|&b| self.cut_in(b)).collect();
         let speeds = self.speeds.clone().unwrap_or_else(|| {
-            let own = self.cut_in(self.resolved.case.harvester.load).cut_in_speed;
+            // The case's own load's cut-in speed, from those just computed
+            // when it is among the loads.
+            let load = self.resolved.case.harvester.load;
+            let own = cut_in
+                .iter()
+                .find(|c| c.load == load)
+                .map_or_else(|| self.cut_in(load).cut_in_speed, |c| c.cut_in_speed);
             let base = own.or(uncoupled_flutter_speed).unwrap_or(2.0);
             DEFAULT_SPEED_FACTORS.iter().map(|f| f * base).collect()
         });

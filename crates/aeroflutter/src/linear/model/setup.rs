@@ -162,6 +162,33 @@ pub(super) fn shed_columns(
     ((sx, sy), b, s_col)
 }
 
+/// The plate's points with their weights in the functionals: the control
+/// points (weighted by the normal-wash functionals, `true`) and the bound
+/// vortices (by the tangential ones, `false`).
+fn weighted_points(
+    cps: &[(f64, f64)],
+    bvs: &[(f64, f64)],
+    wn_weights: &[&Vec<f64>; 4],
+    wt_weights: &[&Vec<f64>; 2],
+) -> Vec<((f64, f64), [f64; FUNCTIONALS], bool)> {
+    let mut t = Vec::with_capacity(cps.len() + bvs.len());
+    for (i, &p) in cps.iter().enumerate() {
+        let mut weights = [0.0; FUNCTIONALS];
+        for (m, wv) in wn_weights.iter().enumerate() {
+            weights[m] = wv[i];
+        }
+        t.push((p, weights, true));
+    }
+    for (j, &p) in bvs.iter().enumerate() {
+        let mut weights = [0.0; FUNCTIONALS];
+        for (m, wv) in wt_weights.iter().enumerate() {
+            weights[4 + m] = wv[j];
+        }
+        t.push((p, weights, false));
+    }
+    t
+}
+
 /// The targets of the closed-form far wake: the control points (normal
 /// wash, weighted by the normal-wash functionals) and the bound vortices
 /// (tangential flow, weighted by the tangential ones).
@@ -173,35 +200,18 @@ pub(super) fn far_targets(
     wn_weights: &[&Vec<f64>; 4],
     wt_weights: &[&Vec<f64>; 2],
 ) -> Vec<FarTarget> {
-    let n = cps.len();
-    let c = |ex: f64, ey: f64| {
+    let c = |(ex, ey): (f64, f64)| {
         num_complex::Complex64::new(0.0, 1.0) * num_complex::Complex64::new(ex, ey)
             / (2.0 * std::f64::consts::PI)
     };
-    let mut t = Vec::with_capacity(2 * n);
-    for (i, &(x, y)) in cps.iter().enumerate() {
-        let mut weights = [0.0; FUNCTIONALS];
-        for (m, wv) in wn_weights.iter().enumerate() {
-            weights[m] = wv[i];
-        }
-        t.push(FarTarget {
+    weighted_points(cps, bvs, wn_weights, wt_weights)
+        .into_iter()
+        .map(|((x, y), weights, control)| FarTarget {
             z: num_complex::Complex64::new(x, y),
-            direction: c(normal.0, normal.1),
+            direction: c(if control { normal } else { tangent }),
             weights,
-        });
-    }
-    for (j, &(x, y)) in bvs.iter().enumerate() {
-        let mut weights = [0.0; FUNCTIONALS];
-        for (m, wv) in wt_weights.iter().enumerate() {
-            weights[4 + m] = wv[j];
-        }
-        t.push(FarTarget {
-            z: num_complex::Complex64::new(x, y),
-            direction: c(tangent.0, tangent.1),
-            weights,
-        });
-    }
-    t
+        })
+        .collect()
 }
 
 /// The points where a vertical gust enters the linear evaluation, with
@@ -217,28 +227,15 @@ pub(super) fn gust_targets(
     wn_weights: &[&Vec<f64>; 4],
     wt_weights: &[&Vec<f64>; 2],
 ) -> Vec<GustTarget> {
-    let mut t = Vec::with_capacity(cps.len() + bvs.len());
-    for (i, &(x, _)) in cps.iter().enumerate() {
-        let mut weights = [0.0; FUNCTIONALS];
-        for (m, wv) in wn_weights.iter().enumerate() {
-            weights[m] = wv[i] * normal.1;
-        }
-        t.push(GustTarget {
-            x,
-            weights,
-            averaged: true,
-        });
-    }
-    for (j, &(x, _)) in bvs.iter().enumerate() {
-        let mut weights = [0.0; FUNCTIONALS];
-        for (m, wv) in wt_weights.iter().enumerate() {
-            weights[4 + m] = wv[j] * tangent.1;
-        }
-        t.push(GustTarget {
-            x,
-            weights,
-            averaged: false,
-        });
-    }
-    t
+    weighted_points(cps, bvs, wn_weights, wt_weights)
+        .into_iter()
+        .map(|((x, _), weights, control)| {
+            let component = if control { normal.1 } else { tangent.1 };
+            GustTarget {
+                x,
+                weights: weights.map(|w| w * component),
+                averaged: control,
+            }
+        })
+        .collect()
 }
