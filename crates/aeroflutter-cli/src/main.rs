@@ -38,6 +38,8 @@ pub(crate) enum Command {
     Lco(commands::lco::Args),
     /// Limit-cycle measures along the speed (continuation up and down).
     Bifurcation(commands::bifurcation::Args),
+    /// Branches of limit cycles from the Hopf point: Floquet stability, folds, period doublings, tori.
+    Continuation(commands::continuation::Args),
     /// A piezoelectric harvester: cut-in speed against load, power of the limit cycles.
     Harvest(commands::harvest::Args),
     /// Frequency response of lift, moment, plunge and pitch to a gust, pitch or plunge (linear model).
@@ -58,6 +60,7 @@ pub(crate) fn dispatch(command: &Command) -> Result<(), CommandError> {
         Command::Theodorsen(args) => commands::theodorsen::run(args),
         Command::Lco(args) => commands::lco::run(args),
         Command::Bifurcation(args) => commands::bifurcation::run(args),
+        Command::Continuation(args) => commands::continuation::run(args),
         Command::Harvest(args) => commands::harvest::run(args),
         Command::Response(args) => commands::response::run(args),
         Command::Reproduce(args) => commands::reproduce::run(args),

@@ -7,6 +7,7 @@ use plotters::prelude::*;
 use std::path::Path;
 use std::sync::Once;
 
+pub mod continuation;
 mod locus;
 pub use locus::{LocusBranch, root_locus};
 

@@ -315,6 +315,44 @@ pub fn harvest<'py>(
     result(py, &doc, &warnings)
 }
 
+/// Branches of limit cycles from the Hopf point, with Floquet multipliers
+/// and located bifurcations (`aeroflutter continuation`).
+#[pyfunction]
+#[pyo3(signature = (case, speeds = None, preset_angles = None, step = 0.05, max_points = 300, steps_per_period = 256, progress = None))]
+#[allow(clippy::too_many_arguments)]
+pub fn continuation<'py>(
+    py: Python<'py>,
+    case: &Case,
+    speeds: Option<(f64, f64)>,
+    preset_angles: Option<Vec<f64>>,
+    step: f64,
+    max_points: usize,
+    steps_per_period: usize,
+    progress: Option<&Bound<'py, PyAny>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    use jobs::continuation::{ContinuationFailure, ContinuationJob, ContinuationRequest};
+    let request = ContinuationRequest {
+        speeds,
+        preset_angles,
+        step,
+        max_points,
+        steps_per_period,
+    };
+    let job = ContinuationJob::new(&case.resolved, &request).map_err(|e| input_error(py, &e))?;
+    let doc = match blocking(py, progress, |c| job.run(hooks(c)))? {
+        Ok(d) => d,
+        Err(ContinuationFailure::Input(e)) => return Err(input_error(py, &e)),
+        Err(ContinuationFailure::Interrupted) => {
+            return Err(pyo3::exceptions::PyKeyboardInterrupt::new_err(
+                "continuation interrupted",
+            ));
+        }
+    };
+    let warnings = doc.warnings.clone();
+    let doc = serde_json::to_value(&doc).map_err(to_py_error)?;
+    result(py, &doc, &warnings)
+}
+
 /// The linear model's frequency response to a gust, pitch or plunge
 /// (`aeroflutter response`).
 #[pyfunction]

@@ -30,6 +30,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(functions::lco, m)?)?;
     m.add_function(wrap_pyfunction!(functions::bifurcation, m)?)?;
     m.add_function(wrap_pyfunction!(functions::harvest, m)?)?;
+    m.add_function(wrap_pyfunction!(functions::continuation, m)?)?;
     m.add_function(wrap_pyfunction!(functions::response, m)?)?;
     m.add_function(wrap_pyfunction!(functions::study_plan, m)?)?;
     m.add_function(wrap_pyfunction!(functions::study_gather, m)?)?;

@@ -113,13 +113,17 @@ def test_bifurcation_equals_the_cli(run_cli):
     }
 
 
-LEE_HARVESTER = {
+LEE_CUBIC = {
     "aero.model": "wagner",
     "section.mass_ratio": 100.0,
     "section.frequency_ratio": 0.2,
     "section.elastic_axis": -0.5,
     "section.cg_offset": 0.25,
     "structure.pitch_cubic": 3.0,
+}
+
+LEE_HARVESTER = {
+    **LEE_CUBIC,
     "harvester.dof": "plunge",
     "harvester.coupling": 0.05,
 }
@@ -181,3 +185,27 @@ def test_help_is_useful():
     assert "Table 1" in af.Case.table1.__doc__
     assert "dotted" in af.Case.replace.__doc__
     assert "GIL" in af.Simulation.run.__doc__
+
+
+def test_continuation_equals_the_cli(run_cli):
+    out = run_cli("continuation", "--speeds", "5:10", *sets(LEE_CUBIC))
+    doc = json.loads((out / "continuation.json").read_text())
+    with pytest.warns(af.AccuracyWarning) as record:
+        got = af.continuation(af.Case(LEE_CUBIC), speeds=(5.0, 10.0))
+    # Past 15 deg of pitch and past the LESP criterion: both said.
+    messages = [str(w.message) for w in record]
+    assert any("15 deg" in m for m in messages) and any("lesp_critical" in m for m in messages)
+    assert isinstance(got, af.ContinuationResult) and "supercritical" in repr(got)
+    assert got["character"] == "supercritical"
+    assert got["runs"][0]["orbits"] == doc["runs"][0]["orbits"]
+    b = got.branch(0)
+    assert b["stable"].dtype == bool and b["stable"][:-1].all()
+    # Amplitudes grow from the Hopf point along the stable branch.
+    assert b["pitch_amplitude"][0] < 0.01 and (np.diff(b["pitch_amplitude"]) > 0).all()
+    mu = got.multipliers(0)
+    assert mu.dtype == complex and mu.shape[0] == len(b["reduced_velocity"])
+    assert (np.abs(mu) < 1).all()
+    with pytest.raises(af.InputError, match="--speeds"):
+        af.continuation(af.Case(LEE_CUBIC), speeds=(7.0, 9.0))
+    with pytest.raises(af.InputError, match="aero.model"):
+        af.continuation()

@@ -33,6 +33,7 @@ pub mod cancel;
 pub mod case;
 #[cfg(feature = "toml")]
 pub mod config;
+pub mod continuation;
 pub mod coupling;
 pub mod equilibrium;
 pub mod error;

@@ -28,6 +28,17 @@ impl Section {
         cg_offset: 0.2,
     };
 
+    /// Lee's section (Lee, Price & Wong, Prog. Aerosp. Sci. 35, 1999), the
+    /// classical test of nonlinear aeroelastic solvers: `mu = 100`,
+    /// `wbar = 0.2`, `r_a = 0.5`, `a = -0.5`, `x_a = 0.25`.
+    pub const LEE: Section = Section {
+        mass_ratio: 100.0,
+        frequency_ratio: 0.2,
+        radius_of_gyration: 0.5,
+        elastic_axis: -0.5,
+        cg_offset: 0.25,
+    };
+
     /// Checks every field, reporting all problems at once.
     pub fn validate(&self) -> Result<(), InvalidParameters> {
         let mut c = Checker::default();

@@ -22,13 +22,7 @@ fn with_harvester(mut case: Case, dof: HarvesterDof, coupling: f64, load: f64) -
 
 /// Lee's section (mu 100, a -0.5, x_a 0.25, r_a 0.5, w_h / w_a 0.2).
 fn lee() -> Section {
-    Section {
-        mass_ratio: 100.0,
-        frequency_ratio: 0.2,
-        radius_of_gyration: 0.5,
-        elastic_axis: -0.5,
-        cg_offset: 0.25,
-    }
+    Section::LEE
 }
 
 fn flutter_speed(case: &Case) -> f64 {

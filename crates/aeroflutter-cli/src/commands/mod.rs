@@ -1,6 +1,7 @@
 //! One module per subcommand, and what they share.
 
 pub mod bifurcation;
+pub mod continuation;
 pub mod damping;
 pub mod flutter;
 pub mod harvest;

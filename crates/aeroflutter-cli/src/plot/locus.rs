@@ -15,7 +15,7 @@ pub struct LocusBranch {
 }
 
 /// A colour from blue (0) through green to yellow (1).
-fn speed_colour(t: f64) -> RGBColor {
+pub(super) fn speed_colour(t: f64) -> RGBColor {
     let t = t.clamp(0.0, 1.0);
     let stops = [
         (68.0, 1.0, 84.0),
@@ -93,30 +93,39 @@ pub fn root_locus(
                 .legend(|(x, y)| Cross::new((x, y), 6, RED.stroke_width(3)));
         }
         legend(&mut chart, SeriesLabelPosition::UpperLeft)?;
-        // Colour scale of the speed.
-        let (w, _) = body.dim_in_pixel();
-        let (x0, y0) = (w as i32 - 260, 20);
-        for k in 0..100 {
-            let c = speed_colour(k as f64 / 99.0);
-            body.draw(&Rectangle::new(
-                [(x0 + 2 * k, y0), (x0 + 2 * k + 2, y0 + 14)],
-                c.filled(),
-            ))
-            .map_err(|e| anyhow!("{e}"))?;
-        }
-        let style = ("sans-serif", 14).into_font();
-        body.draw(&Text::new(
-            format!("V = {:.3}", vs.0 + 0.05 / 1.1 * (vs.1 - vs.0)),
-            (x0 - 80, y0),
-            style.clone(),
-        ))
-        .map_err(|e| anyhow!("{e}"))?;
-        body.draw(&Text::new(
-            format!("{:.3}", vs.1 - 0.05 / 1.1 * (vs.1 - vs.0)),
-            (x0 + 205, y0),
-            style,
-        ))
-        .map_err(|e| anyhow!("{e}"))?;
+        speed_bar(&body, vs)?;
         Ok(())
     })
+}
+
+/// The colour scale of the speed range `vs`, in the top right corner of
+/// `body`.
+pub(super) fn speed_bar(
+    body: &DrawingArea<BitMapBackend<'_>, plotters::coord::Shift>,
+    vs: (f64, f64),
+) -> Result<()> {
+    let (w, _) = body.dim_in_pixel();
+    let (x0, y0) = (w as i32 - 260, 20);
+    for k in 0..100 {
+        let c = speed_colour(k as f64 / 99.0);
+        body.draw(&Rectangle::new(
+            [(x0 + 2 * k, y0), (x0 + 2 * k + 2, y0 + 14)],
+            c.filled(),
+        ))
+        .map_err(|e| anyhow!("{e}"))?;
+    }
+    let style = ("sans-serif", 14).into_font();
+    body.draw(&Text::new(
+        format!("V = {:.3}", vs.0 + 0.05 / 1.1 * (vs.1 - vs.0)),
+        (x0 - 80, y0),
+        style.clone(),
+    ))
+    .map_err(|e| anyhow!("{e}"))?;
+    body.draw(&Text::new(
+        format!("{:.3}", vs.1 - 0.05 / 1.1 * (vs.1 - vs.0)),
+        (x0 + 205, y0),
+        style,
+    ))
+    .map_err(|e| anyhow!("{e}"))?;
+    Ok(())
 }

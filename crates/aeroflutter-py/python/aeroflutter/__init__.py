@@ -37,6 +37,7 @@ __all__ = [
     "Case",
     "DampingResult",
     "FlutterResult",
+    "ContinuationResult",
     "HarvestResult",
     "History",
     "InputError",
@@ -49,6 +50,7 @@ __all__ = [
     "bifurcation",
     "damping",
     "flutter",
+    "continuation",
     "harvest",
     "lco",
     "response",
@@ -376,6 +378,53 @@ class HarvestResult(_Document):
         return f"HarvestResult({f['dof']} coupling {f['coupling']:g}; cut-in {cut}; {len(f['power'])} cycles)"
 
 
+class ContinuationResult(_Document):
+    """``continuation.json``: ``character`` (of the first preset angle's Hopf
+    point), ``runs`` (per preset angle: ``hopf`` with its
+    ``lyapunov_coefficient`` and ``character``, ``branches``, ``orbits`` (per
+    orbit: ``branch``, ``reduced_velocity``, ``period``, ``frequency``,
+    ``pitch_amplitude``, ``plunge_amplitude_over_b``, ``stable``,
+    ``multipliers``...), ``events`` (``fold``, ``period_doubling``,
+    ``neimark_sacker`` with ``reduced_velocity`` and ``speed_uncertainty``)),
+    ``warnings``; ``branch(k)`` gives one branch's columns as numpy arrays
+    and ``multipliers(k)`` its Floquet multipliers as a complex array."""
+
+    def _orbits(self, branch: int, run: int) -> list[dict[str, Any]]:
+        return [o for o in self._fields["runs"][run]["orbits"] if o["branch"] == branch]
+
+    def branch(self, branch: int = 0, run: int = 0) -> dict[str, np.ndarray]:
+        """The orbits of branch ``branch`` of run ``run`` (preset angle) as
+        arrays: ``reduced_velocity``, ``period``, ``frequency``,
+        ``pitch_amplitude``, ``pitch_mean``, ``plunge_amplitude_over_b``,
+        ``plunge_mean_over_b``, ``cl_amplitude``, ``cm_amplitude``,
+        ``max_multiplier_modulus``, ``stable`` (bool)."""
+        orbits = self._orbits(branch, run)
+        names = [
+            "reduced_velocity", "period", "frequency", "pitch_amplitude", "pitch_mean",
+            "plunge_amplitude_over_b", "plunge_mean_over_b", "cl_amplitude", "cm_amplitude",
+            "max_multiplier_modulus",
+        ]
+        out = {n: np.array([o[n] for o in orbits], dtype=float) for n in names}
+        out["stable"] = np.array([o["stable"] for o in orbits], dtype=bool)
+        return out
+
+    def multipliers(self, branch: int = 0, run: int = 0) -> np.ndarray:
+        """The nontrivial Floquet multipliers of each orbit of the branch, a
+        complex array (orbits by multipliers, largest modulus first)."""
+        return np.array(
+            [[complex(re, im) for re, im in o["multipliers"]] for o in self._orbits(branch, run)]
+        )
+
+    def __repr__(self) -> str:
+        f = self._fields
+        runs = "; ".join(
+            f"{r['preset_angle_deg']} deg: {r['character']}, {len(r['orbits'])} orbits, "
+            f"{len(r['events'])} events"
+            for r in f["runs"]
+        )
+        return f"ContinuationResult({runs})"
+
+
 class ResponseResult(_Document):
     """``response.json``: ``points`` (per reduced frequency: ``cl``, ``cm``,
     ``h_over_b``, ``alpha`` as ``magnitude``, ``phase_deg``, ``re``, ``im``,
@@ -412,6 +461,33 @@ def response(
     )
     _warn(raw)
     return ResponseResult(raw["doc"])
+
+
+def continuation(
+    case: CaseLike = None,
+    speeds: Optional[tuple[float, float]] = None,
+    preset_angles: Optional[Sequence[float]] = None,
+    step: float = 0.05,
+    max_points: int = 300,
+    steps_per_period: int = 256,
+    progress: bool = False,
+) -> ContinuationResult:
+    """The branch of limit cycles born at the Hopf point of each preset
+    angle (default: the case's), followed in the reduced velocity within
+    ``speeds`` ``(A, B)`` (default half to twice the Hopf point's) by
+    pseudo-arclength continuation with single shooting, as ``aeroflutter
+    continuation``: each orbit's Floquet multipliers and stability, the
+    located folds, period doublings and Neimark-Sacker points, and the Hopf
+    point's character from its first Lyapunov coefficient. Needs
+    ``aero.model = "wagner"``. A ``ContinuationResult``."""
+    raw = _call(
+        "continuation", "preset angles", progress, _native.continuation, _case(case),
+        None if speeds is None else (float(speeds[0]), float(speeds[1])),
+        None if preset_angles is None else [float(a) for a in preset_angles],
+        float(step), int(max_points), int(steps_per_period),
+    )
+    _warn(raw)
+    return ContinuationResult(raw["doc"])
 
 
 def harvest(

@@ -105,6 +105,15 @@ def harvest(
     hold_semichords: float = 40.0,
     progress: _Progress = None,
 ) -> dict[str, Any]: ...
+def continuation(
+    case: Case,
+    speeds: Optional[tuple[float, float]] = None,
+    preset_angles: Optional[list[float]] = None,
+    step: float = 0.05,
+    max_points: int = 300,
+    steps_per_period: int = 256,
+    progress: _Progress = None,
+) -> dict[str, Any]: ...
 def response(
     case: Case,
     input: str = "gust",

@@ -12,6 +12,7 @@
 
 pub mod accuracy;
 pub mod bifurcation;
+pub mod continuation;
 pub mod damping;
 pub mod envelope;
 pub mod flutter;

@@ -1,0 +1,72 @@
+//! The cost of a branch of limit cycles by continuation in the Wagner
+//! model (Lee's section, hardening and softening pitch springs), per 100
+//! orbits, and against settling one cycle by time marching, in one run:
+//!
+//! ```text
+//! cargo bench -p aeroflutter --bench continuation
+//! ```
+
+use aeroflutter::continuation::{ContinuationOptions, continue_from_hopf};
+use aeroflutter::linear::{LinearOptions, eigen_flutter};
+use aeroflutter::{AeroModel, Case, Section, Simulation};
+use std::time::Instant;
+
+fn lee(cubic: f64, quintic: f64) -> Case {
+    let mut case = Case::table1();
+    case.section = Section::LEE;
+    case.aero_model = AeroModel::Wagner;
+    case.springs.pitch_cubic = cubic;
+    case.springs.pitch_quintic = quintic;
+    case
+}
+
+fn main() {
+    println!("# aeroflutter continuation benchmark (Wagner model, one run, best of 3)");
+    println!(
+        "| case | orbits | events | branch (s) | per 100 orbits (s) | marching 100 periods at 1.2 V_F (s) |"
+    );
+    println!("|---|---|---|---|---|---|");
+    for (name, case) in [
+        ("Lee, cubic 3", lee(3.0, 0.0)),
+        ("Lee, cubic -400, quintic 240000", lee(-400.0, 240000.0)),
+    ] {
+        let f = eigen_flutter(&case, &LinearOptions::default()).unwrap();
+        let mut options = ContinuationOptions::default();
+        options.branch.speeds = (0.5 * f.flutter_speed, 2.0 * f.flutter_speed);
+        let mut best = f64::INFINITY;
+        let mut last = None;
+        for _ in 0..3 {
+            let t = Instant::now();
+            let c = continue_from_hopf(
+                &case,
+                f.flutter_speed,
+                f.flutter_frequency,
+                &options,
+                &mut |_| {},
+            )
+            .unwrap();
+            best = best.min(t.elapsed().as_secs_f64());
+            last = Some(c);
+        }
+        let c = last.unwrap();
+        let orbits: usize = c.branches.iter().map(|b| b.points.len()).sum();
+        let events: usize = c.branches.iter().map(|b| b.events.len()).sum();
+        // Marching: 100 periods of the cycle at 1.2 V_F (Hamming's scheme
+        // at the case's time step), about what a settle from rest takes.
+        let mut m = case.clone();
+        m.reduced_velocity = 1.2 * f.flutter_speed;
+        let w_alpha = 2.0 / (m.aero.elements as f64 * m.reduced_velocity);
+        let period = 2.0 * std::f64::consts::PI / (0.58 * w_alpha);
+        m.steps = (100.0 * period / m.aero.time_step) as usize;
+        let mut sim = Simulation::new(m.clone()).unwrap();
+        let t = Instant::now();
+        for _ in 0..m.steps {
+            sim.step().unwrap();
+        }
+        let march = t.elapsed().as_secs_f64();
+        println!(
+            "| {name} | {orbits} | {events} | {best:.3} | {:.3} | {march:.3} |",
+            100.0 * best / orbits as f64
+        );
+    }
+}

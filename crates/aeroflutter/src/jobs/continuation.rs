@@ -1,0 +1,470 @@
+//! Limit cycles by continuation (`aeroflutter continuation`,
+//! `af.continuation`): from the Hopf point of each preset angle, the branch
+//! of periodic orbits with its Floquet multipliers, stability and located
+//! bifurcations ([`crate::continuation`]), and the Hopf point's character
+//! from its first Lyapunov coefficient.
+
+use super::{Hooks, check_angles};
+use crate::config::{self, InputError, Resolved};
+use crate::continuation::{
+    self as cont, Branch, BranchEvent, BranchPoint, ContinuationError, ContinuationOptions,
+};
+use crate::linear::eigen_flutter;
+use rayon::prelude::*;
+use serde::Serialize;
+
+/// Events located to less than this in `V` (the bisection's bracket and
+/// the shooting's discretisation error together) count as located; a
+/// larger uncertainty is a warning.
+pub const EVENT_TOLERANCE: f64 = 1e-4;
+
+/// Pitch amplitude beyond which the Wagner model's small-angle
+/// aerodynamics are stretched (a warning), radians (15 degrees).
+pub const SMALL_ANGLE_LIMIT: f64 = 0.2618;
+
+/// What to compute.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ContinuationRequest {
+    /// The reduced velocities the branches stay within (`None`: from half
+    /// to twice the Hopf point's).
+    pub speeds: Option<(f64, f64)>,
+    /// Preset angles, degrees (`None`: the case's).
+    pub preset_angles: Option<Vec<f64>>,
+    /// Largest arclength step (scaled: radians of pitch and `V / V_F`).
+    pub step: f64,
+    /// Largest points per branch.
+    pub max_points: usize,
+    /// Runge-Kutta steps per period.
+    pub steps_per_period: usize,
+}
+
+impl Default for ContinuationRequest {
+    fn default() -> Self {
+        let o = ContinuationOptions::default();
+        Self {
+            speeds: None,
+            preset_angles: None,
+            step: o.branch.step,
+            max_points: o.branch.max_points,
+            steps_per_period: o.steps_per_period,
+        }
+    }
+}
+
+/// A checked continuation job.
+#[derive(Debug, Clone)]
+pub struct ContinuationJob {
+    resolved: Resolved,
+    request: ContinuationRequest,
+    angles: Vec<f64>,
+    linear: crate::linear::LinearOptions,
+}
+
+/// One periodic orbit in `continuation.json`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct OrbitRow {
+    /// Index of its branch in the run's `branches`.
+    pub branch: usize,
+    /// Reduced velocity.
+    pub reduced_velocity: f64,
+    /// Period, units of `1 / w_alpha`.
+    pub period: f64,
+    /// Frequency over `w_alpha`.
+    pub frequency: f64,
+    /// Pitch amplitude (half peak to peak), radians.
+    pub pitch_amplitude: f64,
+    /// Mean pitch, radians.
+    pub pitch_mean: f64,
+    /// Plunge amplitude, semichords.
+    pub plunge_amplitude_over_b: f64,
+    /// Mean plunge, semichords.
+    pub plunge_mean_over_b: f64,
+    /// Lift coefficient amplitude.
+    pub cl_amplitude: f64,
+    /// Moment coefficient amplitude.
+    pub cm_amplitude: f64,
+    /// Whether every nontrivial Floquet multiplier is inside the circle.
+    pub stable: bool,
+    /// The nontrivial multipliers `[re, im]`, largest modulus first.
+    pub multipliers: Vec<[f64; 2]>,
+    /// Their largest modulus.
+    pub max_multiplier_modulus: f64,
+    /// `|mu_trivial - 1|`: the shooting's accuracy (0 exactly).
+    pub trivial_multiplier_error: f64,
+    /// Largest `|LESP|` over the orbit.
+    pub lesp_max: f64,
+    /// Whether `lesp_max <= aero.lesp_critical`.
+    pub attached_flow_valid: bool,
+    /// Arclength from the branch's first orbit (scaled units).
+    pub arclength: f64,
+}
+
+/// A located bifurcation in `continuation.json`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct EventRow {
+    /// `fold`, `period_doubling` or `neimark_sacker`.
+    pub kind: &'static str,
+    /// Index of its branch.
+    pub branch: usize,
+    /// Reduced velocity.
+    pub reduced_velocity: f64,
+    /// Its uncertainty: the bisection's half bracket plus the change with
+    /// twice the steps per period.
+    pub speed_uncertainty: f64,
+    /// Whether `speed_uncertainty` is below [`EVENT_TOLERANCE`].
+    pub located: bool,
+    /// Pitch amplitude there, radians.
+    pub pitch_amplitude: f64,
+    /// The orbit's frequency over `w_alpha`.
+    pub frequency: f64,
+    /// The critical multiplier `[re, im]`.
+    pub multiplier: [f64; 2],
+    /// The torus's second frequency over `w_alpha` (Neimark-Sacker only).
+    pub torus_frequency: Option<f64>,
+}
+
+/// The Hopf point in `continuation.json`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct HopfRow {
+    /// `V_F`.
+    pub reduced_velocity: f64,
+    /// Frequency over `w_alpha`.
+    pub frequency: f64,
+    /// The first Lyapunov coefficient (per radian of pitch squared).
+    pub lyapunov_coefficient: f64,
+    /// `supercritical` (`l1 < 0`) or `subcritical`.
+    pub character: &'static str,
+    /// `d Re(s) / dV` of the crossing pair, over `w_alpha`.
+    pub crossing_rate: f64,
+    /// Whether the first orbits lie on the side of `V_F` the coefficient
+    /// predicts.
+    pub branch_agrees: bool,
+}
+
+/// A branch in `continuation.json`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct BranchRow {
+    /// 1: born at the Hopf point; 2: born at a period doubling.
+    pub period_multiple: usize,
+    /// Its orbits.
+    pub points: usize,
+    /// Why it stopped.
+    pub stop: String,
+}
+
+/// The continuation at one preset angle.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ContinuationRun {
+    /// Preset angle, degrees.
+    pub preset_angle_deg: f64,
+    /// The Hopf point (`null`: none found).
+    pub hopf: Option<HopfRow>,
+    /// `supercritical`, `subcritical` or `undetermined` (as in
+    /// `bifurcation`).
+    pub character: &'static str,
+    /// The branches.
+    pub branches: Vec<BranchRow>,
+    /// Every orbit, branch by branch.
+    pub orbits: Vec<OrbitRow>,
+    /// The located bifurcations.
+    pub events: Vec<EventRow>,
+    /// Largest relative change of a pitch amplitude with twice the steps
+    /// per period.
+    pub amplitude_discretisation_error: f64,
+    /// Why the run failed, if it did.
+    pub error: Option<String>,
+}
+
+/// What the fields mean.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ContinuationUnits {
+    /// Of `period`.
+    pub period: &'static str,
+    /// Of `frequency`, `torus_frequency`.
+    pub frequency: &'static str,
+    /// Of the pitch.
+    pub pitch: &'static str,
+    /// Of the plunge.
+    pub plunge: &'static str,
+    /// Of the arclength.
+    pub arclength: &'static str,
+}
+
+/// `continuation.json`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ContinuationDocument {
+    /// The aerodynamic model.
+    pub model: &'static str,
+    /// How the orbits were found.
+    pub method: String,
+    /// The character at the first preset angle.
+    pub character: &'static str,
+    /// One run per preset angle.
+    pub runs: Vec<ContinuationRun>,
+    /// Warnings (unlocated events, orbits outside the envelope).
+    pub warnings: Vec<String>,
+    /// Wall time, seconds.
+    pub wall_time_s: f64,
+    /// The case file as resolved.
+    pub inputs: config::CaseFile,
+    /// What the fields mean.
+    pub units: ContinuationUnits,
+}
+
+/// Why a job failed at run time (its input errors are [`InputError`]s).
+#[derive(Debug, Clone, PartialEq)]
+pub enum ContinuationFailure {
+    /// Bad input found once the Hopf point was known (the speed range).
+    Input(InputError),
+    /// Interrupted.
+    Interrupted,
+}
+
+impl ContinuationJob {
+    /// Checks the request: speeds `0 < A < B`, a step in `(0, 1]`, at
+    /// least 10 points and 32 steps per period, angles the case accepts,
+    /// and a model continuation can shoot on.
+    pub fn new(resolved: &Resolved, request: &ContinuationRequest) -> Result<Self, InputError> {
+        if let Some((a, b)) = request.speeds
+            && !(a.is_finite() && b.is_finite() && 0.0 < a && a < b)
+        {
+            return Err(format!("--speeds {a}:{b}: must satisfy 0 < A < B").into());
+        }
+        if !(request.step.is_finite() && request.step > 0.0 && request.step <= 1.0) {
+            return Err(format!(
+                "--step {}: the largest arclength step must satisfy 0 < DS <= 1",
+                request.step
+            )
+            .into());
+        }
+        if request.max_points < 10 {
+            return Err(format!("--max-points {}: must be >= 10", request.max_points).into());
+        }
+        if !(32..=100_000).contains(&request.steps_per_period) {
+            return Err(format!(
+                "--steps-per-period {}: must be from 32 to 100000",
+                request.steps_per_period
+            )
+            .into());
+        }
+        let angles = match &request.preset_angles {
+            Some(a) => {
+                check_angles(&resolved.case, a, "--preset-angles")?;
+                a.clone()
+            }
+            None => vec![super::degrees(resolved.case.preset_angle)],
+        };
+        cont::VectorField::new(&resolved.case).map_err(|e| InputError::from(e.to_string()))?;
+        let (linear, _) = config::linear_options(&resolved.file)?;
+        Ok(Self {
+            resolved: resolved.clone(),
+            request: request.clone(),
+            angles,
+            linear,
+        })
+    }
+
+    /// Runs every preset angle (in parallel).
+    pub fn run(&self, hooks: Hooks) -> Result<ContinuationDocument, ContinuationFailure> {
+        let start = std::time::Instant::now();
+        hooks.progress.set_total(self.angles.len() as u64);
+        let runs: Vec<Result<ContinuationRun, ContinuationFailure>> = self
+            .angles
+            .par_iter()
+            .map(|&angle| {
+                let r = self.run_angle(angle);
+                hooks.progress.advance(1);
+                r
+            })
+            .collect();
+        let runs: Vec<ContinuationRun> = runs.into_iter().collect::<Result<_, _>>()?;
+        let mut warnings = Vec::new();
+        let critical = self.resolved.file.aero.lesp_critical;
+        for r in &runs {
+            let at = format!("preset {} deg", r.preset_angle_deg);
+            if let Some(e) = &r.error {
+                warnings.push(format!("{at}: {e}"));
+            }
+            for e in r.events.iter().filter(|e| !e.located) {
+                warnings.push(format!(
+                    "{at}: the {} near V = {:.6} is located only to {:.1e} in V (more than \
+                     {EVENT_TOLERANCE:.0e}); raise --steps-per-period",
+                    e.kind, e.reduced_velocity, e.speed_uncertainty
+                ));
+            }
+            if let Some(o) = r.orbits.iter().find(|o| !o.attached_flow_valid) {
+                warnings.push(format!(
+                    "{at}: orbits from V = {:.4} (branch {}) have |LESP| up to {:.3}, beyond \
+                     aero.lesp_critical = {critical}: the leading edge would separate, outside \
+                     the attached-flow model's envelope",
+                    o.reduced_velocity, o.branch, o.lesp_max
+                ));
+            }
+            if let Some(o) = r
+                .orbits
+                .iter()
+                .find(|o| o.pitch_amplitude > SMALL_ANGLE_LIMIT)
+            {
+                warnings.push(format!(
+                    "{at}: orbits from V = {:.4} (branch {}) have pitch amplitudes beyond 15 deg, \
+                     where the Wagner model's linear aerodynamics no longer hold (its answers \
+                     there are the model's, not the flow's)",
+                    o.reduced_velocity, o.branch
+                ));
+            }
+            if let Some(h) = &r.hopf
+                && !h.branch_agrees
+            {
+                warnings.push(format!(
+                    "{at}: the first orbits lie on the other side of V_F from what the first \
+                     Lyapunov coefficient ({:.3e}) says: the character is uncertain",
+                    h.lyapunov_coefficient
+                ));
+            }
+        }
+        let character = runs.first().map(|r| r.character).unwrap_or("undetermined");
+        Ok(ContinuationDocument {
+            model: self.resolved.case.aero_model_label(),
+            method: format!(
+                "single shooting (classical Runge-Kutta, {} steps per period), pseudo-arclength \
+                 continuation, Floquet multipliers from the monodromy matrix",
+                self.request.steps_per_period
+            ),
+            character,
+            runs,
+            warnings,
+            wall_time_s: start.elapsed().as_secs_f64(),
+            inputs: self.resolved.file.clone(),
+            units: ContinuationUnits {
+                period: "1 / w_alpha",
+                frequency: "w_alpha",
+                pitch: "rad",
+                plunge: "semichords (b)",
+                arclength: "scaled: pitch radians, V / V_F, P / P_F",
+            },
+        })
+    }
+
+    fn run_angle(&self, angle: f64) -> Result<ContinuationRun, ContinuationFailure> {
+        let mut case = self.resolved.case.clone();
+        case.preset_angle = angle.to_radians();
+        let failed = |e: String| ContinuationRun {
+            preset_angle_deg: angle,
+            hopf: None,
+            character: "undetermined",
+            branches: Vec::new(),
+            orbits: Vec::new(),
+            events: Vec::new(),
+            amplitude_discretisation_error: f64::NAN,
+            error: Some(e),
+        };
+        let flutter = match eigen_flutter(&case, &self.linear) {
+            Ok(f) => f,
+            Err(e) => return Ok(failed(format!("no Hopf point: {e}"))),
+        };
+        let v_f = flutter.flutter_speed;
+        let mut options = ContinuationOptions::default();
+        options.branch.speeds = self.request.speeds.unwrap_or((0.5 * v_f, 2.0 * v_f));
+        options.branch.step = self.request.step;
+        options.branch.max_points = self.request.max_points;
+        options.branch.max_pitch = case.max_pitch;
+        options.steps_per_period = self.request.steps_per_period;
+        let result =
+            cont::continue_from_hopf(&case, v_f, flutter.flutter_frequency, &options, &mut |_| {});
+        let c = match result {
+            Ok(c) => c,
+            Err(ContinuationError::Input(m)) => {
+                return Err(ContinuationFailure::Input(InputError::from(m)));
+            }
+            Err(ContinuationError::Interrupted) => return Err(ContinuationFailure::Interrupted),
+            Err(e) => return Ok(failed(e.to_string())),
+        };
+        let critical = self.resolved.file.aero.lesp_critical;
+        let w_alpha = 2.0 / (case.aero.elements as f64 * c.hopf.speed);
+        let first_side = c.branches[0]
+            .points
+            .get(1)
+            .map(|p| (p.reduced_velocity - c.hopf.speed) * c.hopf.crossing_rate)
+            .unwrap_or(0.0);
+        let supercritical = c.hopf.is_supercritical();
+        let hopf = HopfRow {
+            reduced_velocity: c.hopf.speed,
+            frequency: c.hopf.frequency,
+            lyapunov_coefficient: c.hopf.lyapunov,
+            character: if supercritical {
+                "supercritical"
+            } else {
+                "subcritical"
+            },
+            crossing_rate: c.hopf.crossing_rate / w_alpha,
+            branch_agrees: (first_side > 0.0) == supercritical,
+        };
+        let mut orbits = Vec::new();
+        let mut events = Vec::new();
+        for (k, b) in c.branches.iter().enumerate() {
+            orbits.extend(b.points.iter().map(|p| orbit_row(k, p, critical)));
+            events.extend(b.events.iter().map(|e| event_row(k, e)));
+        }
+        Ok(ContinuationRun {
+            preset_angle_deg: angle,
+            character: hopf.character,
+            hopf: Some(hopf),
+            branches: c.branches.iter().map(branch_row).collect(),
+            orbits,
+            events,
+            amplitude_discretisation_error: c.discretisation_error.0,
+            error: None,
+        })
+    }
+}
+
+fn branch_row(b: &Branch) -> BranchRow {
+    BranchRow {
+        period_multiple: b.period_multiple,
+        points: b.points.len(),
+        stop: b.stop.clone(),
+    }
+}
+
+fn orbit_row(branch: usize, p: &BranchPoint, critical: f64) -> OrbitRow {
+    let m = &p.measures;
+    OrbitRow {
+        branch,
+        reduced_velocity: p.reduced_velocity,
+        period: p.period,
+        frequency: p.frequency,
+        pitch_amplitude: m.pitch_amplitude,
+        pitch_mean: m.pitch_mean,
+        plunge_amplitude_over_b: m.plunge_amplitude_over_b,
+        plunge_mean_over_b: m.plunge_mean_over_b,
+        cl_amplitude: m.cl_amplitude,
+        cm_amplitude: m.cm_amplitude,
+        stable: p.stable,
+        multipliers: p.multipliers.others.iter().map(|z| [z.re, z.im]).collect(),
+        max_multiplier_modulus: p
+            .multipliers
+            .others
+            .first()
+            .map(|z| z.norm())
+            .unwrap_or(0.0),
+        trivial_multiplier_error: (p.multipliers.trivial - 1.0).norm(),
+        lesp_max: m.lesp_max,
+        attached_flow_valid: m.lesp_max <= critical,
+        arclength: p.arclength,
+    }
+}
+
+fn event_row(branch: usize, e: &BranchEvent) -> EventRow {
+    let uncertainty = e.bracket + e.discretisation_error.unwrap_or(f64::INFINITY);
+    EventRow {
+        kind: e.kind.name(),
+        branch,
+        reduced_velocity: e.reduced_velocity,
+        speed_uncertainty: uncertainty,
+        located: uncertainty < EVENT_TOLERANCE,
+        pitch_amplitude: e.pitch_amplitude,
+        frequency: e.frequency,
+        multiplier: [e.multiplier.re, e.multiplier.im],
+        torus_frequency: e.torus_frequency,
+    }
+}
