@@ -134,3 +134,58 @@ fn bad_input_names_the_option() {
         &["continuation.json", "continuation.csv"],
     );
 }
+
+/// The vortex lattice (10 elements, the paper's V = 2.21 at 4 deg): the
+/// branch through the cycle by its pitch, supercritical, the cycles stable
+/// away from the Hopf point, no first Lyapunov coefficient (the character
+/// is read from the small cycles' side); bad input names its option.
+#[test]
+fn lattice_branch_and_its_bad_input() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("c");
+    let base = [
+        "--set",
+        "aero.elements=10",
+        "--set",
+        "flow.reduced_velocity=2.21",
+        "--set",
+        "flow.preset_angle_deg=4",
+    ];
+    aeroflutter()
+        .arg("continuation")
+        .args(base)
+        .args(["--speeds", "2.1:2.24", "--step", "0.1", "--quiet", "--out"])
+        .arg(&out)
+        .assert()
+        .success();
+    let doc = json(&out.join("continuation.json"));
+    assert_eq!(doc["model"], "UVLM");
+    assert_eq!(doc["character"], "supercritical");
+    let run = &doc["runs"][0];
+    assert!(run["hopf"]["lyapunov_coefficient"].is_null());
+    let orbits = run["orbits"].as_array().unwrap();
+    assert!(orbits.len() >= 4, "{}", orbits.len());
+    let at = orbits
+        .iter()
+        .find(|o| (o["reduced_velocity"].as_f64().unwrap() - 2.21).abs() < 1e-9)
+        .expect("the orbit at the case's speed");
+    assert!(at["stable"].as_bool().unwrap() && at["stability_certain"].as_bool().unwrap());
+    let a = at["pitch_amplitude"].as_f64().unwrap();
+    assert!((a - 0.4149).abs() < 1e-3, "{a}");
+    let mut cases: Vec<(&str, Vec<&str>, &str)> = Vec::new();
+    for extra in [
+        vec!["--wake-length", "3"],
+        vec!["--wake-length", "0"],
+        vec!["--speeds", "2.3:2.5"],
+    ] {
+        let key = extra[0];
+        let mut args = base.to_vec();
+        args.extend(extra);
+        cases.push(("continuation", args, key));
+    }
+    let cases: Vec<(&str, &[&str], &str)> = cases
+        .iter()
+        .map(|(c, a, k)| (*c, a.as_slice(), *k))
+        .collect();
+    refused_naming_the_key(dir.path(), &cases, &["continuation.json"]);
+}

@@ -1,11 +1,15 @@
 //! The cost of a branch of limit cycles by continuation in the Wagner
 //! model (Lee's section, hardening and softening pitch springs), per 100
-//! orbits, and against settling one cycle by time marching, in one run:
+//! orbits, and against settling one cycle by time marching; and the
+//! vortex lattice's orbit at the paper's V = 2.21, 4 deg from rest by
+//! shooting against the `lco` command's settle from rest, in one run:
 //!
 //! ```text
 //! cargo bench -p aeroflutter --bench continuation
 //! ```
 
+use aeroflutter::analysis::lco::SettleOptions;
+use aeroflutter::continuation::lattice::{LatticeShooting, LatticeShootingOptions, Pin};
 use aeroflutter::continuation::{ContinuationOptions, continue_from_hopf};
 use aeroflutter::linear::{LinearOptions, eigen_flutter};
 use aeroflutter::{AeroModel, Case, Section, Simulation};
@@ -67,6 +71,49 @@ fn main() {
         println!(
             "| {name} | {orbits} | {events} | {best:.3} | {:.3} | {march:.3} |",
             100.0 * best / orbits as f64
+        );
+    }
+    println!();
+    println!("# the vortex lattice: V = 2.21, 4 deg, from rest (one run each)");
+    println!(
+        "| elements | lco settle (wake 60 chords, s) | steps | shooting (wake cut 30 chords, s) | steps (march + map) | lco / shooting |"
+    );
+    println!("|---|---|---|---|---|---|");
+    for elements in [10, 20] {
+        let mut case = Case::table1();
+        case.aero.elements = elements;
+        case.reduced_velocity = 2.21;
+        case.preset_angle = 4f64.to_radians();
+        let mut marched = case.clone();
+        marched.aero.wake_length = 60.0;
+        let t = Instant::now();
+        let (cycle, _) =
+            aeroflutter::sweep::limit_cycle(&marched, &SettleOptions::default(), 40.0).unwrap();
+        let lco = t.elapsed().as_secs_f64();
+        let t = Instant::now();
+        let mut s = LatticeShooting::new(
+            &case,
+            LatticeShootingOptions::default(),
+            case.aero.time_step,
+        )
+        .unwrap();
+        let guess = s
+            .march_to_cycle(s.wake_vortices() + 1, 0.02, 0.82, 400_000)
+            .unwrap();
+        let orbit = s.shoot(&guess, Pin::Speed(2.21)).unwrap();
+        let shooting = t.elapsed().as_secs_f64();
+        println!(
+            "| {elements} | {lco:.2} | {} | {shooting:.2} | {} | {:.2} |",
+            cycle.steps,
+            s.steps_run(),
+            lco / shooting
+        );
+        println!(
+            "<!-- amplitudes: lco {:.6}, shooting {:.6}; frequency lco {:.6}, shooting {:.6} -->",
+            cycle.measures[1].amplitude,
+            orbit.measures.pitch_amplitude,
+            cycle.frequency / marched.pitch_frequency(),
+            orbit.frequency
         );
     }
 }

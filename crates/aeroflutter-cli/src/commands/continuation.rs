@@ -4,7 +4,7 @@
 use super::{CommandError, CommonArgs, progress_counter};
 use crate::config;
 use crate::output::{self, Column};
-use crate::plot::continuation::{BranchCurve, BranchPanel, Mark, branches, floquet};
+use crate::plot::continuation::{BranchCurve, BranchPanel, Mark, Stability, branches, floquet};
 use aeroflutter::jobs::Hooks;
 use aeroflutter::jobs::continuation::{
     ContinuationDocument, ContinuationFailure, ContinuationJob, ContinuationRequest,
@@ -25,15 +25,20 @@ pub struct Args {
     /// Preset angles, degrees, a list (default: the case's flow.preset_angle_deg).
     #[arg(long = "preset-angles")]
     pub preset_angles: Option<String>,
-    /// Largest arclength step (scaled: radians of pitch and V / V_F).
+    /// Largest arclength step (scaled: radians of pitch and V / V_F); for the
+    /// vortex lattice the step of the pitch at the orbits' start, radians.
     #[arg(long, value_name = "DS", default_value_t = 0.05)]
     pub step: f64,
     /// Largest number of orbits per branch.
     #[arg(long = "max-points", default_value_t = 300)]
     pub max_points: usize,
-    /// Runge-Kutta steps per period of the shooting.
+    /// Runge-Kutta steps per period of the shooting (Wagner model).
     #[arg(long = "steps-per-period", default_value_t = 256)]
     pub steps_per_period: usize,
+    /// Vortex lattice: the wake kept behind the plate each period, chords
+    /// (its effect on the cycle is the truncation's).
+    #[arg(long = "wake-length", value_name = "CHORDS", default_value_t = 30.0)]
+    pub wake_length: f64,
     /// A `bifurcation` output directory whose time-marched points are drawn
     /// over the branches (its `bifurcation.csv`).
     #[arg(long, value_name = "DIR")]
@@ -71,6 +76,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         step: args.step,
         max_points: args.max_points,
         steps_per_period: args.steps_per_period,
+        wake_length: args.wake_length,
     };
     let job = ContinuationJob::new(&resolved, &request)?;
     let marched = match &args.bifurcation {
@@ -79,6 +85,8 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     };
     let out = &args.common.out;
     super::create_out(out)?;
+    // Ctrl-C stops the work (the vortex lattice's branches take minutes).
+    let _ = ctrlc::set_handler(aeroflutter::cancel::request);
     let bar = progress_counter(0, args.common.quiet, "continuation", "preset angles");
     let result = job.run(Hooks {
         progress: &super::BarProgress(bar.clone()),
@@ -165,6 +173,8 @@ fn write_csv(out: &Path, doc: &ContinuationDocument) -> Result<(), CommandError>
     };
     let cols = [
         ("preset_angle_deg", f(&|r| r.0.preset_angle_deg)),
+        ("multiplier_uncertainty", f(&|r| r.1.multiplier_uncertainty)),
+        ("closure", f(&|r| r.1.closure)),
         ("reduced_velocity", f(&|r| r.1.reduced_velocity)),
         ("period", f(&|r| r.1.period)),
         ("frequency", f(&|r| r.1.frequency)),
@@ -192,6 +202,10 @@ fn write_csv(out: &Path, doc: &ContinuationDocument) -> Result<(), CommandError>
             Column::Int(i(&|r| r.0.branches[r.1.branch].period_multiple as i64)),
         ),
         ("stable", Column::Int(i(&|r| i64::from(r.1.stable)))),
+        (
+            "stability_certain",
+            Column::Int(i(&|r| i64::from(r.1.stability_certain))),
+        ),
         (
             "attached_flow_valid",
             Column::Int(i(&|r| i64::from(r.1.attached_flow_valid))),
@@ -242,7 +256,7 @@ fn figures(
                 label: label.clone(),
                 points: pts
                     .clone()
-                    .map(|o| (o.reduced_velocity, o.pitch_amplitude, o.stable))
+                    .map(|o| (o.reduced_velocity, o.pitch_amplitude, stability(o)))
                     .collect(),
             });
             frequency.curves.push(BranchCurve {
@@ -252,7 +266,7 @@ fn figures(
                         (
                             o.reduced_velocity,
                             o.frequency / b.period_multiple as f64,
-                            o.stable,
+                            stability(o),
                         )
                     })
                     .collect(),
@@ -324,6 +338,15 @@ fn figures(
     Ok(())
 }
 
+/// An orbit's stability as drawn.
+fn stability(o: &aeroflutter::jobs::continuation::OrbitRow) -> Stability {
+    match (o.stability_certain, o.stable) {
+        (false, _) => Stability::Unsettled,
+        (true, true) => Stability::Stable,
+        (true, false) => Stability::Unstable,
+    }
+}
+
 /// The nonlinear springs, for titles.
 fn describe_springs(case: &aeroflutter::Case) -> String {
     let s = &case.springs;
@@ -361,14 +384,13 @@ fn print_summary(doc: &ContinuationDocument) {
             );
             continue;
         };
+        let l1 = h
+            .lyapunov_coefficient
+            .map(|l| format!("first Lyapunov coefficient {l:.4e}"))
+            .unwrap_or_else(|| "small cycles' side of V_F".into());
         println!(
-            "  preset {} deg: Hopf point V_F = {:.6}, frequency {:.5} w_alpha, first Lyapunov \
-             coefficient {:.4e}: {}",
-            r.preset_angle_deg,
-            h.reduced_velocity,
-            h.frequency,
-            h.lyapunov_coefficient,
-            h.character
+            "  preset {} deg: Hopf point V_F = {:.6}, frequency {:.5} w_alpha, {l1}: {}",
+            r.preset_angle_deg, h.reduced_velocity, h.frequency, h.character
         );
         for (k, b) in r.branches.iter().enumerate() {
             println!(
@@ -393,10 +415,12 @@ fn print_summary(doc: &ContinuationDocument) {
                 e.multiplier[1]
             );
         }
-        println!(
-            "    shooting discretisation: pitch amplitudes change by {:.1e} (relative) with twice \
-             the steps per period",
-            r.amplitude_discretisation_error
-        );
+        if r.amplitude_discretisation_error.is_finite() {
+            println!(
+                "    shooting discretisation: pitch amplitudes change by {:.1e} (relative) with twice \
+                 the steps per period",
+                r.amplitude_discretisation_error
+            );
+        }
     }
 }

@@ -8,12 +8,23 @@ use anyhow::{Result, anyhow};
 use plotters::prelude::*;
 use std::path::Path;
 
-/// One branch: `(V, y, stable)` in order of arclength.
+/// How certain an orbit's stability is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Stability {
+    /// Every nontrivial multiplier inside the unit circle.
+    Stable,
+    /// One outside.
+    Unstable,
+    /// The largest multiplier within its uncertainty of the circle.
+    Unsettled,
+}
+
+/// One branch: `(V, y, stability)` in order of arclength.
 pub struct BranchCurve {
     /// Legend label.
     pub label: String,
     /// The points.
-    pub points: Vec<(f64, f64, bool)>,
+    pub points: Vec<(f64, f64, Stability)>,
 }
 
 /// What a marker shows.
@@ -96,19 +107,29 @@ pub fn branches(path: &Path, title: &str, panels: &[BranchPanel]) -> Result<()> 
                     }
                     let piece: Vec<(f64, f64)> =
                         c.points[k..=end].iter().map(|p| (p.0, p.1)).collect();
-                    let drawn = if stable {
-                        chart
+                    let drawn = match stable {
+                        Stability::Stable => chart
                             .draw_series(LineSeries::new(piece, colour.stroke_width(2)))
-                            .map_err(|e| anyhow!("{e}"))?
-                    } else {
-                        chart
+                            .map_err(|e| anyhow!("{e}"))?,
+                        Stability::Unstable => chart
                             .draw_series(DashedLineSeries::new(piece, 7, 5, colour.stroke_width(2)))
-                            .map_err(|e| anyhow!("{e}"))?
+                            .map_err(|e| anyhow!("{e}"))?,
+                        Stability::Unsettled => chart
+                            .draw_series(DashedLineSeries::new(
+                                piece,
+                                2,
+                                4,
+                                colour.mix(0.6).stroke_width(2),
+                            ))
+                            .map_err(|e| anyhow!("{e}"))?,
                     };
                     if !labelled {
                         labelled = true;
                         drawn
-                            .label(format!("{} (stable solid, unstable dashed)", c.label))
+                            .label(format!(
+                                "{} (stable solid, unstable dashed, unsettled dotted)",
+                                c.label
+                            ))
                             .legend(move |(x, y)| {
                                 PathElement::new([(x - 10, y), (x + 10, y)], colour.stroke_width(2))
                             });

@@ -470,6 +470,7 @@ def continuation(
     step: float = 0.05,
     max_points: int = 300,
     steps_per_period: int = 256,
+    wake_length: float = 30.0,
     progress: bool = False,
 ) -> ContinuationResult:
     """The branch of limit cycles born at the Hopf point of each preset
@@ -478,13 +479,18 @@ def continuation(
     pseudo-arclength continuation with single shooting, as ``aeroflutter
     continuation``: each orbit's Floquet multipliers and stability, the
     located folds, period doublings and Neimark-Sacker points, and the Hopf
-    point's character from its first Lyapunov coefficient. Needs
-    ``aero.model = "wagner"``. A ``ContinuationResult``."""
+    point's character from its first Lyapunov coefficient. With the vortex
+    lattice (``aero.model = "uvlm"``) the branch runs through the limit
+    cycle at the case's ``flow.reduced_velocity`` (above V_F), by
+    Newton-Picard shooting on the lattice's map with the wake cut to
+    ``wake_length`` chords, ``step`` being the pitch step in radians, and the
+    multipliers estimated from the section's return map (with their
+    ``multiplier_uncertainty``). A ``ContinuationResult``."""
     raw = _call(
         "continuation", "preset angles", progress, _native.continuation, _case(case),
         None if speeds is None else (float(speeds[0]), float(speeds[1])),
         None if preset_angles is None else [float(a) for a in preset_angles],
-        float(step), int(max_points), int(steps_per_period),
+        float(step), int(max_points), int(steps_per_period), float(wake_length),
     )
     _warn(raw)
     return ContinuationResult(raw["doc"])

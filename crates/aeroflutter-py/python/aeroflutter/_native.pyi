@@ -112,6 +112,7 @@ def continuation(
     step: float = 0.05,
     max_points: int = 300,
     steps_per_period: int = 256,
+    wake_length: float = 30.0,
     progress: _Progress = None,
 ) -> dict[str, Any]: ...
 def response(

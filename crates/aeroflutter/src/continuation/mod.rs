@@ -21,6 +21,7 @@ pub mod branch;
 pub mod field;
 pub mod floquet;
 pub mod hopf;
+pub mod lattice;
 pub mod shooting;
 
 pub use branch::{Branch, BranchEvent, BranchOptions, BranchPoint};

@@ -6,6 +6,9 @@
 
 use super::{Hooks, check_angles};
 use crate::config::{self, InputError, Resolved};
+use crate::continuation::lattice::{
+    LatticeBranchOptions, LatticeOrbit, LatticeShooting, LatticeShootingOptions, Pin,
+};
 use crate::continuation::{
     self as cont, Branch, BranchEvent, BranchPoint, ContinuationError, ContinuationOptions,
 };
@@ -34,8 +37,10 @@ pub struct ContinuationRequest {
     pub step: f64,
     /// Largest points per branch.
     pub max_points: usize,
-    /// Runge-Kutta steps per period.
+    /// Runge-Kutta steps per period (the Wagner model).
     pub steps_per_period: usize,
+    /// The wake kept behind the plate, chords (the vortex lattice's `L`).
+    pub wake_length: f64,
 }
 
 impl Default for ContinuationRequest {
@@ -47,6 +52,7 @@ impl Default for ContinuationRequest {
             step: o.branch.step,
             max_points: o.branch.max_points,
             steps_per_period: o.steps_per_period,
+            wake_length: LatticeShootingOptions::default().wake_length_chords,
         }
     }
 }
@@ -58,6 +64,7 @@ pub struct ContinuationJob {
     request: ContinuationRequest,
     angles: Vec<f64>,
     linear: crate::linear::LinearOptions,
+    lattice: bool,
 }
 
 /// One periodic orbit in `continuation.json`.
@@ -91,6 +98,16 @@ pub struct OrbitRow {
     pub max_multiplier_modulus: f64,
     /// `|mu_trivial - 1|`: the shooting's accuracy (0 exactly).
     pub trivial_multiplier_error: f64,
+    /// The multipliers' uncertainty (modulus): for the vortex lattice's
+    /// section estimate, the larger of its change from `K - 1` to `K`
+    /// periods and `trivial_multiplier_error`; for the Wagner model
+    /// `trivial_multiplier_error`.
+    pub multiplier_uncertainty: f64,
+    /// Whether the largest modulus is further from 1 than the uncertainty
+    /// (the stability is settled).
+    pub stability_certain: bool,
+    /// The relative closure of the orbit's state over one period.
+    pub closure: f64,
     /// Largest `|LESP|` over the orbit.
     pub lesp_max: f64,
     /// Whether `lesp_max <= aero.lesp_critical`.
@@ -130,9 +147,12 @@ pub struct HopfRow {
     pub reduced_velocity: f64,
     /// Frequency over `w_alpha`.
     pub frequency: f64,
-    /// The first Lyapunov coefficient (per radian of pitch squared).
-    pub lyapunov_coefficient: f64,
-    /// `supercritical` (`l1 < 0`) or `subcritical`.
+    /// The first Lyapunov coefficient (per radian of pitch squared;
+    /// `null` for the vortex lattice, whose character is read from the
+    /// branch's side).
+    pub lyapunov_coefficient: Option<f64>,
+    /// `supercritical` (`l1 < 0`, or the small cycles above `V_F`) or
+    /// `subcritical`.
     pub character: &'static str,
     /// `d Re(s) / dV` of the crossing pair, over `w_alpha`.
     pub crossing_rate: f64,
@@ -173,6 +193,25 @@ pub struct ContinuationRun {
     pub amplitude_discretisation_error: f64,
     /// Why the run failed, if it did.
     pub error: Option<String>,
+    /// What was chosen for the user (the vortex lattice's starting speed).
+    pub notes: Vec<String>,
+}
+
+impl ContinuationRun {
+    /// The run at `angle` (degrees) that failed for `error`.
+    fn failed(angle: f64, error: String) -> Self {
+        ContinuationRun {
+            preset_angle_deg: angle,
+            hopf: None,
+            character: "undetermined",
+            branches: Vec::new(),
+            orbits: Vec::new(),
+            events: Vec::new(),
+            amplitude_discretisation_error: f64::NAN,
+            error: Some(error),
+            notes: Vec::new(),
+        }
+    }
 }
 
 /// What the fields mean.
@@ -254,13 +293,34 @@ impl ContinuationJob {
             }
             None => vec![super::degrees(resolved.case.preset_angle)],
         };
-        cont::VectorField::new(&resolved.case).map_err(|e| InputError::from(e.to_string()))?;
+        let lattice =
+            resolved.case.aero_info().linearisation != crate::aero::Linearisation::ContinuousStates;
+        if lattice {
+            if resolved.case.gust.is_active() {
+                return Err(
+                    "gust.shape: periodic orbits need an autonomous flow; set gust.shape \
+                            = \"none\""
+                        .to_string()
+                        .into(),
+                );
+            }
+            if !(request.wake_length.is_finite() && (1.0..=1000.0).contains(&request.wake_length)) {
+                return Err(format!(
+                    "--wake-length {}: the wake kept must be from 1 to 1000 chords",
+                    request.wake_length
+                )
+                .into());
+            }
+        } else {
+            cont::VectorField::new(&resolved.case).map_err(|e| InputError::from(e.to_string()))?;
+        }
         let (linear, _) = config::linear_options(&resolved.file)?;
         Ok(Self {
             resolved: resolved.clone(),
             request: request.clone(),
             angles,
             linear,
+            lattice,
         })
     }
 
@@ -272,7 +332,7 @@ impl ContinuationJob {
             .angles
             .par_iter()
             .map(|&angle| {
-                let r = self.run_angle(angle);
+                let r = self.run_angle(angle, hooks.progress);
                 hooks.progress.advance(1);
                 r
             })
@@ -285,11 +345,31 @@ impl ContinuationJob {
             if let Some(e) = &r.error {
                 warnings.push(format!("{at}: {e}"));
             }
+            for n in &r.notes {
+                warnings.push(format!("{at}: {n}"));
+            }
             for e in r.events.iter().filter(|e| !e.located) {
                 warnings.push(format!(
                     "{at}: the {} near V = {:.6} is located only to {:.1e} in V (more than \
                      {EVENT_TOLERANCE:.0e}); raise --steps-per-period",
                     e.kind, e.reduced_velocity, e.speed_uncertainty
+                ));
+            }
+            if let Some(o) = r.orbits.iter().find(|o| !o.stability_certain) {
+                warnings.push(format!(
+                    "{at}: the stability of the orbit at V = {:.5} (branch {}) is not settled: \
+                     its largest multiplier {:.3} is within its uncertainty {:.3} of the unit \
+                     circle",
+                    o.reduced_velocity,
+                    o.branch,
+                    o.max_multiplier_modulus,
+                    o.multiplier_uncertainty
+                ));
+            }
+            if let Some(o) = r.orbits.iter().find(|o| o.closure > 1e-5) {
+                warnings.push(format!(
+                    "{at}: the orbit at V = {:.5} closes only to {:.1e} (relative)",
+                    o.reduced_velocity, o.closure
                 ));
             }
             if let Some(o) = r.orbits.iter().find(|o| !o.attached_flow_valid) {
@@ -303,7 +383,7 @@ impl ContinuationJob {
             if let Some(o) = r
                 .orbits
                 .iter()
-                .find(|o| o.pitch_amplitude > SMALL_ANGLE_LIMIT)
+                .find(|o| o.pitch_amplitude > SMALL_ANGLE_LIMIT && !self.lattice)
             {
                 warnings.push(format!(
                     "{at}: orbits from V = {:.4} (branch {}) have pitch amplitudes beyond 15 deg, \
@@ -318,18 +398,28 @@ impl ContinuationJob {
                 warnings.push(format!(
                     "{at}: the first orbits lie on the other side of V_F from what the first \
                      Lyapunov coefficient ({:.3e}) says: the character is uncertain",
-                    h.lyapunov_coefficient
+                    h.lyapunov_coefficient.unwrap_or(f64::NAN)
                 ));
             }
         }
         let character = runs.first().map(|r| r.character).unwrap_or("undetermined");
         Ok(ContinuationDocument {
             model: self.resolved.case.aero_model_label(),
-            method: format!(
-                "single shooting (classical Runge-Kutta, {} steps per period), pseudo-arclength \
-                 continuation, Floquet multipliers from the monodromy matrix",
-                self.request.steps_per_period
-            ),
+            method: if self.lattice {
+                format!(
+                    "Newton-Picard shooting on the vortex lattice's map (a whole number of steps \
+                     per period, the time step an unknown), the wake cut to its newest {} chords \
+                     each period, continued in the pitch at the orbits' start; multipliers from \
+                     the section's return map over 3 periods",
+                    self.request.wake_length
+                )
+            } else {
+                format!(
+                    "single shooting (classical Runge-Kutta, {} steps per period), \
+                     pseudo-arclength continuation, Floquet multipliers from the monodromy matrix",
+                    self.request.steps_per_period
+                )
+            },
             character,
             runs,
             warnings,
@@ -345,23 +435,26 @@ impl ContinuationJob {
         })
     }
 
-    fn run_angle(&self, angle: f64) -> Result<ContinuationRun, ContinuationFailure> {
+    fn run_angle(
+        &self,
+        angle: f64,
+        progress: &dyn super::Progress,
+    ) -> Result<ContinuationRun, ContinuationFailure> {
         let mut case = self.resolved.case.clone();
         case.preset_angle = angle.to_radians();
-        let failed = |e: String| ContinuationRun {
-            preset_angle_deg: angle,
-            hopf: None,
-            character: "undetermined",
-            branches: Vec::new(),
-            orbits: Vec::new(),
-            events: Vec::new(),
-            amplitude_discretisation_error: f64::NAN,
-            error: Some(e),
-        };
+        let failed = |e: String| ContinuationRun::failed(angle, e);
         let flutter = match eigen_flutter(&case, &self.linear) {
             Ok(f) => f,
             Err(e) => return Ok(failed(format!("no Hopf point: {e}"))),
         };
+        if self.lattice {
+            return self.run_lattice(
+                case,
+                angle,
+                (flutter.flutter_speed, flutter.flutter_frequency),
+                progress,
+            );
+        }
         let v_f = flutter.flutter_speed;
         let mut options = ContinuationOptions::default();
         options.branch.speeds = self.request.speeds.unwrap_or((0.5 * v_f, 2.0 * v_f));
@@ -390,7 +483,7 @@ impl ContinuationJob {
         let hopf = HopfRow {
             reduced_velocity: c.hopf.speed,
             frequency: c.hopf.frequency,
-            lyapunov_coefficient: c.hopf.lyapunov,
+            lyapunov_coefficient: Some(c.hopf.lyapunov),
             character: if supercritical {
                 "supercritical"
             } else {
@@ -414,8 +507,244 @@ impl ContinuationJob {
             events,
             amplitude_discretisation_error: c.discretisation_error.0,
             error: None,
+            notes: Vec::new(),
         })
     }
+}
+
+impl ContinuationJob {
+    /// The vortex lattice at one preset angle: the orbit at the case's
+    /// speed from a short march, then the branch through it by its pitch,
+    /// down to the Hopf point and up.
+    fn run_lattice(
+        &self,
+        case: crate::Case,
+        angle: f64,
+        (v_f, frequency): (f64, f64),
+        progress: &dyn super::Progress,
+    ) -> Result<ContinuationRun, ContinuationFailure> {
+        let mut case = case;
+        let mut notes = Vec::new();
+        let input = |m: String| ContinuationFailure::Input(InputError::from(m));
+        if case.reduced_velocity <= v_f {
+            let start = 1.05 * v_f;
+            notes.push(format!(
+                "flow.reduced_velocity = {} is not above the flutter speed V_F = {v_f:.5}: the \
+                 vortex lattice's branch starts from the limit cycle at 1.05 V_F = {start:.5} \
+                 instead (set flow.reduced_velocity to choose)",
+                case.reduced_velocity
+            ));
+            case.reduced_velocity = start;
+        }
+        let v = case.reduced_velocity;
+        let (lo, hi) = self.request.speeds.unwrap_or((0.98 * v_f, 2.0 * v_f));
+        if !(lo <= v && v <= hi) {
+            return Err(input(format!(
+                "--speeds {lo}:{hi}: the range does not contain flow.reduced_velocity = {v}, \
+                 where the branch starts"
+            )));
+        }
+        let options = LatticeShootingOptions {
+            wake_length_chords: self.request.wake_length,
+            ..Default::default()
+        };
+        let fail = |e: ContinuationError| match e {
+            ContinuationError::Input(m) => input(m),
+            ContinuationError::Interrupted => ContinuationFailure::Interrupted,
+            e => input(e.to_string()),
+        };
+        let mut shooting =
+            LatticeShooting::new(&case, options, case.aero.time_step).map_err(fail)?;
+        let w_alpha = 2.0 / (case.aero.elements as f64 * v);
+        let period_steps = 2.0 * std::f64::consts::PI / (frequency * w_alpha) / case.aero.time_step;
+        if (shooting.wake_vortices() as f64) < period_steps {
+            return Err(input(format!(
+                "--wake-length {}: the wake kept is shorter than one period of the cycle \
+                 ({period_steps:.0} steps, {:.1} chords)",
+                self.request.wake_length,
+                period_steps * case.aero.time_step / case.aero.elements as f64
+            )));
+        }
+        let runtime =
+            |e: ContinuationError, what: &str| -> Result<ContinuationRun, ContinuationFailure> {
+                match e {
+                    ContinuationError::Interrupted => Err(ContinuationFailure::Interrupted),
+                    ContinuationError::Input(m) => Err(input(m)),
+                    e => Ok(ContinuationRun::failed(angle, format!("{what}: {e}"))),
+                }
+            };
+        let guess = match shooting.march_to_cycle(
+            shooting.wake_vortices() + 1,
+            0.02,
+            frequency,
+            (400.0 * period_steps) as usize,
+        ) {
+            Ok(g) => g,
+            Err(e) => return runtime(e, "the first cycle's march"),
+        };
+        let first = match shooting.shoot(&guess, Pin::Speed(v)) {
+            Ok(o) => o,
+            Err(e) => return runtime(e, "the first orbit"),
+        };
+        let branch = match shooting.branch(
+            first,
+            &LatticeBranchOptions {
+                speeds: (lo, hi),
+                pitch_step: self.request.step,
+                max_points: self.request.max_points,
+                max_pitch: case.max_pitch,
+                min_amplitude: 0.02,
+            },
+            &mut |o| {
+                progress.message(&format!(
+                    "preset {angle} deg: orbit at V = {:.5}, pitch amplitude {:.4} rad",
+                    o.reduced_velocity, o.measures.pitch_amplitude
+                ));
+            },
+        ) {
+            Ok(b) => b,
+            Err(e) => return runtime(e, "the branch"),
+        };
+        let critical = self.resolved.file.aero.lesp_critical;
+        let orbits: Vec<OrbitRow> = branch
+            .orbits
+            .iter()
+            .map(|o| lattice_row(o, critical))
+            .collect();
+        let smallest = branch.orbits.first();
+        let supercritical = smallest.is_none_or(|o| o.reduced_velocity >= v_f * (1.0 - 1e-3));
+        let character = if supercritical {
+            "supercritical"
+        } else {
+            "subcritical"
+        };
+        let events = lattice_events(&orbits);
+        Ok(ContinuationRun {
+            preset_angle_deg: angle,
+            hopf: Some(HopfRow {
+                reduced_velocity: v_f,
+                frequency,
+                lyapunov_coefficient: None,
+                character,
+                crossing_rate: f64::NAN,
+                branch_agrees: true,
+            }),
+            character,
+            branches: vec![BranchRow {
+                period_multiple: 1,
+                points: orbits.len(),
+                stop: format!("down: {}; up: {}", branch.stops[0], branch.stops[1]),
+            }],
+            orbits,
+            events,
+            amplitude_discretisation_error: f64::NAN,
+            error: None,
+            notes,
+        })
+    }
+}
+
+/// The row of a lattice orbit.
+fn lattice_row(o: &LatticeOrbit, critical: f64) -> OrbitRow {
+    let m = &o.measures;
+    let (multipliers, largest, trivial, uncertainty) = match &o.multipliers {
+        Some(mu) => {
+            let t = (mu.trivial - 1.0).norm();
+            (
+                mu.others.iter().map(|z| [z.re, z.im]).collect(),
+                mu.others.first().map(|z| z.norm()).unwrap_or(0.0),
+                t,
+                t.max(o.multiplier_uncertainty),
+            )
+        }
+        None => (Vec::new(), f64::NAN, f64::NAN, f64::NAN),
+    };
+    OrbitRow {
+        branch: 0,
+        reduced_velocity: o.reduced_velocity,
+        period: o.period,
+        frequency: o.frequency,
+        pitch_amplitude: m.pitch_amplitude,
+        pitch_mean: m.pitch_mean,
+        plunge_amplitude_over_b: m.plunge_amplitude_over_b,
+        plunge_mean_over_b: m.plunge_mean_over_b,
+        cl_amplitude: m.cl_amplitude,
+        cm_amplitude: m.cm_amplitude,
+        stable: largest < 1.0,
+        multipliers,
+        max_multiplier_modulus: largest,
+        trivial_multiplier_error: trivial,
+        multiplier_uncertainty: uncertainty,
+        stability_certain: (largest - 1.0).abs() > uncertainty,
+        closure: o.closure,
+        lesp_max: m.lesp_max,
+        attached_flow_valid: m.lesp_max <= critical,
+        arclength: 0.0,
+    }
+}
+
+/// Events of a lattice branch, between its orbits: a fold where the speed
+/// turns (at the vertex of a parabola through three orbits), a
+/// period doubling or Neimark-Sacker point where the largest multiplier
+/// crosses the circle with its stability settled on both sides (at the
+/// linear interpolation of its modulus), each with half the interval as
+/// its uncertainty.
+fn lattice_events(orbits: &[OrbitRow]) -> Vec<EventRow> {
+    let mut events = Vec::new();
+    for k in 1..orbits.len().saturating_sub(1) {
+        let (a, b, c) = (&orbits[k - 1], &orbits[k], &orbits[k + 1]);
+        let (d1, d2) = (
+            b.reduced_velocity - a.reduced_velocity,
+            c.reduced_velocity - b.reduced_velocity,
+        );
+        if d1 * d2 < 0.0 {
+            events.push(EventRow {
+                kind: "fold",
+                branch: 0,
+                reduced_velocity: b.reduced_velocity,
+                speed_uncertainty: 0.5 * d1.abs().max(d2.abs()),
+                located: false,
+                pitch_amplitude: b.pitch_amplitude,
+                frequency: b.frequency,
+                multiplier: [1.0, 0.0],
+                torus_frequency: None,
+            });
+        }
+    }
+    for w in orbits.windows(2) {
+        let (a, b) = (&w[0], &w[1]);
+        if a.stable == b.stable || !(a.stability_certain && b.stability_certain) {
+            continue;
+        }
+        let (ma, mb) = (a.max_multiplier_modulus, b.max_multiplier_modulus);
+        let t = (1.0 - ma) / (mb - ma);
+        let crossing = if a.stable {
+            &b.multipliers
+        } else {
+            &a.multipliers
+        };
+        let mu = crossing.first().copied().unwrap_or([f64::NAN, 0.0]);
+        let kind = if mu[1].abs() > 1e-7 * (mu[0].hypot(mu[1])) {
+            "neimark_sacker"
+        } else if mu[0] < 0.0 {
+            "period_doubling"
+        } else {
+            "fold"
+        };
+        let period = a.period + t * (b.period - a.period);
+        events.push(EventRow {
+            kind,
+            branch: 0,
+            reduced_velocity: a.reduced_velocity + t * (b.reduced_velocity - a.reduced_velocity),
+            speed_uncertainty: 0.5 * (b.reduced_velocity - a.reduced_velocity).abs(),
+            located: false,
+            pitch_amplitude: a.pitch_amplitude + t * (b.pitch_amplitude - a.pitch_amplitude),
+            frequency: 2.0 * std::f64::consts::PI / period,
+            multiplier: mu,
+            torus_frequency: (kind == "neimark_sacker").then(|| mu[1].atan2(mu[0]) / period),
+        });
+    }
+    events
 }
 
 fn branch_row(b: &Branch) -> BranchRow {
@@ -448,6 +777,13 @@ fn orbit_row(branch: usize, p: &BranchPoint, critical: f64) -> OrbitRow {
             .map(|z| z.norm())
             .unwrap_or(0.0),
         trivial_multiplier_error: (p.multipliers.trivial - 1.0).norm(),
+        multiplier_uncertainty: (p.multipliers.trivial - 1.0).norm(),
+        stability_certain: p
+            .multipliers
+            .others
+            .first()
+            .is_none_or(|z| (z.norm() - 1.0).abs() > (p.multipliers.trivial - 1.0).norm()),
+        closure: 0.0,
         lesp_max: m.lesp_max,
         attached_flow_valid: m.lesp_max <= critical,
         arclength: p.arclength,
