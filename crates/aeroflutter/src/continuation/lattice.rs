@@ -36,8 +36,10 @@
 //! multipliers are estimated from the section's return map over `K`
 //! periods, the wake following the section's perturbation as it would:
 //! the eigenvalues of `d s(K T) / d s(0)` to the power `1 / K`, which tend
-//! to the dominant multipliers as `K` grows; their change from `K - 1` to
-//! `K` is their uncertainty.
+//! to the dominant multipliers as `1 / K` (the wake's memory of the
+//! perturbation is missing from the first periods), extrapolated from
+//! `K - 1` and `K` by Richardson's rule; the extrapolation's correction is
+//! their uncertainty.
 
 use super::ContinuationError;
 use super::floquet::Multipliers;
@@ -122,7 +124,8 @@ pub struct LatticeOrbit {
     /// The multipliers from the section's return map (see the module),
     /// when computed.
     pub multipliers: Option<Multipliers>,
-    /// Their change from `K - 1` to `K` periods (largest modulus change).
+    /// Their uncertainty: the largest correction of the extrapolation from
+    /// `K - 1` and `K` periods.
     pub multiplier_uncertainty: f64,
     /// Newton-Picard iterations taken.
     pub iterations: usize,
@@ -459,17 +462,43 @@ impl LatticeShooting {
                 others: all,
             }
         };
+        // The K-th roots approach the multipliers as 1 / K (the wake's
+        // memory of the perturbation is left out of the first periods; the
+        // trivial root went 1.051, 1.028, 1.019 for K = 1, 2, 3 at V = 2.21):
+        // Richardson's extrapolation from K - 1 and K, `|mu_K| + (K - 1)
+        // (|mu_K| - |mu_{K-1}|)`, its correction taken as the uncertainty.
+        // Extrapolated in modulus, rank by rank (the trivial one apart), the
+        // arguments kept from K periods.
         let last = to_multipliers(results.pop().expect("one period at least"));
-        let uncertainty = match results.pop() {
+        let (last, uncertainty) = match results.pop() {
             Some(prev) => {
-                let p = to_multipliers(prev);
-                p.others
-                    .iter()
-                    .zip(&last.others)
-                    .map(|(a, b)| (a.norm() - b.norm()).abs())
-                    .fold(0.0, f64::max)
+                let prev = to_multipliers(prev);
+                let k = k_max as f64;
+                let extrapolate = |now: Complex64, before: Complex64| {
+                    let r = now.norm() + (k - 1.0) * (now.norm() - before.norm());
+                    (
+                        Complex64::from_polar(r.max(0.0), now.arg()),
+                        (r - now.norm()).abs(),
+                    )
+                };
+                let (trivial, mut correction) = extrapolate(last.trivial, prev.trivial);
+                let mut others = Vec::with_capacity(last.others.len());
+                for (now, before) in last.others.iter().zip(&prev.others) {
+                    let (mu, c) = extrapolate(*now, *before);
+                    correction = correction.max(c);
+                    others.push(mu);
+                }
+                others.sort_by(|a, b| b.norm().total_cmp(&a.norm()));
+                (
+                    Multipliers {
+                        trivial,
+                        vectors: vec![Vec::new(); others.len()],
+                        others,
+                    },
+                    correction,
+                )
             }
-            None => f64::NAN,
+            None => (last, f64::NAN),
         };
         Ok((last, uncertainty))
     }

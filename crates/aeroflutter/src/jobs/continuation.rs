@@ -99,8 +99,8 @@ pub struct OrbitRow {
     /// `|mu_trivial - 1|`: the shooting's accuracy (0 exactly).
     pub trivial_multiplier_error: f64,
     /// The multipliers' uncertainty (modulus): for the vortex lattice's
-    /// section estimate, the larger of its change from `K - 1` to `K`
-    /// periods and `trivial_multiplier_error`; for the Wagner model
+    /// section estimate, the larger of its extrapolation's correction and
+    /// `trivial_multiplier_error`; for the Wagner model
     /// `trivial_multiplier_error`.
     pub multiplier_uncertainty: f64,
     /// Whether the largest modulus is further from 1 than the uncertainty
