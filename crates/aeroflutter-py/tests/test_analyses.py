@@ -207,5 +207,6 @@ def test_continuation_equals_the_cli(run_cli):
     assert (np.abs(mu) < 1).all()
     with pytest.raises(af.InputError, match="--speeds"):
         af.continuation(af.Case(LEE_CUBIC), speeds=(7.0, 9.0))
-    with pytest.raises(af.InputError, match="aero.model"):
-        af.continuation()
+    # The vortex lattice with a wake shorter than one period of its cycle.
+    with pytest.raises(af.InputError, match="wake-length"):
+        af.continuation(af.Case({"aero.elements": 10}), wake_length=3.0)
