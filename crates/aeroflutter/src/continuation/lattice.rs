@@ -703,11 +703,11 @@ impl LatticeShooting {
                 let p = last.last().expect("an orbit");
                 let pitch = section(&p.guess.state)[ALPHA] + sign * step;
                 let guess = self.regrid(extrapolate(&last, pitch))?;
-                // An orbit closing to 100 times the tolerance is kept (its
-                // closure is reported); a worse one retried with a smaller
-                // step.
+                // An orbit closing to 1000 times the tolerance is kept (its
+                // closure is reported and warned of); a worse one retried
+                // with a smaller step.
                 let orbit = match self.shoot(&guess, Pin::Pitch(pitch)) {
-                    Ok(o) if o.closure < 100.0 * self.options.tolerance => o,
+                    Ok(o) if o.closure < 1000.0 * self.options.tolerance => o,
                     Ok(_) | Err(ContinuationError::Numerical(_))
                         if step > 0.2 * options.pitch_step =>
                     {

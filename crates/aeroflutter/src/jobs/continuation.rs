@@ -99,12 +99,13 @@ pub struct OrbitRow {
     /// `|mu_trivial - 1|`: the shooting's accuracy (0 exactly).
     pub trivial_multiplier_error: f64,
     /// The multipliers' uncertainty (modulus): for the vortex lattice's
-    /// section estimate, the larger of its extrapolation's correction and
+    /// section estimate, its extrapolation's correction plus
     /// `trivial_multiplier_error`; for the Wagner model
     /// `trivial_multiplier_error`.
     pub multiplier_uncertainty: f64,
     /// Whether the largest modulus is further from 1 than the uncertainty
-    /// (the stability is settled).
+    /// (the stability is settled); for the vortex lattice also that the
+    /// trivial multiplier is within 0.1 of 1.
     pub stability_certain: bool,
     /// The relative closure of the orbit's state over one period.
     pub closure: f64,
@@ -654,11 +655,15 @@ fn lattice_row(o: &LatticeOrbit, critical: f64) -> OrbitRow {
                 mu.others.iter().map(|z| [z.re, z.im]).collect(),
                 mu.others.first().map(|z| z.norm()).unwrap_or(0.0),
                 t,
-                t.max(o.multiplier_uncertainty),
+                t + o.multiplier_uncertainty,
             )
         }
         None => (Vec::new(), f64::NAN, f64::NAN, f64::NAN),
     };
+    // The estimate holds only where it finds the orbit's own direction:
+    // a trivial multiplier off by more than 0.1 leaves the stability
+    // unsettled whatever the others read.
+    let certain = trivial < 0.1 && (largest - 1.0).abs() > uncertainty;
     OrbitRow {
         branch: 0,
         reduced_velocity: o.reduced_velocity,
@@ -675,7 +680,7 @@ fn lattice_row(o: &LatticeOrbit, critical: f64) -> OrbitRow {
         max_multiplier_modulus: largest,
         trivial_multiplier_error: trivial,
         multiplier_uncertainty: uncertainty,
-        stability_certain: (largest - 1.0).abs() > uncertainty,
+        stability_certain: certain,
         closure: o.closure,
         lesp_max: m.lesp_max,
         attached_flow_valid: m.lesp_max <= critical,
