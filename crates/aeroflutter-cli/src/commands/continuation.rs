@@ -293,7 +293,11 @@ fn figures(
                 .push((e.reduced_velocity, e.frequency / m, kind));
         }
         for o in &r.orbits {
-            largest.push((o.reduced_velocity, o.max_multiplier_modulus));
+            largest.push((
+                o.reduced_velocity,
+                o.max_multiplier_modulus,
+                o.stability_certain,
+            ));
             multipliers.extend(
                 o.multipliers
                     .iter()

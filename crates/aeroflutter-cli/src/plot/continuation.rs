@@ -185,12 +185,13 @@ pub fn branches(path: &Path, title: &str, panels: &[BranchPanel]) -> Result<()> 
 
 /// The Floquet multipliers `(re, im, V)` in the complex plane, coloured by
 /// the speed, with the unit circle; beside it the largest modulus of each
-/// orbit's (`(V, |mu|)`, log scale) against the speed.
+/// orbit's (`(V, |mu|, settled)`, log scale) against the speed, grey where
+/// the stability is not settled.
 pub fn floquet(
     path: &Path,
     title: &str,
     multipliers: &[(f64, f64, f64)],
-    largest: &[(f64, f64)],
+    largest: &[(f64, f64, bool)],
 ) -> Result<()> {
     if !enabled() {
         return Ok(());
@@ -230,10 +231,10 @@ pub fn floquet(
             .legend(|(x, y)| Circle::new((x, y), 4, speed_colour(0.5).filled()));
         legend(&mut chart, SeriesLabelPosition::LowerLeft)?;
         speed_bar(&left, vs)?;
-        let logs: Vec<(f64, f64)> = largest
+        let logs: Vec<(f64, f64, bool)> = largest
             .iter()
             .filter(|p| p.1 > 0.0 && p.1.is_finite())
-            .map(|p| (p.0, p.1.log10()))
+            .map(|p| (p.0, p.1.log10(), p.2))
             .collect();
         let ys = range(logs.iter().map(|p| p.1).chain([0.0]));
         let xr = range(logs.iter().map(|p| p.0));
@@ -254,12 +255,16 @@ pub fn floquet(
             .label("|mu| = 1 (above: unstable)")
             .legend(|(x, y)| PathElement::new([(x - 10, y), (x + 10, y)], BLACK.stroke_width(1)));
         chart
-            .draw_series(logs.iter().map(|&p| {
-                let c = if p.1 < 0.0 { PALETTE[0] } else { PALETTE[3] };
-                Circle::new(p, 3, c.filled())
+            .draw_series(logs.iter().map(|&(v, l, settled)| {
+                let c = match (settled, l < 0.0) {
+                    (false, _) => RGBColor(160, 160, 160),
+                    (true, true) => PALETTE[0],
+                    (true, false) => PALETTE[3],
+                };
+                Circle::new((v, l), 3, c.filled())
             }))
             .map_err(|e| anyhow!("{e}"))?
-            .label("orbits (blue stable, red unstable)")
+            .label("orbits (blue stable, red unstable, grey unsettled)")
             .legend(|(x, y)| Circle::new((x, y), 4, PALETTE[0].filled()));
         legend(&mut chart, SeriesLabelPosition::UpperLeft)?;
         Ok(())
