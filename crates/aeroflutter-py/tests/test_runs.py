@@ -179,7 +179,8 @@ def test_long_calls_release_the_gil():
         time.sleep(0.05)
         before = count
         t0 = time.monotonic()
-        af.simulate(af.Case({"aero.elements": 20, "run.steps": 1500}))
+        # Long enough to measure on a fast machine (1500 steps took 0.18 s).
+        af.simulate(af.Case({"aero.elements": 20, "run.steps": 5000}))
         elapsed = time.monotonic() - t0
         during = count - before
     finally:

@@ -100,18 +100,38 @@ fn main() {
         let guess = s
             .march_to_cycle(s.wake_vortices() + 1, 0.02, 0.82, 400_000)
             .unwrap();
+        let march_steps = s.steps_run();
         let orbit = s.shoot(&guess, Pin::Speed(2.21)).unwrap();
         let shooting = t.elapsed().as_secs_f64();
+        // To the accuracy lco's settle claims (1e-4), without multipliers.
+        let t = Instant::now();
+        let quick_options = LatticeShootingOptions {
+            tolerance: 1e-4,
+            multiplier_periods: 0,
+            ..LatticeShootingOptions::default()
+        };
+        let mut q = LatticeShooting::new(&case, quick_options, case.aero.time_step).unwrap();
+        let guess = q
+            .march_to_cycle(q.wake_vortices() + 1, 0.05, 0.82, 400_000)
+            .unwrap();
+        let quick = q.shoot(&guess, Pin::Speed(2.21)).unwrap();
+        let quick_time = t.elapsed().as_secs_f64();
         println!(
-            "| {elements} | {lco:.2} | {} | {shooting:.2} | {} | {:.2} |",
+            "| {elements} | {lco:.2} | {} | {shooting:.2} | {} ({march_steps} marched) | {:.2} |",
             cycle.steps,
             s.steps_run(),
             lco / shooting
         );
         println!(
-            "<!-- amplitudes: lco {:.6}, shooting {:.6}; frequency lco {:.6}, shooting {:.6} -->",
+            "| {elements}: to 1e-4, no multipliers, guess marched to 5 % | | | {quick_time:.2} | {} | {:.2} |",
+            q.steps_run(),
+            lco / quick_time
+        );
+        println!(
+            "<!-- amplitudes: lco {:.6}, shooting {:.6}, quick {:.6}; frequency lco {:.6}, shooting {:.6} -->",
             cycle.measures[1].amplitude,
             orbit.measures.pitch_amplitude,
+            quick.measures.pitch_amplitude,
             cycle.frequency / marched.pitch_frequency(),
             orbit.frequency
         );
