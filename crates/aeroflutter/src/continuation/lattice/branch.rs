@@ -1,0 +1,236 @@
+//! The lattice's branch: the first orbit's guess marched from the case's
+//! own initial state, then the orbits continued in their pitch, with the
+//! steps per period re-chosen as the period drifts.
+
+use super::state::{section, set_section};
+use super::{LatticeOrbit, LatticeShooting, OrbitGuess, Pin};
+use crate::continuation::ContinuationError;
+use crate::coupling::{ALPHA, H, H_DOT};
+use crate::hamming::CorrectorOptions;
+use crate::simulation::Simulation;
+
+/// Options of a branch of the lattice's orbits.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LatticeBranchOptions {
+    /// Reduced velocities the branch stays within.
+    pub speeds: (f64, f64),
+    /// Step of the pitch at the orbits' start (their maximum), radians.
+    pub pitch_step: f64,
+    /// Largest number of orbits.
+    pub max_points: usize,
+    /// Pitch amplitude beyond which the branch stops, radians.
+    pub max_pitch: f64,
+    /// Pitch amplitude below which the branch has reached the Hopf point.
+    pub min_amplitude: f64,
+}
+
+/// A branch of the lattice's orbits, in order of amplitude.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LatticeBranch {
+    /// The orbits.
+    pub orbits: Vec<LatticeOrbit>,
+    /// Index of the first orbit found (at the case's speed).
+    pub first: usize,
+    /// Why the branch stopped towards small and large amplitudes.
+    pub stops: [String; 2],
+    /// Steps marched for the first orbit's guess.
+    pub guess_steps: usize,
+}
+
+impl LatticeShooting {
+    /// A guess from marching the case from its own initial state at its
+    /// speed until the pitch maxima change by less than `settle` (relative)
+    /// from one cycle to the next, after at least `min_steps` (the wake to
+    /// be kept); `frequency` (over `w_alpha`) sets the steps per period.
+    pub fn march_to_cycle(
+        &mut self,
+        min_steps: usize,
+        settle: f64,
+        frequency: f64,
+        max_steps: usize,
+    ) -> Result<OrbitGuess, ContinuationError> {
+        let mut case = self.case.clone();
+        case.corrector = CorrectorOptions::default();
+        let mut sim =
+            Simulation::new(case.clone()).map_err(|e| ContinuationError::Input(e.to_string()))?;
+        let mut maxima: Vec<f64> = Vec::new();
+        let mut steps = 0;
+        loop {
+            let before = sim.current().alpha_dot;
+            let cp = sim.checkpoint();
+            let r = sim
+                .step()
+                .map_err(|e| ContinuationError::Numerical(e.to_string()))?;
+            steps += 1;
+            if before > 0.0 && r.alpha_dot <= 0.0 {
+                maxima.push(r.alpha);
+                let n = maxima.len();
+                let settled = n >= 3
+                    && (maxima[n - 1] - maxima[n - 2]).abs() < settle * maxima[n - 1].abs()
+                    && steps >= min_steps;
+                if settled {
+                    let state = if before.abs() < r.alpha_dot.abs() {
+                        cp
+                    } else {
+                        sim.checkpoint()
+                    };
+                    self.steps_run += steps;
+                    let w_alpha = 2.0 / (case.aero.elements as f64 * case.reduced_velocity);
+                    let period = 2.0 * std::f64::consts::PI / (frequency * w_alpha);
+                    let n = (period / case.aero.time_step).round().max(8.0) as usize;
+                    return Ok(OrbitGuess {
+                        state,
+                        speed: case.reduced_velocity,
+                        steps: n,
+                        time_step: period / n as f64,
+                    });
+                }
+            }
+            if steps >= max_steps {
+                return Err(ContinuationError::Input(format!(
+                    "flow.reduced_velocity = {}: no limit cycle to start from within {max_steps} \
+                     steps (the response is at rest or still growing); the vortex lattice's \
+                     branch starts from a cycle at the case's speed, above the flutter speed",
+                    case.reduced_velocity
+                )));
+            }
+        }
+    }
+
+    /// The branch through the orbit at the case's speed, followed by its
+    /// pitch maximum down towards the Hopf point and up, within `options`.
+    pub fn branch(
+        &mut self,
+        first: LatticeOrbit,
+        options: &LatticeBranchOptions,
+        progress: &mut dyn FnMut(&LatticeOrbit),
+    ) -> Result<LatticeBranch, ContinuationError> {
+        progress(&first);
+        let mut sides: [Vec<LatticeOrbit>; 2] = [Vec::new(), Vec::new()];
+        let mut stops = [String::new(), String::new()];
+        for (side, sign) in [-1.0f64, 1.0].iter().enumerate() {
+            let mut last = vec![first.clone()];
+            let mut step = options.pitch_step;
+            loop {
+                if 1 + sides[0].len() + sides[1].len() >= options.max_points {
+                    stops[side] = format!("reached {} orbits", options.max_points);
+                    break;
+                }
+                let p = last.last().expect("an orbit");
+                let pitch = section(&p.guess.state)[ALPHA] + sign * step;
+                let guess = self.regrid(extrapolate(&last, pitch))?;
+                // An orbit closing to 1000 times the tolerance is kept (its
+                // closure is reported and warned of); a worse one retried
+                // with a smaller step.
+                let orbit = match self.shoot(&guess, Pin::Pitch(pitch)) {
+                    Ok(o) if o.closure < 1000.0 * self.options.tolerance => o,
+                    Ok(_) | Err(ContinuationError::Numerical(_))
+                        if step > 0.2 * options.pitch_step =>
+                    {
+                        step *= 0.5;
+                        continue;
+                    }
+                    Ok(o) => {
+                        stops[side] = format!(
+                            "the orbit at pitch {pitch:.4} did not close (closure {:.1e})",
+                            o.closure
+                        );
+                        break;
+                    }
+                    Err(ContinuationError::Numerical(m)) => {
+                        stops[side] = m;
+                        break;
+                    }
+                    Err(e) => return Err(e),
+                };
+                progress(&orbit);
+                let v = orbit.reduced_velocity;
+                let a = orbit.measures.pitch_amplitude;
+                let outside = v < options.speeds.0 || v > options.speeds.1;
+                if outside {
+                    stops[side] = format!("left the speed range at V = {v:.5}");
+                    break;
+                }
+                sides[side].push(orbit.clone());
+                if a > options.max_pitch {
+                    stops[side] = format!("pitch amplitude {a:.4} rad beyond run.max_pitch_deg");
+                    break;
+                }
+                if a < options.min_amplitude {
+                    stops[side] = format!(
+                        "reached the Hopf point (pitch amplitude {a:.4} rad at V = {v:.5})"
+                    );
+                    break;
+                }
+                last.push(orbit);
+                if last.len() > 2 {
+                    last.remove(0);
+                }
+            }
+        }
+        let [mut down, up] = sides;
+        down.reverse();
+        let first_index = down.len();
+        down.push(first);
+        down.extend(up);
+        Ok(LatticeBranch {
+            orbits: down,
+            first: first_index,
+            stops,
+            guess_steps: 0,
+        })
+    }
+}
+
+impl LatticeShooting {
+    /// The guess with its steps per period changed when its time step has
+    /// drifted more than 5 % from the case's: the integrator restarted at
+    /// the case's step from the guess's state and one period of the new
+    /// count run (the wake's near part then has the case's spacing).
+    fn regrid(&mut self, guess: OrbitGuess) -> Result<OrbitGuess, ContinuationError> {
+        let dt0 = self.case.aero.time_step;
+        if (guess.time_step / dt0 - 1.0).abs() <= 0.05 {
+            return Ok(guess);
+        }
+        let period = guess.steps as f64 * guess.time_step;
+        let steps = (period / dt0).round().max(8.0) as usize;
+        let mut state = guess.state.clone();
+        if let Some(h) = state.integrator.as_mut() {
+            h.steps = 0;
+            h.last_pc = None;
+        }
+        let end = self.run(&state, period / steps as f64, guess.speed, steps, None)?;
+        Ok(OrbitGuess {
+            state: end,
+            speed: guess.speed,
+            steps,
+            time_step: period / steps as f64,
+        })
+    }
+}
+
+/// The guess for the orbit with its start at `pitch`, extrapolated
+/// linearly in the pitch from the last two orbits (or the last one).
+fn extrapolate(last: &[LatticeOrbit], pitch: f64) -> OrbitGuess {
+    let b = last.last().expect("an orbit");
+    let mut g = b.guess.clone();
+    if let [a, b] = last {
+        let (sa, sb) = (section(&a.guess.state), section(&b.guess.state));
+        let d = sb[ALPHA] - sa[ALPHA];
+        if d.abs() > 0.0 {
+            let t = (pitch - sb[ALPHA]) / d;
+            let target = [
+                sb[H] + t * (sb[H] - sa[H]),
+                pitch,
+                sb[H_DOT] + t * (sb[H_DOT] - sa[H_DOT]),
+                0.0,
+            ];
+            set_section(&mut g.state, |s| *s = target);
+            g.speed = b.reduced_velocity + t * (b.reduced_velocity - a.reduced_velocity);
+            // The period, not the step: the two may differ in steps.
+            let (pa, pb) = (a.steps as f64 * a.time_step, b.steps as f64 * b.time_step);
+            g.time_step = (pb + t * (pb - pa)) / b.steps as f64;
+        }
+    }
+    g
+}
