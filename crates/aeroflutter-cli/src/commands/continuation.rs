@@ -243,7 +243,7 @@ fn figures(
         for (k, b) in r.branches.iter().enumerate() {
             let pts = r.orbits.iter().filter(|o| o.branch == k);
             let name = if b.period_multiple == 1 {
-                "cycles from the Hopf point".to_string()
+                "cycles".to_string()
             } else {
                 format!("period-{} cycles", b.period_multiple)
             };
@@ -325,7 +325,7 @@ fn figures(
     branches(
         &out.join("continuation.png"),
         &format!(
-            "Limit cycles by continuation, {}{angles}{structure} ({})",
+            "Cycles by continuation, {}{angles}{structure} ({})",
             doc.model, doc.character
         ),
         &[amplitude, frequency],

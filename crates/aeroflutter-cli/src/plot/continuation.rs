@@ -62,7 +62,8 @@ pub struct BranchPanel {
     pub curves: Vec<BranchCurve>,
     /// Marked points `(V, y, kind)`.
     pub marks: Vec<(f64, f64, Mark)>,
-    /// Where the legend goes.
+    /// Where the legend goes: its side (upper or lower); left or right is
+    /// chosen where fewer points fall.
     pub legend: SeriesLabelPosition,
 }
 
@@ -127,7 +128,7 @@ pub fn branches(path: &Path, title: &str, panels: &[BranchPanel]) -> Result<()> 
                         labelled = true;
                         drawn
                             .label(format!(
-                                "{} (stable solid, unstable dashed, unsettled dotted)",
+                                "{}: solid stable, dashed unstable, dotted unsettled",
                                 c.label
                             ))
                             .legend(move |(x, y)| {
@@ -177,10 +178,41 @@ pub fn branches(path: &Path, title: &str, panels: &[BranchPanel]) -> Result<()> 
                     Mark::Torus => Circle::new((x, y), 6, red.stroke_width(3)).into_dyn(),
                 });
             }
-            legend(&mut chart, panel.legend.clone())?;
+            legend(&mut chart, emptier_corner(panel, xs, ys))?;
         }
         Ok(())
     })
+}
+
+/// The panel's legend corner: on its side (upper or lower), the left or
+/// right one with fewer points in the corner's 45 % by 35 % of the frame.
+fn emptier_corner(panel: &BranchPanel, xs: (f64, f64), ys: (f64, f64)) -> SeriesLabelPosition {
+    let upper = matches!(
+        panel.legend,
+        SeriesLabelPosition::UpperLeft | SeriesLabelPosition::UpperRight
+    );
+    let count = |left: bool| {
+        panel
+            .curves
+            .iter()
+            .flat_map(|c| c.points.iter().map(|p| (p.0, p.1)))
+            .chain(panel.marks.iter().map(|m| (m.0, m.1)))
+            .filter(|&(x, y)| {
+                let fx = (x - xs.0) / (xs.1 - xs.0);
+                let fy = (y - ys.0) / (ys.1 - ys.0);
+                let in_x = if left { fx < 0.45 } else { fx > 0.55 };
+                let in_y = if upper { fy > 0.65 } else { fy < 0.35 };
+                in_x && in_y
+            })
+            .count()
+    };
+    let left = count(true) <= count(false);
+    match (upper, left) {
+        (true, true) => SeriesLabelPosition::UpperLeft,
+        (true, false) => SeriesLabelPosition::UpperRight,
+        (false, true) => SeriesLabelPosition::LowerLeft,
+        (false, false) => SeriesLabelPosition::LowerRight,
+    }
 }
 
 /// The Floquet multipliers `(re, im, V)` in the complex plane, coloured by
