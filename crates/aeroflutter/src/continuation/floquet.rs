@@ -37,18 +37,36 @@ impl Unstable {
     }
 }
 
+/// The multiplier nearest 1 (the trivial one) and the others with their
+/// companions, largest modulus first; `None` when there are none.
+fn split_trivial<T>(mut all: Vec<(Complex64, T)>) -> Option<(Complex64, Vec<(Complex64, T)>)> {
+    let k = (0..all.len())
+        .min_by(|&a, &b| (all[a].0 - 1.0).norm().total_cmp(&(all[b].0 - 1.0).norm()))?;
+    let trivial = all.remove(k).0;
+    all.sort_by(|a, b| b.0.norm().total_cmp(&a.0.norm()));
+    Some((trivial, all))
+}
+
 impl Multipliers {
     /// The multipliers of the monodromy matrix `m` (`n x n`, row-major).
     pub fn of(m: &[f64], n: usize) -> Option<Self> {
-        let mut all = eigen(m, n)?;
-        let k = (0..all.len())
-            .min_by(|&a, &b| (all[a].0 - 1.0).norm().total_cmp(&(all[b].0 - 1.0).norm()))?;
-        let trivial = all.remove(k).0;
-        all.sort_by(|a, b| b.0.norm().total_cmp(&a.0.norm()));
+        let (trivial, rest) = split_trivial(eigen(m, n)?)?;
         Some(Self {
             trivial,
-            others: all.iter().map(|p| p.0).collect(),
-            vectors: all.into_iter().map(|p| p.1).collect(),
+            others: rest.iter().map(|p| p.0).collect(),
+            vectors: rest.into_iter().map(|p| p.1).collect(),
+        })
+    }
+
+    /// The multipliers `values` without their eigenvectors (an estimate's):
+    /// the one nearest 1 is the trivial one, the others largest first.
+    /// `None` when there are none.
+    pub fn from_values(values: Vec<Complex64>) -> Option<Self> {
+        let (trivial, rest) = split_trivial(values.into_iter().map(|v| (v, ())).collect())?;
+        Some(Self {
+            trivial,
+            vectors: vec![Vec::new(); rest.len()],
+            others: rest.into_iter().map(|p| p.0).collect(),
         })
     }
 

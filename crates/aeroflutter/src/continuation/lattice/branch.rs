@@ -33,8 +33,6 @@ pub struct LatticeBranch {
     pub first: usize,
     /// Why the branch stopped towards small and large amplitudes.
     pub stops: [String; 2],
-    /// Steps marched for the first orbit's guess.
-    pub guess_steps: usize,
 }
 
 impl LatticeShooting {
@@ -177,7 +175,6 @@ impl LatticeShooting {
             orbits: down,
             first: first_index,
             stops,
-            guess_steps: 0,
         })
     }
 }

@@ -455,17 +455,10 @@ impl LatticeShooting {
                 .collect();
             results.push(roots);
         }
-        let to_multipliers = |mut all: Vec<Complex64>| {
-            let k = (0..all.len())
-                .min_by(|&a, &b| (all[a] - 1.0).norm().total_cmp(&(all[b] - 1.0).norm()))
-                .unwrap_or(0);
-            let trivial = all.remove(k);
-            all.sort_by(|a, b| b.norm().total_cmp(&a.norm()));
-            Multipliers {
-                trivial,
-                vectors: vec![Vec::new(); all.len()],
-                others: all,
-            }
+        let to_multipliers = |roots: Vec<Complex64>| {
+            Multipliers::from_values(roots).ok_or(ContinuationError::Numerical(
+                "the section's return map has no multipliers".into(),
+            ))
         };
         // The K-th roots approach the multipliers as 1 / K (the wake's
         // memory of the perturbation is left out of the first periods; the
@@ -474,10 +467,10 @@ impl LatticeShooting {
         // (|mu_K| - |mu_{K-1}|)`, its correction taken as the uncertainty.
         // Extrapolated in modulus, rank by rank (the trivial one apart), the
         // arguments kept from K periods.
-        let last = to_multipliers(results.pop().expect("one period at least"));
+        let last = to_multipliers(results.pop().expect("one period at least"))?;
         let (last, uncertainty) = match results.pop() {
             Some(prev) => {
-                let prev = to_multipliers(prev);
+                let prev = to_multipliers(prev)?;
                 let k = k_max as f64;
                 let extrapolate = |now: Complex64, before: Complex64| {
                     let r = now.norm() + (k - 1.0) * (now.norm() - before.norm());

@@ -4,6 +4,7 @@
 
 use super::{
     BranchRow, ContinuationFailure, ContinuationJob, ContinuationRun, EventRow, HopfRow, OrbitRow,
+    OrbitSource, orbit_row,
 };
 use crate::config::InputError;
 use crate::continuation::ContinuationError;
@@ -143,47 +144,26 @@ impl ContinuationJob {
     }
 }
 
-/// The row of a lattice orbit.
+/// The row of a lattice orbit. Its multipliers are the section estimate's:
+/// their uncertainty adds the extrapolation's correction, and where the
+/// estimate's trivial multiplier is off by 0.1 or more the stability is
+/// left unsettled whatever the others read.
 fn lattice_row(o: &LatticeOrbit, critical: f64) -> OrbitRow {
-    let m = &o.measures;
-    let (multipliers, largest, trivial, uncertainty) = match &o.multipliers {
-        Some(mu) => {
-            let t = (mu.trivial - 1.0).norm();
-            (
-                mu.others.iter().map(|z| [z.re, z.im]).collect(),
-                mu.others.first().map(|z| z.norm()).unwrap_or(0.0),
-                t,
-                t + o.multiplier_uncertainty,
-            )
-        }
-        None => (Vec::new(), f64::NAN, f64::NAN, f64::NAN),
-    };
-    // The estimate holds only where it finds the orbit's own direction:
-    // a trivial multiplier off by more than 0.1 leaves the stability
-    // unsettled whatever the others read.
-    let certain = trivial < 0.1 && (largest - 1.0).abs() > uncertainty;
-    OrbitRow {
-        branch: 0,
-        reduced_velocity: o.reduced_velocity,
-        period: o.period,
-        frequency: o.frequency,
-        pitch_amplitude: m.pitch_amplitude,
-        pitch_mean: m.pitch_mean,
-        plunge_amplitude_over_b: m.plunge_amplitude_over_b,
-        plunge_mean_over_b: m.plunge_mean_over_b,
-        cl_amplitude: m.cl_amplitude,
-        cm_amplitude: m.cm_amplitude,
-        stable: largest < 1.0,
-        multipliers,
-        max_multiplier_modulus: largest,
-        trivial_multiplier_error: trivial,
-        multiplier_uncertainty: uncertainty,
-        stability_certain: certain,
-        closure: o.closure,
-        lesp_max: m.lesp_max,
-        attached_flow_valid: m.lesp_max <= critical,
-        arclength: 0.0,
-    }
+    orbit_row(
+        OrbitSource {
+            branch: 0,
+            reduced_velocity: o.reduced_velocity,
+            period: o.period,
+            frequency: o.frequency,
+            measures: &o.measures,
+            multipliers: o.multipliers.as_ref(),
+            estimate_uncertainty: o.multiplier_uncertainty,
+            trivial_limit: 0.1,
+            closure: o.closure,
+            arclength: 0.0,
+        },
+        critical,
+    )
 }
 
 /// Events of a lattice branch, between its orbits: a fold where the speed

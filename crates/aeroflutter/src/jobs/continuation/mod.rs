@@ -6,7 +6,9 @@
 
 use super::{Hooks, check_angles};
 use crate::config::{self, InputError, Resolved};
+use crate::continuation::floquet::Multipliers;
 use crate::continuation::lattice::LatticeShootingOptions;
+use crate::continuation::shooting::OrbitMeasures;
 
 mod lattice;
 use crate::continuation::{
@@ -496,7 +498,7 @@ impl ContinuationJob {
         let mut orbits = Vec::new();
         let mut events = Vec::new();
         for (k, b) in c.branches.iter().enumerate() {
-            orbits.extend(b.points.iter().map(|p| orbit_row(k, p, critical)));
+            orbits.extend(b.points.iter().map(|p| wagner_row(k, p, critical)));
             events.extend(b.events.iter().map(|e| event_row(k, e)));
         }
         Ok(ContinuationRun {
@@ -521,39 +523,84 @@ fn branch_row(b: &Branch) -> BranchRow {
     }
 }
 
-fn orbit_row(branch: usize, p: &BranchPoint, critical: f64) -> OrbitRow {
-    let m = &p.measures;
+/// What an orbit's row is made of, in either model.
+struct OrbitSource<'a> {
+    branch: usize,
+    reduced_velocity: f64,
+    period: f64,
+    frequency: f64,
+    measures: &'a OrbitMeasures,
+    multipliers: Option<&'a Multipliers>,
+    /// The multipliers' own uncertainty beyond the trivial one's error (0
+    /// for an exact monodromy matrix).
+    estimate_uncertainty: f64,
+    /// A trivial multiplier's error from which the stability is never
+    /// settled (the estimate has not found the orbit's own direction).
+    trivial_limit: f64,
+    closure: f64,
+    arclength: f64,
+}
+
+/// The row of an orbit: its measures, its multipliers (uncertainty: the
+/// trivial one's error plus the estimate's), and its envelope against
+/// `aero.lesp_critical` = `critical`.
+fn orbit_row(s: OrbitSource, critical: f64) -> OrbitRow {
+    let m = s.measures;
+    let (multipliers, largest, trivial, uncertainty, certain) = match s.multipliers {
+        Some(mu) => {
+            let t = (mu.trivial - 1.0).norm();
+            let u = t + s.estimate_uncertainty;
+            (
+                mu.others.iter().map(|z| [z.re, z.im]).collect(),
+                mu.others.first().map(|z| z.norm()).unwrap_or(0.0),
+                t,
+                u,
+                t < s.trivial_limit && mu.others.first().is_none_or(|z| (z.norm() - 1.0).abs() > u),
+            )
+        }
+        None => (Vec::new(), f64::NAN, f64::NAN, f64::NAN, false),
+    };
     OrbitRow {
-        branch,
-        reduced_velocity: p.reduced_velocity,
-        period: p.period,
-        frequency: p.frequency,
+        branch: s.branch,
+        reduced_velocity: s.reduced_velocity,
+        period: s.period,
+        frequency: s.frequency,
         pitch_amplitude: m.pitch_amplitude,
         pitch_mean: m.pitch_mean,
         plunge_amplitude_over_b: m.plunge_amplitude_over_b,
         plunge_mean_over_b: m.plunge_mean_over_b,
         cl_amplitude: m.cl_amplitude,
         cm_amplitude: m.cm_amplitude,
-        stable: p.stable,
-        multipliers: p.multipliers.others.iter().map(|z| [z.re, z.im]).collect(),
-        max_multiplier_modulus: p
-            .multipliers
-            .others
-            .first()
-            .map(|z| z.norm())
-            .unwrap_or(0.0),
-        trivial_multiplier_error: (p.multipliers.trivial - 1.0).norm(),
-        multiplier_uncertainty: (p.multipliers.trivial - 1.0).norm(),
-        stability_certain: p
-            .multipliers
-            .others
-            .first()
-            .is_none_or(|z| (z.norm() - 1.0).abs() > (p.multipliers.trivial - 1.0).norm()),
-        closure: 0.0,
+        stable: largest < 1.0,
+        multipliers,
+        max_multiplier_modulus: largest,
+        trivial_multiplier_error: trivial,
+        multiplier_uncertainty: uncertainty,
+        stability_certain: certain,
+        closure: s.closure,
         lesp_max: m.lesp_max,
         attached_flow_valid: m.lesp_max <= critical,
-        arclength: p.arclength,
+        arclength: s.arclength,
     }
+}
+
+/// The row of an orbit of the Wagner model's branch `branch`.
+fn wagner_row(branch: usize, p: &BranchPoint, critical: f64) -> OrbitRow {
+    orbit_row(
+        OrbitSource {
+            branch,
+            reduced_velocity: p.reduced_velocity,
+            period: p.period,
+            frequency: p.frequency,
+            measures: &p.measures,
+            multipliers: Some(&p.multipliers),
+            estimate_uncertainty: 0.0,
+            trivial_limit: f64::INFINITY,
+            closure: 0.0,
+            arclength: p.arclength,
+        },
+        critical,
+    )
 }
 
 fn event_row(branch: usize, e: &BranchEvent) -> EventRow {
