@@ -7,9 +7,13 @@
 //! Run with `cargo bench -p aeroflutter --bench fmm`; `FMM_LEAF=n` and
 //! `FMM_THETA=x` override the leaf size and the separation parameter,
 //! `FMM_ORDERS=10,20,32` the orders, `FMM_SIZES=1000,...` the sizes, and
-//! `FMM_CLOUD=uniform` replaces the wake by a compact random cloud.
+//! `FMM_CLOUD=uniform` replaces the wake by a compact random cloud,
+//! `FMM_CLOUD=PATH.csv` by the vortices of a `wake.csv` written by
+//! `aeroflutter simulate` (its first `N` rows for each size), and
+//! `FMM_GROUPING=sequence` groups the tree by sequence, as the lattice
+//! does for a wake shed at the trailing edge alone.
 
-use aeroflutter::aero::lattice::fmm::{FmmOptions, self_velocities};
+use aeroflutter::aero::lattice::fmm::{FmmOptions, Grouping, self_velocities};
 use aeroflutter::aero::lattice::{CoreModel, VortexKernel};
 use std::time::Instant;
 
@@ -52,6 +56,23 @@ fn uniform(n: usize) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
     (x, y, g)
 }
 
+/// The first `n` vortices of a `wake.csv` (columns `x,y,gamma` first).
+fn from_file(path: &str, n: usize) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+    let text = std::fs::read_to_string(path).expect("FMM_CLOUD: a readable wake.csv");
+    let (mut x, mut y, mut g) = (Vec::new(), Vec::new(), Vec::new());
+    for line in text.lines().skip(1).take(n) {
+        let f: Vec<f64> = line
+            .split(',')
+            .take(3)
+            .map(|t| t.parse().expect("wake.csv: numbers in x,y,gamma"))
+            .collect();
+        x.push(f[0]);
+        y.push(f[1]);
+        g.push(f[2]);
+    }
+    (x, y, g)
+}
+
 fn main() {
     let cloud = std::env::var("FMM_CLOUD").unwrap_or_else(|_| "sheet".into());
     let kernel = VortexKernel {
@@ -75,14 +96,21 @@ fn main() {
         .unwrap_or(defaults.theta);
     let orders = env_list("FMM_ORDERS", &[10, 20, 32]);
     let sizes = env_list("FMM_SIZES", &[1_000, 4_000, 10_000, 30_000, 100_000]);
-    println!("(leaves of {leaf_size} points, theta = {theta})");
+    let grouping = match std::env::var("FMM_GROUPING").as_deref() {
+        Ok("sequence") => Grouping::Sequence,
+        _ => Grouping::Space,
+    };
+    println!("(leaves of {leaf_size} points, theta = {theta}, {grouping:?} grouping)");
     let mut fmm_times = std::collections::BTreeMap::new();
     for &n in &sizes {
         let (x, y, g) = if cloud == "uniform" {
             uniform(n)
+        } else if cloud.ends_with(".csv") {
+            from_file(&cloud, n)
         } else {
             wake(n)
         };
+        let n = x.len();
         let pool = rayon::ThreadPoolBuilder::new()
             .num_threads(1)
             .build()
@@ -102,7 +130,7 @@ fn main() {
                 order,
                 leaf_size,
                 theta,
-                ..FmmOptions::default()
+                grouping,
             };
             // Best of three, on one thread like the direct sum.
             let (mut u, mut v) = (vec![0.0; n], vec![0.0; n]);

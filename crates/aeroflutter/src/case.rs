@@ -138,6 +138,7 @@ impl Case {
                 shed_fraction: 0.25,
                 wake_length: 0.0,
                 wake_method: WakeMethod::Auto,
+                far_wake: crate::aero::lattice::FarWake::Free,
                 fmm_order: 24,
                 load_scheme: crate::aero::lattice::LoadScheme::Paper,
                 leading_edge: crate::aero::lattice::LeadingEdge::Attached,
@@ -212,6 +213,23 @@ impl Case {
         c.greater("aero.time_step", self.aero.time_step, 0.0);
         c.at_least("aero.core_radius", self.aero.core.radius, 0.0);
         c.at_least("aero.wake_length", self.aero.wake_length, 0.0);
+        if let crate::aero::lattice::FarWake::Amalgamate(a) = self.aero.far_wake {
+            let d = a.beyond_chords;
+            c.require(
+                d.is_finite() && (1.0..=10_000.0).contains(&d),
+                "aero.amalgamate_beyond_chords",
+                d,
+                "must be a number of chords from 1 to 10000",
+            );
+            let t = a.tolerance;
+            c.require(
+                t.is_finite() && t > 0.0 && t <= 1.0,
+                "aero.amalgamate_tolerance",
+                t,
+                "must satisfy 0 < amalgamate_tolerance <= 1 (a cell's size over its distance \
+                 from the trailing edge)",
+            );
+        }
         c.require(
             (4..=60).contains(&self.aero.fmm_order),
             "aero.fmm_order",

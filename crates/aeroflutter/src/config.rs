@@ -482,6 +482,7 @@ pub fn to_case(f: &CaseFile) -> Result<Case, InputError> {
         &mut problems,
     );
     let (aero_model, leading_edge) = models::aero_model_of(f, &mut problems);
+    let far_wake = models::far_wake_of(f, &mut problems);
     let model = one_of(
         "aero.core_model",
         &f.aero.core_model,
@@ -529,6 +530,7 @@ pub fn to_case(f: &CaseFile) -> Result<Case, InputError> {
             shed_fraction: f.aero.shed_fraction,
             wake_length: f.aero.wake_length,
             wake_method,
+            far_wake,
             fmm_order,
             load_scheme,
             leading_edge,

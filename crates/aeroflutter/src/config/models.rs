@@ -1,8 +1,10 @@
 //! The aerodynamic model's keys: `aero.model`, `aero.leading_edge`, and
 //! the keys the Wagner model refuses.
 
+use super::schema::DEFAULT_AMALGAMATION;
 use super::{CaseFile, one_of};
 use crate::AeroModel;
+use crate::aero::lattice::{Amalgamation, FarWake};
 use serde::Serialize;
 
 /// The keys the Wagner model has no use for that `f` sets away from their
@@ -91,4 +93,46 @@ pub(super) fn aero_model_of(
         crate::aero::lattice::LeadingEdge::Attached
     };
     (aero_model, leading_edge)
+}
+
+/// The far wake of `aero.far_wake` (`"free"` or `"amalgamate"`, with
+/// `aero.amalgamate_beyond_chords` and `aero.amalgamate_tolerance`, which
+/// are checked with the case); the amalgamation keys set with a free far
+/// wake are reported in `problems` (they would be ignored).
+pub(super) fn far_wake_of(f: &CaseFile, problems: &mut Vec<String>) -> FarWake {
+    let amalgamate = one_of(
+        "aero.far_wake",
+        &f.aero.far_wake,
+        &[("free", false), ("amalgamate", true)],
+        "must be \"free\" (every wake vortex moves freely, the paper's model) or \
+         \"amalgamate\" (vortices beyond aero.amalgamate_beyond_chords merged cell by cell)",
+        problems,
+    );
+    let settings = Amalgamation {
+        beyond_chords: f.aero.amalgamate_beyond_chords,
+        tolerance: f.aero.amalgamate_tolerance,
+    };
+    if amalgamate {
+        return FarWake::Amalgamate(settings);
+    }
+    for (key, value, default) in [
+        (
+            "aero.amalgamate_beyond_chords",
+            settings.beyond_chords,
+            DEFAULT_AMALGAMATION.beyond_chords,
+        ),
+        (
+            "aero.amalgamate_tolerance",
+            settings.tolerance,
+            DEFAULT_AMALGAMATION.tolerance,
+        ),
+    ] {
+        if value != default {
+            problems.push(format!(
+                "{key} = {value}: applies only with aero.far_wake = \"amalgamate\" (the far \
+                 wake is \"free\"); set aero.far_wake = \"amalgamate\" or remove it"
+            ));
+        }
+    }
+    FarWake::Free
 }

@@ -8,6 +8,7 @@
 #![allow(missing_docs)]
 
 use super::{core_name, round_deg};
+use crate::aero::lattice::{Amalgamation, FarWake};
 use crate::analysis::flutter::FlutterOptions;
 use crate::analysis::lco::SettleOptions;
 use crate::{AeroModel, Case};
@@ -16,6 +17,13 @@ use serde::{Deserialize, Serialize};
 /// leading-edge suction parameter of Ramesh et al. (J. Fluid Mech. 751,
 /// 2014), a property of the leading edge's shape and the Reynolds number.
 pub const DEFAULT_LESP_CRITICAL: f64 = 0.19;
+
+/// The defaults of `aero.amalgamate_beyond_chords` and
+/// `aero.amalgamate_tolerance` (used when `aero.far_wake = "amalgamate"`).
+pub const DEFAULT_AMALGAMATION: Amalgamation = Amalgamation {
+    beyond_chords: 20.0,
+    tolerance: 0.1,
+};
 
 /// A case file as written by the user: nondimensional units of the paper,
 /// angles in degrees. Every key has a default (the paper's Table 1 case).
@@ -174,6 +182,12 @@ pub struct AeroKeys {
     pub shed_fraction: f64,
     pub wake_length: f64,
     pub wake_method: String,
+    /// `"free"` (the paper's model) or `"amalgamate"`.
+    pub far_wake: String,
+    /// Chords downstream of the trailing edge beyond which vortices merge.
+    pub amalgamate_beyond_chords: f64,
+    /// A merging cell's size over its distance from the trailing edge.
+    pub amalgamate_tolerance: f64,
     pub fmm_order: i64,
     pub load_scheme: String,
     /// Critical leading-edge suction parameter (the attached-flow envelope).
@@ -264,6 +278,19 @@ impl Default for CaseFile {
                 shed_fraction: c.aero.shed_fraction,
                 wake_length: c.aero.wake_length,
                 wake_method: "auto".into(),
+                far_wake: match c.aero.far_wake {
+                    FarWake::Free => "free",
+                    FarWake::Amalgamate(_) => "amalgamate",
+                }
+                .into(),
+                amalgamate_beyond_chords: match c.aero.far_wake {
+                    FarWake::Amalgamate(a) => a.beyond_chords,
+                    FarWake::Free => DEFAULT_AMALGAMATION.beyond_chords,
+                },
+                amalgamate_tolerance: match c.aero.far_wake {
+                    FarWake::Amalgamate(a) => a.tolerance,
+                    FarWake::Free => DEFAULT_AMALGAMATION.tolerance,
+                },
                 load_scheme: "paper".into(),
                 fmm_order: c.aero.fmm_order as i64,
                 lesp_critical: DEFAULT_LESP_CRITICAL,

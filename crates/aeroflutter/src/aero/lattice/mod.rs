@@ -13,6 +13,7 @@
 //! bound vortices on the wake); the bound-on-control-point influences of the
 //! lumped-vortex plate are singular, as the method intends.
 
+pub mod amalgamate;
 mod dispatch;
 pub mod fmm;
 pub mod kernel;
@@ -25,6 +26,7 @@ pub mod steady;
 pub mod team;
 pub mod wake;
 
+pub use amalgamate::{Amalgamation, FarWake};
 pub use kernel::{CoreModel, Sources, VortexKernel};
 pub use leading_edge::LeadingEdge;
 
@@ -101,6 +103,8 @@ pub struct AeroParameters {
     pub wake_length: f64,
     /// Summation of the wake's self-induction.
     pub wake_method: WakeMethod,
+    /// The far wake free, or merged beyond a distance ([`amalgamate`]).
+    pub far_wake: FarWake,
     /// Expansion order of the FMM (relative precision about `3^-order`).
     pub fmm_order: usize,
     /// Discretisation of the unsteady term of the loads.
@@ -669,6 +673,9 @@ impl Aerodynamics {
         if self.params.wake_length > 0.0 {
             let limit = self.trailing_edge.0 + self.params.wake_length * n as f64;
             self.removed_circulation += self.wake.drop_beyond(limit);
+        }
+        if let FarWake::Amalgamate(a) = self.params.far_wake {
+            a.apply(&mut self.wake, self.trailing_edge.0, n as f64);
         }
     }
 

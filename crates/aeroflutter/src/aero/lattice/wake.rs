@@ -124,15 +124,31 @@ impl Wake {
             return 0.0;
         }
         let mut removed = 0.0;
+        self.rebuild(|w, i| {
+            if w.x[i] > limit {
+                removed += w.gamma[i];
+                None
+            } else {
+                Some((w.x[i], w.y[i], w.gamma[i]))
+            }
+        });
+        removed
+    }
+
+    /// Rebuilds the wake in place, in order: vortex `i` becomes `keep(self,
+    /// i)` (its new position and circulation, its origin kept) or is
+    /// removed (`None`). `keep` sees the vortices `i..` as they were.
+    pub(crate) fn rebuild(
+        &mut self,
+        mut keep: impl FnMut(&Self, usize) -> Option<(f64, f64, f64)>,
+    ) {
         let mut k = 0;
         let tagged = self.origin.len() == self.x.len();
         for i in 0..self.x.len() {
-            if self.x[i] > limit {
-                removed += self.gamma[i];
-            } else {
-                self.x[k] = self.x[i];
-                self.y[k] = self.y[i];
-                self.gamma[k] = self.gamma[i];
+            if let Some((x, y, g)) = keep(self, i) {
+                self.x[k] = x;
+                self.y[k] = y;
+                self.gamma[k] = g;
                 if tagged {
                     self.origin[k] = self.origin[i];
                 }
@@ -145,7 +161,6 @@ impl Wake {
         if tagged {
             self.origin.truncate(k);
         }
-        removed
     }
 
     /// The vortices as kernel sources.
