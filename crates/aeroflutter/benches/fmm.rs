@@ -10,10 +10,14 @@
 //! `FMM_CLOUD=uniform` replaces the wake by a compact random cloud,
 //! `FMM_CLOUD=PATH.csv` by the vortices of a `wake.csv` written by
 //! `aeroflutter simulate` (its first `N` rows for each size), and
-//! `FMM_GROUPING=sequence` groups the tree by sequence, as the lattice
-//! does for a wake shed at the trailing edge alone.
+//! `FMM_GROUPING=sequence` groups the tree by sequence,
+//! `FMM_GROUPING=adaptive` as the lattice does for a wake shed at the
+//! trailing edge alone (by sequence unless that is tangled), and
+//! `FMM_TEAM=1` times the FMM on the step's two-thread team instead of one
+//! thread; the tree's construction (with the upward pass) is timed apart.
 
-use aeroflutter::aero::lattice::fmm::{FmmOptions, Grouping, self_velocities};
+use aeroflutter::aero::lattice::Sources;
+use aeroflutter::aero::lattice::fmm::{FmmOptions, Grouping, WakeTree};
 use aeroflutter::aero::lattice::{CoreModel, VortexKernel};
 use std::time::Instant;
 
@@ -80,8 +84,12 @@ fn main() {
         radius: 0.05,
     };
     println!("# FMM against direct summation (1 thread), {cloud} cloud");
-    println!("| N | direct (s) | order | FMM (s) | speed-up | max error / max velocity |");
-    println!("|---|---|---|---|---|---|");
+    let team = std::env::var("FMM_TEAM").is_ok_and(|s| s == "1");
+    println!(
+        "| N | direct (s) | order | FMM (s){} | speed-up | max error / max velocity | of which the tree (s) |",
+        if team { ", team of 2" } else { "" }
+    );
+    println!("|---|---|---|---|---|---|---|");
     let env_list = |name: &str, default: &[usize]| -> Vec<usize> {
         std::env::var(name)
             .ok()
@@ -98,6 +106,7 @@ fn main() {
     let sizes = env_list("FMM_SIZES", &[1_000, 4_000, 10_000, 30_000, 100_000]);
     let grouping = match std::env::var("FMM_GROUPING").as_deref() {
         Ok("sequence") => Grouping::Sequence,
+        Ok("adaptive") => Grouping::Adaptive,
         _ => Grouping::Space,
     };
     println!("(leaves of {leaf_size} points, theta = {theta}, {grouping:?} grouping)");
@@ -132,23 +141,38 @@ fn main() {
                 theta,
                 grouping,
             };
-            // Best of three, on one thread like the direct sum.
+            // Best of three, on one thread like the direct sum (or, with
+            // `FMM_TEAM=1`, on the step's two-thread team), the tree's
+            // construction (with the upward pass) timed apart.
             let (mut u, mut v) = (vec![0.0; n], vec![0.0; n]);
-            let mut tf = f64::INFINITY;
-            for _ in 0..3 {
+            let (mut tf, mut tb) = (f64::INFINITY, f64::INFINITY);
+            let sources = Sources {
+                x: &x,
+                y: &y,
+                gamma: &g,
+            };
+            let mut once = || {
                 u.fill(0.0);
                 v.fill(0.0);
-                let t = pool.install(|| {
-                    let t = Instant::now();
-                    self_velocities(&kernel, &x, &y, &g, &mut u, &mut v, &options);
-                    t.elapsed().as_secs_f64()
-                });
+                let t = Instant::now();
+                let tree = WakeTree::new(&kernel, sources, &options);
+                let built = t.elapsed().as_secs_f64();
+                tree.add_self_velocities(&mut u, &mut v);
+                (t.elapsed().as_secs_f64(), built)
+            };
+            for _ in 0..3 {
+                let (t, b) = if team {
+                    once()
+                } else {
+                    pool.install(&mut once)
+                };
                 tf = tf.min(t);
+                tb = tb.min(b);
             }
             let err = (0..n).fold(0.0f64, |m, i| m.max((u[i] - ud[i]).hypot(v[i] - vd[i]))) / scale;
             fmm_times.insert((order, n), tf);
             println!(
-                "| {n} | {td:.4} | {order} | {tf:.4} | {:.2} | {err:.1e} |",
+                "| {n} | {td:.4} | {order} | {tf:.4} | {:.2} | {err:.1e} | {tb:.4} |",
                 td / tf
             );
         }

@@ -127,7 +127,7 @@ impl VortexKernel {
         for k in 0..s.x.len() {
             let (dx, dy) = (x - s.x[k], y - s.y[k]);
             let r2 = dx * dx + dy * dy;
-            if r2 > 0.0 && r2 <= cut2 {
+            if is_near(dx, dy, cut2) {
                 let w = s.gamma[k] * self.weight(r2);
                 u += dy * w;
                 v -= dx * w;
@@ -245,7 +245,7 @@ impl VortexKernel {
         for j in 0..x.len() {
             let (dx, dy) = (xi - x[j], yi - y[j]);
             let r2 = dx * dx + dy * dy;
-            if r2 > 0.0 && r2 <= cut2 {
+            if is_near(dx, dy, cut2) {
                 let w = self.weight(r2);
                 *out.0 += g[j] * w * dy;
                 *out.1 -= g[j] * w * dx;
@@ -509,6 +509,17 @@ fn self_pair(
     let wj = gi * w;
     *out.0 = (-dy).mul_add(wj, *out.0);
     *out.1 = dx.mul_add(wj, *out.1);
+}
+
+/// Whether the pair at offset `(dx, dy)` belongs to the near pass: not
+/// coincident and within the cut-off, tested on `r^2` rounded exactly as
+/// the far pass rounds it (fused), so that a pair at the cut-off is counted
+/// by one pass only (with `dx * dx + dy * dy` instead, a pair whose two
+/// roundings straddle `cut2` was counted by both, a velocity doubled).
+#[inline(always)]
+fn is_near(dx: f64, dy: f64, cut2: f64) -> bool {
+    let r2 = dx.mul_add(dx, dy * dy);
+    r2 > 0.0 && r2 <= cut2
 }
 
 /// One point `me = (x, y, g)` against the points `s` (not containing it),

@@ -339,13 +339,15 @@ impl Aerodynamics {
     /// calls for one and it is not built yet.
     fn ensure_tree(&mut self) {
         if self.tree.is_none() && self.use_fmm(self.wake.len()) {
-            // The wake is stored oldest first, along the sheet.
+            // The wake is stored oldest first, along the sheet: grouped by
+            // sequence while that is cheap, by position once the sheet has
+            // rolled up (a limit cycle's clusters; see Grouping::Adaptive).
             // Leading-edge vortices interleave with the trailing edge's, so
             // a wake with any is grouped by position.
             let grouping = if self.wake.leading_edge_count() > 0 {
                 fmm::Grouping::Space
             } else {
-                fmm::Grouping::Sequence
+                fmm::Grouping::Adaptive
             };
             let options = fmm::FmmOptions {
                 order: self.params.fmm_order,

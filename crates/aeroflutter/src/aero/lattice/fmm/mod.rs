@@ -62,7 +62,20 @@ pub enum Grouping {
     /// tree depends only on the number of points; any order is correct,
     /// a scattered one only slow.
     Sequence,
+    /// By sequence while that stays cheap, by position when the sequence
+    /// is tangled (a rolled-up wake, whose runs of consecutive vortices
+    /// overlap in space): the tree by sequence is kept while its direct
+    /// pairs per vortex stay below [`TANGLED_PAIRS_PER_LEAF_POINT`] times
+    /// the leaf size.
+    Adaptive,
 }
+
+/// The [`Grouping::Adaptive`] tree groups by position when its tree by
+/// sequence has more direct pairs per vortex than this many times the
+/// leaf size (measured: a calm wake has 2 to 3.3, the rolled-up wake of
+/// the limit cycle of `paper/fig14_lco.toml` 4 to 18 over 8000 steps, and
+/// 5 to 7 grouped by position).
+pub const TANGLED_PAIRS_PER_LEAF_POINT: f64 = 8.0;
 
 impl Default for FmmOptions {
     fn default() -> Self {
@@ -121,9 +134,22 @@ impl WakeTree {
     pub fn new(kernel: &VortexKernel, sources: Sources<'_>, options: &FmmOptions) -> Self {
         let p = options.order.clamp(2, MAX_ORDER);
         let (x, y, g, leaf) = (sources.x, sources.y, sources.gamma, options.leaf_size);
+        let cut = match kernel.model {
+            CoreModel::LambOseen => GAUSSIAN_CUTOFF * kernel.radius,
+            _ => 0.0,
+        };
         let tree = match options.grouping {
             Grouping::Space => tree::build(x, y, g, leaf),
             Grouping::Sequence => tree::build_in_sequence(x, y, g, leaf),
+            Grouping::Adaptive => {
+                let by_sequence = tree::build_in_sequence(x, y, g, leaf);
+                let pairs = direct_pairs(&by_sequence, options.theta, cut) as f64;
+                if pairs > TANGLED_PAIRS_PER_LEAF_POINT * (leaf * x.len()) as f64 {
+                    tree::build(x, y, g, leaf)
+                } else {
+                    by_sequence
+                }
+            }
         };
         let tables = Tables::shared(p);
         let nn = tree.nodes.len();
@@ -157,10 +183,6 @@ impl WakeTree {
         for k in (0..nn).rev().filter(|&k| !in_task[k]) {
             upward_node(&tree, &tables, &mut scratch, k, 0, &mut multi);
         }
-        let cut = match kernel.model {
-            CoreModel::LambOseen => GAUSSIAN_CUTOFF * kernel.radius,
-            _ => 0.0,
-        };
         Self {
             tree,
             tasks,
@@ -247,7 +269,7 @@ impl WakeTree {
     /// Whether nodes (or a point, radius 0) at distance `dist` with radii
     /// `rt`, `rs` are far enough apart for the expansions.
     fn separated(&self, dist: f64, rt: f64, rs: f64) -> bool {
-        dist * self.theta > rt + rs && dist - rt - rs > self.cut
+        separated(self.theta, self.cut, dist, rt, rs)
     }
 
     /// Adds to `(u, v)` the velocity the vortices induce at their own
@@ -595,6 +617,46 @@ impl<'a> Pending<'a> {
         }
         self.count = 0;
     }
+}
+
+/// Whether nodes (or a point, radius 0) at distance `dist` with radii
+/// `rt`, `rs` are far enough apart for the expansions, with the separation
+/// parameter `theta` and the kernel's cut-off `cut`.
+fn separated(theta: f64, cut: f64, dist: f64, rt: f64, rs: f64) -> bool {
+    dist * theta > rt + rs && dist - rt - rs > cut
+}
+
+/// The direct pairs of the self-induction on `tree` (ordered pairs, each
+/// vortex with every vortex of the leaves it meets, itself included):
+/// counted by the evaluation's dual traversal, without its arithmetic.
+fn direct_pairs(tree: &Tree, theta: f64, cut: f64) -> usize {
+    let nodes = &tree.nodes;
+    let mut count = 0;
+    let mut stack = vec![(0usize, 0usize)];
+    while let Some((a, b)) = stack.pop() {
+        let (na, nb) = (&nodes[a], &nodes[b]);
+        if a == b {
+            if na.is_leaf() {
+                count += na.len() * na.len();
+            } else {
+                let children = na.children();
+                for (i, &c) in children.iter().enumerate() {
+                    stack.extend(children[i..].iter().map(|&d| (c, d)));
+                }
+            }
+            continue;
+        }
+        let d = distance(centre(na) - centre(nb));
+        if separated(theta, cut, d, na.radius, nb.radius) {
+            continue;
+        }
+        if na.is_leaf() && nb.is_leaf() {
+            count += 2 * na.len() * nb.len();
+        } else {
+            refine(nodes, a, b, &mut stack);
+        }
+    }
+    count
 }
 
 /// Pushes the pairs that refine the pair of nodes `(a, b)`, which are

@@ -78,6 +78,9 @@ fn error(
     largest_difference(&u, &v, &ud, &vd) / scale
 }
 
+/// Every grouping of the tree.
+const GROUPINGS: [Grouping; 3] = [Grouping::Space, Grouping::Sequence, Grouping::Adaptive];
+
 /// A named point set: `(name, x, y, gamma)`.
 type Cloud = (&'static str, Vec<f64>, Vec<f64>, Vec<f64>);
 
@@ -117,7 +120,23 @@ fn distributions() -> Vec<Cloud> {
         g.push(1e-3 * (0.02 * i as f64).cos());
     }
     out.push(("thin sheet", x, y, g));
+    out.push(wound_core(n));
     out
+}
+
+/// A tangled sequence, like a wake rolled up into a core: `n` vortices
+/// wound 100 times about one centre, consecutive ones neighbours, so that
+/// the runs of a tree by sequence (half a turn each) all overlap.
+fn wound_core(n: usize) -> Cloud {
+    let (mut x, mut y, mut g) = (vec![], vec![], vec![]);
+    for i in 0..n {
+        let s = i as f64 / n as f64;
+        let (r, th) = (0.2 + 5.0 * s, std::f64::consts::TAU * 100.0 * s);
+        x.push(30.0 + r * th.cos());
+        y.push(r * th.sin());
+        g.push(0.01 * (1.0 - s));
+    }
+    ("wound core", x, y, g)
 }
 
 #[test]
@@ -140,7 +159,7 @@ fn fmm_matches_direct_summation_to_the_requested_precision() {
     let kernel = wake_kernel();
     // Grouped by position, and in the points' order (correct for any
     // order; the scattered clouds are only slower).
-    for grouping in [Grouping::Space, Grouping::Sequence] {
+    for grouping in GROUPINGS {
         for (name, x, y, g) in distributions() {
             let e10 = error(&x, &y, &g, &kernel, 10, grouping);
             let e20 = error(&x, &y, &g, &kernel, 20, grouping);
@@ -153,6 +172,48 @@ fn fmm_matches_direct_summation_to_the_requested_precision() {
             assert!(e32 < 1e-10, "{name} order 32: {e32:e}");
         }
     }
+}
+
+/// The adaptive grouping keeps the tree by sequence on an untangled wake
+/// (the thin sheet: the same bits as [`Grouping::Sequence`]) and groups by
+/// position a tangled one (the wound core: the same bits as
+/// [`Grouping::Space`], with fewer direct pairs than by sequence).
+#[test]
+fn adaptive_grouping_groups_a_tangled_wake_by_position() {
+    let kernel = wake_kernel();
+    let field = |x: &[f64], y: &[f64], g: &[f64], grouping| {
+        let (mut u, mut v) = (vec![0.0; x.len()], vec![0.0; x.len()]);
+        let options = FmmOptions {
+            grouping,
+            ..FmmOptions::default()
+        };
+        self_velocities(&kernel, x, y, g, &mut u, &mut v, &options);
+        (u, v)
+    };
+    let clouds = distributions();
+    let (_, x, y, g) = clouds.iter().find(|c| c.0 == "thin sheet").unwrap();
+    let (a, s) = (
+        field(x, y, g, Grouping::Adaptive),
+        field(x, y, g, Grouping::Sequence),
+    );
+    assert!(same_bits(&a.0, &s.0) && same_bits(&a.1, &s.1), "thin sheet");
+    let (_, x, y, g) = wound_core(3000);
+    let (a, s) = (
+        field(&x, &y, &g, Grouping::Adaptive),
+        field(&x, &y, &g, Grouping::Space),
+    );
+    assert!(same_bits(&a.0, &s.0) && same_bits(&a.1, &s.1), "wound core");
+    let options = FmmOptions::default();
+    let cut = GAUSSIAN_CUTOFF * kernel.radius;
+    let by_sequence = tree::build_in_sequence(&x, &y, &g, options.leaf_size);
+    let by_position = tree::build(&x, &y, &g, options.leaf_size);
+    let (ps, pp) = (
+        direct_pairs(&by_sequence, options.theta, cut),
+        direct_pairs(&by_position, options.theta, cut),
+    );
+    let limit = TANGLED_PAIRS_PER_LEAF_POINT * (options.leaf_size * x.len()) as f64;
+    eprintln!("wound core: direct pairs by sequence {ps}, by position {pp}, limit {limit}");
+    assert!(ps as f64 > limit && pp < ps, "{ps} {pp} {limit}");
 }
 
 /// A plate-like cluster of 21 vortices (20 bound along 10 chords just
@@ -173,7 +234,7 @@ fn plate_cluster(x0: f64, y0: f64) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
 #[test]
 fn other_vortices_as_one_node_match_direct_summation() {
     let kernel = wake_kernel();
-    for grouping in [Grouping::Space, Grouping::Sequence] {
+    for grouping in GROUPINGS {
         for (name, x, y, g) in distributions() {
             let n = x.len();
             let (ox, oy, og) = plate_cluster(x[0], y[0]);
@@ -304,7 +365,7 @@ fn tree_velocities_at_other_points_match_direct_summation() {
 #[test]
 fn prepared_region_matches_direct_summation_and_falls_back_outside() {
     let kernel = wake_kernel();
-    for grouping in [Grouping::Space, Grouping::Sequence] {
+    for grouping in GROUPINGS {
         for (name, x, y, g) in distributions() {
             let sources = Sources {
                 x: &x,
@@ -358,7 +419,7 @@ fn mirror_images_give_mirrored_velocities_exactly() {
             .map(|j| (x[0] - 20.0 + 0.5 * j as f64, 0.2 + y[0]))
             .unzip();
         let tym: Vec<f64> = ty.iter().map(|a| -a).collect();
-        for grouping in [Grouping::Space, Grouping::Sequence] {
+        for grouping in GROUPINGS {
             let options = FmmOptions {
                 grouping,
                 ..FmmOptions::default()

@@ -317,3 +317,89 @@ fn point_vortex_law_and_cores() {
     assert!((al.weight(1.0) - 1.0 / 1.01).abs() < 1e-15);
     assert_eq!(k.weight(0.0), 0.0);
 }
+
+/// A pair of vortices `a`, `b` at the Gaussian cut-off, placed where
+/// `r^2` rounds to one side of `cut2` computed plainly and to the other
+/// computed fused, and a vortex of no strength just by `a` (so that `a`'s
+/// row has a near pair): every path (per target, symmetric pairs, over
+/// targets, pairs between) gives at `a` the velocity of `b` once, the
+/// point-vortex `1 / (2 pi r)` (it was counted twice, or not at all).
+#[test]
+fn a_pair_at_the_cut_off_is_counted_once() {
+    let k = VortexKernel {
+        model: CoreModel::LambOseen,
+        radius: 0.05,
+    };
+    let (_, cut2) = k.far_parameters();
+    let expected = |dx: f64, dy: f64| 1.0 / (2.0 * PI * dx.hypot(dy));
+    let speed = |u: f64, v: f64| u.hypot(v);
+    let mut checked = [0; 2];
+    for i in 1..4000 {
+        let dx = 0.3 * i as f64 / 4000.0;
+        let dy0 = (cut2 - dx * dx).sqrt();
+        for ulps in -4i64..=4 {
+            let dy = f64::from_bits((dy0.to_bits() as i64 + ulps) as u64);
+            let (plain, fused) = (dx * dx + dy * dy, dx.mul_add(dx, dy * dy));
+            if (plain <= cut2) == (fused <= cut2) {
+                continue;
+            }
+            checked[usize::from(fused <= cut2)] += 1;
+            // a at the origin (exactly: the offsets are the pair's).
+            let x = [0.0, dx, -0.03 * dx];
+            let y = [0.0, dy, -0.03 * dy];
+            let g = [1.0, 1.0, 0.0];
+            let all = Sources {
+                x: &x,
+                y: &y,
+                gamma: &g,
+            };
+            let others = Sources {
+                x: &x[1..],
+                y: &y[1..],
+                gamma: &g[1..],
+            };
+            let want = expected(dx, dy);
+            let (u, v) = k.velocity_at(0.0, 0.0, others);
+            let ratios = [
+                speed(u, v) / want,
+                {
+                    let (mut u, mut v) = (vec![0.0; 3], vec![0.0; 3]);
+                    k.add_velocities(&x, &y, all, &mut u, &mut v);
+                    speed(u[0], v[0]) / want
+                },
+                {
+                    let (mut u, mut v) = (vec![0.0], vec![0.0]);
+                    k.add_velocities_over_targets(&x[..1], &y[..1], others, &mut u, &mut v);
+                    speed(u[0], v[0]) / want
+                },
+                {
+                    let me = Sources {
+                        x: &x[..1],
+                        y: &y[..1],
+                        gamma: &g[..1],
+                    };
+                    let (mut ua, mut va, mut ub, mut vb) =
+                        (vec![0.0], vec![0.0], vec![0.0; 2], vec![0.0; 2]);
+                    k.add_pairs_between(me, others, (&mut ua, &mut va), (&mut ub, &mut vb));
+                    speed(ua[0], va[0]) / (2.0 * PI) / want
+                },
+            ];
+            for (path, r) in [
+                "per target",
+                "self-induction",
+                "over targets",
+                "pairs between",
+            ]
+            .iter()
+            .zip(ratios)
+            {
+                assert!((r - 1.0).abs() < 1e-12, "{path} at ({dx:e}, {dy:e}): {r}");
+            }
+        }
+    }
+    eprintln!(
+        "offsets checked: plain inside, fused outside {}; the reverse {}",
+        checked[0], checked[1]
+    );
+    assert!(checked[0] > 0 && checked[1] > 0, "{checked:?}");
+}
