@@ -48,6 +48,40 @@ pub(crate) enum Command {
     Reproduce(commands::reproduce::Args),
     /// Parameter studies over any case keys: plan, run (locally or on Slurm), gather.
     Study(study::Args),
+    /// The case keys' reference: defaults, meanings, units, allowed values (`--markdown`: docs/keys.md).
+    Keys(commands::keys::Args),
+}
+
+impl Command {
+    /// The arguments every case-running subcommand takes (none for `study`).
+    fn common(&self) -> Option<&commands::CommonArgs> {
+        Some(match self {
+            Command::Simulate(a) => &a.common,
+            Command::Flutter(a) => &a.common,
+            Command::Stability(a) => &a.common,
+            Command::Damping(a) => &a.common,
+            Command::Theodorsen(a) => &a.common,
+            Command::Lco(a) => &a.common,
+            Command::Bifurcation(a) => &a.common,
+            Command::Continuation(a) => &a.common,
+            Command::Harvest(a) => &a.common,
+            Command::Response(a) => &a.common,
+            Command::Reproduce(a) => &a.common,
+            Command::Keys(a) => &a.common,
+            Command::Study(_) => return None,
+        })
+    }
+}
+
+/// With `AEROFLUTTER_CHECK_ONLY=1` set, a command line is parsed and its
+/// case (file and `--set` overrides) resolved and validated, and nothing
+/// runs or is written: the documentation's tests check every command they
+/// show this way.
+fn check_only(command: &Command) -> Result<(), CommandError> {
+    if let Some(common) = command.common() {
+        config::load(common.case.as_deref(), &common.set)?;
+    }
+    Ok(())
 }
 
 /// Runs a parsed subcommand.
@@ -65,12 +99,17 @@ pub(crate) fn dispatch(command: &Command) -> Result<(), CommandError> {
         Command::Response(args) => commands::response::run(args),
         Command::Reproduce(args) => commands::reproduce::run(args),
         Command::Study(args) => study::run(args),
+        Command::Keys(args) => commands::keys::run(args),
     }
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    let result = dispatch(&cli.command);
+    let result = if std::env::var_os("AEROFLUTTER_CHECK_ONLY").is_some_and(|v| v == "1") {
+        check_only(&cli.command)
+    } else {
+        dispatch(&cli.command)
+    };
 
     match result {
         Ok(()) => ExitCode::SUCCESS,

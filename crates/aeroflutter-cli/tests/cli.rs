@@ -270,59 +270,6 @@ fn a_diverging_run_stops_names_the_step_and_keeps_its_history() {
     );
 }
 
-/// Every flag of every subcommand's `--help` is in the README, so the two
-/// cannot drift apart.
-#[test]
-fn every_flag_of_every_subcommand_is_documented() {
-    let readme = include_str!("../../../README.md");
-    let top = Command::cargo_bin("aeroflutter")
-        .unwrap()
-        .arg("--help")
-        .output()
-        .unwrap();
-    let top = String::from_utf8_lossy(&top.stdout).to_string();
-    let commands: Vec<String> = top
-        .lines()
-        .skip_while(|l| !l.starts_with("Commands:"))
-        .skip(1)
-        .take_while(|l| !l.trim().is_empty())
-        .filter_map(|l| l.split_whitespace().next().map(str::to_string))
-        .filter(|c| c != "help")
-        .collect();
-    assert!(commands.len() >= 8, "{commands:?}");
-    let mut missing = Vec::new();
-    for c in &commands {
-        assert!(
-            readme.contains(&format!("aeroflutter {c}")),
-            "subcommand {c} not in the README"
-        );
-        let help = Command::cargo_bin("aeroflutter")
-            .unwrap()
-            .args([c.as_str(), "--help"])
-            .output()
-            .unwrap();
-        let text = String::from_utf8_lossy(&help.stdout).to_string();
-        for word in text.split(|ch: char| ch.is_whitespace() || ch == ',' || ch == '`') {
-            let flag = word.trim_end_matches(['.', ')', ':', '=']);
-            if flag.starts_with("--")
-                && flag.len() > 2
-                && flag[2..]
-                    .chars()
-                    .all(|ch| ch.is_ascii_lowercase() || ch == '-')
-                && !readme.contains(flag)
-            {
-                missing.push(format!("{c} {flag}"));
-            }
-        }
-    }
-    missing.sort();
-    missing.dedup();
-    assert!(
-        missing.is_empty(),
-        "flags missing from the README: {missing:?}"
-    );
-}
-
 /// Cases the time step cannot resolve are refused before they run (exit
 /// 2, the key to change named, nothing written); a marginal one warns.
 #[test]

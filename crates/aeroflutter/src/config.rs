@@ -6,7 +6,7 @@
 //!
 //! Each field of the `*Keys` structs is the case key of the same name,
 //! `section.field` (`cases/table1.toml` lists them all with their defaults
-//! and units; the README's key table gives the allowed ranges).
+//! and units; `reference` gives the meanings and allowed ranges).
 //!
 //! ```
 //! let resolved = aeroflutter::config::load_text(
@@ -21,7 +21,7 @@
 //! ```
 
 // The `*Keys` fields are the case keys themselves, documented once in
-// `cases/table1.toml` and the README's key table (see above), not twice.
+// `cases/table1.toml` and `reference` (see above), not twice.
 #![allow(missing_docs)]
 
 use crate::aero::lattice::{AeroParameters, CoreModel, VortexKernel, WakeMethod};
@@ -36,6 +36,7 @@ use std::path::Path;
 mod gust;
 pub mod harvester;
 mod models;
+pub mod reference;
 pub mod schema;
 pub use schema::*;
 

@@ -39,7 +39,7 @@ fn first_orbit() -> (LatticeShooting, OrbitGuess, LatticeOrbit) {
 /// nontrivial multiplier is inside the circle and the trivial one at 1
 /// within the estimate's uncertainty (under 0.05). (Against the `lco`
 /// command's march, whose wake is truncated by distance every step, the
-/// cycle differs by the truncations' difference: see the README.)
+/// cycle differs by the truncations' difference: see docs/nonlinear.md.)
 #[test]
 fn orbit_is_the_cycle_the_map_settles_to() {
     let (mut s, guess, orbit) = first_orbit();

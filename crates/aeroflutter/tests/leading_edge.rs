@@ -180,7 +180,7 @@ fn checkpoints_carry_the_leading_edge_vortices() {
 /// keeps it above the free-streamline (Kirchhoff-Rayleigh) flow, whose dead
 /// water carries no vorticity: `Cn = 2 pi sin(a) / (4 + pi sin(a))`. (The
 /// DVM's mean lift, 1.4 here, is above the 0.8-1 measured on flat plates
-/// past stall; see the README.)
+/// past stall; see docs/models.md.)
 #[test]
 fn separated_lift_lies_between_free_streamline_and_attached_flow() {
     let a = 20f64.to_radians();

@@ -5,6 +5,7 @@ pub mod continuation;
 pub mod damping;
 pub mod flutter;
 pub mod harvest;
+pub mod keys;
 pub mod lco;
 pub mod lists;
 pub mod reproduce;

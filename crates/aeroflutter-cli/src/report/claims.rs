@@ -272,7 +272,7 @@ pub(super) fn lco_claims(out: &Path, claims: &mut Vec<Claim>) {
         claim: "alpha0 = 4 deg, V = 2.90: a two-frequency response (secondary Hopf), clearest in Cm".into(),
         ours: format!(
             "{}: w = {:.4} w_alpha, pitch amplitude {:.3} rad; Cm peaks: {} (the same with the full \
-             wake over 100 cycles at 20 and 40 elements and dtau 1 and 0.5: see the README)",
+             wake over 100 cycles at 20 and 40 elements and dtau 1 and 0.5: see docs/nonlinear.md)",
             l14["character"].as_str().unwrap_or("character n/a"),
             f(&l14["frequency"]),
             f(&l14["amplitude"]["alpha"]),

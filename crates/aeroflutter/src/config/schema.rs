@@ -1,10 +1,10 @@
 //! The case-file schema: the `*Keys` structs, one per section of a case
 //! file, each field a case key of the same name, with the paper's Table 1
 //! case as every default (`cases/table1.toml` lists them with their units,
-//! the README's key table gives the allowed ranges).
+//! `config::reference` gives the meanings and allowed ranges, `docs/keys.md`).
 
 // The fields are the case keys themselves, documented once in
-// `cases/table1.toml` and the README's key table, not twice.
+// `cases/table1.toml` and `config::reference`, not twice.
 #![allow(missing_docs)]
 
 use super::{core_name, round_deg};

@@ -137,3 +137,57 @@ fn overrides_and_errors_name_their_keys() {
         "{e}"
     );
 }
+
+/// The keys' reference names every key of the schema once, and no other;
+/// each row's section is one of the reference's sections, and its rows
+/// come in the sections' order.
+#[test]
+fn the_key_reference_covers_the_schema_exactly() {
+    use super::reference::{KEY_DOCS, SECTIONS, schema_defaults};
+    let schema: Vec<String> = schema_defaults().into_iter().map(|(k, _)| k).collect();
+    let mut documented: Vec<&str> = KEY_DOCS
+        .iter()
+        .flat_map(|d| d.keys.iter().copied())
+        .collect();
+    let missing: Vec<&String> = schema
+        .iter()
+        .filter(|k| !documented.contains(&k.as_str()))
+        .collect();
+    let extra: Vec<&&str> = documented
+        .iter()
+        .filter(|k| !schema.iter().any(|s| s == *k))
+        .collect();
+    assert!(
+        missing.is_empty(),
+        "keys without a reference row: {missing:?}"
+    );
+    assert!(extra.is_empty(), "reference rows for no key: {extra:?}");
+    let n = documented.len();
+    documented.sort_unstable();
+    documented.dedup();
+    assert_eq!(documented.len(), n, "a key documented twice");
+    let order: Vec<usize> = KEY_DOCS
+        .iter()
+        .map(|d| {
+            let section = d.keys[0].split('.').next().unwrap();
+            assert!(
+                d.keys.iter().all(|k| k.starts_with(&format!("{section}."))),
+                "{:?}",
+                d.keys
+            );
+            SECTIONS
+                .iter()
+                .position(|(s, _)| *s == section)
+                .expect("a known section")
+        })
+        .collect();
+    assert!(
+        order.windows(2).all(|w| w[0] <= w[1]),
+        "rows out of the sections' order"
+    );
+    assert!(
+        KEY_DOCS
+            .iter()
+            .all(|d| !d.meaning.is_empty() && !d.allowed.is_empty())
+    );
+}

@@ -81,7 +81,7 @@ pub enum LoadScheme {
     /// The potential averaged over the element, `sum_{k < j} G_k + G_j / 2`,
     /// and the second-order backward difference
     /// `(3 P[n+1] - 4 P[n] + P[n-1]) / (2 dtau)`: second order in the
-    /// element count at `dtau = 1` (measured; see the README).
+    /// element count at `dtau = 1` (measured; see docs/performance.md).
     SecondOrder,
 }
 
