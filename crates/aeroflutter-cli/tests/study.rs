@@ -71,6 +71,11 @@ fn a_study_gathers_what_each_analysis_gives_alone() {
     study(&["status"], &dir).success();
     study(&["gather"], &dir).success();
     let csv = std::fs::read_to_string(dir.join("results.csv")).unwrap();
+    // The grid's key first, then the headline in its fixed order.
+    assert_eq!(
+        csv.lines().next().unwrap(),
+        "index,section.frequency_ratio,status,flutter_speed,reduced_frequency,flutter_frequency,pk_flutter_speed"
+    );
     let ratios = csv_column(&csv, "section.frequency_ratio");
     let speeds = csv_column(&csv, "flutter_speed");
     assert_eq!(ratios, ["0.2", "0.4", "0.6", "0.8", "1.0", "1.2"]);
@@ -131,6 +136,26 @@ flow.preset_angle_deg = [0.0, 4.0, 8.0]
     assert_eq!(a, std::fs::read(chunked.join("results.csv")).unwrap());
     let text = String::from_utf8(a).unwrap();
     assert_eq!(text.lines().count(), 7);
+    // The grid's keys, the status, the answer and its error bar first,
+    // elements_needed among them.
+    let header: Vec<&str> = text.lines().next().unwrap().split(',').collect();
+    assert_eq!(
+        header[..11],
+        [
+            "index",
+            "section.frequency_ratio",
+            "flow.preset_angle_deg",
+            "status",
+            "method",
+            "flutter_speed",
+            "flutter_frequency",
+            "extrapolated_flutter_speed",
+            "estimated_error",
+            "observed_order",
+            "converged"
+        ]
+    );
+    assert_eq!(header[11], "elements_needed", "{header:?}");
     // The preset angle varies fastest; V_F rises with it at each ratio.
     let v: Vec<f64> = csv_column(&text, "flutter_speed")
         .iter()
@@ -343,6 +368,53 @@ fn submit_dry_run_writes_the_array_script() {
         assert!(script.contains(line), "{line} not in\n{script}");
     }
     assert!(!dir.join("slurm/jobs.json").exists());
+    assert!(script.contains("#SBATCH --cpus-per-task=1"), "{script}");
+    assert!(script.contains("must be on a file system"), "{script}");
+    // The defaults; a binary found through PATH; a warning for a binary
+    // under the home directory (here: HOME set to the binary's folder).
+    let exe = assert_cmd::cargo::cargo_bin("aeroflutter");
+    let out = aeroflutter()
+        .args(["study", "submit"])
+        .arg(&dir)
+        .args([
+            "--slurm",
+            "--dry-run",
+            "--binary",
+            "aeroflutter",
+            "--cpus-per-task",
+            "2",
+        ])
+        .env("HOME", exe.parent().unwrap())
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    assert!(String::from_utf8_lossy(&out.stdout).contains("for 6 tasks of 1 point each"));
+    assert!(
+        out.stderr.is_empty(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let script = std::fs::read_to_string(dir.join("slurm/array.sbatch")).unwrap();
+    for line in [
+        "#SBATCH --time=01:00:00",
+        "#SBATCH --cpus-per-task=2",
+        "exec aeroflutter study run",
+    ] {
+        assert!(script.contains(line), "{line} not in\n{script}");
+    }
+    let out = aeroflutter()
+        .args(["study", "submit"])
+        .arg(&dir)
+        .args(["--slurm", "--dry-run"])
+        .env("HOME", exe.parent().unwrap())
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains("under the home directory") && stderr.contains("--binary"),
+        "{stderr}"
+    );
     let bad = aeroflutter()
         .args(["study", "submit"])
         .arg(&dir)
@@ -428,4 +500,31 @@ harvester.load = [0.05, 0.5]
         .collect();
     assert!(power[0] > 0.0 && power[1] > 2.0 * power[0], "{power:?}");
     assert_eq!(csv_column(&csv, "voltage_amplitude").len(), 2);
+}
+
+/// A warning printed while a study runs names its point: the index and
+/// the overrides (a quoted dotted key in the grid, valid TOML, accepted).
+#[test]
+fn warnings_during_a_study_name_their_point() {
+    let tmp = tempfile::tempdir().unwrap();
+    let s = write_study(
+        tmp.path(),
+        "s.toml",
+        "[study]\nanalysis = \"simulate\"\n[set]\nrun.steps = 300\naero.elements = 8\n[grid]\n\"flow.preset_angle_deg\" = [0.0, 14.0]\n",
+    );
+    let dir = tmp.path().join("d");
+    plan(&s, &dir).success();
+    let out = aeroflutter()
+        .args(["study", "run"])
+        .arg(&dir)
+        .arg("--all")
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains("warning: study point 1 (flow.preset_angle_deg = 14.0): simulate: the leading edge would separate"),
+        "{stderr}"
+    );
+    assert!(!stderr.contains("study point 0"), "{stderr}");
 }

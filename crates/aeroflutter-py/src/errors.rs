@@ -24,6 +24,25 @@ pub fn input_error(py: Python<'_>, e: &LibInputError) -> PyErr {
     err
 }
 
+/// The error of `Case[key]` for a key that is not a case key:
+/// `aeroflutter.UnknownKeyError` (an `InputError` and a `KeyError`), its
+/// message naming the nearest valid key, `problems` the one message.
+pub fn unknown_key_error(py: Python<'_>, key: &str) -> PyErr {
+    let message = aeroflutter::config::unknown_key_message(key);
+    let made = py
+        .import("aeroflutter")
+        .and_then(|m| m.getattr("UnknownKeyError"))
+        .and_then(|cls| cls.call1((message.clone(),)));
+    match made {
+        Ok(value) => {
+            let _ = value.setattr("problems", vec![message]);
+            PyErr::from_value(value)
+        }
+        // The module not importable (the native part used alone).
+        Err(_) => input_error(py, &LibInputError(vec![message])),
+    }
+}
+
 /// A [`SimulationError`] with `message` and the attributes `attrs`.
 pub fn simulation_error(
     py: Python<'_>,

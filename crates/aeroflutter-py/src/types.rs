@@ -120,7 +120,10 @@ impl Case {
         let found = key
             .split_once('.')
             .and_then(|(s, k)| d.get_item(s).ok().and_then(|t| t.get_item(k).ok()));
-        found.ok_or_else(|| pyo3::exceptions::PyKeyError::new_err(key.to_string()))
+        match found {
+            Some(v) => Ok(v),
+            None => Err(crate::errors::unknown_key_error(py, key)),
+        }
     }
 
     fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {

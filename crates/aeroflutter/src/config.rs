@@ -434,6 +434,18 @@ fn type_mismatch(default: &toml::Value, v: &toml::Value) -> Option<&'static str>
 }
 
 /// The candidate closest to `key` in edit distance.
+/// The message for a dotted key that is not a case key: it names the key
+/// and the nearest valid one (`unknown key `section.mass_ration`; did you
+/// mean `section.mass_ratio`?`), as the case files' check does.
+pub fn unknown_key_message(path: &str) -> String {
+    let defaults = toml::Table::try_from(CaseFile::default()).expect("defaults serialise");
+    let all_keys = dotted_keys(&defaults);
+    format!(
+        "unknown key `{path}`; did you mean `{}`?",
+        nearest(path, &all_keys)
+    )
+}
+
 fn nearest<'a>(key: &str, candidates: &'a [String]) -> &'a str {
     candidates
         .iter()

@@ -81,7 +81,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         ],
     )?;
     for w in &job.warnings {
-        eprintln!("{w}");
+        super::warn(w);
     }
     let out = &args.common.out;
     super::create_out(out)?;
@@ -103,7 +103,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     let (rows, hopf, failures) = (&report.rows, &report.hopf, &report.failures);
     output::write_json(&out.join("bifurcation.json"), &report.document)?;
     if let Some(w) = &report.warning {
-        eprintln!("{w}");
+        super::warn(w);
     }
     write_csv(out, rows, w_alpha)?;
     draw(out, base, rows, &angles, &speeds, &request.directions)?;

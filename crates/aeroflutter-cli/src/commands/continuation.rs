@@ -106,7 +106,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     write_csv(out, &doc)?;
     figures(out, &doc, &resolved.case, marched.as_deref())?;
     for w in &doc.warnings {
-        eprintln!("warning: continuation: {w}");
+        super::warn(&format!("warning: continuation: {w}"));
     }
     if !args.common.quiet {
         print_summary(&doc);

@@ -41,7 +41,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         ("--speeds", "--preset-angles"),
     )?;
     for w in &job.warnings {
-        eprintln!("{w}");
+        super::warn(w);
     }
     let out = &args.common.out;
     super::create_out(out)?;

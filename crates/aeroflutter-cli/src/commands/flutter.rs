@@ -27,9 +27,11 @@ pub struct Args {
     /// Refinement levels of `--convergence`: 2 (N, 2N) or 3 (N, 2N, 4N).
     #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u8).range(2..=3))]
     pub levels: u8,
-    /// `time`: Brent's method on the damping identified from time-domain
-    /// runs (the paper's method); `eigen`: the linearised UVLM's
-    /// eigenvalues; `both`: both, with their difference.
+    /// `time`: the zero of the damping identified from time-domain runs
+    /// (the paper's method), by a paired search (two runs at a time around
+    /// the eigen prediction, then either side of the interpolated zero);
+    /// `eigen`: the linearised UVLM's eigenvalues; `both`: both, with their
+    /// difference.
     #[arg(long, default_value = "time", value_parser = ["time", "eigen", "both"])]
     pub method: String,
 }
@@ -57,7 +59,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         job.expected_runs(),
         args.common.quiet,
         "flutter",
-        "damping runs",
+        job.progress_unit(),
     );
     let started = std::time::Instant::now();
     let report = job.run(Hooks {
@@ -77,7 +79,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     write_csv(out, rows)?;
     draw(out, base, rows, classical)?;
     for w in warnings {
-        eprintln!("{w}");
+        super::warn(w);
     }
     if !args.common.quiet {
         print_summary(&args.method, &request, &report, wall, out, reused_at_start);

@@ -54,7 +54,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     write_tables(out, &doc)?;
     figures(out, &doc, &resolved.case)?;
     for w in &doc.warnings {
-        eprintln!("warning: harvest: {w}");
+        super::warn(&format!("warning: harvest: {w}"));
     }
     if !args.common.quiet {
         print_summary(&doc);

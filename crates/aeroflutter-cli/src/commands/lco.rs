@@ -38,7 +38,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         ("--wake-length", "--hold-semichords"),
     )?;
     for w in &job.warnings {
-        eprintln!("{w}");
+        super::warn(w);
     }
     let case = &job.case;
     let out = &args.common.out;
@@ -64,7 +64,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         warning,
     } = &report;
     if let Some(w) = warning {
-        eprintln!("{w}");
+        super::warn(w);
     }
     let frequency = *frequency;
     output::write_json(&out.join("lco.json"), document)?;

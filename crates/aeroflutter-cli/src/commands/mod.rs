@@ -15,6 +15,33 @@ pub mod stability;
 pub mod theodorsen;
 
 use crate::config::InputError;
+
+thread_local! {
+    /// What a warning printed on this thread is about, beyond its command:
+    /// a study's point (set by `study run` around each point's analysis).
+    static WARNING_CONTEXT: std::cell::RefCell<Option<String>> =
+        const { std::cell::RefCell::new(None) };
+}
+
+/// Prints a warning (a line `warning: <command>: ...`) on stderr, with the
+/// context of [`with_warning_context`] after `warning: ` when there is one.
+pub fn warn(line: &str) {
+    let context = WARNING_CONTEXT.with(|c| c.borrow().clone());
+    match (context, line.strip_prefix("warning: ")) {
+        (Some(c), Some(rest)) => eprintln!("warning: {c}: {rest}"),
+        (Some(c), None) => eprintln!("{c}: {line}"),
+        (None, _) => eprintln!("{line}"),
+    }
+}
+
+/// Runs `f` with the warnings it prints on this thread prefixed by
+/// `context` (e.g. `study point 3 (section.mass_ratio = 10)`).
+pub fn with_warning_context<T>(context: String, f: impl FnOnce() -> T) -> T {
+    let previous = WARNING_CONTEXT.with(|c| c.replace(Some(context)));
+    let out = f();
+    WARNING_CONTEXT.with(|c| *c.borrow_mut() = previous);
+    out
+}
 use std::path::PathBuf;
 
 /// Arguments every subcommand takes.

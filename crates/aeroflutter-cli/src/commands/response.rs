@@ -39,7 +39,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     write_csv(out, &doc)?;
     figure(out, &doc)?;
     for w in &doc.warnings {
-        eprintln!("warning: response: {w}");
+        super::warn(&format!("warning: response: {w}"));
     }
     if !args.common.quiet {
         println!(

@@ -68,7 +68,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     }
     let mut run = start(args, &resolved)?;
     for w in run.simulation.warnings() {
-        eprintln!("warning: {w}");
+        super::warn(&format!("warning: {w}"));
     }
     super::create_out(&out)?;
     let out = &out;
@@ -173,7 +173,7 @@ fn warn_envelope(resolved: &config::Resolved, history: &History) {
             .position(|&s| s == step)
             .map_or(f64::NAN, |i| history.time[i])
     }) {
-        eprintln!("{w}");
+        super::warn(&w);
     }
 }
 

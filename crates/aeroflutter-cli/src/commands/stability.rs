@@ -78,7 +78,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     draw_root_locus(out, case, done)?;
     draw_damping(out, case, done)?;
     for w in &report.warnings {
-        eprintln!("{w}");
+        super::warn(w);
     }
     if !args.common.quiet {
         print_summary(&report, case, wall, out);

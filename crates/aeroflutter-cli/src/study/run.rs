@@ -158,7 +158,16 @@ pub fn run_point(dir: &Path, plan: &Plan, index: usize) -> anyhow::Result<Ran> {
     let case_file = tmp.join("case.toml");
     std::fs::write(&case_file, toml::to_string(&resolved.file)?)?;
     let started = std::time::Instant::now();
-    let outcome = analyse(plan, &case_file, &tmp);
+    let overrides = plan.points[index]
+        .overrides
+        .iter()
+        .map(|(k, v)| format!("{k} = {v}"))
+        .collect::<Vec<_>>()
+        .join(", ");
+    let outcome =
+        commands::with_warning_context(format!("study point {index} ({overrides})"), || {
+            analyse(plan, &case_file, &tmp)
+        });
     let wall = started.elapsed().as_secs_f64();
     let ran = match outcome {
         Ok(doc) => {

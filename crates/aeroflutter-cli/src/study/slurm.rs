@@ -21,8 +21,16 @@ pub struct SubmitArgs {
     #[arg(long)]
     pub partition: Option<String>,
     /// Time limit of each task, `[D-]HH:MM:SS` (`#SBATCH --time`).
-    #[arg(long)]
-    pub time: Option<String>,
+    #[arg(long, default_value = DEFAULT_TIME)]
+    pub time: String,
+    /// CPUs of each task (`#SBATCH --cpus-per-task`; the task's threads).
+    #[arg(long = "cpus-per-task", value_name = "N", default_value_t = 1)]
+    pub cpus_per_task: usize,
+    /// The `aeroflutter` the compute nodes run: a path, or a bare name
+    /// found through their `PATH` (e.g. `--binary aeroflutter`). Default:
+    /// this binary, with a warning when it lies under a home directory.
+    #[arg(long, value_name = "PATH")]
+    pub binary: Option<PathBuf>,
     /// At most this many tasks of an array run at once (`--array=...%N`).
     #[arg(long = "max-parallel", value_name = "N")]
     pub max_parallel: Option<usize>,
@@ -38,6 +46,48 @@ pub struct SubmitArgs {
     /// Print nothing.
     #[arg(long)]
     pub quiet: bool,
+}
+
+/// The default time limit of a task (`--time`).
+pub const DEFAULT_TIME: &str = "01:00:00";
+
+/// `n` and `word`, plural when `n` is not 1 (`1 point`, `3 points`).
+fn count(n: usize, word: &str) -> String {
+    if n == 1 {
+        format!("{n} {word}")
+    } else {
+        format!("{n} {word}s")
+    }
+}
+
+/// The binary the script runs, as its command: a bare name as it is
+/// (found through `PATH`), a path quoted for the shell; and a warning when
+/// the default (this binary) lies under a home directory, which compute
+/// nodes often do not mount.
+fn binary_command(a: &SubmitArgs) -> anyhow::Result<(String, Option<String>)> {
+    let quote = |p: &Path| format!("'{}'", p.display().to_string().replace('\'', "'\\''"));
+    match &a.binary {
+        Some(b) if b.components().count() == 1 && !b.to_string_lossy().contains('/') => {
+            Ok((b.display().to_string(), None))
+        }
+        Some(b) => Ok((quote(&std::path::absolute(b)?), None)),
+        None => {
+            let exe = std::env::current_exe()?;
+            let home = std::env::var_os("HOME").map(PathBuf::from);
+            let warning = home
+                .filter(|h| h.as_os_str().len() > 1 && exe.starts_with(h))
+                .map(|h| {
+                    format!(
+                        "warning: study submit: the script runs {} (this binary), under the home directory {}; \
+                         if the compute nodes do not see it, pass --binary with a path they do, or --binary aeroflutter \
+                         to find it through their PATH",
+                        exe.display(),
+                        h.display()
+                    )
+                });
+            Ok((quote(&exe), warning))
+        }
+    }
 }
 
 /// The cluster's `MaxArraySize` (`scontrol show config`), else Slurm's
@@ -87,33 +137,33 @@ fn arrays(tasks: &[usize], size: usize) -> Vec<(usize, Vec<usize>)> {
     out
 }
 
-fn script(dir: &Path, a: &SubmitArgs, first_array: &str) -> anyhow::Result<String> {
-    let exe = std::env::current_exe()?;
+fn script(dir: &Path, a: &SubmitArgs, first_array: &str, binary: &str) -> anyhow::Result<String> {
     let quote = |p: &Path| format!("'{}'", p.display().to_string().replace('\'', "'\\''"));
     let logs = dir.join("slurm").join("logs");
     let mut s = String::from("#!/bin/bash\n");
     s.push_str("#SBATCH --job-name=aeroflutter-study\n");
+    s.push_str(&format!("#SBATCH --time={}\n", a.time));
+    s.push_str(&format!("#SBATCH --cpus-per-task={}\n", a.cpus_per_task));
     s.push_str(&format!("#SBATCH --array={first_array}\n"));
     s.push_str(&format!("#SBATCH --output={}/%A_%a.out\n", logs.display()));
     s.push_str(&format!("#SBATCH --error={}/%A_%a.err\n", logs.display()));
     if let Some(p) = &a.partition {
         s.push_str(&format!("#SBATCH --partition={p}\n"));
     }
-    if let Some(t) = &a.time {
-        s.push_str(&format!("#SBATCH --time={t}\n"));
-    }
     for x in &a.sbatch_arg {
         s.push_str(&format!("#SBATCH {x}\n"));
     }
     s.push_str(&format!(
-        "# One array task: chunk (task id + offset) of {} points; the offset is\n\
+        "# The study directory must be on a file system that the submitting host and\n\
+         # every compute node share (the tasks write their results into it).\n\
+         # One array task: chunk (task id + offset) of {}; the offset is\n\
          # set by `aeroflutter study submit` when the study needs several arrays.\n\
          set -euo pipefail\n\
          export RAYON_NUM_THREADS=\"${{SLURM_CPUS_PER_TASK:-1}}\"\n\
          offset=\"${{AEROFLUTTER_TASK_OFFSET:-0}}\"\n\
          exec {} study run {} --index \"$((SLURM_ARRAY_TASK_ID + offset))\" --chunk {} --jobs 1 --quiet\n",
-        a.chunk,
-        quote(&exe),
+        count(a.chunk, "point"),
+        binary,
         quote(dir),
         a.chunk
     ));
@@ -127,12 +177,15 @@ fn check(a: &SubmitArgs) -> Result<(), CommandError> {
     if a.max_parallel == Some(0) {
         return Err(InputError::from("--max-parallel 0: must be at least 1".to_string()).into());
     }
-    if let Some(t) = &a.time
-        && !valid_time(t)
-    {
-        return Err(
-            InputError::from(format!("--time {t}: expected [D-]HH:MM:SS, e.g. 01:30:00")).into(),
-        );
+    if !valid_time(&a.time) {
+        return Err(InputError::from(format!(
+            "--time {}: expected [D-]HH:MM:SS, e.g. 01:30:00",
+            a.time
+        ))
+        .into());
+    }
+    if a.cpus_per_task == 0 {
+        return Err(InputError::from("--cpus-per-task 0: must be at least 1".to_string()).into());
     }
     Ok(())
 }
@@ -194,11 +247,18 @@ pub fn submit(a: &SubmitArgs) -> Result<(), CommandError> {
     let slurm_dir = dir.join("slurm");
     std::fs::create_dir_all(slurm_dir.join("logs")).map_err(|e| CommandError::Runtime(e.into()))?;
     let path = slurm_dir.join("array.sbatch");
-    crate::output::write_atomic(&path, script(&dir, a, &first)?.as_bytes())?;
+    let (binary, warning) = binary_command(a)?;
+    if let Some(w) = warning
+        && !a.quiet
+    {
+        eprintln!("{w}");
+    }
+    crate::output::write_atomic(&path, script(&dir, a, &first, &binary)?.as_bytes())?;
     if groups.is_empty() {
         if !a.quiet {
             println!(
-                "study submit: all {n} points are done; nothing to submit ({} written)",
+                "study submit: all {} are done; nothing to submit ({} written)",
+                count(n, "point"),
                 path.display()
             );
         }
@@ -224,10 +284,10 @@ pub fn submit(a: &SubmitArgs) -> Result<(), CommandError> {
     if a.dry_run {
         if !a.quiet {
             println!(
-                "study submit --dry-run: {} array(s) for {} tasks of {} points (MaxArraySize {size}); script {}",
-                groups.len(),
-                pending.len(),
-                a.chunk,
+                "study submit --dry-run: {} for {} of {} each (MaxArraySize {size}); script {}",
+                count(groups.len(), "array"),
+                count(pending.len(), "task"),
+                count(a.chunk, "point"),
                 path.display()
             );
         }
@@ -249,14 +309,14 @@ pub fn submit(a: &SubmitArgs) -> Result<(), CommandError> {
     )?;
     if !a.quiet {
         println!(
-            "study submit: {} array job(s) ({}) for {} tasks of up to {} points; logs in {}",
-            jobs.len(),
+            "study submit: {} ({}) for {} of up to {}; logs in {}",
+            count(jobs.len(), "array job"),
             jobs.iter()
                 .map(|j| j["job_id"].as_str().unwrap_or("").to_string())
                 .collect::<Vec<_>>()
                 .join(", "),
-            pending.len(),
-            a.chunk,
+            count(pending.len(), "task"),
+            count(a.chunk, "point"),
             slurm_dir.join("logs").display()
         );
     }
@@ -311,6 +371,13 @@ mod tests {
             super::arrays(&[1, 5, 6], 4),
             vec![(0, vec![1]), (4, vec![1, 2])]
         );
+    }
+
+    #[test]
+    fn plurals() {
+        assert_eq!(super::count(1, "point"), "1 point");
+        assert_eq!(super::count(0, "task"), "0 tasks");
+        assert_eq!(super::count(4, "array job"), "4 array jobs");
     }
 
     #[test]

@@ -41,6 +41,7 @@ __all__ = [
     "HarvestResult",
     "History",
     "InputError",
+    "UnknownKeyError",
     "LcoResult",
     "ResponseResult",
     "Run",
@@ -65,6 +66,15 @@ __all__ = [
 CaseLike = Union[Case, Mapping[str, Any], str, "os.PathLike[str]", None]
 """A case: a ``Case``; a dict of dotted-key overrides of the Table 1 case;
 the path of a case file; or ``None`` for the Table 1 case."""
+
+
+class UnknownKeyError(InputError, KeyError):
+    """``Case[key]`` for a key that is not a case key: an ``InputError``
+    (and a ``KeyError``) whose message names the nearest valid key."""
+
+    def __str__(self) -> str:
+        # KeyError would quote the message; show it as written.
+        return str(self.args[0]) if self.args else ""
 
 
 class AccuracyWarning(UserWarning):
@@ -224,6 +234,20 @@ class FlutterResult:
     ``extrapolated_flutter_speed``, ``estimated_error`` (relative),
     ``observed_order``, ``converged``, ``elements_needed``. Every key of the
     result in ``flutter.json`` is an attribute; ``to_dict()`` gives them."""
+
+    # The attributes, for type checkers and editors (read from the fields).
+    preset_angle_deg: float
+    method: str
+    flutter_speed: float
+    flutter_frequency: float
+    bracket: tuple[float, float]
+    points: list[dict[str, Any]]
+    extrapolated_flutter_speed: Optional[float]
+    estimated_error: Optional[float]
+    observed_order: Optional[float]
+    converged: Optional[bool]
+    elements_needed: Optional[int]
+    attached_flow_valid: bool
 
     def __init__(self, fields: Mapping[str, Any]) -> None:
         self._fields = dict(fields)
@@ -527,13 +551,16 @@ def flutter(
     progress: bool = False,
 ) -> list[FlutterResult]:
     """The flutter speed at each preset angle (degrees; default the case's),
-    as ``aeroflutter flutter``: ``method="time"`` (Brent's method on the
-    damping of time-domain runs, from the eigen prediction), ``"eigen"`` (the
+    as ``aeroflutter flutter``: ``method="time"`` (the zero of the
+    damping of time-domain runs, by a paired search from the eigen
+    prediction: two runs at a time, then either side of the interpolated
+    zero), ``"eigen"`` (the
     linearised UVLM, or the Wagner model's eigenvalues) or ``"both"``. Each result carries its error bar; an
     unconverged one issues an ``AccuracyWarning``. ``convergence_levels`` (2
     or 3) repeats each search at 2x (4x) the elements."""
     raw = _call(
-        "flutter", "damping runs", progress, _native.flutter, _case(case),
+        "flutter", "eigen analyses" if method == "eigen" else "damping runs", progress,
+        _native.flutter, _case(case),
         None if preset_angles is None else [float(a) for a in preset_angles],
         method, convergence_levels,
     )
@@ -651,3 +678,8 @@ def study_gather(dir: Union[str, "os.PathLike[str]"]) -> dict[str, Any]:
     ``columns``, ``rows`` (one dict per point: ``index``, the varied keys,
     ``status``, the headline numbers), ``missing`` and ``failed``."""
     return dict(_native.study_gather(os.fspath(dir)))
+
+
+def __dir__() -> list[str]:
+    """The package's public names (``__all__``), without its imports."""
+    return sorted(__all__)

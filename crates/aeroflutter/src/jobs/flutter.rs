@@ -421,8 +421,24 @@ impl FlutterJob {
     }
 
     /// The damping runs expected (about seven per search).
+    /// With `method = "eigen"`, the eigen analyses (one per preset angle,
+    /// each with its error bar's levels).
     pub fn expected_runs(&self) -> u64 {
-        (self.jobs.len() * 7) as u64
+        if self.request.method == Method::Eigen {
+            self.angles.len() as u64
+        } else {
+            (self.jobs.len() * 7) as u64
+        }
+    }
+
+    /// What [`FlutterJob::expected_runs`] counts, for a progress bar:
+    /// `"damping runs"`, or `"eigen analyses"` with `method = "eigen"`.
+    pub fn progress_unit(&self) -> &'static str {
+        if self.request.method == Method::Eigen {
+            "eigen analyses"
+        } else {
+            "damping runs"
+        }
     }
 
     /// `flutter.json` of the rows, comparisons, extrapolations and every
@@ -597,6 +613,9 @@ impl FlutterJob {
         let tolerance = self.error_tolerance;
         hooks.progress.set_total(self.expected_runs());
         let eigen = self.eigen_bars();
+        if !use_time {
+            hooks.progress.advance(eigen.len() as u64);
+        }
         let eigen_at = |a: f64| -> Option<&ErrorBar> {
             eigen
                 .iter()

@@ -275,6 +275,12 @@ pub fn gather(dir: &Path) -> Result<Gathered, InputError> {
         row.insert("status".into(), json!(status));
         rows.push(row);
     }
+    // The headline columns in the analysis's fixed order (the results
+    // store them as JSON objects, by name), the unlisted ones after.
+    let fixed = 2 + keys.len();
+    let order = super::headline_order(plan.spec.analysis);
+    let rank = |c: &String| order.iter().position(|o| o == c).unwrap_or(order.len());
+    columns[fixed..].sort_by_key(rank);
     let mut csv = columns.join(",");
     csv.push('\n');
     for r in &rows {

@@ -13,12 +13,86 @@ fn copy(out: &mut Map<String, Value>, from: &Value, keys: &[&str]) {
     }
 }
 
-const ERROR_BAR: [&str; 4] = [
+const ERROR_BAR: [&str; 5] = [
     "extrapolated_flutter_speed",
     "estimated_error",
     "observed_order",
     "converged",
+    "elements_needed",
 ];
+
+/// The order of the headline columns of `analysis` in `results.csv`:
+/// the answer first, then its error bar, the comparisons and the envelope
+/// (columns not listed, such as a damping sweep's `damping_at_V`, follow
+/// in the order found).
+pub fn headline_order(analysis: Analysis) -> &'static [&'static str] {
+    match analysis {
+        Analysis::Theodorsen => &[
+            "flutter_speed",
+            "reduced_frequency",
+            "flutter_frequency",
+            "pk_flutter_speed",
+        ],
+        Analysis::Stability => &[
+            "flutter_speed",
+            "flutter_frequency",
+            "extrapolated_flutter_speed",
+            "estimated_error",
+            "observed_order",
+            "converged",
+            "elements_needed",
+            "theodorsen_flutter_speed",
+            "equilibrium_angle_deg",
+            "equilibrium_lesp",
+            "attached_flow_valid",
+        ],
+        Analysis::Flutter => &[
+            "method",
+            "flutter_speed",
+            "flutter_frequency",
+            "extrapolated_flutter_speed",
+            "estimated_error",
+            "observed_order",
+            "converged",
+            "elements_needed",
+            "eigen_flutter_speed",
+            "theodorsen_flutter_speed",
+            "equilibrium_lesp",
+            "attached_flow_valid",
+        ],
+        Analysis::Damping => &["damping", "frequency"],
+        Analysis::Lco => &[
+            "settled",
+            "character",
+            "frequency",
+            "amplitude_alpha",
+            "amplitude_h_over_b",
+            "amplitude_h",
+            "amplitude_cl",
+            "amplitude_cm",
+            "mean_alpha",
+            "lesp_max",
+            "attached_flow_valid",
+            "mean_power",
+            "voltage_amplitude",
+            "mean_power_w",
+        ],
+        Analysis::Simulate => &[
+            "status",
+            "trend",
+            "ratio",
+            "amplitude_alpha",
+            "mean_alpha",
+            "final_alpha",
+            "lesp_max",
+            "attached_flow_valid",
+            "leading_edge_shedding_steps",
+            "mean_power",
+            "voltage_amplitude",
+            "mean_power_w",
+        ],
+    }
+}
 
 /// The headline numbers of `analysis` from its document `doc`: flutter
 /// speeds and frequencies with their error bars (and Theodorsen's flutter
@@ -94,6 +168,9 @@ pub fn headline(analysis: Analysis, doc: &Value) -> Map<String, Value> {
             copy(&mut out, doc, &["settled", "character", "frequency"]);
             for q in ["h", "alpha", "cl", "cm"] {
                 out.insert(format!("amplitude_{q}"), doc["amplitude"][q].clone());
+            }
+            if let Some(h) = doc["amplitude"].get("h_over_b") {
+                out.insert("amplitude_h_over_b".into(), h.clone());
             }
             out.insert("mean_alpha".into(), doc["mean"]["alpha"].clone());
             copy(&mut out, doc, &["lesp_max", "attached_flow_valid"]);

@@ -20,6 +20,6 @@ pub use files::{
     Gathered, PointState, error_path, gather, point_dir, point_state, read_plan, result_path,
     write_atomic, write_error, write_plan, write_result,
 };
-pub use headline::headline;
+pub use headline::{headline, headline_order};
 pub use plan::{Plan, PlanPoint, plan, plan_file};
 pub use spec::{Analysis, StudySpec, parse_range, parse_spec};

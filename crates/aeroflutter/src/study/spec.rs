@@ -129,6 +129,11 @@ fn flatten(
                     out.push((format!("{section}.{k}"), v.clone()));
                 }
             }
+            // A quoted dotted key (`"section.key" = [...]`, valid TOML)
+            // names the same key.
+            _ if section.matches('.').count() == 1 && section.split('.').all(|p| !p.is_empty()) => {
+                out.push((section.clone(), v.clone()));
+            }
             _ => problems.push(format!(
                 "[{name}] {section}: expected section.key = value (e.g. flow.reduced_velocity)"
             )),
@@ -282,5 +287,43 @@ pub fn parse_spec(text: &str, name: &str) -> Result<StudySpec, InputError> {
             zip,
         }),
         _ => Err(InputError(problems)),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A quoted dotted key names the same key as the bare one, in
+    /// `[grid]`, `[zip]` and `[set]`; a quoted key with no section is refused.
+    #[test]
+    fn quoted_dotted_keys_are_the_bare_ones() {
+        let bare = parse_spec(
+            "[study]\nanalysis = \"theodorsen\"\n[set]\naero.elements = 10\n[grid]\nsection.frequency_ratio = [0.2, 1.0]\n[zip]\nsection.mass_ratio = [10.0, 20.0]\nsection.radius_of_gyration = [0.4, 0.5]\n",
+            "bare.toml",
+        )
+        .unwrap();
+        let quoted = parse_spec(
+            "[study]\nanalysis = \"theodorsen\"\n[set]\n\"aero.elements\" = 10\n[grid]\n\"section.frequency_ratio\" = [0.2, 1.0]\n[zip]\n\"section.mass_ratio\" = [10.0, 20.0]\nsection.radius_of_gyration = [0.4, 0.5]\n",
+            "quoted.toml",
+        )
+        .unwrap();
+        assert_eq!(bare.set, quoted.set);
+        assert_eq!(bare.grid, quoted.grid);
+        let names = |z: &[(String, Vec<toml::Value>)]| {
+            let mut n: Vec<String> = z.iter().map(|(k, _)| k.clone()).collect();
+            n.sort();
+            n
+        };
+        assert_eq!(names(&bare.zip), names(&quoted.zip));
+        let e = parse_spec(
+            "[study]\nanalysis = \"theodorsen\"\n[grid]\n\"frequency_ratio\" = [0.2]\n",
+            "bad.toml",
+        )
+        .unwrap_err();
+        assert!(
+            e.to_string().contains("expected section.key = value"),
+            "{e}"
+        );
     }
 }
