@@ -8,6 +8,20 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+# Say up front what will be installed, and where.
+missing=""
+for c in slurmctld munged sbatch; do
+    command -v "$c" >/dev/null 2>&1 || missing="$missing $c"
+done
+if [ -n "$missing" ]; then
+    if [ "$(id -u)" = 0 ]; then
+        echo "== Note: Slurm is missing here ($missing ); the Slurm step will install Debian's slurmctld, slurmd, slurm-client and munge system-wide (apt-get)"
+    else
+        echo "== Note: Slurm is missing here ($missing ) and this is not root: the Slurm step will fail; install slurmctld, slurmd, slurm-client and munge first"
+    fi
+fi
+echo "== Then: a Python virtual environment in target/pytest-venv (maturin, numpy, pytest, mypy, matplotlib, pandas, tqdm from PyPI)"
+
 echo "== Rust tests"
 cargo test --release
 

@@ -269,4 +269,20 @@ fn bifurcation_sweep_finds_a_supercritical_hopf() {
     ] {
         assert!(dir.path().join(f).exists(), "{f}");
     }
+    // The direction in words (and as 1/0 beside it).
+    let csv = std::fs::read_to_string(dir.path().join("bifurcation.csv")).unwrap();
+    let mut lines = csv.lines();
+    assert!(
+        lines
+            .next()
+            .unwrap()
+            .starts_with("direction,direction_up,settled,")
+    );
+    for line in lines {
+        let f: Vec<&str> = line.split(',').collect();
+        assert!(
+            matches!((f[0], f[1]), ("up", "1") | ("down", "0")),
+            "{line}"
+        );
+    }
 }

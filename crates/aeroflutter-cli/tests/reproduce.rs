@@ -19,13 +19,24 @@ fn assert_claim_row(md: &str, claim: &str) {
 fn quick_reproduction_writes_every_figure_and_claim() {
     let dir = tempfile::tempdir().unwrap();
     let t = std::time::Instant::now();
-    Command::cargo_bin("aeroflutter")
+    let out = Command::cargo_bin("aeroflutter")
         .unwrap()
-        .args(["reproduce", "--quick", "--quiet", "--out"])
+        .args(["reproduce", "--quick", "--out"])
         .arg(dir.path())
-        .assert()
-        .success();
+        .output()
+        .unwrap();
+    assert!(out.status.success());
     eprintln!("reproduce --quick: {:.1} s", t.elapsed().as_secs_f64());
+    // stderr is not a terminal here: a line per stage instead of the bar.
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    let stages = stderr
+        .lines()
+        .filter(|l| l.starts_with("reproduce: stage "))
+        .count();
+    assert!(
+        stages >= 10 && stderr.contains("reproduce: stage 1 of "),
+        "{stderr}"
+    );
     let md = std::fs::read_to_string(dir.path().join("report.md")).unwrap();
     assert!(md.contains("QUICK RUN"), "quick runs are labelled");
     // Every claim the paper makes about its results has a row with a verdict.

@@ -239,6 +239,28 @@ fn an_unwritable_output_directory_is_bad_input() {
         .unwrap();
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("cannot create the output directory"));
+    // An existing directory that cannot be written to (sysfs refuses new
+    // files even to root): exit 2 as well, not 1 after the run.
+    let sys = Path::new("/sys");
+    if sys.is_dir() && std::fs::File::create(sys.join(".aeroflutter-probe")).is_err() {
+        let out = aeroflutter()
+            .args([
+                "simulate",
+                "--quiet",
+                "--set",
+                "run.steps=5",
+                "--out",
+                "/sys",
+            ])
+            .output()
+            .unwrap();
+        assert_eq!(out.status.code(), Some(2));
+        assert!(
+            String::from_utf8_lossy(&out.stderr).contains("the output directory is not writable"),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
 }
 
 #[test]
@@ -367,4 +389,77 @@ fn a_rerun_sweep_skips_finished_cases() {
         4
     );
     eprintln!("damping sweep: first run {first:?}, rerun {second:?}");
+}
+
+/// Ctrl-C in `bifurcation` keeps the finished points of an unfinished
+/// branch (with the state after the last), says so and how to continue
+/// (exit 130); the rerun continues from them and gives the uninterrupted
+/// run's table, bit for bit.
+#[test]
+fn an_interrupted_bifurcation_keeps_its_points_and_continues_from_them() {
+    let dir = tempfile::tempdir().unwrap();
+    let args = |out: &Path| {
+        let mut c = std::process::Command::new(binary());
+        c.args([
+            "bifurcation",
+            "--quiet",
+            "--no-flutter",
+            "--speeds",
+            "2.10:2.25:0.05",
+            "--preset-angles",
+            "0",
+            "--direction",
+            "up",
+            "--set",
+            "aero.elements=8",
+            "--set",
+            "lco.max_cycles=60",
+            "--out",
+        ])
+        .arg(out);
+        c
+    };
+    let whole = dir.path().join("whole");
+    assert!(args(&whole).status().unwrap().success());
+    let cut = dir.path().join("cut");
+    let child = args(&cut)
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    // Stop it once the first point is kept.
+    let t = Instant::now();
+    let kept = || {
+        std::fs::read_dir(cut.join("cases")).is_ok_and(|d| {
+            d.flatten()
+                .any(|e| e.file_name().to_string_lossy().starts_with("branch_point-"))
+        })
+    };
+    while !kept() {
+        assert!(t.elapsed() < Duration::from_secs(120), "no point was kept");
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    let status = std::process::Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(status.success());
+    let output = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&output.stderr);
+    assert_eq!(output.status.code(), Some(130), "{err}");
+    assert!(
+        err.contains("bifurcation: interrupted;")
+            && err.contains("finished points kept in")
+            && err.contains("rerun the same command"),
+        "{err}"
+    );
+    // Stopped inside the branch: its points so far are kept on their own.
+    assert!(!err.contains("(0 of them"), "{err}");
+    assert!(!cut.join("bifurcation.csv").exists());
+    assert!(args(&cut).status().unwrap().success());
+    assert_eq!(
+        std::fs::read(whole.join("bifurcation.csv")).unwrap(),
+        std::fs::read(cut.join("bifurcation.csv")).unwrap(),
+        "the continued run's table differs from the uninterrupted one"
+    );
 }

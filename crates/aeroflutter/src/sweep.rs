@@ -4,12 +4,13 @@
 //! cluster later) can run them.
 
 use crate::analysis::lco::{
-    BranchPoint, LimitCycle, LimitCycleSystem, Observation, SettleOptions, continuation, settle,
+    BranchPoint, LimitCycle, LimitCycleSystem, Observation, SettleOptions, continuation_from,
+    settle,
 };
 use crate::case::Case;
 use crate::error::{InvalidParameters, SimulationError};
 use crate::motion::Motion;
-use crate::simulation::Simulation;
+use crate::simulation::{Checkpoint, Simulation};
 
 /// Direction of a continuation in speed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -97,6 +98,29 @@ impl Aeroelastic {
     /// and preset angle, held for `hold_semichords` of travel first (none at
     /// zero preset angle); the hold is run here.
     pub fn start(case: &Case, hold_semichords: f64) -> Result<Self, SimulationError> {
+        let (c, kick) = Self::prepared(case, hold_semichords);
+        let mut simulation = Simulation::new(c).map_err(invalid)?;
+        for _ in 0..simulation.release_step() {
+            simulation.step()?;
+        }
+        Ok(Self { simulation, kick })
+    }
+
+    /// [`Aeroelastic::start`] continued from `checkpoint`, taken of such a
+    /// system (bit for bit the system it was taken of).
+    pub fn resume(
+        case: &Case,
+        hold_semichords: f64,
+        checkpoint: &Checkpoint,
+    ) -> Result<Self, SimulationError> {
+        let (c, kick) = Self::prepared(case, hold_semichords);
+        let simulation = Simulation::resume(c, checkpoint).map_err(invalid)?;
+        Ok(Self { simulation, kick })
+    }
+
+    /// The case the system runs (free, about its equilibrium, held first,
+    /// without end) and its kick.
+    fn prepared(case: &Case, hold_semichords: f64) -> (Case, (f64, f64)) {
         let mut c = case.clone();
         c.motion = Motion::Free;
         c.about_equilibrium = true;
@@ -111,11 +135,7 @@ impl Aeroelastic {
         } else {
             (c.initial.h, c.initial.alpha)
         };
-        let mut simulation = Simulation::new(c).map_err(invalid)?;
-        for _ in 0..simulation.release_step() {
-            simulation.step()?;
-        }
-        Ok(Self { simulation, kick })
+        (c, kick)
     }
 }
 
@@ -166,12 +186,49 @@ pub fn run_branch(
     i: usize,
     report: &mut dyn FnMut(&BranchPoint),
 ) -> Result<Vec<BranchPoint>, SimulationError> {
+    run_branch_from(plan, i, None, &mut |p, _| report(p))
+}
+
+/// Where a branch left off: its finished points and the simulation's
+/// checkpoint after the last of them.
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[derive(Debug, Clone)]
+pub struct BranchProgress {
+    /// The finished points, in the branch's order.
+    pub points: Vec<BranchPoint>,
+    /// The simulation after the last of them.
+    pub checkpoint: Checkpoint,
+}
+
+/// [`run_branch`] resumed from `start` (the same points as an
+/// uninterrupted run, to the bit: the simulation resumes from its
+/// checkpoint), with `report` given the points so far and the checkpoint
+/// after each new point.
+pub fn run_branch_from(
+    plan: &BifurcationPlan,
+    i: usize,
+    start: Option<BranchProgress>,
+    report: &mut dyn FnMut(&BranchPoint, &dyn Fn() -> Checkpoint),
+) -> Result<Vec<BranchPoint>, SimulationError> {
     let b = &plan.branches[i];
     let mut case = plan.base.clone();
     case.preset_angle = b.preset_angle;
     case.reduced_velocity = b.speeds[0];
-    let mut system = Aeroelastic::start(&case, plan.hold_semichords)?;
-    continuation(&mut system, &b.speeds, &plan.settle, false, report)
+    let (mut system, done) = match start {
+        Some(s) if !s.points.is_empty() && s.points.len() <= b.speeds.len() => (
+            Aeroelastic::resume(&case, plan.hold_semichords, &s.checkpoint)?,
+            s.points,
+        ),
+        _ => (Aeroelastic::start(&case, plan.hold_semichords)?, Vec::new()),
+    };
+    continuation_from(
+        &mut system,
+        &b.speeds,
+        &plan.settle,
+        false,
+        done,
+        &mut |p, s: &Aeroelastic| report(p, &|| s.simulation.checkpoint()),
+    )
 }
 
 /// One limit cycle of `case` at its speed: released from its static

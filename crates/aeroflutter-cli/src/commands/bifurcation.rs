@@ -92,11 +92,24 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         "points",
     );
     let started = std::time::Instant::now();
+    super::stop_on_interrupt();
     let report = job.run(Hooks {
         progress: &super::BarProgress(bar.clone()),
         store: Some(&crate::cache::FileStore(out)),
     });
     bar.finish_and_clear();
+    if let Some(e) = super::interrupted(
+        "bifurcation",
+        &format!(
+            "{} finished points kept in {} ({} of them on branches not yet finished); \
+             rerun the same command to continue from them",
+            report.rows.len() + report.kept_points,
+            out.join("cases").display(),
+            report.kept_points
+        ),
+    ) {
+        return Err(e);
+    }
     let wall = started.elapsed().as_secs_f64();
     let base = job.case();
     let w_alpha = base.pitch_frequency();
@@ -174,7 +187,12 @@ fn write_csv(out: &Path, rows: &Points, w_alpha: f64) -> anyhow::Result<()> {
         .map(|r| i64::from(r.1 == Direction::Up))
         .collect();
     let settled: Vec<i64> = rows.iter().map(|r| i64::from(r.2.cycle.settled)).collect();
+    let direction: Vec<&'static str> = rows
+        .iter()
+        .map(|r| if r.1 == Direction::Up { "up" } else { "down" })
+        .collect();
     let mut table: Vec<(&str, Column<'_>)> = vec![
+        ("direction", Column::Text(direction)),
         ("direction_up", Column::Int(dir)),
         ("settled", Column::Int(settled)),
     ];

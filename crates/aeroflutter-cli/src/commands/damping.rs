@@ -47,11 +47,21 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     super::create_out(out)?;
     let bar = progress_counter(job.runs() as u64, args.common.quiet, "damping", "runs");
     let started = std::time::Instant::now();
+    super::stop_on_interrupt();
     let report = job.run(Hooks {
         progress: &super::BarProgress(bar.clone()),
         store: Some(&crate::cache::FileStore(out)),
     });
     bar.finish_and_clear();
+    if let Some(e) = super::interrupted(
+        "damping",
+        &format!(
+            "the finished runs are kept in {}; rerun the same command to reuse them",
+            out.join("cases").display()
+        ),
+    ) {
+        return Err(e);
+    }
     let wall = started.elapsed().as_secs_f64();
     let (rows, failures, angles) = (&report.rows, &report.failures, &report.angles);
     output::write_json(&out.join("damping.json"), &report.document)?;

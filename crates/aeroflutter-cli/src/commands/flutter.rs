@@ -62,11 +62,21 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         job.progress_unit(),
     );
     let started = std::time::Instant::now();
+    super::stop_on_interrupt();
     let report = job.run(Hooks {
         progress: &super::BarProgress(bar.clone()),
         store: Some(&crate::cache::FileStore(out)),
     });
     bar.finish_and_clear();
+    if let Some(e) = super::interrupted(
+        "flutter",
+        &format!(
+            "the finished searches are kept in {}; rerun the same command to reuse them",
+            out.join("cases").display()
+        ),
+    ) {
+        return Err(e);
+    }
     let wall = started.elapsed().as_secs_f64();
     let base = &resolved.case;
     let (rows, classical, failures, warnings) = (

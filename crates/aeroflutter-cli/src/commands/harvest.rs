@@ -45,11 +45,21 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     let out = &args.common.out;
     super::create_out(out)?;
     let bar = progress_counter(0, args.common.quiet, "harvest", "cycles");
+    super::stop_on_interrupt();
     let doc = job.run(Hooks {
         progress: &super::BarProgress(bar.clone()),
         store: Some(&crate::cache::FileStore(out)),
     });
     bar.finish_and_clear();
+    if let Some(e) = super::interrupted(
+        "harvest",
+        &format!(
+            "the finished limit cycles are kept in {}; rerun the same command to reuse them",
+            out.join("cases").display()
+        ),
+    ) {
+        return Err(e);
+    }
     output::write_json(&out.join("harvest.json"), &doc)?;
     write_tables(out, &doc)?;
     figures(out, &doc, &resolved.case)?;

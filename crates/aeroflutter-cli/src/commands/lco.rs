@@ -46,13 +46,19 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     let started = std::time::Instant::now();
     let spinner = super::progress_counter(1, args.common.quiet, "lco", "runs");
     spinner.enable_steady_tick(std::time::Duration::from_millis(500));
-    let report = job
-        .run(Hooks {
-            progress: &super::BarProgress(spinner.clone()),
-            store: None,
-        })
-        .map_err(|e| CommandError::Runtime(e.into()))?;
+    super::stop_on_interrupt();
+    let report = job.run(Hooks {
+        progress: &super::BarProgress(spinner.clone()),
+        store: None,
+    });
     spinner.finish_and_clear();
+    if let Some(e) = super::interrupted(
+        "lco",
+        "nothing kept (one limit cycle is one run; a rerun starts it again)",
+    ) {
+        return Err(e);
+    }
+    let report = report.map_err(|e| CommandError::Runtime(e.into()))?;
     let LcoReport {
         cycle,
         frequency,

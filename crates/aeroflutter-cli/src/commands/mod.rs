@@ -92,7 +92,34 @@ pub fn create_out(out: &std::path::Path) -> Result<(), CommandError> {
             "--out {}: cannot create the output directory: {e}",
             out.display()
         )]))
-    })
+    })?;
+    // An existing directory that cannot be written to is bad input too
+    // (exit 2, before anything runs), like one that cannot be created.
+    let probe = out.join(format!(".aeroflutter-write-check-{}", std::process::id()));
+    match std::fs::File::create(&probe) {
+        Ok(_) => {
+            let _ = std::fs::remove_file(&probe);
+            Ok(())
+        }
+        Err(e) => Err(CommandError::Input(InputError(vec![format!(
+            "--out {}: the output directory is not writable: {e}",
+            out.display()
+        )]))),
+    }
+}
+
+/// Stops the work on Ctrl-C (SIGINT) or SIGTERM instead of killing the
+/// process: every simulation stops at its next step, and the command says
+/// what it kept ([`interrupted`]).
+pub fn stop_on_interrupt() {
+    let _ = ctrlc::set_handler(aeroflutter::cancel::request);
+}
+
+/// The error of a command stopped by [`stop_on_interrupt`], if it was:
+/// what it kept (`kept`) and how to continue, exit code 130.
+pub fn interrupted(command: &str, kept: &str) -> Option<CommandError> {
+    aeroflutter::cancel::requested()
+        .then(|| CommandError::Interrupted(format!("{command}: interrupted; {kept}")))
 }
 
 /// The line a sweep prints when it reused finished cases of an earlier

@@ -497,7 +497,23 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     let started = std::time::Instant::now();
     let mut failures = Vec::new();
     let mut timings = Vec::new();
-    for st in &plan {
+    // Without a terminal (a log, CI, nohup) the bar is hidden: a line per
+    // stage on stderr instead, so that a long run shows it is alive.
+    let lines = {
+        use std::io::IsTerminal;
+        !args.common.quiet && !std::io::stderr().is_terminal()
+    };
+    let total = plan.len();
+    for (k, st) in plan.iter().enumerate() {
+        if lines {
+            eprintln!(
+                "reproduce: stage {} of {total}: {} ({}), {:.0} s so far",
+                k + 1,
+                st.figure,
+                st.name,
+                started.elapsed().as_secs_f64()
+            );
+        }
         bar.set_message(format!("{} ({})", st.figure, st.name));
         let dir = out.join(st.name);
         let key = aeroflutter::jobs::key(&(

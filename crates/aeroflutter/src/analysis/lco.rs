@@ -557,8 +557,30 @@ pub fn continuation<S: LimitCycleSystem>(
     kick_first: bool,
     report: &mut dyn FnMut(&BranchPoint),
 ) -> Result<Vec<BranchPoint>, S::Error> {
-    let mut out: Vec<BranchPoint> = Vec::with_capacity(parameters.len());
-    for (i, &p) in parameters.iter().enumerate() {
+    continuation_from(
+        system,
+        parameters,
+        options,
+        kick_first,
+        Vec::new(),
+        &mut |p, _| report(p),
+    )
+}
+
+/// [`continuation`] resumed after the points `done` (the first
+/// `done.len()` parameters, `system` in the state the last of them left
+/// it in), with `report` given each new point and the system after it.
+pub fn continuation_from<S: LimitCycleSystem>(
+    system: &mut S,
+    parameters: &[f64],
+    options: &SettleOptions,
+    kick_first: bool,
+    done: Vec<BranchPoint>,
+    report: &mut dyn FnMut(&BranchPoint, &S),
+) -> Result<Vec<BranchPoint>, S::Error> {
+    let mut out = done;
+    out.reserve(parameters.len().saturating_sub(out.len()));
+    for (i, &p) in parameters.iter().enumerate().skip(out.len()) {
         system.set_parameter(p)?;
         let rest = out.last().map(|b| b.cycle.at_rest).unwrap_or(kick_first);
         if (i == 0 && kick_first) || (i > 0 && rest) {
@@ -569,7 +591,7 @@ pub fn continuation<S: LimitCycleSystem>(
             parameter: p,
             cycle,
         };
-        report(&point);
+        report(&point, system);
         out.push(point);
     }
     Ok(out)

@@ -8,7 +8,7 @@ use crate::analysis::flutter::{FlutterOptions, flutter_search};
 use crate::analysis::hopf::{HopfCharacter, classify, onset_from_branch};
 use crate::analysis::lco::{BranchPoint, SettleOptions};
 use crate::config::{self, InputError, Resolved};
-use crate::sweep::{BifurcationPlan, Direction, run_branch};
+use crate::sweep::{BifurcationPlan, BranchProgress, Direction, run_branch_from};
 use rayon::prelude::*;
 use serde::Serialize;
 
@@ -89,6 +89,9 @@ pub struct BifurcationReport {
     pub failures: Vec<super::Failure>,
     /// Branches read back from the store.
     pub reused: usize,
+    /// Points of unfinished branches kept in the store in this run (an
+    /// interrupted run continues from them when rerun).
+    pub kept_points: usize,
     /// `bifurcation.json`.
     pub document: BifurcationDocument,
     /// The attached-flow envelope's warning, if a point leaves it.
@@ -294,6 +297,7 @@ impl BifurcationJob {
         let (plan, base, resolved, angles) = (&self.plan, &self.base, &self.resolved, &self.angles);
         hooks.progress.set_total(self.points() as u64);
         let reused = std::sync::atomic::AtomicUsize::new(0);
+        let kept = std::sync::atomic::AtomicUsize::new(0);
         // Branches and (optionally) one flutter search per angle, all in parallel.
         let (branches, flutter): (Vec<_>, Vec<_>) = rayon::join(
             || {
@@ -311,12 +315,39 @@ impl BifurcationJob {
                             "branch",
                         );
                         let (r, was_reused) = hooks.cached("branch", &description, || {
-                            run_branch(plan, i, &mut |p| {
+                            // An interrupted run left the branch's finished
+                            // points (and the state after the last) in the
+                            // store: continue from there.
+                            let start = resume_point(&hooks, &description, b.speeds.len());
+                            if let Some(s) = &start {
+                                hooks.progress.advance(s.points.len() as u64);
+                            }
+                            let mut so_far: Vec<BranchPoint> =
+                                start.as_ref().map(|s| s.points.clone()).unwrap_or_default();
+                            run_branch_from(plan, i, start, &mut |p, checkpoint| {
                                 hooks.progress.advance(1);
                                 hooks.progress.message(&format!(
                                     "V = {:.3}: alpha amplitude {:.3e}",
                                     p.parameter, p.cycle.measures[1].amplitude
                                 ));
+                                so_far.push(p.clone());
+                                if let Some(store) = hooks.store
+                                    && so_far.len() < b.speeds.len()
+                                {
+                                    let progress = BranchProgress {
+                                        points: so_far.clone(),
+                                        checkpoint: checkpoint(),
+                                    };
+                                    if let Ok(text) = serde_json::to_string(&progress) {
+                                        let key = super::key(&(
+                                            super::BUILD_ID,
+                                            &description,
+                                            so_far.len(),
+                                        ));
+                                        store.store("branch_point", &key, &text);
+                                        kept.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                                    }
+                                }
                             })
                             .map(|points| {
                                 // The measure windows are not kept: the
@@ -396,6 +427,7 @@ impl BifurcationJob {
             hopf,
             failures,
             reused: reused.into_inner(),
+            kept_points: kept.into_inner(),
             document,
             warning: worst.and_then(|(a, v, l)| {
                 super::envelope::time_domain_warning(
@@ -490,4 +522,21 @@ impl BifurcationRow {
             lesp_max: c.lesp_max(),
         }
     }
+}
+
+/// The furthest stored progress of the branch `description` (of `len`
+/// speeds) that an interrupted run left, if any.
+fn resume_point(
+    hooks: &Hooks<'_>,
+    description: &impl Serialize,
+    len: usize,
+) -> Option<BranchProgress> {
+    let store = hooks.store?;
+    (1..len).rev().find_map(|k| {
+        let key = super::key(&(super::BUILD_ID, description, k));
+        store
+            .load("branch_point", &key)
+            .and_then(|t| serde_json::from_str::<BranchProgress>(&t).ok())
+            .filter(|p| p.points.len() == k)
+    })
 }
