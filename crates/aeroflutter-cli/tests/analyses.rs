@@ -175,6 +175,31 @@ fn lco_writes_measures_figures_and_animation() {
         }
     }
     assert!(doc["amplitude"]["alpha"].as_f64().unwrap() > 0.05);
+    // The plunge in semichords beside the lattice's element lengths
+    // (8 elements: b = 4 element lengths).
+    for m in ["amplitude", "mean", "rms"] {
+        let (h, hb) = (
+            doc[m]["h"].as_f64().unwrap(),
+            doc[m]["h_over_b"].as_f64().unwrap(),
+        );
+        assert!(
+            (hb - h / 4.0).abs() <= 1e-12 * h.abs().max(1.0),
+            "{m}: {h} {hb}"
+        );
+    }
+    assert_eq!(doc["units"]["h_over_b"], "semichords b");
+    let csv = std::fs::read_to_string(dir.path().join("lco.csv")).unwrap();
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    let row: Vec<f64> = csv
+        .lines()
+        .nth(1)
+        .unwrap()
+        .split(',')
+        .map(|x| x.parse().unwrap())
+        .collect();
+    let col = |n: &str| row[header.iter().position(|h| *h == n).unwrap()];
+    assert!((col("h_over_b") - col("h") / 4.0).abs() < 1e-12);
+    assert!((col("s") - col("time") / 4.0).abs() < 1e-9);
     assert!(!doc["spectral_peaks"].as_array().unwrap().is_empty());
     // A settled one-frequency cycle: periodic, one point in the section.
     assert_eq!(doc["character"], "periodic", "{doc}");
@@ -269,6 +294,23 @@ fn bifurcation_sweep_finds_a_supercritical_hopf() {
     ] {
         assert!(dir.path().join(f).exists(), "{f}");
     }
+    // The plunge in semichords too (8 elements: b = 4 element lengths).
+    let table = std::fs::read_to_string(dir.path().join("bifurcation.csv")).unwrap();
+    let header: Vec<&str> = table.lines().next().unwrap().split(',').collect();
+    let (jh, jb) = (
+        header.iter().position(|h| *h == "h_amplitude").unwrap(),
+        header
+            .iter()
+            .position(|h| *h == "h_over_b_amplitude")
+            .unwrap(),
+    );
+    for line in table.lines().skip(1) {
+        let f: Vec<&str> = line.split(',').collect();
+        let (h, hb): (f64, f64) = (f[jh].parse().unwrap(), f[jb].parse().unwrap());
+        assert!((hb - h / 4.0).abs() <= 1e-12 * h.max(1.0), "{line}");
+    }
+    let r0 = &doc["results"][0]["measures"];
+    assert!(r0["h_over_b"]["amplitude"].is_number(), "{r0}");
     // The direction in words (and as 1/0 beside it).
     let csv = std::fs::read_to_string(dir.path().join("bifurcation.csv")).unwrap();
     let mut lines = csv.lines();

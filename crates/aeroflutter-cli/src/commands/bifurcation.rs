@@ -118,7 +118,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     if let Some(w) = &report.warning {
         super::warn(w);
     }
-    write_csv(out, rows, w_alpha)?;
+    write_csv(out, rows, w_alpha, base.semichord())?;
     draw(out, base, rows, &angles, &speeds, &request.directions)?;
     if !args.common.quiet {
         println!(
@@ -164,7 +164,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
 type Points = [(f64, Direction, BranchPoint)];
 
 /// `bifurcation.csv`: one row per point (frequencies over `w_alpha`).
-fn write_csv(out: &Path, rows: &Points, w_alpha: f64) -> anyhow::Result<()> {
+fn write_csv(out: &Path, rows: &Points, w_alpha: f64, semichord: f64) -> anyhow::Result<()> {
     // CSV: one row per point.
     let f = |g: &dyn Fn(&(f64, Direction, BranchPoint)) -> f64| {
         rows.iter().map(g).collect::<Vec<f64>>()
@@ -182,6 +182,19 @@ fn write_csv(out: &Path, rows: &Points, w_alpha: f64) -> anyhow::Result<()> {
         cols.push((format!("{name}_mean"), f(&|r| r.2.cycle.measures[i].mean)));
         cols.push((format!("{name}_rms"), f(&|r| r.2.cycle.measures[i].rms)));
     }
+    // The plunge in semichords too (h above is in element lengths).
+    cols.push((
+        "h_over_b_amplitude".into(),
+        f(&|r| r.2.cycle.measures[0].amplitude / semichord),
+    ));
+    cols.push((
+        "h_over_b_mean".into(),
+        f(&|r| r.2.cycle.measures[0].mean / semichord),
+    ));
+    cols.push((
+        "h_over_b_rms".into(),
+        f(&|r| r.2.cycle.measures[0].rms / semichord),
+    ));
     let dir: Vec<i64> = rows
         .iter()
         .map(|r| i64::from(r.1 == Direction::Up))
@@ -245,15 +258,18 @@ fn draw(
             }
         };
     let title = |what: &str| format!("{what}, {}", super::aero_label(base));
+    // The plunge in semichords (h / b), as every figure draws it.
+    let b = base.semichord();
+    let per = |i: usize| if i == 0 { 1.0 / b } else { 1.0 };
     let dynamic = |p: &BranchPoint, i: usize| {
         if p.cycle.at_rest {
             0.0
         } else {
-            p.cycle.measures[i].amplitude
+            p.cycle.measures[i].amplitude * per(i)
         }
     };
-    let stat = |p: &BranchPoint, i: usize| p.cycle.measures[i].mean;
-    let rms = |p: &BranchPoint, i: usize| p.cycle.measures[i].rms;
+    let stat = |p: &BranchPoint, i: usize| p.cycle.measures[i].mean * per(i);
+    let rms = |p: &BranchPoint, i: usize| p.cycle.measures[i].rms * per(i);
     for (file, what, short, m) in [
         (
             "bifurcation_amplitude.png",
@@ -272,7 +288,7 @@ fn draw(
         let panels: Vec<Panel> = MAIN
             .iter()
             .map(|&(i, name, unit)| {
-                against_speed(m, i, &format!("{short} of {}{unit}", plot::symbol(name)))
+                against_speed(m, i, &format!("{short} of {}", labelled(name, unit)))
             })
             .collect();
         plot::curves(&out.join(file), &title(what), &panels)?;
@@ -301,7 +317,7 @@ fn draw(
             }
             Panel {
                 x_label: "preset angle [deg]".into(),
-                y_label: format!("amplitude of {}{label}", plot::symbol(name)),
+                y_label: format!("amplitude of {}", labelled(name, label)),
                 series,
                 legend_right: true,
             }
@@ -313,6 +329,16 @@ fn draw(
         &vs_angle,
     )?;
     Ok(())
+}
+
+/// A main quantity's symbol and unit as the figures label it: the plunge
+/// as `h / b` in semichords.
+fn labelled(name: &str, unit: &str) -> String {
+    if name == "h" {
+        format!("{} / b [semichords]", plot::symbol(name))
+    } else {
+        format!("{}{unit}", plot::symbol(name))
+    }
 }
 
 /// The points of `rows` at `angles` that did not settle, as hollow markers

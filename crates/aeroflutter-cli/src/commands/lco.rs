@@ -78,10 +78,10 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     let t: Vec<f64> = win.iter().map(|o| o.time).collect();
     let col = |i: usize| win.iter().map(|o| o.values[i]).collect::<Vec<f64>>();
     let cols: Vec<Vec<f64>> = (0..6).map(col).collect();
-    write_tables(out, &t, &cols, section)?;
+    write_tables(out, &t, &cols, section, case.semichord())?;
     let title = title_of(case, cycle, frequency);
     draw_time(out, case, &title, &t, &cols)?;
-    draw_phase(out, &title, &cols)?;
+    draw_phase(out, &title, &cols, case.semichord())?;
     draw_spectrum(out, case, cycle, &title, &cols)?;
     draw_poincare(out, case, cycle, character, section, &cols)?;
     // A model without a wake (the Wagner model) has none to show.
@@ -99,6 +99,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     if !args.common.quiet {
         print_summary(
             cycle,
+            case.semichord(),
             character,
             frequency,
             started.elapsed().as_secs_f64(),
@@ -108,17 +109,23 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     Ok(())
 }
 
-/// `lco.csv` (the measured cycles) and `poincare.csv`.
+/// `lco.csv` (the measured cycles: the lattice's `time` and `h`, and the
+/// same in semichords, `s` and `h_over_b`) and `poincare.csv`.
 fn write_tables(
     out: &Path,
     t: &[f64],
     cols: &[Vec<f64>],
     section: &[(f64, f64)],
+    b: f64,
 ) -> anyhow::Result<()> {
     let mut table = vec![("time", Column::Float(t))];
     for (i, name) in QUANTITIES.iter().enumerate() {
         table.push((name, Column::Float(&cols[i])));
     }
+    let s: Vec<f64> = t.iter().map(|t| t / b).collect();
+    let h_over_b: Vec<f64> = cols[0].iter().map(|h| h / b).collect();
+    table.push(("s", Column::Float(&s)));
+    table.push(("h_over_b", Column::Float(&h_over_b)));
     output::write_atomic(&out.join("lco.csv"), &output::csv(&table))?;
     let (pa, pd): (Vec<f64>, Vec<f64>) = section.iter().copied().unzip();
     output::write_atomic(
@@ -174,8 +181,14 @@ fn draw_time(
     Ok(())
 }
 
-/// `lco_phase.png`: four phase portraits.
-fn draw_phase(out: &Path, title: &str, cols: &[Vec<f64>]) -> anyhow::Result<()> {
+/// `lco_phase.png`: four phase portraits (the plunge as `h / b`, its rate
+/// in `U`, with `b` the semichord in element lengths).
+fn draw_phase(out: &Path, title: &str, cols: &[Vec<f64>], b: f64) -> anyhow::Result<()> {
+    let mut cols = cols.to_vec();
+    for h in &mut cols[0] {
+        *h /= b;
+    }
+    let cols = &cols;
     let portrait = |x: usize, y: usize, xl: &str, yl: &str| Panel {
         x_label: xl.into(),
         y_label: yl.into(),
@@ -199,7 +212,7 @@ fn draw_phase(out: &Path, title: &str, cols: &[Vec<f64>]) -> anyhow::Result<()> 
         &format!("Phase portraits; {title}"),
         &[
             portrait(1, 3, "alpha [rad]", "alpha_dot [rad per l/U]"),
-            portrait(0, 2, "h [element lengths]", "h_dot [l per l/U]"),
+            portrait(0, 2, "plunge h / b [semichords]", "plunge rate h_dot / U"),
             portrait(1, 4, "alpha [rad]", "lift coefficient c_l"),
             portrait(1, 5, "alpha [rad]", "moment coefficient c_m"),
         ],
@@ -219,6 +232,9 @@ fn draw_spectrum(
     let spectrum_panel = |i: usize, name: &str| {
         let (f, a) =
             aeroflutter::analysis::spectrum::amplitude_spectrum(&cols[i], case.aero.time_step);
+        // The plunge in semichords, as everywhere a user reads it.
+        let per = if i == 0 { 1.0 / case.semichord() } else { 1.0 };
+        let a: Vec<f64> = a.iter().map(|a| a * per).collect();
         Panel {
             x_label: "frequency w / w_alpha".into(),
             y_label: format!("log10 of the amplitude of {name}"),
@@ -247,7 +263,7 @@ fn draw_spectrum(
         &out.join("lco_spectrum.png"),
         &format!("Spectra; {title}"),
         &[
-            spectrum_panel(0, "h"),
+            spectrum_panel(0, "h / b"),
             spectrum_panel(1, "alpha"),
             spectrum_panel(4, "c_l"),
             spectrum_panel(5, "c_m"),
@@ -292,6 +308,7 @@ fn draw_poincare(
 /// The summary on standard output.
 fn print_summary(
     cycle: &LimitCycle,
+    semichord: f64,
     character: &Character,
     frequency: f64,
     seconds: f64,
@@ -316,9 +333,18 @@ fn print_summary(
     );
     for (i, name) in MAIN {
         let m = cycle.measures[i];
+        // The plunge in semichords (h / b), as in lco.json's h_over_b.
+        let (name, per) = if name == "h" {
+            ("h/b", 1.0 / semichord)
+        } else {
+            (name, 1.0)
+        };
         println!(
             "  {name:>5}: amplitude {:.5e}  mean {:.5e}  rms {:.5e}  peaks/period {:.2}",
-            m.amplitude, m.mean, m.rms, m.peaks_per_period
+            m.amplitude * per,
+            m.mean * per,
+            m.rms * per,
+            m.peaks_per_period
         );
     }
     if !cycle.at_rest {

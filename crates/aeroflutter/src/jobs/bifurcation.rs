@@ -130,8 +130,10 @@ pub struct PointMeasures {
 /// The measures of the four main quantities ([`MAIN`]).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct MainMeasures {
-    /// Plunge `h`, element lengths.
+    /// Plunge `h`, element lengths (the lattice's unit).
     pub h: PointMeasures,
+    /// Plunge over the semichord, `h / b` (peaks per period as `h`'s).
+    pub h_over_b: PointMeasures,
     /// Pitch `alpha`, radians.
     pub alpha: PointMeasures,
     /// Lift coefficient.
@@ -171,6 +173,8 @@ pub struct BifurcationUnits {
     pub frequency: &'static str,
     /// Of `h`.
     pub h: &'static str,
+    /// Of `h_over_b`.
+    pub h_over_b: &'static str,
     /// Of `alpha`.
     pub alpha: &'static str,
 }
@@ -407,7 +411,7 @@ impl BifurcationJob {
         let document = BifurcationDocument {
             results: rows
                 .iter()
-                .map(|(a, d, p)| BifurcationRow::of(*a, *d, p, w_alpha))
+                .map(|(a, d, p)| BifurcationRow::of(*a, *d, p, w_alpha, base.semichord()))
                 .collect(),
             hopf: hopf.clone(),
             failures: failures.clone(),
@@ -418,7 +422,8 @@ impl BifurcationJob {
             inputs: resolved.file.clone(),
             units: BifurcationUnits {
                 frequency: "w / w_alpha",
-                h: "element lengths",
+                h: "element lengths (c / aero.elements; h_over_b is in semichords)",
+                h_over_b: "semichords b",
                 alpha: "radians",
             },
         };
@@ -493,8 +498,15 @@ fn hopf_rows(
 
 impl BifurcationRow {
     /// The row of point `p` of the branch at `preset_angle_deg` (degrees)
-    /// going `direction`; frequencies over `w_alpha`.
-    pub fn of(preset_angle_deg: f64, direction: Direction, p: &BranchPoint, w_alpha: f64) -> Self {
+    /// going `direction`; frequencies over `w_alpha`, `h_over_b` over the
+    /// `semichord` (element lengths).
+    pub fn of(
+        preset_angle_deg: f64,
+        direction: Direction,
+        p: &BranchPoint,
+        w_alpha: f64,
+        semichord: f64,
+    ) -> Self {
         let c = &p.cycle;
         let m = |k: usize| {
             let q = &c.measures[MAIN[k].0];
@@ -515,6 +527,12 @@ impl BifurcationRow {
             frequency: c.frequency / w_alpha,
             measures: MainMeasures {
                 h: m(0),
+                h_over_b: PointMeasures {
+                    amplitude: m(0).amplitude / semichord,
+                    mean: m(0).mean / semichord,
+                    rms: m(0).rms / semichord,
+                    peaks_per_period: m(0).peaks_per_period,
+                },
                 alpha: m(1),
                 cl: m(2),
                 cm: m(3),

@@ -18,8 +18,10 @@ pub const MAIN: [(usize, &str); 4] = [(0, "h"), (1, "alpha"), (4, "cl"), (5, "cm
 /// One measure of the four main quantities (`amplitude`, `mean`, ...).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct MainQuantities {
-    /// Plunge `h`, element lengths.
+    /// Plunge `h`, element lengths (the lattice's unit).
     pub h: f64,
+    /// Plunge over the semichord, `h / b`.
+    pub h_over_b: f64,
     /// Pitch `alpha`, radians.
     pub alpha: f64,
     /// Lift coefficient.
@@ -29,11 +31,23 @@ pub struct MainQuantities {
 }
 
 impl MainQuantities {
-    /// The measure `f` of `cycle`'s main quantities ([`MAIN`]).
-    pub fn of(cycle: &LimitCycle, f: impl Fn(&Measures) -> f64) -> Self {
+    /// The measure `f` of `cycle`'s main quantities ([`MAIN`]); `h_over_b`
+    /// is `h` over `semichord` (element lengths) when `f` is a length, and
+    /// `h`'s own value when it is a count (`dimensionless`).
+    pub fn of(
+        cycle: &LimitCycle,
+        semichord: f64,
+        dimensionless: bool,
+        f: impl Fn(&Measures) -> f64,
+    ) -> Self {
         let q = |k: usize| f(&cycle.measures[MAIN[k].0]);
         Self {
             h: q(0),
+            h_over_b: if dimensionless {
+                q(0)
+            } else {
+                q(0) / semichord
+            },
             alpha: q(1),
             cl: q(2),
             cm: q(3),
@@ -88,6 +102,8 @@ pub struct LcoUnits {
     pub frequency: &'static str,
     /// Of `h`.
     pub h: &'static str,
+    /// Of `h_over_b`.
+    pub h_over_b: &'static str,
     /// Of `alpha`.
     pub alpha: &'static str,
     /// Of the spectral peaks' frequencies.
@@ -209,10 +225,12 @@ impl LcoDocument {
             settled: cycle.settled,
             at_rest: cycle.at_rest,
             frequency,
-            amplitude: MainQuantities::of(cycle, |m| m.amplitude),
-            mean: MainQuantities::of(cycle, |m| m.mean),
-            rms: MainQuantities::of(cycle, |m| m.rms),
-            peaks_per_period: MainQuantities::of(cycle, |m| m.peaks_per_period),
+            amplitude: MainQuantities::of(cycle, case.semichord(), false, |m| m.amplitude),
+            mean: MainQuantities::of(cycle, case.semichord(), false, |m| m.mean),
+            rms: MainQuantities::of(cycle, case.semichord(), false, |m| m.rms),
+            peaks_per_period: MainQuantities::of(cycle, case.semichord(), true, |m| {
+                m.peaks_per_period
+            }),
             spectral_peaks: peaks,
             steps: cycle.steps,
             cycles: cycle.cycles,
@@ -232,7 +250,8 @@ impl LcoDocument {
             inputs: resolved.file.clone(),
             units: LcoUnits {
                 frequency: "w / w_alpha",
-                h: "element lengths",
+                h: "element lengths (c / aero.elements; h_over_b is in semichords)",
+                h_over_b: "semichords b",
                 alpha: "radians",
                 spectral_peaks_frequency: "w / w_alpha",
             },
