@@ -28,13 +28,16 @@ fn render(
     draw: impl FnOnce(DrawingArea<BitMapBackend<'_>, plotters::coord::Shift>) -> Result<()>,
 ) -> Result<()> {
     register_font();
+    figure_log::start();
     crate::output::write_via_temp(path, |tmp| {
         let root = BitMapBackend::new(tmp, size).into_drawing_area();
         root.fill(&WHITE).map_err(|e| anyhow!("{e}"))?;
         draw(root.clone())?;
         root.present().map_err(|e| anyhow!("{e}"))?;
         Ok(())
-    })
+    })?;
+    figure_log::finish(path);
+    Ok(())
 }
 
 fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
@@ -96,12 +99,16 @@ pub fn time_series(
             let (lo, hi) = range(values[skip..].iter().copied());
             let mut chart = ChartBuilder::on(area)
                 .margin(8)
+                .margin_right(30)
                 .x_label_area_size(40)
                 .y_label_area_size(90)
                 .build_cartesian_2d(t0..t1, lo..hi)
                 .map_err(|e| anyhow!("{e}"))?;
+            let (sx, sy) = (t1 - t0, hi - lo);
             chart
                 .configure_mesh()
+                .x_label_formatter(&|v| tick_label(*v, sx))
+                .y_label_formatter(&|v| tick_label(*v, sy))
                 .x_desc(x_label)
                 .y_desc(*label)
                 .light_line_style(RGBColor(238, 238, 238))
@@ -146,15 +153,28 @@ fn wake_panel(
     yr: (f64, f64),
     caption: &str,
 ) -> Result<()> {
+    // The near wake to scale (one chord as long across as along): the
+    // shorter range widened about its centre to the frame's aspect.
+    let (xr, yr) = if caption.contains("near wake") || !caption.contains("whole wake") {
+        let (w, h) = area.dim_in_pixel();
+        let (pw, ph) = (f64::from(w) - 120.0, f64::from(h) - 86.0);
+        to_scale(xr, yr, (pw.max(1.0), ph.max(1.0)))
+    } else {
+        (xr, yr)
+    };
     let mut chart = ChartBuilder::on(area)
         .margin(10)
+        .margin_right(30)
         .caption(caption, ("sans-serif", 16))
         .x_label_area_size(40)
         .y_label_area_size(80)
         .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)
         .map_err(|e| anyhow!("{e}"))?;
+    let (sx, sy) = (xr.1 - xr.0, yr.1 - yr.0);
     chart
         .configure_mesh()
+        .x_label_formatter(&|v| tick_label(*v, sx))
+        .y_label_formatter(&|v| tick_label(*v, sy))
         .x_desc("x / c (downstream)")
         .y_desc("y / c")
         .light_line_style(RGBColor(238, 238, 238))
@@ -193,14 +213,41 @@ fn wake_panel(
         .map_err(|e| anyhow!("{e}"))?
         .label("plate")
         .legend(|(x, y)| PathElement::new([(x - 8, y), (x + 8, y)], BLACK.stroke_width(3)));
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.8))
-        .border_style(BLACK)
-        .label_font(("sans-serif", 14))
-        .draw()
-        .map_err(|e| anyhow!("{e}"))?;
+    let drawn: Vec<(f64, f64)> = (0..fig.x.len())
+        .filter(inside)
+        .map(|i| (fig.x[i], fig.y[i]))
+        .chain(sampled(&fig.plate, xr, yr))
+        .collect();
+    let mut labels: Vec<&str> = kinds
+        .iter()
+        .filter(|k| any_leading || !k.0)
+        .map(|k| k.3)
+        .collect();
+    labels.push("plate");
+    legend(
+        &mut chart,
+        (xr, yr),
+        &drawn,
+        &labels,
+        SeriesLabelPosition::UpperRight,
+    )?;
     Ok(())
+}
+
+/// The ranges `xr`, `yr` widened (the shorter about its centre) so that a
+/// frame of `pixels` (width, height) draws them to the same scale.
+fn to_scale(xr: (f64, f64), yr: (f64, f64), pixels: (f64, f64)) -> ((f64, f64), (f64, f64)) {
+    let (sx, sy) = (xr.1 - xr.0, yr.1 - yr.0);
+    let want = pixels.1 / pixels.0;
+    if sy < want * sx {
+        let c = 0.5 * (yr.0 + yr.1);
+        let h = 0.5 * want * sx;
+        (xr, (c - h, c + h))
+    } else {
+        let c = 0.5 * (xr.0 + xr.1);
+        let h = 0.5 * sy / want;
+        ((c - h, c + h), yr)
+    }
 }
 
 /// The axis ranges of the near wake (up to `near` chords downstream).
@@ -237,9 +284,9 @@ pub fn wake(path: &Path, fig: &WakeFigure<'_>, near: f64) -> Result<()> {
                 .copied()
                 .chain([fig.plate[0].1, fig.plate[1].1]),
         );
-        wake_panel(&full, fig, xr, yr, "whole wake")?;
+        wake_panel(&full, fig, xr, yr, "whole wake (not to scale: y stretched)")?;
         let (xn, yn) = near_ranges(fig, near);
-        wake_panel(&zoom, fig, xn, yn, "near wake")
+        wake_panel(&zoom, fig, xn, yn, "near wake (to scale)")
     })
 }
 
@@ -322,6 +369,12 @@ pub enum Style {
     Hollow,
     /// Crosses without a line: marked points (crossings of zero damping).
     Cross,
+    /// A black dotted line without markers: a second reference, told
+    /// apart from a [`Style::Dashed`] one.
+    Dotted,
+    /// A grey dashed vertical line across the panel at the first point's
+    /// abscissa (a flutter speed); it sets neither range.
+    Vertical,
 }
 
 /// A chart: axis labels and curves.
@@ -377,12 +430,16 @@ fn framed_chart<'a, 'b>(
 ) -> Result<Chart<'a, 'b>> {
     let mut chart = ChartBuilder::on(area)
         .margin(12)
+        .margin_right(30)
         .x_label_area_size(45)
         .y_label_area_size(90)
         .build_cartesian_2d(xs.0..xs.1, ys.0..ys.1)
         .map_err(|e| anyhow!("{e}"))?;
+    let (sx, sy) = (xs.1 - xs.0, ys.1 - ys.0);
     chart
         .configure_mesh()
+        .x_label_formatter(&|v| tick_label(*v, sx))
+        .y_label_formatter(&|v| tick_label(*v, sy))
         .x_desc(labels.0)
         .y_desc(labels.1)
         .light_line_style(RGBColor(238, 238, 238))
@@ -393,8 +450,30 @@ fn framed_chart<'a, 'b>(
     Ok(chart)
 }
 
-/// Draws the legend of `chart` at `position`.
-fn legend<'a, 'b: 'a>(chart: &mut Chart<'a, 'b>, position: SeriesLabelPosition) -> Result<()> {
+/// Draws the legend of `chart` (axes `xs` by `ys`) in the corner whose box
+/// covers the fewest of the data's `points` (lines sampled along their
+/// segments), `prefer` first among equals; `labels` are the legend's
+/// entries (their number and length give the box's size).
+fn legend<'a, 'b: 'a>(
+    chart: &mut Chart<'a, 'b>,
+    (xs, ys): ((f64, f64), (f64, f64)),
+    points: &[(f64, f64)],
+    labels: &[&str],
+    prefer: SeriesLabelPosition,
+) -> Result<()> {
+    let (w, h) = chart.plotting_area().dim_in_pixel();
+    let longest = labels.iter().map(|l| l.chars().count()).max().unwrap_or(0);
+    let size = (
+        (50.0 + 7.8 * longest as f64) / f64::from(w.max(1)),
+        (10.0 + 20.0 * labels.len() as f64) / f64::from(h.max(1)),
+    );
+    let fractions: Vec<(f64, f64)> = points
+        .iter()
+        .filter(|p| p.0.is_finite() && p.1.is_finite())
+        .map(|p| ((p.0 - xs.0) / (xs.1 - xs.0), (p.1 - ys.0) / (ys.1 - ys.0)))
+        .collect();
+    let (position, under, best) = best_corner(&fractions, size, prefer);
+    figure_log::legend(under, best, fractions.len());
     chart
         .configure_series_labels()
         .background_style(WHITE.mix(0.85))
@@ -403,6 +482,166 @@ fn legend<'a, 'b: 'a>(chart: &mut Chart<'a, 'b>, position: SeriesLabelPosition) 
         .position(position)
         .draw()
         .map_err(|e| anyhow!("{e}"))
+}
+
+/// The corner for a legend box of `size` (fractions of the frame) that
+/// covers the fewest of `points` (fractions of the frame), `prefer` first
+/// among equals: the corner, the points it covers, and the fewest any
+/// corner would (the same, by construction; logged for the figure rules).
+pub fn best_corner(
+    points: &[(f64, f64)],
+    size: (f64, f64),
+    prefer: SeriesLabelPosition,
+) -> (SeriesLabelPosition, usize, usize) {
+    use SeriesLabelPosition::{LowerLeft, LowerRight, UpperLeft, UpperRight};
+    let margin = 0.02;
+    let covered = |corner: &SeriesLabelPosition| {
+        let (left, upper) = match corner {
+            UpperLeft => (true, true),
+            UpperRight => (false, true),
+            LowerLeft => (true, false),
+            _ => (false, false),
+        };
+        points
+            .iter()
+            .filter(|&&(fx, fy)| {
+                let in_x = if left {
+                    fx <= size.0 + margin
+                } else {
+                    fx >= 1.0 - size.0 - margin
+                };
+                let in_y = if upper {
+                    fy >= 1.0 - size.1 - margin
+                } else {
+                    fy <= size.1 + margin
+                };
+                in_x && in_y
+            })
+            .count()
+    };
+    let mut order = vec![prefer.clone()];
+    for c in [UpperLeft, UpperRight, LowerRight, LowerLeft] {
+        if std::mem::discriminant(&c) != std::mem::discriminant(&prefer) {
+            order.push(c);
+        }
+    }
+    let counts: Vec<usize> = order.iter().map(covered).collect();
+    let best = counts.iter().copied().min().unwrap_or(0);
+    let k = counts.iter().position(|&c| c == best).unwrap_or(0);
+    (order.swap_remove(k), best, best)
+}
+
+/// Points along the polyline `pts`: its vertices and, on long segments,
+/// points between (so that a legend box is not placed across a line).
+fn sampled(pts: &[(f64, f64)], xs: (f64, f64), ys: (f64, f64)) -> Vec<(f64, f64)> {
+    let mut out = Vec::with_capacity(pts.len() * 2);
+    for w in pts.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        let d = ((b.0 - a.0) / (xs.1 - xs.0)).hypot((b.1 - a.1) / (ys.1 - ys.0));
+        let n = (d / 0.01).ceil().clamp(1.0, 200.0) as usize;
+        out.extend((0..n).map(|k| {
+            let t = k as f64 / n as f64;
+            (a.0 + t * (b.0 - a.0), a.1 + t * (b.1 - a.1))
+        }));
+    }
+    out.extend(pts.last().copied());
+    out
+}
+
+/// A tick label of an axis spanning `span`: the decimals the ticks'
+/// spacing needs, trailing zeros and a lone point dropped (`300`, not
+/// `300.`; `2.1`, not `2.10`), never `-0`; scientific notation for very
+/// small or large spans.
+pub fn tick_label(v: f64, span: f64) -> String {
+    let span = if span.is_finite() && span > 0.0 {
+        span
+    } else {
+        1.0
+    };
+    let text = if v == 0.0 {
+        "0".to_string()
+    } else if !(1e-3..1e6).contains(&span) || v.abs() >= 1e7 {
+        format!("{v:.2e}")
+    } else {
+        let decimals = (-(span / 20.0).log10()).ceil().clamp(0.0, 12.0) as usize;
+        let t = format!("{v:.decimals$}");
+        if t.contains('.') {
+            t.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            t
+        }
+    };
+    let text = match text.strip_prefix('-') {
+        Some(rest) if rest.chars().all(|c| c == '0' || c == '.') => rest.to_string(),
+        _ => text,
+    };
+    figure_log::tick(&text);
+    text
+}
+
+/// What each figure drawn on this thread showed, for the figure rules'
+/// test: with `AEROFLUTTER_FIGURE_LOG=PATH` every figure appends one JSON
+/// line to PATH (`file`, its tick labels, and per legend the data points
+/// under it and the fewest any corner would cover).
+mod figure_log {
+    use std::cell::RefCell;
+
+    #[derive(Default)]
+    struct Log {
+        ticks: Vec<String>,
+        legends: Vec<(usize, usize, usize)>,
+    }
+
+    thread_local! {
+        static LOG: RefCell<Log> = RefCell::new(Log::default());
+    }
+
+    fn on() -> bool {
+        std::env::var_os("AEROFLUTTER_FIGURE_LOG").is_some()
+    }
+
+    pub fn tick(label: &str) {
+        if on() {
+            LOG.with(|l| l.borrow_mut().ticks.push(label.to_string()));
+        }
+    }
+
+    pub fn legend(under: usize, best: usize, points: usize) {
+        if on() {
+            LOG.with(|l| l.borrow_mut().legends.push((under, best, points)));
+        }
+    }
+
+    /// Clears the log at the start of a figure.
+    pub fn start() {
+        LOG.with(|l| *l.borrow_mut() = Log::default());
+    }
+
+    /// Appends the figure's line to the log file.
+    pub fn finish(file: &std::path::Path) {
+        let Some(path) = std::env::var_os("AEROFLUTTER_FIGURE_LOG") else {
+            return;
+        };
+        let line = LOG.with(|l| {
+            let l = l.borrow();
+            serde_json::json!({
+                "file": file.display().to_string(),
+                "ticks": l.ticks,
+                "legends": l.legends.iter().map(|&(u, b, n)| serde_json::json!({
+                    "points_under": u, "fewest_possible": b, "points": n
+                })).collect::<Vec<_>>(),
+            })
+            .to_string()
+        });
+        use std::io::Write;
+        if let Ok(mut f) = std::fs::OpenOptions::new()
+            .create(true)
+            .append(true)
+            .open(path)
+        {
+            let _ = writeln!(f, "{line}");
+        }
+    }
 }
 
 /// Panels stacked vertically, each with its curves and a legend.
@@ -417,20 +656,25 @@ pub fn curves(path: &Path, title: &str, panels: &[Panel]) -> Result<()> {
             .map_err(|e| anyhow!("{e}"))?;
         for (area, panel) in body.split_evenly((panels.len(), 1)).iter().zip(panels) {
             let finite = |p: &&(f64, f64)| p.0.is_finite() && p.1.is_finite();
+            let reference = |s: &&Series| matches!(s.style, Style::Dashed | Style::Dotted);
             let xs = range(
                 panel
                     .series
                     .iter()
+                    .filter(|s| s.style != Style::Vertical)
                     .flat_map(|s| s.points.iter().filter(finite).map(|p| p.0)),
             );
             // The ordinate range from the computed curves; references only
             // where there is nothing else (they are clipped to it).
-            let computed = panel.series.iter().any(|s| s.style != Style::Dashed);
+            let computed = panel
+                .series
+                .iter()
+                .any(|s| !reference(&s) && s.style != Style::Vertical);
             let ys = range(
                 panel
                     .series
                     .iter()
-                    .filter(|s| !computed || s.style != Style::Dashed)
+                    .filter(|s| s.style != Style::Vertical && (!computed || !reference(s)))
                     .flat_map(|s| s.points.iter().filter(finite).map(|p| p.1)),
             );
             let inside = |p: &&(f64, f64)| p.1 >= ys.0 && p.1 <= ys.1;
@@ -442,20 +686,41 @@ pub fn curves(path: &Path, title: &str, panels: &[Panel]) -> Result<()> {
             )?;
             for (i, s) in panel.series.iter().enumerate() {
                 let colour = match s.style {
-                    Style::Dashed | Style::Hollow => BLACK,
+                    Style::Dashed | Style::Dotted | Style::Hollow => BLACK,
                     Style::Cross => RGBColor(200, 30, 30),
+                    Style::Vertical => RGBColor(120, 120, 120),
                     _ => PALETTE[i % PALETTE.len()],
                 };
                 let pts: Vec<(f64, f64)> = s.points.iter().filter(finite).copied().collect();
-                if s.style == Style::Dashed {
+                if s.style == Style::Vertical {
+                    if let Some(&(x, _)) = pts.first().filter(|p| p.0 >= xs.0 && p.0 <= xs.1) {
+                        chart
+                            .draw_series(DashedLineSeries::new(
+                                [(x, ys.0), (x, ys.1)],
+                                10,
+                                6,
+                                colour.stroke_width(2),
+                            ))
+                            .map_err(|e| anyhow!("{e}"))?
+                            .label(s.label.as_str())
+                            .legend(move |(x, y)| {
+                                PathElement::new([(x - 10, y), (x + 10, y)], colour.stroke_width(2))
+                            });
+                    }
+                } else if matches!(s.style, Style::Dashed | Style::Dotted) {
+                    let (dash, gap) = if s.style == Style::Dashed {
+                        (8, 5)
+                    } else {
+                        (2, 4)
+                    };
                     // Clipped to the range: pieces inside it.
                     let mut first = true;
                     for piece in pts.split(|p| !inside(&p)).filter(|p| p.len() >= 2) {
                         let drawn = chart
                             .draw_series(DashedLineSeries::new(
                                 piece.to_vec(),
-                                8,
-                                5,
+                                dash,
+                                gap,
                                 colour.stroke_width(2),
                             ))
                             .map_err(|e| anyhow!("{e}"))?;
@@ -503,8 +768,33 @@ pub fn curves(path: &Path, title: &str, panels: &[Panel]) -> Result<()> {
                     }
                 }
             }
+            let drawn: Vec<(f64, f64)> = panel
+                .series
+                .iter()
+                .flat_map(|s| {
+                    let pts: Vec<(f64, f64)> = s
+                        .points
+                        .iter()
+                        .filter(finite)
+                        .filter(|p| !matches!(s.style, Style::Dashed | Style::Dotted) || inside(p))
+                        .copied()
+                        .collect();
+                    match s.style {
+                        Style::Line | Style::Dashed | Style::Dotted => sampled(&pts, xs, ys),
+                        Style::Vertical => pts
+                            .first()
+                            .map(|p| sampled(&[(p.0, ys.0), (p.0, ys.1)], xs, ys))
+                            .unwrap_or_default(),
+                        _ => pts,
+                    }
+                })
+                .collect();
+            let labels: Vec<&str> = panel.series.iter().map(|s| s.label.as_str()).collect();
             legend(
                 &mut chart,
+                (xs, ys),
+                &drawn,
+                &labels,
                 if panel.legend_right {
                     SeriesLabelPosition::UpperRight
                 } else {
@@ -569,7 +859,18 @@ pub fn scatter(
             .map_err(|e| anyhow!("{e}"))?
             .label(format!("Poincaré section ({} points)", points.len()))
             .legend(|(x, y)| Circle::new((x, y), 5, PALETTE[3].filled()));
-        legend(&mut chart, SeriesLabelPosition::UpperRight)?;
+        let label = format!("Poincaré section ({} points)", points.len());
+        let drawn: Vec<(f64, f64)> = sampled(trace, xs, ys)
+            .into_iter()
+            .chain(points.iter().copied())
+            .collect();
+        legend(
+            &mut chart,
+            (xs, ys),
+            &drawn,
+            &["orbit over the measure window", &label],
+            SeriesLabelPosition::UpperRight,
+        )?;
         Ok(())
     })
 }
@@ -638,7 +939,9 @@ pub fn contour_segments(x: &[f64], y: &[f64], z: &[Vec<f64>], level: f64) -> Vec
 }
 
 /// A heat map of `z[j][i]` over `(x[i], y[j])` with `levels` labelled
-/// contour lines and a colour bar.
+/// contour lines and a colour bar; the cells `marked[j][i]` carry a cross,
+/// explained by `mark_label` under the map.
+#[allow(clippy::too_many_arguments)]
 pub fn heatmap(
     path: &Path,
     title: &str,
@@ -647,6 +950,7 @@ pub fn heatmap(
     y: &[f64],
     z: &[Vec<f64>],
     levels: usize,
+    (marked, mark_label): (&[Vec<bool>], &str),
 ) -> Result<()> {
     if !enabled() {
         return Ok(());
@@ -663,15 +967,16 @@ pub fn heatmap(
             (a.min(v), b.max(v))
         });
     let span = if hi > lo { hi - lo } else { 1.0 };
-    // Cell edges halfway between the grid values.
+    // Cell edges halfway between the grid values; the outer cells end at
+    // the first and last values (the axes span the grid, no further).
     let edges = |v: &[f64]| -> Vec<f64> {
         let n = v.len();
         if n == 1 {
             return vec![v[0] - 0.5, v[0] + 0.5];
         }
-        let mut e = vec![v[0] - 0.5 * (v[1] - v[0])];
+        let mut e = vec![v[0]];
         e.extend((0..n - 1).map(|i| 0.5 * (v[i] + v[i + 1])));
-        e.push(v[n - 1] + 0.5 * (v[n - 1] - v[n - 2]));
+        e.push(v[n - 1]);
         e
     };
     let (ex, ey) = (edges(x), edges(y));
@@ -697,6 +1002,34 @@ pub fn heatmap(
                     )))
                     .map_err(|e| anyhow!("{e}"))?;
             }
+        }
+        let crosses: Vec<(f64, f64)> = marked
+            .iter()
+            .enumerate()
+            .flat_map(|(j, row)| {
+                row.iter()
+                    .enumerate()
+                    .filter(|(_, m)| **m)
+                    .map(move |(i, _)| (i, j))
+            })
+            .filter(|&(i, j)| i < x.len() && j < y.len())
+            .map(|(i, j)| (0.5 * (ex[i] + ex[i + 1]), 0.5 * (ey[j] + ey[j + 1])))
+            .collect();
+        if !crosses.is_empty() {
+            chart
+                .draw_series(
+                    crosses
+                        .iter()
+                        .map(|&p| Cross::new(p, 7, BLACK.stroke_width(2))),
+                )
+                .map_err(|e| anyhow!("{e}"))?;
+            plot_area
+                .draw(&Text::new(
+                    format!("x: {mark_label}"),
+                    (100, 0),
+                    ("sans-serif", 12).into_font(),
+                ))
+                .map_err(|e| anyhow!("{e}"))?;
         }
         if hi > lo && x.len() > 1 && y.len() > 1 {
             for k in 1..=levels {
@@ -730,6 +1063,7 @@ pub fn heatmap(
         bar.configure_mesh()
             .disable_x_mesh()
             .disable_x_axis()
+            .y_label_formatter(&|v| tick_label(*v, span))
             .y_desc(labels.2)
             .label_style(("sans-serif", 13))
             .axis_desc_style(("sans-serif", 14))
@@ -747,4 +1081,47 @@ pub fn heatmap(
         .map_err(|e| anyhow!("{e}"))?;
         Ok(())
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn tick_labels_have_no_negative_zero_nor_a_trailing_point() {
+        assert_eq!(tick_label(-1e-17, 1.0), "0");
+        assert_eq!(tick_label(-0.0, 1.0), "0");
+        assert_eq!(tick_label(-0.0004, 0.5), "0");
+        assert_eq!(tick_label(300.0, 300.0), "300");
+        assert_eq!(tick_label(10.0, 10.0), "10");
+        assert_eq!(tick_label(2.1, 0.4), "2.1");
+        assert_eq!(tick_label(2.15, 0.4), "2.15");
+        assert_eq!(tick_label(-0.5, 2.6), "-0.5");
+        assert_eq!(tick_label(1.5e-5, 4e-5), "1.50e-5");
+    }
+
+    #[test]
+    fn the_legend_goes_to_the_emptiest_corner() {
+        use SeriesLabelPosition::{LowerRight, UpperLeft};
+        // Points fill the upper left and the upper right; the lower right is
+        // empty.
+        let mut pts: Vec<(f64, f64)> = (0..50).map(|k| (k as f64 / 100.0, 0.95)).collect();
+        pts.extend((0..50).map(|k| (0.5 + k as f64 / 100.0, 0.9)));
+        pts.push((0.1, 0.1));
+        let (corner, under, best) = best_corner(&pts, (0.3, 0.2), UpperLeft);
+        assert!(matches!(corner, LowerRight), "{corner:?}");
+        assert_eq!((under, best), (0, 0));
+        // Among equals the preferred corner.
+        let (corner, ..) = best_corner(&[], (0.3, 0.2), UpperLeft);
+        assert!(matches!(corner, UpperLeft));
+    }
+
+    #[test]
+    fn to_scale_widens_the_shorter_range() {
+        let (x, y) = to_scale((0.0, 8.0), (-1.0, 1.0), (800.0, 400.0));
+        assert_eq!(x, (0.0, 8.0));
+        assert!(((y.1 - y.0) - 4.0).abs() < 1e-12 && (y.0 + y.1).abs() < 1e-12);
+        let (x, _) = to_scale((0.0, 1.0), (0.0, 4.0), (800.0, 400.0));
+        assert!(((x.1 - x.0) - 8.0).abs() < 1e-12);
+    }
 }

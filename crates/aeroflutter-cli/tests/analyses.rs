@@ -290,10 +290,11 @@ fn bifurcation_sweep_finds_a_supercritical_hopf() {
         "bifurcation_amplitude.png",
         "bifurcation_static.png",
         "bifurcation_rms.png",
-        "amplitude_vs_preset_angle.png",
     ] {
         assert!(dir.path().join(f).exists(), "{f}");
     }
+    // One preset angle: no figure against the preset angle.
+    assert!(!dir.path().join("amplitude_vs_preset_angle.png").exists());
     // The plunge in semichords too (8 elements: b = 4 element lengths).
     let table = std::fs::read_to_string(dir.path().join("bifurcation.csv")).unwrap();
     let header: Vec<&str> = table.lines().next().unwrap().split(',').collect();

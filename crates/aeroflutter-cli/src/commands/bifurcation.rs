@@ -119,7 +119,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         super::warn(w);
     }
     write_csv(out, rows, w_alpha, base.semichord())?;
-    draw(out, base, rows, &angles, &speeds, &request.directions)?;
+    draw(out, base, rows, hopf, &angles, &speeds, &request.directions)?;
     if !args.common.quiet {
         println!(
             "bifurcation: {} points on {} branches in {wall:.1} s",
@@ -222,6 +222,7 @@ fn draw(
     out: &Path,
     base: &Case,
     rows: &Points,
+    hopf: &[aeroflutter::jobs::bifurcation::HopfRow],
     angles: &[f64],
     speeds: &[f64],
     directions: &[Direction],
@@ -250,6 +251,17 @@ fn draw(
                 }
             }
             series.extend(unsettled_series(rows, angles, &|p| measure(p, i)));
+            // Each angle's flutter speed (the search's), where the cycles
+            // are born.
+            for h in hopf {
+                if let Some(v) = h.flutter_speed_search {
+                    series.push(Series {
+                        label: format!("V_F = {v:.4} ({} deg)", h.preset_angle_deg),
+                        points: vec![(v, 0.0)],
+                        style: crate::plot::Style::Vertical,
+                    });
+                }
+            }
             Panel {
                 x_label: "reduced velocity V".into(),
                 y_label: label.into(),
@@ -323,11 +335,15 @@ fn draw(
             }
         })
         .collect();
-    plot::curves(
-        &out.join("amplitude_vs_preset_angle.png"),
-        &title("Dynamic amplitudes against preset angle"),
-        &vs_angle,
-    )?;
+    // Against the preset angle only with two angles or more (one would
+    // be a column of dots).
+    if angles.len() >= 2 {
+        plot::curves(
+            &out.join("amplitude_vs_preset_angle.png"),
+            &title("Dynamic amplitudes against preset angle"),
+            &vs_angle,
+        )?;
+    }
     Ok(())
 }
 

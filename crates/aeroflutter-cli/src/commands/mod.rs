@@ -173,14 +173,37 @@ pub use aeroflutter::jobs::{WakeSnapshot, degrees};
 /// The aerodynamics of a long run, for figure titles: the discretisation
 /// and wake truncation of the vortex lattice, or the Wagner model.
 pub fn aero_label(case: &aeroflutter::Case) -> String {
-    if !case.aero_info().has_wake {
+    let aero = if !case.aero_info().has_wake {
         format!("{} aerodynamics", case.aero_model_label())
     } else {
         format!(
             "{} elements, wake {} chords",
             case.aero.elements, case.aero.wake_length
         )
+    };
+    format!("{aero}{}", structure_label(case))
+}
+
+/// The non-default structure of `case` for figure titles (`""` for the
+/// paper's linear, undamped springs): `, freeplay +-1 deg, pitch cubic 20`.
+pub fn structure_label(case: &aeroflutter::Case) -> String {
+    let s = &case.springs;
+    let mut parts = Vec::new();
+    if s.pitch_freeplay != 0.0 {
+        parts.push(format!("freeplay +-{} deg", degrees(s.pitch_freeplay)));
     }
+    for (value, name) in [
+        (s.pitch_cubic, "pitch cubic"),
+        (s.pitch_quintic, "pitch quintic"),
+        (s.plunge_cubic, "plunge cubic"),
+        (s.pitch_damping, "pitch damping"),
+        (s.plunge_damping, "plunge damping"),
+    ] {
+        if value != 0.0 {
+            parts.push(format!("{name} {value}"));
+        }
+    }
+    parts.iter().map(|p| format!(", {p}")).collect()
 }
 
 /// The wake snapshot as a figure.

@@ -133,15 +133,29 @@ fn write_csv(out: &Path, done: &[AngleResult]) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// The names of the two structural branches of `r`, from their frequency
+/// at the lowest speed: the one nearer the uncoupled plunge frequency
+/// (`wbar`) is the plunge branch.
+fn branch_names(case: &Case, r: &AngleResult) -> [&'static str; 2] {
+    let wbar = case.section.frequency_ratio;
+    match r.points.first() {
+        Some(p) if (p[1].frequency - wbar).abs() < (p[0].frequency - wbar).abs() => {
+            ["pitch branch", "plunge branch"]
+        }
+        _ => ["plunge branch", "pitch branch"],
+    }
+}
+
 /// `root_locus.png`: the branches in the complex plane, coloured by V.
 fn draw_root_locus(out: &Path, case: &Case, done: &[AngleResult]) -> anyhow::Result<()> {
     // Root locus.
     let mut locus = Vec::new();
     let mut crossings = Vec::new();
     for r in done {
+        let names = branch_names(case, r);
         for b in 0..2 {
             locus.push(LocusBranch {
-                label: format!("preset {} deg, branch {b}", r.angle),
+                label: format!("preset {} deg, {}", r.angle, names[b]),
                 points: r
                     .points
                     .iter()
@@ -174,11 +188,13 @@ fn draw_damping(out: &Path, case: &Case, done: &[AngleResult]) -> anyhow::Result
     let mut damping_series = Vec::new();
     let mut frequency_series = Vec::new();
     for r in done {
+        let names = branch_names(case, r);
         for b in 0..2 {
             let label = format!(
-                "{}, preset {} deg, branch {b}",
+                "{}, preset {} deg, {}",
                 case.aero_model_label(),
-                r.angle
+                r.angle,
+                names[b]
             );
             damping_series.push(Series {
                 label: label.clone(),
@@ -230,25 +246,53 @@ fn draw_damping(out: &Path, case: &Case, done: &[AngleResult]) -> anyhow::Result
     };
     if all_speeds.len() >= 2 {
         let modes = pk_track(&case.section, &all_speeds);
+        // Named as the branches are: the mode nearer wbar at the lowest
+        // speed is the plunge mode; drawn dashed and dotted apart.
+        let wbar = case.section.frequency_ratio;
+        let plunge_first = modes
+            .first()
+            .is_none_or(|m| (m[0].frequency - wbar).abs() <= (m[1].frequency - wbar).abs());
         for m in 0..2 {
+            let name = if (m == 0) == plunge_first {
+                "plunge mode"
+            } else {
+                "pitch mode"
+            };
+            let style = if m == 0 {
+                crate::plot::Style::Dashed
+            } else {
+                crate::plot::Style::Dotted
+            };
             damping_series.push(Series {
-                label: format!("Theodorsen p-k, preset 0, mode {m}"),
+                label: format!("Theodorsen p-k, preset 0, {name}"),
                 points: all_speeds
                     .iter()
                     .zip(&modes)
                     .map(|(&v, ms)| (v, ms[m].damping))
                     .collect(),
-                style: crate::plot::Style::Dashed,
+                style,
             });
             frequency_series.push(Series {
-                label: format!("Theodorsen p-k, preset 0, mode {m}"),
+                label: format!("Theodorsen p-k, preset 0, {name}"),
                 points: all_speeds
                     .iter()
                     .zip(&modes)
                     .map(|(&v, ms)| (v, ms[m].frequency))
                     .collect(),
-                style: crate::plot::Style::Dashed,
+                style,
             });
+        }
+    }
+    // The flutter speed of each angle, marked across both panels.
+    for r in done {
+        if let Some(f) = &r.flutter {
+            for series in [&mut damping_series, &mut frequency_series] {
+                series.push(Series {
+                    label: format!("V_F = {:.4} (preset {} deg)", f.flutter_speed, r.angle),
+                    points: vec![(f.flutter_speed, 0.0)],
+                    style: crate::plot::Style::Vertical,
+                });
+            }
         }
     }
     let mut panels: Vec<Panel> = plot::vg_panels(damping_series, frequency_series)
@@ -296,9 +340,10 @@ fn near_zero_panel(case: &Case, done: &[AngleResult], marks: &[(f64, f64, f64)])
             let (i, j) = (first.saturating_sub(3), (last + 3).min(speeds.len() - 1));
             series.push(Series {
                 label: format!(
-                    "{}, preset {} deg, branch {b}",
+                    "{}, preset {} deg, {}",
                     case.aero_model_label(),
-                    r.angle
+                    r.angle,
+                    branch_names(case, r)[b]
                 ),
                 points: r.points[i..=j]
                     .iter()

@@ -65,6 +65,16 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         points: vec![(0.0, 0.0), (v_max, 0.0)],
         style: crate::plot::Style::Dashed,
     });
+    let mut frequency_series = mode_series(false);
+    if let Some(p) = pk {
+        for series in [&mut damping_series, &mut frequency_series] {
+            series.push(Series {
+                label: format!("V_F = {:.4} (p-k)", p.reduced_velocity),
+                points: vec![(p.reduced_velocity, 0.0)],
+                style: crate::plot::Style::Vertical,
+            });
+        }
+    }
     plot::curves(
         &out.join("theodorsen.png"),
         &match vg {
@@ -74,7 +84,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             ),
             None => "Theodorsen p-k: no flutter found".into(),
         },
-        &plot::vg_panels(damping_series, mode_series(false)),
+        &plot::vg_panels(damping_series, frequency_series),
     )?;
     if args.json {
         // Keys in alphabetical order, as every document has them.

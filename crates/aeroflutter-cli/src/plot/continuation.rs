@@ -62,8 +62,8 @@ pub struct BranchPanel {
     pub curves: Vec<BranchCurve>,
     /// Marked points `(V, y, kind)`.
     pub marks: Vec<(f64, f64, Mark)>,
-    /// Where the legend goes: its side (upper or lower); left or right is
-    /// chosen where fewer points fall.
+    /// The preferred corner of the legend (it goes to the corner that
+    /// covers the fewest points; this one among equals).
     pub legend: SeriesLabelPosition,
 }
 
@@ -178,41 +178,27 @@ pub fn branches(path: &Path, title: &str, panels: &[BranchPanel]) -> Result<()> 
                     Mark::Torus => Circle::new((x, y), 6, red.stroke_width(3)).into_dyn(),
                 });
             }
-            legend(&mut chart, emptier_corner(panel, xs, ys))?;
+            let drawn: Vec<(f64, f64)> = panel
+                .curves
+                .iter()
+                .flat_map(|c| {
+                    let pts: Vec<(f64, f64)> = c.points.iter().map(|p| (p.0, p.1)).collect();
+                    super::sampled(&pts, xs, ys)
+                })
+                .chain(panel.marks.iter().map(|m| (m.0, m.1)))
+                .collect();
+            let mut labels: Vec<String> = panel.curves.iter().map(|c| c.label.clone()).collect();
+            for (_, _, kind) in &panel.marks {
+                let l = kind.label().to_string();
+                if !labels.contains(&l) {
+                    labels.push(l);
+                }
+            }
+            let labels: Vec<&str> = labels.iter().map(String::as_str).collect();
+            legend(&mut chart, (xs, ys), &drawn, &labels, panel.legend.clone())?;
         }
         Ok(())
     })
-}
-
-/// The panel's legend corner: on its side (upper or lower), the left or
-/// right one with fewer points in the corner's 45 % by 35 % of the frame.
-fn emptier_corner(panel: &BranchPanel, xs: (f64, f64), ys: (f64, f64)) -> SeriesLabelPosition {
-    let upper = matches!(
-        panel.legend,
-        SeriesLabelPosition::UpperLeft | SeriesLabelPosition::UpperRight
-    );
-    let count = |left: bool| {
-        panel
-            .curves
-            .iter()
-            .flat_map(|c| c.points.iter().map(|p| (p.0, p.1)))
-            .chain(panel.marks.iter().map(|m| (m.0, m.1)))
-            .filter(|&(x, y)| {
-                let fx = (x - xs.0) / (xs.1 - xs.0);
-                let fy = (y - ys.0) / (ys.1 - ys.0);
-                let in_x = if left { fx < 0.45 } else { fx > 0.55 };
-                let in_y = if upper { fy > 0.65 } else { fy < 0.35 };
-                in_x && in_y
-            })
-            .count()
-    };
-    let left = count(true) <= count(false);
-    match (upper, left) {
-        (true, true) => SeriesLabelPosition::UpperLeft,
-        (true, false) => SeriesLabelPosition::UpperRight,
-        (false, true) => SeriesLabelPosition::LowerLeft,
-        (false, false) => SeriesLabelPosition::LowerRight,
-    }
 }
 
 /// The Floquet multipliers `(re, im, V)` in the complex plane, coloured by
@@ -261,7 +247,25 @@ pub fn floquet(
             .map_err(|e| anyhow!("{e}"))?
             .label("multipliers along the branches (beyond the frame: at its edge)")
             .legend(|(x, y)| Circle::new((x, y), 4, speed_colour(0.5).filled()));
-        legend(&mut chart, SeriesLabelPosition::LowerLeft)?;
+        let drawn: Vec<(f64, f64)> = multipliers
+            .iter()
+            .filter(|m| m.0.is_finite())
+            .map(|m| (clipped(m.0), clipped(m.1)))
+            .chain((0..=200).map(|k| {
+                let t = std::f64::consts::TAU * k as f64 / 200.0;
+                (t.cos(), t.sin())
+            }))
+            .collect();
+        legend(
+            &mut chart,
+            (xs, xs),
+            &drawn,
+            &[
+                "unit circle |mu| = 1 (inside: stable)",
+                "multipliers along the branches (beyond the frame: at its edge)",
+            ],
+            SeriesLabelPosition::LowerLeft,
+        )?;
         speed_bar(&left, vs)?;
         let logs: Vec<(f64, f64, bool)> = largest
             .iter()
@@ -298,7 +302,21 @@ pub fn floquet(
             .map_err(|e| anyhow!("{e}"))?
             .label("orbits (blue stable, red unstable, grey unsettled)")
             .legend(|(x, y)| Circle::new((x, y), 4, PALETTE[0].filled()));
-        legend(&mut chart, SeriesLabelPosition::UpperLeft)?;
+        let drawn: Vec<(f64, f64)> = logs
+            .iter()
+            .map(|p| (p.0, p.1))
+            .chain(super::sampled(&[(xr.0, 0.0), (xr.1, 0.0)], xr, ys))
+            .collect();
+        legend(
+            &mut chart,
+            (xr, ys),
+            &drawn,
+            &[
+                "|mu| = 1 (above: unstable)",
+                "orbits (blue stable, red unstable, grey unsettled)",
+            ],
+            SeriesLabelPosition::UpperLeft,
+        )?;
         Ok(())
     })
 }

@@ -92,7 +92,27 @@ pub fn root_locus(
                 .label("flutter (|lambda| = 1)")
                 .legend(|(x, y)| Cross::new((x, y), 6, RED.stroke_width(3)));
         }
-        legend(&mut chart, SeriesLabelPosition::UpperLeft)?;
+        let drawn: Vec<(f64, f64)> = branches
+            .iter()
+            .flat_map(|b| {
+                let pts: Vec<(f64, f64)> = b.points.iter().map(|p| (p.0, p.1)).collect();
+                super::sampled(&pts, xs, ys)
+            })
+            .chain(super::sampled(&[(0.0, ys.0), (0.0, ys.1)], xs, ys))
+            .chain(crossings.iter().copied())
+            .collect();
+        let mut labels: Vec<&str> = vec!["stability boundary (Re s = 0)"];
+        labels.extend(branches.iter().map(|b| b.label.as_str()));
+        if !crossings.is_empty() {
+            labels.push("flutter (|lambda| = 1)");
+        }
+        legend(
+            &mut chart,
+            (xs, ys),
+            &drawn,
+            &labels,
+            SeriesLabelPosition::UpperLeft,
+        )?;
         speed_bar(&body, vs)?;
         Ok(())
     })
@@ -114,18 +134,27 @@ pub(super) fn speed_bar(
         ))
         .map_err(|e| anyhow!("{e}"))?;
     }
-    let style = ("sans-serif", 14).into_font();
-    body.draw(&Text::new(
-        format!("V = {:.3}", vs.0 + 0.05 / 1.1 * (vs.1 - vs.0)),
-        (x0 - 80, y0),
-        style.clone(),
-    ))
-    .map_err(|e| anyhow!("{e}"))?;
-    body.draw(&Text::new(
-        format!("{:.3}", vs.1 - 0.05 / 1.1 * (vs.1 - vs.0)),
-        (x0 + 205, y0),
-        style,
-    ))
-    .map_err(|e| anyhow!("{e}"))?;
+    let style = ("sans-serif", 13).into_font();
+    // The data's speeds (the range less its 5 % pads), with ticks at the
+    // ends, the quarters and the middle under the bar.
+    let (lo, hi) = (
+        vs.0 + 0.05 / 1.1 * (vs.1 - vs.0),
+        vs.1 - 0.05 / 1.1 * (vs.1 - vs.0),
+    );
+    body.draw(&Text::new("V", (x0 - 18, y0), style.clone()))
+        .map_err(|e| anyhow!("{e}"))?;
+    for q in 0..5 {
+        let f = q as f64 / 4.0;
+        let x = x0 + (200.0 * f).round() as i32;
+        body.draw(&PathElement::new(
+            [(x, y0 + 14), (x, y0 + 19)],
+            BLACK.stroke_width(1),
+        ))
+        .map_err(|e| anyhow!("{e}"))?;
+        let label = super::tick_label(lo + f * (hi - lo), hi - lo);
+        let width = 7 * label.chars().count() as i32;
+        body.draw(&Text::new(label, (x - width / 2, y0 + 21), style.clone()))
+            .map_err(|e| anyhow!("{e}"))?;
+    }
     Ok(())
 }

@@ -80,6 +80,14 @@ pub fn draw(dir: &Path, plan: &Plan, g: &Gathered) -> anyhow::Result<()> {
             for c in columns.iter().take(4) {
                 heat(dir, analysis, g, (a, b), c)?;
             }
+            // The speed extrapolated in the elements, beside the computed one.
+            if g.rows.iter().any(|r| {
+                r.get("extrapolated_flutter_speed")
+                    .and_then(Value::as_f64)
+                    .is_some()
+            }) {
+                heat(dir, analysis, g, (a, b), "extrapolated_flutter_speed")?;
+            }
             Ok(())
         }
         _ => Ok(()),
@@ -179,6 +187,9 @@ fn heat(
 ) -> anyhow::Result<()> {
     let (xs, ys) = (distinct(g, a), distinct(g, b));
     let mut z = vec![vec![f64::NAN; xs.len()]; ys.len()];
+    // Cells whose flutter speed is flagged unconverged (estimated error
+    // above flutter.error_tolerance).
+    let mut marked = vec![vec![false; xs.len()]; ys.len()];
     for r in &g.rows {
         let (i, j) = (
             xs.iter().position(|v| *v == num(r, a)),
@@ -186,6 +197,7 @@ fn heat(
         );
         if let (Some(i), Some(j)) = (i, j) {
             z[j][i] = num(r, c);
+            marked[j][i] = r.get("converged").and_then(Value::as_bool) == Some(false);
         }
     }
     plot::heatmap(
@@ -196,5 +208,9 @@ fn heat(
         &ys,
         &z,
         6,
+        (
+            &marked,
+            "not converged: estimated discretisation error above flutter.error_tolerance",
+        ),
     )
 }
