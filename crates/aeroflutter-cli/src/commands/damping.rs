@@ -113,8 +113,9 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     plot::curves(
         &out.join("damping.png"),
         &format!(
-            "Coupled damping and frequency, UVLM, {} elements",
-            resolved.case.aero.elements
+            "Coupled damping and frequency, UVLM, {} elements{}",
+            resolved.case.aero.elements,
+            super::structure_label(&resolved.case)
         ),
         &[
             Panel {

@@ -222,7 +222,10 @@ fn draw(
     }
     plot::curves(
         &out.join("flutter.png"),
-        "Flutter speed against preset angle of attack",
+        &format!(
+            "Flutter speed against preset angle of attack{}",
+            super::structure_label(base)
+        ),
         &[Panel {
             x_label: "preset angle alpha0 [deg]".into(),
             y_label: "flutter speed V_F = U / (b w_alpha)".into(),

@@ -141,10 +141,11 @@ fn write_tables(
 /// The figures' title: speed, angle, elements and what the cycle is.
 fn title_of(case: &Case, cycle: &LimitCycle, frequency: f64) -> String {
     format!(
-        "V = {}, preset angle {} deg, {} elements: {}",
+        "V = {}, preset angle {} deg, {} elements{}: {}",
         case.reduced_velocity,
         super::degrees(case.preset_angle),
         case.aero.elements,
+        super::structure_label(case),
         if cycle.at_rest {
             "at rest".to_string()
         } else if cycle.settled {

@@ -362,6 +362,7 @@ fn draw(
         "V = {}, preset angle {} deg, {} elements, dtau = {}",
         case.reduced_velocity, deg, case.aero.elements, case.aero.time_step
     );
+    title += &super::structure_label(case);
     let hv = case.harvester;
     if hv.is_active() {
         title += &format!(

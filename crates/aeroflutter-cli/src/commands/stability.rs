@@ -304,8 +304,9 @@ fn draw_damping(out: &Path, case: &Case, done: &[AngleResult]) -> anyhow::Result
     plot::curves(
         &out.join("stability_damping.png"),
         &format!(
-            "Damping and frequency of the structural branches ({} elements)",
-            case.aero.elements
+            "Damping and frequency of the structural branches ({} elements{})",
+            case.aero.elements,
+            super::structure_label(case)
         ),
         &panels,
     )?;
