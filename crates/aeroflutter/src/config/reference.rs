@@ -117,7 +117,7 @@ pub const KEY_DOCS: &[KeyDoc] = &[
     },
     KeyDoc {
         keys: &["aero.model"],
-        meaning: "the aerodynamics: `\"uvlm\"` (the paper's free-wake vortex lattice) or `\"wagner\"` (classical linear aerodynamics: Wagner's function in Jones's approximation plus the apparent mass; see \"The Wagner-function model\")",
+        meaning: "the aerodynamics: `\"uvlm\"` (the paper's free-wake vortex lattice) or `\"wagner\"` (classical linear aerodynamics: Wagner's function in Jones's approximation plus the apparent mass; see docs/models.md)",
         allowed: "one of these; with `\"wagner\"` every vortex-lattice key (`aero.core_model`, `core_radius`, `shed_fraction`, `wake_length`, `wake_method`, `fmm_order`, `load_scheme`, `linear.*`, `output.wake_every`) must stay at its default (a setting it would ignore is refused, naming the key)",
     },
     KeyDoc {
@@ -157,7 +157,7 @@ pub const KEY_DOCS: &[KeyDoc] = &[
     },
     KeyDoc {
         keys: &["aero.far_wake"],
-        meaning: "`\"free\"`: every wake vortex moves freely (the paper's model); `\"amalgamate\"`: beyond `aero.amalgamate_beyond_chords` the vortices of one sign in one cell merge into one at their circulation's centroid, after every step (circulation and first moments kept; the cost per step stops growing; see \"A far wake amalgamated\")",
+        meaning: "`\"free\"`: every wake vortex moves freely (the paper's model); `\"amalgamate\"`: beyond `aero.amalgamate_beyond_chords` the vortices of one sign in one cell merge into one at their circulation's centroid, after every step (circulation and first moments kept; the cost per step stops growing; see docs/performance.md)",
         allowed: "one of these",
     },
     KeyDoc {
@@ -182,7 +182,7 @@ pub const KEY_DOCS: &[KeyDoc] = &[
     },
     KeyDoc {
         keys: &["aero.leading_edge"],
-        meaning: "`\"attached\"` (the paper's model: the flow stays round the leading edge) or `\"lesp\"` (a vortex is shed at the leading edge in every step where |LESP| would exceed `aero.lesp_critical`; use `aero.core_radius` of about 0.5 with it; not with `aero.model = \"wagner\"`); see \"Leading-edge separation\"",
+        meaning: "`\"attached\"` (the paper's model: the flow stays round the leading edge) or `\"lesp\"` (a vortex is shed at the leading edge in every step where |LESP| would exceed `aero.lesp_critical`; use `aero.core_radius` of about 0.5 with it; not with `aero.model = \"wagner\"`); see docs/models.md",
         allowed: "one of these",
     },
     KeyDoc {
@@ -362,7 +362,7 @@ pub const KEY_DOCS: &[KeyDoc] = &[
     },
     KeyDoc {
         keys: &["gust.kind"],
-        meaning: "a vertical gust travelling with the freestream: `\"sharp_edged\"`, `\"one_minus_cosine\"`, `\"sinusoidal\"` or `\"von_karman\"` turbulence; see \"Gusts and turbulence\"",
+        meaning: "a vertical gust travelling with the freestream: `\"sharp_edged\"`, `\"one_minus_cosine\"`, `\"sinusoidal\"` or `\"von_karman\"` turbulence; see docs/gusts-and-harvesting.md",
         allowed: "one of these",
     },
     KeyDoc {
@@ -407,7 +407,7 @@ pub const KEY_DOCS: &[KeyDoc] = &[
     },
     KeyDoc {
         keys: &["harvester.dof"],
-        meaning: "a piezoelectric harvester on the `\"plunge\"` or the `\"pitch\"` spring (`\"none\"`: the paper's section); see \"Energy harvesting\"",
+        meaning: "a piezoelectric harvester on the `\"plunge\"` or the `\"pitch\"` spring (`\"none\"`: the paper's section); see docs/gusts-and-harvesting.md",
         allowed: "one of these",
     },
     KeyDoc {
