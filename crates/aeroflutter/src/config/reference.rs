@@ -187,7 +187,7 @@ pub const KEY_DOCS: &[KeyDoc] = &[
     },
     KeyDoc {
         keys: &["aero.load_scheme"],
-        meaning: "the unsteady term of the loads: `\"paper\"` (potential at each element's end, backward difference over one step: first order in the elements) or `\"second_order\"` (potential averaged over the element, second-order backward difference: second order, measured below)",
+        meaning: "the unsteady term of the loads: `\"paper\"` (potential at each element's end, backward difference over one step: first order in the elements) or `\"second_order\"` (potential averaged over the element, second-order backward difference: second order, measured in docs/flutter.md)",
         allowed: "one of these",
     },
     KeyDoc {
