@@ -531,6 +531,15 @@ pub fn best_corner(
     (order.swap_remove(k), best, best)
 }
 
+/// The four segments (pixel offsets along x) of a legend key across 20
+/// pixels: dashes for a dashed line (`dotted` false), dots for a dotted one.
+fn key_segments(dotted: bool) -> [(i32, i32); 4] {
+    if dotted {
+        [(-10, -8), (-4, -2), (2, 4), (8, 10)]
+    } else {
+        [(-10, -5), (-2, 3), (6, 10), (10, 10)]
+    }
+}
 /// Points along the polyline `pts`: its vertices and, on long segments,
 /// points between (so that a legend box is not placed across a line).
 fn sampled(pts: &[(f64, f64)], xs: (f64, f64), ys: (f64, f64)) -> Vec<(f64, f64)> {
@@ -704,7 +713,12 @@ pub fn curves(path: &Path, title: &str, panels: &[Panel]) -> Result<()> {
                             .map_err(|e| anyhow!("{e}"))?
                             .label(s.label.as_str())
                             .legend(move |(x, y)| {
-                                PathElement::new([(x - 10, y), (x + 10, y)], colour.stroke_width(2))
+                                let k = key_segments(false);
+                                let st = colour.stroke_width(2);
+                                EmptyElement::at((x, y))
+                                    + PathElement::new([(k[0].0, 0), (k[0].1, 0)], st)
+                                    + PathElement::new([(k[1].0, 0), (k[1].1, 0)], st)
+                                    + PathElement::new([(k[2].0, 0), (k[2].1, 0)], st)
                             });
                     }
                 } else if matches!(s.style, Style::Dashed | Style::Dotted) {
@@ -725,8 +739,15 @@ pub fn curves(path: &Path, title: &str, panels: &[Panel]) -> Result<()> {
                             ))
                             .map_err(|e| anyhow!("{e}"))?;
                         if std::mem::take(&mut first) {
+                            let dotted = s.style == Style::Dotted;
                             drawn.label(s.label.as_str()).legend(move |(x, y)| {
-                                PathElement::new([(x - 10, y), (x + 10, y)], colour.stroke_width(2))
+                                let k = key_segments(dotted);
+                                let st = colour.stroke_width(2);
+                                EmptyElement::at((x, y))
+                                    + PathElement::new([(k[0].0, 0), (k[0].1, 0)], st)
+                                    + PathElement::new([(k[1].0, 0), (k[1].1, 0)], st)
+                                    + PathElement::new([(k[2].0, 0), (k[2].1, 0)], st)
+                                    + PathElement::new([(k[3].0, 0), (k[3].1, 0)], st)
                             });
                         }
                     }
