@@ -548,7 +548,7 @@ pub fn to_case(f: &CaseFile) -> Result<Case, InputError> {
             load_scheme,
             leading_edge,
         },
-        initial: initial_of(&f.initial),
+        initial: initial_of(&f.initial, elements, &mut problems),
         about_equilibrium: f.initial.about_equilibrium,
         hold_steps,
         motion,
@@ -603,10 +603,29 @@ fn springs_of(k: &StructureKeys) -> crate::structure::Springs {
     }
 }
 
-/// The initial state of `[initial]` (angles given in degrees).
-fn initial_of(k: &InitialKeys) -> State {
+/// The initial state of `[initial]` (angles given in degrees; the plunge
+/// as `plunge`, element lengths, or `plunge_over_b`, semichords, one of
+/// them).
+fn initial_of(k: &InitialKeys, elements: usize, problems: &mut Vec<String>) -> State {
+    if !k.plunge_over_b.is_finite() {
+        problems.push(format!(
+            "initial.plunge_over_b = {}: must be finite",
+            k.plunge_over_b
+        ));
+    } else if k.plunge_over_b != 0.0 && k.plunge != 0.0 {
+        problems.push(format!(
+            "initial.plunge = {} and initial.plunge_over_b = {}: set one of them \
+             (plunge in element lengths, plunge_over_b in semichords)",
+            k.plunge, k.plunge_over_b
+        ));
+    }
+    let h = if k.plunge_over_b != 0.0 && k.plunge_over_b.is_finite() {
+        k.plunge_over_b * 0.5 * elements as f64
+    } else {
+        k.plunge
+    };
     State {
-        h: k.plunge,
+        h,
         alpha: k.pitch_deg.to_radians(),
         h_dot: k.plunge_rate,
         alpha_dot: k.pitch_rate.to_radians(),

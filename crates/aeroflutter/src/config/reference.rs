@@ -196,6 +196,11 @@ pub const KEY_DOCS: &[KeyDoc] = &[
         allowed: "finite",
     },
     KeyDoc {
+        keys: &["initial.plunge_over_b"],
+        meaning: "`h(0) / b`, semichords (instead of `initial.plunge`; the same whatever `aero.elements`)",
+        allowed: "finite; not with a non-zero `initial.plunge`",
+    },
+    KeyDoc {
         keys: &["initial.pitch_deg"],
         meaning: "`alpha(0)`, degrees",
         allowed: "finite",

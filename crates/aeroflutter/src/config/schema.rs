@@ -202,6 +202,8 @@ pub struct AeroKeys {
 #[serde(default, deny_unknown_fields)]
 pub struct InitialKeys {
     pub plunge: f64,
+    /// The initial plunge in semichords (instead of `plunge`).
+    pub plunge_over_b: f64,
     pub pitch_deg: f64,
     pub plunge_rate: f64,
     pub pitch_rate: f64,
@@ -298,6 +300,7 @@ impl Default for CaseFile {
             },
             initial: InitialKeys {
                 plunge: c.initial.h,
+                plunge_over_b: 0.0,
                 pitch_deg: round_deg(c.initial.alpha),
                 plunge_rate: c.initial.h_dot,
                 pitch_rate: round_deg(c.initial.alpha_dot),

@@ -191,3 +191,41 @@ fn the_key_reference_covers_the_schema_exactly() {
             .all(|d| !d.meaning.is_empty() && !d.allowed.is_empty())
     );
 }
+
+/// `initial.plunge_over_b` gives the initial plunge in semichords, the same
+/// state whatever the element count; with `initial.plunge` too it is bad
+/// input naming both keys.
+#[test]
+fn the_initial_plunge_in_semichords() {
+    for (elements, h) in [(10, 0.5), (20, 1.0), (40, 2.0)] {
+        let r = load(
+            None,
+            &[
+                "initial.plunge_over_b=0.1".into(),
+                format!("aero.elements={elements}"),
+            ],
+        )
+        .unwrap();
+        assert!(
+            (r.case.initial.h - h).abs() < 1e-15,
+            "{elements}: {}",
+            r.case.initial.h
+        );
+    }
+    let same = load(None, &["initial.plunge=1.0".into()]).unwrap();
+    let over_b = load(None, &["initial.plunge_over_b=0.1".into()]).unwrap();
+    assert_eq!(same.case.initial, over_b.case.initial);
+    let e = load(
+        None,
+        &[
+            "initial.plunge=1.0".into(),
+            "initial.plunge_over_b=0.1".into(),
+        ],
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.contains("initial.plunge = 1") && e.contains("initial.plunge_over_b = 0.1"),
+        "{e}"
+    );
+}
