@@ -388,10 +388,7 @@ fn check_schema(table: &toml::Table, problems: &mut Vec<String>) -> Vec<(String,
             let path = format!("{section}.{key}");
             match known.get(key) {
                 None => {
-                    problems.push(format!(
-                        "unknown key `{path}`; did you mean `{}`?",
-                        nearest(&path, &all_keys)
-                    ));
+                    problems.push(unknown_key(&path, &all_keys));
                     bad.push((section.clone(), Some(key.clone())));
                 }
                 Some(default) => {
@@ -433,19 +430,23 @@ fn type_mismatch(default: &toml::Value, v: &toml::Value) -> Option<&'static str>
     }
 }
 
-/// The candidate closest to `key` in edit distance.
 /// The message for a dotted key that is not a case key: it names the key
 /// and the nearest valid one (`unknown key `section.mass_ration`; did you
 /// mean `section.mass_ratio`?`), as the case files' check does.
 pub fn unknown_key_message(path: &str) -> String {
     let defaults = toml::Table::try_from(CaseFile::default()).expect("defaults serialise");
-    let all_keys = dotted_keys(&defaults);
+    unknown_key(path, &dotted_keys(&defaults))
+}
+
+/// [`unknown_key_message`] against the dotted keys `all_keys`.
+fn unknown_key(path: &str, all_keys: &[String]) -> String {
     format!(
         "unknown key `{path}`; did you mean `{}`?",
-        nearest(path, &all_keys)
+        nearest(path, all_keys)
     )
 }
 
+/// The candidate closest to `key` in edit distance.
 fn nearest<'a>(key: &str, candidates: &'a [String]) -> &'a str {
     candidates
         .iter()

@@ -48,8 +48,8 @@ fn values_of(file: &CaseFile) -> BTreeMap<String, String> {
     dotted_values(file).into_iter().collect()
 }
 
-/// The defaults of `keys`, joined.
-fn defaults_of(keys: &[&str], defaults: &BTreeMap<String, String>) -> String {
+/// The values of `keys` in `values` (defaults or a case's), joined.
+fn joined(keys: &[&str], defaults: &BTreeMap<String, String>) -> String {
     keys.iter()
         .map(|k| defaults.get(*k).cloned().unwrap_or_default())
         .collect::<Vec<_>>()
@@ -86,20 +86,15 @@ pub fn markdown(values: Option<&BTreeMap<String, String>>) -> String {
                 .collect::<Vec<_>>()
                 .join(", ");
             let cell = |t: &str| t.replace('|', "\\|");
-            let default = cell(&defaults_of(doc.keys, &defaults));
-            let this = values.map(|v| cell(&defaults_of(doc.keys, v)));
-            match this {
-                Some(this) => s.push_str(&format!(
-                    "| {names} | {default} | {this} | {} | {} |\n",
-                    cell(doc.meaning),
-                    cell(doc.allowed)
-                )),
-                None => s.push_str(&format!(
-                    "| {names} | {default} | {} | {} |\n",
-                    cell(doc.meaning),
-                    cell(doc.allowed)
-                )),
-            }
+            let default = cell(&joined(doc.keys, &defaults));
+            let this = values
+                .map(|v| format!(" {} |", cell(&joined(doc.keys, v))))
+                .unwrap_or_default();
+            s.push_str(&format!(
+                "| {names} | {default} |{this} {} | {} |\n",
+                cell(doc.meaning),
+                cell(doc.allowed)
+            ));
         }
     }
     s

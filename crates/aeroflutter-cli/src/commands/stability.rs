@@ -137,13 +137,20 @@ fn write_csv(out: &Path, done: &[AngleResult]) -> anyhow::Result<()> {
 /// at the lowest speed: the one nearer the uncoupled plunge frequency
 /// (`wbar`) is the plunge branch.
 fn branch_names(case: &Case, r: &AngleResult) -> [&'static str; 2] {
-    let wbar = case.section.frequency_ratio;
-    match r.points.first() {
-        Some(p) if (p[1].frequency - wbar).abs() < (p[0].frequency - wbar).abs() => {
-            ["pitch branch", "plunge branch"]
-        }
-        _ => ["plunge branch", "pitch branch"],
+    let first = r.points.first().map(|p| (p[0].frequency, p[1].frequency));
+    if plunge_first(case, first) {
+        ["plunge branch", "pitch branch"]
+    } else {
+        ["pitch branch", "plunge branch"]
     }
+}
+
+/// Whether the first of two modes with `frequencies` (over `w_alpha`, at
+/// the lowest speed) is the plunge mode: the one nearer the uncoupled
+/// plunge frequency `wbar` (the first, without frequencies).
+fn plunge_first(case: &Case, frequencies: Option<(f64, f64)>) -> bool {
+    let wbar = case.section.frequency_ratio;
+    frequencies.is_none_or(|(f0, f1)| (f0 - wbar).abs() <= (f1 - wbar).abs())
 }
 
 /// `root_locus.png`: the branches in the complex plane, coloured by V.
@@ -248,10 +255,10 @@ fn draw_damping(out: &Path, case: &Case, done: &[AngleResult]) -> anyhow::Result
         let modes = pk_track(&case.section, &all_speeds);
         // Named as the branches are: the mode nearer wbar at the lowest
         // speed is the plunge mode; drawn dashed and dotted apart.
-        let wbar = case.section.frequency_ratio;
-        let plunge_first = modes
-            .first()
-            .is_none_or(|m| (m[0].frequency - wbar).abs() <= (m[1].frequency - wbar).abs());
+        let plunge_first = plunge_first(
+            case,
+            modes.first().map(|m| (m[0].frequency, m[1].frequency)),
+        );
         for m in 0..2 {
             let name = if (m == 0) == plunge_first {
                 "plunge mode"

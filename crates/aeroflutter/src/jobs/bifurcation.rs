@@ -343,11 +343,7 @@ impl BifurcationJob {
                                         checkpoint: checkpoint(),
                                     };
                                     if let Ok(text) = serde_json::to_string(&progress) {
-                                        let key = super::key(&(
-                                            super::BUILD_ID,
-                                            &description,
-                                            so_far.len(),
-                                        ));
+                                        let key = point_key(&description, so_far.len());
                                         store.store("branch_point", &key, &text);
                                         kept.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
                                     }
@@ -517,6 +513,7 @@ impl BifurcationRow {
                 peaks_per_period: q.peaks_per_period,
             }
         };
+        let h = m(0);
         BifurcationRow {
             preset_angle_deg,
             direction: format!("{direction:?}").to_lowercase(),
@@ -526,12 +523,12 @@ impl BifurcationRow {
             steps: c.steps,
             frequency: c.frequency / w_alpha,
             measures: MainMeasures {
-                h: m(0),
+                h,
                 h_over_b: PointMeasures {
-                    amplitude: m(0).amplitude / semichord,
-                    mean: m(0).mean / semichord,
-                    rms: m(0).rms / semichord,
-                    peaks_per_period: m(0).peaks_per_period,
+                    amplitude: h.amplitude / semichord,
+                    mean: h.mean / semichord,
+                    rms: h.rms / semichord,
+                    peaks_per_period: h.peaks_per_period,
                 },
                 alpha: m(1),
                 cl: m(2),
@@ -540,6 +537,12 @@ impl BifurcationRow {
             lesp_max: c.lesp_max(),
         }
     }
+}
+
+/// The store's key of the branch `description` after its first `points`
+/// points (this build's: another's are not this one's).
+fn point_key(description: &impl Serialize, points: usize) -> String {
+    super::key(&(super::BUILD_ID, description, points))
 }
 
 /// The furthest stored progress of the branch `description` (of `len`
@@ -551,9 +554,8 @@ fn resume_point(
 ) -> Option<BranchProgress> {
     let store = hooks.store?;
     (1..len).rev().find_map(|k| {
-        let key = super::key(&(super::BUILD_ID, description, k));
         store
-            .load("branch_point", &key)
+            .load("branch_point", &point_key(description, k))
             .and_then(|t| serde_json::from_str::<BranchProgress>(&t).ok())
             .filter(|p| p.points.len() == k)
     })

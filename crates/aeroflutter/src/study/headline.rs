@@ -25,72 +25,67 @@ const ERROR_BAR: [&str; 5] = [
 /// the answer first, then its error bar, the comparisons and the envelope
 /// (columns not listed, such as a damping sweep's `damping_at_V`, follow
 /// in the order found).
-pub fn headline_order(analysis: Analysis) -> &'static [&'static str] {
+pub fn headline_order(analysis: Analysis) -> Vec<&'static str> {
+    let with_error_bar =
+        |answer: &[&'static str], rest: &[&'static str]| [answer, &ERROR_BAR[..], rest].concat();
     match analysis {
-        Analysis::Theodorsen => &[
+        Analysis::Theodorsen => vec![
             "flutter_speed",
             "reduced_frequency",
             "flutter_frequency",
             "pk_flutter_speed",
         ],
-        Analysis::Stability => &[
-            "flutter_speed",
-            "flutter_frequency",
-            "extrapolated_flutter_speed",
-            "estimated_error",
-            "observed_order",
-            "converged",
-            "elements_needed",
-            "theodorsen_flutter_speed",
-            "equilibrium_angle_deg",
-            "equilibrium_lesp",
-            "attached_flow_valid",
-        ],
-        Analysis::Flutter => &[
-            "method",
-            "flutter_speed",
-            "flutter_frequency",
-            "extrapolated_flutter_speed",
-            "estimated_error",
-            "observed_order",
-            "converged",
-            "elements_needed",
-            "eigen_flutter_speed",
-            "theodorsen_flutter_speed",
-            "equilibrium_lesp",
-            "attached_flow_valid",
-        ],
-        Analysis::Damping => &["damping", "frequency"],
-        Analysis::Lco => &[
-            "settled",
-            "character",
-            "frequency",
-            "amplitude_alpha",
-            "amplitude_h_over_b",
-            "amplitude_h",
-            "amplitude_cl",
-            "amplitude_cm",
-            "mean_alpha",
-            "lesp_max",
-            "attached_flow_valid",
-            "mean_power",
-            "voltage_amplitude",
-            "mean_power_w",
-        ],
-        Analysis::Simulate => &[
-            "status",
-            "trend",
-            "ratio",
-            "amplitude_alpha",
-            "mean_alpha",
-            "final_alpha",
-            "lesp_max",
-            "attached_flow_valid",
-            "leading_edge_shedding_steps",
-            "mean_power",
-            "voltage_amplitude",
-            "mean_power_w",
-        ],
+        Analysis::Stability => with_error_bar(
+            &["flutter_speed", "flutter_frequency"],
+            &[
+                "theodorsen_flutter_speed",
+                "equilibrium_angle_deg",
+                "equilibrium_lesp",
+                "attached_flow_valid",
+            ],
+        ),
+        Analysis::Flutter => with_error_bar(
+            &["method", "flutter_speed", "flutter_frequency"],
+            &[
+                "eigen_flutter_speed",
+                "theodorsen_flutter_speed",
+                "equilibrium_lesp",
+                "attached_flow_valid",
+            ],
+        ),
+        Analysis::Damping => vec!["damping", "frequency"],
+        Analysis::Lco => [
+            &[
+                "settled",
+                "character",
+                "frequency",
+                "amplitude_alpha",
+                "amplitude_h_over_b",
+                "amplitude_h",
+                "amplitude_cl",
+                "amplitude_cm",
+                "mean_alpha",
+                "lesp_max",
+                "attached_flow_valid",
+            ][..],
+            &HARVEST,
+        ]
+        .concat(),
+        Analysis::Simulate => [
+            &[
+                "status",
+                "trend",
+                "ratio",
+                "amplitude_alpha",
+                "mean_alpha",
+                "final_alpha",
+                "lesp_max",
+                "attached_flow_valid",
+                "leading_edge_shedding_steps",
+            ][..],
+            &HARVEST,
+        ]
+        .concat(),
     }
 }
 
@@ -198,12 +193,15 @@ pub fn headline(analysis: Analysis, doc: &Value) -> Map<String, Value> {
     out
 }
 
-/// The harvester's `mean_power`, `voltage_amplitude` and `mean_power_w` of
-/// a document that has one (`lco.json`, `summary.json`).
+/// The harvester's headline numbers.
+const HARVEST: [&str; 3] = ["mean_power", "voltage_amplitude", "mean_power_w"];
+
+/// The harvester's [`HARVEST`] numbers of a document that has one
+/// (`lco.json`, `summary.json`).
 fn harvest(out: &mut Map<String, Value>, doc: &Value) {
     let h = &doc["harvester"];
     if h.is_object() {
-        for k in ["mean_power", "voltage_amplitude", "mean_power_w"] {
+        for k in HARVEST {
             out.insert(k.into(), h[k].clone());
         }
     }
