@@ -329,3 +329,77 @@ fn bifurcation_sweep_finds_a_supercritical_hopf() {
         );
     }
 }
+
+/// `bifurcation`'s frequency is the cycle's over its own speed's pitch
+/// frequency, as `lco`'s: the two agree at five speeds on two sections
+/// (Lee's hardening section and a heavier, low-frequency-ratio one, both
+/// with the Wagner model and settled tightly). It once divided by the base
+/// case's `w_alpha`, off by the ratio of the speeds.
+#[test]
+fn bifurcation_and_lco_agree_on_the_frequency() {
+    let user = [
+        "section.mass_ratio=30",
+        "section.radius_of_gyration=0.45",
+        "section.elastic_axis=-0.3",
+        "section.cg_offset=0.15",
+        "section.frequency_ratio=0.35",
+        "structure.pitch_cubic=3",
+        "aero.model=wagner",
+    ];
+    let tight = ["lco.tolerance=1e-7", "lco.max_cycles=2000"];
+    let root = env!("CARGO_MANIFEST_DIR");
+    let lee = format!("{root}/../../cases/lee_cubic.toml");
+    let sections: [(Option<&str>, &[&str], [f64; 5]); 2] = [
+        (Some(&lee), &[], [6.4, 6.6, 6.8, 7.0, 7.2]),
+        (None, &user, [2.7, 2.8, 2.9, 3.0, 3.1]),
+    ];
+    for (file, sets, speeds) in sections {
+        let with = |c: &mut Command| {
+            if let Some(f) = file {
+                c.arg(f);
+            }
+            for s in sets.iter().chain(&tight) {
+                c.args(["--set", s]);
+            }
+        };
+        let dir = tempfile::tempdir().unwrap();
+        let list = speeds.map(|v| v.to_string()).join(",");
+        let mut c = aeroflutter();
+        c.args([
+            "bifurcation",
+            "--quiet",
+            "--direction",
+            "up",
+            "--no-flutter",
+        ]);
+        c.args(["--speeds", &list, "--preset-angles", "0"]);
+        with(&mut c);
+        c.arg("--out").arg(dir.path()).assert().success();
+        let doc = read_json(&dir.path().join("bifurcation.json"));
+        let csv = std::fs::read_to_string(dir.path().join("bifurcation.csv")).unwrap();
+        let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+        let jf = header.iter().position(|h| *h == "frequency").unwrap();
+        for (k, v) in speeds.iter().enumerate() {
+            let row = &doc["results"][k];
+            assert_eq!(row["reduced_velocity"].as_f64().unwrap(), *v);
+            assert_eq!(row["settled"], true, "{row}");
+            let swept = row["frequency"].as_f64().unwrap();
+            let line: Vec<&str> = csv.lines().nth(k + 1).unwrap().split(',').collect();
+            let tabled: f64 = line[jf].parse().unwrap();
+            assert_eq!(swept, tabled, "bifurcation.csv and .json at V = {v}");
+            let one = tempfile::tempdir().unwrap();
+            let mut c = aeroflutter();
+            c.args(["lco", "--quiet"]);
+            with(&mut c);
+            c.args(["--set", &format!("flow.reduced_velocity={v}")]);
+            c.arg("--out").arg(one.path()).assert().success();
+            let lco = read_json(&one.path().join("lco.json"));
+            assert_eq!(lco["settled"], true, "{lco}");
+            let alone = lco["frequency"].as_f64().unwrap();
+            assert!(
+                (swept - alone).abs() < 1e-6,
+                "V = {v}: bifurcation {swept}, lco {alone} ({file:?} {sets:?})"
+            );
+        }
+    }
+}

@@ -166,7 +166,14 @@ impl Case {
 
     /// Pitch natural frequency `w_alpha` in units of `U / l`: `2 / (Nel V)`.
     pub fn pitch_frequency(&self) -> f64 {
-        1.0 / (self.semichord() * self.reduced_velocity)
+        self.pitch_frequency_at(self.reduced_velocity)
+    }
+
+    /// Pitch natural frequency `w_alpha` in units of `U / l` of this
+    /// section at reduced velocity `reduced_velocity` (`2 / (Nel V)`): the
+    /// unit of a frequency measured in steps at another speed of a sweep.
+    pub fn pitch_frequency_at(&self, reduced_velocity: f64) -> f64 {
+        1.0 / (self.semichord() * reduced_velocity)
     }
 
     /// Checks every parameter, reporting all problems at once. Angles are

@@ -112,13 +112,12 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     }
     let wall = started.elapsed().as_secs_f64();
     let base = job.case();
-    let w_alpha = base.pitch_frequency();
     let (rows, hopf, failures) = (&report.rows, &report.hopf, &report.failures);
     output::write_json(&out.join("bifurcation.json"), &report.document)?;
     if let Some(w) = &report.warning {
         super::warn(w);
     }
-    write_csv(out, rows, w_alpha, base.semichord())?;
+    write_csv(out, rows, base)?;
     draw(out, base, rows, hopf, &angles, &speeds, &request.directions)?;
     if !args.common.quiet {
         println!(
@@ -163,8 +162,10 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
 /// The branches' points, with the preset angle in degrees and the direction.
 type Points = [(f64, Direction, BranchPoint)];
 
-/// `bifurcation.csv`: one row per point (frequencies over `w_alpha`).
-fn write_csv(out: &Path, rows: &Points, w_alpha: f64, semichord: f64) -> anyhow::Result<()> {
+/// `bifurcation.csv`: one row per point of the sweep of `base`
+/// (frequencies over the point's own `w_alpha`).
+fn write_csv(out: &Path, rows: &Points, base: &Case) -> anyhow::Result<()> {
+    let semichord = base.semichord();
     // CSV: one row per point.
     let f = |g: &dyn Fn(&(f64, Direction, BranchPoint)) -> f64| {
         rows.iter().map(g).collect::<Vec<f64>>()
@@ -172,7 +173,10 @@ fn write_csv(out: &Path, rows: &Points, w_alpha: f64, semichord: f64) -> anyhow:
     let mut cols: Vec<(String, Vec<f64>)> = vec![
         ("preset_angle_deg".into(), f(&|r| r.0)),
         ("reduced_velocity".into(), f(&|r| r.2.parameter)),
-        ("frequency".into(), f(&|r| r.2.cycle.frequency / w_alpha)),
+        (
+            "frequency".into(),
+            f(&|r| r.2.cycle.frequency / base.pitch_frequency_at(r.2.parameter)),
+        ),
     ];
     for (i, name, _) in MAIN {
         cols.push((

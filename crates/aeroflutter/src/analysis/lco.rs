@@ -379,10 +379,11 @@ fn measure(
         .len()
         .saturating_sub((check_every * options.measure_cycles * 2).max(8))..];
     let (f, a) = amplitude_spectrum(probe, dt);
-    let dominant = peaks(&f, &a, 0.0, 1, 0.0)
+    let spectral = peaks(&f, &a, 0.0, 1, 0.0)
         .first()
         .map(|p| p.frequency)
         .unwrap_or(0.0);
+    let dominant = crossing_frequency(probe, spectral * dt).map_or(spectral, |w| w / dt);
     let period_samples = if dominant > 0.0 {
         2.0 * std::f64::consts::PI / dominant / dt
     } else {
@@ -400,6 +401,28 @@ fn measure(
         sp[q] = peaks(&f, &a, 1e-3, 8, main_lobe(x.len(), dt));
     }
     (dominant, window, ms, sp)
+}
+
+/// The angular frequency (radians per sample) of `x` from its upward
+/// crossings of its mean, when each period crosses once: every interval
+/// between crossings within 5 % of the spectral estimate's period
+/// (`spectral`, radians per sample), at least three of them. The
+/// crossings of a periodic signal share their interpolation error, so the
+/// mean period over whole periods is exact to the signal's drift, where
+/// the spectral peak is only as fine as its window (1e-4 over 16
+/// periods). `None` otherwise (several crossings a period, a
+/// quasi-periodic or irregular signal): the spectral peak stands.
+fn crossing_frequency(x: &[f64], spectral: f64) -> Option<f64> {
+    if !(spectral > 0.0) || x.is_empty() {
+        return None;
+    }
+    let mean = x.iter().sum::<f64>() / x.len() as f64;
+    let t = upward_crossings(x, mean);
+    let period = 2.0 * std::f64::consts::PI / spectral;
+    let regular = t.len() >= 4
+        && t.windows(2)
+            .all(|w| ((w[1] - w[0]) / period - 1.0).abs() < 0.05);
+    regular.then(|| 2.0 * std::f64::consts::PI * (t.len() - 1) as f64 / (t[t.len() - 1] - t[0]))
 }
 
 /// Runs `system` until its response settles or comes to rest (or the cap).

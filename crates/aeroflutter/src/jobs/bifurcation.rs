@@ -374,8 +374,6 @@ impl BifurcationJob {
             },
             || self.flutter_speeds(),
         );
-        let w_alpha = base.pitch_frequency();
-
         let mut failures = Vec::new();
         let mut rows: Vec<(f64, Direction, BranchPoint)> = Vec::new();
         for (i, r) in &branches {
@@ -407,7 +405,7 @@ impl BifurcationJob {
         let document = BifurcationDocument {
             results: rows
                 .iter()
-                .map(|(a, d, p)| BifurcationRow::of(*a, *d, p, w_alpha, base.semichord()))
+                .map(|(a, d, p)| BifurcationRow::of(*a, *d, p, base))
                 .collect(),
             hopf: hopf.clone(),
             failures: failures.clone(),
@@ -494,15 +492,11 @@ fn hopf_rows(
 
 impl BifurcationRow {
     /// The row of point `p` of the branch at `preset_angle_deg` (degrees)
-    /// going `direction`; frequencies over `w_alpha`, `h_over_b` over the
-    /// `semichord` (element lengths).
-    pub fn of(
-        preset_angle_deg: f64,
-        direction: Direction,
-        p: &BranchPoint,
-        w_alpha: f64,
-        semichord: f64,
-    ) -> Self {
+    /// going `direction` of a sweep of the section `base`: the frequency
+    /// over the point's own `w_alpha` (at its speed), `h_over_b` over the
+    /// semichord.
+    pub fn of(preset_angle_deg: f64, direction: Direction, p: &BranchPoint, base: &Case) -> Self {
+        let semichord = base.semichord();
         let c = &p.cycle;
         let m = |k: usize| {
             let q = &c.measures[MAIN[k].0];
@@ -521,7 +515,7 @@ impl BifurcationRow {
             settled: c.settled,
             at_rest: c.at_rest,
             steps: c.steps,
-            frequency: c.frequency / w_alpha,
+            frequency: c.frequency / base.pitch_frequency_at(p.parameter),
             measures: MainMeasures {
                 h,
                 h_over_b: PointMeasures {
