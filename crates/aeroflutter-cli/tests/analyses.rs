@@ -403,3 +403,77 @@ fn bifurcation_and_lco_agree_on_the_frequency() {
         }
     }
 }
+
+/// The CSV's column `name` as numbers.
+fn csv_column(path: &std::path::Path, name: &str) -> Vec<f64> {
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let j = header
+        .iter()
+        .position(|h| *h == name)
+        .unwrap_or_else(|| panic!("{name}"));
+    lines
+        .map(|l| l.split(',').nth(j).unwrap().parse().unwrap())
+        .collect()
+}
+
+/// A section whose response at V = 2.8 grows fast (zeta -0.10) reaches its
+/// limit cycle within the fit's window: the damping is refitted on the
+/// window's earlier part and agrees with the linearised model (it once
+/// read -0.038 with a residual of 1.4e-2, silently); where no refit
+/// helps (a 30-cycle window) the run is flagged, warned of and crossed.
+#[test]
+fn damping_refits_a_failed_fit_and_flags_one_that_stays_poor() {
+    let section = [
+        "section.mass_ratio=30",
+        "section.radius_of_gyration=0.45",
+        "section.elastic_axis=-0.3",
+        "section.cg_offset=0.15",
+        "section.frequency_ratio=0.35",
+        "aero.elements=10",
+    ];
+    let run = |extra: &[&str]| {
+        let dir = tempfile::tempdir().unwrap();
+        let mut c = aeroflutter();
+        c.args(["damping", "--speeds", "2.7,2.8"]);
+        for s in section.iter().chain(extra) {
+            c.args(["--set", s]);
+        }
+        let out = c.arg("--out").arg(dir.path()).output().unwrap();
+        assert!(out.status.success(), "{out:?}");
+        (dir, String::from_utf8(out.stderr).unwrap())
+    };
+    let (dir, stderr) = run(&[]);
+    let csv = dir.path().join("damping.csv");
+    let (zeta, linear, reliable) = (
+        csv_column(&csv, "damping"),
+        csv_column(&csv, "linear_damping"),
+        csv_column(&csv, "fit_reliable"),
+    );
+    for k in 0..2 {
+        assert_eq!(reliable[k], 1.0);
+        assert!(
+            (zeta[k] - linear[k]).abs() < 0.02 * linear[k].abs(),
+            "fit {} against the linearised model {}",
+            zeta[k],
+            linear[k]
+        );
+    }
+    assert!(linear[1] < -0.09, "{linear:?}");
+    assert!(!stderr.contains("fit poorly"), "{stderr}");
+    let (dir, stderr) = run(&["flutter.cycles=30"]);
+    let doc = read_json(&dir.path().join("damping.json"));
+    let last = &doc["results"][1];
+    assert_eq!(last["fit_reliable"], false, "{last}");
+    assert!(last["residual"].as_f64().unwrap() > 1e-3, "{last}");
+    assert!(
+        stderr.contains("fit poorly") && stderr.contains("V = 2.8"),
+        "{stderr}"
+    );
+    assert_eq!(stderr.matches("warning:").count(), 1, "{stderr}");
+    assert_eq!(
+        csv_column(&dir.path().join("damping.csv"), "fit_reliable")[1],
+        0.0
+    );
+}

@@ -7,7 +7,7 @@ use crate::output::{self, Column};
 use crate::plot::{self, Panel, Series};
 use aeroflutter::analysis::flutter::DampingPoint;
 use aeroflutter::jobs::Hooks;
-use aeroflutter::jobs::damping::DampingJob;
+use aeroflutter::jobs::damping::{DampingJob, DampingRow};
 
 /// Arguments of `damping`.
 #[derive(Debug, Clone, clap::Args)]
@@ -65,6 +65,11 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     let wall = started.elapsed().as_secs_f64();
     let (rows, failures, angles) = (&report.rows, &report.failures, &report.angles);
     output::write_json(&out.join("damping.json"), &report.document)?;
+    let doc_rows = &report.document.results;
+    let poor: Vec<&DampingRow> = doc_rows.iter().filter(|r| !r.fit_reliable).collect();
+    if let Some(w) = poor_fit_warning(&poor) {
+        super::warn(&w);
+    }
     let col = |f: &dyn Fn(&(f64, DampingPoint)) -> f64| rows.iter().map(f).collect::<Vec<f64>>();
     let (ca, cv, cz, cw, cl, cr, cc) = (
         col(&|r| r.0),
@@ -75,6 +80,9 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         col(&|r| r.1.residual),
         col(&|r| r.1.cycles),
     );
+    let linear = |f: &dyn Fn(&DampingRow) -> Option<f64>| -> Vec<f64> {
+        doc_rows.iter().map(|r| f(r).unwrap_or(f64::NAN)).collect()
+    };
     let csv = output::csv(&[
         ("preset_angle_deg", Column::Float(&ca)),
         ("reduced_velocity", Column::Float(&cv)),
@@ -86,6 +94,18 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         (
             "steps",
             Column::Int(rows.iter().map(|r| r.1.steps as i64).collect()),
+        ),
+        (
+            "fit_reliable",
+            Column::Int(doc_rows.iter().map(|r| i64::from(r.fit_reliable)).collect()),
+        ),
+        (
+            "linear_damping",
+            Column::Float(&linear(&|r| r.linear_damping)),
+        ),
+        (
+            "linear_frequency",
+            Column::Float(&linear(&|r| r.linear_frequency)),
         ),
     ]);
     output::write_atomic(&out.join("damping.csv"), &csv)?;
@@ -104,6 +124,27 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             .collect()
     };
     let mut zeta = series(&|p| p.damping);
+    let reference: Vec<(f64, f64)> = doc_rows
+        .iter()
+        .filter_map(|r| Some((r.reduced_velocity, r.linear_damping?)))
+        .collect();
+    if angles.len() == 1 && reference.len() >= 2 {
+        zeta.push(Series {
+            label: "linearised model".into(),
+            points: reference,
+            style: crate::plot::Style::Dotted,
+        });
+    }
+    if !poor.is_empty() {
+        zeta.push(Series {
+            label: "poor fit (not to be trusted)".into(),
+            points: poor
+                .iter()
+                .map(|r| (r.reduced_velocity, r.damping))
+                .collect(),
+            style: crate::plot::Style::Cross,
+        });
+    }
     let (v0, v1) = (speeds[0], speeds[speeds.len() - 1]);
     zeta.push(Series {
         label: "zero damping".into(),
@@ -134,10 +175,20 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     )?;
     if !args.common.quiet {
         println!("damping: {} runs in {wall:.1} s", rows.len());
-        for (a, p) in rows {
+        for r in doc_rows {
+            let flag = if r.fit_reliable {
+                String::new()
+            } else {
+                format!(
+                    "  POOR FIT (residual {:.2e}; linearised model {})",
+                    r.residual,
+                    r.linear_damping
+                        .map_or("n/a".into(), |z| format!("{z:+.5}"))
+                )
+            };
             println!(
-                "  preset {a:>5} deg  V = {:.4}  zeta = {:+.5}  w/w_alpha = {:.4}",
-                p.reduced_velocity, p.damping, p.frequency
+                "  preset {:>5} deg  V = {:.4}  zeta = {:+.5}  w/w_alpha = {:.4}{flag}",
+                r.preset_angle_deg, r.reduced_velocity, r.damping, r.frequency
             );
         }
         if let Some(note) = super::reused_note(reused_at_start, out) {
@@ -154,4 +205,27 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         )));
     }
     Ok(())
+}
+
+/// One line for the runs whose fit failed (`None` without any): where,
+/// the residual and the linearised model's damping beside the fit's.
+fn poor_fit_warning(poor: &[&DampingRow]) -> Option<String> {
+    let worst = poor
+        .iter()
+        .max_by(|a, b| a.residual.total_cmp(&b.residual))?;
+    Some(format!(
+        "warning: damping: {} run{} fit poorly (residual above {:.0e}; \"fit_reliable\": false, crossed in damping.png), \
+         the worst at V = {} and preset angle {} deg: zeta {:+.4} with residual {:.2e}, \
+         where the linearised model gives {}",
+        poor.len(),
+        if poor.len() == 1 { "" } else { "s" },
+        aeroflutter::analysis::flutter::FIT_RESIDUAL_LIMIT,
+        worst.reduced_velocity,
+        worst.preset_angle_deg,
+        worst.damping,
+        worst.residual,
+        worst
+            .linear_damping
+            .map_or("no value (past divergence)".into(), |z| format!("{z:+.4}"))
+    ))
 }

@@ -159,6 +159,12 @@ pub enum FlutterError {
     },
 }
 
+/// The relative RMS residual of a damping fit above which the fit is
+/// poor: a free response that the identified modes do not describe (good
+/// fits of the paper's and other sections stay below 2e-5; a response
+/// grown into its limit cycle within the window reads 1e-2).
+pub const FIT_RESIDUAL_LIMIT: f64 = 1e-3;
+
 /// The damping of the free response of `case` (its section, preset angle,
 /// discretisation and initial perturbation) at reduced velocity `speed`.
 /// `frequency_guess` is the expected frequency over `w_alpha`.
@@ -236,8 +242,20 @@ fn damping_run(
             return Err(FlutterError::Simulation { speed, source: e });
         }
     }
-    let id = identify(&alpha, dt, &options.identify)
+    let mut id = identify(&alpha, dt, &options.identify)
         .map_err(|e| FlutterError::Identification { speed, source: e })?;
+    // A fit that failed (a fast-growing response carried past the linear
+    // range, where the wave form is no longer a sum of damped modes):
+    // refit on the window's earlier part, halved while that helps and it
+    // keeps four periods.
+    let mut window = alpha.len();
+    while id.residual > FIT_RESIDUAL_LIMIT && window as f64 >= 8.0 * period_steps {
+        window /= 2;
+        match identify(&alpha[..window], dt, &options.identify) {
+            Ok(j) if j.residual < id.residual => id = j,
+            _ => break,
+        }
+    }
     Ok(DampingPoint {
         reduced_velocity: speed,
         damping: id.dominant.damping,

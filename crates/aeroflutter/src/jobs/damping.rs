@@ -3,8 +3,9 @@
 //! `af.damping`.
 
 use super::Hooks;
-use crate::analysis::flutter::{DampingPoint, FlutterOptions, damping_at};
+use crate::analysis::flutter::{DampingPoint, FIT_RESIDUAL_LIMIT, FlutterOptions, damping_at};
 use crate::config::{self, InputError, Resolved};
+use crate::linear::stability::{EigenPoint, track_branches};
 use crate::theory::flutter::vg_flutter;
 use rayon::prelude::*;
 use serde::Serialize;
@@ -49,6 +50,17 @@ pub struct DampingRow {
     /// The leading-edge suction parameter of the static equilibrium at
     /// this speed and preset angle (`null` without one).
     pub equilibrium_lesp: Option<f64>,
+    /// Whether the fit describes the response: its residual at most
+    /// [`FIT_RESIDUAL_LIMIT`] (after refits on earlier windows). A
+    /// `false` row's damping is not to be trusted: `linear_damping` is
+    /// set beside it.
+    pub fit_reliable: bool,
+    /// The linearised model's damping ratio of the mode nearest in
+    /// frequency at this speed (`null` where the model has none, past
+    /// divergence).
+    pub linear_damping: Option<f64>,
+    /// That mode's undamped natural frequency `|s| / w_alpha`.
+    pub linear_frequency: Option<f64>,
 }
 
 impl DampingRow {
@@ -65,6 +77,9 @@ impl DampingRow {
             steps: p.steps,
             hold_steps: p.hold_steps,
             equilibrium_lesp: None,
+            fit_reliable: p.residual <= FIT_RESIDUAL_LIMIT,
+            linear_damping: None,
+            linear_frequency: None,
         }
     }
 }
@@ -116,7 +131,50 @@ pub struct DampingReport {
     pub document: DampingDocument,
 }
 
+/// The undamped natural frequency `|s| / w_alpha` of an eigenvalue.
+fn natural_frequency(m: &EigenPoint) -> f64 {
+    m.eigenvalue.0.hypot(m.eigenvalue.1)
+}
+
+/// Of the linearised branches `linear` (`(preset angle, speeds' points)`),
+/// the eigenvalue at `p`'s speed and preset angle `angle` whose natural
+/// frequency is nearest `p`'s.
+fn nearest_mode<'a>(
+    linear: &'a [(f64, Vec<[EigenPoint; 2]>)],
+    angle: f64,
+    p: &DampingPoint,
+) -> Option<&'a EigenPoint> {
+    let (_, points) = linear.iter().find(|(a, _)| *a == angle)?;
+    points
+        .iter()
+        .flatten()
+        .filter(|m| m.reduced_velocity == p.reduced_velocity && m.damping.is_finite())
+        .min_by(|x, y| {
+            let d = |m: &EigenPoint| (natural_frequency(m) - p.frequency).abs();
+            d(x).total_cmp(&d(y))
+        })
+}
+
 impl DampingJob {
+    /// The linearised model's two branches at every speed, by preset angle
+    /// (an angle whose tracking fails, past divergence, has none).
+    fn linear_branches(&self) -> Vec<(f64, Vec<[EigenPoint; 2]>)> {
+        let Ok((options, _)) = config::linear_options(&self.resolved.file) else {
+            return Vec::new();
+        };
+        let mut speeds = self.speeds.clone();
+        speeds.sort_by(f64::total_cmp);
+        speeds.dedup();
+        self.angles
+            .par_iter()
+            .filter_map(|&a| {
+                let mut c = self.resolved.case.clone();
+                c.preset_angle = a.to_radians();
+                track_branches(&c, &speeds, &options).ok().map(|b| (a, b))
+            })
+            .collect()
+    }
+
     /// Checks the speeds and preset angles (`None`: the case's) against
     /// the case; `what` names the two inputs in errors.
     pub fn new(
@@ -214,18 +272,25 @@ impl DampingJob {
                 Err(e) => failures.push(e.within(format_args!("preset {a} deg"))),
             }
         }
-        let document = DampingDocument {
-            results: rows
-                .iter()
-                .map(|(a, p)| DampingRow {
+        let linear = self.linear_branches();
+        let results: Vec<DampingRow> = rows
+            .iter()
+            .map(|(a, p)| {
+                let mode = nearest_mode(&linear, *a, p);
+                DampingRow {
                     equilibrium_lesp: self
                         .equilibria
                         .iter()
                         .find(|e| e.0 == *a && e.1 == p.reduced_velocity)
                         .and_then(|e| e.2),
+                    linear_damping: mode.map(|m| m.damping),
+                    linear_frequency: mode.map(natural_frequency),
                     ..DampingRow::of(*a, p)
-                })
-                .collect(),
+                }
+            })
+            .collect();
+        let document = DampingDocument {
+            results,
             failures: failures.clone(),
             elements: self.resolved.case.aero.elements,
             wall_time_s: started.elapsed().as_secs_f64(),
