@@ -375,6 +375,19 @@ pub enum Style {
     /// A grey dashed vertical line across the panel at the first point's
     /// abscissa (a flutter speed); it sets neither range.
     Vertical,
+    /// Error bars: each pair of consecutive points `(x, low), (x, high)`
+    /// a vertical bar with caps, black (build them with [`error_bars`]).
+    ErrorBars,
+}
+
+/// The points of a [`Style::ErrorBars`] series: a bar from `y - e` to
+/// `y + e` at each `(x, y, e)` (non-finite errors left out).
+pub fn error_bars(points: impl IntoIterator<Item = (f64, f64, f64)>) -> Vec<(f64, f64)> {
+    points
+        .into_iter()
+        .filter(|p| p.2.is_finite())
+        .flat_map(|(x, y, e)| [(x, y - e), (x, y + e)])
+        .collect()
 }
 
 /// A chart: axis labels and curves.
@@ -461,12 +474,7 @@ fn legend<'a, 'b: 'a>(
     labels: &[&str],
     prefer: SeriesLabelPosition,
 ) -> Result<()> {
-    let (w, h) = chart.plotting_area().dim_in_pixel();
-    let longest = labels.iter().map(|l| l.chars().count()).max().unwrap_or(0);
-    let size = (
-        (50.0 + 7.8 * longest as f64) / f64::from(w.max(1)),
-        (10.0 + 20.0 * labels.len() as f64) / f64::from(h.max(1)),
-    );
+    let size = legend_size(labels, chart.plotting_area().dim_in_pixel());
     let fractions: Vec<(f64, f64)> = points
         .iter()
         .filter(|p| p.0.is_finite() && p.1.is_finite())
@@ -686,6 +694,14 @@ pub fn curves(path: &Path, title: &str, panels: &[Panel]) -> Result<()> {
                     .filter(|s| s.style != Style::Vertical && (!computed || !reference(s)))
                     .flat_map(|s| s.points.iter().filter(finite).map(|p| p.1)),
             );
+            let labels: Vec<&str> = panel.series.iter().map(|s| s.label.as_str()).collect();
+            let ys = with_legend_room(
+                &panel.series,
+                xs,
+                ys,
+                &labels,
+                (area.dim_in_pixel().0, area.dim_in_pixel().1),
+            );
             let inside = |p: &&(f64, f64)| p.1 >= ys.0 && p.1 <= ys.1;
             let mut chart = framed_chart(
                 area,
@@ -695,7 +711,7 @@ pub fn curves(path: &Path, title: &str, panels: &[Panel]) -> Result<()> {
             )?;
             for (i, s) in panel.series.iter().enumerate() {
                 let colour = match s.style {
-                    Style::Dashed | Style::Dotted | Style::Hollow => BLACK,
+                    Style::Dashed | Style::Dotted | Style::Hollow | Style::ErrorBars => BLACK,
                     Style::Cross => RGBColor(200, 30, 30),
                     Style::Vertical => RGBColor(120, 120, 120),
                     _ => PALETTE[i % PALETTE.len()],
@@ -764,6 +780,28 @@ pub fn curves(path: &Path, title: &str, panels: &[Panel]) -> Result<()> {
                         .map_err(|e| anyhow!("{e}"))?
                         .label(s.label.as_str())
                         .legend(move |(x, y)| Circle::new((x, y), 4, colour.stroke_width(2)));
+                } else if s.style == Style::ErrorBars {
+                    // Caps a fixed fraction of the abscissa's span wide.
+                    let cap = 0.006 * (xs.1 - xs.0).max(1e-9 * xs.0.abs().max(1.0));
+                    let bars: Vec<[(f64, f64); 2]> =
+                        pts.chunks_exact(2).map(|p| [p[0], p[1]]).collect();
+                    let st = colour.stroke_width(2);
+                    chart
+                        .draw_series(bars.iter().flat_map(|&[lo, hi]| {
+                            [
+                                PathElement::new(vec![lo, hi], st),
+                                PathElement::new(vec![(lo.0 - cap, lo.1), (lo.0 + cap, lo.1)], st),
+                                PathElement::new(vec![(hi.0 - cap, hi.1), (hi.0 + cap, hi.1)], st),
+                            ]
+                        }))
+                        .map_err(|e| anyhow!("{e}"))?
+                        .label(s.label.as_str())
+                        .legend(move |(x, y)| {
+                            EmptyElement::at((x, y))
+                                + PathElement::new([(0, -6), (0, 6)], st)
+                                + PathElement::new([(-4, -6), (4, -6)], st)
+                                + PathElement::new([(-4, 6), (4, 6)], st)
+                        });
                 } else if s.style == Style::Cross {
                     chart
                         .draw_series(
@@ -789,28 +827,7 @@ pub fn curves(path: &Path, title: &str, panels: &[Panel]) -> Result<()> {
                     }
                 }
             }
-            let drawn: Vec<(f64, f64)> = panel
-                .series
-                .iter()
-                .flat_map(|s| {
-                    let pts: Vec<(f64, f64)> = s
-                        .points
-                        .iter()
-                        .filter(finite)
-                        .filter(|p| !matches!(s.style, Style::Dashed | Style::Dotted) || inside(p))
-                        .copied()
-                        .collect();
-                    match s.style {
-                        Style::Line | Style::Dashed | Style::Dotted => sampled(&pts, xs, ys),
-                        Style::Vertical => pts
-                            .first()
-                            .map(|p| sampled(&[(p.0, ys.0), (p.0, ys.1)], xs, ys))
-                            .unwrap_or_default(),
-                        _ => pts,
-                    }
-                })
-                .collect();
-            let labels: Vec<&str> = panel.series.iter().map(|s| s.label.as_str()).collect();
+            let drawn = drawn_points(&panel.series, xs, ys);
             legend(
                 &mut chart,
                 (xs, ys),
@@ -825,6 +842,76 @@ pub fn curves(path: &Path, title: &str, panels: &[Panel]) -> Result<()> {
         }
         Ok(())
     })
+}
+
+/// The points of `series` as drawn on axes `xs` by `ys`, for placing a
+/// legend: lines sampled along their segments, references only inside
+/// the ordinate range, error bars and vertical lines along their length.
+fn drawn_points(series: &[Series], xs: (f64, f64), ys: (f64, f64)) -> Vec<(f64, f64)> {
+    let finite = |p: &&(f64, f64)| p.0.is_finite() && p.1.is_finite();
+    let inside = |p: &&(f64, f64)| p.1 >= ys.0 && p.1 <= ys.1;
+    series
+        .iter()
+        .flat_map(|s| {
+            let pts: Vec<(f64, f64)> = s
+                .points
+                .iter()
+                .filter(finite)
+                .filter(|p| !matches!(s.style, Style::Dashed | Style::Dotted) || inside(p))
+                .copied()
+                .collect();
+            match s.style {
+                Style::Line | Style::Dashed | Style::Dotted => sampled(&pts, xs, ys),
+                Style::Vertical => pts
+                    .first()
+                    .map(|p| sampled(&[(p.0, ys.0), (p.0, ys.1)], xs, ys))
+                    .unwrap_or_default(),
+                Style::ErrorBars => pts
+                    .chunks_exact(2)
+                    .flat_map(|b| sampled(b, xs, ys))
+                    .collect(),
+                _ => pts,
+            }
+        })
+        .collect()
+}
+
+/// The legend box's size as fractions of a plotting area of `w` by `h`
+/// pixels, for entries `labels`.
+fn legend_size(labels: &[&str], (w, h): (u32, u32)) -> (f64, f64) {
+    let longest = labels.iter().map(|l| l.chars().count()).max().unwrap_or(0);
+    (
+        (50.0 + 7.8 * longest as f64) / f64::from(w.max(1)),
+        (10.0 + 20.0 * labels.len() as f64) / f64::from(h.max(1)),
+    )
+}
+
+/// The ordinate range `ys`, raised at the top where every corner's legend
+/// box would cover data (a single-angle flutter speed between a reference
+/// line and its error bar, a wake across the frame) so that the box sits
+/// above the data. `area` is the panel's size in pixels (the plotting
+/// area is the chart's, less its margins and label areas).
+fn with_legend_room(
+    series: &[Series],
+    xs: (f64, f64),
+    ys: (f64, f64),
+    labels: &[&str],
+    area: (u32, u32),
+) -> (f64, f64) {
+    let plotting = (area.0.saturating_sub(132), area.1.saturating_sub(69));
+    let size = legend_size(labels, plotting);
+    let fractions = |ys: (f64, f64)| -> Vec<(f64, f64)> {
+        drawn_points(series, xs, ys)
+            .iter()
+            .map(|p| ((p.0 - xs.0) / (xs.1 - xs.0), (p.1 - ys.0) / (ys.1 - ys.0)))
+            .collect()
+    };
+    let (_, under, _) = best_corner(&fractions(ys), size, SeriesLabelPosition::UpperLeft);
+    if under == 0 || size.1 >= 0.6 {
+        return ys;
+    }
+    let grow = (size.1 + 0.03) / (1.0 - size.1 - 0.03);
+    (ys.0, ys.1 + grow * (ys.1 - ys.0))
 }
 
 /// How a quantity is written in figures: `c_l`, `c_m`, `c_n` for the load

@@ -576,6 +576,11 @@ fn headline_rows(
                 "; no reliable error estimate (the second-order scheme is not in its asymptotic \
                  range at these element counts)"
                     .to_string()
+            } else if r["error_estimate_kind"] == "levels_agree" {
+                format!(
+                    "; converged within {:.2} % (the refinement levels agree)",
+                    100.0 * f(&r["estimated_error"]),
+                )
             } else {
                 format!(
                     " +- {:.2} % (estimated error); extrapolated in the elements {:.4}",

@@ -312,3 +312,52 @@ fn under_resolved_cases_are_refused_and_marginal_ones_warned() {
             .contains("warning: the faster structural period spans only")
     );
 }
+
+/// A prescribed harmonic pitch is measured over whole periods (its mean
+/// once read 5.9e-2 rad for a zero-mean sine over a part period) and
+/// described by its loads, not as a "response" that is steady.
+#[test]
+fn a_prescribed_motion_is_measured_over_whole_periods() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = Command::cargo_bin("aeroflutter")
+        .unwrap()
+        .args(["simulate", "--set", "motion.kind=harmonic_pitch"])
+        .args([
+            "--set",
+            "motion.pitch_amplitude_deg=5",
+            "--set",
+            "run.steps=1000",
+        ])
+        .args(["--set", "aero.elements=10", "--out"])
+        .arg(dir.path())
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(!stdout.contains("the response"), "{stdout}");
+    assert!(
+        stdout.contains("prescribed motion (harmonic pitch 5 deg at k = 0.2)"),
+        "{stdout}"
+    );
+    assert!(stdout.contains("whole period"), "{stdout}");
+    let doc: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("summary.json")).unwrap())
+            .unwrap();
+    let (mean, amplitude) = (
+        doc["mean"]["alpha"].as_f64().unwrap(),
+        doc["amplitude"]["alpha"].as_f64().unwrap(),
+    );
+    assert!((amplitude - 5f64.to_radians()).abs() < 1e-4, "{amplitude}");
+    assert!(
+        mean.abs() < 1e-3 * amplitude,
+        "mean {mean} of amplitude {amplitude}"
+    );
+    // The window is a whole number of periods (pi Nel / k = 157.08 steps).
+    let w = &doc["statistics_window"];
+    let span = (w["to_step"].as_f64().unwrap() - w["from_step"].as_f64().unwrap()) + 1.0;
+    let periods = span / (std::f64::consts::PI * 10.0 / 0.2);
+    assert!(
+        (periods - periods.round()).abs() < 0.01 && periods.round() >= 1.0,
+        "{periods}"
+    );
+}

@@ -463,3 +463,23 @@ fn an_interrupted_bifurcation_keeps_its_points_and_continues_from_them() {
         "the continued run's table differs from the uninterrupted one"
     );
 }
+
+/// An initial pitch beyond the run's own guard is bad input naming both
+/// keys (it was accepted, then "diverged at step 1").
+#[test]
+fn an_initial_pitch_beyond_the_guard_is_bad_input() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = assert_cmd::Command::cargo_bin("aeroflutter")
+        .unwrap()
+        .args(["simulate", "--set", "initial.pitch_deg=1047", "--out"])
+        .arg(dir.path().join("run"))
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("initial.pitch_deg") && err.contains("run.max_pitch_deg"),
+        "{err}"
+    );
+    assert!(!dir.path().join("run").exists());
+}

@@ -491,3 +491,89 @@ fn leading_edge_key() {
     let npz = std::fs::read(run.join("wake.npz")).unwrap();
     assert!(npz.windows(16).any(|w| w == b"leading_edge.npy"));
 }
+
+/// Levels that agree far below the tolerance are an estimate: on the
+/// paper's section every preset angle from 0 to 12 deg gets one (at 10
+/// and 12 deg the second-order levels show no order, 1.0 and 0.5 clamped,
+/// and the tool once refused, advising a refinement that refused again),
+/// and so does a heavier section at 6 deg; flutter.csv and flutter.png
+/// then carry them, and no estimate leaves elements_needed null.
+#[test]
+fn converged_levels_give_an_estimate_at_every_preset_angle() {
+    let user = [
+        "section.mass_ratio=30",
+        "section.radius_of_gyration=0.45",
+        "section.elastic_axis=-0.3",
+        "section.cg_offset=0.15",
+        "section.frequency_ratio=0.35",
+    ];
+    let cases: [(&[&str], &str); 2] = [(&[], "0,2,4,6,8,10,12"), (&user, "6")];
+    for (sets, angles) in cases {
+        let dir = tempfile::tempdir().unwrap();
+        let mut c = aeroflutter();
+        c.args(["flutter", "--method", "eigen", "--preset-angles", angles]);
+        for s in sets {
+            c.args(["--set", s]);
+        }
+        let out = c.arg("--out").arg(dir.path()).output().unwrap();
+        assert!(out.status.success());
+        let (stdout, stderr) = (
+            String::from_utf8_lossy(&out.stdout),
+            String::from_utf8_lossy(&out.stderr),
+        );
+        assert!(!stderr.contains("no error estimate"), "{stderr}");
+        assert!(!stdout.contains("no reliable error estimate"), "{stdout}");
+        let doc = read_json(&dir.path().join("flutter.json"));
+        let csv = std::fs::read_to_string(dir.path().join("flutter.csv")).unwrap();
+        let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+        let jx = header
+            .iter()
+            .position(|h| *h == "extrapolated_flutter_speed")
+            .unwrap();
+        for (k, r) in doc["results"].as_array().unwrap().iter().enumerate() {
+            assert_eq!(r["error_estimate_reliable"], true, "{r}");
+            let e = r["estimated_error"].as_f64().unwrap();
+            assert!(e < 0.005, "{e}");
+            assert_eq!(r["converged"], true);
+            assert_eq!(r["elements_needed"], 20);
+            let kind = r["error_estimate_kind"].as_str().unwrap();
+            assert!(["extrapolation", "levels_agree"].contains(&kind), "{kind}");
+            let line: Vec<&str> = csv.lines().nth(k + 1).unwrap().split(',').collect();
+            let x: f64 = line[jx].parse().unwrap();
+            assert_eq!(x, r["extrapolated_flutter_speed"].as_f64().unwrap());
+            // The second-order levels lie within the estimate (to 5 % of it).
+            let v = r["flutter_speed"].as_f64().unwrap();
+            for l in r["reference_levels"].as_array().unwrap() {
+                let lv = l["flutter_speed"].as_f64().unwrap();
+                assert!(((lv - v) / v).abs() <= e * 1.05, "{lv} {v} {e}");
+            }
+        }
+        if angles.contains("10") {
+            let r10 = &doc["results"][5];
+            assert_eq!(r10["error_estimate_kind"], "levels_agree", "{r10}");
+            assert!(stdout.contains("converged within"), "{stdout}");
+        }
+    }
+    // Where the levels disagree: no estimate, and no element count.
+    let dir = tempfile::tempdir().unwrap();
+    aeroflutter()
+        .args([
+            "flutter",
+            "--quiet",
+            "--method",
+            "eigen",
+            "--preset-angles",
+            "6",
+        ])
+        .args(["--set", "section.frequency_ratio=1.5", "--out"])
+        .arg(dir.path())
+        .assert()
+        .success();
+    let doc = read_json(&dir.path().join("flutter.json"));
+    let r = &doc["results"][0];
+    assert_eq!(r["error_estimate_kind"], "none", "{r}");
+    assert!(
+        r["elements_needed"].is_null() && r["estimated_error"].is_null(),
+        "{r}"
+    );
+}

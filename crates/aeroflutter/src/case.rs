@@ -274,6 +274,17 @@ impl Case {
             mp,
             "must satisfy 0 < max_pitch_deg <= 180",
         );
+        // An initial pitch the run's own guard would stop at once.
+        let a0 = self.initial.alpha.to_degrees();
+        c.require(
+            !(a0.is_finite() && mp.is_finite() && a0.abs() >= mp),
+            "initial.pitch_deg",
+            a0,
+            format!(
+                "must lie within run.max_pitch_deg = {mp} (the run stops where |alpha| exceeds it); \
+                 give a smaller initial.pitch_deg, or raise run.max_pitch_deg (at most 180)"
+            ),
+        );
         match self.motion {
             Motion::HarmonicPitch {
                 amplitude,

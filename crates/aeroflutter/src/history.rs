@@ -162,6 +162,26 @@ impl History {
     pub fn last_quarter_start(&self) -> usize {
         (self.len() - self.len() / 4).min(self.len().saturating_sub(1))
     }
+
+    /// The first row of the statistics of a run driven at `period` (time
+    /// units; `None`: not periodic): the last quarter, or for a driven run
+    /// the most whole periods that fit in it (at least one, where the run
+    /// holds one), so that a mean is not biased by a part period.
+    pub fn statistics_start(&self, period: Option<f64>) -> usize {
+        let q = self.last_quarter_start();
+        let n = self.len();
+        let Some(p) = period.filter(|p| p.is_finite() && *p > 0.0) else {
+            return q;
+        };
+        if n < 2 {
+            return q;
+        }
+        let dt = (self.time[n - 1] - self.time[0]) / (n - 1) as f64;
+        let rows = p / dt;
+        let periods = ((n - 1 - q) as f64 / rows).floor().max(1.0);
+        let span = (periods * rows).round() as usize;
+        if span >= n { q } else { n - span }
+    }
 }
 
 #[cfg(test)]

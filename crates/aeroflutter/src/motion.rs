@@ -47,6 +47,25 @@ impl Motion {
         matches!(self, Motion::Free)
     }
 
+    /// The period of a harmonic motion in time units `l / U` for a plate
+    /// of `elements` elements (`None` for the free response and the fixed
+    /// plate).
+    pub fn period(&self, elements: usize) -> Option<f64> {
+        let k = match *self {
+            Motion::Free | Motion::Fixed => return None,
+            Motion::HarmonicPitch {
+                reduced_frequency, ..
+            }
+            | Motion::HarmonicPlunge {
+                reduced_frequency, ..
+            }
+            | Motion::HarmonicPitchPlunge {
+                reduced_frequency, ..
+            } => reduced_frequency,
+        };
+        (k > 0.0).then(|| 2.0 * std::f64::consts::PI * elements as f64 / (2.0 * k))
+    }
+
     /// The prescribed pose at nondimensional time `tau` for a plate of
     /// `elements` elements at preset angle `preset_angle` (radians), or
     /// `None` for the free response.

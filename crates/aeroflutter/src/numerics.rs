@@ -26,6 +26,21 @@ pub fn richardson(values: &[f64]) -> Option<(f64, f64, f64)> {
     }
 }
 
+/// The observed order of convergence of three successive levels at a
+/// refinement ratio of 2, `log2(d1 / d2)` of their increments, as measured
+/// (no clamp); `None` with fewer than three levels, or where the
+/// increments change sign or one is zero (no order can be read).
+/// [`richardson`] clamps this to 0.5..4 for its correction.
+pub fn observed_order(values: &[f64]) -> Option<f64> {
+    match values {
+        [.., v0, v1, v2] => {
+            let (d1, d2) = (v1 - v0, v2 - v1);
+            (d1 != 0.0 && d2 != 0.0 && d1.signum() == d2.signum()).then(|| (d1 / d2).log2())
+        }
+        _ => None,
+    }
+}
+
 /// An angle in degrees, rounded to nine decimals: how results show angles
 /// (a preset angle given as 6 degrees reads 6, not 6.000000000000001).
 pub fn degrees_shown(rad: f64) -> f64 {
@@ -58,6 +73,21 @@ pub fn grid_values(start: f64, step: f64, steps: usize) -> Vec<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The order the levels show, unclamped: the flutter speeds that
+    /// `--convergence` once printed as "order 0.50" show 0.15.
+    #[test]
+    fn the_observed_order_is_not_clamped() {
+        let p = observed_order(&[2.63150, 2.63090, 2.63036]).unwrap();
+        assert!((p - (0.6f64 / 0.54).log2()).abs() < 1e-9, "{p}");
+        assert!(p < 0.2);
+        assert_eq!(richardson(&[2.63150, 2.63090, 2.63036]).unwrap().2, 0.5);
+        let f = |n: f64| 1.0 + 1.0 / (n * n);
+        let q = observed_order(&[f(10.0), f(20.0), f(40.0)]).unwrap();
+        assert!((q - 2.0).abs() < 1e-9);
+        assert_eq!(observed_order(&[1.0, 2.0, 1.5]), None);
+        assert_eq!(observed_order(&[1.0, 2.0]), None);
+    }
 
     #[test]
     fn grids_include_their_stop_and_round() {

@@ -538,7 +538,7 @@ impl Simulation {
                 quantity: "alpha",
                 value: r.alpha,
                 reason: format!(
-                    "|alpha| exceeds run.max_pitch_deg = {} degrees",
+                    "|alpha| exceeds run.max_pitch_deg = {} degrees (raise it, up to 180, with --set run.max_pitch_deg=...)",
                     crate::numerics::degrees_shown(self.case.max_pitch)
                 ),
             });

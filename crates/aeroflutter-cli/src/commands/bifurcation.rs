@@ -53,7 +53,6 @@ pub struct Args {
 /// Runs every branch in parallel and writes `bifurcation.json`,
 /// `bifurcation.csv` and the figures.
 pub fn run(args: &Args) -> Result<(), CommandError> {
-    let reused_at_start = crate::cache::reused();
     let resolved = config::load(args.common.case.as_deref(), &args.common.set)?;
     let speeds = super::lists::parse_speeds(&args.speeds)?;
     let angles = super::lists::parse_list("--preset-angles", &args.preset_angles)
@@ -121,9 +120,10 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     draw(out, base, rows, hopf, &angles, &speeds, &request.directions)?;
     if !args.common.quiet {
         println!(
-            "bifurcation: {} points on {} branches in {wall:.1} s",
-            rows.len(),
-            job.branches()
+            "bifurcation: {} in {wall:.1} s",
+            super::count(rows.len(), "point on", "points on")
+                + " "
+                + &super::count(job.branches(), "branch", "branches")
         );
         for h in hopf {
             let num = |v: Option<f64>| v.map_or("n/a".into(), |x| format!("{x:.4}"));
@@ -144,8 +144,13 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
                 num(h.flutter_speed_search)
             );
         }
-        if let Some(note) = super::reused_note(reused_at_start, out) {
-            println!("{note}");
+        if report.reused > 0 {
+            println!(
+                "  {} of {} reused from {} (branches of an earlier run; delete it to recompute)",
+                report.reused,
+                super::count(rows.len(), "point", "points"),
+                out.join("cases").display()
+            );
         }
         println!("  outputs in {}", out.display());
     }

@@ -122,7 +122,7 @@ fn write_csv(out: &Path, rows: &[FlutterRow]) -> anyhow::Result<()> {
     let (cx, ce, co) = (
         col(&|r| error_field(r, &|b| b.extrapolated_flutter_speed)),
         col(&|r| error_field(r, &|b| b.estimated_error)),
-        col(&|r| error_field(r, &|b| Some(b.observed_order))),
+        col(&|r| error_field(r, &|b| b.observed_order)),
     );
     let csv = output::csv(&[
         ("preset_angle_deg", Column::Float(&ca)),
@@ -186,16 +186,19 @@ fn draw(
             });
         }
     }
+    // The extrapolation only where the tool has an estimate (the best
+    // value: Richardson's, or the finest level where the levels agree),
+    // and each flutter speed's estimated error as a bar.
     let mut seen = Vec::new();
     let extrapolated: Vec<(f64, f64)> = rows
         .iter()
         .filter_map(|r| {
-            let b = r.bar.as_ref()?;
+            let best = r.result.error_bar.as_ref()?.extrapolated_flutter_speed?;
             if seen.contains(&r.angle.to_bits()) {
                 return None;
             }
             seen.push(r.angle.to_bits());
-            Some((r.angle, b.extrapolated_flutter_speed))
+            Some((r.angle, best))
         })
         .collect();
     if !extrapolated.is_empty() {
@@ -203,6 +206,17 @@ fn draw(
             label: "extrapolated in the elements (eigen, second-order scheme, N to 4N)".into(),
             points: extrapolated,
             style: crate::plot::Style::Line,
+        });
+    }
+    let bars = crate::plot::error_bars(rows.iter().map(|r| {
+        let e = error_field(r, &|b| b.estimated_error);
+        (r.angle, r.speed, e * r.speed)
+    }));
+    if !bars.is_empty() {
+        series.push(Series {
+            label: "estimated discretisation error".into(),
+            points: bars,
+            style: crate::plot::Style::ErrorBars,
         });
     }
     if let Some(c) = classical {
@@ -271,32 +285,37 @@ fn print_summary(
             )
         }
     );
-    // With freeplay: the section without the dead zone.
-    let time_label = if report.document.freeplay.is_some() {
+    // With freeplay: the section without the dead zone, and where its
+    // cycles begin, on the result line itself.
+    let freeplay = report.document.freeplay.as_ref();
+    let time_label = if freeplay.is_some() {
         "V_F without the dead zone"
     } else {
         "V_F"
     };
+    let caveat = freeplay.map_or(String::new(), |f| match f.describing_function_onset_speed {
+        Some(v) => format!(
+            "; WITH FREEPLAY +-{} deg this is the stiff section's: limit cycles exist from V = {v:.4} (describing function)",
+            f.freeplay_deg
+        ),
+        None => format!(
+            "; with freeplay +-{} deg this is the stiff section's (see the warning)",
+            f.freeplay_deg
+        ),
+    });
     for r in rows {
         let bar = match (&r.bar, &r.result.error_bar) {
-            (Some(_), Some(e)) if !e.error_estimate_reliable => {
-                ", no reliable error estimate (see the warning)".to_string()
-            }
-            (Some(b), _) => format!(
-                ", extrapolated {:.5} (estimated error {:.2} %)",
-                b.extrapolated_flutter_speed,
-                100.0 * error_field(r, &|b| b.estimated_error)
-            ),
-            (None, _) => String::new(),
+            (Some(_), Some(e)) => aeroflutter::jobs::accuracy::summary(e),
+            _ => String::new(),
         };
         if r.method == Method::Time {
             println!(
-                "  preset {:>6.2} deg, time:  {time_label} = {:.5} (bracket {:.5}-{:.5}), w/w_alpha = {:.4}, {} runs{bar}",
+                "  preset {:>6.2} deg, time:  {time_label} = {:.5} (bracket {:.5}-{:.5}), w/w_alpha = {:.4}, {} runs{bar}{caveat}",
                 r.angle, r.speed, r.bracket.0, r.bracket.1, r.frequency, r.evaluations
             );
         } else {
             println!(
-                "  preset {:>6.2} deg, eigen: V_F = {:.5}, w/w_alpha = {:.4}{bar}",
+                "  preset {:>6.2} deg, eigen: {time_label} = {:.5}, w/w_alpha = {:.4}{bar}{caveat}",
                 r.angle, r.speed, r.frequency
             );
         }
@@ -311,14 +330,25 @@ fn print_summary(
     }
     for c in convergence {
         let join = |v: Vec<String>| v.join(", ");
+        let order = match (c.estimate_reliable, c.observed_order) {
+            (true, _) => format!("order {:.2}", c.order),
+            (false, Some(p)) => format!(
+                "observed order {p:.2}, outside 0.5 to 4: order {:.2} assumed, NOT A RELIABLE ESTIMATE",
+                c.order
+            ),
+            (false, None) if c.flutter_speed.len() >= 3 => format!(
+                "the increments change sign: order {:.2} assumed, NOT A RELIABLE ESTIMATE",
+                c.order
+            ),
+            (false, None) => format!("two levels: order {:.2} assumed", c.order),
+        };
         println!(
-            "  convergence at {:?} deg: elements {} -> V_F {} -> extrapolated {:.5} +- {:.1e} (order {:.2})",
+            "  convergence at {:?} deg: elements {} -> V_F {} -> extrapolated {:.5} +- {:.1e} ({order})",
             c.preset_angle_deg,
             join(c.elements.iter().map(ToString::to_string).collect()),
             join(c.flutter_speed.iter().map(|v| format!("{v:.5}")).collect()),
             c.extrapolated_flutter_speed,
             c.error_estimate,
-            c.order
         );
     }
     if let Some(c) = classical {

@@ -184,6 +184,45 @@ pub fn aero_label(case: &aeroflutter::Case) -> String {
     format!("{aero}{}", structure_label(case))
 }
 
+/// `n` with its noun, singular or plural: `1 point`, `2 points`.
+pub fn count(n: usize, one: &str, many: &str) -> String {
+    format!("{n} {}", if n == 1 { one } else { many })
+}
+
+/// A prescribed motion in words (`"free"` for the aeroelastic response):
+/// `held at the preset angle`, `harmonic pitch 2 deg at k = 0.5`.
+pub fn motion_label(case: &aeroflutter::Case) -> String {
+    use aeroflutter::motion::Motion;
+    match case.motion {
+        Motion::Free => "free".into(),
+        Motion::Fixed => "held at the preset angle".into(),
+        Motion::HarmonicPitch {
+            amplitude,
+            reduced_frequency,
+        } => format!(
+            "harmonic pitch {} deg at k = {reduced_frequency}",
+            degrees(amplitude)
+        ),
+        Motion::HarmonicPlunge {
+            amplitude,
+            reduced_frequency,
+        } => format!(
+            "harmonic plunge {} b at k = {reduced_frequency}",
+            amplitude / case.semichord()
+        ),
+        Motion::HarmonicPitchPlunge {
+            pitch_amplitude,
+            plunge_amplitude,
+            reduced_frequency,
+            ..
+        } => format!(
+            "harmonic pitch {} deg and plunge {} c at k = {reduced_frequency}",
+            degrees(pitch_amplitude),
+            plunge_amplitude
+        ),
+    }
+}
+
 /// The non-default structure of `case` for figure titles (`""` for the
 /// paper's linear, undamped springs): `, freeplay +-1 deg, pitch cubic 20`.
 pub fn structure_label(case: &aeroflutter::Case) -> String {

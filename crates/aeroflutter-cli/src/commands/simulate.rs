@@ -153,7 +153,15 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         );
     }
     if !common.quiet {
-        print_summary(&run, &case, first, wall, out, summary.harvester.as_ref());
+        print_summary(
+            &run,
+            &case,
+            first,
+            wall,
+            out,
+            summary.harvester.as_ref(),
+            summary.leading_edge_shedding_steps,
+        );
     }
     Ok(())
 }
@@ -492,6 +500,7 @@ fn print_summary(
     wall: f64,
     out: &std::path::Path,
     harvest: Option<&aeroflutter::jobs::harvest::HarvestMeasures>,
+    shedding_steps: usize,
 ) {
     let (sim, history) = (&run.simulation, &run.history);
     let steps_done = history.len() - 1;
@@ -513,21 +522,49 @@ fn print_summary(
         "simulate: {ran} steps in {wall:.1} s ({:.0} steps/s){resumed}, {flow}",
         ran as f64 / wall.max(1e-9),
     );
-    let q = history.last_quarter_start();
-    let (sa, sh) = (
-        mean_amplitude(&history.alpha[q..]),
-        mean_amplitude(&history.h[q..]),
-    );
-    println!(
-        "  last quarter: pitch mean {:.3e} rad, amplitude {:.3e} rad ({:.3} deg); plunge mean {:.3e} b, amplitude {:.3e} b",
-        sa.mean,
-        sa.amplitude,
-        sa.amplitude.to_degrees(),
-        sh.mean / case.semichord(),
-        sh.amplitude / case.semichord()
-    );
-    if let Some(v) = Verdict::of(history) {
-        println!("  {}", v.sentence());
+    let period = case.motion.period(case.aero.elements);
+    let q = history.statistics_start(period);
+    let stat = |x: &[f64]| mean_amplitude(&x[q..]);
+    let (sa, sh) = (stat(&history.alpha), stat(&history.h));
+    if case.motion.is_free() {
+        println!(
+            "  last quarter: pitch mean {:.3e} rad, amplitude {:.3e} rad ({:.3} deg); plunge mean {:.3e} b, amplitude {:.3e} b",
+            sa.mean,
+            sa.amplitude,
+            sa.amplitude.to_degrees(),
+            sh.mean / case.semichord(),
+            sh.amplitude / case.semichord()
+        );
+        if let Some(v) = Verdict::of(history) {
+            println!("  {}", v.sentence());
+        }
+    } else {
+        // A prescribed motion: its loads, over whole periods.
+        let window = match period {
+            Some(p) => {
+                let periods = (history.time[history.len() - 1] - history.time[q]) / p;
+                format!(
+                    "over the last {periods:.0} whole period{}",
+                    if periods.round() == 1.0 { "" } else { "s" }
+                )
+            }
+            None => "over the last quarter".to_string(),
+        };
+        let (cl, cm) = (stat(&history.cl), stat(&history.cm));
+        println!(
+            "  prescribed motion ({}), {window}: c_l mean {:.4}, amplitude {:.4}; c_m mean {:.4}, amplitude {:.4}",
+            super::motion_label(case),
+            cl.mean,
+            cl.amplitude,
+            cm.mean,
+            cm.amplitude
+        );
+    }
+    if shedding_steps > 0 || aeroflutter::jobs::envelope::sheds(case) {
+        println!(
+            "  leading-edge shedding (aero.leading_edge = \"lesp\") in {shedding_steps} of {} steps",
+            history.len() - 1
+        );
     }
     if let Some(m) = harvest {
         println!("{}", super::harvest::measures_line(m, "the last quarter"));

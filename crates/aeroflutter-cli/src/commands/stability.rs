@@ -402,24 +402,14 @@ fn print_summary(report: &StabilityReport, case: &Case, wall: f64, out: &Path) {
         done.len(),
         if done.len() == 1 { "" } else { "s" },
     );
-    for r in done {
-        match (&r.flutter, &r.bar) {
-            (Some(f), Some(b)) if !aeroflutter::jobs::accuracy::reliable(b, f.flutter_speed) => {
-                println!(
-                    "  preset {:>6.2} deg: V_F = {:.5}, w/w_alpha = {:.4}, no reliable error \
-                     estimate (see the warning)",
-                    r.angle, f.flutter_speed, f.flutter_frequency
-                );
-            }
-            (Some(f), Some(b)) => println!(
-                "  preset {:>6.2} deg: V_F = {:.5}, w/w_alpha = {:.4}, extrapolated {:.5} \
-                     (estimated error {:.2} %, order {:.2}), mode |h/b|/|alpha| = {:.3} at {:.1} deg",
+    for (r, row) in done.iter().zip(&report.document.results) {
+        match (&r.flutter, &row.error_bar) {
+            (Some(f), Some(e)) => println!(
+                "  preset {:>6.2} deg: V_F = {:.5}, w/w_alpha = {:.4}{}, mode |h/b|/|alpha| = {:.3} at {:.1} deg",
                 r.angle,
                 f.flutter_speed,
                 f.flutter_frequency,
-                b.extrapolated_flutter_speed,
-                100.0 * b.estimated_error,
-                b.observed_order,
+                aeroflutter::jobs::accuracy::summary(e),
                 f.mode.plunge_over_pitch,
                 f.mode.phase_deg
             ),

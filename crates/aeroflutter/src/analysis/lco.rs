@@ -413,7 +413,7 @@ fn measure(
 /// periods). `None` otherwise (several crossings a period, a
 /// quasi-periodic or irregular signal): the spectral peak stands.
 fn crossing_frequency(x: &[f64], spectral: f64) -> Option<f64> {
-    if !(spectral > 0.0) || x.is_empty() {
+    if spectral.is_nan() || spectral <= 0.0 || x.is_empty() {
         return None;
     }
     let mean = x.iter().sum::<f64>() / x.len() as f64;

@@ -43,8 +43,14 @@ pub struct ErrorBarFields {
     pub estimated_error: Option<f64>,
     /// Whether the refinement levels agree well enough for an estimate.
     pub error_estimate_reliable: bool,
-    /// Observed order of convergence in the elements.
-    pub observed_order: f64,
+    /// How the estimate was made: `"extrapolation"` (Richardson's, of
+    /// the second-order levels at their expected order), `"levels_agree"`
+    /// (a bound: every level within `estimated_error` of the reported
+    /// speed, where their order says nothing) or `"none"`.
+    pub error_estimate_kind: EstimateKind,
+    /// Observed order of convergence of the case's levels in the
+    /// elements, as measured (`null` where their increments change sign).
+    pub observed_order: Option<f64>,
     /// Whether the estimate is reliable and within the tolerance.
     pub converged: bool,
     /// The tolerance (`flutter.error_tolerance`), relative.
@@ -53,12 +59,13 @@ pub struct ErrorBarFields {
     pub error_levels: Vec<Level>,
     /// The levels of the reference (second-order) scheme.
     pub reference_levels: Vec<Level>,
-    /// The reference scheme's observed order.
-    pub reference_order: f64,
+    /// The reference scheme's observed order, as measured (`null` where
+    /// its increments change sign).
+    pub reference_order: Option<f64>,
     /// Whether the levels converge monotonically.
     pub monotone: bool,
-    /// Elements needed for the tolerance.
-    pub elements_needed: usize,
+    /// Elements needed for the tolerance (`null` without an estimate).
+    pub elements_needed: Option<usize>,
     /// Time steps per period of the flutter mode ([`steps_per_period`]).
     pub steps_per_period: f64,
 }
@@ -69,11 +76,9 @@ pub struct ErrorBarFields {
 /// (relative error of `reported`), `observed_order`, `converged`, and the
 /// refinement levels.
 pub fn error_bar_fields(bar: &ErrorBar, reported: f64, tolerance: f64) -> ErrorBarFields {
-    let error = bar.relative_error(reported);
-    // Without a reliable estimate, the extrapolation and the error are
-    // null and the result is not converged.
-    let reliable = reliable(bar, reported);
-    let known = |v: f64| reliable.then_some(v);
+    // Without an estimate, the extrapolation and the error are null and
+    // the result is not converged.
+    let e = estimate(bar, reported, tolerance);
     let levels = |l: &[(usize, f64)]| {
         l.iter()
             .map(|&(elements, flutter_speed)| Level {
@@ -83,18 +88,123 @@ pub fn error_bar_fields(bar: &ErrorBar, reported: f64, tolerance: f64) -> ErrorB
             .collect()
     };
     ErrorBarFields {
-        extrapolated_flutter_speed: known(bar.extrapolated_flutter_speed),
-        estimated_error: known(error),
-        error_estimate_reliable: reliable,
-        observed_order: bar.observed_order,
-        converged: reliable && error <= tolerance,
+        extrapolated_flutter_speed: e.best,
+        estimated_error: e.error,
+        error_estimate_reliable: e.kind != EstimateKind::None,
+        error_estimate_kind: e.kind,
+        observed_order: bar.measured_order,
+        converged: e.error.is_some_and(|x| x <= tolerance),
         error_tolerance: tolerance,
         error_levels: levels(&bar.levels),
         reference_levels: levels(&bar.reference_levels),
-        reference_order: bar.reference_order,
+        reference_order: bar.measured_reference_order,
         monotone: bar.monotone,
-        elements_needed: bar.elements_for(error, tolerance),
+        elements_needed: e.error.map(|x| bar.elements_for(x, tolerance)),
         steps_per_period: steps_per_period(bar),
+    }
+}
+
+/// The error bar in words for a summary line, after the flutter speed:
+/// `", extrapolated 2.09072 (estimated error 0.24 %)"`, `", converged
+/// within 0.03 % (the refinement levels agree)"` or `", no reliable error
+/// estimate (see the warning)"`.
+pub fn summary(fields: &ErrorBarFields) -> String {
+    match (
+        fields.error_estimate_kind,
+        fields.extrapolated_flutter_speed,
+        fields.estimated_error,
+    ) {
+        (EstimateKind::Extrapolation, Some(v), Some(e)) => {
+            format!(", extrapolated {v:.5} (estimated error {:.2} %)", 100.0 * e)
+        }
+        (EstimateKind::LevelsAgree, _, Some(e)) => {
+            format!(
+                ", converged within {:.2} % (the refinement levels agree)",
+                100.0 * e
+            )
+        }
+        _ => ", no reliable error estimate (see the warning)".to_string(),
+    }
+}
+
+/// How a flutter speed's discretisation error was estimated.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum EstimateKind {
+    /// Richardson's extrapolation of the second-order levels, which
+    /// converge at their expected order.
+    Extrapolation,
+    /// The levels' order says nothing (increments not yet asymptotic, or
+    /// at round-off), but all of them agree with the reported speed to
+    /// within half the tolerance: that agreement, with room for a drift,
+    /// bounds the error ("converged within X").
+    LevelsAgree,
+    /// No estimate: the levels disagree.
+    None,
+}
+
+/// A flutter speed's error estimate.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Estimate {
+    /// How it was made.
+    pub kind: EstimateKind,
+    /// The best value of the flutter speed: the extrapolation, or the
+    /// finest reference level (`None` without an estimate).
+    pub best: Option<f64>,
+    /// The estimated relative error of the reported speed, or its bound.
+    pub error: Option<f64>,
+}
+
+/// The error estimate of the flutter speed `reported` from its refinement
+/// levels `bar`, against `tolerance` (relative).
+pub fn estimate(bar: &ErrorBar, reported: f64, tolerance: f64) -> Estimate {
+    if reliable(bar, reported) {
+        return Estimate {
+            kind: EstimateKind::Extrapolation,
+            best: Some(bar.extrapolated_flutter_speed),
+            error: Some(bar.relative_error(reported)),
+        };
+    }
+    let bound = agreement(bar, reported);
+    if bound <= 0.5 * tolerance {
+        Estimate {
+            kind: EstimateKind::LevelsAgree,
+            best: bar.reference_levels.last().map(|l| l.1),
+            error: Some(bound),
+        }
+    } else {
+        Estimate {
+            kind: EstimateKind::None,
+            best: None,
+            error: None,
+        }
+    }
+}
+
+/// The bound the levels themselves put on the error of `reported`
+/// (relative): the spread of every level of both schemes and of
+/// `reported`, plus twice the reference's last increment (room for a
+/// drift that has not yet begun to shrink).
+pub fn agreement(bar: &ErrorBar, reported: f64) -> f64 {
+    let all = || {
+        bar.levels
+            .iter()
+            .chain(&bar.reference_levels)
+            .map(|l| l.1)
+            .chain([reported])
+    };
+    let hi = all().fold(f64::NEG_INFINITY, f64::max);
+    let lo = all().fold(f64::INFINITY, f64::min);
+    let r = &bar.reference_levels;
+    let drift = match r.len() {
+        0 | 1 => 0.0,
+        k => 2.0 * (r[k - 1].1 - r[k - 2].1).abs(),
+    };
+    let bound = (hi - lo + drift) / reported.abs();
+    if bound.is_finite() {
+        bound
+    } else {
+        f64::INFINITY
     }
 }
 
@@ -181,16 +291,29 @@ pub fn warning(bar: &ErrorBar, reported: f64, tolerance: f64, what: &str) -> Opt
             .collect::<Vec<_>>()
             .join(", ")
     };
-    if !reliable(bar, reported) {
+    let e = estimate(bar, reported, tolerance);
+    if e.kind == EstimateKind::LevelsAgree {
+        return (!remarks.is_empty()).then(|| format!("warning: {what}:{remarks}"));
+    }
+    if e.kind == EstimateKind::None {
         if !order_as_expected(bar) {
+            let order = bar
+                .measured_reference_order
+                .map_or("no order (its increments change sign)".into(), |p| {
+                    format!("order {p:.2} instead of 2")
+                });
             return Some(format!(
                 "warning: {what}: no error estimate can be made: the second-order scheme converges \
-                 at order {:.2} instead of 2 over these element counts (flutter speeds {}), so they \
-                 are not yet in their asymptotic range and their extrapolation ({ext:.4}) is no \
-                 estimate; refine (--set aero.elements={}) and compare.{remarks}",
-                bar.reference_order,
+                 at {order} over these element counts (flutter speeds {}; reference_order), and the \
+                 levels spread by {:.2} %, more than half of flutter.error_tolerance = {} %; \
+                 they are not yet in their asymptotic range and their extrapolation ({ext:.4}) is \
+                 no estimate. Refine: at --set aero.elements={} the levels run from there to {} \
+                 and their spread shrinks as they converge.{remarks}",
                 list(&bar.reference_levels),
+                100.0 * agreement(bar, reported),
+                100.0 * tolerance,
                 4 * bar.levels[0].0,
+                16 * bar.levels[0].0,
             ));
         }
         return Some(format!(

@@ -87,7 +87,7 @@ pub struct BifurcationReport {
     pub hopf: Vec<HopfRow>,
     /// Branches that failed.
     pub failures: Vec<super::Failure>,
-    /// Branches read back from the store.
+    /// Points read back from the store (whole branches of an earlier run).
     pub reused: usize,
     /// Points of unfinished branches kept in the store in this run (an
     /// interrupted run continues from them when rerun).
@@ -362,11 +362,9 @@ impl BifurcationJob {
                             })
                             .map_err(|e| super::Failure::of(&e))
                         });
-                        if was_reused {
-                            reused.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-                            if let Ok(points) = &r {
-                                hooks.progress.advance(points.len() as u64);
-                            }
+                        if was_reused && let Ok(points) = &r {
+                            reused.fetch_add(points.len(), std::sync::atomic::Ordering::Relaxed);
+                            hooks.progress.advance(points.len() as u64);
                         }
                         (i, r)
                     })

@@ -59,12 +59,22 @@ pub fn equilibrium_lesp(case: &Case, speed: f64) -> Option<f64> {
         .map(|(_, alpha)| steady_lesp_under(model.steady_loads(), case.preset_angle + alpha))
 }
 
+/// `lesp` with three decimals, or as many more as it takes to tell it
+/// from `critical` (0.1903, not 0.190, against 0.19).
+pub fn lesp_shown(lesp: f64, critical: f64) -> String {
+    (3..=9)
+        .map(|d| format!("{lesp:.d$}"))
+        .find(|t| t.parse::<f64>().is_ok_and(|v| v.abs() > critical))
+        .unwrap_or_else(|| format!("{lesp}"))
+}
+
 /// The warning for `what` when `|lesp|` exceeds `critical`, naming where
 /// (`at`).
 pub fn warning(what: &str, lesp: f64, critical: f64, at: &str) -> Option<String> {
     (lesp.abs() > critical).then(|| {
+        let lesp = lesp_shown(lesp, critical);
         format!(
-            "warning: {what}: the leading edge would separate here: LESP {lesp:.3} exceeds \
+            "warning: {what}: the leading edge would separate here: LESP {lesp} exceeds \
              aero.lesp_critical = {critical} {at}; the model keeps the flow attached, so this \
              result is outside its envelope (\"attached_flow_valid\": false; \
              aero.leading_edge = \"lesp\" sheds vortices there in time-domain runs)"

@@ -227,8 +227,17 @@ pub struct ConvergenceRow {
     pub extrapolated_flutter_speed: f64,
     /// The size of the correction.
     pub error_estimate: f64,
-    /// The order used.
+    /// The order used (the observed one clamped to 0.5..4, or 1 where
+    /// the increments change sign).
     pub order: f64,
+    /// The order the levels show, unclamped (`null` with two levels or
+    /// where their increments change sign).
+    pub observed_order: Option<f64>,
+    /// Whether the extrapolation is an estimate: three levels whose
+    /// observed order lies within 0.5..4 (else `order` is a floor or a
+    /// guess, and the extrapolation and its `error_estimate` are not to be
+    /// trusted).
+    pub estimate_reliable: bool,
 }
 
 /// What the fields of `flutter.json` mean.
@@ -649,6 +658,7 @@ impl FlutterJob {
             }
             if self.request.convergence_levels.is_some() && found.len() == self.levels.len() {
                 let speeds: Vec<f64> = found.iter().map(|(_, r)| r.flutter_speed).collect();
+                let observed = crate::numerics::observed_order(&speeds);
                 if let Some((extrapolated, error, order)) = richardson(&speeds) {
                     convergence.push(ConvergenceRow {
                         preset_angle_deg: a,
@@ -661,13 +671,38 @@ impl FlutterJob {
                         extrapolated_flutter_speed: extrapolated,
                         error_estimate: error,
                         order,
+                        observed_order: observed,
+                        estimate_reliable: observed.is_some_and(|p| (0.5..=4.0).contains(&p)),
                     });
                 }
             }
         }
         let mut rows: Vec<FlutterRow> = Vec::new();
         let mut comparison = Vec::new();
-        let mut warnings = Vec::new();
+        let mut warnings: Vec<String> = convergence
+            .iter()
+            .filter(|c| !c.estimate_reliable && c.flutter_speed.len() >= 3)
+            .map(|c| {
+                let seen = c.observed_order.map_or("increments that change sign".into(), |p| {
+                    format!("an observed order of {p:.2}")
+                });
+                format!(
+                    "warning: flutter --convergence, preset angle {} deg: the levels ({}) show {seen}, \
+                     outside 0.5 to 4, so the extrapolation {:.5} (at an assumed order {:.2}) is no \
+                     reliable estimate; refine further (--set aero.elements={}) or read the eigen \
+                     error bar (flutter --method eigen)",
+                    c.preset_angle_deg,
+                    c.flutter_speed
+                        .iter()
+                        .map(|v| format!("{v:.5}"))
+                        .collect::<Vec<_>>()
+                        .join(", "),
+                    c.extrapolated_flutter_speed,
+                    c.order,
+                    c.elements.last().copied().unwrap_or(0) * 2,
+                )
+            })
+            .collect();
         let restabilised = self.restabilisations(&eigen);
         let freeplay = super::freeplay::freeplay_document(base, &self.linear, "flutter");
         if let Some((_, w)) = &freeplay {

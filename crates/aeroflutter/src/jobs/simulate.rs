@@ -565,11 +565,12 @@ impl LespRecord {
         }
         self.exceeded.map(|(step, v)| {
             format!(
-                "warning: {what}: the leading edge would separate here: LESP {v:.3} exceeds \
+                "warning: {what}: the leading edge would separate here: LESP {} exceeds \
                  aero.lesp_critical = {} at step {step} (t = {:.1}), and the largest |LESP| of the \
                  run is {:.3}; the model keeps the flow attached (inviscid, no leading-edge \
                  shedding), so what follows is outside its envelope (\"attached_flow_valid\": \
                  false)",
+                super::envelope::lesp_shown(v, self.critical),
                 self.critical,
                 time_of_step(step),
                 self.max.abs().max(self.min.abs())
@@ -596,7 +597,7 @@ pub fn summary(resolved: &Resolved, run: &Run, outcome: &Outcome, timing: Timing
         Outcome::Failed(e) => Some(e.to_string()),
         _ => None,
     };
-    let q = history.last_quarter_start();
+    let q = history.statistics_start(case.motion.period(case.aero.elements));
     let stats = |x: &[f64]| mean_amplitude(&x[q..]);
     let (sh, sa, sl, sm) = (
         stats(&history.h),

@@ -592,6 +592,10 @@ fn bad_speed(e: &StabilityError, angle: f64, what: &str) -> Option<InputError> {
     }
 }
 
+/// The fraction of the static divergence speed at which the default
+/// speeds of `stability` stop.
+const DIVERGENCE_MARGIN: f64 = 0.98;
+
 fn analyse(
     case: &Case,
     angle: f64,
@@ -606,9 +610,23 @@ fn analyse(
     let grid: Vec<f64> = match speeds {
         Some(s) => s.to_vec(),
         None => match eigen_flutter(&c, options) {
-            Ok(f) => (0..41)
-                .map(|i| f.flutter_speed * (0.5 + i as f64 / 40.0))
-                .collect(),
+            // 0.5 to 1.5 V_F, stopping short of the static divergence
+            // (no equilibrium to linearise about beyond it).
+            Ok(f) => {
+                let (lo, mut hi) = (0.5 * f.flutter_speed, 1.5 * f.flutter_speed);
+                if let Some(vd) = crate::linear::stability::static_divergence_speed(&c)
+                    && hi >= DIVERGENCE_MARGIN * vd
+                {
+                    hi = DIVERGENCE_MARGIN * vd;
+                    notes.push(format!(
+                        "the default speeds stop at {hi:.4}, {:.0} % of the static divergence \
+                         speed V_D = {vd:.4} (1.5 V_F = {:.4} lies beyond it); give --speeds to choose",
+                        100.0 * DIVERGENCE_MARGIN,
+                        1.5 * f.flutter_speed
+                    ));
+                }
+                (0..41).map(|i| lo + (hi - lo) * i as f64 / 40.0).collect()
+            }
             // No flutter before the static divergence: the branches up to
             // just below it.
             Err(StabilityError::Divergence { speed }) => {

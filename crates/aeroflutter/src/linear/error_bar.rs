@@ -5,7 +5,7 @@
 use super::model::LinearOptions;
 use super::stability::{EigenFlutter, StabilityError, eigen_flutter, flutter_from};
 use crate::case::Case;
-use crate::numerics::richardson;
+use crate::numerics::{observed_order, richardson};
 
 /// An eigen flutter speed with its discretisation error estimate.
 #[derive(Debug, Clone, PartialEq)]
@@ -31,6 +31,11 @@ pub struct ErrorBar {
     pub observed_order: f64,
     /// Observed order of `reference_levels`.
     pub reference_order: f64,
+    /// The order of `levels` as measured, unclamped (`None` where their
+    /// increments change sign: no order can be read).
+    pub measured_order: Option<f64>,
+    /// The order of `reference_levels` as measured, unclamped.
+    pub measured_reference_order: Option<f64>,
     /// Whether the case's levels converge monotonically (the increments
     /// keep their sign and shrink); when not, the element count is not in
     /// the asymptotic range.
@@ -143,6 +148,8 @@ pub fn error_bar_from(
         estimated_error: 0.0,
         observed_order: order,
         reference_order,
+        measured_order: observed_order(&speeds),
+        measured_reference_order: observed_order(&reference),
         monotone: is_monotone,
         converged: false,
         elements_needed: n,
@@ -170,6 +177,8 @@ impl ErrorBar {
             estimated_error: 0.0,
             observed_order: 4.0,
             reference_order: 4.0,
+            measured_order: Some(4.0),
+            measured_reference_order: Some(4.0),
             monotone: true,
             converged: true,
             elements_needed: case.aero.elements,
