@@ -91,12 +91,20 @@ pub fn time_series(
         );
         let t1 = if t1 > t0 { t1 } else { t0 + 1.0 };
         for (area, (label, values)) in body.split_evenly((panels.len(), 1)).iter().zip(panels) {
-            // The impulsive start puts a one-step spike into the loads; the
-            // axis range ignores the first 1 % of the run so that the
-            // response stays readable (the spike is clipped, not hidden in
-            // the data files).
+            // The impulsive start puts a one-step spike into the loads; where
+            // the first 1 % of the run reaches three times beyond the rest,
+            // the axis range ignores it so that the response stays readable
+            // (the spike is clipped, not hidden in the data files). A
+            // release from an initial pitch is no spike: it stays in range.
             let skip = (values.len() / 100).min(values.len().saturating_sub(1));
-            let (lo, hi) = range(values[skip..].iter().copied());
+            let peak = |x: &[f64]| {
+                x.iter()
+                    .filter(|v| v.is_finite())
+                    .fold(0.0f64, |m, v| m.max(v.abs()))
+            };
+            let spike = peak(&values[..skip]) > 3.0 * peak(&values[skip..]);
+            let from = if spike { skip } else { 0 };
+            let (lo, hi) = range(values[from..].iter().copied());
             let mut chart = ChartBuilder::on(area)
                 .margin(8)
                 .margin_right(30)

@@ -477,3 +477,43 @@ fn damping_refits_a_failed_fit_and_flags_one_that_stays_poor() {
         0.0
     );
 }
+
+/// `lco` whose run fails (leading-edge shedding at 16 deg past its guard)
+/// keeps what it computed: the steps run in lco_history.csv and the
+/// failure in lco.json, and says how to raise the guard (it once left an
+/// empty directory).
+#[test]
+fn a_failed_lco_keeps_what_it_computed() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = aeroflutter()
+        .args([
+            "lco",
+            "--set",
+            "aero.leading_edge=lesp",
+            "--set",
+            "flow.preset_angle_deg=16",
+        ])
+        .args([
+            "--set",
+            "flow.reduced_velocity=2.0",
+            "--set",
+            "aero.elements=10",
+            "--out",
+        ])
+        .arg(dir.path())
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("lco_history.csv") && err.contains("raise it"),
+        "{err}"
+    );
+    let doc = read_json(&dir.path().join("lco.json"));
+    assert_eq!(doc["status"], "failed");
+    let steps = doc["steps_recorded"].as_u64().unwrap() as usize;
+    assert!(steps > 10, "{doc}");
+    let alpha = csv_column(&dir.path().join("lco_history.csv"), "alpha");
+    assert_eq!(alpha.len(), steps);
+    assert!(alpha.iter().all(|a| a.is_finite()));
+}

@@ -577,3 +577,69 @@ fn converged_levels_give_an_estimate_at_every_preset_angle() {
         "{r}"
     );
 }
+
+/// `stability` with no `--speeds` on a light section whose 1.5 V_F lies
+/// past its static divergence: the default range stops short of it and
+/// says so (it once failed on its own default speeds).
+#[test]
+fn the_default_speeds_stop_short_of_divergence() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = aeroflutter()
+        .args(["stability", "--set", "section.mass_ratio=5"])
+        .args([
+            "--set",
+            "section.radius_of_gyration=0.45",
+            "--set",
+            "section.elastic_axis=-0.3",
+        ])
+        .args([
+            "--set",
+            "section.cg_offset=0.15",
+            "--set",
+            "section.frequency_ratio=0.35",
+        ])
+        .arg("--out")
+        .arg(dir.path())
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{err}");
+    assert!(err.contains("the default speeds stop at"), "{err}");
+    let doc = read_json(&dir.path().join("stability.json"));
+    let r = &doc["results"][0];
+    let vd = r["divergence_speed"].as_f64().unwrap();
+    let top = r["branches"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|b| b["reduced_velocity"].as_f64().unwrap())
+        .fold(0.0, f64::max);
+    assert!(top < vd && top > 0.95 * vd, "{top} {vd}");
+    assert!(r["flutter_speed"].as_f64().unwrap() < vd);
+}
+
+/// With freeplay the eigen result line is the stiff section's and says
+/// so on the line itself, with the speed from which cycles exist.
+#[test]
+fn the_freeplay_caveat_is_on_the_result_line() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = aeroflutter()
+        .args([
+            "flutter",
+            "--method",
+            "eigen",
+            "--set",
+            "structure.pitch_freeplay_deg=1",
+        ])
+        .arg("--out")
+        .arg(dir.path())
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let line = stdout.lines().find(|l| l.contains("eigen:")).unwrap();
+    assert!(
+        line.contains("without the dead zone") && line.contains("limit cycles exist from V = 0.4"),
+        "{line}"
+    );
+}

@@ -5,7 +5,6 @@
 
 use crate::analysis::lco::{
     BranchPoint, LimitCycle, LimitCycleSystem, Observation, SettleOptions, continuation_from,
-    settle,
 };
 use crate::case::Case;
 use crate::error::{InvalidParameters, SimulationError};
@@ -240,7 +239,18 @@ pub fn limit_cycle(
     settle_options: &SettleOptions,
     hold_semichords: f64,
 ) -> Result<(LimitCycle, Aeroelastic), SimulationError> {
+    limit_cycle_into(case, settle_options, hold_semichords, &mut Vec::new())
+}
+
+/// [`limit_cycle`], recording the free run's observations into `record`
+/// (what a failed run computed before it failed).
+pub fn limit_cycle_into(
+    case: &Case,
+    settle_options: &SettleOptions,
+    hold_semichords: f64,
+    record: &mut Vec<crate::analysis::lco::Observation>,
+) -> Result<(LimitCycle, Aeroelastic), SimulationError> {
     let mut system = Aeroelastic::start(case, hold_semichords)?;
-    let cycle = settle(&mut system, settle_options)?;
+    let cycle = crate::analysis::lco::settle_into(&mut system, settle_options, record)?;
     Ok((cycle, system))
 }

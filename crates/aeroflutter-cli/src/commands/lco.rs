@@ -47,10 +47,14 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     let spinner = super::progress_counter(1, args.common.quiet, "lco", "runs");
     spinner.enable_steady_tick(std::time::Duration::from_millis(500));
     super::stop_on_interrupt();
-    let report = job.run(Hooks {
-        progress: &super::BarProgress(spinner.clone()),
-        store: None,
-    });
+    let mut record = Vec::new();
+    let report = job.run_into(
+        Hooks {
+            progress: &super::BarProgress(spinner.clone()),
+            store: None,
+        },
+        &mut record,
+    );
     spinner.finish_and_clear();
     if let Some(e) = super::interrupted(
         "lco",
@@ -58,7 +62,10 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     ) {
         return Err(e);
     }
-    let report = report.map_err(|e| CommandError::Runtime(e.into()))?;
+    let report = match report {
+        Ok(r) => r,
+        Err(e) => return Err(keep_failed_run(out, &job, &record, &e)),
+    };
     let LcoReport {
         cycle,
         frequency,
@@ -107,6 +114,55 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         );
     }
     Ok(())
+}
+
+/// What a run that failed computed: `lco_history.csv` (every step of the
+/// free run until the failure, the columns of `lco.csv`) and `lco.json`
+/// with `"status": "failed"`, the message and the inputs; the error to
+/// return names them.
+fn keep_failed_run(
+    out: &Path,
+    job: &LcoJob,
+    record: &[aeroflutter::analysis::lco::Observation],
+    error: &aeroflutter::SimulationError,
+) -> CommandError {
+    let b = job.case.semichord();
+    let t: Vec<f64> = record.iter().map(|o| o.time).collect();
+    let cols: Vec<Vec<f64>> = (0..QUANTITIES.len())
+        .map(|q| record.iter().map(|o| o.values[q]).collect())
+        .collect();
+    let lesp: Vec<f64> = record.iter().map(|o| o.lesp).collect();
+    let mut table = vec![("time", Column::Float(&t))];
+    for (i, name) in QUANTITIES.iter().enumerate() {
+        table.push((name, Column::Float(&cols[i])));
+    }
+    let s: Vec<f64> = t.iter().map(|t| t / b).collect();
+    let h_over_b: Vec<f64> = cols[0].iter().map(|h| h / b).collect();
+    table.push(("s", Column::Float(&s)));
+    table.push(("h_over_b", Column::Float(&h_over_b)));
+    table.push(("lesp", Column::Float(&lesp)));
+    let written = output::write_atomic(&out.join("lco_history.csv"), &output::csv(&table))
+        .and_then(|()| {
+            output::write_json(
+                &out.join("lco.json"),
+                &serde_json::json!({
+                    "status": "failed",
+                    "settled": false,
+                    "message": error.to_string(),
+                    "steps_recorded": record.len(),
+                    "inputs": job.resolved_file(),
+                }),
+            )
+        });
+    let kept = match written {
+        Ok(()) => format!(
+            "; the {} steps run before it are kept in {} (and the failure in lco.json)",
+            record.len(),
+            out.join("lco_history.csv").display()
+        ),
+        Err(w) => format!("; what it computed could not be written: {w}"),
+    };
+    CommandError::Runtime(anyhow::anyhow!("lco: {error}{kept}"))
 }
 
 /// `lco.csv` (the measured cycles: the lattice's `time` and `h`, and the

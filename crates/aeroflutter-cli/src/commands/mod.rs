@@ -26,11 +26,36 @@ thread_local! {
 /// Prints a warning (a line `warning: <command>: ...`) on stderr, with the
 /// context of [`with_warning_context`] after `warning: ` when there is one.
 pub fn warn(line: &str) {
+    WARNINGS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
     let context = WARNING_CONTEXT.with(|c| c.borrow().clone());
     match (context, line.strip_prefix("warning: ")) {
-        (Some(c), Some(rest)) => eprintln!("warning: {c}: {rest}"),
-        (Some(c), None) => eprintln!("{c}: {line}"),
+        (Some(c), Some(rest)) => eprintln!("warning: {c}: {}", first_clause(rest)),
+        (Some(c), None) => eprintln!("{c}: {}", first_clause(line)),
         (None, _) => eprintln!("{line}"),
+    }
+}
+
+/// Warnings printed by this process so far (for a count at the end).
+pub fn warnings_printed() -> usize {
+    WARNINGS.load(std::sync::atomic::Ordering::Relaxed)
+}
+
+static WARNINGS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+
+/// A warning cut to its first clause (before the first `; ` or `. `, at
+/// most 220 characters), for one line per warning in a long listing; the
+/// detail is in the outputs.
+fn first_clause(text: &str) -> String {
+    let cut = [text.find("; "), text.find(". ")]
+        .into_iter()
+        .flatten()
+        .min()
+        .unwrap_or(text.len());
+    let short: String = text[..cut].chars().take(220).collect();
+    if short.len() < text.len() {
+        format!("{short} (detail in the point's outputs)")
+    } else {
+        short
     }
 }
 

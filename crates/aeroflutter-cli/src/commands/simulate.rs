@@ -371,6 +371,12 @@ fn draw(
         case.reduced_velocity, deg, case.aero.elements, case.aero.time_step
     );
     title += &super::structure_label(case);
+    if !case.motion.is_free() {
+        title += &format!("; {}", super::motion_label(case));
+    }
+    if aeroflutter::jobs::envelope::sheds(case) {
+        title += "; leading-edge shedding";
+    }
     let hv = case.harvester;
     if hv.is_active() {
         title += &format!(
@@ -402,6 +408,12 @@ fn draw(
             }
             if case.gust.is_active() {
                 panels.insert(0, ("gust at the leading edge w_g / U", &h.gust_w));
+            }
+            // A prescribed motion holds some coordinates fixed: no empty
+            // panels for them.
+            if !case.motion.is_free() {
+                let moves = |x: &[f64]| x.iter().any(|v| *v != x[0]);
+                panels.retain(|(_, x)| x.is_empty() || moves(x));
             }
             plot::time_series(
                 &out.join("history.png"),

@@ -30,6 +30,10 @@ fn numeric_columns(g: &Gathered, keys: &[String]) -> Vec<String> {
                     "converged",
                     "settled",
                     "extrapolated_flutter_speed",
+                    // Orders of levels that have converged to round-off
+                    // read anything: in the table, not worth a panel.
+                    "observed_order",
+                    "reference_order",
                 ]
                 .contains(&c.as_str())
                 && g.rows
@@ -40,6 +44,30 @@ fn numeric_columns(g: &Gathered, keys: &[String]) -> Vec<String> {
         .collect();
     columns.sort_by_key(rank);
     columns
+}
+
+/// A headline column's label with its unit (the names that carry their
+/// unit, `_deg`, `_m_s`, keep it).
+fn with_unit(column: &str) -> String {
+    let unit = match column {
+        "flutter_speed" | "extrapolated_flutter_speed" | "theodorsen_flutter_speed" => {
+            " [V = U / (b w_alpha)]"
+        }
+        "flutter_frequency" | "frequency" | "reduced_frequency" => " [w / w_alpha]",
+        "estimated_error" => " [relative]",
+        "damping" => " [damping ratio zeta]",
+        "observed_order" | "reference_order" => " [order in the elements]",
+        "elements_needed" => " [elements]",
+        "equilibrium_lesp" => " [LESP A0]",
+        c if c.ends_with("_deg") || c.ends_with("_m_s") || c.ends_with("_hz") => "",
+        c if c.ends_with("h_over_b") => " [semichords b]",
+        "amplitude_h" => " [element lengths]",
+        "amplitude_alpha" | "mean_alpha" => " [rad]",
+        "amplitude_cl" | "amplitude_cm" => " [coefficient]",
+        "lesp_max" => " [LESP A0]",
+        _ => "",
+    };
+    format!("{column}{unit}")
 }
 
 fn num(r: &Map<String, Value>, k: &str) -> f64 {
@@ -166,7 +194,7 @@ fn lines(
         }
         panels.push(Panel {
             x_label: x.to_string(),
-            y_label: c.clone(),
+            y_label: with_unit(c),
             series,
             legend_right: false,
         });

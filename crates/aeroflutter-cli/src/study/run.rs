@@ -274,10 +274,19 @@ pub fn run(a: &RunArgs) -> Result<(), CommandError> {
         }
     }
     if !a.quiet {
+        let warned = commands::warnings_printed();
         println!(
-            "study run: {done} computed, {skipped} already done, {} failed, in {:.1} s",
+            "study run: {done} computed, {skipped} already done, {} failed, in {:.1} s{}",
             failed.len(),
-            started.elapsed().as_secs_f64()
+            started.elapsed().as_secs_f64(),
+            if warned > 0 {
+                format!(
+                    "; {}",
+                    commands::count(warned, "warning above", "warnings above")
+                )
+            } else {
+                String::new()
+            }
         );
     }
     if stopped > 0 {

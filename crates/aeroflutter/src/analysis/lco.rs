@@ -430,12 +430,23 @@ pub fn settle<S: LimitCycleSystem>(
     system: &mut S,
     options: &SettleOptions,
 ) -> Result<LimitCycle, S::Error> {
+    settle_into(system, options, &mut Vec::new())
+}
+
+/// [`settle`], recording every step's observation into `record` (cleared
+/// first), so that a run that fails leaves what it computed.
+pub fn settle_into<S: LimitCycleSystem>(
+    system: &mut S,
+    options: &SettleOptions,
+    record: &mut Vec<Observation>,
+) -> Result<LimitCycle, S::Error> {
     let dt = system.time_step();
     let guess_steps = (system.period_guess() / dt).max(4.0);
     let max_steps = (options.max_cycles as f64 * guess_steps).ceil() as usize;
     let min_steps = (options.min_cycles as f64 * guess_steps).ceil() as usize;
     let check_every = guess_steps.ceil() as usize;
-    let mut record: Vec<Observation> = Vec::with_capacity(min_steps * 2);
+    record.clear();
+    record.reserve(min_steps * 2);
     let mut settled = false;
     let mut at_rest = false;
     let mut last_change = f64::NAN;
@@ -509,7 +520,7 @@ pub fn settle<S: LimitCycleSystem>(
             steps += 1;
         }
     }
-    let (dominant, window, ms, sp) = measure(&record, options, dt, guess_steps, check_every);
+    let (dominant, window, ms, sp) = measure(record, options, dt, guess_steps, check_every);
     let (predicted_amplitude, amplitude_error, amplitude_drift) = if at_rest {
         (Some(0.0), 0.0, 0.0)
     } else {

@@ -2,7 +2,6 @@
 //! and the warning printed when a result is not converged in the elements.
 
 use crate::Case;
-use crate::config::{self, CaseFile};
 use crate::linear::stability::error_bar_from;
 use crate::linear::{EigenFlutter, ErrorBar, LinearOptions, StabilityError, eigen_flutter};
 use serde::Serialize;
@@ -304,8 +303,8 @@ pub fn warning(bar: &ErrorBar, reported: f64, tolerance: f64, what: &str) -> Opt
                 });
             return Some(format!(
                 "warning: {what}: no error estimate can be made: the second-order scheme converges \
-                 at {order} over these element counts (flutter speeds {}; reference_order), and the \
-                 levels spread by {:.2} %, more than half of flutter.error_tolerance = {} %; \
+                 at {order} (reference_order) over these element counts, flutter speeds {}, and \
+                 the levels spread by {:.2} %, more than half of flutter.error_tolerance = {} %; \
                  they are not yet in their asymptotic range and their extrapolation ({ext:.4}) is \
                  no estimate. Refine: at --set aero.elements={} the levels run from there to {} \
                  and their spread shrinks as they converge.{remarks}",
@@ -380,34 +379,4 @@ fn cheaper_scheme(bar: &ErrorBar, tolerance: f64, needed: usize) -> String {
     } else {
         String::new()
     }
-}
-
-/// For `damping`, `lco` and `bifurcation`: the eigen error bar of the
-/// case at each preset angle, and the warning for each one that is
-/// unconverged (none when the section has no flutter point).
-pub fn warnings_for_case(
-    file: &CaseFile,
-    case: &Case,
-    angles_deg: &[f64],
-    command: &str,
-) -> Vec<String> {
-    let mut warnings = Vec::new();
-    let Ok((options, tolerance)) = config::linear_options(file) else {
-        return warnings;
-    };
-    for &a in angles_deg {
-        let mut c = crate::linear::freeplay::without_freeplay(case);
-        c.preset_angle = a.to_radians();
-        if let Ok(bar) = error_bar(&c, &options, tolerance, 3, None)
-            && let Some(w) = warning(
-                &bar,
-                bar.flutter.flutter_speed,
-                tolerance,
-                &format!("{command}, preset angle {a} deg"),
-            )
-        {
-            warnings.push(w);
-        }
-    }
-    warnings
 }

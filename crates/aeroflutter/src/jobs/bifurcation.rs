@@ -238,12 +238,9 @@ impl BifurcationJob {
             tolerance: 1e-3,
             ..config::flutter_options(&resolved.file)?
         };
-        let warnings = super::accuracy::warnings_for_case(
-            &resolved.file,
-            &resolved.case,
-            &request.preset_angles,
-            "bifurcation",
-        );
+        // No warning about the eigen flutter speed's error bar here: it is
+        // not this command's answer (`flutter --method eigen` gives it).
+        let warnings = Vec::new();
         Ok(BifurcationJob {
             resolved: resolved.clone(),
             plan,

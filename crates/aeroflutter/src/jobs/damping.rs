@@ -187,8 +187,9 @@ impl DampingJob {
         super::check_speeds(speeds, 1, what.0)?;
         let angles = super::angles_or_case(preset_angles, &resolved.file);
         super::check_angles(&resolved.case, &angles, what.1)?;
-        let mut warnings =
-            super::accuracy::warnings_for_case(&resolved.file, &resolved.case, &angles, "damping");
+        // No warning about the eigen flutter speed's error bar: not this
+        // command's answer (`flutter --method eigen` gives it).
+        let mut warnings = Vec::new();
         let freeplay = config::linear_options(&resolved.file)
             .ok()
             .and_then(|(o, _)| super::freeplay::freeplay_document(&resolved.case, &o, "damping"))

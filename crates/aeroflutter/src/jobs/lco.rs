@@ -9,7 +9,6 @@ use crate::SimulationError;
 use crate::analysis::character::Character;
 use crate::analysis::lco::{LimitCycle, LimitCycleSystem, Measures, SettleOptions};
 use crate::config::{self, InputError, Resolved};
-use crate::sweep::limit_cycle;
 use serde::Serialize;
 
 /// Indices of h, alpha, cl, cm in the observation vector, and their names.
@@ -309,12 +308,9 @@ impl LcoJob {
         if !(hold_semichords.is_finite() && hold_semichords >= 0.0) {
             return Err(format!("{} {hold_semichords}: must be >= 0", what.1).into());
         }
-        let warnings = super::accuracy::warnings_for_case(
-            &resolved.file,
-            &resolved.case,
-            &[resolved.file.flow.preset_angle_deg],
-            "lco",
-        );
+        // No warning about the eigen flutter speed's error bar here: it is
+        // not this command's answer (`flutter --method eigen` gives it).
+        let warnings = Vec::new();
         Ok(LcoJob {
             resolved: resolved.clone(),
             settle,
@@ -324,8 +320,23 @@ impl LcoJob {
         })
     }
 
+    /// The case file as resolved.
+    pub fn resolved_file(&self) -> &config::CaseFile {
+        &self.resolved.file
+    }
+
     /// Runs the case to its limit cycle, then two more cycles for the wake.
     pub fn run(&self, hooks: Hooks<'_>) -> Result<LcoReport, SimulationError> {
+        self.run_into(hooks, &mut Vec::new())
+    }
+
+    /// [`Self::run`], recording the free run's observations into `record`,
+    /// which holds what was computed when the run fails.
+    pub fn run_into(
+        &self,
+        hooks: Hooks<'_>,
+        record: &mut Vec<crate::analysis::lco::Observation>,
+    ) -> Result<LcoReport, SimulationError> {
         let started = std::time::Instant::now();
         let case = &self.case;
         let resolved = &self.resolved;
@@ -335,7 +346,8 @@ impl LcoJob {
             case.reduced_velocity,
             super::degrees(case.preset_angle)
         ));
-        let (cycle, mut system) = limit_cycle(case, &self.settle, self.hold_semichords)?;
+        let (cycle, mut system) =
+            crate::sweep::limit_cycle_into(case, &self.settle, self.hold_semichords, record)?;
         let w_alpha = case.pitch_frequency();
         let frequency = cycle.frequency / w_alpha;
         // One more pair of cycles for the wake: four snapshots over one, and

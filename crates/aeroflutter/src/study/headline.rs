@@ -13,12 +13,14 @@ fn copy(out: &mut Map<String, Value>, from: &Value, keys: &[&str]) {
     }
 }
 
-const ERROR_BAR: [&str; 5] = [
+const ERROR_BAR: [&str; 7] = [
     "extrapolated_flutter_speed",
     "estimated_error",
     "observed_order",
     "converged",
     "elements_needed",
+    "reference_order",
+    "error_estimate_kind",
 ];
 
 /// The order of the headline columns of `analysis` in `results.csv`:
