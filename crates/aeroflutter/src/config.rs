@@ -589,6 +589,7 @@ fn section_of(k: &SectionKeys) -> Section {
         radius_of_gyration: k.radius_of_gyration,
         elastic_axis: k.elastic_axis,
         cg_offset: k.cg_offset,
+        heave_mass_ratio: k.heave_mass_ratio,
     }
 }
 
@@ -596,6 +597,7 @@ fn section_of(k: &SectionKeys) -> Section {
 fn springs_of(k: &StructureKeys) -> crate::structure::Springs {
     crate::structure::Springs {
         pitch_cubic: k.pitch_cubic,
+        pitch_quadratic: k.pitch_quadratic,
         pitch_quintic: k.pitch_quintic,
         plunge_cubic: k.plunge_cubic,
         pitch_freeplay: k.pitch_freeplay_deg.to_radians(),

@@ -170,7 +170,8 @@ pub fn equilibrium_under(
         kn * theta.sin() * theta.cos()
     };
     let load = elements as f64 * speed * speed * cn * theta.cos() / (2.0 * pimu);
-    let w2 = section.frequency_ratio * section.frequency_ratio;
+    // The plunge spring k_h = m_T w_h^2: R wbar^2 in the wing's units.
+    let w2 = section.heave_mass_ratio * section.frequency_ratio * section.frequency_ratio;
     if load == 0.0 {
         return Some((0.0, alpha));
     }

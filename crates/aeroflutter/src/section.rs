@@ -15,6 +15,11 @@ pub struct Section {
     pub elastic_axis: f64,
     /// Centre-of-gravity offset `x_a`, in semichords aft of the elastic axis.
     pub cg_offset: f64,
+    /// Heave-mass ratio `m_T / m_w`: everything that moves in plunge (the
+    /// wing and its support) over the wing's mass `m` (1: the paper's
+    /// section, whose whole mass pitches). `mu`, `r_a` and `x_a` are the
+    /// wing's; `w_h = sqrt(k_h / m_T)`.
+    pub heave_mass_ratio: f64,
 }
 
 impl Section {
@@ -26,6 +31,7 @@ impl Section {
         radius_of_gyration: 0.5,
         elastic_axis: -0.4,
         cg_offset: 0.2,
+        heave_mass_ratio: 1.0,
     };
 
     /// Lee's section (Lee, Price & Wong, Prog. Aerosp. Sci. 35, 1999), the
@@ -37,6 +43,7 @@ impl Section {
         radius_of_gyration: 0.5,
         elastic_axis: -0.5,
         cg_offset: 0.25,
+        heave_mass_ratio: 1.0,
     };
 
     /// Checks every field, reporting all problems at once.
@@ -52,16 +59,35 @@ impl Section {
             "must lie on the chord: -1 <= elastic_axis <= 1 (semichords from mid-chord)",
         );
         c.finite("section.cg_offset", self.cg_offset);
+        c.require(
+            self.heave_mass_ratio.is_finite() && self.heave_mass_ratio >= 1.0,
+            "section.heave_mass_ratio",
+            self.heave_mass_ratio,
+            "must be >= 1: the mass that moves in plunge includes the wing's (m_T >= m_w)",
+        );
         if self.radius_of_gyration.is_finite() && self.cg_offset.is_finite() {
+            let r = if self.heave_mass_ratio.is_finite() && self.heave_mass_ratio >= 1.0 {
+                self.heave_mass_ratio
+            } else {
+                1.0
+            };
             c.require(
-                self.radius_of_gyration > self.cg_offset.abs(),
+                r * self.radius_of_gyration * self.radius_of_gyration > self.cg_offset.powi(2),
                 "section.radius_of_gyration",
                 self.radius_of_gyration,
-                format!(
-                    "must exceed |cg_offset| = {} or the inertia matrix is singular \
-                     (r_a^2 - x_a^2 <= 0)",
-                    self.cg_offset.abs()
-                ),
+                if r == 1.0 {
+                    format!(
+                        "must exceed |cg_offset| = {} or the inertia matrix is singular \
+                         (r_a^2 - x_a^2 <= 0)",
+                        self.cg_offset.abs()
+                    )
+                } else {
+                    format!(
+                        "must exceed |cg_offset| / sqrt(heave_mass_ratio) = {} or the mass matrix \
+                         is singular (m_T/m_w r_a^2 - x_a^2 <= 0)",
+                        self.cg_offset.abs() / r.sqrt()
+                    )
+                },
             );
         }
         c.finish()
@@ -77,14 +103,16 @@ impl Default for Section {
 impl Section {
     /// The coupled natural frequencies of the section in vacuo, over
     /// `w_alpha`: the roots of `det(K - w^2 M) = 0` with
-    /// `M = [[1, x_a], [x_a, r_a^2]]`, `K = diag(wbar^2, r_a^2)`, lowest first.
+    /// `M = [[R, x_a], [x_a, r_a^2]]`, `K = diag(R wbar^2, r_a^2)` (`R` the
+    /// heave-mass ratio), lowest first.
     pub fn vacuum_frequencies(&self) -> (f64, f64) {
-        let (x, r2, w2) = (
+        let (x, r2, w2, m) = (
             self.cg_offset,
             self.radius_of_gyration.powi(2),
             self.frequency_ratio.powi(2),
+            self.heave_mass_ratio,
         );
-        let (qa, qb, qc) = (r2 - x * x, -(w2 * r2 + r2), w2 * r2);
+        let (qa, qb, qc) = (m * r2 - x * x, -(m * w2 * r2 + m * r2), m * w2 * r2);
         let d = (qb * qb - 4.0 * qa * qc).max(0.0).sqrt();
         (
             ((-qb - d) / (2.0 * qa)).max(0.0).sqrt(),

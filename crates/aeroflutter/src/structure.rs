@@ -43,10 +43,16 @@ impl State {
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Springs {
-    /// Cubic pitch stiffness `c`: the restoring moment is `k_a (g + c g^3)`
-    /// with `g` the spring's deflection (`alpha`, or `alpha` less the
-    /// freeplay). Positive hardens, negative softens.
+    /// Cubic pitch stiffness `c`: the restoring moment is `k_a (g + q g^2 +
+    /// c g^3)` with `g` the spring's deflection (`alpha`, or `alpha` less
+    /// the freeplay). Positive hardens, negative softens.
     pub pitch_cubic: f64,
+    /// Quadratic pitch stiffness `q` (per radian): the restoring moment
+    /// gains `k_a q g^2`, stiffer on one side than the other (a rig's
+    /// asymmetric spring): the equilibrium shifts and the cycles are
+    /// asymmetric.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub pitch_quadratic: f64,
     /// Quintic pitch stiffness `c5`: the restoring moment gains
     /// `k_a c5 g^5` (with a softening cubic, a hardening quintic bounds the
     /// cycles of a subcritical Hopf bifurcation).
@@ -82,11 +88,17 @@ impl Springs {
         } else {
             (alpha, 1.0)
         };
-        let (f, df) = if self.pitch_cubic != 0.0 {
-            let c = self.pitch_cubic;
-            (g + c * g * g * g, dg * (1.0 + 3.0 * c * g * g))
+        let (g1, dg1) = if self.pitch_quadratic != 0.0 {
+            let q = self.pitch_quadratic;
+            (g + q * g * g, dg * (1.0 + 2.0 * q * g))
         } else {
             (g, dg)
+        };
+        let (f, df) = if self.pitch_cubic != 0.0 {
+            let c = self.pitch_cubic;
+            (g1 + c * g * g * g, dg1 + dg * 3.0 * c * g * g)
+        } else {
+            (g1, dg1)
         };
         if self.pitch_quintic != 0.0 {
             let c5 = self.pitch_quintic;
@@ -143,6 +155,7 @@ impl Structure {
             frequency_ratio: wbar,
             radius_of_gyration: ra,
             cg_offset: xa,
+            heave_mass_ratio: r,
             ..
         } = self.section;
         let a = 2.0 / self.elements as f64;
@@ -152,7 +165,10 @@ impl Structure {
         let ra2 = ra * ra;
         let pimu = std::f64::consts::PI * mu;
         let ad2 = s.alpha_dot * s.alpha_dot;
-        let d = ra2 - (xa * cos) * (xa * cos);
+        // The mass matrix [[R, -x_a cos], [-x_a cos, r_a^2]] (R the
+        // heave-mass ratio; the plunge stiffness R wbar^2: w_h is the
+        // heave mode's, over the whole heave mass).
+        let d = r * ra2 - (xa * cos) * (xa * cos);
         // The spring deflections as the restoring terms see them (exactly
         // h and alpha for the paper's linear springs) and the damping, as
         // deflections (2 zeta w dq/dtau / w^2, in units where w_a = a / V).
@@ -175,16 +191,16 @@ impl Structure {
             alpha += dalpha;
         }
         let hdd = (-ra2 * xa / a * sin * ad2
-            - a * a * ra2 * wbar * wbar * h / v2
+            - a * a * ra2 * r * wbar * wbar * h / v2
             - a * xa * ra2 * cos * alpha / v2
             + a * ra2 * cn * cos / pimu
             + 2.0 * a * xa * cm * cos / pimu)
             / d;
         let add = (-xa * xa * sin * cos * ad2
-            - a * a * a * xa * wbar * wbar * cos * h / v2
-            - a * a * ra2 * alpha / v2
+            - a * a * a * xa * r * wbar * wbar * cos * h / v2
+            - r * a * a * ra2 * alpha / v2
             + a * a * xa * cn * cos * cos / pimu
-            + 2.0 * a * a * cm / pimu)
+            + r * 2.0 * a * a * cm / pimu)
             / d;
         (hdd, add)
     }
@@ -197,15 +213,16 @@ impl Structure {
             mass_ratio: mu,
             radius_of_gyration: ra,
             cg_offset: xa,
+            heave_mass_ratio: r,
             ..
         } = self.section;
         let a = 2.0 / self.elements as f64;
         let cos = (self.preset_angle + s.alpha).cos();
         let ra2 = ra * ra;
-        let pimu_d = std::f64::consts::PI * mu * (ra2 - (xa * cos) * (xa * cos));
+        let pimu_d = std::f64::consts::PI * mu * (r * ra2 - (xa * cos) * (xa * cos));
         [
             [a * ra2 * cos / pimu_d, 2.0 * a * xa * cos / pimu_d],
-            [a * a * xa * cos * cos / pimu_d, 2.0 * a * a / pimu_d],
+            [a * a * xa * cos * cos / pimu_d, r * 2.0 * a * a / pimu_d],
         ]
     }
 }

@@ -134,6 +134,7 @@ fn quasi_steady_model_flutters_at_its_closed_form_speed() {
             radius_of_gyration: 0.5,
             elastic_axis: -0.2,
             cg_offset: 0.1,
+            heave_mass_ratio: 1.0,
         },
         Section {
             mass_ratio: 100.0,
@@ -141,6 +142,7 @@ fn quasi_steady_model_flutters_at_its_closed_form_speed() {
             radius_of_gyration: 0.5,
             elastic_axis: -0.5,
             cg_offset: 0.25,
+            heave_mass_ratio: 1.0,
         },
     ];
     for section in sections {

@@ -32,6 +32,7 @@ const LEE: Section = Section {
     radius_of_gyration: 0.5,
     elastic_axis: -0.5,
     cg_offset: 0.25,
+    heave_mass_ratio: 1.0,
 };
 const LEE_FLUTTER_SPEED: f64 = 6.2851;
 

@@ -76,9 +76,19 @@ pub const KEY_DOCS: &[KeyDoc] = &[
         allowed: "finite",
     },
     KeyDoc {
+        keys: &["section.heave_mass_ratio"],
+        meaning: "`m_T / m_w`: the mass that moves in plunge (wing and support) over the wing's `m`; `mu`, `r_a`, `x_a` are the wing's and `w_h = sqrt(k_h / m_T)` (1: the paper's section, whose whole mass pitches)",
+        allowed: ">= 1",
+    },
+    KeyDoc {
         keys: &["structure.pitch_cubic"],
-        meaning: "`c`: the pitch restoring moment is `k_a (g + c g^3)`, `g` the spring's deflection (`alpha`, less the freeplay); > 0 hardens, < 0 softens",
+        meaning: "`c`: the pitch restoring moment is `k_a (g + q g^2 + c g^3)`, `g` the spring's deflection (`alpha`, less the freeplay); > 0 hardens, < 0 softens",
         allowed: "finite; a softening that leaves no static equilibrium at the case's speed and preset angle is refused",
+    },
+    KeyDoc {
+        keys: &["structure.pitch_quadratic"],
+        meaning: "`q` (per radian): the pitch moment gains `k_a q g^2`, an asymmetric spring (a rig's): the static equilibrium shifts and the cycles are asymmetric (`alpha_max_deg`, `alpha_min_deg`)",
+        allowed: "finite (the same check)",
     },
     KeyDoc {
         keys: &["structure.pitch_quintic"],

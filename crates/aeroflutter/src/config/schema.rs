@@ -140,6 +140,8 @@ pub struct SectionKeys {
     pub radius_of_gyration: f64,
     pub elastic_axis: f64,
     pub cg_offset: f64,
+    /// `m_T / m_w`: the heave mass over the wing's (1: the paper's).
+    pub heave_mass_ratio: f64,
 }
 
 /// `[structure]`: nonlinear springs and structural damping (all 0: the
@@ -149,6 +151,8 @@ pub struct SectionKeys {
 pub struct StructureKeys {
     /// Cubic pitch stiffness `c`: moment `k_a (alpha + c alpha^3)`.
     pub pitch_cubic: f64,
+    /// Quadratic pitch stiffness `q`: moment gains `k_a q alpha^2`.
+    pub pitch_quadratic: f64,
     /// Quintic pitch stiffness `c5`: moment gains `k_a c5 alpha^5`.
     pub pitch_quintic: f64,
     /// Cubic plunge stiffness: force `k_h (h + c h^3 / b^2)`.
@@ -254,9 +258,11 @@ impl Default for CaseFile {
                 radius_of_gyration: c.section.radius_of_gyration,
                 elastic_axis: c.section.elastic_axis,
                 cg_offset: c.section.cg_offset,
+                heave_mass_ratio: c.section.heave_mass_ratio,
             },
             structure: StructureKeys {
                 pitch_cubic: c.springs.pitch_cubic,
+                pitch_quadratic: c.springs.pitch_quadratic,
                 pitch_quintic: c.springs.pitch_quintic,
                 plunge_cubic: c.springs.plunge_cubic,
                 pitch_freeplay_deg: c.springs.pitch_freeplay.to_degrees(),

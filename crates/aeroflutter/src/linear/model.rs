@@ -688,11 +688,12 @@ fn solve(n: usize, mut m: [[f64; X]; X], mut r: [f64; X]) -> [f64; X] {
 /// are taken at `theta = 0`.
 fn structural_jacobian(s: &Structure, steady: &SteadyState, trig: bool) -> [[f64; 7]; 2] {
     let sec = s.section;
-    let (mu, wbar, ra, xa) = (
+    let (mu, wbar, ra, xa, r) = (
         sec.mass_ratio,
         sec.frequency_ratio,
         sec.radius_of_gyration,
         sec.cg_offset,
+        sec.heave_mass_ratio,
     );
     let a = 2.0 / s.elements as f64;
     let v2 = s.reduced_velocity * s.reduced_velocity;
@@ -705,7 +706,8 @@ fn structural_jacobian(s: &Structure, steady: &SteadyState, trig: bool) -> [[f64
     };
     let ra2 = ra * ra;
     let w2 = wbar * wbar;
-    let d = ra2 - xa * xa * cos * cos;
+    // With the heave-mass ratio R as in `Structure::accelerations`.
+    let d = r * ra2 - xa * xa * cos * cos;
     let d_theta = 2.0 * xa * xa * cos * sin;
     // The springs' restoring functions and slopes at the equilibrium (h,
     // alpha and 1 for the paper's linear springs), and the damping as
@@ -723,35 +725,35 @@ fn structural_jacobian(s: &Structure, steady: &SteadyState, trig: bool) -> [[f64
     };
     let ca = 2.0 * sp.pitch_damping * s.reduced_velocity / a;
     let (h, alpha) = (fh, fa);
-    let num_h = -a * a * ra2 * w2 * h / v2 - a * xa * ra2 * cos * alpha / v2
+    let num_h = -a * a * ra2 * r * w2 * h / v2 - a * xa * ra2 * cos * alpha / v2
         + a * ra2 * cn * cos / pimu
         + 2.0 * a * xa * cm * cos / pimu;
-    let num_a = -a * a * a * xa * w2 * cos * h / v2 - a * a * ra2 * alpha / v2
+    let num_a = -a * a * a * xa * r * w2 * cos * h / v2 - r * a * a * ra2 * alpha / v2
         + a * a * xa * cn * cos * cos / pimu
-        + 2.0 * a * a * cm / pimu;
+        + r * 2.0 * a * a * cm / pimu;
     // The voltage acts as a deflection of the coupled spring.
     let (vh, va) = s.harvester.deflection(1.0, a);
     let nh = [
-        -a * a * ra2 * w2 * kh / v2,
+        -a * a * ra2 * r * w2 * kh / v2,
         -a * xa * ra2 * (cos * ka - sin * alpha) / v2
             - a * ra2 * cn * sin / pimu
             - 2.0 * a * xa * cm * sin / pimu,
-        -a * a * ra2 * w2 * ch / v2,
+        -a * a * ra2 * r * w2 * ch / v2,
         -a * xa * ra2 * cos * ca / v2,
         a * ra2 * cos / pimu,
         2.0 * a * xa * cos / pimu,
-        -a * a * ra2 * w2 * vh / v2 - a * xa * ra2 * cos * va / v2,
+        -a * a * ra2 * r * w2 * vh / v2 - a * xa * ra2 * cos * va / v2,
     ];
     let na = [
-        -a * a * a * xa * w2 * cos * kh / v2,
-        a * a * a * xa * w2 * sin * h / v2
-            - a * a * ra2 * ka / v2
+        -a * a * a * xa * r * w2 * cos * kh / v2,
+        a * a * a * xa * r * w2 * sin * h / v2
+            - r * a * a * ra2 * ka / v2
             - 2.0 * a * a * xa * cn * cos * sin / pimu,
-        -a * a * a * xa * w2 * cos * ch / v2,
-        -a * a * ra2 * ca / v2,
+        -a * a * a * xa * r * w2 * cos * ch / v2,
+        -r * a * a * ra2 * ca / v2,
         a * a * xa * cos * cos / pimu,
-        2.0 * a * a / pimu,
-        -a * a * a * xa * w2 * cos * vh / v2 - a * a * ra2 * va / v2,
+        r * 2.0 * a * a / pimu,
+        -a * a * a * xa * r * w2 * cos * vh / v2 - r * a * a * ra2 * va / v2,
     ];
     let mut rows = [[0.0; 7]; 2];
     for k in 0..7 {

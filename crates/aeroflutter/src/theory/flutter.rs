@@ -96,8 +96,10 @@ pub fn vg_roots(section: &Section, k: f64) -> [Option<VgRoot>; 2] {
 /// [`vg_roots`] with the lift-deficiency function `deficiency`.
 pub fn vg_roots_with(section: &Section, k: f64, deficiency: Deficiency) -> [Option<VgRoot>; 2] {
     let (mu, wbar, ra, xa, [[l_xi, l_a], [m_xi, m_a]]) = groups_and_aero(section, k, deficiency);
-    let (b1, b2) = (mu * wbar * wbar, mu * ra * ra);
-    let a11 = -mu + l_xi;
+    // The plunge row's inertia and stiffness are the whole heave mass's.
+    let r = section.heave_mass_ratio;
+    let (b1, b2) = (r * mu * wbar * wbar, mu * ra * ra);
+    let a11 = -r * mu + l_xi;
     let a12 = -mu * xa + l_a;
     let a21 = -mu * xa - m_xi;
     let a22 = -mu * ra * ra - m_a;
@@ -281,11 +283,14 @@ fn pk_root(section: &Section, v: f64, k: f64, target: Complex64) -> Complex64 {
     let (mu, wbar, ra, xa, [[l_xi, l_a], [m_xi, m_a]]) = groups_and_aero(section, k, theodorsen);
     let s = k * k / mu;
     let (q11, q12, q21, q22) = (s * l_xi, s * l_a, -s * m_xi, -s * m_a);
-    let k11 = wbar * wbar / (v * v) + q11;
+    // The plunge row's inertia and stiffness scale with the heave-mass
+    // ratio R (1: the paper's section).
+    let r = section.heave_mass_ratio;
+    let k11 = r * wbar * wbar / (v * v) + q11;
     let k22 = ra * ra / (v * v) + q22;
-    // det = P^2 (r^2 - x^2) + P (k11 r^2 + k22 - x (q12 + q21)) + (k11 k22 - q12 q21), P = p^2
-    let qa = Complex64::new(ra * ra - xa * xa, 0.0);
-    let qb = k11 * ra * ra + k22 - xa * (q12 + q21);
+    // det = P^2 (R r^2 - x^2) + P (k11 r^2 + R k22 - x (q12 + q21)) + (k11 k22 - q12 q21), P = p^2
+    let qa = Complex64::new(r * ra * ra - xa * xa, 0.0);
+    let qb = k11 * ra * ra + r * k22 - xa * (q12 + q21);
     let qc = k11 * k22 - q12 * q21;
     let disc = (qb * qb - 4.0 * qa * qc).sqrt();
     [(-qb + disc) / (2.0 * qa), (-qb - disc) / (2.0 * qa)]

@@ -8,21 +8,33 @@ use crate::State;
 fn structural_jacobian_matches_finite_differences() {
     let springs = crate::structure::Springs {
         pitch_cubic: 3.0,
+        pitch_quadratic: 0.0,
         pitch_quintic: 40.0,
         plunge_cubic: -0.5,
         pitch_freeplay: 0.0,
         pitch_damping: 0.02,
         plunge_damping: 0.05,
     };
-    for springs in [crate::structure::Springs::default(), springs] {
-        jacobian_case(springs);
+    // A rig's: an asymmetric pitch spring and a heave mass 2.5 times the
+    // wing's.
+    let rig = crate::structure::Springs {
+        pitch_quadratic: 4.0,
+        ..springs
+    };
+    for (springs, heave) in [
+        (crate::structure::Springs::default(), 1.0),
+        (springs, 1.0),
+        (rig, 2.5),
+    ] {
+        jacobian_case(springs, heave);
     }
 }
 
-fn jacobian_case(springs: crate::structure::Springs) {
+fn jacobian_case(springs: crate::structure::Springs, heave_mass_ratio: f64) {
     let mut case = Case::table1();
     case.preset_angle = 10f64.to_radians();
     case.springs = springs;
+    case.section.heave_mass_ratio = heave_mass_ratio;
     let m = LinearModel::new(&case, 2.3, &LinearOptions::default()).unwrap();
     let st = Structure {
         section: case.section,
