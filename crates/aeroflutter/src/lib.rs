@@ -46,6 +46,7 @@ pub mod linear;
 pub mod motion;
 pub mod numerics;
 pub mod resolution;
+pub mod rig;
 pub mod section;
 pub mod simulation;
 pub mod steady_start;

@@ -72,7 +72,8 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     }
     super::create_out(&out)?;
     let out = &out;
-    let resolved_text = toml::to_string(&resolved.file).context("case.resolved.toml")?;
+    let resolved_text = toml::to_string(&resolved.file).context("case.resolved.toml")?
+        + &aeroflutter::config::rig_comment(&resolved.file).unwrap_or_default();
     output::write_atomic(&out.join("case.resolved.toml"), resolved_text.as_bytes())?;
     install_interrupt_handler();
 

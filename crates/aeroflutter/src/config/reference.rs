@@ -45,6 +45,10 @@ pub const SECTIONS: &[(&str, &str)] = &[
     ),
     ("gust", "a vertical gust travelling with the freestream"),
     ("harvester", "a piezoelectric harvester on one spring"),
+    (
+        "rig",
+        "a wind-tunnel rig in SI units instead of `[section]` and the pitch spring and damping keys (every key 0: no rig); per unit span unless `span_m` is given, when masses, inertia, stiffnesses and damping are totals over the span; docs/case-files.md gives the conversion",
+    ),
 ];
 
 /// Every case key's reference row, grouped by section in the order of
@@ -124,6 +128,11 @@ pub const KEY_DOCS: &[KeyDoc] = &[
         keys: &["flow.preset_angle_deg"],
         meaning: "`alpha0`, degrees",
         allowed: "|value| < 90",
+    },
+    KeyDoc {
+        keys: &["flow.speed_m_s"],
+        meaning: "a rig's flow speed `U`, m/s; sets `flow.reduced_velocity = U / (b w_alpha)` (0: not given)",
+        allowed: "> 0, with a `[rig]` only",
     },
     KeyDoc {
         keys: &["aero.model"],
@@ -444,6 +453,76 @@ pub const KEY_DOCS: &[KeyDoc] = &[
         ],
         meaning: "optional physical values (F; N/m for the plunge spring or N m/rad for the pitch spring; m; rad/s) for outputs in volts, watts and ohms",
         allowed: "all > 0, or all 0",
+    },
+    KeyDoc {
+        keys: &["rig.semichord_m"],
+        meaning: "semichord `b`, m",
+        allowed: "> 0",
+    },
+    KeyDoc {
+        keys: &["rig.elastic_axis"],
+        meaning: "`a`, semichords aft of mid-chord (as `section.elastic_axis`)",
+        allowed: "-1 to 1",
+    },
+    KeyDoc {
+        keys: &["rig.wing_mass_kg"],
+        meaning: "`m_w`, kg: the wing, what pitches",
+        allowed: "> 0",
+    },
+    KeyDoc {
+        keys: &["rig.heave_mass_kg"],
+        meaning: "`m_T`, kg: everything that moves in heave (the wing and its support)",
+        allowed: ">= rig.wing_mass_kg",
+    },
+    KeyDoc {
+        keys: &["rig.pitch_inertia_kg_m2"],
+        meaning: "`I_a` about the elastic axis, kg m^2",
+        allowed: "> 0",
+    },
+    KeyDoc {
+        keys: &["rig.static_unbalance_kg_m"],
+        meaning: "`S_a = m_w x_a b`, kg m (> 0: centre of mass aft of the elastic axis)",
+        allowed: "`S_a^2 < m_T I_a` (else the mass matrix is singular)",
+    },
+    KeyDoc {
+        keys: &["rig.heave_stiffness_n_m"],
+        meaning: "`k_h`, N/m",
+        allowed: "> 0",
+    },
+    KeyDoc {
+        keys: &["rig.pitch_stiffness_nm_rad"],
+        meaning: "`k_a`, N m/rad",
+        allowed: "> 0",
+    },
+    KeyDoc {
+        keys: &["rig.pitch_stiffness_quadratic_nm_rad2"],
+        meaning: "`k_a2`, N m/rad^2: the pitch moment gains `k_a2 alpha^2` (`structure.pitch_quadratic = k_a2 / k_a`)",
+        allowed: "finite",
+    },
+    KeyDoc {
+        keys: &["rig.pitch_stiffness_cubic_nm_rad3"],
+        meaning: "`k_a3`, N m/rad^3: the pitch moment gains `k_a3 alpha^3` (`structure.pitch_cubic = k_a3 / k_a`)",
+        allowed: "finite",
+    },
+    KeyDoc {
+        keys: &["rig.heave_damping_ns_m"],
+        meaning: "viscous heave damping `c_h`, N s/m (`structure.plunge_damping = c_h / (2 m_T w_h)`)",
+        allowed: ">= 0",
+    },
+    KeyDoc {
+        keys: &["rig.pitch_damping_nms_rad"],
+        meaning: "viscous pitch damping `c_a`, N m s/rad (`structure.pitch_damping = c_a / (2 I_a w_alpha)`)",
+        allowed: ">= 0",
+    },
+    KeyDoc {
+        keys: &["rig.air_density_kg_m3"],
+        meaning: "`rho`, kg/m^3",
+        allowed: "> 0",
+    },
+    KeyDoc {
+        keys: &["rig.span_m"],
+        meaning: "span, m: the masses, inertia, stiffnesses and damping above are totals over it (0: per unit span, as a 2D model reads them)",
+        allowed: ">= 0",
     },
 ];
 
