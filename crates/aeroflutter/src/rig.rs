@@ -86,7 +86,9 @@ impl RigParameters {
         let mut problems = Vec::new();
         let mut positive = |key: &str, v: f64| {
             if !(v.is_finite() && v > 0.0) {
-                problems.push(format!("rig.{key} = {v}: must be > 0 (a finite, positive number)"));
+                problems.push(format!(
+                    "rig.{key} = {v}: must be > 0 (a finite, positive number)"
+                ));
             }
         };
         positive("semichord_m", p.semichord_m);
@@ -102,7 +104,10 @@ impl RigParameters {
                 "pitch_stiffness_quadratic_nm_rad2",
                 p.pitch_stiffness_quadratic_nm_rad2,
             ),
-            ("pitch_stiffness_cubic_nm_rad3", p.pitch_stiffness_cubic_nm_rad3),
+            (
+                "pitch_stiffness_cubic_nm_rad3",
+                p.pitch_stiffness_cubic_nm_rad3,
+            ),
         ] {
             if !v.is_finite() {
                 problems.push(format!("rig.{key} = {v}: must be finite"));
@@ -229,24 +234,45 @@ mod tests {
         let r = p.convert().unwrap();
         let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * b.abs();
         // mu = 5.3 / (pi 1.204 0.0225) = 62.27...
-        assert!(close(r.mass_ratio, 5.3 / (std::f64::consts::PI * 1.204 * 0.0225)));
+        assert!(close(
+            r.mass_ratio,
+            5.3 / (std::f64::consts::PI * 1.204 * 0.0225)
+        ));
         assert!((r.mass_ratio - 62.2767).abs() < 1e-3, "{}", r.mass_ratio);
         assert!(close(r.heave_mass_ratio, 16.9 / 5.3));
         assert!(close(r.cg_offset, 0.24));
         // r_a = sqrt(0.1724 / (5.3 0.0225)) = 1.2024
-        assert!((r.radius_of_gyration - 1.20237).abs() < 1e-4, "{}", r.radius_of_gyration);
+        assert!(
+            (r.radius_of_gyration - 1.20237).abs() < 1e-4,
+            "{}",
+            r.radius_of_gyration
+        );
         // w_a = sqrt(54.1162 / 0.1724) = 17.717 rad/s, w_h = sqrt(3529.4 / 16.9) = 14.451
         assert!((r.pitch_frequency_rad_s - 17.7171).abs() < 1e-3);
         assert!((r.heave_frequency_rad_s - 14.4512).abs() < 1e-3);
-        assert!(close(r.frequency_ratio, r.heave_frequency_rad_s / r.pitch_frequency_rad_s));
+        assert!(close(
+            r.frequency_ratio,
+            r.heave_frequency_rad_s / r.pitch_frequency_rad_s
+        ));
         // zeta_a = 0.5628 / (2 0.1724 17.717) = 0.0921, zeta_h = 14.5756 / (2 16.9 14.451) = 0.0298
-        assert!((r.pitch_damping - 0.092130).abs() < 1e-5, "{}", r.pitch_damping);
-        assert!((r.plunge_damping - 0.029841).abs() < 1e-5, "{}", r.plunge_damping);
+        assert!(
+            (r.pitch_damping - 0.092130).abs() < 1e-5,
+            "{}",
+            r.pitch_damping
+        );
+        assert!(
+            (r.plunge_damping - 0.029841).abs() < 1e-5,
+            "{}",
+            r.plunge_damping
+        );
         assert!(close(r.pitch_quadratic, 751.6 / 54.1162));
         assert!(close(r.pitch_cubic, 5006.7 / 54.1162));
         // Speed and frequency scales: V = U / (b w_a).
         assert!(close(r.speed_m_s(r.reduced_velocity(16.0)), 16.0));
-        assert!(close(r.frequency_hz(1.0), r.pitch_frequency_rad_s / (2.0 * std::f64::consts::PI)));
+        assert!(close(
+            r.frequency_hz(1.0),
+            r.pitch_frequency_rad_s / (2.0 * std::f64::consts::PI)
+        ));
         assert!(close(r.length_mm(0.1), 15.0));
         // Totals over a 0.5 m span: the same section.
         let totals = RigParameters {

@@ -52,7 +52,11 @@ fn bristol_growth(p: &Bristol, u: f64) -> f64 {
     let s = c0 - c1 - c3;
     let (b, a, r) = (B, A, RHO);
     let m = [
-        [M_T + PI * r * b * b, M_W * p.x_a * b - a * PI * r * b.powi(3), 0.0],
+        [
+            M_T + PI * r * b * b,
+            M_W * p.x_a * b - a * PI * r * b.powi(3),
+            0.0,
+        ],
         [
             M_W * p.x_a * b - a * PI * r * b.powi(3),
             p.i_a + PI * (0.125 + a * a) * r * b.powi(4),
@@ -183,7 +187,11 @@ fn a_rig_made_from_table1_round_trips() {
         );
         let resolved = load_text(Some((&text, "rig")), &[]).unwrap();
         let f = eigen_flutter(&resolved.case, &opts).unwrap();
-        assert!(((f.flutter_speed - vf) / vf).abs() < 1e-12, "{} {vf}", f.flutter_speed);
+        assert!(
+            ((f.flutter_speed - vf) / vf).abs() < 1e-12,
+            "{} {vf}",
+            f.flutter_speed
+        );
         let rig = aeroflutter::config::rig_of(&resolved.file).unwrap();
         assert!((rig.pitch_frequency_rad_s / w_a - 1.0).abs() < 1e-12);
     }
@@ -229,13 +237,22 @@ fn in_vacuo_frequencies_with_a_heave_mass() {
         let (tr, det) = (-(j[0][0] + j[1][1]), j[0][0] * j[1][1] - j[0][1] * j[1][0]);
         let disc = (tr * tr - 4.0 * det).sqrt();
         let w_a = 2.0 / (20.0 * 2.0);
-        let ours = (((tr - disc) / 2.0).sqrt() / w_a, ((tr + disc) / 2.0).sqrt() / w_a);
+        let ours = (
+            ((tr - disc) / 2.0).sqrt() / w_a,
+            ((tr + disc) / 2.0).sqrt() / w_a,
+        );
         let (x, r2, w2) = (section.cg_offset, 0.25, section.frequency_ratio.powi(2));
         // (R r2 - x^2) W^2 - (R w2 r2 + R r2) W + R w2 r2 = 0, W = w^2.
         let (qa, qb, qc) = (r * r2 - x * x, -(r * w2 * r2 + r * r2), r * w2 * r2);
         let dd = (qb * qb - 4.0 * qa * qc).sqrt();
-        let exact = (((-qb - dd) / (2.0 * qa)).sqrt(), ((-qb + dd) / (2.0 * qa)).sqrt());
-        assert!((ours.0 - exact.0).abs() < 1e-6 && (ours.1 - exact.1).abs() < 1e-6, "{ours:?} {exact:?}");
+        let exact = (
+            ((-qb - dd) / (2.0 * qa)).sqrt(),
+            ((-qb + dd) / (2.0 * qa)).sqrt(),
+        );
+        assert!(
+            (ours.0 - exact.0).abs() < 1e-6 && (ours.1 - exact.1).abs() < 1e-6,
+            "{ours:?} {exact:?}"
+        );
         let closed = section.vacuum_frequencies();
         assert!((closed.0 - exact.0).abs() < 1e-10 && (closed.1 - exact.1).abs() < 1e-10);
     }
@@ -262,7 +279,10 @@ fn theodorsen_with_a_heave_mass_against_an_independent_determinant() {
         let c = aeroflutter::theory::theodorsen::theodorsen(k);
         let i = Complex64::i();
         let m = [
-            [M_T + PI * r * b * b, M_W * p.x_a * b - a * PI * r * b.powi(3)],
+            [
+                M_T + PI * r * b * b,
+                M_W * p.x_a * b - a * PI * r * b.powi(3),
+            ],
             [
                 M_W * p.x_a * b - a * PI * r * b.powi(3),
                 p.i_a + PI * (0.125 + a * a) * r * b.powi(4),
@@ -312,14 +332,24 @@ fn theodorsen_with_a_heave_mass_against_an_independent_determinant() {
             break;
         }
     }
-    assert!(det(u, w).norm() < 1e-9 * det(1.1 * u, w).norm(), "not a root");
+    assert!(
+        det(u, w).norm() < 1e-9 * det(1.1 * u, w).norm(),
+        "not a root"
+    );
     let vg = aeroflutter::theory::flutter::vg_flutter(&undamped.case.section).unwrap();
     let ours = rig.speed_m_s(vg.reduced_velocity);
-    assert!(((ours - u) / u).abs() < 1e-6, "V-g {ours} m/s against the determinant's {u}");
+    assert!(
+        ((ours - u) / u).abs() < 1e-6,
+        "V-g {ours} m/s against the determinant's {u}"
+    );
     let wf = rig.frequency_hz(vg.frequency) * 2.0 * PI;
     assert!(((wf - w) / w).abs() < 1e-6, "{wf} {w}");
     // Jones's fit of C(k) moves the flutter speed by under 1 % here.
     let fit = (rig.speed_m_s(jones.flutter_speed) - u) / u;
-    eprintln!("undamped Bristol rig 1: Theodorsen {u:.6} m/s, Wagner-Jones {:.6} m/s ({:+.3} %)", rig.speed_m_s(jones.flutter_speed), 100.0 * fit);
+    eprintln!(
+        "undamped Bristol rig 1: Theodorsen {u:.6} m/s, Wagner-Jones {:.6} m/s ({:+.3} %)",
+        rig.speed_m_s(jones.flutter_speed),
+        100.0 * fit
+    );
     assert!(fit.abs() < 0.01, "{fit}");
 }

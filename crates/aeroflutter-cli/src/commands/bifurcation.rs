@@ -54,7 +54,7 @@ pub struct Args {
 /// `bifurcation.csv` and the figures.
 pub fn run(args: &Args) -> Result<(), CommandError> {
     let resolved = config::load(args.common.case.as_deref(), &args.common.set)?;
-    let speeds = super::lists::parse_speeds(&args.speeds)?;
+    let speeds = super::lists::parse_speeds(&args.speeds, &resolved.file)?;
     let angles = super::lists::parse_list("--preset-angles", &args.preset_angles)
         .map_err(config::InputError::from)?;
     let request = BifurcationRequest {
@@ -116,7 +116,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     if let Some(w) = &report.warning {
         super::warn(w);
     }
-    write_csv(out, rows, base)?;
+    write_csv(out, rows, base, &report.document.inputs)?;
     draw(out, base, rows, hopf, &angles, &speeds, &request.directions)?;
     if !args.common.quiet {
         println!(
@@ -167,9 +167,14 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
 /// The branches' points, with the preset angle in degrees and the direction.
 type Points = [(f64, Direction, BranchPoint)];
 
-/// `bifurcation.csv`: one row per point of the sweep of `base`
-/// (frequencies over the point's own `w_alpha`).
-fn write_csv(out: &Path, rows: &Points, base: &Case) -> anyhow::Result<()> {
+/// `bifurcation.csv`: one row per point of the sweep of `base` (case
+/// file `file`; frequencies over the point's own `w_alpha`, a rig's in Hz).
+fn write_csv(
+    out: &Path,
+    rows: &Points,
+    base: &Case,
+    file: &aeroflutter::config::CaseFile,
+) -> anyhow::Result<()> {
     let semichord = base.semichord();
     // CSV: one row per point.
     let f = |g: &dyn Fn(&(f64, Direction, BranchPoint)) -> f64| {
@@ -220,6 +225,29 @@ fn write_csv(out: &Path, rows: &Points, base: &Case) -> anyhow::Result<()> {
     ];
     for (n, c) in &cols {
         table.push((n.as_str(), Column::Float(c)));
+    }
+    // A rig's points in m/s, mm, degrees and Hz too.
+    let si = aeroflutter::config::rig_of(file).map(|rig| {
+        [
+            ("speed_m_s", f(&|r| rig.speed_m_s(r.2.parameter))),
+            (
+                "plunge_amplitude_mm",
+                f(&|r| rig.length_mm(r.2.cycle.measures[0].amplitude / semichord)),
+            ),
+            (
+                "pitch_amplitude_deg",
+                f(&|r| r.2.cycle.measures[1].amplitude.to_degrees()),
+            ),
+            (
+                "frequency_hz",
+                f(&|r| {
+                    rig.frequency_hz(r.2.cycle.frequency / base.pitch_frequency_at(r.2.parameter))
+                }),
+            ),
+        ]
+    });
+    for (n, c) in si.iter().flatten() {
+        table.push((n, Column::Float(c)));
     }
     output::write_atomic(&out.join("bifurcation.csv"), &output::csv(&table))?;
     Ok(())

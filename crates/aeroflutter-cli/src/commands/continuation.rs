@@ -45,9 +45,12 @@ pub struct Args {
     pub bifurcation: Option<PathBuf>,
 }
 
-/// `A:B` as a pair.
-fn parse_pair(text: &str) -> Result<(f64, f64), config::InputError> {
-    let parts: Vec<&str> = text.split(':').collect();
+/// `A:B` as a pair of reduced velocities (`A:B m/s` on a rig's case:
+/// flow speeds, converted).
+fn parse_pair(text: &str, file: &config::CaseFile) -> Result<(f64, f64), config::InputError> {
+    let (numbers, rig) = super::lists::in_m_s(text, file)?;
+    let to_v = |u: f64| rig.as_ref().map_or(u, |r| r.reduced_velocity(u));
+    let parts: Vec<&str> = numbers.split(':').collect();
     let bad = || {
         config::InputError::from(format!(
             "--speeds {text}: expected A:B with 0 < A < B, e.g. 5:12"
@@ -58,7 +61,7 @@ fn parse_pair(text: &str) -> Result<(f64, f64), config::InputError> {
     }
     let a: f64 = parts[0].trim().parse().map_err(|_| bad())?;
     let b: f64 = parts[1].trim().parse().map_err(|_| bad())?;
-    Ok((a, b))
+    Ok((to_v(a), to_v(b)))
 }
 
 /// Runs the continuation and writes `continuation.json`, `continuation.csv`,
@@ -66,7 +69,11 @@ fn parse_pair(text: &str) -> Result<(f64, f64), config::InputError> {
 pub fn run(args: &Args) -> Result<(), CommandError> {
     let resolved = config::load(args.common.case.as_deref(), &args.common.set)?;
     let request = ContinuationRequest {
-        speeds: args.speeds.as_deref().map(parse_pair).transpose()?,
+        speeds: args
+            .speeds
+            .as_deref()
+            .map(|t| parse_pair(t, &resolved.file))
+            .transpose()?,
         preset_angles: match &args.preset_angles {
             Some(t) => Some(
                 super::lists::parse_list("--preset-angles", t).map_err(config::InputError::from)?,
@@ -212,6 +219,24 @@ fn write_csv(out: &Path, doc: &ContinuationDocument) -> Result<(), CommandError>
         ),
     ];
     for (name, c) in &cols {
+        table.push((name, Column::Float(c)));
+    }
+    // A rig's orbits in m/s, mm, degrees and Hz too.
+    let si = aeroflutter::config::rig_of(&doc.inputs).map(|rig| {
+        [
+            ("speed_m_s", f(&|r| rig.speed_m_s(r.1.reduced_velocity))),
+            (
+                "plunge_amplitude_mm",
+                f(&|r| rig.length_mm(r.1.plunge_amplitude_over_b)),
+            ),
+            (
+                "pitch_amplitude_deg",
+                f(&|r| r.1.pitch_amplitude.to_degrees()),
+            ),
+            ("frequency_hz", f(&|r| rig.frequency_hz(r.1.frequency))),
+        ]
+    });
+    for (name, c) in si.iter().flatten() {
         table.push((name, Column::Float(c)));
     }
     output::write_atomic(&out.join("continuation.csv"), &output::csv(&table))?;

@@ -27,7 +27,7 @@ pub struct Args {
 pub fn run(args: &Args) -> Result<(), CommandError> {
     let reused_at_start = crate::cache::reused();
     let resolved = config::load(args.common.case.as_deref(), &args.common.set)?;
-    let speeds = super::lists::parse_speeds(&args.speeds)?;
+    let speeds = super::lists::parse_speeds(&args.speeds, &resolved.file)?;
     let angles = match &args.preset_angles {
         Some(t) => {
             Some(super::lists::parse_list("--preset-angles", t).map_err(config::InputError::from)?)

@@ -303,19 +303,21 @@ fn print_summary(
             f.freeplay_deg
         ),
     });
+    let rig = aeroflutter::config::rig_of(&report.document.inputs);
     for r in rows {
+        let si = super::rig_flutter(r.result.clone().on_rig(rig.as_ref()).si.as_ref());
         let bar = match (&r.bar, &r.result.error_bar) {
             (Some(_), Some(e)) => aeroflutter::jobs::accuracy::summary(e),
             _ => String::new(),
         };
         if r.method == Method::Time {
             println!(
-                "  preset {:>6.2} deg, time:  {time_label} = {:.5} (bracket {:.5}-{:.5}), w/w_alpha = {:.4}, {} runs{bar}{caveat}",
+                "  preset {:>6.2} deg, time:  {time_label} = {:.5} (bracket {:.5}-{:.5}), w/w_alpha = {:.4}, {} runs{bar}{si}{caveat}",
                 r.angle, r.speed, r.bracket.0, r.bracket.1, r.frequency, r.evaluations
             );
         } else {
             println!(
-                "  preset {:>6.2} deg, eigen: {time_label} = {:.5}, w/w_alpha = {:.4}{bar}{caveat}",
+                "  preset {:>6.2} deg, eigen: {time_label} = {:.5}, w/w_alpha = {:.4}{bar}{si}{caveat}",
                 r.angle, r.speed, r.frequency
             );
         }

@@ -34,7 +34,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     let reused_at_start = crate::cache::reused();
     let resolved = config::load(args.common.case.as_deref(), &args.common.set)?;
     let speeds = match &args.speeds {
-        Some(t) => Some(super::lists::parse_speeds(t)?),
+        Some(t) => Some(super::lists::parse_speeds(t, &resolved.file)?),
         None => None,
     };
     let loads = match &args.loads {

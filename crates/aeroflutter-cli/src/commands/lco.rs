@@ -112,6 +112,18 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             started.elapsed().as_secs_f64(),
             (out, report.document.harvester.as_ref()),
         );
+        if let Some(si) = &report.document.si {
+            println!(
+                "  on the rig at {:.3} m/s: frequency {:.4} Hz; plunge amplitude {:.3} mm; pitch \
+                 amplitude {:.3} deg, from {:+.3} to {:+.3} deg",
+                si.speed_m_s,
+                si.frequency_hz,
+                si.plunge_amplitude_mm,
+                si.pitch_amplitude_deg,
+                si.alpha_min_deg,
+                si.alpha_max_deg
+            );
+        }
     }
     Ok(())
 }

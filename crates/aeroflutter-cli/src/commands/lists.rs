@@ -40,10 +40,42 @@ pub fn parse_range(flag: &str, text: &str) -> Result<Vec<f64>, String> {
     Ok(aeroflutter::numerics::grid_values(a, h, n))
 }
 
-/// `--speeds`: a range or list of reduced velocities (each job checks
-/// them, [`aeroflutter::jobs::check_speeds`], naming `--speeds`).
-pub fn parse_speeds(text: &str) -> Result<Vec<f64>, crate::config::InputError> {
-    Ok(parse_range("--speeds", text)?)
+/// `--speeds`: a range or list of reduced velocities `V = U / (b
+/// w_alpha)`, or, with the unit written after it (`14:18:0.5m/s`,
+/// `14,16,18 m/s`), of flow speeds in m/s on the case's `[rig]`,
+/// converted to reduced velocities (each job checks them,
+/// [`aeroflutter::jobs::check_speeds`], naming `--speeds`).
+pub fn parse_speeds(
+    text: &str,
+    file: &aeroflutter::config::CaseFile,
+) -> Result<Vec<f64>, crate::config::InputError> {
+    let (numbers, rig) = in_m_s(text, file)?;
+    let values = parse_range("--speeds", numbers)?;
+    Ok(match rig {
+        Some(r) => values.iter().map(|u| r.reduced_velocity(*u)).collect(),
+        None => values,
+    })
+}
+
+/// `text` without a trailing `m/s`, and the rig that converts it (`None`
+/// without the unit: reduced velocities); the unit without a `[rig]` is
+/// refused.
+pub fn in_m_s<'a>(
+    text: &'a str,
+    file: &aeroflutter::config::CaseFile,
+) -> Result<(&'a str, Option<aeroflutter::rig::Rig>), crate::config::InputError> {
+    let trimmed = text.trim();
+    let Some(numbers) = trimmed.strip_suffix("m/s") else {
+        return Ok((trimmed, None));
+    };
+    match aeroflutter::config::rig_of(file) {
+        Some(r) => Ok((numbers.trim(), Some(r))),
+        None => Err(format!(
+            "--speeds {text}: speeds in m/s need a [rig] in the case (its semichord and pitch \
+             frequency); without one give reduced velocities V = U / (b w_alpha), without the unit"
+        )
+        .into()),
+    }
 }
 
 #[cfg(test)]

@@ -209,6 +209,20 @@ pub fn aero_label(case: &aeroflutter::Case) -> String {
     format!("{aero}{}", structure_label(case))
 }
 
+/// A rig's flutter point in words (`""` without one): `; U_F = 17.957
+/// m/s, f_F = 2.462 Hz`.
+pub fn rig_flutter(si: Option<&aeroflutter::jobs::si::FlutterSi>) -> String {
+    si.map_or(String::new(), |s| {
+        format!(
+            "; U_F = {:.3} m/s, f_F = {:.3} Hz{}",
+            s.flutter_speed_m_s,
+            s.flutter_frequency_hz,
+            s.extrapolated_flutter_speed_m_s
+                .map_or(String::new(), |u| format!(" (extrapolated {u:.3} m/s)"))
+        )
+    })
+}
+
 /// `n` with its noun, singular or plural: `1 point`, `2 points`.
 pub fn count(n: usize, one: &str, many: &str) -> String {
     format!("{n} {}", if n == 1 { one } else { many })

@@ -48,7 +48,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         None => None,
     };
     let speeds = match &args.speeds {
-        Some(t) => Some(super::lists::parse_speeds(t)?),
+        Some(t) => Some(super::lists::parse_speeds(t, &resolved.file)?),
         None => None,
     };
     let request = StabilityRequest {
@@ -405,13 +405,14 @@ fn print_summary(report: &StabilityReport, case: &Case, wall: f64, out: &Path) {
     for (r, row) in done.iter().zip(&report.document.results) {
         match (&r.flutter, &row.error_bar) {
             (Some(f), Some(e)) => println!(
-                "  preset {:>6.2} deg: V_F = {:.5}, w/w_alpha = {:.4}{}, mode |h/b|/|alpha| = {:.3} at {:.1} deg",
+                "  preset {:>6.2} deg: V_F = {:.5}, w/w_alpha = {:.4}{}, mode |h/b|/|alpha| = {:.3} at {:.1} deg{}",
                 r.angle,
                 f.flutter_speed,
                 f.flutter_frequency,
                 aeroflutter::jobs::accuracy::summary(e),
                 f.mode.plunge_over_pitch,
-                f.mode.phase_deg
+                f.mode.phase_deg,
+                super::rig_flutter(row.si.as_ref())
             ),
             _ => println!(
                 "  preset {:>6.2} deg: no flutter in the speed range",

@@ -153,9 +153,27 @@ pub struct FlutterResultRow {
     /// The error bar from the linear model, when it has one.
     #[serde(flatten)]
     pub error_bar: Option<accuracy::ErrorBarFields>,
+    /// A rig's flutter point in m/s and Hz (absent without a rig).
+    #[serde(flatten)]
+    pub si: Option<super::si::FlutterSi>,
 }
 
 impl FlutterResultRow {
+    /// The row with its SI fields on `rig` (unchanged without one).
+    pub fn on_rig(mut self, rig: Option<&crate::rig::Rig>) -> Self {
+        self.si = rig.map(|r| {
+            super::si::FlutterSi::of(
+                r,
+                self.flutter_speed,
+                self.flutter_frequency,
+                self.error_bar
+                    .as_ref()
+                    .and_then(|e| e.extrapolated_flutter_speed),
+            )
+        });
+        self
+    }
+
     /// The row of the eigen flutter point of error bar `b` at preset angle
     /// `a` (degrees), its error judged against `tolerance`.
     pub fn eigen(a: f64, b: &ErrorBar, tolerance: f64) -> Self {
@@ -180,6 +198,7 @@ impl FlutterResultRow {
             equilibrium_lesp: None,
             attached_flow_valid: true,
             error_bar: Some(accuracy::error_bar_fields(b, f.flutter_speed, tolerance)),
+            si: None,
         }
     }
 }
@@ -374,6 +393,7 @@ fn time_row(r: &FlutterResult) -> FlutterResultRow {
         equilibrium_lesp: None,
         attached_flow_valid: true,
         error_bar: None,
+        si: None,
     }
 }
 
@@ -464,8 +484,12 @@ impl FlutterJob {
         wall_time_s: f64,
     ) -> FlutterDocument {
         let base = &self.resolved.case;
+        let rig = config::rig_of(&self.resolved.file);
         FlutterDocument {
-            results: rows.iter().map(|r| r.result.clone()).collect(),
+            results: rows
+                .iter()
+                .map(|r| r.result.clone().on_rig(rig.as_ref()))
+                .collect(),
             comparison: comparison.to_vec(),
             refined: results
                 .iter()

@@ -27,9 +27,25 @@ pub struct MainQuantities {
     pub cl: f64,
     /// Moment coefficient about the elastic axis.
     pub cm: f64,
+    /// A rig's plunge, mm (absent without a rig).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub h_mm: Option<f64>,
+    /// A rig's pitch, degrees (absent without a rig).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub alpha_deg: Option<f64>,
 }
 
 impl MainQuantities {
+    /// With a rig's plunge in mm and pitch in degrees (unchanged without
+    /// one).
+    pub fn on_rig(self, rig: Option<&crate::rig::Rig>) -> Self {
+        Self {
+            h_mm: rig.map(|r| r.length_mm(self.h_over_b)),
+            alpha_deg: rig.map(|_| self.alpha.to_degrees()),
+            ..self
+        }
+    }
+
     /// The measure `f` of `cycle`'s main quantities ([`MAIN`]); `h_over_b`
     /// is `h` over `semichord` (element lengths) when `f` is a length, and
     /// `h`'s own value when it is a count (`dimensionless`).
@@ -50,6 +66,8 @@ impl MainQuantities {
             alpha: q(1),
             cl: q(2),
             cm: q(3),
+            h_mm: None,
+            alpha_deg: None,
         }
     }
 }
@@ -170,6 +188,9 @@ pub struct LcoDocument {
     pub inputs: config::CaseFile,
     /// What the fields mean.
     pub units: LcoUnits,
+    /// A rig's cycle in m/s, Hz, mm and degrees (absent without a rig).
+    #[serde(flatten)]
+    pub si: Option<super::si::CycleSi>,
 }
 
 impl LcoDocument {
@@ -184,6 +205,17 @@ impl LcoDocument {
     ) -> Self {
         let w_alpha = case.pitch_frequency();
         let frequency = cycle.frequency / w_alpha;
+        let rig = config::rig_of(&resolved.file);
+        let si = rig.as_ref().map(|r| {
+            let alpha: Vec<f64> = cycle.window.iter().map(|o| o.values[1]).collect();
+            super::si::CycleSi::of(
+                r,
+                case.reduced_velocity,
+                frequency,
+                cycle.measures[0].amplitude / case.semichord(),
+                crate::analysis::lco::refined_extremes(&alpha),
+            )
+        });
         let peaks: Vec<QuantityPeak> = MAIN
             .iter()
             .flat_map(|&(i, name)| {
@@ -224,8 +256,10 @@ impl LcoDocument {
             settled: cycle.settled,
             at_rest: cycle.at_rest,
             frequency,
-            amplitude: MainQuantities::of(cycle, case.semichord(), false, |m| m.amplitude),
-            mean: MainQuantities::of(cycle, case.semichord(), false, |m| m.mean),
+            amplitude: MainQuantities::of(cycle, case.semichord(), false, |m| m.amplitude)
+                .on_rig(rig.as_ref()),
+            mean: MainQuantities::of(cycle, case.semichord(), false, |m| m.mean)
+                .on_rig(rig.as_ref()),
             rms: MainQuantities::of(cycle, case.semichord(), false, |m| m.rms),
             peaks_per_period: MainQuantities::of(cycle, case.semichord(), true, |m| {
                 m.peaks_per_period
@@ -254,6 +288,7 @@ impl LcoDocument {
                 alpha: "radians",
                 spectral_peaks_frequency: "w / w_alpha",
             },
+            si,
         }
     }
 }

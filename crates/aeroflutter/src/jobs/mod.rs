@@ -21,6 +21,7 @@ pub mod gust;
 pub mod harvest;
 pub mod lco;
 pub mod response;
+pub mod si;
 pub mod simulate;
 pub mod stability;
 pub mod theodorsen;

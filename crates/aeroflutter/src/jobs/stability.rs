@@ -137,6 +137,10 @@ pub struct StabilityRow {
     /// The error bar of the flutter speed.
     #[serde(flatten)]
     pub error_bar: Option<super::accuracy::ErrorBarFields>,
+    /// A rig's flutter point in m/s and Hz (absent without a rig or a
+    /// flutter point).
+    #[serde(flatten)]
+    pub si: Option<super::si::FlutterSi>,
 }
 
 /// The linear model's options as `stability.json` gives them.
@@ -213,6 +217,7 @@ impl StabilityRow {
             )),
             _ => None,
         },
+        si: None,
     }
     }
 }
@@ -402,7 +407,25 @@ pub fn stability(
     let document = StabilityDocument {
         results: done
             .iter()
-            .map(|r| StabilityRow::of(r, tolerance, resolved.file.aero.lesp_critical))
+            .map(|r| {
+                let mut row = StabilityRow::of(r, tolerance, resolved.file.aero.lesp_critical);
+                row.si = match (
+                    config::rig_of(&resolved.file),
+                    row.flutter_speed,
+                    row.flutter_frequency,
+                ) {
+                    (Some(rig), Some(v), Some(w)) => Some(super::si::FlutterSi::of(
+                        &rig,
+                        v,
+                        w,
+                        row.error_bar
+                            .as_ref()
+                            .and_then(|e| e.extrapolated_flutter_speed),
+                    )),
+                    _ => None,
+                };
+                row
+            })
             .collect(),
         theodorsen: super::ClassicalPoint::of(classical),
         elements: case.aero.elements,
