@@ -22,7 +22,9 @@ pub struct Case {
 
 impl Case {
     pub fn from_resolved(resolved: Resolved) -> PyResult<Self> {
-        let text = toml::to_string(&resolved.file)
+        // The source form: a rig's derived keys at their defaults, so that
+        // `replace` of a rig key or of `flow.speed_m_s` derives them anew.
+        let text = toml::to_string(&config::source_file(&resolved.file))
             .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()))?;
         Ok(Case { resolved, text })
     }
@@ -77,6 +79,12 @@ impl Case {
     #[staticmethod]
     fn table1(py: Python<'_>) -> PyResult<Self> {
         Case::build(py, None, None)
+    }
+
+    /// A case file (TOML); the same as `Case.load`.
+    #[staticmethod]
+    fn from_file(py: Python<'_>, path: std::path::PathBuf) -> PyResult<Self> {
+        Case::load(py, path)
     }
 
     /// A case file (TOML).

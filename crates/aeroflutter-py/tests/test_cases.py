@@ -86,3 +86,20 @@ def test_analysis_arguments_are_checked():
         af.lco(c, hold_semichords=-1.0)
     with pytest.raises(TypeError):
         af.simulate(3)
+
+
+def test_a_rig_in_si_units_runs_and_answers_in_si():
+    case = af.Case.from_file(ROOT / "cases" / "bristol_rig1.toml").replace({"flow.speed_m_s": 16})
+    v16 = case["flow.reduced_velocity"]
+    assert abs(v16 - 16.0 / (0.15 * (54.1162 / 0.1724) ** 0.5)) < 1e-9
+    # A rig key changed: its section derived anew.
+    stiffer = case.replace({"rig.pitch_stiffness_nm_rad": 60.0})
+    assert stiffer["section.frequency_ratio"] < case["section.frequency_ratio"]
+    run = af.simulate(case.replace({"aero.elements": 10, "run.steps": 200}))
+    assert run.history["alpha"].shape == (201,)
+    r = af.flutter(case.replace({"aero.model": "wagner"}), method="eigen")[0]
+    assert abs(r.flutter_speed_m_s - 17.957265) < 1e-4
+    assert r.flutter_frequency_hz > 2.0
+    assert af.flutter(af.Case.table1(), method="eigen")[0].flutter_speed_m_s is None
+    with pytest.raises(af.InputError, match="flow.speed_m_s"):
+        af.Case({"flow.speed_m_s": 15})

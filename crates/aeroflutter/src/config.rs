@@ -298,7 +298,6 @@ pub fn resolve(
             }
         }
     }
-    let given = dotted_keys(&table);
     let file = CaseFile::deserialize(toml::Value::Table(table));
     let mut file = match file {
         Ok(f) => f,
@@ -307,7 +306,7 @@ pub fn resolve(
             return Err(InputError(problems));
         }
     };
-    problems.extend(apply_rig(&mut file, &given));
+    problems.extend(apply_rig(&mut file));
     match to_case(&file) {
         Ok(case) if problems.is_empty() => Ok(Resolved { file, case }),
         Ok(_) => Err(InputError(problems)),
@@ -373,13 +372,45 @@ pub fn rig_comment(f: &CaseFile) -> Option<String> {
     ))
 }
 
+/// The value of a key that a `[rig]` replaces, in `file`.
+fn replaced_value(file: &CaseFile, key: &str) -> f64 {
+    match key {
+        "section.mass_ratio" => file.section.mass_ratio,
+        "section.frequency_ratio" => file.section.frequency_ratio,
+        "section.radius_of_gyration" => file.section.radius_of_gyration,
+        "section.elastic_axis" => file.section.elastic_axis,
+        "section.cg_offset" => file.section.cg_offset,
+        "section.heave_mass_ratio" => file.section.heave_mass_ratio,
+        "structure.pitch_quadratic" => file.structure.pitch_quadratic,
+        "structure.pitch_cubic" => file.structure.pitch_cubic,
+        "structure.pitch_damping" => file.structure.pitch_damping,
+        _ => file.structure.plunge_damping,
+    }
+}
+
+/// Writes the rig's derived values `r` into the keys it replaces.
+fn write_replaced(file: &mut CaseFile, r: &crate::rig::Rig) {
+    let s = &mut file.section;
+    s.mass_ratio = r.mass_ratio;
+    s.frequency_ratio = r.frequency_ratio;
+    s.radius_of_gyration = r.radius_of_gyration;
+    s.elastic_axis = r.parameters.elastic_axis;
+    s.cg_offset = r.cg_offset;
+    s.heave_mass_ratio = r.heave_mass_ratio;
+    let t = &mut file.structure;
+    t.pitch_quadratic = r.pitch_quadratic;
+    t.pitch_cubic = r.pitch_cubic;
+    t.pitch_damping = r.pitch_damping;
+    t.plunge_damping = r.plunge_damping;
+}
+
 /// Converts the `[rig]` of `file` (if any) into its section, springs and
 /// speed, once and exactly: `[section]`, the replaced `[structure]` keys
 /// and `flow.reduced_velocity` (from `flow.speed_m_s`) take the rig's
-/// derived values. `given` are the keys the user wrote; a replaced key
-/// given with another value than the rig's is refused (a resolved case,
+/// derived values. A replaced key holding neither its default nor the
+/// rig's value was set beside the rig and is refused (a resolved case,
 /// which echoes the derived values, loads again). Returns the problems.
-fn apply_rig(file: &mut CaseFile, given: &[String]) -> Vec<String> {
+fn apply_rig(file: &mut CaseFile) -> Vec<String> {
     let mut problems = Vec::new();
     let p = file.rig.parameters();
     let speed = file.flow.speed_m_s;
@@ -402,56 +433,50 @@ fn apply_rig(file: &mut CaseFile, given: &[String]) -> Vec<String> {
             return problems;
         }
     };
+    let defaults = CaseFile::default();
     let same = |a: f64, b: f64| (a - b).abs() <= 1e-9 * b.abs().max(1e-12);
-    let current = |key: &str| -> f64 {
-        match key {
-            "section.mass_ratio" => file.section.mass_ratio,
-            "section.frequency_ratio" => file.section.frequency_ratio,
-            "section.radius_of_gyration" => file.section.radius_of_gyration,
-            "section.elastic_axis" => file.section.elastic_axis,
-            "section.cg_offset" => file.section.cg_offset,
-            "section.heave_mass_ratio" => file.section.heave_mass_ratio,
-            "structure.pitch_quadratic" => file.structure.pitch_quadratic,
-            "structure.pitch_cubic" => file.structure.pitch_cubic,
-            "structure.pitch_damping" => file.structure.pitch_damping,
-            _ => file.structure.plunge_damping,
-        }
-    };
     for (key, value) in rig_replaces(&rig) {
-        if given.iter().any(|g| g == key) && !same(current(key), value) {
+        let given = replaced_value(file, key);
+        if !same(given, value) && given != replaced_value(&defaults, key) {
             problems.push(format!(
-                "{key} = {}: the [rig] gives this case's section (its {key} is {value}); a case \
-                 uses [rig] or the nondimensional keys it replaces, not both (remove {key})",
-                current(key)
+                "{key} = {given}: the [rig] gives this case's section (its {key} is {value}); a \
+                 case uses [rig] or the nondimensional keys it replaces, not both (remove {key})"
             ));
         }
     }
     if speed > 0.0 {
         let v = rig.reduced_velocity(speed);
-        if given.iter().any(|g| g == "flow.reduced_velocity")
-            && !same(file.flow.reduced_velocity, v)
-        {
+        let given = file.flow.reduced_velocity;
+        if !same(given, v) && given != defaults.flow.reduced_velocity {
             problems.push(format!(
-                "flow.reduced_velocity = {}: flow.speed_m_s = {speed} gives V = {v}; give one \
-                 speed, not both",
-                file.flow.reduced_velocity
+                "flow.reduced_velocity = {given}: flow.speed_m_s = {speed} gives V = {v}; give \
+                 one speed, not both"
             ));
         }
         file.flow.reduced_velocity = v;
     }
-    let s = &mut file.section;
-    s.mass_ratio = rig.mass_ratio;
-    s.frequency_ratio = rig.frequency_ratio;
-    s.radius_of_gyration = rig.radius_of_gyration;
-    s.elastic_axis = rig.parameters.elastic_axis;
-    s.cg_offset = rig.cg_offset;
-    s.heave_mass_ratio = rig.heave_mass_ratio;
-    let t = &mut file.structure;
-    t.pitch_quadratic = rig.pitch_quadratic;
-    t.pitch_cubic = rig.pitch_cubic;
-    t.pitch_damping = rig.pitch_damping;
-    t.plunge_damping = rig.plunge_damping;
+    write_replaced(file, &rig);
     problems
+}
+
+/// The case file `file` as its author would write it again: a rig's
+/// derived keys back at their defaults (so that changing a rig key or
+/// `flow.speed_m_s` and resolving again derives them anew). Without a rig,
+/// the file itself.
+pub fn source_file(file: &CaseFile) -> CaseFile {
+    let mut f = file.clone();
+    if f.rig.parameters().is_given() {
+        let d = CaseFile::default();
+        f.section = d.section.clone();
+        f.structure.pitch_quadratic = d.structure.pitch_quadratic;
+        f.structure.pitch_cubic = d.structure.pitch_cubic;
+        f.structure.pitch_damping = d.structure.pitch_damping;
+        f.structure.plunge_damping = d.structure.plunge_damping;
+        if f.flow.speed_m_s > 0.0 {
+            f.flow.reduced_velocity = d.flow.reduced_velocity;
+        }
+    }
+    f
 }
 
 /// `section.key=value`: the value is read as a TOML value (`2.1`, `true`,

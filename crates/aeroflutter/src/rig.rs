@@ -233,12 +233,12 @@ mod tests {
         };
         let r = p.convert().unwrap();
         let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * b.abs();
-        // mu = 5.3 / (pi 1.204 0.0225) = 62.27...
+        // mu = 5.3 / (pi 1.204 0.0225) = 5.3 / 0.0851058 = 62.2755
         assert!(close(
             r.mass_ratio,
             5.3 / (std::f64::consts::PI * 1.204 * 0.0225)
         ));
-        assert!((r.mass_ratio - 62.2767).abs() < 1e-3, "{}", r.mass_ratio);
+        assert!((r.mass_ratio - 62.2755).abs() < 1e-3, "{}", r.mass_ratio);
         assert!(close(r.heave_mass_ratio, 16.9 / 5.3));
         assert!(close(r.cg_offset, 0.24));
         // r_a = sqrt(0.1724 / (5.3 0.0225)) = 1.2024

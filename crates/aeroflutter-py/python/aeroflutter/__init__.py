@@ -248,6 +248,12 @@ class FlutterResult:
     converged: Optional[bool]
     elements_needed: Optional[int]
     attached_flow_valid: bool
+    # A rig's (``[rig]``): None without one.
+    flutter_speed_m_s: Optional[float]
+    flutter_frequency_hz: Optional[float]
+    extrapolated_flutter_speed_m_s: Optional[float]
+
+    _RIG_FIELDS = ("flutter_speed_m_s", "flutter_frequency_hz", "extrapolated_flutter_speed_m_s")
 
     def __init__(self, fields: Mapping[str, Any]) -> None:
         self._fields = dict(fields)
@@ -256,6 +262,8 @@ class FlutterResult:
         try:
             value = self.__dict__["_fields"][name]
         except KeyError:
+            if name in FlutterResult._RIG_FIELDS:
+                return None
             raise AttributeError(name) from None
         return tuple(value) if name == "bracket" else value
 

@@ -50,13 +50,13 @@ pub struct CycleSi {
 impl CycleSi {
     /// The cycle at reduced velocity `speed`, frequency `frequency` (over
     /// `w_alpha`), plunge amplitude `plunge_over_b` (semichords) and pitch
-    /// extremes `(max, min)` (radians, preset angle included) on `rig`.
+    /// extremes `(min, max)` (radians, from the preset angle) on `rig`.
     pub fn of(
         rig: &Rig,
         speed: f64,
         frequency: f64,
         plunge_over_b: f64,
-        (max, min): (f64, f64),
+        (min, max): (f64, f64),
     ) -> Self {
         CycleSi {
             speed_m_s: rig.speed_m_s(speed),
