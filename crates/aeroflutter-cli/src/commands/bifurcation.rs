@@ -117,7 +117,14 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         super::warn(w);
     }
     write_csv(out, rows, base, &report.document.inputs)?;
-    draw(out, base, rows, hopf, &angles, &speeds, &request.directions)?;
+    draw(
+        out,
+        base,
+        rows,
+        hopf,
+        (&angles, &speeds, &request.directions),
+        aeroflutter::config::rig_of(&report.document.inputs).as_ref(),
+    )?;
     if !args.common.quiet {
         println!(
             "bifurcation: {} in {wall:.1} s",
@@ -260,9 +267,8 @@ fn draw(
     base: &Case,
     rows: &Points,
     hopf: &[aeroflutter::jobs::bifurcation::HopfRow],
-    angles: &[f64],
-    speeds: &[f64],
-    directions: &[Direction],
+    (angles, speeds, directions): (&[f64], &[f64], &[Direction]),
+    rig: Option<&aeroflutter::rig::Rig>,
 ) -> anyhow::Result<()> {
     // Figures: amplitude, static position and RMS against V (Figs. 9, 11, 12),
     // amplitude against preset angle (Fig. 10).
@@ -299,12 +305,15 @@ fn draw(
                     });
                 }
             }
-            Panel {
-                x_label: "reduced velocity V".into(),
-                y_label: label.into(),
-                series,
-                legend_right: false,
-            }
+            super::against_m_s(
+                Panel {
+                    x_label: "reduced velocity V".into(),
+                    y_label: label.into(),
+                    series,
+                    legend_right: false,
+                },
+                rig,
+            )
         };
     let title = |what: &str| format!("{what}, {}", super::aero_label(base));
     // The plunge in semichords (h / b), as every figure draws it.

@@ -338,7 +338,43 @@ fn figures(
             );
         }
     }
-    let structure = describe_springs(case);
+    // A rig's branches against its flow speed in m/s, its frequencies in Hz.
+    let rig = aeroflutter::config::rig_of(&doc.inputs);
+    let x_label = match &rig {
+        Some(r) => {
+            for panel in [&mut amplitude, &mut frequency] {
+                for c in &mut panel.curves {
+                    for p in &mut c.points {
+                        p.0 = r.speed_m_s(p.0);
+                    }
+                }
+                for m in &mut panel.marks {
+                    m.0 = r.speed_m_s(m.0);
+                }
+            }
+            for c in &mut frequency.curves {
+                for p in &mut c.points {
+                    p.1 = r.frequency_hz(p.1);
+                }
+            }
+            for m in &mut frequency.marks {
+                m.1 = r.frequency_hz(m.1);
+            }
+            frequency.y_label = "frequency [Hz]".into();
+            for c in &mut amplitude.curves {
+                for p in &mut c.points {
+                    p.1 = p.1.to_degrees();
+                }
+            }
+            for m in &mut amplitude.marks {
+                m.1 = m.1.to_degrees();
+            }
+            amplitude.y_label = "pitch amplitude (deg)".into();
+            "flow speed U [m/s]"
+        }
+        None => "reduced velocity V = U / (b w_alpha)",
+    };
+    let structure = super::structure_label(case);
     let angles = if several {
         String::new()
     } else {
@@ -353,6 +389,7 @@ fn figures(
             "Cycles by continuation, {}{angles}{structure} ({})",
             doc.model, doc.character
         ),
+        x_label,
         &[amplitude, frequency],
     )?;
     floquet(
@@ -373,26 +410,6 @@ fn stability(o: &aeroflutter::jobs::continuation::OrbitRow) -> Stability {
         (false, _) => Stability::Unsettled,
         (true, true) => Stability::Stable,
         (true, false) => Stability::Unstable,
-    }
-}
-
-/// The nonlinear springs, for titles.
-fn describe_springs(case: &aeroflutter::Case) -> String {
-    let s = &case.springs;
-    let mut parts = Vec::new();
-    if s.pitch_cubic != 0.0 {
-        parts.push(format!("pitch cubic {}", s.pitch_cubic));
-    }
-    if s.pitch_quintic != 0.0 {
-        parts.push(format!("quintic {}", s.pitch_quintic));
-    }
-    if s.plunge_cubic != 0.0 {
-        parts.push(format!("plunge cubic {}", s.plunge_cubic));
-    }
-    if parts.is_empty() {
-        String::new()
-    } else {
-        format!(", {}", parts.join(", "))
     }
 }
 

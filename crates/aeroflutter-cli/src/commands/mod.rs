@@ -223,9 +223,45 @@ pub fn rig_flutter(si: Option<&aeroflutter::jobs::si::FlutterSi>) -> String {
     })
 }
 
+/// A panel against the reduced velocity redrawn against a rig's flow
+/// speed in m/s (unchanged without a rig): every abscissa scaled by `b
+/// w_alpha`, the vertical flutter-speed lines' labels given in m/s too.
+pub fn against_m_s(
+    mut panel: crate::plot::Panel,
+    rig: Option<&aeroflutter::rig::Rig>,
+) -> crate::plot::Panel {
+    let Some(r) = rig else {
+        return panel;
+    };
+    for s in &mut panel.series {
+        for p in &mut s.points {
+            p.0 = r.speed_m_s(p.0);
+        }
+        if s.style == crate::plot::Style::Vertical
+            && let Some(p) = s.points.first()
+        {
+            s.label = format!("{} = {:.2} m/s", s.label, p.0);
+        }
+    }
+    panel.x_label = "flow speed U [m/s]".into();
+    panel
+}
+
 /// `n` with its noun, singular or plural: `1 point`, `2 points`.
 pub fn count(n: usize, one: &str, many: &str) -> String {
     format!("{n} {}", if n == 1 { one } else { many })
+}
+
+/// A number in a title: as given when it has at most four decimals, else
+/// to four significant digits (a rig's derived 92.5175825353591 reads
+/// 92.52).
+fn short(v: f64) -> String {
+    if (v * 1e4).round() == v * 1e4 {
+        format!("{v}")
+    } else {
+        let digits = (3 - v.abs().log10().floor() as i32).clamp(0, 12) as usize;
+        format!("{v:.digits$}")
+    }
 }
 
 /// A prescribed motion in words (`"free"` for the aeroelastic response):
@@ -270,7 +306,14 @@ pub fn structure_label(case: &aeroflutter::Case) -> String {
     if s.pitch_freeplay != 0.0 {
         parts.push(format!("freeplay +-{} deg", degrees(s.pitch_freeplay)));
     }
+    if case.section.heave_mass_ratio != 1.0 {
+        parts.push(format!(
+            "heave mass {} m_w",
+            short(case.section.heave_mass_ratio)
+        ));
+    }
     for (value, name) in [
+        (s.pitch_quadratic, "pitch quadratic"),
         (s.pitch_cubic, "pitch cubic"),
         (s.pitch_quintic, "pitch quintic"),
         (s.plunge_cubic, "plunge cubic"),
@@ -278,7 +321,7 @@ pub fn structure_label(case: &aeroflutter::Case) -> String {
         (s.plunge_damping, "plunge damping"),
     ] {
         if value != 0.0 {
-            parts.push(format!("{name} {value}"));
+            parts.push(format!("{name} {}", short(value)));
         }
     }
     parts.iter().map(|p| format!(", {p}")).collect()

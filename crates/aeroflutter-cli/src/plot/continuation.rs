@@ -67,8 +67,9 @@ pub struct BranchPanel {
     pub legend: SeriesLabelPosition,
 }
 
-/// Panels stacked vertically against the reduced velocity.
-pub fn branches(path: &Path, title: &str, panels: &[BranchPanel]) -> Result<()> {
+/// Panels stacked vertically against the reduced velocity (or what
+/// `x_label` names: a rig's flow speed in m/s).
+pub fn branches(path: &Path, title: &str, x_label: &str, panels: &[BranchPanel]) -> Result<()> {
     if !enabled() {
         return Ok(());
     }
@@ -87,15 +88,7 @@ pub fn branches(path: &Path, title: &str, panels: &[BranchPanel]) -> Result<()> 
             };
             let xs = range(all().map(|p| p.0));
             let ys = range(all().map(|p| p.1));
-            let mut chart = framed_chart(
-                area,
-                xs,
-                ys,
-                (
-                    "reduced velocity V = U / (b w_alpha)",
-                    panel.y_label.as_str(),
-                ),
-            )?;
+            let mut chart = framed_chart(area, xs, ys, (x_label, panel.y_label.as_str()))?;
             for (i, c) in panel.curves.iter().enumerate() {
                 let colour = PALETTE[i % PALETTE.len()];
                 let mut labelled = false;
