@@ -242,7 +242,8 @@ fn wake_panel(
     Ok(())
 }
 
-/// The ranges `xr`, `yr` widened (the shorter about its centre) so that a
+/// The ranges `xr`, `yr` widened (`yr` about its centre, `xr` downstream
+/// from its start) so that a
 /// frame of `pixels` (width, height) draws them to the same scale.
 fn to_scale(xr: (f64, f64), yr: (f64, f64), pixels: (f64, f64)) -> ((f64, f64), (f64, f64)) {
     let (sx, sy) = (xr.1 - xr.0, yr.1 - yr.0);
@@ -252,9 +253,10 @@ fn to_scale(xr: (f64, f64), yr: (f64, f64), pixels: (f64, f64)) -> ((f64, f64), 
         let h = 0.5 * want * sx;
         (xr, (c - h, c + h))
     } else {
-        let c = 0.5 * (xr.0 + xr.1);
-        let h = 0.5 * sy / want;
-        ((c - h, c + h), yr)
+        // Widened downstream only: the frame starts at the plate (no empty
+        // space ahead of the leading edge).
+        let w = sy / want;
+        ((xr.0, xr.0 + w), yr)
     }
 }
 
@@ -717,6 +719,9 @@ pub fn curves(path: &Path, title: &str, panels: &[Panel]) -> Result<()> {
                 ys,
                 (panel.x_label.as_str(), panel.y_label.as_str()),
             )?;
+            // Each vertical line its own dash, so that two flutter speeds
+            // are told apart.
+            let mut verticals = 0usize;
             for (i, s) in panel.series.iter().enumerate() {
                 let colour = match s.style {
                     Style::Dashed | Style::Dotted | Style::Hollow | Style::ErrorBars => BLACK,
@@ -726,18 +731,20 @@ pub fn curves(path: &Path, title: &str, panels: &[Panel]) -> Result<()> {
                 };
                 let pts: Vec<(f64, f64)> = s.points.iter().filter(finite).copied().collect();
                 if s.style == Style::Vertical {
+                    let (dash, gap) = [(10, 6), (3, 4), (16, 4), (6, 3)][verticals % 4];
+                    verticals += 1;
                     if let Some(&(x, _)) = pts.first().filter(|p| p.0 >= xs.0 && p.0 <= xs.1) {
                         chart
                             .draw_series(DashedLineSeries::new(
                                 [(x, ys.0), (x, ys.1)],
-                                10,
-                                6,
+                                dash,
+                                gap,
                                 colour.stroke_width(2),
                             ))
                             .map_err(|e| anyhow!("{e}"))?
                             .label(s.label.as_str())
                             .legend(move |(x, y)| {
-                                let k = key_segments(false);
+                                let k = key_segments(dash < 5);
                                 let st = colour.stroke_width(2);
                                 EmptyElement::at((x, y))
                                     + PathElement::new([(k[0].0, 0), (k[0].1, 0)], st)
@@ -1083,16 +1090,17 @@ pub fn heatmap(
             (a.min(v), b.max(v))
         });
     let span = if hi > lo { hi - lo } else { 1.0 };
-    // Cell edges halfway between the grid values; the outer cells end at
-    // the first and last values (the axes span the grid, no further).
+    // Cells centred on the grid values: edges halfway between them, the
+    // outer cells as wide as their neighbours (on an axis of two values,
+    // 0 and 6, the cells sit on 0 and 6, not on 1.5 and 4.5).
     let edges = |v: &[f64]| -> Vec<f64> {
         let n = v.len();
         if n == 1 {
             return vec![v[0] - 0.5, v[0] + 0.5];
         }
-        let mut e = vec![v[0]];
+        let mut e = vec![v[0] - 0.5 * (v[1] - v[0])];
         e.extend((0..n - 1).map(|i| 0.5 * (v[i] + v[i + 1])));
-        e.push(v[n - 1]);
+        e.push(v[n - 1] + 0.5 * (v[n - 1] - v[n - 2]));
         e
     };
     let (ex, ey) = (edges(x), edges(y));
@@ -1129,7 +1137,7 @@ pub fn heatmap(
                     .map(move |(i, _)| (i, j))
             })
             .filter(|&(i, j)| i < x.len() && j < y.len())
-            .map(|(i, j)| (0.5 * (ex[i] + ex[i + 1]), 0.5 * (ey[j] + ey[j + 1])))
+            .map(|(i, j)| (x[i], y[j]))
             .collect();
         if !crosses.is_empty() {
             chart
@@ -1159,10 +1167,17 @@ pub fn heatmap(
                     )
                     .map_err(|e| anyhow!("{e}"))?;
                 if let Some(s) = segments.get(segments.len() / 2) {
+                    // At the segment's middle, kept inside the frame (a
+                    // label at the edge was cut).
+                    let (sx, sy) = (xs.1 - xs.0, ys.1 - ys.0);
+                    let at = (
+                        (0.5 * (s[0].0 + s[1].0)).clamp(xs.0 + 0.02 * sx, xs.1 - 0.12 * sx),
+                        (0.5 * (s[0].1 + s[1].1)).clamp(ys.0 + 0.06 * sy, ys.1 - 0.02 * sy),
+                    );
                     chart
                         .draw_series(std::iter::once(Text::new(
                             format!("{level:.4}"),
-                            s[0],
+                            at,
                             ("sans-serif", 13).into_font().color(&WHITE),
                         )))
                         .map_err(|e| anyhow!("{e}"))?;

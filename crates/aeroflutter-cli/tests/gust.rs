@@ -137,3 +137,45 @@ fn bad_gust_input_names_the_key() {
     ];
     refused_naming_the_key(dir.path(), &cases, &["summary.json", "response.json"]);
 }
+
+/// A downward gust: its peaks carry their signs (the lift down, `peak.cl
+/// < 0`; they were magnitudes), and the summary prints them.
+#[test]
+fn gust_peaks_carry_their_sign_and_are_printed() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = aeroflutter()
+        .args(["simulate", "--set", "gust.kind=one_minus_cosine"])
+        .args([
+            "--set",
+            "gust.amplitude=-0.01",
+            "--set",
+            "gust.length_chords=5",
+        ])
+        .args([
+            "--set",
+            "gust.arrival_s=10",
+            "--set",
+            "flow.reduced_velocity=1.6",
+        ])
+        .args([
+            "--set",
+            "run.steps=600",
+            "--set",
+            "initial.pitch_deg=0",
+            "--out",
+        ])
+        .arg(dir.path())
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let g = &json(&dir.path().join("summary.json"))["gust"];
+    let cl = g["peak"]["cl"].as_f64().unwrap();
+    assert!(cl < -0.01, "{g}");
+    assert!(g["peak_increment"]["cl"].as_f64().unwrap() < 0.0, "{g}");
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let line = stdout
+        .lines()
+        .find(|l| l.contains("gust (from step"))
+        .expect("a gust line");
+    assert!(line.contains(&format!("peak c_l {cl:+.4}")), "{line}");
+}

@@ -163,6 +163,12 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             summary.harvester.as_ref(),
             summary.leading_edge_shedding_steps,
         );
+        if let Some(g) = &summary.gust {
+            println!(
+                "  gust (from step {}, peak w_g/U {:.4}): peak c_l {:+.4}, c_m {:+.4}, h/b {:+.4e}, alpha {:+.4e} rad (signed; increments from the gust's arrival in summary.json)",
+                g.from_step, g.gust_peak, g.peak.cl, g.peak.cm, g.peak.h_over_b, g.peak.alpha
+            );
+        }
     }
     Ok(())
 }

@@ -301,6 +301,7 @@ pub fn figure(out: &Path, rows: &[Row]) -> anyhow::Result<()> {
     speeds.sort_by(f64::total_cmp);
     speeds.dedup();
     let mut series = Vec::new();
+    let mut unsettled = Vec::new();
     for v in speeds {
         let at = |pick: fn(&Row) -> Option<Cycle>, settled: bool| -> Vec<(f64, f64)> {
             rows.iter()
@@ -326,9 +327,13 @@ pub fn figure(out: &Path, rows: &[Row]) -> anyhow::Result<()> {
             points: all(|r| r.separated),
             style: Style::Line,
         });
+        unsettled.extend(at(|r| r.separated, false));
+    }
+    // One legend entry for every speed's unsettled points (hollow).
+    if !unsettled.is_empty() {
         series.push(Series {
-            label: format!("shedding, V = {v}, not settled"),
-            points: at(|r| r.separated, false),
+            label: "shedding, not settled (hollow)".into(),
+            points: unsettled,
             style: Style::Hollow,
         });
     }

@@ -23,9 +23,10 @@ pub struct GustQuantities {
 pub struct GustResponse {
     /// The first step with the gust on the plate.
     pub from_step: usize,
-    /// The largest absolute value of each quantity.
+    /// The value of each quantity of largest magnitude, with its sign.
     pub peak: GustQuantities,
-    /// The largest change of each from its value when the gust arrived.
+    /// The largest change of each from its value when the gust arrived,
+    /// with its sign.
     pub peak_increment: GustQuantities,
     /// The RMS of each about its value when the gust arrived.
     pub rms: GustQuantities,
@@ -50,7 +51,12 @@ impl GustResponse {
                 alpha: v[3],
             }
         };
-        let max = |x: &[f64], base: f64| x.iter().fold(0.0f64, |m, v| m.max((v - base).abs()));
+        // The change of largest magnitude, with its sign.
+        let max = |x: &[f64], base: f64| {
+            x.iter()
+                .map(|v| v - base)
+                .fold(0.0f64, |m, d| if d.abs() > m.abs() { d } else { m })
+        };
         Some(GustResponse {
             from_step: history.step[from],
             peak: measure(&|x, _| max(x, 0.0)),
