@@ -337,7 +337,7 @@ fn rig_replaces(r: &crate::rig::Rig) -> [(&'static str, f64); 10] {
 /// The rig of a case file, converted (`None` without a `[rig]`; an
 /// invalid rig is refused when the case is loaded).
 pub fn rig_of(f: &CaseFile) -> Option<crate::rig::Rig> {
-    let p = f.rig.parameters();
+    let p = f.rig;
     if p.is_given() { p.convert().ok() } else { None }
 }
 
@@ -412,7 +412,7 @@ fn write_replaced(file: &mut CaseFile, r: &crate::rig::Rig) {
 /// which echoes the derived values, loads again). Returns the problems.
 fn apply_rig(file: &mut CaseFile) -> Vec<String> {
     let mut problems = Vec::new();
-    let p = file.rig.parameters();
+    let p = file.rig;
     let speed = file.flow.speed_m_s;
     if speed != 0.0 && !(speed.is_finite() && speed > 0.0) {
         problems.push(format!("flow.speed_m_s = {speed}: must be > 0 (m/s)"));
@@ -465,7 +465,7 @@ fn apply_rig(file: &mut CaseFile) -> Vec<String> {
 /// the file itself.
 pub fn source_file(file: &CaseFile) -> CaseFile {
     let mut f = file.clone();
-    if f.rig.parameters().is_given() {
+    if f.rig.is_given() {
         let d = CaseFile::default();
         f.section = d.section.clone();
         f.structure.pitch_quadratic = d.structure.pitch_quadratic;

@@ -8,8 +8,11 @@
 //! `I_a` about the elastic axis) pitches and plunges; its support moves in
 //! plunge only, so the heave mass `m_T` exceeds `m_w`.
 
-/// A rig's parameters in SI units (`[rig]` of a case file).
+/// A rig's parameters in SI units (`[rig]` of a case file; every key 0:
+/// no rig).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(default, deny_unknown_fields))]
 pub struct RigParameters {
     /// Semichord `b`, m.
     pub semichord_m: f64,

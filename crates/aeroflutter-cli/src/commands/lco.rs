@@ -144,28 +144,19 @@ fn keep_failed_run(
         .map(|q| record.iter().map(|o| o.values[q]).collect())
         .collect();
     let lesp: Vec<f64> = record.iter().map(|o| o.lesp).collect();
-    let mut table = vec![("time", Column::Float(&t))];
-    for (i, name) in QUANTITIES.iter().enumerate() {
-        table.push((name, Column::Float(&cols[i])));
-    }
-    let s: Vec<f64> = t.iter().map(|t| t / b).collect();
-    let h_over_b: Vec<f64> = cols[0].iter().map(|h| h / b).collect();
-    table.push(("s", Column::Float(&s)));
-    table.push(("h_over_b", Column::Float(&h_over_b)));
-    table.push(("lesp", Column::Float(&lesp)));
-    let written = output::write_atomic(&out.join("lco_history.csv"), &output::csv(&table))
-        .and_then(|()| {
-            output::write_json(
-                &out.join("lco.json"),
-                &serde_json::json!({
-                    "status": "failed",
-                    "settled": false,
-                    "message": error.to_string(),
-                    "steps_recorded": record.len(),
-                    "inputs": job.resolved_file(),
-                }),
-            )
-        });
+    let table = observations_csv(&t, &cols, b, &[("lesp", &lesp)]);
+    let written = output::write_atomic(&out.join("lco_history.csv"), &table).and_then(|()| {
+        output::write_json(
+            &out.join("lco.json"),
+            &serde_json::json!({
+                "status": "failed",
+                "settled": false,
+                "message": error.to_string(),
+                "steps_recorded": record.len(),
+                "inputs": job.resolved_file(),
+            }),
+        )
+    });
     let kept = match written {
         Ok(()) => format!(
             "; the {} steps run before it are kept in {} (and the failure in lco.json)",
@@ -177,6 +168,24 @@ fn keep_failed_run(
     CommandError::Runtime(anyhow::anyhow!("lco: {error}{kept}"))
 }
 
+/// A CSV of observations at times `t`: `time`, the quantities `cols` (in
+/// the order of [`QUANTITIES`]), `s` and `h_over_b` (semichord `b`, in
+/// element lengths), then the `extra` columns.
+fn observations_csv(t: &[f64], cols: &[Vec<f64>], b: f64, extra: &[(&str, &[f64])]) -> Vec<u8> {
+    let s: Vec<f64> = t.iter().map(|t| t / b).collect();
+    let h_over_b: Vec<f64> = cols[0].iter().map(|h| h / b).collect();
+    let mut table = vec![("time", Column::Float(t))];
+    for (i, name) in QUANTITIES.iter().enumerate() {
+        table.push((name, Column::Float(&cols[i])));
+    }
+    table.push(("s", Column::Float(&s)));
+    table.push(("h_over_b", Column::Float(&h_over_b)));
+    for &(name, c) in extra {
+        table.push((name, Column::Float(c)));
+    }
+    output::csv(&table)
+}
+
 /// `lco.csv` (the measured cycles: the lattice's `time` and `h`, and the
 /// same in semichords, `s` and `h_over_b`) and `poincare.csv`.
 fn write_tables(
@@ -186,15 +195,7 @@ fn write_tables(
     section: &[(f64, f64)],
     b: f64,
 ) -> anyhow::Result<()> {
-    let mut table = vec![("time", Column::Float(t))];
-    for (i, name) in QUANTITIES.iter().enumerate() {
-        table.push((name, Column::Float(&cols[i])));
-    }
-    let s: Vec<f64> = t.iter().map(|t| t / b).collect();
-    let h_over_b: Vec<f64> = cols[0].iter().map(|h| h / b).collect();
-    table.push(("s", Column::Float(&s)));
-    table.push(("h_over_b", Column::Float(&h_over_b)));
-    output::write_atomic(&out.join("lco.csv"), &output::csv(&table))?;
+    output::write_atomic(&out.join("lco.csv"), &observations_csv(t, cols, b, &[]))?;
     let (pa, pd): (Vec<f64>, Vec<f64>) = section.iter().copied().unzip();
     output::write_atomic(
         &out.join("poincare.csv"),

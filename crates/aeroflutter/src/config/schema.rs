@@ -43,51 +43,10 @@ pub struct CaseFile {
     pub linear: LinearKeys,
     pub harvester: HarvesterKeys,
     pub gust: GustKeys,
-    pub rig: RigKeys,
-}
-
-/// `[rig]`: a wind-tunnel rig in SI units, an alternative to `[section]`
-/// and the pitch spring and damping keys of `[structure]` (every key 0:
-/// no rig). Per unit span unless `span_m` is given.
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct RigKeys {
-    pub semichord_m: f64,
-    pub elastic_axis: f64,
-    pub wing_mass_kg: f64,
-    pub heave_mass_kg: f64,
-    pub pitch_inertia_kg_m2: f64,
-    pub static_unbalance_kg_m: f64,
-    pub heave_stiffness_n_m: f64,
-    pub pitch_stiffness_nm_rad: f64,
-    pub pitch_stiffness_quadratic_nm_rad2: f64,
-    pub pitch_stiffness_cubic_nm_rad3: f64,
-    pub heave_damping_ns_m: f64,
-    pub pitch_damping_nms_rad: f64,
-    pub air_density_kg_m3: f64,
-    pub span_m: f64,
-}
-
-impl RigKeys {
-    /// The rig's parameters.
-    pub fn parameters(&self) -> crate::rig::RigParameters {
-        crate::rig::RigParameters {
-            semichord_m: self.semichord_m,
-            elastic_axis: self.elastic_axis,
-            wing_mass_kg: self.wing_mass_kg,
-            heave_mass_kg: self.heave_mass_kg,
-            pitch_inertia_kg_m2: self.pitch_inertia_kg_m2,
-            static_unbalance_kg_m: self.static_unbalance_kg_m,
-            heave_stiffness_n_m: self.heave_stiffness_n_m,
-            pitch_stiffness_nm_rad: self.pitch_stiffness_nm_rad,
-            pitch_stiffness_quadratic_nm_rad2: self.pitch_stiffness_quadratic_nm_rad2,
-            pitch_stiffness_cubic_nm_rad3: self.pitch_stiffness_cubic_nm_rad3,
-            heave_damping_ns_m: self.heave_damping_ns_m,
-            pitch_damping_nms_rad: self.pitch_damping_nms_rad,
-            air_density_kg_m3: self.air_density_kg_m3,
-            span_m: self.span_m,
-        }
-    }
+    /// `[rig]`: a wind-tunnel rig in SI units, an alternative to
+    /// `[section]` and the pitch spring and damping keys of `[structure]`
+    /// (every key 0: no rig).
+    pub rig: crate::rig::RigParameters,
 }
 
 /// `[gust]`: a vertical gust travelling with the freestream (`kind =
@@ -402,7 +361,7 @@ impl Default for CaseFile {
                     start: "steady".into(),
                 }
             },
-            rig: RigKeys::default(),
+            rig: crate::rig::RigParameters::default(),
             gust: GustKeys {
                 kind: "none".into(),
                 amplitude: 0.01,
