@@ -163,11 +163,44 @@ fn wake_panel(
 ) -> Result<()> {
     // The near wake to scale (one chord as long across as along): the
     // shorter range widened about its centre to the frame's aspect.
+    let any_leading = fig.leading_edge.iter().any(|&l| l);
+    let kinds = [
+        (false, true, RED, "clockwise (+) circulation"),
+        (false, false, BLUE, "counter-clockwise (-)"),
+        (
+            true,
+            true,
+            RGBColor(230, 140, 0),
+            "leading edge, clockwise (+)",
+        ),
+        (
+            true,
+            false,
+            RGBColor(0, 150, 80),
+            "leading edge, counter-clockwise (-)",
+        ),
+    ];
+    let mut labels: Vec<&str> = kinds
+        .iter()
+        .filter(|k| any_leading || !k.0)
+        .map(|k| k.3)
+        .collect();
+    labels.push("plate");
+    let (w, h) = area.dim_in_pixel();
+    let (pw, ph) = (f64::from(w) - 120.0, f64::from(h) - 86.0);
     let (xr, yr) = if caption.contains("near wake") || !caption.contains("whole wake") {
-        let (w, h) = area.dim_in_pixel();
-        let (pw, ph) = (f64::from(w) - 120.0, f64::from(h) - 86.0);
         to_scale(xr, yr, (pw.max(1.0), ph.max(1.0)))
     } else {
+        // The whole wake, not to scale: room above it for the legend
+        // where the wake fills every corner.
+        let points: Vec<(f64, f64)> = fig.x.iter().copied().zip(fig.y.iter().copied()).collect();
+        let yr = room_for_legend(
+            &points,
+            xr,
+            yr,
+            &labels,
+            (pw.max(1.0) as u32, ph.max(1.0) as u32),
+        );
         (xr, yr)
     };
     let mut chart = ChartBuilder::on(area)
@@ -192,15 +225,6 @@ fn wake_panel(
         .map_err(|e| anyhow!("{e}"))?;
     let inside = |i: &usize| fig.x[*i] >= xr.0 && fig.x[*i] <= xr.1;
     let leading = |i: usize| fig.leading_edge.get(i).copied().unwrap_or(false);
-    let any_leading = fig.leading_edge.iter().any(|&l| l);
-    let orange = RGBColor(230, 140, 0);
-    let green = RGBColor(0, 150, 80);
-    let kinds = [
-        (false, true, RED, "clockwise (+) circulation"),
-        (false, false, BLUE, "counter-clockwise (-)"),
-        (true, true, orange, "leading edge, clockwise (+)"),
-        (true, false, green, "leading edge, counter-clockwise (-)"),
-    ];
     for (from_le, positive, colour, name) in kinds {
         if from_le && !any_leading {
             continue;
@@ -226,12 +250,6 @@ fn wake_panel(
         .map(|i| (fig.x[i], fig.y[i]))
         .chain(sampled(&fig.plate, xr, yr))
         .collect();
-    let mut labels: Vec<&str> = kinds
-        .iter()
-        .filter(|k| any_leading || !k.0)
-        .map(|k| k.3)
-        .collect();
-    labels.push("plate");
     legend(
         &mut chart,
         (xr, yr),
@@ -914,19 +932,45 @@ fn with_legend_room(
     area: (u32, u32),
 ) -> (f64, f64) {
     let plotting = (area.0.saturating_sub(132), area.1.saturating_sub(69));
+    room_for_legend(&drawn_points(series, xs, ys), xs, ys, labels, plotting)
+}
+
+/// The ordinate range `ys` raised at the top by a legend box's height
+/// (entries `labels`, on a plotting area of `plotting` pixels) where every
+/// corner's box would cover some of `points`.
+fn room_for_legend(
+    points: &[(f64, f64)],
+    xs: (f64, f64),
+    ys: (f64, f64),
+    labels: &[&str],
+    plotting: (u32, u32),
+) -> (f64, f64) {
     let size = legend_size(labels, plotting);
-    let fractions = |ys: (f64, f64)| -> Vec<(f64, f64)> {
-        drawn_points(series, xs, ys)
-            .iter()
-            .map(|p| ((p.0 - xs.0) / (xs.1 - xs.0), (p.1 - ys.0) / (ys.1 - ys.0)))
-            .collect()
-    };
-    let (_, under, _) = best_corner(&fractions(ys), size, SeriesLabelPosition::UpperLeft);
+    let fractions: Vec<(f64, f64)> = points
+        .iter()
+        .map(|p| ((p.0 - xs.0) / (xs.1 - xs.0), (p.1 - ys.0) / (ys.1 - ys.0)))
+        .collect();
+    let (_, under, _) = best_corner(&fractions, size, SeriesLabelPosition::UpperLeft);
     if under == 0 || size.1 >= 0.6 {
         return ys;
     }
     let grow = (size.1 + 0.03) / (1.0 - size.1 - 0.03);
     (ys.0, ys.1 + grow * (ys.1 - ys.0))
+}
+
+/// The edges of a heat map's cells centred on the grid values `v`:
+/// halfway between them, the outer cells as wide as their neighbours (on
+/// an axis of two values, 0 and 6, the cells sit on 0 and 6, not on 1.5
+/// and 4.5).
+fn cell_edges(v: &[f64]) -> Vec<f64> {
+    let n = v.len();
+    if n == 1 {
+        return vec![v[0] - 0.5, v[0] + 0.5];
+    }
+    let mut e = vec![v[0] - 0.5 * (v[1] - v[0])];
+    e.extend((0..n - 1).map(|i| 0.5 * (v[i] + v[i + 1])));
+    e.push(v[n - 1] + 0.5 * (v[n - 1] - v[n - 2]));
+    e
 }
 
 /// How a quantity is written in figures: `c_l`, `c_m`, `c_n` for the load
@@ -1090,20 +1134,7 @@ pub fn heatmap(
             (a.min(v), b.max(v))
         });
     let span = if hi > lo { hi - lo } else { 1.0 };
-    // Cells centred on the grid values: edges halfway between them, the
-    // outer cells as wide as their neighbours (on an axis of two values,
-    // 0 and 6, the cells sit on 0 and 6, not on 1.5 and 4.5).
-    let edges = |v: &[f64]| -> Vec<f64> {
-        let n = v.len();
-        if n == 1 {
-            return vec![v[0] - 0.5, v[0] + 0.5];
-        }
-        let mut e = vec![v[0] - 0.5 * (v[1] - v[0])];
-        e.extend((0..n - 1).map(|i| 0.5 * (v[i] + v[i + 1])));
-        e.push(v[n - 1] + 0.5 * (v[n - 1] - v[n - 2]));
-        e
-    };
-    let (ex, ey) = (edges(x), edges(y));
+    let (ex, ey) = (cell_edges(x), cell_edges(y));
     render(path, (1000, 760), |root| {
         let (top, body) = root.split_vertically(50);
         top.titled(title, ("sans-serif", 20))
@@ -1252,7 +1283,51 @@ mod tests {
         let (x, y) = to_scale((0.0, 8.0), (-1.0, 1.0), (800.0, 400.0));
         assert_eq!(x, (0.0, 8.0));
         assert!(((y.1 - y.0) - 4.0).abs() < 1e-12 && (y.0 + y.1).abs() < 1e-12);
+        // The abscissa widened downstream only: it still starts at the
+        // plate (it was widened about its centre, leaving -3.5..0 empty).
         let (x, _) = to_scale((0.0, 1.0), (0.0, 4.0), (800.0, 400.0));
+        assert_eq!(x.0, 0.0);
         assert!(((x.1 - x.0) - 8.0).abs() < 1e-12);
+    }
+
+    /// Heat-map cells are centred on the grid values, two values too.
+    #[test]
+    fn heat_map_cells_are_centred_on_the_values() {
+        assert_eq!(cell_edges(&[0.0, 6.0]), vec![-3.0, 3.0, 9.0]);
+        let e = cell_edges(&[0.1, 0.2, 0.4]);
+        assert!((e[0] - 0.05).abs() < 1e-12 && (e[3] - 0.5).abs() < 1e-12);
+        for (k, v) in [0.1, 0.2, 0.4].iter().enumerate() {
+            assert!(e[k] < *v && *v < e[k + 1]);
+        }
+        assert_eq!(cell_edges(&[2.0]), vec![1.5, 2.5]);
+    }
+
+    /// Where every corner of the frame holds data, the ordinate is raised
+    /// so that the legend box sits above it; where a corner is empty, the
+    /// range is kept.
+    #[test]
+    fn a_legend_gets_room_where_every_corner_holds_data() {
+        let grid: Vec<(f64, f64)> = (0..=20)
+            .flat_map(|i| (0..=20).map(move |j| (f64::from(i) / 20.0, f64::from(j) / 20.0)))
+            .collect();
+        let labels = ["one", "two", "three"];
+        let ys = room_for_legend(&grid, (0.0, 1.0), (0.0, 1.0), &labels, (800, 300));
+        assert!(ys.1 > 1.2, "{ys:?}");
+        // Points (fractions of the raised frame) now leave the top corner free.
+        let size = legend_size(&labels, (800, 300));
+        let fr: Vec<(f64, f64)> = grid
+            .iter()
+            .map(|p| (p.0, (p.1 - ys.0) / (ys.1 - ys.0)))
+            .collect();
+        assert_eq!(best_corner(&fr, size, SeriesLabelPosition::UpperLeft).1, 0);
+        let corner_free: Vec<(f64, f64)> = grid
+            .iter()
+            .copied()
+            .filter(|p| p.0 > 0.5 || p.1 < 0.5)
+            .collect();
+        assert_eq!(
+            room_for_legend(&corner_free, (0.0, 1.0), (0.0, 1.0), &labels, (800, 300)),
+            (0.0, 1.0)
+        );
     }
 }

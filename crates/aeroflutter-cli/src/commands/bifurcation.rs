@@ -360,6 +360,10 @@ fn draw(
                 .copied()
                 .step_by((speeds.len() / 6).max(1))
                 .collect();
+            // The speeds at rest at every angle draw one line at zero:
+            // one entry for them all (each its own would hide the others).
+            let mut resting: Vec<f64> = Vec::new();
+            let mut rest_line = Vec::new();
             for &v in &shown {
                 let mut pts: Vec<(f64, f64)> = rows
                     .iter()
@@ -367,11 +371,27 @@ fn draw(
                     .map(|r| (r.0, dynamic(&r.2, i)))
                     .collect();
                 pts.sort_by(|p, q| p.0.total_cmp(&q.0));
+                if !pts.is_empty() && pts.iter().all(|p| p.1 == 0.0) {
+                    resting.push(v);
+                    rest_line = pts;
+                    continue;
+                }
                 series.push(Series {
                     label: format!("V = {v}"),
                     points: pts,
                     style: crate::plot::Style::Line,
                 });
+            }
+            if !resting.is_empty() {
+                let list: Vec<String> = resting.iter().map(ToString::to_string).collect();
+                series.insert(
+                    0,
+                    Series {
+                        label: format!("V = {}: at rest", list.join(", ")),
+                        points: rest_line,
+                        style: crate::plot::Style::Line,
+                    },
+                );
             }
             Panel {
                 x_label: "preset angle [deg]".into(),
