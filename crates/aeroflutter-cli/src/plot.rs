@@ -83,8 +83,11 @@ pub fn time_series(
     let height = 220 * panels.len() as u32 + 60;
     render(path, (1100, height), |root| {
         let (top, body) = root.split_vertically(50);
-        top.titled(title, ("sans-serif", 24))
-            .map_err(|e| anyhow!("{e}"))?;
+        top.titled(
+            title,
+            ("sans-serif", title_size(title, 24.0, top.dim_in_pixel().0)),
+        )
+        .map_err(|e| anyhow!("{e}"))?;
         let (t0, t1) = (
             time.first().copied().unwrap_or(0.0),
             time.last().copied().unwrap_or(1.0),
@@ -297,8 +300,14 @@ pub fn wake(path: &Path, fig: &WakeFigure<'_>, near: f64) -> Result<()> {
     }
     render(path, (1200, 900), |root| {
         let (top, body) = root.split_vertically(50);
-        top.titled(&fig.title, ("sans-serif", 24))
-            .map_err(|e| anyhow!("{e}"))?;
+        top.titled(
+            &fig.title,
+            (
+                "sans-serif",
+                title_size(&fig.title, 24.0, top.dim_in_pixel().0),
+            ),
+        )
+        .map_err(|e| anyhow!("{e}"))?;
         let (full, zoom) = body.split_vertically(420);
         let xr = range(
             fig.x
@@ -333,8 +342,11 @@ pub fn wake_snapshots(
     let yr = common_y(frames, near);
     render(path, (1100, h), |root| {
         let (top, body) = root.split_vertically(50);
-        top.titled(title, ("sans-serif", 22))
-            .map_err(|e| anyhow!("{e}"))?;
+        top.titled(
+            title,
+            ("sans-serif", title_size(title, 22.0, top.dim_in_pixel().0)),
+        )
+        .map_err(|e| anyhow!("{e}"))?;
         for (area, f) in body.split_evenly((frames.len(), 1)).iter().zip(frames) {
             let (xn, _) = near_ranges(f, near);
             wake_panel(area, f, xn, yr, &f.title)?;
@@ -697,8 +709,11 @@ pub fn curves(path: &Path, title: &str, panels: &[Panel]) -> Result<()> {
     let height = 380 * panels.len() as u32 + 60;
     render(path, (1000, height), |root| {
         let (top, body) = root.split_vertically(50);
-        top.titled(title, ("sans-serif", 22))
-            .map_err(|e| anyhow!("{e}"))?;
+        top.titled(
+            title,
+            ("sans-serif", title_size(title, 22.0, top.dim_in_pixel().0)),
+        )
+        .map_err(|e| anyhow!("{e}"))?;
         for (area, panel) in body.split_evenly((panels.len(), 1)).iter().zip(panels) {
             let finite = |p: &&(f64, f64)| p.0.is_finite() && p.1.is_finite();
             let reference = |s: &&Series| matches!(s.style, Style::Dashed | Style::Dotted);
@@ -973,6 +988,14 @@ fn cell_edges(v: &[f64]) -> Vec<f64> {
     e
 }
 
+/// A title's font size: `base`, or smaller so that `title` fits a figure
+/// `width` pixels wide (a rig's structure makes long titles; they were
+/// cut at both sides).
+pub(crate) fn title_size(title: &str, base: f64, width: u32) -> f64 {
+    let fits = 0.94 * f64::from(width) / (0.52 * title.chars().count().max(1) as f64);
+    base.min(fits).max(10.0)
+}
+
 /// How a quantity is written in figures: `c_l`, `c_m`, `c_n` for the load
 /// coefficients (the font sets `cl` so tightly that it reads as `d`).
 pub fn symbol(name: &str) -> String {
@@ -998,8 +1021,11 @@ pub fn scatter(
     }
     render(path, (900, 760), |root| {
         let (top, body) = root.split_vertically(50);
-        top.titled(title, ("sans-serif", 20))
-            .map_err(|e| anyhow!("{e}"))?;
+        top.titled(
+            title,
+            ("sans-serif", title_size(title, 20.0, top.dim_in_pixel().0)),
+        )
+        .map_err(|e| anyhow!("{e}"))?;
         let all = || {
             points
                 .iter()
@@ -1137,8 +1163,11 @@ pub fn heatmap(
     let (ex, ey) = (cell_edges(x), cell_edges(y));
     render(path, (1000, 760), |root| {
         let (top, body) = root.split_vertically(50);
-        top.titled(title, ("sans-serif", 20))
-            .map_err(|e| anyhow!("{e}"))?;
+        top.titled(
+            title,
+            ("sans-serif", title_size(title, 20.0, top.dim_in_pixel().0)),
+        )
+        .map_err(|e| anyhow!("{e}"))?;
         let (plot_area, bar_area) = body.split_horizontally(860);
         let xs = (ex[0].min(ex[ex.len() - 1]), ex[0].max(ex[ex.len() - 1]));
         let ys = (ey[0].min(ey[ey.len() - 1]), ey[0].max(ey[ey.len() - 1]));

@@ -171,7 +171,8 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
                 series: series(&|p| p.frequency),
                 legend_right: true,
             },
-        ],
+        ]
+        .map(|p| super::against_m_s(p, aeroflutter::config::rig_of(&resolved.file).as_ref())),
     )?;
     if !args.common.quiet {
         println!("damping: {} runs in {wall:.1} s", rows.len());

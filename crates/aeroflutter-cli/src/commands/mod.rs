@@ -302,29 +302,41 @@ pub fn motion_label(case: &aeroflutter::Case) -> String {
 /// paper's linear, undamped springs): `, freeplay +-1 deg, pitch cubic 20`.
 pub fn structure_label(case: &aeroflutter::Case) -> String {
     let s = &case.springs;
-    let mut parts = Vec::new();
-    if s.pitch_freeplay != 0.0 {
-        parts.push(format!("freeplay +-{} deg", degrees(s.pitch_freeplay)));
-    }
-    if case.section.heave_mass_ratio != 1.0 {
-        parts.push(format!(
-            "heave mass {} m_w",
-            short(case.section.heave_mass_ratio)
-        ));
-    }
-    for (value, name) in [
-        (s.pitch_quadratic, "pitch quadratic"),
-        (s.pitch_cubic, "pitch cubic"),
-        (s.pitch_quintic, "pitch quintic"),
-        (s.plunge_cubic, "plunge cubic"),
-        (s.pitch_damping, "pitch damping"),
-        (s.plunge_damping, "plunge damping"),
-    ] {
-        if value != 0.0 {
-            parts.push(format!("{name} {}", short(value)));
+    // In words; in symbols where the words would not fit a title (a rig
+    // has most of them).
+    let label = |symbols: bool| -> String {
+        let mut parts = Vec::new();
+        if s.pitch_freeplay != 0.0 {
+            parts.push(format!("freeplay +-{} deg", degrees(s.pitch_freeplay)));
         }
-    }
-    parts.iter().map(|p| format!(", {p}")).collect()
+        let r = case.section.heave_mass_ratio;
+        if r != 1.0 {
+            parts.push(if symbols {
+                format!("m_T/m_w {}", short(r))
+            } else {
+                format!("heave mass {} m_w", short(r))
+            });
+        }
+        for (value, name, symbol) in [
+            (s.pitch_quadratic, "pitch quadratic", "q"),
+            (s.pitch_cubic, "pitch cubic", "c"),
+            (s.pitch_quintic, "pitch quintic", "c5"),
+            (s.plunge_cubic, "plunge cubic", "c_h"),
+            (s.pitch_damping, "pitch damping", "zeta_a"),
+            (s.plunge_damping, "plunge damping", "zeta_h"),
+        ] {
+            if value != 0.0 {
+                parts.push(format!(
+                    "{} {}",
+                    if symbols { symbol } else { name },
+                    short(value)
+                ));
+            }
+        }
+        parts.iter().map(|p| format!(", {p}")).collect()
+    };
+    let words = label(false);
+    if words.len() > 60 { label(true) } else { words }
 }
 
 /// The wake snapshot as a figure.

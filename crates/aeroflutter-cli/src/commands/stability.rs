@@ -76,7 +76,12 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     output::write_json(&out.join("stability.json"), &report.document)?;
     write_csv(out, done)?;
     draw_root_locus(out, case, done)?;
-    draw_damping(out, case, done)?;
+    draw_damping(
+        out,
+        case,
+        done,
+        aeroflutter::config::rig_of(&resolved.file).as_ref(),
+    )?;
     for w in &report.warnings {
         super::warn(w);
     }
@@ -190,7 +195,12 @@ fn draw_root_locus(out: &Path, case: &Case, done: &[AngleResult]) -> anyhow::Res
 
 /// `stability_damping.png`: damping and frequency of the branches against
 /// V, with Theodorsen's p-k at preset angle 0.
-fn draw_damping(out: &Path, case: &Case, done: &[AngleResult]) -> anyhow::Result<()> {
+fn draw_damping(
+    out: &Path,
+    case: &Case,
+    done: &[AngleResult],
+    rig: Option<&aeroflutter::rig::Rig>,
+) -> anyhow::Result<()> {
     // V-g diagram of the UVLM, with Theodorsen's p-k.
     let mut damping_series = Vec::new();
     let mut frequency_series = Vec::new();
@@ -308,6 +318,11 @@ fn draw_damping(out: &Path, case: &Case, done: &[AngleResult]) -> anyhow::Result
     if !marks.is_empty() {
         panels.push(near_zero_panel(case, done, &marks));
     }
+    // A rig's branches against its flow speed in m/s.
+    let panels: Vec<Panel> = panels
+        .into_iter()
+        .map(|p| super::against_m_s(p, rig))
+        .collect();
     plot::curves(
         &out.join("stability_damping.png"),
         &format!(

@@ -76,8 +76,14 @@ pub fn branches(path: &Path, title: &str, x_label: &str, panels: &[BranchPanel])
     let height = 420 * panels.len() as u32 + 60;
     render(path, (1000, height), |root| {
         let (top, body) = root.split_vertically(50);
-        top.titled(title, ("sans-serif", 22))
-            .map_err(|e| anyhow!("{e}"))?;
+        top.titled(
+            title,
+            (
+                "sans-serif",
+                super::title_size(title, 22.0, top.dim_in_pixel().0),
+            ),
+        )
+        .map_err(|e| anyhow!("{e}"))?;
         for (area, panel) in body.split_evenly((panels.len(), 1)).iter().zip(panels) {
             let all = || {
                 panel
@@ -209,8 +215,14 @@ pub fn floquet(
     }
     render(path, (1500, 760), |root| {
         let (top, body) = root.split_vertically(50);
-        top.titled(title, ("sans-serif", 20))
-            .map_err(|e| anyhow!("{e}"))?;
+        top.titled(
+            title,
+            (
+                "sans-serif",
+                super::title_size(title, 20.0, top.dim_in_pixel().0),
+            ),
+        )
+        .map_err(|e| anyhow!("{e}"))?;
         let (left, right) = body.split_horizontally(760);
         let reach = 1.6;
         let xs = (-reach, reach);

@@ -47,8 +47,14 @@ pub fn root_locus(
     }
     render(path, (1000, 760), |root| {
         let (top, body) = root.split_vertically(50);
-        top.titled(title, ("sans-serif", 22))
-            .map_err(|e| anyhow!("{e}"))?;
+        top.titled(
+            title,
+            (
+                "sans-serif",
+                super::title_size(title, 22.0, top.dim_in_pixel().0),
+            ),
+        )
+        .map_err(|e| anyhow!("{e}"))?;
         let all = || branches.iter().flat_map(|b| b.points.iter());
         let xs = range(all().map(|p| p.0).chain([0.0]));
         let ys = range(all().map(|p| p.1));
