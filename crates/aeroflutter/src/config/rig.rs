@@ -1,0 +1,167 @@
+//! A `[rig]` in a case file: its conversion into the nondimensional keys
+//! it replaces, the check that none of them is set beside it, and the
+//! case file as its author would write it again.
+
+use super::CaseFile;
+
+/// The keys of `[section]` and `[structure]` that a `[rig]` replaces,
+/// with the rig's derived value of each.
+fn rig_replaces(r: &crate::rig::Rig) -> [(&'static str, f64); 10] {
+    [
+        ("section.mass_ratio", r.mass_ratio),
+        ("section.frequency_ratio", r.frequency_ratio),
+        ("section.radius_of_gyration", r.radius_of_gyration),
+        ("section.elastic_axis", r.parameters.elastic_axis),
+        ("section.cg_offset", r.cg_offset),
+        ("section.heave_mass_ratio", r.heave_mass_ratio),
+        ("structure.pitch_quadratic", r.pitch_quadratic),
+        ("structure.pitch_cubic", r.pitch_cubic),
+        ("structure.pitch_damping", r.pitch_damping),
+        ("structure.plunge_damping", r.plunge_damping),
+    ]
+}
+
+/// The rig of a case file, converted (`None` without a `[rig]`; an
+/// invalid rig is refused when the case is loaded).
+pub fn rig_of(f: &CaseFile) -> Option<crate::rig::Rig> {
+    let p = f.rig;
+    if p.is_given() { p.convert().ok() } else { None }
+}
+
+/// The derived numbers of a rig as TOML comment lines (for
+/// `case.resolved.toml`, whose `[section]` and `[structure]` already hold
+/// them as keys): the pitch and heave frequencies in rad/s and Hz, and
+/// the speed's two forms. `None` without a rig.
+pub fn rig_comment(f: &CaseFile) -> Option<String> {
+    let r = rig_of(f)?;
+    let hz = |w: f64| w / (2.0 * std::f64::consts::PI);
+    Some(format!(
+        "\n# The [rig] above, converted (docs/case-files.md): mass ratio mu = {:.6}, heave-mass \
+         ratio m_T/m_w = {:.6}, r_a = {:.6}, x_a = {:.6}, w_h/w_alpha = {:.6}, damping ratios \
+         zeta_alpha = {:.6} and zeta_h = {:.6}, spring coefficients q = {:.6} /rad and c = {:.6} \
+         /rad^2;\n# w_alpha = {:.6} rad/s ({:.6} Hz), w_h = {:.6} rad/s ({:.6} Hz); \
+         flow.reduced_velocity = {} is U = {:.6} m/s.\n",
+        r.mass_ratio,
+        r.heave_mass_ratio,
+        r.radius_of_gyration,
+        r.cg_offset,
+        r.frequency_ratio,
+        r.pitch_damping,
+        r.plunge_damping,
+        r.pitch_quadratic,
+        r.pitch_cubic,
+        r.pitch_frequency_rad_s,
+        hz(r.pitch_frequency_rad_s),
+        r.heave_frequency_rad_s,
+        hz(r.heave_frequency_rad_s),
+        f.flow.reduced_velocity,
+        r.speed_m_s(f.flow.reduced_velocity),
+    ))
+}
+
+/// The value of a key that a `[rig]` replaces, in `file`.
+fn replaced_value(file: &CaseFile, key: &str) -> f64 {
+    match key {
+        "section.mass_ratio" => file.section.mass_ratio,
+        "section.frequency_ratio" => file.section.frequency_ratio,
+        "section.radius_of_gyration" => file.section.radius_of_gyration,
+        "section.elastic_axis" => file.section.elastic_axis,
+        "section.cg_offset" => file.section.cg_offset,
+        "section.heave_mass_ratio" => file.section.heave_mass_ratio,
+        "structure.pitch_quadratic" => file.structure.pitch_quadratic,
+        "structure.pitch_cubic" => file.structure.pitch_cubic,
+        "structure.pitch_damping" => file.structure.pitch_damping,
+        _ => file.structure.plunge_damping,
+    }
+}
+
+/// Writes the rig's derived values `r` into the keys it replaces.
+fn write_replaced(file: &mut CaseFile, r: &crate::rig::Rig) {
+    let s = &mut file.section;
+    s.mass_ratio = r.mass_ratio;
+    s.frequency_ratio = r.frequency_ratio;
+    s.radius_of_gyration = r.radius_of_gyration;
+    s.elastic_axis = r.parameters.elastic_axis;
+    s.cg_offset = r.cg_offset;
+    s.heave_mass_ratio = r.heave_mass_ratio;
+    let t = &mut file.structure;
+    t.pitch_quadratic = r.pitch_quadratic;
+    t.pitch_cubic = r.pitch_cubic;
+    t.pitch_damping = r.pitch_damping;
+    t.plunge_damping = r.plunge_damping;
+}
+
+/// Converts the `[rig]` of `file` (if any) into its section, springs and
+/// speed, once and exactly: `[section]`, the replaced `[structure]` keys
+/// and `flow.reduced_velocity` (from `flow.speed_m_s`) take the rig's
+/// derived values. A replaced key holding neither its default nor the
+/// rig's value was set beside the rig and is refused (a resolved case,
+/// which echoes the derived values, loads again). Returns the problems.
+pub(super) fn apply_rig(file: &mut CaseFile) -> Vec<String> {
+    let mut problems = Vec::new();
+    let p = file.rig;
+    let speed = file.flow.speed_m_s;
+    if speed != 0.0 && !(speed.is_finite() && speed > 0.0) {
+        problems.push(format!("flow.speed_m_s = {speed}: must be > 0 (m/s)"));
+    }
+    if !p.is_given() {
+        if speed != 0.0 {
+            problems.push(format!(
+                "flow.speed_m_s = {speed}: a speed in m/s needs a [rig] (its semichord and pitch \
+                 frequency); without one give flow.reduced_velocity"
+            ));
+        }
+        return problems;
+    }
+    let rig = match p.convert() {
+        Ok(r) => r,
+        Err(mut e) => {
+            problems.append(&mut e);
+            return problems;
+        }
+    };
+    let defaults = CaseFile::default();
+    let same = |a: f64, b: f64| (a - b).abs() <= 1e-9 * b.abs().max(1e-12);
+    for (key, value) in rig_replaces(&rig) {
+        let given = replaced_value(file, key);
+        if !same(given, value) && given != replaced_value(&defaults, key) {
+            problems.push(format!(
+                "{key} = {given}: the [rig] gives this case's section (its {key} is {value}); a \
+                 case uses [rig] or the nondimensional keys it replaces, not both (remove {key})"
+            ));
+        }
+    }
+    if speed > 0.0 {
+        let v = rig.reduced_velocity(speed);
+        let given = file.flow.reduced_velocity;
+        if !same(given, v) && given != defaults.flow.reduced_velocity {
+            problems.push(format!(
+                "flow.reduced_velocity = {given}: flow.speed_m_s = {speed} gives V = {v}; give \
+                 one speed, not both"
+            ));
+        }
+        file.flow.reduced_velocity = v;
+    }
+    write_replaced(file, &rig);
+    problems
+}
+
+/// The case file `file` as its author would write it again: a rig's
+/// derived keys back at their defaults (so that changing a rig key or
+/// `flow.speed_m_s` and resolving again derives them anew). Without a rig,
+/// the file itself.
+pub fn source_file(file: &CaseFile) -> CaseFile {
+    let mut f = file.clone();
+    if f.rig.is_given() {
+        let d = CaseFile::default();
+        f.section = d.section.clone();
+        f.structure.pitch_quadratic = d.structure.pitch_quadratic;
+        f.structure.pitch_cubic = d.structure.pitch_cubic;
+        f.structure.pitch_damping = d.structure.pitch_damping;
+        f.structure.plunge_damping = d.structure.plunge_damping;
+        if f.flow.speed_m_s > 0.0 {
+            f.flow.reduced_velocity = d.flow.reduced_velocity;
+        }
+    }
+    f
+}
