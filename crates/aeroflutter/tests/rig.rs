@@ -13,6 +13,7 @@ use std::f64::consts::PI;
 
 /// The Bristol rig's parameters (cases 1 and 2 of the identified model).
 struct Bristol {
+    m_t: f64,
     i_a: f64,
     c_a: f64,
     c_h: f64,
@@ -28,6 +29,7 @@ const M_W: f64 = 5.3;
 const M_T: f64 = 16.9;
 
 const CASE1: Bristol = Bristol {
+    m_t: M_T,
     i_a: 0.1724,
     c_a: 0.5628,
     c_h: 14.5756,
@@ -36,6 +38,7 @@ const CASE1: Bristol = Bristol {
     x_a: 0.24,
 };
 const CASE2: Bristol = Bristol {
+    m_t: M_T,
     i_a: 0.1726,
     c_a: 1.0338,
     c_h: 15.4430,
@@ -53,7 +56,7 @@ fn bristol_growth(p: &Bristol, u: f64) -> f64 {
     let (b, a, r) = (B, A, RHO);
     let m = [
         [
-            M_T + PI * r * b * b,
+            p.m_t + PI * r * b * b,
             M_W * p.x_a * b - a * PI * r * b.powi(3),
             0.0,
         ],
@@ -130,11 +133,12 @@ fn bristol_hopf(p: &Bristol) -> f64 {
 
 fn rig_case(p: &Bristol, extra: &str) -> aeroflutter::config::Resolved {
     let text = format!(
-        "[rig]\nsemichord_m = {B}\nelastic_axis = {A}\nwing_mass_kg = {M_W}\nheave_mass_kg = {M_T}\n\
+        "[rig]\nsemichord_m = {B}\nelastic_axis = {A}\nwing_mass_kg = {M_W}\nheave_mass_kg = {}\n\
          pitch_inertia_kg_m2 = {}\nstatic_unbalance_kg_m = {}\nheave_stiffness_n_m = {}\n\
          pitch_stiffness_nm_rad = {}\npitch_stiffness_quadratic_nm_rad2 = 751.6\n\
          pitch_stiffness_cubic_nm_rad3 = 5006.7\nheave_damping_ns_m = {}\n\
          pitch_damping_nms_rad = {}\nair_density_kg_m3 = {RHO}\n{extra}",
+        p.m_t,
         p.i_a,
         M_W * p.x_a * B,
         p.k_h,
@@ -163,6 +167,27 @@ fn the_bristol_rig_with_the_wagner_model_is_the_identified_model() {
         );
         assert!((10.0..30.0).contains(&ours), "{ours}");
     }
+}
+
+/// A section with a heave mass 2.5 times its wing's (the Bristol rig's
+/// wing on a lighter carriage, undamped): the Wagner model's eigen flutter
+/// speed against the independent state-space solve with Jones's
+/// coefficients, to 1e-6.
+#[test]
+fn a_heave_mass_ratio_of_2_5_against_the_state_space() {
+    let p = Bristol {
+        m_t: 2.5 * M_W,
+        c_a: 0.0,
+        c_h: 0.0,
+        ..CASE1
+    };
+    let resolved = rig_case(&p, "[aero]\nmodel = \"wagner\"\n");
+    assert!((resolved.case.section.heave_mass_ratio - 2.5).abs() < 1e-12);
+    let rig = aeroflutter::config::rig_of(&resolved.file).unwrap();
+    let f = eigen_flutter(&resolved.case, &LinearOptions::default()).unwrap();
+    let (ours, theirs) = (rig.speed_m_s(f.flutter_speed), bristol_hopf(&p));
+    eprintln!("heave-mass ratio 2.5: Hopf {ours:.7} m/s (state space {theirs:.7})");
+    assert!(((ours - theirs) / theirs).abs() < 1e-6, "{ours} {theirs}");
 }
 
 /// A rig made from Table 1's nondimensional section (any semichord and
@@ -268,11 +293,18 @@ fn in_vacuo_frequencies_with_a_heave_mass() {
 /// from it by the fit alone: measured here.
 #[test]
 fn theodorsen_with_a_heave_mass_against_an_independent_determinant() {
-    let p = Bristol {
-        c_a: 0.0,
-        c_h: 0.0,
-        ..CASE1
-    };
+    // The rig's carriage (heave-mass ratio 3.19) and a lighter one (2.5).
+    for m_t in [M_T, 2.5 * M_W] {
+        theodorsen_against_the_determinant(Bristol {
+            m_t,
+            c_a: 0.0,
+            c_h: 0.0,
+            ..CASE1
+        });
+    }
+}
+
+fn theodorsen_against_the_determinant(p: Bristol) {
     let (b, a, r) = (B, A, RHO);
     let det = |u: f64, w: f64| -> Complex64 {
         let k = w * b / u;
@@ -280,7 +312,7 @@ fn theodorsen_with_a_heave_mass_against_an_independent_determinant() {
         let i = Complex64::i();
         let m = [
             [
-                M_T + PI * r * b * b,
+                p.m_t + PI * r * b * b,
                 M_W * p.x_a * b - a * PI * r * b.powi(3),
             ],
             [
@@ -302,9 +334,10 @@ fn theodorsen_with_a_heave_mass_against_an_independent_determinant() {
     };
     // Newton in (U, w) from the Jones model's Hopf point.
     let text = format!(
-        "[rig]\nsemichord_m = {B}\nelastic_axis = {A}\nwing_mass_kg = {M_W}\nheave_mass_kg = {M_T}\n\
+        "[rig]\nsemichord_m = {B}\nelastic_axis = {A}\nwing_mass_kg = {M_W}\nheave_mass_kg = {}\n\
          pitch_inertia_kg_m2 = {}\nstatic_unbalance_kg_m = {}\nheave_stiffness_n_m = {}\n\
          pitch_stiffness_nm_rad = {}\nair_density_kg_m3 = {RHO}\n[aero]\nmodel = \"wagner\"\n",
+        p.m_t,
         p.i_a,
         M_W * p.x_a * B,
         p.k_h,
@@ -347,7 +380,8 @@ fn theodorsen_with_a_heave_mass_against_an_independent_determinant() {
     // Jones's fit of C(k) moves the flutter speed by under 1 % here.
     let fit = (rig.speed_m_s(jones.flutter_speed) - u) / u;
     eprintln!(
-        "undamped Bristol rig 1: Theodorsen {u:.6} m/s, Wagner-Jones {:.6} m/s ({:+.3} %)",
+        "undamped Bristol rig 1, heave mass {} kg: Theodorsen {u:.6} m/s, Wagner-Jones {:.6} m/s ({:+.3} %)",
+        p.m_t,
         rig.speed_m_s(jones.flutter_speed),
         100.0 * fit
     );
