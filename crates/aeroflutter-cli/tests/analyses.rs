@@ -2,7 +2,10 @@
 //! `flutter` (coarse settings: these check the interface; the numbers are
 //! validated in the library's tests).
 
+mod common;
+
 use assert_cmd::Command;
+use common::HEAVY_SECTION;
 
 fn aeroflutter() -> Command {
     Command::cargo_bin("aeroflutter").expect("binary built")
@@ -337,15 +340,11 @@ fn bifurcation_sweep_finds_a_supercritical_hopf() {
 /// case's `w_alpha`, off by the ratio of the speeds.
 #[test]
 fn bifurcation_and_lco_agree_on_the_frequency() {
-    let user = [
-        "section.mass_ratio=30",
-        "section.radius_of_gyration=0.45",
-        "section.elastic_axis=-0.3",
-        "section.cg_offset=0.15",
-        "section.frequency_ratio=0.35",
-        "structure.pitch_cubic=3",
-        "aero.model=wagner",
-    ];
+    let user: Vec<&str> = HEAVY_SECTION
+        .iter()
+        .copied()
+        .chain(["structure.pitch_cubic=3", "aero.model=wagner"])
+        .collect();
     let tight = ["lco.tolerance=1e-7", "lco.max_cycles=2000"];
     let root = env!("CARGO_MANIFEST_DIR");
     let lee = format!("{root}/../../cases/lee_cubic.toml");
@@ -425,14 +424,11 @@ fn csv_column(path: &std::path::Path, name: &str) -> Vec<f64> {
 /// helps (a 30-cycle window) the run is flagged, warned of and crossed.
 #[test]
 fn damping_refits_a_failed_fit_and_flags_one_that_stays_poor() {
-    let section = [
-        "section.mass_ratio=30",
-        "section.radius_of_gyration=0.45",
-        "section.elastic_axis=-0.3",
-        "section.cg_offset=0.15",
-        "section.frequency_ratio=0.35",
-        "aero.elements=10",
-    ];
+    let section: Vec<&str> = HEAVY_SECTION
+        .iter()
+        .copied()
+        .chain(["aero.elements=10"])
+        .collect();
     let run = |extra: &[&str]| {
         let dir = tempfile::tempdir().unwrap();
         let mut c = aeroflutter();

@@ -2,7 +2,10 @@
 //! outputs and their keys, the eigen and time-domain flutter speeds side by
 //! side, the warning for an unconverged section, and bad input.
 
+mod common;
+
 use assert_cmd::Command;
+use common::HEAVY_SECTION;
 
 fn aeroflutter() -> Command {
     Command::cargo_bin("aeroflutter").expect("binary built")
@@ -500,14 +503,7 @@ fn leading_edge_key() {
 /// then carry them, and no estimate leaves elements_needed null.
 #[test]
 fn converged_levels_give_an_estimate_at_every_preset_angle() {
-    let user = [
-        "section.mass_ratio=30",
-        "section.radius_of_gyration=0.45",
-        "section.elastic_axis=-0.3",
-        "section.cg_offset=0.15",
-        "section.frequency_ratio=0.35",
-    ];
-    let cases: [(&[&str], &str); 2] = [(&[], "0,2,4,6,8,10,12"), (&user, "6")];
+    let cases: [(&[&str], &str); 2] = [(&[], "0,2,4,6,8,10,12"), (&HEAVY_SECTION, "6")];
     for (sets, angles) in cases {
         let dir = tempfile::tempdir().unwrap();
         let mut c = aeroflutter();

@@ -12,14 +12,9 @@ pub fn richardson(values: &[f64]) -> Option<(f64, f64, f64)> {
             let corr = v1 - v0;
             Some((v1 + corr, corr.abs(), 1.0))
         }
-        [v0, v1, v2] => {
-            let (d1, d2) = (v1 - v0, v2 - v1);
-            let p = if d1 != 0.0 && d2 != 0.0 && d1.signum() == d2.signum() {
-                (d1 / d2).log2().clamp(0.5, 4.0)
-            } else {
-                1.0
-            };
-            let corr = d2 / (2f64.powf(p) - 1.0);
+        [_, v1, v2] => {
+            let p = observed_order(values).map_or(1.0, |p| p.clamp(0.5, 4.0));
+            let corr = (v2 - v1) / (2f64.powf(p) - 1.0);
             Some((v2 + corr, corr.abs(), p))
         }
         _ => None,

@@ -3,6 +3,16 @@
 
 use assert_cmd::Command;
 
+/// A heavier, low-frequency-ratio section than the paper's (a new user's:
+/// mu 30, r_a 0.45, a -0.3, x_a 0.15, wbar 0.35), as `--set` overrides.
+pub const HEAVY_SECTION: [&str; 5] = [
+    "section.mass_ratio=30",
+    "section.radius_of_gyration=0.45",
+    "section.elastic_axis=-0.3",
+    "section.cg_offset=0.15",
+    "section.frequency_ratio=0.35",
+];
+
 /// The binary under test.
 pub fn aeroflutter() -> Command {
     Command::cargo_bin("aeroflutter").expect("binary built")

@@ -59,36 +59,21 @@ pub fn rig_comment(f: &CaseFile) -> Option<String> {
     ))
 }
 
-/// The value of a key that a `[rig]` replaces, in `file`.
-fn replaced_value(file: &CaseFile, key: &str) -> f64 {
+/// The field of `file` behind a key that a `[rig]` replaces (a name of
+/// [`rig_replaces`]).
+fn slot<'a>(file: &'a mut CaseFile, key: &str) -> &'a mut f64 {
     match key {
-        "section.mass_ratio" => file.section.mass_ratio,
-        "section.frequency_ratio" => file.section.frequency_ratio,
-        "section.radius_of_gyration" => file.section.radius_of_gyration,
-        "section.elastic_axis" => file.section.elastic_axis,
-        "section.cg_offset" => file.section.cg_offset,
-        "section.heave_mass_ratio" => file.section.heave_mass_ratio,
-        "structure.pitch_quadratic" => file.structure.pitch_quadratic,
-        "structure.pitch_cubic" => file.structure.pitch_cubic,
-        "structure.pitch_damping" => file.structure.pitch_damping,
-        _ => file.structure.plunge_damping,
+        "section.mass_ratio" => &mut file.section.mass_ratio,
+        "section.frequency_ratio" => &mut file.section.frequency_ratio,
+        "section.radius_of_gyration" => &mut file.section.radius_of_gyration,
+        "section.elastic_axis" => &mut file.section.elastic_axis,
+        "section.cg_offset" => &mut file.section.cg_offset,
+        "section.heave_mass_ratio" => &mut file.section.heave_mass_ratio,
+        "structure.pitch_quadratic" => &mut file.structure.pitch_quadratic,
+        "structure.pitch_cubic" => &mut file.structure.pitch_cubic,
+        "structure.pitch_damping" => &mut file.structure.pitch_damping,
+        _ => &mut file.structure.plunge_damping,
     }
-}
-
-/// Writes the rig's derived values `r` into the keys it replaces.
-fn write_replaced(file: &mut CaseFile, r: &crate::rig::Rig) {
-    let s = &mut file.section;
-    s.mass_ratio = r.mass_ratio;
-    s.frequency_ratio = r.frequency_ratio;
-    s.radius_of_gyration = r.radius_of_gyration;
-    s.elastic_axis = r.parameters.elastic_axis;
-    s.cg_offset = r.cg_offset;
-    s.heave_mass_ratio = r.heave_mass_ratio;
-    let t = &mut file.structure;
-    t.pitch_quadratic = r.pitch_quadratic;
-    t.pitch_cubic = r.pitch_cubic;
-    t.pitch_damping = r.pitch_damping;
-    t.plunge_damping = r.plunge_damping;
 }
 
 /// Converts the `[rig]` of `file` (if any) into its section, springs and
@@ -120,11 +105,11 @@ pub(super) fn apply_rig(file: &mut CaseFile) -> Vec<String> {
             return problems;
         }
     };
-    let defaults = CaseFile::default();
+    let mut defaults = CaseFile::default();
     let same = |a: f64, b: f64| (a - b).abs() <= 1e-9 * b.abs().max(1e-12);
     for (key, value) in rig_replaces(&rig) {
-        let given = replaced_value(file, key);
-        if !same(given, value) && given != replaced_value(&defaults, key) {
+        let given = *slot(file, key);
+        if !same(given, value) && given != *slot(&mut defaults, key) {
             problems.push(format!(
                 "{key} = {given}: the [rig] gives this case's section (its {key} is {value}); a \
                  case uses [rig] or the nondimensional keys it replaces, not both (remove {key})"
@@ -142,7 +127,9 @@ pub(super) fn apply_rig(file: &mut CaseFile) -> Vec<String> {
         }
         file.flow.reduced_velocity = v;
     }
-    write_replaced(file, &rig);
+    for (key, value) in rig_replaces(&rig) {
+        *slot(file, key) = value;
+    }
     problems
 }
 
@@ -152,13 +139,11 @@ pub(super) fn apply_rig(file: &mut CaseFile) -> Vec<String> {
 /// the file itself.
 pub fn source_file(file: &CaseFile) -> CaseFile {
     let mut f = file.clone();
-    if f.rig.is_given() {
-        let d = CaseFile::default();
-        f.section = d.section.clone();
-        f.structure.pitch_quadratic = d.structure.pitch_quadratic;
-        f.structure.pitch_cubic = d.structure.pitch_cubic;
-        f.structure.pitch_damping = d.structure.pitch_damping;
-        f.structure.plunge_damping = d.structure.plunge_damping;
+    if let Some(rig) = rig_of(file) {
+        let mut d = CaseFile::default();
+        for (key, _) in rig_replaces(&rig) {
+            *slot(&mut f, key) = *slot(&mut d, key);
+        }
         if f.flow.speed_m_s > 0.0 {
             f.flow.reduced_velocity = d.flow.reduced_velocity;
         }
