@@ -2,8 +2,8 @@
 //! speed (stable solid, unstable dashed, bifurcations marked, marched
 //! points overlaid), and the Floquet multipliers against the unit circle.
 
+use super::base::{PALETTE, enabled, framed_chart, legend, range, render, sampled, title_size};
 use super::locus::{speed_bar, speed_colour};
-use super::{PALETTE, enabled, framed_chart, legend, range, render};
 use anyhow::{Result, anyhow};
 use plotters::prelude::*;
 use std::path::Path;
@@ -78,10 +78,7 @@ pub fn branches(path: &Path, title: &str, x_label: &str, panels: &[BranchPanel])
         let (top, body) = root.split_vertically(50);
         top.titled(
             title,
-            (
-                "sans-serif",
-                super::title_size(title, 22.0, top.dim_in_pixel().0),
-            ),
+            ("sans-serif", title_size(title, 22.0, top.dim_in_pixel().0)),
         )
         .map_err(|e| anyhow!("{e}"))?;
         for (area, panel) in body.split_evenly((panels.len(), 1)).iter().zip(panels) {
@@ -182,7 +179,7 @@ pub fn branches(path: &Path, title: &str, x_label: &str, panels: &[BranchPanel])
                 .iter()
                 .flat_map(|c| {
                     let pts: Vec<(f64, f64)> = c.points.iter().map(|p| (p.0, p.1)).collect();
-                    super::sampled(&pts, xs, ys)
+                    sampled(&pts, xs, ys)
                 })
                 .chain(panel.marks.iter().map(|m| (m.0, m.1)))
                 .collect();
@@ -217,10 +214,7 @@ pub fn floquet(
         let (top, body) = root.split_vertically(50);
         top.titled(
             title,
-            (
-                "sans-serif",
-                super::title_size(title, 20.0, top.dim_in_pixel().0),
-            ),
+            ("sans-serif", title_size(title, 20.0, top.dim_in_pixel().0)),
         )
         .map_err(|e| anyhow!("{e}"))?;
         let (left, right) = body.split_horizontally(760);
@@ -310,7 +304,7 @@ pub fn floquet(
         let drawn: Vec<(f64, f64)> = logs
             .iter()
             .map(|p| (p.0, p.1))
-            .chain(super::sampled(&[(xr.0, 0.0), (xr.1, 0.0)], xr, ys))
+            .chain(sampled(&[(xr.0, 0.0), (xr.1, 0.0)], xr, ys))
             .collect();
         legend(
             &mut chart,

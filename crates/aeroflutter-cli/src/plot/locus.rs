@@ -1,7 +1,9 @@
 //! The root-locus figure: the branches' eigenvalues in the complex plane,
 //! coloured by the speed.
 
-use super::{PALETTE, enabled, framed_chart, legend, range, render};
+use super::base::{
+    PALETTE, enabled, framed_chart, legend, range, render, sampled, tick_label, title_size,
+};
 use anyhow::{Result, anyhow};
 use plotters::prelude::*;
 use std::path::Path;
@@ -49,10 +51,7 @@ pub fn root_locus(
         let (top, body) = root.split_vertically(50);
         top.titled(
             title,
-            (
-                "sans-serif",
-                super::title_size(title, 22.0, top.dim_in_pixel().0),
-            ),
+            ("sans-serif", title_size(title, 22.0, top.dim_in_pixel().0)),
         )
         .map_err(|e| anyhow!("{e}"))?;
         let all = || branches.iter().flat_map(|b| b.points.iter());
@@ -102,9 +101,9 @@ pub fn root_locus(
             .iter()
             .flat_map(|b| {
                 let pts: Vec<(f64, f64)> = b.points.iter().map(|p| (p.0, p.1)).collect();
-                super::sampled(&pts, xs, ys)
+                sampled(&pts, xs, ys)
             })
-            .chain(super::sampled(&[(0.0, ys.0), (0.0, ys.1)], xs, ys))
+            .chain(sampled(&[(0.0, ys.0), (0.0, ys.1)], xs, ys))
             .chain(crossings.iter().copied())
             .collect();
         let mut labels: Vec<&str> = vec!["stability boundary (Re s = 0)"];
@@ -157,7 +156,7 @@ pub(super) fn speed_bar(
             BLACK.stroke_width(1),
         ))
         .map_err(|e| anyhow!("{e}"))?;
-        let label = super::tick_label(lo + f * (hi - lo), hi - lo);
+        let label = tick_label(lo + f * (hi - lo), hi - lo);
         let width = 7 * label.chars().count() as i32;
         body.draw(&Text::new(label, (x - width / 2, y0 + 21), style.clone()))
             .map_err(|e| anyhow!("{e}"))?;
