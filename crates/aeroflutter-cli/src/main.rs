@@ -84,8 +84,31 @@ fn check_only(command: &Command) -> Result<(), CommandError> {
     Ok(())
 }
 
+/// Refuses a case with a flap for every command but `simulate` (the
+/// flap's linearised lattice, Wagner terms and cycle analyses are still to
+/// come), naming the key.
+fn refuse_flap(command: &Command) -> Result<(), CommandError> {
+    if matches!(command, Command::Simulate(_) | Command::Keys(_)) {
+        return Ok(());
+    }
+    if let Some(common) = command.common() {
+        let resolved = config::load(common.case.as_deref(), &common.set)?;
+        if resolved.case.section.flap.is_some() {
+            return Err(config::InputError::from(format!(
+                "flap.hinge = {}: a section with a flap runs in `aeroflutter simulate` only so \
+                 far (its linearised lattice, flutter, stability and cycle analyses are still \
+                 to come); leave [flap] out for this command",
+                resolved.file.flap.hinge
+            ))
+            .into());
+        }
+    }
+    Ok(())
+}
+
 /// Runs a parsed subcommand.
 pub(crate) fn dispatch(command: &Command) -> Result<(), CommandError> {
+    refuse_flap(command)?;
     match command {
         Command::Simulate(args) => commands::simulate::run(args),
         Command::Flutter(args) => commands::flutter::run(args),

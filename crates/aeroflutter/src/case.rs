@@ -42,6 +42,21 @@ impl Case {
         }
     }
 
+    /// The discretised plate: its elements and elastic axis, and the flap's
+    /// elements when the section has one (the hinge on the element boundary
+    /// nearest `flap.hinge`).
+    pub fn plate(&self) -> lattice::Plate {
+        let n = self.aero.elements;
+        match self.section.flap {
+            None => lattice::Plate::new(n, self.section.elastic_axis),
+            Some(f) => lattice::Plate::with_flap(
+                n,
+                self.section.elastic_axis,
+                lattice::Plate::flap_start_for(n, f.hinge),
+            ),
+        }
+    }
+
     /// What the case's aerodynamic model is and can do.
     pub fn aero_info(&self) -> ModelInfo {
         match self.aero_model {
@@ -55,9 +70,10 @@ impl Case {
     pub fn build_model(&self, pose: Pose) -> Box<dyn AerodynamicModel> {
         let inflow = Inflow::with_gust(self.gust.clone());
         match self.aero_model {
-            AeroModel::Uvlm => Box::new(lattice::Aerodynamics::with_inflow(
+            AeroModel::Uvlm => Box::new(lattice::Aerodynamics::with_plate(
                 self.aero,
                 self.section.elastic_axis,
+                self.plate(),
                 pose,
                 inflow,
             )),
@@ -181,6 +197,28 @@ impl Case {
     pub fn validate(&self) -> Result<(), InvalidParameters> {
         let mut c = Checker::default();
         c.extend(self.section.validate());
+        if self.section.flap.is_some() {
+            c.require(
+                self.aero_model == AeroModel::Uvlm,
+                "flap.hinge",
+                self.section.flap.map_or(1.0, |f| f.hinge),
+                "a flap needs aero.model = \"uvlm\" (the Wagner model has no flap terms yet)",
+            );
+            c.require(
+                self.aero.leading_edge == crate::aero::lattice::LeadingEdge::Attached,
+                "flap.hinge",
+                self.section.flap.map_or(1.0, |f| f.hinge),
+                "a flap needs aero.leading_edge = \"attached\" (leading-edge shedding is for \
+                 the straight plate)",
+            );
+            c.require(
+                self.motion == Motion::Free || self.motion == Motion::Fixed,
+                "flap.hinge",
+                self.section.flap.map_or(1.0, |f| f.hinge),
+                "a flap runs with motion.kind = \"free\" or \"fixed\" (prescribed section \
+                 motions are for the straight plate)",
+            );
+        }
         let sp = &self.springs;
         c.finite("structure.pitch_cubic", sp.pitch_cubic);
         c.finite("structure.pitch_quintic", sp.pitch_quintic);

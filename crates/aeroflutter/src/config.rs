@@ -33,6 +33,7 @@ use crate::{Case, Motion, Section};
 use serde::Deserialize;
 use std::path::Path;
 
+mod flap;
 mod gust;
 pub mod harvester;
 mod models;
@@ -220,6 +221,9 @@ pub struct Resolved {
     pub file: CaseFile,
     /// The case in the numerics' units.
     pub case: Case,
+    /// What resolving changed and the user should hear (a flap's hinge
+    /// moved onto an element boundary).
+    pub warnings: Vec<String>,
 }
 
 /// Bad input: every problem found, one per line, each naming its key.
@@ -309,8 +313,14 @@ pub fn resolve(
         }
     };
     problems.extend(rig::apply_rig(&mut file));
+    let elements = usize::try_from(file.aero.elements).unwrap_or(0);
+    let warnings: Vec<String> = flap::snap_hinge(&mut file, elements).into_iter().collect();
     match to_case(&file) {
-        Ok(case) if problems.is_empty() => Ok(Resolved { file, case }),
+        Ok(case) if problems.is_empty() => Ok(Resolved {
+            file,
+            case,
+            warnings,
+        }),
         Ok(_) => Err(InputError(problems)),
         Err(InputError(more)) => {
             problems.extend(more);
@@ -365,7 +375,13 @@ fn insert_override(
 /// `(section, key)` paths (`key = None` for a whole section).
 fn check_schema(table: &toml::Table, problems: &mut Vec<String>) -> Vec<(String, Option<String>)> {
     let mut bad = Vec::new();
-    let defaults = toml::Table::try_from(CaseFile::default()).expect("defaults serialise");
+    let mut defaults = toml::Table::try_from(CaseFile::default()).expect("defaults serialise");
+    // The flap's table is left out of a case without one; its keys are
+    // known all the same.
+    defaults.insert(
+        "flap".into(),
+        toml::Value::try_from(schema::FlapKeys::default()).expect("defaults serialise"),
+    );
     let all_keys = dotted_keys(&defaults);
     for (section, value) in table {
         let Some(known) = defaults.get(section).and_then(|v| v.as_table()) else {
@@ -531,9 +547,16 @@ pub fn to_case(f: &CaseFile) -> Result<Case, InputError> {
         steps as f64 * f.aero.time_step.abs().min(1e9),
         &mut problems,
     );
+    let mut springs = springs_of(&f.structure);
+    flap::flap_springs(&f.flap, &mut springs);
+    let mut initial = initial_of(&f.initial, elements, &mut problems);
+    initial.beta = f.flap.initial_deg.to_radians();
     let case = Case {
-        section: section_of(&f.section),
-        springs: springs_of(&f.structure),
+        section: Section {
+            flap: flap::flap_of(f, elements, &mut problems),
+            ..section_of(&f.section)
+        },
+        springs,
         reduced_velocity: f.flow.reduced_velocity,
         preset_angle: f.flow.preset_angle_deg.to_radians(),
         aero_model,
@@ -552,7 +575,7 @@ pub fn to_case(f: &CaseFile) -> Result<Case, InputError> {
             load_scheme,
             leading_edge,
         },
-        initial: initial_of(&f.initial, elements, &mut problems),
+        initial,
         about_equilibrium: f.initial.about_equilibrium,
         hold_steps,
         motion,
@@ -593,6 +616,7 @@ fn section_of(k: &SectionKeys) -> Section {
         elastic_axis: k.elastic_axis,
         cg_offset: k.cg_offset,
         heave_mass_ratio: k.heave_mass_ratio,
+        flap: None,
     }
 }
 
@@ -606,6 +630,7 @@ fn springs_of(k: &StructureKeys) -> crate::structure::Springs {
         pitch_freeplay: k.pitch_freeplay_deg.to_radians(),
         pitch_damping: k.pitch_damping,
         plunge_damping: k.plunge_damping,
+        ..crate::structure::Springs::default()
     }
 }
 
@@ -635,6 +660,7 @@ fn initial_of(k: &InitialKeys, elements: usize, problems: &mut Vec<String>) -> S
         alpha: k.pitch_deg.to_radians(),
         h_dot: k.plunge_rate,
         alpha_dot: k.pitch_rate.to_radians(),
+        ..State::default()
     }
 }
 

@@ -1,12 +1,13 @@
-//! The coupling of the structure (equations (4)-(5)) with an aerodynamic
-//! model: the right-hand side that Hamming's scheme integrates.
+//! The coupling of the structure ([`crate::structure`]) with an
+//! aerodynamic model: the right-hand side that Hamming's scheme integrates.
 //!
-//! The integrated state is one vector: the section's generalised
-//! coordinates and rates `(h, alpha, h_dot, alpha_dot)` (indices
-//! [`H`], [`ALPHA`], [`H_DOT`], [`ALPHA_DOT`]), then the model's own
-//! states in the order of [`AerodynamicModel::state_names`], then the
-//! harvester's voltage when the section has one
-//! ([`crate::harvester`]). A model whose
+//! The integrated state is one vector ([`StateLayout`]): the section's `n`
+//! generalised coordinates then their rates (`(h, alpha, h_dot,
+//! alpha_dot)` for the pitch-plunge section, indices [`H`], [`ALPHA`],
+//! [`H_DOT`], [`ALPHA_DOT`]; `(h, alpha, beta, h_dot, alpha_dot,
+//! beta_dot)` with a flap), then the model's own states in the order of
+//! [`AerodynamicModel::state_names`], then the harvester's voltage when the
+//! section has one ([`crate::harvester`]). A model whose
 //! loads depend on the accelerations explicitly (an apparent-mass matrix)
 //! has them solved here with the structural equations: with
 //! `acc = base + G (Cn, Cm)` (the structure, affine in the loads) and
@@ -15,53 +16,110 @@
 use crate::aero::{AeroLoads, AerodynamicModel, Loads, Pose};
 use crate::error::SimulationError;
 use crate::hamming::OdeSystem;
-use crate::structure::{State, Structure};
+use crate::structure::{Coordinate, State, Structure};
 
 /// Index of the plunge `h` in the integrated state.
 pub const H: usize = 0;
 /// Index of the pitch `alpha`.
 pub const ALPHA: usize = 1;
-/// Index of the plunge rate.
+/// Index of the plunge rate (pitch-plunge section).
 pub const H_DOT: usize = 2;
-/// Index of the pitch rate.
+/// Index of the pitch rate (pitch-plunge section).
 pub const ALPHA_DOT: usize = 3;
-/// Number of the section's states; the model's follow.
+/// Number of the pitch-plunge section's states; the model's follow.
 pub const SECTION_STATES: usize = 4;
-/// Names of the section's states.
+/// Names of the pitch-plunge section's states.
 pub const SECTION_STATE_NAMES: [&str; SECTION_STATES] = ["h", "alpha", "h_dot", "alpha_dot"];
 
-/// The section's state from the first four components of `y`.
+/// Where each part of the integrated state sits.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct StateLayout {
+    /// The section's coordinates.
+    pub coordinates: &'static [Coordinate],
+    /// The aerodynamic model's states.
+    pub model: usize,
+    /// The harvester's (0 or 1).
+    pub harvester: usize,
+}
+
+impl StateLayout {
+    /// The layout of `structure` with `model`.
+    pub fn of(structure: &Structure, model: &dyn AerodynamicModel) -> Self {
+        Self {
+            coordinates: structure.coordinates(),
+            model: model.state_names().len(),
+            harvester: structure.harvester.states(),
+        }
+    }
+
+    /// The section's states (coordinates and rates).
+    pub fn section(&self) -> usize {
+        2 * self.coordinates.len()
+    }
+
+    /// The whole state's length.
+    pub fn len(&self) -> usize {
+        self.section() + self.model + self.harvester
+    }
+
+    /// Whether the state is empty (never: a section has coordinates).
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// The index of coordinate `k`'s rate.
+    pub fn q_dot(&self, k: usize) -> usize {
+        self.coordinates.len() + k
+    }
+
+    /// The section's state from the start of `y`.
+    pub fn state(&self, y: &[f64]) -> State {
+        let n = self.coordinates.len();
+        let mut s = State::default();
+        for (k, &c) in self.coordinates.iter().enumerate() {
+            s.set(c, y[k], y[n + k]);
+        }
+        s
+    }
+
+    /// The section's part of the integrated state for `s`.
+    pub fn section_vector(&self, s: &State) -> Vec<f64> {
+        let mut y: Vec<f64> = self.coordinates.iter().map(|&c| s.q(c)).collect();
+        y.extend(self.coordinates.iter().map(|&c| s.q_dot(c)));
+        y
+    }
+
+    /// The name of component `k` (past the model's states, the
+    /// harvester's `voltage`).
+    pub fn name(&self, k: usize, model: &dyn AerodynamicModel) -> &'static str {
+        let n = self.coordinates.len();
+        if k < n {
+            self.coordinates[k].name()
+        } else if k < 2 * n {
+            self.coordinates[k - n].rate_name()
+        } else {
+            model
+                .state_names()
+                .get(k - 2 * n)
+                .copied()
+                .unwrap_or("voltage")
+        }
+    }
+}
+
+/// The pitch-plunge section's state from the first four components of `y`.
 pub fn section_state(y: &[f64]) -> State {
     State {
         h: y[H],
         alpha: y[ALPHA],
         h_dot: y[H_DOT],
         alpha_dot: y[ALPHA_DOT],
-    }
-}
-
-/// The plate's pose for section state `s` at preset angle `preset_angle`.
-pub fn pose_of(s: &State, preset_angle: f64) -> Pose {
-    Pose {
-        h: s.h,
-        theta: preset_angle + s.alpha,
-        h_dot: s.h_dot,
-        alpha_dot: s.alpha_dot,
-    }
-}
-
-/// The section's state of a pose at preset angle `preset_angle`.
-pub fn state_of(pose: &Pose, preset_angle: f64) -> State {
-    State {
-        h: pose.h,
-        alpha: pose.theta - preset_angle,
-        h_dot: pose.h_dot,
-        alpha_dot: pose.alpha_dot,
+        ..State::default()
     }
 }
 
 /// The accelerations `(h'', alpha'')` of `structure` at `s` under the loads
-/// `r`, and the loads at those accelerations.
+/// `r`, and the loads at those accelerations (the pitch-plunge section).
 /// `voltage` is the harvester's (0 without one).
 pub fn accelerations(
     structure: &Structure,
@@ -91,8 +149,11 @@ pub fn rates(
     y: &[f64],
     f: &mut [f64],
 ) -> Loads {
+    if structure.section.flap.is_some() {
+        return chain_rates(model, structure, t, y, f);
+    }
     let s = section_state(y);
-    let pose = pose_of(&s, structure.preset_angle);
+    let pose = structure.pose(&s);
     let end = y.len() - structure.harvester.states();
     let r = model.evaluate(
         t,
@@ -112,6 +173,36 @@ pub fn rates(
     loads
 }
 
+/// [`rates`] for a section with a flap (Lagrange's equations for all its
+/// coordinates; a model with an explicit apparent mass is refused when the
+/// case is checked).
+fn chain_rates(
+    model: &mut dyn AerodynamicModel,
+    structure: &Structure,
+    t: f64,
+    y: &[f64],
+    f: &mut [f64],
+) -> Loads {
+    let n = structure.dof();
+    let layout = StateLayout {
+        coordinates: structure.coordinates(),
+        model: 0,
+        harvester: 0,
+    };
+    let s = layout.state(y);
+    let pose = structure.pose(&s);
+    let end = y.len() - structure.harvester.states();
+    let r = model.evaluate(t, &pose, &y[2 * n..end], &mut f[2 * n..end]);
+    let voltage = y.get(end).copied().unwrap_or(0.0);
+    let acc = structure.generalised_accelerations(&s, voltage, &r.loads);
+    f[..n].copy_from_slice(&y[n..2 * n]);
+    f[n..2 * n].copy_from_slice(&acc[..n]);
+    if end < y.len() {
+        f[end] = voltage_rate(structure, &s, voltage);
+    }
+    r.loads
+}
+
 /// The harvester's voltage rate `dv/dtau` at section state `s`
 /// ([`crate::harvester::Harvester::voltage_rate`]).
 pub fn voltage_rate(structure: &Structure, s: &State, voltage: f64) -> f64 {
@@ -122,17 +213,27 @@ pub fn voltage_rate(structure: &Structure, s: &State, voltage: f64) -> f64 {
 }
 
 /// The derivative of a free response about to start at `(t0, s)` with
-/// model states `z` after loads `loads`: evaluated for a pure model, from
-/// `loads` (the last accepted step's) otherwise.
+/// model states `z` after loads `loads` (`Cn, Cm, Cl, Ch`): evaluated for
+/// a pure model, from `loads` (the last accepted step's) otherwise.
 pub fn start_derivative(
     model: &mut dyn AerodynamicModel,
     structure: &Structure,
     t0: f64,
     s: &State,
     z: &[f64],
-    loads: (f64, f64),
+    loads: (f64, f64, f64, f64),
 ) -> (Vec<f64>, Vec<f64>) {
-    let mut y = s.to_array().to_vec();
+    let mut y = if structure.section.flap.is_some() {
+        let layout = StateLayout {
+            coordinates: structure.coordinates(),
+            model: 0,
+            harvester: 0,
+        };
+        layout.section_vector(s)
+    } else {
+        s.to_array().to_vec()
+    };
+    let section = y.len();
     y.extend_from_slice(z);
     let mut f = vec![0.0; y.len()];
     if model.is_pure() {
@@ -143,8 +244,23 @@ pub fn start_derivative(
         } else {
             0.0
         };
-        let (hdd, add) = structure.accelerations_charged(s, voltage, loads.0, loads.1);
-        f[..SECTION_STATES].copy_from_slice(&[s.h_dot, s.alpha_dot, hdd, add]);
+        if section == SECTION_STATES {
+            let (hdd, add) = structure.accelerations_charged(s, voltage, loads.0, loads.1);
+            f[..SECTION_STATES].copy_from_slice(&[s.h_dot, s.alpha_dot, hdd, add]);
+        } else {
+            let n = section / 2;
+            let last = Loads {
+                cn: loads.0,
+                cm: loads.1,
+                cl: loads.2,
+                ch: loads.3,
+            };
+            let acc = structure.generalised_accelerations(s, voltage, &last);
+            for (k, &c) in structure.coordinates().iter().enumerate() {
+                f[k] = s.q_dot(c);
+                f[n + k] = acc[k];
+            }
+        }
         if structure.harvester.is_active() {
             let k = f.len() - 1;
             f[k] = voltage_rate(structure, s, voltage);
@@ -174,22 +290,13 @@ impl OdeSystem for FreeResponse<'_> {
             return Err(SimulationError::Diverged {
                 step: self.step,
                 time: t,
-                quantity: state_name(&*self.model, k),
+                quantity: StateLayout::of(self.structure, &*self.model).name(k, &*self.model),
                 value: y[k],
                 reason: "non-finite trial state in the corrector".into(),
             });
         }
         self.loads = rates(self.model, self.structure, t, y, f);
         Ok(())
-    }
-}
-
-/// The name of component `k` of the integrated state (past the model's
-/// states, the harvester's `voltage`).
-pub fn state_name(model: &dyn AerodynamicModel, k: usize) -> &'static str {
-    match k.checked_sub(SECTION_STATES) {
-        None => SECTION_STATE_NAMES[k],
-        Some(j) => model.state_names().get(j).copied().unwrap_or("voltage"),
     }
 }
 
@@ -228,7 +335,7 @@ pub fn model_state_rates(
     let end = z.len() - structure.harvester.states();
     let r = model.evaluate(t, pose, &z[..end], &mut f[..end]);
     if end < z.len() {
-        let s = state_of(pose, structure.preset_angle);
+        let s = structure.state_of(pose);
         f[end] = voltage_rate(structure, &s, z[end]);
     }
     r
@@ -258,9 +365,10 @@ mod tests {
             alpha: 0.02,
             h_dot: -0.01,
             alpha_dot: 0.004,
+            ..State::default()
         };
         let mut rate = [0.0; 2];
-        let r = m.evaluate(0.0, &pose_of(&s, 0.05), &[0.2, 0.1], &mut rate);
+        let r = m.evaluate(0.0, &st.pose(&s), &[0.2, 0.1], &mut rate);
         let ((hdd, add), loads) = accelerations(&st, &s, 0.0, &r);
         let (h2, a2) = st.accelerations(&s, loads.cn, loads.cm);
         assert!((hdd - h2).abs() < 1e-15 * hdd.abs().max(1e-3));

@@ -229,6 +229,7 @@ mod tests {
                 alpha,
                 h_dot: 0.0,
                 alpha_dot: 0.0,
+                ..State::default()
             },
             cn,
             cm,

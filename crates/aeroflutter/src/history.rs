@@ -49,6 +49,36 @@ pub struct StepRecord {
     /// position at rest (0 without a gust).
     #[cfg_attr(feature = "serde", serde(default))]
     pub gust_w: f64,
+    /// Flap deflection from its preset, radians, trailing edge down (0
+    /// without a flap).
+    #[cfg_attr(feature = "serde", serde(default, skip_serializing_if = "is_zero"))]
+    pub beta: f64,
+    /// Flap rate, radians per unit time.
+    #[cfg_attr(feature = "serde", serde(default, skip_serializing_if = "is_zero"))]
+    pub beta_dot: f64,
+    /// Hinge-moment coefficient `Ch = H / (2 rho U^2 b^2)` (0 without a
+    /// flap).
+    #[cfg_attr(feature = "serde", serde(default, skip_serializing_if = "is_zero"))]
+    pub ch: f64,
+}
+
+#[cfg(feature = "serde")]
+fn is_zero(v: &f64) -> bool {
+    *v == 0.0
+}
+
+impl StepRecord {
+    /// The section's state at this step.
+    pub fn state(&self) -> crate::structure::State {
+        crate::structure::State {
+            h: self.h,
+            alpha: self.alpha,
+            h_dot: self.h_dot,
+            alpha_dot: self.alpha_dot,
+            beta: self.beta,
+            beta_dot: self.beta_dot,
+        }
+    }
 }
 
 /// The history of a run in structure-of-arrays form.
@@ -94,6 +124,18 @@ pub struct History {
     /// The gust at the leading edge.
     #[cfg_attr(feature = "serde", serde(default))]
     pub gust_w: Vec<f64>,
+    /// Whether the section has a flap (its columns are then written).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub has_flap: bool,
+    /// Flap deflection (0 without a flap).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub beta: Vec<f64>,
+    /// Flap rate.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub beta_dot: Vec<f64>,
+    /// Hinge-moment coefficient.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub ch: Vec<f64>,
 }
 
 /// Mean and half peak-to-peak amplitude of a signal.
@@ -145,6 +187,9 @@ impl History {
         self.voltage.push(r.voltage);
         self.power.push(r.power);
         self.gust_w.push(r.gust_w);
+        self.beta.push(r.beta);
+        self.beta_dot.push(r.beta_dot);
+        self.ch.push(r.ch);
     }
 
     /// Number of rows.

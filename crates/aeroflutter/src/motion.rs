@@ -88,6 +88,7 @@ impl Motion {
                     theta: preset_angle + amplitude * (w * tau).sin(),
                     h_dot: 0.0,
                     alpha_dot: amplitude * w * (w * tau).cos(),
+                    ..Pose::default()
                 })
             }
             Motion::HarmonicPlunge {
@@ -100,6 +101,7 @@ impl Motion {
                     theta: preset_angle,
                     h_dot: amplitude * w * (w * tau).cos(),
                     alpha_dot: 0.0,
+                    ..Pose::default()
                 })
             }
             Motion::HarmonicPitchPlunge {
@@ -115,6 +117,7 @@ impl Motion {
                     theta: preset_angle + pitch_amplitude * (w * tau + phase).sin(),
                     h_dot: h * w * (w * tau).cos(),
                     alpha_dot: pitch_amplitude * w * (w * tau + phase).cos(),
+                    ..Pose::default()
                 })
             }
         }

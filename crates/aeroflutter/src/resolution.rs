@@ -44,7 +44,15 @@ pub fn check(case: &Case) -> Resolution {
     if case.motion != Motion::Free {
         return r;
     }
-    let (_, fast) = vacuum_frequencies(case);
+    let fast = if case.section.flap.is_some() {
+        // The flap's mode is usually the fastest.
+        crate::structure::lagrange::vacuum_frequencies(&case.section)
+            .last()
+            .copied()
+            .unwrap_or(f64::NAN)
+    } else {
+        vacuum_frequencies(case).1
+    };
     let omega = fast * case.pitch_frequency();
     r.steps_per_period = 2.0 * std::f64::consts::PI / (omega * case.aero.time_step);
     let keys = "flow.reduced_velocity, aero.time_step or aero.elements";

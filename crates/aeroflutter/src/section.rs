@@ -20,6 +20,33 @@ pub struct Section {
     /// section, whose whole mass pitches). `mu`, `r_a` and `x_a` are the
     /// wing's; `w_h = sqrt(k_h / m_T)`.
     pub heave_mass_ratio: f64,
+    /// The trailing-edge flap, a third degree of freedom (`None`: the
+    /// pitch-plunge section).
+    pub flap: Option<Flap>,
+}
+
+/// A trailing-edge flap hinged on the section (Theodorsen's notation,
+/// NACA Report 496): its deflection `beta` is positive trailing edge down,
+/// in the sense of the pitch.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Flap {
+    /// Hinge position `c`, semichords aft of mid-chord (`-1 < c < 1`), as
+    /// the case gives it.
+    pub hinge: f64,
+    /// Uncoupled flap frequency over the pitch frequency,
+    /// `w_beta / w_alpha`, with `w_beta = sqrt(k_beta / I_beta)` about the
+    /// hinge.
+    pub frequency_ratio: f64,
+    /// Static unbalance `x_beta = S_beta / (m b)`, semichords: the flap's
+    /// first moment of mass about the hinge over the wing's mass (positive:
+    /// the flap's centre of gravity aft of the hinge).
+    pub static_unbalance: f64,
+    /// Radius of gyration `r_beta = sqrt(I_beta / (m b^2))` about the
+    /// hinge, semichords.
+    pub radius_of_gyration: f64,
+    /// Static deflection `beta0`, radians: the flap's angle at which its
+    /// spring is relaxed (the section's twist about the hinge).
+    pub preset_angle: f64,
 }
 
 impl Section {
@@ -32,6 +59,7 @@ impl Section {
         elastic_axis: -0.4,
         cg_offset: 0.2,
         heave_mass_ratio: 1.0,
+        flap: None,
     };
 
     /// Lee's section (Lee, Price & Wong, Prog. Aerosp. Sci. 35, 1999), the
@@ -44,6 +72,7 @@ impl Section {
         elastic_axis: -0.5,
         cg_offset: 0.25,
         heave_mass_ratio: 1.0,
+        flap: None,
     };
 
     /// Checks every field, reporting all problems at once.
@@ -90,8 +119,80 @@ impl Section {
                 },
             );
         }
+        if let Some(f) = &self.flap {
+            c.extend(f.validate(self));
+        }
         c.finish()
     }
+
+    /// The hinge's semichord distance aft of the elastic axis, `c - a`
+    /// (0 without a flap).
+    pub fn hinge_arm(&self) -> f64 {
+        self.flap.map_or(0.0, |f| f.hinge - self.elastic_axis)
+    }
+}
+
+impl Flap {
+    /// Checks the flap against its section.
+    pub fn validate(&self, section: &Section) -> Result<(), InvalidParameters> {
+        let mut c = Checker::default();
+        c.require(
+            self.hinge.is_finite() && self.hinge.abs() < 1.0,
+            "flap.hinge",
+            self.hinge,
+            "must lie inside the chord: -1 < hinge < 1 (semichords from mid-chord)",
+        );
+        c.require(
+            !(self.hinge.is_finite() && self.hinge <= section.elastic_axis),
+            "flap.hinge",
+            self.hinge,
+            format!(
+                "must lie aft of the elastic axis (section.elastic_axis = {}): the flap is                  the part of the chord behind the hinge",
+                section.elastic_axis
+            ),
+        );
+        c.at_least("flap.frequency_ratio", self.frequency_ratio, 0.0);
+        c.greater("flap.radius_of_gyration", self.radius_of_gyration, 0.0);
+        c.finite("flap.static_unbalance", self.static_unbalance);
+        c.require(
+            self.preset_angle.is_finite() && self.preset_angle.abs() < 0.5 * std::f64::consts::PI,
+            "flap.preset_deg",
+            self.preset_angle.to_degrees(),
+            "must be a finite angle between -90 and 90 degrees",
+        );
+        if c_ok(self) {
+            // The flap's inertia about the hinge bounds its unbalance
+            // (I_beta >= S_beta^2 / m_flap > S_beta^2 / m), and the whole
+            // mass matrix must be positive definite.
+            let m = crate::structure::mass_matrix_at(section, self, 0.0, 0.0);
+            c.require(
+                positive_definite(&m),
+                "flap.radius_of_gyration",
+                self.radius_of_gyration,
+                "makes the section's mass matrix singular or indefinite with its                  static_unbalance and the section's radius_of_gyration and cg_offset (raise                  r_beta, or check the unbalance's sign and size)",
+            );
+        }
+        c.finish()
+    }
+}
+
+/// Whether the flap's fields are finite enough to build its mass matrix.
+fn c_ok(f: &Flap) -> bool {
+    f.hinge.is_finite()
+        && f.radius_of_gyration.is_finite()
+        && f.radius_of_gyration > 0.0
+        && f.static_unbalance.is_finite()
+}
+
+/// Whether the symmetric 3 x 3 matrix `m` is positive definite (its
+/// leading minors are positive).
+fn positive_definite(m: &[[f64; 3]; 3]) -> bool {
+    let d1 = m[0][0];
+    let d2 = m[0][0] * m[1][1] - m[0][1] * m[1][0];
+    let d3 = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+        - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+        + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+    d1 > 0.0 && d2 > 0.0 && d3 > 0.0
 }
 
 impl Default for Section {

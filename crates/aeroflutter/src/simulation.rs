@@ -10,7 +10,7 @@
 
 use crate::aero::{self, AeroState, AerodynamicModel, Loads, Pose, Wake};
 use crate::case::Case;
-use crate::coupling::{self, FreeResponse, ModelStates, SECTION_STATES, pose_of, state_of};
+use crate::coupling::{self, FreeResponse, ModelStates, StateLayout};
 use crate::equilibrium::model_equilibrium;
 use crate::error::{InvalidParameter, InvalidParameters, SimulationError};
 use crate::hamming::{Hamming, HammingState};
@@ -104,7 +104,7 @@ impl Simulation {
         // The flow starts at tau = 0 with no circulation: a model's own
         // states are zero (the sudden start), and so are the loads.
         let (pose, state, release) = match prescribed {
-            Some(pose) => (pose, state_of(&pose, case.preset_angle), None),
+            Some(pose) => (pose, structure.state_of(&pose), None),
             None => {
                 let (h0, a0) = if case.about_equilibrium {
                     let model = build(&case, Pose::default());
@@ -129,12 +129,11 @@ impl Simulation {
                     let held = State {
                         h: h0,
                         alpha: a0,
-                        h_dot: 0.0,
-                        alpha_dot: 0.0,
+                        ..State::default()
                     };
-                    (pose_of(&held, case.preset_angle), held, Some(release))
+                    (structure.pose(&held), held, Some(release))
                 } else {
-                    (pose_of(&release, case.preset_angle), release, Some(release))
+                    (structure.pose(&release), release, Some(release))
                 }
             }
         };
@@ -156,7 +155,7 @@ impl Simulation {
                 0.0,
                 release,
                 &zeros,
-                (0.0, 0.0),
+                (0.0, 0.0, 0.0, 0.0),
             ))),
         };
         let states = (!zeros.is_empty() && !free).then(|| {
@@ -171,6 +170,8 @@ impl Simulation {
             alpha: state.alpha,
             h_dot: state.h_dot,
             alpha_dot: state.alpha_dot,
+            beta: state.beta,
+            beta_dot: state.beta_dot,
             converged: true,
             lesp: model.leading_edge_suction().unwrap_or(f64::NAN),
             ..StepRecord::default()
@@ -279,7 +280,7 @@ impl Simulation {
                 let loads = sys.loads;
                 self.model.commit();
                 (
-                    coupling::section_state(integrator.state()),
+                    StateLayout::of(&self.structure, &*self.model).state(integrator.state()),
                     report.iterations,
                     report.converged,
                     loads,
@@ -328,7 +329,7 @@ impl Simulation {
                 );
                 self.model.commit();
                 (
-                    state_of(&pose, preset),
+                    self.structure.state_of(&pose),
                     iterations,
                     converged,
                     r.with_accelerations(acc),
@@ -365,6 +366,9 @@ impl Simulation {
             voltage,
             power: self.case.harvester.power(voltage),
             gust_w: self.case.gust.at_leading_edge(t),
+            beta: state.beta,
+            beta_dot: state.beta_dot,
+            ch: loads.ch,
         };
         self.check(&record)?;
         self.current = record;
@@ -385,7 +389,7 @@ impl Simulation {
                 t,
                 release,
                 &z,
-                (loads.cn, loads.cm),
+                (loads.cn, loads.cm, loads.cl, loads.ch),
             )));
         }
         Ok(record)
@@ -401,12 +405,7 @@ impl Simulation {
         c.validate()?;
         self.case = c;
         self.structure.reduced_velocity = reduced_velocity;
-        self.restart(State {
-            h: self.current.h,
-            alpha: self.current.alpha,
-            h_dot: self.current.h_dot,
-            alpha_dot: self.current.alpha_dot,
-        });
+        self.restart(self.current.state());
         Ok(())
     }
 
@@ -417,8 +416,7 @@ impl Simulation {
         let s = State {
             h: self.current.h + dh,
             alpha: self.current.alpha + dalpha,
-            h_dot: self.current.h_dot,
-            alpha_dot: self.current.alpha_dot,
+            ..self.current.state()
         };
         self.current.h = s.h;
         self.current.alpha = s.alpha;
@@ -427,7 +425,8 @@ impl Simulation {
 
     fn restart(&mut self, s: State) {
         if let Driver::Free(h) = &self.driver {
-            let z = h.state()[SECTION_STATES..].to_vec();
+            let section = StateLayout::of(&self.structure, &*self.model).section();
+            let z = h.state()[section..].to_vec();
             let integrator = start_free(
                 &mut *self.model,
                 &self.structure,
@@ -435,7 +434,12 @@ impl Simulation {
                 self.current.time,
                 s,
                 &z,
-                (self.current.cn, self.current.cm),
+                (
+                    self.current.cn,
+                    self.current.cm,
+                    self.current.cl,
+                    self.current.ch,
+                ),
             );
             self.driver = Driver::Free(Box::new(integrator));
         }
@@ -476,7 +480,8 @@ impl Simulation {
             }])
         };
         sim.model.restore(checkpoint.aero.as_ref()).map_err(bad)?;
-        let dim = SECTION_STATES + sim.model.state_names().len() + sim.case.harvester.states();
+        let layout = StateLayout::of(&sim.structure, &*sim.model);
+        let dim = layout.len();
         sim.driver = match (&sim.driver, checkpoint.holding, &checkpoint.integrator) {
             (Driver::Prescribed, None, None) => Driver::Prescribed,
             (Driver::Prescribed, _, _) => return Err(bad("prescribed motion expected")),
@@ -492,7 +497,7 @@ impl Simulation {
         };
         sim.states = match &checkpoint.aero_states {
             Some(states) => Some(
-                Hamming::load(states, dim - SECTION_STATES)
+                Hamming::load(states, dim - layout.section())
                     .ok_or_else(|| bad("aerodynamic states"))?,
             ),
             None if matches!(sim.driver, Driver::Free(_)) => None,
@@ -517,6 +522,8 @@ impl Simulation {
             ("alpha", r.alpha),
             ("h_dot", r.h_dot),
             ("alpha_dot", r.alpha_dot),
+            ("beta", r.beta),
+            ("beta_dot", r.beta_dot),
             ("cn", r.cn),
             ("cm", r.cm),
         ];
@@ -548,7 +555,7 @@ impl Simulation {
 }
 
 /// The integrator of the free response starting at `(t0, s)` with model
-/// states `z`, after the loads `(cn, cm)` of the last step
+/// states `z`, after the loads `(cn, cm, cl, ch)` of the last step
 /// ([`coupling::start_derivative`]).
 fn start_free(
     model: &mut dyn AerodynamicModel,
@@ -557,7 +564,7 @@ fn start_free(
     t0: f64,
     s: State,
     z: &[f64],
-    loads: (f64, f64),
+    loads: (f64, f64, f64, f64),
 ) -> Hamming {
     let (y0, f0) = coupling::start_derivative(model, structure, t0, &s, z, loads);
     Hamming::new(t0, &y0, &f0, case.aero.time_step, case.corrector)

@@ -40,6 +40,7 @@ pub fn steady_start(case: &Case, x0: [f64; 4]) -> Result<Simulation, InvalidPara
         theta: c.preset_angle + alpha,
         h_dot: 0.0,
         alpha_dot: 0.0,
+        ..Pose::default()
     };
     let mut z = vec![0.0; model.state_names().len()];
     let loads = model.settle(&pose, &mut z);
@@ -51,7 +52,7 @@ pub fn steady_start(case: &Case, x0: [f64; 4]) -> Result<Simulation, InvalidPara
         0.0,
         &s,
         &z,
-        (loads.cn, loads.cm),
+        (loads.cn, loads.cm, loads.cl, loads.ch),
     );
     let checkpoint = at_rest(&c, y0, f0, (loads.cn, loads.cm, loads.cl), model.save());
     Simulation::resume(c, &checkpoint)

@@ -292,6 +292,7 @@ fn softening_spring_is_subcritical_with_a_fold() {
         alpha: k * inner.state[1],
         h_dot: k * inner.state[2],
         alpha_dot: k * inner.state[3],
+        ..State::default()
     };
     let (below, _) = marched(&case, v, along(0.5), 120_000, 5.0);
     let (above, _) = marched(&case, v, along(2.0), 120_000, 5.0);

@@ -249,6 +249,7 @@ fn in_vacuo_frequencies_with_a_heave_mass() {
                     alpha: al,
                     h_dot: 0.0,
                     alpha_dot: 0.0,
+                    ..State::default()
                 },
                 0.0,
                 0.0,

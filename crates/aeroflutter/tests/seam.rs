@@ -56,7 +56,12 @@ impl AerodynamicModel for QuasiSteady {
         let mass_n = [-PI / a, -PI * e / (a * a)];
         let mass_m = [-0.5 * PI * e / a, -0.5 * PI * (0.125 + e * e) / (a * a)];
         AeroLoads {
-            loads: Loads { cn, cm, cl: cn },
+            loads: Loads {
+                cn,
+                cm,
+                cl: cn,
+                ..Loads::default()
+            },
             apparent_mass: Some([mass_n, mass_m, mass_n]),
         }
     }
@@ -69,6 +74,7 @@ impl AerodynamicModel for QuasiSteady {
             cn,
             cm: PI * (self.elastic_axis + 0.5) * pose.theta,
             cl: cn,
+            ..Loads::default()
         }
     }
 
@@ -135,6 +141,7 @@ fn quasi_steady_model_flutters_at_its_closed_form_speed() {
             elastic_axis: -0.2,
             cg_offset: 0.1,
             heave_mass_ratio: 1.0,
+            ..Section::default()
         },
         Section {
             mass_ratio: 100.0,
@@ -143,6 +150,7 @@ fn quasi_steady_model_flutters_at_its_closed_form_speed() {
             elastic_axis: -0.5,
             cg_offset: 0.25,
             heave_mass_ratio: 1.0,
+            ..Section::default()
         },
     ];
     for section in sections {

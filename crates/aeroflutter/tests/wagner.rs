@@ -33,6 +33,7 @@ const LEE: Section = Section {
     elastic_axis: -0.5,
     cg_offset: 0.25,
     heave_mass_ratio: 1.0,
+    flap: None,
 };
 const LEE_FLUTTER_SPEED: f64 = 6.2851;
 

@@ -70,6 +70,9 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     for w in run.simulation.warnings() {
         super::warn(&format!("warning: {w}"));
     }
+    for w in &resolved.warnings {
+        super::warn(w);
+    }
     super::create_out(&out)?;
     let out = &out;
     let resolved_text = toml::to_string(&resolved.file).context("case.resolved.toml")?

@@ -205,7 +205,12 @@ impl AerodynamicModel for Indicial {
         }
         // The classical model does not tell lift and normal force apart.
         AeroLoads {
-            loads: Loads { cn, cm, cl: cn },
+            loads: Loads {
+                cn,
+                cm,
+                cl: cn,
+                ch: 0.0,
+            },
             apparent_mass: Some([m[0], m[1], m[0]]),
         }
     }
@@ -223,7 +228,12 @@ impl AerodynamicModel for Indicial {
             *g = 0.0;
         }
         let (cn, cm) = self.steady_coefficients(pose.theta);
-        Loads { cn, cm, cl: cn }
+        Loads {
+            cn,
+            cm,
+            cl: cn,
+            ch: 0.0,
+        }
     }
 
     fn steady_loads(&self) -> SteadyLoads {

@@ -47,6 +47,7 @@ impl AeroLoads {
                     cn: row(self.loads.cn, m[0]),
                     cm: row(self.loads.cm, m[1]),
                     cl: row(self.loads.cl, m[2]),
+                    ch: self.loads.ch,
                 }
             }
         }

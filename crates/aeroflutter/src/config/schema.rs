@@ -47,6 +47,60 @@ pub struct CaseFile {
     /// `[section]` and the pitch spring and damping keys of `[structure]`
     /// (every key 0: no rig).
     pub rig: crate::rig::RigParameters,
+    /// `[flap]`: a trailing-edge flap, the third degree of freedom
+    /// (`hinge = 1`, the trailing edge, its default: no flap; the table is
+    /// then left out of resolved cases).
+    #[serde(skip_serializing_if = "FlapKeys::is_absent")]
+    pub flap: FlapKeys,
+}
+
+/// `[flap]`: a trailing-edge flap hinged at `hinge` semichords from
+/// mid-chord (Theodorsen's c; 1, the default, is the trailing edge: no
+/// flap).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct FlapKeys {
+    pub hinge: f64,
+    /// `w_beta / w_alpha`.
+    pub frequency_ratio: f64,
+    /// `x_beta = S_beta / (m b)` about the hinge, semichords.
+    pub static_unbalance: f64,
+    /// `r_beta` about the hinge, semichords.
+    pub radius_of_gyration: f64,
+    /// Viscous damping ratio `zeta_beta`.
+    pub damping: f64,
+    /// Freeplay half-width, degrees.
+    pub freeplay_deg: f64,
+    /// Cubic hinge stiffness: moment `k_b (beta + c beta^3)`.
+    pub cubic: f64,
+    /// Static deflection, degrees, trailing edge down.
+    pub preset_deg: f64,
+    /// Initial deflection of the free response, degrees.
+    pub initial_deg: f64,
+}
+
+impl FlapKeys {
+    /// Whether the table describes no flap (the hinge at the trailing
+    /// edge, every other key at its default).
+    pub fn is_absent(&self) -> bool {
+        *self == FlapKeys::default()
+    }
+}
+
+impl Default for FlapKeys {
+    fn default() -> Self {
+        FlapKeys {
+            hinge: 1.0,
+            frequency_ratio: 1.0,
+            static_unbalance: 0.0,
+            radius_of_gyration: 0.0,
+            damping: 0.0,
+            freeplay_deg: 0.0,
+            cubic: 0.0,
+            preset_deg: 0.0,
+            initial_deg: 0.0,
+        }
+    }
 }
 
 /// `[gust]`: a vertical gust travelling with the freestream (`kind =
@@ -362,6 +416,7 @@ impl Default for CaseFile {
                 }
             },
             rig: crate::rig::RigParameters::default(),
+            flap: FlapKeys::default(),
             gust: GustKeys {
                 kind: "none".into(),
                 amplitude: 0.01,

@@ -104,6 +104,7 @@ impl VectorField {
             theta: self.case.preset_angle + alpha,
             h_dot: 0.0,
             alpha_dot: 0.0,
+            ..Pose::default()
         };
         self.model
             .settle(&pose, &mut y[SECTION_STATES..SECTION_STATES + aero]);

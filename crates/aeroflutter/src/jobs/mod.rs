@@ -269,12 +269,7 @@ impl WakeSnapshot {
                 let case = sim.case();
                 let plate = crate::aero::Plate::new(case.aero.elements, case.section.elastic_axis);
                 let r = sim.current();
-                let pose = crate::aero::Pose {
-                    h: r.h,
-                    theta: case.preset_angle + r.alpha,
-                    h_dot: r.h_dot,
-                    alpha_dot: r.alpha_dot,
-                };
+                let pose = case.structure(case.reduced_velocity).pose(&r.state());
                 (plate.position(&pose, 0.0), plate.trailing_edge(&pose))
             }
         };

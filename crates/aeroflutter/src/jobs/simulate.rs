@@ -114,7 +114,10 @@ impl Run {
     pub fn new(resolved: &Resolved) -> Result<Run, InputError> {
         check_memory(resolved)?;
         let simulation = Simulation::new(resolved.case.clone()).map_err(invalid)?;
-        let mut history = History::default();
+        let mut history = History {
+            has_flap: resolved.case.section.flap.is_some(),
+            ..History::default()
+        };
         history.push(simulation.current());
         Ok(Run {
             simulation,
@@ -235,11 +238,11 @@ pub enum Column {
 
 /// The columns of `history.csv` / `history.npz`, in order: `step, time, h,
 /// alpha, h_dot, alpha_dot, cn, cm, cl, iterations, converged,
-/// total_circulation, s, h_over_b, lesp, cd, voltage, power, gust_w` (`b` the semichord in
-/// element lengths).
+/// total_circulation, s, h_over_b, lesp, cd, voltage, power, gust_w`, then
+/// with a flap `beta, beta_dot, ch` (`b` the semichord in element lengths).
 pub fn history_columns(h: &History, b: f64) -> Vec<(&'static str, Column)> {
     use Column::{Float, Int};
-    vec![
+    let mut columns = vec![
         ("step", Int(h.step.iter().map(|&s| s as i64).collect())),
         ("time", Float(h.time.clone())),
         ("h", Float(h.h.clone())),
@@ -265,7 +268,15 @@ pub fn history_columns(h: &History, b: f64) -> Vec<(&'static str, Column)> {
         ("voltage", Float(h.voltage.clone())),
         ("power", Float(h.power.clone())),
         ("gust_w", Float(h.gust_w.clone())),
-    ]
+    ];
+    if h.has_flap {
+        columns.extend([
+            ("beta", Float(h.beta.clone())),
+            ("beta_dot", Float(h.beta_dot.clone())),
+            ("ch", Float(h.ch.clone())),
+        ]);
+    }
+    columns
 }
 
 /// Which way the pitch amplitude went from the third to the last quarter.

@@ -63,6 +63,7 @@ impl ContinuousLinear {
             theta: case.preset_angle + alpha,
             h_dot: 0.0,
             alpha_dot: 0.0,
+            ..Pose::default()
         };
         model.settle(&pose, &mut y0[SECTION_STATES..SECTION_STATES + aero_states]);
         let jacobian = jacobian(&mut *model, &structure, &y0);

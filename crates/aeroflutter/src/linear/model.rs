@@ -161,6 +161,12 @@ pub enum LinearError {
         /// Preset angle, degrees.
         preset_angle_deg: f64,
     },
+    /// The section has a flap: the linearised lattice has the pitch-plunge
+    /// section's two coordinates only so far.
+    #[error(
+        "flap.hinge: the linearised vortex lattice has no flap coordinate yet (the flap runs          in the time domain, `simulate`)"
+    )]
+    Flap,
 }
 
 /// A target point of the far-wake sum: position and the direction of the
@@ -258,6 +264,9 @@ impl LinearModel {
     /// The linear model of `case` (section, preset angle, discretisation;
     /// its `reduced_velocity` is replaced by `speed`).
     pub fn new(case: &Case, speed: f64, options: &LinearOptions) -> Result<Self, LinearError> {
+        if case.section.flap.is_some() {
+            return Err(LinearError::Flap);
+        }
         let n = case.aero.elements;
         let dt = case.aero.time_step;
         let terms = options.terms;

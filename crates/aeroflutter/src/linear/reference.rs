@@ -62,6 +62,7 @@ impl SteadyState {
                 theta,
                 h_dot: 0.0,
                 alpha_dot: 0.0,
+                ..Pose::default()
             },
             alpha,
             bound_circulation: flow.bound_circulation,
@@ -161,6 +162,7 @@ mod tests {
                 alpha,
                 h_dot: 0.0,
                 alpha_dot: 0.0,
+                ..crate::State::default()
             },
             st.cn,
             st.cm,

@@ -22,8 +22,14 @@ pub struct Loads {
     pub cn: f64,
     /// Moment about the elastic axis `Cm = M / (2 rho U^2 b^2)`, nose-up positive.
     pub cm: f64,
-    /// Lift `Cl = Cn cos(theta)` (no leading-edge suction).
+    /// Lift `Cl = Cn cos(theta)` (no leading-edge suction): the vertical
+    /// force over `rho U^2 b` (with a flap, of every element's normal
+    /// force).
     pub cl: f64,
+    /// Hinge moment of a flap `Ch = H / (2 rho U^2 b^2)` about its hinge,
+    /// positive in the sense of the flap's deflection (trailing edge down);
+    /// 0 without a flap.
+    pub ch: f64,
 }
 
 /// Load coefficients from the pressure jumps `dp_j` of a plate of `Nel`
@@ -41,6 +47,39 @@ pub fn coefficients(dp: &[f64], vortex_x: &[f64], elastic_axis_x: f64, theta: f6
         cn,
         cm: moment / (0.5 * n * n),
         cl: cn * theta.cos(),
+        ch: 0.0,
+    }
+}
+
+/// Load coefficients from the pressure jumps `dp_j` of `plate` at `pose`
+/// with its flap deflected: each element's normal force `dp_j` along its
+/// own normal at its bound vortex; `Cn` along the normal of the plate
+/// ahead of the hinge, `Cl` the vertical force, `Cm` the nose-up moment
+/// about the elastic axis and `Ch` the flap's moment about the hinge in the
+/// sense of its deflection.
+pub fn chain_coefficients(dp: &[f64], plate: &super::Plate, pose: &super::Pose) -> Loads {
+    let n = dp.len() as f64;
+    let (ns, nc) = pose.theta.sin_cos();
+    let axis = plate.position(pose, plate.elastic_axis_x);
+    let hinge = plate.position(pose, plate.hinge_x());
+    let (mut normal, mut vertical, mut moment, mut hinge_moment) = (0.0, 0.0, 0.0, 0.0);
+    for (j, (&p, &x)) in dp.iter().zip(&plate.vortex_x).enumerate() {
+        let (s, c) = plate.element_theta(pose, j).sin_cos();
+        let (fx, fy) = (p * s, p * c);
+        let (px, py) = plate.position(pose, x);
+        normal += fx * ns + fy * nc;
+        vertical += fy;
+        // Nose-up is clockwise: minus the counter-clockwise cross product.
+        moment -= (px - axis.0) * fy - (py - axis.1) * fx;
+        if j >= plate.flap_start {
+            hinge_moment -= (px - hinge.0) * fy - (py - hinge.1) * fx;
+        }
+    }
+    Loads {
+        cn: normal / (0.5 * n),
+        cm: moment / (0.5 * n * n),
+        cl: vertical / (0.5 * n),
+        ch: hinge_moment / (0.5 * n * n),
     }
 }
 

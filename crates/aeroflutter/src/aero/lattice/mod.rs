@@ -166,6 +166,9 @@ pub struct Aerodynamics {
     elastic_axis: f64,
     plate: Plate,
     solver: CirculationSolver,
+    /// The flap angle `solver` was built for (the plate's influence on
+    /// itself changes with it; 0: the straight plate).
+    solver_beta: f64,
     wake: Wake,
     /// Bound circulations at the last accepted step.
     gamma: Vec<f64>,
@@ -224,14 +227,27 @@ impl Aerodynamics {
         pose: Pose,
         inflow: Inflow,
     ) -> Self {
+        let plate = Plate::new(params.elements, elastic_axis);
+        Self::with_plate(params, elastic_axis, plate, pose, inflow)
+    }
+
+    /// [`Aerodynamics::with_inflow`] for `plate` (a plate with a flap,
+    /// its elastic axis at `elastic_axis` semichords aft of mid-chord).
+    pub fn with_plate(
+        params: AeroParameters,
+        elastic_axis: f64,
+        plate: Plate,
+        pose: Pose,
+        inflow: Inflow,
+    ) -> Self {
         let n = params.elements;
-        let plate = Plate::new(n, elastic_axis);
         let trailing_edge = plate.trailing_edge(&pose);
         Self {
             params,
             inflow,
             elastic_axis,
             solver: CirculationSolver::new(n),
+            solver_beta: 0.0,
             plate,
             wake: Wake::default(),
             gamma: vec![0.0; n],
@@ -394,6 +410,16 @@ impl Aerodynamics {
         self.evaluate_at(0.0, pose)
     }
 
+    /// Rebuilds the plate's own influence for the flap angle of `pose`
+    /// when it differs from the one the solver has (a plate without a flap
+    /// keeps the one built at the start).
+    fn ensure_solver(&mut self, pose: &Pose) {
+        if self.plate.has_flap() && pose.beta != self.solver_beta {
+            self.solver = CirculationSolver::deflected(&self.plate, pose);
+            self.solver_beta = pose.beta;
+        }
+    }
+
     /// Solves the circulations for a trial `pose` at time `t`, one step
     /// after the last accepted one, with the current wake, and returns the
     /// loads.
@@ -401,6 +427,7 @@ impl Aerodynamics {
         let n = self.params.elements;
         let dt = self.params.time_step;
         let kernel = self.params.core;
+        self.ensure_solver(pose);
         // Targets: control points (0..n) then bound vortices (n..2n).
         self.ensure_tree();
         let plate = &self.plate;
@@ -431,9 +458,17 @@ impl Aerodynamics {
         let (fu, fv) = self.inflow.wake_velocity(t, xe, ye);
         let shed_x = xe + f * (fu * dt - (xe - self.trailing_edge.0));
         let shed_y = ye + f * (fv * dt - (ye - self.trailing_edge.1));
-        let (nx, ny) = Plate::normal(pose);
+        let main_normal = Plate::normal(pose);
         let (tx, ty) = Plate::tangent(pose);
+        // The flap's elements (from `flap_start`) have their own frame.
+        let flap_start = plate.flap_start;
+        let (fs, fc) = (pose.theta + pose.beta).sin_cos();
         for i in 0..n {
+            let (nx, ny) = if i < flap_start {
+                main_normal
+            } else {
+                (fs, fc)
+            };
             let body = plate.velocity(pose, plate.control_x[i]);
             let at = (self.tx[i], self.ty[i]);
             let induced = (self.tu[i], self.tv[i]);
@@ -474,7 +509,11 @@ impl Aerodynamics {
                 u += lg * cu;
                 v += lg * cv;
             }
-            self.qt[j] = u * tx + v * ty;
+            self.qt[j] = if j < flap_start {
+                u * tx + v * ty
+            } else {
+                u * fc - v * fs
+            };
         }
         let shed_here = leading.map_or(0.0, |(_, _, g)| g);
         loads::pressure_jumps(
@@ -489,8 +528,11 @@ impl Aerodynamics {
             dt,
             &mut self.dp,
         );
-        let loads =
-            loads::coefficients(&self.dp, &plate.vortex_x, plate.elastic_axis_x, pose.theta);
+        let loads = if plate.has_flap() {
+            loads::chain_coefficients(&self.dp, plate, pose)
+        } else {
+            loads::coefficients(&self.dp, &plate.vortex_x, plate.elastic_axis_x, pose.theta)
+        };
         self.trial = Trial {
             time: t,
             pose: *pose,
@@ -693,9 +735,15 @@ impl Aerodynamics {
         let at_rest = Pose {
             h_dot: 0.0,
             alpha_dot: 0.0,
+            beta_dot: 0.0,
             ..*pose
         };
-        let steady = steady::SteadyFlow::at(&self.solver, &self.plate, pose.theta);
+        self.ensure_solver(pose);
+        let steady = if self.plate.has_flap() {
+            steady::SteadyFlow::deflected(&self.solver, &self.plate, pose)
+        } else {
+            steady::SteadyFlow::at(&self.solver, &self.plate, pose.theta)
+        };
         let total: f64 = steady.bound_circulation.iter().sum();
         self.wake = Wake::default();
         self.tree = None;
@@ -709,11 +757,12 @@ impl Aerodynamics {
         self.evaluated = false;
         // The steady plate's A0: its uniform normal flow sin(theta).
         self.trial.lesp = pose.theta.sin();
-        Loads {
+        steady.loads.unwrap_or(Loads {
             cn: steady.cn,
             cm: steady.cm,
             cl: steady.cn * pose.theta.cos(),
-        }
+            ch: 0.0,
+        })
     }
 }
 

@@ -16,9 +16,25 @@ pub struct Pose {
     pub h_dot: f64,
     /// Pitch rate, radians per unit time.
     pub alpha_dot: f64,
+    /// The flap's angle to the rest of the plate, radians, trailing edge
+    /// down (its preset plus its deflection; 0 without a flap).
+    #[cfg_attr(feature = "serde", serde(default, skip_serializing_if = "is_zero"))]
+    pub beta: f64,
+    /// The flap's rate relative to the rest of the plate, radians per unit
+    /// time.
+    #[cfg_attr(feature = "serde", serde(default, skip_serializing_if = "is_zero"))]
+    pub beta_dot: f64,
 }
 
-/// The discretised plate: `Nel` lumped-vortex elements of unit length.
+#[cfg(feature = "serde")]
+fn is_zero(v: &f64) -> bool {
+    *v == 0.0
+}
+
+/// The discretised plate: `Nel` lumped-vortex elements of unit length, a
+/// chain of rigid segments: the plate ahead of the hinge, which pitches
+/// about the elastic axis, and (with a flap) the elements behind it, which
+/// turn by the pose's `beta` about the hinge.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Plate {
     /// Number of elements `Nel`.
@@ -29,6 +45,9 @@ pub struct Plate {
     pub vortex_x: Vec<f64>,
     /// Body abscissae of the control points, `j + 3/4`.
     pub control_x: Vec<f64>,
+    /// The first element of the flap (`Nel` without a flap): the hinge is
+    /// at body abscissa `flap_start`, an element boundary.
+    pub flap_start: usize,
 }
 
 impl Plate {
@@ -41,7 +60,33 @@ impl Plate {
             elastic_axis_x: 0.5 * n * (1.0 + elastic_axis),
             vortex_x: (0..elements).map(|j| j as f64 + 0.25).collect(),
             control_x: (0..elements).map(|j| j as f64 + 0.75).collect(),
+            flap_start: elements,
         }
+    }
+
+    /// [`Plate::new`] with a flap from element `flap_start` to the
+    /// trailing edge (`flap_start == elements`: none).
+    pub fn with_flap(elements: usize, elastic_axis: f64, flap_start: usize) -> Self {
+        Self {
+            flap_start: flap_start.min(elements),
+            ..Self::new(elements, elastic_axis)
+        }
+    }
+
+    /// Whether the plate has a flap.
+    pub fn has_flap(&self) -> bool {
+        self.flap_start < self.elements
+    }
+
+    /// Body abscissa of the hinge (the trailing edge without a flap).
+    pub fn hinge_x(&self) -> f64 {
+        self.flap_start as f64
+    }
+
+    /// The element boundary nearest a hinge at `c` semichords aft of
+    /// mid-chord on a plate of `elements` elements.
+    pub fn flap_start_for(elements: usize, hinge: f64) -> usize {
+        (0.5 * elements as f64 * (1.0 + hinge)).round() as usize
     }
 
     /// Chord length in element lengths (`Nel`).
@@ -51,6 +96,13 @@ impl Plate {
 
     /// Ground position of the body point `x`.
     pub fn position(&self, pose: &Pose, x: f64) -> (f64, f64) {
+        let xh = self.hinge_x();
+        if x > xh {
+            let (px, py) = self.position(pose, xh);
+            let (s, c) = (pose.theta + pose.beta).sin_cos();
+            let e = x - xh;
+            return (px + e * c, py - e * s);
+        }
         let (s, c) = pose.theta.sin_cos();
         let d = x - self.elastic_axis_x;
         (self.elastic_axis_x + d * c, pose.h - d * s)
@@ -58,6 +110,13 @@ impl Plate {
 
     /// Ground velocity of the body point `x`.
     pub fn velocity(&self, pose: &Pose, x: f64) -> (f64, f64) {
+        let xh = self.hinge_x();
+        if x > xh {
+            let (vx, vy) = self.velocity(pose, xh);
+            let (s, c) = (pose.theta + pose.beta).sin_cos();
+            let (e, w) = (x - xh, pose.alpha_dot + pose.beta_dot);
+            return (vx - e * s * w, vy - e * c * w);
+        }
         let (s, c) = pose.theta.sin_cos();
         let d = x - self.elastic_axis_x;
         (-d * s * pose.alpha_dot, pose.h_dot - d * c * pose.alpha_dot)
@@ -72,6 +131,16 @@ impl Plate {
     pub fn tangent(pose: &Pose) -> (f64, f64) {
         let (s, c) = pose.theta.sin_cos();
         (c, -s)
+    }
+
+    /// The twist of element `j`'s segment: `theta`, or `theta + beta` on
+    /// the flap.
+    pub fn element_theta(&self, pose: &Pose, j: usize) -> f64 {
+        if j >= self.flap_start {
+            pose.theta + pose.beta
+        } else {
+            pose.theta
+        }
     }
 
     /// Ground position of the trailing edge.

@@ -16,6 +16,7 @@
 //! matrix-vector product, `O(Nel^2)`, by block elimination:
 //! `Gw = (K - w.r) / (1 - w.b)` with `w = 1^T A^{-1}`, then `G = A^{-1}(r - b Gw)`.
 
+use super::{Plate, Pose};
 use std::f64::consts::PI;
 
 /// Pre-factorised bound-vortex system of a plate of `Nel` elements.
@@ -41,6 +42,44 @@ impl CirculationSolver {
                 a[i * n + j] = -1.0 / (2.0 * PI * d);
             }
         }
+        let inverse = invert(n, a);
+        let column_sums = (0..n)
+            .map(|j| (0..n).map(|i| inverse[i * n + j]).sum())
+            .collect();
+        Self {
+            n,
+            inverse,
+            column_sums,
+        }
+    }
+
+    /// The system of the plate `plate` at `pose` with its flap deflected:
+    /// `A_ij` the normal velocity at control point `i` (along its element's
+    /// normal) that a unit bound vortex `j` induces, from their ground
+    /// positions (for a straight plate, [`CirculationSolver::new`]'s
+    /// matrix to round-off).
+    pub fn deflected(plate: &Plate, pose: &Pose) -> Self {
+        let n = plate.elements;
+        let vortices: Vec<(f64, f64)> = plate
+            .vortex_x
+            .iter()
+            .map(|&x| plate.position(pose, x))
+            .collect();
+        let mut a = vec![0.0; n * n];
+        for i in 0..n {
+            let (cx, cy) = plate.position(pose, plate.control_x[i]);
+            let (nx, ny) = plate.element_theta(pose, i).sin_cos();
+            for (j, &(vx, vy)) in vortices.iter().enumerate() {
+                let (dx, dy) = (cx - vx, cy - vy);
+                let k = 1.0 / (2.0 * PI * (dx * dx + dy * dy));
+                a[i * n + j] = dy * k * nx - dx * k * ny;
+            }
+        }
+        Self::from_matrix(n, a)
+    }
+
+    /// The solver of influence matrix `a` (`n x n`, row-major).
+    fn from_matrix(n: usize, a: Vec<f64>) -> Self {
         let inverse = invert(n, a);
         let column_sums = (0..n)
             .map(|j| (0..n).map(|i| inverse[i * n + j]).sum())

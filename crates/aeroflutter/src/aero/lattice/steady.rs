@@ -18,6 +18,10 @@ pub struct SteadyFlow {
     pub cn: f64,
     /// Steady moment coefficient about the elastic axis `Cm`.
     pub cm: f64,
+    /// All the loads of a plate with a deflected flap (its lift and hinge
+    /// moment with `Cn` and `Cm`; `None` for the straight plate, whose
+    /// lift is `Cn cos(theta)`).
+    pub loads: Option<super::Loads>,
 }
 
 impl SteadyFlow {
@@ -37,6 +41,27 @@ impl SteadyFlow {
             bound_circulation: g,
             cn: force / (0.5 * nf),
             cm: moment / (0.5 * nf * nf),
+            loads: None,
+        }
+    }
+
+    /// The steady flow of `plate` at rest at `pose`, its flap deflected by
+    /// `pose.beta`, with `solver` built for that deflection
+    /// ([`CirculationSolver::deflected`]): each element cancels the
+    /// freestream's normal component `sin(theta_j)` and carries the
+    /// pressure jump `cos(theta_j) G_j`.
+    pub fn deflected(solver: &CirculationSolver, plate: &Plate, pose: &super::Pose) -> Self {
+        let n = plate.elements;
+        let thetas: Vec<f64> = (0..n).map(|j| plate.element_theta(pose, j)).collect();
+        let rhs: Vec<f64> = thetas.iter().map(|t| -t.sin()).collect();
+        let g = solver.apply_inverse(&rhs);
+        let dp: Vec<f64> = g.iter().zip(&thetas).map(|(g, t)| t.cos() * g).collect();
+        let loads = super::loads::chain_coefficients(&dp, plate, pose);
+        Self {
+            bound_circulation: g,
+            cn: loads.cn,
+            cm: loads.cm,
+            loads: Some(loads),
         }
     }
 }

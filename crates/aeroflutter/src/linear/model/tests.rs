@@ -14,6 +14,7 @@ fn structural_jacobian_matches_finite_differences() {
         pitch_freeplay: 0.0,
         pitch_damping: 0.02,
         plunge_damping: 0.05,
+        ..crate::structure::Springs::default()
     };
     // A rig's: an asymmetric pitch spring and a heave mass 2.5 times the
     // wing's.
@@ -59,6 +60,7 @@ fn jacobian_case(springs: crate::structure::Springs, heave_mass_ratio: f64) {
                 alpha: v[1],
                 h_dot: v[2],
                 alpha_dot: v[3],
+                ..State::default()
             },
             v[4],
             v[5],

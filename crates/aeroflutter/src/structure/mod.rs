@@ -1,13 +1,73 @@
-//! Equations (4)-(5) of the paper: the section's accelerations from its
-//! state and the aerodynamic loads, in the units of docs/method.md section 1
-//! (lengths in bound elements `l = c / Nel`, time in `l / U`).
+//! The section's structure: its generalised coordinates (plunge, pitch
+//! and, with a flap, the flap's deflection), springs and equations of
+//! motion, in the units of docs/method.md section 1 (lengths in bound
+//! elements `l = c / Nel`, time in `l / U`).
+//!
+//! The pitch-plunge section runs the paper's equations (4)-(5) as written
+//! ([`Structure::accelerations`]); a section with a flap runs Lagrange's
+//! form of the same mechanics for all three coordinates ([`lagrange`]).
+//! The two agree to round-off on the pitch-plunge section (a test), and
+//! keeping the first verbatim keeps every two-degree result unchanged to
+//! the last bit.
 
 use crate::harvester::Harvester;
 use crate::section::Section;
 
+pub mod lagrange;
+mod springs;
+
+pub use lagrange::mass_matrix_at;
+pub use springs::Springs;
+
+/// One generalised coordinate of the section.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Coordinate {
+    /// Plunge `h`, positive up.
+    Plunge,
+    /// Pitch `alpha` about the elastic axis, nose-up positive.
+    Pitch,
+    /// Flap deflection `beta` about the hinge, trailing edge down positive.
+    Flap,
+}
+
+impl Coordinate {
+    /// The coordinate's name in the history columns (`h`, `alpha`, `beta`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Coordinate::Plunge => "h",
+            Coordinate::Pitch => "alpha",
+            Coordinate::Flap => "beta",
+        }
+    }
+
+    /// Its rate's name (`h_dot`, `alpha_dot`, `beta_dot`).
+    pub fn rate_name(self) -> &'static str {
+        match self {
+            Coordinate::Plunge => "h_dot",
+            Coordinate::Pitch => "alpha_dot",
+            Coordinate::Flap => "beta_dot",
+        }
+    }
+
+    /// The coordinates of a section with or without a flap, in the order
+    /// of the integrated state.
+    pub fn of(flap: bool) -> &'static [Coordinate] {
+        if flap {
+            &[Coordinate::Plunge, Coordinate::Pitch, Coordinate::Flap]
+        } else {
+            &[Coordinate::Plunge, Coordinate::Pitch]
+        }
+    }
+}
+
+fn is_zero(v: &f64) -> bool {
+    *v == 0.0
+}
+
 /// State of the section: plunge `h` (element lengths, positive up), pitch
-/// `alpha` (radians, nose-up, measured from the preset angle) and their
-/// rates per unit nondimensional time.
+/// `alpha` (radians, nose-up, measured from the preset angle), the flap's
+/// deflection `beta` (radians, trailing edge down, from its preset; zero
+/// without a flap) and their rates per unit nondimensional time.
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct State {
@@ -19,6 +79,13 @@ pub struct State {
     pub h_dot: f64,
     /// Pitch rate `dalpha/dtau`, radians per unit time.
     pub alpha_dot: f64,
+    /// Flap deflection `beta` about the hinge, radians, trailing edge down
+    /// positive, from the flap's preset angle (0 without a flap).
+    #[cfg_attr(feature = "serde", serde(default, skip_serializing_if = "is_zero"))]
+    pub beta: f64,
+    /// Flap rate `dbeta/dtau`, radians per unit time.
+    #[cfg_attr(feature = "serde", serde(default, skip_serializing_if = "is_zero"))]
+    pub beta_dot: f64,
 }
 
 impl State {
@@ -34,89 +101,34 @@ impl State {
             alpha: y[1],
             h_dot: y[2],
             alpha_dot: y[3],
-        }
-    }
-}
-
-/// Nonlinear springs and viscous damping of the section (all zero: the
-/// paper's linear, undamped structure).
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct Springs {
-    /// Cubic pitch stiffness `c`: the restoring moment is `k_a (g + q g^2 +
-    /// c g^3)` with `g` the spring's deflection (`alpha`, or `alpha` less
-    /// the freeplay). Positive hardens, negative softens.
-    pub pitch_cubic: f64,
-    /// Quadratic pitch stiffness `q` (per radian): the restoring moment
-    /// gains `k_a q g^2`, stiffer on one side than the other (a rig's
-    /// asymmetric spring): the equilibrium shifts and the cycles are
-    /// asymmetric.
-    #[cfg_attr(feature = "serde", serde(default))]
-    pub pitch_quadratic: f64,
-    /// Quintic pitch stiffness `c5`: the restoring moment gains
-    /// `k_a c5 g^5` (with a softening cubic, a hardening quintic bounds the
-    /// cycles of a subcritical Hopf bifurcation).
-    #[cfg_attr(feature = "serde", serde(default))]
-    pub pitch_quintic: f64,
-    /// Cubic plunge stiffness: the restoring force is `k_h (h + c h^3 / b^2)`.
-    pub plunge_cubic: f64,
-    /// Pitch freeplay half-width `delta`, radians: no pitch stiffness for
-    /// `|alpha| < delta`; outside, the spring deflects by `|alpha| - delta`
-    /// (the moment is continuous, its slope jumps).
-    pub pitch_freeplay: f64,
-    /// Viscous pitch damping ratio `zeta_a` (moment `2 zeta_a w_a I_a alpha'`).
-    pub pitch_damping: f64,
-    /// Viscous plunge damping ratio `zeta_h` (force `2 zeta_h w_h m h'`).
-    pub plunge_damping: f64,
-}
-
-impl Springs {
-    /// Whether every term is zero (the linear, undamped structure).
-    pub fn is_linear(&self) -> bool {
-        *self == Springs::default()
-    }
-
-    /// The pitch spring's restoring function `f(alpha)` (the moment over
-    /// `k_a`) and its slope.
-    pub fn pitch(&self, alpha: f64) -> (f64, f64) {
-        let (g, dg) = if self.pitch_freeplay != 0.0 {
-            if alpha.abs() <= self.pitch_freeplay {
-                (0.0, 0.0)
-            } else {
-                (alpha - self.pitch_freeplay.copysign(alpha), 1.0)
-            }
-        } else {
-            (alpha, 1.0)
-        };
-        let (g1, dg1) = if self.pitch_quadratic != 0.0 {
-            let q = self.pitch_quadratic;
-            (g + q * g * g, dg * (1.0 + 2.0 * q * g))
-        } else {
-            (g, dg)
-        };
-        let (f, df) = if self.pitch_cubic != 0.0 {
-            let c = self.pitch_cubic;
-            (g1 + c * g * g * g, dg1 + dg * 3.0 * c * g * g)
-        } else {
-            (g1, dg1)
-        };
-        if self.pitch_quintic != 0.0 {
-            let c5 = self.pitch_quintic;
-            let g4 = g * g * g * g;
-            (f + c5 * g4 * g, df + dg * 5.0 * c5 * g4)
-        } else {
-            (f, df)
+            ..Self::default()
         }
     }
 
-    /// The plunge spring's restoring function `f(h)` (the force over
-    /// `k_h`, element lengths) and its slope; `b` the semichord.
-    pub fn plunge(&self, h: f64, b: f64) -> (f64, f64) {
-        if self.plunge_cubic != 0.0 {
-            let c = self.plunge_cubic / (b * b);
-            (h + c * h * h * h, 1.0 + 3.0 * c * h * h)
-        } else {
-            (h, 1.0)
+    /// Coordinate `c`'s value.
+    pub fn q(&self, c: Coordinate) -> f64 {
+        match c {
+            Coordinate::Plunge => self.h,
+            Coordinate::Pitch => self.alpha,
+            Coordinate::Flap => self.beta,
+        }
+    }
+
+    /// Coordinate `c`'s rate.
+    pub fn q_dot(&self, c: Coordinate) -> f64 {
+        match c {
+            Coordinate::Plunge => self.h_dot,
+            Coordinate::Pitch => self.alpha_dot,
+            Coordinate::Flap => self.beta_dot,
+        }
+    }
+
+    /// Sets coordinate `c` and its rate.
+    pub fn set(&mut self, c: Coordinate, q: f64, q_dot: f64) {
+        match c {
+            Coordinate::Plunge => (self.h, self.h_dot) = (q, q_dot),
+            Coordinate::Pitch => (self.alpha, self.alpha_dot) = (q, q_dot),
+            Coordinate::Flap => (self.beta, self.beta_dot) = (q, q_dot),
         }
     }
 }
@@ -140,6 +152,72 @@ pub struct Structure {
 }
 
 impl Structure {
+    /// The section's coordinates, in the order of the integrated state.
+    pub fn coordinates(&self) -> &'static [Coordinate] {
+        Coordinate::of(self.section.flap.is_some())
+    }
+
+    /// The number of the section's coordinates (2, or 3 with a flap).
+    pub fn dof(&self) -> usize {
+        self.coordinates().len()
+    }
+
+    /// The plate's pose (its geometry and velocities, what the aerodynamic
+    /// models see) for the section's state `s`: the one map from the
+    /// coordinates to the geometry.
+    pub fn pose(&self, s: &State) -> crate::aero::Pose {
+        let flap = self.section.flap.map_or(0.0, |f| f.preset_angle);
+        crate::aero::Pose {
+            h: s.h,
+            theta: self.preset_angle + s.alpha,
+            h_dot: s.h_dot,
+            alpha_dot: s.alpha_dot,
+            beta: if self.section.flap.is_some() {
+                flap + s.beta
+            } else {
+                0.0
+            },
+            beta_dot: s.beta_dot,
+        }
+    }
+
+    /// The section's state of a pose ([`Structure::pose`]'s inverse).
+    pub fn state_of(&self, pose: &crate::aero::Pose) -> State {
+        let flap = self.section.flap.map_or(0.0, |f| f.preset_angle);
+        State {
+            h: pose.h,
+            alpha: pose.theta - self.preset_angle,
+            h_dot: pose.h_dot,
+            alpha_dot: pose.alpha_dot,
+            beta: if self.section.flap.is_some() {
+                pose.beta - flap
+            } else {
+                0.0
+            },
+            beta_dot: pose.beta_dot,
+        }
+    }
+
+    /// The accelerations of every coordinate (`h''`, `alpha''`, `beta''`;
+    /// `beta'' = 0` without a flap) under the loads `loads` (the vertical
+    /// force `Cl`, the moment about the elastic axis `Cm` and the hinge
+    /// moment `Ch`) and the harvester's voltage: the paper's equations
+    /// (4)-(5) for the pitch-plunge section (where `Cl` enters as its normal
+    /// force's projection `Cn cos(theta)`), Lagrange's form with a flap.
+    pub fn generalised_accelerations(
+        &self,
+        s: &State,
+        voltage: f64,
+        loads: &crate::aero::Loads,
+    ) -> [f64; 3] {
+        if self.section.flap.is_none() {
+            let (hdd, add) = self.accelerations_charged(s, voltage, loads.cn, loads.cm);
+            [hdd, add, 0.0]
+        } else {
+            lagrange::accelerations(self, s, voltage, [loads.cl, loads.cm, loads.ch])
+        }
+    }
+
     /// Plunge and pitch accelerations `(h'', alpha'')` from equations (4)-(5),
     /// given the normal-force coefficient `cn = N / (rho U^2 b)` and the
     /// moment coefficient about the elastic axis `cm = M / (2 rho U^2 b^2)`.
@@ -265,46 +343,12 @@ mod tests {
         let s = State {
             h,
             alpha: al,
-            h_dot: 0.0,
-            alpha_dot: 0.0,
+            ..State::default()
         };
         let (hdd, add) = st.accelerations(&s, cn, cm);
         let hl = c[0] * h / v2 + c[1] * al / v2 + c[2] * cn + c[3] * cm;
         let al_ = dd[0] * h / v2 + dd[1] * al / v2 + dd[2] * cn + dd[3] * cm;
         assert!((hdd - hl).abs() < 1e-12 * hl.abs().max(1e-3));
         assert!((add - al_).abs() < 1e-12 * al_.abs().max(1e-3));
-    }
-}
-
-#[cfg(test)]
-mod spring_tests {
-    use super::Springs;
-
-    /// The restoring functions: linear by default, cubic, freeplay
-    /// (zero inside, continuous at its ends), and their slopes.
-    #[test]
-    fn restoring_functions() {
-        let linear = Springs::default();
-        assert_eq!(linear.pitch(0.3), (0.3, 1.0));
-        assert_eq!(linear.plunge(2.0, 10.0), (2.0, 1.0));
-        let cubic = Springs {
-            pitch_cubic: 2.0,
-            plunge_cubic: 1.0,
-            ..Springs::default()
-        };
-        let (f, k) = cubic.pitch(0.1);
-        assert!((f - (0.1 + 2.0 * 1e-3)).abs() < 1e-15 && (k - 1.06).abs() < 1e-15);
-        let (f, k) = cubic.plunge(2.0, 10.0);
-        assert!((f - (2.0 + 8.0 / 100.0)).abs() < 1e-15 && (k - 1.12).abs() < 1e-15);
-        let free = Springs {
-            pitch_freeplay: 0.01,
-            ..Springs::default()
-        };
-        assert_eq!(free.pitch(0.005), (0.0, 0.0));
-        assert_eq!(free.pitch(-0.01), (0.0, 0.0));
-        let (f, k) = free.pitch(-0.03);
-        assert!((f + 0.02).abs() < 1e-15 && k == 1.0);
-        // Continuous at the freeplay's end.
-        assert!(free.pitch(0.01 + 1e-12).0.abs() < 2e-12);
     }
 }
