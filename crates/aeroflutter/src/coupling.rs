@@ -52,6 +52,16 @@ impl StateLayout {
         }
     }
 
+    /// The layout of `structure`'s own states (no model or harvester
+    /// states: for reading and writing the section's part).
+    pub fn of_section(structure: &Structure) -> Self {
+        Self {
+            coordinates: structure.coordinates(),
+            model: 0,
+            harvester: 0,
+        }
+    }
+
     /// The section's states (coordinates and rates).
     pub fn section(&self) -> usize {
         2 * self.coordinates.len()
@@ -184,12 +194,7 @@ fn chain_rates(
     f: &mut [f64],
 ) -> Loads {
     let n = structure.dof();
-    let layout = StateLayout {
-        coordinates: structure.coordinates(),
-        model: 0,
-        harvester: 0,
-    };
-    let s = layout.state(y);
+    let s = StateLayout::of_section(structure).state(y);
     let pose = structure.pose(&s);
     let end = y.len() - structure.harvester.states();
     let r = model.evaluate(t, &pose, &y[2 * n..end], &mut f[2 * n..end]);
@@ -224,12 +229,7 @@ pub fn start_derivative(
     loads: (f64, f64, f64, f64),
 ) -> (Vec<f64>, Vec<f64>) {
     let mut y = if structure.section.flap.is_some() {
-        let layout = StateLayout {
-            coordinates: structure.coordinates(),
-            model: 0,
-            harvester: 0,
-        };
-        layout.section_vector(s)
+        StateLayout::of_section(structure).section_vector(s)
     } else {
         s.to_array().to_vec()
     };

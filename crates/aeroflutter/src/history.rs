@@ -51,20 +51,24 @@ pub struct StepRecord {
     pub gust_w: f64,
     /// Flap deflection from its preset, radians, trailing edge down (0
     /// without a flap).
-    #[cfg_attr(feature = "serde", serde(default, skip_serializing_if = "is_zero"))]
+    #[cfg_attr(
+        feature = "serde",
+        serde(default, skip_serializing_if = "crate::numerics::is_zero")
+    )]
     pub beta: f64,
     /// Flap rate, radians per unit time.
-    #[cfg_attr(feature = "serde", serde(default, skip_serializing_if = "is_zero"))]
+    #[cfg_attr(
+        feature = "serde",
+        serde(default, skip_serializing_if = "crate::numerics::is_zero")
+    )]
     pub beta_dot: f64,
     /// Hinge-moment coefficient `Ch = H / (2 rho U^2 b^2)` (0 without a
     /// flap).
-    #[cfg_attr(feature = "serde", serde(default, skip_serializing_if = "is_zero"))]
+    #[cfg_attr(
+        feature = "serde",
+        serde(default, skip_serializing_if = "crate::numerics::is_zero")
+    )]
     pub ch: f64,
-}
-
-#[cfg(feature = "serde")]
-fn is_zero(v: &f64) -> bool {
-    *v == 0.0
 }
 
 impl StepRecord {
@@ -124,17 +128,30 @@ pub struct History {
     /// The gust at the leading edge.
     #[cfg_attr(feature = "serde", serde(default))]
     pub gust_w: Vec<f64>,
-    /// Whether the section has a flap (its columns are then written).
-    #[cfg_attr(feature = "serde", serde(default))]
+    /// Whether the section has a flap (its columns are then kept and
+    /// written; without one they stay empty).
+    #[cfg_attr(
+        feature = "serde",
+        serde(default, skip_serializing_if = "std::ops::Not::not")
+    )]
     pub has_flap: bool,
-    /// Flap deflection (0 without a flap).
-    #[cfg_attr(feature = "serde", serde(default))]
+    /// Flap deflection.
+    #[cfg_attr(
+        feature = "serde",
+        serde(default, skip_serializing_if = "Vec::is_empty")
+    )]
     pub beta: Vec<f64>,
     /// Flap rate.
-    #[cfg_attr(feature = "serde", serde(default))]
+    #[cfg_attr(
+        feature = "serde",
+        serde(default, skip_serializing_if = "Vec::is_empty")
+    )]
     pub beta_dot: Vec<f64>,
     /// Hinge-moment coefficient.
-    #[cfg_attr(feature = "serde", serde(default))]
+    #[cfg_attr(
+        feature = "serde",
+        serde(default, skip_serializing_if = "Vec::is_empty")
+    )]
     pub ch: Vec<f64>,
 }
 
@@ -187,9 +204,11 @@ impl History {
         self.voltage.push(r.voltage);
         self.power.push(r.power);
         self.gust_w.push(r.gust_w);
-        self.beta.push(r.beta);
-        self.beta_dot.push(r.beta_dot);
-        self.ch.push(r.ch);
+        if self.has_flap {
+            self.beta.push(r.beta);
+            self.beta_dot.push(r.beta_dot);
+            self.ch.push(r.ch);
+        }
     }
 
     /// Number of rows.

@@ -1,5 +1,41 @@
 //! Small numerical tools shared by the analyses (no physics).
 
+/// Solves the leading `n x n` block of `m x = r` (`N` the arrays'
+/// capacity) by Gaussian elimination with partial pivoting.
+///
+/// Not faer: a small fixed array on the stack, where a `Mat` would
+/// allocate; and faer's LU adds in another order, so every linear flutter
+/// speed would move in its last bits.
+pub fn solve_small<const N: usize>(n: usize, mut m: [[f64; N]; N], mut r: [f64; N]) -> [f64; N] {
+    for col in 0..n {
+        let p = (col..n)
+            .max_by(|&a, &b| m[a][col].abs().total_cmp(&m[b][col].abs()))
+            .unwrap_or(col);
+        m.swap(col, p);
+        r.swap(col, p);
+        for row in col + 1..n {
+            let f = m[row][col] / m[col][col];
+            let pivot = m[col];
+            for (x, p) in m[row][col..n].iter_mut().zip(&pivot[col..n]) {
+                *x -= f * p;
+            }
+            r[row] -= f * r[col];
+        }
+    }
+    let mut x = [0.0; N];
+    for i in (0..n).rev() {
+        let s: f64 = (i + 1..n).map(|k| m[i][k] * x[k]).sum();
+        x[i] = (r[i] - s) / m[i][i];
+    }
+    x
+}
+
+/// Whether `v` is zero (fields left out of documents when zero).
+#[cfg(feature = "serde")]
+pub(crate) fn is_zero(v: &f64) -> bool {
+    *v == 0.0
+}
+
 /// Richardson extrapolation of values computed at element counts
 /// `n, 2n (, 4n)`: with three levels the observed order
 /// `p = log2((v1 - v0) / (v2 - v1))` is used (clamped to [0.5, 4]); with two,

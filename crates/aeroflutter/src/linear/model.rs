@@ -592,7 +592,7 @@ impl LinearModel {
             }
             rhs[i] = fixed[i] + weight * f_zero[i];
         }
-        let c = solve(ns, m, rhs);
+        let c = crate::numerics::solve_small(ns, m, rhs);
         let accepted = if phase >= 3 {
             let q4 = 4.0 * dt / 3.0;
             let p = comb(&[(1.0, &y3), (2.0 * q4, &f0), (-q4, &f1), (2.0 * q4, &f2)]);
@@ -659,35 +659,6 @@ pub struct StepMatrices {
     pub c: Vec<f64>,
     /// Shed circulation from the wake functionals.
     pub d: [f64; FUNCTIONALS],
-}
-
-/// Solves the leading `n x n` system (`n` 4 or 5) by Gaussian elimination
-/// with partial pivoting.
-///
-/// Not faer: a small fixed array on the stack, where a `Mat` would
-/// allocate; and faer's LU adds in another order, so every linear flutter
-/// speed would move in its last bits.
-fn solve(n: usize, mut m: [[f64; X]; X], mut r: [f64; X]) -> [f64; X] {
-    for col in 0..n {
-        let p = (col..n)
-            .max_by(|&a, &b| m[a][col].abs().total_cmp(&m[b][col].abs()))
-            .unwrap_or(col);
-        m.swap(col, p);
-        r.swap(col, p);
-        for row in col + 1..n {
-            let f = m[row][col] / m[col][col];
-            for k in col..n {
-                m[row][k] -= f * m[col][k];
-            }
-            r[row] -= f * r[col];
-        }
-    }
-    let mut x = [0.0; X];
-    for i in (0..n).rev() {
-        let s: f64 = (i + 1..n).map(|k| m[i][k] * x[k]).sum();
-        x[i] = (r[i] - s) / m[i][i];
-    }
-    x
 }
 
 /// Rows of `h''` and `alpha''` of equations (4)-(5) differentiated with

@@ -146,37 +146,8 @@ pub fn accelerations(structure: &Structure, s: &State, voltage: f64, loads: [f64
     for i in 0..n {
         rhs[i] = force * generalised[i] - stiffness[i] * def[i] - bias[i];
     }
-    let x = solve(m, rhs, n);
+    let x = crate::numerics::solve_small(n, m, rhs);
     [x[0] / a, x[1], if n == 3 { x[2] } else { 0.0 }]
-}
-
-/// Solves the leading `n x n` block of `m x = rhs` (Gaussian elimination
-/// with partial pivoting; `m` is symmetric positive definite here).
-fn solve(mut m: [[f64; 3]; 3], mut rhs: [f64; 3], n: usize) -> [f64; 3] {
-    for col in 0..n {
-        let p = (col..n)
-            .max_by(|&i, &j| m[i][col].abs().total_cmp(&m[j][col].abs()))
-            .unwrap_or(col);
-        m.swap(col, p);
-        rhs.swap(col, p);
-        for row in col + 1..n {
-            let f = m[row][col] / m[col][col];
-            let pivot = m[col];
-            for (x, p) in m[row][col..n].iter_mut().zip(&pivot[col..n]) {
-                *x -= f * p;
-            }
-            rhs[row] -= f * rhs[col];
-        }
-    }
-    let mut x = [0.0; 3];
-    for i in (0..n).rev() {
-        let mut v = rhs[i];
-        for k in i + 1..n {
-            v -= m[i][k] * x[k];
-        }
-        x[i] = v / m[i][i];
-    }
-    x
 }
 
 /// The coupled natural frequencies in vacuo over `w_alpha` of the section

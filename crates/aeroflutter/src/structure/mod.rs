@@ -60,10 +60,6 @@ impl Coordinate {
     }
 }
 
-fn is_zero(v: &f64) -> bool {
-    *v == 0.0
-}
-
 /// State of the section: plunge `h` (element lengths, positive up), pitch
 /// `alpha` (radians, nose-up, measured from the preset angle), the flap's
 /// deflection `beta` (radians, trailing edge down, from its preset; zero
@@ -81,10 +77,16 @@ pub struct State {
     pub alpha_dot: f64,
     /// Flap deflection `beta` about the hinge, radians, trailing edge down
     /// positive, from the flap's preset angle (0 without a flap).
-    #[cfg_attr(feature = "serde", serde(default, skip_serializing_if = "is_zero"))]
+    #[cfg_attr(
+        feature = "serde",
+        serde(default, skip_serializing_if = "crate::numerics::is_zero")
+    )]
     pub beta: f64,
     /// Flap rate `dbeta/dtau`, radians per unit time.
-    #[cfg_attr(feature = "serde", serde(default, skip_serializing_if = "is_zero"))]
+    #[cfg_attr(
+        feature = "serde",
+        serde(default, skip_serializing_if = "crate::numerics::is_zero")
+    )]
     pub beta_dot: f64,
 }
 

@@ -18,17 +18,18 @@ pub struct Pose {
     pub alpha_dot: f64,
     /// The flap's angle to the rest of the plate, radians, trailing edge
     /// down (its preset plus its deflection; 0 without a flap).
-    #[cfg_attr(feature = "serde", serde(default, skip_serializing_if = "is_zero"))]
+    #[cfg_attr(
+        feature = "serde",
+        serde(default, skip_serializing_if = "crate::numerics::is_zero")
+    )]
     pub beta: f64,
     /// The flap's rate relative to the rest of the plate, radians per unit
     /// time.
-    #[cfg_attr(feature = "serde", serde(default, skip_serializing_if = "is_zero"))]
+    #[cfg_attr(
+        feature = "serde",
+        serde(default, skip_serializing_if = "crate::numerics::is_zero")
+    )]
     pub beta_dot: f64,
-}
-
-#[cfg(feature = "serde")]
-fn is_zero(v: &f64) -> bool {
-    *v == 0.0
 }
 
 /// The discretised plate: `Nel` lumped-vortex elements of unit length, a

@@ -42,15 +42,7 @@ impl CirculationSolver {
                 a[i * n + j] = -1.0 / (2.0 * PI * d);
             }
         }
-        let inverse = invert(n, a);
-        let column_sums = (0..n)
-            .map(|j| (0..n).map(|i| inverse[i * n + j]).sum())
-            .collect();
-        Self {
-            n,
-            inverse,
-            column_sums,
-        }
+        Self::from_matrix(n, a)
     }
 
     /// The system of the plate `plate` at `pose` with its flap deflected:
