@@ -110,3 +110,92 @@ fn conner_section_in_vacuo_frequencies_match_the_published_ones() {
         );
     }
 }
+
+/// The lattice under a prescribed flap oscillation `beta = A sin(w t)`
+/// (section held at zero twist) at reduced frequency `k`: the complex
+/// amplitudes of `(Cl, Cm, Ch)` per unit `beta` from the last whole period
+/// of `periods`.
+fn harmonic_flap(elements: usize, k: f64, c: f64, a: f64, periods: usize) -> [(f64, f64); 3] {
+    let mut case = aeroflutter::Case::table1();
+    case.aero.elements = elements;
+    let plate = Plate::with_flap(elements, a, Plate::flap_start_for(elements, c));
+    let amplitude = 0.5f64.to_radians();
+    let w = 2.0 * k / elements as f64;
+    let pose = |t: f64| Pose {
+        beta: amplitude * (w * t).sin(),
+        beta_dot: amplitude * w * (w * t).cos(),
+        ..Pose::default()
+    };
+    let mut lattice = Aerodynamics::with_plate(case.aero, a, plate, pose(0.0), Inflow::UNIFORM);
+    let period = (2.0 * std::f64::consts::PI / w).round() as usize;
+    let steps = periods * period;
+    let mut sums = [[0.0f64; 2]; 3];
+    for n in 1..=steps {
+        let t = n as f64;
+        let l = lattice.evaluate_at(t, &pose(t));
+        lattice.commit();
+        if n > steps - period {
+            for (s, v) in sums.iter_mut().zip([l.cl, l.cm, l.ch]) {
+                s[0] += v * (w * t).sin();
+                s[1] += v * (w * t).cos();
+            }
+        }
+    }
+    sums.map(|s| {
+        (
+            2.0 * s[0] / (period as f64 * amplitude),
+            2.0 * s[1] / (period as f64 * amplitude),
+        )
+    })
+}
+
+/// A prescribed harmonic flap (hinge at 75 % chord, 0.5 degree, section
+/// held) at k = 0.1, 0.5 and 1: the lattice's lift, moment and hinge
+/// moment at 40 and 80 elements, extrapolated (first order), against Theodorsen's flap theory in amplitude (1 %) and phase
+/// (1 degree).
+#[test]
+fn harmonic_flap_loads_against_theodorsen() {
+    use aeroflutter::numerics::richardson;
+    use aeroflutter::theory::flap::flap_coefficients;
+    use aeroflutter::theory::theodorsen::theodorsen;
+    use num_complex::Complex64;
+    let (c, a) = (0.5, -0.4);
+    let pi = std::f64::consts::PI;
+    for k in [0.1, 0.5, 1.0] {
+        let th = flap_coefficients(k, a, c, theodorsen(k));
+        let expected = [
+            pi * k * k * th[0][2],
+            0.5 * pi * k * k * th[1][2],
+            0.5 * pi * k * k * th[2][2],
+        ];
+        // Enough periods for the starting vortex to be some 40 chords away.
+        let periods = (3.0 + 20.0 * k).round() as usize;
+        let levels: Vec<[(f64, f64); 3]> = [20, 40, 80]
+            .iter()
+            .map(|&n| harmonic_flap(n, k, c, a, periods))
+            .collect();
+        for (q, name) in ["cl", "cm", "ch"].iter().enumerate() {
+            let part = |f: fn(&(f64, f64)) -> f64| {
+                let v: Vec<f64> = levels.iter().map(|l| f(&l[q])).collect();
+                // The paper's load scheme is first order in the elements
+                // (and the step, tied to them): first-order extrapolation
+                // from the two finer levels (the three levels' observed
+                // order, 0.6 to 1.7, is not yet asymptotic).
+                richardson(&v[1..]).map_or(v[2], |r| r.0)
+            };
+            let got = Complex64::new(part(|p| p.0), part(|p| p.1));
+            let want = expected[q];
+            let amplitude = got.norm() / want.norm() - 1.0;
+            let phase = (got / want).arg().to_degrees();
+            println!(
+                "k {k} {name}: {got:.5} against {want:.5}: amplitude {:+.3} %, phase {phase:+.3} deg",
+                100.0 * amplitude
+            );
+            assert!(
+                amplitude.abs() < 0.01,
+                "k {k} {name}: amplitude {amplitude}"
+            );
+            assert!(phase.abs() < 1.0, "k {k} {name}: phase {phase} deg");
+        }
+    }
+}

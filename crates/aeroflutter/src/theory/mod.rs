@@ -4,6 +4,7 @@
 //! the gust functions of Sears and Kussner.
 
 pub mod bessel;
+pub mod flap;
 pub mod flutter;
 pub mod gust;
 pub mod quadrature;
