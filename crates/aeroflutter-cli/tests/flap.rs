@@ -81,7 +81,7 @@ fn bad_flap_input_is_refused_naming_the_key() {
     let short = with(&["--set", "flap.hinge=0.85"]);
     let negative = with(&["--set", "flap.radius_of_gyration=-0.1"]);
     let stiffness = with(&["--set", "flap.frequency_ratio=-1"]);
-    let wagner = with(&["--set", "aero.model=wagner"]);
+    let shedding = with(&["--set", "aero.leading_edge=lesp"]);
     refused_naming_the_key(
         dir.path(),
         &[
@@ -90,7 +90,7 @@ fn bad_flap_input_is_refused_naming_the_key() {
             ("simulate", &["--set", "flap.cubic=2"], "flap.cubic"),
             ("simulate", &negative, "flap.radius_of_gyration"),
             ("simulate", &stiffness, "flap.frequency_ratio"),
-            ("simulate", &wagner, "flap.hinge"),
+            ("simulate", &shedding, "flap.hinge"),
             ("flutter", &FLAP, "flap.hinge"),
         ],
         &["history.csv", "case.resolved.toml"],

@@ -77,11 +77,17 @@ impl Case {
                 pose,
                 inflow,
             )),
-            AeroModel::Wagner => Box::new(indicial::Indicial::with_inflow(
-                self.aero.elements,
-                self.section.elastic_axis,
-                inflow,
-            )),
+            AeroModel::Wagner => {
+                let model = indicial::Indicial::with_inflow(
+                    self.aero.elements,
+                    self.section.elastic_axis,
+                    inflow,
+                );
+                match self.section.flap {
+                    None => Box::new(model),
+                    Some(f) => Box::new(model.with_flap(f.hinge)),
+                }
+            }
         }
     }
 }
@@ -198,12 +204,6 @@ impl Case {
         let mut c = Checker::default();
         c.extend(self.section.validate());
         if self.section.flap.is_some() {
-            c.require(
-                self.aero_model == AeroModel::Uvlm,
-                "flap.hinge",
-                self.section.flap.map_or(1.0, |f| f.hinge),
-                "a flap needs aero.model = \"uvlm\" (the Wagner model has no flap terms yet)",
-            );
             c.require(
                 self.aero.leading_edge == crate::aero::lattice::LeadingEdge::Attached,
                 "flap.hinge",

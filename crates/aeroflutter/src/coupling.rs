@@ -199,13 +199,63 @@ fn chain_rates(
     let end = y.len() - structure.harvester.states();
     let r = model.evaluate(t, &pose, &y[2 * n..end], &mut f[2 * n..end]);
     let voltage = y.get(end).copied().unwrap_or(0.0);
-    let acc = structure.generalised_accelerations(&s, voltage, &r.loads);
+    let (acc, loads) = chain_accelerations(structure, &s, voltage, &r);
     f[..n].copy_from_slice(&y[n..2 * n]);
     f[n..2 * n].copy_from_slice(&acc[..n]);
     if end < y.len() {
         f[end] = voltage_rate(structure, &s, voltage);
     }
-    r.loads
+    loads
+}
+
+/// The accelerations of a section with a flap under the loads `r`, and the
+/// loads at those accelerations: with an apparent mass `M` (loads =
+/// base + M acc) and the structure affine in the loads (acc = acc0 + G
+/// loads, `G` from unit loads), `(I - G M) acc = acc0 + G base`.
+fn chain_accelerations(
+    structure: &Structure,
+    s: &State,
+    voltage: f64,
+    r: &AeroLoads,
+) -> ([f64; 3], Loads) {
+    let at = |l: &Loads| structure.generalised_accelerations(s, voltage, l);
+    let base = at(&r.loads);
+    let Some(m) = r.flap_apparent_mass else {
+        return (base, r.loads);
+    };
+    // The structure's gains over (Cn, Cm, Cl, Ch): Lagrange's equations
+    // take Cl, Cm and Ch (Cn does not enter).
+    let zero = at(&Loads::default());
+    let unit = |k: usize| {
+        let mut l = Loads::default();
+        match k {
+            0 => l.cl = 1.0,
+            1 => l.cm = 1.0,
+            _ => l.ch = 1.0,
+        }
+        let a = at(&l);
+        [0, 1, 2].map(|i| a[i] - zero[i])
+    };
+    let g = [unit(0), unit(1), unit(2)];
+    // Rows of M in the order of g's loads: Cl (row 2), Cm (1), Ch (3).
+    let rows = [m[2], m[1], m[3]];
+    let n = structure.dof();
+    let mut k = [[0.0; 3]; 3];
+    for i in 0..n {
+        for j in 0..n {
+            let gm: f64 = (0..3).map(|l| g[l][i] * rows[l][j]).sum();
+            k[i][j] = if i == j { 1.0 } else { 0.0 } - gm;
+        }
+    }
+    let acc = crate::numerics::solve_small(n, k, base);
+    let with = |b: f64, row: [f64; 3]| b + row[0] * acc[0] + row[1] * acc[1] + row[2] * acc[2];
+    let loads = Loads {
+        cn: with(r.loads.cn, m[0]),
+        cm: with(r.loads.cm, m[1]),
+        cl: with(r.loads.cl, m[2]),
+        ch: with(r.loads.ch, m[3]),
+    };
+    (acc, loads)
 }
 
 /// The harvester's voltage rate `dv/dtau` at section state `s`

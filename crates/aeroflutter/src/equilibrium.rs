@@ -199,6 +199,73 @@ pub fn equilibrium_under(
     Some((h, alpha))
 }
 
+/// The static equilibrium of `case`'s section with a flap at reduced
+/// velocity `speed` under `model`'s steady loads (its settled flow at each
+/// trial pose): Newton's method on the accelerations at rest in `(h,
+/// alpha, beta)`, with a finite-difference Jacobian, from the undeflected
+/// section. `None` when it does not converge (static divergence, or no
+/// plunge stiffness under a load).
+pub fn chain_equilibrium(
+    model: &dyn AerodynamicModel,
+    case: &crate::Case,
+    speed: f64,
+) -> Option<crate::structure::State> {
+    use crate::structure::State;
+    let structure = case.structure(speed);
+    let mut model = model.clone_box();
+    let mut scratch = vec![0.0; model.state_names().len()];
+    let b = 0.5 * case.aero.elements as f64;
+    let mut residual = |q: [f64; 3]| {
+        let s = State {
+            h: q[0] * b,
+            alpha: q[1],
+            beta: q[2],
+            ..State::default()
+        };
+        let loads = model.settle(&structure.pose(&s), &mut scratch);
+        let acc = structure.generalised_accelerations(&s, 0.0, &loads);
+        [acc[0] / b, acc[1], acc[2]]
+    };
+    // Unknowns: plunge in semichords, pitch and flap in radians.
+    let mut q = [0.0f64; 3];
+    for _ in 0..60 {
+        let r = residual(q);
+        let mut jac = [[0.0; 3]; 3];
+        for k in 0..3 {
+            let step = 1e-7 * q[k].abs().max(1e-3);
+            let mut p = q;
+            p[k] += step;
+            let rp = residual(p);
+            for i in 0..3 {
+                jac[i][k] = (rp[i] - r[i]) / step;
+            }
+        }
+        let dq = crate::numerics::solve_small(3, jac, r.map(|v| -v));
+        if dq.iter().any(|v| !v.is_finite()) {
+            return None;
+        }
+        for k in 0..3 {
+            q[k] += dq[k];
+        }
+        if q[1].abs() > 1.5 || q[2].abs() > 1.5 {
+            return None;
+        }
+        if dq
+            .iter()
+            .zip(&q)
+            .all(|(d, v)| d.abs() < 1e-12 * v.abs().max(1.0))
+        {
+            return Some(State {
+                h: q[0] * b,
+                alpha: q[1],
+                beta: q[2],
+                ..State::default()
+            });
+        }
+    }
+    None
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

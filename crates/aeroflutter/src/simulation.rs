@@ -11,7 +11,7 @@
 use crate::aero::{self, AeroState, AerodynamicModel, Loads, Pose, Wake};
 use crate::case::Case;
 use crate::coupling::{self, FreeResponse, ModelStates, StateLayout};
-use crate::equilibrium::model_equilibrium;
+use crate::equilibrium::{chain_equilibrium, model_equilibrium};
 use crate::error::{InvalidParameter, InvalidParameters, SimulationError};
 use crate::hamming::{Hamming, HammingState};
 use crate::history::StepRecord;
@@ -106,9 +106,20 @@ impl Simulation {
         let (pose, state, release) = match prescribed {
             Some(pose) => (pose, structure.state_of(&pose), None),
             None => {
-                let (h0, a0) = if case.about_equilibrium {
+                let rest = if case.about_equilibrium {
                     let model = build(&case, Pose::default());
-                    model_equilibrium(&*model, &case, case.reduced_velocity).ok_or_else(|| {
+                    let found = if case.section.flap.is_some() {
+                        chain_equilibrium(&*model, &case, case.reduced_velocity)
+                    } else {
+                        model_equilibrium(&*model, &case, case.reduced_velocity).map(|(h, a)| {
+                            State {
+                                h,
+                                alpha: a,
+                                ..State::default()
+                            }
+                        })
+                    };
+                    found.ok_or_else(|| {
                         InvalidParameters(vec![InvalidParameter {
                             key: "initial.about_equilibrium",
                             value: "true".into(),
@@ -118,19 +129,16 @@ impl Simulation {
                         }])
                     })?
                 } else {
-                    (0.0, 0.0)
+                    State::default()
                 };
                 let release = State {
-                    h: h0 + case.initial.h,
-                    alpha: a0 + case.initial.alpha,
+                    h: rest.h + case.initial.h,
+                    alpha: rest.alpha + case.initial.alpha,
+                    beta: rest.beta + case.initial.beta,
                     ..case.initial
                 };
                 if case.hold_steps > 0 {
-                    let held = State {
-                        h: h0,
-                        alpha: a0,
-                        ..State::default()
-                    };
+                    let held = rest;
                     (structure.pose(&held), held, Some(release))
                 } else {
                     (structure.pose(&release), release, Some(release))

@@ -199,3 +199,126 @@ fn harmonic_flap_loads_against_theodorsen() {
         }
     }
 }
+
+/// A section with a flap (Theodorsen's nondimensional groups).
+fn flapped_section(
+    base: aeroflutter::section::Section,
+    hinge: f64,
+    frequency_ratio: f64,
+    static_unbalance: f64,
+    radius_of_gyration: f64,
+) -> aeroflutter::section::Section {
+    aeroflutter::section::Section {
+        flap: Some(aeroflutter::section::Flap {
+            hinge,
+            frequency_ratio,
+            static_unbalance,
+            radius_of_gyration,
+            preset_angle: 0.0,
+        }),
+        ..base
+    }
+}
+
+/// The Conner section's nondimensional groups (its published masses and
+/// stiffnesses per unit span, air at 1.225 kg/m^3).
+fn conner() -> aeroflutter::section::Section {
+    use aeroflutter::section::Section;
+    let (b, m, m_t): (f64, f64, f64) = (0.127, 1.558, 3.3843);
+    let (s_a, i_a, k_h, k_a): (f64, f64, f64, f64) = (0.08587, 0.01347, 2818.4, 37.342);
+    let (s_b, i_b, k_b): (f64, f64, f64) = (0.00395, 0.0003264, 3.8950);
+    let w_a = (k_a / i_a).sqrt();
+    let base = Section {
+        mass_ratio: m / (std::f64::consts::PI * 1.225 * b * b),
+        frequency_ratio: (k_h / m_t).sqrt() / w_a,
+        radius_of_gyration: (i_a / (m * b * b)).sqrt(),
+        elastic_axis: -0.5,
+        cg_offset: s_a / (m * b),
+        heave_mass_ratio: m_t / m,
+        flap: None,
+    };
+    flapped_section(
+        base,
+        0.5,
+        (k_b / i_b).sqrt() / w_a,
+        s_b / (m * b),
+        (i_b / (m * b * b)).sqrt(),
+    )
+}
+
+/// The Wagner model with Theodorsen's flap terms, linearised (state space,
+/// its Jacobian by differences of the time-domain right-hand side), flutters
+/// where the three-degree V-g determinant with Jones's lift deficiency says:
+/// two formulations, one in time and one in frequency, of the same model.
+#[test]
+fn wagner_flap_flutter_matches_the_three_degree_determinant() {
+    use aeroflutter::linear::continuous::growth_flutter;
+    use aeroflutter::section::Section;
+    use aeroflutter::theory::flap::vg_flutter3_with;
+    use aeroflutter::theory::flutter::jones_lift_deficiency;
+    let sections = [
+        (
+            "Table 1 with a flap",
+            flapped_section(Section::TABLE1, 0.5, 1.5, 0.0125, 0.25),
+        ),
+        ("Conner", conner()),
+        (
+            "soft flap",
+            flapped_section(Section::LEE, 0.6, 0.5, 0.002, 0.08),
+        ),
+    ];
+    for (name, section) in sections {
+        let oracle = vg_flutter3_with(&section, jones_lift_deficiency).expect("V-g flutter");
+        let mut case = aeroflutter::Case::table1();
+        case.section = section;
+        case.aero_model = aeroflutter::AeroModel::Wagner;
+        let v = oracle.reduced_velocity;
+        let (speed, s) = growth_flutter(&case, 0.3 * v, 3.0 * v, 0.01 * v).expect("flutter");
+        println!(
+            "{name}: state space V_F {speed:.7} w {:.6}; V-g {:.7} w {:.6}",
+            s.im, oracle.reduced_velocity, oracle.frequency
+        );
+        assert!(
+            ((speed - v) / v).abs() < 1e-5,
+            "{name}: {speed} against {v}"
+        );
+        assert!(
+            (s.im - oracle.frequency).abs() < 1e-4,
+            "{name}: {} against {}",
+            s.im,
+            oracle.frequency
+        );
+    }
+}
+
+/// The Conner section with the Wagner model: flutter speed and frequency
+/// in SI units, without structural damping and with the published damping
+/// ratios (pitch 0.01626, heave 0.0113, flap 0.0115), against the
+/// published 23.9 m/s and 6.112 Hz (their two-lag model with the measured
+/// damping).
+#[test]
+fn conner_flutter_with_the_wagner_model() {
+    use aeroflutter::linear::continuous::growth_flutter;
+    let section = conner();
+    let w_a = (37.342f64 / 0.01347).sqrt();
+    let b = 0.127;
+    let mut case = aeroflutter::Case::table1();
+    case.section = section;
+    case.aero_model = aeroflutter::AeroModel::Wagner;
+    let (v0, s0) = growth_flutter(&case, 2.0, 6.0, 0.02).unwrap();
+    case.springs.pitch_damping = 0.01626;
+    case.springs.plunge_damping = 0.0113;
+    case.springs.flap_damping = 0.0115;
+    let (v1, s1) = growth_flutter(&case, 2.0, 6.0, 0.02).unwrap();
+    let si = |v: f64, w: f64| (v * b * w_a, w * w_a / (2.0 * std::f64::consts::PI));
+    let (u0, f0) = si(v0, s0.im);
+    let (u1, f1) = si(v1, s1.im);
+    println!("Conner, Wagner: undamped {u0:.3} m/s {f0:.3} Hz; damped {u1:.3} m/s {f1:.3} Hz");
+    // Within 2 % of the published speed and 1 % of its frequency; the
+    // structural damping raises the speed.
+    for (u, f) in [(u0, f0), (u1, f1)] {
+        assert!((u / 23.9 - 1.0).abs() < 0.02, "{u} m/s");
+        assert!((f / 6.112 - 1.0).abs() < 0.01, "{f} Hz");
+    }
+    assert!(u1 > u0);
+}

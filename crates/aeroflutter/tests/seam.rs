@@ -63,6 +63,7 @@ impl AerodynamicModel for QuasiSteady {
                 ..Loads::default()
             },
             apparent_mass: Some([mass_n, mass_m, mass_n]),
+            ..AeroLoads::default()
         }
     }
 

@@ -86,6 +86,9 @@ pub struct Indicial {
     pub inflow: Inflow,
     /// The leading-edge suction parameter of the last evaluation.
     lesp: f64,
+    /// A trailing-edge flap: its hinge `c` (semichords from mid-chord) and
+    /// Theodorsen's functions `T_1 .. T_14` there (`None`: no flap).
+    flap: Option<(f64, [f64; 15])>,
 }
 
 impl Indicial {
@@ -102,6 +105,104 @@ impl Indicial {
             elastic_axis,
             inflow,
             lesp: 0.0,
+            flap: None,
+        }
+    }
+
+    /// The model with a trailing-edge flap hinged at `hinge` semichords
+    /// from mid-chord: Theodorsen's flap terms (NACA Report 496) with the
+    /// same Jones lags on the circulatory part (see [`Indicial::flap_loads`]).
+    #[must_use]
+    pub fn with_flap(mut self, hinge: f64) -> Self {
+        self.flap = Some((
+            hinge,
+            crate::theory::flap::t_functions(hinge, self.elastic_axis),
+        ));
+        self
+    }
+
+    /// The loads of the flapped section: `[Cn, Cm, Cl, Ch]` without their
+    /// acceleration terms, and those terms' matrix over `(h'', alpha'',
+    /// beta'')`. With `T_i` at the hinge `c`, the normal flow
+    /// `w = theta - h' + (1/2 - e) alpha' / A + T_10 beta / pi + T_11 beta'
+    /// / (2 pi A)` drives the lags, and
+    ///
+    /// ```text
+    /// Cn = 2 pi Q + (pi/A)(alpha' - h'') - (pi e/A^2) alpha'' - (T_4/A) beta' - (T_1/A^2) beta''
+    /// Cm = pi (e + 1/2) Q - (pi/2)[e h''/A + (1/2 - e) alpha'/A + (1/8 + e^2) alpha''/A^2]
+    ///      - [(T_4 + T_10) beta + (T_1 - T_8 - (c - e) T_4 + T_11/2) beta'/A
+    ///         - (T_7 + (c - e) T_1) beta''/A^2] / 2
+    /// Ch = -T_12 Q / 2 + (2 T_9 + T_1 - (e - 1/2) T_4) alpha'/(2A) - T_13 alpha''/A^2
+    ///      - (T_5 - T_4 T_10) beta/(2 pi) + T_4 T_11 beta'/(4 pi A) + T_3 beta''/(2 pi A^2)
+    ///      - T_1 h''/(2A)
+    /// ```
+    ///
+    /// (`beta` the pose's whole flap angle, preset included).
+    pub fn flap_loads(&self, w: f64, z: [f64; 2], pose: &Pose) -> ([f64; 4], [[f64; 3]; 4]) {
+        let (c, t) = self.flap.unwrap_or((1.0, [0.0; 15]));
+        let (a, e) = (self.unit, self.elastic_axis);
+        let q = Self::circulatory(w, z);
+        let (ad, b, bd) = (pose.alpha_dot, pose.beta, pose.beta_dot);
+        let cn = 2.0 * PI * q + PI / a * ad - t[4] / a * bd;
+        let cm = PI * (e + 0.5) * q
+            - 0.5 * PI * (0.5 - e) * ad / a
+            - 0.5 * ((t[4] + t[10]) * b + (t[1] - t[8] - (c - e) * t[4] + 0.5 * t[11]) * bd / a);
+        let ch = -0.5 * t[12] * q + (2.0 * t[9] + t[1] - (e - 0.5) * t[4]) * ad / (2.0 * a)
+            - (t[5] - t[4] * t[10]) * b / (2.0 * PI)
+            + t[4] * t[11] * bd / (4.0 * PI * a);
+        let a2 = a * a;
+        let rn = [-PI / a, -PI * e / a2, -t[1] / a2];
+        let m = [
+            rn,
+            [
+                -0.5 * PI * e / a,
+                -0.5 * PI * (0.125 + e * e) / a2,
+                0.5 * (t[7] + (c - e) * t[1]) / a2,
+            ],
+            rn,
+            [-t[1] / (2.0 * a), -t[13] / a2, t[3] / (2.0 * PI * a2)],
+        ];
+        ([cn, cm, cn, ch], m)
+    }
+
+    /// [`AerodynamicModel::evaluate`] of the flapped section (gusts as
+    /// without a flap).
+    fn evaluate_flapped(
+        &mut self,
+        t: f64,
+        pose: &Pose,
+        states: &[f64],
+        rates: &mut [f64],
+    ) -> AeroLoads {
+        let w = self.downwash(t, pose) + self.flap_downwash(pose);
+        let z = [states[0], states[1]];
+        let (mut base, m) = self.flap_loads(w, z, pose);
+        self.lesp = Self::circulatory(w, z) - 0.5 * pose.alpha_dot / self.unit;
+        rates[..2].copy_from_slice(&self.state_rates(w, z));
+        if self.inflow.gust.is_active() {
+            let w_g = self.inflow.gust.average(t, 0.0, 1.0);
+            let (q, g_rates) = self.gust_parts(w_g, [states[2], states[3], states[4]]);
+            let (_, tf) = self.flap.unwrap_or((1.0, [0.0; 15]));
+            base[0] += 2.0 * PI * q;
+            base[1] += PI * (self.elastic_axis + 0.5) * q;
+            base[2] += 2.0 * PI * q;
+            base[3] -= 0.5 * tf[12] * q;
+            self.lesp += q;
+            rates[2..5].copy_from_slice(&g_rates);
+        }
+        let [cn, cm, cl, ch] = base;
+        AeroLoads {
+            loads: Loads { cn, cm, cl, ch },
+            apparent_mass: None,
+            flap_apparent_mass: Some(m),
+        }
+    }
+
+    /// The flap's share of the 3/4-chord normal flow (0 without a flap).
+    fn flap_downwash(&self, pose: &Pose) -> f64 {
+        match self.flap {
+            None => 0.0,
+            Some((_, t)) => t[10] * pose.beta / PI + t[11] * pose.beta_dot / (2.0 * PI * self.unit),
         }
     }
 
@@ -183,6 +284,9 @@ impl AerodynamicModel for Indicial {
     }
 
     fn evaluate(&mut self, t: f64, pose: &Pose, states: &[f64], rates: &mut [f64]) -> AeroLoads {
+        if self.flap.is_some() {
+            return self.evaluate_flapped(t, pose, states, rates);
+        }
         let w = self.downwash(t, pose);
         let z = [states[0], states[1]];
         let ((mut cn, mut cm), m) = self.load_parts(w, z, pose.alpha_dot);
@@ -212,6 +316,7 @@ impl AerodynamicModel for Indicial {
                 ch: 0.0,
             },
             apparent_mass: Some([m[0], m[1], m[0]]),
+            flap_apparent_mass: None,
         }
     }
 
@@ -222,6 +327,22 @@ impl AerodynamicModel for Indicial {
     }
 
     fn settle(&mut self, pose: &Pose, states: &mut [f64]) -> Loads {
+        if self.flap.is_some() {
+            let at_rest = Pose {
+                h_dot: 0.0,
+                alpha_dot: 0.0,
+                beta_dot: 0.0,
+                ..*pose
+            };
+            let w = pose.theta + self.flap_downwash(&at_rest);
+            let z = Self::steady_states(w);
+            states[..2].copy_from_slice(&z);
+            for g in states.iter_mut().skip(2) {
+                *g = 0.0;
+            }
+            let ([cn, cm, cl, ch], _) = self.flap_loads(w, z, &at_rest);
+            return Loads { cn, cm, cl, ch };
+        }
         states[..2].copy_from_slice(&Self::steady_states(pose.theta));
         // No gust before it arrives.
         for g in states.iter_mut().skip(2) {
@@ -234,6 +355,10 @@ impl AerodynamicModel for Indicial {
             cl: cn,
             ch: 0.0,
         }
+    }
+
+    fn max_hinges(&self) -> usize {
+        1
     }
 
     fn steady_loads(&self) -> SteadyLoads {

@@ -34,6 +34,10 @@ pub struct AeroLoads {
     /// and radians per unit time squared), for a model whose loads depend
     /// on the accelerations explicitly; `None` otherwise.
     pub apparent_mass: Option<[[f64; 2]; 3]>,
+    /// The same for a section with a flap: `d(Cn, Cm, Cl, Ch) / d(h'',
+    /// alpha'', beta'')`, for a model whose loads depend on the
+    /// accelerations explicitly; `None` otherwise.
+    pub flap_apparent_mass: Option<[[f64; 3]; 4]>,
 }
 
 impl AeroLoads {
@@ -176,6 +180,12 @@ pub trait AerodynamicModel: std::fmt::Debug + Send + Sync {
     /// The vortex lattice, mutably (replacing its wake).
     fn lattice_mut(&mut self) -> Option<&mut lattice::Aerodynamics> {
         None
+    }
+
+    /// How many hinges (flaps) the model can take: 0 (the straight plate
+    /// only) unless it says more.
+    fn max_hinges(&self) -> usize {
+        0
     }
 
     /// A boxed copy.

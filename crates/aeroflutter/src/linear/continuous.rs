@@ -11,7 +11,7 @@
 use super::model::LinearError;
 use crate::aero::{AerodynamicModel, Pose};
 use crate::case::Case;
-use crate::coupling::{self, SECTION_STATES};
+use crate::coupling;
 use crate::structure::Structure;
 use num_complex::Complex64;
 
@@ -45,27 +45,36 @@ impl ContinuousLinear {
         model: &dyn AerodynamicModel,
     ) -> Result<Self, LinearError> {
         let mut model = model.clone_box();
-        let (h, alpha) = crate::equilibrium::model_equilibrium(&*model, case, speed).ok_or(
-            LinearError::NoEquilibrium {
-                speed,
-                preset_angle_deg: case.preset_angle.to_degrees(),
-            },
-        )?;
+        let no_equilibrium = LinearError::NoEquilibrium {
+            speed,
+            preset_angle_deg: case.preset_angle.to_degrees(),
+        };
         let structure = case.structure(speed);
         // The section, the model's states, then the harvester's voltage
         // (discharged at the equilibrium: one more real root).
         let aero_states = model.state_names().len();
-        let dim = SECTION_STATES + aero_states + case.harvester.states();
-        let mut y0 = vec![h, alpha, 0.0, 0.0];
-        y0.resize(dim, 0.0);
-        let pose = Pose {
-            h,
-            theta: case.preset_angle + alpha,
-            h_dot: 0.0,
-            alpha_dot: 0.0,
-            ..Pose::default()
+        let layout = coupling::StateLayout::of(&structure, &*model);
+        let dim = layout.len();
+        let section = layout.section();
+        let (mut y0, pose, alpha) = if case.section.flap.is_some() {
+            let rest = crate::equilibrium::chain_equilibrium(&*model, case, speed)
+                .ok_or(no_equilibrium)?;
+            let y = coupling::StateLayout::of_section(&structure).section_vector(&rest);
+            (y, structure.pose(&rest), rest.alpha)
+        } else {
+            let (h, alpha) = crate::equilibrium::model_equilibrium(&*model, case, speed)
+                .ok_or(no_equilibrium)?;
+            let pose = Pose {
+                h,
+                theta: case.preset_angle + alpha,
+                h_dot: 0.0,
+                alpha_dot: 0.0,
+                ..Pose::default()
+            };
+            (vec![h, alpha, 0.0, 0.0], pose, alpha)
         };
-        model.settle(&pose, &mut y0[SECTION_STATES..SECTION_STATES + aero_states]);
+        y0.resize(dim, 0.0);
+        model.settle(&pose, &mut y0[section..section + aero_states]);
         let jacobian = jacobian(&mut *model, &structure, &y0);
         let m = faer::Mat::<f64>::from_fn(dim, dim, |i, j| jacobian[i][j]);
         let w_alpha = case.aero.elements as f64;
@@ -142,4 +151,44 @@ fn jacobian(model: &mut dyn AerodynamicModel, structure: &Structure, y0: &[f64])
         }
     }
     j
+}
+
+/// The flutter point of a continuous model (every state integrated: the
+/// Wagner model) found by the growth rate of its oscillatory roots, for
+/// any number of coordinates (a flap's third branch too): the speed is
+/// raised from `lo` in steps of `step` until an eigenvalue with `Im s /
+/// w_alpha > 0.01` has `Re s > 0`, then bisected to 1e-10. Returns the
+/// flutter speed and the eigenvalue `s / w_alpha` there; `None` if no root
+/// grows below `hi` or the equilibrium is lost first.
+pub fn growth_flutter(case: &Case, lo: f64, hi: f64, step: f64) -> Option<(f64, Complex64)> {
+    let growing = |v: f64| -> Option<Option<Complex64>> {
+        let m = ContinuousLinear::new(case, v).ok()?;
+        Some(
+            m.eigen
+                .iter()
+                .map(|e| e.0)
+                .filter(|s| s.im > 1e-2)
+                .max_by(|a, b| a.re.total_cmp(&b.re))
+                .filter(|s| s.re > 0.0),
+        )
+    };
+    let (mut below, mut v) = (lo, lo);
+    while v <= hi {
+        if growing(v)?.is_some() {
+            let mut above = v;
+            while above - below > 1e-10 {
+                let mid = 0.5 * (below + above);
+                if growing(mid)?.is_some() {
+                    above = mid;
+                } else {
+                    below = mid;
+                }
+            }
+            let s = growing(above)??;
+            return Some((above, s));
+        }
+        below = v;
+        v += step;
+    }
+    None
 }

@@ -221,29 +221,40 @@ pub fn vg_flutter3_with(section: &Section, deficiency: Deficiency) -> Option<Flu
     let ks: Vec<f64> = (0..=steps)
         .map(|i| 3.0 * (0.005f64 / 3.0).powf(i as f64 / steps as f64))
         .collect();
-    let sorted = |k: f64| -> Option<[VgRoot; 3]> {
-        let r = vg_roots3(section, k, deficiency);
-        let mut v = [r[0]?, r[1]?, r[2]?];
-        v.sort_by(|a, b| a.frequency.total_cmp(&b.frequency));
-        Some(v)
+    let branch = |k: f64, f: f64| -> Option<VgRoot> {
+        vg_roots3(section, k, deficiency)
+            .into_iter()
+            .flatten()
+            .min_by(|x, y| (x.frequency - f).abs().total_cmp(&(y.frequency - f).abs()))
     };
-    let mut prev: Option<(f64, [VgRoot; 3])> = None;
+    // Each branch followed by continuity in frequency; a root with Re Z <=
+    // 0 (no oscillation at that k) ends its branch, and the others go on.
+    let mut prev: Vec<(f64, VgRoot)> = Vec::new();
     for &k in &ks {
-        let Some(cur) = sorted(k) else {
-            prev = None;
-            continue;
-        };
-        if let Some((pk, p)) = prev {
-            // The first branch (lowest speed: highest k) to cross.
-            if let Some(b) = (0..3).find(|&b| p[b].damping < 0.0 && cur[b].damping >= 0.0) {
+        let roots: Vec<VgRoot> = vg_roots3(section, k, deficiency)
+            .into_iter()
+            .flatten()
+            .collect();
+        let mut taken = [false; 3];
+        let mut next = Vec::new();
+        for &(pk, p) in &prev {
+            let Some((j, cur)) =
+                roots
+                    .iter()
+                    .enumerate()
+                    .filter(|(j, _)| !taken[*j])
+                    .min_by(|x, y| {
+                        (x.1.frequency - p.frequency)
+                            .abs()
+                            .total_cmp(&(y.1.frequency - p.frequency).abs())
+                    })
+            else {
+                continue;
+            };
+            taken[j] = true;
+            if p.damping < 0.0 && cur.damping >= 0.0 {
                 let (mut hi, mut lo) = (pk, k);
-                let branch = |k: f64, f: f64| -> Option<VgRoot> {
-                    vg_roots3(section, k, deficiency)
-                        .into_iter()
-                        .flatten()
-                        .min_by(|x, y| (x.frequency - f).abs().total_cmp(&(y.frequency - f).abs()))
-                };
-                let mut f = p[b].frequency;
+                let mut f = p.frequency;
                 while (hi - lo).abs() > 1e-12 {
                     let mid = 0.5 * (hi + lo);
                     match branch(mid, f) {
@@ -266,8 +277,12 @@ pub fn vg_flutter3_with(section: &Section, deficiency: Deficiency) -> Option<Flu
                     frequency: r.frequency,
                 });
             }
+            next.push((k, *cur));
         }
-        prev = Some((k, cur));
+        if prev.is_empty() {
+            next = roots.iter().map(|r| (k, *r)).collect();
+        }
+        prev = next;
     }
     None
 }

@@ -775,6 +775,7 @@ impl AerodynamicModel for Aerodynamics {
         AeroLoads {
             loads: self.evaluate_at(t, pose),
             apparent_mass: None,
+            flap_apparent_mass: None,
         }
     }
 
@@ -810,6 +811,10 @@ impl AerodynamicModel for Aerodynamics {
             Some(_) => Err("a different number of elements"),
             None => Err("no flow state for the vortex lattice"),
         }
+    }
+
+    fn max_hinges(&self) -> usize {
+        1
     }
 
     fn leading_edge_suction(&self) -> Option<f64> {
