@@ -84,26 +84,37 @@ fn check_only(command: &Command) -> Result<(), CommandError> {
     Ok(())
 }
 
-/// Refuses a case with a flap for every command but `simulate` (the
-/// flap's linearised lattice, Wagner terms and cycle analyses are still to
-/// come), naming the key.
+/// Refuses a case with a flap where the command cannot take one yet,
+/// naming the key: everything but `simulate` and the Wagner model's
+/// `flutter --method eigen` (the flap's linearised lattice, three-branch
+/// stability and the cycle analyses are still to come).
 fn refuse_flap(command: &Command) -> Result<(), CommandError> {
     if matches!(command, Command::Simulate(_) | Command::Keys(_)) {
         return Ok(());
     }
-    if let Some(common) = command.common() {
-        let resolved = config::load(common.case.as_deref(), &common.set)?;
-        if resolved.case.section.flap.is_some() {
-            return Err(config::InputError::from(format!(
-                "flap.hinge = {}: a section with a flap runs in `aeroflutter simulate` only so \
-                 far (its linearised lattice, flutter, stability and cycle analyses are still \
-                 to come); leave [flap] out for this command",
-                resolved.file.flap.hinge
-            ))
-            .into());
-        }
+    let Some(common) = command.common() else {
+        return Ok(());
+    };
+    let resolved = config::load(common.case.as_deref(), &common.set)?;
+    if resolved.case.section.flap.is_none() {
+        return Ok(());
     }
-    Ok(())
+    let continuous = resolved.case.aero_info().linearisation
+        == aeroflutter::aero::Linearisation::ContinuousStates;
+    if let Command::Flutter(args) = command
+        && args.method == "eigen"
+        && continuous
+    {
+        return Ok(());
+    }
+    Err(config::InputError::from(format!(
+        "flap.hinge = {}: a section with a flap runs in `aeroflutter simulate`, and its flutter \
+         speed in `aeroflutter flutter --method eigen` with aero.model = \"wagner\"; the \
+         linearised lattice, stability and the cycle analyses do not take a flap yet (leave \
+         [flap] out for this command)",
+        resolved.file.flap.hinge
+    ))
+    .into())
 }
 
 /// Runs a parsed subcommand.

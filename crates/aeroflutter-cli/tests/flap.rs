@@ -96,3 +96,58 @@ fn bad_flap_input_is_refused_naming_the_key() {
         &["history.csv", "case.resolved.toml"],
     );
 }
+
+/// The Conner section with its flap from its rig in SI units: the Wagner
+/// model's flutter speed and frequency with the published damping, against
+/// the published 23.9 m/s and 6.112 Hz; the classical reference is the
+/// three-degree determinant's.
+#[test]
+fn conner_flap_flutter_in_si_units() {
+    let dir = tempfile::tempdir().unwrap();
+    let case = format!(
+        "{}/../../cases/conner1997_flap.toml",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let out = aeroflutter()
+        .args(["flutter", "--quiet", "--method", "eigen", &case, "--out"])
+        .arg(dir.path())
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let doc = common::json(&dir.path().join("flutter.json"));
+    let r = &doc["results"][0];
+    let (u, f) = (
+        r["flutter_speed_m_s"].as_f64().unwrap(),
+        r["flutter_frequency_hz"].as_f64().unwrap(),
+    );
+    assert!((u / 23.9 - 1.0).abs() < 0.02, "{u} m/s");
+    assert!((f / 6.112 - 1.0).abs() < 0.01, "{f} Hz");
+    // Theodorsen's exact C(k), undamped: the Wagner model (Jones's fit)
+    // within 1 % of it.
+    let v = r["flutter_speed"].as_f64().unwrap();
+    let classical = doc["theodorsen"]["flutter_speed"].as_f64().unwrap();
+    assert!(
+        (v / classical - 1.0).abs() < 0.01,
+        "{v} against {classical}"
+    );
+    // The lattice cannot linearise a flap yet: refused, naming the key.
+    let o = aeroflutter()
+        .args([
+            "flutter",
+            "--method",
+            "eigen",
+            &case,
+            "--set",
+            "aero.model=uvlm",
+            "--out",
+        ])
+        .arg(dir.path().join("x"))
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("flap.hinge"));
+}

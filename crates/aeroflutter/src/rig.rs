@@ -44,6 +44,16 @@ pub struct RigParameters {
     /// Span, m: the masses, inertia, stiffnesses and damping are totals
     /// over it (0: they are per unit span).
     pub span_m: f64,
+    /// The flap's inertia `I_b` about its hinge, kg m^2 (0: no flap given
+    /// here; the hinge is `flap.hinge`).
+    pub flap_inertia_kg_m2: f64,
+    /// The flap's static unbalance `S_b` about its hinge, kg m (positive:
+    /// its centre of mass aft of the hinge).
+    pub flap_static_unbalance_kg_m: f64,
+    /// The hinge's stiffness `k_b`, N m/rad.
+    pub flap_stiffness_nm_rad: f64,
+    /// The flap's viscous damping ratio `zeta_b` (as measured).
+    pub flap_damping_ratio: f64,
 }
 
 /// A rig converted to the nondimensional section: its groups, spring
@@ -75,6 +85,25 @@ pub struct Rig {
     pub pitch_quadratic: f64,
     /// Cubic spring coefficient `c = k_a3 / k_a`, per radian squared.
     pub pitch_cubic: f64,
+    /// The flap's groups when the rig gives one: `r_b = sqrt(I_b / (m_w
+    /// b^2))`, `x_b = S_b / (m_w b)`, `w_b / w_alpha` with `w_b = sqrt(k_b /
+    /// I_b)`, and `zeta_b`.
+    pub flap: Option<RigFlap>,
+}
+
+/// A rig's flap in the nondimensional groups of `[flap]`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RigFlap {
+    /// `r_b = sqrt(I_b / (m_w b^2))`, semichords.
+    pub radius_of_gyration: f64,
+    /// `x_b = S_b / (m_w b)`, semichords.
+    pub static_unbalance: f64,
+    /// `w_b / w_alpha`.
+    pub frequency_ratio: f64,
+    /// Damping ratio `zeta_b`.
+    pub damping: f64,
+    /// The flap's natural frequency about a fixed hinge, `w_b`, rad/s.
+    pub frequency_rad_s: f64,
 }
 
 impl RigParameters {
@@ -87,6 +116,10 @@ impl RigParameters {
     pub fn convert(&self) -> Result<Rig, Vec<String>> {
         let p = self;
         let mut problems = Vec::new();
+        let flap_given = p.flap_inertia_kg_m2 != 0.0
+            || p.flap_static_unbalance_kg_m != 0.0
+            || p.flap_stiffness_nm_rad != 0.0
+            || p.flap_damping_ratio != 0.0;
         let mut positive = |key: &str, v: f64| {
             if !(v.is_finite() && v > 0.0) {
                 problems.push(format!(
@@ -101,6 +134,9 @@ impl RigParameters {
         positive("heave_stiffness_n_m", p.heave_stiffness_n_m);
         positive("pitch_stiffness_nm_rad", p.pitch_stiffness_nm_rad);
         positive("air_density_kg_m3", p.air_density_kg_m3);
+        if flap_given {
+            positive("flap_inertia_kg_m2", p.flap_inertia_kg_m2);
+        }
         for (key, v) in [
             ("static_unbalance_kg_m", p.static_unbalance_kg_m),
             (
@@ -116,10 +152,18 @@ impl RigParameters {
                 problems.push(format!("rig.{key} = {v}: must be finite"));
             }
         }
+        if flap_given && !p.flap_static_unbalance_kg_m.is_finite() {
+            problems.push(format!(
+                "rig.flap_static_unbalance_kg_m = {}: must be finite",
+                p.flap_static_unbalance_kg_m
+            ));
+        }
         for (key, v) in [
             ("heave_damping_ns_m", p.heave_damping_ns_m),
             ("pitch_damping_nms_rad", p.pitch_damping_nms_rad),
             ("span_m", p.span_m),
+            ("flap_stiffness_nm_rad", p.flap_stiffness_nm_rad),
+            ("flap_damping_ratio", p.flap_damping_ratio),
         ] {
             if !(v.is_finite() && v >= 0.0) {
                 problems.push(format!("rig.{key} = {v}: must be >= 0"));
@@ -170,6 +214,21 @@ impl RigParameters {
         }
         let wa = (ka / ia).sqrt();
         let wh = (kh / mt).sqrt();
+        let flap = flap_given.then(|| {
+            let (ib, sb, kb) = (
+                p.flap_inertia_kg_m2 * per,
+                p.flap_static_unbalance_kg_m * per,
+                p.flap_stiffness_nm_rad * per,
+            );
+            let wb = (kb / ib).sqrt();
+            RigFlap {
+                radius_of_gyration: (ib / (mw * b * b)).sqrt(),
+                static_unbalance: sb / (mw * b),
+                frequency_ratio: wb / wa,
+                damping: p.flap_damping_ratio,
+                frequency_rad_s: wb,
+            }
+        });
         Ok(Rig {
             parameters: *p,
             mass_ratio: mw / (std::f64::consts::PI * p.air_density_kg_m3 * b * b),
@@ -183,6 +242,7 @@ impl RigParameters {
             plunge_damping: ch / (2.0 * mt * wh),
             pitch_quadratic: ka2 / ka,
             pitch_cubic: ka3 / ka,
+            flap,
         })
     }
 }
@@ -233,6 +293,7 @@ mod tests {
             pitch_damping_nms_rad: 0.5628,
             air_density_kg_m3: 1.204,
             span_m: 0.0,
+            ..RigParameters::default()
         };
         let r = p.convert().unwrap();
         let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * b.abs();

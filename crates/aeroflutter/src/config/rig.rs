@@ -6,8 +6,8 @@ use super::CaseFile;
 
 /// The keys of `[section]` and `[structure]` that a `[rig]` replaces,
 /// with the rig's derived value of each.
-fn rig_replaces(r: &crate::rig::Rig) -> [(&'static str, f64); 10] {
-    [
+fn rig_replaces(r: &crate::rig::Rig) -> Vec<(&'static str, f64)> {
+    let mut keys = vec![
         ("section.mass_ratio", r.mass_ratio),
         ("section.frequency_ratio", r.frequency_ratio),
         ("section.radius_of_gyration", r.radius_of_gyration),
@@ -18,7 +18,16 @@ fn rig_replaces(r: &crate::rig::Rig) -> [(&'static str, f64); 10] {
         ("structure.pitch_cubic", r.pitch_cubic),
         ("structure.pitch_damping", r.pitch_damping),
         ("structure.plunge_damping", r.plunge_damping),
-    ]
+    ];
+    if let Some(f) = r.flap {
+        keys.extend([
+            ("flap.radius_of_gyration", f.radius_of_gyration),
+            ("flap.static_unbalance", f.static_unbalance),
+            ("flap.frequency_ratio", f.frequency_ratio),
+            ("flap.damping", f.damping),
+        ]);
+    }
+    keys
 }
 
 /// The rig of a case file, converted (`None` without a `[rig]`; an
@@ -72,6 +81,10 @@ fn slot<'a>(file: &'a mut CaseFile, key: &str) -> &'a mut f64 {
         "structure.pitch_quadratic" => &mut file.structure.pitch_quadratic,
         "structure.pitch_cubic" => &mut file.structure.pitch_cubic,
         "structure.pitch_damping" => &mut file.structure.pitch_damping,
+        "flap.radius_of_gyration" => &mut file.flap.radius_of_gyration,
+        "flap.static_unbalance" => &mut file.flap.static_unbalance,
+        "flap.frequency_ratio" => &mut file.flap.frequency_ratio,
+        "flap.damping" => &mut file.flap.damping,
         _ => &mut file.structure.plunge_damping,
     }
 }

@@ -543,6 +543,10 @@ pub fn restabilisation_above(
     f: &EigenFlutter,
     upto: f64,
 ) -> Result<Option<EigenFlutter>, StabilityError> {
+    if case.section.flap.is_some() {
+        // Three branches are not followed yet.
+        return Ok(None);
+    }
     let v0 = f.flutter_speed;
     let end = static_divergence_speed(case).map_or(upto, |d| upto.min(0.999 * d));
     if end <= v0 {
@@ -565,6 +569,9 @@ pub fn eigen_flutter(case: &Case, options: &LinearOptions) -> Result<EigenFlutte
     let reference = crate::theory::flutter::vg_flutter(&case.section)
         .map(|f| f.reduced_velocity)
         .unwrap_or(2.0);
+    if case.section.flap.is_some() {
+        return flap_flutter(case, reference);
+    }
     let start = 0.5 * reference;
     let step = 0.05 * reference;
     let mut points: Vec<[EigenPoint; 2]> = Vec::new();
@@ -600,6 +607,42 @@ pub fn eigen_flutter(case: &Case, options: &LinearOptions) -> Result<EigenFlutte
     Err(StabilityError::NoFlutter {
         lo: start,
         hi: v - step,
+    })
+}
+
+/// [`eigen_flutter`] of a section with a flap: the continuous model's
+/// growth-rate search ([`super::continuous::growth_flutter`]) from 0.2 to
+/// 8 times `reference` (the classical flutter speed); the linearised
+/// lattice has no flap coordinate yet. The branch is the in-vacuo mode
+/// nearest the flutter frequency (0 lowest).
+fn flap_flutter(case: &Case, reference: f64) -> Result<EigenFlutter, StabilityError> {
+    if case.aero_info().linearisation != Linearisation::ContinuousStates {
+        return Err(StabilityError::Model(LinearError::Flap));
+    }
+    let (lo, hi) = (0.2 * reference, 8.0 * reference);
+    let Some((v, sigma)) = super::continuous::growth_flutter(case, lo, hi, 0.01 * reference) else {
+        return Err(StabilityError::NoFlutter { lo, hi });
+    };
+    let model = ContinuousLinear::new(case, v)?;
+    let (h, alpha) = model.mode(sigma);
+    let b = 0.5 * case.aero.elements as f64;
+    let ratio = h / (alpha * b);
+    let branch = crate::structure::lagrange::vacuum_frequencies(&case.section)
+        .iter()
+        .enumerate()
+        .min_by(|x, y| (x.1 - sigma.im).abs().total_cmp(&(y.1 - sigma.im).abs()))
+        .map_or(0, |(i, _)| i);
+    Ok(EigenFlutter {
+        flutter_speed: v,
+        flutter_frequency: sigma.im,
+        branch,
+        mode: ModeShape {
+            plunge_over_pitch: ratio.norm(),
+            phase: ratio.arg(),
+            phase_deg: ratio.arg().to_degrees(),
+        },
+        static_pitch: model.steady_alpha,
+        crossing: Crossing::Onset,
     })
 }
 

@@ -127,8 +127,13 @@ pub fn vg_flutter(section: &Section) -> Option<FlutterPoint> {
 }
 
 /// [`vg_flutter`] with the lift-deficiency function `deficiency` (e.g.
-/// [`jones_lift_deficiency`]: the flutter point of the Wagner model).
+/// [`jones_lift_deficiency`]: the flutter point of the Wagner model). A
+/// section with a flap has the three-degree determinant's
+/// ([`super::flap::vg_flutter3_with`]).
 pub fn vg_flutter_with(section: &Section, deficiency: Deficiency) -> Option<FlutterPoint> {
+    if section.flap.is_some() {
+        return super::flap::vg_flutter3_with(section, deficiency);
+    }
     let ks: Vec<f64> = (0..=3000)
         .map(|i| 3.0 * (0.01f64 / 3.0).powf(i as f64 / 3000.0))
         .collect();
