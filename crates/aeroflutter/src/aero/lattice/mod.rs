@@ -14,6 +14,7 @@
 //! lumped-vortex plate are singular, as the method intends.
 
 pub mod amalgamate;
+pub mod deflected;
 mod dispatch;
 pub mod fmm;
 pub mod kernel;
@@ -169,6 +170,9 @@ pub struct Aerodynamics {
     /// The flap angle `solver` was built for (the plate's influence on
     /// itself changes with it; 0: the straight plate).
     solver_beta: f64,
+    /// The constant part of a flapped plate's system (`None` without a
+    /// flap).
+    deflected: Option<deflected::DeflectedSystem>,
     wake: Wake,
     /// Bound circulations at the last accepted step.
     gamma: Vec<f64>,
@@ -248,6 +252,9 @@ impl Aerodynamics {
             elastic_axis,
             solver: CirculationSolver::new(n),
             solver_beta: 0.0,
+            deflected: plate
+                .has_flap()
+                .then(|| deflected::DeflectedSystem::new(&plate)),
             plate,
             wake: Wake::default(),
             gamma: vec![0.0; n],
@@ -414,8 +421,10 @@ impl Aerodynamics {
     /// when it differs from the one the solver has (a plate without a flap
     /// keeps the one built at the start).
     fn ensure_solver(&mut self, pose: &Pose) {
-        if self.plate.has_flap() && pose.beta != self.solver_beta {
-            self.solver = CirculationSolver::deflected(&self.plate, pose);
+        if let Some(system) = &self.deflected
+            && pose.beta != self.solver_beta
+        {
+            self.solver = system.solver(&self.plate, pose);
             self.solver_beta = pose.beta;
         }
     }

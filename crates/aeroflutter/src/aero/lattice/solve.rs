@@ -72,7 +72,11 @@ impl CirculationSolver {
 
     /// The solver of influence matrix `a` (`n x n`, row-major).
     fn from_matrix(n: usize, a: Vec<f64>) -> Self {
-        let inverse = invert(n, a);
+        Self::from_inverse(n, invert(n, a))
+    }
+
+    /// The solver of the influence matrix whose inverse is `inverse`.
+    pub(super) fn from_inverse(n: usize, inverse: Vec<f64>) -> Self {
         let column_sums = (0..n)
             .map(|j| (0..n).map(|i| inverse[i * n + j]).sum())
             .collect();
@@ -202,7 +206,7 @@ impl CirculationSolver {
 /// [`CirculationSolver::solve`] every corrector evaluation; replacing it by
 /// faer's LU would change the bits of every history, for a step that runs
 /// once per plate.
-fn invert(n: usize, mut a: Vec<f64>) -> Vec<f64> {
+pub(super) fn invert(n: usize, mut a: Vec<f64>) -> Vec<f64> {
     let mut inv = vec![0.0; n * n];
     for i in 0..n {
         inv[i * n + i] = 1.0;
