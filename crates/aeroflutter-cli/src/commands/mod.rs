@@ -309,6 +309,36 @@ pub fn structure_label(case: &aeroflutter::Case) -> String {
         if s.pitch_freeplay != 0.0 {
             parts.push(format!("freeplay +-{} deg", degrees(s.pitch_freeplay)));
         }
+        if let Some(f) = case.section.flap {
+            parts.push(if symbols {
+                format!(
+                    "flap c {} w_b/w_a {}",
+                    short(f.hinge),
+                    short(f.frequency_ratio)
+                )
+            } else {
+                format!(
+                    "flap hinged at c = {}, w_beta/w_alpha {}",
+                    short(f.hinge),
+                    short(f.frequency_ratio)
+                )
+            });
+            if s.flap_freeplay != 0.0 {
+                parts.push(format!("flap freeplay +-{} deg", degrees(s.flap_freeplay)));
+            }
+            for (value, name, symbol) in [
+                (s.flap_cubic, "flap cubic", "c_b"),
+                (s.flap_damping, "flap damping", "zeta_b"),
+            ] {
+                if value != 0.0 {
+                    parts.push(format!(
+                        "{} {}",
+                        if symbols { symbol } else { name },
+                        short(value)
+                    ));
+                }
+            }
+        }
         let r = case.section.heave_mass_ratio;
         if r != 1.0 {
             parts.push(if symbols {
@@ -347,6 +377,7 @@ pub fn wake_figure(s: &WakeSnapshot) -> crate::plot::WakeFigure<'_> {
         gamma: &s.gamma,
         leading_edge: &s.leading_edge,
         plate: s.plate,
+        hinge: s.hinge,
         title: s.title.clone(),
     }
 }

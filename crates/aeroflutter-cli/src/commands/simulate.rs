@@ -411,6 +411,11 @@ fn draw(
                 ("lift coefficient c_l", &h.cl),
                 ("moment coefficient c_m", &h.cm),
             ];
+            // With a flap, its deflection and hinge moment.
+            if h.has_flap {
+                panels.insert(2, ("flap beta [rad]", &h.beta));
+                panels.push(("hinge moment coefficient c_h", &h.ch));
+            }
             // With a harvester, its voltage and power too.
             if case.harvester.is_active() {
                 panels.push(("harvester voltage v", &h.voltage));
@@ -436,7 +441,7 @@ fn draw(
         let wake = if !case.aero_info().has_wake {
             Ok(())
         } else {
-            draw_wake(out, case, h, sim, &title)
+            draw_wake(out, h, sim, &title)
         };
         match history.join() {
             Ok(drawn) => drawn.and(wake),
@@ -461,36 +466,20 @@ fn gust_label(g: &aeroflutter::aero::gust::Gust) -> String {
 /// The wake figure of the last step.
 fn draw_wake(
     out: &std::path::Path,
-    case: &aeroflutter::Case,
     h: &History,
     sim: &Simulation,
     title: &str,
 ) -> anyhow::Result<()> {
-    let chord = case.aero.elements as f64;
-    let w = sim.wake();
-    let scale = |v: &[f64]| v.iter().map(|x| x / chord).collect::<Vec<_>>();
-    let (x, y) = (scale(&w.x), scale(&w.y));
-    let Some(aero) = sim.lattice() else {
+    if sim.lattice().is_none() {
         return Ok(());
-    };
-    let plate = aero.plate();
-    let pose = aero.pose();
-    let le = plate.position(pose, 0.0);
-    let te = plate.trailing_edge(pose);
-    let leading = w.leading_edge_flags();
-    let fig = plot::WakeFigure {
-        x: &x,
-        y: &y,
-        gamma: &w.gamma,
-        leading_edge: &leading,
-        plate: [(le.0 / chord, le.1 / chord), (te.0 / chord, te.1 / chord)],
-        title: format!(
-            "wake at tau = {} ({} vortices); {title}",
-            h.time.last().copied().unwrap_or(0.0),
-            w.len()
-        ),
-    };
-    plot::wake(&out.join("wake.png"), &fig, 8.0)
+    }
+    let caption = format!(
+        "wake at tau = {} ({} vortices); {title}",
+        h.time.last().copied().unwrap_or(0.0),
+        sim.wake().len()
+    );
+    let snapshot = aeroflutter::jobs::WakeSnapshot::of(sim, caption);
+    plot::wake(&out.join("wake.png"), &super::wake_figure(&snapshot), 8.0)
 }
 
 /// The run: resumed from the checkpoint of `--resume`, or new.

@@ -19,6 +19,8 @@ pub struct WakeFigure<'a> {
     pub leading_edge: &'a [bool],
     /// Plate leading and trailing edge, chords.
     pub plate: [(f64, f64); 2],
+    /// A flap's hinge, chords (`None`: a straight plate).
+    pub hinge: Option<(f64, f64)>,
     /// Title.
     pub title: String,
 }
@@ -111,15 +113,16 @@ pub(crate) fn wake_panel(
             .label(name)
             .legend(move |(x, y)| Circle::new((x, y), 4, colour.filled()));
     }
+    let outline = plate_outline(fig);
     chart
-        .draw_series(LineSeries::new(fig.plate, BLACK.stroke_width(3)))
+        .draw_series(LineSeries::new(outline.clone(), BLACK.stroke_width(3)))
         .map_err(|e| anyhow!("{e}"))?
         .label("plate")
         .legend(|(x, y)| PathElement::new([(x - 8, y), (x + 8, y)], BLACK.stroke_width(3)));
     let drawn: Vec<(f64, f64)> = (0..fig.x.len())
         .filter(inside)
         .map(|i| (fig.x[i], fig.y[i]))
-        .chain(sampled(&fig.plate, xr, yr))
+        .chain(sampled(&outline, xr, yr))
         .collect();
     legend(
         &mut chart,
@@ -153,15 +156,25 @@ pub(crate) fn to_scale(
     }
 }
 
+/// The plate as drawn: leading edge, the hinge of a flap, trailing edge.
+fn plate_outline(fig: &WakeFigure<'_>) -> Vec<(f64, f64)> {
+    std::iter::once(fig.plate[0])
+        .chain(fig.hinge)
+        .chain(std::iter::once(fig.plate[1]))
+        .collect()
+}
+
 /// The axis ranges of the near wake (up to `near` chords downstream).
 pub(crate) fn near_ranges(fig: &WakeFigure<'_>, near: f64) -> ((f64, f64), (f64, f64)) {
+    let outline = plate_outline(fig);
     let yr = range(
         (0..fig.x.len())
             .filter(|&i| fig.x[i] <= near)
             .map(|i| fig.y[i])
-            .chain([fig.plate[0].1, fig.plate[1].1]),
+            .chain(outline.iter().map(|p| p.1)),
     );
-    ((fig.plate[0].0.min(fig.plate[1].0) - 0.2, near), yr)
+    let ahead = outline.iter().map(|p| p.0).fold(f64::INFINITY, f64::min);
+    ((ahead - 0.2, near), yr)
 }
 
 /// The whole wake (top) and the near wake, the first `near` chords behind

@@ -251,6 +251,10 @@ pub struct WakeSnapshot {
     pub leading_edge: Vec<bool>,
     /// Leading and trailing edge, chords.
     pub plate: [(f64, f64); 2],
+    /// A flap's hinge, chords (`None` without a flap): the plate is drawn
+    /// through it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub hinge: Option<(f64, f64)>,
     /// Caption.
     pub title: String,
 }
@@ -260,25 +264,27 @@ impl WakeSnapshot {
     pub fn of(sim: &crate::Simulation, title: String) -> Self {
         let chord = sim.case().aero.elements as f64;
         let w = sim.wake();
-        let (le, te) = match sim.lattice() {
-            Some(aero) => (
-                aero.plate().position(aero.pose(), 0.0),
-                aero.plate().trailing_edge(aero.pose()),
+        let case = sim.case();
+        let (plate, pose) = match sim.lattice() {
+            Some(aero) => (aero.plate().clone(), *aero.pose()),
+            None => (
+                case.plate(),
+                case.structure(case.reduced_velocity)
+                    .pose(&sim.current().state()),
             ),
-            None => {
-                let case = sim.case();
-                let plate = crate::aero::Plate::new(case.aero.elements, case.section.elastic_axis);
-                let r = sim.current();
-                let pose = case.structure(case.reduced_velocity).pose(&r.state());
-                (plate.position(&pose, 0.0), plate.trailing_edge(&pose))
-            }
         };
+        let (le, te) = (plate.position(&pose, 0.0), plate.trailing_edge(&pose));
+        let hinge = plate
+            .has_flap()
+            .then(|| plate.position(&pose, plate.hinge_x()))
+            .map(|(x, y)| (x / chord, y / chord));
         Self {
             x: w.x.iter().map(|v| v / chord).collect(),
             y: w.y.iter().map(|v| v / chord).collect(),
             gamma: w.gamma.clone(),
             leading_edge: w.leading_edge_flags(),
             plate: [(le.0 / chord, le.1 / chord), (te.0 / chord, te.1 / chord)],
+            hinge,
             title,
         }
     }
