@@ -375,13 +375,7 @@ fn insert_override(
 /// `(section, key)` paths (`key = None` for a whole section).
 fn check_schema(table: &toml::Table, problems: &mut Vec<String>) -> Vec<(String, Option<String>)> {
     let mut bad = Vec::new();
-    let mut defaults = toml::Table::try_from(CaseFile::default()).expect("defaults serialise");
-    // The flap's table is left out of a case without one; its keys are
-    // known all the same.
-    defaults.insert(
-        "flap".into(),
-        toml::Value::try_from(schema::FlapKeys::default()).expect("defaults serialise"),
-    );
+    let defaults = schema_table();
     let all_keys = dotted_keys(&defaults);
     for (section, value) in table {
         let Some(known) = defaults.get(section).and_then(|v| v.as_table()) else {
@@ -420,6 +414,18 @@ fn check_schema(table: &toml::Table, problems: &mut Vec<String>) -> Vec<(String,
         }
     }
     bad
+}
+
+/// Every section and key of the schema at its default, as a TOML table:
+/// the defaults' case file with the `[flap]` table, which a case without
+/// a flap leaves out but whose keys are known all the same.
+pub(crate) fn schema_table() -> toml::Table {
+    let mut defaults = toml::Table::try_from(CaseFile::default()).expect("defaults serialise");
+    defaults.insert(
+        "flap".into(),
+        toml::Value::try_from(schema::FlapKeys::default()).expect("defaults serialise"),
+    );
+    defaults
 }
 
 /// The `section.key` paths of a case table.

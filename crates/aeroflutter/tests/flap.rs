@@ -322,3 +322,131 @@ fn conner_flutter_with_the_wagner_model() {
     }
     assert!(u1 > u0);
 }
+
+/// The Conner section with the Wagner model and the published damping
+/// ratios (pitch 0.01626, heave 0.0113, flap 0.0115).
+fn conner_case() -> aeroflutter::Case {
+    let mut case = aeroflutter::Case::table1();
+    case.section = conner();
+    case.aero_model = aeroflutter::AeroModel::Wagner;
+    case.springs.pitch_damping = 0.01626;
+    case.springs.plunge_damping = 0.0113;
+    case.springs.flap_damping = 0.0115;
+    case
+}
+
+/// [`conner_case`] with its flap freeplay of half-width `delta`
+/// (radians), at reduced velocity `v`, released from a flap deflection
+/// `start`: the flap's history over `steps` steps.
+fn freeplay_run(delta: f64, v: f64, start: f64, steps: usize, dt: f64) -> Vec<f64> {
+    let mut case = conner_case();
+    // The corrector to round-off: its tolerance is partly absolute, which
+    // would tell two gaps apart.
+    case.corrector.tolerance = 1e-15;
+    case.corrector.max_iterations = 60;
+    case.aero.elements = 40;
+    case.aero.time_step = dt;
+    case.springs.flap_freeplay = delta;
+    case.reduced_velocity = v;
+    case.initial = aeroflutter::State {
+        beta: start,
+        ..aeroflutter::State::default()
+    };
+    let mut sim = aeroflutter::Simulation::new(case).unwrap();
+    (0..steps).map(|_| sim.step().unwrap().beta).collect()
+}
+
+/// Half the peak-to-peak of the last quarter of `x`.
+fn last_quarter_amplitude(x: &[f64]) -> f64 {
+    let q = &x[3 * x.len() / 4..];
+    let (lo, hi) = q
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+            (a.min(v), b.max(v))
+        });
+    0.5 * (hi - lo)
+}
+
+/// Freeplay is homogeneous in its gap (the Wagner model and the springs
+/// are linear outside it): the flap's history over the gap, released from
+/// a deflection in proportion, is the same for two gaps, 0.001 and 0.002
+/// deg (small enough for the structure's geometric terms, of second order
+/// in the angles, to stay below 1e-6: at 0.01 and 0.02 deg they leave 4e-6).
+#[test]
+fn flap_freeplay_is_homogeneous_in_the_gap() {
+    let d1 = 0.001f64.to_radians();
+    let d2 = 2.0 * d1;
+    let a = freeplay_run(d1, 1.2, 3.0 * d1, 40_000, 1.0);
+    let b = freeplay_run(d2, 1.2, 3.0 * d2, 40_000, 1.0);
+    let scale = a.iter().fold(0.0f64, |m, v| m.max((v / d1).abs()));
+    let worst = a
+        .iter()
+        .zip(&b)
+        .map(|(x, y)| (x / d1 - y / d2).abs())
+        .fold(0.0f64, f64::max);
+    println!(
+        "homogeneity: {:.2e} of the largest flap deflection",
+        worst / scale
+    );
+    assert!(scale > 1.0, "{scale}");
+    assert!(worst < 1e-6 * scale, "{worst} against {scale}");
+}
+
+/// The flap freeplay's limit cycles in the time domain (Wagner model,
+/// Conner section with its damping, half-width 1.06 deg) settle, and their flap amplitude
+/// is the describing function's stable branch to within 8 % (the first
+/// harmonic's error); halving the time step moves the amplitude by less
+/// than 1e-4 of it (the integrator steps across the freeplay's corners
+/// without locating them, and the error that leaves is below that).
+#[test]
+fn flap_freeplay_cycles_against_the_describing_function() {
+    use aeroflutter::linear::LinearOptions;
+    use aeroflutter::linear::freeplay::freeplay_analysis;
+    let delta = 1.06f64.to_radians();
+    let mut case = conner_case();
+    case.springs.flap_freeplay = delta;
+    let df = freeplay_analysis(&case, &LinearOptions::default());
+    let onset = df.onset_speed.unwrap();
+    let stiff = df.stiff_flutter_speed.unwrap();
+    println!("onset {onset} = {:.4} of V_F {stiff}", onset / stiff);
+    assert!((0.1..0.25).contains(&(onset / stiff)));
+    let onset_amplitude = df.onset_pitch_amplitude.unwrap();
+    for v in [0.8, 1.2, 2.0] {
+        let stable: Vec<_> = df
+            .curve
+            .iter()
+            .filter(|p| p.flap_amplitude.unwrap() > onset_amplitude)
+            .collect();
+        let w = stable
+            .windows(2)
+            .find(|w| (w[0].reduced_velocity - v) * (w[1].reduced_velocity - v) <= 0.0)
+            .unwrap();
+        let t = (v - w[0].reduced_velocity) / (w[1].reduced_velocity - w[0].reduced_velocity);
+        let (a0, a1) = (w[0].flap_amplitude.unwrap(), w[1].flap_amplitude.unwrap());
+        let predicted = a0 + t * (a1 - a0);
+        let run = freeplay_run(delta, v, 3f64.to_radians(), 200_000, 1.0);
+        let third = last_quarter_amplitude(&run[..3 * run.len() / 4]);
+        let measured = last_quarter_amplitude(&run);
+        println!(
+            "V {v}: time domain {:.4} deg, describing function {:.4} deg",
+            measured.to_degrees(),
+            predicted.to_degrees()
+        );
+        assert!(
+            (third - measured).abs() < 1e-6 * measured,
+            "not settled at {v}"
+        );
+        assert!(
+            (measured / predicted - 1.0).abs() < 0.08,
+            "V {v}: {measured} against {predicted}"
+        );
+        if v == 1.2 {
+            let half = freeplay_run(delta, v, 3f64.to_radians(), 400_000, 0.5);
+            let fine = last_quarter_amplitude(&half);
+            assert!(
+                (fine / measured - 1.0).abs() < 1e-4,
+                "{fine} against {measured}"
+            );
+        }
+    }
+}

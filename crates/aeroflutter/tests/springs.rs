@@ -142,14 +142,15 @@ fn freeplay_limit_cycles_follow_the_describing_function() {
     let stable: Vec<_> = df
         .curve
         .iter()
-        .filter(|p| p.pitch_amplitude > df.onset_pitch_amplitude.unwrap())
+        .filter(|p| p.pitch_amplitude.unwrap() > df.onset_pitch_amplitude.unwrap())
         .collect();
     let w = stable
         .windows(2)
         .find(|w| w[0].reduced_velocity <= v && w[1].reduced_velocity >= v)
         .unwrap();
     let t = (v - w[0].reduced_velocity) / (w[1].reduced_velocity - w[0].reduced_velocity);
-    let predicted = w[0].pitch_amplitude + t * (w[1].pitch_amplitude - w[0].pitch_amplitude);
+    let (a0, a1) = (w[0].pitch_amplitude.unwrap(), w[1].pitch_amplitude.unwrap());
+    let predicted = a0 + t * (a1 - a0);
     case.reduced_velocity = v;
     case.initial.alpha = 3f64.to_radians();
     let measured = amplitude(&case);

@@ -49,6 +49,10 @@ pub const SECTIONS: &[(&str, &str)] = &[
         "rig",
         "a wind-tunnel rig in SI units instead of `[section]` and the pitch spring and damping keys (every key 0: no rig); per unit span unless `span_m` is given, when masses, inertia, stiffnesses and damping are totals over the span; docs/case-files.md gives the conversion",
     ),
+    (
+        "flap",
+        "a trailing-edge flap, the third degree of freedom (`hinge = 1`, the trailing edge: none); Theodorsen's notation, the flap's groups about its hinge",
+    ),
 ];
 
 /// Every case key's reference row, grouped by section in the order of
@@ -524,19 +528,88 @@ pub const KEY_DOCS: &[KeyDoc] = &[
         meaning: "span, m: the masses, inertia, stiffnesses and damping above are totals over it (0: per unit span, as a 2D model reads them)",
         allowed: ">= 0",
     },
+    KeyDoc {
+        keys: &["rig.flap_inertia_kg_m2"],
+        meaning: "the flap's inertia `I_b` about its hinge, kg m^2 (`flap.radius_of_gyration = sqrt(I_b / (m_w b^2))`; 0 with the other flap keys: the flap's groups come from `[flap]`)",
+        allowed: "> 0 when a rig flap key is given",
+    },
+    KeyDoc {
+        keys: &["rig.flap_static_unbalance_kg_m"],
+        meaning: "the flap's static unbalance `S_b` about its hinge, kg m (`flap.static_unbalance = S_b / (m_w b)`; positive: centre of mass aft of the hinge)",
+        allowed: "finite",
+    },
+    KeyDoc {
+        keys: &["rig.flap_stiffness_nm_rad"],
+        meaning: "the hinge's stiffness `k_b`, N m/rad (`flap.frequency_ratio = sqrt(k_b / I_b) / w_alpha`)",
+        allowed: ">= 0",
+    },
+    KeyDoc {
+        keys: &["rig.flap_damping_ratio"],
+        meaning: "the flap's damping ratio `zeta_b` (`flap.damping`)",
+        allowed: ">= 0",
+    },
+    KeyDoc {
+        keys: &["flap.hinge"],
+        meaning: "the hinge `c`, semichords from mid-chord; moved onto the nearest element boundary (the resolved case says where); 1, the trailing edge: no flap",
+        allowed: "-1 < hinge < 1, aft of the elastic axis, with at least 2 elements on each side (1: none)",
+    },
+    KeyDoc {
+        keys: &["flap.frequency_ratio"],
+        meaning: "`w_beta / w_alpha`, `w_beta = sqrt(k_beta / I_beta)` about the hinge",
+        allowed: ">= 0",
+    },
+    KeyDoc {
+        keys: &["flap.static_unbalance"],
+        meaning: "`x_beta = S_beta / (m b)` about the hinge, semichords (positive: the flap's centre of mass aft of the hinge)",
+        allowed: "finite; with r_beta, a positive definite mass matrix",
+    },
+    KeyDoc {
+        keys: &["flap.radius_of_gyration"],
+        meaning: "`r_beta = sqrt(I_beta / (m b^2))` about the hinge, semichords",
+        allowed: "> 0 with a flap",
+    },
+    KeyDoc {
+        keys: &["flap.damping"],
+        meaning: "viscous damping ratio `zeta_beta` (hinge moment `2 zeta_beta w_beta I_beta beta'`)",
+        allowed: "0 to 10",
+    },
+    KeyDoc {
+        keys: &["flap.freeplay_deg"],
+        meaning: "the flap's freeplay half-width, degrees (no hinge stiffness for `|beta| < freeplay`)",
+        allowed: "0 <= freeplay_deg < 45",
+    },
+    KeyDoc {
+        keys: &["flap.cubic"],
+        meaning: "cubic hinge stiffness `c`: moment `k_beta (beta + c beta^3)` (beyond the freeplay)",
+        allowed: "finite",
+    },
+    KeyDoc {
+        keys: &["flap.preset_deg"],
+        meaning: "the flap's static deflection, degrees, trailing edge down: its spring is relaxed there",
+        allowed: "-90 to 90",
+    },
+    KeyDoc {
+        keys: &["flap.initial_deg"],
+        meaning: "the flap's initial deflection in a free response, degrees (from `preset_deg`)",
+        allowed: "finite",
+    },
 ];
 
 /// Every dotted key of the schema with its default, as TOML text (`2.0`,
 /// `"uvlm"`, `true`).
 pub fn schema_defaults() -> Vec<(String, String)> {
-    dotted_values(&CaseFile::default())
+    dotted_table(&super::schema_table())
 }
 
 /// Every dotted key of `file` with its value, as TOML text.
 pub fn dotted_values(file: &CaseFile) -> Vec<(String, String)> {
-    let table = toml::Table::try_from(file).expect("a case file serialises");
+    dotted_table(&toml::Table::try_from(file).expect("a case file serialises"))
+}
+
+/// Every dotted key of `table` with its value, as TOML text.
+fn dotted_table(table: &toml::Table) -> Vec<(String, String)> {
     let mut out = Vec::new();
-    for (section, keys) in &table {
+    for (section, keys) in table {
         if let toml::Value::Table(keys) = keys {
             for (key, value) in keys {
                 out.push((format!("{section}.{key}"), value.to_string()));

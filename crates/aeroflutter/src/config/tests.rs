@@ -7,7 +7,7 @@ use proptest::prelude::*;
 fn table1_case_file_holds_every_key_at_its_default() {
     let text = include_str!("../../../../cases/table1.toml");
     let file: toml::Table = text.parse().unwrap();
-    let defaults = toml::Table::try_from(CaseFile::default()).unwrap();
+    let defaults = schema_table();
     let keys = |t: &toml::Table| -> Vec<String> {
         let mut k = dotted_keys(t);
         k.sort();

@@ -13,6 +13,9 @@ use serde::Serialize;
 pub struct FreeplayDocument {
     /// Freeplay half-width, degrees.
     pub freeplay_deg: f64,
+    /// The key of the freeplay described (`structure.pitch_freeplay_deg`
+    /// or `flap.freeplay_deg`).
+    pub freeplay_key: &'static str,
     /// The linearisation's condition, in words.
     pub linearisation: String,
     /// Static pitch at the stiff section's flutter speed and the case's
@@ -26,7 +29,8 @@ pub struct FreeplayDocument {
     /// The lowest speed of a limit cycle by the describing function
     /// (oscillation about the freeplay's centre, preset angle 0).
     pub describing_function_onset_speed: Option<f64>,
-    /// Its pitch amplitude, degrees.
+    /// Its amplitude, degrees: the pitch's, or the flap's for a flap's
+    /// freeplay (`freeplay_key`).
     pub describing_function_onset_amplitude_deg: Option<f64>,
     /// The describing function's limit cycles: amplitude against speed.
     pub describing_function: Vec<DescribingPoint>,
@@ -41,6 +45,9 @@ pub fn freeplay_document(
     options: &LinearOptions,
     command: &str,
 ) -> Option<(FreeplayDocument, String)> {
+    if case.springs.pitch_freeplay <= 0.0 && case.springs.flap_freeplay > 0.0 {
+        return Some(flap_document(case, options, command));
+    }
     let delta = case.springs.pitch_freeplay;
     if delta <= 0.0 {
         return None;
@@ -69,19 +76,7 @@ pub fn freeplay_document(
              without the dead zone instead"
         ),
     };
-    let onset = match (
-        analysis.onset_speed,
-        analysis.onset_pitch_amplitude,
-        analysis.stiff_flutter_speed,
-    ) {
-        (Some(v), Some(a), Some(s)) => format!(
-            "; by the describing function, limit cycles exist from V = {v:.4} ({:.0} % of the \
-             stiff section's V_F = {s:.4}), of pitch amplitude {:.3} deg there",
-            100.0 * v / s,
-            a.to_degrees()
-        ),
-        _ => String::new(),
-    };
+    let onset = onset_sentence(&analysis, "pitch");
     let computed = if command == "flutter" {
         "flutter's results, by either method, are the linear flutter speed of the section \
          without the dead zone (its time-domain searches are run on that section too: with the \
@@ -102,6 +97,7 @@ pub fn freeplay_document(
     );
     let document = FreeplayDocument {
         freeplay_deg: delta_deg,
+        freeplay_key: case.springs.freeplay_key().unwrap_or(""),
         linearisation,
         static_pitch_deg: static_pitch.map(f64::to_degrees),
         equilibrium_in_freeplay: inside,
@@ -119,6 +115,62 @@ pub fn freeplay_document(
         },
     };
     Some((document, warning))
+}
+
+/// [`freeplay_document`] of a flap's freeplay (`flap.freeplay_deg`): the
+/// eigen analyses are of the section without the dead zone; the
+/// describing function's onset is in the flap's amplitude.
+fn flap_document(
+    case: &Case,
+    options: &LinearOptions,
+    command: &str,
+) -> (FreeplayDocument, String) {
+    let analysis = freeplay_analysis(case, options);
+    let delta_deg = case.springs.flap_freeplay.to_degrees();
+    let linearisation = format!(
+        "the flap's equilibrium lies inside its freeplay (+-{delta_deg} deg) where the hinge has \
+         no stiffness: the eigen analysis is made of the section without the dead zone instead"
+    );
+    let onset = onset_sentence(&analysis, "flap");
+    let warning = format!(
+        "warning: {command}: flap.freeplay_deg = {delta_deg}: a section with freeplay has no \
+         single linear flutter speed. {}{onset}. Here the results are the linear flutter speed \
+         of the section without the dead zone (\"freeplay\" in the JSON holds these numbers).",
+        capitalised(&linearisation)
+    );
+    let document = FreeplayDocument {
+        freeplay_deg: delta_deg,
+        freeplay_key: case.springs.freeplay_key().unwrap_or(""),
+        linearisation,
+        static_pitch_deg: None,
+        equilibrium_in_freeplay: true,
+        stiff_flutter_speed: analysis.stiff_flutter_speed,
+        describing_function_onset_speed: analysis.onset_speed,
+        describing_function_onset_amplitude_deg: analysis
+            .onset_pitch_amplitude
+            .map(f64::to_degrees),
+        describing_function: analysis.curve,
+        time_domain_meaning: "the time domain is not searched for a flapped section",
+    };
+    (document, warning)
+}
+
+/// The describing function's onset of cycles as a clause of the warning
+/// (empty without one), the amplitude named as `what`'s.
+fn onset_sentence(analysis: &crate::linear::freeplay::FreeplayAnalysis, what: &str) -> String {
+    match (
+        analysis.onset_speed,
+        analysis.onset_pitch_amplitude,
+        analysis.stiff_flutter_speed,
+    ) {
+        (Some(v), Some(a), Some(s)) => format!(
+            "; by the describing function, limit cycles exist from V = {v:.4} ({:.0} % of the \
+             stiff section's V_F = {s:.4}), of {what} amplitude {:.3} deg there",
+            100.0 * v / s,
+            a.to_degrees()
+        ),
+        _ => String::new(),
+    }
 }
 
 fn capitalised(s: &str) -> String {

@@ -153,6 +153,12 @@ fn jacobian(model: &mut dyn AerodynamicModel, structure: &Structure, y0: &[f64])
     j
 }
 
+/// The growth rate over the frequency (minus the damping ratio) above
+/// which a root counts as growing in [`growth_flutter`]: the linearisation's
+/// finite differences leave the undamped modes of a very slow flow a
+/// growth of that order either way.
+pub const GROWTH_THRESHOLD: f64 = 1e-7;
+
 /// The flutter point of a continuous model (every state integrated: the
 /// Wagner model) found by the growth rate of its oscillatory roots, for
 /// any number of coordinates (a flap's third branch too): the speed is
@@ -168,10 +174,21 @@ pub fn growth_flutter(case: &Case, lo: f64, hi: f64, step: f64) -> Option<(f64, 
                 .iter()
                 .map(|e| e.0)
                 .filter(|s| s.im > 1e-2)
-                .max_by(|a, b| a.re.total_cmp(&b.re))
-                .filter(|s| s.re > 0.0),
+                .max_by(|a, b| (a.re / a.norm()).total_cmp(&(b.re / b.norm())))
+                .filter(|s| s.re > GROWTH_THRESHOLD * s.norm()),
         )
     };
+    // Start where every root is damped: below `lo` if it already grows.
+    let mut lo = lo;
+    for _ in 0..8 {
+        if growing(lo)?.is_none() {
+            break;
+        }
+        lo *= 0.5;
+    }
+    if growing(lo)?.is_some() {
+        return None;
+    }
     let (mut below, mut v) = (lo, lo);
     while v <= hi {
         if growing(v)?.is_some() {

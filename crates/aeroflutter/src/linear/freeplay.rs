@@ -17,6 +17,12 @@
 //! that flutter speed; the lowest such speed is the describing function's
 //! onset of limit cycles. The describing function is of an oscillation
 //! about the freeplay's centre (no static offset, preset angle 0).
+//!
+//! **A flap's freeplay** (`flap.freeplay_deg`) is described the same way
+//! with the flap's amplitude: its equivalent section has the flap frequency
+//! `sqrt(kappa) w_beta` (and the same viscous coefficient, so the damping
+//! ratio over `sqrt(kappa)`); `w_alpha`, and so `V`, are unchanged. A
+//! section with both freeplays is described by its pitch freeplay only.
 
 use super::{LinearOptions, StabilityError, eigen_flutter};
 use crate::Case;
@@ -25,12 +31,22 @@ use crate::Case;
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct DescribingPoint {
-    /// Equivalent pitch stiffness over `k_alpha`.
+    /// Equivalent stiffness of the spring with the freeplay over its own
+    /// (`k_alpha`, or `k_beta` for a flap's freeplay).
     pub stiffness_ratio: f64,
-    /// Pitch amplitude of the oscillation, radians.
-    pub pitch_amplitude: f64,
+    /// Pitch amplitude of the oscillation, radians (`None` for a flap's
+    /// freeplay, whose amplitude is `flap_amplitude`).
+    #[cfg_attr(feature = "serde", serde(skip_serializing_if = "Option::is_none"))]
+    pub pitch_amplitude: Option<f64>,
     /// The same in degrees.
-    pub pitch_amplitude_deg: f64,
+    #[cfg_attr(feature = "serde", serde(skip_serializing_if = "Option::is_none"))]
+    pub pitch_amplitude_deg: Option<f64>,
+    /// Flap amplitude of the oscillation, radians (a flap's freeplay only).
+    #[cfg_attr(feature = "serde", serde(skip_serializing_if = "Option::is_none"))]
+    pub flap_amplitude: Option<f64>,
+    /// The same in degrees.
+    #[cfg_attr(feature = "serde", serde(skip_serializing_if = "Option::is_none"))]
+    pub flap_amplitude_deg: Option<f64>,
     /// Reduced velocity at which the equivalent section flutters.
     pub reduced_velocity: f64,
     /// Its flutter frequency over the section's `w_alpha`.
@@ -48,8 +64,11 @@ pub struct FreeplayAnalysis {
     pub stiff_flutter_speed: Option<f64>,
     /// The lowest speed of a limit cycle by the describing function.
     pub onset_speed: Option<f64>,
-    /// Its pitch amplitude, radians.
+    /// Its amplitude, radians, of the coordinate with the freeplay (the
+    /// pitch, or the flap).
     pub onset_pitch_amplitude: Option<f64>,
+    /// Which coordinate has the freeplay: `alpha` or `beta`.
+    pub coordinate: &'static str,
     /// The describing-function curve, by increasing amplitude.
     pub curve: Vec<DescribingPoint>,
 }
@@ -83,6 +102,7 @@ pub fn amplitude_for(delta: f64, kappa: f64) -> f64 {
 pub fn without_freeplay(case: &Case) -> Case {
     let mut c = case.clone();
     c.springs.pitch_freeplay = 0.0;
+    c.springs.flap_freeplay = 0.0;
     c
 }
 
@@ -91,25 +111,46 @@ pub fn without_freeplay(case: &Case) -> Case {
 /// the onset lies), at the case's
 /// discretisation and preset angle 0.
 pub fn freeplay_analysis(case: &Case, options: &LinearOptions) -> FreeplayAnalysis {
-    let delta = case.springs.pitch_freeplay;
+    let flap = case.springs.pitch_freeplay == 0.0 && case.springs.flap_freeplay != 0.0;
+    let delta = if flap {
+        case.springs.flap_freeplay
+    } else {
+        case.springs.pitch_freeplay
+    };
     let mut stiff = without_freeplay(case);
     stiff.preset_angle = 0.0;
     let stiff_flutter_speed = eigen_flutter(&stiff, options).ok().map(|f| f.flutter_speed);
     let mut curve = Vec::new();
-    for i in 0..24 {
-        let kappa = 0.02f64 + (0.97 - 0.02) * (f64::from(i) / 23.0).powi(2);
-        if let Ok(p) = equivalent_point(&stiff, options, kappa) {
+    // A flap's onset lies at a smaller stiffness ratio: a denser grid from
+    // lower down, and the minimum refined.
+    let (count, first) = if flap { (48, 0.005) } else { (24, 0.02) };
+    let mut kappas: Vec<f64> = (0..count)
+        .map(|i| first + (0.97 - first) * (f64::from(i) / f64::from(count - 1)).powi(2))
+        .collect();
+    if flap {
+        kappas.extend(refined_minimum(&stiff, options, &kappas));
+    }
+    for kappa in kappas {
+        if let Ok(p) = equivalent_point(&stiff, options, kappa, flap) {
             let amplitude = amplitude_for(delta, kappa);
+            let (pitch, flap) = if flap {
+                (None, Some(amplitude))
+            } else {
+                (Some(amplitude), None)
+            };
             curve.push(DescribingPoint {
                 stiffness_ratio: kappa,
-                pitch_amplitude: amplitude,
-                pitch_amplitude_deg: amplitude.to_degrees(),
+                pitch_amplitude: pitch,
+                pitch_amplitude_deg: pitch.map(f64::to_degrees),
+                flap_amplitude: flap,
+                flap_amplitude_deg: flap.map(f64::to_degrees),
                 reduced_velocity: p.0,
                 frequency: p.1,
             });
         }
     }
-    curve.sort_by(|a, b| a.pitch_amplitude.total_cmp(&b.pitch_amplitude));
+    let amplitude = |p: &DescribingPoint| p.pitch_amplitude.or(p.flap_amplitude).unwrap_or(0.0);
+    curve.sort_by(|a, b| amplitude(a).total_cmp(&amplitude(b)));
     let onset = curve
         .iter()
         .min_by(|a, b| a.reduced_velocity.total_cmp(&b.reduced_velocity));
@@ -117,24 +158,65 @@ pub fn freeplay_analysis(case: &Case, options: &LinearOptions) -> FreeplayAnalys
         freeplay: delta,
         stiff_flutter_speed,
         onset_speed: onset.map(|p| p.reduced_velocity),
-        onset_pitch_amplitude: onset.map(|p| p.pitch_amplitude),
+        onset_pitch_amplitude: onset.map(amplitude),
+        coordinate: if flap { "beta" } else { "alpha" },
         curve,
     }
 }
 
 /// The flutter speed and frequency (in the section's `w_alpha`) of the
-/// stiff section with its pitch stiffness scaled by `kappa`.
+/// stiff section with the stiffness of its freeplay's spring scaled by
+/// `kappa`: the pitch's (the frequency ratio over `sqrt(kappa)`, and the
+/// speed and frequency back in the stiff section's `w_alpha`), or with
+/// `flap` the hinge's (the flap's frequency times `sqrt(kappa)`, `V`
+/// unchanged); the viscous coefficient kept.
 fn equivalent_point(
     stiff: &Case,
     options: &LinearOptions,
     kappa: f64,
+    flap: bool,
 ) -> Result<(f64, f64), StabilityError> {
     let root = kappa.sqrt();
     let mut c = stiff.clone();
-    c.section.frequency_ratio = stiff.section.frequency_ratio / root;
-    c.springs.pitch_damping = stiff.springs.pitch_damping / root;
+    let scale = if flap {
+        if let Some(f) = c.section.flap.as_mut() {
+            f.frequency_ratio *= root;
+        }
+        c.springs.flap_damping = stiff.springs.flap_damping / root;
+        1.0
+    } else {
+        c.section.frequency_ratio = stiff.section.frequency_ratio / root;
+        c.springs.pitch_damping = stiff.springs.pitch_damping / root;
+        root
+    };
     let f = eigen_flutter(&c, options)?;
-    Ok((root * f.flutter_speed, root * f.flutter_frequency))
+    Ok((scale * f.flutter_speed, scale * f.flutter_frequency))
+}
+
+/// The stiffness ratio of the lowest flutter speed of the flap's
+/// equivalent sections: a golden-section search of the bracket round the
+/// minimum on the grid `kappas` (to 1e-4 in `kappa`).
+fn refined_minimum(stiff: &Case, options: &LinearOptions, kappas: &[f64]) -> Option<f64> {
+    let speed = |k: f64| equivalent_point(stiff, options, k, true).map_or(f64::INFINITY, |p| p.0);
+    let speeds: Vec<f64> = kappas.iter().map(|&k| speed(k)).collect();
+    let i = (0..speeds.len()).min_by(|&a, &b| speeds[a].total_cmp(&speeds[b]))?;
+    if !speeds[i].is_finite() {
+        return None;
+    }
+    let (mut a, mut b) = (
+        kappas[i.saturating_sub(1)],
+        kappas[(i + 1).min(kappas.len() - 1)],
+    );
+    let g = 0.5 * (5f64.sqrt() - 1.0);
+    while b - a > 1e-4 {
+        let (c, d) = (b - g * (b - a), a + g * (b - a));
+        if speed(c) < speed(d) {
+            b = d;
+        } else {
+            a = c;
+        }
+    }
+    Some(0.5 * (a + b))
 }
 
 #[cfg(test)]
