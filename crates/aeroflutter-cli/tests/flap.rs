@@ -151,3 +151,89 @@ fn conner_flap_flutter_in_si_units() {
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("flap.hinge"));
 }
+
+/// A driven flap (`flap.motion = "harmonic"`, the section held): the
+/// loads' first harmonics per unit deflection in `summary.json`, at 40
+/// elements, against Theodorsen's flap theory (k = 0.5, hinge at 75 %
+/// chord, elastic axis -0.4): lift and moment within 1 % in amplitude and
+/// 1 deg in phase, the hinge moment (first order in the elements, the
+/// slowest) within 4 % and 2 deg at this resolution (extrapolated in the elements
+/// the lattice is within 0.26 % and 0.27 deg: crates/aeroflutter/tests/flap.rs).
+#[test]
+fn a_driven_flap_reports_its_load_harmonics() {
+    use aeroflutter::theory::flap::flap_coefficients;
+    use aeroflutter::theory::theodorsen::theodorsen;
+    let dir = tempfile::tempdir().unwrap();
+    let out = aeroflutter()
+        .args([
+            "simulate",
+            "--quiet",
+            "--set",
+            "aero.elements=40",
+            "--set",
+            "section.elastic_axis=-0.4",
+            "--set",
+            "flap.hinge=0.5",
+            "--set",
+            "flap.radius_of_gyration=0.25",
+            "--set",
+            "flap.motion=harmonic",
+            "--set",
+            "flap.amplitude_deg=0.5",
+            "--set",
+            "flap.reduced_frequency=0.5",
+            "--set",
+            "run.steps=3300",
+            "--out",
+        ])
+        .arg(dir.path())
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let doc = common::json(&dir.path().join("summary.json"));
+    let h = &doc["flap"]["harmonics"];
+    let (k, pi) = (0.5, std::f64::consts::PI);
+    let th = flap_coefficients(k, -0.4, 0.5, theodorsen(k));
+    let expected = [
+        pi * k * k * th[0][2],
+        0.5 * pi * k * k * th[1][2],
+        0.5 * pi * k * k * th[2][2],
+    ];
+    let tolerances = [(0.01, 1.0), (0.01, 1.0), (0.04, 2.0)];
+    for ((name, want), (tolerance, degrees)) in
+        ["cl", "cm", "ch"].iter().zip(expected).zip(tolerances)
+    {
+        let a = h[name]["amplitude"].as_f64().unwrap();
+        let p = h[name]["phase_deg"].as_f64().unwrap();
+        assert!(
+            (a / want.norm() - 1.0).abs() < tolerance,
+            "{name}: {a} against {}",
+            want.norm()
+        );
+        let dp = (p - want.arg().to_degrees() + 540.0) % 360.0 - 180.0;
+        assert!(
+            dp.abs() < degrees,
+            "{name}: {p} deg against {}",
+            want.arg().to_degrees()
+        );
+    }
+    // A bad flap motion is refused naming its key.
+    let o = aeroflutter()
+        .args([
+            "simulate",
+            "--set",
+            "flap.hinge=0.5",
+            "--set",
+            "flap.radius_of_gyration=0.2",
+        ])
+        .args(["--set", "flap.motion=wiggle", "--out"])
+        .arg(dir.path().join("bad"))
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("flap.motion"));
+}

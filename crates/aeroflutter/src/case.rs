@@ -57,6 +57,52 @@ impl Case {
         }
     }
 
+    /// The plate's prescribed pose at time `tau` (`None`: a free response):
+    /// the section's prescribed motion (held at its preset angle while a
+    /// driven flap moves), with the flap at its preset or driven
+    /// ([`crate::section::FlapMotion`]).
+    pub fn prescribed_pose(&self, tau: f64) -> Option<Pose> {
+        use crate::section::FlapMotion;
+        let n = self.aero.elements;
+        let Some(flap) = self.section.flap else {
+            return self.motion.pose(tau, n, self.preset_angle);
+        };
+        match flap.motion {
+            FlapMotion::Harmonic {
+                amplitude,
+                reduced_frequency,
+            } => {
+                let w = 2.0 * reduced_frequency / n as f64;
+                let mut pose = self.motion.pose(tau, n, self.preset_angle).unwrap_or(Pose {
+                    theta: self.preset_angle,
+                    ..Pose::default()
+                });
+                pose.beta = flap.preset_angle + amplitude * (w * tau).sin();
+                pose.beta_dot = amplitude * w * (w * tau).cos();
+                Some(pose)
+            }
+            _ => self.motion.pose(tau, n, self.preset_angle).map(|mut p| {
+                p.beta = flap.preset_angle;
+                p
+            }),
+        }
+    }
+
+    /// The prescribed flap acceleration `beta''` at `tau` (0 unless the flap
+    /// is driven).
+    pub fn prescribed_flap_acceleration(&self, tau: f64) -> f64 {
+        match self.section.flap.map(|f| f.motion) {
+            Some(crate::section::FlapMotion::Harmonic {
+                amplitude,
+                reduced_frequency,
+            }) => {
+                let w = 2.0 * reduced_frequency / self.aero.elements as f64;
+                -amplitude * w * w * (w * tau).sin()
+            }
+            _ => 0.0,
+        }
+    }
+
     /// What the case's aerodynamic model is and can do.
     pub fn aero_info(&self) -> ModelInfo {
         match self.aero_model {
@@ -216,7 +262,7 @@ impl Case {
                 "flap.hinge",
                 self.section.flap.map_or(1.0, |f| f.hinge),
                 "a flap runs with motion.kind = \"free\" or \"fixed\" (prescribed section \
-                 motions are for the straight plate)",
+                 motions are for the straight plate; flap.motion = \"harmonic\" drives the flap)",
             );
         }
         let sp = &self.springs;

@@ -294,7 +294,7 @@ pub fn start_derivative(
         } else {
             0.0
         };
-        if section == SECTION_STATES {
+        if structure.section.flap.is_none() {
             let (hdd, add) = structure.accelerations_charged(s, voltage, loads.0, loads.1);
             f[..SECTION_STATES].copy_from_slice(&[s.h_dot, s.alpha_dot, hdd, add]);
         } else {

@@ -226,21 +226,23 @@ pub fn chain_equilibrium(
         let acc = structure.generalised_accelerations(&s, 0.0, &loads);
         [acc[0] / b, acc[1], acc[2]]
     };
-    // Unknowns: plunge in semichords, pitch and flap in radians.
+    // Unknowns: plunge in semichords, pitch and flap in radians (the flap
+    // only when it is a coordinate).
+    let n = structure.dof();
     let mut q = [0.0f64; 3];
     for _ in 0..60 {
         let r = residual(q);
         let mut jac = [[0.0; 3]; 3];
-        for k in 0..3 {
+        for k in 0..n {
             let step = 1e-7 * q[k].abs().max(1e-3);
             let mut p = q;
             p[k] += step;
             let rp = residual(p);
-            for i in 0..3 {
+            for i in 0..n {
                 jac[i][k] = (rp[i] - r[i]) / step;
             }
         }
-        let dq = crate::numerics::solve_small(3, jac, r.map(|v| -v));
+        let dq = crate::numerics::solve_small(n, jac, r.map(|v| -v));
         if dq.iter().any(|v| !v.is_finite()) {
             return None;
         }

@@ -47,6 +47,28 @@ pub struct Flap {
     /// Static deflection `beta0`, radians: the flap's angle at which its
     /// spring is relaxed (the section's twist about the hinge).
     pub preset_angle: f64,
+    /// Whether the flap moves freely, is held at its preset, or is driven.
+    pub motion: FlapMotion,
+}
+
+/// How the flap moves (`flap.motion`).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub enum FlapMotion {
+    /// A third degree of freedom on its spring.
+    #[default]
+    Free,
+    /// Held at its preset deflection (the section keeps two coordinates;
+    /// the hinge takes the hinge moment).
+    Fixed,
+    /// Driven, `beta = amplitude sin(w t)` about its preset, the section
+    /// held at its preset angle (for the flap's own loads: validation and
+    /// actuator loads).
+    Harmonic {
+        /// Amplitude, radians.
+        amplitude: f64,
+        /// Reduced frequency `k = w b / U`.
+        reduced_frequency: f64,
+    },
 }
 
 impl Section {
@@ -152,6 +174,14 @@ impl Flap {
             ),
         );
         c.at_least("flap.frequency_ratio", self.frequency_ratio, 0.0);
+        if let FlapMotion::Harmonic {
+            amplitude,
+            reduced_frequency,
+        } = self.motion
+        {
+            c.finite("flap.amplitude_deg", amplitude.to_degrees());
+            c.greater("flap.reduced_frequency", reduced_frequency, 0.0);
+        }
         c.greater("flap.radius_of_gyration", self.radius_of_gyration, 0.0);
         c.finite("flap.static_unbalance", self.static_unbalance);
         c.require(

@@ -100,7 +100,7 @@ impl Simulation {
             return Err(InvalidParameters(resolution.errors));
         }
         let structure = case.structure(case.reduced_velocity);
-        let prescribed = case.motion.pose(0.0, case.aero.elements, case.preset_angle);
+        let prescribed = case.prescribed_pose(0.0);
         // The flow starts at tau = 0 with no circulation: a model's own
         // states are zero (the sudden start), and so are the loads.
         let (pose, state, release) = match prescribed {
@@ -275,7 +275,6 @@ impl Simulation {
         }
         let dt = self.case.aero.time_step;
         let t = n as f64 * dt;
-        let preset = self.case.preset_angle;
         let (state, iterations, converged, loads) = match &mut self.driver {
             Driver::Free(integrator) => {
                 let mut sys = FreeResponse {
@@ -301,10 +300,10 @@ impl Simulation {
                     Driver::Holding { pose, .. } => Some(*pose),
                     _ => None,
                 };
+                let case = &self.case;
                 let pose_at = |t: f64| {
                     held.unwrap_or_else(|| {
-                        motion
-                            .pose(t, elements, preset)
+                        case.prescribed_pose(t)
                             .expect("prescribed motion has a pose")
                     })
                 };
@@ -336,12 +335,16 @@ impl Simulation {
                     &mut rates[..z.len()],
                 );
                 self.model.commit();
-                (
-                    self.structure.state_of(&pose),
-                    iterations,
-                    converged,
-                    r.with_accelerations(acc),
-                )
+                let loads = if self.case.section.flap.is_some() {
+                    let flap = match held {
+                        Some(_) => 0.0,
+                        None => self.case.prescribed_flap_acceleration(t),
+                    };
+                    r.with_flap_accelerations([acc.0, acc.1, flap])
+                } else {
+                    r.with_accelerations(acc)
+                };
+                (self.structure.state_of(&pose), iterations, converged, loads)
             }
         };
         if !converged {

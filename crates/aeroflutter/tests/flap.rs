@@ -94,6 +94,7 @@ fn conner_section_in_vacuo_frequencies_match_the_published_ones() {
             static_unbalance: s_b / (m * b),
             radius_of_gyration: (i_b / (m * b * b)).sqrt(),
             preset_angle: 0.0,
+            motion: aeroflutter::section::FlapMotion::Free,
         }),
     };
     section.validate().unwrap();
@@ -215,6 +216,7 @@ fn flapped_section(
             static_unbalance,
             radius_of_gyration,
             preset_angle: 0.0,
+            motion: aeroflutter::section::FlapMotion::Free,
         }),
         ..base
     }

@@ -537,7 +537,22 @@ fn print_summary(
     let q = history.statistics_start(period);
     let stat = |x: &[f64]| mean_amplitude(&x[q..]);
     let (sa, sh) = (stat(&history.alpha), stat(&history.h));
-    if case.motion.is_free() {
+    let harmonics =
+        aeroflutter::jobs::flap::flap_summary(case, history, q).and_then(|f| f.harmonics);
+    if let Some(f) = harmonics {
+        let part = |name: &str, h: &aeroflutter::jobs::flap::Harmonic| {
+            format!("{name} {:.4} at {:+.2} deg", h.amplitude, h.phase_deg)
+        };
+        println!(
+            "  flap driven at k = {} (section held), over the last {} whole period{}, per radian of flap: {}; {}; {}",
+            f.reduced_frequency,
+            f.periods,
+            if f.periods == 1 { "" } else { "s" },
+            part("c_l", &f.cl),
+            part("c_m", &f.cm),
+            part("c_h", &f.ch)
+        );
+    } else if case.motion.is_free() {
         println!(
             "  last quarter: pitch mean {:.3e} rad, amplitude {:.3e} rad ({:.3} deg); plunge mean {:.3e} b, amplitude {:.3e} b",
             sa.mean,

@@ -58,6 +58,24 @@ impl AeroLoads {
     }
 }
 
+impl AeroLoads {
+    /// The loads at the accelerations `acc` of `(h, alpha, beta)`: a flap's
+    /// apparent mass when the model has one, else [`AeroLoads::with_accelerations`]
+    /// of the first two.
+    pub fn with_flap_accelerations(&self, acc: [f64; 3]) -> Loads {
+        let Some(m) = self.flap_apparent_mass else {
+            return self.with_accelerations((acc[0], acc[1]));
+        };
+        let row = |base: f64, r: [f64; 3]| base + r[0] * acc[0] + r[1] * acc[1] + r[2] * acc[2];
+        Loads {
+            cn: row(self.loads.cn, m[0]),
+            cm: row(self.loads.cm, m[1]),
+            cl: row(self.loads.cl, m[2]),
+            ch: row(self.loads.ch, m[3]),
+        }
+    }
+}
+
 /// The steady loads of a model as functions of the twist `theta`, the
 /// shape its static equilibrium is found under ([`crate::equilibrium`]).
 #[derive(Debug, Clone, Copy, PartialEq)]

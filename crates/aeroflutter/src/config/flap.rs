@@ -4,7 +4,7 @@
 
 use super::schema::{CaseFile, FlapKeys};
 use crate::aero::Plate;
-use crate::section::Flap;
+use crate::section::{Flap, FlapMotion};
 
 /// The hinge of `[flap]` moved onto the nearest element boundary of a
 /// plate of `elements` elements: writes the moved hinge into `file` (so
@@ -101,7 +101,24 @@ pub(super) fn flap_of(f: &CaseFile, elements: usize, problems: &mut Vec<String>)
             problems.push(format!("{key} = {v}: must be a finite number"));
         }
     }
+    let motion = match k.motion.as_str() {
+        "free" => FlapMotion::Free,
+        "fixed" => FlapMotion::Fixed,
+        "harmonic" => FlapMotion::Harmonic {
+            amplitude: k.amplitude_deg.to_radians(),
+            reduced_frequency: k.reduced_frequency,
+        },
+        other => {
+            problems.push(format!(
+                "flap.motion = \"{other}\": must be \"free\" (a third degree of freedom), \
+                 \"fixed\" (held at flap.preset_deg) or \"harmonic\" (driven at \
+                 flap.amplitude_deg and flap.reduced_frequency, the section held)"
+            ));
+            FlapMotion::Free
+        }
+    };
     Some(Flap {
+        motion,
         hinge: k.hinge,
         frequency_ratio: k.frequency_ratio,
         static_unbalance: k.static_unbalance,

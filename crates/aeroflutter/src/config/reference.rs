@@ -589,6 +589,21 @@ pub const KEY_DOCS: &[KeyDoc] = &[
         allowed: "-90 to 90",
     },
     KeyDoc {
+        keys: &["flap.motion"],
+        meaning: "`\"free\"` (a third degree of freedom), `\"fixed\"` (held at `preset_deg`: the section keeps two coordinates) or `\"harmonic\"` (driven, `beta = amplitude_deg sin(w t)` about `preset_deg`, the section held; `summary.json`'s `flap.harmonics` has the loads per unit deflection)",
+        allowed: "one of those",
+    },
+    KeyDoc {
+        keys: &["flap.amplitude_deg"],
+        meaning: "`harmonic`: the flap's amplitude, degrees",
+        allowed: "finite",
+    },
+    KeyDoc {
+        keys: &["flap.reduced_frequency"],
+        meaning: "`harmonic`: `k = w b / U`",
+        allowed: "> 0",
+    },
+    KeyDoc {
         keys: &["flap.initial_deg"],
         meaning: "the flap's initial deflection in a free response, degrees (from `preset_deg`)",
         allowed: "finite",

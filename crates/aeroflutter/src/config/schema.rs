@@ -77,6 +77,13 @@ pub struct FlapKeys {
     pub preset_deg: f64,
     /// Initial deflection of the free response, degrees.
     pub initial_deg: f64,
+    /// `"free"`, `"fixed"` (held at `preset_deg`) or `"harmonic"` (driven,
+    /// the section held).
+    pub motion: String,
+    /// `harmonic`: the amplitude, degrees.
+    pub amplitude_deg: f64,
+    /// `harmonic`: the reduced frequency `k = w b / U`.
+    pub reduced_frequency: f64,
 }
 
 impl FlapKeys {
@@ -99,6 +106,9 @@ impl Default for FlapKeys {
             cubic: 0.0,
             preset_deg: 0.0,
             initial_deg: 0.0,
+            motion: "free".into(),
+            amplitude_deg: 1.0,
+            reduced_frequency: 0.2,
         }
     }
 }

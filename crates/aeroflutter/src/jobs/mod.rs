@@ -15,6 +15,7 @@ pub mod bifurcation;
 pub mod continuation;
 pub mod damping;
 pub mod envelope;
+pub mod flap;
 pub mod flutter;
 pub mod freeplay;
 pub mod gust;

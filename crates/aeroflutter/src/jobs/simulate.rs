@@ -494,6 +494,10 @@ pub struct Summary {
     pub gust: Option<super::gust::GustResponse>,
     /// The trend (`None` for fewer than 16 steps).
     pub response: Option<ResponseRow>,
+    /// The flap's deflection and hinge moment, and a driven flap's load
+    /// harmonics (`null` without a flap).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub flap: Option<super::flap::FlapSummary>,
     /// Wall time, seconds.
     pub wall_time_s: f64,
     /// Steps per second of this process.
@@ -671,6 +675,7 @@ pub fn summary(resolved: &Resolved, run: &Run, outcome: &Outcome, timing: Timing
             history.voltage.get(q..).unwrap_or_default(),
             history.power.get(q..).unwrap_or_default(),
         ),
+        flap: super::flap::flap_summary(case, history, q),
         response: Verdict::of(history).map(|v| ResponseRow {
             trend: v.trend,
             ratio: v.ratio,

@@ -79,6 +79,7 @@ const NO_FLAP: Flap = Flap {
     static_unbalance: 0.0,
     radius_of_gyration: 0.0,
     preset_angle: 0.0,
+    motion: crate::section::FlapMotion::Free,
 };
 
 /// The accelerations `(h'', alpha'', beta'')` (element lengths and radians
@@ -89,7 +90,8 @@ const NO_FLAP: Flap = Flap {
 pub fn accelerations(structure: &Structure, s: &State, voltage: f64, loads: [f64; 3]) -> [f64; 3] {
     let sec = &structure.section;
     let flap = sec.flap.unwrap_or(NO_FLAP);
-    let n = if sec.flap.is_some() { 3 } else { 2 };
+    // A flap held or driven is no coordinate: its mass moves with the wing.
+    let n = structure.dof();
     let a = 2.0 / structure.elements as f64;
     let speed = structure.reduced_velocity;
     let wa = a / speed;
@@ -269,6 +271,7 @@ mod tests {
                 static_unbalance: 0.02,
                 radius_of_gyration: 0.12,
                 preset_angle: 0.1,
+                motion: crate::section::FlapMotion::Free,
             }),
             ..Section::TABLE1
         };

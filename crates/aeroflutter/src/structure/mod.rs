@@ -156,7 +156,11 @@ pub struct Structure {
 impl Structure {
     /// The section's coordinates, in the order of the integrated state.
     pub fn coordinates(&self) -> &'static [Coordinate] {
-        Coordinate::of(self.section.flap.is_some())
+        let free = self
+            .section
+            .flap
+            .is_some_and(|f| f.motion == crate::section::FlapMotion::Free);
+        Coordinate::of(free)
     }
 
     /// The number of the section's coordinates (2, or 3 with a flap).

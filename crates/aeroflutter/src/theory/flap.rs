@@ -299,6 +299,7 @@ mod tests {
                 static_unbalance: 0.0125,
                 radius_of_gyration: 0.0625f64.sqrt(),
                 preset_angle: 0.0,
+                motion: crate::section::FlapMotion::Free,
             }),
             ..Section::TABLE1
         }
