@@ -194,7 +194,7 @@ impl Flap {
             // The flap's inertia about the hinge bounds its unbalance
             // (I_beta >= S_beta^2 / m_flap > S_beta^2 / m), and the whole
             // mass matrix must be positive definite.
-            let m = crate::structure::mass_matrix_at(section, self, 0.0, 0.0);
+            let m = mass_matrix_at(section, self, 0.0, 0.0);
             c.require(
                 positive_definite(&m),
                 "flap.radius_of_gyration",
@@ -204,6 +204,28 @@ impl Flap {
         }
         c.finish()
     }
+}
+
+/// The section's mass matrix per `m b^2` (`crate::structure::lagrange`
+/// derives it) in `(h/b, alpha, beta)` at twist
+/// `theta` and flap angle `d` (its total deflection, radians); the flap's
+/// row and column are those of `flap` (zero without one).
+pub fn mass_matrix_at(section: &Section, flap: &Flap, theta: f64, d: f64) -> [[f64; 3]; 3] {
+    let (xa, ra2, r) = (
+        section.cg_offset,
+        section.radius_of_gyration.powi(2),
+        section.heave_mass_ratio,
+    );
+    let (xb, rb2) = (flap.static_unbalance, flap.radius_of_gyration.powi(2));
+    let arm = flap.hinge - section.elastic_axis;
+    let ct = theta.cos();
+    let ctd = (theta + d).cos();
+    let cd = d.cos();
+    let ha = -((xa - xb) * ct + xb * ctd);
+    let hb = -xb * ctd;
+    let aa = ra2 - 2.0 * arm * xb * (1.0 - cd);
+    let ab = rb2 + arm * xb * cd;
+    [[r, ha, hb], [ha, aa, ab], [hb, ab, rb2]]
 }
 
 /// Whether the flap's fields are finite enough to build its mass matrix.

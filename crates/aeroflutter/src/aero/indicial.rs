@@ -116,7 +116,7 @@ impl Indicial {
     pub fn with_flap(mut self, hinge: f64) -> Self {
         self.flap = Some((
             hinge,
-            crate::theory::flap::t_functions(hinge, self.elastic_axis),
+            crate::theory::tfunctions::t_functions(hinge, self.elastic_axis),
         ));
         self
     }

@@ -637,7 +637,7 @@ fn analyse(
             // (no equilibrium to linearise about beyond it).
             Ok(f) => {
                 let (lo, mut hi) = (0.5 * f.flutter_speed, 1.5 * f.flutter_speed);
-                if let Some(vd) = crate::linear::stability::static_divergence_speed(&c)
+                if let Some(vd) = crate::linear::static_divergence_speed(&c)
                     && hi >= DIVERGENCE_MARGIN * vd
                 {
                     hi = DIVERGENCE_MARGIN * vd;

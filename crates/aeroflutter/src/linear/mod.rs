@@ -20,6 +20,7 @@
 
 pub mod ablation;
 pub mod continuous;
+pub mod divergence;
 pub mod eigen;
 pub mod error_bar;
 pub mod freeplay;
@@ -29,8 +30,9 @@ pub mod reference;
 pub mod response;
 pub mod stability;
 
+pub use divergence::static_divergence_speed;
 pub use model::{LinearError, LinearModel, LinearOptions, Terms};
 pub use stability::{
     Crossing, EigenFlutter, EigenPoint, ErrorBar, ModeShape, StabilityError, crossings_in,
-    eigen_flutter, error_bar, restabilisation_above, static_divergence_speed, track_branches,
+    eigen_flutter, error_bar, restabilisation_above, track_branches,
 };

@@ -30,28 +30,7 @@
 //! as written there (the two agree to round-off: a test).
 
 use super::{State, Structure};
-use crate::section::{Flap, Section};
-
-/// The section's mass matrix per `m b^2` in `(h/b, alpha, beta)` at twist
-/// `theta` and flap angle `d` (its total deflection, radians); the flap's
-/// row and column are those of `flap` (zero without one).
-pub fn mass_matrix_at(section: &Section, flap: &Flap, theta: f64, d: f64) -> [[f64; 3]; 3] {
-    let (xa, ra2, r) = (
-        section.cg_offset,
-        section.radius_of_gyration.powi(2),
-        section.heave_mass_ratio,
-    );
-    let (xb, rb2) = (flap.static_unbalance, flap.radius_of_gyration.powi(2));
-    let arm = flap.hinge - section.elastic_axis;
-    let ct = theta.cos();
-    let ctd = (theta + d).cos();
-    let cd = d.cos();
-    let ha = -((xa - xb) * ct + xb * ctd);
-    let hb = -xb * ctd;
-    let aa = ra2 - 2.0 * arm * xb * (1.0 - cd);
-    let ab = rb2 + arm * xb * cd;
-    [[r, ha, hb], [ha, aa, ab], [hb, ab, rb2]]
-}
+use crate::section::{Flap, Section, mass_matrix_at};
 
 /// `dM/dtheta` and `dM/dd` of [`mass_matrix_at`].
 fn mass_derivatives(section: &Section, flap: &Flap, theta: f64, d: f64) -> [[[f64; 3]; 3]; 2] {

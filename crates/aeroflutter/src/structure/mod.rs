@@ -16,7 +16,7 @@ use crate::section::Section;
 pub mod lagrange;
 mod springs;
 
-pub use lagrange::mass_matrix_at;
+pub use crate::section::mass_matrix_at;
 pub use springs::Springs;
 
 /// One generalised coordinate of the section.

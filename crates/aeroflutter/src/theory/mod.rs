@@ -7,7 +7,9 @@ pub mod bessel;
 pub mod flap;
 pub mod flutter;
 pub mod gust;
+pub mod points;
 pub mod quadrature;
+pub mod tfunctions;
 pub mod theodorsen;
 pub mod wagner;
 
