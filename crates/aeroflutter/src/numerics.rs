@@ -30,6 +30,35 @@ pub fn solve_small<const N: usize>(n: usize, mut m: [[f64; N]; N], mut r: [f64; 
     x
 }
 
+/// The lowest `v` in `[lo, hi]` at which `holds(v)` (a speed at which a
+/// root grows): `holds` tried from `lo` in steps of `step`, the first step
+/// where it holds refined by bisection to `tolerance`. `None` if it holds
+/// nowhere on the steps.
+pub fn first_onset(
+    (lo, hi, step): (f64, f64, f64),
+    tolerance: f64,
+    mut holds: impl FnMut(f64) -> bool,
+) -> Option<f64> {
+    let (mut below, mut v) = (lo, lo);
+    while v <= hi {
+        if holds(v) {
+            let mut above = v;
+            while above - below > tolerance {
+                let mid = 0.5 * (below + above);
+                if holds(mid) {
+                    above = mid;
+                } else {
+                    below = mid;
+                }
+            }
+            return Some(above);
+        }
+        below = v;
+        v += step;
+    }
+    None
+}
+
 /// Whether `v` is zero (fields left out of documents when zero).
 #[cfg(feature = "serde")]
 pub(crate) fn is_zero(v: &f64) -> bool {

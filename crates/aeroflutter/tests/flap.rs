@@ -323,6 +323,28 @@ fn conner_flutter_with_the_wagner_model() {
         assert!((f / 6.112 - 1.0).abs() < 0.01, "{f} Hz");
     }
     assert!(u1 > u0);
+    // The three-degree p-k method with the same damping and Jones's lift
+    // deficiency finds the state space's damped flutter point (the
+    // damping's terms written out independently in theory::flap), and with
+    // Theodorsen's exact C(k) the classical damped figure.
+    use aeroflutter::theory::flap::pk_flutter3;
+    use aeroflutter::theory::flutter::jones_lift_deficiency;
+    use aeroflutter::theory::theodorsen::theodorsen;
+    let zeta = [0.0113, 0.01626, 0.0115];
+    let pk = pk_flutter3(&section, zeta, jones_lift_deficiency, (2.0, 6.0, 0.02)).unwrap();
+    assert!(
+        (pk.reduced_velocity / v1 - 1.0).abs() < 1e-5,
+        "{pk:?} against {v1}"
+    );
+    assert!(
+        (pk.frequency - s1.im).abs() < 1e-4,
+        "{pk:?} against {}",
+        s1.im
+    );
+    let exact = pk_flutter3(&section, zeta, theodorsen, (2.0, 6.0, 0.02)).unwrap();
+    let (ue, fe) = si(exact.reduced_velocity, exact.frequency);
+    println!("Conner, Theodorsen p-k with the damping: {ue:.3} m/s {fe:.3} Hz");
+    assert!((ue / 23.9 - 1.0).abs() < 0.02, "{ue} m/s");
 }
 
 /// The Conner section with the Wagner model and the published damping

@@ -189,23 +189,18 @@ pub fn growth_flutter(case: &Case, lo: f64, hi: f64, step: f64) -> Option<(f64, 
     if growing(lo)?.is_some() {
         return None;
     }
-    let (mut below, mut v) = (lo, lo);
-    while v <= hi {
-        if growing(v)?.is_some() {
-            let mut above = v;
-            while above - below > 1e-10 {
-                let mid = 0.5 * (below + above);
-                if growing(mid)?.is_some() {
-                    above = mid;
-                } else {
-                    below = mid;
-                }
-            }
-            let s = growing(above)??;
-            return Some((above, s));
+    // A model that cannot be built at some speed (no equilibrium) ends the
+    // search there.
+    let mut lost = false;
+    let v = crate::numerics::first_onset((lo, hi, step), 1e-10, |v| match growing(v) {
+        Some(g) => g.is_some(),
+        None => {
+            lost = true;
+            true
         }
-        below = v;
-        v += step;
+    })?;
+    if lost {
+        return None;
     }
-    None
+    Some((v, growing(v)??))
 }

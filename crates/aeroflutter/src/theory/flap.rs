@@ -69,15 +69,14 @@ pub fn flap_coefficients(k: f64, a: f64, c: f64, cf: Complex64) -> [[Complex64; 
     [l, m, h]
 }
 
-/// The matrices `A` and `B` of the V-g problem `det(A + Z B) = 0` of the
-/// flapped `section` at `k`.
-fn vg_matrices(
-    section: &Section,
-    flap: &Flap,
-    k: f64,
-    deficiency: Deficiency,
-) -> ([[Complex64; 3]; 3], [f64; 3]) {
-    let (mu, a, c) = (section.mass_ratio, section.elastic_axis, flap.hinge);
+/// The flapped section's structure and aerodynamics at `k` (Theodorsen's
+/// coordinates, per `m b^2`): the mass matrix, the aerodynamic matrix
+/// (rows: lift, minus the moment, minus the hinge moment; per `pi rho b^4
+/// w^2`), and the diagonal stiffness over `w_alpha^2`.
+type Parts = ([[f64; 3]; 3], [[Complex64; 3]; 3], [f64; 3]);
+
+fn parts(section: &Section, flap: &Flap, k: f64, deficiency: Deficiency) -> Parts {
+    let (a, c) = (section.elastic_axis, flap.hinge);
     let [l, m, h] = flap_coefficients(k, a, c, deficiency(k));
     let (xa, ra2, r) = (
         section.cg_offset,
@@ -88,19 +87,120 @@ fn vg_matrices(
     let ab = rb2 + (c - a) * xb;
     let mass = [[r, xa, xb], [xa, ra2, ab], [xb, ab, rb2]];
     let aero = [l, m.map(|v| -v), h.map(|v| -v)];
+    let wbar = section.frequency_ratio;
+    let stiffness = [r * wbar * wbar, ra2, rb2 * flap.frequency_ratio.powi(2)];
+    (mass, aero, stiffness)
+}
+
+/// The matrices `A` and `B` of the V-g problem `det(A + Z B) = 0` of the
+/// flapped `section` at `k`.
+fn vg_matrices(
+    section: &Section,
+    flap: &Flap,
+    k: f64,
+    deficiency: Deficiency,
+) -> ([[Complex64; 3]; 3], [f64; 3]) {
+    let mu = section.mass_ratio;
+    let (mass, aero, stiffness) = parts(section, flap, k, deficiency);
     let mut am = [[Complex64::new(0.0, 0.0); 3]; 3];
     for i in 0..3 {
         for j in 0..3 {
             am[i][j] = -mu * mass[i][j] + aero[i][j];
         }
     }
+    (am, stiffness.map(|s| mu * s))
+}
+
+/// One mode of the three-degree p-k method at a speed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PkMode3 {
+    /// Damping ratio `-Re p / |p|` (< 0: unstable).
+    pub damping: f64,
+    /// `w / w_alpha = V Im p`.
+    pub frequency: f64,
+}
+
+/// The three p-k modes of the flapped `section` at reduced velocity `v`
+/// with viscous damping ratios `zeta` (plunge, pitch, flap; the forces
+/// `2 zeta_i w_i` times each coordinate's own inertia), started from the
+/// coupled frequencies in vacuo: for each, the aerodynamics frozen at `k =
+/// Im p`, the root of `det(p^2 M + p C / V + K / V^2 + (k^2 / mu) A(k))` by
+/// Newton's method, `k` iterated to 1e-12.
+pub fn pk_modes3(
+    section: &Section,
+    v: f64,
+    zeta: [f64; 3],
+    deficiency: Deficiency,
+) -> [PkMode3; 3] {
+    let flap = section.flap.expect("a section with a flap");
+    let vacuum = crate::structure::lagrange::vacuum_frequencies(section);
+    let (mass, _, stiffness) = parts(section, &flap, 1.0, deficiency);
     let wbar = section.frequency_ratio;
-    let b = [
-        mu * r * wbar * wbar,
-        mu * ra2,
-        mu * rb2 * flap.frequency_ratio.powi(2),
-    ];
-    (am, b)
+    let natural = [wbar, 1.0, flap.frequency_ratio];
+    let damping: [f64; 3] = std::array::from_fn(|i| 2.0 * zeta[i] * natural[i] * mass[i][i]);
+    let mu = section.mass_ratio;
+    let det = |p: Complex64, k: f64| {
+        let (_, aero, _) = parts(section, &flap, k, deficiency);
+        let mut m = [[Complex64::new(0.0, 0.0); 3]; 3];
+        for i in 0..3 {
+            for j in 0..3 {
+                m[i][j] = p * p * mass[i][j] + k * k / mu * aero[i][j];
+            }
+            m[i][i] += p * damping[i] / v + stiffness[i] / (v * v);
+        }
+        determinant(&m)
+    };
+    std::array::from_fn(|j| {
+        let w = vacuum.get(j).copied().unwrap_or(1.0).max(1e-3);
+        let mut p = Complex64::new(0.0, w / v);
+        let mut k = p.im.abs().max(1e-6);
+        for _ in 0..200 {
+            for _ in 0..50 {
+                let h = 1e-7 * p.norm().max(1e-6);
+                let f = det(p, k);
+                let df = (det(p + h, k) - det(p - h, k)) / (2.0 * h);
+                let step = f / df;
+                p -= step;
+                if step.norm() < 1e-14 * p.norm().max(1e-12) {
+                    break;
+                }
+            }
+            let next = p.im.abs().max(1e-6);
+            let done = (next - k).abs() < 1e-12;
+            k = next;
+            if done {
+                break;
+            }
+        }
+        PkMode3 {
+            damping: -p.re / p.norm(),
+            frequency: v * p.im,
+        }
+    })
+}
+
+/// Flutter of the flapped `section` by the three-degree p-k method with
+/// damping ratios `zeta`: the lowest speed in `(lo, hi)` at which a mode's
+/// damping ratio is negative, on steps of `step`, refined by bisection to
+/// 1e-10.
+pub fn pk_flutter3(
+    section: &Section,
+    zeta: [f64; 3],
+    deficiency: Deficiency,
+    (lo, hi, step): (f64, f64, f64),
+) -> Option<FlutterPoint> {
+    let unstable = |v: f64| {
+        pk_modes3(section, v, zeta, deficiency)
+            .into_iter()
+            .find(|m| m.damping < 0.0 && m.frequency > 1e-3)
+    };
+    let v = crate::numerics::first_onset((lo, hi, step), 1e-10, |v| unstable(v).is_some())?;
+    let m = unstable(v)?;
+    Some(FlutterPoint {
+        reduced_velocity: v,
+        reduced_frequency: m.frequency / v,
+        frequency: m.frequency,
+    })
 }
 
 /// The determinant of a complex 3 x 3 matrix.
@@ -315,6 +415,23 @@ mod tests {
             (three.frequency - two.frequency).abs() < 2e-3,
             "{three:?} {two:?}"
         );
+    }
+
+    /// Undamped, the three-degree p-k method flutters where the V-g method
+    /// does (the same equation at neutral stability, solved two ways).
+    #[test]
+    fn pk_and_vg_agree_without_damping() {
+        for ratio in [1.5, 3.0] {
+            let s = flapped(ratio);
+            let vg = vg_flutter3(&s).unwrap();
+            let v = vg.reduced_velocity;
+            let pk = pk_flutter3(&s, [0.0; 3], theodorsen, (0.5 * v, 2.0 * v, 0.01 * v)).unwrap();
+            assert!(
+                (pk.reduced_velocity / v - 1.0).abs() < 1e-6,
+                "{pk:?} {vg:?}"
+            );
+            assert!((pk.frequency - vg.frequency).abs() < 1e-5, "{pk:?} {vg:?}");
+        }
     }
 
     /// The flutter point is a root of the determinant, evaluated directly
