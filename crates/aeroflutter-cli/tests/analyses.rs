@@ -378,6 +378,10 @@ fn bifurcation_and_lco_agree_on_the_frequency() {
         let csv = std::fs::read_to_string(dir.path().join("bifurcation.csv")).unwrap();
         let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
         let jf = header.iter().position(|h| *h == "frequency").unwrap();
+        let je = header
+            .iter()
+            .position(|h| *h == "amplitude_error_discretisation")
+            .unwrap();
         for (k, v) in speeds.iter().enumerate() {
             let row = &doc["results"][k];
             assert_eq!(row["reduced_velocity"].as_f64().unwrap(), *v);
@@ -386,6 +390,11 @@ fn bifurcation_and_lco_agree_on_the_frequency() {
             let line: Vec<&str> = csv.lines().nth(k + 1).unwrap().split(',').collect();
             let tabled: f64 = line[jf].parse().unwrap();
             assert_eq!(swept, tabled, "bifurcation.csv and .json at V = {v}");
+            // The Wagner model's only discretisation is its time step,
+            // integrated at fourth order: the error bar is the companions'
+            // settling noise, tiny.
+            let e: f64 = line[je].parse().unwrap();
+            assert!(e < 1e-4, "V = {v}: amplitude_error_discretisation {e}");
             let one = tempfile::tempdir().unwrap();
             let mut c = aeroflutter();
             c.args(["lco", "--quiet"]);
@@ -512,4 +521,104 @@ fn a_failed_lco_keeps_what_it_computed() {
     let alpha = csv_column(&dir.path().join("lco_history.csv"), "alpha");
     assert_eq!(alpha.len(), steps);
     assert!(alpha.iter().all(|a| a.is_finite()));
+}
+
+/// `lco` at `sets` (an argument where one starts with `--`), its
+/// `lco.json`.
+fn lco_json(sets: &[&str]) -> serde_json::Value {
+    let dir = tempfile::tempdir().unwrap();
+    let mut cmd = aeroflutter();
+    cmd.args(["lco", "--quiet"]);
+    let (args, sets): (Vec<&str>, Vec<&str>) = sets.iter().partition(|s| s.starts_with("--"));
+    for a in args {
+        cmd.args(a.split(' '));
+    }
+    for s in sets {
+        cmd.args(["--set", s]);
+    }
+    cmd.arg("--out").arg(dir.path()).assert().success();
+    read_json(&dir.path().join("lco.json"))
+}
+
+#[test]
+fn a_cycle_carries_its_discretisation_error_bar() {
+    // The paper's V = 2.21, 4 deg cycle at 20 elements, barred by its
+    // companions at 5 and 10 and by the whole wake; against independent
+    // runs at 40 elements and with the whole free wake.
+    let cycle = ["flow.reduced_velocity=2.21", "flow.preset_angle_deg=4"];
+    let doc = lco_json(&cycle);
+    let fine = lco_json(&[cycle[0], cycle[1], "aero.elements=40", "lco.error_bar=off"]);
+    let bar = &doc["error_bar"];
+    let levels: Vec<u64> = bar["levels"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|l| l["elements"].as_u64().unwrap())
+        .collect();
+    assert_eq!(levels, [5, 10, 20]);
+    // The frequency converges at first order (measured from 20, 40 and 80
+    // elements: 1.04), so its error at 20 is twice its change to 40; the
+    // estimate is within 1.5 times of that, and flagged reliable.
+    let f = |d: &serde_json::Value| d["frequency"].as_f64().unwrap();
+    let truth = 2.0 * (f(&doc) - f(&fine)).abs();
+    let est = doc["frequency_error_discretisation"].as_f64().unwrap();
+    assert!(doc["frequency_error_reliable"] == true, "{bar}");
+    assert!(
+        est / truth < 1.5 && truth / est < 1.5,
+        "{est} against {truth}"
+    );
+    // The far wake: truncation at 60 chords against the whole wake
+    // (amalgamated in the companion), and the whole free wake here.
+    let free = lco_json(&[cycle[0], cycle[1], "lco.error_bar=off", "--wake-length 0"]);
+    let a = |d: &serde_json::Value| d["amplitude"]["alpha"].as_f64().unwrap();
+    let change = bar["far_wake"]["amplitude_change"].as_f64().unwrap();
+    let free_change = a(&doc) - a(&free);
+    assert!(
+        (change / free_change - 1.0).abs() < 0.1,
+        "{change} against {free_change}"
+    );
+    // The whole uncertainty covers the amplitude at 40 elements and the
+    // one with the whole wake.
+    let u = doc["amplitude_uncertainty"].as_f64().unwrap();
+    assert!(
+        u >= (a(&doc) - a(&fine)).abs() && u >= free_change.abs(),
+        "{u}"
+    );
+}
+
+#[test]
+fn a_continuous_model_has_a_tiny_error_bar_and_bad_modes_are_refused() {
+    let case = format!("{}/../../cases/lee_cubic.toml", env!("CARGO_MANIFEST_DIR"));
+    let run = |extra: &[&str]| {
+        let dir = tempfile::tempdir().unwrap();
+        aeroflutter()
+            .arg("lco")
+            .arg(&case)
+            .args(["--quiet", "--set", "flow.reduced_velocity=7"])
+            .args(extra.iter().flat_map(|s| ["--set", s]))
+            .arg("--out")
+            .arg(dir.path())
+            .assert()
+            .success();
+        read_json(&dir.path().join("lco.json"))
+    };
+    let doc = run(&[]);
+    let fine = run(&["aero.elements=80", "lco.error_bar=off"]);
+    let e = doc["amplitude_error_discretisation"].as_f64().unwrap();
+    let moved = (doc["amplitude"]["alpha"].as_f64().unwrap()
+        - fine["amplitude"]["alpha"].as_f64().unwrap())
+    .abs();
+    assert!(e < 1e-6 && moved < 1e-6, "{e} {moved}");
+    assert_eq!(doc["error_bar"]["amplitude"]["kind"], "settling_noise");
+    assert!(doc["error_bar"]["far_wake"].is_null());
+    let out = aeroflutter()
+        .args(["lco", "--quiet", "--set", "lco.error_bar=sometimes"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("lco.error_bar") && err.contains("\"full\""),
+        "{err}"
+    );
 }

@@ -92,7 +92,8 @@ def test_lco_equals_the_cli(run_cli):
     out = run_cli("lco", *sets(overrides))
     doc = json.loads((out / "lco.json").read_text())
     got = af.lco(af.Case(overrides))
-    for k in ("settled", "frequency", "amplitude", "mean", "rms", "character", "steps"):
+    for k in ("settled", "frequency", "amplitude", "mean", "rms", "character", "steps",
+              "amplitude_error_discretisation", "frequency_error_discretisation", "amplitude_uncertainty"):
         assert got[k] == doc[k], k
         assert getattr(got, k) == doc[k], k
     assert isinstance(got, af.LcoResult) and "periodic" in repr(got)

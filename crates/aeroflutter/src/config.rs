@@ -539,6 +539,13 @@ pub fn to_case(f: &CaseFile) -> Result<Case, InputError> {
         "must be \"warn\" or \"fail\"",
         &mut problems,
     );
+    if !["auto", "off", "full"].contains(&f.lco.error_bar.as_str()) {
+        problems.push(format!(
+            "lco.error_bar = \"{}\": must be \"auto\" (companions at a half and a quarter of \
+             the elements), \"off\" or \"full\" (at half and twice the elements)",
+            f.lco.error_bar
+        ));
+    }
     if !(f.run.memory_budget_mb.is_finite() && f.run.memory_budget_mb > 0.0) {
         problems.push(format!(
             "run.memory_budget_mb = {}: must be a finite number > 0",

@@ -10,6 +10,7 @@ use aeroflutter::Case;
 use aeroflutter::analysis::lco::BranchPoint;
 use aeroflutter::jobs::Hooks;
 use aeroflutter::jobs::bifurcation::{BifurcationJob, BifurcationRequest, MAIN};
+use aeroflutter::jobs::cycle_error::CycleErrorFields;
 use aeroflutter::sweep::Direction;
 use std::path::Path;
 
@@ -113,14 +114,19 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     let base = job.case();
     let (rows, hopf, failures) = (&report.rows, &report.hopf, &report.failures);
     output::write_json(&out.join("bifurcation.json"), &report.document)?;
-    if let Some(w) = &report.warning {
+    for w in [&report.warning, &report.error_warning]
+        .into_iter()
+        .flatten()
+    {
         super::warn(w);
     }
-    write_csv(out, rows, base, &report.document.inputs)?;
+    let errors: Vec<&CycleErrorFields> =
+        report.document.results.iter().map(|r| &r.errors).collect();
+    write_csv(out, rows, base, &report.document.inputs, &errors)?;
     draw(
         out,
         base,
-        rows,
+        (rows, &errors),
         hopf,
         (&angles, &speeds, &request.directions),
         aeroflutter::config::rig_of(&report.document.inputs).as_ref(),
@@ -181,6 +187,7 @@ fn write_csv(
     rows: &Points,
     base: &Case,
     file: &aeroflutter::config::CaseFile,
+    errors: &[&CycleErrorFields],
 ) -> anyhow::Result<()> {
     let semichord = base.semichord();
     // CSV: one row per point.
@@ -216,6 +223,33 @@ fn write_csv(
         "h_over_b_rms".into(),
         f(&|r| r.2.cycle.measures[0].rms / semichord),
     ));
+    // The error bars (NaN: no estimate).
+    let e = |g: &dyn Fn(&CycleErrorFields) -> Option<f64>| {
+        errors
+            .iter()
+            .map(|x| g(x).unwrap_or(f64::NAN))
+            .collect::<Vec<f64>>()
+    };
+    cols.push((
+        "amplitude_error_discretisation".into(),
+        e(&|x| x.amplitude_error_discretisation),
+    ));
+    cols.push((
+        "frequency_error_discretisation".into(),
+        e(&|x| x.frequency_error_discretisation),
+    ));
+    cols.push((
+        "amplitude_uncertainty".into(),
+        e(&|x| x.amplitude_uncertainty),
+    ));
+    cols.push((
+        "amplitude_settling_error".into(),
+        f(&|r| r.2.cycle.amplitude_error * r.2.cycle.measures[1].amplitude),
+    ));
+    let reliable: Vec<i64> = errors
+        .iter()
+        .map(|x| i64::from(x.error_estimate_reliable))
+        .collect();
     let dir: Vec<i64> = rows
         .iter()
         .map(|r| i64::from(r.1 == Direction::Up))
@@ -229,6 +263,7 @@ fn write_csv(
         ("direction", Column::Text(direction)),
         ("direction_up", Column::Int(dir)),
         ("settled", Column::Int(settled)),
+        ("error_estimate_reliable", Column::Int(reliable)),
     ];
     for (n, c) in &cols {
         table.push((n.as_str(), Column::Float(c)));
@@ -265,56 +300,73 @@ fn write_csv(
 fn draw(
     out: &Path,
     base: &Case,
-    rows: &Points,
+    (rows, errors): (&Points, &[&CycleErrorFields]),
     hopf: &[aeroflutter::jobs::bifurcation::HopfRow],
     (angles, speeds, directions): (&[f64], &[f64], &[Direction]),
     rig: Option<&aeroflutter::rig::Rig>,
 ) -> anyhow::Result<()> {
     // Figures: amplitude, static position and RMS against V (Figs. 9, 11, 12),
     // amplitude against preset angle (Fig. 10).
-    let against_speed =
-        |measure: &dyn Fn(&BranchPoint, usize) -> f64, i: usize, label: &str| -> Panel {
-            let mut series = Vec::new();
-            for &a in angles {
-                for &d in directions {
-                    let mut pts: Vec<(f64, f64)> = rows
-                        .iter()
-                        .filter(|r| r.0 == a && r.1 == d)
-                        .map(|r| (r.2.parameter, measure(&r.2, i)))
-                        .collect();
-                    pts.sort_by(|p, q| p.0.total_cmp(&q.0));
-                    series.push(Series {
-                        label: format!(
-                            "{a} deg, {}",
-                            if d == Direction::Up { "up" } else { "down" }
-                        ),
-                        points: pts,
-                        style: crate::plot::Style::Line,
-                    });
-                }
+    let against_speed = |measure: &dyn Fn(&BranchPoint, usize) -> f64,
+                         i: usize,
+                         label: &str,
+                         bars: bool|
+     -> Panel {
+        let mut series = Vec::new();
+        for &a in angles {
+            for &d in directions {
+                let mut pts: Vec<(f64, f64)> = rows
+                    .iter()
+                    .filter(|r| r.0 == a && r.1 == d)
+                    .map(|r| (r.2.parameter, measure(&r.2, i)))
+                    .collect();
+                pts.sort_by(|p, q| p.0.total_cmp(&q.0));
+                series.push(Series {
+                    label: format!(
+                        "{a} deg, {}",
+                        if d == Direction::Up { "up" } else { "down" }
+                    ),
+                    points: pts,
+                    style: crate::plot::Style::Line,
+                });
             }
-            series.extend(unsettled_series(rows, angles, &|p| measure(p, i)));
-            // Each angle's flutter speed (the search's), where the cycles
-            // are born.
-            for h in hopf {
-                if let Some(v) = h.flutter_speed_search {
-                    series.push(Series {
-                        label: format!("V_F = {v:.4} ({} deg)", h.preset_angle_deg),
-                        points: vec![(v, 0.0)],
-                        style: crate::plot::Style::Vertical,
-                    });
-                }
+        }
+        series.extend(unsettled_series(rows, angles, &|p| measure(p, i)));
+        // The pitch amplitude's error bars (its whole uncertainty).
+        if bars && i == 1 {
+            let points = crate::plot::error_bars(rows.iter().zip(errors).filter_map(|(r, e)| {
+                let u = e.amplitude_uncertainty?;
+                Some((r.2.parameter, measure(&r.2, i), u))
+            }));
+            if !points.is_empty() {
+                series.push(Series {
+                    label: "discretisation and settling error".into(),
+                    points,
+                    style: crate::plot::Style::ErrorBars,
+                });
             }
-            super::against_m_s(
-                Panel {
-                    x_label: "reduced velocity V".into(),
-                    y_label: label.into(),
-                    series,
-                    legend_right: false,
-                },
-                rig,
-            )
-        };
+        }
+        // Each angle's flutter speed (the search's), where the cycles
+        // are born.
+        for h in hopf {
+            if let Some(v) = h.flutter_speed_search {
+                series.push(Series {
+                    label: format!("V_F = {v:.4} ({} deg)", h.preset_angle_deg),
+                    points: vec![(v, 0.0)],
+                    style: crate::plot::Style::Vertical,
+                });
+            }
+        }
+        super::against_m_s(
+            Panel {
+                x_label: "reduced velocity V".into(),
+                y_label: label.into(),
+                series,
+                legend_right: false,
+            },
+            rig,
+        )
+    };
     let title = |what: &str| format!("{what}, {}", super::aero_label(base));
     // The plunge in semichords (h / b), as every figure draws it.
     let b = base.semichord();
@@ -346,7 +398,12 @@ fn draw(
         let panels: Vec<Panel> = MAIN
             .iter()
             .map(|&(i, name, unit)| {
-                against_speed(m, i, &format!("{short} of {}", labelled(name, unit)))
+                against_speed(
+                    m,
+                    i,
+                    &format!("{short} of {}", labelled(name, unit)),
+                    short == "amplitude",
+                )
             })
             .collect();
         plot::curves(&out.join(file), &title(what), &panels)?;

@@ -75,8 +75,9 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         frames,
         document,
         warning,
+        error_warning,
     } = &report;
-    if let Some(w) = warning {
+    for w in [warning, error_warning].into_iter().flatten() {
         super::warn(w);
     }
     let frequency = *frequency;
@@ -111,6 +112,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             frequency,
             started.elapsed().as_secs_f64(),
             (out, report.document.harvester.as_ref()),
+            &report.document.errors,
         );
         if let Some(si) = &report.document.si {
             println!(
@@ -383,6 +385,7 @@ fn print_summary(
     frequency: f64,
     seconds: f64,
     (out, harvest): (&Path, Option<&aeroflutter::jobs::harvest::HarvestMeasures>),
+    errors: &aeroflutter::jobs::cycle_error::CycleErrorFields,
 ) {
     println!(
         "lco: {} after {} steps ({:.1} s); frequency {frequency:.4} w_alpha; {}",
@@ -426,6 +429,7 @@ fn print_summary(
             100.0 * cycle.amplitude_error,
             cycle.amplitude_drift
         );
+        println!("{}", error_lines(cycle, frequency, errors));
         println!(
             "  character: {} ({})",
             character.kind.name(),
@@ -439,4 +443,64 @@ fn print_summary(
         );
     }
     println!("  outputs in {}", out.display());
+}
+
+/// The cycle's headline with its error bars: `alpha amplitude 0.4082 +-
+/// 0.0011 rad` and the frequency's, then what the bars are made of.
+fn error_lines(
+    cycle: &LimitCycle,
+    frequency: f64,
+    errors: &aeroflutter::jobs::cycle_error::CycleErrorFields,
+) -> String {
+    let bar = &errors.error_bar;
+    if let Some(reason) = &bar.not_computed {
+        return format!(
+            "  alpha amplitude {:.4} rad, frequency {frequency:.4} w_alpha: no discretisation \
+             error bar ({reason})",
+            cycle.measures[1].amplitude
+        );
+    }
+    let flag = |reliable: bool| if reliable { "" } else { " (not reliable)" };
+    let frequency_text = match errors.frequency_uncertainty {
+        Some(e) => format!(
+            "{frequency:.4} +- {} w_alpha{}",
+            short(e),
+            flag(errors.frequency_error_reliable)
+        ),
+        None => format!("{frequency:.4} w_alpha (no discretisation error estimate)"),
+    };
+    let levels: Vec<String> = bar.levels.iter().map(|l| l.elements.to_string()).collect();
+    let far = bar.far_wake.map_or(String::new(), |w| {
+        format!(
+            "; the far wake cut at {:.0} chords moves it by {:+.1e} rad (at {} elements)",
+            w.wake_length_chords, w.amplitude_change, w.elements
+        )
+    });
+    format!(
+        "  alpha amplitude {:.4}{}; frequency {frequency_text}\n  (discretisation from {} \
+         elements: {}; amplitude's {}{far})",
+        cycle.measures[1].amplitude,
+        match errors.amplitude_uncertainty {
+            Some(u) => format!(
+                " +- {} rad{}",
+                short(u),
+                flag(errors.amplitude_error_reliable)
+            ),
+            None => " rad (no discretisation error estimate)".into(),
+        },
+        levels.join(", "),
+        bar.amplitude.kind.name().replace('_', " "),
+        bar.amplitude
+            .error
+            .map_or("none".to_string(), |e| format!("{e:.1e} rad")),
+    )
+}
+
+/// An error bar in four decimals, or two significant digits below 1e-3.
+fn short(x: f64) -> String {
+    if x >= 1e-3 || x == 0.0 {
+        format!("{x:.4}")
+    } else {
+        format!("{x:.1e}")
+    }
 }

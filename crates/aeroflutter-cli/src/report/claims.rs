@@ -95,22 +95,40 @@ pub(super) fn bifurcation_claims(
         a
     };
     let amp = |r: &Value| f(&r["measures"]["alpha"]["amplitude"]);
-    let grows_with_v = angles.iter().all(|&a| {
-        let mut pts: Vec<(f64, f64)> = rows
+    // A point's error bar: its amplitude's whole uncertainty (NaN: none).
+    let bar = |r: &Value| f(&r["amplitude_uncertainty"]);
+    // Steps between neighbours that their error bars decide (the change
+    // exceeds both bars added), and all steps.
+    let count = |d: &mut (usize, usize), a: (f64, f64), b: (f64, f64)| {
+        d.1 += 1;
+        if (b.0 - a.0).abs() > a.1 + b.1 {
+            d.0 += 1;
+        }
+    };
+    let mut decided = (0usize, 0usize);
+    let mut grows_with_v = true;
+    for &a in &angles {
+        let mut pts: Vec<(f64, f64, f64)> = rows
             .iter()
             .filter(|r| oscillating(r) && f(&r["preset_angle_deg"]) == a)
-            .map(|r| (f(&r["reduced_velocity"]), amp(r)))
+            .map(|r| (f(&r["reduced_velocity"]), amp(r), bar(r)))
             .collect();
         pts.sort_by(|p, q| p.0.total_cmp(&q.0));
-        pts.windows(2).all(|w| w[1].1 > w[0].1)
-    });
+        grows_with_v &= pts.windows(2).all(|w| w[1].1 > w[0].1);
+        for w in pts.windows(2) {
+            count(&mut decided, (w[0].1, w[0].2), (w[1].1, w[1].2));
+        }
+    }
+    let growth_decided = decided;
     claims.push(Claim {
         claim: "LCO amplitudes (h, alpha, Cl, Cm) grow with V".into(),
         ours: format!(
-            "pitch amplitude increases with V on every settled up branch: {grows_with_v}"
+            "pitch amplitude increases with V on every settled up branch: {grows_with_v}; {}",
+            bars_decide(growth_decided)
         ),
         verdict: verdict((!rows.is_empty()).then_some(grows_with_v)),
     });
+    decided = (0, 0);
     let mut shrink_checks = 0;
     let mut shrink_ok = true;
     let speeds: Vec<f64> = {
@@ -129,23 +147,27 @@ pub(super) fn bifurcation_claims(
                             && f(&r["preset_angle_deg"]) == a
                             && (f(&r["reduced_velocity"]) - v).abs() < 1e-9
                     })
-                    .map(|r| (a, amp(r)))
+                    .map(|r| (amp(r), bar(r)))
             })
             .collect();
         if at.len() == angles.len() && at.len() >= 2 {
             shrink_checks += 1;
-            shrink_ok &= at.windows(2).all(|w| w[1].1 < w[0].1);
+            shrink_ok &= at.windows(2).all(|w| w[1].0 < w[0].0);
+            for w in at.windows(2) {
+                count(&mut decided, w[0], w[1]);
+            }
         }
     }
     claims.push(Claim {
         claim: "LCO amplitudes shrink as alpha0 grows".into(),
         ours: format!(
-            "checked at {shrink_checks} speeds where every angle oscillates: {}",
+            "checked at {shrink_checks} speeds where every angle oscillates: {}; {}",
             if shrink_ok {
                 "amplitude falls with alpha0 at each"
             } else {
                 "not at every speed"
-            }
+            },
+            bars_decide(decided)
         ),
         verdict: verdict((shrink_checks > 0).then_some(shrink_ok)),
     });
@@ -255,29 +277,74 @@ pub(super) fn lco_claims(out: &Path, claims: &mut Vec<Claim>) {
                 }),
         )
     };
+    // The pitch amplitude with its error bar: `0.408 +- 0.012 rad` (the
+    // bar's reliability said).
+    let with_bar = |lco: &Value| -> String {
+        let a = f(&lco["amplitude"]["alpha"]);
+        match lco["amplitude_uncertainty"].as_f64() {
+            Some(u) => format!(
+                "{a:.3} +- {u:.3} rad{}",
+                if lco["amplitude_error_reliable"] == true {
+                    ""
+                } else {
+                    " (the discretisation part not a reliable estimate)"
+                }
+            ),
+            None => format!("{a:.3} rad (no error bar)"),
+        }
+    };
     let l13 = stage_json(out, "fig13", "lco.json");
     let one =
         l13["settled"] == true && l13["at_rest"] == false && harmonic(&l13, "alpha") == Some(true);
     claims.push(Claim {
         claim: "alpha0 = 4 deg, V = 2.21: periodic one-frequency limit cycle".into(),
         ours: format!(
-            "settled {}, w = {:.4} w_alpha, pitch amplitude {:.3} rad, spectral peaks at multiples of w only: {}",
-            l13["settled"], f(&l13["frequency"]), f(&l13["amplitude"]["alpha"]), harmonic(&l13, "alpha").map(|b| b.to_string()).unwrap_or("n/a".into())
+            "settled {}, w = {:.4} w_alpha, pitch amplitude {}, spectral peaks at multiples of w only: {}",
+            l13["settled"], f(&l13["frequency"]), with_bar(&l13), harmonic(&l13, "alpha").map(|b| b.to_string()).unwrap_or("n/a".into())
         ),
         verdict: verdict((!l13.is_null()).then_some(one)),
     });
     let l14 = stage_json(out, "fig14", "lco.json");
     let two = harmonic(&l14, "cm").map(|h| !h);
     claims.push(Claim {
-        claim: "alpha0 = 4 deg, V = 2.90: a two-frequency response (secondary Hopf), clearest in Cm".into(),
+        claim:
+            "alpha0 = 4 deg, V = 2.90: a two-frequency response (secondary Hopf), clearest in Cm"
+                .into(),
         ours: format!(
-            "{}: w = {:.4} w_alpha, pitch amplitude {:.3} rad; Cm peaks: {} (the same with the full \
+            "{}: w = {:.4} w_alpha, pitch amplitude {}; Cm peaks: {} (the same with the full \
              wake over 100 cycles at 20 and 40 elements and dtau 1 and 0.5: see docs/nonlinear.md)",
             l14["character"].as_str().unwrap_or("character n/a"),
             f(&l14["frequency"]),
-            f(&l14["amplitude"]["alpha"]),
-            l14["spectral_peaks"].as_array().map(|p| p.iter().filter(|p| p["quantity"] == "cm").take(4).map(|p| format!("{:.3}", f(&p["frequency"]))).collect::<Vec<_>>().join(", ")).unwrap_or_default()
+            with_bar(&l14),
+            l14["spectral_peaks"]
+                .as_array()
+                .map(|p| p
+                    .iter()
+                    .filter(|p| p["quantity"] == "cm")
+                    .take(4)
+                    .map(|p| format!("{:.3}", f(&p["frequency"])))
+                    .collect::<Vec<_>>()
+                    .join(", "))
+                .unwrap_or_default()
         ),
         verdict: verdict(two),
     });
+}
+
+/// What the points' error bars decide of a trend: `(decided, steps)`,
+/// the steps between neighbours whose change exceeds both bars added.
+fn bars_decide((decided, steps): (usize, usize)) -> String {
+    if steps == 0 {
+        return "no steps to check against the error bars".into();
+    }
+    if decided == steps {
+        format!("every step ({steps}) exceeds the points' error bars")
+    } else {
+        format!(
+            "{decided} of {steps} steps exceed the points' error bars; the bars cannot decide the \
+             other {} alone (neighbouring points share most of their discretisation error, so \
+             the trend as computed is the better guide there)",
+            steps - decided
+        )
+    }
 }

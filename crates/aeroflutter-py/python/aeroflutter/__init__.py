@@ -353,21 +353,35 @@ class LcoResult(_Document):
     (with one: ``mean_power``, ``voltage_amplitude``...); plus ``window``
     (the measured cycles: ``time, h, alpha, h_dot, alpha_dot, cl, cm,
     voltage, power`` arrays) and ``poincare`` (``alpha``, ``alpha_dot``
-    arrays)."""
+    arrays). The error bar (``lco.error_bar``): ``amplitude_error`` (the
+    settling error, relative), ``amplitude_error_discretisation`` (radians)
+    and ``frequency_error_discretisation`` (``w / w_alpha``), absolute,
+    ``None`` without an estimate; ``amplitude_error_reliable``,
+    ``frequency_error_reliable``, ``error_estimate_reliable``;
+    ``amplitude_uncertainty`` and ``frequency_uncertainty`` (the errors
+    added, with the far wake's effect); ``error_bar`` (the levels, orders
+    and reasons, ``far_wake``)."""
 
     def __repr__(self) -> str:
         f = self._fields
         state = "settled" if f["settled"] else "not settled"
+        u = f.get("amplitude_uncertainty")
+        bar = "" if u is None else f" +- {u:.2g}"
+        if u is not None and not f.get("amplitude_error_reliable", True):
+            bar += " (not reliable)"
         return (
             f"LcoResult({f['character']}, {state}, frequency {f['frequency']:.4g} w_alpha, "
-            f"pitch amplitude {f['amplitude']['alpha']:.4g} rad)"
+            f"pitch amplitude {f['amplitude']['alpha']:.4g}{bar} rad)"
         )
 
 
 class BifurcationResult(_Document):
     """``bifurcation.json``: ``results`` (one dict per point of each branch:
     ``preset_angle_deg``, ``direction``, ``reduced_velocity``, ``settled``,
-    ``at_rest``, ``frequency``, ``measures``), ``hopf`` (per angle: the
+    ``at_rest``, ``frequency``, ``measures`` and each point's error bar as
+    ``lco``'s: ``amplitude_error_discretisation``,
+    ``frequency_error_discretisation``, ``amplitude_uncertainty``,
+    ``error_estimate_reliable``, ``error_bar``), ``hopf`` (per angle: the
     character, the onset of equation (20), the flutter search's speed) and
     ``failures``."""
 

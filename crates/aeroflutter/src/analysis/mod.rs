@@ -3,6 +3,7 @@
 //! cycles, spectra and the character of the Hopf bifurcation.
 
 pub mod character;
+pub mod cycle_error;
 pub mod flutter;
 pub mod hopf;
 pub mod identify;

@@ -374,6 +374,11 @@ pub const KEY_DOCS: &[KeyDoc] = &[
         allowed: ">= 0",
     },
     KeyDoc {
+        keys: &["lco.error_bar"],
+        meaning: "discretisation error bars on cycles (`lco`, `bifurcation`): \"auto\" settles the cycle again at a half and a quarter of the elements (and, where the far wake is truncated, at the case's elements with the whole wake, its far part amalgamated), \"full\" at half and twice the elements (about five times the cost), \"off\" none",
+        allowed: "\"auto\", \"off\", \"full\"",
+    },
+    KeyDoc {
         keys: &["linear.wake_length"],
         meaning: "chords of explicit perturbation wake in the linear model",
         allowed: "0.5 to 10000",

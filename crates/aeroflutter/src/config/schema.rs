@@ -183,6 +183,8 @@ pub struct LcoKeys {
     pub max_cycles: i64,
     pub measure_cycles: i64,
     pub rest_amplitude_deg: f64,
+    /// The cycles' discretisation error bars: `"auto"`, `"off"`, `"full"`.
+    pub error_bar: String,
 }
 
 /// `[flutter]`: damping identification and the flutter search.
@@ -410,6 +412,7 @@ impl Default for CaseFile {
                     max_cycles: l.max_cycles as i64,
                     measure_cycles: l.measure_cycles as i64,
                     rest_amplitude_deg: round_deg(l.rest_amplitude),
+                    error_bar: "auto".into(),
                 }
             },
             flutter: {

@@ -72,8 +72,22 @@ pub struct BifurcationJob {
     hold_semichords: f64,
     flutter_search: bool,
     flutter_options: FlutterOptions,
+    /// The error bars' companion sweeps: each at its element count, with
+    /// its case file; and the index of the case's own count among the
+    /// levels (or why there are none).
+    companions: Result<(Vec<Companion>, usize), String>,
+    error_bar: super::cycle_error::ErrorBarMode,
     /// Warnings for the case (an unconverged flutter speed).
     pub warnings: Vec<String>,
+}
+
+/// A companion sweep of the error bars: the same branches at another
+/// element count.
+#[derive(Debug, Clone)]
+struct Companion {
+    elements: usize,
+    file: config::CaseFile,
+    plan: BifurcationPlan,
 }
 
 /// What a continuation found.
@@ -96,6 +110,9 @@ pub struct BifurcationReport {
     pub document: BifurcationDocument,
     /// The attached-flow envelope's warning, if a point leaves it.
     pub warning: Option<String>,
+    /// The warning when some points' discretisation error exceeds
+    /// `lco.tolerance`.
+    pub error_warning: Option<String>,
 }
 
 /// The Hopf bifurcation at one preset angle.
@@ -164,6 +181,9 @@ pub struct BifurcationRow {
     /// The largest `|LESP|` (leading-edge suction parameter) over the
     /// measured cycles.
     pub lesp_max: f64,
+    /// The point's discretisation error bar (`lco.error_bar`).
+    #[serde(flatten)]
+    pub errors: super::cycle_error::CycleErrorFields,
 }
 
 /// What the fields of `bifurcation.json` mean.
@@ -238,6 +258,34 @@ impl BifurcationJob {
             tolerance: 1e-3,
             ..config::flutter_options(&resolved.file)?
         };
+        let error_bar = super::cycle_error::ErrorBarMode::of(&resolved.file)?;
+        // The error bars' companion sweeps (the far wake's is `lco`'s: a
+        // sweep of it would cost half the sweep again).
+        let companions =
+            super::cycle_error::plan(&base, error_bar).and_then(|(elements, reported, _)| {
+                let mut list = Vec::new();
+                for (k, &n) in elements.iter().enumerate() {
+                    if k == reported {
+                        continue;
+                    }
+                    let case = super::cycle_error::at_elements(&resolved.file, &base, n)?;
+                    let mut file = resolved.file.clone();
+                    file.aero.elements = n as i64;
+                    list.push(Companion {
+                        elements: n,
+                        file,
+                        plan: BifurcationPlan::new(
+                            case,
+                            &request.preset_angles,
+                            &request.speeds,
+                            &request.directions,
+                            settle,
+                            request.hold_semichords,
+                        ),
+                    });
+                }
+                Ok((list, reported))
+            });
         // No warning about the eigen flutter speed's error bar here: it is
         // not this command's answer (`flutter --method eigen` gives it).
         let warnings = Vec::new();
@@ -250,13 +298,21 @@ impl BifurcationJob {
             hold_semichords: request.hold_semichords,
             flutter_search: request.flutter_search,
             flutter_options,
+            companions,
+            error_bar,
             warnings,
         })
     }
 
-    /// The points to compute.
+    /// The points to compute (the error bars' companions' too).
     pub fn points(&self) -> usize {
-        self.plan.branches.iter().map(|b| b.speeds.len()).sum()
+        let per_sweep: usize = self.plan.branches.iter().map(|b| b.speeds.len()).sum();
+        per_sweep * (1 + self.companion_plans().len())
+    }
+
+    /// The companion sweeps (none without error bars).
+    fn companion_plans(&self) -> &[Companion] {
+        self.companions.as_ref().map_or(&[], |c| c.0.as_slice())
     }
 
     /// The number of branches.
@@ -300,7 +356,7 @@ impl BifurcationJob {
         let reused = std::sync::atomic::AtomicUsize::new(0);
         let kept = std::sync::atomic::AtomicUsize::new(0);
         // Branches and (optionally) one flutter search per angle, all in parallel.
-        let (branches, flutter): (Vec<_>, Vec<_>) = rayon::join(
+        let (branches, flutter): (Vec<_>, (Vec<_>, CompanionBranches)) = rayon::join(
             || {
                 (0..plan.branches.len())
                     .into_par_iter()
@@ -346,17 +402,7 @@ impl BifurcationJob {
                                     }
                                 }
                             })
-                            .map(|points| {
-                                // The measure windows are not kept: the
-                                // measures and figures do not need them.
-                                points
-                                    .into_iter()
-                                    .map(|mut p| {
-                                        p.cycle.window.clear();
-                                        p
-                                    })
-                                    .collect::<Vec<BranchPoint>>()
-                            })
+                            .map(without_windows)
                             .map_err(|e| super::Failure::of(&e))
                         });
                         if was_reused && let Ok(points) = &r {
@@ -367,8 +413,9 @@ impl BifurcationJob {
                     })
                     .collect::<Vec<_>>()
             },
-            || self.flutter_speeds(),
+            || rayon::join(|| self.flutter_speeds(), || self.companion_branches(&hooks)),
         );
+        let (flutter, companion_branches) = flutter;
         let mut failures = Vec::new();
         let mut rows: Vec<(f64, Direction, BranchPoint)> = Vec::new();
         for (i, r) in &branches {
@@ -397,11 +444,16 @@ impl BifurcationJob {
             .iter()
             .map(|(a, _, p)| (*a, p.parameter, p.cycle.lesp_max()))
             .max_by(|x, y| x.2.total_cmp(&y.2));
+        let results: Vec<BifurcationRow> = rows
+            .iter()
+            .map(|(a, d, p)| {
+                let bar = self.point_error_bar(*a, *d, p, &companion_branches);
+                BifurcationRow::of(*a, *d, p, base, bar, self.settle.tolerance)
+            })
+            .collect();
+        let error_warning = self.error_warning(&results);
         let document = BifurcationDocument {
-            results: rows
-                .iter()
-                .map(|(a, d, p)| BifurcationRow::of(*a, *d, p, base))
-                .collect(),
+            results,
             hopf: hopf.clone(),
             failures: failures.clone(),
             unsettled_points: rows.iter().filter(|r| !r.2.cycle.settled).count(),
@@ -432,9 +484,193 @@ impl BifurcationJob {
                     &format!("on the limit cycle at V = {v} and preset angle {a} deg (largest |LESP| of the sweep)"),
                 )
             }),
+            error_warning,
         }
     }
+
+    /// Every branch of every companion sweep, in parallel: per companion,
+    /// per branch, its points (or why it failed).
+    fn companion_branches(&self, hooks: &Hooks<'_>) -> CompanionBranches {
+        let tasks: Vec<(usize, usize)> = self
+            .companion_plans()
+            .iter()
+            .enumerate()
+            .flat_map(|(k, c)| (0..c.plan.branches.len()).map(move |i| (k, i)))
+            .collect();
+        let results: Vec<Result<Vec<BranchPoint>, String>> = tasks
+            .par_iter()
+            .map(|&(k, i)| {
+                let c = &self.companion_plans()[k];
+                let b = &c.plan.branches[i];
+                let description = (
+                    &c.file,
+                    c.plan.base.aero.wake_length,
+                    self.hold_semichords,
+                    b.preset_angle,
+                    format!("{:?}", b.direction),
+                    &b.speeds,
+                    "companion branch",
+                );
+                let (r, reused) = hooks.cached("branch", &description, || {
+                    crate::sweep::run_branch(&c.plan, i, &mut |_| hooks.progress.advance(1))
+                        .map(|points| {
+                            points
+                                .into_iter()
+                                .map(|mut p| {
+                                    p.cycle.window.clear();
+                                    p
+                                })
+                                .collect::<Vec<BranchPoint>>()
+                        })
+                        .map_err(|e| e.to_string())
+                });
+                if reused && let Ok(points) = &r {
+                    hooks.progress.advance(points.len() as u64);
+                }
+                r
+            })
+            .collect();
+        let mut out: CompanionBranches = self
+            .companion_plans()
+            .iter()
+            .map(|c| (c.elements, Vec::new()))
+            .collect();
+        for (&(k, _), r) in tasks.iter().zip(results) {
+            out[k].1.push(r);
+        }
+        out
+    }
+
+    /// The error bar of point `p` of the branch at `angle` (degrees) going
+    /// `direction`, from the companion sweeps' points at the same speed.
+    fn point_error_bar(
+        &self,
+        angle: f64,
+        direction: Direction,
+        p: &BranchPoint,
+        companions: &CompanionBranches,
+    ) -> super::cycle_error::CycleErrorBar {
+        use super::cycle_error::{CycleErrorBar, CycleLevel};
+        let mode = self.error_bar;
+        let reported = match &self.companions {
+            Ok((_, r)) => *r,
+            Err(reason) => return CycleErrorBar::none(mode, &self.base, reason.clone()),
+        };
+        if p.cycle.at_rest {
+            return CycleErrorBar::none(
+                mode,
+                &self.base,
+                "the response is at rest: no cycle".into(),
+            );
+        }
+        let branch = self
+            .plan
+            .branches
+            .iter()
+            .position(|b| degrees(b.preset_angle) == angle && b.direction == direction);
+        let mut levels = Vec::new();
+        for (c, (elements, branches)) in self.companion_plans().iter().zip(companions) {
+            let found = branch.and_then(|i| branches.get(i)).map(|r| match r {
+                Ok(points) => points
+                    .iter()
+                    .find(|q| q.parameter == p.parameter)
+                    .map(|q| {
+                        CycleLevel::at(
+                            *elements,
+                            &q.cycle,
+                            c.plan.base.pitch_frequency_at(q.parameter),
+                        )
+                    })
+                    .ok_or_else(|| {
+                        format!("the companion at {elements} elements has no point here")
+                    }),
+                Err(e) => Err(format!(
+                    "the companion branch at {elements} elements failed: {e}"
+                )),
+            });
+            match found {
+                Some(Ok(l)) => levels.push(l),
+                Some(Err(reason)) => return CycleErrorBar::none(mode, &self.base, reason),
+                None => {
+                    return CycleErrorBar::none(mode, &self.base, "no companion branch".into());
+                }
+            }
+        }
+        levels.insert(
+            reported,
+            CycleLevel::at(
+                self.base.aero.elements,
+                &p.cycle,
+                self.base.pitch_frequency_at(p.parameter),
+            ),
+        );
+        CycleErrorBar::of(mode, &self.base, levels, reported, None, 0.0)
+    }
+
+    /// One warning for the points whose discretisation error exceeds
+    /// `lco.tolerance` (the worst named).
+    fn error_warning(&self, rows: &[BifurcationRow]) -> Option<String> {
+        let tolerance = self.settle.tolerance;
+        let over: Vec<&BifurcationRow> = rows
+            .iter()
+            .filter(|r| {
+                !r.at_rest
+                    && r.errors.error_bar.not_computed.is_none()
+                    && r.errors.error_bar.amplitude.kind
+                        != crate::analysis::cycle_error::ErrorKind::SettlingNoise
+                    && r.errors
+                        .amplitude_error_discretisation
+                        .is_none_or(|e| e > tolerance * r.measures.alpha.amplitude.abs())
+            })
+            .collect();
+        let worst = over.iter().max_by(|a, b| {
+            let rel = |r: &BifurcationRow| {
+                r.errors
+                    .amplitude_error_discretisation
+                    .map_or(f64::INFINITY, |e| e / r.measures.alpha.amplitude.abs())
+            };
+            rel(a).total_cmp(&rel(b))
+        })?;
+        let none = over
+            .iter()
+            .filter(|r| r.errors.amplitude_error_discretisation.is_none())
+            .count();
+        Some(format!(
+            "bifurcation: the pitch amplitude's discretisation error exceeds lco.tolerance = \
+             {tolerance} at {} of {} cycles ({none} of them without an estimate); the worst at V \
+             = {} and preset {} deg{} (amplitude_error_discretisation in bifurcation.csv)",
+            over.len(),
+            rows.iter().filter(|r| !r.at_rest).count(),
+            worst.reduced_velocity,
+            worst.preset_angle_deg,
+            match (
+                worst.errors.amplitude_error_discretisation,
+                worst.errors.elements_needed
+            ) {
+                (Some(e), Some(n)) => format!(
+                    ": {e:.2e} rad ({}), about aero.elements = {n} would bring it within",
+                    super::cycle_error::percent(e / worst.measures.alpha.amplitude.abs())
+                ),
+                _ => format!(": {}", worst.errors.error_bar.amplitude.reason),
+            }
+        ))
+    }
 }
+
+/// The points without their measure windows: the measures and figures
+/// do not need them.
+fn without_windows(points: Vec<BranchPoint>) -> Vec<BranchPoint> {
+    points
+        .into_iter()
+        .map(|mut p| {
+            p.cycle.window.clear();
+            p
+        })
+        .collect()
+}
+
+/// Per companion sweep, its element count and per branch its points.
+type CompanionBranches = Vec<(usize, Vec<Result<Vec<BranchPoint>, String>>)>;
 
 /// The Hopf bifurcation at each preset angle of `angles` from the settled
 /// points of its branches `rows` (an amplitude at most `rest` is no cycle)
@@ -490,7 +726,15 @@ impl BifurcationRow {
     /// going `direction` of a sweep of the section `base`: the frequency
     /// over the point's own `w_alpha` (at its speed), `h_over_b` over the
     /// semichord.
-    pub fn of(preset_angle_deg: f64, direction: Direction, p: &BranchPoint, base: &Case) -> Self {
+    /// `bar` is its error bar, `tolerance` `lco.tolerance`.
+    pub fn of(
+        preset_angle_deg: f64,
+        direction: Direction,
+        p: &BranchPoint,
+        base: &Case,
+        bar: super::cycle_error::CycleErrorBar,
+        tolerance: f64,
+    ) -> Self {
         let semichord = base.semichord();
         let c = &p.cycle;
         let m = |k: usize| {
@@ -524,6 +768,13 @@ impl BifurcationRow {
                 cm: m(3),
             },
             lesp_max: c.lesp_max(),
+            errors: super::cycle_error::CycleErrorFields::of(
+                bar,
+                c.measures[1].amplitude,
+                c.amplitude_error,
+                base.aero.elements,
+                tolerance,
+            ),
         }
     }
 }

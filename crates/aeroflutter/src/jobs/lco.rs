@@ -191,15 +191,18 @@ pub struct LcoDocument {
     /// A rig's cycle in m/s, Hz, mm and degrees (absent without a rig).
     #[serde(flatten)]
     pub si: Option<super::si::CycleSi>,
+    /// The cycle's discretisation error bar (`lco.error_bar`).
+    #[serde(flatten)]
+    pub errors: super::cycle_error::CycleErrorFields,
 }
 
 impl LcoDocument {
-    /// The document of `cycle` of `case` with its `character`, after
-    /// `wall_time_s` seconds.
+    /// The document of `cycle` of `case` with its `character` and error
+    /// bar `bar`, after `wall_time_s` seconds.
     pub fn of(
         resolved: &Resolved,
         case: &Case,
-        cycle: &LimitCycle,
+        (cycle, bar): (&LimitCycle, super::cycle_error::CycleErrorBar),
         character: &Character,
         wall_time_s: f64,
     ) -> Self {
@@ -289,6 +292,13 @@ impl LcoDocument {
                 spectral_peaks_frequency: "w / w_alpha",
             },
             si,
+            errors: super::cycle_error::CycleErrorFields::of(
+                bar,
+                cycle.measures[1].amplitude,
+                cycle.amplitude_error,
+                case.aero.elements,
+                resolved.file.lco.tolerance,
+            ),
         }
     }
 }
@@ -299,6 +309,7 @@ pub struct LcoJob {
     resolved: Resolved,
     settle: SettleOptions,
     hold_semichords: f64,
+    error_bar: super::cycle_error::ErrorBarMode,
     /// The case as run (its far-wake truncation set).
     pub case: Case,
     /// Warnings for the case (an unconverged flutter speed).
@@ -325,6 +336,9 @@ pub struct LcoReport {
     pub document: LcoDocument,
     /// The attached-flow envelope's warning, if the cycle leaves it.
     pub warning: Option<String>,
+    /// The warning when the cycle's discretisation error exceeds
+    /// `lco.tolerance`.
+    pub error_warning: Option<String>,
 }
 
 impl LcoJob {
@@ -338,6 +352,7 @@ impl LcoJob {
         what: (&str, &str),
     ) -> Result<Self, InputError> {
         let settle = config::settle_options(&resolved.file)?;
+        let error_bar = super::cycle_error::ErrorBarMode::of(&resolved.file)?;
         let mut case = resolved.case.clone();
         case.aero.wake_length = super::long_run_wake_length(wake_length, &case, 60.0, what.0)?;
         if !(hold_semichords.is_finite() && hold_semichords >= 0.0) {
@@ -350,6 +365,7 @@ impl LcoJob {
             resolved: resolved.clone(),
             settle,
             hold_semichords,
+            error_bar,
             case,
             warnings,
         })
@@ -381,8 +397,21 @@ impl LcoJob {
             case.reduced_velocity,
             super::degrees(case.preset_angle)
         ));
-        let (cycle, mut system) =
-            crate::sweep::limit_cycle_into(case, &self.settle, self.hold_semichords, record)?;
+        // The error bar's companion runs beside the cycle's own.
+        let (run, companions) = rayon::join(
+            || crate::sweep::limit_cycle_into(case, &self.settle, self.hold_semichords, record),
+            || {
+                super::cycle_error::companions(
+                    &resolved.file,
+                    case,
+                    &self.settle,
+                    self.hold_semichords,
+                    self.error_bar,
+                )
+            },
+        );
+        let (cycle, mut system) = run?;
+        let bar = super::cycle_error::error_bar(case, &cycle, companions);
         let w_alpha = case.pitch_frequency();
         let frequency = cycle.frequency / w_alpha;
         // One more pair of cycles for the wake: four snapshots over one, and
@@ -438,7 +467,7 @@ impl LcoJob {
         let document = LcoDocument::of(
             resolved,
             case,
-            &cycle,
+            (&cycle, bar),
             &character,
             started.elapsed().as_secs_f64(),
         );
@@ -450,6 +479,11 @@ impl LcoJob {
             resolved.file.aero.lesp_critical,
             "over the measured limit cycle (largest |LESP|)",
         );
+        let error_warning = document.errors.warning(
+            "lco",
+            (cycle.measures[1].amplitude, frequency, case.aero.elements),
+            resolved.file.lco.tolerance,
+        );
         Ok(LcoReport {
             cycle,
             frequency,
@@ -459,6 +493,7 @@ impl LcoJob {
             frames,
             document,
             warning,
+            error_warning,
         })
     }
 }

@@ -13,6 +13,7 @@
 pub mod accuracy;
 pub mod bifurcation;
 pub mod continuation;
+pub mod cycle_error;
 pub mod damping;
 pub mod envelope;
 pub mod flap;

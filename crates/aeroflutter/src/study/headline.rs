@@ -23,6 +23,16 @@ const ERROR_BAR: [&str; 7] = [
     "error_estimate_kind",
 ];
 
+/// A cycle's error-bar columns, after its pitch amplitude.
+const LCO_ERROR_BAR: [&str; 6] = [
+    "amplitude_uncertainty",
+    "amplitude_error_discretisation",
+    "frequency_error_discretisation",
+    "frequency_uncertainty",
+    "error_estimate_reliable",
+    "amplitude_error",
+];
+
 /// The order of the headline columns of `analysis` in `results.csv`:
 /// the answer first, then its error bar, the comparisons and the envelope
 /// (columns not listed, such as a damping sweep's `damping_at_V`, follow
@@ -57,11 +67,10 @@ pub fn headline_order(analysis: Analysis) -> Vec<&'static str> {
         ),
         Analysis::Damping => vec!["damping", "frequency"],
         Analysis::Lco => [
+            &["settled", "character", "frequency", "amplitude_alpha"][..],
+            &LCO_ERROR_BAR,
             &[
-                "settled",
-                "character",
-                "frequency",
-                "amplitude_alpha",
+                "far_wake_amplitude_change",
                 "amplitude_h_over_b",
                 "amplitude_h",
                 "amplitude_cl",
@@ -170,6 +179,13 @@ pub fn headline(analysis: Analysis, doc: &Value) -> Map<String, Value> {
                 out.insert("amplitude_h_over_b".into(), h.clone());
             }
             out.insert("mean_alpha".into(), doc["mean"]["alpha"].clone());
+            copy(&mut out, doc, &LCO_ERROR_BAR);
+            if let Some(w) = doc["error_bar"].get("far_wake").filter(|w| !w.is_null()) {
+                out.insert(
+                    "far_wake_amplitude_change".into(),
+                    w["amplitude_change"].clone(),
+                );
+            }
             copy(&mut out, doc, &["lesp_max", "attached_flow_valid"]);
             harvest(&mut out, doc);
         }
