@@ -172,6 +172,14 @@ fn lattice_branch_and_its_bad_input() {
     assert!(at["stable"].as_bool().unwrap() && at["stability_certain"].as_bool().unwrap());
     let a = at["pitch_amplitude"].as_f64().unwrap();
     assert!((a - 0.4149).abs() < 1e-3, "{a}");
+    // Its error bar: from the same branch at 5 elements (10 is too few
+    // for a quarter), two levels, so the order is assumed and the
+    // estimate flagged; it covers the 20-element cycle (0.4082).
+    let levels = at["error_bar"]["levels"].as_array().unwrap();
+    assert_eq!(levels.len(), 2);
+    assert_eq!(at["amplitude_error_reliable"], false);
+    let e = at["amplitude_error_discretisation"].as_f64().unwrap();
+    assert!(e > (a - 0.4082).abs(), "{e}");
     let mut cases: Vec<(&str, Vec<&str>, &str)> = Vec::new();
     for extra in [
         vec!["--wake-length", "3"],

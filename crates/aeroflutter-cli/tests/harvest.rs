@@ -80,6 +80,10 @@ fn harvest_writes_the_cut_in_and_the_power_map() {
             assert!(p["at_rest"].as_bool().unwrap() && w < 1e-9, "{p}");
         } else {
             assert!(p["settled"].as_bool().unwrap() && w > 1e-4, "{p}");
+            // The Wagner model's cycle is converged in its time step: the
+            // error bar is tiny (the companions' settling noise).
+            let e = p["amplitude_error_discretisation"].as_f64().unwrap();
+            assert!(e < 1e-5, "{p}");
         }
     }
     let best = &doc["optimum"][1];

@@ -97,6 +97,8 @@ def test_lco_equals_the_cli(run_cli):
         assert got[k] == doc[k], k
         assert getattr(got, k) == doc[k], k
     assert isinstance(got, af.LcoResult) and "periodic" in repr(got)
+    if got["amplitude_uncertainty"] is not None:
+        assert "+-" in repr(got)
     assert got["settled"] and got["character"] == "periodic"
     assert got["window"]["alpha"].shape == got["window"]["time"].shape
     assert len(got["poincare"]["alpha"]) == doc["character_evidence"]["poincare_points"]

@@ -221,6 +221,31 @@ fn write_csv(out: &Path, doc: &ContinuationDocument) -> Result<(), CommandError>
     for (name, c) in &cols {
         table.push((name, Column::Float(c)));
     }
+    // The vortex lattice's orbits' error bars (NaN: no estimate); the
+    // Wagner model's table is as it was.
+    let bar = |g: &dyn Fn(&aeroflutter::jobs::cycle_error::CycleErrorFields) -> Option<f64>| {
+        f(&|r| r.1.errors.as_ref().and_then(g).unwrap_or(f64::NAN))
+    };
+    let errors = rows.iter().any(|r| r.1.errors.is_some()).then(|| {
+        [
+            (
+                "amplitude_error_discretisation",
+                bar(&|e| e.amplitude_error_discretisation),
+            ),
+            (
+                "frequency_error_discretisation",
+                bar(&|e| e.frequency_error_discretisation),
+            ),
+            ("amplitude_uncertainty", bar(&|e| e.amplitude_uncertainty)),
+            (
+                "error_estimate_reliable",
+                bar(&|e| Some(f64::from(u8::from(e.error_estimate_reliable)))),
+            ),
+        ]
+    });
+    for (name, c) in errors.iter().flatten() {
+        table.push((name, Column::Float(c)));
+    }
     // A rig's orbits in m/s, mm, degrees and Hz too.
     let si = aeroflutter::config::rig_of(&doc.inputs).map(|rig| {
         [
@@ -459,6 +484,38 @@ fn print_summary(doc: &ContinuationDocument) {
                 e.pitch_amplitude,
                 e.multiplier[0],
                 e.multiplier[1]
+            );
+        }
+        // The vortex lattice's orbits' error bars: the largest relative one.
+        let worst = r
+            .orbits
+            .iter()
+            .filter_map(|o| {
+                let e = o.errors.as_ref()?;
+                Some((o, e.amplitude_uncertainty? / o.pitch_amplitude.abs(), e))
+            })
+            .max_by(|a, b| a.1.total_cmp(&b.1));
+        if let Some((o, rel, e)) = worst {
+            let reliable = r
+                .orbits
+                .iter()
+                .filter(|o| o.errors.as_ref().is_some_and(|e| e.error_estimate_reliable))
+                .count();
+            println!(
+                "    error bars (the branch at {} elements): the largest {:.1} % of the pitch \
+                 amplitude at V = {:.4} ({:.4} +- {:.4} rad); {reliable} of {} orbits' \
+                 estimates reliable",
+                e.error_bar
+                    .levels
+                    .iter()
+                    .map(|l| l.elements.to_string())
+                    .collect::<Vec<_>>()
+                    .join(", "),
+                100.0 * rel,
+                o.reduced_velocity,
+                o.pitch_amplitude,
+                rel * o.pitch_amplitude.abs(),
+                r.orbits.len()
             );
         }
         if r.amplitude_discretisation_error.is_finite() {

@@ -101,6 +101,11 @@ fn write_tables(out: &std::path::Path, doc: &HarvestDocument) -> Result<(), Comm
         col(&|x| x.frequency),
         col(&|x| x.amplitude_error),
     );
+    let nan = |x: Option<f64>| x.unwrap_or(f64::NAN);
+    let (ad, fd) = (
+        col(&|x| nan(x.amplitude_error_discretisation)),
+        col(&|x| nan(x.frequency_error_discretisation)),
+    );
     let csv = output::csv(&[
         ("reduced_velocity", Column::Float(&v)),
         ("load", Column::Float(&b)),
@@ -111,6 +116,12 @@ fn write_tables(out: &std::path::Path, doc: &HarvestDocument) -> Result<(), Comm
         ("plunge_amplitude_over_b", Column::Float(&ha)),
         ("frequency", Column::Float(&fr)),
         ("amplitude_error", Column::Float(&err)),
+        ("amplitude_error_discretisation", Column::Float(&ad)),
+        ("frequency_error_discretisation", Column::Float(&fd)),
+        (
+            "error_estimate_reliable",
+            Column::Int(flag(&|x| x.error_estimate_reliable)),
+        ),
         ("settled", Column::Int(flag(&|x| x.settled))),
         ("at_rest", Column::Int(flag(&|x| x.at_rest))),
         (

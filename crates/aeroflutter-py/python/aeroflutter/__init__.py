@@ -394,7 +394,10 @@ class BifurcationResult(_Document):
 class HarvestResult(_Document):
     """``harvest.json``: ``cut_in`` (per load ``beta``: ``cut_in_speed``,
     ``flutter_frequency``), ``power`` (per speed and load: ``mean_power``,
-    ``voltage_amplitude``, ``pitch_amplitude``, ``settled``, ``at_rest``...),
+    ``voltage_amplitude``, ``pitch_amplitude``, ``settled``, ``at_rest``,
+    the pitch amplitude's error bar ``amplitude_error_discretisation``,
+    ``frequency_error_discretisation``, ``amplitude_uncertainty``,
+    ``error_estimate_reliable``...),
     ``optimum`` (the best load at each speed), ``uncoupled_flutter_speed``,
     ``units``, ``warnings``; ``power_map()`` gives the mean power as a 2-D
     array (speeds by loads)."""

@@ -244,14 +244,23 @@ impl CycleErrorBar {
                 })
                 .collect()
         };
+        // Each level's noise: its settling error, and at least a millionth,
+        // the resolution of the measures themselves (extremes refined by a
+        // parabola through the samples, periods from interpolated
+        // crossings): levels of the Wagner model differ by about that
+        // (1.4e-6 of the amplitude at 5, 10 and 20 elements on Lee's
+        // section) with settling errors reported below it.
+        let floor = |e: f64| e.max(1e-6);
         let amplitude = estimate(
-            &values(&|l| (l.amplitude, l.settling_error * l.amplitude)),
+            &values(&|l| (l.amplitude, floor(l.settling_error) * l.amplitude)),
             reported,
             q,
         );
-        // The frequency of the spectral peak is settled far better than the
-        // amplitude; its noise is taken as a millionth.
-        let frequency = estimate(&values(&|l| (l.frequency, 1e-6 * l.frequency)), reported, q);
+        let frequency = estimate(
+            &values(&|l| (l.frequency, floor(0.0) * l.frequency)),
+            reported,
+            q,
+        );
         Self {
             mode,
             levels,
@@ -428,15 +437,17 @@ pub struct Companions {
 /// The companion runs of [`plan`] for `case` (`file` its case file), each
 /// released and settled as the case is (`settle`, `hold_semichords`), in
 /// parallel.
+/// `with_far_wake: false` leaves the far-wake companion out (a map of
+/// cycles, where it would cost half the map again).
 pub fn companions(
     file: &CaseFile,
     case: &Case,
-    settle: &SettleOptions,
-    hold_semichords: f64,
+    (settle, hold_semichords): (&SettleOptions, f64),
     mode: ErrorBarMode,
+    with_far_wake: bool,
 ) -> Companions {
     let started = std::time::Instant::now();
-    let plan = plan(case, mode);
+    let plan = plan(case, mode).map(|(e, r, w)| (e, r, w && with_far_wake));
     let Ok((elements, reported, far_wake)) = &plan else {
         return Companions {
             mode,

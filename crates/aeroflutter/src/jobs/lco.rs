@@ -404,9 +404,9 @@ impl LcoJob {
                 super::cycle_error::companions(
                     &resolved.file,
                     case,
-                    &self.settle,
-                    self.hold_semichords,
+                    (&self.settle, self.hold_semichords),
                     self.error_bar,
+                    true,
                 )
             },
         );

@@ -9,7 +9,7 @@ use super::{
 use crate::config::InputError;
 use crate::continuation::ContinuationError;
 use crate::continuation::lattice::{
-    LatticeBranchOptions, LatticeOrbit, LatticeShooting, LatticeShootingOptions, Pin,
+    LatticeBranch, LatticeBranchOptions, LatticeOrbit, LatticeShooting, LatticeShootingOptions, Pin,
 };
 
 impl ContinuationJob {
@@ -44,72 +44,28 @@ impl ContinuationJob {
                  where the branch starts"
             )));
         }
-        let options = LatticeShootingOptions {
-            wake_length_chords: self.request.wake_length,
-            ..Default::default()
-        };
-        let fail = |e: ContinuationError| match e {
-            ContinuationError::Input(m) => input(m),
-            ContinuationError::Interrupted => ContinuationFailure::Interrupted,
-            e => input(e.to_string()),
-        };
-        let mut shooting =
-            LatticeShooting::new(&case, options, case.aero.time_step).map_err(fail)?;
-        let w_alpha = 2.0 / (case.aero.elements as f64 * v);
-        let period_steps = 2.0 * std::f64::consts::PI / (frequency * w_alpha) / case.aero.time_step;
-        if (shooting.wake_vortices() as f64) < period_steps {
-            return Err(input(format!(
-                "--wake-length {}: the wake kept is shorter than one period of the cycle \
-                 ({period_steps:.0} steps, {:.1} chords)",
-                self.request.wake_length,
-                period_steps * case.aero.time_step / case.aero.elements as f64
-            )));
-        }
-        let runtime =
-            |e: ContinuationError, what: &str| -> Result<ContinuationRun, ContinuationFailure> {
-                match e {
-                    ContinuationError::Interrupted => Err(ContinuationFailure::Interrupted),
-                    ContinuationError::Input(m) => Err(input(m)),
-                    e => Ok(ContinuationRun::failed(angle, format!("{what}: {e}"))),
-                }
-            };
-        let guess = match shooting.march_to_cycle(
-            shooting.wake_vortices() + 1,
-            0.02,
-            frequency,
-            (400.0 * period_steps) as usize,
-        ) {
-            Ok(g) => g,
-            Err(e) => return runtime(e, "the first cycle's march"),
-        };
-        let first = match shooting.shoot(&guess, Pin::Speed(v)) {
-            Ok(o) => o,
-            Err(e) => return runtime(e, "the first orbit"),
-        };
-        let branch = match shooting.branch(
-            first,
-            &LatticeBranchOptions {
-                speeds: (lo, hi),
-                pitch_step: self.request.step,
-                max_points: self.request.max_points,
-                max_pitch: case.max_pitch,
-                min_amplitude: 0.02,
-            },
-            &mut |o| {
-                progress.message(&format!(
-                    "preset {angle} deg: orbit at V = {:.5}, pitch amplitude {:.4} rad",
-                    o.reduced_velocity, o.measures.pitch_amplitude
-                ));
-            },
-        ) {
+        let branch = match self.lattice_branch(&case, (lo, hi), frequency, &mut |o| {
+            progress.message(&format!(
+                "preset {angle} deg: orbit at V = {:.5}, pitch amplitude {:.4} rad",
+                o.reduced_velocity, o.measures.pitch_amplitude
+            ));
+        }) {
             Ok(b) => b,
-            Err(e) => return runtime(e, "the branch"),
+            Err(BranchFailure::Input(m)) => return Err(input(m)),
+            Err(BranchFailure::Interrupted) => return Err(ContinuationFailure::Interrupted),
+            Err(BranchFailure::Runtime(m)) => return Ok(ContinuationRun::failed(angle, m)),
         };
+        // The error bars: the same branch at coarser element counts.
+        let companions = self.lattice_companions(&case, (lo, hi), frequency, progress);
         let critical = self.resolved.file.aero.lesp_critical;
         let orbits: Vec<OrbitRow> = branch
             .orbits
             .iter()
-            .map(|o| lattice_row(o, critical))
+            .map(|o| {
+                let mut row = lattice_row(o, critical);
+                row.errors = Some(orbit_error_bar(self, &case, o, &companions));
+                row
+            })
             .collect();
         let smallest = branch.orbits.first();
         let supercritical = smallest.is_none_or(|o| o.reduced_velocity >= v_f * (1.0 - 1e-3));
@@ -142,6 +98,213 @@ impl ContinuationJob {
             notes,
         })
     }
+
+    /// The branch of `case` through its cycle at its speed: the march to
+    /// the cycle, its orbit, and the branch by pitch within `speeds`;
+    /// `on_orbit` hears of each orbit.
+    fn lattice_branch(
+        &self,
+        case: &crate::Case,
+        (lo, hi): (f64, f64),
+        frequency: f64,
+        on_orbit: &mut dyn FnMut(&LatticeOrbit),
+    ) -> Result<LatticeBranch, BranchFailure> {
+        let v = case.reduced_velocity;
+        let options = LatticeShootingOptions {
+            wake_length_chords: self.request.wake_length,
+            ..Default::default()
+        };
+        let failure = |e: ContinuationError, what: &str| match e {
+            ContinuationError::Input(m) => BranchFailure::Input(m),
+            ContinuationError::Interrupted => BranchFailure::Interrupted,
+            e => BranchFailure::Runtime(format!("{what}: {e}")),
+        };
+        let mut shooting =
+            LatticeShooting::new(case, options, case.aero.time_step).map_err(|e| match e {
+                ContinuationError::Interrupted => BranchFailure::Interrupted,
+                ContinuationError::Input(m) => BranchFailure::Input(m),
+                e => BranchFailure::Input(e.to_string()),
+            })?;
+        let w_alpha = 2.0 / (case.aero.elements as f64 * v);
+        let period_steps = 2.0 * std::f64::consts::PI / (frequency * w_alpha) / case.aero.time_step;
+        if (shooting.wake_vortices() as f64) < period_steps {
+            return Err(BranchFailure::Input(format!(
+                "--wake-length {}: the wake kept is shorter than one period of the cycle \
+                 ({period_steps:.0} steps, {:.1} chords)",
+                self.request.wake_length,
+                period_steps * case.aero.time_step / case.aero.elements as f64
+            )));
+        }
+        let guess = shooting
+            .march_to_cycle(
+                shooting.wake_vortices() + 1,
+                0.02,
+                frequency,
+                (400.0 * period_steps) as usize,
+            )
+            .map_err(|e| failure(e, "the first cycle's march"))?;
+        let first = shooting
+            .shoot(&guess, Pin::Speed(v))
+            .map_err(|e| failure(e, "the first orbit"))?;
+        shooting
+            .branch(
+                first,
+                &LatticeBranchOptions {
+                    speeds: (lo, hi),
+                    pitch_step: self.request.step,
+                    max_points: self.request.max_points,
+                    max_pitch: case.max_pitch,
+                    min_amplitude: 0.02,
+                },
+                on_orbit,
+            )
+            .map_err(|e| failure(e, "the branch"))
+    }
+
+    /// The companion branches of the orbits' error bars (`lco.error_bar`):
+    /// per coarser level its element count and its orbits, or why there
+    /// are none; and the index of the case's own count among the levels.
+    fn lattice_companions(
+        &self,
+        case: &crate::Case,
+        speeds: (f64, f64),
+        frequency: f64,
+        progress: &dyn crate::jobs::Progress,
+    ) -> LatticeCompanions {
+        let mode = match crate::jobs::cycle_error::ErrorBarMode::of(&self.resolved.file) {
+            Ok(m) => m,
+            Err(e) => return Err(e.to_string()),
+        };
+        let (elements, reported, _) = crate::jobs::cycle_error::plan(case, mode)?;
+        let mut levels = Vec::new();
+        for (k, &n) in elements.iter().enumerate() {
+            if k == reported {
+                continue;
+            }
+            progress.message(&format!("the error bar's companion branch at {n} elements"));
+            let c = crate::jobs::cycle_error::at_elements(&self.resolved.file, case, n)?;
+            let branch = self
+                .lattice_branch(&c, speeds, frequency, &mut |_| {})
+                .map_err(|f| match f {
+                    BranchFailure::Input(m) | BranchFailure::Runtime(m) => {
+                        format!("the companion branch at {n} elements failed: {m}")
+                    }
+                    BranchFailure::Interrupted => "interrupted".to_string(),
+                })?;
+            levels.push((n, branch.orbits));
+        }
+        Ok((mode, levels, reported))
+    }
+}
+
+/// Why a lattice branch failed: bad input, an interruption, or a failure
+/// at run time (in words).
+enum BranchFailure {
+    Input(String),
+    Interrupted,
+    Runtime(String),
+}
+
+/// The companion branches: the mode, per coarser level its element count
+/// and orbits, the index of the case's level; or why there are none.
+type LatticeCompanions = Result<
+    (
+        crate::jobs::cycle_error::ErrorBarMode,
+        Vec<(usize, Vec<LatticeOrbit>)>,
+        usize,
+    ),
+    String,
+>;
+
+/// The pitch amplitude and frequency of the branch `orbits` at the speed
+/// `v`, interpolated linearly between the two neighbouring orbits (in
+/// pitch order) whose speeds bracket it; where the branch folds and several
+/// pairs do, the one nearest the amplitude `near`. `None` outside the
+/// branch.
+fn on_branch(orbits: &[LatticeOrbit], v: f64, near: f64) -> Option<(f64, f64)> {
+    let mut sorted: Vec<&LatticeOrbit> = orbits.iter().collect();
+    sorted.sort_by(|a, b| {
+        a.measures
+            .pitch_amplitude
+            .total_cmp(&b.measures.pitch_amplitude)
+    });
+    sorted
+        .windows(2)
+        .filter_map(|w| {
+            let (a, b) = (w[0], w[1]);
+            let (va, vb) = (a.reduced_velocity, b.reduced_velocity);
+            if (v - va) * (v - vb) > 0.0 || va == vb {
+                return None;
+            }
+            let t = (v - va) / (vb - va);
+            let lerp = |x: f64, y: f64| x + t * (y - x);
+            Some((
+                lerp(a.measures.pitch_amplitude, b.measures.pitch_amplitude),
+                lerp(a.frequency, b.frequency),
+            ))
+        })
+        .min_by(|x, y| (x.0 - near).abs().total_cmp(&(y.0 - near).abs()))
+}
+
+/// The error bar of the orbit `o` of `case` from the companion branches
+/// at its speed.
+fn orbit_error_bar(
+    job: &ContinuationJob,
+    case: &crate::Case,
+    o: &LatticeOrbit,
+    companions: &LatticeCompanions,
+) -> crate::jobs::cycle_error::CycleErrorFields {
+    use crate::jobs::cycle_error::{CycleErrorBar, CycleErrorFields, CycleLevel, ErrorBarMode};
+    let amplitude = o.measures.pitch_amplitude;
+    let bar = match companions {
+        Err(reason) => CycleErrorBar::none(ErrorBarMode::Auto, case, reason.clone()),
+        Ok((mode, levels, reported)) => {
+            let mut list = Vec::new();
+            let mut missing = None;
+            for (n, orbits) in levels {
+                match on_branch(orbits, o.reduced_velocity, amplitude) {
+                    Some((a, f)) => list.push(CycleLevel {
+                        elements: *n,
+                        amplitude: a,
+                        frequency: f,
+                        settled: true,
+                        settling_error: 0.0,
+                    }),
+                    None => missing = Some(*n),
+                }
+            }
+            match missing {
+                Some(n) => CycleErrorBar::none(
+                    *mode,
+                    case,
+                    format!(
+                        "the companion branch at {n} elements does not reach V = {:.5}",
+                        o.reduced_velocity
+                    ),
+                ),
+                None => {
+                    list.insert(
+                        *reported,
+                        CycleLevel {
+                            elements: case.aero.elements,
+                            amplitude,
+                            frequency: o.frequency,
+                            settled: true,
+                            settling_error: o.closure,
+                        },
+                    );
+                    CycleErrorBar::of(*mode, case, list, *reported, None, 0.0)
+                }
+            }
+        }
+    };
+    CycleErrorFields::of(
+        bar,
+        amplitude,
+        o.closure,
+        case.aero.elements,
+        job.settle_tolerance(),
+    )
 }
 
 /// The row of a lattice orbit. Its multipliers are the section estimate's:

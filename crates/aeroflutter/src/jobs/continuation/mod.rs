@@ -117,6 +117,12 @@ pub struct OrbitRow {
     pub attached_flow_valid: bool,
     /// Arclength from the branch's first orbit (scaled units).
     pub arclength: f64,
+    /// The vortex lattice's orbit's discretisation error bar, from the
+    /// same branch at coarser element counts interpolated to its speed
+    /// (`lco.error_bar`; absent for the Wagner model, whose shooting
+    /// check is `amplitude_discretisation_error`).
+    #[serde(flatten)]
+    pub errors: Option<crate::jobs::cycle_error::CycleErrorFields>,
 }
 
 /// A located bifurcation in `continuation.json`.
@@ -263,6 +269,11 @@ pub enum ContinuationFailure {
 }
 
 impl ContinuationJob {
+    /// `lco.tolerance`, against which the orbits' error bars are warned of.
+    fn settle_tolerance(&self) -> f64 {
+        self.resolved.file.lco.tolerance
+    }
+
     /// Checks the request: speeds `0 < A < B`, a step in `(0, 1]`, at
     /// least 10 points and 32 steps per period, angles the case accepts,
     /// and a model continuation can shoot on.
@@ -581,6 +592,7 @@ fn orbit_row(s: OrbitSource, critical: f64) -> OrbitRow {
         lesp_max: m.lesp_max,
         attached_flow_valid: m.lesp_max <= critical,
         arclength: s.arclength,
+        errors: None,
     }
 }
 

@@ -74,8 +74,22 @@ pub struct PowerPoint {
     pub settled: bool,
     /// Whether the response decayed to rest (below cut-in).
     pub at_rest: bool,
-    /// The cycle's estimated relative amplitude error.
+    /// The cycle's estimated relative amplitude error (settling).
     pub amplitude_error: f64,
+    /// Estimated discretisation error of the pitch amplitude, radians
+    /// (`null`: none; `lco.error_bar`).
+    #[serde(default)]
+    pub amplitude_error_discretisation: Option<f64>,
+    /// Estimated discretisation error of the frequency, `w / w_alpha`.
+    #[serde(default)]
+    pub frequency_error_discretisation: Option<f64>,
+    /// Whether both estimates are reliable.
+    #[serde(default)]
+    pub error_estimate_reliable: bool,
+    /// The pitch amplitude's settling and discretisation errors added,
+    /// radians.
+    #[serde(default)]
+    pub amplitude_uncertainty: Option<f64>,
     /// Whether `|LESP|` stayed below `aero.lesp_critical`.
     pub attached_flow_valid: bool,
     /// Why the point failed (it diverged, say), if it did.
@@ -121,6 +135,7 @@ pub struct HarvestDocument {
 pub struct HarvestJob {
     resolved: Resolved,
     settle: SettleOptions,
+    error_bar: super::cycle_error::ErrorBarMode,
     linear: LinearOptions,
     /// Speeds of the power map (`None`: [`DEFAULT_SPEED_FACTORS`] times
     /// the cut-in speed at the case's load).
@@ -165,6 +180,7 @@ impl HarvestJob {
         }
         let (linear, _) = config::linear_options(&resolved.file)?;
         let settle = config::settle_options(&resolved.file)?;
+        let error_bar = super::cycle_error::ErrorBarMode::of(&resolved.file)?;
         let mut case = resolved.case.clone();
         case.aero.wake_length = super::long_run_wake_length(None, &case, 60.0, "aero.wake_length")?;
         let mut resolved = resolved.clone();
@@ -172,6 +188,7 @@ impl HarvestJob {
         Ok(HarvestJob {
             resolved,
             settle,
+            error_bar,
             linear,
             speeds,
             loads,
@@ -208,10 +225,31 @@ impl HarvestJob {
     fn power_point(&self, speed: f64, load: f64) -> PowerPoint {
         let mut case = self.at_load(load);
         case.reduced_velocity = speed;
-        let cycle = match crate::sweep::limit_cycle(&case, &self.settle, self.hold_semichords) {
+        // The error bar's companions (at this speed and load) beside it.
+        let (file, _, _) = self.describe(speed, load);
+        let (run, companions) = rayon::join(
+            || crate::sweep::limit_cycle(&case, &self.settle, self.hold_semichords),
+            || {
+                super::cycle_error::companions(
+                    &file,
+                    &case,
+                    (&self.settle, self.hold_semichords),
+                    self.error_bar,
+                    false,
+                )
+            },
+        );
+        let cycle = match run {
             Ok((cycle, _)) => cycle,
             Err(e) => return PowerPoint::failed(speed, load, e.to_string()),
         };
+        let errors = super::cycle_error::CycleErrorFields::of(
+            super::cycle_error::error_bar(&case, &cycle, companions),
+            cycle.measures[1].amplitude,
+            cycle.amplitude_error,
+            case.aero.elements,
+            self.settle.tolerance,
+        );
         // A response that decays to rest harvests nothing once settled.
         let m = window_measures(&self.resolved.file, &case, &cycle).filter(|_| !cycle.at_rest);
         let b = case.semichord();
@@ -228,6 +266,10 @@ impl HarvestJob {
             settled: cycle.settled,
             at_rest: cycle.at_rest,
             amplitude_error: cycle.amplitude_error,
+            amplitude_error_discretisation: errors.amplitude_error_discretisation,
+            frequency_error_discretisation: errors.frequency_error_discretisation,
+            error_estimate_reliable: errors.error_estimate_reliable,
+            amplitude_uncertainty: errors.amplitude_uncertainty,
             attached_flow_valid: !super::envelope::separated(
                 cycle.lesp_max(),
                 self.resolved.file.aero.lesp_critical,
@@ -323,6 +365,10 @@ impl PowerPoint {
             settled: false,
             at_rest: false,
             amplitude_error: f64::NAN,
+            amplitude_error_discretisation: None,
+            frequency_error_discretisation: None,
+            error_estimate_reliable: false,
+            amplitude_uncertainty: None,
             attached_flow_valid: false,
             error: Some(error),
         }
