@@ -556,6 +556,8 @@ fn a_cycle_carries_its_discretisation_error_bar() {
         .map(|l| l["elements"].as_u64().unwrap())
         .collect();
     assert_eq!(levels, [5, 10, 20]);
+    // The attached cycle carries no load spike.
+    assert_eq!(doc["load_spikes"], 0);
     // The frequency converges at first order (measured from 20, 40 and 80
     // elements: 1.04), so its error at 20 is twice its change to 40; the
     // estimate is within 1.5 times of that, and flagged reliable.

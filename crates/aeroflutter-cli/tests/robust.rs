@@ -483,3 +483,43 @@ fn an_initial_pitch_beyond_the_guard_is_bad_input() {
     );
     assert!(!dir.path().join("run").exists());
 }
+
+/// The load guard: a plate held at 16 deg shedding from its leading edge
+/// with the attached flow's vortex core (0.05: its vortices pass through
+/// the control points) spikes, and the run says so; the default run
+/// carries no spike.
+#[test]
+fn load_spikes_are_counted_and_warned_of() {
+    let dir = tempfile::tempdir().unwrap();
+    let run = |name: &str, sets: &[&str]| {
+        let out = dir.path().join(name);
+        let mut c = aeroflutter();
+        c.args(["simulate", "--quiet", "--set", "run.steps=300"]);
+        for s in sets {
+            c.args(["--set", s]);
+        }
+        let o = c.arg("--out").arg(&out).output().unwrap();
+        assert!(o.status.success());
+        (
+            json(&out.join("summary.json")),
+            String::from_utf8_lossy(&o.stderr).to_string(),
+        )
+    };
+    let (spiky, err) = run(
+        "spiky",
+        &[
+            "motion.kind=fixed",
+            "flow.preset_angle_deg=16",
+            "aero.leading_edge=lesp",
+            "aero.core_radius=0.05",
+        ],
+    );
+    assert!(spiky["load_spikes"].as_u64().unwrap() > 0, "{spiky}");
+    assert!(spiky["load_spike_first_step"].as_u64().is_some());
+    assert!(spiky["load_spike_worst_ratio"].as_f64().unwrap() > 10.0);
+    assert!(err.contains("load_spikes"), "{err}");
+    let (calm, err) = run("calm", &[]);
+    assert_eq!(calm["load_spikes"], 0);
+    assert!(calm["load_spike_first_step"].is_null());
+    assert!(!err.contains("load_spikes"), "{err}");
+}

@@ -304,6 +304,11 @@ pub fn resolve(
             }
         }
     }
+    // Shedding's own vortex core unless the case sets one.
+    let core_given = table
+        .get("aero")
+        .and_then(|a| a.get("core_radius"))
+        .is_some();
     let file = CaseFile::deserialize(toml::Value::Table(table));
     let mut file = match file {
         Ok(f) => f,
@@ -313,8 +318,23 @@ pub fn resolve(
         }
     };
     problems.extend(rig::apply_rig(&mut file));
+    let shedding_core = shedding_core_radius(file.aero.time_step);
+    let mut warnings = Vec::new();
+    if file.aero.leading_edge == "lesp" {
+        if !core_given {
+            file.aero.core_radius = shedding_core;
+        } else if file.aero.core_radius < 0.5 {
+            warnings.push(format!(
+                "warning: aero.core_radius = {} with aero.leading_edge = \"lesp\": leading-edge \
+                 vortices pass within an element of the plate's control points, and below half an \
+                 element their loads spike; leave the key out for shedding's own core ({} element \
+                 lengths here)",
+                file.aero.core_radius, shedding_core
+            ));
+        }
+    }
     let elements = usize::try_from(file.aero.elements).unwrap_or(0);
-    let warnings: Vec<String> = flap::snap_hinge(&mut file, elements).into_iter().collect();
+    warnings.extend(flap::snap_hinge(&mut file, elements));
     match to_case(&file) {
         Ok(case) if problems.is_empty() => Ok(Resolved {
             file,
@@ -326,6 +346,23 @@ pub fn resolve(
             problems.extend(more);
             Err(InputError(problems))
         }
+    }
+}
+
+/// The vortex core radius, element lengths, used with leading-edge
+/// shedding (`aero.leading_edge = "lesp"`) when `aero.core_radius` is not
+/// set: the larger of half an element and 1.3 times a step's travel
+/// (`1.3 aero.time_step`, the LDVM's choice of `1.3 U dt`). Leading-edge
+/// vortices pass within an element of the bound vortices and of each
+/// other; with the attached flow's 0.05 their induced velocities at the
+/// control points spike (a plate held at 16 deg: `cl` from -814 to 1879;
+/// Ramesh et al.'s Case 3A: -633 to 274), with half an element or more they
+/// stay bounded (16 deg: 1.12 to 1.51 at 0.5, 1.17 to 1.56 at 1.3).
+pub fn shedding_core_radius(time_step: f64) -> f64 {
+    if time_step.is_finite() && time_step > 0.0 {
+        (1.3 * time_step).max(0.5)
+    } else {
+        0.5
     }
 }
 

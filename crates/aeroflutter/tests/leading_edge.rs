@@ -123,31 +123,7 @@ fn pressure_loads_agree_with_the_vortex_impulse() {
     let case = shedding(prescribed(Motion::Fixed, n, 20.0, 400));
     let theta = case.preset_angle;
     let mut sim = Simulation::new(case).unwrap();
-    let impulse = |sim: &Simulation| {
-        let a = sim.lattice().unwrap();
-        let (plate, pose) = (a.plate(), a.pose());
-        let bound: f64 = a
-            .bound_circulation()
-            .iter()
-            .enumerate()
-            .map(|(j, g)| g * plate.position(pose, plate.vortex_x[j]).0)
-            .sum();
-        let w = a.wake();
-        bound + (0..w.len()).map(|k| w.gamma[k] * w.x[k]).sum::<f64>()
-    };
-    let (mut last, mut pressure, mut momentum, mut count) = (0.0, 0.0, 0.0, 0.0);
-    for step in 0..400 {
-        let r = sim.step().unwrap();
-        let now = impulse(&sim);
-        if step >= 200 {
-            let suction = 2.0 * std::f64::consts::PI * r.lesp * r.lesp * theta.sin();
-            pressure += r.cl + suction;
-            momentum += -(now - last) / (0.5 * n as f64);
-            count += 1.0;
-        }
-        last = now;
-    }
-    let (pressure, momentum) = (pressure / count, momentum / count);
+    let (pressure, momentum) = common::mean_lifts(&mut sim, (400, 200), (theta, n), &mut |_, _| {});
     eprintln!("mean lift: pressures + suction {pressure:.4}, vortex impulse {momentum:.4}");
     assert!(momentum > 0.5, "{momentum}");
     assert!(

@@ -70,9 +70,6 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     for w in run.simulation.warnings() {
         super::warn(&format!("warning: {w}"));
     }
-    for w in &resolved.warnings {
-        super::warn(w);
-    }
     super::create_out(&out)?;
     let out = &out;
     let resolved_text = toml::to_string(&resolved.file).context("case.resolved.toml")?
@@ -133,6 +130,14 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     output::write_json(&out.join("summary.json"), &summary)?;
     draw(out, &case, history, sim)?;
     warn_envelope(&resolved, history);
+    let spikes = aeroflutter::analysis::load_guard::LoadSpikes {
+        count: summary.load_spikes,
+        first_step: summary.load_spike_first_step,
+        worst_ratio: summary.load_spike_worst_ratio,
+    };
+    if let Some(w) = aeroflutter::jobs::simulate::load_spike_warning("simulate", &spikes) {
+        super::warn(&w);
+    }
 
     if let Outcome::Failed(e) = &outcome {
         return Err(CommandError::Runtime(anyhow::anyhow!(

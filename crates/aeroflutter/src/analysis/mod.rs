@@ -8,4 +8,5 @@ pub mod flutter;
 pub mod hopf;
 pub mod identify;
 pub mod lco;
+pub mod load_guard;
 pub mod spectrum;

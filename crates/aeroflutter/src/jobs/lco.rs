@@ -194,6 +194,11 @@ pub struct LcoDocument {
     /// The cycle's discretisation error bar (`lco.error_bar`).
     #[serde(flatten)]
     pub errors: super::cycle_error::CycleErrorFields,
+    /// Steps of the run whose `|cl|` or `|cm|` exceeded ten times the
+    /// steady plate's lift at their incidence (the load guard).
+    pub load_spikes: usize,
+    /// The first of them (`null`: none).
+    pub load_spike_first_step: Option<usize>,
 }
 
 impl LcoDocument {
@@ -292,6 +297,8 @@ impl LcoDocument {
                 spectral_peaks_frequency: "w / w_alpha",
             },
             si,
+            load_spikes: 0,
+            load_spike_first_step: None,
             errors: super::cycle_error::CycleErrorFields::of(
                 bar,
                 cycle.measures[1].amplitude,
@@ -464,13 +471,16 @@ impl LcoJob {
             case.aero.time_step,
             &section,
         );
-        let document = LcoDocument::of(
+        let mut document = LcoDocument::of(
             resolved,
             case,
             (&cycle, bar),
             &character,
             started.elapsed().as_secs_f64(),
         );
+        let spikes = observation_spikes(case, record);
+        document.load_spikes = spikes.count;
+        document.load_spike_first_step = spikes.first_step;
         hooks.progress.advance(1);
         let warning = super::envelope::time_domain_warning(
             case,
@@ -484,6 +494,10 @@ impl LcoJob {
             (cycle.measures[1].amplitude, frequency, case.aero.elements),
             resolved.file.lco.tolerance,
         );
+        let error_warning = match super::simulate::load_spike_warning("lco", &spikes) {
+            Some(w) => Some(error_warning.map_or(w.clone(), |e| format!("{e}\n{w}"))),
+            None => error_warning,
+        };
         Ok(LcoReport {
             cycle,
             frequency,
@@ -496,4 +510,21 @@ impl LcoJob {
             error_warning,
         })
     }
+}
+
+/// The load guard over the observations of a free run of `case`, one per
+/// step ([`crate::analysis::load_guard`]).
+pub fn observation_spikes(
+    case: &Case,
+    record: &[crate::analysis::lco::Observation],
+) -> crate::analysis::load_guard::LoadSpikes {
+    use crate::analysis::load_guard::{LoadSpikes, step_incidence};
+    let geometry = (case.section.elastic_axis, case.semichord());
+    let mut spikes = LoadSpikes::default();
+    for (k, o) in record.iter().enumerate() {
+        let v = o.values;
+        let a = step_incidence(case.preset_angle, (v[1], v[2], v[3]), geometry, 0.0);
+        spikes.add(k + 1, v[4], v[5], a);
+    }
+    spikes
 }

@@ -523,6 +523,15 @@ pub struct Summary {
     /// With `lesp`: the steps in which a vortex was shed at the leading
     /// edge (0 in attached flow).
     pub leading_edge_shedding_steps: usize,
+    /// Steps whose `|cl|` or `|cm|` exceeded ten times the steady flat
+    /// plate's lift at their incidence (the load guard,
+    /// [`crate::analysis::load_guard`]): a free vortex through the
+    /// plate's control points, or a motion the step does not resolve.
+    pub load_spikes: usize,
+    /// The first of them (`null`: none).
+    pub load_spike_first_step: Option<usize>,
+    /// The largest `|cl|` or `|cm|` over its bound (below 1: no spike).
+    pub load_spike_worst_ratio: f64,
     /// What the fields mean.
     pub units: SummaryUnits,
 }
@@ -602,6 +611,7 @@ pub fn summary(resolved: &Resolved, run: &Run, outcome: &Outcome, timing: Timing
     let sim = &run.simulation;
     let history = &run.history;
     let steps_done = history.len() - 1;
+    let spikes = load_spikes(case, history);
     let status = match outcome {
         Outcome::Failed(_) => Status::Diverged,
         Outcome::Interrupted => Status::Interrupted,
@@ -697,6 +707,9 @@ pub fn summary(resolved: &Resolved, run: &Run, outcome: &Outcome, timing: Timing
         lesp_exceeded_at_step: lesp.exceeded.map(|(step, _)| step),
         leading_edge: resolved.file.aero.leading_edge.clone(),
         leading_edge_shedding_steps: lesp.shedding_steps,
+        load_spikes: spikes.count,
+        load_spike_first_step: spikes.first_step,
+        load_spike_worst_ratio: spikes.worst_ratio,
         units: SummaryUnits {
             length: "element length l = chord / elements (h, wake x and y); h_over_b in semichords",
             time: "l / U (s = U t / b in semichords in history.csv)",
@@ -705,4 +718,43 @@ pub fn summary(resolved: &Resolved, run: &Run, outcome: &Outcome, timing: Timing
             cm: "moment about the elastic axis / (2 rho U^2 b^2), nose-up positive",
         },
     }
+}
+
+/// The load guard over a run's `history` of `case`
+/// ([`crate::analysis::load_guard`]).
+pub fn load_spikes(
+    case: &Case,
+    history: &crate::History,
+) -> crate::analysis::load_guard::LoadSpikes {
+    use crate::analysis::load_guard::{LoadSpikes, step_incidence};
+    let geometry = (case.section.elastic_axis, case.semichord());
+    let mut spikes = LoadSpikes::default();
+    for i in 0..history.len() {
+        let a = step_incidence(
+            case.preset_angle,
+            (history.alpha[i], history.h_dot[i], history.alpha_dot[i]),
+            geometry,
+            history.gust_w.get(i).copied().unwrap_or(0.0),
+        );
+        spikes.add(history.step[i], history.cl[i], history.cm[i], a);
+    }
+    spikes
+}
+
+/// The load guard's warning for `spikes` of the command `what` (`None`
+/// without a spike).
+pub fn load_spike_warning(
+    what: &str,
+    spikes: &crate::analysis::load_guard::LoadSpikes,
+) -> Option<String> {
+    let first = spikes.first_step?;
+    Some(format!(
+        "{what}: {} step{} carried a lift or moment coefficient above ten times the steady plate's \
+         lift at its incidence (the first at step {first}, the worst {:.0} times its bound): a free \
+         vortex passing through the plate's control points (raise aero.core_radius) or a motion \
+         the time step does not resolve (lower aero.time_step); \"load_spikes\" in the output",
+        spikes.count,
+        if spikes.count == 1 { "" } else { "s" },
+        spikes.worst_ratio
+    ))
 }

@@ -71,6 +71,7 @@ pub fn headline_order(analysis: Analysis) -> Vec<&'static str> {
             &LCO_ERROR_BAR,
             &[
                 "far_wake_amplitude_change",
+                "load_spikes",
                 "amplitude_h_over_b",
                 "amplitude_h",
                 "amplitude_cl",
@@ -93,6 +94,7 @@ pub fn headline_order(analysis: Analysis) -> Vec<&'static str> {
                 "lesp_max",
                 "attached_flow_valid",
                 "leading_edge_shedding_steps",
+                "load_spikes",
             ][..],
             &HARVEST,
         ]
@@ -180,6 +182,7 @@ pub fn headline(analysis: Analysis, doc: &Value) -> Map<String, Value> {
             }
             out.insert("mean_alpha".into(), doc["mean"]["alpha"].clone());
             copy(&mut out, doc, &LCO_ERROR_BAR);
+            copy(&mut out, doc, &["load_spikes"]);
             if let Some(w) = doc["error_bar"].get("far_wake").filter(|w| !w.is_null()) {
                 out.insert(
                     "far_wake_amplitude_change".into(),
@@ -203,6 +206,7 @@ pub fn headline(analysis: Analysis, doc: &Value) -> Map<String, Value> {
                     "lesp_max",
                     "attached_flow_valid",
                     "leading_edge_shedding_steps",
+                    "load_spikes",
                 ],
             );
             harvest(&mut out, doc);

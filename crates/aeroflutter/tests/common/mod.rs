@@ -92,3 +92,46 @@ pub fn amplitude(x: &[f64]) -> f64 {
         });
     0.5 * (hi - lo)
 }
+
+/// The vortex impulse `sum G x` of the bound and free vortices of a
+/// lattice simulation (its time derivative, negated, is the lift of the
+/// vortex impulse theorem, the fluid at rest far away in the frame of the
+/// freestream).
+pub fn vortex_impulse(sim: &aeroflutter::Simulation) -> f64 {
+    let a = sim.lattice().unwrap();
+    let (plate, pose) = (a.plate(), a.pose());
+    let bound: f64 = a
+        .bound_circulation()
+        .iter()
+        .enumerate()
+        .map(|(j, g)| g * plate.position(pose, plate.vortex_x[j]).0)
+        .sum();
+    let w = a.wake();
+    bound + (0..w.len()).map(|k| w.gamma[k] * w.x[k]).sum::<f64>()
+}
+
+/// Runs `sim` (a plate held at `theta`, `n` elements) for `steps` steps
+/// and returns the mean lift from `from` on by the pressures plus the
+/// leading-edge suction's `2 pi A0^2 sin(theta)`, and by the vortex
+/// impulse theorem; `each` sees every step's record.
+pub fn mean_lifts(
+    sim: &mut aeroflutter::Simulation,
+    (steps, from): (usize, usize),
+    (theta, n): (f64, usize),
+    each: &mut dyn FnMut(usize, &aeroflutter::StepRecord),
+) -> (f64, f64) {
+    let (mut last, mut pressure, mut momentum, mut count) = (0.0, 0.0, 0.0, 0.0);
+    for step in 0..steps {
+        let r = sim.step().unwrap();
+        each(step, &r);
+        let now = vortex_impulse(sim);
+        if step >= from {
+            let suction = 2.0 * std::f64::consts::PI * r.lesp * r.lesp * theta.sin();
+            pressure += r.cl + suction;
+            momentum += -(now - last) / (0.5 * n as f64);
+            count += 1.0;
+        }
+        last = now;
+    }
+    (pressure / count, momentum / count)
+}
