@@ -522,4 +522,23 @@ fn load_spikes_are_counted_and_warned_of() {
     assert_eq!(calm["load_spikes"], 0);
     assert!(calm["load_spike_first_step"].is_null());
     assert!(!err.contains("load_spikes"), "{err}");
+    // Ramesh et al.'s Case 3A at the default step turns by 2.9 deg a step:
+    // shedding warns and names the step of a third of a degree (0.116).
+    let (_, err) = run(
+        "case3a",
+        &[
+            "motion.kind=harmonic_pitch_plunge",
+            "motion.pitch_amplitude_deg=76.33",
+            "motion.plunge_amplitude_chords=1",
+            "motion.phase_deg=90",
+            "motion.reduced_frequency=0.377",
+            "section.elastic_axis=-0.3333333333",
+            "aero.leading_edge=lesp",
+            "run.max_pitch_deg=90",
+        ],
+    );
+    assert!(
+        err.contains("turns by up to 2.88 deg") && err.contains("aero.time_step = 0.116"),
+        "{err}"
+    );
 }

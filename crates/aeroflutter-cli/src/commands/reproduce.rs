@@ -366,12 +366,8 @@ fn convergence_stages(quick: bool) -> Vec<Stage> {
 /// leading-edge separation").
 fn separation_stages(quick: bool) -> Vec<Stage> {
     let a = StageArgs { quick };
-    let shedding = [
-        "--set",
-        "aero.leading_edge=lesp",
-        "--set",
-        "aero.core_radius=0.5",
-    ];
+    // Shedding at its defaults (its own vortex core).
+    let shedding = ["--set", "aero.leading_edge=lesp"];
     let bounded = [
         "--wake-length",
         "30",

@@ -138,6 +138,9 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     if let Some(w) = aeroflutter::jobs::simulate::load_spike_warning("simulate", &spikes) {
         super::warn(&w);
     }
+    if let Some(w) = aeroflutter::jobs::simulate::turn_warning("simulate", &case, &history.alpha) {
+        super::warn(&w);
+    }
 
     if let Outcome::Failed(e) = &outcome {
         return Err(CommandError::Runtime(anyhow::anyhow!(

@@ -75,6 +75,27 @@ impl LoadSpikes {
     }
 }
 
+/// The pitch turn per step above which shedding is not resolved, radians
+/// (1 deg).
+pub const MAX_TURN_PER_STEP: f64 = 0.017453292519943295;
+
+/// The turn per step the LDVM sizes its step for, radians (a third of a
+/// degree; Ramesh et al. 2014).
+pub const LDVM_TURN_PER_STEP: f64 = 0.005817764173314432;
+
+/// Whether the step resolves the pitch motion for leading-edge shedding:
+/// `None` when the largest turn per step of `pitch` (radians, one value
+/// per step) is at most [`MAX_TURN_PER_STEP`], else the largest turn and
+/// the time step (in the units of `time_step`) that would turn by
+/// [`LDVM_TURN_PER_STEP`].
+pub fn unresolved_turn(pitch: &[f64], time_step: f64) -> Option<(f64, f64)> {
+    let turn = pitch
+        .windows(2)
+        .map(|w| (w[1] - w[0]).abs())
+        .fold(0.0, f64::max);
+    (turn > MAX_TURN_PER_STEP).then(|| (turn, time_step * LDVM_TURN_PER_STEP / turn))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -93,5 +114,23 @@ mod tests {
         s.add(3, -814.0, 0.2, a);
         assert_eq!((s.count, s.first_step), (2, Some(2)));
         assert!(s.worst_ratio > 100.0);
+    }
+
+    #[test]
+    fn an_unresolved_turn_names_the_step_that_resolves_it() {
+        // Case 3A at 20 elements and dtau = 1: 76.33 deg at k = 0.377 (a
+        // semichord of 10 steps) turns by up to 2.88 deg a step.
+        let w = 0.377 / 10.0;
+        let a = 76.33f64.to_radians();
+        let pitch: Vec<f64> = (0..400).map(|k| a * (w * k as f64).sin()).collect();
+        let (turn, step) = unresolved_turn(&pitch, 1.0).unwrap();
+        assert!(
+            (turn.to_degrees() - 2.877).abs() < 0.01,
+            "{}",
+            turn.to_degrees()
+        );
+        assert!((step - 0.1159).abs() < 1e-3, "{step}");
+        let slow: Vec<f64> = pitch.iter().map(|p| 0.1 * p).collect();
+        assert_eq!(unresolved_turn(&slow, 1.0), None);
     }
 }

@@ -636,7 +636,7 @@ impl BifurcationJob {
             .filter(|r| r.errors.amplitude_error_discretisation.is_none())
             .count();
         Some(format!(
-            "bifurcation: the pitch amplitude's discretisation error exceeds lco.tolerance = \
+            "warning: bifurcation: the pitch amplitude's discretisation error exceeds lco.tolerance = \
              {tolerance} at {} of {} cycles ({none} of them without an estimate); the worst at V \
              = {} and preset {} deg{} (amplitude_error_discretisation in bifurcation.csv)",
             over.len(),

@@ -407,7 +407,7 @@ impl CycleErrorFields {
                 format!("; about aero.elements = {k} would bring the amplitude's within")
             });
         Some(format!(
-            "{what}: the cycle's discretisation error exceeds lco.tolerance = {tolerance}: {}{needed} \
+            "warning: {what}: the cycle's discretisation error exceeds lco.tolerance = {tolerance}: {}{needed} \
              (levels at {} elements; error_bar in the output)",
             parts.join("; "),
             n.iter()

@@ -494,10 +494,15 @@ impl LcoJob {
             (cycle.measures[1].amplitude, frequency, case.aero.elements),
             resolved.file.lco.tolerance,
         );
-        let error_warning = match super::simulate::load_spike_warning("lco", &spikes) {
-            Some(w) => Some(error_warning.map_or(w.clone(), |e| format!("{e}\n{w}"))),
-            None => error_warning,
-        };
+        let pitch: Vec<f64> = record.iter().map(|o| o.values[1]).collect();
+        let error_warning = [
+            error_warning,
+            super::simulate::load_spike_warning("lco", &spikes),
+            super::simulate::turn_warning("lco", case, &pitch),
+        ]
+        .into_iter()
+        .flatten()
+        .reduce(|a, b| format!("{a}\n{b}"));
         Ok(LcoReport {
             cycle,
             frequency,

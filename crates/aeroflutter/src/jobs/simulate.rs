@@ -749,12 +749,29 @@ pub fn load_spike_warning(
 ) -> Option<String> {
     let first = spikes.first_step?;
     Some(format!(
-        "{what}: {} step{} carried a lift or moment coefficient above ten times the steady plate's \
+        "warning: {what}: {} step{} carried a lift or moment coefficient above ten times the steady plate's \
          lift at its incidence (the first at step {first}, the worst {:.0} times its bound): a free \
          vortex passing through the plate's control points (raise aero.core_radius) or a motion \
          the time step does not resolve (lower aero.time_step); \"load_spikes\" in the output",
         spikes.count,
         if spikes.count == 1 { "" } else { "s" },
         spikes.worst_ratio
+    ))
+}
+
+/// With leading-edge shedding, the warning when the step does not resolve
+/// the pitch motion of `history` (`None` without shedding or when it
+/// does); `what` names the command.
+pub fn turn_warning(what: &str, case: &Case, pitch: &[f64]) -> Option<String> {
+    if case.aero.leading_edge == crate::aero::lattice::LeadingEdge::Attached {
+        return None;
+    }
+    let (turn, step) = crate::analysis::load_guard::unresolved_turn(pitch, case.aero.time_step)?;
+    Some(format!(
+        "warning: {what}: the pitch turns by up to {:.2} deg in a step (aero.time_step = {}): leading-edge \
+         shedding needs about a third of a degree (Ramesh et al.'s LDVM), about aero.time_step = \
+         {step:.3} here; separated loads converge slowly in the step",
+        turn.to_degrees(),
+        case.aero.time_step
     ))
 }
