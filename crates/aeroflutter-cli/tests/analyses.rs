@@ -624,3 +624,62 @@ fn a_continuous_model_has_a_tiny_error_bar_and_bad_modes_are_refused() {
         "{err}"
     );
 }
+
+/// `simulate --check-resolution`: the case again at twice and four times
+/// the elements. Ramesh et al.'s Case 3A with shedding at 10 elements: the
+/// lift's first-harmonic phase at three levels, every level's lift
+/// bounded; the paper's cycle at V = 2.21
+/// (attached, 10 elements, the far wake cut at 60 chords as `lco`'s): the
+/// frequency's error at 10 elements within 1.5 times of the true one,
+/// 0.0176 (`lco` at 10 and 80 elements, extrapolated: 0.8003).
+#[test]
+fn the_resolution_check_reruns_finer_and_estimates_the_error() {
+    let run = |sets: &[&str]| {
+        let dir = tempfile::tempdir().unwrap();
+        let mut c = aeroflutter();
+        c.args(["simulate", "--quiet", "--check-resolution"]);
+        for s in sets {
+            c.args(["--set", s]);
+        }
+        c.arg("--out").arg(dir.path()).assert().success();
+        read_json(&dir.path().join("summary.json"))["resolution_check"].clone()
+    };
+    let mut sets = common::CASE_3A.to_vec();
+    sets.extend(["aero.elements=10", "run.steps=333"]);
+    let check = run(&sets);
+    assert_eq!(check["elements"], serde_json::json!([10, 20, 40]));
+    for l in check["levels"].as_array().unwrap() {
+        assert!(l["cl_max_abs"].as_f64().unwrap() < 6.0, "{l}");
+    }
+    let measure = |c: &serde_json::Value, name: &str| {
+        c["measures"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|m| m["measure"] == name)
+            .unwrap()
+            .clone()
+    };
+    let phase: Vec<f64> = measure(&check, "cl_phase_deg")["values"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_f64().unwrap())
+        .collect();
+    // At 10 elements the phase is not yet in its asymptotic range (111,
+    // 114, 98 deg): the check reads no order from increments of opposite
+    // signs, and says so.
+    let turns = (phase[1] - phase[0]) * (phase[2] - phase[1]) < 0.0;
+    let kind = measure(&check, "cl_phase_deg")["error"]["kind"].clone();
+    assert_eq!(turns, kind == "none", "{phase:?} {kind}");
+    let free = run(&[
+        "aero.elements=10",
+        "flow.reduced_velocity=2.21",
+        "flow.preset_angle_deg=4",
+        "run.steps=4000",
+        "aero.wake_length=60",
+    ]);
+    let f = measure(&free, "frequency");
+    let e = f["error"]["error"].as_f64().unwrap();
+    assert!(e / 0.0176 < 1.5 && 0.0176 / e < 1.5, "{f}");
+}

@@ -2,6 +2,8 @@
 //! random moment, unwritable outputs, corrector policy, memory budget,
 //! determinism across thread counts, and reruns of sweeps.
 
+mod common;
+
 use assert_cmd::Command;
 use std::path::Path;
 use std::time::{Duration, Instant};
@@ -524,19 +526,7 @@ fn load_spikes_are_counted_and_warned_of() {
     assert!(!err.contains("load_spikes"), "{err}");
     // Ramesh et al.'s Case 3A at the default step turns by 2.9 deg a step:
     // shedding warns and names the step of a third of a degree (0.116).
-    let (_, err) = run(
-        "case3a",
-        &[
-            "motion.kind=harmonic_pitch_plunge",
-            "motion.pitch_amplitude_deg=76.33",
-            "motion.plunge_amplitude_chords=1",
-            "motion.phase_deg=90",
-            "motion.reduced_frequency=0.377",
-            "section.elastic_axis=-0.3333333333",
-            "aero.leading_edge=lesp",
-            "run.max_pitch_deg=90",
-        ],
-    );
+    let (_, err) = run("case3a", &common::CASE_3A);
     assert!(
         err.contains("turns by up to 2.88 deg") && err.contains("aero.time_step = 0.116"),
         "{err}"

@@ -31,6 +31,13 @@ pub struct Args {
     /// resume from (to split a long run into chunks); exit code 0.
     #[arg(long = "stop-after", value_name = "STEP")]
     pub stop_after: Option<usize>,
+    /// Run the case again at twice and four times the elements (the same
+    /// time in element lengths, so half and a quarter of the step) and
+    /// report how its measures move, with their estimated error
+    /// (`summary.json`'s `resolution_check`): for separated flow. Costs
+    /// about twenty times the run.
+    #[arg(long = "check-resolution")]
+    pub check_resolution: bool,
 }
 
 const CHECKPOINT: &str = "checkpoint.json";
@@ -118,7 +125,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     if case.aero_info().has_wake {
         write_wake(out, sim, &run.snapshots)?;
     }
-    let summary = summary(
+    let mut summary = summary(
         &resolved,
         &run,
         &outcome,
@@ -127,6 +134,24 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             first_step: first,
         },
     );
+    if args.check_resolution && matches!(outcome, Outcome::Reached) {
+        if !args.common.quiet {
+            eprintln!(
+                "simulate: the resolution check: the case at {} and {} elements",
+                2 * case.aero.elements,
+                4 * case.aero.elements
+            );
+        }
+        match aeroflutter::jobs::resolution_check::check(&resolved.file, &case, history) {
+            Ok(c) => {
+                if !args.common.quiet {
+                    print_resolution(&c);
+                }
+                summary.resolution_check = Some(c);
+            }
+            Err(e) => super::warn(&format!("warning: simulate: no resolution check: {e}")),
+        }
+    }
     output::write_json(&out.join("summary.json"), &summary)?;
     draw(out, &case, history, sim)?;
     warn_envelope(&resolved, history);
@@ -610,4 +635,38 @@ fn print_summary(
         );
     }
     println!("  outputs in {}", out.display());
+}
+
+/// The resolution check's lines: each measure at the three levels and its
+/// estimated error at the case's.
+fn print_resolution(c: &aeroflutter::jobs::resolution_check::ResolutionCheck) {
+    let n: Vec<String> = c.elements.iter().map(ToString::to_string).collect();
+    let peaks: Vec<String> = c
+        .levels
+        .iter()
+        .map(|l| format!("{:.3}", l.cl_max_abs))
+        .collect();
+    let spikes: usize = c.levels.iter().map(|l| l.load_spikes).sum();
+    println!(
+        "  resolution check at {} elements: largest |c_l| {} after 2 semichords, {spikes} load \
+         spikes",
+        n.join(", "),
+        peaks.join(", ")
+    );
+    for m in &c.measures {
+        let v: Vec<String> = m.values.iter().map(|x| format!("{x:.4}")).collect();
+        let e = &m.error;
+        println!(
+            "    {:>15}: {}; error at {} elements {}{}",
+            m.measure,
+            v.join(", "),
+            c.elements[0],
+            e.error.map_or("none".to_string(), |x| format!("{x:.2e}")),
+            match (e.observed_order, e.reliable) {
+                (Some(p), true) => format!(" (observed order {p:.2})"),
+                (Some(p), false) => format!(" (observed order {p:.2}; not reliable)"),
+                (None, _) => format!(" ({})", e.kind.name().replace('_', " ")),
+            }
+        );
+    }
 }

@@ -111,6 +111,7 @@ fn analyse(plan: &Plan, case_file: &Path, out: &Path) -> Result<serde_json::Valu
             checkpoint_every: None,
             resume: None,
             stop_after: None,
+            check_resolution: false,
         }),
     }?;
     let path = out.join(plan.analysis().document());

@@ -13,6 +13,20 @@ pub const HEAVY_SECTION: [&str; 5] = [
     "section.frequency_ratio=0.35",
 ];
 
+/// Ramesh et al.'s Case 3A (pitch 76.33 deg about the third chord, plunge
+/// one chord, pitch leading by 90 deg, k = 0.377) with leading-edge
+/// shedding, as `--set` values.
+pub const CASE_3A: [&str; 8] = [
+    "motion.kind=harmonic_pitch_plunge",
+    "motion.pitch_amplitude_deg=76.33",
+    "motion.plunge_amplitude_chords=1",
+    "motion.phase_deg=90",
+    "motion.reduced_frequency=0.377",
+    "section.elastic_axis=-0.3333333333",
+    "aero.leading_edge=lesp",
+    "run.max_pitch_deg=90",
+];
+
 /// The binary under test.
 pub fn aeroflutter() -> Command {
     Command::cargo_bin("aeroflutter").expect("binary built")

@@ -22,6 +22,7 @@ pub mod freeplay;
 pub mod gust;
 pub mod harvest;
 pub mod lco;
+pub mod resolution_check;
 pub mod response;
 pub mod si;
 pub mod simulate;

@@ -532,6 +532,10 @@ pub struct Summary {
     pub load_spike_first_step: Option<usize>,
     /// The largest `|cl|` or `|cm|` over its bound (below 1: no spike).
     pub load_spike_worst_ratio: f64,
+    /// The resolution check (`simulate --check-resolution`; absent
+    /// without).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub resolution_check: Option<super::resolution_check::ResolutionCheck>,
     /// What the fields mean.
     pub units: SummaryUnits,
 }
@@ -710,6 +714,7 @@ pub fn summary(resolved: &Resolved, run: &Run, outcome: &Outcome, timing: Timing
         load_spikes: spikes.count,
         load_spike_first_step: spikes.first_step,
         load_spike_worst_ratio: spikes.worst_ratio,
+        resolution_check: None,
         units: SummaryUnits {
             length: "element length l = chord / elements (h, wake x and y); h_over_b in semichords",
             time: "l / U (s = U t / b in semichords in history.csv)",
