@@ -375,6 +375,7 @@ fn bifurcation_and_lco_agree_on_the_frequency() {
         with(&mut c);
         c.arg("--out").arg(dir.path()).assert().success();
         let doc = read_json(&dir.path().join("bifurcation.json"));
+        assert_eq!(doc["load_spikes"], 0, "the load guard counts none here");
         let csv = std::fs::read_to_string(dir.path().join("bifurcation.csv")).unwrap();
         let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
         let jf = header.iter().position(|h| *h == "frequency").unwrap();

@@ -532,3 +532,33 @@ fn load_spikes_are_counted_and_warned_of() {
         "{err}"
     );
 }
+
+/// Shedding's keys out of range: a negative core, a merge tolerance
+/// outside (0, 1] (the far wake is amalgamated by default with shedding,
+/// so its keys apply): exit 2 naming the key, nothing written.
+#[test]
+fn bad_shedding_keys_are_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let lesp = "aero.leading_edge=lesp";
+    common::refused_naming_the_key(
+        dir.path(),
+        &[
+            (
+                "simulate",
+                &["--set", lesp, "--set", "aero.core_radius=-1"],
+                "aero.core_radius",
+            ),
+            (
+                "simulate",
+                &["--set", lesp, "--set", "aero.amalgamate_tolerance=5"],
+                "aero.amalgamate_tolerance",
+            ),
+            (
+                "lco",
+                &["--set", lesp, "--set", "aero.amalgamate_tolerance=0"],
+                "aero.amalgamate_tolerance",
+            ),
+        ],
+        &["summary.json", "lco.json"],
+    );
+}

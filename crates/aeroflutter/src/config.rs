@@ -305,10 +305,8 @@ pub fn resolve(
         }
     }
     // Shedding's own vortex core unless the case sets one.
-    let core_given = table
-        .get("aero")
-        .and_then(|a| a.get("core_radius"))
-        .is_some();
+    let given = |key: &str| table.get("aero").and_then(|a| a.get(key)).is_some();
+    let (core_given, far_wake_given) = (given("core_radius"), given("far_wake"));
     let file = CaseFile::deserialize(toml::Value::Table(table));
     let mut file = match file {
         Ok(f) => f,
@@ -321,6 +319,13 @@ pub fn resolve(
     let shedding_core = shedding_core_radius(file.aero.time_step);
     let mut warnings = Vec::new();
     if file.aero.leading_edge == "lesp" {
+        // Shedding doubles the vortices and its cloud crowds the
+        // multipole tree: the far wake is amalgamated unless the case
+        // says otherwise (a plate held at 16 deg, 3000 steps: 2.2 times
+        // the attached run instead of 6.4; its mean lift moves by 1e-4).
+        if !far_wake_given {
+            file.aero.far_wake = "amalgamate".into();
+        }
         if !core_given {
             file.aero.core_radius = shedding_core;
         } else if file.aero.core_radius < 0.5 {

@@ -28,6 +28,10 @@ fn a_held_plate_sheds_with_bounded_loads_at_the_defaults() {
         "run.steps=1500",
     ]);
     assert_eq!(c.aero.core.radius, 1.3);
+    assert!(matches!(
+        c.aero.far_wake,
+        aeroflutter::aero::lattice::FarWake::Amalgamate(_)
+    ));
     let (n, theta, steps) = (c.aero.elements, c.preset_angle, c.steps);
     let mut sim = Simulation::new(c).unwrap();
     let mut spikes = LoadSpikes::default();

@@ -138,6 +138,11 @@ pub struct LimitCycle {
     /// samples are dropped (see [`LimitCycle::lesp_max`]).
     #[cfg_attr(feature = "serde", serde(default))]
     pub window_lesp_max: f64,
+    /// Load spikes over the measure window, counted by the job that knows
+    /// the section's geometry before it drops the window's samples
+    /// ([`crate::analysis::load_guard`]; 0 where not counted).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub window_load_spikes: usize,
     /// The pitch amplitude the envelope approaches, from the slowing of
     /// its trend over the last cycles ([`envelope`]; `None`: no trend left
     /// above the scatter, or a drift that does not slow).
@@ -545,6 +550,7 @@ pub fn settle_into<S: LimitCycleSystem>(
         measures: ms,
         spectral_peaks: sp,
         window_lesp_max: window.iter().fold(0.0f64, |m, o| m.max(o.lesp.abs())),
+        window_load_spikes: 0,
         window,
     })
 }

@@ -180,7 +180,7 @@ pub const KEY_DOCS: &[KeyDoc] = &[
     },
     KeyDoc {
         keys: &["aero.far_wake"],
-        meaning: "`\"free\"`: every wake vortex moves freely (the paper's model); `\"amalgamate\"`: beyond `aero.amalgamate_beyond_chords` the vortices of one sign in one cell merge into one at their circulation's centroid, after every step (circulation and first moments kept; the cost per step stops growing; see docs/performance.md)",
+        meaning: "`\"free\"`: every wake vortex moves freely (the paper's model); `\"amalgamate\"`: beyond `aero.amalgamate_beyond_chords` the vortices of one sign in one cell merge into one at their circulation's centroid, after every step (circulation and first moments kept; the cost per step stops growing; see docs/performance.md); with `aero.leading_edge = \"lesp\"` and not set: `\"amalgamate\"`",
         allowed: "one of these",
     },
     KeyDoc {

@@ -184,6 +184,8 @@ pub struct BifurcationRow {
     /// The point's discretisation error bar (`lco.error_bar`).
     #[serde(flatten)]
     pub errors: super::cycle_error::CycleErrorFields,
+    /// Load spikes over the measured cycles (the load guard).
+    pub load_spikes: usize,
 }
 
 /// What the fields of `bifurcation.json` mean.
@@ -216,6 +218,8 @@ pub struct BifurcationDocument {
     pub unsettled_points: usize,
     /// Far-wake truncation, chords.
     pub wake_length_chords: f64,
+    /// Load spikes over every point's measured cycles (the load guard).
+    pub load_spikes: usize,
     /// Wall time, seconds.
     pub wall_time_s: f64,
     /// The case file as resolved.
@@ -402,7 +406,11 @@ impl BifurcationJob {
                                     }
                                 }
                             })
-                            .map(without_windows)
+                            .map(|points| {
+                                let mut c = base.clone();
+                                c.preset_angle = b.preset_angle;
+                                without_windows(&c, points)
+                            })
                             .map_err(|e| super::Failure::of(&e))
                         });
                         if was_reused && let Ok(points) = &r {
@@ -451,7 +459,22 @@ impl BifurcationJob {
                 BifurcationRow::of(*a, *d, p, base, bar, self.settle.tolerance)
             })
             .collect();
-        let error_warning = self.error_warning(&results);
+        let load_spikes: usize = results.iter().map(|r| r.load_spikes).sum();
+        let spiky = results.iter().filter(|r| r.load_spikes > 0).count();
+        let error_warning = [
+            self.error_warning(&results),
+            (load_spikes > 0).then(|| {
+                format!(
+                    "warning: bifurcation: {load_spikes} steps of the measured cycles at {spiky} \
+                     points carried a lift or moment coefficient above ten times the steady \
+                     plate's lift at their incidence (load_spikes in bifurcation.json): a free \
+                     vortex through the plate's control points (raise aero.core_radius)"
+                )
+            }),
+        ]
+        .into_iter()
+        .flatten()
+        .reduce(|a, b| format!("{a}\n{b}"));
         let document = BifurcationDocument {
             results,
             hopf: hopf.clone(),
@@ -459,6 +482,7 @@ impl BifurcationJob {
             unsettled_points: rows.iter().filter(|r| !r.2.cycle.settled).count(),
             attached_flow_valid: worst.is_none_or(|w| !super::envelope::separated(w.2, critical)),
             wake_length_chords: base.aero.wake_length,
+            load_spikes,
             wall_time_s: started.elapsed().as_secs_f64(),
             inputs: resolved.file.clone(),
             units: BifurcationUnits {
@@ -657,12 +681,16 @@ impl BifurcationJob {
     }
 }
 
-/// The points without their measure windows: the measures and figures
-/// do not need them.
-fn without_windows(points: Vec<BranchPoint>) -> Vec<BranchPoint> {
+/// The points of a sweep of `case` without their measure windows (the
+/// measures and figures do not need them), their load spikes counted
+/// first.
+fn without_windows(case: &Case, points: Vec<BranchPoint>) -> Vec<BranchPoint> {
     points
         .into_iter()
         .map(|mut p| {
+            let mut c = case.clone();
+            c.reduced_velocity = p.parameter;
+            p.cycle.window_load_spikes = super::lco::observation_spikes(&c, &p.cycle.window).count;
             p.cycle.window.clear();
             p
         })
@@ -768,6 +796,7 @@ impl BifurcationRow {
                 cm: m(3),
             },
             lesp_max: c.lesp_max(),
+            load_spikes: c.window_load_spikes,
             errors: super::cycle_error::CycleErrorFields::of(
                 bar,
                 c.measures[1].amplitude,
