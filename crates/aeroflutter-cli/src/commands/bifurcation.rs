@@ -54,7 +54,7 @@ pub struct Args {
 /// Runs every branch in parallel and writes `bifurcation.json`,
 /// `bifurcation.csv` and the figures.
 pub fn run(args: &Args) -> Result<(), CommandError> {
-    let resolved = config::load(args.common.case.as_deref(), &args.common.set)?;
+    let resolved = super::load_case(args.common.case.as_deref(), &args.common.set)?;
     let speeds = super::lists::parse_speeds(&args.speeds, &resolved.file)?;
     let angles = super::lists::parse_list("--preset-angles", &args.preset_angles)
         .map_err(config::InputError::from)?;

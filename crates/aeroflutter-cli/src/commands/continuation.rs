@@ -67,7 +67,7 @@ fn parse_pair(text: &str, file: &config::CaseFile) -> Result<(f64, f64), config:
 /// Runs the continuation and writes `continuation.json`, `continuation.csv`,
 /// `continuation.png` and `floquet.png`.
 pub fn run(args: &Args) -> Result<(), CommandError> {
-    let resolved = config::load(args.common.case.as_deref(), &args.common.set)?;
+    let resolved = super::load_case(args.common.case.as_deref(), &args.common.set)?;
     let request = ContinuationRequest {
         speeds: args
             .speeds

@@ -26,7 +26,7 @@ pub struct Args {
 /// `damping.json`, `damping.csv`, `damping.png`.
 pub fn run(args: &Args) -> Result<(), CommandError> {
     let reused_at_start = crate::cache::reused();
-    let resolved = config::load(args.common.case.as_deref(), &args.common.set)?;
+    let resolved = super::load_case(args.common.case.as_deref(), &args.common.set)?;
     let speeds = super::lists::parse_speeds(&args.speeds, &resolved.file)?;
     let angles = match &args.preset_angles {
         Some(t) => {

@@ -40,7 +40,7 @@ pub struct Args {
 /// `flutter.json`, `flutter.csv` and `flutter.png`.
 pub fn run(args: &Args) -> Result<(), CommandError> {
     let reused_at_start = crate::cache::reused();
-    let resolved = config::load(args.common.case.as_deref(), &args.common.set)?;
+    let resolved = super::load_case(args.common.case.as_deref(), &args.common.set)?;
     let angles = match &args.preset_angles {
         Some(t) => {
             Some(super::lists::parse_list("--preset-angles", t).map_err(config::InputError::from)?)

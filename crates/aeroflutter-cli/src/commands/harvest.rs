@@ -32,7 +32,7 @@ pub struct Args {
 /// `harvest.csv`, `cut_in.csv`, `power_map.png` and `cut_in.png`.
 pub fn run(args: &Args) -> Result<(), CommandError> {
     let reused_at_start = crate::cache::reused();
-    let resolved = config::load(args.common.case.as_deref(), &args.common.set)?;
+    let resolved = super::load_case(args.common.case.as_deref(), &args.common.set)?;
     let speeds = match &args.speeds {
         Some(t) => Some(super::lists::parse_speeds(t, &resolved.file)?),
         None => None,

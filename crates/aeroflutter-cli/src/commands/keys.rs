@@ -4,7 +4,6 @@
 //! default. `--markdown` prints the reference as `docs/keys.md` holds it.
 
 use super::{CommandError, CommonArgs};
-use crate::config;
 use crate::output;
 use aeroflutter::config::CaseFile;
 use aeroflutter::config::reference::{KEY_DOCS, SECTIONS, dotted_values, schema_defaults};
@@ -24,7 +23,7 @@ pub struct Args {
 /// case file or `--set` was given, beside the case's values).
 pub fn run(args: &Args) -> Result<(), CommandError> {
     let given = args.common.case.is_some() || !args.common.set.is_empty();
-    let resolved = config::load(args.common.case.as_deref(), &args.common.set)?;
+    let resolved = super::load_case(args.common.case.as_deref(), &args.common.set)?;
     let values = given.then(|| values_of(&resolved.file));
     let text = if args.markdown {
         markdown(values.as_ref())

@@ -2,7 +2,6 @@
 //! phase portraits, spectra, the wake over one cycle and an animation.
 
 use super::{CommandError, CommonArgs};
-use crate::config;
 use crate::output::{self, Column};
 use crate::plot::{self, Panel, Series};
 use aeroflutter::Case;
@@ -30,7 +29,7 @@ pub struct Args {
 /// `lco_time.png`, `lco_phase.png`, `lco_spectrum.png`, `wake_cycle.png`
 /// and `wake.gif`.
 pub fn run(args: &Args) -> Result<(), CommandError> {
-    let resolved = config::load(args.common.case.as_deref(), &args.common.set)?;
+    let resolved = super::load_case(args.common.case.as_deref(), &args.common.set)?;
     let job = LcoJob::new(
         &resolved,
         args.wake_length,

@@ -23,6 +23,20 @@ thread_local! {
         const { std::cell::RefCell::new(None) };
 }
 
+/// [`crate::config::load`], with what resolving the case says (a flap's
+/// hinge moved onto an element boundary, a vortex core too small for
+/// shedding) printed as warnings.
+pub fn load_case(
+    path: Option<&std::path::Path>,
+    sets: &[String],
+) -> Result<crate::config::Resolved, crate::config::InputError> {
+    let resolved = crate::config::load(path, sets)?;
+    for w in &resolved.warnings {
+        warn(w);
+    }
+    Ok(resolved)
+}
+
 /// Prints a warning (a line `warning: <command>: ...`) on stderr, with the
 /// context of [`with_warning_context`] after `warning: ` when there is one.
 pub fn warn(line: &str) {

@@ -473,7 +473,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     }
     extra.extend(args.common.set.iter().cloned());
     // Validate the overrides once, against the default case.
-    let resolved = crate::config::load(None, &extra)?;
+    let resolved = super::load_case(None, &extra)?;
     if resolved.case.aero_info() != aeroflutter::aero::lattice::INFO {
         return Err(InputError::from(
             "aero.model = \"wagner\": `reproduce` runs the paper's study of the vortex lattice \

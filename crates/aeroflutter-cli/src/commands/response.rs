@@ -25,7 +25,7 @@ pub struct Args {
 
 /// Writes `response.json`, `response.csv` and `response.png`.
 pub fn run(args: &Args) -> Result<(), CommandError> {
-    let resolved = config::load(args.common.case.as_deref(), &args.common.set)?;
+    let resolved = super::load_case(args.common.case.as_deref(), &args.common.set)?;
     let input = input_of(&args.input)?;
     let frequencies = super::lists::parse_range("--frequencies", &args.frequencies)
         .map_err(config::InputError::from)?;

@@ -58,11 +58,11 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     let common = &args.common;
     let (resolved, out) = match &args.resume {
         Some(dir) => (
-            config::load(Some(&dir.join("case.resolved.toml")), &[])?,
+            super::load_case(Some(&dir.join("case.resolved.toml")), &[])?,
             dir.clone(),
         ),
         None => (
-            config::load(common.case.as_deref(), &common.set)?,
+            super::load_case(common.case.as_deref(), &common.set)?,
             common.out.clone(),
         ),
     };
@@ -160,10 +160,10 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         first_step: summary.load_spike_first_step,
         worst_ratio: summary.load_spike_worst_ratio,
     };
-    if let Some(w) = aeroflutter::jobs::simulate::load_spike_warning("simulate", &spikes) {
+    if let Some(w) = aeroflutter::jobs::guard::load_spike_warning("simulate", &spikes) {
         super::warn(&w);
     }
-    if let Some(w) = aeroflutter::jobs::simulate::turn_warning("simulate", &case, &history.alpha) {
+    if let Some(w) = aeroflutter::jobs::guard::turn_warning("simulate", &case, &history.alpha) {
         super::warn(&w);
     }
 

@@ -4,7 +4,7 @@
 //! one crosses `|lambda| = 1`, its mode shape and its error bar.
 
 use super::{CommandError, CommonArgs};
-use crate::config::{self, InputError};
+use crate::config::InputError;
 use crate::output::{self, Column};
 use crate::plot::{self, LocusBranch, Panel, Series};
 use aeroflutter::Case;
@@ -42,7 +42,7 @@ pub struct Args {
 /// `stability.json`, `stability.csv`, `root_locus.png` and
 /// `stability_damping.png`.
 pub fn run(args: &Args) -> Result<(), CommandError> {
-    let resolved = config::load(args.common.case.as_deref(), &args.common.set)?;
+    let resolved = super::load_case(args.common.case.as_deref(), &args.common.set)?;
     let angles = match &args.preset_angles {
         Some(t) => Some(super::lists::parse_list("--preset-angles", t).map_err(InputError::from)?),
         None => None,

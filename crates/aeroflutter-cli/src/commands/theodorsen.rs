@@ -2,7 +2,6 @@
 //! (Theodorsen aerodynamics, V-g and p-k methods).
 
 use super::{CommandError, CommonArgs};
-use crate::config;
 use crate::output;
 use crate::plot::{self, Series};
 use aeroflutter::jobs::theodorsen::{point_json, theodorsen};
@@ -22,7 +21,7 @@ pub struct Args {
 /// `theodorsen.json` and `theodorsen.png` (p-k damping and frequency
 /// against V).
 pub fn run(args: &Args) -> Result<(), CommandError> {
-    let resolved = config::load(args.common.case.as_deref(), &args.common.set)?;
+    let resolved = super::load_case(args.common.case.as_deref(), &args.common.set)?;
     let out = &args.common.out;
     super::create_out(out)?;
     let report = theodorsen(&resolved);

@@ -690,7 +690,8 @@ fn without_windows(case: &Case, points: Vec<BranchPoint>) -> Vec<BranchPoint> {
         .map(|mut p| {
             let mut c = case.clone();
             c.reduced_velocity = p.parameter;
-            p.cycle.window_load_spikes = super::lco::observation_spikes(&c, &p.cycle.window).count;
+            p.cycle.window_load_spikes =
+                super::guard::observation_spikes(&c, &p.cycle.window).count;
             p.cycle.window.clear();
             p
         })

@@ -478,7 +478,7 @@ impl LcoJob {
             &character,
             started.elapsed().as_secs_f64(),
         );
-        let spikes = observation_spikes(case, record);
+        let spikes = super::guard::observation_spikes(case, record);
         document.load_spikes = spikes.count;
         document.load_spike_first_step = spikes.first_step;
         hooks.progress.advance(1);
@@ -497,8 +497,8 @@ impl LcoJob {
         let pitch: Vec<f64> = record.iter().map(|o| o.values[1]).collect();
         let error_warning = [
             error_warning,
-            super::simulate::load_spike_warning("lco", &spikes),
-            super::simulate::turn_warning("lco", case, &pitch),
+            super::guard::load_spike_warning("lco", &spikes),
+            super::guard::turn_warning("lco", case, &pitch),
         ]
         .into_iter()
         .flatten()
@@ -515,21 +515,4 @@ impl LcoJob {
             error_warning,
         })
     }
-}
-
-/// The load guard over the observations of a free run of `case`, one per
-/// step ([`crate::analysis::load_guard`]).
-pub fn observation_spikes(
-    case: &Case,
-    record: &[crate::analysis::lco::Observation],
-) -> crate::analysis::load_guard::LoadSpikes {
-    use crate::analysis::load_guard::{LoadSpikes, step_incidence};
-    let geometry = (case.section.elastic_axis, case.semichord());
-    let mut spikes = LoadSpikes::default();
-    for (k, o) in record.iter().enumerate() {
-        let v = o.values;
-        let a = step_incidence(case.preset_angle, (v[1], v[2], v[3]), geometry, 0.0);
-        spikes.add(k + 1, v[4], v[5], a);
-    }
-    spikes
 }

@@ -19,6 +19,7 @@ pub mod envelope;
 pub mod flap;
 pub mod flutter;
 pub mod freeplay;
+pub mod guard;
 pub mod gust;
 pub mod harvest;
 pub mod lco;

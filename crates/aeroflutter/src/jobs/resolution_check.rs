@@ -81,7 +81,7 @@ pub fn run_measures(case: &Case, history: &History) -> RunMeasures {
             .zip(&history.cl)
             .filter(|(t, _)| **t > 2.0 * case.semichord())
             .fold(0.0, |m, (_, c)| m.max(c.abs())),
-        load_spikes: super::simulate::load_spikes(case, history).count,
+        load_spikes: super::guard::load_spikes(case, history).count,
     };
     if history.len() < 16 {
         return m;
