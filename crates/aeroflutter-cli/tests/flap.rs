@@ -135,21 +135,15 @@ fn conner_flap_flutter_in_si_units() {
         "{v} against {classical}"
     );
     // The lattice cannot linearise a flap yet: refused, naming the key.
-    let o = aeroflutter()
-        .args([
+    common::refused_naming_the_key(
+        &dir.path().join("x"),
+        &[(
             "flutter",
-            "--method",
-            "eigen",
-            &case,
-            "--set",
-            "aero.model=uvlm",
-            "--out",
-        ])
-        .arg(dir.path().join("x"))
-        .output()
-        .unwrap();
-    assert_eq!(o.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&o.stderr).contains("flap.hinge"));
+            &["--method", "eigen", &case, "--set", "aero.model=uvlm"],
+            "flap.hinge",
+        )],
+        &["flutter.json"],
+    );
 }
 
 /// A driven flap (`flap.motion = "harmonic"`, the section held): the

@@ -164,6 +164,17 @@ pub struct MeanAmplitude {
     pub amplitude: f64,
 }
 
+/// The Fourier sums of `x` at angular frequency `w` over its `times`:
+/// `(sum x sin(w t), sum x cos(w t))`.
+pub fn fourier_sums(times: &[f64], x: &[f64], w: f64) -> (f64, f64) {
+    let (mut s, mut c) = (0.0, 0.0);
+    for (v, t) in x.iter().zip(times) {
+        s += v * (w * t).sin();
+        c += v * (w * t).cos();
+    }
+    (s, c)
+}
+
 /// Mean and half peak-to-peak amplitude of `x`.
 pub fn mean_amplitude(x: &[f64]) -> MeanAmplitude {
     if x.is_empty() {

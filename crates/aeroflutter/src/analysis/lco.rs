@@ -260,7 +260,7 @@ fn amplitude_estimate(amplitudes: &[f64], count: usize, cycles: f64) -> (Option<
 }
 
 /// Upward crossings of `x` through `level`, as fractional indices.
-fn upward_crossings(x: &[f64], level: f64) -> Vec<f64> {
+pub fn upward_crossings(x: &[f64], level: f64) -> Vec<f64> {
     let mut out = Vec::new();
     for i in 1..x.len() {
         let (a, b) = (x[i - 1] - level, x[i] - level);

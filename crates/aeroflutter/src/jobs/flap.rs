@@ -85,11 +85,7 @@ pub fn flap_summary(case: &Case, history: &History, from: usize) -> Option<FlapS
             // Fourier coefficients over whole periods; beta's sets the
             // reference phase.
             let coefficients = |x: &[f64]| {
-                let (mut s, mut c) = (0.0, 0.0);
-                for (v, t) in x.iter().zip(times) {
-                    s += v * (w * t).sin();
-                    c += v * (w * t).cos();
-                }
+                let (s, c) = crate::history::fourier_sums(times, x, w);
                 num_complex::Complex64::new(s, c)
             };
             let reference = coefficients(&history.beta[from..]);

@@ -95,25 +95,18 @@ pub fn freeplay_document(
          numbers).",
         capitalised(&linearisation)
     );
-    let document = FreeplayDocument {
-        freeplay_deg: delta_deg,
-        freeplay_key: case.springs.freeplay_key().unwrap_or(""),
-        linearisation,
-        static_pitch_deg: static_pitch.map(f64::to_degrees),
-        equilibrium_in_freeplay: inside,
-        stiff_flutter_speed: analysis.stiff_flutter_speed,
-        describing_function_onset_speed: analysis.onset_speed,
-        describing_function_onset_amplitude_deg: analysis
-            .onset_pitch_amplitude
-            .map(f64::to_degrees),
-        describing_function: analysis.curve,
-        time_domain_meaning: if command == "flutter" {
+    let document = FreeplayDocument::of(
+        case,
+        analysis,
+        (delta_deg, linearisation),
+        (static_pitch, inside),
+        if command == "flutter" {
             "flutter's time-domain searches are of the section without the dead zone"
         } else {
             "a zero of the damping identified with the dead zone is where a free response of the \
              case's initial amplitude neither grows nor decays (amplitude-dependent)"
         },
-    };
+    );
     Some((document, warning))
 }
 
@@ -138,21 +131,43 @@ fn flap_document(
          of the section without the dead zone (\"freeplay\" in the JSON holds these numbers).",
         capitalised(&linearisation)
     );
-    let document = FreeplayDocument {
-        freeplay_deg: delta_deg,
-        freeplay_key: case.springs.freeplay_key().unwrap_or(""),
-        linearisation,
-        static_pitch_deg: None,
-        equilibrium_in_freeplay: true,
-        stiff_flutter_speed: analysis.stiff_flutter_speed,
-        describing_function_onset_speed: analysis.onset_speed,
-        describing_function_onset_amplitude_deg: analysis
-            .onset_pitch_amplitude
-            .map(f64::to_degrees),
-        describing_function: analysis.curve,
-        time_domain_meaning: "the time domain is not searched for a flapped section",
-    };
+    let document = FreeplayDocument::of(
+        case,
+        analysis,
+        (delta_deg, linearisation),
+        (None, true),
+        "the time domain is not searched for a flapped section",
+    );
     (document, warning)
+}
+
+impl FreeplayDocument {
+    /// The document of `case`'s freeplay analysis: the half-width (deg)
+    /// and what the linearisation means, the static pitch (radians) at
+    /// the stiff section's flutter speed and whether it lies in the dead
+    /// zone, and what the time domain means.
+    fn of(
+        case: &Case,
+        analysis: crate::linear::freeplay::FreeplayAnalysis,
+        (freeplay_deg, linearisation): (f64, String),
+        (static_pitch, inside): (Option<f64>, bool),
+        time_domain_meaning: &'static str,
+    ) -> Self {
+        FreeplayDocument {
+            freeplay_deg,
+            freeplay_key: case.springs.freeplay_key().unwrap_or(""),
+            linearisation,
+            static_pitch_deg: static_pitch.map(f64::to_degrees),
+            equilibrium_in_freeplay: inside,
+            stiff_flutter_speed: analysis.stiff_flutter_speed,
+            describing_function_onset_speed: analysis.onset_speed,
+            describing_function_onset_amplitude_deg: analysis
+                .onset_pitch_amplitude
+                .map(f64::to_degrees),
+            describing_function: analysis.curve,
+            time_domain_meaning,
+        }
+    }
 }
 
 /// The describing function's onset of cycles as a clause of the warning

@@ -4,32 +4,45 @@
 //! counted over a history or a free run's observations, and their
 //! warnings.
 
+use crate::analysis::load_guard::{LoadSpikes, step_incidence};
 use crate::{Case, History};
 
 /// The load guard over a run's `history` of `case`
 /// ([`crate::analysis::load_guard`]).
-pub fn load_spikes(case: &Case, history: &History) -> crate::analysis::load_guard::LoadSpikes {
-    use crate::analysis::load_guard::{LoadSpikes, step_incidence};
+pub fn load_spikes(case: &Case, history: &History) -> LoadSpikes {
+    count(
+        case,
+        (0..history.len()).map(|i| {
+            (
+                history.step[i],
+                [
+                    history.alpha[i],
+                    history.h_dot[i],
+                    history.alpha_dot[i],
+                    history.cl[i],
+                    history.cm[i],
+                ],
+                history.gust_w.get(i).copied().unwrap_or(0.0),
+            )
+        }),
+    )
+}
+
+/// The load guard over `steps` of `case`: each step's number, its `alpha,
+/// h_dot, alpha_dot, cl, cm` and its gust `w`.
+fn count(case: &Case, steps: impl Iterator<Item = (usize, [f64; 5], f64)>) -> LoadSpikes {
     let geometry = (case.section.elastic_axis, case.semichord());
     let mut spikes = LoadSpikes::default();
-    for i in 0..history.len() {
-        let a = step_incidence(
-            case.preset_angle,
-            (history.alpha[i], history.h_dot[i], history.alpha_dot[i]),
-            geometry,
-            history.gust_w.get(i).copied().unwrap_or(0.0),
-        );
-        spikes.add(history.step[i], history.cl[i], history.cm[i], a);
+    for (step, [alpha, h_dot, alpha_dot, cl, cm], w) in steps {
+        let a = step_incidence(case.preset_angle, (alpha, h_dot, alpha_dot), geometry, w);
+        spikes.add(step, cl, cm, a);
     }
     spikes
 }
 
 /// The load guard's warning for `spikes` of the command `what` (`None`
 /// without a spike).
-pub fn load_spike_warning(
-    what: &str,
-    spikes: &crate::analysis::load_guard::LoadSpikes,
-) -> Option<String> {
+pub fn load_spike_warning(what: &str, spikes: &LoadSpikes) -> Option<String> {
     let first = spikes.first_step?;
     Some(format!(
         "warning: {what}: {} step{} carried a lift or moment coefficient above ten times the steady plate's \
@@ -61,17 +74,12 @@ pub fn turn_warning(what: &str, case: &Case, pitch: &[f64]) -> Option<String> {
 
 /// The load guard over the observations of a free run of `case`, one per
 /// step ([`crate::analysis::load_guard`]).
-pub fn observation_spikes(
-    case: &Case,
-    record: &[crate::analysis::lco::Observation],
-) -> crate::analysis::load_guard::LoadSpikes {
-    use crate::analysis::load_guard::{LoadSpikes, step_incidence};
-    let geometry = (case.section.elastic_axis, case.semichord());
-    let mut spikes = LoadSpikes::default();
-    for (k, o) in record.iter().enumerate() {
-        let v = o.values;
-        let a = step_incidence(case.preset_angle, (v[1], v[2], v[3]), geometry, 0.0);
-        spikes.add(k + 1, v[4], v[5], a);
-    }
-    spikes
+pub fn observation_spikes(case: &Case, record: &[crate::analysis::lco::Observation]) -> LoadSpikes {
+    count(
+        case,
+        record.iter().enumerate().map(|(k, o)| {
+            let v = o.values;
+            (k + 1, [v[1], v[2], v[3], v[4], v[5]], 0.0)
+        }),
+    )
 }

@@ -11,7 +11,9 @@
 //! last quarter.
 
 use crate::analysis::cycle_error::{LevelValue, MeasureError, estimate};
+use crate::analysis::lco::upward_crossings;
 use crate::config::CaseFile;
+use crate::history::{fourier_sums, mean_amplitude};
 use crate::{Case, History, Simulation};
 use serde::Serialize;
 
@@ -89,35 +91,22 @@ pub fn run_measures(case: &Case, history: &History) -> RunMeasures {
     if let Some(p) = case.motion.period(n) {
         let from = history.statistics_start(Some(p));
         let w = 2.0 * std::f64::consts::PI / p;
-        let (mut s, mut c, mut cd) = (0.0, 0.0, 0.0);
-        let rows = history.len() - from;
-        for i in from..history.len() {
-            let t = history.time[i];
-            s += history.cl[i] * (w * t).sin();
-            c += history.cl[i] * (w * t).cos();
-            cd += history.cd[i];
-        }
-        let (a, b) = (2.0 * s / rows as f64, 2.0 * c / rows as f64);
+        let rows = (history.len() - from) as f64;
+        let (s, c) = fourier_sums(&history.time[from..], &history.cl[from..], w);
+        let (a, b) = (2.0 * s / rows, 2.0 * c / rows);
         m.cl_amplitude = Some(a.hypot(b));
         m.cl_phase_deg = Some(b.atan2(a).to_degrees());
-        m.cd_mean = Some(cd / rows as f64);
+        m.cd_mean = Some(mean_amplitude(&history.cd[from..]).mean);
     } else {
         let q = &history.alpha[history.last_quarter_start()..];
-        let t = &history.time[history.last_quarter_start()..];
-        let (lo, hi) = q
-            .iter()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &x| {
-                (l.min(x), h.max(x))
-            });
-        m.pitch_amplitude = Some(0.5 * (hi - lo));
-        let mean = q.iter().sum::<f64>() / q.len() as f64;
-        let crossings: Vec<f64> = (1..q.len())
-            .filter(|&k| q[k - 1] < mean && q[k] >= mean)
-            .map(|k| t[k - 1] + (t[k] - t[k - 1]) * (mean - q[k - 1]) / (q[k] - q[k - 1]))
-            .collect();
+        let pitch = mean_amplitude(q);
+        m.pitch_amplitude = Some(pitch.amplitude);
+        // Upward crossings of the mean, in samples of one time step.
+        let crossings = upward_crossings(q, pitch.mean);
         if crossings.len() >= 3 {
-            let period =
+            let samples =
                 (crossings[crossings.len() - 1] - crossings[0]) / (crossings.len() - 1) as f64;
+            let period = samples * case.aero.time_step;
             m.frequency = Some(2.0 * std::f64::consts::PI / period / case.pitch_frequency());
         }
     }

@@ -23,7 +23,7 @@
 //! method adds structural damping `K (1 + i g)` and solves for `Z = (w_a /
 //! w)^2 (1 + i g)` at each `k`.
 
-use super::points::{Deficiency, FlutterPoint, VgRoot};
+use super::points::{Deficiency, FlutterPoint, VgRoot, vg_crossing};
 use super::theodorsen::theodorsen;
 use crate::section::{Flap, Section};
 use num_complex::Complex64;
@@ -331,29 +331,7 @@ pub fn vg_flutter3_with(section: &Section, deficiency: Deficiency) -> Option<Flu
             };
             taken[j] = true;
             if p.damping < 0.0 && cur.damping >= 0.0 {
-                let (mut hi, mut lo) = (pk, k);
-                let mut f = p.frequency;
-                while (hi - lo).abs() > 1e-12 {
-                    let mid = 0.5 * (hi + lo);
-                    match branch(mid, f) {
-                        Some(r) => {
-                            f = r.frequency;
-                            if r.damping < 0.0 {
-                                hi = mid;
-                            } else {
-                                lo = mid;
-                            }
-                        }
-                        None => lo = mid,
-                    }
-                }
-                let k = 0.5 * (hi + lo);
-                let r = branch(k, f)?;
-                return Some(FlutterPoint {
-                    reduced_velocity: r.reduced_velocity,
-                    reduced_frequency: k,
-                    frequency: r.frequency,
-                });
+                return vg_crossing((pk, k), p.frequency, (1e-12, 200), branch);
             }
             next.push((k, *cur));
         }

@@ -165,32 +165,9 @@ fn refine_vg(
             .flatten()
             .min_by(|a, b| (a.frequency - f).abs().total_cmp(&(b.frequency - f).abs()))
     };
-    let (mut hi, mut lo) = (k_hi, k_lo); // g < 0 at hi (lower speed), g >= 0 at lo
-    let mut f = frequency;
-    for _ in 0..200 {
-        let mid = 0.5 * (hi + lo);
-        if (hi - lo).abs() < 1e-13 {
-            break;
-        }
-        match branch(mid, f) {
-            Some(r) => {
-                f = r.frequency;
-                if r.damping < 0.0 {
-                    hi = mid;
-                } else {
-                    lo = mid;
-                }
-            }
-            None => lo = mid,
-        }
-    }
-    let k = 0.5 * (hi + lo);
-    let r = branch(k, f).expect("root at the crossing");
-    FlutterPoint {
-        reduced_velocity: r.reduced_velocity,
-        reduced_frequency: k,
-        frequency: r.frequency,
-    }
+    // g < 0 at hi (lower speed), g >= 0 at lo.
+    super::points::vg_crossing((k_hi, k_lo), frequency, (1e-13, 200), branch)
+        .expect("root at the crossing")
 }
 
 /// One aeroelastic mode from the p-k method at a speed.

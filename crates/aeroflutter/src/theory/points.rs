@@ -27,3 +27,43 @@ pub struct VgRoot {
     /// `w / w_alpha`.
     pub frequency: f64,
 }
+
+/// The flutter point where a V-g branch's damping crosses zero: bisection
+/// in the reduced frequency between `k_hi` (damping below zero: the lower
+/// speed) and `k_lo`, following the branch nearest in frequency to the
+/// last root found (`branch(k, frequency)`, starting from `frequency`),
+/// until the bracket is within `tolerance` or after `max_halvings`;
+/// `None` when no root stands at the crossing.
+pub fn vg_crossing(
+    (k_hi, k_lo): (f64, f64),
+    frequency: f64,
+    (tolerance, max_halvings): (f64, usize),
+    branch: impl Fn(f64, f64) -> Option<VgRoot>,
+) -> Option<FlutterPoint> {
+    let (mut hi, mut lo) = (k_hi, k_lo);
+    let mut f = frequency;
+    for _ in 0..max_halvings {
+        if (hi - lo).abs() <= tolerance {
+            break;
+        }
+        let mid = 0.5 * (hi + lo);
+        match branch(mid, f) {
+            Some(r) => {
+                f = r.frequency;
+                if r.damping < 0.0 {
+                    hi = mid;
+                } else {
+                    lo = mid;
+                }
+            }
+            None => lo = mid,
+        }
+    }
+    let k = 0.5 * (hi + lo);
+    let r = branch(k, f)?;
+    Some(FlutterPoint {
+        reduced_velocity: r.reduced_velocity,
+        reduced_frequency: k,
+        frequency: r.frequency,
+    })
+}
