@@ -85,11 +85,14 @@ fn check_only(command: &Command) -> Result<(), CommandError> {
 }
 
 /// Refuses a case with a flap where the command cannot take one yet,
-/// naming the key: everything but `simulate` and the Wagner model's
-/// `flutter --method eigen` (the flap's linearised lattice, three-branch
-/// stability and the cycle analyses are still to come).
+/// naming the key: everything but `simulate`, `lco`, `bifurcation` and
+/// `flutter --method eigen` (three-branch stability, continuation and the
+/// studies are still to come).
 fn refuse_flap(command: &Command) -> Result<(), CommandError> {
-    if matches!(command, Command::Simulate(_) | Command::Keys(_)) {
+    if matches!(
+        command,
+        Command::Simulate(_) | Command::Keys(_) | Command::Lco(_) | Command::Bifurcation(_)
+    ) {
         return Ok(());
     }
     let Some(common) = command.common() else {
@@ -99,19 +102,17 @@ fn refuse_flap(command: &Command) -> Result<(), CommandError> {
     if resolved.case.section.flap.is_none() {
         return Ok(());
     }
-    let continuous = resolved.case.aero_info().linearisation
-        == aeroflutter::aero::Linearisation::ContinuousStates;
     if let Command::Flutter(args) = command
         && args.method == "eigen"
-        && continuous
     {
         return Ok(());
     }
     Err(config::InputError::from(format!(
         "flap.hinge = {}: a section with a flap runs in `aeroflutter simulate`, and its flutter \
-         speed in `aeroflutter flutter --method eigen` with aero.model = \"wagner\"; the \
-         linearised lattice, stability and the cycle analyses do not take a flap yet (leave \
-         [flap] out for this command)",
+         speed in `aeroflutter flutter --method eigen` (the Wagner model, or the linearised \
+         lattice about the unloaded equilibrium), and its cycles in `lco` and `bifurcation`; \
+         stability, continuation and the other analyses do not take a flap yet (leave [flap] \
+         out for this command)",
         resolved.file.flap.hinge
     ))
     .into())

@@ -5,7 +5,7 @@
 mod common;
 
 use assert_cmd::Command;
-use common::HEAVY_SECTION;
+use common::{HEAVY_SECTION, csv_column};
 
 fn aeroflutter() -> Command {
     Command::cargo_bin("aeroflutter").expect("binary built")
@@ -411,20 +411,6 @@ fn bifurcation_and_lco_agree_on_the_frequency() {
             );
         }
     }
-}
-
-/// The CSV's column `name` as numbers.
-fn csv_column(path: &std::path::Path, name: &str) -> Vec<f64> {
-    let text = std::fs::read_to_string(path).unwrap();
-    let mut lines = text.lines();
-    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
-    let j = header
-        .iter()
-        .position(|h| *h == name)
-        .unwrap_or_else(|| panic!("{name}"));
-    lines
-        .map(|l| l.split(',').nth(j).unwrap().parse().unwrap())
-        .collect()
 }
 
 /// A section whose response at V = 2.8 grows fast (zeta -0.10) reaches its

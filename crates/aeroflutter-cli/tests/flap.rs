@@ -134,14 +134,41 @@ fn conner_flap_flutter_in_si_units() {
         (v / classical - 1.0).abs() < 0.01,
         "{v} against {classical}"
     );
-    // The lattice cannot linearise a flap yet: refused, naming the key.
+    // The linearised lattice with the flap as its third coordinate, at the
+    // case's 40 elements with the published damping: its extrapolated
+    // speed within 2 % of the published one (1.15 % above it: the p-k
+    // method with Theodorsen's C(k) gives 24.18 m/s), with a reliable
+    // error bar.
+    let lattice = dir.path().join("lattice");
+    let out = aeroflutter()
+        .args(["flutter", "--quiet", "--method", "eigen", &case])
+        .args(["--set", "aero.model=uvlm", "--out"])
+        .arg(&lattice)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let doc = common::json(&lattice.join("flutter.json"));
+    let r = &doc["results"][0];
+    let u = r["extrapolated_flutter_speed_m_s"].as_f64().unwrap();
+    let f = r["flutter_frequency_hz"].as_f64().unwrap();
+    assert!((u / 23.9 - 1.0).abs() < 0.02, "{u} m/s");
+    assert!((f / 6.112 - 1.0).abs() < 0.01, "{f} Hz");
+    assert_eq!(r["error_estimate_reliable"], true, "{r}");
+    // Only about the unloaded equilibrium: a preset angle or a flap preset
+    // is refused, naming the key.
+    let lattice = ["--method", "eigen", &case, "--set", "aero.model=uvlm"];
+    let preset = [&lattice[..], &["--preset-angles", "0,2"]].concat();
+    let flap_preset = [&lattice[..], &["--set", "flap.preset_deg=1"]].concat();
     common::refused_naming_the_key(
         &dir.path().join("x"),
-        &[(
-            "flutter",
-            &["--method", "eigen", &case, "--set", "aero.model=uvlm"],
-            "flap.hinge",
-        )],
+        &[
+            ("flutter", &preset[..], "flow.preset_angle_deg"),
+            ("flutter", &flap_preset[..], "flap.preset_deg"),
+        ],
         &["flutter.json"],
     );
 }
@@ -230,4 +257,93 @@ fn a_driven_flap_reports_its_load_harmonics() {
         .unwrap();
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("flap.motion"));
+}
+
+/// The cycles of a free flap: `lco` measures the flap (`lco.json`'s
+/// `flap`, `lco.csv`'s `beta`, `beta_dot`, `ch`) and `bifurcation` too
+/// (`beta_amplitude`, ...). On the Conner section with its flap's freeplay
+/// (half-width 1.06 deg, the Wagner model, 8 m/s), the flap amplitude
+/// `lco` reports is the one of a long `simulate` over its last quarter
+/// (within `lco.tolerance`), the half peak to peak of its own `lco.csv` (1e-3: the extremes
+/// there are not refined) and the one `bifurcation` finds at that speed
+/// (1e-3: another settling from another start).
+#[test]
+fn flap_cycles_are_measured_by_lco_and_bifurcation() {
+    let dir = tempfile::tempdir().unwrap();
+    let case = format!(
+        "{}/../../cases/conner1997_flap.toml",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let sets = [
+        "--set",
+        "flap.freeplay_deg=1.06",
+        "--set",
+        "flap.initial_deg=2",
+        "--set",
+        "flow.speed_m_s=8",
+    ];
+    let run = |command: &str, extra: &[&str], out: &str| {
+        let o = aeroflutter()
+            .args([command, "--quiet", &case])
+            .args(sets)
+            .args(extra)
+            .arg("--out")
+            .arg(dir.path().join(out))
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    };
+    run("lco", &[], "lco");
+    let doc = common::json(&dir.path().join("lco/lco.json"));
+    let flap = &doc["flap"];
+    let amplitude = flap["amplitude"].as_f64().unwrap();
+    assert!(
+        (flap["amplitude_deg"].as_f64().unwrap() - amplitude.to_degrees()).abs() < 1e-12,
+        "{flap}"
+    );
+    let beta = common::csv_column(&dir.path().join("lco/lco.csv"), "beta");
+    let (lo, hi) = beta
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+            (a.min(v), b.max(v))
+        });
+    assert!(
+        (0.5 * (hi - lo) / amplitude - 1.0).abs() < 1e-3,
+        "{lo} {hi} {amplitude}"
+    );
+    // The time domain over 100 000 steps, its last quarter.
+    run("simulate", &["--set", "run.steps=100000"], "sim");
+    let history = common::csv_column(&dir.path().join("sim/history.csv"), "beta");
+    let tail = &history[3 * history.len() / 4..];
+    let (lo, hi) = tail
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+            (a.min(v), b.max(v))
+        });
+    // Within the cycle's settling tolerance (the flap settles with the
+    // pitch the settling watches).
+    let tolerance = doc["inputs"]["lco"]["tolerance"].as_f64().unwrap();
+    assert!(
+        (0.5 * (hi - lo) / amplitude - 1.0).abs() < tolerance,
+        "simulate {} against lco {amplitude}",
+        0.5 * (hi - lo)
+    );
+    // No flap columns in a section without a flap; with one, bifurcation's.
+    assert!(!doc["flap"].is_null());
+    let v = doc["inputs"]["flow"]["reduced_velocity"].as_f64().unwrap();
+    let speeds = format!("1.15,{v}");
+    run(
+        "bifurcation",
+        &["--speeds", &speeds, "--preset-angles", "0"],
+        "bif",
+    );
+    let bif = dir.path().join("bif/bifurcation.csv");
+    let at = common::csv_column(&bif, "reduced_velocity");
+    let amplitudes = common::csv_column(&bif, "beta_amplitude");
+    let i = at.iter().position(|s| (s - v).abs() < 1e-9).unwrap();
+    assert!(
+        (amplitudes[i] / amplitude - 1.0).abs() < 1e-3,
+        "bifurcation {} against lco {amplitude}",
+        amplitudes[i]
+    );
 }

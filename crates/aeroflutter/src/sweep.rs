@@ -167,7 +167,16 @@ impl LimitCycleSystem for Aeroelastic {
             lesp: r.lesp,
             voltage: r.voltage,
             power: r.power,
+            flap: [r.beta, r.beta_dot, r.ch],
         })
+    }
+
+    fn has_flap(&self) -> bool {
+        self.simulation
+            .case()
+            .section
+            .flap
+            .is_some_and(|f| f.motion == crate::section::FlapMotion::Free)
     }
 
     fn kick(&mut self) {

@@ -474,3 +474,127 @@ fn flap_freeplay_cycles_against_the_describing_function() {
         }
     }
 }
+
+/// The linearised vortex lattice with the flap as its third coordinate
+/// flutters, extrapolated in the elements, where Theodorsen's three-degree
+/// determinant says (exact `C(k)`): undamped by the V-g method on three
+/// sections (on the first the flap's mode flutters), and with the Conner
+/// section's published damping by the p-k method.
+#[test]
+fn lattice_flap_flutter_converges_to_the_three_degree_determinant() {
+    use aeroflutter::linear::{LinearOptions, error_bar};
+    use aeroflutter::section::Section;
+    use aeroflutter::theory::flap::{pk_flutter3, vg_flutter3};
+    use aeroflutter::theory::theodorsen::theodorsen;
+    // The flap's mode flutters at k = 1.2 on the first: it needs 80 to 320
+    // elements (from 40 its extrapolation is 0.10 % low, from 20 0.5 %).
+    let sections = [
+        (
+            "Table 1 with a flap",
+            flapped_section(Section::TABLE1, 0.5, 1.5, 0.0125, 0.25),
+            80,
+        ),
+        ("Conner", conner(), 20),
+        (
+            "soft flap",
+            flapped_section(Section::LEE, 0.6, 0.5, 0.002, 0.08),
+            80,
+        ),
+    ];
+    let lattice = |section: Section, elements: usize| {
+        let mut case = aeroflutter::Case::table1();
+        case.section = section;
+        case.aero.elements = elements;
+        case
+    };
+    let check = |name: &str, case: &aeroflutter::Case, v: f64, w: f64| {
+        let bar = error_bar(case, &LinearOptions::default(), 3, 0.01).expect("flutter");
+        let ext = bar.extrapolated_flutter_speed;
+        println!(
+            "{name}: lattice V_F {:?} (second-order scheme {:?}), extrapolated {ext:.6} at order \
+             {:.2}; Theodorsen {v:.6}, {:+.4} %; w {:.4} against {w:.4}",
+            bar.levels,
+            bar.reference_levels,
+            bar.reference_order,
+            100.0 * (ext / v - 1.0),
+            bar.flutter.flutter_frequency,
+        );
+        assert!((ext / v - 1.0).abs() < 5e-4, "{name}: {ext} against {v}");
+        // The first-order convergence the hinge's kink leaves, as the error
+        // bar expects.
+        assert!((bar.reference_order - 1.0).abs() < 0.25, "{name}: {bar:?}");
+        // The frequency at the first level, within 2 % of the determinant's.
+        assert!(
+            (bar.flutter.flutter_frequency / w - 1.0).abs() < 0.02,
+            "{name}: {w}"
+        );
+    };
+    for (name, section, elements) in sections {
+        let oracle = vg_flutter3(&section).expect("V-g flutter");
+        let case = lattice(section, elements);
+        check(name, &case, oracle.reduced_velocity, oracle.frequency);
+    }
+    let mut damped = lattice(conner(), 20);
+    damped.springs.pitch_damping = 0.01626;
+    damped.springs.plunge_damping = 0.0113;
+    damped.springs.flap_damping = 0.0115;
+    let zeta = [0.0113, 0.01626, 0.0115];
+    let pk = pk_flutter3(&conner(), zeta, theodorsen, (2.0, 6.0, 0.02)).expect("p-k");
+    check("Conner, damped", &damped, pk.reduced_velocity, pk.frequency);
+}
+
+/// The linearised lattice with a flap against the nonlinear lattice it
+/// linearises: released from a flap deflection of 1e-4 rad on the Conner
+/// section near its flutter speed, the two histories of plunge, pitch and
+/// flap agree to 1e-4 of their largest value over 400 steps (about three
+/// periods at 10 elements); at zero preset the difference is of third
+/// order.
+#[test]
+fn linear_flap_model_matches_the_nonlinear_lattice() {
+    use aeroflutter::linear::model::X;
+    use aeroflutter::linear::response::linear_response_from;
+    use aeroflutter::linear::{LinearModel, LinearOptions};
+    let steps = 400;
+    let mut case = aeroflutter::Case::table1();
+    case.section = conner();
+    case.aero.elements = 12;
+    case.corrector.tolerance = 1e-14;
+    case.corrector.max_iterations = 60;
+    case.reduced_velocity = 3.4;
+    let options = LinearOptions {
+        wake_length: steps as f64 / 12.0 + 2.0,
+        far_wake: false,
+        ..LinearOptions::default()
+    };
+    let model = LinearModel::with_flap_coordinate(&case, 3.4, &options).unwrap();
+    assert!(model.wake_len() >= steps);
+    let eps = 1e-4;
+    let mut x = [0.0; X];
+    x[4] = eps;
+    let lin = linear_response_from(&model, x, steps);
+    case.initial = aeroflutter::State {
+        beta: eps,
+        ..aeroflutter::State::default()
+    };
+    let mut sim = aeroflutter::Simulation::new(case.clone()).unwrap();
+    let (mut worst, mut size) = (0.0f64, 0.0f64);
+    for l in &lin {
+        let r = sim.step().unwrap();
+        let d = [
+            (r.h - l.h) / case.semichord(),
+            r.alpha - l.alpha,
+            r.beta - l.beta,
+        ];
+        worst = d.iter().fold(worst, |w, v| w.max(v.abs()));
+        size = size
+            .max(l.beta.abs())
+            .max(l.alpha.abs())
+            .max(l.h.abs() / case.semichord());
+    }
+    println!(
+        "flap release: linear against nonlinear, {:.2e} of {size:.2e}",
+        worst / size
+    );
+    assert!(size > 0.5 * eps, "{size}");
+    assert!(worst < 1e-4 * size, "{worst} of {size}");
+}

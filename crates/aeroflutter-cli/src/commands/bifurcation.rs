@@ -223,6 +223,21 @@ fn write_csv(
         "h_over_b_rms".into(),
         f(&|r| r.2.cycle.measures[0].rms / semichord),
     ));
+    // A free flap's deflection and hinge moment.
+    if base.section.flap.is_some() {
+        let flap = |g: &dyn Fn(&[aeroflutter::analysis::lco::Measures; 3]) -> f64| {
+            f(&|r| r.2.cycle.flap_measures.as_ref().map_or(f64::NAN, g))
+        };
+        cols.push(("beta_amplitude".into(), flap(&|m| m[0].amplitude)));
+        cols.push((
+            "beta_amplitude_deg".into(),
+            flap(&|m| m[0].amplitude.to_degrees()),
+        ));
+        cols.push(("beta_mean".into(), flap(&|m| m[0].mean)));
+        cols.push(("beta_rms".into(), flap(&|m| m[0].rms)));
+        cols.push(("ch_amplitude".into(), flap(&|m| m[2].amplitude)));
+        cols.push(("ch_mean".into(), flap(&|m| m[2].mean)));
+    }
     // The error bars (NaN: no estimate).
     let e = |g: &dyn Fn(&CycleErrorFields) -> Option<f64>| {
         errors

@@ -6,7 +6,7 @@ use crate::output::{self, Column};
 use crate::plot::{self, Panel, Series};
 use aeroflutter::Case;
 use aeroflutter::analysis::character::Character;
-use aeroflutter::analysis::lco::{LimitCycle, QUANTITIES};
+use aeroflutter::analysis::lco::{FLAP_QUANTITIES, LimitCycle, QUANTITIES};
 use aeroflutter::jobs::Hooks;
 use aeroflutter::jobs::lco::{LcoJob, LcoReport, MAIN};
 use std::path::Path;
@@ -85,7 +85,19 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
     let t: Vec<f64> = win.iter().map(|o| o.time).collect();
     let col = |i: usize| win.iter().map(|o| o.values[i]).collect::<Vec<f64>>();
     let cols: Vec<Vec<f64>> = (0..6).map(col).collect();
-    write_tables(out, &t, &cols, section, case.semichord())?;
+    // A free flap's columns after the section's.
+    let flap: Vec<Vec<f64>> = match cycle.flap_measures {
+        Some(_) => (0..3)
+            .map(|q| win.iter().map(|o| o.flap[q]).collect())
+            .collect(),
+        None => Vec::new(),
+    };
+    let extra: Vec<(&str, &[f64])> = FLAP_QUANTITIES
+        .iter()
+        .zip(&flap)
+        .map(|(name, c)| (*name, c.as_slice()))
+        .collect();
+    write_tables(out, &t, &cols, section, case.semichord(), &extra)?;
     let title = title_of(case, cycle, frequency);
     draw_time(out, case, &title, &t, &cols)?;
     draw_phase(out, &title, &cols, case.semichord())?;
@@ -113,6 +125,12 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
             (out, report.document.harvester.as_ref()),
             &report.document.errors,
         );
+        if let Some(f) = &report.document.flap {
+            println!(
+                "  flap: amplitude {:.4} deg about {:+.4} deg, hinge moment amplitude {:.3e}",
+                f.amplitude_deg, f.mean_deg, f.hinge_moment_amplitude
+            );
+        }
         if let Some(si) = &report.document.si {
             println!(
                 "  on the rig at {:.3} m/s: frequency {:.4} Hz; plunge amplitude {:.3} mm; pitch \
@@ -188,15 +206,17 @@ fn observations_csv(t: &[f64], cols: &[Vec<f64>], b: f64, extra: &[(&str, &[f64]
 }
 
 /// `lco.csv` (the measured cycles: the lattice's `time` and `h`, and the
-/// same in semichords, `s` and `h_over_b`) and `poincare.csv`.
+/// same in semichords, `s` and `h_over_b`, then the `extra` columns: a
+/// free flap's `beta`, `beta_dot` and `ch`) and `poincare.csv`.
 fn write_tables(
     out: &Path,
     t: &[f64],
     cols: &[Vec<f64>],
     section: &[(f64, f64)],
     b: f64,
+    extra: &[(&str, &[f64])],
 ) -> anyhow::Result<()> {
-    output::write_atomic(&out.join("lco.csv"), &observations_csv(t, cols, b, &[]))?;
+    output::write_atomic(&out.join("lco.csv"), &observations_csv(t, cols, b, extra))?;
     let (pa, pd): (Vec<f64>, Vec<f64>) = section.iter().copied().unzip();
     output::write_atomic(
         &out.join("poincare.csv"),

@@ -45,7 +45,14 @@ pub struct Observation {
     /// The harvester's electrical power `beta v^2` (0 without one).
     #[cfg_attr(feature = "serde", serde(default))]
     pub power: f64,
+    /// A flap's deflection `beta` (radians), its rate and the hinge-moment
+    /// coefficient `ch`, in [`FLAP_QUANTITIES`] order (zeros without a flap).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub flap: [f64; 3],
 }
+
+/// Names of a flap's observed quantities, in [`Observation::flap`] order.
+pub const FLAP_QUANTITIES: [&str; 3] = ["beta", "beta_dot", "ch"];
 
 /// A system whose limit cycles are analysed.
 pub trait LimitCycleSystem {
@@ -61,6 +68,11 @@ pub trait LimitCycleSystem {
     fn kick(&mut self);
     /// A first guess of the oscillation period, in time units.
     fn period_guess(&self) -> f64;
+    /// Whether the observations carry a free flap's quantities
+    /// ([`Observation::flap`]), measured then as the section's.
+    fn has_flap(&self) -> bool {
+        false
+    }
 }
 
 /// Settings of the steady-state detection.
@@ -132,6 +144,10 @@ pub struct LimitCycle {
     pub measures: [Measures; 6],
     /// Spectral peaks of each quantity over the measure window.
     pub spectral_peaks: [Vec<Peak>; 6],
+    /// Measures of a free flap's `beta, beta_dot, ch` over the same window
+    /// (`None` without one).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub flap_measures: Option<[Measures; 3]>,
     /// The samples of the measure window.
     pub window: Vec<Observation>,
     /// The largest `|A0|` over the measure window, kept when the window's
@@ -408,6 +424,20 @@ fn measure(
     (dominant, window, ms, sp)
 }
 
+/// The measures of a flap's quantities over the measure `window`, with the
+/// periods of the pitch's `dominant` angular frequency (rad per time unit).
+fn flap_measures(window: &[Observation], dominant: f64, dt: f64) -> [Measures; 3] {
+    let period_samples = if dominant > 0.0 {
+        2.0 * std::f64::consts::PI / dominant / dt
+    } else {
+        window.len() as f64
+    };
+    std::array::from_fn(|q| {
+        let x: Vec<f64> = window.iter().map(|o| o.flap[q]).collect();
+        measures(&x, period_samples)
+    })
+}
+
 /// The angular frequency (radians per sample) of `x` from its upward
 /// crossings of its mean, when each period crosses once: every interval
 /// between crossings within 5 % of the spectral estimate's period
@@ -526,6 +556,9 @@ pub fn settle_into<S: LimitCycleSystem>(
         }
     }
     let (dominant, window, ms, sp) = measure(record, options, dt, guess_steps, check_every);
+    let flap_measures = system
+        .has_flap()
+        .then(|| flap_measures(&window, dominant, dt));
     let (predicted_amplitude, amplitude_error, amplitude_drift) = if at_rest {
         (Some(0.0), 0.0, 0.0)
     } else {
@@ -549,6 +582,7 @@ pub fn settle_into<S: LimitCycleSystem>(
         frequency: dominant,
         measures: ms,
         spectral_peaks: sp,
+        flap_measures,
         window_lesp_max: window.iter().fold(0.0f64, |m, o| m.max(o.lesp.abs())),
         window_load_spikes: 0,
         window,
@@ -710,6 +744,7 @@ pub(crate) mod tests {
                 lesp: 0.0,
                 voltage: 0.0,
                 power: 0.0,
+                flap: [0.0; 3],
             })
         }
         fn kick(&mut self) {

@@ -230,14 +230,16 @@ pub fn reliable(bar: &ErrorBar, reported: f64) -> bool {
 pub fn order_as_expected(bar: &ErrorBar) -> bool {
     let l = &bar.reference_levels;
     l.len() < 3
-        || (bar.reference_order - 2.0).abs() <= ORDER_SLACK
+        || (bar.reference_order - bar.expected_reference_order).abs()
+            <= ORDER_SLACK * bar.expected_reference_order / 2.0
         || ((l[l.len() - 1].1 - l[l.len() - 2].1) / l[l.len() - 1].1).abs() < SETTLED_INCREMENT
 }
 
 /// A last refinement increment below this (relative) needs no order.
 pub const SETTLED_INCREMENT: f64 = 2e-5;
 
-/// How far the reference scheme's observed order may be from 2.
+/// How far the reference scheme's observed order may be from 2 (from 1
+/// on a plate with a flap, half as far).
 pub const ORDER_SLACK: f64 = 0.5;
 
 /// Time steps per period of the flutter mode at the flutter speed:
@@ -299,7 +301,7 @@ pub fn warning(bar: &ErrorBar, reported: f64, tolerance: f64, what: &str) -> Opt
             let order = bar
                 .measured_reference_order
                 .map_or("no order (its increments change sign)".into(), |p| {
-                    format!("order {p:.2} instead of 2")
+                    format!("order {p:.2} instead of {}", bar.expected_reference_order)
                 });
             return Some(format!(
                 "warning: {what}: no error estimate can be made: the second-order scheme converges \

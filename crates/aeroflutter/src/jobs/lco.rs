@@ -72,6 +72,44 @@ impl MainQuantities {
     }
 }
 
+/// A free flap's cycle: its deflection and hinge moment over the measured
+/// cycles (`lco.json`'s `flap`, bifurcation's `beta_*` and `ch_*` columns).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct FlapCycle {
+    /// The flap's amplitude (half peak to peak), radians.
+    pub amplitude: f64,
+    /// The same, degrees.
+    pub amplitude_deg: f64,
+    /// The flap's mean deflection (from its preset), radians.
+    pub mean: f64,
+    /// The same, degrees.
+    pub mean_deg: f64,
+    /// The flap's RMS (about zero), radians.
+    pub rms: f64,
+    /// The flap's local maxima per period of the pitch.
+    pub peaks_per_period: f64,
+    /// The hinge-moment coefficient's amplitude.
+    pub hinge_moment_amplitude: f64,
+    /// Its mean.
+    pub hinge_moment_mean: f64,
+}
+
+impl FlapCycle {
+    /// The flap's cycle of `cycle` (`None` without a free flap).
+    pub fn of(cycle: &LimitCycle) -> Option<Self> {
+        cycle.flap_measures.map(|[beta, _, ch]| Self {
+            amplitude: beta.amplitude,
+            amplitude_deg: beta.amplitude.to_degrees(),
+            mean: beta.mean,
+            mean_deg: beta.mean.to_degrees(),
+            rms: beta.rms,
+            peaks_per_period: beta.peaks_per_period,
+            hinge_moment_amplitude: ch.amplitude,
+            hinge_moment_mean: ch.mean,
+        })
+    }
+}
+
 /// A spectral peak of one quantity.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct QuantityPeak {
@@ -150,6 +188,9 @@ pub struct LcoDocument {
     pub rms: MainQuantities,
     /// Peaks per period.
     pub peaks_per_period: MainQuantities,
+    /// A free flap's cycle (absent without one).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub flap: Option<FlapCycle>,
     /// The spectral peaks of the main quantities.
     pub spectral_peaks: Vec<QuantityPeak>,
     /// Time steps run.
@@ -272,6 +313,7 @@ impl LcoDocument {
             peaks_per_period: MainQuantities::of(cycle, case.semichord(), true, |m| {
                 m.peaks_per_period
             }),
+            flap: FlapCycle::of(cycle),
             spectral_peaks: peaks,
             steps: cycle.steps,
             cycles: cycle.cycles,

@@ -31,6 +31,12 @@ pub struct ErrorBar {
     pub observed_order: f64,
     /// Observed order of `reference_levels`.
     pub reference_order: f64,
+    /// The order `reference_levels` should converge at: 2 (the
+    /// second-order scheme), or 1 on a plate with a flap, whose kink at
+    /// the hinge leaves a first-order error (measured: 1.02 to 1.04 on the
+    /// Conner section from 20 to 160 elements).
+    #[cfg_attr(feature = "serde", serde(default = "second_order"))]
+    pub expected_reference_order: f64,
     /// The order of `levels` as measured, unclamped (`None` where their
     /// increments change sign: no order can be read).
     pub measured_order: Option<f64>,
@@ -91,6 +97,21 @@ fn refine_levels(
     Ok(values)
 }
 
+/// The order the second-order scheme's levels converge at on `case`'s
+/// plate (see [`ErrorBar::expected_reference_order`]).
+pub fn expected_reference_order(case: &Case) -> f64 {
+    if case.section.flap.is_some() {
+        1.0
+    } else {
+        2.0
+    }
+}
+
+#[cfg(feature = "serde")]
+fn second_order() -> f64 {
+    2.0
+}
+
 /// Whether successive values converge monotonically.
 fn monotone(values: &[f64]) -> bool {
     values.windows(3).all(|w| {
@@ -118,7 +139,7 @@ pub fn error_bar_from(
     // wake spacing equal to the element length; other steps converge
     // poorly with either scheme).
     let nominal = match case.aero.load_scheme {
-        LoadScheme::SecondOrder => 2.0,
+        LoadScheme::SecondOrder => expected_reference_order(case),
         LoadScheme::Paper => 1.0,
     };
     let reference_levels =
@@ -134,7 +155,7 @@ pub fn error_bar_from(
     let speeds: Vec<f64> = values.iter().map(|v| v.1).collect();
     let reference: Vec<f64> = reference_levels.iter().map(|v| v.1).collect();
     let (extrapolated, _, reference_order) =
-        richardson(&reference).unwrap_or((base.flutter_speed, 0.0, 2.0));
+        richardson(&reference).unwrap_or((base.flutter_speed, 0.0, expected_reference_order(case)));
     let is_monotone = monotone(&speeds);
     let order = match richardson(&speeds) {
         Some((_, _, p)) if is_monotone && speeds.len() >= 3 => p,
@@ -148,6 +169,7 @@ pub fn error_bar_from(
         estimated_error: 0.0,
         observed_order: order,
         reference_order,
+        expected_reference_order: expected_reference_order(case),
         measured_order: observed_order(&speeds),
         measured_reference_order: observed_order(&reference),
         monotone: is_monotone,
@@ -177,6 +199,7 @@ impl ErrorBar {
             estimated_error: 0.0,
             observed_order: 4.0,
             reference_order: 4.0,
+            expected_reference_order: 4.0,
             measured_order: Some(4.0),
             measured_reference_order: Some(4.0),
             monotone: true,

@@ -22,6 +22,19 @@
 //!
 //! One step is then `q' = A q + B phi`, shed circulation `c . q + d . phi`,
 //! with `phi = sum_k gamma_k phi_k`.
+//!
+//! **A free flap** ([`LinearModel::with_flap_coordinate`]) adds the flap's
+//! deflection `beta` and its rate to the section's states (`(h, alpha,
+//! h_dot, alpha_dot, beta, beta_dot)`), the hinge moment's two circulation
+//! sums to the functionals (`phi_6`, `phi_7`) and the newest of them, and
+//! the one before, to the state. It is linearised about the unloaded
+//! equilibrium only (no preset angle, no flap preset: the plate straight
+//! and carrying no circulation), where the flap's deflection enters the
+//! normal wash of its own elements, `-cos(theta) beta - (x_i - x_hinge)
+//! beta_dot`, and the loads only through the circulation (the steady loads
+//! that a deflected element's normal would turn are zero). The structure's
+//! rows are Lagrange's ([`crate::structure::lagrange`]) differentiated
+//! about that equilibrium.
 
 use super::reference::SteadyState;
 use crate::aero::lattice::{CirculationSolver, Plate, VortexKernel};
@@ -35,13 +48,17 @@ mod setup;
 
 /// Size of the small state `q` of one step without a harvester: 28
 /// integrator values and 5 circulation sums ([`LinearModel::state_len`]:
-/// 40 with one).
+/// 40 with one, 49 with a flap).
 pub const STATE: usize = 33;
 /// Structural states at most: `(h, alpha, h_dot, alpha_dot)` and the
-/// harvester's voltage.
-pub const X: usize = 5;
-/// Number of wake functionals `phi`.
-pub const FUNCTIONALS: usize = 6;
+/// harvester's voltage, or with a flap `(h, alpha, h_dot, alpha_dot, beta,
+/// beta_dot)`.
+pub const X: usize = 6;
+/// Number of wake functionals `phi` (the last two, the hinge moment's,
+/// are zero without a flap).
+pub const FUNCTIONALS: usize = 8;
+/// Circulation sums carried in the state at most (5, or 7 with a flap).
+pub const SUMS: usize = 7;
 
 /// Which preset-angle-dependent terms of the linearisation are kept (all
 /// by default). Switching one off shows its share of how the flutter speed
@@ -161,12 +178,51 @@ pub enum LinearError {
         /// Preset angle, degrees.
         preset_angle_deg: f64,
     },
-    /// The section has a flap: the linearised lattice has the pitch-plunge
-    /// section's two coordinates only so far.
+    /// The section has a flap where the caller takes the pitch-plunge
+    /// section's two coordinates only (the frequency responses and the
+    /// linear time response).
     #[error(
-        "flap.hinge: the linearised vortex lattice has no flap coordinate yet (the flap runs          in the time domain, `simulate`)"
+        "flap.hinge: this linear analysis has the pitch-plunge section's two coordinates only \
+         (the flap's eigenvalues are `flutter --method eigen`'s; its responses run in the time \
+         domain, `simulate`)"
     )]
     Flap,
+    /// The flap is linearised about the unloaded equilibrium only.
+    #[error(
+        "{key}: the linearised vortex lattice takes a free flap about the unloaded equilibrium \
+         only ({reason}); a loaded or driven flap runs in the time domain (`simulate`) and in \
+         the Wagner model's linearisation (`aero.model = \"wagner\"`)"
+    )]
+    FlapEquilibrium {
+        /// The case key that leaves the unloaded equilibrium.
+        key: &'static str,
+        /// What it must be.
+        reason: &'static str,
+    },
+}
+
+/// Whether [`LinearModel::with_flap_coordinate`] takes `case`'s flap (any
+/// case without one is taken): the flap free, and the equilibrium unloaded
+/// (no preset angle, no flap preset) and without a harvester. The error
+/// names the key that leaves that.
+pub fn flap_coordinate_allowed(case: &Case) -> Result<(), LinearError> {
+    let Some(flap) = case.section.flap else {
+        return Ok(());
+    };
+    let refuse = |key, reason| Err(LinearError::FlapEquilibrium { key, reason });
+    if case.preset_angle != 0.0 {
+        return refuse("flow.preset_angle_deg", "a preset angle of 0");
+    }
+    if flap.preset_angle != 0.0 {
+        return refuse("flap.preset_deg", "a flap preset of 0");
+    }
+    if flap.motion != crate::section::FlapMotion::Free {
+        return refuse("flap.motion", "a free flap, flap.motion = \"free\"");
+    }
+    if case.harvester.states() > 0 {
+        return refuse("harvester", "no harvester");
+    }
+    Ok(())
 }
 
 /// A target point of the far-wake sum: position and the direction of the
@@ -228,6 +284,26 @@ pub struct LinearModel {
     ns: usize,
     /// `dF/dx` of [`LinearModel::trial_jacobian`], computed once.
     trial: [[f64; X]; X],
+    /// The flap's terms (`None`: the pitch-plunge section).
+    flap: Option<FlapTerms>,
+}
+
+/// What a free flap adds to one linear evaluation.
+#[derive(Debug, Clone, Copy)]
+struct FlapTerms {
+    /// For each normal-wash functional `v` (`w`, `v2`, `v3`, `vm`, `vh1`,
+    /// `vh2`): `[sum of v over the flap's control points, sum of v_i (x_i
+    /// - x_hinge) there]`, the weights of `beta` and `beta_dot`.
+    wash: [[f64; 2]; 6],
+    /// `[sum, . d, . b]` of the hinge's functionals: `vh1 = harm^T A^-1`
+    /// (`harm_j = x_hinge - x_j` on the flap, 0 ahead of it) and `vh2 =
+    /// cumh^T A^-1` (`cumh_k = sum_{j >= k} harm_j`, the potential's).
+    vh1: [f64; 3],
+    vh2: [f64; 3],
+    /// Lagrange's rows of `(h'', alpha'', beta'')` differentiated with
+    /// respect to `(h, alpha, h_dot, alpha_dot, beta, beta_dot, Cl, Cm,
+    /// Ch)` at the equilibrium.
+    jac: [[f64; 9]; 3],
 }
 
 /// The scalars that one linear evaluation needs (see [`LinearModel::evaluate`]).
@@ -250,7 +326,8 @@ struct Coefficients {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Evaluation {
     /// Derivative of the state `(h, alpha, h_dot, alpha_dot, v)` (`v`
-    /// the harvester's voltage; its rate 0 without one).
+    /// the harvester's voltage; its rate 0 without one), or with a flap of
+    /// `(h, alpha, h_dot, alpha_dot, beta, beta_dot)`.
     pub derivative: [f64; X],
     /// The three circulation sums of this evaluation.
     pub sums: [f64; 3],
@@ -258,6 +335,11 @@ pub struct Evaluation {
     pub shed: f64,
     /// Load perturbations `(Cn, Cm)`.
     pub loads: [f64; 2],
+    /// Hinge moment perturbation `Ch` (0 without a flap).
+    pub hinge_moment: f64,
+    /// The hinge moment's potential sum of this evaluation (0 without a
+    /// flap).
+    pub hinge_sum: f64,
 }
 
 impl LinearModel {
@@ -267,11 +349,27 @@ impl LinearModel {
         if case.section.flap.is_some() {
             return Err(LinearError::Flap);
         }
+        Self::build(case, speed, options)
+    }
+
+    /// [`Self::new`], with a free flap as the third coordinate (see the
+    /// module docs): refused, naming the key, where the equilibrium is
+    /// loaded (a preset angle or flap preset), the flap is not free, or a
+    /// harvester adds its voltage.
+    pub fn with_flap_coordinate(
+        case: &Case,
+        speed: f64,
+        options: &LinearOptions,
+    ) -> Result<Self, LinearError> {
+        flap_coordinate_allowed(case)?;
+        Self::build(case, speed, options)
+    }
+
+    fn build(case: &Case, speed: f64, options: &LinearOptions) -> Result<Self, LinearError> {
         let n = case.aero.elements;
         let dt = case.aero.time_step;
         let terms = options.terms;
-        let section = case.section;
-        let plate = Plate::new(n, section.elastic_axis);
+        let plate = case.plate();
         let solver = CirculationSolver::new(n);
         let steady = steady_state(case, speed, terms, &solver, &plate)?;
         let theta = steady.pose.theta;
@@ -345,9 +443,16 @@ impl LinearModel {
                 dot(&arm_g0, &s_col),
             ],
         };
-        // Each wake vortex's functionals.
-        let wn_weights = [&w, &v2, &v3, &vm];
-        let wt_weights = [&g0, &arm_g0];
+        let flap_setup = plate
+            .has_flap()
+            .then(|| flap_functionals(&plate, off, &solver));
+        // Each wake vortex's functionals: the normal wash's at 0-3 (and the
+        // hinge's at 6, 7), the tangential flow's at 4, 5.
+        let mut wn_weights = vec![(0, &w), (1, &v2), (2, &v3), (3, &vm)];
+        if let Some((vh1, vh2)) = &flap_setup {
+            wn_weights.extend([(6, vh1), (7, vh2)]);
+        }
+        let wt_weights = [(4, &g0), (5, &arm_g0)];
         let phi = wake_functionals(
             (&wake_x, &wake_y),
             (&cps, &bvs),
@@ -367,6 +472,28 @@ impl LinearModel {
         let gust = gust_targets(&cps, &bvs, (nx, ny), (tx, ty), &wn_weights, &wt_weights);
         let structure = case.structure(speed);
         let jac = structural_jacobian(&structure, &steady, terms.structural_trig);
+        let flap = flap_setup.map(|(vh1, vh2)| {
+            let on_flap = |x: &[f64]| -> Vec<f64> {
+                (0..n)
+                    .map(|i| if i >= plate.flap_start { x[i] } else { 0.0 })
+                    .collect()
+            };
+            let flap_ones = on_flap(&vec![1.0; n]);
+            let hinge_arm: Vec<f64> = on_flap(
+                &plate
+                    .control_x
+                    .iter()
+                    .map(|x| x - plate.hinge_x())
+                    .collect::<Vec<_>>(),
+            );
+            let wash_of = |v: &[f64]| [dot(v, &flap_ones), dot(v, &hinge_arm)];
+            FlapTerms {
+                wash: [&w, &v2, &v3, &vm, &vh1, &vh2].map(|v| wash_of(v)),
+                vh1: triple(&vh1),
+                vh2: triple(&vh2),
+                jac: flap_jacobian(&structure),
+            }
+        });
         let w_alpha = 2.0 / (nf * speed);
         let hv = case.harvester;
         let rate = |h_dot: f64, alpha_dot: f64, v: f64| {
@@ -393,8 +520,9 @@ impl LinearModel {
             second_order,
             jac,
             circuit,
-            ns: 4 + hv.states(),
+            ns: 4 + hv.states() + if flap.is_some() { 2 } else { 0 },
             trial: [[0.0; X]; X],
+            flap,
         }
         .with_trial_jacobian())
     }
@@ -422,7 +550,17 @@ impl LinearModel {
     /// structural states and five circulation sums ([`STATE`] without a
     /// harvester).
     pub fn state_len(&self) -> usize {
-        7 * self.ns + 5
+        7 * self.ns + self.sums_len()
+    }
+
+    /// The circulation sums carried in the state: 5, or 7 with a flap.
+    fn sums_len(&self) -> usize {
+        if self.flap.is_some() { SUMS } else { 5 }
+    }
+
+    /// Whether the model has a flap coordinate.
+    pub fn has_flap(&self) -> bool {
+        self.flap.is_some()
     }
 
     /// The number of explicit wake vortices.
@@ -449,8 +587,20 @@ impl LinearModel {
     /// pressure jump           cos(theta) G_j + G0_j dq_j + d/dtau sum_{k <= j} G_k
     /// ```
     pub fn evaluate(&self, x: &[f64; X], g: &[f64; 5], phi: &[f64; FUNCTIONALS]) -> Evaluation {
+        let mut all = [0.0; SUMS];
+        all[..5].copy_from_slice(g);
+        self.evaluate_all(x, &all, phi)
+    }
+
+    /// [`Self::evaluate`] with every circulation sum of the state (with a
+    /// flap, the hinge's potential sum of the last step and of the step
+    /// before at 5 and 6).
+    fn evaluate_all(&self, x: &[f64; X], g: &[f64; SUMS], phi: &[f64; FUNCTIONALS]) -> Evaluation {
+        if let Some(flap) = &self.flap {
+            return self.evaluate_flap(flap, x, g, phi);
+        }
         let c = &self.coef;
-        let [_, alpha, h_dot, alpha_dot, _] = *x;
+        let [_, alpha, h_dot, alpha_dot, ..] = *x;
         let base = -c.ct * alpha + c.ct * h_dot;
         // v . r for a functional v with [sum v, v . d, v . b].
         let vr = |v: &[f64; 3], wake: f64| base * v[0] - alpha_dot * v[1] - wake;
@@ -463,14 +613,7 @@ impl LinearModel {
         let dq = -c.st * alpha + c.st * h_dot;
         let g0_dq = c.g0[0] * dq + phi[4] + shed * c.g0[1];
         let arm_g0_dq = c.g0[2] * dq + phi[5] + shed * c.g0[3];
-        let dt = self.time_step;
-        let (rate2, rate3) = match self.second_order {
-            false => ((s2 - g[1]) / dt, (s3 - g[2]) / dt),
-            true => (
-                (3.0 * s2 - 4.0 * g[1] + g[3]) / (2.0 * dt),
-                (3.0 * s3 - 4.0 * g[2] + g[4]) / (2.0 * dt),
-            ),
-        };
+        let (rate2, rate3) = (self.rate(s2, g[1], g[3]), self.rate(s3, g[2], g[4]));
         let force = c.ct * sum_g + g0_dq + rate2;
         let moment = c.ct * sm + arm_g0_dq + rate3;
         let cn = force / (0.5 * c.n);
@@ -492,10 +635,77 @@ impl LinearModel {
                 acc(&self.jac[0]),
                 acc(&self.jac[1]),
                 self.voltage_rate(x),
+                0.0,
             ],
             sums: [sum_g, s2, s3],
             shed,
             loads: [cn, cm],
+            hinge_moment: 0.0,
+            hinge_sum: 0.0,
+        }
+    }
+
+    /// The potential's rate from its sum now, one step ago and two steps
+    /// ago, by the load scheme.
+    fn rate(&self, now: f64, previous: f64, before: f64) -> f64 {
+        let dt = self.time_step;
+        if self.second_order {
+            (3.0 * now - 4.0 * previous + before) / (2.0 * dt)
+        } else {
+            (now - previous) / dt
+        }
+    }
+
+    /// [`Self::evaluate_all`] of a section with a free flap, about the
+    /// unloaded equilibrium: `x = (h, alpha, h_dot, alpha_dot, beta,
+    /// beta_dot)`, the flap's elements adding `-cos(theta) beta - (x_i -
+    /// x_hinge) beta_dot` to their normal wash; no steady circulation, so
+    /// no tangential-flow terms and the vertical force is `Cn`.
+    fn evaluate_flap(
+        &self,
+        flap: &FlapTerms,
+        x: &[f64; X],
+        g: &[f64; SUMS],
+        phi: &[f64; FUNCTIONALS],
+    ) -> Evaluation {
+        let c = &self.coef;
+        let [_, alpha, h_dot, alpha_dot, beta, beta_dot] = *x;
+        let base = -c.ct * alpha + c.ct * h_dot;
+        // v . r for the functional k with [sum v, v . d, v . b].
+        let vr = |v: &[f64; 3], k: usize, wake: f64| {
+            let [on_flap, arm] = flap.wash[k];
+            base * v[0] - alpha_dot * v[1] - c.ct * beta * on_flap - beta_dot * arm - wake
+        };
+        let wr = vr(&c.w, 0, phi[0]);
+        let shed = (g[0] - wr) / (1.0 - c.w[2]);
+        let sum_g = g[0] - shed;
+        let s2 = vr(&c.v2, 1, phi[1]) - shed * c.v2[2];
+        let s3 = vr(&c.v3, 2, phi[2]) - shed * c.v3[2];
+        let sm = vr(&c.vm, 3, phi[3]) - shed * c.vm[2];
+        let sh1 = vr(&flap.vh1, 4, phi[6]) - shed * flap.vh1[2];
+        let sh2 = vr(&flap.vh2, 5, phi[7]) - shed * flap.vh2[2];
+        let force = c.ct * sum_g + self.rate(s2, g[1], g[3]);
+        let moment = c.ct * sm + self.rate(s3, g[2], g[4]);
+        let hinge = c.ct * sh1 + self.rate(sh2, g[5], g[6]);
+        let cn = force / (0.5 * c.n);
+        let cm = moment / (0.5 * c.n * c.n);
+        let ch = hinge / (0.5 * c.n * c.n);
+        let vars = [x[0], alpha, h_dot, alpha_dot, beta, beta_dot, cn, cm, ch];
+        let acc = |row: &[f64; 9]| row.iter().zip(&vars).map(|(a, b)| a * b).sum::<f64>();
+        Evaluation {
+            derivative: [
+                h_dot,
+                alpha_dot,
+                acc(&flap.jac[0]),
+                acc(&flap.jac[1]),
+                beta_dot,
+                acc(&flap.jac[2]),
+            ],
+            sums: [sum_g, s2, s3],
+            shed,
+            loads: [cn, cm],
+            hinge_moment: ch,
+            hinge_sum: sh2,
         }
     }
 
@@ -520,6 +730,17 @@ impl LinearModel {
     /// The structural part of the derivative with zero load perturbation
     /// (the first derivative of a release from the steady state).
     pub fn free_derivative(&self, x: &[f64; X]) -> [f64; X] {
+        if let Some(flap) = &self.flap {
+            let acc = |row: &[f64; 9]| row[..6].iter().zip(x).map(|(a, b)| a * b).sum::<f64>();
+            return [
+                x[2],
+                x[3],
+                acc(&flap.jac[0]),
+                acc(&flap.jac[1]),
+                x[5],
+                acc(&flap.jac[2]),
+            ];
+        }
         let charged = self.ns > 4;
         let acc = |row: &[f64; 7]| {
             let a = row[0] * x[0] + row[1] * x[1] + row[2] * x[2] + row[3] * x[3];
@@ -531,6 +752,7 @@ impl LinearModel {
             acc(&self.jac[0]),
             acc(&self.jac[1]),
             self.voltage_rate(x),
+            0.0,
         ]
     }
 
@@ -555,7 +777,8 @@ impl LinearModel {
         };
         let (y0, y1, y2, y3) = (part(0), part(1), part(2), part(3));
         let (f0, f1, f2) = (part(4), part(5), part(6));
-        let g: [f64; 5] = std::array::from_fn(|k| q[7 * ns + k]);
+        let sums = self.sums_len();
+        let g: [f64; SUMS] = std::array::from_fn(|k| if k < sums { q[7 * ns + k] } else { 0.0 });
         let comb = |terms: &[(f64, &[f64; X])]| {
             let mut out = [0.0; X];
             for (c, v) in terms {
@@ -582,7 +805,7 @@ impl LinearModel {
             ),
         };
         // The converged corrector: c = fixed + weight F(c), F affine in c.
-        let f_zero = self.evaluate(&[0.0; X], &g, phi).derivative;
+        let f_zero = self.evaluate_all(&[0.0; X], &g, phi).derivative;
         let jx = self.trial;
         let mut m = [[0.0; X]; X];
         let mut rhs = [0.0; X];
@@ -600,7 +823,7 @@ impl LinearModel {
         } else {
             c
         };
-        let e = self.evaluate(&accepted, &g, phi);
+        let e = self.evaluate_all(&accepted, &g, phi);
         let mut out = vec![0.0; self.state_len()];
         for (k, v) in [accepted, y0, y1, y2, e.derivative, f0, f1]
             .iter()
@@ -611,6 +834,10 @@ impl LinearModel {
         out[7 * ns..7 * ns + 3].copy_from_slice(&e.sums);
         out[7 * ns + 3] = g[1];
         out[7 * ns + 4] = g[2];
+        if sums > 5 {
+            out[7 * ns + 5] = e.hinge_sum;
+            out[7 * ns + 6] = g[5];
+        }
         (out, e)
     }
 
@@ -742,6 +969,62 @@ fn structural_jacobian(s: &Structure, steady: &SteadyState, trig: bool) -> [[f64
         rows[1][k] = (na[k] * d - num_a * dd) / (d * d);
     }
     rows
+}
+
+/// The hinge moment's functionals of a plate with a flap: `vh1 = harm^T
+/// A^-1` and `vh2 = cumh^T A^-1`, with `harm_j = x_hinge - x_j` at the
+/// flap's bound vortices (0 ahead of the hinge) and `cumh_k = sum_{j >= k}
+/// harm_j` (less `off harm_k`, the second-order scheme's average over the
+/// element), as the moment's `arm` and `cum`.
+fn flap_functionals(plate: &Plate, off: f64, solver: &CirculationSolver) -> (Vec<f64>, Vec<f64>) {
+    let n = plate.elements;
+    let harm: Vec<f64> = (0..n)
+        .map(|j| {
+            if j >= plate.flap_start {
+                plate.hinge_x() - plate.vortex_x[j]
+            } else {
+                0.0
+            }
+        })
+        .collect();
+    let mut cumh = vec![0.0; n];
+    let mut acc = 0.0;
+    for j in (0..n).rev() {
+        acc += harm[j];
+        cumh[j] = acc - off * harm[j];
+    }
+    (solver.functional(&harm), solver.functional(&cumh))
+}
+
+/// Lagrange's accelerations `(h'', alpha'', beta'')` of a section with a
+/// free flap differentiated at the unloaded equilibrium with respect to
+/// `(h, alpha, h_dot, alpha_dot, beta, beta_dot, Cl, Cm, Ch)`, by central
+/// differences (steps of `1e-6`: the map is smooth there, and the
+/// differences are exact to about `1e-10` of each entry).
+fn flap_jacobian(structure: &Structure) -> [[f64; 9]; 3] {
+    use crate::structure::{State, lagrange};
+    let eps = 1e-6;
+    let at = |k: usize, d: f64| {
+        let mut v = [0.0; 9];
+        v[k] = d;
+        let state = State {
+            h: v[0],
+            alpha: v[1],
+            h_dot: v[2],
+            alpha_dot: v[3],
+            beta: v[4],
+            beta_dot: v[5],
+        };
+        lagrange::accelerations(structure, &state, 0.0, [v[6], v[7], v[8]])
+    };
+    let mut jac = [[0.0; 9]; 3];
+    for k in 0..9 {
+        let (plus, minus) = (at(k, eps), at(k, -eps));
+        for i in 0..3 {
+            jac[i][k] = (plus[i] - minus[i]) / (2.0 * eps);
+        }
+    }
+    jac
 }
 
 #[cfg(test)]

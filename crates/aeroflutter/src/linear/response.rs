@@ -19,6 +19,10 @@ pub struct LinearRecord {
     pub cm: f64,
     /// Circulation shed at this step.
     pub shed: f64,
+    /// Flap deflection perturbation, radians (0 without a flap).
+    pub beta: f64,
+    /// Hinge-moment perturbation (0 without a flap).
+    pub ch: f64,
 }
 
 /// The response of the linear model released from the steady state with
@@ -29,6 +33,12 @@ pub struct LinearRecord {
 pub fn linear_response(model: &LinearModel, x0: [f64; 4], steps: usize) -> Vec<LinearRecord> {
     let mut x = [0.0; X];
     x[..4].copy_from_slice(&x0);
+    linear_response_from(model, x, steps)
+}
+
+/// [`linear_response`] from any structural perturbation `x` of the model's
+/// states (with a flap, `(h, alpha, h_dot, alpha_dot, beta, beta_dot)`).
+pub fn linear_response_from(model: &LinearModel, x: [f64; X], steps: usize) -> Vec<LinearRecord> {
     let f0 = model.free_derivative(&x);
     let ns = model.structural_states();
     let mut q = vec![0.0; model.state_len()];
@@ -59,6 +69,8 @@ pub fn linear_response(model: &LinearModel, x0: [f64; 4], steps: usize) -> Vec<L
             cn: e.loads[0],
             cm: e.loads[1],
             shed: e.shed,
+            beta: if model.has_flap() { q[4] } else { 0.0 },
+            ch: e.hinge_moment,
         });
     }
     out

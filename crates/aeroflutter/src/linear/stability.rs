@@ -42,7 +42,7 @@ impl Model {
                 ContinuousLinear::new(case, v).map(Model::Continuous)
             }
             Linearisation::DiscreteLattice => {
-                LinearModel::new(case, v, &options.for_mode(v, frequency))
+                LinearModel::with_flap_coordinate(case, v, &options.for_mode(v, frequency))
                     .map(|m| Model::Lattice(Box::new(m)))
             }
         }
@@ -346,6 +346,12 @@ pub fn track_branches(
     speeds: &[f64],
     options: &LinearOptions,
 ) -> Result<Vec<[EigenPoint; 2]>, StabilityError> {
+    if case.section.flap.is_some()
+        && case.aero_info().linearisation == Linearisation::DiscreteLattice
+    {
+        // Two branches are tracked; a flap's third is not yet.
+        return Err(StabilityError::Model(LinearError::Flap));
+    }
     let mut out: Vec<[EigenPoint; 2]> = Vec::with_capacity(speeds.len());
     for &v in speeds {
         let point = continue_to(case, &out, v, options, 0)?;
@@ -571,7 +577,10 @@ pub fn eigen_flutter(case: &Case, options: &LinearOptions) -> Result<EigenFlutte
         .map(|f| f.reduced_velocity)
         .unwrap_or(2.0);
     if case.section.flap.is_some() {
-        return flap_flutter(case, reference);
+        return match case.aero_info().linearisation {
+            Linearisation::ContinuousStates => flap_flutter(case, reference),
+            Linearisation::DiscreteLattice => lattice_flap_flutter(case, options, reference),
+        };
     }
     let start = 0.5 * reference;
     let step = 0.05 * reference;
@@ -611,15 +620,36 @@ pub fn eigen_flutter(case: &Case, options: &LinearOptions) -> Result<EigenFlutte
     })
 }
 
-/// [`eigen_flutter`] of a section with a flap: the continuous model's
-/// growth-rate search ([`super::continuous::growth_flutter`]) from 0.2 to
-/// 8 times `reference` (the classical flutter speed); the linearised
-/// lattice has no flap coordinate yet. The branch is the in-vacuo mode
-/// nearest the flutter frequency (0 lowest).
-fn flap_flutter(case: &Case, reference: f64) -> Result<EigenFlutter, StabilityError> {
-    if case.aero_info().linearisation != Linearisation::ContinuousStates {
-        return Err(StabilityError::Model(LinearError::Flap));
+/// [`eigen_flutter`] of a section with a flap in the vortex lattice: the
+/// Wagner model's flutter point ([`flap_flutter`], the same section with
+/// Theodorsen's flap terms) is the guess, and the lattice's root is
+/// followed from it to where its damping changes sign (the secant on `Re
+/// s(V)`, or a walked-out bracket), as [`flutter_from`] refines a point at
+/// another element count. The three branches are not tracked along the
+/// speed: the flutter mode is the Wagner model's lowest growing one.
+fn lattice_flap_flutter(
+    case: &Case,
+    options: &LinearOptions,
+    reference: f64,
+) -> Result<EigenFlutter, StabilityError> {
+    // Refused before the guess is sought when the lattice cannot take it.
+    LinearModel::with_flap_coordinate(case, case.reduced_velocity, options)
+        .map_err(StabilityError::Model)?;
+    let mut wagner = case.clone();
+    wagner.aero_model = crate::AeroModel::Wagner;
+    let near = flap_flutter(&wagner, reference)?;
+    match secant_from(case, options, &near) {
+        Ok(f) => Ok(f),
+        Err(StabilityError::Model(e)) => Err(StabilityError::Model(e)),
+        Err(_) => bracket_from(case, options, &near),
     }
+}
+
+/// [`eigen_flutter`] of a section with a flap in a continuous model: its
+/// growth-rate search ([`super::continuous::growth_flutter`]) from 0.2 to
+/// 8 times `reference` (the classical flutter speed). The branch is the
+/// in-vacuo mode nearest the flutter frequency (0 lowest).
+fn flap_flutter(case: &Case, reference: f64) -> Result<EigenFlutter, StabilityError> {
     let (lo, hi) = (0.2 * reference, 8.0 * reference);
     let Some((v, sigma)) = super::continuous::growth_flutter(case, lo, hi, 0.01 * reference) else {
         return Err(StabilityError::NoFlutter { lo, hi });

@@ -85,6 +85,10 @@ pub(super) fn explicit_wake(
 /// Ground positions of points of the plate (control points, bound vortices).
 type PlatePoints<'a> = &'a [(f64, f64)];
 
+/// Load functionals' weights over the plate's points, each with its index
+/// among the wake functionals.
+pub(super) type Weights<'a> = &'a [(usize, &'a Vec<f64>)];
+
 /// The wake functionals of a unit vortex at each explicit wake position:
 /// its normal wash at the control points and tangential flow at the bound
 /// vortices, weighted by the load functionals (`weights.0` normal, `.1`
@@ -94,22 +98,22 @@ pub(super) fn wake_functionals(
     (cps, bvs): (PlatePoints<'_>, PlatePoints<'_>),
     kernel: &VortexKernel,
     ((nx, ny), (tx, ty)): ((f64, f64), (f64, f64)),
-    (wn_weights, wt_weights): (&[&Vec<f64>; 4], &[&Vec<f64>; 2]),
+    (wn_weights, wt_weights): (Weights<'_>, Weights<'_>),
 ) -> Vec<[f64; FUNCTIONALS]> {
     let functionals_of = |zx: f64, zy: f64| -> [f64; FUNCTIONALS] {
         let mut out = [0.0; FUNCTIONALS];
         for (i, &(x, y)) in cps.iter().enumerate() {
             let (u, v) = kernel.unit_velocity(x, y, zx, zy);
             let wn = u * nx + v * ny;
-            for (m, wv) in wn_weights.iter().enumerate() {
+            for &(m, wv) in wn_weights {
                 out[m] += wv[i] * wn;
             }
         }
         for (j, &(x, y)) in bvs.iter().enumerate() {
             let (u, v) = kernel.unit_velocity(x, y, zx, zy);
             let wt = u * tx + v * ty;
-            for (m, wv) in wt_weights.iter().enumerate() {
-                out[4 + m] += wv[j] * wt;
+            for &(m, wv) in wt_weights {
+                out[m] += wv[j] * wt;
             }
         }
         out
@@ -168,21 +172,21 @@ pub(super) fn shed_columns(
 fn weighted_points(
     cps: &[(f64, f64)],
     bvs: &[(f64, f64)],
-    wn_weights: &[&Vec<f64>; 4],
-    wt_weights: &[&Vec<f64>; 2],
+    wn_weights: Weights<'_>,
+    wt_weights: Weights<'_>,
 ) -> Vec<((f64, f64), [f64; FUNCTIONALS], bool)> {
     let mut t = Vec::with_capacity(cps.len() + bvs.len());
     for (i, &p) in cps.iter().enumerate() {
         let mut weights = [0.0; FUNCTIONALS];
-        for (m, wv) in wn_weights.iter().enumerate() {
+        for &(m, wv) in wn_weights {
             weights[m] = wv[i];
         }
         t.push((p, weights, true));
     }
     for (j, &p) in bvs.iter().enumerate() {
         let mut weights = [0.0; FUNCTIONALS];
-        for (m, wv) in wt_weights.iter().enumerate() {
-            weights[4 + m] = wv[j];
+        for &(m, wv) in wt_weights {
+            weights[m] = wv[j];
         }
         t.push((p, weights, false));
     }
@@ -197,8 +201,8 @@ pub(super) fn far_targets(
     bvs: &[(f64, f64)],
     normal: (f64, f64),
     tangent: (f64, f64),
-    wn_weights: &[&Vec<f64>; 4],
-    wt_weights: &[&Vec<f64>; 2],
+    wn_weights: Weights<'_>,
+    wt_weights: Weights<'_>,
 ) -> Vec<FarTarget> {
     let c = |(ex, ey): (f64, f64)| {
         num_complex::Complex64::new(0.0, 1.0) * num_complex::Complex64::new(ex, ey)
@@ -224,8 +228,8 @@ pub(super) fn gust_targets(
     bvs: &[(f64, f64)],
     normal: (f64, f64),
     tangent: (f64, f64),
-    wn_weights: &[&Vec<f64>; 4],
-    wt_weights: &[&Vec<f64>; 2],
+    wn_weights: Weights<'_>,
+    wt_weights: Weights<'_>,
 ) -> Vec<GustTarget> {
     weighted_points(cps, bvs, wn_weights, wt_weights)
         .into_iter()
