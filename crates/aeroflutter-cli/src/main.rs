@@ -85,13 +85,18 @@ fn check_only(command: &Command) -> Result<(), CommandError> {
 }
 
 /// Refuses a case with a flap where the command cannot take one yet,
-/// naming the key: everything but `simulate`, `lco`, `bifurcation` and
-/// `flutter --method eigen` (three-branch stability, continuation and the
-/// studies are still to come).
+/// naming the key: everything but `simulate`, `lco`, `bifurcation`,
+/// `continuation` and `flutter --method eigen` (three-branch `stability`,
+/// `damping`, `harvest`, `response`, `reproduce` and the studies do not
+/// take one yet).
 fn refuse_flap(command: &Command) -> Result<(), CommandError> {
     if matches!(
         command,
-        Command::Simulate(_) | Command::Keys(_) | Command::Lco(_) | Command::Bifurcation(_)
+        Command::Simulate(_)
+            | Command::Keys(_)
+            | Command::Lco(_)
+            | Command::Bifurcation(_)
+            | Command::Continuation(_)
     ) {
         return Ok(());
     }
@@ -110,9 +115,9 @@ fn refuse_flap(command: &Command) -> Result<(), CommandError> {
     Err(config::InputError::from(format!(
         "flap.hinge = {}: a section with a flap runs in `aeroflutter simulate`, and its flutter \
          speed in `aeroflutter flutter --method eigen` (the Wagner model, or the linearised \
-         lattice about the unloaded equilibrium), and its cycles in `lco` and `bifurcation`; \
-         stability, continuation and the other analyses do not take a flap yet (leave [flap] \
-         out for this command)",
+         lattice about the unloaded equilibrium), and its cycles in `lco`, `bifurcation` and \
+         `continuation`; the other analyses do not take a flap yet (leave [flap] out for this \
+         command)",
         resolved.file.flap.hinge
     ))
     .into())

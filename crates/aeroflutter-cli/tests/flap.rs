@@ -347,3 +347,116 @@ fn flap_cycles_are_measured_by_lco_and_bifurcation() {
         amplitudes[i]
     );
 }
+
+/// The Conner section's flap freeplay (the Wagner model with the published
+/// damping): followed down in speed from a cycle at V = 1.2, the cycles
+/// persist down to an onset at 0.18 of the stiff section's flutter speed
+/// (the published simulation's 0.18; the experiment's 0.23), the same for
+/// two gaps (freeplay is homogeneous in the gap), with the flap amplitude
+/// over the gap the same too (to 2e-3: the settling tolerance and the
+/// structure's geometric terms).
+#[test]
+fn conner_flap_freeplay_onset_of_cycles() {
+    let dir = tempfile::tempdir().unwrap();
+    let case = format!(
+        "{}/../../cases/conner1997_flap.toml",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let stiff = dir.path().join("stiff");
+    let o = aeroflutter()
+        .args(["flutter", "--quiet", "--method", "eigen", &case, "--out"])
+        .arg(&stiff)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v_f = common::json(&stiff.join("flutter.json"))["results"][0]["flutter_speed"]
+        .as_f64()
+        .unwrap();
+    let sweep = |half_width: f64| {
+        let out = dir.path().join(format!("gap{half_width}"));
+        let o = aeroflutter()
+            .args(["bifurcation", "--quiet", &case, "--preset-angles", "0"])
+            .args(["--speeds", "0.55:1.2:0.05", "--direction", "down"])
+            .args(["--set", &format!("flap.freeplay_deg={half_width}")])
+            .args(["--set", &format!("flap.initial_deg={}", 3.0 * half_width)])
+            .arg("--out")
+            .arg(&out)
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let csv = out.join("bifurcation.csv");
+        let speeds = common::csv_column(&csv, "reduced_velocity");
+        let over_gap: Vec<f64> = common::csv_column(&csv, "beta_amplitude_deg")
+            .iter()
+            .map(|a| a / half_width)
+            .collect();
+        // The lowest speed on the cycles' family (amplitude above the gap).
+        let onset = speeds
+            .iter()
+            .zip(&over_gap)
+            .filter(|(_, a)| **a > 1.0)
+            .map(|(v, _)| *v)
+            .fold(f64::INFINITY, f64::min);
+        (onset, over_gap[0])
+    };
+    let (onset, top) = sweep(1.06);
+    let (onset_small, top_small) = sweep(0.53);
+    println!(
+        "onset {onset} = {:.3} of V_F {v_f:.4}; amplitude over the gap at 1.2: {top:.6}, {top_small:.6}",
+        onset / v_f
+    );
+    assert!((onset / v_f - 0.18).abs() < 0.015, "{onset} of {v_f}");
+    assert!((onset - onset_small).abs() < 1e-9, "{onset} {onset_small}");
+    assert!((top / top_small - 1.0).abs() < 2e-3, "{top} {top_small}");
+}
+
+/// `continuation` takes a smooth flap (a cubic flap spring, the Wagner
+/// model) and writes the flap's amplitude (`flap_amplitude`, `flap_mean`
+/// in `continuation.csv`): from the Hopf point of the flap's mode it grows
+/// with the pitch's, larger than it (the branch against marching is
+/// crates/aeroflutter/tests/continuation.rs); a flap's freeplay is refused
+/// by name.
+#[test]
+fn continuation_follows_a_smooth_flap() {
+    let dir = tempfile::tempdir().unwrap();
+    let flap = [
+        "--set",
+        "aero.model=wagner",
+        "--set",
+        "flap.hinge=0.5",
+        "--set",
+        "flap.frequency_ratio=1.5",
+        "--set",
+        "flap.static_unbalance=0.0125",
+        "--set",
+        "flap.radius_of_gyration=0.25",
+    ];
+    let o = aeroflutter()
+        .args(["continuation", "--quiet", "--speeds", "1.7:1.76"])
+        .args(flap)
+        .args(["--set", "flap.cubic=-20", "--out"])
+        .arg(dir.path().join("c"))
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let csv = dir.path().join("c/continuation.csv");
+    let pitch = common::csv_column(&csv, "pitch_amplitude");
+    let beta = common::csv_column(&csv, "flap_amplitude");
+    assert!(pitch.len() > 5);
+    // The flap's mode: the flap moves more than the pitch, and both grow
+    // along the branch from the Hopf point.
+    for (a, b) in pitch.iter().zip(&beta) {
+        assert!(b > a, "pitch {a} flap {b}");
+    }
+    assert!(beta.windows(2).all(|w| w[1] > w[0]), "{beta:?}");
+    let with_freeplay: Vec<&str> = ["--speeds", "1.7:1.76"]
+        .into_iter()
+        .chain(flap)
+        .chain(["--set", "flap.freeplay_deg=0.5"])
+        .collect();
+    common::refused_naming_the_key(
+        &dir.path().join("x"),
+        &[("continuation", &with_freeplay[..], "flap.freeplay_deg")],
+        &["continuation.json"],
+    );
+}

@@ -331,3 +331,63 @@ fn preset_angles_mirror() {
     assert!(r.abs() < 1e-6);
     assert!((p.period / q.period - 1.0).abs() < 1e-9);
 }
+
+/// A section with a free flap whose mode flutters (Table 1 with a flap at
+/// 75 % chord, `w_b / w_a = 1.5`, `x_b = 0.0125`, `r_b = 0.25`) and a
+/// softening cubic flap spring (-20) in the Wagner model: supercritical,
+/// its branch from the Hopf point (V_F 1.7156) stable up to a
+/// Neimark-Sacker point at 1.033 V_F. The stable orbits, with their
+/// Floquet multipliers, against long time marching (Hamming's scheme, from
+/// the orbit's flap amplitude) at 1.01 and 1.025 V_F: pitch and flap
+/// amplitudes within 0.2 %.
+#[test]
+fn flap_branch_matches_time_marching() {
+    let mut case = Case::table1();
+    case.aero_model = AeroModel::Wagner;
+    case.section.flap = Some(aeroflutter::section::Flap {
+        hinge: 0.5,
+        frequency_ratio: 1.5,
+        static_unbalance: 0.0125,
+        radius_of_gyration: 0.25,
+        preset_angle: 0.0,
+        motion: aeroflutter::section::FlapMotion::Free,
+    });
+    case.springs.flap_cubic = -20.0;
+    let c = continued(&case, &options(0.0, 1.8));
+    let v_f = c.hopf.speed;
+    assert!(c.hopf.is_supercritical(), "{}", c.hopf.lyapunov);
+    for factor in [1.015, 1.025] {
+        let v = factor * v_f;
+        let o = stable_orbit(&c, &case, v);
+        let flap = o.measures.flap_amplitude.expect("the flap's amplitude");
+        let mut m = case.clone();
+        m.reduced_velocity = v;
+        m.initial = State {
+            beta: flap,
+            ..State::default()
+        };
+        // A quarter of the case's step (about 220 steps per period): near
+        // the Hopf point the amplitude feels the integrator's own damping.
+        m.aero.time_step = 0.25;
+        m.steps = 400_000;
+        let h = common::run(m);
+        let tail = |x: &[f64]| {
+            let (lo, hi) = refined_extremes(&x[x.len() - 20_000..]);
+            0.5 * (hi - lo)
+        };
+        let (a, b) = (tail(&h.alpha), tail(&h.beta));
+        println!(
+            "{factor} V_F = {v:.5}: continuation pitch {:.6} flap {flap:.6} rad (largest \
+             multiplier {:.4}), marching pitch {a:.6} flap {b:.6}",
+            o.measures.pitch_amplitude,
+            o.multipliers.others[0].norm()
+        );
+        assert!(o.stable && o.multipliers.others[0].norm() < 1.0);
+        assert!((a / o.measures.pitch_amplitude - 1.0).abs() < 2e-3);
+        assert!((b / flap - 1.0).abs() < 2e-3);
+        // The trivial multiplier, the shooting's own accuracy.
+        let trivial = (o.multipliers.trivial - 1.0).norm();
+        println!("trivial multiplier's distance from 1: {trivial:.1e}");
+        assert!(trivial < 1e-5, "{trivial}");
+    }
+}

@@ -246,6 +246,19 @@ fn write_csv(out: &Path, doc: &ContinuationDocument) -> Result<(), CommandError>
     for (name, c) in errors.iter().flatten() {
         table.push((name, Column::Float(c)));
     }
+    // A free flap's amplitude and mean (radians).
+    let flap = rows.iter().any(|r| r.1.flap_amplitude.is_some()).then(|| {
+        [
+            (
+                "flap_amplitude",
+                f(&|r| r.1.flap_amplitude.unwrap_or(f64::NAN)),
+            ),
+            ("flap_mean", f(&|r| r.1.flap_mean.unwrap_or(f64::NAN))),
+        ]
+    });
+    for (name, c) in flap.iter().flatten() {
+        table.push((name, Column::Float(c)));
+    }
     // A rig's orbits in m/s, mm, degrees and Hz too.
     let si = aeroflutter::config::rig_of(&doc.inputs).map(|rig| {
         [

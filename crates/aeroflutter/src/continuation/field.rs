@@ -44,19 +44,34 @@ impl VectorField {
                     .into(),
             ));
         }
+        if case.springs.flap_freeplay > 0.0 {
+            return Err(ContinuationError::Input(
+                "flap.freeplay_deg: Newton's method needs a smooth vector field; continuation \
+                 does not take freeplay (use bifurcation)"
+                    .into(),
+            ));
+        }
         let model = case.build_model(Pose::default());
-        let dim = SECTION_STATES + model.state_names().len() + case.harvester.states();
+        let structure = case.structure(case.reduced_velocity);
+        let dim = coupling::StateLayout::of(&structure, &*model).len();
         Ok(Self {
-            structure: case.structure(case.reduced_velocity),
+            structure,
             case: case.clone(),
             model,
             dim,
         })
     }
 
-    /// Number of states: the section's four, the model's, the harvester's.
+    /// Number of states: the section's (four, or six with a free flap:
+    /// the coordinates, then their rates), the model's, the harvester's.
     pub fn dim(&self) -> usize {
         self.dim
+    }
+
+    /// The index of a free flap's deflection in the state (`None` without
+    /// one).
+    pub fn flap_index(&self) -> Option<usize> {
+        (self.structure.dof() == 3).then_some(2)
     }
 
     /// The case.
@@ -94,6 +109,17 @@ impl VectorField {
     /// states steady, the harvester discharged); `None` past divergence.
     pub fn equilibrium(&mut self) -> Option<Vec<f64>> {
         let speed = self.speed();
+        if self.case.section.flap.is_some() {
+            let rest = crate::equilibrium::chain_equilibrium(&*self.model, &self.case, speed)?;
+            let layout = coupling::StateLayout::of(&self.structure, &*self.model);
+            let mut y = coupling::StateLayout::of_section(&self.structure).section_vector(&rest);
+            let section = layout.section();
+            y.resize(self.dim, 0.0);
+            let pose = self.structure.pose(&rest);
+            self.model
+                .settle(&pose, &mut y[section..section + layout.model]);
+            return Some(y);
+        }
         let (h, alpha) = crate::equilibrium::model_equilibrium(&*self.model, &self.case, speed)?;
         let mut y = vec![0.0; self.dim];
         y[0] = h;

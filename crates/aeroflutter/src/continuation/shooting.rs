@@ -20,6 +20,8 @@ pub struct Sample {
     pub cm: f64,
     /// Leading-edge suction parameter `A0`.
     pub lesp: f64,
+    /// A free flap's deflection, radians (`None` without one).
+    pub beta: Option<f64>,
 }
 
 /// The state after `time` (units of `l / U`) from `y0`, in `steps` steps;
@@ -35,6 +37,8 @@ pub fn flow(
     let n = y0.len();
     let dt = time / steps as f64;
     let unit = 2.0 / field.case().aero.elements as f64;
+    // With a free flap the coordinates are (h, alpha, beta), then rates.
+    let flap = field.flap_index();
     let mut y = y0.to_vec();
     let (mut k1, mut k2, mut k3, mut k4) = (vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]);
     let mut x = vec![0.0; n];
@@ -48,6 +52,7 @@ pub fn flow(
                 cl: loads.cl,
                 cm: loads.cm,
                 lesp: field.leading_edge_suction(),
+                beta: flap.map(|k| y[k]),
             });
         }
         for i in 0..n {
@@ -106,6 +111,10 @@ pub struct OrbitMeasures {
     pub cm_amplitude: f64,
     /// Largest `|A0|` (leading-edge suction parameter) over the orbit.
     pub lesp_max: f64,
+    /// A free flap's amplitude, radians (`None` without one).
+    pub flap_amplitude: Option<f64>,
+    /// Its mean, radians.
+    pub flap_mean: Option<f64>,
 }
 
 impl OrbitMeasures {
@@ -115,6 +124,10 @@ impl OrbitMeasures {
         let (pitch_mean, pitch_amplitude) = mean_and_amplitude(&col(|s| s.alpha));
         let (plunge_mean_over_b, plunge_amplitude_over_b) =
             mean_and_amplitude(&col(|s| s.h_over_b));
+        let beta: Option<Vec<f64>> = samples.iter().map(|s| s.beta).collect();
+        let flap = beta
+            .filter(|b| !b.is_empty())
+            .map(|b| mean_and_amplitude(&b));
         OrbitMeasures {
             pitch_amplitude,
             pitch_mean,
@@ -123,6 +136,8 @@ impl OrbitMeasures {
             cl_amplitude: mean_and_amplitude(&col(|s| s.cl)).1,
             cm_amplitude: mean_and_amplitude(&col(|s| s.cm)).1,
             lesp_max: samples.iter().fold(0.0, |m, s| m.max(s.lesp.abs())),
+            flap_amplitude: flap.map(|f| f.1),
+            flap_mean: flap.map(|f| f.0),
         }
     }
 }

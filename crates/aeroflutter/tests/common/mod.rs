@@ -7,7 +7,10 @@ use aeroflutter::{Case, History, Motion, Simulation};
 pub fn run(case: Case) -> History {
     let steps = case.steps;
     let mut sim = Simulation::new(case).expect("valid case");
-    let mut h = History::default();
+    let mut h = History {
+        has_flap: sim.case().section.flap.is_some(),
+        ..History::default()
+    };
     h.push(sim.current());
     for _ in 0..steps {
         let r = sim.step().expect("run completes");

@@ -379,6 +379,7 @@ impl LatticeShooting {
                 cl: r.cl,
                 cm: r.cm,
                 lesp: r.lesp,
+                beta: self.case.section.flap.map(|_| r.beta),
             })
             .collect();
         Ok(LatticeOrbit {

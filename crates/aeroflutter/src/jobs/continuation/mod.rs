@@ -92,6 +92,13 @@ pub struct OrbitRow {
     pub cl_amplitude: f64,
     /// Moment coefficient amplitude.
     pub cm_amplitude: f64,
+    /// A free flap's amplitude (half peak to peak), radians (absent
+    /// without one).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub flap_amplitude: Option<f64>,
+    /// Its mean, radians.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub flap_mean: Option<f64>,
     /// Whether every nontrivial Floquet multiplier is inside the circle.
     pub stable: bool,
     /// The nontrivial multipliers `[re, im]`, largest modulus first.
@@ -582,6 +589,8 @@ fn orbit_row(s: OrbitSource, critical: f64) -> OrbitRow {
         plunge_mean_over_b: m.plunge_mean_over_b,
         cl_amplitude: m.cl_amplitude,
         cm_amplitude: m.cm_amplitude,
+        flap_amplitude: m.flap_amplitude,
+        flap_mean: m.flap_mean,
         stable: largest < 1.0,
         multipliers,
         max_multiplier_modulus: largest,
