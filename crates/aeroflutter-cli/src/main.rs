@@ -86,9 +86,8 @@ fn check_only(command: &Command) -> Result<(), CommandError> {
 
 /// Refuses a case with a flap where the command cannot take one yet,
 /// naming the key: everything but `simulate`, `lco`, `bifurcation`,
-/// `continuation` and `flutter --method eigen` (three-branch `stability`,
-/// `damping`, `harvest`, `response`, `reproduce` and the studies do not
-/// take one yet).
+/// `continuation`, `stability` and `flutter --method eigen` (`damping`,
+/// `harvest`, `response`, `reproduce` and the studies do not take one).
 fn refuse_flap(command: &Command) -> Result<(), CommandError> {
     if matches!(
         command,
@@ -97,6 +96,7 @@ fn refuse_flap(command: &Command) -> Result<(), CommandError> {
             | Command::Lco(_)
             | Command::Bifurcation(_)
             | Command::Continuation(_)
+            | Command::Stability(_)
     ) {
         return Ok(());
     }
@@ -115,9 +115,9 @@ fn refuse_flap(command: &Command) -> Result<(), CommandError> {
     Err(config::InputError::from(format!(
         "flap.hinge = {}: a section with a flap runs in `aeroflutter simulate`, and its flutter \
          speed in `aeroflutter flutter --method eigen` (the Wagner model, or the linearised \
-         lattice about the unloaded equilibrium), and its cycles in `lco`, `bifurcation` and \
-         `continuation`; the other analyses do not take a flap yet (leave [flap] out for this \
-         command)",
+         lattice about the unloaded equilibrium), its branches in `stability`, and its cycles in \
+         `lco`, `bifurcation` and `continuation`; the other analyses do not take a flap yet \
+         (leave [flap] out for this command)",
         resolved.file.flap.hinge
     ))
     .into())

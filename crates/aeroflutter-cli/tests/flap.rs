@@ -460,3 +460,56 @@ fn continuation_follows_a_smooth_flap() {
         &["continuation.json"],
     );
 }
+
+/// `stability` tracks a flap's three branches (the linearised lattice at
+/// 20 elements and the Wagner model) from the coupled modes in vacuo, and
+/// finds on the lowest the flutter speed `flutter --method eigen` finds
+/// from the Wagner model's point (two searches: branches tracked along the
+/// speed and a root followed from another model's); a preset angle is
+/// refused for the lattice, naming the key.
+#[test]
+fn stability_tracks_a_flaps_three_branches() {
+    let dir = tempfile::tempdir().unwrap();
+    let case = format!(
+        "{}/../../cases/conner1997_flap.toml",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    for model in ["uvlm", "wagner"] {
+        let run = |command: &str, out: &str| {
+            let o = aeroflutter()
+                .args([command, "--quiet", &case, "--set"])
+                .arg(format!("aero.model={model}"))
+                .args(["--set", "aero.elements=20"])
+                .args(if command == "flutter" {
+                    &["--method", "eigen"][..]
+                } else {
+                    &[][..]
+                })
+                .arg("--out")
+                .arg(dir.path().join(out))
+                .output()
+                .unwrap();
+            assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+            common::json(&dir.path().join(out).join(format!("{command}.json")))
+        };
+        let stability = run("stability", &format!("s{model}"));
+        let flutter = run("flutter", &format!("f{model}"));
+        let csv = dir.path().join(format!("s{model}/stability.csv"));
+        let branches = common::csv_column(&csv, "branch");
+        assert_eq!(branches.iter().fold(0.0f64, |m, b| m.max(*b)), 2.0);
+        let v = stability["results"][0]["flutter_speed"].as_f64().unwrap();
+        let f = flutter["results"][0]["flutter_speed"].as_f64().unwrap();
+        println!("{model}: stability {v}, flutter {f}");
+        // To the Wagner model's growth-rate search, refined to about 1e-7.
+        assert!((v / f - 1.0).abs() < 1e-6, "{model}: {v} against {f}");
+    }
+    common::refused_naming_the_key(
+        &dir.path().join("x"),
+        &[(
+            "stability",
+            &[&case, "--set", "aero.model=uvlm", "--preset-angles", "2"],
+            "flow.preset_angle_deg",
+        )],
+        &["stability.json"],
+    );
+}

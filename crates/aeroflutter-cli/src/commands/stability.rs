@@ -138,15 +138,20 @@ fn write_csv(out: &Path, done: &[AngleResult]) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// The names of the two structural branches of `r`, from their frequency
-/// at the lowest speed: the one nearer the uncoupled plunge frequency
-/// (`wbar`) is the plunge branch.
-fn branch_names(case: &Case, r: &AngleResult) -> [&'static str; 2] {
+/// The names of the structural branches of `r`: of two, from their
+/// frequency at the lowest speed (the one nearer the uncoupled plunge
+/// frequency `wbar` is the plunge branch); of a flap's three, by their
+/// order in vacuo.
+fn branch_names(case: &Case, r: &AngleResult) -> Vec<&'static str> {
+    if r.points.first().is_some_and(|p| p.len() == 3) {
+        // A flap's three, in the order of their frequencies in vacuo.
+        return vec!["lowest branch", "middle branch", "highest branch"];
+    }
     let first = r.points.first().map(|p| (p[0].frequency, p[1].frequency));
     if plunge_first(case, first) {
-        ["plunge branch", "pitch branch"]
+        vec!["plunge branch", "pitch branch"]
     } else {
-        ["pitch branch", "plunge branch"]
+        vec!["pitch branch", "plunge branch"]
     }
 }
 
@@ -165,7 +170,7 @@ fn draw_root_locus(out: &Path, case: &Case, done: &[AngleResult]) -> anyhow::Res
     let mut crossings = Vec::new();
     for r in done {
         let names = branch_names(case, r);
-        for b in 0..2 {
+        for b in 0..names.len() {
             locus.push(LocusBranch {
                 label: format!("preset {} deg, {}", r.angle, names[b]),
                 points: r
@@ -206,7 +211,7 @@ fn draw_damping(
     let mut frequency_series = Vec::new();
     for r in done {
         let names = branch_names(case, r);
-        for b in 0..2 {
+        for b in 0..names.len() {
             let label = format!(
                 "{}, preset {} deg, {}",
                 case.aero_model_label(),
@@ -261,7 +266,8 @@ fn draw_damping(
         v.dedup();
         v
     };
-    if all_speeds.len() >= 2 {
+    // Theodorsen's p-k of the two-degree section (none drawn with a flap).
+    if all_speeds.len() >= 2 && case.section.flap.is_none() {
         let modes = pk_track(&case.section, &all_speeds);
         // Named as the branches are: the mode nearer wbar at the lowest
         // speed is the plunge mode; drawn dashed and dotted apart.
@@ -341,7 +347,7 @@ fn draw_damping(
 fn near_zero_panel(case: &Case, done: &[AngleResult], marks: &[(f64, f64, f64)]) -> Panel {
     let mut series = Vec::new();
     for r in done {
-        for b in 0..2 {
+        for b in 0..branch_names(case, r).len() {
             let at: Vec<f64> = r
                 .crossings
                 .iter()

@@ -5,7 +5,7 @@
 use super::Hooks;
 use crate::analysis::flutter::{DampingPoint, FIT_RESIDUAL_LIMIT, FlutterOptions, damping_at};
 use crate::config::{self, InputError, Resolved};
-use crate::linear::stability::{EigenPoint, track_branches};
+use crate::linear::stability::{Branches, EigenPoint, track_branches};
 use crate::theory::flutter::vg_flutter;
 use rayon::prelude::*;
 use serde::Serialize;
@@ -140,7 +140,7 @@ fn natural_frequency(m: &EigenPoint) -> f64 {
 /// the eigenvalue at `p`'s speed and preset angle `angle` whose natural
 /// frequency is nearest `p`'s.
 fn nearest_mode<'a>(
-    linear: &'a [(f64, Vec<[EigenPoint; 2]>)],
+    linear: &'a [(f64, Vec<Branches>)],
     angle: f64,
     p: &DampingPoint,
 ) -> Option<&'a EigenPoint> {
@@ -158,7 +158,7 @@ fn nearest_mode<'a>(
 impl DampingJob {
     /// The linearised model's two branches at every speed, by preset angle
     /// (an angle whose tracking fails, past divergence, has none).
-    fn linear_branches(&self) -> Vec<(f64, Vec<[EigenPoint; 2]>)> {
+    fn linear_branches(&self) -> Vec<(f64, Vec<Branches>)> {
         let Ok((options, _)) = config::linear_options(&self.resolved.file) else {
             return Vec::new();
         };

@@ -217,6 +217,22 @@ pub fn check_angles(case: &crate::Case, angles: &[f64], what: &str) -> Result<()
     Ok(())
 }
 
+/// Checks that the linearised lattice takes `case`'s flap at each preset
+/// angle (degrees): about the unloaded equilibrium only
+/// ([`crate::linear::flap_coordinate_allowed`]); any case passes with
+/// another model or without a flap.
+pub fn check_flap_linearisation(case: &crate::Case, angles: &[f64]) -> Result<(), InputError> {
+    if case.aero_info().linearisation != crate::aero::Linearisation::DiscreteLattice {
+        return Ok(());
+    }
+    for &a in angles {
+        let mut c = case.clone();
+        c.preset_angle = a.to_radians();
+        crate::linear::flap_coordinate_allowed(&c).map_err(|e| InputError::from(e.to_string()))?;
+    }
+    Ok(())
+}
+
 /// Checks a list of reduced velocities (each finite and > 0, at least
 /// `at_least` of them), naming `what` in errors.
 pub fn check_speeds(speeds: &[f64], at_least: usize, what: &str) -> Result<(), InputError> {

@@ -7,7 +7,7 @@ use crate::Case;
 use crate::config::{self, InputError, Resolved};
 use crate::linear::stability::flutter_in;
 use crate::linear::{
-    EigenFlutter, EigenPoint, ErrorBar, LinearError, LinearOptions, StabilityError, eigen_flutter,
+    Branches, EigenFlutter, ErrorBar, LinearError, LinearOptions, StabilityError, eigen_flutter,
     track_branches,
 };
 use crate::theory::flutter::{FlutterPoint, vg_flutter};
@@ -346,6 +346,7 @@ pub fn stability(
     let (options, tolerance) = config::linear_options(&resolved.file).map_err(input)?;
     let angles = super::angles_or_case(request.preset_angles.as_deref(), &resolved.file);
     super::check_angles(&resolved.case, &angles, what.1).map_err(input)?;
+    super::check_flap_linearisation(&resolved.case, &angles).map_err(input)?;
     if let Some(s) = &request.speeds {
         super::check_speeds(s, 2, what.0).map_err(input)?;
     }
@@ -403,7 +404,11 @@ pub fn stability(
     } else {
         None
     };
-    let classical = vg_flutter(&case.section);
+    let classical = if case.section.flap.is_some() {
+        crate::theory::flap::vg_flutter3(&case.section)
+    } else {
+        vg_flutter(&case.section)
+    };
     let document = StabilityDocument {
         results: done
             .iter()
@@ -587,7 +592,7 @@ pub struct AngleResult {
     /// Preset angle, degrees.
     pub angle: f64,
     /// The two structural branches at each speed.
-    pub points: Vec<[EigenPoint; 2]>,
+    pub points: Vec<Branches>,
     /// The flutter point in the speed range, if a branch crosses.
     pub flutter: Option<EigenFlutter>,
     /// Its error bar.

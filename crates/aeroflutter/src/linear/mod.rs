@@ -33,6 +33,6 @@ pub mod stability;
 pub use divergence::static_divergence_speed;
 pub use model::{LinearError, LinearModel, LinearOptions, Terms, flap_coordinate_allowed};
 pub use stability::{
-    Crossing, EigenFlutter, EigenPoint, ErrorBar, ModeShape, StabilityError, crossings_in,
-    eigen_flutter, error_bar, restabilisation_above, track_branches,
+    Branches, Crossing, EigenFlutter, EigenPoint, ErrorBar, ModeShape, StabilityError,
+    crossings_in, eigen_flutter, error_bar, restabilisation_above, track_branches,
 };

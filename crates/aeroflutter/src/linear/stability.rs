@@ -243,20 +243,42 @@ pub enum StabilityError {
     },
 }
 
-/// First guesses of the two structural branches: the coupled natural
+/// First guesses of the structural branches: the coupled natural
 /// frequencies of the section in vacuo (`det(K - w^2 M) = 0` with
-/// `M = [[1, x_a], [x_a, r_a^2]]`, `K = diag(wbar^2, r_a^2)`, in `w_alpha`),
-/// lightly damped.
-fn vacuum_guesses(case: &Case) -> [Complex64; 2] {
-    let (lo, hi) = case.section.vacuum_frequencies();
+/// `M = [[1, x_a], [x_a, r_a^2]]`, `K = diag(wbar^2, r_a^2)`, in `w_alpha`;
+/// with a flap Lagrange's three), lightly damped.
+fn vacuum_guesses(case: &Case) -> Vec<Complex64> {
+    let frequencies = if case.section.flap.is_some() {
+        crate::structure::lagrange::vacuum_frequencies(&case.section)
+    } else {
+        let (lo, hi) = case.section.vacuum_frequencies();
+        vec![lo, hi]
+    };
     // A zero in-vacuo frequency (no plunge stiffness) is not an
     // oscillatory branch: marked lost from the start.
-    [lo, hi].map(|w| {
-        if w > MIN_FREQUENCY {
-            Complex64::new(-0.02 * w, w)
-        } else {
-            Complex64::new(f64::NAN, f64::NAN)
-        }
+    frequencies
+        .into_iter()
+        .map(|w| {
+            if w > MIN_FREQUENCY {
+                Complex64::new(-0.02 * w, w)
+            } else {
+                Complex64::new(f64::NAN, f64::NAN)
+            }
+        })
+        .collect()
+}
+
+/// The structural branches at one speed, lowest in vacuo first: two, or
+/// three with a free flap.
+pub type Branches = Vec<EigenPoint>;
+
+/// Whether the branches that are followed have distinct roots (two
+/// guesses can converge on one root).
+fn distinct(p: &[EigenPoint]) -> bool {
+    p.iter().enumerate().all(|(i, a)| {
+        p[i + 1..]
+            .iter()
+            .all(|b| !(a.alive() && b.alive()) || (a.sigma() - b.sigma()).norm() > 1e-6)
     })
 }
 
@@ -265,8 +287,8 @@ fn roots_at(
     case: &Case,
     v: f64,
     options: &LinearOptions,
-    guesses: [Complex64; 2],
-) -> Result<[EigenPoint; 2], StabilityError> {
+    guesses: Vec<Complex64>,
+) -> Result<Branches, StabilityError> {
     // The wake for the lower-frequency branch sought.
     let frequency = guesses
         .iter()
@@ -275,13 +297,13 @@ fn roots_at(
         .fold(f64::INFINITY, f64::min);
     let model = Model::new(case, v, options, frequency)?;
     let ch = model.roots();
-    let mut out = [EigenPoint::lost(v, 0), EigenPoint::lost(v, 1)];
+    let mut out: Branches = (0..guesses.len()).map(|b| EigenPoint::lost(v, b)).collect();
     let mut found: Vec<Complex64> = Vec::new();
     for (b, g) in guesses.iter().enumerate() {
         if !g.is_finite() || g.im.abs() <= MIN_FREQUENCY {
             continue;
         }
-        // The second branch's root is sought with the first one deflated.
+        // Each later branch's root is sought with the earlier ones deflated.
         let s = ch
             .root_excluding(*g, &found)
             .filter(|s| (s - g).norm() < 0.5 * g.norm().max(0.05))
@@ -302,11 +324,7 @@ fn roots_at(
 /// frequencies at the section's own density can settle on another root
 /// of the same frequency (a light section, `mu` of order 5, whose
 /// aerodynamic damping is of the order of the frequency).
-fn from_vacuum(
-    case: &Case,
-    v: f64,
-    options: &LinearOptions,
-) -> Result<[EigenPoint; 2], StabilityError> {
+fn from_vacuum(case: &Case, v: f64, options: &LinearOptions) -> Result<Branches, StabilityError> {
     let mu = case.section.mass_ratio;
     let density = |t: f64| {
         let mut c = case.clone();
@@ -319,12 +337,9 @@ fn from_vacuum(
     while t < 1.0 {
         let mut next = (t * step).min(1.0);
         loop {
-            let guesses = [points[0].sigma(), points[1].sigma()];
+            let guesses = points.iter().map(EigenPoint::sigma).collect();
             match roots_at(&density(next), v, options, guesses) {
-                Ok(p)
-                    if !(p[0].alive() && p[1].alive())
-                        || (p[0].sigma() - p[1].sigma()).norm() > 1e-6 =>
-                {
+                Ok(p) if distinct(&p) => {
                     points = p;
                     t = next;
                     break;
@@ -345,14 +360,8 @@ pub fn track_branches(
     case: &Case,
     speeds: &[f64],
     options: &LinearOptions,
-) -> Result<Vec<[EigenPoint; 2]>, StabilityError> {
-    if case.section.flap.is_some()
-        && case.aero_info().linearisation == Linearisation::DiscreteLattice
-    {
-        // Two branches are tracked; a flap's third is not yet.
-        return Err(StabilityError::Model(LinearError::Flap));
-    }
-    let mut out: Vec<[EigenPoint; 2]> = Vec::with_capacity(speeds.len());
+) -> Result<Vec<Branches>, StabilityError> {
+    let mut out: Vec<Branches> = Vec::with_capacity(speeds.len());
     for &v in speeds {
         let point = continue_to(case, &out, v, options, 0)?;
         out.push(point);
@@ -360,39 +369,43 @@ pub fn track_branches(
     Ok(out)
 }
 
-fn extrapolate(history: &[[EigenPoint; 2]], v: f64) -> Option<[Complex64; 2]> {
+fn extrapolate(history: &[Branches], v: f64) -> Option<Vec<Complex64>> {
     match history {
         [] => None,
-        [p] => Some([p[0].sigma(), p[1].sigma()]),
+        [p] => Some(p.iter().map(EigenPoint::sigma).collect()),
         [.., p, q] => {
             let t = (v - q[0].reduced_velocity) / (q[0].reduced_velocity - p[0].reduced_velocity);
-            Some([0, 1].map(|b| q[b].sigma() + (q[b].sigma() - p[b].sigma()) * t))
+            Some(
+                (0..q.len())
+                    .map(|b| q[b].sigma() + (q[b].sigma() - p[b].sigma()) * t)
+                    .collect(),
+            )
         }
     }
 }
 
 fn continue_to(
     case: &Case,
-    history: &[[EigenPoint; 2]],
+    history: &[Branches],
     v: f64,
     options: &LinearOptions,
     depth: usize,
-) -> Result<[EigenPoint; 2], StabilityError> {
+) -> Result<Branches, StabilityError> {
     if history.is_empty() {
         return from_vacuum(case, v, options);
     }
     let mut guesses = extrapolate(history, v).unwrap_or_else(|| vacuum_guesses(case));
     // A branch lost at the last speed stays lost.
     if let Some(last) = history.last() {
-        for b in 0..2 {
+        for b in 0..last.len() {
             if !last[b].alive() {
                 guesses[b] = Complex64::new(f64::NAN, f64::NAN);
             }
         }
     }
-    let attempt = roots_at(case, v, options, guesses);
+    let attempt = roots_at(case, v, options, guesses.clone());
     let ok = match &attempt {
-        Ok(p) => !(p[0].alive() && p[1].alive()) || (p[0].sigma() - p[1].sigma()).norm() > 1e-6,
+        Ok(p) => distinct(p),
         Err(_) => false,
     };
     if ok {
@@ -508,10 +521,10 @@ fn flutter_point(
 pub fn flutter_in(
     case: &Case,
     options: &LinearOptions,
-    points: &[[EigenPoint; 2]],
+    points: &[Branches],
 ) -> Result<Option<EigenFlutter>, StabilityError> {
     for w in points.windows(2) {
-        for b in 0..2 {
+        for b in 0..w[0].len() {
             if w[0][b].alive() && w[1][b].alive() && w[0][b].damping >= 0.0 && w[1][b].damping < 0.0
             {
                 return refine(case, options, b, w[0][b], w[1][b]).map(Some);
@@ -526,11 +539,11 @@ pub fn flutter_in(
 pub fn crossings_in(
     case: &Case,
     options: &LinearOptions,
-    points: &[[EigenPoint; 2]],
+    points: &[Branches],
 ) -> Result<Vec<EigenFlutter>, StabilityError> {
     let mut out = Vec::new();
     for w in points.windows(2) {
-        for b in 0..2 {
+        for b in 0..w[0].len() {
             let (p, q) = (w[0][b], w[1][b]);
             if p.alive() && q.alive() && (p.damping >= 0.0) != (q.damping >= 0.0) {
                 out.push(refine(case, options, b, p, q)?);
@@ -584,7 +597,7 @@ pub fn eigen_flutter(case: &Case, options: &LinearOptions) -> Result<EigenFlutte
     }
     let start = 0.5 * reference;
     let step = 0.05 * reference;
-    let mut points: Vec<[EigenPoint; 2]> = Vec::new();
+    let mut points: Vec<Branches> = Vec::new();
     // Where the in-vacuo frequencies are too far from the roots at the
     // start (a heavily damped low plunge branch), follow the branches up
     // from a quarter of the start, where the flow changes them less.

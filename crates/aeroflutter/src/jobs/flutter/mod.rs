@@ -87,15 +87,7 @@ impl FlutterJob {
         let (linear, error_tolerance) = config::linear_options(&resolved.file)?;
         let angles = super::angles_or_case(request.preset_angles.as_deref(), &resolved.file);
         super::check_angles(&resolved.case, &angles, what)?;
-        // The lattice linearises a flap about the unloaded equilibrium only.
-        let lattice =
-            resolved.case.aero_info().linearisation == crate::aero::Linearisation::DiscreteLattice;
-        for &a in angles.iter().filter(|_| lattice) {
-            let mut c = resolved.case.clone();
-            c.preset_angle = a.to_radians();
-            crate::linear::flap_coordinate_allowed(&c)
-                .map_err(|e| InputError::from(e.to_string()))?;
-        }
+        super::check_flap_linearisation(&resolved.case, &angles)?;
         let levels: Vec<usize> = match request.convergence_levels {
             None => vec![0],
             Some(n @ 2..=3) => (0..n).collect(),

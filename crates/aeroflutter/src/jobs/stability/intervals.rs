@@ -4,7 +4,7 @@
 
 use crate::Case;
 use crate::jobs::accuracy::{error_bar, error_bar_fields};
-use crate::linear::{Crossing, EigenFlutter, EigenPoint, ErrorBar, LinearOptions, StabilityError};
+use crate::linear::{Branches, Crossing, EigenFlutter, ErrorBar, LinearOptions, StabilityError};
 use serde::Serialize;
 
 /// One crossing of `|lambda| = 1` and its error bar.
@@ -50,7 +50,7 @@ pub fn crossings(
     case: &Case,
     options: &LinearOptions,
     (tolerance, levels): (f64, usize),
-    points: &[[EigenPoint; 2]],
+    points: &[Branches],
     known: Option<(&EigenFlutter, Option<&ErrorBar>)>,
     notes: &mut Vec<String>,
 ) -> Result<Vec<CrossingResult>, StabilityError> {
@@ -90,11 +90,11 @@ pub fn name(crossing: Crossing) -> &'static str {
     }
 }
 
-/// The unstable intervals of both branches: from each onset (or the first
+/// The unstable intervals of every branch: from each onset (or the first
 /// speed, if the branch grows there) to the next restabilisation (or the
 /// last speed).
 pub fn unstable_intervals(
-    first: Option<&[EigenPoint; 2]>,
+    first: Option<&Branches>,
     crossings: &[CrossingResult],
     tolerance: f64,
 ) -> Vec<UnstableInterval> {
@@ -105,7 +105,7 @@ pub fn unstable_intervals(
         })
     };
     let mut out = Vec::new();
-    for b in 0..2 {
+    for b in 0..first.map_or(2, Vec::len) {
         let mut open: Option<UnstableInterval> =
             first.filter(|p| p[b].damping < 0.0).map(|_| empty(b));
         for c in crossings.iter().filter(|c| c.point.branch == b) {
