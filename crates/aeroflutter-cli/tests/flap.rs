@@ -179,7 +179,7 @@ fn conner_flap_flutter_in_si_units() {
 /// chord, elastic axis -0.4): lift and moment within 1 % in amplitude and
 /// 1 deg in phase, the hinge moment (first order in the elements, the
 /// slowest) within 4 % and 2 deg at this resolution (extrapolated in the elements
-/// the lattice is within 0.26 % and 0.27 deg: crates/aeroflutter/tests/flap.rs).
+/// the lattice is within 0.18 % and 0.06 deg: crates/aeroflutter/tests/flap.rs).
 #[test]
 fn a_driven_flap_reports_its_load_harmonics() {
     use aeroflutter::theory::flap::flap_coefficients;

@@ -176,7 +176,7 @@ impl ResponseJob {
                 (Input::Gust, true) => Some(2.0 * std::f64::consts::PI * sears_leading_edge(k)),
                 (Input::Pitch, _) => Some(harmonic_lift(k, a, one, zero)),
                 (Input::Plunge, _) => Some(harmonic_lift(k, a, zero, one)),
-                (Input::Gust, false) => None,
+                (Input::Gust, false) | (Input::Flap, _) => None,
             }
         };
         let points = responses
@@ -202,6 +202,7 @@ impl ResponseJob {
                 Input::Gust => "gust",
                 Input::Pitch => "pitch",
                 Input::Plunge => "plunge",
+                Input::Flap => "flap",
             },
             held: self.held,
             reduced_velocity: v,

@@ -25,7 +25,7 @@
 //! leading edge).
 
 use super::eigen::{Characteristic, lu_solve};
-use super::model::{FUNCTIONALS, LinearModel, X};
+use super::model::{FUNCTIONALS, LinearModel, SUMS, X};
 use num_complex::Complex64;
 
 /// What drives the response.
@@ -39,6 +39,10 @@ pub enum Input {
     Pitch,
     /// A prescribed harmonic plunge, per semichord (the structure held).
     Plunge,
+    /// A prescribed harmonic flap deflection, per radian (the section
+    /// held; a model with a flap coordinate,
+    /// [`super::LinearModel::with_flap_coordinate`]).
+    Flap,
 }
 
 /// The complex amplitudes of one harmonic response, per unit input.
@@ -54,6 +58,9 @@ pub struct Response {
     pub h_over_b: Complex64,
     /// Pitch, radians (0 when held or prescribed).
     pub alpha: Complex64,
+    /// Hinge-moment coefficient `Ch = H / (2 rho U^2 b^2)` (0 without a
+    /// flap).
+    pub ch: Complex64,
 }
 
 /// The gust's functionals `Phi_g` at wavenumber `omega` (radians per
@@ -143,6 +150,7 @@ fn free_gust_response(model: &LinearModel, k: f64) -> Response {
         cm: loads[1] / lambda,
         h_over_b: q[0] * 2.0 / model.elements as f64,
         alpha,
+        ch: Complex64::new(0.0, 0.0),
     }
 }
 
@@ -151,74 +159,83 @@ fn held_response(model: &LinearModel, input: Input, k: f64) -> Response {
     let b = 0.5 * model.elements as f64;
     let i = Complex64::i();
     let zero = Complex64::new(0.0, 0.0);
-    // The prescribed motion x = X lambda^(n+1): (h, alpha, h_dot, alpha_dot).
-    let xs: [Complex64; 4] = match input {
-        Input::Gust => [zero; 4],
-        Input::Pitch => [zero, Complex64::new(1.0, 0.0), zero, i * omega],
-        Input::Plunge => [Complex64::new(b, 0.0), zero, i * omega * b, zero],
-    };
+    let one = Complex64::new(1.0, 0.0);
+    // The prescribed motion x = X lambda^(n+1): (h, alpha, h_dot,
+    // alpha_dot), and with a flap (beta, beta_dot).
+    let nx = model.structural_states().min(X);
+    let mut xs = [zero; X];
+    match input {
+        Input::Gust => {}
+        Input::Pitch => (xs[1], xs[3]) = (one, i * omega),
+        Input::Plunge => (xs[0], xs[2]) = (Complex64::new(b, 0.0), i * omega * b),
+        Input::Flap => (xs[4], xs[5]) = (one, i * omega),
+    }
     let phi_g = if input == Input::Gust {
         gust_functionals(model, omega)
     } else {
         [zero; FUNCTIONALS]
     };
     // One held evaluation, linear in (g, x, phi): its new sums, shed
-    // circulation and loads, by unit inputs.
-    let eval = |g: [f64; 5], x: [f64; 4], phi: [f64; FUNCTIONALS]| {
-        let mut xx = [0.0; X];
-        xx[..4].copy_from_slice(&x);
-        let e = model.evaluate(&xx, &g, &phi);
-        let next = [e.sums[0], e.sums[1], e.sums[2], g[1], g[2]];
-        (next, e.shed, e.loads)
+    // circulation and loads, by unit inputs; `ns` sums (5, or 7 with a
+    // flap).
+    let ns = model.sums_len();
+    let eval = |g: [f64; SUMS], x: [f64; X], phi: [f64; FUNCTIONALS]| {
+        let e = model.evaluate_all(&x, &g, &phi);
+        (
+            model.next_sums(&e, &g),
+            e.shed,
+            [e.loads[0], e.loads[1], e.hinge_moment],
+        )
     };
-    type Row = ([f64; 5], f64, [f64; 2]);
-    let by_g: Vec<Row> = (0..5)
+    type Row = ([f64; SUMS], f64, [f64; 3]);
+    let by_g: Vec<Row> = (0..ns)
         .map(|j| {
-            let mut g = [0.0; 5];
+            let mut g = [0.0; SUMS];
             g[j] = 1.0;
-            eval(g, [0.0; 4], [0.0; FUNCTIONALS])
+            eval(g, [0.0; X], [0.0; FUNCTIONALS])
         })
         .collect();
-    let by_x: Vec<Row> = (0..4)
+    let by_x: Vec<Row> = (0..nx)
         .map(|j| {
-            let mut x = [0.0; 4];
+            let mut x = [0.0; X];
             x[j] = 1.0;
-            eval([0.0; 5], x, [0.0; FUNCTIONALS])
+            eval([0.0; SUMS], x, [0.0; FUNCTIONALS])
         })
         .collect();
     let by_phi: Vec<Row> = (0..FUNCTIONALS)
         .map(|j| {
             let mut p = [0.0; FUNCTIONALS];
             p[j] = 1.0;
-            eval([0.0; 5], [0.0; 4], p)
+            eval([0.0; SUMS], [0.0; X], p)
         })
         .collect();
     let phi_w = Characteristic::new(model).wake_functionals(lambda);
-    // Unknowns (G_0..G_4, Gamma): lambda G = Mg G + Mphi (Phi_w Gamma +
-    // lambda Phi_g) + lambda Mx X, and the same row for the shed.
-    let mut t = vec![zero; 36];
-    let mut rhs = vec![zero; 6];
-    for r in 0..6 {
-        let pick = |row: &Row| if r < 5 { row.0[r] } else { row.1 };
+    // Unknowns (G_0..G_{ns-1}, Gamma): lambda G = Mg G + Mphi (Phi_w Gamma
+    // + lambda Phi_g) + lambda Mx X, and the same row for the shed.
+    let dim = ns + 1;
+    let mut t = vec![zero; dim * dim];
+    let mut rhs = vec![zero; dim];
+    for r in 0..dim {
+        let pick = |row: &Row| if r < ns { row.0[r] } else { row.1 };
         for (j, row) in by_g.iter().enumerate() {
-            t[r * 6 + j] = Complex64::new(pick(row), 0.0);
+            t[r * dim + j] = Complex64::new(pick(row), 0.0);
         }
-        t[r * 6 + 5] = (0..FUNCTIONALS).map(|j| phi_w[j] * pick(&by_phi[j])).sum();
-        t[r * 6 + r] -= lambda;
-        let forced: Complex64 = (0..4).map(|j| xs[j] * pick(&by_x[j])).sum::<Complex64>()
+        t[r * dim + ns] = (0..FUNCTIONALS).map(|j| phi_w[j] * pick(&by_phi[j])).sum();
+        t[r * dim + r] -= lambda;
+        let forced: Complex64 = (0..nx).map(|j| xs[j] * pick(&by_x[j])).sum::<Complex64>()
             + (0..FUNCTIONALS)
                 .map(|j| phi_g[j] * pick(&by_phi[j]))
                 .sum::<Complex64>();
         rhs[r] = -lambda * forced;
     }
-    let sol = lu_solve(&mut t, 6, &rhs);
-    let mut loads = [zero; 2];
-    for c in 0..2 {
-        let from_g: Complex64 = (0..5).map(|j| sol[j] * by_g[j].2[c]).sum();
+    let sol = lu_solve(&mut t, dim, &rhs);
+    let mut loads = [zero; 3];
+    for c in 0..3 {
+        let from_g: Complex64 = (0..ns).map(|j| sol[j] * by_g[j].2[c]).sum();
         let from_wake: Complex64 = (0..FUNCTIONALS)
-            .map(|j| phi_w[j] * sol[5] * by_phi[j].2[c])
+            .map(|j| phi_w[j] * sol[ns] * by_phi[j].2[c])
             .sum();
-        let from_x: Complex64 = (0..4).map(|j| xs[j] * by_x[j].2[c]).sum();
+        let from_x: Complex64 = (0..nx).map(|j| xs[j] * by_x[j].2[c]).sum();
         let from_gust: Complex64 = (0..FUNCTIONALS).map(|j| phi_g[j] * by_phi[j].2[c]).sum();
         // Step n + 1's loads over lambda^(n + 1).
         loads[c] = (from_g + from_wake) / lambda + from_x + from_gust;
@@ -229,5 +246,6 @@ fn held_response(model: &LinearModel, input: Input, k: f64) -> Response {
         cm: loads[1],
         h_over_b: zero,
         alpha: zero,
+        ch: loads[2],
     }
 }

@@ -554,8 +554,20 @@ impl LinearModel {
     }
 
     /// The circulation sums carried in the state: 5, or 7 with a flap.
-    fn sums_len(&self) -> usize {
+    pub(crate) fn sums_len(&self) -> usize {
         if self.flap.is_some() { SUMS } else { 5 }
+    }
+
+    /// The circulation sums a step passes on, from its evaluation `e` and
+    /// the sums `g` it started from: the three new ones, the last two of
+    /// the step before and, with a flap, the hinge's new one and last one.
+    pub(crate) fn next_sums(&self, e: &Evaluation, g: &[f64; SUMS]) -> [f64; SUMS] {
+        let [a, b, c] = e.sums;
+        if self.flap.is_some() {
+            [a, b, c, g[1], g[2], e.hinge_sum, g[5]]
+        } else {
+            [a, b, c, g[1], g[2], 0.0, 0.0]
+        }
     }
 
     /// Whether the model has a flap coordinate.
@@ -595,7 +607,12 @@ impl LinearModel {
     /// [`Self::evaluate`] with every circulation sum of the state (with a
     /// flap, the hinge's potential sum of the last step and of the step
     /// before at 5 and 6).
-    fn evaluate_all(&self, x: &[f64; X], g: &[f64; SUMS], phi: &[f64; FUNCTIONALS]) -> Evaluation {
+    pub(crate) fn evaluate_all(
+        &self,
+        x: &[f64; X],
+        g: &[f64; SUMS],
+        phi: &[f64; FUNCTIONALS],
+    ) -> Evaluation {
         if let Some(flap) = &self.flap {
             return self.evaluate_flap(flap, x, g, phi);
         }
@@ -831,13 +848,7 @@ impl LinearModel {
         {
             out[ns * k..ns * k + ns].copy_from_slice(&v[..ns]);
         }
-        out[7 * ns..7 * ns + 3].copy_from_slice(&e.sums);
-        out[7 * ns + 3] = g[1];
-        out[7 * ns + 4] = g[2];
-        if sums > 5 {
-            out[7 * ns + 5] = e.hinge_sum;
-            out[7 * ns + 6] = g[5];
-        }
+        out[7 * ns..7 * ns + sums].copy_from_slice(&self.next_sums(&e, &g)[..sums]);
         (out, e)
     }
 
