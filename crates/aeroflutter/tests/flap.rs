@@ -623,7 +623,9 @@ fn linear_flap_model_matches_the_nonlinear_lattice() {
 /// lift, moment and hinge moment agree to 1e-3 (complex, relative;
 /// measured 5e-8 to 7e-7). At k = 0.1 they differ by 1e-3 (9.7e-4 in the
 /// lift), the same at 0.05, 0.005 and 0.0005 deg and over 7, 14 or 28
-/// periods: a linear difference not yet explained, left out here.
+/// periods; a pitching plate without a flap differs by the same 9.7e-4
+/// there: the linear model's low-k difference, not the flap's, not yet
+/// explained and left out here.
 #[test]
 fn linear_flap_transfer_matches_the_time_domain() {
     use aeroflutter::linear::frequency::{Input, response};
