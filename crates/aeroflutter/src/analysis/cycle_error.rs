@@ -220,13 +220,20 @@ fn level_names(levels: &[LevelValue]) -> String {
     }
 }
 
+/// The most elements [`elements_needed`] names; beyond it no count is
+/// within reach (the error falls too slowly, or the tolerance asked of a
+/// cycle of nearly no amplitude is too fine).
+pub const MAX_ELEMENTS_NEEDED: usize = 100_000;
+
 /// The element count that would bring an error `error` at `elements`
-/// within `tolerance` (both absolute), at the order `order`.
-pub fn elements_needed(elements: usize, error: f64, tolerance: f64, order: f64) -> usize {
+/// within `tolerance` (both absolute), at the order `order`; `None` beyond
+/// [`MAX_ELEMENTS_NEEDED`].
+pub fn elements_needed(elements: usize, error: f64, tolerance: f64, order: f64) -> Option<usize> {
     if error <= tolerance || order.is_nan() || order <= 0.0 || tolerance <= 0.0 {
-        return elements;
+        return Some(elements);
     }
-    (elements as f64 * (error / tolerance).powf(1.0 / order)).ceil() as usize
+    let n = (elements as f64 * (error / tolerance).powf(1.0 / order)).ceil();
+    (n <= MAX_ELEMENTS_NEEDED as f64).then_some(n as usize)
 }
 
 #[cfg(test)]
@@ -307,7 +314,9 @@ mod tests {
         let w = |n: f64| 1.0 + 0.5 / n;
         let e = estimate(&levels(&[10, 20, 40], w, 1e-8), 1, 1.0);
         assert!((e.error.unwrap() - 0.5 / 20.0).abs() < 1e-9);
-        assert_eq!(elements_needed(20, 0.01, 0.001, 1.0), 200);
-        assert_eq!(elements_needed(20, 0.0001, 0.001, 1.0), 20);
+        assert_eq!(elements_needed(20, 0.01, 0.001, 1.0), Some(200));
+        assert_eq!(elements_needed(20, 0.0001, 0.001, 1.0), Some(20));
+        // Out of reach: a slow order and a tolerance 1e5 times finer.
+        assert_eq!(elements_needed(20, 0.9, 9e-6, 0.2), None);
     }
 }

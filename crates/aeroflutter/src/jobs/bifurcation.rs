@@ -675,6 +675,12 @@ impl BifurcationJob {
                     ": {e:.2e} rad ({}), about aero.elements = {n} would bring it within",
                     super::cycle_error::percent(e / worst.measures.alpha.amplitude.abs())
                 ),
+                (Some(e), None) => format!(
+                    ": {e:.2e} rad ({}), which no element count up to {} would bring within \
+                     (a cycle of nearly no amplitude, or an error that falls too slowly)",
+                    super::cycle_error::percent(e / worst.measures.alpha.amplitude.abs()),
+                    crate::analysis::cycle_error::MAX_ELEMENTS_NEEDED
+                ),
                 _ => format!(": {}", worst.errors.error_bar.amplitude.reason),
             }
         ))

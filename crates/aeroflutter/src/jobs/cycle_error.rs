@@ -298,7 +298,8 @@ pub struct CycleErrorFields {
     /// without a discretisation estimate).
     pub frequency_uncertainty: Option<f64>,
     /// Elements that would bring the amplitude's discretisation error
-    /// within `lco.tolerance` (`null`: no estimate).
+    /// within `lco.tolerance` (`null`: no estimate, or no count up to
+    /// 100 000 would).
     pub elements_needed: Option<usize>,
     /// How the estimate was had.
     pub error_bar: CycleErrorBar,
@@ -330,7 +331,7 @@ impl CycleErrorFields {
             elements_needed: a
                 .error
                 .filter(|_| a.kind != ErrorKind::SettlingNoise)
-                .map(|e| {
+                .and_then(|e| {
                     elements_needed(
                         elements,
                         e,
