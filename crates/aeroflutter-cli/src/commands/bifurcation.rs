@@ -310,8 +310,13 @@ fn write_csv(
     Ok(())
 }
 
+/// The index that stands for a free flap's deflection among the measures
+/// the figures draw (past the observations' six).
+const FLAP: usize = 6;
+
 /// The figures: amplitude, static position and RMS against V (the paper's
-/// Figs. 9, 11, 12) and the amplitude against the preset angle (Fig. 10).
+/// Figs. 9, 11, 12; with a free flap a panel of its deflection too) and the
+/// amplitude against the preset angle (Fig. 10).
 fn draw(
     out: &Path,
     base: &Case,
@@ -386,15 +391,37 @@ fn draw(
     // The plunge in semichords (h / b), as every figure draws it.
     let b = base.semichord();
     let per = |i: usize| if i == 0 { 1.0 / b } else { 1.0 };
+    // Index FLAP (past the observations) is a free flap's deflection.
+    let of = |p: &BranchPoint, i: usize| match (i, p.cycle.flap_measures) {
+        (FLAP, Some(f)) => f[0],
+        (FLAP, None) => aeroflutter::analysis::lco::Measures {
+            amplitude: f64::NAN,
+            mean: f64::NAN,
+            rms: f64::NAN,
+            peaks_per_period: f64::NAN,
+        },
+        _ => p.cycle.measures[i],
+    };
     let dynamic = |p: &BranchPoint, i: usize| {
         if p.cycle.at_rest {
             0.0
         } else {
-            p.cycle.measures[i].amplitude * per(i)
+            of(p, i).amplitude * per(i)
         }
     };
-    let stat = |p: &BranchPoint, i: usize| p.cycle.measures[i].mean * per(i);
-    let rms = |p: &BranchPoint, i: usize| p.cycle.measures[i].rms * per(i);
+    let stat = |p: &BranchPoint, i: usize| of(p, i).mean * per(i);
+    let rms = |p: &BranchPoint, i: usize| of(p, i).rms * per(i);
+    // The quantities drawn: the section's, and a free flap's.
+    let quantities: Vec<(usize, &str, &str)> = MAIN
+        .iter()
+        .copied()
+        .chain(
+            base.section
+                .flap
+                .is_some()
+                .then_some((FLAP, "beta", " [rad]")),
+        )
+        .collect();
     for (file, what, short, m) in [
         (
             "bifurcation_amplitude.png",
@@ -410,7 +437,7 @@ fn draw(
         ),
         ("bifurcation_rms.png", "RMS values", "RMS", &rms),
     ] {
-        let panels: Vec<Panel> = MAIN
+        let panels: Vec<Panel> = quantities
             .iter()
             .map(|&(i, name, unit)| {
                 against_speed(
