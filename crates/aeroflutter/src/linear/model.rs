@@ -37,14 +37,20 @@
 //! about that equilibrium.
 
 use super::reference::SteadyState;
-use crate::aero::lattice::{CirculationSolver, Plate, VortexKernel};
+use crate::aero::lattice::{CirculationSolver, VortexKernel};
 use crate::case::Case;
-use crate::structure::Structure;
+use flap::{FlapTerms, flap_functionals};
 use setup::{
     explicit_wake, far_targets, gust_targets, shed_columns, steady_state, wake_functionals,
 };
 
+mod flap;
+mod options;
 mod setup;
+mod structure;
+
+pub use options::{LinearOptions, MAX_MODE_WAKE_LENGTH, Terms};
+use structure::structural_jacobian;
 
 /// Size of the small state `q` of one step without a harvester: 28
 /// integrator values and 5 circulation sums ([`LinearModel::state_len`]:
@@ -59,109 +65,6 @@ pub const X: usize = 6;
 pub const FUNCTIONALS: usize = 8;
 /// Circulation sums carried in the state at most (5, or 7 with a flap).
 pub const SUMS: usize = 7;
-
-/// Which preset-angle-dependent terms of the linearisation are kept (all
-/// by default). Switching one off shows its share of how the flutter speed
-/// depends on the preset angle.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-pub struct Terms {
-    /// The `cos(theta)`, `sin(theta)` factors of equations (4)-(5) at the
-    /// equilibrium angle (off: taken at `theta = 0`).
-    pub structural_trig: bool,
-    /// The load perturbations proportional to the steady circulation
-    /// (`G0_j dq_j`, the steady vorticity in the perturbed tangential flow).
-    pub steady_circulation_loads: bool,
-    /// The plate's inclination relative to the wake path (off: the wake
-    /// leaves along the extended chord line, as at zero incidence).
-    pub wake_inclination: bool,
-    /// The `cos(theta)`, `sin(theta)` factors of the plate's kinematics in
-    /// the flow (normal wash of plunge and pitch, the tangential flow).
-    pub aero_trig: bool,
-    /// The static offsets: linearise about the equilibrium twist
-    /// `alpha0 + alpha_s` and plunge `h_s` (off: about `alpha0`, `h = 0`).
-    pub static_offsets: bool,
-}
-
-impl Terms {
-    /// Every term kept: the linearisation of the model.
-    pub const ALL: Terms = Terms {
-        structural_trig: true,
-        steady_circulation_loads: true,
-        wake_inclination: true,
-        aero_trig: true,
-        static_offsets: true,
-    };
-}
-
-impl Default for Terms {
-    fn default() -> Self {
-        Self::ALL
-    }
-}
-
-/// Settings of the linear model.
-#[derive(Debug, Clone, Copy, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-pub struct LinearOptions {
-    /// Length of the explicit perturbation wake, chords behind the
-    /// trailing edge (`linear.wake_length`).
-    pub wake_length: f64,
-    /// Add the far wake beyond `wake_length` in closed form (a straight
-    /// wake convected with the freestream; `linear.far_wake`).
-    pub far_wake: bool,
-    /// The explicit wake is made at least this many wavelengths of the
-    /// mode sought long (`linear.wake_wavelengths`; 0: `wake_length`
-    /// only), where the stability analysis knows its frequency: the far
-    /// wake's asymptotic sum is accurate only well downstream of the
-    /// plate in wavelengths, so a fixed length in chords is too short at
-    /// low reduced frequency ([`LinearOptions::for_mode`]).
-    pub wake_wavelengths: f64,
-    /// Terms kept in the linearisation.
-    pub terms: Terms,
-}
-
-/// Longest explicit wake [`LinearOptions::for_mode`] asks for, chords (a
-/// branch close to a real root, whose wavelength is unbounded).
-pub const MAX_MODE_WAKE_LENGTH: f64 = 1000.0;
-
-impl LinearOptions {
-    /// The explicit wake length, chords, for a mode of frequency
-    /// `frequency` (over `w_alpha`) at reduced velocity `speed`: at least
-    /// `wake_length`, and `wake_wavelengths` wavelengths `pi V / w` chords
-    /// (the reduced frequency `k = w / V` on the semichord), up to
-    /// [`MAX_MODE_WAKE_LENGTH`].
-    pub fn mode_wake_length(&self, speed: f64, frequency: f64) -> f64 {
-        let w = frequency.abs();
-        if self.wake_wavelengths <= 0.0 || !(w > 0.0 && speed > 0.0) {
-            return self.wake_length;
-        }
-        let wavelength = std::f64::consts::PI * speed / w;
-        (self.wake_wavelengths * wavelength)
-            .min(MAX_MODE_WAKE_LENGTH)
-            .max(self.wake_length)
-    }
-
-    /// These options with the explicit wake of [`Self::mode_wake_length`].
-    #[must_use]
-    pub fn for_mode(&self, speed: f64, frequency: f64) -> Self {
-        Self {
-            wake_length: self.mode_wake_length(speed, frequency),
-            ..*self
-        }
-    }
-}
-
-impl Default for LinearOptions {
-    fn default() -> Self {
-        Self {
-            wake_length: 20.0,
-            far_wake: true,
-            wake_wavelengths: 3.0,
-            terms: Terms::ALL,
-        }
-    }
-}
 
 /// Why a linear model could not be built.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -220,7 +123,7 @@ pub fn flap_coordinate_allowed(case: &Case) -> Result<(), LinearError> {
         return refuse("flap.motion", "a free flap, flap.motion = \"free\"");
     }
     if case.harvester.states() > 0 {
-        return refuse("harvester", "no harvester");
+        return refuse("harvester.dof", "no harvester, harvester.dof = \"none\"");
     }
     Ok(())
 }
@@ -286,24 +189,6 @@ pub struct LinearModel {
     trial: [[f64; X]; X],
     /// The flap's terms (`None`: the pitch-plunge section).
     flap: Option<FlapTerms>,
-}
-
-/// What a free flap adds to one linear evaluation.
-#[derive(Debug, Clone, Copy)]
-struct FlapTerms {
-    /// For each normal-wash functional `v` (`w`, `v2`, `v3`, `vm`, `vh1`,
-    /// `vh2`): `[sum of v over the flap's control points, sum of v_i (x_i
-    /// - x_hinge) there]`, the weights of `beta` and `beta_dot`.
-    wash: [[f64; 2]; 6],
-    /// `[sum, . d, . b]` of the hinge's functionals: `vh1 = harm^T A^-1`
-    /// (`harm_j = x_hinge - x_j` on the flap, 0 ahead of it) and `vh2 =
-    /// cumh^T A^-1` (`cumh_k = sum_{j >= k} harm_j`, the potential's).
-    vh1: [f64; 3],
-    vh2: [f64; 3],
-    /// Lagrange's rows of `(h'', alpha'', beta'')` differentiated with
-    /// respect to `(h, alpha, h_dot, alpha_dot, beta, beta_dot, Cl, Cm,
-    /// Ch)` at the equilibrium.
-    jac: [[f64; 9]; 3],
 }
 
 /// The scalars that one linear evaluation needs (see [`LinearModel::evaluate`]).
@@ -473,26 +358,8 @@ impl LinearModel {
         let structure = case.structure(speed);
         let jac = structural_jacobian(&structure, &steady, terms.structural_trig);
         let flap = flap_setup.map(|(vh1, vh2)| {
-            let on_flap = |x: &[f64]| -> Vec<f64> {
-                (0..n)
-                    .map(|i| if i >= plate.flap_start { x[i] } else { 0.0 })
-                    .collect()
-            };
-            let flap_ones = on_flap(&vec![1.0; n]);
-            let hinge_arm: Vec<f64> = on_flap(
-                &plate
-                    .control_x
-                    .iter()
-                    .map(|x| x - plate.hinge_x())
-                    .collect::<Vec<_>>(),
-            );
-            let wash_of = |v: &[f64]| [dot(v, &flap_ones), dot(v, &hinge_arm)];
-            FlapTerms {
-                wash: [&w, &v2, &v3, &vm, &vh1, &vh2].map(|v| wash_of(v)),
-                vh1: triple(&vh1),
-                vh2: triple(&vh2),
-                jac: flap_jacobian(&structure),
-            }
+            let hinge = [triple(&vh1), triple(&vh2)];
+            FlapTerms::new(&plate, [&w, &v2, &v3, &vm, &vh1, &vh2], hinge, &structure)
         });
         let w_alpha = 2.0 / (nf * speed);
         let hv = case.harvester;
@@ -673,59 +540,6 @@ impl LinearModel {
         }
     }
 
-    /// [`Self::evaluate_all`] of a section with a free flap, about the
-    /// unloaded equilibrium: `x = (h, alpha, h_dot, alpha_dot, beta,
-    /// beta_dot)`, the flap's elements adding `-cos(theta) beta - (x_i -
-    /// x_hinge) beta_dot` to their normal wash; no steady circulation, so
-    /// no tangential-flow terms and the vertical force is `Cn`.
-    fn evaluate_flap(
-        &self,
-        flap: &FlapTerms,
-        x: &[f64; X],
-        g: &[f64; SUMS],
-        phi: &[f64; FUNCTIONALS],
-    ) -> Evaluation {
-        let c = &self.coef;
-        let [_, alpha, h_dot, alpha_dot, beta, beta_dot] = *x;
-        let base = -c.ct * alpha + c.ct * h_dot;
-        // v . r for the functional k with [sum v, v . d, v . b].
-        let vr = |v: &[f64; 3], k: usize, wake: f64| {
-            let [on_flap, arm] = flap.wash[k];
-            base * v[0] - alpha_dot * v[1] - c.ct * beta * on_flap - beta_dot * arm - wake
-        };
-        let wr = vr(&c.w, 0, phi[0]);
-        let shed = (g[0] - wr) / (1.0 - c.w[2]);
-        let sum_g = g[0] - shed;
-        let s2 = vr(&c.v2, 1, phi[1]) - shed * c.v2[2];
-        let s3 = vr(&c.v3, 2, phi[2]) - shed * c.v3[2];
-        let sm = vr(&c.vm, 3, phi[3]) - shed * c.vm[2];
-        let sh1 = vr(&flap.vh1, 4, phi[6]) - shed * flap.vh1[2];
-        let sh2 = vr(&flap.vh2, 5, phi[7]) - shed * flap.vh2[2];
-        let force = c.ct * sum_g + self.rate(s2, g[1], g[3]);
-        let moment = c.ct * sm + self.rate(s3, g[2], g[4]);
-        let hinge = c.ct * sh1 + self.rate(sh2, g[5], g[6]);
-        let cn = force / (0.5 * c.n);
-        let cm = moment / (0.5 * c.n * c.n);
-        let ch = hinge / (0.5 * c.n * c.n);
-        let vars = [x[0], alpha, h_dot, alpha_dot, beta, beta_dot, cn, cm, ch];
-        let acc = |row: &[f64; 9]| row.iter().zip(&vars).map(|(a, b)| a * b).sum::<f64>();
-        Evaluation {
-            derivative: [
-                h_dot,
-                alpha_dot,
-                acc(&flap.jac[0]),
-                acc(&flap.jac[1]),
-                beta_dot,
-                acc(&flap.jac[2]),
-            ],
-            sums: [sum_g, s2, s3],
-            shed,
-            loads: [cn, cm],
-            hinge_moment: ch,
-            hinge_sum: sh2,
-        }
-    }
-
     /// The harvester's voltage rate at `x` (0 without one).
     fn voltage_rate(&self, x: &[f64; X]) -> f64 {
         if self.ns > 4 {
@@ -897,145 +711,6 @@ pub struct StepMatrices {
     pub c: Vec<f64>,
     /// Shed circulation from the wake functionals.
     pub d: [f64; FUNCTIONALS],
-}
-
-/// Rows of `h''` and `alpha''` of equations (4)-(5) differentiated with
-/// respect to `(h, alpha, h_dot, alpha_dot, Cn, Cm, v)` (`v` the
-/// harvester's voltage, discharged at the steady state)
-/// (zero rates). With `trig = false` the factors `cos(theta)`, `sin(theta)`
-/// are taken at `theta = 0`.
-fn structural_jacobian(s: &Structure, steady: &SteadyState, trig: bool) -> [[f64; 7]; 2] {
-    let sec = s.section;
-    let (mu, wbar, ra, xa, r) = (
-        sec.mass_ratio,
-        sec.frequency_ratio,
-        sec.radius_of_gyration,
-        sec.cg_offset,
-        sec.heave_mass_ratio,
-    );
-    let a = 2.0 / s.elements as f64;
-    let v2 = s.reduced_velocity * s.reduced_velocity;
-    let pimu = std::f64::consts::PI * mu;
-    let (h, alpha, cn, cm) = (steady.pose.h, steady.alpha, steady.cn, steady.cm);
-    let (sin, cos) = if trig {
-        steady.pose.theta.sin_cos()
-    } else {
-        (0.0, 1.0)
-    };
-    let ra2 = ra * ra;
-    let w2 = wbar * wbar;
-    // With the heave-mass ratio R as in `Structure::accelerations`.
-    let d = r * ra2 - xa * xa * cos * cos;
-    let d_theta = 2.0 * xa * xa * cos * sin;
-    // The springs' restoring functions and slopes at the equilibrium (h,
-    // alpha and 1 for the paper's linear springs), and the damping as
-    // deflection per rate (2 zeta V / (a wbar) and 2 zeta V / a).
-    let sp = &s.springs;
-    let ((fh, kh), (fa, ka)) = if sp.is_linear() {
-        ((h, 1.0), (alpha, 1.0))
-    } else {
-        (sp.plunge(h, 1.0 / a), sp.pitch(alpha))
-    };
-    let ch = if sp.plunge_damping != 0.0 && wbar != 0.0 {
-        2.0 * sp.plunge_damping / wbar * s.reduced_velocity / a
-    } else {
-        0.0
-    };
-    let ca = 2.0 * sp.pitch_damping * s.reduced_velocity / a;
-    let (h, alpha) = (fh, fa);
-    let num_h = -a * a * ra2 * r * w2 * h / v2 - a * xa * ra2 * cos * alpha / v2
-        + a * ra2 * cn * cos / pimu
-        + 2.0 * a * xa * cm * cos / pimu;
-    let num_a = -a * a * a * xa * r * w2 * cos * h / v2 - r * a * a * ra2 * alpha / v2
-        + a * a * xa * cn * cos * cos / pimu
-        + r * 2.0 * a * a * cm / pimu;
-    // The voltage acts as a deflection of the coupled spring.
-    let (vh, va) = s.harvester.deflection(1.0, a);
-    let nh = [
-        -a * a * ra2 * r * w2 * kh / v2,
-        -a * xa * ra2 * (cos * ka - sin * alpha) / v2
-            - a * ra2 * cn * sin / pimu
-            - 2.0 * a * xa * cm * sin / pimu,
-        -a * a * ra2 * r * w2 * ch / v2,
-        -a * xa * ra2 * cos * ca / v2,
-        a * ra2 * cos / pimu,
-        2.0 * a * xa * cos / pimu,
-        -a * a * ra2 * r * w2 * vh / v2 - a * xa * ra2 * cos * va / v2,
-    ];
-    let na = [
-        -a * a * a * xa * r * w2 * cos * kh / v2,
-        a * a * a * xa * r * w2 * sin * h / v2
-            - r * a * a * ra2 * ka / v2
-            - 2.0 * a * a * xa * cn * cos * sin / pimu,
-        -a * a * a * xa * r * w2 * cos * ch / v2,
-        -r * a * a * ra2 * ca / v2,
-        a * a * xa * cos * cos / pimu,
-        r * 2.0 * a * a / pimu,
-        -a * a * a * xa * r * w2 * cos * vh / v2 - r * a * a * ra2 * va / v2,
-    ];
-    let mut rows = [[0.0; 7]; 2];
-    for k in 0..7 {
-        let dd = if k == 1 { d_theta } else { 0.0 };
-        rows[0][k] = (nh[k] * d - num_h * dd) / (d * d);
-        rows[1][k] = (na[k] * d - num_a * dd) / (d * d);
-    }
-    rows
-}
-
-/// The hinge moment's functionals of a plate with a flap: `vh1 = harm^T
-/// A^-1` and `vh2 = cumh^T A^-1`, with `harm_j = x_hinge - x_j` at the
-/// flap's bound vortices (0 ahead of the hinge) and `cumh_k = sum_{j >= k}
-/// harm_j` (less `off harm_k`, the second-order scheme's average over the
-/// element), as the moment's `arm` and `cum`.
-fn flap_functionals(plate: &Plate, off: f64, solver: &CirculationSolver) -> (Vec<f64>, Vec<f64>) {
-    let n = plate.elements;
-    let harm: Vec<f64> = (0..n)
-        .map(|j| {
-            if j >= plate.flap_start {
-                plate.hinge_x() - plate.vortex_x[j]
-            } else {
-                0.0
-            }
-        })
-        .collect();
-    let mut cumh = vec![0.0; n];
-    let mut acc = 0.0;
-    for j in (0..n).rev() {
-        acc += harm[j];
-        cumh[j] = acc - off * harm[j];
-    }
-    (solver.functional(&harm), solver.functional(&cumh))
-}
-
-/// Lagrange's accelerations `(h'', alpha'', beta'')` of a section with a
-/// free flap differentiated at the unloaded equilibrium with respect to
-/// `(h, alpha, h_dot, alpha_dot, beta, beta_dot, Cl, Cm, Ch)`, by central
-/// differences (steps of `1e-6`: the map is smooth there, and the
-/// differences are exact to about `1e-10` of each entry).
-fn flap_jacobian(structure: &Structure) -> [[f64; 9]; 3] {
-    use crate::structure::{State, lagrange};
-    let eps = 1e-6;
-    let at = |k: usize, d: f64| {
-        let mut v = [0.0; 9];
-        v[k] = d;
-        let state = State {
-            h: v[0],
-            alpha: v[1],
-            h_dot: v[2],
-            alpha_dot: v[3],
-            beta: v[4],
-            beta_dot: v[5],
-        };
-        lagrange::accelerations(structure, &state, 0.0, [v[6], v[7], v[8]])
-    };
-    let mut jac = [[0.0; 9]; 3];
-    for k in 0..9 {
-        let (plus, minus) = (at(k, eps), at(k, -eps));
-        for i in 0..3 {
-            jac[i][k] = (plus[i] - minus[i]) / (2.0 * eps);
-        }
-    }
-    jac
 }
 
 #[cfg(test)]

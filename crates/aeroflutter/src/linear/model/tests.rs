@@ -1,5 +1,6 @@
 use super::*;
 use crate::State;
+use crate::structure::Structure;
 
 /// The analytic Jacobian of equations (4)-(5) against central
 /// differences of the nonlinear accelerations, with the paper's linear
