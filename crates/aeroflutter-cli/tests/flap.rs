@@ -513,3 +513,58 @@ fn stability_tracks_a_flaps_three_branches() {
         &["stability.json"],
     );
 }
+
+/// A flap's cycle in the vortex lattice carries its discretisation error
+/// bar: the companions keep the hinge on the same boundary (the Conner
+/// section at 40 elements, hinge after element 30: companions at 8 and 20
+/// elements, the multiples of 4 at or below a quarter and a half), and
+/// the estimate is made at the first order a hinge's kink leaves. The
+/// pitch amplitudes converge monotonically over the three levels.
+#[test]
+fn a_flap_cycle_in_the_lattice_has_an_error_bar() {
+    let dir = tempfile::tempdir().unwrap();
+    let case = format!(
+        "{}/../../cases/conner1997_flap.toml",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let o = aeroflutter()
+        .args(["lco", "--quiet", &case, "--set", "aero.model=uvlm"])
+        .args([
+            "--set",
+            "flap.freeplay_deg=1.06",
+            "--set",
+            "flap.initial_deg=2",
+        ])
+        .args(["--set", "flow.speed_m_s=8", "--out"])
+        .arg(dir.path())
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let doc = common::json(&dir.path().join("lco.json"));
+    let bar = &doc["error_bar"];
+    let levels: Vec<(u64, f64)> = bar["levels"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|l| {
+            (
+                l["elements"].as_u64().unwrap(),
+                l["amplitude"].as_f64().unwrap(),
+            )
+        })
+        .collect();
+    assert_eq!(
+        levels.iter().map(|l| l.0).collect::<Vec<_>>(),
+        [8, 20, 40],
+        "{bar}"
+    );
+    assert_eq!(bar["formal_order"], 1.0, "{bar}");
+    let (d1, d2) = (levels[1].1 - levels[0].1, levels[2].1 - levels[1].1);
+    assert!(d1 * d2 > 0.0 && d2.abs() < d1.abs(), "{levels:?}");
+    let error = doc["amplitude_error_discretisation"].as_f64().unwrap();
+    let amplitude = doc["amplitude"]["alpha"].as_f64().unwrap();
+    assert!(
+        error > 0.0 && error < 0.1 * amplitude,
+        "{error} of {amplitude}"
+    );
+}

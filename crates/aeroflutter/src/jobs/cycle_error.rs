@@ -65,26 +65,55 @@ pub fn formal_order(case: &Case) -> f64 {
     if !case.aero_info().discretised {
         return 4.0;
     }
+    // A flap's kink at the hinge leaves a first-order error with either
+    // scheme (measured on its flutter speed: docs/method.md, section 3a).
+    if case.section.flap.is_some() {
+        return 1.0;
+    }
     match case.aero.load_scheme {
         LoadScheme::Paper => 1.0,
         LoadScheme::SecondOrder => 2.0,
     }
 }
 
+/// The element counts at which `case`'s flap keeps its hinge on the same
+/// boundary (at the same fraction of the chord): the multiples of this
+/// step (1 without a flap: every count).
+fn hinge_step(case: &Case) -> usize {
+    if case.section.flap.is_none() {
+        return 1;
+    }
+    let (n, k) = (case.aero.elements, case.plate().flap_start);
+    let gcd = |mut a: usize, mut b: usize| {
+        while b != 0 {
+            (a, b) = (b, a % b);
+        }
+        a
+    };
+    n / gcd(n, k).max(1)
+}
+
+/// Whether a companion of `count` elements keeps at least 2 elements on
+/// each side of `case`'s hinge (always without a flap).
+fn hinge_fits(case: &Case, count: usize) -> bool {
+    if case.section.flap.is_none() {
+        return true;
+    }
+    let (n, k) = (case.aero.elements, case.plate().flap_start);
+    let ahead = count * k / n;
+    ahead >= 2 && count - ahead >= 2
+}
+
 /// A companion run's plan: the element counts of the levels (increasing,
 /// the case's among them), the index of the case's, and whether the far
 /// wake is checked. `None` with `off`, or where the case cannot be run at
-/// other counts (a flap: the hinge must sit on an element boundary),
-/// with the reason.
+/// coarser counts, with the reason. A flap's companions keep its hinge
+/// where it is: their counts are the multiples of [`hinge_step`] at or
+/// below a quarter and a half of the case's.
 pub fn plan(case: &Case, mode: ErrorBarMode) -> Result<(Vec<usize>, usize, bool), String> {
     let n = case.aero.elements;
-    if case.section.flap.is_some() {
-        return Err(
-            "not computed with a flap (its hinge sits on an element boundary, which \
-                    other element counts move)"
-                .into(),
-        );
-    }
+    let step = hinge_step(case);
+    let down = |count: usize| count / step * step;
     // A truncated free wake is measured against the whole wake (the far
     // part amalgamated, which keeps it at a fraction of the cost).
     let far_wake = case.aero_info().has_wake
@@ -92,13 +121,27 @@ pub fn plan(case: &Case, mode: ErrorBarMode) -> Result<(Vec<usize>, usize, bool)
         && case.aero.far_wake == crate::aero::lattice::FarWake::Free;
     match mode {
         ErrorBarMode::Off => Err("lco.error_bar = \"off\"".into()),
-        ErrorBarMode::Full => Ok((vec![(n / 2).max(2), n, 2 * n], 1, far_wake)),
+        ErrorBarMode::Full => {
+            let coarse = down((n / 2).max(2));
+            if coarse >= 2 && hinge_fits(case, coarse) {
+                Ok((vec![coarse, n, 2 * n], 1, far_wake))
+            } else {
+                Ok((vec![n, 2 * n, 4 * n], 0, far_wake))
+            }
+        }
         ErrorBarMode::Auto => {
-            let (quarter, half) = ((n + 2) / 4, n.div_ceil(2));
-            if quarter >= MIN_COMPANION_ELEMENTS && quarter < half {
+            let (quarter, half) = (down((n + 2) / 4), down(n.div_ceil(2)));
+            let fits = |c: usize| c >= MIN_COMPANION_ELEMENTS && hinge_fits(case, c);
+            if fits(quarter) && quarter < half && half < n {
                 Ok((vec![quarter, half, n], 2, far_wake))
-            } else if half >= MIN_COMPANION_ELEMENTS && half < n {
+            } else if fits(half) && half < n {
                 Ok((vec![half, n], 1, far_wake))
+            } else if step > 1 {
+                Err(format!(
+                    "aero.elements = {n} has no coarser counts that keep the flap's hinge where \
+                     it is (multiples of {step}, at least {MIN_COMPANION_ELEMENTS} elements and 2 \
+                     on each side of the hinge); lco.error_bar = \"full\" uses finer ones"
+                ))
             } else {
                 Err(format!(
                     "aero.elements = {n} is too few for coarser companions (at least \
