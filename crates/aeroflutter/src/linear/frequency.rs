@@ -41,7 +41,8 @@ pub enum Input {
     Plunge,
     /// A prescribed harmonic flap deflection, per radian (the section
     /// held; a model with a flap coordinate,
-    /// [`super::LinearModel::with_flap_coordinate`]).
+    /// [`super::LinearModel::with_flap_coordinate`]; without one, no
+    /// response).
     Flap,
 }
 
@@ -168,7 +169,10 @@ fn held_response(model: &LinearModel, input: Input, k: f64) -> Response {
         Input::Gust => {}
         Input::Pitch => (xs[1], xs[3]) = (one, i * omega),
         Input::Plunge => (xs[0], xs[2]) = (Complex64::new(b, 0.0), i * omega * b),
-        Input::Flap => (xs[4], xs[5]) = (one, i * omega),
+        // A model without a flap coordinate has no flap to drive: no
+        // response (its slot 4 is a harvester's voltage, if anything).
+        Input::Flap if model.has_flap() => (xs[4], xs[5]) = (one, i * omega),
+        Input::Flap => {}
     }
     let phi_g = if input == Input::Gust {
         gust_functionals(model, omega)
