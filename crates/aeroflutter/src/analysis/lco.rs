@@ -386,15 +386,16 @@ pub fn measures(x: &[f64], period_samples: f64) -> Measures {
 /// The measures of the settled response in `record`: its dominant
 /// frequency (from the last `2 measure_cycles` guessed periods), the
 /// window of the last `measure_cycles` periods, and each quantity's
-/// measures and spectral peaks over it.
-#[allow(clippy::type_complexity)]
+/// measures and spectral peaks over it (with `flap`, a free flap's measures
+/// too, over the same periods).
 fn measure(
     record: &[Observation],
     options: &SettleOptions,
     dt: f64,
     guess_steps: f64,
     check_every: usize,
-) -> (f64, Vec<Observation>, [Measures; 6], [Vec<Peak>; 6]) {
+    flap: bool,
+) -> Measured {
     let alpha: Vec<f64> = record.iter().map(|o| o.values[1]).collect();
     let probe = &alpha[alpha
         .len()
@@ -421,22 +422,25 @@ fn measure(
         let (f, a) = amplitude_spectrum(&x, dt);
         sp[q] = peaks(&f, &a, 1e-3, 8, main_lobe(x.len(), dt));
     }
-    (dominant, window, ms, sp)
+    // A free flap's quantities over the same window, with the same periods.
+    let flap = flap.then(|| {
+        std::array::from_fn(|q| {
+            let x: Vec<f64> = window.iter().map(|o| o.flap[q]).collect();
+            measures(&x, period_samples)
+        })
+    });
+    (dominant, window, ms, sp, flap)
 }
 
-/// The measures of a flap's quantities over the measure `window`, with the
-/// periods of the pitch's `dominant` angular frequency (rad per time unit).
-fn flap_measures(window: &[Observation], dominant: f64, dt: f64) -> [Measures; 3] {
-    let period_samples = if dominant > 0.0 {
-        2.0 * std::f64::consts::PI / dominant / dt
-    } else {
-        window.len() as f64
-    };
-    std::array::from_fn(|q| {
-        let x: Vec<f64> = window.iter().map(|o| o.flap[q]).collect();
-        measures(&x, period_samples)
-    })
-}
+/// What [`measure`] gives: the dominant frequency, the measure window, the
+/// section's measures and spectral peaks, and a free flap's measures.
+type Measured = (
+    f64,
+    Vec<Observation>,
+    [Measures; 6],
+    [Vec<Peak>; 6],
+    Option<[Measures; 3]>,
+);
 
 /// The angular frequency (radians per sample) of `x` from its upward
 /// crossings of its mean, when each period crosses once: every interval
@@ -555,10 +559,14 @@ pub fn settle_into<S: LimitCycleSystem>(
             steps += 1;
         }
     }
-    let (dominant, window, ms, sp) = measure(record, options, dt, guess_steps, check_every);
-    let flap_measures = system
-        .has_flap()
-        .then(|| flap_measures(&window, dominant, dt));
+    let (dominant, window, ms, sp, flap_measures) = measure(
+        record,
+        options,
+        dt,
+        guess_steps,
+        check_every,
+        system.has_flap(),
+    );
     let (predicted_amplitude, amplitude_error, amplitude_drift) = if at_rest {
         (Some(0.0), 0.0, 0.0)
     } else {
