@@ -12,12 +12,16 @@
 //! A^-1 = [[A11^-1 + C S^-1 D, -C S^-1], [-S^-1 D, S^-1]]
 //! ```
 //!
-//! about a quarter of the work of inverting `A` whole at a hinge at 75 %
-//! chord (measured in the benchmarks' note, docs/performance.md).
+//! The solver keeps `A11^-1`, `A21`, `C` and `S^-1` and applies `A^-1`
+//! from them ([`super::inverse`]) instead of assembling it: the rebuild is
+//! the two cross blocks, `C`, `S` and the inversion of `S`, about a tenth
+//! of the work of inverting `A` whole at a hinge at 75 % chord.
 
-use super::solve::{CirculationSolver, invert};
+use super::inverse::{BlockInverse, invert};
+use super::solve::CirculationSolver;
 use super::{Plate, Pose};
 use std::f64::consts::PI;
+use std::sync::Arc;
 
 /// The constant part of a flapped plate's system: `A11^-1` and the sizes.
 #[derive(Debug, Clone, PartialEq)]
@@ -27,7 +31,7 @@ pub struct DeflectedSystem {
     /// Elements ahead of the hinge.
     m: usize,
     /// `A11^-1`, row-major `m x m`.
-    main_inverse: Vec<f64>,
+    main_inverse: Arc<Vec<f64>>,
 }
 
 impl DeflectedSystem {
@@ -43,7 +47,7 @@ impl DeflectedSystem {
         Self {
             n,
             m,
-            main_inverse: invert(m, a),
+            main_inverse: Arc::new(invert(m, a)),
         }
     }
 
@@ -70,7 +74,7 @@ impl DeflectedSystem {
             dy * k * nx - dx * k * ny
         };
         let inv11 = &self.main_inverse;
-        // C = A11^-1 A12 (m x f), D = A21 A11^-1 (f x m).
+        // C = A11^-1 A12 (m x f).
         let a12: Vec<f64> = (0..m)
             .flat_map(|i| (0..f).map(move |j| (i, m + j)))
             .map(|(i, j)| influence(i, j))
@@ -81,65 +85,36 @@ impl DeflectedSystem {
             .collect();
         let mut c = vec![0.0; m * f];
         for i in 0..m {
+            let row = &mut c[i * f..(i + 1) * f];
             for k in 0..m {
                 let v = inv11[i * m + k];
-                for j in 0..f {
-                    c[i * f + j] += v * a12[k * f + j];
-                }
-            }
-        }
-        let mut d = vec![0.0; f * m];
-        for i in 0..f {
-            for k in 0..m {
-                let v = a21[i * m + k];
-                for j in 0..m {
-                    d[i * m + j] += v * inv11[k * m + j];
+                for (cj, a) in row.iter_mut().zip(&a12[k * f..(k + 1) * f]) {
+                    *cj += v * a;
                 }
             }
         }
         // S = A22 - A21 C, inverted.
         let mut s = vec![0.0; f * f];
         for i in 0..f {
-            for j in 0..f {
-                let cross: f64 = (0..m).map(|k| a21[i * m + k] * c[k * f + j]).sum();
-                s[i * f + j] = CirculationSolver::influence(m + i, m + j) - cross;
+            let row = &mut s[i * f..(i + 1) * f];
+            for (j, sj) in row.iter_mut().enumerate() {
+                *sj = CirculationSolver::influence(m + i, m + j);
             }
-        }
-        let s_inv = invert(f, s);
-        // B21 = -S^-1 D (f x m), B12 = -C S^-1 (m x f).
-        let mut b21 = vec![0.0; f * m];
-        for i in 0..f {
-            for k in 0..f {
-                let v = s_inv[i * f + k];
-                for j in 0..m {
-                    b21[i * m + j] -= v * d[k * m + j];
+            for k in 0..m {
+                let v = a21[i * m + k];
+                for (sj, ckj) in row.iter_mut().zip(&c[k * f..(k + 1) * f]) {
+                    *sj -= v * ckj;
                 }
             }
         }
-        let mut b12 = vec![0.0; m * f];
-        for i in 0..m {
-            for k in 0..f {
-                let v = c[i * f + k];
-                for j in 0..f {
-                    b12[i * f + j] -= v * s_inv[k * f + j];
-                }
-            }
-        }
-        let mut inverse = vec![0.0; n * n];
-        for i in 0..m {
-            for j in 0..m {
-                // A11^-1 + C S^-1 D = A11^-1 - C B21.
-                let cb: f64 = (0..f).map(|k| c[i * f + k] * b21[k * m + j]).sum();
-                inverse[i * n + j] = inv11[i * m + j] - cb;
-            }
-            inverse[i * n + m..i * n + n].copy_from_slice(&b12[i * f..(i + 1) * f]);
-        }
-        for i in 0..f {
-            let row = (m + i) * n;
-            inverse[row..row + m].copy_from_slice(&b21[i * m..(i + 1) * m]);
-            inverse[row + m..row + n].copy_from_slice(&s_inv[i * f..(i + 1) * f]);
-        }
-        CirculationSolver::from_inverse(n, inverse)
+        CirculationSolver::from_blocks(BlockInverse {
+            m,
+            f,
+            main_inverse: Arc::clone(inv11),
+            a21,
+            c,
+            schur_inverse: invert(f, s),
+        })
     }
 }
 
@@ -170,11 +145,18 @@ mod tests {
                 for (x, y) in a.iter().zip(&b) {
                     assert!((x - y).abs() < 1e-11 * scale, "n {n} beta {beta}: {x} {y}");
                 }
-                let ones = vec![1.0; n];
-                let (wa, wb) = (direct.functional(&ones), blocks.functional(&ones));
-                for (x, y) in wa.iter().zip(&wb) {
-                    assert!((x - y).abs() < 1e-11 * scale.max(1.0), "{x} {y}");
+                for u in [vec![1.0; n], rhs.clone()] {
+                    let (wa, wb) = (direct.functional(&u), blocks.functional(&u));
+                    for (x, y) in wa.iter().zip(&wb) {
+                        assert!((x - y).abs() < 1e-11 * scale.max(1.0), "{x} {y}");
+                    }
                 }
+                // The shed vortex's solve (the column sums) agrees too.
+                let column: Vec<f64> = (0..n).map(|i| 0.02 / (1.0 + (n - i) as f64)).collect();
+                let (mut ga, mut gb) = (vec![0.0; n], vec![0.0; n]);
+                let sa = direct.solve(&rhs, &column, 0.3, &mut ga);
+                let sb = blocks.solve(&rhs, &column, 0.3, &mut gb);
+                assert!((sa - sb).abs() < 1e-11 * sa.abs().max(1.0), "{sa} {sb}");
             }
         }
     }

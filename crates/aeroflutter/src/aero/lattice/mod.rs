@@ -17,6 +17,7 @@ pub mod amalgamate;
 pub mod deflected;
 mod dispatch;
 pub mod fmm;
+pub mod inverse;
 pub mod kernel;
 pub mod leading_edge;
 pub mod lesp;

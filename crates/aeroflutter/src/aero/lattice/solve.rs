@@ -16,6 +16,7 @@
 //! matrix-vector product, `O(Nel^2)`, by block elimination:
 //! `Gw = (K - w.r) / (1 - w.b)` with `w = 1^T A^{-1}`, then `G = A^{-1}(r - b Gw)`.
 
+use super::inverse::{BlockInverse, Inverse, invert};
 use super::{Plate, Pose};
 use std::f64::consts::PI;
 
@@ -23,8 +24,8 @@ use std::f64::consts::PI;
 #[derive(Debug, Clone, PartialEq)]
 pub struct CirculationSolver {
     n: usize,
-    /// `A^{-1}`, row-major.
-    inverse: Vec<f64>,
+    /// `A^{-1}`, dense or by blocks.
+    inverse: Inverse,
     /// `w = 1^T A^{-1}`.
     column_sums: Vec<f64>,
 }
@@ -82,6 +83,19 @@ impl CirculationSolver {
             .collect();
         Self {
             n,
+            inverse: Inverse::Dense(inverse),
+            column_sums,
+        }
+    }
+
+    /// The solver of a deflected flap's influence matrix, from the factors
+    /// of its Schur complement.
+    pub(super) fn from_blocks(blocks: BlockInverse) -> Self {
+        let n = blocks.m + blocks.f;
+        let inverse = Inverse::Blocks(blocks);
+        let column_sums = inverse.apply_transpose(&vec![1.0; n]);
+        Self {
+            n,
             inverse,
             column_sums,
         }
@@ -95,25 +109,15 @@ impl CirculationSolver {
     /// `A^{-1} v`: the bound circulations that cancel the normal velocity
     /// `v` at the control points with no shed vortex (a steady solution).
     pub fn apply_inverse(&self, v: &[f64]) -> Vec<f64> {
-        let n = self.n;
-        (0..n)
-            .map(|i| {
-                self.inverse[i * n..(i + 1) * n]
-                    .iter()
-                    .zip(v)
-                    .map(|(a, x)| a * x)
-                    .sum()
-            })
-            .collect()
+        let mut out = vec![0.0; self.n];
+        self.inverse.apply(&v[..self.n], &mut out);
+        out
     }
 
     /// `u^T A^{-1}`: the row vector that maps a right-hand side to the
     /// functional `u . G` of the circulations it produces.
     pub fn functional(&self, u: &[f64]) -> Vec<f64> {
-        let n = self.n;
-        (0..n)
-            .map(|j| (0..n).map(|i| u[i] * self.inverse[i * n + j]).sum())
-            .collect()
+        self.inverse.apply_transpose(&u[..self.n])
     }
 
     /// Solves for the bound circulations (written into `gamma`) and returns
@@ -130,14 +134,12 @@ impl CirculationSolver {
             .map(|(w, b)| w * b)
             .sum();
         let shed = (kelvin - wr) / (1.0 - wb);
-        for (i, g) in gamma.iter_mut().enumerate().take(n) {
-            let row = &self.inverse[i * n..(i + 1) * n];
-            *g = row
-                .iter()
-                .zip(rhs.iter().zip(column))
-                .map(|(a, (r, b))| a * (r - b * shed))
-                .sum();
-        }
+        let v: Vec<f64> = rhs[..n]
+            .iter()
+            .zip(column)
+            .map(|(r, b)| r - b * shed)
+            .collect();
+        self.inverse.apply(&v, &mut gamma[..n]);
         shed
     }
 
@@ -187,58 +189,12 @@ impl CirculationSolver {
         }
         let gt = (b1 * a22 - a12 * b2) / det;
         let gl = (a11 * b2 - a21 * b1) / det;
-        let n = self.n;
-        for (i, g) in gamma.iter_mut().enumerate().take(n) {
-            let row = &self.inverse[i * n..(i + 1) * n];
-            *g = (0..n)
-                .map(|j| row[j] * (rhs[j] - trailing[j] * gt - leading[j] * gl))
-                .sum();
-        }
+        let v: Vec<f64> = (0..self.n)
+            .map(|j| rhs[j] - trailing[j] * gt - leading[j] * gl)
+            .collect();
+        self.inverse.apply(&v, &mut gamma[..self.n]);
         Some((gt, gl))
     }
-}
-
-/// Gauss-Jordan inversion with partial pivoting of a dense `n x n` matrix.
-/// The lumped-vortex matrix is well conditioned (diagonally dominant in
-/// structure), so this is accurate to round-off for the sizes used here.
-///
-/// Not faer: the inverse is formed once per plate and then applied by
-/// [`CirculationSolver::solve`] every corrector evaluation; replacing it by
-/// faer's LU would change the bits of every history, for a step that runs
-/// once per plate.
-pub(super) fn invert(n: usize, mut a: Vec<f64>) -> Vec<f64> {
-    let mut inv = vec![0.0; n * n];
-    for i in 0..n {
-        inv[i * n + i] = 1.0;
-    }
-    for col in 0..n {
-        let pivot = (col..n)
-            .max_by(|&p, &q| a[p * n + col].abs().total_cmp(&a[q * n + col].abs()))
-            .unwrap_or(col);
-        if pivot != col {
-            for k in 0..n {
-                a.swap(col * n + k, pivot * n + k);
-                inv.swap(col * n + k, pivot * n + k);
-            }
-        }
-        let p = a[col * n + col];
-        for k in 0..n {
-            a[col * n + k] /= p;
-            inv[col * n + k] /= p;
-        }
-        for row in 0..n {
-            if row != col {
-                let f = a[row * n + col];
-                if f != 0.0 {
-                    for k in 0..n {
-                        a[row * n + k] -= f * a[col * n + k];
-                        inv[row * n + k] -= f * inv[col * n + k];
-                    }
-                }
-            }
-        }
-    }
-    inv
 }
 
 #[cfg(test)]
