@@ -46,18 +46,28 @@ pub struct BlockInverse {
 impl Inverse {
     /// `A^-1 v`, written into `out` (both of the plate's length).
     pub fn apply(&self, v: &[f64], out: &mut [f64]) {
+        self.apply_with(|j| v[j], out);
+    }
+
+    /// `A^-1 v` into `out`, with `v`'s entries given by `v(j)` (evaluated
+    /// where they are used, so that a right-hand side made of parts needs
+    /// no vector of its own on a dense inverse).
+    pub fn apply_with(&self, v: impl Fn(usize) -> f64, out: &mut [f64]) {
+        let n = out.len();
         match self {
             Inverse::Dense(inverse) => {
-                let n = v.len();
-                for (i, o) in out.iter_mut().enumerate().take(n) {
+                for (i, o) in out.iter_mut().enumerate() {
                     *o = inverse[i * n..(i + 1) * n]
                         .iter()
-                        .zip(v)
-                        .map(|(a, x)| a * x)
+                        .enumerate()
+                        .map(|(j, a)| a * v(j))
                         .sum();
                 }
             }
-            Inverse::Blocks(blocks) => blocks.apply(v, out),
+            Inverse::Blocks(blocks) => {
+                let v: Vec<f64> = (0..n).map(v).collect();
+                blocks.apply(&v, out);
+            }
         }
     }
 

@@ -134,12 +134,8 @@ impl CirculationSolver {
             .map(|(w, b)| w * b)
             .sum();
         let shed = (kelvin - wr) / (1.0 - wb);
-        let v: Vec<f64> = rhs[..n]
-            .iter()
-            .zip(column)
-            .map(|(r, b)| r - b * shed)
-            .collect();
-        self.inverse.apply(&v, &mut gamma[..n]);
+        self.inverse
+            .apply_with(|j| rhs[j] - column[j] * shed, &mut gamma[..n]);
         shed
     }
 
@@ -189,10 +185,10 @@ impl CirculationSolver {
         }
         let gt = (b1 * a22 - a12 * b2) / det;
         let gl = (a11 * b2 - a21 * b1) / det;
-        let v: Vec<f64> = (0..self.n)
-            .map(|j| rhs[j] - trailing[j] * gt - leading[j] * gl)
-            .collect();
-        self.inverse.apply(&v, &mut gamma[..self.n]);
+        self.inverse.apply_with(
+            |j| rhs[j] - trailing[j] * gt - leading[j] * gl,
+            &mut gamma[..self.n],
+        );
         Some((gt, gl))
     }
 }
