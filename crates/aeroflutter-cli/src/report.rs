@@ -21,6 +21,8 @@ pub struct Report {
     quick: bool,
     wall: f64,
     timings: Vec<(String, f64, bool)>,
+    /// Each stage's far-wake rule, in the order of `timings`.
+    wake_rules: Vec<String>,
     failures: Vec<String>,
     /// The claims table.
     pub claims: Vec<Claim>,
@@ -206,6 +208,10 @@ impl Report {
                 .iter()
                 .map(|(n, t, c)| (n.to_string(), *t, *c))
                 .collect(),
+            wake_rules: timings
+                .iter()
+                .map(|(n, _, _)| stage_wake_rule(out, n))
+                .collect(),
             failures: failures.to_vec(),
             claims,
             headline,
@@ -259,7 +265,7 @@ impl Report {
             m.push_str(&format!("### {caption}\n\n![{caption}]({path})\n\n"));
         }
         m.push_str("## Data files\n\n");
-        for (name, t, cached) in &self.timings {
+        for ((name, t, cached), rule) in self.timings.iter().zip(&self.wake_rules) {
             m.push_str(&format!(
                 "- `{name}/` ({}): ",
                 if *cached {
@@ -268,7 +274,7 @@ impl Report {
                     format!("{t:.1} s")
                 }
             ));
-            m.push_str(&format!("[{name}]({name}/)\n"));
+            m.push_str(&format!("[{name}]({name}/); far wake: {rule}\n"));
         }
         if !self.failures.is_empty() {
             m.push_str("\n## Failures\n\n");
@@ -655,6 +661,41 @@ fn convergence_rows(out: &Path, v0: Option<f64>) -> Vec<(String, String)> {
         }
     }
     convergence
+}
+
+/// The far-wake rule the stage `name` ran with, from its output document's
+/// `far_wake` (the time-domain runs), or what stands in for it.
+fn stage_wake_rule(out: &Path, name: &str) -> String {
+    for file in [
+        "summary.json",
+        "lco.json",
+        "bifurcation.json",
+        "flutter.json",
+        "damping.json",
+    ] {
+        let doc = stage_json(out, name, file);
+        if doc.is_null() {
+            continue;
+        }
+        let rule = &doc["far_wake"];
+        return match rule["rule"].as_str() {
+            Some("amalgamate") => format!(
+                "amalgamated beyond {} chords (estimated effect {})",
+                f(&rule["beyond_chords"]),
+                rule["estimated_relative_effect"]
+                    .as_f64()
+                    .map_or("not estimated".into(), |e| format!("below {e:.0e}"))
+            ),
+            Some("free") if f(&rule["wake_length_chords"]) > 0.0 => {
+                format!("free, cut at {} chords", f(&rule["wake_length_chords"]))
+            }
+            Some("free") => "free (the paper's model)".into(),
+            Some(other) => other.to_string(),
+            None if file == "flutter.json" => "the linear model's own".into(),
+            None => "as the case file".into(),
+        };
+    }
+    "none (no time-domain run)".into()
 }
 
 /// JSON of the output file `file` of the reproduction's stage `name` under

@@ -556,23 +556,41 @@ fn a_cycle_carries_its_discretisation_error_bar() {
         est / truth < 1.5 && truth / est < 1.5,
         "{est} against {truth}"
     );
-    // The far wake: truncation at 60 chords against the whole wake
-    // (amalgamated in the companion), and the whole free wake here.
-    let free = lco_json(&[cycle[0], cycle[1], "lco.error_bar=off", "--wake-length 0"]);
+    // The far wake, amalgamated by default with every vortex kept: within
+    // its stated effect (1e-3 of the amplitude) of the whole free wake,
+    // which the whole uncertainty covers, as it covers 40 elements.
+    let free = lco_json(&[
+        cycle[0],
+        cycle[1],
+        "lco.error_bar=off",
+        "aero.far_wake=free",
+        "--wake-length 0",
+    ]);
     let a = |d: &serde_json::Value| d["amplitude"]["alpha"].as_f64().unwrap();
-    let change = bar["far_wake"]["amplitude_change"].as_f64().unwrap();
-    let free_change = a(&doc) - a(&free);
+    assert_eq!(doc["far_wake"]["rule"], "amalgamate");
+    assert_eq!(doc["wake_length_chords"], 0.0);
+    assert!(bar["far_wake"].is_null(), "{bar}");
+    let effect = doc["far_wake"]["estimated_relative_effect"]
+        .as_f64()
+        .unwrap();
+    let moved = a(&doc) - a(&free);
+    assert!(moved.abs() <= effect * a(&free), "{moved} against {effect}");
+    let u = doc["amplitude_uncertainty"].as_f64().unwrap();
+    assert!(u >= (a(&doc) - a(&fine)).abs() && u >= moved.abs(), "{u}");
+    // A free far wake is cut at 60 chords, and its error bar measures the
+    // cut against the whole wake (amalgamated in the companion): the
+    // change matches the whole free wake's to 10 %, and is covered.
+    let cut = lco_json(&[cycle[0], cycle[1], "aero.far_wake=free"]);
+    assert_eq!(cut["wake_length_chords"], 60.0);
+    let change = cut["error_bar"]["far_wake"]["amplitude_change"]
+        .as_f64()
+        .unwrap();
+    let free_change = a(&cut) - a(&free);
     assert!(
         (change / free_change - 1.0).abs() < 0.1,
         "{change} against {free_change}"
     );
-    // The whole uncertainty covers the amplitude at 40 elements and the
-    // one with the whole wake.
-    let u = doc["amplitude_uncertainty"].as_f64().unwrap();
-    assert!(
-        u >= (a(&doc) - a(&fine)).abs() && u >= free_change.abs(),
-        "{u}"
-    );
+    assert!(cut["amplitude_uncertainty"].as_f64().unwrap() >= free_change.abs());
 }
 
 #[test]

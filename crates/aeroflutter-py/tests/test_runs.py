@@ -74,10 +74,13 @@ def test_dtypes_shapes_and_summary():
     assert h.rows == 401 and h["step"][-1] == 400
     n = run.wake["x"].shape
     assert all(run.wake[k].shape == n for k in ("x", "y", "gamma", "x_over_c", "y_over_c", "leading_edge"))
-    assert n == (400,)  # one vortex shed per step, none dropped
+    # One vortex shed per step over 40 chords; beyond 20 chords the far
+    # wake is merged (the default rule), so fewer are kept.
+    assert 200 < n[0] < 400
     assert run.summary["status"] == "completed" and run.summary["complete"] is True
     assert run.summary["steps_completed"] == 400
-    assert run.summary["wake_vortices"] == 400
+    assert run.summary["wake_vortices"] == n[0]
+    assert run.summary["far_wake"]["rule"] == "amalgamate"
     # Kelvin's theorem: bound + wake circulation stays zero.
     assert np.max(np.abs(h["total_circulation"])) < 1e-10
     assert h["s"][-1] == pytest.approx(400 / 5.0)  # U t / b with b = 5 element lengths

@@ -188,7 +188,9 @@ pub struct Case {
 impl Case {
     /// The paper's Table 1 case at `V = 2.0`, `alpha0 = 0`, released from a
     /// 0.5 degree pitch, 20 elements, `dtau = 1`, Lamb-Oseen core of radius
-    /// 0.05 elements, shed at 0.25 of the edge's last step, 3000 steps.
+    /// 0.05 elements, shed at 0.25 of the edge's last step, the far wake
+    /// amalgamated beyond 20 chords ([`crate::aero::lattice::Amalgamation::DEFAULT`];
+    /// the paper's model is [`crate::aero::lattice::FarWake::Free`]), 3000 steps.
     pub fn table1() -> Self {
         Self {
             section: Section::TABLE1,
@@ -206,7 +208,7 @@ impl Case {
                 shed_fraction: 0.25,
                 wake_length: 0.0,
                 wake_method: WakeMethod::Auto,
-                far_wake: crate::aero::lattice::FarWake::Free,
+                far_wake: crate::aero::lattice::FarWake::default(),
                 fmm_order: 24,
                 load_scheme: crate::aero::lattice::LoadScheme::Paper,
                 leading_edge: crate::aero::lattice::LeadingEdge::Attached,

@@ -306,7 +306,7 @@ pub fn resolve(
     }
     // Shedding's own vortex core unless the case sets one.
     let given = |key: &str| table.get("aero").and_then(|a| a.get(key)).is_some();
-    let (core_given, far_wake_given) = (given("core_radius"), given("far_wake"));
+    let core_given = given("core_radius");
     let file = CaseFile::deserialize(toml::Value::Table(table));
     let mut file = match file {
         Ok(f) => f,
@@ -319,13 +319,6 @@ pub fn resolve(
     let shedding_core = shedding_core_radius(file.aero.time_step);
     let mut warnings = Vec::new();
     if file.aero.leading_edge == "lesp" {
-        // Shedding doubles the vortices and its cloud crowds the
-        // multipole tree: the far wake is amalgamated unless the case
-        // says otherwise (a plate held at 16 deg, 3000 steps: 2.2 times
-        // the attached run instead of 6.4; its mean lift moves by 1e-4).
-        if !far_wake_given {
-            file.aero.far_wake = "amalgamate".into();
-        }
         if !core_given {
             file.aero.core_radius = shedding_core;
         } else if file.aero.core_radius < 0.5 {

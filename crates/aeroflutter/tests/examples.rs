@@ -32,10 +32,18 @@ fn run_example(name: &str) -> String {
 #[test]
 fn step_by_hand_runs_and_keeps_kelvin() {
     let text = run_example("step_by_hand");
-    assert!(
-        text.contains("after 2000 steps: 2000 wake vortices"),
-        "{text}"
-    );
+    // "after 2000 steps: N wake vortices, total circulation X": one vortex
+    // shed a step, fewer kept (the far wake amalgamated beyond 20 chords,
+    // 400 semichords of travel here), and Kelvin's theorem to round-off.
+    let line = text
+        .lines()
+        .find(|l| l.starts_with("after 2000 steps: "))
+        .expect(&text);
+    let words: Vec<&str> = line.split_whitespace().collect();
+    let kept: usize = words[3].parse().expect(line);
+    let total: f64 = words[words.len() - 1].parse().expect(line);
+    assert!(kept > 100 && kept < 2000, "{line}");
+    assert!(total.abs() < 1e-12, "{line}");
 }
 
 #[test]

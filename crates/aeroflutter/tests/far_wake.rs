@@ -21,6 +21,7 @@ fn amalgamated(mut case: Case, beyond_chords: f64, tolerance: f64) -> Case {
 /// oscillation of a few degrees), 3000 steps: 300 chords of wake.
 fn growing() -> Case {
     let mut case = Case::table1();
+    case.aero.far_wake = FarWake::Free;
     case.aero.elements = 10;
     case.reduced_velocity = 2.1;
     case.steps = 3000;
@@ -82,6 +83,7 @@ fn the_amalgamated_wake_stops_growing() {
 #[test]
 fn amalgamation_keeps_the_flutter_speed() {
     let mut case = Case::table1();
+    case.aero.far_wake = FarWake::Free;
     case.aero.elements = 10;
     let options = FlutterOptions {
         tolerance: 1e-4,

@@ -67,6 +67,9 @@ fn linear_model_matches_the_nonlinear_model_to_second_order() {
         (8.0, 2.2, LoadScheme::SecondOrder),
     ] {
         let mut case = Case::table1();
+        // The linear model linearises the free wake (a merge of the far
+        // wake is not differentiable).
+        case.aero.far_wake = aeroflutter::aero::lattice::FarWake::Free;
         case.aero.load_scheme = scheme;
         case.preset_angle = f64::to_radians(deg);
         case.aero.elements = 10;

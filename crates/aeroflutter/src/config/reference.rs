@@ -170,7 +170,7 @@ pub const KEY_DOCS: &[KeyDoc] = &[
     },
     KeyDoc {
         keys: &["aero.wake_length"],
-        meaning: "far-wake truncation: vortices more than this many chords behind the trailing edge are dropped (their circulation still counts in Kelvin's theorem); 0 keeps all. `lco` and `bifurcation` use 60 unless set",
+        meaning: "far-wake truncation: vortices more than this many chords behind the trailing edge are dropped (their circulation still counts in Kelvin's theorem); 0 keeps all. With `aero.far_wake = \"free\"`, `lco`, `bifurcation` and `harvest` use 60 unless set (with the default amalgamated far wake they keep every vortex)",
         allowed: ">= 0",
     },
     KeyDoc {
@@ -180,7 +180,7 @@ pub const KEY_DOCS: &[KeyDoc] = &[
     },
     KeyDoc {
         keys: &["aero.far_wake"],
-        meaning: "`\"free\"`: every wake vortex moves freely (the paper's model); `\"amalgamate\"`: beyond `aero.amalgamate_beyond_chords` the vortices of one sign in one cell merge into one at their circulation's centroid, after every step (circulation and first moments kept; the cost per step stops growing; see docs/performance.md); with `aero.leading_edge = \"lesp\"` and not set: `\"amalgamate\"`",
+        meaning: "`\"free\"`: every wake vortex moves freely (the paper's model); `\"amalgamate\"`: beyond `aero.amalgamate_beyond_chords` the vortices of one sign in one cell merge into one at their circulation's centroid, after every step (circulation and first moments kept; the cost per step stops growing; its effect on loads, flutter speeds and cycles is below 1e-3 of them at the defaults, see docs/performance.md)",
         allowed: "one of these",
     },
     KeyDoc {

@@ -20,10 +20,7 @@ pub const DEFAULT_LESP_CRITICAL: f64 = 0.19;
 
 /// The defaults of `aero.amalgamate_beyond_chords` and
 /// `aero.amalgamate_tolerance` (used when `aero.far_wake = "amalgamate"`).
-pub const DEFAULT_AMALGAMATION: Amalgamation = Amalgamation {
-    beyond_chords: 20.0,
-    tolerance: 0.1,
-};
+pub const DEFAULT_AMALGAMATION: Amalgamation = Amalgamation::DEFAULT;
 
 /// A case file as written by the user: nondimensional units of the paper,
 /// angles in degrees. Every key has a default (the paper's Table 1 case).

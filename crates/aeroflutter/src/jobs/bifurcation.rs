@@ -220,6 +220,8 @@ pub struct BifurcationDocument {
     pub unsettled_points: usize,
     /// Far-wake truncation, chords.
     pub wake_length_chords: f64,
+    /// The far-wake rule every point ran with and its estimated effect.
+    pub far_wake: super::far_wake::FarWakeRule,
     /// Load spikes over every point's measured cycles (the load guard).
     pub load_spikes: usize,
     /// Wall time, seconds.
@@ -484,6 +486,7 @@ impl BifurcationJob {
             unsettled_points: rows.iter().filter(|r| !r.2.cycle.settled).count(),
             attached_flow_valid: worst.is_none_or(|w| !super::envelope::separated(w.2, critical)),
             wake_length_chords: base.aero.wake_length,
+            far_wake: super::far_wake::FarWakeRule::of(base),
             load_spikes,
             wall_time_s: started.elapsed().as_secs_f64(),
             inputs: resolved.file.clone(),

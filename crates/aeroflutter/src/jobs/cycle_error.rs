@@ -240,6 +240,13 @@ pub struct CycleErrorBar {
     /// The far-wake truncation's effect (`null`: no truncated wake, or
     /// off).
     pub far_wake: Option<FarWakeSensitivity>,
+    /// The far-wake rule's estimated effect: relative on the amplitude,
+    /// relative on the frequency, and the amplitude's floor in radians
+    /// (the amalgamation's measured bounds; 0 for the whole free wake and
+    /// where a truncated wake's is measured in `far_wake`; the document's
+    /// own `far_wake` states them).
+    #[serde(skip)]
+    pub far_wake_rule_effect: (f64, f64, f64),
     /// Why there is no error bar (`null`: there is one).
     pub not_computed: Option<String>,
     /// Wall seconds the companion runs took (beside the cycle's own run,
@@ -258,6 +265,7 @@ impl CycleErrorBar {
             amplitude: empty(),
             frequency: empty(),
             far_wake: None,
+            far_wake_rule_effect: rule_effect(case),
             not_computed: Some(reason.clone()),
             companion_wall_time_s: 0.0,
         }
@@ -311,10 +319,21 @@ impl CycleErrorBar {
             amplitude,
             frequency,
             far_wake,
+            far_wake_rule_effect: rule_effect(case),
             not_computed: None,
             companion_wall_time_s,
         }
     }
+}
+
+/// [`CycleErrorBar::far_wake_rule_effect`] of `case`.
+fn rule_effect(case: &Case) -> (f64, f64, f64) {
+    let rule = super::far_wake::FarWakeRule::of(case);
+    (
+        rule.estimated_relative_effect.unwrap_or(0.0),
+        rule.estimated_relative_frequency_effect.unwrap_or(0.0),
+        rule.estimated_amplitude_effect_floor_rad.unwrap_or(0.0),
+    )
 }
 
 /// The error-bar fields of a cycle's document (flattened into it).
@@ -360,8 +379,15 @@ impl CycleErrorFields {
         tolerance: f64,
     ) -> Self {
         let a = &bar.amplitude;
-        let far = bar.far_wake.map_or(0.0, |w| w.amplitude_change.abs());
-        let far_frequency = bar.far_wake.map_or(0.0, |w| w.frequency_change.abs());
+        let (rule, rule_frequency, floor) = bar.far_wake_rule_effect;
+        let far = bar.far_wake.map_or(0.0, |w| w.amplitude_change.abs())
+            + (rule * amplitude.abs()).max(floor);
+        let far_frequency = bar.far_wake.map_or(0.0, |w| w.frequency_change.abs())
+            + bar
+                .levels
+                .iter()
+                .find(|l| l.elements == elements)
+                .map_or(0.0, |l| rule_frequency * l.frequency);
         Self {
             amplitude_error_discretisation: a.error,
             frequency_error_discretisation: bar.frequency.error,

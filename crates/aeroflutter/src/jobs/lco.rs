@@ -223,6 +223,8 @@ pub struct LcoDocument {
     pub harvester: Option<super::harvest::HarvestMeasures>,
     /// Far-wake truncation, chords (0 keeps every vortex).
     pub wake_length_chords: f64,
+    /// The far-wake rule the cycle ran with and its estimated effect.
+    pub far_wake: super::far_wake::FarWakeRule,
     /// Wall time, seconds.
     pub wall_time_s: f64,
     /// The case file as resolved.
@@ -329,6 +331,7 @@ impl LcoDocument {
             ),
             harvester: super::harvest::window_measures(&resolved.file, case, cycle),
             wake_length_chords: case.aero.wake_length,
+            far_wake: super::far_wake::FarWakeRule::of(case),
             wall_time_s,
             inputs: resolved.file.clone(),
             units: LcoUnits {

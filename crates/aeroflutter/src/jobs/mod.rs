@@ -16,6 +16,7 @@ pub mod continuation;
 pub mod cycle_error;
 pub mod damping;
 pub mod envelope;
+pub mod far_wake;
 pub mod flap;
 pub mod flutter;
 pub mod freeplay;
@@ -311,7 +312,8 @@ impl WakeSnapshot {
 }
 
 /// The far-wake truncation used by long runs: the value asked for, else
-/// the case's `aero.wake_length`, else `default` chords; with a model
+/// the case's `aero.wake_length`, else, with a free far wake, `default`
+/// chords (an amalgamated far wake keeps every vortex: 0); with a model
 /// without a wake (the Wagner model), 0 (and asking for one is bad input).
 pub fn long_run_wake_length(
     asked: Option<f64>,
@@ -332,6 +334,7 @@ pub fn long_run_wake_length(
         )
         .into()),
         None if case.aero.wake_length > 0.0 => Ok(case.aero.wake_length),
+        None if case.aero.far_wake != crate::aero::lattice::FarWake::Free => Ok(0.0),
         None => Ok(default),
     }
 }

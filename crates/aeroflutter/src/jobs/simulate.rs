@@ -508,6 +508,8 @@ pub struct Summary {
     pub unconverged_steps: usize,
     /// Wake vortices at the end.
     pub wake_vortices: usize,
+    /// The far-wake rule the run used and its estimated effect.
+    pub far_wake: super::far_wake::FarWakeRule,
     /// Smallest leading-edge suction parameter of the run.
     pub lesp_min: f64,
     /// Largest leading-edge suction parameter of the run.
@@ -704,6 +706,7 @@ pub fn summary(resolved: &Resolved, run: &Run, outcome: &Outcome, timing: Timing
         max_corrector_iterations: history.iterations.iter().copied().max().unwrap_or(0),
         unconverged_steps: sim.unconverged_steps(),
         wake_vortices: sim.wake().len(),
+        far_wake: super::far_wake::FarWakeRule::of(case),
         lesp_min: lesp.min,
         lesp_max: lesp.max,
         lesp_critical: lesp.critical,

@@ -21,12 +21,12 @@
 use super::wake::Wake;
 use std::collections::HashMap;
 
-/// What becomes of the far wake.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+/// What becomes of the far wake (the default: amalgamated at
+/// [`Amalgamation::DEFAULT`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum FarWake {
     /// Every vortex moves freely (the paper's model).
-    #[default]
     Free,
     /// The vortices beyond a distance merged cell by cell.
     Amalgamate(Amalgamation),
@@ -45,6 +45,12 @@ pub struct Amalgamation {
     pub tolerance: f64,
 }
 
+impl Default for FarWake {
+    fn default() -> Self {
+        FarWake::Amalgamate(Amalgamation::DEFAULT)
+    }
+}
+
 /// A cell of the far wake and the sign of the vortices merged in it.
 type CellKey = (i64, i64, bool);
 
@@ -59,6 +65,14 @@ struct Sums {
 }
 
 impl Amalgamation {
+    /// The defaults of `aero.amalgamate_beyond_chords` and
+    /// `aero.amalgamate_tolerance`: merging from 20 chords behind the
+    /// trailing edge, in cells a tenth of their distance from it.
+    pub const DEFAULT: Amalgamation = Amalgamation {
+        beyond_chords: 20.0,
+        tolerance: 0.1,
+    };
+
     /// The cell of a vortex at `(x, y)`, `d = x - edge > start` from the
     /// trailing edge, with the first column starting at `start` (element
     /// lengths).

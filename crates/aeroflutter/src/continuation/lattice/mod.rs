@@ -171,6 +171,10 @@ impl LatticeShooting {
         }
         let mut case = case.clone();
         case.aero.wake_length = 0.0;
+        // The orbit's state is the wake the shooting keeps (cut to its own
+        // length each period): every vortex of it moves freely, since a
+        // merge (a vortex joining a cell) is not differentiable.
+        case.aero.far_wake = crate::aero::lattice::FarWake::Free;
         case.corrector = CorrectorOptions {
             // Never met: every step runs the fixed number of iterations.
             tolerance: f64::MIN_POSITIVE,

@@ -190,6 +190,8 @@ impl FlutterJob {
             wall_time_s,
             inputs: self.resolved.file.clone(),
             freeplay: None,
+            far_wake: (self.request.method != Method::Eigen)
+                .then(|| super::far_wake::FarWakeRule::of(base)),
             units: FlutterUnits {
                 flutter_speed: "U / (b w_alpha)",
                 flutter_frequency: "w / w_alpha",

@@ -276,6 +276,10 @@ pub struct FlutterDocument {
     pub inputs: config::CaseFile,
     /// What can be said of a section with pitch freeplay (`null` without).
     pub freeplay: Option<crate::jobs::freeplay::FreeplayDocument>,
+    /// The far-wake rule of the time-domain searches and its estimated
+    /// effect (`null` with `eigen` alone, whose linear model has its own
+    /// far wake, `linear.far_wake`).
+    pub far_wake: Option<crate::jobs::far_wake::FarWakeRule>,
     /// What the fields mean.
     pub units: FlutterUnits,
 }

@@ -1,0 +1,151 @@
+//! Which far-wake rule a result ran with, and its estimated effect
+//! (`far_wake` in `summary.json`, `lco.json`, `bifurcation.json` and
+//! `flutter.json`).
+//!
+//! The effect of amalgamation was measured against the free wake
+//! (docs/performance.md, "A far wake amalgamated"): over 3000 steps of a
+//! growing oscillation at 10 elements the pitch and `cn` move by 5.3e-4 of
+//! their motion at the defaults (20 chords, tolerance 0.1), by 2.3e-4 and
+//! 2.9e-4 at 40 chords or at tolerance 0.05, by 3e-3 at 10 chords or at
+//! tolerance 0.2; the paper's cycles' amplitudes by 4e-5 to 5.3e-4 of
+//! themselves, the cycles of the paper's branch at 4 deg by up to 3.1e-4
+//! rad (9.8e-4 of them; 1.8e-4 rad on a small cycle near the Hopf point),
+//! flutter speeds by 2e-6 (the paper's section and a low-k and a high-k
+//! one). The error falls as the settings
+//! tighten but follows no clean power of them, so the estimate is the
+//! measured bound, given only where the settings are at least as tight as
+//! the defaults.
+
+use crate::Case;
+use crate::aero::lattice::{Amalgamation, FarWake};
+use serde::Serialize;
+
+/// The measured bound of the default amalgamation's relative effect on
+/// loads, motions, cycle amplitudes and flutter speeds (see the module's
+/// note).
+pub const DEFAULT_RELATIVE_EFFECT: f64 = 1e-3;
+
+/// The measured bound of its relative effect on a cycle's frequency (the
+/// paper's cycles: 7e-6 to 2.6e-5).
+pub const DEFAULT_RELATIVE_FREQUENCY_EFFECT: f64 = 1e-4;
+
+/// The measured bound of its effect on a small cycle's pitch amplitude,
+/// radians: near a Hopf point the effect does not shrink with the cycle
+/// (the paper's branch at 4 deg: 1.8e-4 rad on a cycle of 0.028 rad, at
+/// most 3.1e-4 rad along it).
+pub const DEFAULT_AMPLITUDE_EFFECT_FLOOR: f64 = 5e-4;
+
+/// The far-wake rule of a result.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FarWakeRule {
+    /// `"amalgamate"`, `"free"`, or `"none"` (a model without a wake).
+    pub rule: &'static str,
+    /// With `"amalgamate"`: chords behind the trailing edge where merging
+    /// starts (`null` otherwise).
+    pub beyond_chords: Option<f64>,
+    /// With `"amalgamate"`: a cell's size over its distance (`null`
+    /// otherwise).
+    pub tolerance: Option<f64>,
+    /// The far-wake truncation, chords (0: every vortex kept).
+    pub wake_length_chords: f64,
+    /// Estimated relative effect of the rule on the result's loads,
+    /// amplitudes and speeds against the whole free wake (0 for the whole
+    /// free wake; `null` where it was not measured: an amalgamation looser
+    /// than the defaults, or a truncated wake, whose effect a cycle's
+    /// error bar measures as `far_wake`).
+    pub estimated_relative_effect: Option<f64>,
+    /// The same for a cycle's frequency.
+    pub estimated_relative_frequency_effect: Option<f64>,
+    /// The least estimated effect on a cycle's pitch amplitude, radians
+    /// (a cycle's estimate is the larger of this and the relative one).
+    pub estimated_amplitude_effect_floor_rad: Option<f64>,
+    /// What the estimate is.
+    pub note: &'static str,
+}
+
+impl FarWakeRule {
+    /// The rule of `case` (with its `aero.wake_length` as the result ran).
+    pub fn of(case: &Case) -> Self {
+        let truncated = case.aero.wake_length > 0.0;
+        let base = |rule, note| FarWakeRule {
+            rule,
+            beyond_chords: None,
+            tolerance: None,
+            wake_length_chords: case.aero.wake_length,
+            estimated_relative_effect: None,
+            estimated_relative_frequency_effect: None,
+            estimated_amplitude_effect_floor_rad: None,
+            note,
+        };
+        let exact = |rule| FarWakeRule {
+            estimated_relative_effect: Some(0.0),
+            estimated_relative_frequency_effect: Some(0.0),
+            estimated_amplitude_effect_floor_rad: Some(0.0),
+            ..rule
+        };
+        if !case.aero_info().has_wake {
+            return exact(base("none", "the model has no wake"));
+        }
+        match case.aero.far_wake {
+            FarWake::Free if truncated => base(
+                "free",
+                "the wake is truncated: its effect is not estimated here (a cycle's error \
+                 bar measures it against the whole wake)",
+            ),
+            FarWake::Free => exact(base("free", "every vortex moves freely: the paper's model")),
+            FarWake::Amalgamate(a) => FarWakeRule {
+                beyond_chords: Some(a.beyond_chords),
+                tolerance: Some(a.tolerance),
+                estimated_relative_effect: (!truncated && at_least_as_tight(&a))
+                    .then_some(DEFAULT_RELATIVE_EFFECT),
+                estimated_relative_frequency_effect: (!truncated && at_least_as_tight(&a))
+                    .then_some(DEFAULT_RELATIVE_FREQUENCY_EFFECT),
+                estimated_amplitude_effect_floor_rad: (!truncated && at_least_as_tight(&a))
+                    .then_some(DEFAULT_AMPLITUDE_EFFECT_FLOOR),
+                ..base(
+                    "amalgamate",
+                    if truncated {
+                        "the wake is truncated as well: the effect is not estimated"
+                    } else if at_least_as_tight(&a) {
+                        "the bound measured against the free wake at the defaults (loads, \
+                         motions, cycles, flutter speeds; docs/performance.md); set \
+                         aero.far_wake = \"free\" for the paper's model"
+                    } else {
+                        "looser than the defaults: not measured; compare with aero.far_wake = \
+                         \"free\""
+                    },
+                )
+            },
+        }
+    }
+}
+
+/// Whether `a` merges no nearer and in no larger cells than the defaults.
+fn at_least_as_tight(a: &Amalgamation) -> bool {
+    a.beyond_chords >= Amalgamation::DEFAULT.beyond_chords
+        && a.tolerance <= Amalgamation::DEFAULT.tolerance
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_rule_says_what_ran() {
+        let mut case = Case::table1();
+        let r = FarWakeRule::of(&case);
+        assert_eq!(r.rule, "amalgamate");
+        assert_eq!(r.estimated_relative_effect, Some(DEFAULT_RELATIVE_EFFECT));
+        case.aero.far_wake = FarWake::Amalgamate(Amalgamation {
+            beyond_chords: 10.0,
+            tolerance: 0.1,
+        });
+        assert_eq!(FarWakeRule::of(&case).estimated_relative_effect, None);
+        case.aero.far_wake = FarWake::Free;
+        assert_eq!(FarWakeRule::of(&case).estimated_relative_effect, Some(0.0));
+        case.aero.wake_length = 60.0;
+        assert_eq!(FarWakeRule::of(&case).estimated_relative_effect, None);
+        case.aero_model = crate::AeroModel::Wagner;
+        assert_eq!(FarWakeRule::of(&case).rule, "none");
+    }
+}
