@@ -680,11 +680,16 @@ fn stage_wake_rule(out: &Path, name: &str) -> String {
         let rule = &doc["far_wake"];
         return match rule["rule"].as_str() {
             Some("amalgamate") => format!(
-                "amalgamated beyond {} chords (estimated effect {})",
+                "amalgamated beyond {} chords ({})",
                 f(&rule["beyond_chords"]),
-                rule["estimated_relative_effect"]
-                    .as_f64()
-                    .map_or("not estimated".into(), |e| format!("below {e:.0e}"))
+                match rule["estimated_relative_effect"].as_f64() {
+                    Some(e) => format!("estimated effect below {e:.0e}"),
+                    None if f(&rule["wake_length_chords"]) > 0.0 => format!(
+                        "cut at {} chords as well: effect not estimated",
+                        f(&rule["wake_length_chords"])
+                    ),
+                    None => "looser than the defaults: effect not estimated".into(),
+                }
             ),
             Some("free") if f(&rule["wake_length_chords"]) > 0.0 => {
                 format!("free, cut at {} chords", f(&rule["wake_length_chords"]))

@@ -106,6 +106,8 @@ pub struct DampingDocument {
     pub wall_time_s: f64,
     /// The case file as resolved.
     pub inputs: config::CaseFile,
+    /// The far-wake rule of the runs and its estimated effect.
+    pub far_wake: super::far_wake::FarWakeRule,
     /// What can be said of a section with pitch freeplay (`null`
     /// without).
     pub freeplay: Option<super::freeplay::FreeplayDocument>,
@@ -296,6 +298,7 @@ impl DampingJob {
             elements: self.resolved.case.aero.elements,
             wall_time_s: started.elapsed().as_secs_f64(),
             inputs: self.resolved.file.clone(),
+            far_wake: super::far_wake::FarWakeRule::of(&self.resolved.case),
             freeplay: self.freeplay.clone(),
             units: DampingUnits {
                 damping: "damping ratio zeta of the dominant mode (< 0: growing)",

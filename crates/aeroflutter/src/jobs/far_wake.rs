@@ -18,7 +18,7 @@
 
 use crate::Case;
 use crate::aero::lattice::{Amalgamation, FarWake};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// The measured bound of the default amalgamation's relative effect on
 /// loads, motions, cycle amplitudes and flutter speeds (see the module's
@@ -36,10 +36,10 @@ pub const DEFAULT_RELATIVE_FREQUENCY_EFFECT: f64 = 1e-4;
 pub const DEFAULT_AMPLITUDE_EFFECT_FLOOR: f64 = 5e-4;
 
 /// The far-wake rule of a result.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct FarWakeRule {
     /// `"amalgamate"`, `"free"`, or `"none"` (a model without a wake).
-    pub rule: &'static str,
+    pub rule: String,
     /// With `"amalgamate"`: chords behind the trailing edge where merging
     /// starts (`null` otherwise).
     pub beyond_chords: Option<f64>,
@@ -60,22 +60,22 @@ pub struct FarWakeRule {
     /// (a cycle's estimate is the larger of this and the relative one).
     pub estimated_amplitude_effect_floor_rad: Option<f64>,
     /// What the estimate is.
-    pub note: &'static str,
+    pub note: String,
 }
 
 impl FarWakeRule {
     /// The rule of `case` (with its `aero.wake_length` as the result ran).
     pub fn of(case: &Case) -> Self {
         let truncated = case.aero.wake_length > 0.0;
-        let base = |rule, note| FarWakeRule {
-            rule,
+        let base = |rule: &str, note: &str| FarWakeRule {
+            rule: rule.into(),
             beyond_chords: None,
             tolerance: None,
             wake_length_chords: case.aero.wake_length,
             estimated_relative_effect: None,
             estimated_relative_frequency_effect: None,
             estimated_amplitude_effect_floor_rad: None,
-            note,
+            note: note.into(),
         };
         let exact = |rule| FarWakeRule {
             estimated_relative_effect: Some(0.0),

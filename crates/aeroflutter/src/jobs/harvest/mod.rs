@@ -126,6 +126,8 @@ pub struct HarvestDocument {
     pub warnings: Vec<String>,
     /// The units of the powers and voltages.
     pub units: String,
+    /// The far-wake rule of the map's cycles and its estimated effect.
+    pub far_wake: super::far_wake::FarWakeRule,
     /// Wall time, seconds.
     pub wall_time_s: f64,
 }
@@ -332,6 +334,7 @@ impl HarvestJob {
             power,
             optimum,
             units: HARVEST_UNITS.to_string(),
+            far_wake: super::far_wake::FarWakeRule::of(&self.resolved.case),
             wall_time_s: started.elapsed().as_secs_f64(),
         }
     }
