@@ -489,12 +489,20 @@ fn error_lines(
         None => format!("{frequency:.4} w_alpha (no discretisation error estimate)"),
     };
     let levels: Vec<String> = bar.levels.iter().map(|l| l.elements.to_string()).collect();
+    let (rule, _, floor) = bar.far_wake_rule_effect;
     let far = bar.far_wake.map_or(String::new(), |w| {
         format!(
             "; the far wake cut at {:.0} chords moves it by {:+.1e} rad (at {} elements)",
             w.wake_length_chords, w.amplitude_change, w.elements
         )
-    });
+    }) + &if rule > 0.0 {
+        format!(
+            "; the amalgamated far wake's effect ({rule:.0e} of it, at least {floor:.0e} rad) is \
+             in the bar"
+        )
+    } else {
+        String::new()
+    };
     format!(
         "  alpha amplitude {:.4}{}; frequency {frequency_text}\n  (discretisation from {} \
          elements: {}; amplitude's {}{far})",
