@@ -76,7 +76,7 @@ fn main() {
     println!();
     println!("# the vortex lattice: V = 2.21, 4 deg, from rest (one run each)");
     println!(
-        "| elements | lco settle (wake 60 chords, s) | steps | shooting (wake cut 30 chords, s) | steps (march + map) | lco / shooting |"
+        "| elements | lco settle (the default: whole wake, far part amalgamated; s) | steps | shooting (wake cut 30 chords, s) | steps (march + map) | lco / shooting |"
     );
     println!("|---|---|---|---|---|---|");
     for elements in [10, 20] {
@@ -84,8 +84,8 @@ fn main() {
         case.aero.elements = elements;
         case.reduced_velocity = 2.21;
         case.preset_angle = 4f64.to_radians();
-        let mut marched = case.clone();
-        marched.aero.wake_length = 60.0;
+        // `lco`'s default march: every vortex kept, the far wake merged.
+        let marched = case.clone();
         let t = Instant::now();
         let (cycle, _) =
             aeroflutter::sweep::limit_cycle(&marched, &SettleOptions::default(), 40.0).unwrap();
