@@ -506,8 +506,14 @@ fn draw_wake(
     if sim.lattice().is_none() {
         return Ok(());
     }
+    let merged = match sim.case().aero.far_wake {
+        aeroflutter::aero::lattice::FarWake::Amalgamate(a) => {
+            format!(", merged beyond {} chords", a.beyond_chords)
+        }
+        aeroflutter::aero::lattice::FarWake::Free => String::new(),
+    };
     let caption = format!(
-        "wake at tau = {} ({} vortices); {title}",
+        "wake at tau = {} ({} vortices{merged}); {title}",
         h.time.last().copied().unwrap_or(0.0),
         sim.wake().len()
     );
