@@ -426,7 +426,8 @@ fn submit_dry_run_writes_the_array_script() {
 
 /// A study over `aero.leading_edge`: the key takes its string values, and
 /// `results.csv` carries the trust columns of each run (the largest LESP,
-/// whether the flow stayed attached, the steps that shed).
+/// whether the flow stayed attached, the steps that shed, the far-wake
+/// rule).
 #[test]
 fn a_study_over_the_leading_edge_model() {
     let tmp = tempfile::tempdir().unwrap();
@@ -452,6 +453,7 @@ aero.leading_edge = ["attached", "lesp"]
     let csv = std::fs::read_to_string(dir.join("results.csv")).unwrap();
     assert_eq!(csv_column(&csv, "aero.leading_edge"), ["attached", "lesp"]);
     assert_eq!(csv_column(&csv, "attached_flow_valid"), ["false", "false"]);
+    assert_eq!(csv_column(&csv, "far_wake"), ["amalgamate", "amalgamate"]);
     let shed = csv_column(&csv, "leading_edge_shedding_steps");
     assert_eq!(shed[0], "0");
     assert!(shed[1].parse::<u32>().unwrap() > 90, "{shed:?}");

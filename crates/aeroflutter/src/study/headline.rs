@@ -63,14 +63,16 @@ pub fn headline_order(analysis: Analysis) -> Vec<&'static str> {
                 "theodorsen_flutter_speed",
                 "equilibrium_lesp",
                 "attached_flow_valid",
+                "far_wake",
             ],
         ),
-        Analysis::Damping => vec!["damping", "frequency"],
+        Analysis::Damping => vec!["damping", "frequency", "far_wake"],
         Analysis::Lco => [
             &["settled", "character", "frequency", "amplitude_alpha"][..],
             &LCO_ERROR_BAR,
             &[
                 "far_wake_amplitude_change",
+                "far_wake",
                 "load_spikes",
                 "amplitude_h_over_b",
                 "amplitude_h",
@@ -95,6 +97,7 @@ pub fn headline_order(analysis: Analysis) -> Vec<&'static str> {
                 "attached_flow_valid",
                 "leading_edge_shedding_steps",
                 "load_spikes",
+                "far_wake",
             ][..],
             &HARVEST,
         ]
@@ -158,6 +161,7 @@ pub fn headline(analysis: Analysis, doc: &Value) -> Map<String, Value> {
             if let (Some(_), Some(e)) = (of("time"), of("eigen")) {
                 out.insert("eigen_flutter_speed".into(), e["flutter_speed"].clone());
             }
+            far_wake_rule(&mut out, doc);
             theodorsen(&mut out);
         }
         Analysis::Damping => {
@@ -171,6 +175,7 @@ pub fn headline(analysis: Analysis, doc: &Value) -> Map<String, Value> {
                     out.insert(format!("frequency_at_{v}"), r["frequency"].clone());
                 }
             }
+            far_wake_rule(&mut out, doc);
         }
         Analysis::Lco => {
             copy(&mut out, doc, &["settled", "character", "frequency"]);
@@ -190,6 +195,7 @@ pub fn headline(analysis: Analysis, doc: &Value) -> Map<String, Value> {
                 );
             }
             copy(&mut out, doc, &["lesp_max", "attached_flow_valid"]);
+            far_wake_rule(&mut out, doc);
             harvest(&mut out, doc);
         }
         Analysis::Simulate => {
@@ -209,10 +215,17 @@ pub fn headline(analysis: Analysis, doc: &Value) -> Map<String, Value> {
                     "load_spikes",
                 ],
             );
+            far_wake_rule(&mut out, doc);
             harvest(&mut out, doc);
         }
     }
     out
+}
+
+/// The far-wake rule of a time-domain document (`"amalgamate"`, `"free"`,
+/// `"none"`; `null` where it has none, as the eigen method's).
+fn far_wake_rule(out: &mut Map<String, Value>, doc: &Value) {
+    out.insert("far_wake".into(), doc["far_wake"]["rule"].clone());
 }
 
 /// The harvester's headline numbers.
