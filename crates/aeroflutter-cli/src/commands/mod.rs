@@ -215,10 +215,18 @@ pub fn aero_label(case: &aeroflutter::Case) -> String {
     let aero = if !case.aero_info().has_wake {
         format!("{} aerodynamics", case.aero_model_label())
     } else {
-        format!(
-            "{} elements, wake {} chords",
-            case.aero.elements, case.aero.wake_length
-        )
+        let kept = if case.aero.wake_length > 0.0 {
+            format!("wake cut at {} chords", case.aero.wake_length)
+        } else {
+            "whole wake".to_string()
+        };
+        let merged = match case.aero.far_wake {
+            aeroflutter::aero::lattice::FarWake::Amalgamate(a) => {
+                format!(", merged beyond {} chords", a.beyond_chords)
+            }
+            aeroflutter::aero::lattice::FarWake::Free => ", free".to_string(),
+        };
+        format!("{} elements, {kept}{merged}", case.aero.elements)
     };
     format!("{aero}{}", structure_label(case))
 }
