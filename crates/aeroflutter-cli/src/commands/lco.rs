@@ -489,16 +489,20 @@ fn error_lines(
         None => format!("{frequency:.4} w_alpha (no discretisation error estimate)"),
     };
     let levels: Vec<String> = bar.levels.iter().map(|l| l.elements.to_string()).collect();
-    let (rule, _, floor) = bar.far_wake_rule_effect;
+    let rule = &bar.far_wake_rule;
+    let (relative, floor) = (
+        rule.estimated_relative_effect.unwrap_or(0.0),
+        rule.estimated_amplitude_effect_floor_rad.unwrap_or(0.0),
+    );
     let far = bar.far_wake.map_or(String::new(), |w| {
         format!(
             "; the far wake cut at {:.0} chords moves it by {:+.1e} rad (at {} elements)",
             w.wake_length_chords, w.amplitude_change, w.elements
         )
-    }) + &if rule > 0.0 {
+    }) + &if relative > 0.0 {
         format!(
-            "; the amalgamated far wake's effect ({rule:.0e} of it, at least {floor:.0e} rad) is \
-             in the bar"
+            "; the amalgamated far wake's effect ({relative:.0e} of it, at least {floor:.0e} rad) \
+             is in the bar"
         )
     } else {
         String::new()

@@ -240,13 +240,10 @@ pub struct CycleErrorBar {
     /// The far-wake truncation's effect (`null`: no truncated wake, or
     /// off).
     pub far_wake: Option<FarWakeSensitivity>,
-    /// The far-wake rule's estimated effect: relative on the amplitude,
-    /// relative on the frequency, and the amplitude's floor in radians
-    /// (the amalgamation's measured bounds; 0 for the whole free wake and
-    /// where a truncated wake's is measured in `far_wake`; the document's
-    /// own `far_wake` states them).
+    /// The far-wake rule the cycle ran with, whose estimated effect the
+    /// uncertainties add (the document's own `far_wake` states it).
     #[serde(skip)]
-    pub far_wake_rule_effect: (f64, f64, f64),
+    pub far_wake_rule: super::far_wake::FarWakeRule,
     /// Why there is no error bar (`null`: there is one).
     pub not_computed: Option<String>,
     /// Wall seconds the companion runs took (beside the cycle's own run,
@@ -265,7 +262,7 @@ impl CycleErrorBar {
             amplitude: empty(),
             frequency: empty(),
             far_wake: None,
-            far_wake_rule_effect: rule_effect(case),
+            far_wake_rule: super::far_wake::FarWakeRule::of(case),
             not_computed: Some(reason.clone()),
             companion_wall_time_s: 0.0,
         }
@@ -319,21 +316,11 @@ impl CycleErrorBar {
             amplitude,
             frequency,
             far_wake,
-            far_wake_rule_effect: rule_effect(case),
+            far_wake_rule: super::far_wake::FarWakeRule::of(case),
             not_computed: None,
             companion_wall_time_s,
         }
     }
-}
-
-/// [`CycleErrorBar::far_wake_rule_effect`] of `case`.
-fn rule_effect(case: &Case) -> (f64, f64, f64) {
-    let rule = super::far_wake::FarWakeRule::of(case);
-    (
-        rule.estimated_relative_effect.unwrap_or(0.0),
-        rule.estimated_relative_frequency_effect.unwrap_or(0.0),
-        rule.estimated_amplitude_effect_floor_rad.unwrap_or(0.0),
-    )
 }
 
 /// The error-bar fields of a cycle's document (flattened into it).
@@ -379,15 +366,15 @@ impl CycleErrorFields {
         tolerance: f64,
     ) -> Self {
         let a = &bar.amplitude;
-        let (rule, rule_frequency, floor) = bar.far_wake_rule_effect;
+        let rule = &bar.far_wake_rule;
         let far = bar.far_wake.map_or(0.0, |w| w.amplitude_change.abs())
-            + (rule * amplitude.abs()).max(floor);
+            + rule.amplitude_effect(amplitude);
         let far_frequency = bar.far_wake.map_or(0.0, |w| w.frequency_change.abs())
             + bar
                 .levels
                 .iter()
                 .find(|l| l.elements == elements)
-                .map_or(0.0, |l| rule_frequency * l.frequency);
+                .map_or(0.0, |l| rule.frequency_effect(l.frequency));
         Self {
             amplitude_error_discretisation: a.error,
             frequency_error_discretisation: bar.frequency.error,

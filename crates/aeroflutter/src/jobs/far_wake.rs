@@ -77,14 +77,16 @@ impl FarWakeRule {
             estimated_amplitude_effect_floor_rad: None,
             note: note.into(),
         };
-        let exact = |rule| FarWakeRule {
-            estimated_relative_effect: Some(0.0),
-            estimated_relative_frequency_effect: Some(0.0),
-            estimated_amplitude_effect_floor_rad: Some(0.0),
+        // A rule with its estimate: relative on loads and amplitudes,
+        // relative on the frequency, the amplitude's floor in radians.
+        let estimated = |rule, (relative, frequency, floor): (f64, f64, f64)| FarWakeRule {
+            estimated_relative_effect: Some(relative),
+            estimated_relative_frequency_effect: Some(frequency),
+            estimated_amplitude_effect_floor_rad: Some(floor),
             ..rule
         };
         if !case.aero_info().has_wake {
-            return exact(base("none", "the model has no wake"));
+            return estimated(base("none", "the model has no wake"), (0.0, 0.0, 0.0));
         }
         match case.aero.far_wake {
             FarWake::Free if truncated => base(
@@ -92,31 +94,55 @@ impl FarWakeRule {
                 "the wake is truncated: its effect is not estimated here (a cycle's error \
                  bar measures it against the whole wake)",
             ),
-            FarWake::Free => exact(base("free", "every vortex moves freely: the paper's model")),
-            FarWake::Amalgamate(a) => FarWakeRule {
-                beyond_chords: Some(a.beyond_chords),
-                tolerance: Some(a.tolerance),
-                estimated_relative_effect: (!truncated && at_least_as_tight(&a))
-                    .then_some(DEFAULT_RELATIVE_EFFECT),
-                estimated_relative_frequency_effect: (!truncated && at_least_as_tight(&a))
-                    .then_some(DEFAULT_RELATIVE_FREQUENCY_EFFECT),
-                estimated_amplitude_effect_floor_rad: (!truncated && at_least_as_tight(&a))
-                    .then_some(DEFAULT_AMPLITUDE_EFFECT_FLOOR),
-                ..base(
-                    "amalgamate",
-                    if truncated {
-                        "the wake is truncated as well: the effect is not estimated"
-                    } else if at_least_as_tight(&a) {
-                        "the bound measured against the free wake at the defaults (loads, \
-                         motions, cycles, flutter speeds; docs/performance.md); set \
-                         aero.far_wake = \"free\" for the paper's model"
-                    } else {
-                        "looser than the defaults: not measured; compare with aero.far_wake = \
-                         \"free\""
-                    },
-                )
-            },
+            FarWake::Free => estimated(
+                base("free", "every vortex moves freely: the paper's model"),
+                (0.0, 0.0, 0.0),
+            ),
+            FarWake::Amalgamate(a) => {
+                let measured = !truncated && at_least_as_tight(&a);
+                let rule = FarWakeRule {
+                    beyond_chords: Some(a.beyond_chords),
+                    tolerance: Some(a.tolerance),
+                    ..base(
+                        "amalgamate",
+                        if truncated {
+                            "the wake is truncated as well: the effect is not estimated"
+                        } else if measured {
+                            "the bound measured against the free wake at the defaults (loads, \
+                             motions, cycles, flutter speeds; docs/performance.md); set \
+                             aero.far_wake = \"free\" for the paper's model"
+                        } else {
+                            "looser than the defaults: not measured; compare with \
+                             aero.far_wake = \"free\""
+                        },
+                    )
+                };
+                if measured {
+                    let bounds = (
+                        DEFAULT_RELATIVE_EFFECT,
+                        DEFAULT_RELATIVE_FREQUENCY_EFFECT,
+                        DEFAULT_AMPLITUDE_EFFECT_FLOOR,
+                    );
+                    estimated(rule, bounds)
+                } else {
+                    rule
+                }
+            }
         }
+    }
+
+    /// The estimated effect on a cycle of pitch amplitude `amplitude`
+    /// (radians): the relative effect's share of it, at least the floor
+    /// (0 where there is no estimate).
+    pub fn amplitude_effect(&self, amplitude: f64) -> f64 {
+        (self.estimated_relative_effect.unwrap_or(0.0) * amplitude.abs())
+            .max(self.estimated_amplitude_effect_floor_rad.unwrap_or(0.0))
+    }
+
+    /// The estimated effect on a cycle of frequency `frequency` (its
+    /// units; 0 where there is no estimate).
+    pub fn frequency_effect(&self, frequency: f64) -> f64 {
+        self.estimated_relative_frequency_effect.unwrap_or(0.0) * frequency
     }
 }
 
