@@ -170,20 +170,30 @@ fn lattice_branch_and_its_bad_input() {
         .find(|o| (o["reduced_velocity"].as_f64().unwrap() - 2.21).abs() < 1e-9)
         .expect("the orbit at the case's speed");
     assert!(at["stable"].as_bool().unwrap() && at["stability_certain"].as_bool().unwrap());
+    // Within the frozen far wake's estimated effect (2 %) of the cycle
+    // that marching the whole free wake settles to at 10 elements
+    // (`lco`: 0.40947 rad), and the document says which wake ran.
     let a = at["pitch_amplitude"].as_f64().unwrap();
-    assert!((a - 0.4149).abs() < 1e-3, "{a}");
+    assert!((a / 0.40947 - 1.0).abs() < 0.02, "{a}");
+    assert_eq!(doc["far_wake"]["rule"], "frozen");
+    assert_eq!(doc["far_wake"]["estimated_relative_effect"], 0.02);
     // Its error bar: from the same branch at 5 elements (10 is too few
     // for a quarter), two levels, so the order is assumed and the
-    // estimate flagged; it covers the 20-element cycle (0.4082).
+    // estimate flagged; it covers the 20-element orbit (0.39019), and the
+    // uncertainty adds the far wake's 2 %.
     let levels = at["error_bar"]["levels"].as_array().unwrap();
     assert_eq!(levels.len(), 2);
     assert_eq!(at["amplitude_error_reliable"], false);
     let e = at["amplitude_error_discretisation"].as_f64().unwrap();
-    assert!(e > (a - 0.4082).abs(), "{e}");
+    assert!(e > (a - 0.39019).abs(), "{e}");
+    let u = at["amplitude_uncertainty"].as_f64().unwrap();
+    assert!(u >= e + 0.02 * a - 1e-12, "{u}");
     let mut cases: Vec<(&str, Vec<&str>, &str)> = Vec::new();
     for extra in [
         vec!["--wake-length", "3"],
         vec!["--wake-length", "0"],
+        vec!["--free-wake", "0.1"],
+        vec!["--free-wake", "40"],
         vec!["--speeds", "2.3:2.5"],
     ] {
         let key = extra[0];

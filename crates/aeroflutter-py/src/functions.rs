@@ -318,7 +318,7 @@ pub fn harvest<'py>(
 /// Branches of limit cycles from the Hopf point, with Floquet multipliers
 /// and located bifurcations (`aeroflutter continuation`).
 #[pyfunction]
-#[pyo3(signature = (case, speeds = None, preset_angles = None, step = 0.05, max_points = 300, steps_per_period = 256, wake_length = 30.0, progress = None))]
+#[pyo3(signature = (case, speeds = None, preset_angles = None, step = 0.05, max_points = 300, steps_per_period = 256, wake_length = 30.0, free_wake = 1.5, progress = None))]
 #[allow(clippy::too_many_arguments)]
 pub fn continuation<'py>(
     py: Python<'py>,
@@ -329,6 +329,7 @@ pub fn continuation<'py>(
     max_points: usize,
     steps_per_period: usize,
     wake_length: f64,
+    free_wake: f64,
     progress: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     use jobs::continuation::{ContinuationFailure, ContinuationJob, ContinuationRequest};
@@ -339,6 +340,7 @@ pub fn continuation<'py>(
         max_points,
         steps_per_period,
         wake_length,
+        free_wake,
     };
     let job = ContinuationJob::new(&case.resolved, &request).map_err(|e| input_error(py, &e))?;
     let doc = match blocking(py, progress, |c| job.run(hooks(c)))? {

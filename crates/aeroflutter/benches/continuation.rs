@@ -76,7 +76,7 @@ fn main() {
     println!();
     println!("# the vortex lattice: V = 2.21, 4 deg, from rest (one run each)");
     println!(
-        "| elements | lco settle (the default: whole wake, far part amalgamated; s) | steps | shooting (wake cut 30 chords, s) | steps (march + map) | lco / shooting |"
+        "| elements | lco settle (the default: whole wake, far part amalgamated; s) | steps | shooting (free 1.5 chords, frozen beyond, 30 kept and continued; s) | steps (march + map) | lco / shooting |"
     );
     println!("|---|---|---|---|---|---|");
     for elements in [10, 20] {

@@ -19,7 +19,8 @@ fn paper_cycle() -> Case {
     case
 }
 
-/// The shooting problem of [`paper_cycle`] (30 chords of wake kept), the
+/// The shooting problem of [`paper_cycle`] (30 chords of wake kept, free
+/// for 3, and its periodic continuation), the
 /// guess marched from rest and the orbit at V = 2.21.
 fn first_orbit() -> (LatticeShooting, OrbitGuess, LatticeOrbit) {
     let case = paper_cycle();
@@ -33,7 +34,7 @@ fn first_orbit() -> (LatticeShooting, OrbitGuess, LatticeOrbit) {
 }
 
 /// Newton-Picard's fixed point is the cycle that marching the same map
-/// (the wake cut to 30 chords each period) settles to from the march's
+/// (the same wake, made periodic each period) settles to from the march's
 /// guess: pitch amplitude within 5e-4 after 60 periods (the cut's phase
 /// differs); its largest
 /// nontrivial multiplier is inside the circle and the trivial one at 1
@@ -75,8 +76,10 @@ fn orbit_is_the_cycle_the_map_settles_to() {
 }
 
 /// Followed down in amplitude, the branch ends at the linear model's Hopf
-/// point (the eigen flutter speed of the same lattice): the smallest cycle
-/// (under 0.02 rad) lies within 2e-4 of V_F, above it (supercritical).
+/// point (the eigen flutter speed of the same lattice): the two smallest
+/// cycles (the smaller under 0.02 rad) lie above V_F (supercritical), and
+/// their speeds extrapolated to zero amplitude as `V_F + c A^2` (the normal
+/// form of a Hopf bifurcation) land within 1e-4 of V_F.
 #[test]
 fn branch_ends_at_the_hopf_point() {
     let v_f = eigen_flutter(&paper_cycle(), &LinearOptions::default())
@@ -101,11 +104,76 @@ fn branch_ends_at_the_hopf_point() {
         "V_F {v_f:.6}; smallest cycle {:.4} rad at V = {:.6}; stops {:?}",
         smallest.measures.pitch_amplitude, smallest.reduced_velocity, b.stops
     );
-    assert!(smallest.measures.pitch_amplitude < 0.02);
-    assert!(smallest.reduced_velocity >= v_f);
-    assert!(smallest.reduced_velocity - v_f < 2e-4);
+    let next = &b.orbits[1];
+    let (a0, a1) = (
+        smallest.measures.pitch_amplitude,
+        next.measures.pitch_amplitude,
+    );
+    let c = (next.reduced_velocity - smallest.reduced_velocity) / (a1 * a1 - a0 * a0);
+    let hopf = smallest.reduced_velocity - c * a0 * a0;
+    println!(
+        "next cycle {a1:.4} rad at V = {:.6}; extrapolated Hopf point {hopf:.6} (c = {c:.4})",
+        next.reduced_velocity
+    );
+    assert!(a0 < 0.02);
+    assert!(smallest.reduced_velocity >= v_f && c > 0.0);
+    assert!((hopf - v_f).abs() < 1e-4);
     // Amplitudes grow with the speed along the branch.
     for w in b.orbits.windows(2) {
         assert!(w[1].reduced_velocity > w[0].reduced_velocity);
     }
+}
+
+/// At 20 elements, where the free rolled-up wake has no periodic orbit
+/// (the closure stalls between 5e-5 and 2e-4 with every vortex free, by
+/// the FMM or direct summation alike), the frozen far wake's orbit
+/// converges, its trivial multiplier is 1 within its uncertainty (under
+/// 0.05), the others are inside the circle, the kept length no longer
+/// matters (3 and 7 periods kept, with the continuation: within 5e-4) and
+/// the amplitude is within 2.5 % of the cycle that marching the whole free
+/// wake settles to (the frozen far wake's own effect: docs/nonlinear.md).
+#[test]
+fn frozen_far_wake_closes_the_orbit_at_20_elements() {
+    let mut case = paper_cycle();
+    case.aero.elements = 20;
+    let (lco, _) = aeroflutter::sweep::limit_cycle(
+        &case,
+        &aeroflutter::analysis::lco::SettleOptions::default(),
+        40.0,
+    )
+    .unwrap();
+    let mut amplitudes = Vec::new();
+    for periods in [3.0, 7.0] {
+        // Whole periods of the orbit (169 steps, 8.45 chords at 20 elements).
+        let options = LatticeShootingOptions {
+            wake_length_chords: periods * 8.4,
+            ..LatticeShootingOptions::default()
+        };
+        let mut s = LatticeShooting::new(&case, options, case.aero.time_step).unwrap();
+        let guess = s
+            .march_to_cycle(s.wake_vortices() + 1, 0.02, 0.82, 40_000)
+            .unwrap();
+        let orbit = s.shoot(&guess, Pin::Speed(case.reduced_velocity)).unwrap();
+        let mu = orbit.multipliers.as_ref().unwrap();
+        let uncertainty = orbit.multiplier_uncertainty;
+        println!(
+            "{periods} periods kept: alpha {:.6} freq {:.6} ({} iterations, {:.0} periods, closure \
+             {:.1e}); multipliers: trivial {:.4} others {:?} uncertainty {uncertainty:.3}; lco {:.6}",
+            orbit.measures.pitch_amplitude,
+            orbit.frequency,
+            orbit.iterations,
+            orbit.periods_run,
+            orbit.closure,
+            mu.trivial.norm(),
+            mu.others.iter().map(|m| m.norm()).collect::<Vec<_>>(),
+            lco.measures[1].amplitude,
+        );
+        assert!(orbit.converged, "closure {}", orbit.closure);
+        assert!(uncertainty < 0.05);
+        assert!((mu.trivial.norm() - 1.0).abs() < uncertainty.max(1e-2));
+        assert!(mu.others[0].norm() + uncertainty < 1.0);
+        assert!((orbit.measures.pitch_amplitude / lco.measures[1].amplitude - 1.0).abs() < 0.025);
+        amplitudes.push(orbit.measures.pitch_amplitude);
+    }
+    assert!((amplitudes[1] / amplitudes[0] - 1.0).abs() < 5e-4);
 }

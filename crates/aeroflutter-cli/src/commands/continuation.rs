@@ -39,6 +39,11 @@ pub struct Args {
     /// (its effect on the cycle is the truncation's).
     #[arg(long = "wake-length", value_name = "CHORDS", default_value_t = 30.0)]
     pub wake_length: f64,
+    /// Vortex lattice: the newest part of the kept wake that moves freely,
+    /// chords; the rest is carried by the freestream (a rolled-up free
+    /// wake has no periodic orbit; docs/nonlinear.md).
+    #[arg(long = "free-wake", value_name = "CHORDS", default_value_t = 1.5)]
+    pub free_wake: f64,
     /// A `bifurcation` output directory whose time-marched points are drawn
     /// over the branches (its `bifurcation.csv`).
     #[arg(long, value_name = "DIR")]
@@ -84,6 +89,7 @@ pub fn run(args: &Args) -> Result<(), CommandError> {
         max_points: args.max_points,
         steps_per_period: args.steps_per_period,
         wake_length: args.wake_length,
+        free_wake: args.free_wake,
     };
     let job = ContinuationJob::new(&resolved, &request)?;
     let marched = match &args.bifurcation {

@@ -225,6 +225,9 @@ pub fn aero_label(case: &aeroflutter::Case) -> String {
                 format!(", merged beyond {} chords", a.beyond_chords)
             }
             aeroflutter::aero::lattice::FarWake::Free => ", free".to_string(),
+            aeroflutter::aero::lattice::FarWake::Frozen { free_vortices } => {
+                format!(", {free_vortices} newest free, the rest frozen")
+            }
         };
         format!("{} elements, {kept}{merged}", case.aero.elements)
     };

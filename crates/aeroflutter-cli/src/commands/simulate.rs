@@ -511,6 +511,9 @@ fn draw_wake(
             format!(", merged beyond {} chords", a.beyond_chords)
         }
         aeroflutter::aero::lattice::FarWake::Free => String::new(),
+        aeroflutter::aero::lattice::FarWake::Frozen { free_vortices } => {
+            format!(", {free_vortices} newest free, the rest frozen")
+        }
     };
     let caption = format!(
         "wake at tau = {} ({} vortices{merged}); {title}",

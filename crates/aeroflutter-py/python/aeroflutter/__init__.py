@@ -520,6 +520,7 @@ def continuation(
     max_points: int = 300,
     steps_per_period: int = 256,
     wake_length: float = 30.0,
+    free_wake: float = 1.5,
     progress: bool = False,
 ) -> ContinuationResult:
     """The branch of limit cycles born at the Hopf point of each preset
@@ -531,8 +532,9 @@ def continuation(
     point's character from its first Lyapunov coefficient. With the vortex
     lattice (``aero.model = "uvlm"``) the branch runs through the limit
     cycle at the case's ``flow.reduced_velocity`` (above V_F), by
-    Newton-Picard shooting on the lattice's map with the wake cut to
-    ``wake_length`` chords, ``step`` being the pitch step in radians, and the
+    Newton-Picard shooting on the lattice's map with the wake kept to
+    ``wake_length`` chords, free for its newest ``free_wake`` chords and
+    carried by the freestream beyond, ``step`` being the pitch step in radians, and the
     multipliers estimated from the section's return map (with their
     ``multiplier_uncertainty``). A ``ContinuationResult``."""
     raw = _call(
@@ -540,6 +542,7 @@ def continuation(
         None if speeds is None else (float(speeds[0]), float(speeds[1])),
         None if preset_angles is None else [float(a) for a in preset_angles],
         float(step), int(max_points), int(steps_per_period), float(wake_length),
+        float(free_wake),
     )
     _warn(raw)
     return ContinuationResult(raw["doc"])

@@ -359,15 +359,16 @@ impl Default for CaseFile {
                 far_wake: match c.aero.far_wake {
                     FarWake::Free => "free",
                     FarWake::Amalgamate(_) => "amalgamate",
+                    FarWake::Frozen { .. } => "frozen",
                 }
                 .into(),
                 amalgamate_beyond_chords: match c.aero.far_wake {
                     FarWake::Amalgamate(a) => a.beyond_chords,
-                    FarWake::Free => DEFAULT_AMALGAMATION.beyond_chords,
+                    _ => DEFAULT_AMALGAMATION.beyond_chords,
                 },
                 amalgamate_tolerance: match c.aero.far_wake {
                     FarWake::Amalgamate(a) => a.tolerance,
-                    FarWake::Free => DEFAULT_AMALGAMATION.tolerance,
+                    _ => DEFAULT_AMALGAMATION.tolerance,
                 },
                 load_scheme: "paper".into(),
                 fmm_order: c.aero.fmm_order as i64,

@@ -63,6 +63,16 @@ pub struct FarWakeRule {
     pub note: String,
 }
 
+/// The frozen far wake's estimated relative effect on a cycle's pitch
+/// amplitude: the largest measured (-1.9 % at V = 2.21 and -1.7 % at
+/// V = 2.90, 4 deg, 20 elements, against `lco`'s whole free wake), rounded
+/// up.
+pub const FROZEN_RELATIVE_EFFECT: f64 = 0.02;
+
+/// The frozen far wake's estimated relative effect on a cycle's frequency
+/// (+6e-4 and +1.5e-3 measured there), rounded up.
+pub const FROZEN_RELATIVE_FREQUENCY_EFFECT: f64 = 2e-3;
+
 impl FarWakeRule {
     /// The rule of `case` (with its `aero.wake_length` as the result ran).
     pub fn of(case: &Case) -> Self {
@@ -97,6 +107,23 @@ impl FarWakeRule {
             FarWake::Free => estimated(
                 base("free", "every vortex moves freely: the paper's model"),
                 (0.0, 0.0, 0.0),
+            ),
+            FarWake::Frozen { free_vortices } => estimated(
+                base(
+                    "frozen",
+                    &format!(
+                        "the lattice shooting's wake: the newest {free_vortices} vortices free, \
+                         the rest carried by the freestream and continued periodically; \
+                         measured at 20 elements against the whole free wake: pitch amplitudes \
+                         1.7 to 1.9 % lower, frequencies 0.06 to 0.15 % higher \
+                         (docs/nonlinear.md)"
+                    ),
+                ),
+                (
+                    FROZEN_RELATIVE_EFFECT,
+                    FROZEN_RELATIVE_FREQUENCY_EFFECT,
+                    0.0,
+                ),
             ),
             FarWake::Amalgamate(a) => {
                 let measured = !truncated && at_least_as_tight(&a);

@@ -30,6 +30,16 @@ pub enum FarWake {
     Free,
     /// The vortices beyond a distance merged cell by cell.
     Amalgamate(Amalgamation),
+    /// Every vortex but the newest `free_vortices` moves with the
+    /// freestream alone, as the linearised wake does, and induces on the
+    /// plate and on the free ones: the lattice shooting's wake (a smooth
+    /// map with a periodic orbit, where the rolled-up free wake's is not;
+    /// see `continuation::lattice`). Not a case key.
+    Frozen {
+        /// Vortices kept free, the newest (one a step: the steps since
+        /// they were shed).
+        free_vortices: usize,
+    },
 }
 
 /// The settings of [`FarWake::Amalgamate`].

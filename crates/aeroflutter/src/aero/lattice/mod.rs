@@ -351,6 +351,7 @@ impl Aerodynamics {
     /// Whether a wake of `m` vortices is summed by the multipole method.
     fn use_fmm(&self, m: usize) -> bool {
         m > 0
+            && !matches!(self.params.far_wake, FarWake::Frozen { .. })
             && match self.params.wake_method {
                 WakeMethod::Direct => false,
                 WakeMethod::Fmm => true,
@@ -659,7 +660,27 @@ impl Aerodynamics {
             gamma: &self.bg[..n],
         };
         let (wx, wy) = (&self.wake.x, &self.wake.y);
+        let frozen = match self.params.far_wake {
+            FarWake::Frozen { free_vortices } => m.saturating_sub(free_vortices),
+            _ => 0,
+        };
         match tree {
+            // The old vortices move with the freestream alone; the free
+            // ones with what every vortex induces (no tree: see use_fmm).
+            _ if frozen > 0 => {
+                let (old_x, free_x) = wx.split_at(frozen);
+                let (old_y, free_y) = wy.split_at(frozen);
+                let (old_g, free_g) = self.wake.gamma.split_at(frozen);
+                let (fu, fv) = (&mut self.wu[frozen..], &mut self.wv[frozen..]);
+                let still = Sources {
+                    x: old_x,
+                    y: old_y,
+                    gamma: old_g,
+                };
+                kernel.add_velocities_over_targets(free_x, free_y, bound, fu, fv);
+                kernel.add_velocities_over_targets(free_x, free_y, still, fu, fv);
+                kernel.add_self_velocities(free_x, free_y, free_g, fu, fv);
+            }
             Some(tree) => {
                 // The old vortices: on one another by the multipole
                 // method, with the bound vortices and the new one as one

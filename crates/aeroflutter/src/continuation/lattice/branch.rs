@@ -196,7 +196,12 @@ impl LatticeShooting {
             h.steps = 0;
             h.last_pc = None;
         }
-        let end = self.run(&state, period / steps as f64, guess.speed, steps, None)?;
+        let end = self.run(
+            &state,
+            (period / steps as f64, guess.speed, steps),
+            false,
+            None,
+        )?;
         Ok(OrbitGuess {
             state: end,
             speed: guess.speed,

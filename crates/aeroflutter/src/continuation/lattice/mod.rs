@@ -5,10 +5,33 @@
 //! wake. Two things stand in the way of a fixed point of `n` steps:
 //!
 //! - **The wake grows** by one vortex a step. Here it is cut to its newest
-//!   `N` vortices at the end of each period (the dropped circulation kept
-//!   in the Kelvin bookkeeping, as the far-wake truncation does), `N` the
-//!   vortices of `L` chords of wake: a state of fixed size, whose orbit is
-//!   that of the section with a wake `L` to `L` plus one period long.
+//!   `N` vortices at the end of each period, rounded up to whole periods
+//!   (the dropped circulation kept in the Kelvin bookkeeping, as the
+//!   far-wake truncation does), `N` the vortices of `L` chords of wake: a
+//!   state of fixed size.
+//! - **A rolled-up free wake has no periodic orbit.** At 20 elements the
+//!   closure of the section's state over a period stalls between 5e-5 and
+//!   2e-4 when every vortex moves freely (by the FMM or by direct
+//!   summation alike): the wake's roll-up is not periodic. So only the
+//!   newest `F` chords of the wake (`free_wake_chords`, 1.5) move freely;
+//!   the older vortices move with the freestream alone
+//!   ([`crate::aero::lattice::FarWake::Frozen`]), as the linearised wake
+//!   does, and still induce on the plate and on the free ones. (With `F`
+//!   = 3 the orbits past 0.6 rad at 20 elements stall again, with 4 and 5
+//!   already at V = 2.21.) On the orbit the frozen wake is periodic in
+//!   space: at the end of each period every vortex older than a period
+//!   and `F` is set to the copy of the one a period younger, a wavelength
+//!   downstream (Picard's substitution, the fixed point unchanged), and
+//!   beyond the kept wake its continuation is added (rebuilt at the end of
+//!   every period), `P` (`tail_periods`, 100) more copies of the oldest
+//!   period each merged into one vortex per sign. Without the continuation
+//!   the cut's error falls only as one over the kept length (pitch
+//!   amplitude 0.3868, 0.3880, 0.3897, 0.3909 rad with 3, 4, 7, 14 periods
+//!   kept at 20 elements, `F` = 3); with it 0.391982 and 0.391900 with 3
+//!   and 7 (0.390210 and 0.390153 with `F` = 1.5). The frozen far wake's
+//!   own effect: 0.3902 against 0.3977 rad for the `lco` command's march
+//!   of the whole free wake (-1.9 %; -1.7 % at V = 2.90), which every
+//!   orbit's error bar carries ([`crate::jobs::far_wake`]).
 //! - **The time step is tied to the wake's spacing** (one vortex a step),
 //!   so a periodic orbit of the map must last a whole number of steps: the
 //!   period is fixed at `n` steps and the step `dtau` is an unknown that
@@ -22,11 +45,16 @@
 //! pinned, `(h, h', dtau, V)`; their Jacobian by differences of the period
 //! map (four more periods an iteration); the rest of the state (Hamming's
 //! back values, the circulations, the wake) by substitution from the
-//! period just run. The corrector runs a fixed number of iterations, so
-//! that the map is smooth.
+//! period just run, moved by its first-order response to the step of the
+//! unknowns (the differences of the Jacobian's runs, whole states): without
+//! that move the rest lags the section by a step, and the closure fell by
+//! only 0.8 an iteration (40 iterations did not reach 1e-6 at V = 2.21, 20
+//! elements; 15 with it). The corrector runs a fixed number of iterations,
+//! so that the map is smooth.
 //!
 //! **Why not Newton-Krylov on the whole state, and what the multipliers
-//! are.** The free wake's vortex positions amplify perturbations strongly:
+//! are.** The free wake's vortex positions amplify perturbations strongly
+//! (measured before the far wake was frozen):
 //! at V = 2.21, 4 deg, 10 elements, a random perturbation of the wake's
 //! positions grows 2.9e5 times over one period (the rolled-up clusters'
 //! own motion), so differences of the whole state's period map are round-
@@ -52,7 +80,10 @@ use crate::hamming::CorrectorOptions;
 use crate::linear::eigen::lu_solve;
 use crate::simulation::{Checkpoint, Simulation};
 use num_complex::Complex64;
-use state::{cut_wake, residual, section, section_scale, set_section, with_section};
+use state::{
+    add_difference, continue_far_wake, cut_wake, repeat_far_wake, residual, section, section_scale,
+    set_section, with_section,
+};
 
 mod branch;
 mod state;
@@ -64,6 +95,12 @@ pub use branch::{LatticeBranch, LatticeBranchOptions};
 pub struct LatticeShootingOptions {
     /// The wake kept at the end of each period, chords (`L`).
     pub wake_length_chords: f64,
+    /// The newest part of the wake that moves freely, chords of travel
+    /// (`F`); the rest is carried by the freestream (see the module).
+    pub free_wake_chords: f64,
+    /// Periods of the frozen wake's periodic continuation beyond the kept
+    /// wake, each merged into a vortex per sign (`P`; 0: the wake cut).
+    pub tail_periods: usize,
     /// Corrector iterations of every step (fixed: a smooth map).
     pub corrector_iterations: usize,
     /// Newton-Picard iterations at most.
@@ -75,10 +112,28 @@ pub struct LatticeShootingOptions {
     pub multiplier_periods: usize,
 }
 
+impl LatticeShootingOptions {
+    /// The wake vortices kept free, `free_wake_chords` at `elements`
+    /// elements and steps of about `time_step`.
+    pub fn free_vortices(&self, elements: usize, time_step: f64) -> usize {
+        (self.free_wake_chords * elements as f64 / time_step).round() as usize
+    }
+
+    /// The far wake of the shooting: free for the newest
+    /// `free_wake_chords`, frozen beyond.
+    pub fn far_wake(&self, elements: usize, time_step: f64) -> crate::aero::lattice::FarWake {
+        crate::aero::lattice::FarWake::Frozen {
+            free_vortices: self.free_vortices(elements, time_step),
+        }
+    }
+}
+
 impl Default for LatticeShootingOptions {
     fn default() -> Self {
         Self {
             wake_length_chords: 30.0,
+            free_wake_chords: 1.5,
+            tail_periods: 100,
             corrector_iterations: 4,
             max_iterations: 40,
             tolerance: 1e-6,
@@ -142,6 +197,8 @@ pub struct LatticeOrbit {
     pub converged: bool,
     /// The wake vortices kept, `N`.
     pub wake_vortices: usize,
+    /// The far wake the orbit ran with (frozen beyond its newest vortices).
+    pub far_wake: crate::aero::lattice::FarWake,
     /// The orbit as a guess for the next one.
     pub guess: OrbitGuess,
 }
@@ -152,6 +209,8 @@ pub struct LatticeShooting {
     options: LatticeShootingOptions,
     /// Wake vortices kept.
     wake_vortices: usize,
+    /// Wake vortices kept free, the newest.
+    free_vortices: usize,
     /// Steps run so far (cost).
     steps_run: usize,
 }
@@ -171,10 +230,19 @@ impl LatticeShooting {
         }
         let mut case = case.clone();
         case.aero.wake_length = 0.0;
+        if case.aero.leading_edge != crate::aero::lattice::LeadingEdge::Attached {
+            return Err(ContinuationError::Input(
+                "aero.leading_edge: lattice shooting is for attached flow (\"attached\")".into(),
+            ));
+        }
+        let per_chord = case.aero.elements as f64 / time_step;
+        let wake_vortices = (options.wake_length_chords * per_chord).round() as usize;
         // The orbit's state is the wake the shooting keeps (cut to its own
-        // length each period): every vortex of it moves freely, since a
-        // merge (a vortex joining a cell) is not differentiable.
-        case.aero.far_wake = crate::aero::lattice::FarWake::Free;
+        // length each period), free near the plate and frozen beyond: a
+        // merge (a vortex joining a cell) is not differentiable, and a
+        // rolled-up free wake has no periodic orbit (see the module).
+        let free_vortices = options.free_vortices(case.aero.elements, time_step);
+        case.aero.far_wake = crate::aero::lattice::FarWake::Frozen { free_vortices };
         case.corrector = CorrectorOptions {
             // Never met: every step runs the fixed number of iterations.
             tolerance: f64::MIN_POSITIVE,
@@ -182,12 +250,11 @@ impl LatticeShooting {
         };
         case.fail_on_unconverged = false;
         case.steps = usize::MAX / 2;
-        let wake_vortices =
-            (options.wake_length_chords * case.aero.elements as f64 / time_step).round() as usize;
         Ok(Self {
             case,
             options,
             wake_vortices,
+            free_vortices,
             steps_run: 0,
         })
     }
@@ -202,15 +269,16 @@ impl LatticeShooting {
         self.steps_run
     }
 
-    /// Runs `steps` steps of size `dt` at speed `speed` from `start`,
-    /// cutting the wake to its newest `N` vortices at the end; the records
-    /// of each step go to `records`.
+    /// Runs `steps` steps (a period) of size `dt` at speed `speed` from
+    /// `start`, cutting the wake to its newest `N` vortices at the end and,
+    /// if `periodic`, making its frozen part periodic (Newton-Picard's
+    /// substitution: the fixed point is the same); the records of each step
+    /// go to `records`.
     fn run(
         &mut self,
         start: &Checkpoint,
-        dt: f64,
-        speed: f64,
-        steps: usize,
+        (dt, speed, steps): (f64, f64, usize),
+        periodic: bool,
         mut records: Option<&mut Vec<StepRecord>>,
     ) -> Result<Checkpoint, ContinuationError> {
         let mut case = self.case.clone();
@@ -235,7 +303,16 @@ impl LatticeShooting {
         self.steps_run += steps;
         cp = sim.checkpoint();
         if let Some(a) = cp.aero.as_mut() {
-            cut_wake(a, self.wake_vortices);
+            // Whole periods kept, so that the cut leaves no net circulation
+            // of the orbit's period behind.
+            let kept = self.wake_vortices.div_ceil(steps) * steps;
+            cut_wake(a, kept);
+            let (u, _) = crate::aero::Inflow::UNIFORM.freestream;
+            let shift = u * dt * steps as f64;
+            if periodic {
+                repeat_far_wake(a, steps, self.free_vortices, shift);
+            }
+            continue_far_wake(a, steps, self.options.tail_periods, shift);
         }
         Ok(cp)
     }
@@ -248,17 +325,12 @@ impl LatticeShooting {
         periods: usize,
     ) -> Result<Vec<f64>, ContinuationError> {
         let mut x = guess.state.clone();
+        let period = (guess.time_step, guess.speed, guess.steps);
         for _ in 1..periods {
-            x = self.run(&x, guess.time_step, guess.speed, guess.steps, None)?;
+            x = self.run(&x, period, false, None)?;
         }
         let mut records = Vec::with_capacity(guess.steps);
-        self.run(
-            &x,
-            guess.time_step,
-            guess.speed,
-            guess.steps,
-            Some(&mut records),
-        )?;
+        self.run(&x, period, false, Some(&mut records))?;
         Ok(records.iter().map(|r| r.alpha).collect())
     }
 
@@ -311,9 +383,12 @@ impl LatticeShooting {
         let mut jacobian: Option<Vec<Complex64>> = None;
         let mut history = Vec::new();
         let mut refreshed = 0;
+        let mut responses: Vec<(Checkpoint, Checkpoint, f64)> = Vec::new();
+        let mut records = Vec::with_capacity(steps);
         while iterations < self.options.max_iterations {
             iterations += 1;
-            let end = self.run(&x, dt, speed, steps, None)?;
+            records.clear();
+            let end = self.run(&x, (dt, speed, steps), true, Some(&mut records))?;
             let r = residual(&x, &end);
             closure = (0..4).map(|k| (r[k] / scale[k]).abs()).fold(0.0, f64::max);
             if closure < self.options.tolerance {
@@ -332,16 +407,18 @@ impl LatticeShooting {
             if jacobian.is_none() || (stalled && refreshed + 3 < iterations) {
                 refreshed = iterations;
                 let mut a = vec![Complex64::new(0.0, 0.0); 16];
+                responses.clear();
                 for (c, &k) in free.iter().enumerate() {
                     let step = 1e-6 * units[c];
                     let mut u = u0;
                     u[k] += step;
                     let xp = with_section(&x, &u);
-                    let ep = self.run(&xp, u[3], u[4], steps, None)?;
+                    let ep = self.run(&xp, (u[3], u[4], steps), true, None)?;
                     let rp = residual(&xp, &ep);
                     for i in 0..4 {
                         a[i * 4 + c] = ((rp[i] - r[i]) / step).into();
                     }
+                    responses.push((end.clone(), ep, step));
                 }
                 jacobian = Some(a);
             }
@@ -358,12 +435,24 @@ impl LatticeShooting {
                     "the orbit's time step or speed left the positive numbers".into(),
                 ));
             }
-            // Picard on the rest: the end state, its section set to the new
-            // unknowns.
-            x = with_section(&end, &u);
+            // Picard on the rest: the end state moved by the first-order
+            // response of the period to the step of the unknowns (from the
+            // Jacobian's runs), its section set to the new unknowns.
+            let mut moved = end;
+            let before = moved.clone();
+            for (c, (base, ep, step)) in responses.iter().enumerate() {
+                if !add_difference(&mut moved, base, ep, du[c] / step) {
+                    moved = before;
+                    break;
+                }
+            }
+            x = with_section(&moved, &u);
         }
-        let mut records = Vec::with_capacity(steps);
-        self.run(&x, dt, speed, steps, Some(&mut records))?;
+        if !converged {
+            // The records of the last unknowns, not of the iterate before.
+            records.clear();
+            self.run(&x, (dt, speed, steps), true, Some(&mut records))?;
+        }
         let (multipliers, multiplier_uncertainty) = if self.options.multiplier_periods > 0 {
             let (m, u) = self.section_multipliers(&x, dt, speed, steps)?;
             (Some(m), u)
@@ -400,6 +489,7 @@ impl LatticeShooting {
             closure,
             converged,
             wake_vortices: self.wake_vortices,
+            far_wake: self.case.aero.far_wake,
             guess: OrbitGuess {
                 state: x,
                 speed,
@@ -420,28 +510,34 @@ impl LatticeShooting {
     ) -> Result<(Multipliers, f64), ContinuationError> {
         let k_max = self.options.multiplier_periods;
         let scale = section_scale(x);
-        // Central differences of the section after 1..K periods.
-        let mut images = vec![[[[0.0; 4]; 4]; 2]; k_max];
+        // Differences of the section after 1..K periods: forward against
+        // the orbit's own images (the frozen far wake makes the map smooth
+        // enough): 5 K periods where central differences cost 8 K, and the
+        // same multipliers to 1e-3 at 20 elements, within their uncertainty.
+        let mut base = vec![[0.0; 4]; k_max];
+        let mut xb = x.clone();
+        for image in &mut base {
+            xb = self.run(&xb, (dt, speed, steps), false, None)?;
+            *image = section(&xb);
+        }
+        let mut images = vec![[[0.0; 4]; 4]; k_max];
         for j in 0..4 {
             let step = 1e-5 * scale[j];
-            for (side, sign) in [1.0, -1.0].iter().enumerate() {
-                let mut xp = x.clone();
-                set_section(&mut xp, |s| s[j] += sign * step);
-                for image in &mut images {
-                    xp = self.run(&xp, dt, speed, steps, None)?;
-                    image[side][j] = section(&xp);
-                }
+            let mut xp = x.clone();
+            set_section(&mut xp, |s| s[j] += step);
+            for image in &mut images {
+                xp = self.run(&xp, (dt, speed, steps), false, None)?;
+                image[j] = section(&xp);
             }
         }
         let mut results = Vec::new();
-        for (k, img) in images.iter().enumerate() {
+        for (k, (img, base)) in images.iter().zip(&base).enumerate() {
             let mut m = vec![0.0; 16];
             for j in 0..4 {
                 let step = 1e-5 * scale[j];
                 for i in 0..4 {
                     // Scaled: d s_i / d s_j in units of the scales.
-                    m[i * 4 + j] =
-                        (img[0][j][i] - img[1][j][i]) / (2.0 * step) * scale[j] / scale[i];
+                    m[i * 4 + j] = (img[j][i] - base[i]) / step * scale[j] / scale[i];
                 }
             }
             let values = eigen(&m, 4).ok_or(ContinuationError::Numerical(

@@ -36,6 +36,79 @@ pub(super) fn cut_wake(a: &mut AeroState, keep: usize) {
     }
 }
 
+/// Makes the frozen far wake periodic: every vortex older than one period
+/// and its free ages (`steps + free` vortices) becomes the copy of the one
+/// a period younger, carried `shift` element lengths downstream (where the
+/// orbit closes, the period's map does exactly this to the frozen wake);
+/// the change of circulation goes to the removed total, so Kelvin's
+/// theorem holds as before.
+pub(super) fn repeat_far_wake(a: &mut AeroState, steps: usize, free: usize, shift: f64) {
+    let w = &mut a.wake;
+    let n = w.len();
+    let young = steps + free;
+    if n <= young {
+        return;
+    }
+    let before: f64 = w.gamma[..n - young].iter().sum();
+    // Newest first, so that each source is already final.
+    for k in (0..n - young).rev() {
+        w.x[k] = w.x[k + steps] + shift;
+        w.y[k] = w.y[k + steps];
+        w.gamma[k] = w.gamma[k + steps];
+    }
+    let after: f64 = w.gamma[..n - young].iter().sum();
+    a.removed_circulation += before - after;
+}
+
+/// Puts in front of the wake (the oldest end) its periodic continuation
+/// beyond the vortices kept: `periods` more copies of the oldest period
+/// (its `steps` vortices), each merged into one vortex per sign at its
+/// circulation's centroid (the circulation and its first moments kept, as
+/// the far-wake amalgamation does) and carried `shift` farther
+/// downstream per copy. Without it the cut leaves an error that decays only
+/// as one over the kept length; the copies' circulation is taken from the
+/// removed total, so Kelvin's theorem holds as before.
+pub(super) fn continue_far_wake(a: &mut AeroState, steps: usize, periods: usize, shift: f64) {
+    let w = &mut a.wake;
+    if periods == 0 || w.len() < steps {
+        return;
+    }
+    let mut merged = Vec::with_capacity(2);
+    for positive in [true, false] {
+        let (mut g, mut m, mut mx, mut my) = (0.0, 0.0, 0.0, 0.0);
+        for k in 0..steps {
+            let gk = w.gamma[k];
+            if (gk > 0.0) == positive && gk != 0.0 {
+                g += gk;
+                m += gk.abs();
+                mx += gk.abs() * w.x[k];
+                my += gk.abs() * w.y[k];
+            }
+        }
+        if m > 0.0 {
+            merged.push((mx / m, my / m, g));
+        }
+    }
+    let count = periods * merged.len();
+    let mut x = Vec::with_capacity(count + w.len());
+    let mut y = Vec::with_capacity(count + w.len());
+    let mut gamma = Vec::with_capacity(count + w.len());
+    let mut added = 0.0;
+    for copy in (1..=periods).rev() {
+        for &(mx, my, g) in &merged {
+            x.push(mx + copy as f64 * shift);
+            y.push(my);
+            gamma.push(g);
+            added += g;
+        }
+    }
+    x.extend_from_slice(&w.x);
+    y.extend_from_slice(&w.y);
+    gamma.extend_from_slice(&w.gamma);
+    (w.x, w.y, w.gamma) = (x, y, gamma);
+    a.removed_circulation -= added;
+}
+
 /// The section's state of a free checkpoint (its integrator's newest value).
 pub(super) fn section(x: &Checkpoint) -> [f64; 4] {
     let y = &x.integrator.as_ref().expect("a free response").y[0];
@@ -93,4 +166,83 @@ pub(super) fn section_scale(x: &Checkpoint) -> [f64; 4] {
     let a = s[ALPHA].abs().max(1e-3);
     let h = s[H].abs().max(a);
     [h, a, (s[H_DOT].abs()).max(1e-2 * h), 1.0]
+}
+
+/// Adds `s (b - a)` to every number of `x` that the next period depends
+/// on (the integrator's values, the wake, the circulations, the pose and
+/// the trailing edge), `a` and `b` two states of `x`'s shape; returns
+/// whether the shapes matched (nothing is changed otherwise).
+pub(super) fn add_difference(x: &mut Checkpoint, a: &Checkpoint, b: &Checkpoint, s: f64) -> bool {
+    fn add(x: &mut [f64], a: &[f64], b: &[f64], s: f64) {
+        for ((x, a), b) in x.iter_mut().zip(a).zip(b) {
+            *x += s * (b - a);
+        }
+    }
+    let (Some(hx), Some(ha), Some(hb)) = (&x.integrator, &a.integrator, &b.integrator) else {
+        return false;
+    };
+    let (Some(fx), Some(fa), Some(fb)) = (&x.aero, &a.aero, &b.aero) else {
+        return false;
+    };
+    let same = |p: &[Vec<f64>], q: &[Vec<f64>], r: &[Vec<f64>]| {
+        p.len() == q.len()
+            && p.len() == r.len()
+            && p.iter()
+                .zip(q)
+                .zip(r)
+                .all(|((p, q), r)| p.len() == q.len() && p.len() == r.len())
+    };
+    let wakes = [fx.wake.len(), fa.wake.len(), fb.wake.len()];
+    if !same(&hx.y, &ha.y, &hb.y)
+        || !same(&hx.f, &ha.f, &hb.f)
+        || wakes.iter().any(|&n| n != wakes[0])
+        || fa.bound_circulation.len() != fx.bound_circulation.len()
+        || fa.previous_bound_circulation.len() != fx.previous_bound_circulation.len()
+        || fb.previous_bound_circulation.len() != fx.previous_bound_circulation.len()
+    {
+        return false;
+    }
+    let (ha, hb, fa, fb) = (ha.clone(), hb.clone(), fa.clone(), fb.clone());
+    let h = x.integrator.as_mut().expect("checked");
+    for (k, y) in h.y.iter_mut().enumerate() {
+        add(y, &ha.y[k], &hb.y[k], s);
+    }
+    for (k, f) in h.f.iter_mut().enumerate() {
+        add(f, &ha.f[k], &hb.f[k], s);
+    }
+    if let (Some((p, c)), Some((pa, ca)), Some((pb, cb))) =
+        (h.last_pc.as_mut(), &ha.last_pc, &hb.last_pc)
+    {
+        add(p, pa, pb, s);
+        add(c, ca, cb, s);
+    }
+    let f = x.aero.as_mut().expect("checked");
+    add(&mut f.wake.x, &fa.wake.x, &fb.wake.x, s);
+    add(&mut f.wake.y, &fa.wake.y, &fb.wake.y, s);
+    add(&mut f.wake.gamma, &fa.wake.gamma, &fb.wake.gamma, s);
+    add(
+        &mut f.bound_circulation,
+        &fa.bound_circulation,
+        &fb.bound_circulation,
+        s,
+    );
+    add(
+        &mut f.previous_bound_circulation,
+        &fa.previous_bound_circulation,
+        &fb.previous_bound_circulation,
+        s,
+    );
+    f.trailing_edge.0 += s * (fb.trailing_edge.0 - fa.trailing_edge.0);
+    f.trailing_edge.1 += s * (fb.trailing_edge.1 - fa.trailing_edge.1);
+    f.pose.h += s * (fb.pose.h - fa.pose.h);
+    f.pose.theta += s * (fb.pose.theta - fa.pose.theta);
+    f.pose.h_dot += s * (fb.pose.h_dot - fa.pose.h_dot);
+    f.pose.alpha_dot += s * (fb.pose.alpha_dot - fa.pose.alpha_dot);
+    f.removed_circulation += s * (fb.removed_circulation - fa.removed_circulation);
+    let r = &mut x.current;
+    r.h += s * (b.current.h - a.current.h);
+    r.alpha += s * (b.current.alpha - a.current.alpha);
+    r.h_dot += s * (b.current.h_dot - a.current.h_dot);
+    r.alpha_dot += s * (b.current.alpha_dot - a.current.alpha_dot);
+    true
 }

@@ -112,6 +112,7 @@ impl ContinuationJob {
         let v = case.reduced_velocity;
         let options = LatticeShootingOptions {
             wake_length_chords: self.request.wake_length,
+            free_wake_chords: self.request.free_wake,
             ..Default::default()
         };
         let failure = |e: ContinuationError, what: &str| match e {
@@ -293,7 +294,9 @@ fn orbit_error_bar(
                             settling_error: o.closure,
                         },
                     );
-                    CycleErrorBar::of(*mode, case, list, *reported, None, 0.0)
+                    let mut ran = case.clone();
+                    ran.aero.far_wake = o.far_wake;
+                    CycleErrorBar::of(*mode, &ran, list, *reported, None, 0.0)
                 }
             }
         }

@@ -43,6 +43,9 @@ pub struct ContinuationRequest {
     pub steps_per_period: usize,
     /// The wake kept behind the plate, chords (the vortex lattice's `L`).
     pub wake_length: f64,
+    /// The newest part of that wake that moves freely, chords (the vortex
+    /// lattice's `F`; the rest moves with the freestream).
+    pub free_wake: f64,
 }
 
 impl Default for ContinuationRequest {
@@ -55,6 +58,7 @@ impl Default for ContinuationRequest {
             max_points: o.branch.max_points,
             steps_per_period: o.steps_per_period,
             wake_length: LatticeShootingOptions::default().wake_length_chords,
+            free_wake: LatticeShootingOptions::default().free_wake_chords,
         }
     }
 }
@@ -252,6 +256,9 @@ pub struct ContinuationDocument {
     pub model: &'static str,
     /// How the orbits were found.
     pub method: String,
+    /// The far-wake rule the orbits ran with and its estimated effect
+    /// (the vortex lattice's shooting; `null` for the Wagner model).
+    pub far_wake: Option<crate::jobs::far_wake::FarWakeRule>,
     /// The character at the first preset angle.
     pub character: &'static str,
     /// One run per preset angle.
@@ -329,6 +336,17 @@ impl ContinuationJob {
                 return Err(format!(
                     "--wake-length {}: the wake kept must be from 1 to 1000 chords",
                     request.wake_length
+                )
+                .into());
+            }
+            if !(request.free_wake.is_finite()
+                && request.free_wake >= 0.25
+                && request.free_wake < request.wake_length)
+            {
+                return Err(format!(
+                    "--free-wake {}: the free part of the wake must be from 0.25 chords to less \
+                     than --wake-length ({} chords)",
+                    request.free_wake, request.wake_length
                 )
                 .into());
             }
@@ -424,15 +442,26 @@ impl ContinuationJob {
             }
         }
         let character = runs.first().map(|r| r.character).unwrap_or("undetermined");
+        let far_wake = self.lattice.then(|| {
+            let mut ran = self.resolved.case.clone();
+            let options = LatticeShootingOptions {
+                free_wake_chords: self.request.free_wake,
+                ..Default::default()
+            };
+            ran.aero.far_wake = options.far_wake(ran.aero.elements, ran.aero.time_step);
+            crate::jobs::far_wake::FarWakeRule::of(&ran)
+        });
         Ok(ContinuationDocument {
             model: self.resolved.case.aero_model_label(),
+            far_wake,
             method: if self.lattice {
                 format!(
                     "Newton-Picard shooting on the vortex lattice's map (a whole number of steps \
-                     per period, the time step an unknown), the wake cut to its newest {} chords \
-                     each period, continued in the pitch at the orbits' start; multipliers from \
-                     the section's return map over 3 periods",
-                    self.request.wake_length
+                     per period, the time step an unknown); the wake free for its newest {} \
+                     chords and carried by the freestream beyond, kept to {} chords (whole \
+                     periods) and continued periodically beyond; continued in the pitch at the \
+                     orbits' start; multipliers from the section's return map over 3 periods",
+                    self.request.free_wake, self.request.wake_length
                 )
             } else {
                 format!(
