@@ -129,7 +129,8 @@ fn branch_ends_at_the_hopf_point() {
 /// the FMM or direct summation alike), the frozen far wake's orbit
 /// converges, its trivial multiplier is 1 within its uncertainty (under
 /// 0.05), the others are inside the circle, the kept length no longer
-/// matters (3 and 7 periods kept, with the continuation: within 5e-4) and
+/// matters (3 and 7 periods kept, with the continuation: within 5e-4), the
+/// map marched 20 periods from the orbit stays on it (1e-4), and
 /// the amplitude is within 2.5 % of the cycle that marching the whole free
 /// wake settles to (the frozen far wake's own effect: docs/nonlinear.md).
 #[test]
@@ -174,6 +175,11 @@ fn frozen_far_wake_closes_the_orbit_at_20_elements() {
         assert!(mu.others[0].norm() + uncertainty < 1.0);
         assert!((orbit.measures.pitch_amplitude / lco.measures[1].amplitude - 1.0).abs() < 0.025);
         amplitudes.push(orbit.measures.pitch_amplitude);
+        // The same map marched 20 periods from the orbit stays on it (the
+        // multipliers' verdict, by marching).
+        let pitch = s.march_periods(&orbit.guess, 20).unwrap();
+        let (lo, hi) = refined_extremes(&pitch);
+        assert!((0.5 * (hi - lo) / orbit.measures.pitch_amplitude - 1.0).abs() < 1e-4);
     }
     assert!((amplitudes[1] / amplitudes[0] - 1.0).abs() < 5e-4);
 }
