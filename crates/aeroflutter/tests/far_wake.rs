@@ -98,3 +98,35 @@ fn amalgamation_keeps_the_flutter_speed() {
     );
     assert!((free.flutter_speed - merged.flutter_speed).abs() < 2.0 * options.tolerance);
 }
+
+/// The lattice shooting's frozen far wake: a vortex older than the newest
+/// `free_vortices` moves with the freestream alone (one step's travel
+/// downstream, exactly level), the newer ones with the flow they feel.
+#[test]
+fn frozen_far_wake_moves_with_the_freestream_alone() {
+    let mut case = Case::table1();
+    case.aero.elements = 10;
+    case.reduced_velocity = 2.21;
+    case.aero.far_wake = FarWake::Frozen { free_vortices: 40 };
+    let mut sim = Simulation::new(case.clone()).unwrap();
+    for _ in 0..300 {
+        sim.step().unwrap();
+    }
+    let before = sim.checkpoint().aero.unwrap().wake;
+    sim.step().unwrap();
+    let after = sim.checkpoint().aero.unwrap().wake;
+    // One vortex shed a step: vortex k of before is vortex k of after.
+    let n = before.len();
+    let dt = case.aero.time_step;
+    for k in 0..n {
+        let (dx, dy) = (after.x[k] - before.x[k], after.y[k] - before.y[k]);
+        if k + 40 < n + 1 {
+            assert!(
+                (dx - dt).abs() < 1e-12 && dy == 0.0,
+                "vortex {k}: {dx} {dy}"
+            );
+        } else {
+            assert!((dx - dt).abs() + dy.abs() > 1e-9, "vortex {k} free");
+        }
+    }
+}

@@ -202,7 +202,6 @@ pub(super) fn add_difference(x: &mut Checkpoint, a: &Checkpoint, b: &Checkpoint,
     {
         return false;
     }
-    let (ha, hb, fa, fb) = (ha.clone(), hb.clone(), fa.clone(), fb.clone());
     let h = x.integrator.as_mut().expect("checked");
     for (k, y) in h.y.iter_mut().enumerate() {
         add(y, &ha.y[k], &hb.y[k], s);
@@ -245,4 +244,84 @@ pub(super) fn add_difference(x: &mut Checkpoint, a: &Checkpoint, b: &Checkpoint,
     r.h_dot += s * (b.current.h_dot - a.current.h_dot);
     r.alpha_dot += s * (b.current.alpha_dot - a.current.alpha_dot);
     true
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::aero::lattice::{Pose, Wake};
+
+    /// A state whose wake holds `n` vortices a unit apart, circulations
+    /// alternating in sign and growing.
+    fn state(n: usize) -> AeroState {
+        let mut wake = Wake::default();
+        for k in 0..n {
+            let g = if k % 2 == 0 { 1.0 } else { -0.5 } * (1.0 + k as f64 / n as f64);
+            wake.push(100.0 - k as f64, 0.1 * k as f64, g);
+        }
+        AeroState {
+            wake,
+            bound_circulation: vec![0.3; 4],
+            previous_bound_circulation: vec![0.3; 4],
+            trailing_edge: (0.0, 0.0),
+            pose: Pose::default(),
+            removed_circulation: -0.7,
+            leading_edge_shed: [0.0; 2],
+        }
+    }
+
+    fn total(a: &AeroState) -> f64 {
+        a.wake.total_circulation() + a.removed_circulation
+    }
+
+    /// The repeated far wake copies the vortex a period younger a
+    /// wavelength on, leaves the young ones alone, and keeps Kelvin's total.
+    #[test]
+    fn repeated_far_wake_copies_a_period_on_and_keeps_the_total() {
+        let (steps, free, shift) = (4, 2, 8.0);
+        let mut a = state(15);
+        let before = a.clone();
+        repeat_far_wake(&mut a, steps, free, shift);
+        let young = steps + free;
+        let n = a.wake.len();
+        assert_eq!(a.wake.x[n - young..], before.wake.x[n - young..]);
+        for k in 0..n - young {
+            assert_eq!(a.wake.x[k], a.wake.x[k + steps] + shift);
+            assert_eq!(a.wake.gamma[k], a.wake.gamma[k + steps]);
+        }
+        assert!((total(&a) - total(&before)).abs() < 1e-12);
+    }
+
+    /// The continuation adds one vortex per sign and copy at the oldest
+    /// end, with the oldest period's circulation of each sign and its
+    /// centroid a wavelength farther per copy, and keeps Kelvin's total.
+    #[test]
+    fn continuation_merges_each_copy_by_sign_and_keeps_the_total() {
+        let (steps, periods, shift) = (4, 3, 8.0);
+        let mut a = state(12);
+        let before = a.clone();
+        continue_far_wake(&mut a, steps, periods, shift);
+        assert_eq!(a.wake.len(), before.wake.len() + 2 * periods);
+        assert_eq!(a.wake.x[2 * periods..], before.wake.x[..]);
+        let oldest = &before.wake;
+        let sum = |positive: bool| -> (f64, f64) {
+            let (mut g, mut gx) = (0.0, 0.0);
+            for k in 0..steps {
+                if (oldest.gamma[k] > 0.0) == positive {
+                    g += oldest.gamma[k];
+                    gx += oldest.gamma[k].abs() * oldest.x[k];
+                }
+            }
+            (g, gx / g.abs())
+        };
+        let ((gp, xp), (gm, xm)) = (sum(true), sum(false));
+        // The nearest copy is the last pair put in front.
+        let near = 2 * periods - 2;
+        assert!((a.wake.gamma[near] - gp).abs() < 1e-12);
+        assert!((a.wake.x[near] - (xp + shift)).abs() < 1e-12);
+        assert!((a.wake.gamma[near + 1] - gm).abs() < 1e-12);
+        assert!((a.wake.x[near + 1] - (xm + shift)).abs() < 1e-12);
+        assert!((a.wake.x[0] - (xp + periods as f64 * shift)).abs() < 1e-12);
+        assert!((total(&a) - total(&before)).abs() < 1e-12);
+    }
 }
