@@ -220,16 +220,11 @@ pub fn aero_label(case: &aeroflutter::Case) -> String {
         } else {
             "whole wake".to_string()
         };
-        let merged = match case.aero.far_wake {
-            aeroflutter::aero::lattice::FarWake::Amalgamate(a) => {
-                format!(", merged beyond {} chords", a.beyond_chords)
-            }
-            aeroflutter::aero::lattice::FarWake::Free => ", free".to_string(),
-            aeroflutter::aero::lattice::FarWake::Frozen { free_vortices } => {
-                format!(", {free_vortices} newest free, the rest frozen")
-            }
-        };
-        format!("{} elements, {kept}{merged}", case.aero.elements)
+        format!(
+            "{} elements, {kept}{}",
+            case.aero.elements,
+            case.aero.far_wake.caption()
+        )
     };
     format!("{aero}{}", structure_label(case))
 }

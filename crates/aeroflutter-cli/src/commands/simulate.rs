@@ -506,14 +506,10 @@ fn draw_wake(
     if sim.lattice().is_none() {
         return Ok(());
     }
+    // A free wake's figure is the paper's: no word on it.
     let merged = match sim.case().aero.far_wake {
-        aeroflutter::aero::lattice::FarWake::Amalgamate(a) => {
-            format!(", merged beyond {} chords", a.beyond_chords)
-        }
         aeroflutter::aero::lattice::FarWake::Free => String::new(),
-        aeroflutter::aero::lattice::FarWake::Frozen { free_vortices } => {
-            format!(", {free_vortices} newest free, the rest frozen")
-        }
+        rule => rule.caption(),
     };
     let caption = format!(
         "wake at tau = {} ({} vortices{merged}); {title}",

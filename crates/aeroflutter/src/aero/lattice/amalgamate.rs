@@ -55,6 +55,20 @@ pub struct Amalgamation {
     pub tolerance: f64,
 }
 
+impl FarWake {
+    /// The rule in a few words for a figure's caption, after a comma
+    /// (`", merged beyond 20 chords"`; `", free"` for the free wake).
+    pub fn caption(&self) -> String {
+        match self {
+            FarWake::Free => ", free".into(),
+            FarWake::Amalgamate(a) => format!(", merged beyond {} chords", a.beyond_chords),
+            FarWake::Frozen { free_vortices } => {
+                format!(", {free_vortices} newest free, the rest frozen")
+            }
+        }
+    }
+}
+
 impl Default for FarWake {
     fn default() -> Self {
         FarWake::Amalgamate(Amalgamation::DEFAULT)
@@ -165,6 +179,17 @@ impl Amalgamation {
 
 #[cfg(test)]
 mod tests {
+    /// Each rule's caption names it, the defaults' distance among them.
+    #[test]
+    fn captions_name_the_rule() {
+        assert_eq!(FarWake::Free.caption(), ", free");
+        assert_eq!(FarWake::default().caption(), ", merged beyond 20 chords");
+        assert_eq!(
+            FarWake::Frozen { free_vortices: 30 }.caption(),
+            ", 30 newest free, the rest frozen"
+        );
+    }
+
     use super::*;
     use crate::aero::lattice::kernel::{CoreModel, VortexKernel};
 
