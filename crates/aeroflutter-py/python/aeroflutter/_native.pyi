@@ -115,6 +115,7 @@ def continuation(
     max_points: int = 300,
     steps_per_period: int = 256,
     wake_length: float = 30.0,
+    free_wake: float = 1.5,
     progress: _Progress = None,
 ) -> dict[str, Any]: ...
 def response(
