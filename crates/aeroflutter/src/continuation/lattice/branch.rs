@@ -49,6 +49,9 @@ impl LatticeShooting {
     ) -> Result<OrbitGuess, ContinuationError> {
         let mut case = self.case.clone();
         case.corrector = CorrectorOptions::default();
+        // The march keeps no more wake than the orbits will (its cost
+        // would grow with every step); the orbit does not depend on it.
+        case.aero.wake_length = self.options.wake_length_chords;
         let mut sim =
             Simulation::new(case.clone()).map_err(|e| ContinuationError::Input(e.to_string()))?;
         let mut maxima: Vec<f64> = Vec::new();
