@@ -1,6 +1,6 @@
 //! Which far-wake rule a result ran with, and its estimated effect
-//! (`far_wake` in `summary.json`, `lco.json`, `bifurcation.json` and
-//! `flutter.json`).
+//! (`far_wake` in `summary.json`, `lco.json`, `bifurcation.json`,
+//! `flutter.json` and, for the lattice shooting, `continuation.json`).
 //!
 //! The effect of amalgamation was measured against the free wake
 //! (docs/performance.md, "A far wake amalgamated"): over 3000 steps of a
@@ -38,7 +38,8 @@ pub const DEFAULT_AMPLITUDE_EFFECT_FLOOR: f64 = 5e-4;
 /// The far-wake rule of a result.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct FarWakeRule {
-    /// `"amalgamate"`, `"free"`, or `"none"` (a model without a wake).
+    /// `"amalgamate"`, `"free"`, `"frozen"` (the lattice shooting's) or
+    /// `"none"` (a model without a wake).
     pub rule: String,
     /// With `"amalgamate"`: chords behind the trailing edge where merging
     /// starts (`null` otherwise).

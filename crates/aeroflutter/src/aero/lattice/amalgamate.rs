@@ -78,14 +78,41 @@ impl Default for FarWake {
 /// A cell of the far wake and the sign of the vortices merged in it.
 type CellKey = (i64, i64, bool);
 
-/// The running sums of one cell's vortices: `sum |G|`, `sum |G| x`,
-/// `sum |G| y`, `sum G`.
+/// The running sums of a group of vortices merged into one: `sum |G|`,
+/// `sum |G| x`, `sum |G| y`, `sum G` (a cell of the far wake here, a
+/// period's vortices of one sign in the lattice shooting's continuation).
 #[derive(Clone, Copy)]
-struct Sums {
+pub(crate) struct Sums {
     weight: f64,
     x: f64,
     y: f64,
     gamma: f64,
+}
+
+impl Sums {
+    /// No vortex yet.
+    pub(crate) const ZERO: Sums = Sums {
+        weight: 0.0,
+        x: 0.0,
+        y: 0.0,
+        gamma: 0.0,
+    };
+
+    /// Adds the vortex `g` at `(x, y)`.
+    pub(crate) fn add(&mut self, x: f64, y: f64, g: f64) {
+        let w = g.abs();
+        self.weight += w;
+        self.x += w * x;
+        self.y += w * y;
+        self.gamma += g;
+    }
+
+    /// The merged vortex `(x, y, G)`: the total circulation at the
+    /// centroid of `|G|` (`None` without circulation, whose centroid is
+    /// not defined).
+    pub(crate) fn merged(&self) -> Option<(f64, f64, f64)> {
+        (self.weight > 0.0).then(|| (self.x / self.weight, self.y / self.weight, self.gamma))
+    }
 }
 
 impl Amalgamation {
@@ -135,19 +162,9 @@ impl Amalgamation {
             joins[k] = s;
             if s == k {
                 slot[k] = sums.len();
-                sums.push(Sums {
-                    weight: 0.0,
-                    x: 0.0,
-                    y: 0.0,
-                    gamma: 0.0,
-                });
+                sums.push(Sums::ZERO);
             }
-            let w = wake.gamma[k].abs();
-            let t = &mut sums[slot[s]];
-            t.weight += w;
-            t.x += w * wake.x[k];
-            t.y += w * wake.y[k];
-            t.gamma += wake.gamma[k];
+            sums[slot[s]].add(wake.x[k], wake.y[k], wake.gamma[k]);
         }
         let merged = joins
             .iter()
@@ -167,11 +184,7 @@ impl Amalgamation {
             }
             let t = sums[slot[k]];
             // A cell of vortices without circulation keeps its first.
-            Some(if t.weight > 0.0 {
-                (t.x / t.weight, t.y / t.weight, t.gamma)
-            } else {
-                (w.x[k], w.y[k], t.gamma)
-            })
+            Some(t.merged().unwrap_or((w.x[k], w.y[k], t.gamma)))
         });
         merged
     }

@@ -383,7 +383,10 @@ impl LatticeShooting {
         let mut jacobian: Option<Vec<Complex64>> = None;
         let mut history = Vec::new();
         let mut refreshed = 0;
-        let mut responses: Vec<(Checkpoint, Checkpoint, f64)> = Vec::new();
+        // The Jacobian's runs as whole states: the base period's end, and
+        // each unknown's perturbed end with its step.
+        let mut response_base: Option<Checkpoint> = None;
+        let mut responses: Vec<(Checkpoint, f64)> = Vec::new();
         let mut records = Vec::with_capacity(steps);
         while iterations < self.options.max_iterations {
             iterations += 1;
@@ -408,6 +411,7 @@ impl LatticeShooting {
                 refreshed = iterations;
                 let mut a = vec![Complex64::new(0.0, 0.0); 16];
                 responses.clear();
+                response_base = Some(end.clone());
                 for (c, &k) in free.iter().enumerate() {
                     let step = 1e-6 * units[c];
                     let mut u = u0;
@@ -418,7 +422,7 @@ impl LatticeShooting {
                     for i in 0..4 {
                         a[i * 4 + c] = ((rp[i] - r[i]) / step).into();
                     }
-                    responses.push((end.clone(), ep, step));
+                    responses.push((ep, step));
                 }
                 jacobian = Some(a);
             }
@@ -439,11 +443,13 @@ impl LatticeShooting {
             // response of the period to the step of the unknowns (from the
             // Jacobian's runs), its section set to the new unknowns.
             let mut moved = end;
-            let before = moved.clone();
-            for (c, (base, ep, step)) in responses.iter().enumerate() {
-                if !add_difference(&mut moved, base, ep, du[c] / step) {
-                    moved = before;
-                    break;
+            if let Some(base) = &response_base {
+                let before = moved.clone();
+                for (c, (ep, step)) in responses.iter().enumerate() {
+                    if !add_difference(&mut moved, base, ep, du[c] / step) {
+                        moved = before;
+                        break;
+                    }
                 }
             }
             x = with_section(&moved, &u);

@@ -3,6 +3,7 @@
 //! closure over a period.
 
 use crate::aero::AeroState;
+use crate::aero::lattice::amalgamate::Sums;
 use crate::coupling::{ALPHA, ALPHA_DOT, H, H_DOT};
 use crate::simulation::Checkpoint;
 
@@ -75,19 +76,13 @@ pub(super) fn continue_far_wake(a: &mut AeroState, steps: usize, periods: usize,
     }
     let mut merged = Vec::with_capacity(2);
     for positive in [true, false] {
-        let (mut g, mut m, mut mx, mut my) = (0.0, 0.0, 0.0, 0.0);
+        let mut sums = Sums::ZERO;
         for k in 0..steps {
-            let gk = w.gamma[k];
-            if (gk > 0.0) == positive && gk != 0.0 {
-                g += gk;
-                m += gk.abs();
-                mx += gk.abs() * w.x[k];
-                my += gk.abs() * w.y[k];
+            if (w.gamma[k] >= 0.0) == positive {
+                sums.add(w.x[k], w.y[k], w.gamma[k]);
             }
         }
-        if m > 0.0 {
-            merged.push((mx / m, my / m, g));
-        }
+        merged.extend(sums.merged());
     }
     let count = periods * merged.len();
     let mut x = Vec::with_capacity(count + w.len());
