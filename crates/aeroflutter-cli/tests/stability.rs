@@ -468,6 +468,10 @@ fn leading_edge_key() {
             "aero.core_radius=0.5",
             "--set",
             "aero.leading_edge=lesp",
+            // (Free, so that every shed vortex is still there to count:
+            // shedding's merge starts 5 chords behind the edge.)
+            "--set",
+            "aero.far_wake=free",
             "--set",
             "run.steps=100",
             "--set",

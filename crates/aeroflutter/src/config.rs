@@ -24,7 +24,7 @@
 // `cases/table1.toml` and `reference` (see above), not twice.
 #![allow(missing_docs)]
 
-use crate::aero::lattice::{AeroParameters, CoreModel, VortexKernel, WakeMethod};
+use crate::aero::lattice::{AeroParameters, Amalgamation, CoreModel, VortexKernel, WakeMethod};
 use crate::analysis::flutter::FlutterOptions;
 use crate::analysis::lco::SettleOptions;
 use crate::hamming::CorrectorOptions;
@@ -307,6 +307,7 @@ pub fn resolve(
     // Shedding's own vortex core unless the case sets one.
     let given = |key: &str| table.get("aero").and_then(|a| a.get(key)).is_some();
     let core_given = given("core_radius");
+    let merge_given = given("amalgamate_beyond_chords") || given("amalgamate_tolerance");
     let file = CaseFile::deserialize(toml::Value::Table(table));
     let mut file = match file {
         Ok(f) => f,
@@ -319,6 +320,12 @@ pub fn resolve(
     let shedding_core = shedding_core_radius(file.aero.time_step);
     let mut warnings = Vec::new();
     if file.aero.leading_edge == "lesp" {
+        if !merge_given && file.aero.far_wake == "amalgamate" {
+            // Shedding's own merge, nearer the plate (see
+            // `Amalgamation::SHEDDING`).
+            file.aero.amalgamate_beyond_chords = Amalgamation::SHEDDING.beyond_chords;
+            file.aero.amalgamate_tolerance = Amalgamation::SHEDDING.tolerance;
+        }
         if !core_given {
             file.aero.core_radius = shedding_core;
         } else if file.aero.core_radius < 0.5 {

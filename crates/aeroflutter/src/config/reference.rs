@@ -185,7 +185,7 @@ pub const KEY_DOCS: &[KeyDoc] = &[
     },
     KeyDoc {
         keys: &["aero.amalgamate_beyond_chords"],
-        meaning: "with `\"amalgamate\"`: chords behind the trailing edge where merging starts",
+        meaning: "with `\"amalgamate\"`: chords behind the trailing edge where merging starts; with `aero.leading_edge = \"lesp\"` and neither this key nor `aero.amalgamate_tolerance` set: 5 (and the tolerance 0.05), shedding's own merge (its shed clouds fill the plane; see docs/models.md)",
         allowed: "1 to 10000",
     },
     KeyDoc {

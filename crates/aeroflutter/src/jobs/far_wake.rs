@@ -17,7 +17,7 @@
 //! the defaults.
 
 use crate::Case;
-use crate::aero::lattice::{Amalgamation, FarWake};
+use crate::aero::lattice::{Amalgamation, FarWake, LeadingEdge};
 use serde::{Deserialize, Serialize};
 
 /// The measured bound of the default amalgamation's relative effect on
@@ -34,6 +34,20 @@ pub const DEFAULT_RELATIVE_FREQUENCY_EFFECT: f64 = 1e-4;
 /// (the paper's branch at 4 deg: 1.8e-4 rad on a cycle of 0.028 rad, at
 /// most 3.1e-4 rad along it).
 pub const DEFAULT_AMPLITUDE_EFFECT_FLOOR: f64 = 5e-4;
+
+/// The bound of shedding's own merge ([`Amalgamation::SHEDDING`]) on
+/// loads, cycle amplitudes and frequencies, relative: the separated flow's
+/// answers scatter from one realisation to the next by about as much, so
+/// this is the scale of what was measured, not a converged bound (see
+/// [`SHEDDING_NOTE`]).
+pub const SHEDDING_RELATIVE_EFFECT: f64 = 1e-2;
+
+/// What was measured of shedding's own merge against the free wake.
+pub const SHEDDING_NOTE: &str = "shedding's own merge (beyond 5 chords, cells a twentieth of \
+     their distance): measured against the free wake on a plate held at 16 deg, mean lift \
+     +0.04 % (the plain defaults' merge: +0.8 %); separated answers scatter by about 1 % from \
+     one realisation to the next, which is the estimate given (docs/models.md); set \
+     aero.far_wake = \"free\" for the paper's model";
 
 /// The far-wake rule of a result.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -126,6 +140,25 @@ impl FarWakeRule {
                     0.0,
                 ),
             ),
+            FarWake::Amalgamate(a)
+                if !truncated
+                    && a == Amalgamation::SHEDDING
+                    && case.aero.leading_edge != LeadingEdge::Attached =>
+            {
+                let rule = FarWakeRule {
+                    beyond_chords: Some(a.beyond_chords),
+                    tolerance: Some(a.tolerance),
+                    ..base("amalgamate", SHEDDING_NOTE)
+                };
+                estimated(
+                    rule,
+                    (
+                        SHEDDING_RELATIVE_EFFECT,
+                        SHEDDING_RELATIVE_EFFECT,
+                        DEFAULT_AMPLITUDE_EFFECT_FLOOR,
+                    ),
+                )
+            }
             FarWake::Amalgamate(a) => {
                 let measured = !truncated && at_least_as_tight(&a);
                 let rule = FarWakeRule {
@@ -199,6 +232,14 @@ mod tests {
         assert_eq!(FarWakeRule::of(&case).estimated_relative_effect, Some(0.0));
         case.aero.wake_length = 60.0;
         assert_eq!(FarWakeRule::of(&case).estimated_relative_effect, None);
+        // Shedding's own merge has its own measured scale.
+        case.aero.wake_length = 0.0;
+        case.aero.far_wake = FarWake::Amalgamate(Amalgamation::SHEDDING);
+        assert_eq!(FarWakeRule::of(&case).estimated_relative_effect, None);
+        case.aero.leading_edge = LeadingEdge::Lesp { critical: 0.19 };
+        let r = FarWakeRule::of(&case);
+        assert_eq!(r.estimated_relative_effect, Some(SHEDDING_RELATIVE_EFFECT));
+        assert!(r.note.contains("shedding"));
         case.aero_model = crate::AeroModel::Wagner;
         assert_eq!(FarWakeRule::of(&case).rule, "none");
     }

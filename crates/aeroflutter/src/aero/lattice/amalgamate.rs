@@ -124,6 +124,19 @@ impl Amalgamation {
         tolerance: 0.1,
     };
 
+    /// The defaults with leading-edge shedding (`aero.leading_edge =
+    /// "lesp"` and neither amalgamation key set): merging from 5 chords,
+    /// in cells a twentieth of their distance. The shed clouds fill the
+    /// plane rather than a sheet, and with the plain defaults a held plate
+    /// at 16 deg kept 930 vortices where the attached run keeps 417, at
+    /// about five times its cost; here 405. Against the free wake its mean
+    /// lift moved by 0.04 % (the plain defaults: 0.8 %); see
+    /// docs/models.md.
+    pub const SHEDDING: Amalgamation = Amalgamation {
+        beyond_chords: 5.0,
+        tolerance: 0.05,
+    };
+
     /// The cell of a vortex at `(x, y)`, `d = x - edge > start` from the
     /// trailing edge, with the first column starting at `start` (element
     /// lengths).

@@ -22,7 +22,9 @@
 //! the same bits (the portable lanes are compiled with FMA enabled where
 //! the processor has it, and call the correctly rounded library routine
 //! elsewhere). For the Lamb-Oseen core the vectorised
-//! pass skips pairs closer than the cut-off and a scalar pass adds them.
+//! pass skips pairs closer than the cut-off and a near pass adds them:
+//! scalar, with the library's `expm1`, for narrow cores; in lanes, with a
+//! polynomial, from [`near::WIDE_CORE`] (the shedding runs' cores).
 
 use rayon::prelude::*;
 use std::f64::consts::PI;
@@ -121,8 +123,19 @@ impl VortexKernel {
         (u / (2.0 * PI), v / (2.0 * PI))
     }
 
+    /// `1 / delta^2` of a Lamb-Oseen core of at least
+    /// [`near::WIDE_CORE`] element lengths, whose near pass runs in lanes
+    /// (`None` for any other core: the scalar pass).
+    fn wide_gaussian(&self) -> Option<f64> {
+        (self.model == CoreModel::LambOseen && self.radius >= near::WIDE_CORE)
+            .then(|| 1.0 / (self.radius * self.radius))
+    }
+
     /// The pairs with `0 < r^2 <= cut2` (Lamb-Oseen core only), unscaled.
     fn near_sum(&self, x: f64, y: f64, s: Sources<'_>, cut2: f64) -> (f64, f64) {
+        if let Some(inv_d2) = self.wide_gaussian() {
+            return near::near_sum(x, y, s, inv_d2, cut2);
+        }
         let (mut u, mut v) = (0.0, 0.0);
         for k in 0..s.x.len() {
             let (dx, dy) = (x - s.x[k], y - s.y[k]);
@@ -241,6 +254,9 @@ impl VortexKernel {
         u: &mut [f64],
         v: &mut [f64],
     ) {
+        if let Some(inv_d2) = self.wide_gaussian() {
+            return near::near_row((xi, yi, gi), s, inv_d2, cut2, out, u, v);
+        }
         let (x, y, g) = (s.x, s.y, s.gamma);
         for j in 0..x.len() {
             let (dx, dy) = (xi - x[j], yi - y[j]);
@@ -782,6 +798,8 @@ fn far_sum_portable(x: f64, y: f64, s: Sources<'_>, d2: f64, cut2: f64) -> (f64,
 
 #[cfg(target_arch = "x86_64")]
 mod simd;
+
+pub mod near;
 
 mod reference;
 pub use reference::velocity_at_scalar;

@@ -27,21 +27,23 @@ fn vectorised_matches_scalar_for_every_core() {
         y: &y,
         gamma: &g,
     };
-    for model in [
-        CoreModel::Singular,
-        CoreModel::Algebraic,
-        CoreModel::LambOseen,
+    // A narrow core (the scalar near pass) and a wide one (in lanes).
+    for (model, radius) in [
+        (CoreModel::Singular, 0.05),
+        (CoreModel::Algebraic, 0.05),
+        (CoreModel::LambOseen, 0.05),
+        (CoreModel::LambOseen, 1.3),
     ] {
-        let k = VortexKernel {
-            model,
-            radius: 0.05,
-        };
+        let k = VortexKernel { model, radius };
         for i in (0..x.len()).step_by(97) {
             let (u, v) = k.velocity_at(x[i], y[i], s);
             let (us, vs) = velocity_at_scalar(&k, x[i], y[i], s);
+            // (The wide core's near pairs, most of them here, are summed in
+            // lanes, in another order than the scalar loop's.)
+            let tol = if radius > 1.0 { 3e-14 } else { 1e-14 };
             let scale = us.abs().max(vs.abs());
-            assert!((u - us).abs() <= 1e-14 * scale, "{model:?} u {u} {us}");
-            assert!((v - vs).abs() <= 1e-14 * scale, "{model:?} v {v} {vs}");
+            assert!((u - us).abs() <= tol * scale, "{model:?} u {u} {us}");
+            assert!((v - vs).abs() <= tol * scale, "{model:?} v {v} {vs}");
         }
     }
 }
@@ -110,20 +112,18 @@ fn symmetric_self_induction_matches_the_scalar_loop() {
             x[k] *= spread;
             y[k] *= spread;
         }
-        for model in [
-            CoreModel::Singular,
-            CoreModel::Algebraic,
-            CoreModel::LambOseen,
+        for (model, radius) in [
+            (CoreModel::Singular, 0.05),
+            (CoreModel::Algebraic, 0.05),
+            (CoreModel::LambOseen, 0.05),
+            (CoreModel::LambOseen, 0.6 * spread),
         ] {
-            let k = VortexKernel {
-                model,
-                radius: 0.05,
-            };
+            let k = VortexKernel { model, radius };
             let (mut u, mut v) = (vec![0.0; n], vec![0.0; n]);
             k.add_self_velocities(&x, &y, &g, &mut u, &mut v);
             let (rel, cond) = against_scalar(&k, &x, &y, &g, &u, &v);
             eprintln!(
-                "symmetric kernel, {n} vortices x{spread}, {model:?}: {rel:.1e} of the largest speed, {cond:.1e} of the terms' moduli"
+                "symmetric kernel, {n} vortices x{spread}, {model:?} {radius}: {rel:.1e} of the largest speed, {cond:.1e} of the terms' moduli"
             );
             assert!(
                 rel <= 1e-14 && cond <= 1e-14,
@@ -402,4 +402,75 @@ fn a_pair_at_the_cut_off_is_counted_once() {
         checked[0], checked[1]
     );
     assert!(checked[0] > 0 && checked[1] > 0, "{checked:?}");
+}
+
+#[test]
+fn wide_core_weight_matches_the_library_expm1() {
+    let k = VortexKernel {
+        model: CoreModel::LambOseen,
+        radius: 1.3,
+    };
+    let inv_d2 = 1.0 / (1.3 * 1.3);
+    let cut2 = 36.0 * 1.3 * 1.3;
+    let mut worst: f64 = 0.0;
+    for i in 1..=20000 {
+        let r2 = cut2 * (i as f64 / 20000.0).powi(3);
+        let a = super::near::weight(r2, inv_d2, cut2);
+        let b = k.weight(r2);
+        worst = worst.max(((a - b) / b).abs());
+    }
+    println!("worst {worst:e}");
+    assert!(worst < 4e-15, "worst relative difference {worst:e}");
+}
+
+/// The wide core's near pass gives the same bits on the dispatched path
+/// (AVX-512 intrinsics where the processor has them) as in the portable
+/// lanes, one way and both ways, with a remainder group of every length
+/// (against the scalar loop: `vectorised_matches_scalar_for_every_core`).
+#[test]
+fn wide_core_near_pass_has_the_same_bits_on_every_path() {
+    let delta = 1.3;
+    let (inv_d2, cut2) = (1.0 / (delta * delta), 36.0 * delta * delta);
+    for n in [1usize, 7, 8, 9, 61] {
+        let (x, y, g) = cloud(n, 11);
+        let s = Sources {
+            x: &x,
+            y: &y,
+            gamma: &g,
+        };
+        for (tx, ty) in [(0.3, 0.1), (5.0, 0.2), (40.0, 0.0)] {
+            let a = super::near::near_sum(tx, ty, s, inv_d2, cut2);
+            let b = super::near::near_sum_lanes(tx, ty, s, inv_d2, cut2);
+            assert_eq!(
+                (a.0.to_bits(), a.1.to_bits()),
+                (b.0.to_bits(), b.1.to_bits())
+            );
+            let me = (tx, ty, 0.7);
+            let (mut o1, mut u1, mut v1) = ((0.0, 0.0), vec![0.1; n], vec![0.2; n]);
+            let (mut o2, mut u2, mut v2) = ((0.0, 0.0), vec![0.1; n], vec![0.2; n]);
+            super::near::near_row(
+                me,
+                s,
+                inv_d2,
+                cut2,
+                (&mut o1.0, &mut o1.1),
+                &mut u1,
+                &mut v1,
+            );
+            super::near::near_row_lanes(
+                me,
+                s,
+                inv_d2,
+                cut2,
+                (&mut o2.0, &mut o2.1),
+                &mut u2,
+                &mut v2,
+            );
+            assert!(
+                same_bits(&[o1.0, o1.1], &[o2.0, o2.1])
+                    && same_bits(&u1, &u2)
+                    && same_bits(&v1, &v2)
+            );
+        }
+    }
 }
