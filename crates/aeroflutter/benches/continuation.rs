@@ -116,6 +116,18 @@ fn main() {
             .unwrap();
         let quick = q.shoot(&guess, Pin::Speed(2.21)).unwrap();
         let quick_time = t.elapsed().as_secs_f64();
+        // The same orbit with multipliers, the iterates not combined.
+        let t = Instant::now();
+        let plain_options = LatticeShootingOptions {
+            anderson: false,
+            ..LatticeShootingOptions::default()
+        };
+        let mut p = LatticeShooting::new(&case, plain_options, case.aero.time_step).unwrap();
+        let guess = p
+            .march_to_cycle(p.wake_vortices() + 1, 0.02, 0.82, 400_000)
+            .unwrap();
+        let plain = p.shoot(&guess, Pin::Speed(2.21)).unwrap();
+        let plain_time = t.elapsed().as_secs_f64();
         println!(
             "| {elements} | {lco:.2} | {} | {shooting:.2} | {} ({march_steps} marched) | {:.2} |",
             cycle.steps,
@@ -126,6 +138,13 @@ fn main() {
             "| {elements}: to 1e-4, no multipliers, guess marched to 5 % | | | {quick_time:.2} | {} | {:.2} |",
             q.steps_run(),
             lco / quick_time
+        );
+        println!(
+            "| {elements}: without Anderson's combination | | | {plain_time:.2} | {} ({} iterations, against {}) | {:.2} |",
+            p.steps_run(),
+            plain.iterations,
+            orbit.iterations,
+            lco / plain_time
         );
         println!(
             "<!-- amplitudes: lco {:.6}, shooting {:.6}, quick {:.6}; frequency lco {:.6}, shooting {:.6} -->",

@@ -85,6 +85,7 @@ use state::{
     set_section, with_section,
 };
 
+mod anderson;
 mod branch;
 mod state;
 
@@ -110,7 +111,14 @@ pub struct LatticeShootingOptions {
     pub tolerance: f64,
     /// Periods of the section's return map for the multipliers (0: none).
     pub multiplier_periods: usize,
+    /// Whether the iterates are combined by Anderson's method (the last
+    /// [`ANDERSON_DEPTH`] + 1; see the module's notes): off, the error
+    /// falls by the largest non-trivial multiplier per iteration.
+    pub anderson: bool,
 }
+
+/// Iterates the Anderson acceleration combines, beyond the newest.
+pub const ANDERSON_DEPTH: usize = anderson::DEPTH;
 
 impl LatticeShootingOptions {
     /// The wake vortices kept free, `free_wake_chords` at `elements`
@@ -138,6 +146,7 @@ impl Default for LatticeShootingOptions {
             max_iterations: 40,
             tolerance: 1e-6,
             multiplier_periods: 3,
+            anderson: true,
         }
     }
 }
@@ -388,6 +397,7 @@ impl LatticeShooting {
         let mut response_base: Option<Checkpoint> = None;
         let mut responses: Vec<(Checkpoint, f64)> = Vec::new();
         let mut records = Vec::with_capacity(steps);
+        let mut accelerate = anderson::Anderson::default();
         while iterations < self.options.max_iterations {
             iterations += 1;
             records.clear();
@@ -407,8 +417,13 @@ impl LatticeShooting {
             // method: each iteration one period), until the closure stalls.
             history.push(closure);
             let stalled = history.len() > 3 && closure > 0.5 * history[history.len() - 4];
+            // A grown closure or a new Jacobian: the combination restarts.
+            if history.len() > 1 && closure > history[history.len() - 2] {
+                accelerate.reset();
+            }
             if jacobian.is_none() || (stalled && refreshed + 3 < iterations) {
                 refreshed = iterations;
+                accelerate.reset();
                 let mut a = vec![Complex64::new(0.0, 0.0); 16];
                 responses.clear();
                 response_base = Some(end.clone());
@@ -452,7 +467,18 @@ impl LatticeShooting {
                     }
                 }
             }
-            x = with_section(&moved, &u);
+            if self.options.anderson {
+                let f = std::array::from_fn(|c| du[c] / units[c]);
+                (x, u) = accelerate.next(with_section(&moved, &u), u, f);
+                (dt, speed) = (u[3], u[4]);
+                if !(dt.is_finite() && dt > 0.0 && speed.is_finite() && speed > 0.0) {
+                    return Err(ContinuationError::Numerical(
+                        "the orbit's time step or speed left the positive numbers".into(),
+                    ));
+                }
+            } else {
+                x = with_section(&moved, &u);
+            }
         }
         if !converged {
             // The records of the last unknowns, not of the iterate before.
