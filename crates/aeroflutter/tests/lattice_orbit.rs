@@ -183,3 +183,45 @@ fn frozen_far_wake_closes_the_orbit_at_20_elements() {
     }
     assert!((amplitudes[1] / amplitudes[0] - 1.0).abs() < 5e-4);
 }
+
+/// Anderson's combination of the iterates closes the orbit in fewer
+/// iterations than the plain Newton-Picard iteration (9 against 14
+/// measured at 10 elements), to the same orbit: pitch amplitude and
+/// frequency within 1e-5 of each other (both closed to 1e-6).
+#[test]
+fn anderson_combination_closes_the_orbit_in_fewer_iterations() {
+    let case = paper_cycle();
+    let shoot = |anderson: bool| {
+        let options = LatticeShootingOptions {
+            anderson,
+            multiplier_periods: 0,
+            ..LatticeShootingOptions::default()
+        };
+        let mut s = LatticeShooting::new(&case, options, case.aero.time_step).unwrap();
+        let guess = s
+            .march_to_cycle(s.wake_vortices() + 1, 0.02, 0.82, 40_000)
+            .unwrap();
+        s.shoot(&guess, Pin::Speed(case.reduced_velocity)).unwrap()
+    };
+    let (combined, plain) = (shoot(true), shoot(false));
+    println!(
+        "iterations: {} combined, {} plain; amplitudes {:.7} and {:.7}",
+        combined.iterations,
+        plain.iterations,
+        combined.measures.pitch_amplitude,
+        plain.measures.pitch_amplitude
+    );
+    assert!(combined.converged && plain.converged);
+    assert!(
+        combined.iterations + 2 <= plain.iterations,
+        "{} against {}",
+        combined.iterations,
+        plain.iterations
+    );
+    let a = (
+        combined.measures.pitch_amplitude,
+        plain.measures.pitch_amplitude,
+    );
+    assert!((a.0 - a.1).abs() < 1e-5 * a.1, "{a:?}");
+    assert!((combined.frequency - plain.frequency).abs() < 1e-5 * plain.frequency);
+}
