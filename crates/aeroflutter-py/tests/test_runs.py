@@ -53,6 +53,9 @@ def test_leading_edge_shedding_keys_and_wake():
     case = af.Case({
         "motion.kind": "fixed", "flow.preset_angle_deg": 20.0, "aero.elements": 10,
         "aero.core_radius": 0.5, "aero.leading_edge": "lesp", "run.steps": 100,
+        # Free, so that every shed vortex is still there to count (shedding's
+        # merge starts 5 chords behind the edge).
+        "aero.far_wake": "free",
     })
     run = af.simulate(case)
     shed = run.summary["leading_edge_shedding_steps"]
