@@ -448,12 +448,6 @@ impl LatticeShooting {
             for (c, &k) in free.iter().enumerate() {
                 u[k] += du[c];
             }
-            (dt, speed) = (u[3], u[4]);
-            if !(dt.is_finite() && dt > 0.0 && speed.is_finite() && speed > 0.0) {
-                return Err(ContinuationError::Numerical(
-                    "the orbit's time step or speed left the positive numbers".into(),
-                ));
-            }
             // Picard on the rest: the end state moved by the first-order
             // response of the period to the step of the unknowns (from the
             // Jacobian's runs), its section set to the new unknowns.
@@ -470,14 +464,14 @@ impl LatticeShooting {
             if self.options.anderson {
                 let f = std::array::from_fn(|c| du[c] / units[c]);
                 (x, u) = accelerate.next(with_section(&moved, &u), u, f);
-                (dt, speed) = (u[3], u[4]);
-                if !(dt.is_finite() && dt > 0.0 && speed.is_finite() && speed > 0.0) {
-                    return Err(ContinuationError::Numerical(
-                        "the orbit's time step or speed left the positive numbers".into(),
-                    ));
-                }
             } else {
                 x = with_section(&moved, &u);
+            }
+            (dt, speed) = (u[3], u[4]);
+            if !(dt.is_finite() && dt > 0.0 && speed.is_finite() && speed > 0.0) {
+                return Err(ContinuationError::Numerical(
+                    "the orbit's time step or speed left the positive numbers".into(),
+                ));
             }
         }
         if !converged {
