@@ -9,7 +9,9 @@
 //! ```
 
 use aeroflutter::analysis::lco::SettleOptions;
-use aeroflutter::continuation::lattice::{LatticeShooting, LatticeShootingOptions, Pin};
+use aeroflutter::continuation::lattice::{
+    LatticeOrbit, LatticeShooting, LatticeShootingOptions, Pin,
+};
 use aeroflutter::continuation::{ContinuationOptions, continue_from_hopf};
 use aeroflutter::linear::{LinearOptions, eigen_flutter};
 use aeroflutter::{AeroModel, Case, Section, Simulation};
@@ -22,6 +24,24 @@ fn lee(cubic: f64, quintic: f64) -> Case {
     case.springs.pitch_cubic = cubic;
     case.springs.pitch_quintic = quintic;
     case
+}
+
+/// The V = 2.21 orbit of `case` by shooting with `options`, its guess
+/// marched from rest to a cycle settled to `settle`: the seconds, the
+/// orbit, the steps run and those of the march.
+fn shoot_from_rest(
+    case: &Case,
+    options: LatticeShootingOptions,
+    settle: f64,
+) -> (f64, LatticeOrbit, usize, usize) {
+    let t = Instant::now();
+    let mut s = LatticeShooting::new(case, options, case.aero.time_step).unwrap();
+    let guess = s
+        .march_to_cycle(s.wake_vortices() + 1, settle, 0.82, 400_000)
+        .unwrap();
+    let march_steps = s.steps_run();
+    let orbit = s.shoot(&guess, Pin::Speed(2.21)).unwrap();
+    (t.elapsed().as_secs_f64(), orbit, s.steps_run(), march_steps)
 }
 
 fn main() {
@@ -90,58 +110,35 @@ fn main() {
         let (cycle, _) =
             aeroflutter::sweep::limit_cycle(&marched, &SettleOptions::default(), 40.0).unwrap();
         let lco = t.elapsed().as_secs_f64();
-        let t = Instant::now();
-        let mut s = LatticeShooting::new(
-            &case,
-            LatticeShootingOptions::default(),
-            case.aero.time_step,
-        )
-        .unwrap();
-        let guess = s
-            .march_to_cycle(s.wake_vortices() + 1, 0.02, 0.82, 400_000)
-            .unwrap();
-        let march_steps = s.steps_run();
-        let orbit = s.shoot(&guess, Pin::Speed(2.21)).unwrap();
-        let shooting = t.elapsed().as_secs_f64();
+        let (shooting, orbit, steps, march_steps) =
+            shoot_from_rest(&case, LatticeShootingOptions::default(), 0.02);
         // To the accuracy lco's settle claims (1e-4), without multipliers.
-        let t = Instant::now();
         let quick_options = LatticeShootingOptions {
             tolerance: 1e-4,
             multiplier_periods: 0,
             ..LatticeShootingOptions::default()
         };
-        let mut q = LatticeShooting::new(&case, quick_options, case.aero.time_step).unwrap();
-        let guess = q
-            .march_to_cycle(q.wake_vortices() + 1, 0.05, 0.82, 400_000)
-            .unwrap();
-        let quick = q.shoot(&guess, Pin::Speed(2.21)).unwrap();
-        let quick_time = t.elapsed().as_secs_f64();
+        let (quick_time, quick, quick_steps, _) = shoot_from_rest(&case, quick_options, 0.05);
         // The same orbit with multipliers, the iterates not combined.
-        let t = Instant::now();
         let plain_options = LatticeShootingOptions {
             anderson: false,
             ..LatticeShootingOptions::default()
         };
-        let mut p = LatticeShooting::new(&case, plain_options, case.aero.time_step).unwrap();
-        let guess = p
-            .march_to_cycle(p.wake_vortices() + 1, 0.02, 0.82, 400_000)
-            .unwrap();
-        let plain = p.shoot(&guess, Pin::Speed(2.21)).unwrap();
-        let plain_time = t.elapsed().as_secs_f64();
+        let (plain_time, plain, plain_steps, _) = shoot_from_rest(&case, plain_options, 0.02);
         println!(
             "| {elements} | {lco:.2} | {} | {shooting:.2} | {} ({march_steps} marched) | {:.2} |",
             cycle.steps,
-            s.steps_run(),
+            steps,
             lco / shooting
         );
         println!(
             "| {elements}: to 1e-4, no multipliers, guess marched to 5 % | | | {quick_time:.2} | {} | {:.2} |",
-            q.steps_run(),
+            quick_steps,
             lco / quick_time
         );
         println!(
             "| {elements}: without Anderson's combination | | | {plain_time:.2} | {} ({} iterations, against {}) | {:.2} |",
-            p.steps_run(),
+            plain_steps,
             plain.iterations,
             orbit.iterations,
             lco / plain_time

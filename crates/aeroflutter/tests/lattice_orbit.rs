@@ -20,11 +20,15 @@ fn paper_cycle() -> Case {
 }
 
 /// The shooting problem of [`paper_cycle`] (30 chords of wake kept, free
-/// for 3, and its periodic continuation), the
+/// for 1.5, and its periodic continuation), the
 /// guess marched from rest and the orbit at V = 2.21.
 fn first_orbit() -> (LatticeShooting, OrbitGuess, LatticeOrbit) {
+    orbit_with(LatticeShootingOptions::default())
+}
+
+/// [`first_orbit`] with the shooting's `options`.
+fn orbit_with(options: LatticeShootingOptions) -> (LatticeShooting, OrbitGuess, LatticeOrbit) {
     let case = paper_cycle();
-    let options = LatticeShootingOptions::default();
     let mut s = LatticeShooting::new(&case, options, case.aero.time_step).unwrap();
     let guess = s
         .march_to_cycle(s.wake_vortices() + 1, 0.02, 0.82, 40_000)
@@ -190,18 +194,13 @@ fn frozen_far_wake_closes_the_orbit_at_20_elements() {
 /// frequency within 1e-5 of each other (both closed to 1e-6).
 #[test]
 fn anderson_combination_closes_the_orbit_in_fewer_iterations() {
-    let case = paper_cycle();
     let shoot = |anderson: bool| {
-        let options = LatticeShootingOptions {
+        orbit_with(LatticeShootingOptions {
             anderson,
             multiplier_periods: 0,
             ..LatticeShootingOptions::default()
-        };
-        let mut s = LatticeShooting::new(&case, options, case.aero.time_step).unwrap();
-        let guess = s
-            .march_to_cycle(s.wake_vortices() + 1, 0.02, 0.82, 40_000)
-            .unwrap();
-        s.shoot(&guess, Pin::Speed(case.reduced_velocity)).unwrap()
+        })
+        .2
     };
     let (combined, plain) = (shoot(true), shoot(false));
     println!(

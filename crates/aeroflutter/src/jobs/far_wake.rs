@@ -140,53 +140,50 @@ impl FarWakeRule {
                     0.0,
                 ),
             ),
-            FarWake::Amalgamate(a)
-                if !truncated
-                    && a == Amalgamation::SHEDDING
-                    && case.aero.leading_edge != LeadingEdge::Attached =>
-            {
-                let rule = FarWakeRule {
-                    beyond_chords: Some(a.beyond_chords),
-                    tolerance: Some(a.tolerance),
-                    ..base("amalgamate", SHEDDING_NOTE)
-                };
-                estimated(
-                    rule,
-                    (
-                        SHEDDING_RELATIVE_EFFECT,
-                        SHEDDING_RELATIVE_EFFECT,
-                        DEFAULT_AMPLITUDE_EFFECT_FLOOR,
-                    ),
-                )
-            }
             FarWake::Amalgamate(a) => {
-                let measured = !truncated && at_least_as_tight(&a);
-                let rule = FarWakeRule {
-                    beyond_chords: Some(a.beyond_chords),
-                    tolerance: Some(a.tolerance),
-                    ..base(
-                        "amalgamate",
-                        if truncated {
-                            "the wake is truncated as well: the effect is not estimated"
-                        } else if measured {
-                            "the bound measured against the free wake at the defaults (loads, \
-                             motions, cycles, flutter speeds; docs/performance.md); set \
-                             aero.far_wake = \"free\" for the paper's model"
-                        } else {
-                            "looser than the defaults: not measured; compare with \
-                             aero.far_wake = \"free\""
-                        },
+                let shedding =
+                    a == Amalgamation::SHEDDING && case.aero.leading_edge != LeadingEdge::Attached;
+                // The note, and the measured bounds where there are some.
+                let (note, bounds) = if truncated {
+                    (
+                        "the wake is truncated as well: the effect is not estimated",
+                        None,
+                    )
+                } else if shedding {
+                    (
+                        SHEDDING_NOTE,
+                        Some((
+                            SHEDDING_RELATIVE_EFFECT,
+                            SHEDDING_RELATIVE_EFFECT,
+                            DEFAULT_AMPLITUDE_EFFECT_FLOOR,
+                        )),
+                    )
+                } else if at_least_as_tight(&a) {
+                    (
+                        "the bound measured against the free wake at the defaults (loads, \
+                         motions, cycles, flutter speeds; docs/performance.md); set \
+                         aero.far_wake = \"free\" for the paper's model",
+                        Some((
+                            DEFAULT_RELATIVE_EFFECT,
+                            DEFAULT_RELATIVE_FREQUENCY_EFFECT,
+                            DEFAULT_AMPLITUDE_EFFECT_FLOOR,
+                        )),
+                    )
+                } else {
+                    (
+                        "looser than the defaults: not measured; compare with \
+                         aero.far_wake = \"free\"",
+                        None,
                     )
                 };
-                if measured {
-                    let bounds = (
-                        DEFAULT_RELATIVE_EFFECT,
-                        DEFAULT_RELATIVE_FREQUENCY_EFFECT,
-                        DEFAULT_AMPLITUDE_EFFECT_FLOOR,
-                    );
-                    estimated(rule, bounds)
-                } else {
-                    rule
+                let rule = FarWakeRule {
+                    beyond_chords: Some(a.beyond_chords),
+                    tolerance: Some(a.tolerance),
+                    ..base("amalgamate", note)
+                };
+                match bounds {
+                    Some(b) => estimated(rule, b),
+                    None => rule,
                 }
             }
         }

@@ -49,8 +49,11 @@
 //! unknowns (the differences of the Jacobian's runs, whole states): without
 //! that move the rest lags the section by a step, and the closure fell by
 //! only 0.8 an iteration (40 iterations did not reach 1e-6 at V = 2.21, 20
-//! elements; 15 with it). The corrector runs a fixed number of iterations,
-//! so that the map is smooth.
+//! elements; 12 with it). The iterates are then combined by Anderson's
+//! method ([`LatticeShootingOptions::anderson`], `anderson.rs`), which
+//! cancels the slowest modes the substitution leaves: 10 iterations there,
+//! 9 instead of 14 at 10 elements. The corrector runs a fixed number of
+//! iterations, so that the map is smooth.
 //!
 //! **Why not Newton-Krylov on the whole state, and what the multipliers
 //! are.** The free wake's vortex positions amplify perturbations strongly
@@ -113,7 +116,7 @@ pub struct LatticeShootingOptions {
     pub multiplier_periods: usize,
     /// Whether the iterates are combined by Anderson's method (the last
     /// [`ANDERSON_DEPTH`] + 1; see the module's notes): off, the error
-    /// falls by the largest non-trivial multiplier per iteration.
+    /// falls by about the largest non-trivial multiplier per iteration.
     pub anderson: bool,
 }
 
@@ -547,8 +550,8 @@ impl LatticeShooting {
             *image = section(&xb);
         }
         let mut images = vec![[[0.0; 4]; 4]; k_max];
-        for j in 0..4 {
-            let step = 1e-5 * scale[j];
+        let perturbation: [f64; 4] = std::array::from_fn(|j| 1e-5 * scale[j]);
+        for (j, &step) in perturbation.iter().enumerate() {
             let mut xp = x.clone();
             set_section(&mut xp, |s| s[j] += step);
             for image in &mut images {
@@ -559,8 +562,7 @@ impl LatticeShooting {
         let mut results = Vec::new();
         for (k, (img, base)) in images.iter().zip(&base).enumerate() {
             let mut m = vec![0.0; 16];
-            for j in 0..4 {
-                let step = 1e-5 * scale[j];
+            for (j, &step) in perturbation.iter().enumerate() {
                 for i in 0..4 {
                     // Scaled: d s_i / d s_j in units of the scales.
                     m[i * 4 + j] = (img[j][i] - base[i]) / step * scale[j] / scale[i];

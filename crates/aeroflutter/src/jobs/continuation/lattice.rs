@@ -9,7 +9,7 @@ use super::{
 use crate::config::InputError;
 use crate::continuation::ContinuationError;
 use crate::continuation::lattice::{
-    LatticeBranch, LatticeBranchOptions, LatticeOrbit, LatticeShooting, LatticeShootingOptions, Pin,
+    LatticeBranch, LatticeBranchOptions, LatticeOrbit, LatticeShooting, Pin,
 };
 
 impl ContinuationJob {
@@ -110,11 +110,7 @@ impl ContinuationJob {
         on_orbit: &mut dyn FnMut(&LatticeOrbit),
     ) -> Result<LatticeBranch, BranchFailure> {
         let v = case.reduced_velocity;
-        let options = LatticeShootingOptions {
-            wake_length_chords: self.request.wake_length,
-            free_wake_chords: self.request.free_wake,
-            ..Default::default()
-        };
+        let options = self.request.lattice_options();
         let failure = |e: ContinuationError, what: &str| match e {
             ContinuationError::Input(m) => BranchFailure::Input(m),
             ContinuationError::Interrupted => BranchFailure::Interrupted,

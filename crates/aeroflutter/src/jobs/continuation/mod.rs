@@ -48,6 +48,18 @@ pub struct ContinuationRequest {
     pub free_wake: f64,
 }
 
+impl ContinuationRequest {
+    /// The vortex lattice's shooting options of this request (its kept
+    /// and free wake; the rest at their defaults).
+    pub fn lattice_options(&self) -> LatticeShootingOptions {
+        LatticeShootingOptions {
+            wake_length_chords: self.wake_length,
+            free_wake_chords: self.free_wake,
+            ..Default::default()
+        }
+    }
+}
+
 impl Default for ContinuationRequest {
     fn default() -> Self {
         let o = ContinuationOptions::default();
@@ -444,10 +456,7 @@ impl ContinuationJob {
         let character = runs.first().map(|r| r.character).unwrap_or("undetermined");
         let far_wake = self.lattice.then(|| {
             let mut ran = self.resolved.case.clone();
-            let options = LatticeShootingOptions {
-                free_wake_chords: self.request.free_wake,
-                ..Default::default()
-            };
+            let options = self.request.lattice_options();
             ran.aero.far_wake = options.far_wake(ran.aero.elements, ran.aero.time_step);
             crate::jobs::far_wake::FarWakeRule::of(&ran)
         });
