@@ -28,12 +28,13 @@ fn lee(cubic: f64, quintic: f64) -> Case {
 
 /// The V = 2.21 orbit of `case` by shooting with `options`, its guess
 /// marched from rest to a cycle settled to `settle`: the seconds, the
-/// orbit, the steps run and those of the march.
+/// orbit, the steps run, those of the march and those at half the elements
+/// (the march's start).
 fn shoot_from_rest(
     case: &Case,
     options: LatticeShootingOptions,
     settle: f64,
-) -> (f64, LatticeOrbit, usize, usize) {
+) -> (f64, LatticeOrbit, usize, usize, usize) {
     let t = Instant::now();
     let mut s = LatticeShooting::new(case, options, case.aero.time_step).unwrap();
     let guess = s
@@ -41,7 +42,13 @@ fn shoot_from_rest(
         .unwrap();
     let march_steps = s.steps_run();
     let orbit = s.shoot(&guess, Pin::Speed(2.21)).unwrap();
-    (t.elapsed().as_secs_f64(), orbit, s.steps_run(), march_steps)
+    (
+        t.elapsed().as_secs_f64(),
+        orbit,
+        s.steps_run(),
+        march_steps,
+        s.coarse_steps_run(),
+    )
 }
 
 fn main() {
@@ -110,7 +117,7 @@ fn main() {
         let (cycle, _) =
             aeroflutter::sweep::limit_cycle(&marched, &SettleOptions::default(), 40.0).unwrap();
         let lco = t.elapsed().as_secs_f64();
-        let (shooting, orbit, steps, march_steps) =
+        let (shooting, orbit, steps, march_steps, coarse_steps) =
             shoot_from_rest(&case, LatticeShootingOptions::default(), 0.02);
         // To the accuracy lco's settle claims (1e-4), without multipliers.
         let quick_options = LatticeShootingOptions {
@@ -118,38 +125,44 @@ fn main() {
             multiplier_periods: 0,
             ..LatticeShootingOptions::default()
         };
-        let (quick_time, quick, quick_steps, _) = shoot_from_rest(&case, quick_options, 0.05);
+        let (quick_time, quick, quick_steps, _, _) = shoot_from_rest(&case, quick_options, 0.05);
         // The same orbit with multipliers, the iterates not combined.
         let plain_options = LatticeShootingOptions {
             anderson: false,
             ..LatticeShootingOptions::default()
         };
-        let (plain_time, plain, plain_steps, _) = shoot_from_rest(&case, plain_options, 0.02);
+        let (plain_time, plain, plain_steps, _, _) = shoot_from_rest(&case, plain_options, 0.02);
         println!(
-            "| {elements} | {lco:.2} | {} | {shooting:.2} | {} ({march_steps} marched) | {:.2} |",
+            "| {elements} | {lco:.3} | {} | {shooting:.3} | {} ({march_steps} marched; {coarse_steps} at {} elements first) | {:.2} |",
             cycle.steps,
             steps,
+            elements / 2,
             lco / shooting
         );
         println!(
-            "| {elements}: to 1e-4, no multipliers, guess marched to 5 % | | | {quick_time:.2} | {} | {:.2} |",
+            "| {elements}: to 1e-4, no multipliers, guess marched to 5 % | | | {quick_time:.3} | {} | {:.2} |",
             quick_steps,
             lco / quick_time
         );
         println!(
-            "| {elements}: without Anderson's combination | | | {plain_time:.2} | {} ({} iterations, against {}) | {:.2} |",
+            "| {elements}: without Anderson's combination | | | {plain_time:.3} | {} ({} iterations, against {}) | {:.2} |",
             plain_steps,
             plain.iterations,
             orbit.iterations,
             lco / plain_time
         );
         println!(
-            "<!-- amplitudes: lco {:.6}, shooting {:.6}, quick {:.6}; frequency lco {:.6}, shooting {:.6} -->",
+            "<!-- amplitudes: lco {:.6}, shooting {:.6}, quick {:.6}; frequency lco {:.6}, shooting {:.6}; multipliers {:?} +- {:.4} -->",
             cycle.measures[1].amplitude,
             orbit.measures.pitch_amplitude,
             quick.measures.pitch_amplitude,
             cycle.frequency / marched.pitch_frequency(),
-            orbit.frequency
+            orbit.frequency,
+            orbit.multipliers.as_ref().map(|m| (
+                m.trivial.norm(),
+                m.others.iter().map(|v| v.norm()).collect::<Vec<_>>()
+            )),
+            orbit.multiplier_uncertainty
         );
     }
 }

@@ -131,8 +131,8 @@ fn branch_ends_at_the_hopf_point() {
 /// At 20 elements, where the free rolled-up wake has no periodic orbit
 /// (the closure stalls between 5e-5 and 2e-4 with every vortex free, by
 /// the FMM or direct summation alike), the frozen far wake's orbit
-/// converges, its trivial multiplier is 1 within its uncertainty (under
-/// 0.05), the others are inside the circle, the kept length no longer
+/// converges, its trivial multiplier is 1 within 1e-2 (its uncertainty
+/// under 0.05), the others are inside the circle, the kept length no longer
 /// matters (3 and 7 periods kept, with the continuation: within 5e-4), the
 /// map marched 20 periods from the orbit stays on it (1e-4), and
 /// the amplitude is within 2.5 % of the cycle that marching the whole free
@@ -175,7 +175,8 @@ fn frozen_far_wake_closes_the_orbit_at_20_elements() {
         );
         assert!(orbit.converged, "closure {}", orbit.closure);
         assert!(uncertainty < 0.05);
-        assert!((mu.trivial.norm() - 1.0).abs() < uncertainty.max(1e-2));
+        // Settled: the trivial multiplier within 1e-2 of 1 (1.0024 measured).
+        assert!((mu.trivial.norm() - 1.0).abs() < 1e-2);
         assert!(mu.others[0].norm() + uncertainty < 1.0);
         assert!((orbit.measures.pitch_amplitude / lco.measures[1].amplitude - 1.0).abs() < 0.025);
         amplitudes.push(orbit.measures.pitch_amplitude);
@@ -189,7 +190,7 @@ fn frozen_far_wake_closes_the_orbit_at_20_elements() {
 }
 
 /// Anderson's combination of the iterates closes the orbit in fewer
-/// iterations than the plain Newton-Picard iteration (9 against 14
+/// iterations than the plain Newton-Picard iteration (10 against 14
 /// measured at 10 elements), to the same orbit: pitch amplitude and
 /// frequency within 1e-5 of each other (both closed to 1e-6).
 #[test]
@@ -223,4 +224,71 @@ fn anderson_combination_closes_the_orbit_in_fewer_iterations() {
     );
     assert!((a.0 - a.1).abs() < 1e-5 * a.1, "{a:?}");
     assert!((combined.frequency - plain.frequency).abs() < 1e-5 * plain.frequency);
+}
+
+/// At 20 elements the march to the first cycle starts from the cycle at 10
+/// elements: the fine march is shorter by more than half (674 against 2453
+/// steps measured), the 10-element march costs fewer steps than the fine
+/// march it saves, and the orbit is the same (pitch amplitude and frequency
+/// within 1e-6, both closed to 1e-6).
+#[test]
+fn half_element_start_shortens_the_march_to_the_same_orbit() {
+    let mut case = paper_cycle();
+    case.aero.elements = 20;
+    let run = |coarse_start: bool| {
+        let options = LatticeShootingOptions {
+            coarse_start,
+            multiplier_periods: 0,
+            ..LatticeShootingOptions::default()
+        };
+        let mut s = LatticeShooting::new(&case, options, case.aero.time_step).unwrap();
+        let guess = s
+            .march_to_cycle(s.wake_vortices() + 1, 0.02, 0.82, 400_000)
+            .unwrap();
+        let marched = s.steps_run();
+        let orbit = s.shoot(&guess, Pin::Speed(case.reduced_velocity)).unwrap();
+        (marched, s.coarse_steps_run(), orbit)
+    };
+    let (fine, coarse, started) = run(true);
+    let (from_rest, none, plain) = run(false);
+    println!(
+        "march: {fine} steps after {coarse} at 10 elements, against {from_rest}; amplitudes \
+         {:.8} and {:.8}, iterations {} and {}",
+        started.measures.pitch_amplitude,
+        plain.measures.pitch_amplitude,
+        started.iterations,
+        plain.iterations
+    );
+    assert_eq!(none, 0);
+    assert!(started.converged && plain.converged);
+    assert!(2 * fine < from_rest, "{fine} against {from_rest}");
+    assert!(coarse < from_rest - fine, "{coarse} at 10 elements");
+    let a = (
+        started.measures.pitch_amplitude,
+        plain.measures.pitch_amplitude,
+    );
+    assert!((a.0 / a.1 - 1.0).abs() < 1e-6, "{a:?}");
+    assert!((started.frequency / plain.frequency - 1.0).abs() < 1e-6);
+}
+
+/// The shooting's corrector runs the iterations it is given (the march's
+/// checkpoint carries its own), and one iteration, Hamming's own scheme,
+/// gives the orbit of the converged corrector: at 10 elements the pitch
+/// amplitude with 1 and with 3 iterations differs, by less than 1e-6.
+#[test]
+fn shooting_corrector_runs_its_own_iterations() {
+    let shoot = |corrector_iterations: usize| {
+        orbit_with(LatticeShootingOptions {
+            corrector_iterations,
+            multiplier_periods: 0,
+            ..LatticeShootingOptions::default()
+        })
+        .2
+    };
+    let (one, three) = (shoot(1), shoot(3));
+    let (a1, a3) = (one.measures.pitch_amplitude, three.measures.pitch_amplitude);
+    println!("pitch amplitude: {a1:.10} with 1 iteration, {a3:.10} with 3");
+    assert!(one.converged && three.converged);
+    assert!(a1 != a3, "the corrector's iterations changed nothing");
+    assert!((a1 / a3 - 1.0).abs() < 1e-6, "{a1} against {a3}");
 }

@@ -5,9 +5,10 @@
 use super::state::{section, set_section};
 use super::{LatticeOrbit, LatticeShooting, OrbitGuess, Pin};
 use crate::continuation::ContinuationError;
-use crate::coupling::{ALPHA, H, H_DOT};
+use crate::coupling::{ALPHA, ALPHA_DOT, H, H_DOT};
 use crate::hamming::CorrectorOptions;
 use crate::simulation::Simulation;
+use crate::structure::State;
 
 /// Options of a branch of the lattice's orbits.
 #[derive(Debug, Clone, PartialEq)]
@@ -35,11 +36,30 @@ pub struct LatticeBranch {
     pub stops: [String; 2],
 }
 
+/// Elements from which the march to the first cycle starts from a cycle
+/// of half the elements (see [`LatticeShooting::march_to_cycle`]).
+pub const COARSE_START_MIN_ELEMENTS: usize = 16;
+
+/// The relative change of the pitch maxima at which the half-element march
+/// stops (a start, not a guess).
+const COARSE_SETTLE: f64 = 0.05;
+
 impl LatticeShooting {
-    /// A guess from marching the case from its own initial state at its
-    /// speed until the pitch maxima change by less than `settle` (relative)
-    /// from one cycle to the next, after at least `min_steps` (the wake to
-    /// be kept); `frequency` (over `w_alpha`) sets the steps per period.
+    /// A guess from marching the case at its speed until the pitch maxima
+    /// change by less than `settle` (relative) from one cycle to the next,
+    /// after at least `min_steps` (the wake to be kept); `frequency` (over
+    /// `w_alpha`) sets the steps per period.
+    ///
+    /// From [`COARSE_START_MIN_ELEMENTS`] elements on (a plain section,
+    /// no flap, gust or harvester) the march starts from the state at a
+    /// pitch maximum of the same case at half the elements, marched from
+    /// the case's own initial state until its maxima change by 5 % (at
+    /// most a twentieth of `max_steps`): the growth from rest costs a
+    /// quarter as much there, and from a state near the cycle the full
+    /// march settles in a few periods. At 20 elements, V = 2.21, 4 deg:
+    /// 1045 steps at 10 elements and 674 at 20, against 2111 steps at 20
+    /// from rest (to 5 %), the same orbit. Without a cycle at half the
+    /// elements the march starts from the case's own state.
     pub fn march_to_cycle(
         &mut self,
         min_steps: usize,
@@ -47,7 +67,65 @@ impl LatticeShooting {
         frequency: f64,
         max_steps: usize,
     ) -> Result<OrbitGuess, ContinuationError> {
+        let start = self.coarse_start(frequency, max_steps / 20);
+        self.march_from(start, min_steps, settle, frequency, max_steps)
+    }
+
+    /// Steps run at half the elements for the march's start (cost).
+    pub fn coarse_steps_run(&self) -> usize {
+        self.coarse_steps_run
+    }
+
+    /// The section's state at a pitch maximum of the case's cycle at half
+    /// the elements (lengths in this case's element units), if there is
+    /// one within `max_steps` (see [`Self::march_to_cycle`]).
+    fn coarse_start(&mut self, frequency: f64, max_steps: usize) -> Option<State> {
+        let n = self.case.aero.elements;
+        let plain = self.case.section.flap.is_none()
+            && self.case.gust == crate::aero::gust::Gust::NONE
+            && self.case.harvester == crate::harvester::Harvester::NONE;
+        if !self.options.coarse_start || n < COARSE_START_MIN_ELEMENTS || !plain {
+            return None;
+        }
+        let m = n / 2;
+        // Lengths are in element lengths, times in element lengths of
+        // travel: `h` and `alpha'` scale with the element, `h'` does not.
+        let r = m as f64 / n as f64;
+        let mut coarse = self.case.clone();
+        coarse.aero.elements = m;
+        coarse.initial.h *= r;
+        coarse.initial.alpha_dot /= r;
+        let mut shooting =
+            LatticeShooting::new(&coarse, self.options.clone(), coarse.aero.time_step).ok()?;
+        let min = shooting.wake_vortices() + 1;
+        let found = shooting.march_from(None, min, COARSE_SETTLE, frequency, max_steps);
+        self.coarse_steps_run += shooting.steps_run();
+        let s = section(&found.ok()?.state);
+        Some(State {
+            h: s[H] / r,
+            alpha: s[ALPHA],
+            h_dot: s[H_DOT],
+            alpha_dot: s[ALPHA_DOT] * r,
+            ..State::default()
+        })
+    }
+
+    /// The march of [`Self::march_to_cycle`] from `start` (the section's
+    /// state, at rest otherwise) or the case's own initial state.
+    fn march_from(
+        &mut self,
+        start: Option<State>,
+        min_steps: usize,
+        settle: f64,
+        frequency: f64,
+        max_steps: usize,
+    ) -> Result<OrbitGuess, ContinuationError> {
         let mut case = self.case.clone();
+        if let Some(s) = start {
+            case.initial = s;
+            case.about_equilibrium = false;
+            case.hold_steps = 0;
+        }
         case.corrector = CorrectorOptions::default();
         // The march keeps no more wake than the orbits will (its cost
         // would grow with every step); the orbit does not depend on it.

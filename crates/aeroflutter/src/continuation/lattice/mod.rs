@@ -52,8 +52,10 @@
 //! elements; 12 with it). The iterates are then combined by Anderson's
 //! method ([`LatticeShootingOptions::anderson`], `anderson.rs`), which
 //! cancels the slowest modes the substitution leaves: 10 iterations there,
-//! 9 instead of 14 at 10 elements. The corrector runs a fixed number of
-//! iterations, so that the map is smooth.
+//! 10 instead of 14 at 10 elements. The corrector runs a fixed number of
+//! iterations (one, Hamming's own scheme), so that the map is smooth. The
+//! runs that do not depend on each other (the Jacobian's, the
+//! multipliers') run side by side on the threads there are.
 //!
 //! **Why not Newton-Krylov on the whole state, and what the multipliers
 //! are.** The free wake's vortex positions amplify perturbations strongly
@@ -64,17 +66,18 @@
 //! off amplified past use (Arnoldi's Ritz values from them moved from 4.6
 //! to 33 between steps of 1e-6 and 1e-8). The section's response to the
 //! wake is mild (0.09 of it reaches the section), so the Floquet
-//! multipliers are estimated from the section's return map over `K`
-//! periods, the wake following the section's perturbation as it would:
-//! the eigenvalues of `d s(K T) / d s(0)` to the power `1 / K`, which tend
-//! to the dominant multipliers as `1 / K` (the wake's memory of the
-//! perturbation is missing from the first periods), extrapolated from
-//! `K - 1` and `K` by Richardson's rule; the extrapolation's correction is
-//! their uncertainty.
+//! multipliers are estimated from the section's return maps over 1 to `K`
+//! periods (`multiplier_periods`, 3), the wake following the section's
+//! perturbation as it would: the eigenvalues of `G_K G_{K-1}^{-1}`, `G_k =
+//! d s(k T) / d s(0)`, the map from the perturbation after `K - 1` periods
+//! to the one after `K`. The wake's response is missing from a perturbation
+//! of the section alone and decays from period to period by the wake's own
+//! multipliers, so the estimate converges geometrically in `K` (trivial
+//! 1.044, 1.0093, 1.0024, 1.0009 for K = 1 to 4 at 20 elements, V = 2.21);
+//! its change from `K - 1` is its uncertainty (`multipliers.rs`).
 
 use super::ContinuationError;
 use super::floquet::Multipliers;
-use super::hopf::eigen;
 use super::shooting::{OrbitMeasures, Sample};
 use crate::Case;
 use crate::StepRecord;
@@ -90,9 +93,10 @@ use state::{
 
 mod anderson;
 mod branch;
+mod multipliers;
 mod state;
 
-pub use branch::{LatticeBranch, LatticeBranchOptions};
+pub use branch::{COARSE_START_MIN_ELEMENTS, LatticeBranch, LatticeBranchOptions};
 
 /// Options of the lattice's shooting.
 #[derive(Debug, Clone, PartialEq)]
@@ -105,7 +109,11 @@ pub struct LatticeShootingOptions {
     /// Periods of the frozen wake's periodic continuation beyond the kept
     /// wake, each merged into a vortex per sign (`P`; 0: the wake cut).
     pub tail_periods: usize,
-    /// Corrector iterations of every step (fixed: a smooth map).
+    /// Corrector iterations of every step (fixed: a smooth map). One, as
+    /// in Hamming's own scheme: the orbit moves by less than 1e-8 (20
+    /// elements) and 2e-7 (10 elements) of its amplitude from 20 iterations
+    /// at V = 2.21, 4 deg, 1.3e-9 at V = 2.90, and a step costs about 0.8
+    /// of one iterated to 1e-10.
     pub corrector_iterations: usize,
     /// Newton-Picard iterations at most.
     pub max_iterations: usize,
@@ -114,6 +122,10 @@ pub struct LatticeShootingOptions {
     pub tolerance: f64,
     /// Periods of the section's return map for the multipliers (0: none).
     pub multiplier_periods: usize,
+    /// Whether the march to the first cycle starts from the cycle at half
+    /// the elements ([`LatticeShooting::march_to_cycle`]; from
+    /// [`COARSE_START_MIN_ELEMENTS`] elements on).
+    pub coarse_start: bool,
     /// Whether the iterates are combined by Anderson's method (the last
     /// [`ANDERSON_DEPTH`] + 1; see the module's notes): off, the error
     /// falls by about the largest non-trivial multiplier per iteration.
@@ -145,10 +157,11 @@ impl Default for LatticeShootingOptions {
             wake_length_chords: 30.0,
             free_wake_chords: 1.5,
             tail_periods: 100,
-            corrector_iterations: 4,
+            corrector_iterations: 1,
             max_iterations: 40,
             tolerance: 1e-6,
             multiplier_periods: 3,
+            coarse_start: true,
             anderson: true,
         }
     }
@@ -215,6 +228,10 @@ pub struct LatticeOrbit {
     pub guess: OrbitGuess,
 }
 
+/// A chain of periods run by `LatticeShooting::chains`: the section after
+/// each period, and the last state.
+type Chain = (Vec<[f64; 4]>, Checkpoint);
+
 /// The shooting problem of one case.
 pub struct LatticeShooting {
     case: Case,
@@ -225,6 +242,8 @@ pub struct LatticeShooting {
     free_vortices: usize,
     /// Steps run so far (cost).
     steps_run: usize,
+    /// Steps run at half the elements for the march's start (cost).
+    coarse_steps_run: usize,
 }
 
 impl LatticeShooting {
@@ -268,6 +287,7 @@ impl LatticeShooting {
             wake_vortices,
             free_vortices,
             steps_run: 0,
+            coarse_steps_run: 0,
         })
     }
 
@@ -289,6 +309,46 @@ impl LatticeShooting {
     fn run(
         &mut self,
         start: &Checkpoint,
+        period: (f64, f64, usize),
+        periodic: bool,
+        records: Option<&mut Vec<StepRecord>>,
+    ) -> Result<Checkpoint, ContinuationError> {
+        let end = self.period(start, period, periodic, records)?;
+        self.steps_run += period.2;
+        Ok(end)
+    }
+
+    /// Runs each of `starts` (states with their period) for `periods`
+    /// periods, the chains side by side on the threads there are (they are
+    /// independent: the same bits as one after the other): per chain the
+    /// section after each period and the last state.
+    fn chains(
+        &mut self,
+        starts: Vec<(Checkpoint, (f64, f64, usize))>,
+        periods: usize,
+        periodic: bool,
+    ) -> Result<Vec<Chain>, ContinuationError> {
+        use rayon::prelude::*;
+        let this = &*self;
+        let ends = starts
+            .into_par_iter()
+            .map(|(mut x, period)| {
+                let mut images = Vec::with_capacity(periods);
+                for _ in 0..periods {
+                    x = this.period(&x, period, periodic, None)?;
+                    images.push(section(&x));
+                }
+                Ok::<_, ContinuationError>((images, x, period.2 * periods))
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        self.steps_run += ends.iter().map(|e| e.2).sum::<usize>();
+        Ok(ends.into_iter().map(|(i, x, _)| (i, x)).collect())
+    }
+
+    /// One period of [`Self::run`], without counting its steps.
+    fn period(
+        &self,
+        start: &Checkpoint,
         (dt, speed, steps): (f64, f64, usize),
         periodic: bool,
         mut records: Option<&mut Vec<StepRecord>>,
@@ -300,6 +360,10 @@ impl LatticeShooting {
         cp.reduced_velocity = speed;
         if let Some(h) = cp.integrator.as_mut() {
             h.dt = dt;
+            // The shooting's own corrector (a march's checkpoint carries
+            // the march's).
+            h.tolerance = case.corrector.tolerance;
+            h.max_iterations = case.corrector.max_iterations;
         }
         let mut sim = Simulation::resume(case, &cp)
             .map_err(|e| ContinuationError::Numerical(e.to_string()))?;
@@ -312,7 +376,6 @@ impl LatticeShooting {
                 out.push(r);
             }
         }
-        self.steps_run += steps;
         cp = sim.checkpoint();
         if let Some(a) = cp.aero.as_mut() {
             // Whole periods kept, so that the cut leaves no net circulation
@@ -430,13 +493,20 @@ impl LatticeShooting {
                 let mut a = vec![Complex64::new(0.0, 0.0); 16];
                 responses.clear();
                 response_base = Some(end.clone());
-                for (c, &k) in free.iter().enumerate() {
+                let perturbed: Vec<_> = free
+                    .iter()
+                    .enumerate()
+                    .map(|(c, &k)| {
+                        let mut u = u0;
+                        u[k] += 1e-6 * units[c];
+                        (with_section(&x, &u), (u[3], u[4], steps))
+                    })
+                    .collect();
+                let starts: Vec<Checkpoint> = perturbed.iter().map(|p| p.0.clone()).collect();
+                let ends = self.chains(perturbed, 1, true)?;
+                for (c, ((_, ep), xp)) in ends.into_iter().zip(&starts).enumerate() {
                     let step = 1e-6 * units[c];
-                    let mut u = u0;
-                    u[k] += step;
-                    let xp = with_section(&x, &u);
-                    let ep = self.run(&xp, (u[3], u[4], steps), true, None)?;
-                    let rp = residual(&xp, &ep);
+                    let rp = residual(xp, &ep);
                     for i in 0..4 {
                         a[i * 4 + c] = ((rp[i] - r[i]) / step).into();
                     }
@@ -529,7 +599,7 @@ impl LatticeShooting {
     }
 
     /// The multipliers from the section's return map over `K` periods
-    /// (`multiplier_periods`), and their change from `K - 1`.
+    /// (`multiplier_periods`) and their uncertainty (see `multipliers.rs`).
     fn section_multipliers(
         &mut self,
         x: &Checkpoint,
@@ -541,92 +611,27 @@ impl LatticeShooting {
         let scale = section_scale(x);
         // Differences of the section after 1..K periods: forward against
         // the orbit's own images (the frozen far wake makes the map smooth
-        // enough): 5 K periods where central differences cost 8 K, and the
-        // same multipliers to 1e-3 at 20 elements, within their uncertainty.
-        let mut base = vec![[0.0; 4]; k_max];
-        let mut xb = x.clone();
-        for image in &mut base {
-            xb = self.run(&xb, (dt, speed, steps), false, None)?;
-            *image = section(&xb);
-        }
-        let mut images = vec![[[0.0; 4]; 4]; k_max];
+        // enough), the orbit and its four perturbations side by side.
         let perturbation: [f64; 4] = std::array::from_fn(|j| 1e-5 * scale[j]);
+        let mut starts = vec![(x.clone(), (dt, speed, steps))];
         for (j, &step) in perturbation.iter().enumerate() {
             let mut xp = x.clone();
             set_section(&mut xp, |s| s[j] += step);
-            for image in &mut images {
-                xp = self.run(&xp, (dt, speed, steps), false, None)?;
-                image[j] = section(&xp);
-            }
+            starts.push((xp, (dt, speed, steps)));
         }
-        let mut results = Vec::new();
-        for (k, (img, base)) in images.iter().zip(&base).enumerate() {
-            let mut m = vec![0.0; 16];
-            for (j, &step) in perturbation.iter().enumerate() {
-                for i in 0..4 {
-                    // Scaled: d s_i / d s_j in units of the scales.
-                    m[i * 4 + j] = (img[j][i] - base[i]) / step * scale[j] / scale[i];
-                }
-            }
-            let values = eigen(&m, 4).ok_or(ContinuationError::Numerical(
-                "the section's multipliers did not converge".into(),
-            ))?;
-            let power = 1.0 / (k + 1) as f64;
-            let roots: Vec<Complex64> = values
-                .into_iter()
-                .map(|(v, _)| {
-                    if v.norm() == 0.0 {
-                        v
-                    } else {
-                        Complex64::from_polar(v.norm().powf(power), v.arg() * power)
-                    }
+        let chains = self.chains(starts, k_max, false)?;
+        // The section's return maps over 1..K periods, `G_k = d s(kT) /
+        // d s(0)`, in units of the scales (row-major).
+        let maps: Vec<[f64; 16]> = (0..k_max)
+            .map(|k| {
+                let base = chains[0].0[k];
+                std::array::from_fn(|n| {
+                    let (i, j) = (n / 4, n % 4);
+                    let image = chains[1 + j].0[k];
+                    (image[i] - base[i]) / perturbation[j] * scale[j] / scale[i]
                 })
-                .collect();
-            results.push(roots);
-        }
-        let to_multipliers = |roots: Vec<Complex64>| {
-            Multipliers::from_values(roots).ok_or(ContinuationError::Numerical(
-                "the section's return map has no multipliers".into(),
-            ))
-        };
-        // The K-th roots approach the multipliers as 1 / K (the wake's
-        // memory of the perturbation is left out of the first periods; the
-        // trivial root went 1.051, 1.028, 1.019 for K = 1, 2, 3 at V = 2.21):
-        // Richardson's extrapolation from K - 1 and K, `|mu_K| + (K - 1)
-        // (|mu_K| - |mu_{K-1}|)`, its correction taken as the uncertainty.
-        // Extrapolated in modulus, rank by rank (the trivial one apart), the
-        // arguments kept from K periods.
-        let last = to_multipliers(results.pop().expect("one period at least"))?;
-        let (last, uncertainty) = match results.pop() {
-            Some(prev) => {
-                let prev = to_multipliers(prev)?;
-                let k = k_max as f64;
-                let extrapolate = |now: Complex64, before: Complex64| {
-                    let r = now.norm() + (k - 1.0) * (now.norm() - before.norm());
-                    (
-                        Complex64::from_polar(r.max(0.0), now.arg()),
-                        (r - now.norm()).abs(),
-                    )
-                };
-                let (trivial, mut correction) = extrapolate(last.trivial, prev.trivial);
-                let mut others = Vec::with_capacity(last.others.len());
-                for (now, before) in last.others.iter().zip(&prev.others) {
-                    let (mu, c) = extrapolate(*now, *before);
-                    correction = correction.max(c);
-                    others.push(mu);
-                }
-                others.sort_by(|a, b| b.norm().total_cmp(&a.norm()));
-                (
-                    Multipliers {
-                        trivial,
-                        vectors: vec![Vec::new(); others.len()],
-                        others,
-                    },
-                    correction,
-                )
-            }
-            None => (last, f64::NAN),
-        };
-        Ok((last, uncertainty))
+            })
+            .collect();
+        multipliers::ratio_estimate(&maps)
     }
 }

@@ -307,7 +307,8 @@ fn orbit_error_bar(
 }
 
 /// The row of a lattice orbit. Its multipliers are the section estimate's:
-/// their uncertainty adds the extrapolation's correction, and where the
+/// their uncertainty adds the estimate's change from one period fewer
+/// (`multiplier_uncertainty` of the orbit), and where the
 /// estimate's trivial multiplier is off by 0.1 or more the stability is
 /// left unsettled whatever the others read.
 fn lattice_row(o: &LatticeOrbit, critical: f64) -> OrbitRow {
