@@ -622,15 +622,16 @@ impl LatticeShooting {
         let chains = self.chains(starts, k_max, false)?;
         // The section's return maps over 1..K periods, `G_k = d s(kT) /
         // d s(0)`, in units of the scales (row-major).
-        let maps: Vec<[f64; 16]> = (0..k_max)
-            .map(|k| {
+        let identity = std::array::from_fn(|n| f64::from(n % 5 == 0));
+        let maps: Vec<[f64; 16]> = std::iter::once(identity)
+            .chain((0..k_max).map(|k| {
                 let base = chains[0].0[k];
                 std::array::from_fn(|n| {
                     let (i, j) = (n / 4, n % 4);
                     let image = chains[1 + j].0[k];
                     (image[i] - base[i]) / perturbation[j] * scale[j] / scale[i]
                 })
-            })
+            }))
             .collect();
         multipliers::ratio_estimate(&maps)
     }

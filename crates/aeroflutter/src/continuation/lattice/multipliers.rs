@@ -7,25 +7,27 @@ use crate::continuation::hopf::eigen;
 use crate::linear::eigen::lu_solve;
 use num_complex::Complex64;
 
-/// The multipliers from the section's return maps over 1..K periods
-/// (`maps[k - 1]` is `G_k`, 4 by 4 row-major): the eigenvalues of
-/// `G_K G_{K-1}^{-1}` (`G_0` the identity), the map from the section's
-/// perturbation after `K - 1` periods to the one after `K`. The wake's
-/// response to a perturbation of the section alone is missing from its
-/// first periods; from one period to the next it decays by the wake's own
-/// multipliers (about 0.4 at V = 2.21), so the estimate converges
-/// geometrically in `K`: the trivial multiplier came out 1.044, 1.0093,
-/// 1.0024, 1.0009 for K = 1 to 4 at 20 elements, V = 2.21, 4 deg (the
-/// eigenvalues of `G_K` to the power `1 / K`, Richardson-extrapolated, as
-/// before: 1.044, 1.027, 1.019, 1.014, converging as `1 / K`). The
+/// The multipliers from the section's perturbations after 0..K periods
+/// (`images[k]` is `D_k = S M^k V`, 4 by 4 row-major: the section's part
+/// of `M^k` applied to four perturbations `V` of the whole state, one a
+/// column, `M` the period's linearised map): the eigenvalues of `D_K
+/// D_{K-1}^{-1}`, the map from the section's perturbation after `K - 1`
+/// periods to the one after `K` (whatever the basis `V`). Where `V`
+/// perturbs the section alone (`D_0` the identity) the wake's response to
+/// it is missing; from one period to the next that lack decays by the
+/// wake's own multipliers (about 0.4 at V = 2.21), so the estimate
+/// converges geometrically in `K`: the trivial multiplier came out 1.044,
+/// 1.0093, 1.0024, 1.0009 for K = 1 to 4 at 20 elements, V = 2.21, 4 deg
+/// (the eigenvalues of `D_K` to the power `1 / K`, Richardson-extrapolated,
+/// as before: 1.044, 1.027, 1.019, 1.014, converging as `1 / K`). The
 /// uncertainty is the largest change from `K - 1` to `K` of the trivial
 /// multiplier and of the largest modulus of the others (those that decide
 /// the stability); NaN for `K = 1`.
-pub(super) fn ratio_estimate(maps: &[[f64; 16]]) -> Result<(Multipliers, f64), ContinuationError> {
-    let identity: [f64; 16] = std::array::from_fn(|n| if n % 5 == 0 { 1.0 } else { 0.0 });
+pub(super) fn ratio_estimate(
+    images: &[[f64; 16]],
+) -> Result<(Multipliers, f64), ContinuationError> {
     let estimate = |k: usize| -> Result<Multipliers, ContinuationError> {
-        let before = if k == 1 { &identity } else { &maps[k - 2] };
-        let now = &maps[k - 1];
+        let (before, now) = (&images[k - 1], &images[k]);
         // B = G_K G_{K-1}^{-1}: B^T solves G_{K-1}^T B^T = G_K^T.
         let mut b = [0.0; 16];
         for i in 0..4 {
@@ -50,7 +52,7 @@ pub(super) fn ratio_estimate(maps: &[[f64; 16]]) -> Result<(Multipliers, f64), C
             ContinuationError::Numerical("the section's return map has no multipliers".into()),
         )
     };
-    let k = maps.len();
+    let k = images.len() - 1;
     let last = estimate(k)?;
     if k < 2 {
         return Ok((last, f64::NAN));
@@ -108,11 +110,11 @@ mod tests {
         product(&product(&p, &d, n), &inverse, n)
     }
 
-    /// The section's return maps `G_1..G_K` of `m` (order `n`), the section
+    /// The section's return maps `G_0..G_K` of `m` (order `n`), the section
     /// the first four coordinates, perturbed alone.
     fn return_maps(m: &[f64], n: usize, k_max: usize) -> Vec<[f64; 16]> {
         let mut power = m.to_vec();
-        let mut maps = Vec::new();
+        let mut maps = vec![std::array::from_fn(|q| f64::from(q % 5 == 0))];
         for _ in 0..k_max {
             maps.push(std::array::from_fn(|q| power[(q / 4) * n + q % 4]));
             power = product(&power, m, n);
@@ -157,7 +159,7 @@ mod tests {
         let maps = return_maps(&m, 6, 5);
         let mut last = f64::INFINITY;
         for k in 2..=5 {
-            let (mu, uncertainty) = ratio_estimate(&maps[..k]).unwrap();
+            let (mu, uncertainty) = ratio_estimate(&maps[..=k]).unwrap();
             let error = errors(&mu, &values);
             println!("K = {k}: error {error:.2e}, uncertainty {uncertainty:.2e}");
             assert!(error < 0.6 * last, "K = {k}: {error} after {last}");
