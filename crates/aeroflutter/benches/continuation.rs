@@ -119,6 +119,13 @@ fn main() {
         let lco = t.elapsed().as_secs_f64();
         let (shooting, orbit, steps, march_steps, coarse_steps) =
             shoot_from_rest(&case, LatticeShootingOptions::default(), 0.02);
+        // Closed to 1e-5 (a hundredth of lco's settle tolerance), with
+        // multipliers.
+        let loose_options = LatticeShootingOptions {
+            tolerance: 1e-5,
+            ..LatticeShootingOptions::default()
+        };
+        let (loose_time, loose, loose_steps, _, _) = shoot_from_rest(&case, loose_options, 0.02);
         // To the accuracy lco's settle claims (1e-4), without multipliers.
         let quick_options = LatticeShootingOptions {
             tolerance: 1e-4,
@@ -138,6 +145,21 @@ fn main() {
             steps,
             elements / 2,
             lco / shooting
+        );
+        println!(
+            "| {elements}: closed to 1e-5, with multipliers | | | {loose_time:.3} | {} ({} iterations; trivial {:.4}, largest other {:.4} +- {:.4}) | {:.2} |",
+            loose_steps,
+            loose.iterations,
+            loose
+                .multipliers
+                .as_ref()
+                .map_or(f64::NAN, |m| m.trivial.norm()),
+            loose
+                .multipliers
+                .as_ref()
+                .map_or(f64::NAN, |m| m.others.first().map_or(0.0, |v| v.norm())),
+            loose.multiplier_uncertainty,
+            lco / loose_time
         );
         println!(
             "| {elements}: to 1e-4, no multipliers, guess marched to 5 % | | | {quick_time:.3} | {} | {:.2} |",

@@ -110,7 +110,7 @@ pub struct LatticeShootingOptions {
     /// wake, each merged into a vortex per sign (`P`; 0: the wake cut).
     pub tail_periods: usize,
     /// Corrector iterations of every step (fixed: a smooth map). One, as
-    /// in Hamming's own scheme: the orbit moves by less than 1e-8 (20
+    /// in Hamming's own scheme: the orbit moves by 1.3e-8 (20
     /// elements) and 2e-7 (10 elements) of its amplitude from 20 iterations
     /// at V = 2.21, 4 deg, 1.3e-9 at V = 2.90, and a step costs about 0.8
     /// of one iterated to 1e-10.
