@@ -292,3 +292,30 @@ fn shooting_corrector_runs_its_own_iterations() {
     assert!(a1 != a3, "the corrector's iterations changed nothing");
     assert!((a1 / a3 - 1.0).abs() < 1e-6, "{a1} against {a3}");
 }
+
+/// Without a cycle at half the elements within its budget (a twentieth of
+/// the march's: here 200 steps, short of the 1045 the 10-element march
+/// needs) the march starts from the case's own state, as without the
+/// half-element start, and finds the same guess.
+#[test]
+fn march_starts_from_rest_when_half_the_elements_find_no_cycle() {
+    let mut case = paper_cycle();
+    case.aero.elements = 20;
+    let guess_of = |coarse_start: bool| {
+        let options = LatticeShootingOptions {
+            coarse_start,
+            ..LatticeShootingOptions::default()
+        };
+        let mut s = LatticeShooting::new(&case, options, case.aero.time_step).unwrap();
+        let guess = s
+            .march_to_cycle(s.wake_vortices() + 1, 0.02, 0.82, 4000)
+            .unwrap();
+        (guess, s.steps_run(), s.coarse_steps_run())
+    };
+    let (fallen_back, steps, coarse) = guess_of(true);
+    let (from_rest, rest_steps, _) = guess_of(false);
+    println!("fell back after {coarse} steps at 10 elements; {steps} steps against {rest_steps}");
+    assert!(coarse > 0 && coarse <= 200, "{coarse}");
+    assert_eq!(steps, rest_steps);
+    assert_eq!(fallen_back, from_rest);
+}

@@ -141,6 +141,8 @@ impl LatticeShooting {
                 .step()
                 .map_err(|e| ContinuationError::Numerical(e.to_string()))?;
             steps += 1;
+            // Counted as they run: a march that finds no cycle costs too.
+            self.steps_run += 1;
             if before > 0.0 && r.alpha_dot <= 0.0 {
                 maxima.push(r.alpha);
                 let n = maxima.len();
@@ -153,7 +155,6 @@ impl LatticeShooting {
                     } else {
                         sim.checkpoint()
                     };
-                    self.steps_run += steps;
                     let w_alpha = 2.0 / (case.aero.elements as f64 * case.reduced_velocity);
                     let period = 2.0 * std::f64::consts::PI / (frequency * w_alpha);
                     let n = (period / case.aero.time_step).round().max(8.0) as usize;
