@@ -57,8 +57,8 @@ impl LatticeShooting {
     /// most a twentieth of `max_steps`): the growth from rest costs a
     /// quarter as much there, and from a state near the cycle the full
     /// march settles in a few periods. At 20 elements, V = 2.21, 4 deg:
-    /// 1045 steps at 10 elements and 674 at 20, against 2111 steps at 20
-    /// from rest (to 5 %), the same orbit. Without a cycle at half the
+    /// 1045 steps at 10 elements and 674 at 20, against 2453 steps at 20
+    /// from rest (to 2 %), the same orbit to 1e-7. Without a cycle at half the
     /// elements the march starts from the case's own state.
     pub fn march_to_cycle(
         &mut self,

@@ -493,19 +493,20 @@ impl LatticeShooting {
                 let mut a = vec![Complex64::new(0.0, 0.0); 16];
                 responses.clear();
                 response_base = Some(end.clone());
+                let differences: Vec<f64> = units.iter().map(|u| 1e-6 * u).collect();
                 let perturbed: Vec<_> = free
                     .iter()
-                    .enumerate()
-                    .map(|(c, &k)| {
+                    .zip(&differences)
+                    .map(|(&k, &step)| {
                         let mut u = u0;
-                        u[k] += 1e-6 * units[c];
+                        u[k] += step;
                         (with_section(&x, &u), (u[3], u[4], steps))
                     })
                     .collect();
                 let starts: Vec<Checkpoint> = perturbed.iter().map(|p| p.0.clone()).collect();
                 let ends = self.chains(perturbed, 1, true)?;
                 for (c, ((_, ep), xp)) in ends.into_iter().zip(&starts).enumerate() {
-                    let step = 1e-6 * units[c];
+                    let step = differences[c];
                     let rp = residual(xp, &ep);
                     for i in 0..4 {
                         a[i * 4 + c] = ((rp[i] - r[i]) / step).into();
