@@ -226,6 +226,24 @@ fn anderson_combination_closes_the_orbit_in_fewer_iterations() {
     assert!((combined.frequency - plain.frequency).abs() < 1e-5 * plain.frequency);
 }
 
+/// The shooting problem of [`paper_cycle`] at 20 elements, with or without
+/// the march's half-element start, and its guess marched within
+/// `max_steps` (no multipliers).
+fn march_at_20_elements(coarse_start: bool, max_steps: usize) -> (LatticeShooting, OrbitGuess) {
+    let mut case = paper_cycle();
+    case.aero.elements = 20;
+    let options = LatticeShootingOptions {
+        coarse_start,
+        multiplier_periods: 0,
+        ..LatticeShootingOptions::default()
+    };
+    let mut s = LatticeShooting::new(&case, options, case.aero.time_step).unwrap();
+    let guess = s
+        .march_to_cycle(s.wake_vortices() + 1, 0.02, 0.82, max_steps)
+        .unwrap();
+    (s, guess)
+}
+
 /// At 20 elements the march to the first cycle starts from the cycle at 10
 /// elements: the fine march is shorter by more than half (674 against 2453
 /// steps measured), the 10-element march costs fewer steps than the fine
@@ -233,20 +251,12 @@ fn anderson_combination_closes_the_orbit_in_fewer_iterations() {
 /// within 1e-6, both closed to 1e-6).
 #[test]
 fn half_element_start_shortens_the_march_to_the_same_orbit() {
-    let mut case = paper_cycle();
-    case.aero.elements = 20;
     let run = |coarse_start: bool| {
-        let options = LatticeShootingOptions {
-            coarse_start,
-            multiplier_periods: 0,
-            ..LatticeShootingOptions::default()
-        };
-        let mut s = LatticeShooting::new(&case, options, case.aero.time_step).unwrap();
-        let guess = s
-            .march_to_cycle(s.wake_vortices() + 1, 0.02, 0.82, 400_000)
-            .unwrap();
+        let (mut s, guess) = march_at_20_elements(coarse_start, 400_000);
         let marched = s.steps_run();
-        let orbit = s.shoot(&guess, Pin::Speed(case.reduced_velocity)).unwrap();
+        let orbit = s
+            .shoot(&guess, Pin::Speed(paper_cycle().reduced_velocity))
+            .unwrap();
         (marched, s.coarse_steps_run(), orbit)
     };
     let (fine, coarse, started) = run(true);
@@ -299,17 +309,8 @@ fn shooting_corrector_runs_its_own_iterations() {
 /// half-element start, and finds the same guess.
 #[test]
 fn march_starts_from_rest_when_half_the_elements_find_no_cycle() {
-    let mut case = paper_cycle();
-    case.aero.elements = 20;
     let guess_of = |coarse_start: bool| {
-        let options = LatticeShootingOptions {
-            coarse_start,
-            ..LatticeShootingOptions::default()
-        };
-        let mut s = LatticeShooting::new(&case, options, case.aero.time_step).unwrap();
-        let guess = s
-            .march_to_cycle(s.wake_vortices() + 1, 0.02, 0.82, 4000)
-            .unwrap();
+        let (s, guess) = march_at_20_elements(coarse_start, 4000);
         (guess, s.steps_run(), s.coarse_steps_run())
     };
     let (fallen_back, steps, coarse) = guess_of(true);
