@@ -212,6 +212,7 @@ impl Case {
                 fmm_order: 24,
                 load_scheme: crate::aero::lattice::LoadScheme::Paper,
                 leading_edge: crate::aero::lattice::LeadingEdge::Attached,
+                near_wake: crate::aero::lattice::NearWake::PAPER,
             },
             initial: State {
                 alpha: 0.5f64.to_radians(),
@@ -328,6 +329,12 @@ impl Case {
             "aero.fmm_order",
             self.aero.fmm_order,
             "must be an integer from 4 to 60",
+        );
+        c.require(
+            (1..=64).contains(&self.aero.near_wake.substeps),
+            "aero.convection_substeps",
+            self.aero.near_wake.substeps,
+            "must be an integer from 1 to 64",
         );
         let f = self.aero.shed_fraction;
         c.require(

@@ -25,6 +25,7 @@
 #![allow(missing_docs)]
 
 use crate::aero::lattice::{AeroParameters, Amalgamation, CoreModel, VortexKernel, WakeMethod};
+use crate::aero::lattice::{NearWake, NearWakeScheme};
 use crate::analysis::flutter::FlutterOptions;
 use crate::analysis::lco::SettleOptions;
 use crate::hamming::CorrectorOptions;
@@ -308,6 +309,8 @@ pub fn resolve(
     let given = |key: &str| table.get("aero").and_then(|a| a.get(key)).is_some();
     let core_given = given("core_radius");
     let merge_given = given("amalgamate_beyond_chords") || given("amalgamate_tolerance");
+    let scheme_given = given("near_wake_scheme");
+    let substeps_given = given("convection_substeps");
     let file = CaseFile::deserialize(toml::Value::Table(table));
     let mut file = match file {
         Ok(f) => f,
@@ -325,6 +328,13 @@ pub fn resolve(
             // `Amalgamation::SHEDDING`).
             file.aero.amalgamate_beyond_chords = Amalgamation::SHEDDING.beyond_chords;
             file.aero.amalgamate_tolerance = Amalgamation::SHEDDING.tolerance;
+        }
+        // The shed layer rolls up over the plate (see `NearWake`).
+        if !scheme_given {
+            file.aero.near_wake_scheme = scheme_name(NearWake::SHEDDING.scheme).into();
+        }
+        if !substeps_given {
+            file.aero.convection_substeps = NearWake::SHEDDING.substeps as i64;
         }
         if !core_given {
             file.aero.core_radius = shedding_core;
@@ -351,6 +361,14 @@ pub fn resolve(
             problems.extend(more);
             Err(InputError(problems))
         }
+    }
+}
+
+/// The name of a near-wake scheme in `aero.near_wake_scheme`.
+pub fn scheme_name(scheme: NearWakeScheme) -> &'static str {
+    match scheme {
+        NearWakeScheme::Euler => "euler",
+        NearWakeScheme::Heun => "heun",
     }
 }
 
@@ -536,7 +554,18 @@ pub fn to_case(f: &CaseFile) -> Result<Case, InputError> {
         max_iterations,
         hold_steps,
         fmm_order,
+        convection_substeps,
     } = counts(f, &mut problems);
+    let near_wake_scheme = one_of(
+        "aero.near_wake_scheme",
+        &f.aero.near_wake_scheme,
+        &[
+            ("euler", NearWakeScheme::Euler),
+            ("heun", NearWakeScheme::Heun),
+        ],
+        "must be \"euler\" (the paper's explicit step) or \"heun\" (second order)",
+        &mut problems,
+    );
     let wake_method = one_of(
         "aero.wake_method",
         &f.aero.wake_method,
@@ -629,6 +658,10 @@ pub fn to_case(f: &CaseFile) -> Result<Case, InputError> {
             fmm_order,
             load_scheme,
             leading_edge,
+            near_wake: NearWake {
+                scheme: near_wake_scheme,
+                substeps: convection_substeps,
+            },
         },
         initial,
         about_equilibrium: f.initial.about_equilibrium,
@@ -726,6 +759,7 @@ struct Counts {
     max_iterations: usize,
     hold_steps: usize,
     fmm_order: usize,
+    convection_substeps: usize,
 }
 
 fn counts(f: &CaseFile, problems: &mut Vec<String>) -> Counts {
@@ -747,6 +781,11 @@ fn counts(f: &CaseFile, problems: &mut Vec<String>) -> Counts {
     count("output.wake_every", f.output.wake_every, problems);
     let hold_steps = count("initial.hold_steps", f.initial.hold_steps, problems);
     let fmm_order = count("aero.fmm_order", f.aero.fmm_order, problems);
+    let convection_substeps = count(
+        "aero.convection_substeps",
+        f.aero.convection_substeps,
+        problems,
+    );
     let c = f.aero.lesp_critical;
     if !(c.is_finite() && c > 0.0 && c <= 10.0) {
         problems.push(format!(
@@ -760,6 +799,7 @@ fn counts(f: &CaseFile, problems: &mut Vec<String>) -> Counts {
         max_iterations,
         hold_steps,
         fmm_order,
+        convection_substeps,
     }
 }
 

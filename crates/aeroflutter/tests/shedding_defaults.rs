@@ -58,7 +58,18 @@ fn a_held_plate_sheds_with_bounded_loads_at_the_defaults() {
 /// to 274).
 #[test]
 fn case_3a_keeps_its_lift_bounded_at_the_defaults() {
-    let c = case(&[
+    let c = case_3a(4, &[]);
+    let h = common::run(c);
+    let largest = h.cl[20..].iter().fold(0f64, |m, x| m.max(x.abs()));
+    eprintln!("Case 3A, largest |cl| {largest:.3}");
+    assert!(largest < 6.0, "{largest}");
+}
+
+/// Case 3A over `cycles` cycles at the default 20 elements and step, the
+/// sets added.
+fn case_3a(cycles: usize, sets: &[&str]) -> aeroflutter::Case {
+    let steps = format!("run.steps={}", 667 * cycles / 4);
+    let mut all = vec![
         "motion.kind=harmonic_pitch_plunge",
         "motion.pitch_amplitude_deg=76.33",
         "motion.plunge_amplitude_chords=1",
@@ -66,10 +77,60 @@ fn case_3a_keeps_its_lift_bounded_at_the_defaults() {
         "motion.reduced_frequency=0.377",
         "section.elastic_axis=-0.3333333333",
         "run.max_pitch_deg=90",
-        "run.steps=667",
-    ]);
-    let h = common::run(c);
-    let largest = h.cl[20..].iter().fold(0f64, |m, x| m.max(x.abs()));
-    eprintln!("Case 3A, largest |cl| {largest:.3}");
-    assert!(largest < 6.0, "{largest}");
+        &steps,
+    ];
+    all.extend_from_slice(sets);
+    case(&all)
+}
+
+/// The phase (deg) of the lift's first harmonic against the motion's
+/// `sin(k s)` (`s` in semichords: `2 tau / elements`), averaged over
+/// cycles 3 to 8 (the start's transient left out).
+fn lift_phase(h: &aeroflutter::History, k: f64, elements: usize) -> f64 {
+    let period = 2.0 * std::f64::consts::PI / k;
+    let semichords = 2.0 / elements as f64;
+    let mut phases = Vec::new();
+    for cycle in 2..8 {
+        let (lo, hi) = (cycle as f64 * period, (cycle + 1) as f64 * period);
+        let (mut a, mut b) = (0.0, 0.0);
+        for i in 1..h.time.len() {
+            let s = h.time[i] * semichords;
+            if s > lo && s <= hi {
+                let ds = (h.time[i] - h.time[i - 1]) * semichords;
+                a += h.cl[i] * (k * s).sin() * ds;
+                b += h.cl[i] * (k * s).cos() * ds;
+            }
+        }
+        phases.push(b.atan2(a).to_degrees());
+    }
+    phases.iter().sum::<f64>() / phases.len() as f64
+}
+
+/// The shed layer rolls up over the plate faster than one Euler step of
+/// the wake resolves. On Case 3A at 20 elements and `dtau = 1` the lift's
+/// phase with shedding's default near wake (two Heun sub-steps) lies
+/// within 8 deg of the same with eight (55.9 against 54.8 deg measured;
+/// the cycles scatter by 1 to 3 deg), while the paper's single Euler step
+/// puts it near 115 deg, far outside.
+#[test]
+fn case_3a_phase_converges_in_the_near_wake_sub_steps() {
+    let default = case_3a(8, &[]);
+    assert_eq!(
+        default.aero.near_wake,
+        aeroflutter::aero::lattice::NearWake::SHEDDING
+    );
+    let k = 0.377;
+    let phase = |c: aeroflutter::Case| {
+        let n = c.aero.elements;
+        lift_phase(&common::run(c), k, n)
+    };
+    let two = phase(default);
+    let eight = phase(case_3a(8, &["aero.convection_substeps=8"]));
+    let paper = phase(case_3a(
+        8,
+        &["aero.near_wake_scheme=euler", "aero.convection_substeps=1"],
+    ));
+    eprintln!("Case 3A lift phase: Heun x2 {two:.2}, x8 {eight:.2}, one Euler step {paper:.2} deg");
+    assert!((two - eight).abs() < 8.0, "{two} against {eight}");
+    assert!((paper - eight).abs() > 30.0, "{paper} against {eight}");
 }

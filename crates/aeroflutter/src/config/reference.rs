@@ -164,6 +164,16 @@ pub const KEY_DOCS: &[KeyDoc] = &[
         allowed: ">= 0",
     },
     KeyDoc {
+        keys: &["aero.near_wake_scheme"],
+        meaning: "how the wake vortices within a chord of the plate move in each of `aero.convection_substeps` sub-steps of a step (the bound vortices held, the rest of the wake's velocity on them held at the step's start): `\"euler\"` (with 1 sub-step the paper's single step) or `\"heun\"` (second order). With `aero.leading_edge = \"lesp\"`, unless set: `\"heun\"` (and 2 sub-steps) (the shed layer rolls up over the plate faster than one Euler step resolves; see docs/models.md)",
+        allowed: "one of these",
+    },
+    KeyDoc {
+        keys: &["aero.convection_substeps"],
+        meaning: "sub-steps per time step of `aero.near_wake_scheme` (1 with the attached flow's `\"euler\"`: the paper's step; 2 with shedding's defaults)",
+        allowed: "integer from 1 to 64",
+    },
+    KeyDoc {
         keys: &["aero.shed_fraction"],
         meaning: "new vortex placed this fraction of the trailing edge's last step (relative to the fluid) behind the edge",
         allowed: "(0, 1]",

@@ -268,6 +268,11 @@ pub struct AeroKeys {
     /// `"attached"` (the paper's model) or `"lesp"` (leading-edge vortex
     /// shedding by the LESP criterion).
     pub leading_edge: String,
+    /// `"euler"` (the paper's) or `"heun"`: the scheme that moves the wake
+    /// near the plate.
+    pub near_wake_scheme: String,
+    /// Sub-steps per step for the wake vortices near the plate.
+    pub convection_substeps: i64,
 }
 
 /// `[initial]`: the initial state of the free response.
@@ -374,6 +379,8 @@ impl Default for CaseFile {
                 fmm_order: c.aero.fmm_order as i64,
                 lesp_critical: DEFAULT_LESP_CRITICAL,
                 leading_edge: "attached".into(),
+                near_wake_scheme: crate::config::scheme_name(c.aero.near_wake.scheme).into(),
+                convection_substeps: c.aero.near_wake.substeps as i64,
             },
             initial: InitialKeys {
                 plunge: c.initial.h,

@@ -102,6 +102,14 @@ impl PlateFrame {
         }
     }
 
+    /// Whether the point `p` lies within `margin` of the plate: beside
+    /// it, or beyond either edge, by at most `margin` along and across
+    /// its line.
+    pub fn is_near(&self, p: (f64, f64), margin: f64) -> bool {
+        let (s, d) = self.body(p);
+        d.abs() <= margin && (-margin..=self.chord + margin).contains(&s)
+    }
+
     /// Chordwise position (from the leading edge) and height above the
     /// plate's line of the point `p`.
     fn body(&self, p: (f64, f64)) -> (f64, f64) {

@@ -26,6 +26,7 @@ pub mod plate;
 mod seam;
 pub mod solve;
 pub mod steady;
+pub mod substeps;
 pub mod team;
 pub mod wake;
 
@@ -45,6 +46,7 @@ pub const INFO: ModelInfo = ModelInfo {
 pub use loads::Loads;
 pub use plate::{Plate, Pose};
 pub use solve::CirculationSolver;
+pub use substeps::{NearWake, NearWakeScheme};
 pub use wake::{Origin, Wake};
 
 /// How the wake's self-induction is summed.
@@ -115,6 +117,9 @@ pub struct AeroParameters {
     /// Attached flow at the leading edge, or shedding by the LESP
     /// criterion ([`leading_edge`]).
     pub leading_edge: LeadingEdge,
+    /// How the wake vortices near the plate move within a step
+    /// ([`substeps`]; [`NearWake::PAPER`] is the paper's single Euler step).
+    pub near_wake: NearWake,
 }
 
 /// The flow state that persists between steps (for checkpoints).
@@ -725,7 +730,40 @@ impl Aerodynamics {
                 leading_edge::PlateFrame::of(&self.plate, &trial.pose),
             )
         });
+        // Near the plate, with shedding, in sub-steps ([`substeps`]).
+        let near_wake = self.params.near_wake;
+        let mut in_substeps = Vec::new();
+        if near_wake.is_substepped() {
+            let frame = leading_edge::PlateFrame::of(&self.plate, &trial.pose);
+            let margin = substeps::NEAR_CHORDS * self.plate.chord();
+            let near: Vec<usize> = (frozen..m)
+                .filter(|&k| frame.is_near((wx[k], wy[k]), margin))
+                .collect();
+            in_substeps = vec![false; m];
+            for &k in &near {
+                in_substeps[k] = true;
+            }
+            substeps::convect_near(
+                &kernel,
+                bound,
+                frames.as_ref().map(|(a, b)| (a, b)),
+                substeps::WakeAtStart {
+                    x: &mut self.wake.x,
+                    y: &mut self.wake.y,
+                    gamma: &self.wake.gamma,
+                    u: &self.wu,
+                    v: &self.wv,
+                },
+                &near,
+                old,
+                dt,
+                near_wake,
+            );
+        }
         for k in 0..m {
+            if in_substeps.get(k).copied().unwrap_or(false) {
+                continue;
+            }
             let from = (self.wake.x[k], self.wake.y[k]);
             self.wake.x[k] += self.wu[k] * dt;
             self.wake.y[k] += self.wv[k] * dt;
