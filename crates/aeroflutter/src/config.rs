@@ -320,7 +320,7 @@ pub fn resolve(
         }
     };
     problems.extend(rig::apply_rig(&mut file));
-    let shedding_core = shedding_core_radius(file.aero.time_step);
+    let shedding_core = shedding_core_radius(file.aero.elements);
     let mut warnings = Vec::new();
     if file.aero.leading_edge == "lesp" {
         if !merge_given && file.aero.far_wake == "amalgamate" {
@@ -372,21 +372,30 @@ pub fn scheme_name(scheme: NearWakeScheme) -> &'static str {
     }
 }
 
+/// The vortex core of shedding, in chords, when `aero.core_radius` is not
+/// set: 1.3 element lengths at the default 20 elements, a step's travel
+/// times the LDVM's 1.3 at the default step.
+pub const SHEDDING_CORE_CHORDS: f64 = 0.065;
+
 /// The vortex core radius, element lengths, used with leading-edge
 /// shedding (`aero.leading_edge = "lesp"`) when `aero.core_radius` is not
-/// set: the larger of half an element and 1.3 times a step's travel
-/// (`1.3 aero.time_step`, the LDVM's choice of `1.3 U dt`). Leading-edge
-/// vortices pass within an element of the bound vortices and of each
-/// other; with the attached flow's 0.05 their induced velocities at the
-/// control points spike (a plate held at 16 deg: `cl` from -814 to 1879;
-/// Ramesh et al.'s Case 3A: -633 to 274), with half an element or more they
-/// stay bounded (16 deg: 1.12 to 1.51 at 0.5, 1.17 to 1.56 at 1.3).
-pub fn shedding_core_radius(time_step: f64) -> f64 {
-    if time_step.is_finite() && time_step > 0.0 {
-        (1.3 * time_step).max(0.5)
-    } else {
-        0.5
-    }
+/// set: [`SHEDDING_CORE_CHORDS`] of the chord, at least half an element.
+///
+/// Leading-edge vortices pass within an element of the bound vortices and
+/// of each other; with the attached flow's 0.05 their induced velocities
+/// at the control points spike (a plate held at 16 deg: `cl` from -814 to
+/// 1879; Ramesh et al.'s Case 3A: -633 to 274), with half an element or
+/// more they stay bounded (16 deg: 1.12 to 1.51 at 0.5, 1.17 to 1.56 at
+/// 1.3). The core is held in chords, not tied to the step as the LDVM's
+/// `1.3 U dt`: a regularised sheet converges as its vortices' spacing
+/// shrinks under a fixed core, while a core that shrinks with the step
+/// makes every resolution a different model (Case 3A's lift's phase moved
+/// from 57 to 72.5 deg from 20 elements at `dtau = 1` to 40 at 0.5 with
+/// the tied core, by 15 times its scatter between runs; with the core in
+/// chords the nine resolutions up to 80 elements and 0.25 lie within 49
+/// to 59 deg; docs/models.md).
+pub fn shedding_core_radius(elements: i64) -> f64 {
+    (SHEDDING_CORE_CHORDS * elements.max(0) as f64).max(0.5)
 }
 
 /// `section.key=value`: the value is read as a TOML value (`2.1`, `true`,

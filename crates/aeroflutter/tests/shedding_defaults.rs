@@ -134,3 +134,33 @@ fn case_3a_phase_converges_in_the_near_wake_sub_steps() {
     assert!((two - eight).abs() < 8.0, "{two} against {eight}");
     assert!((paper - eight).abs() > 30.0, "{paper} against {eight}");
 }
+
+/// Shedding's default core is a length in chords (0.065, 1.3 element
+/// lengths at 20 elements, whatever the step): the finer companions of the
+/// resolution check and of a cycle's error bar carry the same core, while
+/// a core the case sets stays in element lengths.
+#[test]
+fn shedding_core_is_held_in_chords() {
+    let resolved = |sets: &[&str]| {
+        let mut all = vec!["aero.leading_edge=lesp".to_string()];
+        all.extend(sets.iter().map(ToString::to_string));
+        aeroflutter::config::load_text(None, &all).unwrap()
+    };
+    let core_at = |r: &aeroflutter::config::Resolved, elements| {
+        aeroflutter::jobs::cycle_error::at_elements(&r.file, &r.case, elements)
+            .unwrap()
+            .aero
+            .core
+            .radius
+    };
+    for step in ["aero.time_step=1", "aero.time_step=0.25"] {
+        let r = resolved(&[step]);
+        assert_eq!(r.case.aero.core.radius, 1.3, "{step}");
+        assert!((core_at(&r, 40) - 2.6).abs() < 1e-12, "{step}");
+        assert!((core_at(&r, 80) - 5.2).abs() < 1e-12, "{step}");
+    }
+    // At few elements, at least half an element.
+    assert_eq!(resolved(&["aero.elements=6"]).case.aero.core.radius, 0.5);
+    let set = resolved(&["aero.core_radius=0.8"]);
+    assert_eq!(core_at(&set, 40), 0.8);
+}

@@ -160,7 +160,7 @@ pub const KEY_DOCS: &[KeyDoc] = &[
     },
     KeyDoc {
         keys: &["aero.core_radius"],
-        meaning: "`delta`, element lengths; with `aero.leading_edge = \"lesp\"` and not set: the larger of 0.5 and `1.3 aero.time_step` (a step's travel; 1.3 at the defaults)",
+        meaning: "`delta`, element lengths; with `aero.leading_edge = \"lesp\"` and not set: 0.065 chord (`0.065 aero.elements`: 1.3 at the default 20 elements), at least 0.5",
         allowed: ">= 0",
     },
     KeyDoc {
@@ -215,7 +215,7 @@ pub const KEY_DOCS: &[KeyDoc] = &[
     },
     KeyDoc {
         keys: &["aero.leading_edge"],
-        meaning: "`\"attached\"` (the paper's model: the flow stays round the leading edge) or `\"lesp\"` (a vortex is shed at the leading edge in every step where |LESP| would exceed `aero.lesp_critical`; its vortex core defaults to the larger of 0.5 and `1.3 aero.time_step` element lengths; not with `aero.model = \"wagner\"`); see docs/models.md",
+        meaning: "`\"attached\"` (the paper's model: the flow stays round the leading edge) or `\"lesp\"` (a vortex is shed at the leading edge in every step where |LESP| would exceed `aero.lesp_critical`; its vortex core defaults to 0.065 chord, at least half an element, and its near wake to two Heun sub-steps per step; not with `aero.model = \"wagner\"`); see docs/models.md",
         allowed: "one of these",
     },
     KeyDoc {

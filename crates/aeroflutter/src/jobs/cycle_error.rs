@@ -155,9 +155,15 @@ pub fn plan(case: &Case, mode: ErrorBarMode) -> Result<(Vec<usize>, usize, bool)
 
 /// `case` at `elements` elements: rebuilt from its case file (so that
 /// every length in element units follows), with the job's far-wake
-/// truncation, speed and preset angle.
+/// truncation, speed and preset angle. Shedding's default core is a length
+/// in chords ([`crate::config::shedding_core_radius`]) and follows the
+/// element count.
 pub fn at_elements(file: &CaseFile, case: &Case, elements: usize) -> Result<Case, String> {
     let mut f = file.clone();
+    let shedding_core = crate::config::shedding_core_radius(f.aero.elements);
+    if f.aero.leading_edge == "lesp" && f.aero.core_radius == shedding_core {
+        f.aero.core_radius = crate::config::shedding_core_radius(elements as i64);
+    }
     f.aero.elements = elements as i64;
     let mut c = crate::config::to_case(&f).map_err(|e| e.to_string())?;
     c.aero.wake_length = case.aero.wake_length;

@@ -66,7 +66,7 @@ pub fn turn_warning(what: &str, case: &Case, pitch: &[f64]) -> Option<String> {
     Some(format!(
         "warning: {what}: the pitch turns by up to {:.2} deg in a step (aero.time_step = {}): leading-edge \
          shedding needs about a third of a degree (Ramesh et al.'s LDVM), about aero.time_step = \
-         {step:.3} here; separated loads converge slowly in the step",
+         {step:.3} here; compare the separated loads at that step",
         turn.to_degrees(),
         case.aero.time_step
     ))
