@@ -487,9 +487,9 @@ fn an_initial_pitch_beyond_the_guard_is_bad_input() {
 }
 
 /// The load guard: a plate held at 16 deg shedding from its leading edge
-/// with the attached flow's vortex core (0.05: its vortices pass through
-/// the control points) spikes, and the run says so; the default run
-/// carries no spike.
+/// with the attached flow's vortex core (0.05) and the paper's single
+/// Euler step of the wake (its vortices are flung through the control
+/// points) spikes, and the run says so; the default run carries no spike.
 #[test]
 fn load_spikes_are_counted_and_warned_of() {
     let dir = tempfile::tempdir().unwrap();
@@ -514,6 +514,8 @@ fn load_spikes_are_counted_and_warned_of() {
             "flow.preset_angle_deg=16",
             "aero.leading_edge=lesp",
             "aero.core_radius=0.05",
+            "aero.near_wake_scheme=euler",
+            "aero.convection_substeps=1",
         ],
     );
     assert!(spiky["load_spikes"].as_u64().unwrap() > 0, "{spiky}");

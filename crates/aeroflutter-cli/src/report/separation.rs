@@ -252,7 +252,8 @@ pub fn markdown(rows: &[Row], claims: &[Claim]) -> String {
     let mut m = String::from(
         "\n## With leading-edge separation\n\nThe same section with `aero.leading_edge = \"lesp\"` \
          (vortices shed at the leading edge whenever |LESP| would exceed 0.19; shedding's own \
-         vortex core, 1.3 element lengths at the default step, 30-chord wake, at most 40 cycles per point) beside attached flow. The linear \
+         vortex core, 0.065 chord, and its near wake in two Heun sub-steps per step; 30-chord wake, at most 40 \
+         cycles per point) beside attached flow. The linear \
          flutter analysis stays attached: below the critical LESP nothing is shed, so the onset \
          of a section whose equilibrium is attached does not change.\n\n\
          | preset angle | V | attached | shedding | change |\n|---|---|---|---|---|\n",
