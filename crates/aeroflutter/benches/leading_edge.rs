@@ -108,6 +108,15 @@ fn main() {
             tl / ta
         );
         if name.contains("16") {
+            // The same with the paper's single Euler step of the near wake.
+            let mut euler = shed.clone();
+            euler.push("aero.near_wake_scheme=euler");
+            euler.push("aero.convection_substeps=1");
+            let (te, we) = time_run(case(&euler));
+            println!(
+                "| {name}, one Euler step of the near wake | 3000 | {ta:.2} | {wa} | {te:.2} | {we} | {:.2} |",
+                te / ta
+            );
             // The same with the plain far-wake merge (beyond 20 chords).
             shed.push("aero.amalgamate_beyond_chords=20");
             shed.push("aero.amalgamate_tolerance=0.1");

@@ -109,7 +109,7 @@ fn lift_phase(h: &aeroflutter::History, k: f64, elements: usize) -> f64 {
 /// The shed layer rolls up over the plate faster than one Euler step of
 /// the wake resolves. On Case 3A at 20 elements and `dtau = 1` the lift's
 /// phase with shedding's default near wake (two Heun sub-steps) lies
-/// within 8 deg of the same with eight (55.9 against 54.8 deg measured;
+/// within 8 deg of the same with eight (56.9 against 55.1 deg measured;
 /// the cycles scatter by 1 to 3 deg), while the paper's single Euler step
 /// puts it near 115 deg, far outside.
 #[test]

@@ -188,10 +188,6 @@ impl VortexKernel {
         v: &mut [f64],
     ) {
         let n = x.len();
-        assert!(y.len() == n && g.len() == n && u.len() == n && v.len() == n);
-        if n == 0 {
-            return;
-        }
         let blocks = if n >= SELF_PARALLEL_MIN {
             SELF_BLOCKS
         } else if n >= SELF_TEAM_MIN {
@@ -199,6 +195,39 @@ impl VortexKernel {
         } else {
             1
         };
+        self.add_self_velocities_in(blocks, x, y, g, u, v);
+    }
+
+    /// As [`Self::add_self_velocities`], for the few vortices of a cloud
+    /// whose velocities are wanted many times a step (the near wake's
+    /// sub-steps): in two blocks from [`SMALL_TEAM_MIN`] vortices on.
+    pub fn add_self_velocities_of_few(
+        &self,
+        x: &[f64],
+        y: &[f64],
+        g: &[f64],
+        u: &mut [f64],
+        v: &mut [f64],
+    ) {
+        let blocks = if x.len() >= SMALL_TEAM_MIN { 2 } else { 1 };
+        self.add_self_velocities_in(blocks, x, y, g, u, v);
+    }
+
+    /// [`Self::add_self_velocities`] over `blocks` row ranges of equal work.
+    fn add_self_velocities_in(
+        &self,
+        blocks: usize,
+        x: &[f64],
+        y: &[f64],
+        g: &[f64],
+        u: &mut [f64],
+        v: &mut [f64],
+    ) {
+        let n = x.len();
+        assert!(y.len() == n && g.len() == n && u.len() == n && v.len() == n);
+        if n == 0 {
+            return;
+        }
         // Row ranges of equal work (row i has n - 1 - i pairs).
         let total = (n * (n - 1) / 2) as f64;
         let mut bounds = vec![0usize];
@@ -484,6 +513,10 @@ const SELF_PARALLEL_MIN: usize = 2048;
 /// Wakes from which (below [`SELF_PARALLEL_MIN`]) it runs in two blocks,
 /// one on each thread of the step's team ([`super::team`]).
 const SELF_TEAM_MIN: usize = 256;
+
+/// Clouds from which [`VortexKernel::add_self_velocities_of_few`] runs in
+/// two blocks (a wide core's pairs cost a Gaussian each).
+const SMALL_TEAM_MIN: usize = 32;
 
 /// Row blocks of the symmetric self-induction (fixed, so that the bits do
 /// not depend on the thread count).

@@ -179,7 +179,7 @@ fn local_velocities(
     v: &mut [f64],
 ) {
     kernel.add_velocities_over_targets(x, y, bound, u, v);
-    kernel.add_self_velocities(x, y, g, u, v);
+    kernel.add_self_velocities_of_few(x, y, g, u, v);
 }
 
 #[cfg(test)]

@@ -474,3 +474,32 @@ fn wide_core_near_pass_has_the_same_bits_on_every_path() {
         }
     }
 }
+
+/// The few vortices' self-velocities, in two blocks, are the single
+/// block's to round-off, and independent of the thread count.
+#[test]
+fn a_few_vortices_in_two_blocks_match_one() {
+    let k = VortexKernel {
+        model: CoreModel::LambOseen,
+        radius: 1.3,
+    };
+    for n in [5, 31, 32, 100, 255] {
+        let (x, y, g) = cloud(n, 11);
+        let (mut u1, mut v1) = (vec![0.0; n], vec![0.0; n]);
+        k.add_self_velocities(&x, &y, &g, &mut u1, &mut v1);
+        let (mut u2, mut v2) = (vec![0.0; n], vec![0.0; n]);
+        k.add_self_velocities_of_few(&x, &y, &g, &mut u2, &mut v2);
+        let scale = u1.iter().chain(&v1).fold(0f64, |m, a| m.max(a.abs()));
+        for i in 0..n {
+            assert!((u1[i] - u2[i]).abs() <= 1e-14 * scale, "n {n} u {i}");
+            assert!((v1[i] - v2[i]).abs() <= 1e-14 * scale, "n {n} v {i}");
+        }
+        let (mut u3, mut v3) = (vec![0.0; n], vec![0.0; n]);
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(1)
+            .build()
+            .unwrap()
+            .install(|| k.add_self_velocities_of_few(&x, &y, &g, &mut u3, &mut v3));
+        assert_eq!((u2, v2), (u3, v3), "n {n}");
+    }
+}
