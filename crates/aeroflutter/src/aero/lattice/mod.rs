@@ -730,7 +730,7 @@ impl Aerodynamics {
                 leading_edge::PlateFrame::of(&self.plate, &trial.pose),
             )
         });
-        // Near the plate, with shedding, in sub-steps ([`substeps`]).
+        // Near the plate in sub-steps when asked (shedding's default; [`substeps`]).
         let near_wake = self.params.near_wake;
         let mut in_substeps = Vec::new();
         if near_wake.is_substepped() {
