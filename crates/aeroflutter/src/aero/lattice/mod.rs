@@ -734,7 +734,10 @@ impl Aerodynamics {
         let near_wake = self.params.near_wake;
         let mut in_substeps = Vec::new();
         if near_wake.is_substepped() {
-            let frame = leading_edge::PlateFrame::of(&self.plate, &trial.pose);
+            let frame = match &frames {
+                Some((_, after)) => *after,
+                None => leading_edge::PlateFrame::of(&self.plate, &trial.pose),
+            };
             let margin = substeps::NEAR_CHORDS * self.plate.chord();
             let near: Vec<usize> = (frozen..m)
                 .filter(|&k| frame.is_near((wx[k], wy[k]), margin))

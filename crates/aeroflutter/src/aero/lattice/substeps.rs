@@ -128,6 +128,12 @@ pub fn convect_near(
             fv[i] -= nv[i];
         }
     }
+    // Heun's predictor: its positions and velocities.
+    let (mut qx, mut qy, mut u2, mut v2) = if heun {
+        (vec![0.0; m], vec![0.0; m], vec![0.0; m], vec![0.0; m])
+    } else {
+        Default::default()
+    };
     for s in 0..substeps {
         if s > 0 {
             u.copy_from_slice(&fu);
@@ -135,9 +141,12 @@ pub fn convect_near(
             local_velocities(kernel, bound, &px, &py, &pg, &mut u, &mut v);
         }
         if heun {
-            let qx: Vec<f64> = (0..m).map(|i| px[i] + u[i] * h).collect();
-            let qy: Vec<f64> = (0..m).map(|i| py[i] + v[i] * h).collect();
-            let (mut u2, mut v2) = (fu.clone(), fv.clone());
+            for i in 0..m {
+                qx[i] = px[i] + u[i] * h;
+                qy[i] = py[i] + v[i] * h;
+            }
+            u2.copy_from_slice(&fu);
+            v2.copy_from_slice(&fv);
             local_velocities(kernel, bound, &qx, &qy, &pg, &mut u2, &mut v2);
             for i in 0..m {
                 u[i] = 0.5 * (u[i] + u2[i]);
