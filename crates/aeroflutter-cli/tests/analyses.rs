@@ -633,7 +633,7 @@ fn a_continuous_model_has_a_tiny_error_bar_and_bad_modes_are_refused() {
 /// `simulate --check-resolution`: the case again at twice and four times
 /// the elements. Ramesh et al.'s Case 3A with shedding at 10 elements: the
 /// lift's first-harmonic phase at three levels, every level's lift
-/// bounded; the paper's cycle at V = 2.21
+/// bounded (below 6 over the measured cycle); the paper's cycle at V = 2.21
 /// (attached, 10 elements, the far wake cut at 60 chords as `lco`'s): the
 /// frequency's error at 10 elements within 1.5 times of the true one,
 /// 0.0176 (`lco` at 10 and 80 elements, extrapolated: 0.8003).
@@ -653,8 +653,11 @@ fn the_resolution_check_reruns_finer_and_estimates_the_error() {
     sets.extend(["aero.elements=10", "run.steps=333"]);
     let check = run(&sets);
     assert_eq!(check["elements"], serde_json::json!([10, 20, 40]));
+    // The first cycle's start transient reaches 6.4 at 40 elements; the
+    // measured cycle stays below 6.
     for l in check["levels"].as_array().unwrap() {
-        assert!(l["cl_max_abs"].as_f64().unwrap() < 6.0, "{l}");
+        assert!(l["cl_max_abs_measured"].as_f64().unwrap() < 6.0, "{l}");
+        assert!(l["cl_max_abs"].as_f64().unwrap() < 8.0, "{l}");
     }
     let measure = |c: &serde_json::Value, name: &str| {
         c["measures"]

@@ -513,6 +513,7 @@ fn load_spikes_are_counted_and_warned_of() {
             "motion.kind=fixed",
             "flow.preset_angle_deg=16",
             "aero.leading_edge=lesp",
+            "aero.core_model=lamb_oseen",
             "aero.core_radius=0.05",
             "aero.near_wake_scheme=euler",
             "aero.convection_substeps=1",

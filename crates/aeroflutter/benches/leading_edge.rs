@@ -1,8 +1,10 @@
 //! The cost of leading-edge shedding (`aero.leading_edge = "lesp"`, at its
-//! defaults: the core of 1.3 element lengths and the merge beyond 5
-//! chords) against the attached run of the same steps, measured in one
-//! run; and the near pass of the wide core in lanes against the scalar
-//! loop with the library's `expm1`:
+//! defaults: the algebraic core of 1.3 element lengths, two Heun sub-steps
+//! of the near wake and the merge beyond 5 chords) against the attached
+//! run of the same steps, measured in one run, with the Gaussian core and
+//! the single Euler step it had before; and the near pass of a wide
+//! Gaussian core in lanes against the scalar loop with the library's
+//! `expm1`:
 //!
 //! ```text
 //! cargo bench -p aeroflutter --features toml --bench leading_edge
@@ -108,6 +110,14 @@ fn main() {
             tl / ta
         );
         if name.contains("16") {
+            // The same with the Gaussian core (shedding's default before).
+            let mut gauss = shed.clone();
+            gauss.push("aero.core_model=lamb_oseen");
+            let (tg, wg) = time_run(case(&gauss));
+            println!(
+                "| {name}, Gaussian core | 3000 | {ta:.2} | {wa} | {tg:.2} | {wg} | {:.2} |",
+                tg / ta
+            );
             // The same with the paper's single Euler step of the near wake.
             let mut euler = shed.clone();
             euler.push("aero.near_wake_scheme=euler");

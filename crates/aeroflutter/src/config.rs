@@ -308,6 +308,7 @@ pub fn resolve(
     // Shedding's own vortex core unless the case sets one.
     let given = |key: &str| table.get("aero").and_then(|a| a.get(key)).is_some();
     let core_given = given("core_radius");
+    let core_model_given = given("core_model");
     let merge_given = given("amalgamate_beyond_chords") || given("amalgamate_tolerance");
     let scheme_given = given("near_wake_scheme");
     let substeps_given = given("convection_substeps");
@@ -335,6 +336,9 @@ pub fn resolve(
         }
         if !substeps_given {
             file.aero.convection_substeps = NearWake::SHEDDING.substeps as i64;
+        }
+        if !core_model_given {
+            file.aero.core_model = core_name(SHEDDING_CORE_MODEL).into();
         }
         if !core_given {
             file.aero.core_radius = shedding_core;
@@ -371,6 +375,17 @@ pub fn scheme_name(scheme: NearWakeScheme) -> &'static str {
         NearWakeScheme::Heun => "heun",
     }
 }
+
+/// The vortex core model of shedding when `aero.core_model` is not set:
+/// the algebraic core `1 / (r^2 + delta^2)`, Krasny's regularisation of a
+/// vortex sheet, under which a sheet converges as its vortices' spacing
+/// shrinks at a fixed `delta`. On Ramesh et al.'s Case 3A its lift's first
+/// harmonic converges monotonically in the elements and the step (nine
+/// resolutions up to 80 elements and `dtau = 0.25`), where the Gaussian
+/// core's scattered by several degrees between neighbouring resolutions;
+/// and it needs no near pass, which made a shedding step cost about twice
+/// as much (docs/models.md).
+pub const SHEDDING_CORE_MODEL: CoreModel = CoreModel::Algebraic;
 
 /// The vortex core of shedding, in chords, when `aero.core_radius` is not
 /// set: 1.3 element lengths at the default 20 elements, a step's travel

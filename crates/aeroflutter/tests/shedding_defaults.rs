@@ -28,6 +28,10 @@ fn a_held_plate_sheds_with_bounded_loads_at_the_defaults() {
         "run.steps=1500",
     ]);
     assert_eq!(c.aero.core.radius, 1.3);
+    assert_eq!(
+        c.aero.core.model,
+        aeroflutter::aero::lattice::CoreModel::Algebraic
+    );
     assert!(matches!(
         c.aero.far_wake,
         aeroflutter::aero::lattice::FarWake::Amalgamate(_)
@@ -109,9 +113,9 @@ fn lift_phase(h: &aeroflutter::History, k: f64, elements: usize) -> f64 {
 /// The shed layer rolls up over the plate faster than one Euler step of
 /// the wake resolves. On Case 3A at 20 elements and `dtau = 1` the lift's
 /// phase with shedding's default near wake (two Heun sub-steps) lies
-/// within 8 deg of the same with eight (56.9 against 55.1 deg measured;
-/// the cycles scatter by 1 to 3 deg), while the paper's single Euler step
-/// puts it near 115 deg, far outside.
+/// within 8 deg of the same with eight (70.1 against 68.9 deg measured;
+/// the cycles scatter by about 1 deg), while the paper's single Euler step
+/// puts it at 105 deg, far outside.
 #[test]
 fn case_3a_phase_converges_in_the_near_wake_sub_steps() {
     let default = case_3a(8, &[]);
@@ -133,6 +137,31 @@ fn case_3a_phase_converges_in_the_near_wake_sub_steps() {
     eprintln!("Case 3A lift phase: Heun x2 {two:.2}, x8 {eight:.2}, one Euler step {paper:.2} deg");
     assert!((two - eight).abs() < 8.0, "{two} against {eight}");
     assert!((paper - eight).abs() > 30.0, "{paper} against {eight}");
+}
+
+/// Case 3A converges in the step at the default 20 elements and core: the
+/// lift's phase over cycles 3 to 8 falls monotonically as `dtau` halves
+/// from 1 to 0.25 (70.1, 59.3, 57.5 deg measured), its changes shrinking
+/// by more than half (by 6 here: the step's error falls faster than
+/// first order).
+#[test]
+fn case_3a_converges_in_the_step() {
+    let k = 0.377;
+    let phases: Vec<f64> = [(1.0, 1), (0.5, 2), (0.25, 4)]
+        .iter()
+        .map(|&(dt, per)| {
+            let step = format!("aero.time_step={dt}");
+            let steps = format!("run.steps={}", 667 * 8 / 4 * per);
+            let c = case_3a(8, &[&step, &steps]);
+            assert_eq!(c.steps, 1334 * per);
+            let n = c.aero.elements;
+            lift_phase(&common::run(c), k, n)
+        })
+        .collect();
+    eprintln!("Case 3A lift phase at dtau 1, 0.5, 0.25: {phases:.2?} deg");
+    let (d1, d2) = (phases[1] - phases[0], phases[2] - phases[1]);
+    assert!(d1 < 0.0 && d2 < 0.0, "{phases:?}");
+    assert!(d2.abs() < 0.5 * d1.abs(), "{phases:?}");
 }
 
 /// Shedding's default core is a length in chords (0.065, 1.3 element

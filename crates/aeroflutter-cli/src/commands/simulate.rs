@@ -651,12 +651,18 @@ fn print_resolution(c: &aeroflutter::jobs::resolution_check::ResolutionCheck) {
         .iter()
         .map(|l| format!("{:.3}", l.cl_max_abs))
         .collect();
+    let measured: Vec<String> = c
+        .levels
+        .iter()
+        .map(|l| format!("{:.3}", l.cl_max_abs_measured))
+        .collect();
     let spikes: usize = c.levels.iter().map(|l| l.load_spikes).sum();
     println!(
-        "  resolution check at {} elements: largest |c_l| {} after 2 semichords, {spikes} load \
-         spikes",
+        "  resolution check at {} elements: largest |c_l| {} after 2 semichords ({} where \
+         measured), {spikes} load spikes",
         n.join(", "),
-        peaks.join(", ")
+        peaks.join(", "),
+        measured.join(", ")
     );
     for m in &c.measures {
         let v: Vec<String> = m.values.iter().map(|x| format!("{x:.4}")).collect();

@@ -252,7 +252,7 @@ pub fn markdown(rows: &[Row], claims: &[Claim]) -> String {
     let mut m = String::from(
         "\n## With leading-edge separation\n\nThe same section with `aero.leading_edge = \"lesp\"` \
          (vortices shed at the leading edge whenever |LESP| would exceed 0.19; shedding's own \
-         vortex core, 0.065 chord, and its near wake in two Heun sub-steps per step; 30-chord wake, at most 40 \
+         vortex core, algebraic and 0.065 chord, and its near wake in two Heun sub-steps per step; 30-chord wake, at most 40 \
          cycles per point) beside attached flow. The linear \
          flutter analysis stays attached: below the critical LESP nothing is shed, so the onset \
          of a section whose equilibrium is attached does not change.\n\n\

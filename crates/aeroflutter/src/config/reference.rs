@@ -155,7 +155,7 @@ pub const KEY_DOCS: &[KeyDoc] = &[
     },
     KeyDoc {
         keys: &["aero.core_model"],
-        meaning: "vortex core: `\"lamb_oseen\"` (Gaussian), `\"algebraic\"` (`r^2 + delta^2`), `\"singular\"`",
+        meaning: "vortex core: `\"lamb_oseen\"` (Gaussian), `\"algebraic\"` (`r^2 + delta^2`), `\"singular\"`; with `aero.leading_edge = \"lesp\"` and not set: `\"algebraic\"` (see docs/models.md)",
         allowed: "one of these",
     },
     KeyDoc {
@@ -215,7 +215,7 @@ pub const KEY_DOCS: &[KeyDoc] = &[
     },
     KeyDoc {
         keys: &["aero.leading_edge"],
-        meaning: "`\"attached\"` (the paper's model: the flow stays round the leading edge) or `\"lesp\"` (a vortex is shed at the leading edge in every step where |LESP| would exceed `aero.lesp_critical`; its vortex core defaults to 0.065 chord, at least half an element, and its near wake to two Heun sub-steps per step; not with `aero.model = \"wagner\"`); see docs/models.md",
+        meaning: "`\"attached\"` (the paper's model: the flow stays round the leading edge) or `\"lesp\"` (a vortex is shed at the leading edge in every step where |LESP| would exceed `aero.lesp_critical`; its vortex core defaults to the algebraic one of 0.065 chord, at least half an element, and its near wake to two Heun sub-steps per step; not with `aero.model = \"wagner\"`); see docs/models.md",
         allowed: "one of these",
     },
     KeyDoc {

@@ -45,7 +45,8 @@ pub const SHEDDING_RELATIVE_EFFECT: f64 = 1e-2;
 /// What was measured of shedding's own merge against the free wake.
 pub const SHEDDING_NOTE: &str = "shedding's own merge (beyond 5 chords, cells a twentieth of \
      their distance): measured against the free wake on a plate held at 16 deg, mean lift \
-     +0.04 % (the plain defaults' merge: +0.8 %); separated answers scatter by about 1 % from \
+     +0.8 % with shedding's algebraic core (+0.04 % with the Gaussian one; the plain defaults' \
+     merge: +0.8 %); separated answers scatter by about 1 % from \
      one realisation to the next, which is the estimate given (docs/models.md); set \
      aero.far_wake = \"free\" for the paper's model";
 

@@ -36,6 +36,10 @@ pub struct RunMeasures {
     pub frequency: Option<f64>,
     /// The largest `|cl|` after the first 2 semichords.
     pub cl_max_abs: f64,
+    /// The largest `|cl|` over the measured window (the last whole period
+    /// of a prescribed motion, the last quarter of a free section's run):
+    /// the start's transient left out.
+    pub cl_max_abs_measured: f64,
     /// Load spikes ([`crate::analysis::load_guard`]).
     pub load_spikes: usize,
 }
@@ -83,13 +87,16 @@ pub fn run_measures(case: &Case, history: &History) -> RunMeasures {
             .zip(&history.cl)
             .filter(|(t, _)| **t > 2.0 * case.semichord())
             .fold(0.0, |m, (_, c)| m.max(c.abs())),
+        cl_max_abs_measured: 0.0,
         load_spikes: super::guard::load_spikes(case, history).count,
     };
     if history.len() < 16 {
         return m;
     }
+    let largest = |from: usize| history.cl[from..].iter().fold(0f64, |m, c| m.max(c.abs()));
     if let Some(p) = case.motion.period(n) {
         let from = history.statistics_start(Some(p));
+        m.cl_max_abs_measured = largest(from);
         let w = 2.0 * std::f64::consts::PI / p;
         let rows = (history.len() - from) as f64;
         let (s, c) = fourier_sums(&history.time[from..], &history.cl[from..], w);
@@ -98,6 +105,7 @@ pub fn run_measures(case: &Case, history: &History) -> RunMeasures {
         m.cl_phase_deg = Some(b.atan2(a).to_degrees());
         m.cd_mean = Some(mean_amplitude(&history.cd[from..]).mean);
     } else {
+        m.cl_max_abs_measured = largest(history.last_quarter_start());
         let q = &history.alpha[history.last_quarter_start()..];
         let pitch = mean_amplitude(q);
         m.pitch_amplitude = Some(pitch.amplitude);
