@@ -104,36 +104,31 @@ fn main() {
         let (ta, wa) = time_run(case(&sets));
         let mut shed = sets.clone();
         shed.push("aero.leading_edge=lesp");
-        let (tl, wl) = time_run(case(&shed));
-        println!(
-            "| {name} | 3000 | {ta:.2} | {wa} | {tl:.2} | {wl} | {:.2} |",
-            tl / ta
-        );
+        // One row: shedding with `extra` added, against the attached run.
+        let row = |label: &str, extra: &[&'static str]| {
+            let mut all = shed.clone();
+            all.extend_from_slice(extra);
+            let (tl, wl) = time_run(case(&all));
+            println!(
+                "| {name}{label} | 3000 | {ta:.2} | {wa} | {tl:.2} | {wl} | {:.2} |",
+                tl / ta
+            );
+        };
+        row("", &[]);
         if name.contains("16") {
-            // The same with the Gaussian core (shedding's default before).
-            let mut gauss = shed.clone();
-            gauss.push("aero.core_model=lamb_oseen");
-            let (tg, wg) = time_run(case(&gauss));
-            println!(
-                "| {name}, Gaussian core | 3000 | {ta:.2} | {wa} | {tg:.2} | {wg} | {:.2} |",
-                tg / ta
+            // The Gaussian core (shedding's default before), the paper's
+            // single Euler step of the near wake, the plain far-wake merge.
+            row(", Gaussian core", &["aero.core_model=lamb_oseen"]);
+            row(
+                ", one Euler step of the near wake",
+                &["aero.near_wake_scheme=euler", "aero.convection_substeps=1"],
             );
-            // The same with the paper's single Euler step of the near wake.
-            let mut euler = shed.clone();
-            euler.push("aero.near_wake_scheme=euler");
-            euler.push("aero.convection_substeps=1");
-            let (te, we) = time_run(case(&euler));
-            println!(
-                "| {name}, one Euler step of the near wake | 3000 | {ta:.2} | {wa} | {te:.2} | {we} | {:.2} |",
-                te / ta
-            );
-            // The same with the plain far-wake merge (beyond 20 chords).
-            shed.push("aero.amalgamate_beyond_chords=20");
-            shed.push("aero.amalgamate_tolerance=0.1");
-            let (tp, wp) = time_run(case(&shed));
-            println!(
-                "| {name}, merged beyond 20 chords | 3000 | {ta:.2} | {wa} | {tp:.2} | {wp} | {:.2} |",
-                tp / ta
+            row(
+                ", merged beyond 20 chords",
+                &[
+                    "aero.amalgamate_beyond_chords=20",
+                    "aero.amalgamate_tolerance=0.1",
+                ],
             );
         }
     }

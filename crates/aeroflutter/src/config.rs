@@ -368,12 +368,18 @@ pub fn resolve(
     }
 }
 
+/// The values of `aero.near_wake_scheme`.
+const NEAR_WAKE_SCHEMES: [(&str, NearWakeScheme); 2] = [
+    ("euler", NearWakeScheme::Euler),
+    ("heun", NearWakeScheme::Heun),
+];
+
 /// The name of a near-wake scheme in `aero.near_wake_scheme`.
 pub fn scheme_name(scheme: NearWakeScheme) -> &'static str {
-    match scheme {
-        NearWakeScheme::Euler => "euler",
-        NearWakeScheme::Heun => "heun",
-    }
+    NEAR_WAKE_SCHEMES
+        .iter()
+        .find(|(_, s)| *s == scheme)
+        .map_or("euler", |(n, _)| *n)
 }
 
 /// The vortex core model of shedding when `aero.core_model` is not set:
@@ -583,10 +589,7 @@ pub fn to_case(f: &CaseFile) -> Result<Case, InputError> {
     let near_wake_scheme = one_of(
         "aero.near_wake_scheme",
         &f.aero.near_wake_scheme,
-        &[
-            ("euler", NearWakeScheme::Euler),
-            ("heun", NearWakeScheme::Heun),
-        ],
+        &NEAR_WAKE_SCHEMES,
         "must be \"euler\" (the paper's explicit step) or \"heun\" (second order)",
         &mut problems,
     );
