@@ -537,7 +537,8 @@ fn load_spikes_are_counted_and_warned_of() {
 }
 
 /// Shedding's keys out of range: a negative core, a merge tolerance
-/// outside (0, 1] (the far wake is amalgamated by default with shedding,
+/// outside (0, 1], an unknown rule for a cell's signs or one set with a
+/// free far wake (the far wake is amalgamated by default with shedding,
 /// so its keys apply): exit 2 naming the key, nothing written.
 #[test]
 fn bad_shedding_keys_are_refused() {
@@ -560,6 +561,21 @@ fn bad_shedding_keys_are_refused() {
                 "lco",
                 &["--set", lesp, "--set", "aero.amalgamate_tolerance=0"],
                 "aero.amalgamate_tolerance",
+            ),
+            (
+                "simulate",
+                &["--set", lesp, "--set", "aero.amalgamate_signs=mixed"],
+                "aero.amalgamate_signs",
+            ),
+            (
+                "simulate",
+                &[
+                    "--set",
+                    "aero.far_wake=free",
+                    "--set",
+                    "aero.amalgamate_signs=net",
+                ],
+                "aero.amalgamate_signs",
             ),
         ],
         &["summary.json", "lco.json"],

@@ -52,6 +52,7 @@ fn main() {
     let amalgamate = FarWake::Amalgamate(Amalgamation {
         beyond_chords: 20.0,
         tolerance: 0.1,
+        ..Amalgamation::DEFAULT
     });
     let path = concat!(
         env!("CARGO_MANIFEST_DIR"),

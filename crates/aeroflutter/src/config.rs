@@ -24,7 +24,9 @@
 // `cases/table1.toml` and `reference` (see above), not twice.
 #![allow(missing_docs)]
 
-use crate::aero::lattice::{AeroParameters, Amalgamation, CoreModel, VortexKernel, WakeMethod};
+use crate::aero::lattice::{
+    AeroParameters, Amalgamation, CellSigns, CoreModel, VortexKernel, WakeMethod,
+};
 use crate::aero::lattice::{NearWake, NearWakeScheme};
 use crate::analysis::flutter::FlutterOptions;
 use crate::analysis::lco::SettleOptions;
@@ -310,6 +312,7 @@ pub fn resolve(
     let core_given = given("core_radius");
     let core_model_given = given("core_model");
     let merge_given = given("amalgamate_beyond_chords") || given("amalgamate_tolerance");
+    let signs_given = given("amalgamate_signs");
     let scheme_given = given("near_wake_scheme");
     let substeps_given = given("convection_substeps");
     let file = CaseFile::deserialize(toml::Value::Table(table));
@@ -329,6 +332,10 @@ pub fn resolve(
             // `Amalgamation::SHEDDING`).
             file.aero.amalgamate_beyond_chords = Amalgamation::SHEDDING.beyond_chords;
             file.aero.amalgamate_tolerance = Amalgamation::SHEDDING.tolerance;
+        }
+        // A separated wake mixes both signs in a cell (see `CellSigns`).
+        if !signs_given && file.aero.far_wake == "amalgamate" {
+            file.aero.amalgamate_signs = cell_signs_name(Amalgamation::SHEDDING.signs).into();
         }
         // The shed layer rolls up over the plate (see `NearWake`).
         if !scheme_given {
@@ -380,6 +387,19 @@ pub fn scheme_name(scheme: NearWakeScheme) -> &'static str {
         .iter()
         .find(|(_, s)| *s == scheme)
         .map_or("euler", |(n, _)| *n)
+}
+
+/// The values of `aero.amalgamate_signs`.
+const CELL_SIGNS: [(&str, CellSigns); 2] =
+    [("by_sign", CellSigns::BySign), ("net", CellSigns::Net)];
+
+/// The name of a far-wake cell's rule for its signs in
+/// `aero.amalgamate_signs`.
+pub fn cell_signs_name(signs: CellSigns) -> &'static str {
+    CELL_SIGNS
+        .iter()
+        .find(|(_, s)| *s == signs)
+        .map_or("by_sign", |(n, _)| *n)
 }
 
 /// The vortex core model of shedding when `aero.core_model` is not set:

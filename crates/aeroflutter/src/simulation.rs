@@ -223,6 +223,7 @@ impl Simulation {
             y: Vec::new(),
             gamma: Vec::new(),
             origin: Vec::new(),
+            merged_moment: (0.0, 0.0),
         };
         self.model.lattice().map_or(&EMPTY, |a| a.wake())
     }

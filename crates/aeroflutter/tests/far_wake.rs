@@ -13,6 +13,7 @@ fn amalgamated(mut case: Case, beyond_chords: f64, tolerance: f64) -> Case {
     case.aero.far_wake = FarWake::Amalgamate(Amalgamation {
         beyond_chords,
         tolerance,
+        ..Amalgamation::DEFAULT
     });
     case
 }

@@ -193,3 +193,37 @@ fn shedding_core_is_held_in_chords() {
     let set = resolved(&["aero.core_radius=0.8"]);
     assert_eq!(core_at(&set, 40), 0.8);
 }
+
+/// A plate held at 20 deg over 2500 semichords: shedding's far-wake merge
+/// nets each cell's two signs, and no step's lift leaves 0.5 to 3. Merged
+/// sign by sign, a cell's mixed cloud became a pair of +164 and -163
+/// about 7 semichords apart, a dipole that came back through the plate
+/// from 370 semichords downstream: load spikes from step 2167, the lift
+/// down to -52.
+#[test]
+fn a_held_plate_at_20_deg_keeps_its_lift_over_a_long_run() {
+    let largest_and_spikes = |signs: &str| {
+        let c = case(&[
+            "motion.kind=fixed",
+            "flow.preset_angle_deg=20",
+            "run.steps=2500",
+            signs,
+        ]);
+        let theta = c.preset_angle;
+        let h = common::run(c);
+        let mut spikes = LoadSpikes::default();
+        for (k, (&cl, &cm)) in h.cl.iter().zip(&h.cm).enumerate() {
+            spikes.add(k, cl, cm, theta);
+        }
+        let (lo, hi) = h.cl[20..]
+            .iter()
+            .fold((f64::MAX, f64::MIN), |(lo, hi), &x| (lo.min(x), hi.max(x)));
+        eprintln!("{signs}: cl {lo:.3} to {hi:.3}, {} spikes", spikes.count);
+        (lo, hi, spikes.count)
+    };
+    let (lo, hi, spikes) = largest_and_spikes("aero.amalgamate_signs=net");
+    assert!(lo > 0.5 && hi < 3.0, "{lo} {hi}");
+    assert_eq!(spikes, 0);
+    let (lo, _, spikes) = largest_and_spikes("aero.amalgamate_signs=by_sign");
+    assert!(lo < -10.0 && spikes > 0, "{lo} {spikes}");
+}

@@ -108,12 +108,28 @@ pub(super) fn far_wake_of(f: &CaseFile, problems: &mut Vec<String>) -> FarWake {
          \"amalgamate\" (vortices beyond aero.amalgamate_beyond_chords merged cell by cell)",
         problems,
     );
+    let signs = one_of(
+        "aero.amalgamate_signs",
+        &f.aero.amalgamate_signs,
+        &super::CELL_SIGNS,
+        "must be \"by_sign\" (each sign of a cell merged apart, circulation and first moments \
+         kept) or \"net\" (a cell's vortices into one of their net circulation)",
+        problems,
+    );
     let settings = Amalgamation {
         beyond_chords: f.aero.amalgamate_beyond_chords,
         tolerance: f.aero.amalgamate_tolerance,
+        signs,
     };
     if amalgamate {
         return FarWake::Amalgamate(settings);
+    }
+    if signs != DEFAULT_AMALGAMATION.signs {
+        problems.push(format!(
+            "aero.amalgamate_signs = \"{}\": applies only with aero.far_wake = \"amalgamate\" \
+             (the far wake is \"free\"); set aero.far_wake = \"amalgamate\" or remove it",
+            f.aero.amalgamate_signs
+        ));
     }
     for (key, value, default) in [
         (

@@ -190,7 +190,7 @@ pub const KEY_DOCS: &[KeyDoc] = &[
     },
     KeyDoc {
         keys: &["aero.far_wake"],
-        meaning: "`\"free\"`: every wake vortex moves freely (the paper's model); `\"amalgamate\"`: beyond `aero.amalgamate_beyond_chords` the vortices of one sign in one cell merge into one at their circulation's centroid, after every step (circulation and first moments kept; the cost per step stops growing; its effect on loads, flutter speeds and cycles is below 1e-3 of them at the defaults, see docs/performance.md)",
+        meaning: "`\"free\"`: every wake vortex moves freely (the paper's model); `\"amalgamate\"`: beyond `aero.amalgamate_beyond_chords` the vortices of one sign in one cell merge into one at their circulation's centroid, after every step (circulation and first moments kept; both signs netted with shedding, see `aero.amalgamate_signs`; the cost per step stops growing; its effect on loads, flutter speeds and cycles is below 1e-3 of them at the defaults, see docs/performance.md)",
         allowed: "one of these",
     },
     KeyDoc {
@@ -202,6 +202,11 @@ pub const KEY_DOCS: &[KeyDoc] = &[
         keys: &["aero.amalgamate_tolerance"],
         meaning: "with `\"amalgamate\"`: a merging cell's size over its distance from the trailing edge (the field's relative error is about its square)",
         allowed: "0 < tol <= 1",
+    },
+    KeyDoc {
+        keys: &["aero.amalgamate_signs"],
+        meaning: "with `\"amalgamate\"`: what becomes of a cell's vortices of opposite signs: `\"by_sign\"`, each sign into its own vortex (circulation and first moments of each sign kept; the attached flow's default) or `\"net\"`, all into one of their net circulation (with `aero.leading_edge = \"lesp\"` and this key not set, whatever the other merge keys: merged by sign, a separated wake's mixed cells became tight dipoles of strong vortices that crossed the plane and the plate; see docs/models.md)",
+        allowed: "one of these",
     },
     KeyDoc {
         keys: &["aero.fmm_order"],

@@ -261,6 +261,8 @@ pub struct AeroKeys {
     pub amalgamate_beyond_chords: f64,
     /// A merging cell's size over its distance from the trailing edge.
     pub amalgamate_tolerance: f64,
+    /// `"by_sign"` or `"net"`: how a merging cell's opposite signs merge.
+    pub amalgamate_signs: String,
     pub fmm_order: i64,
     pub load_scheme: String,
     /// Critical leading-edge suction parameter (the attached-flow envelope).
@@ -375,6 +377,11 @@ impl Default for CaseFile {
                     FarWake::Amalgamate(a) => a.tolerance,
                     _ => DEFAULT_AMALGAMATION.tolerance,
                 },
+                amalgamate_signs: crate::config::cell_signs_name(match c.aero.far_wake {
+                    FarWake::Amalgamate(a) => a.signs,
+                    _ => DEFAULT_AMALGAMATION.signs,
+                })
+                .into(),
                 load_scheme: "paper".into(),
                 fmm_order: c.aero.fmm_order as i64,
                 lesp_critical: DEFAULT_LESP_CRITICAL,

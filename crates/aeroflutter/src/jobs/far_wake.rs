@@ -44,11 +44,10 @@ pub const SHEDDING_RELATIVE_EFFECT: f64 = 1e-2;
 
 /// What was measured of shedding's own merge against the free wake.
 pub const SHEDDING_NOTE: &str = "shedding's own merge (beyond 5 chords, cells a twentieth of \
-     their distance): measured against the free wake on a plate held at 16 deg, mean lift \
-     +0.8 % with shedding's algebraic core (+0.04 % with the Gaussian one; the plain defaults' \
-     merge: +0.8 %); separated answers scatter by about 1 % from \
-     one realisation to the next, which is the estimate given (docs/models.md); set \
-     aero.far_wake = \"free\" for the paper's model";
+     their distance, each cell's signs netted): measured against the free wake on plates held \
+     at 16 and 20 deg over 3000 steps, mean lift +0.44 % and +0.82 %; separated answers \
+     scatter by about 1 % from one realisation to the next, which is the estimate given \
+     (docs/models.md); set aero.far_wake = \"free\" for the paper's model";
 
 /// The far-wake rule of a result.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -223,7 +222,7 @@ mod tests {
         assert_eq!(r.estimated_relative_effect, Some(DEFAULT_RELATIVE_EFFECT));
         case.aero.far_wake = FarWake::Amalgamate(Amalgamation {
             beyond_chords: 10.0,
-            tolerance: 0.1,
+            ..Amalgamation::DEFAULT
         });
         assert_eq!(FarWakeRule::of(&case).estimated_relative_effect, None);
         case.aero.far_wake = FarWake::Free;

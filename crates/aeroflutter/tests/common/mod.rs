@@ -97,9 +97,9 @@ pub fn amplitude(x: &[f64]) -> f64 {
 }
 
 /// The vortex impulse `sum G x` of the bound and free vortices of a
-/// lattice simulation (its time derivative, negated, is the lift of the
-/// vortex impulse theorem, the fluid at rest far away in the frame of the
-/// freestream).
+/// lattice simulation, with the moment the far-wake merge took out (its
+/// time derivative, negated, is the lift of the vortex impulse theorem,
+/// the fluid at rest far away in the frame of the freestream).
 pub fn vortex_impulse(sim: &aeroflutter::Simulation) -> f64 {
     let a = sim.lattice().unwrap();
     let (plate, pose) = (a.plate(), a.pose());
@@ -110,7 +110,7 @@ pub fn vortex_impulse(sim: &aeroflutter::Simulation) -> f64 {
         .map(|(j, g)| g * plate.position(pose, plate.vortex_x[j]).0)
         .sum();
     let w = a.wake();
-    bound + (0..w.len()).map(|k| w.gamma[k] * w.x[k]).sum::<f64>()
+    bound + (0..w.len()).map(|k| w.gamma[k] * w.x[k]).sum::<f64>() + w.merged_moment.0
 }
 
 /// Runs `sim` (a plate held at `theta`, `n` elements) for `steps` steps

@@ -15,8 +15,19 @@
 //! `ln(X / D) / ln(q)`, so the far wake holds a number of vortices that
 //! grows only with the logarithm of its length.
 //!
-//! Vortices of opposite signs are not merged (their centroid is not
-//! defined when their circulations cancel), nor are those within `D`.
+//! Vortices within `D` are not merged. Vortices of opposite signs in one
+//! cell are merged apart by default ([`CellSigns::BySign`]: the centroid
+//! of a circulation that cancels is not defined). With leading-edge
+//! shedding the default is [`CellSigns::Net`], one vortex of the cell's
+//! net circulation: a separated wake mixes both signs in one cell, and
+//! merging them apart turns a mixed cloud, whose self-induced motion is
+//! slow, into a tight pair of strong opposite vortices, a dipole that
+//! crosses the plane at `G / (2 pi s)` (a pair of +164 and -163 a fifth
+//! of a cell apart came back from 185 chords downstream and through a
+//! plate held at 20 deg, whose lift then spiked to -52; see
+//! docs/models.md). The net vortex keeps the cell's circulation but not
+//! its dipole moment, whose field at a distance `d` is at most `tol` of
+//! the cell's gross circulation's.
 
 use super::wake::Wake;
 use std::collections::HashMap;
@@ -53,6 +64,24 @@ pub struct Amalgamation {
     /// (`aero.amalgamate_tolerance`): the relative error of the merged
     /// field is about its square.
     pub tolerance: f64,
+    /// What becomes of a cell's vortices of opposite signs
+    /// (`aero.amalgamate_signs`).
+    pub signs: CellSigns,
+}
+
+/// How a far-wake cell's vortices of opposite signs merge
+/// (`aero.amalgamate_signs`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub enum CellSigns {
+    /// Each sign into its own vortex (`"by_sign"`, the attached flow's
+    /// default): the circulation of each sign and its first moments
+    /// kept.
+    BySign,
+    /// All of them into one vortex of their net circulation at the
+    /// centroid of `|G|` (`"net"`, shedding's default): the circulation
+    /// kept, the cell's dipole moment dropped.
+    Net,
 }
 
 impl FarWake {
@@ -79,14 +108,16 @@ impl Default for FarWake {
 type CellKey = (i64, i64, bool);
 
 /// The running sums of a group of vortices merged into one: `sum |G|`,
-/// `sum |G| x`, `sum |G| y`, `sum G` (a cell of the far wake here, a
-/// period's vortices of one sign in the lattice shooting's continuation).
+/// `sum |G| x`, `sum |G| y`, `sum G` and its first moments `sum G x`,
+/// `sum G y` (a cell of the far wake here, a period's vortices of one sign
+/// in the lattice shooting's continuation).
 #[derive(Clone, Copy)]
 pub(crate) struct Sums {
     weight: f64,
     x: f64,
     y: f64,
     gamma: f64,
+    moment: (f64, f64),
 }
 
 impl Sums {
@@ -96,6 +127,7 @@ impl Sums {
         x: 0.0,
         y: 0.0,
         gamma: 0.0,
+        moment: (0.0, 0.0),
     };
 
     /// Adds the vortex `g` at `(x, y)`.
@@ -105,6 +137,7 @@ impl Sums {
         self.x += w * x;
         self.y += w * y;
         self.gamma += g;
+        self.moment = (self.moment.0 + g * x, self.moment.1 + g * y);
     }
 
     /// The merged vortex `(x, y, G)`: the total circulation at the
@@ -122,19 +155,21 @@ impl Amalgamation {
     pub const DEFAULT: Amalgamation = Amalgamation {
         beyond_chords: 20.0,
         tolerance: 0.1,
+        signs: CellSigns::BySign,
     };
 
     /// The defaults with leading-edge shedding (`aero.leading_edge =
     /// "lesp"` and neither amalgamation key set): merging from 5 chords,
-    /// in cells a twentieth of their distance. The shed clouds fill the
-    /// plane rather than a sheet, and with the plain defaults a held plate
-    /// at 16 deg kept 930 vortices where the attached run keeps 417, at
-    /// about five times its cost; here 405. Against the free wake its mean
-    /// lift moved by 0.04 % (the plain defaults: 0.8 %); see
-    /// docs/models.md.
+    /// in cells a twentieth of their distance, each cell's vortices into
+    /// one of their net circulation. The shed clouds fill the plane rather
+    /// than a sheet, and with the plain defaults a held plate at 16 deg
+    /// kept 930 vortices where the attached run keeps 417, at about five
+    /// times its cost; see docs/models.md for the merge's effect on the
+    /// loads.
     pub const SHEDDING: Amalgamation = Amalgamation {
         beyond_chords: 5.0,
         tolerance: 0.05,
+        signs: CellSigns::Net,
     };
 
     /// The cell of a vortex at `(x, y)`, `d = x - edge > start` from the
@@ -150,8 +185,9 @@ impl Amalgamation {
     /// Merges the vortices of `wake` farther than
     /// [`Amalgamation::beyond_chords`] downstream of the trailing edge at
     /// abscissa `edge` (element lengths, a chord being `chord` of them),
-    /// cell by cell and sign by sign; the survivors take the place of the
-    /// oldest vortex of their cell, the rest of the order is kept.
+    /// cell by cell (and sign by sign with [`CellSigns::BySign`]); the
+    /// survivors take the place of the oldest vortex of their cell, the
+    /// rest of the order is kept.
     /// Returns how many vortices were merged away.
     pub fn apply(&self, wake: &mut Wake, edge: f64, chord: f64) -> usize {
         let start = self.beyond_chords * chord;
@@ -170,7 +206,11 @@ impl Amalgamation {
             if d <= start {
                 continue;
             }
-            let key = self.cell(d, wake.y[k], start, wake.gamma[k] >= 0.0);
+            let positive = match self.signs {
+                CellSigns::BySign => wake.gamma[k] >= 0.0,
+                CellSigns::Net => true,
+            };
+            let key = self.cell(d, wake.y[k], start, positive);
             let s = *survivor.entry(key).or_insert(k);
             joins[k] = s;
             if s == k {
@@ -186,6 +226,16 @@ impl Amalgamation {
             .count();
         if merged == 0 {
             return 0;
+        }
+        if self.signs == CellSigns::Net {
+            // The first moments the merged vortices no longer carry (each
+            // sign's are kept by sign, to rounding).
+            for t in &sums {
+                if let Some((x, y, g)) = t.merged() {
+                    let m = &mut wake.merged_moment;
+                    *m = (m.0 + t.moment.0 - g * x, m.1 + t.moment.1 - g * y);
+                }
+            }
         }
         wake.rebuild(|w, k| {
             let s = joins[k];
@@ -218,6 +268,7 @@ mod tests {
 
     use super::*;
     use crate::aero::lattice::kernel::{CoreModel, VortexKernel};
+    use std::f64::consts::PI;
 
     /// A scattered far wake, 20 to 400 chords of 20 elements behind an
     /// edge at x = 20, circulations of both signs.
@@ -254,6 +305,7 @@ mod tests {
         let a = Amalgamation {
             beyond_chords: 20.0,
             tolerance: 0.1,
+            signs: CellSigns::BySign,
         };
         let merged = a.apply(&mut w, 20.0, 20.0);
         assert_eq!(merged, before.len() - w.len());
@@ -307,6 +359,7 @@ mod tests {
             Amalgamation {
                 beyond_chords: 20.0,
                 tolerance: tol,
+                signs: CellSigns::BySign,
             }
             .apply(&mut w, 20.0, 20.0);
             let (u, v) = field(&w);
@@ -331,10 +384,91 @@ mod tests {
         let a = Amalgamation {
             beyond_chords: 20.0,
             tolerance: 0.1,
+            signs: CellSigns::BySign,
         };
         assert_eq!(a.apply(&mut w, 0.0, 20.0), 1);
         assert_eq!(w.gamma, [1.5, -1.0]);
         assert!((w.x[0] - (1000.0 + 0.5 * 1000.2) / 1.5).abs() < 1e-12);
         assert_eq!((w.x[1], w.y[1]), (1000.5, 0.1));
+    }
+
+    /// With [`CellSigns::Net`] a cell's vortices of both signs become one
+    /// of their net circulation at the centroid of `|G|`, and a mixed
+    /// cloud does not propel itself: merged by sign it becomes a dipole
+    /// of its gross circulation, seven times faster than the cloud.
+    #[test]
+    fn net_cells_keep_the_circulation_and_make_no_dipole() {
+        let mut w = Wake::default();
+        w.push(1000.0, 0.0, 1.0);
+        w.push(1000.5, 0.1, -1.0);
+        w.push(1000.2, 0.2, 0.5);
+        let net = Amalgamation {
+            signs: CellSigns::Net,
+            ..Amalgamation::DEFAULT
+        };
+        assert_eq!(net.apply(&mut w, 0.0, 20.0), 2);
+        assert_eq!(w.gamma, [0.5]);
+        assert!((w.x[0] - (1000.0 + 1000.5 + 0.5 * 1000.2) / 2.5).abs() < 1e-12);
+        assert!((w.y[0] - (0.1 + 0.5 * 0.2) / 2.5).abs() < 1e-12);
+        // The first moments the net vortex drops are kept aside.
+        let (mx, my) = w.merged_moment;
+        assert!((w.gamma[0] * w.x[0] + mx - (1000.0 - 1000.5 + 0.5 * 1000.2)).abs() < 1e-9);
+        assert!((w.gamma[0] * w.y[0] + my - (-0.1 + 0.5 * 0.2)).abs() < 1e-12);
+
+        // A cloud of 400 vortices of alternating sign spread over one cell
+        // (94 element lengths across, 950 to 1030 downstream of the edge
+        // and 5 to 85 across), the positive ones a fifth of the cell
+        // below the negative ones: its gross circulation 400, its net 0.
+        let frac = |k: usize, a: f64| (k as f64 * a).fract();
+        let mut cloud = Wake::default();
+        for k in 0..400 {
+            let (sign, low) = if k % 2 == 0 { (1.0, 5.0) } else { (-1.0, 21.0) };
+            cloud.push(
+                950.0 + 80.0 * frac(k, 0.618_033_988_7),
+                low + 64.0 * frac(k, 0.414_213_562_4),
+                sign,
+            );
+        }
+        let kernel = VortexKernel {
+            model: CoreModel::Algebraic,
+            radius: 1.3,
+        };
+        // How fast the centroid of each sign's |G| moves under the
+        // wake's own velocities (the faster sign's).
+        let drift = |w: &Wake| {
+            let n = w.len();
+            let (mut u, mut v) = (vec![0.0; n], vec![0.0; n]);
+            kernel.add_velocities(&w.x, &w.y, w.sources(), &mut u, &mut v);
+            [true, false]
+                .iter()
+                .map(|&positive| {
+                    let mut m = (0.0, 0.0, 0.0);
+                    for k in (0..n).filter(|&k| (w.gamma[k] > 0.0) == positive) {
+                        let g = w.gamma[k].abs();
+                        m = (m.0 + g * u[k], m.1 + g * v[k], m.2 + g);
+                    }
+                    if m.2 > 0.0 { m.0.hypot(m.1) / m.2 } else { 0.0 }
+                })
+                .fold(0.0, f64::max)
+        };
+        let merge = |signs| {
+            let mut w = cloud.clone();
+            Amalgamation {
+                signs,
+                ..Amalgamation::DEFAULT
+            }
+            .apply(&mut w, 0.0, 20.0);
+            w
+        };
+        let (by_sign, netted) = (merge(CellSigns::BySign), merge(CellSigns::Net));
+        let net_total: f64 = netted.gamma.iter().sum();
+        assert!(net_total.abs() < 1e-12, "{net_total}");
+        let (free, pair, net) = (drift(&cloud), drift(&by_sign), drift(&netted));
+        eprintln!("drift: cloud {free:.4}, by sign {pair:.4}, net {net:.4}");
+        // The cloud's signs drift apart at a seventh of the pair's speed,
+        // about G / (2 pi s) = 200 / (2 pi 16).
+        assert!(pair > 5.0 * free, "{pair} {free}");
+        assert!((pair - 200.0 / (2.0 * PI * 16.0)).abs() < 0.2, "{pair}");
+        assert!(net <= free, "{net} {free}");
     }
 }

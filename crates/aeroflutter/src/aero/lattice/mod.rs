@@ -30,7 +30,7 @@ pub mod substeps;
 pub mod team;
 pub mod wake;
 
-pub use amalgamate::{Amalgamation, FarWake};
+pub use amalgamate::{Amalgamation, CellSigns, FarWake};
 pub use kernel::{CoreModel, Sources, VortexKernel};
 pub use leading_edge::LeadingEdge;
 

@@ -39,6 +39,13 @@ pub struct Wake {
     /// leading-edge shedding existed).
     #[cfg_attr(feature = "serde", serde(default))]
     pub origin: Vec<Origin>,
+    /// The first moments `(sum G x, sum G y)` (circulation times element
+    /// lengths) the far-wake merge took out of the wake when it netted a
+    /// cell's opposite signs ([`super::CellSigns::Net`]); zero otherwise.
+    /// The flow's vortex impulse is the wake's and the plate's plus this:
+    /// a dipole left to itself keeps its impulse.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub merged_moment: (f64, f64),
 }
 
 impl Wake {
@@ -49,6 +56,7 @@ impl Wake {
             y: Vec::with_capacity(capacity),
             gamma: Vec::with_capacity(capacity),
             origin: Vec::new(),
+            merged_moment: (0.0, 0.0),
         }
     }
 
