@@ -141,8 +141,8 @@ fn case_3a_phase_converges_in_the_near_wake_sub_steps() {
 
 /// Case 3A converges in the step at the default 20 elements and core: the
 /// lift's phase over cycles 3 to 8 falls monotonically as `dtau` halves
-/// from 1 to 0.25 (70.1, 59.3, 57.5 deg measured), its changes shrinking
-/// by more than half (by 6 here: the step's error falls faster than
+/// from 1 to 0.25 (69.5, 60.2, 56.9 deg measured), its changes shrinking
+/// by more than half (by 2.8 here: the step's error falls faster than
 /// first order).
 #[test]
 fn case_3a_converges_in_the_step() {
