@@ -86,11 +86,18 @@ pub enum CellSigns {
 
 impl FarWake {
     /// The rule in a few words for a figure's caption, after a comma
-    /// (`", merged beyond 20 chords"`; `", free"` for the free wake).
+    /// (`", merged beyond 20 chords"`, `", merged beyond 5 chords, signs
+    /// netted"`; `", free"` for the free wake).
     pub fn caption(&self) -> String {
         match self {
             FarWake::Free => ", free".into(),
-            FarWake::Amalgamate(a) => format!(", merged beyond {} chords", a.beyond_chords),
+            FarWake::Amalgamate(a) => {
+                let signs = match a.signs {
+                    CellSigns::BySign => "",
+                    CellSigns::Net => ", signs netted",
+                };
+                format!(", merged beyond {} chords{signs}", a.beyond_chords)
+            }
             FarWake::Frozen { free_vortices } => {
                 format!(", {free_vortices} newest free, the rest frozen")
             }
@@ -260,6 +267,10 @@ mod tests {
     fn captions_name_the_rule() {
         assert_eq!(FarWake::Free.caption(), ", free");
         assert_eq!(FarWake::default().caption(), ", merged beyond 20 chords");
+        assert_eq!(
+            FarWake::Amalgamate(Amalgamation::SHEDDING).caption(),
+            ", merged beyond 5 chords, signs netted"
+        );
         assert_eq!(
             FarWake::Frozen { free_vortices: 30 }.caption(),
             ", 30 newest free, the rest frozen"
