@@ -194,15 +194,15 @@ fn shedding_core_is_held_in_chords() {
     assert_eq!(core_at(&set, 40), 0.8);
 }
 
-/// A plate held at 20 deg over 2500 semichords: shedding's far-wake merge
-/// nets each cell's two signs, and no step's lift leaves 0.5 to 3. Merged
-/// sign by sign, a cell's mixed cloud became a pair of +164 and -163
-/// about 7 semichords apart, a dipole that came back through the plate
-/// from 370 semichords downstream: load spikes from step 2167, the lift
-/// down to -52.
+/// A plate held at 20 deg over 2500 steps (250 semichords): shedding's
+/// far-wake merge nets each cell's two signs, and no step's lift leaves
+/// 0.5 to 3. Merged sign by sign, a cell's mixed cloud became a pair of
+/// +164 and -163 0.37 chord apart, a dipole that came back through the
+/// plate from 18 chords downstream and 22 to the side: load spikes from
+/// step 2167, the lift down to -52.
 #[test]
 fn a_held_plate_at_20_deg_keeps_its_lift_over_a_long_run() {
-    let largest_and_spikes = |signs: &str| {
+    let range_and_spikes = |signs: &str| {
         let c = case(&[
             "motion.kind=fixed",
             "flow.preset_angle_deg=20",
@@ -221,9 +221,9 @@ fn a_held_plate_at_20_deg_keeps_its_lift_over_a_long_run() {
         eprintln!("{signs}: cl {lo:.3} to {hi:.3}, {} spikes", spikes.count);
         (lo, hi, spikes.count)
     };
-    let (lo, hi, spikes) = largest_and_spikes("aero.amalgamate_signs=net");
+    let (lo, hi, spikes) = range_and_spikes("aero.amalgamate_signs=net");
     assert!(lo > 0.5 && hi < 3.0, "{lo} {hi}");
     assert_eq!(spikes, 0);
-    let (lo, _, spikes) = largest_and_spikes("aero.amalgamate_signs=by_sign");
+    let (lo, _, spikes) = range_and_spikes("aero.amalgamate_signs=by_sign");
     assert!(lo < -10.0 && spikes > 0, "{lo} {spikes}");
 }

@@ -20,12 +20,12 @@
 //! of a circulation that cancels is not defined). With leading-edge
 //! shedding the default is [`CellSigns::Net`], one vortex of the cell's
 //! net circulation: a separated wake mixes both signs in one cell, and
-//! merging them apart turns a mixed cloud, whose self-induced motion is
-//! slow, into a tight pair of strong opposite vortices, a dipole that
-//! crosses the plane at `G / (2 pi s)` (a pair of +164 and -163 a fifth
-//! of a cell apart came back from 185 chords downstream and through a
-//! plate held at 20 deg, whose lift then spiked to -52; see
-//! docs/models.md). The net vortex keeps the cell's circulation but not
+//! merging them apart turns a mixed cloud, whose signs drift apart
+//! slowly, into a tight pair of strong opposite vortices, a dipole that
+//! crosses the plane at `G / (2 pi s)` (a pair of +164 and -163 0.37
+//! chord apart, 18 chords downstream and 22 to the side, came back
+//! through a plate held at 20 deg in 230 steps, and its lift spiked to
+//! -52; see docs/models.md). The net vortex keeps the cell's circulation but not
 //! its dipole moment, whose field at a distance `d` is at most `tol` of
 //! the cell's gross circulation's.
 
