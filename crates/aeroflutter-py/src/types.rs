@@ -17,16 +17,24 @@ use std::sync::Mutex;
 #[derive(Clone)]
 pub struct Case {
     pub resolved: Resolved,
+    /// Every key written (`case.resolved.toml`), a rig's derived keys at
+    /// their defaults so that the text loads again as the same case.
     text: String,
+    /// The keys as given, from which `replace` resolves again (so that
+    /// shedding's defaults and a rig's derived keys follow the new keys).
+    source: String,
 }
 
 impl Case {
     pub fn from_resolved(resolved: Resolved) -> PyResult<Self> {
-        // The source form: a rig's derived keys at their defaults, so that
-        // `replace` of a rig key or of `flow.speed_m_s` derives them anew.
-        let text = toml::to_string(&config::source_file(&resolved.file))
-            .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()))?;
-        Ok(Case { resolved, text })
+        let err = |e: toml::ser::Error| pyo3::exceptions::PyRuntimeError::new_err(e.to_string());
+        let text = toml::to_string(&config::source_file(&resolved.file)).map_err(err)?;
+        let source = toml::to_string(&resolved.given).map_err(err)?;
+        Ok(Case {
+            resolved,
+            text,
+            source,
+        })
     }
 
     fn build(
@@ -107,7 +115,7 @@ impl Case {
 
     /// A new case with the dotted keys of `overrides` changed.
     fn replace(&self, py: Python<'_>, overrides: &Bound<'_, PyDict>) -> PyResult<Self> {
-        Case::build(py, Some((&self.text, "<case>")), Some(overrides))
+        Case::build(py, Some((&self.source, "<case>")), Some(overrides))
     }
 
     /// Every key as a dict of sections (`case.to_dict()["flow"]["reduced_velocity"]`).
@@ -166,7 +174,9 @@ impl Case {
     ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
         let py = slf.py();
         let ctor = py.get_type::<Case>().getattr("from_toml")?;
-        let args = PyTuple::new(py, [slf.get().text.clone()])?;
+        // The keys as given: the same case, and `replace` on the copy
+        // derives its defaults as on the original.
+        let args = PyTuple::new(py, [slf.get().source.clone()])?;
         Ok((ctor, args))
     }
 }

@@ -26,6 +26,19 @@ def test_replace_gives_a_new_case_and_keeps_the_old():
     assert af.Case({"flow.reduced_velocity": 2.1, "aero.elements": 10, "aero.core_model": "algebraic"}) == d
 
 
+def test_replace_derives_the_defaults_anew():
+    # Shedding's core (0.065 chord), core model and merge follow the keys
+    # given, as `--set` on the command line: every key written would keep
+    # the attached flow's core of 0.05 and load spikes.
+    c = af.Case.table1().replace({"aero.elements": 40})
+    s = c.replace({"aero.leading_edge": "lesp"})
+    assert s["aero.core_radius"] == 2.6
+    assert s["aero.core_model"] == "algebraic"
+    assert s["aero.amalgamate_signs"] == "net"
+    assert s == af.Case({"aero.elements": 40, "aero.leading_edge": "lesp"})
+    assert pickle.loads(pickle.dumps(c)).replace({"aero.leading_edge": "lesp"}) == s
+
+
 def test_toml_and_pickle_round_trips():
     d = af.Case.table1().replace({"flow.preset_angle_deg": 4.0, "initial.about_equilibrium": True})
     assert af.Case.from_toml(d.to_toml()) == d

@@ -227,6 +227,11 @@ pub struct Resolved {
     /// What resolving changed and the user should hear (a flap's hinge
     /// moved onto an element boundary).
     pub warnings: Vec<String>,
+    /// The keys as the user gave them, the file's and the overrides',
+    /// before any default: a case resolved again from these with more
+    /// overrides derives its defaults anew (shedding's core and merge, a
+    /// rig's keys), as the command line's `--set` on the same file does.
+    pub given: toml::Table,
 }
 
 /// Bad input: every problem found, one per line, each naming its key.
@@ -307,6 +312,7 @@ pub fn resolve(
             }
         }
     }
+    let given_table = table.clone();
     // Shedding's own vortex core unless the case sets one.
     let given = |key: &str| table.get("aero").and_then(|a| a.get(key)).is_some();
     let core_given = given("core_radius");
@@ -366,6 +372,7 @@ pub fn resolve(
             file,
             case,
             warnings,
+            given: given_table,
         }),
         Ok(_) => Err(InputError(problems)),
         Err(InputError(more)) => {

@@ -229,3 +229,28 @@ fn the_initial_plunge_in_semichords() {
         "{e}"
     );
 }
+
+/// `Resolved::given` holds the keys as given, so that resolving it again
+/// with shedding switched on gives what `--set` on the same file gives
+/// (shedding's core and merge), where the file with every key written
+/// keeps the attached flow's.
+#[test]
+fn a_case_resolved_again_from_its_given_keys_follows_new_keys() {
+    let sets = |s: &[&str]| s.iter().map(ToString::to_string).collect::<Vec<_>>();
+    let base = load_text(None, &sets(&["aero.elements=40"])).unwrap();
+    assert_eq!(base.given.len(), 1);
+    let again = |text: &str| {
+        load_text(Some((text, "again")), &sets(&["aero.leading_edge=lesp"]))
+            .unwrap()
+            .case
+    };
+    let direct = load_text(None, &sets(&["aero.elements=40", "aero.leading_edge=lesp"]))
+        .unwrap()
+        .case;
+    let given = again(&toml::to_string(&base.given).unwrap());
+    assert_eq!(given, direct);
+    assert_eq!(given.aero.core.radius, 2.6);
+    // Every key written: the attached core is given, and kept.
+    let every = again(&toml::to_string(&base.file).unwrap());
+    assert_eq!(every.aero.core.radius, 0.05);
+}

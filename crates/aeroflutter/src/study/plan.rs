@@ -21,7 +21,8 @@ pub struct PlanPoint {
 pub struct Plan {
     /// The study as parsed.
     pub spec: StudySpec,
-    /// The base case with the study's `[set]` applied (TOML, every key).
+    /// The base case with the study's `[set]` applied (TOML, the keys as
+    /// given: each point fills in its own defaults).
     pub base_case: String,
     /// The points, in index order.
     pub points: Vec<PlanPoint>,
@@ -134,7 +135,10 @@ pub fn plan(spec: StudySpec, base: Option<(&str, &str)>) -> Result<Plan, InputEr
                 .collect(),
         )
     })?;
-    let base_case = toml::to_string(&resolved_base.file)
+    // The keys as given, so that each point's defaults follow its own
+    // keys (shedding's core follows a point's elements, a point that
+    // switches shedding on gets shedding's defaults), as `--set` would.
+    let base_case = toml::to_string(&resolved_base.given)
         .map_err(|e| format!("base case: cannot be written back as TOML: {e}"))?;
     // The full factorial, the last grid key fastest, the zipped keys as
     // one factor after the grid.
@@ -237,4 +241,36 @@ pub fn plan_file(path: &std::path::Path) -> Result<(Plan, String), InputError> {
     };
     let plan = plan(spec, base.as_ref().map(|(t, n)| (t.as_str(), n.as_str())))?;
     Ok((plan, text))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Each point fills in its own defaults: with shedding set for the
+    /// study, the core follows each point's elements (0.065 chord), and a
+    /// point that switches shedding on gets shedding's core.
+    #[test]
+    fn points_fill_in_their_own_defaults() {
+        let spec = crate::study::parse_spec(
+            "[study]\nanalysis = \"simulate\"\n[set]\naero.leading_edge = \"lesp\"\n[grid]\naero.elements = [20, 40]\n",
+            "s.toml",
+        )
+        .unwrap();
+        let p = plan(spec, None).unwrap();
+        let cores: Vec<f64> = (0..2)
+            .map(|i| p.resolved(i).unwrap().case.aero.core.radius)
+            .collect();
+        assert_eq!(cores, [1.3, 2.6]);
+        let spec = crate::study::parse_spec(
+            "[study]\nanalysis = \"simulate\"\n[grid]\naero.leading_edge = [\"attached\", \"lesp\"]\n",
+            "s.toml",
+        )
+        .unwrap();
+        let p = plan(spec, None).unwrap();
+        let cores: Vec<f64> = (0..2)
+            .map(|i| p.resolved(i).unwrap().case.aero.core.radius)
+            .collect();
+        assert_eq!(cores, [0.05, 1.3]);
+    }
 }
