@@ -252,25 +252,20 @@ mod tests {
     /// point that switches shedding on gets shedding's core.
     #[test]
     fn points_fill_in_their_own_defaults() {
-        let spec = crate::study::parse_spec(
-            "[study]\nanalysis = \"simulate\"\n[set]\naero.leading_edge = \"lesp\"\n[grid]\naero.elements = [20, 40]\n",
-            "s.toml",
-        )
-        .unwrap();
-        let p = plan(spec, None).unwrap();
-        let cores: Vec<f64> = (0..2)
-            .map(|i| p.resolved(i).unwrap().case.aero.core.radius)
-            .collect();
-        assert_eq!(cores, [1.3, 2.6]);
-        let spec = crate::study::parse_spec(
-            "[study]\nanalysis = \"simulate\"\n[grid]\naero.leading_edge = [\"attached\", \"lesp\"]\n",
-            "s.toml",
-        )
-        .unwrap();
-        let p = plan(spec, None).unwrap();
-        let cores: Vec<f64> = (0..2)
-            .map(|i| p.resolved(i).unwrap().case.aero.core.radius)
-            .collect();
-        assert_eq!(cores, [0.05, 1.3]);
+        let cores = |rest: &str| -> Vec<f64> {
+            let text = format!("[study]\nanalysis = \"simulate\"\n{rest}");
+            let p = plan(crate::study::parse_spec(&text, "s.toml").unwrap(), None).unwrap();
+            (0..p.points.len())
+                .map(|i| p.resolved(i).unwrap().case.aero.core.radius)
+                .collect()
+        };
+        assert_eq!(
+            cores("[set]\naero.leading_edge = \"lesp\"\n[grid]\naero.elements = [20, 40]\n"),
+            [1.3, 2.6]
+        );
+        assert_eq!(
+            cores("[grid]\naero.leading_edge = [\"attached\", \"lesp\"]\n"),
+            [0.05, 1.3]
+        );
     }
 }
