@@ -209,11 +209,16 @@ const MOTION_KINDS: [&str; 5] = [
 ];
 
 pub(crate) fn core_name(model: CoreModel) -> &'static str {
-    CORE_MODELS
+    name_in(&CORE_MODELS, model)
+}
+
+/// The name of `value` in a key's table of values (the first name if it
+/// is not there: every table lists every value).
+fn name_in<T: PartialEq>(table: &[(&'static str, T)], value: T) -> &'static str {
+    table
         .iter()
-        .find(|(_, m)| *m == model)
-        .map(|(n, _)| *n)
-        .unwrap_or("lamb_oseen")
+        .find(|(_, v)| *v == value)
+        .map_or(table[0].0, |(n, _)| *n)
 }
 
 /// A resolved case: the file's keys with defaults filled in, and the
@@ -390,10 +395,7 @@ const NEAR_WAKE_SCHEMES: [(&str, NearWakeScheme); 2] = [
 
 /// The name of a near-wake scheme in `aero.near_wake_scheme`.
 pub fn scheme_name(scheme: NearWakeScheme) -> &'static str {
-    NEAR_WAKE_SCHEMES
-        .iter()
-        .find(|(_, s)| *s == scheme)
-        .map_or("euler", |(n, _)| *n)
+    name_in(&NEAR_WAKE_SCHEMES, scheme)
 }
 
 /// The values of `aero.amalgamate_signs`.
@@ -403,10 +405,7 @@ const CELL_SIGNS: [(&str, CellSigns); 2] =
 /// The name of a far-wake cell's rule for its signs in
 /// `aero.amalgamate_signs`.
 pub fn cell_signs_name(signs: CellSigns) -> &'static str {
-    CELL_SIGNS
-        .iter()
-        .find(|(_, s)| *s == signs)
-        .map_or("by_sign", |(n, _)| *n)
+    name_in(&CELL_SIGNS, signs)
 }
 
 /// The vortex core model of shedding when `aero.core_model` is not set:
